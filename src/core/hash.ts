@@ -1,0 +1,109 @@
+/**
+ * Exact float hash: a Feistel network on the pair (a mod P, b mod Q).
+ *
+ * Why this shape (../shared/PRECISION-NOTES.md): GLSL ES 3.00 guarantees correctly
+ * rounded `+ - *` only, so every intermediate here is a non-negative integer below
+ * 2^24 (exact in float32 whatever the compiler fuses or reorders), and every
+ * reduction is `t - m*floor(t/m)` followed by a one-step correction, which is exact
+ * for |t| + m < 2^24 even when the quotient estimate is one off. Each round adds a
+ * quadratic of one lane, u*(u + c), to the other lane (and at most one key lane); the
+ * constants c are the largest that keep that sum + m below 2^24 (tests/hash.test.ts).
+ * x and y each enter both lanes (mod P and mod Q), so by the CRT the hash has period
+ * P*Q = 16 744 463 along either axis. `hash.glsl` performs the same steps in the same
+ * order; this file uses integer `%`, which gives the same exact values.
+ */
+
+/** First lane modulus (prime). */
+export const P = 4093;
+/** Second lane modulus (prime). */
+export const Q = 4091;
+/** Number of distinct packed hash words: a word is a*Q + b, in [0, P*Q). */
+export const WORDS = P * Q;
+
+/** Exact x mod P in [0, P) for integers |x| < 2^24 - P. */
+export function modP(x: number): number {
+  const r = x % 4093; // literal: V8 turns % by a literal into a multiply
+  return r < 0 ? r + P : r;
+}
+
+/** Exact x mod Q in [0, Q) for integers |x| < 2^24 - Q. */
+export function modQ(x: number): number {
+  const r = x % 4091;
+  return r < 0 ? r + Q : r;
+}
+
+/** A hash key: the seed and a domain number, reduced to the two lanes. */
+export interface HashKey {
+  readonly a: number;
+  readonly b: number;
+}
+
+/** Largest seed accepted (inclusive). */
+export const MAX_SEED = 1 << 20;
+
+/**
+ * Key for `seed` in [0, 2^20] and `domain` in {0, 1} (0: tiling, 1: brick values).
+ * Distinct (seed, domain) pairs give distinct keys since seed + domain*(2^20 + 1) < P*Q.
+ */
+export function hashKey(seed: number, domain: number): HashKey {
+  const k = seed + domain * (MAX_SEED + 1);
+  return { a: modP(k), b: modQ(k) };
+}
+
+/**
+ * The hash of integer point (x, y), |x|, |y| < 2^23, packed as a*Q + b in [0, P*Q).
+ * Output word 1 of the block hash; `hashNext` gives words 2 and 3.
+ */
+export function hash(x: number, y: number, key: HashKey): number {
+  // `| 0` keeps V8 on int32 arithmetic (integer `%` instead of fmod); |x| < 2^31.
+  x |= 0;
+  y |= 0;
+  let a = modP(x);
+  let b = modQ(y);
+  const xb = modQ(x);
+  const ya = modP(y);
+  b = (b + a * (a + 1) + key.b) % 4091;
+  a = (a + b * (b + 3) + ya) % 4093;
+  b = (b + a * (a + 5) + xb) % 4091;
+  a = (a + b * (b + 7) + key.a) % 4093;
+  return a * 4091 + b;
+}
+
+/** The next word of the same hash stream: one more Feistel round on a packed word. */
+export function hashNext(word: number): number {
+  let a = (word / 4091) | 0;
+  let b = word - a * 4091;
+  b = (b + a * (a + 2)) % 4091;
+  a = (a + b * (b + 9)) % 4093;
+  return a * 4091 + b;
+}
+
+const INV = Float64Array.from({ length: 4097 }, (_, m) => (m === 0 ? 0 : 1 / m));
+
+/**
+ * floor(t / m) for integers t in [0, 2^24) and m in [1, 4096]: a multiply by 1/m and
+ * one correction step, the same steps as `wallQuotient` in hash.glsl (a variable
+ * integer division would cost V8 an idiv per digit).
+ */
+export function quotient(t: number, m: number): number {
+  let q = (t * INV[m]!) | 0;
+  const r = t - q * m;
+  if (r < 0) q -= 1;
+  else if (r >= m) q += 1;
+  return q;
+}
+
+/** t mod m for t, m as in `quotient`. */
+export function remainder(t: number, m: number): number {
+  return t - m * quotient(t, m);
+}
+
+/**
+ * A value in [0, 1) from a packed word, exact in float32 and float64 alike:
+ * (a*4096 + b) / 2^24 with b < 4091, so it lies in [0, 0.99925].
+ */
+export function unitFloat(word: number): number {
+  const a = (word / Q) | 0;
+  const b = word - a * Q;
+  return (a * 4096 + b) / 16777216;
+}

@@ -1,0 +1,101 @@
+/**
+ * The 2 x 2 base-case solver of Appendix B (paper §4.2).
+ *
+ * A block's orientation pattern has bit k set when cell k is a vertical tile, with
+ * cells numbered 0 bottom-left, 1 bottom-right, 2 top-left, 3 top-right. The case is
+ * the paper's four equality bits, most significant first:
+ * H(i,j+2)==H(i,j), H(i+1,j)==H(i+1,j+2), V(i,j+1)==V(i+2,j+1), V(i,j)==V(i+2,j).
+ * Instead of copying the printed table we derive it from the tile rules (eq. 1, 2):
+ * a column of two vertical tiles needs equal outer H edges, a mixed column needs
+ * different ones, two horizontal tiles always fit (their shared edge avoids both);
+ * rows likewise with V edges and the roles swapped. tests/solver.test.ts checks that
+ * this gives exactly the alternatives printed in Appendix B, in every case.
+ */
+import { quotient } from './hash.js';
+import { avoid, avoidChoices } from './colour.js';
+
+/** Bit of cell k (0 BL, 1 BR, 2 TL, 3 TR) in an orientation pattern: set = vertical. */
+export const BL = 1;
+/** Bottom-right cell bit. */
+export const BR = 2;
+/** Top-left cell bit. */
+export const TL = 4;
+/** Top-right cell bit. */
+export const TR = 8;
+
+function columnFits(bottomVertical: boolean, topVertical: boolean, equal: boolean): boolean {
+  if (bottomVertical && topVertical) return equal;
+  if (bottomVertical !== topVertical) return !equal;
+  return true;
+}
+
+function rowFits(leftVertical: boolean, rightVertical: boolean, equal: boolean): boolean {
+  if (!leftVertical && !rightVertical) return equal;
+  if (leftVertical !== rightVertical) return !equal;
+  return true;
+}
+
+/** Case index in [0, 16) from the four equality bits, in the paper's order. */
+export function caseIndex(leftColumn: boolean, rightColumn: boolean, topRow: boolean, bottomRow: boolean): number {
+  return (leftColumn ? 8 : 0) | (rightColumn ? 4 : 0) | (topRow ? 2 : 0) | (bottomRow ? 1 : 0);
+}
+
+function alternativesOf(c: number): number[] {
+  const out: number[] = [];
+  for (let pattern = 0; pattern < 16; pattern++) {
+    const v = (bit: number) => (pattern & bit) !== 0;
+    if (
+      columnFits(v(BL), v(TL), (c & 8) !== 0) &&
+      columnFits(v(BR), v(TR), (c & 4) !== 0) &&
+      rowFits(v(TL), v(TR), (c & 2) !== 0) &&
+      rowFits(v(BL), v(BR), (c & 1) !== 0)
+    ) out.push(pattern);
+  }
+  return out;
+}
+
+/** For each case, the orientation patterns that tile it, in increasing order (1 to 3 each). */
+export const ALTERNATIVES: readonly (readonly number[])[] = Array.from({ length: 16 }, (_, c) => alternativesOf(c));
+
+/**
+ * The case of the block whose edges lie at e[o ..] in the slot layout of tiling.ts
+ * (H edge column c, row r at 2r + c; V edge column c, row r at 6 + 2c + r).
+ */
+export function caseOf(e: Int32Array, o: number): number {
+  return caseIndex(e[o + 4] === e[o], e[o + 1] === e[o + 5], e[o + 7] === e[o + 11], e[o + 6] === e[o + 10]);
+}
+
+/** The alternative of `kase` picked by solver word w3 (w3 mod 6 is uniform over 1, 2 or 3 choices). */
+export function choosePattern(kase: number, w3: number): number {
+  const alts = ALTERNATIVES[kase]!;
+  return alts[(w3 - 6 * quotient(w3, 6)) % alts.length]!;
+}
+
+/**
+ * Writes the four inner edges of the block at e[o ..] for orientation `pattern`: a
+ * vertical tile copies the H edge across it, a horizontal one the V edge, and an
+ * edge between two tiles that copy nothing avoids both outer edges (h_d2 / v_d2),
+ * with digits of solver word w3 (A for the bottom and left inner edges, B for the
+ * others: no alternative uses two d2 of the same group).
+ */
+export function solveInner(nc: number, e: Int32Array, o: number, pattern: number, w3: number): void {
+  const hB0 = e[o]!, hB1 = e[o + 1]!, hT0 = e[o + 4]!, hT1 = e[o + 5]!;
+  const vL0 = e[o + 6]!, vL1 = e[o + 7]!, vR0 = e[o + 10]!, vR1 = e[o + 11]!;
+  const rA = quotient(w3, 6);
+  const rB = rA >> 6;
+  e[o + 2] = pattern & BL ? hB0 : pattern & TL ? hT0 : between(nc, rA, hB0, hT0);
+  e[o + 3] = pattern & BR ? hB1 : pattern & TR ? hT1 : between(nc, rB, hB1, hT1);
+  e[o + 8] = !(pattern & BL) ? vL0 : !(pattern & BR) ? vR0 : between(nc, rA, vL0, vR0);
+  e[o + 9] = !(pattern & TL) ? vL1 : !(pattern & TR) ? vR1 : between(nc, rB, vL1, vR1);
+}
+
+/** The colour of an inner edge that must differ from both outer edges c1, c2. */
+function between(nc: number, r: number, c1: number, c2: number): number {
+  const m = avoidChoices(nc, c1, c2);
+  return avoid(r - quotient(r, m) * m, c1, c2);
+}
+
+/** The checkerboard with a vertical bottom-left tile: case 0000's first alternative (Fig. 15). */
+export const CHECKERBOARD_VERTICAL = BL | TR;
+/** The checkerboard with a horizontal bottom-left tile (Fig. 15). */
+export const CHECKERBOARD_HORIZONTAL = BR | TL;

@@ -1,0 +1,113 @@
+/**
+ * The public wall: options checked once, then pure queries.
+ */
+import { hashKey, MAX_SEED } from './hash.js';
+import { dappingFor } from './dapping.js';
+import { edgeH, edgeV } from './tiling.js';
+import { brickAt, brickParams, type Brick } from './brick.js';
+
+/** Options of `createWall`; every field is optional. */
+export interface WallOptions {
+  /** Integer in [0, 2^20]; default 0. */
+  seed?: number;
+  /** Edge colours, an integer in [3, 64]; default 4. More colours, more brick sizes. */
+  colors?: number;
+  /** Longest run of same-orientation tiles: an integer in [1, 2^20], or Infinity (no limit, §4.2); default 2. */
+  maxLine?: number;
+}
+
+/** A tile: its four edge colours and its orientation (eq. 1, 2). */
+export interface Tile {
+  bottom: number;
+  top: number;
+  left: number;
+  right: number;
+  orientation: 'horizontal' | 'vertical';
+}
+
+/** An unbounded, seeded, random-access wall. */
+export interface Wall {
+  /** The options in force, defaults filled in. */
+  readonly seed: number;
+  readonly colors: number;
+  readonly maxLine: number;
+  /** H(i, j) in [0, colors): colour of the bottom edge of cell (i, j); integers |i|, |j| <= 2^23. */
+  h(i: number, j: number): number;
+  /** V(i, j) in [0, colors): colour of the left edge of cell (i, j); integers |i|, |j| <= 2^23. */
+  v(i: number, j: number): number;
+  /** The tile of cell (i, j) = [i, i+1) x [j, j+1); integers |i|, |j| <= 2^23. */
+  tile(i: number, j: number): Tile;
+  /** The brick containing point (x, y) in cell units; finite |x|, |y| < 2^23. */
+  brickAt(x: number, y: number): Brick;
+}
+
+/** Largest |cell index| accepted by h, v and tile. */
+export const CELL_LIMIT = 2 ** 23;
+/** Points must satisfy |x|, |y| < COORD_LIMIT. */
+export const COORD_LIMIT = 2 ** 23;
+/** Largest finite maxLine. */
+export const MAX_LINE_LIMIT = 2 ** 20;
+
+function checkInteger(name: string, value: unknown, lo: number, hi: number, extra = ''): number {
+  if (typeof value !== 'number' || !Number.isInteger(value) || value < lo || value > hi) {
+    throw new RangeError(`${name} must be an integer in [${lo}, ${hi}]${extra}, got ${String(value)}`);
+  }
+  return value;
+}
+
+function checkCell(name: string, value: number): void {
+  if (!Number.isInteger(value) || value < -CELL_LIMIT || value > CELL_LIMIT) {
+    throw new RangeError(`${name} must be an integer in [-${CELL_LIMIT}, ${CELL_LIMIT}], got ${String(value)}`);
+  }
+}
+
+function checkCoordinate(name: string, value: number): void {
+  if (!(Math.abs(value) < COORD_LIMIT)) {
+    throw new RangeError(`${name} must be a finite number in (-${COORD_LIMIT}, ${COORD_LIMIT}), got ${String(value)}`);
+  }
+}
+
+const KNOWN = new Set(['seed', 'colors', 'maxLine']);
+
+/** Creates a wall; throws RangeError naming the option and its range on bad input. */
+export function createWall(options: WallOptions = {}): Wall {
+  if (typeof options !== 'object' || options === null) {
+    throw new TypeError(`createWall takes an options object, got ${String(options)}`);
+  }
+  for (const k of Object.keys(options)) {
+    if (!KNOWN.has(k)) throw new RangeError(`unknown option ${k}: allowed are seed, colors, maxLine`);
+  }
+  const seed = checkInteger('seed', options.seed ?? 0, 0, MAX_SEED);
+  const colors = checkInteger('colors', options.colors ?? 4, 3, 64);
+  const maxLine = options.maxLine ?? 2;
+  if (maxLine !== Infinity) checkInteger('maxLine', maxLine, 1, MAX_LINE_LIMIT, ' or Infinity');
+  const p = brickParams({ colors, dapping: dappingFor(maxLine), key: hashKey(seed, 0) }, hashKey(seed, 1));
+
+  return {
+    seed,
+    colors,
+    maxLine,
+    h(i, j) {
+      checkCell('i', i);
+      checkCell('j', j);
+      return edgeH(p, i, j);
+    },
+    v(i, j) {
+      checkCell('i', i);
+      checkCell('j', j);
+      return edgeV(p, i, j);
+    },
+    tile(i, j) {
+      checkCell('i', i);
+      checkCell('j', j);
+      const bottom = edgeH(p, i, j), top = edgeH(p, i, j + 1);
+      const left = edgeV(p, i, j), right = edgeV(p, i + 1, j);
+      return { bottom, top, left, right, orientation: bottom === top ? 'vertical' : 'horizontal' };
+    },
+    brickAt(x, y) {
+      checkCoordinate('x', x);
+      checkCoordinate('y', y);
+      return brickAt(p, x, y);
+    },
+  };
+}
