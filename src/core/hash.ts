@@ -32,6 +32,9 @@ export function modQ(x: number): number {
   return r < 0 ? r + Q : r;
 }
 
+/** Running counts of `hash` and `hashNext` calls, read by `npm run bench` (hash calls per query). */
+export const hashCalls = { hash: 0, next: 0 };
+
 /** A hash key: the seed and a domain number, reduced to the two lanes. */
 export interface HashKey {
   readonly a: number;
@@ -58,6 +61,7 @@ export function hash(x: number, y: number, key: HashKey): number {
   // `| 0` keeps V8 on int32 arithmetic (integer `%` instead of fmod); |x| < 2^31.
   x |= 0;
   y |= 0;
+  hashCalls.hash++;
   let a = modP(x);
   let b = modQ(y);
   const xb = modQ(x);
@@ -71,6 +75,7 @@ export function hash(x: number, y: number, key: HashKey): number {
 
 /** The next word of the same hash stream: one more Feistel round on a packed word. */
 export function hashNext(word: number): number {
+  hashCalls.next++;
   let a = (word / 4091) | 0;
   let b = word - a * 4091;
   b = (b + a * (a + 2)) % 4091;

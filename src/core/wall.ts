@@ -3,6 +3,7 @@
  */
 import { hashKey, MAX_SEED } from './hash.js';
 import { dappingFor } from './dapping.js';
+import { colourOffset } from './colour.js';
 import { edgeH, edgeV } from './tiling.js';
 import { brickAt, brickParams, type Brick } from './brick.js';
 
@@ -39,6 +40,8 @@ export interface Wall {
   tile(i: number, j: number): Tile;
   /** The brick containing point (x, y) in cell units; finite |x|, |y| < 2^23. */
   brickAt(x: number, y: number): Brick;
+  /** The brick named by cell (i, j), whose bottom-left corner lies in it (one per cell); |i|, |j| < 2^23 - 1. */
+  brick(i: number, j: number): Brick;
 }
 
 /** Largest |cell index| accepted by h, v and tile. */
@@ -107,6 +110,21 @@ export function createWall(options: WallOptions = {}): Wall {
     brickAt(x, y) {
       checkCoordinate('x', x);
       checkCoordinate('y', y);
+      return brickAt(p, x, y);
+    },
+    brick(i, j) {
+      checkCell('i', i);
+      checkCell('j', j);
+      // The corner is the up-stub of a horizontal tile, the right stub of a vertical one.
+      // Bricks are at least 1/(colors + 1) wide and high, so a point half that far
+      // inside the corner lies in the brick, whatever the rounding of i + offset.
+      const bottom = edgeH(p, i, j), top = edgeH(p, i, j + 1), left = edgeV(p, i, j), right = edgeV(p, i + 1, j);
+      const vertical = bottom === top;
+      const inset = 0.5 / (colors + 1);
+      const x = i + colourOffset(vertical ? bottom : top, colors) + inset;
+      const y = j + colourOffset(vertical ? right : left, colors) + inset;
+      checkCoordinate('i', x);
+      checkCoordinate('j', y);
       return brickAt(p, x, y);
     },
   };

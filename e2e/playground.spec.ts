@@ -1,0 +1,45 @@
+// The playground in headless Chromium: it draws the wall, pans, and shows bad input.
+import { test, expect, type Page } from '@playwright/test';
+
+async function pixels(page: Page): Promise<{ distinct: number; sum: number; redOrYellow: number }> {
+  return page.evaluate(() => {
+    const c = document.querySelector<HTMLCanvasElement>('#wall')!;
+    const d = c.getContext('2d')!.getImageData(0, 0, c.width, c.height).data;
+    const seen = new Set<number>();
+    let sum = 0, ry = 0;
+    for (let k = 0; k < d.length; k += 4) {
+      const rgb = (d[k]! << 16) | (d[k + 1]! << 8) | d[k + 2]!;
+      seen.add(rgb);
+      if (rgb === 0xdd3333 || rgb === 0xeecc33) ry++;
+      sum = (sum * 31 + d[k]! + d[k + 1]! * 7 + d[k + 2]! * 13) % 1000000007;
+    }
+    return { distinct: seen.size, sum, redOrYellow: ry / (d.length / 4) };
+  });
+}
+
+test('draws the wall, pans, and reports bad parameters', async ({ page }) => {
+  const errors: string[] = [];
+  page.on('pageerror', (e) => errors.push(e.message));
+  page.on('console', (m) => m.type() === 'error' && errors.push(m.text()));
+  await page.goto('/');
+  await expect.poll(async () => (await pixels(page)).distinct).toBeGreaterThan(20);
+  const before = await pixels(page);
+
+  await page.mouse.move(300, 200);
+  await page.mouse.down();
+  await page.mouse.move(200, 150, { steps: 4 });
+  await page.mouse.up();
+  await expect.poll(async () => (await pixels(page)).sum).not.toBe(before.sum);
+  await expect(page.locator('#info')).toContainText('brick (');
+
+  await page.fill('input[name=colors]', '2');
+  await expect(page.locator('#error')).toBeVisible();
+  await expect(page.locator('#error')).toContainText('colors must be an integer in [3, 64], got 2');
+  await page.fill('input[name=colors]', '5');
+  await expect(page.locator('#error')).toBeHidden();
+  await page.fill('input[name=maxLine]', 'Infinity');
+  await page.selectOption('select[name=view]', 'orientation');
+  // Fig. 14's colours: vertical tiles red, horizontal yellow (anti-aliased seams aside).
+  await expect.poll(async () => (await pixels(page)).redOrYellow).toBeGreaterThan(0.9);
+  expect(errors).toEqual([]);
+});

@@ -1,0 +1,75 @@
+// The playground: a live, unbounded view of the wall with pan, zoom and parameters.
+import { createWall, type Wall } from '../index.js';
+import { drawWall, toWall, type View } from './draw.js';
+
+const canvas = document.querySelector<HTMLCanvasElement>('#wall')!;
+const form = document.querySelector<HTMLFormElement>('#controls')!;
+const error = document.querySelector<HTMLParagraphElement>('#error')!;
+const info = document.querySelector<HTMLParagraphElement>('#info')!;
+const ctx = canvas.getContext('2d')!;
+const view: View = { cx: 0, cy: 0, scale: 36 };
+let wall: Wall | null = createWall();
+let mode: 'bricks' | 'orientation' = 'bricks';
+let queued = false;
+
+function redraw(): void {
+  if (queued) return;
+  queued = true;
+  requestAnimationFrame(() => {
+    queued = false;
+    canvas.width = canvas.clientWidth * devicePixelRatio;
+    canvas.height = canvas.clientHeight * devicePixelRatio;
+    if (wall) drawWall(ctx, wall, { ...view, scale: view.scale * devicePixelRatio }, mode);
+  });
+}
+
+function readNumber(name: string): number {
+  const raw = (form.elements.namedItem(name) as HTMLInputElement).value.trim();
+  return /^[+]?inf(inity)?$/i.test(raw) ? Infinity : raw === '' ? NaN : Number(raw);
+}
+
+function rebuild(): void {
+  mode = (form.elements.namedItem('view') as HTMLSelectElement).value as typeof mode;
+  try {
+    wall = createWall({ seed: readNumber('seed'), colors: readNumber('colors'), maxLine: readNumber('maxLine') });
+    error.hidden = true;
+  } catch (e) {
+    // Bad input is shown, never drawn as garbage: the canvas keeps the last good wall.
+    error.textContent = (e as Error).message;
+    error.hidden = false;
+  }
+  redraw();
+}
+
+form.addEventListener('input', rebuild);
+form.addEventListener('submit', (e) => e.preventDefault());
+
+let drag: { x: number; y: number } | null = null;
+canvas.addEventListener('pointerdown', (e) => {
+  drag = { x: e.clientX, y: e.clientY };
+  canvas.setPointerCapture(e.pointerId);
+});
+canvas.addEventListener('pointerup', () => (drag = null));
+canvas.addEventListener('pointermove', (e) => {
+  if (drag) {
+    view.cx -= (e.clientX - drag.x) / view.scale;
+    view.cy += (e.clientY - drag.y) / view.scale;
+    // Stay inside the core's domain, |x|, |y| < 2^23.
+    view.cx = Math.max(-8e6, Math.min(8e6, view.cx));
+    view.cy = Math.max(-8e6, Math.min(8e6, view.cy));
+    drag = { x: e.clientX, y: e.clientY };
+    redraw();
+  }
+  if (wall) {
+    const [x, y] = toWall(view, canvas.clientWidth, canvas.clientHeight, e.offsetX, e.offsetY);
+    const b = wall.brickAt(x, y);
+    info.textContent = `brick (${b.i}, ${b.j})\n${(b.x1 - b.x0).toFixed(2)} x ${(b.y1 - b.y0).toFixed(2)} cells\nrandom ${b.random.toFixed(4)}`;
+  }
+});
+canvas.addEventListener('wheel', (e) => {
+  e.preventDefault();
+  view.scale = Math.max(4, Math.min(400, view.scale * Math.exp(-e.deltaY * 0.001)));
+  redraw();
+}, { passive: false });
+addEventListener('resize', redraw);
+rebuild();
