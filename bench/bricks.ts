@@ -19,12 +19,20 @@ for (let k = 0; k < POINTS; k++) {
 const median = (a: number[]) => [...a].sort((p, q) => p - q)[Math.floor(a.length / 2)]!;
 let sink = 0;
 
-function timeQueries(maxLine: number): number {
+function timeQueries(maxLine: number, reuse: boolean): number {
   const wall = createWall({ seed: 1, maxLine });
+  const out = wall.brickAt(0.5, 0.5);
   const t0 = performance.now();
-  for (let k = 0; k < QUERIES; k++) {
-    const p = k & (POINTS - 1);
-    sink += wall.brickAt(xs[p]!, ys[p]!).random;
+  if (reuse) {
+    for (let k = 0; k < QUERIES; k++) {
+      const p = k & (POINTS - 1);
+      sink += wall.brickInto(xs[p]!, ys[p]!, out).random;
+    }
+  } else {
+    for (let k = 0; k < QUERIES; k++) {
+      const p = k & (POINTS - 1);
+      sink += wall.brickAt(xs[p]!, ys[p]!).random;
+    }
   }
   return ((performance.now() - t0) * 1e6) / QUERIES;
 }
@@ -44,25 +52,28 @@ function callsPerQuery(maxLine: number): [number, number] {
   return [hashCalls.hash / n, hashCalls.next / n];
 }
 
-const rows: { name: string; maxLine: number; paper: number }[] = [
-  { name: 'P  (no dapping)', maxLine: Infinity, paper: 332 },
-  { name: 'PD (maxLine 2)', maxLine: 2, paper: 373 },
+const rows: { name: string; maxLine: number; paper: number; reuse: boolean }[] = [
+  { name: 'P  (no dapping), brickAt', maxLine: Infinity, paper: 332, reuse: false },
+  { name: 'P  (no dapping), brickInto', maxLine: Infinity, paper: 332, reuse: true },
+  { name: 'PD (maxLine 2), brickAt', maxLine: 2, paper: 373, reuse: false },
+  { name: 'PD (maxLine 2), brickInto', maxLine: 2, paper: 373, reuse: true },
 ];
-const times = new Map<number, number[]>(rows.map((r) => [r.maxLine, []]));
+const times = new Map<string, number[]>(rows.map((r) => [r.name, []]));
 const base: number[] = [];
 console.log(`stochastic-wall brick queries: ${QUERIES.toExponential(0)} per run, ${RUNS} runs, node ${process.version}`);
 for (let run = 0; run < RUNS; run++) {
   base.push(timeHash());
-  for (const r of rows) times.get(r.maxLine)!.push(timeQueries(r.maxLine));
+  for (const r of rows) times.get(r.name)!.push(timeQueries(r.maxLine, r.reuse));
 }
 const h = median(base);
 console.log('');
 console.log('| algorithm | ns per query (median) | paper, C++ | vs paper | hash + next calls per query | query / one hash call |');
 console.log('| --- | --- | --- | --- | --- | --- |');
 for (const r of rows) {
-  const t = median(times.get(r.maxLine)!);
+  const t = median(times.get(r.name)!);
   const [c, n] = callsPerQuery(r.maxLine);
   console.log(`| ${r.name} | ${t.toFixed(0)} | ${r.paper} | ${(r.paper / t).toFixed(2)}x faster | ${c.toFixed(2)} + ${n.toFixed(2)} | ${(t / h).toFixed(1)} |`);
 }
-console.log(`\none hash call (baseline, same run): ${h.toFixed(1)} ns; all runs (ns): ${[...times].map(([k, v]) => `${k}: ${v.map((x) => x.toFixed(0)).join(' ')}`).join('; ')}`);
+console.log(`\none hash call (baseline, same run): ${h.toFixed(1)} ns`);
+for (const [k, v] of times) console.log(`  ${k}: ${v.map((x) => x.toFixed(0)).join(' ')} ns`);
 if (sink === 42) console.log('');

@@ -67,8 +67,16 @@ export function brickParams(t: TilingParams, brickKey: HashKey): BrickParams {
   return { ...t, brickKey, offsets: Float64Array.from({ length: t.colors }, (_, c) => colourOffset(c, t.colors)) };
 }
 
-/** The brick containing point (x, y), in cell units; the caller checks the domain. */
-export function brickAt(t: BrickParams, x: number, y: number): Brick {
+/** A brick record with every field set, for `brickAt` to fill. */
+export function emptyBrick(): Brick {
+  return { x0: 0.5, y0: 0.5, x1: 0.5, y1: 0.5, i: 0, j: 0, id: 0.5, random: 0.5, u: 0.5, v: 0.5, distance: 0.5 };
+}
+
+/**
+ * Writes to `out` the brick containing point (x, y), in cell units, and returns it;
+ * the caller checks the domain. Filling a reused record costs no allocation.
+ */
+export function brickAt(t: BrickParams, x: number, y: number, out: Brick): Brick {
   const off = t.offsets;
   const i = Math.floor(x) | 0, j = Math.floor(y) | 0;
   const fx = x - i, fy = y - j;
@@ -107,15 +115,17 @@ export function brickAt(t: BrickParams, x: number, y: number): Brick {
   const ci = right ? i : i - 1;
   const cj = up ? j : j - 1;
   const dx0 = x - x0, dx1 = x1 - x, dy0 = y - y0, dy1 = y1 - y;
-  const distance = Math.min(dx0, dx1, dy0, dy1);
-  return {
-    x0, y0, x1, y1,
-    i: ci,
-    j: cj,
-    id: (ci + 16777216) * 33554432 + (cj + 16777216),
-    random: unitFloat(hash(ci, cj, t.brickKey)),
-    u: Math.min(1, Math.max(0, dx0 / (x1 - x0))),
-    v: Math.min(1, Math.max(0, dy0 / (y1 - y0))),
-    distance: distance > 0 ? distance : 0,
-  };
+  const distance = Math.min(Math.min(dx0, dx1), Math.min(dy0, dy1));
+  out.x0 = x0;
+  out.y0 = y0;
+  out.x1 = x1;
+  out.y1 = y1;
+  out.i = ci;
+  out.j = cj;
+  out.id = (ci + 16777216) * 33554432 + (cj + 16777216);
+  out.random = unitFloat(hash(ci, cj, t.brickKey));
+  out.u = Math.min(1, Math.max(0, dx0 / (x1 - x0)));
+  out.v = Math.min(1, Math.max(0, dy0 / (y1 - y0)));
+  out.distance = distance > 0 ? distance : 0;
+  return out;
 }

@@ -5,7 +5,7 @@ import { hashKey, MAX_SEED } from './hash.js';
 import { dappingFor } from './dapping.js';
 import { colourOffset } from './colour.js';
 import { edgeH, edgeV } from './tiling.js';
-import { brickAt, brickParams, type Brick } from './brick.js';
+import { brickAt, brickParams, emptyBrick, type Brick } from './brick.js';
 
 /** Options of `createWall`; every field is optional. */
 export interface WallOptions {
@@ -40,6 +40,8 @@ export interface Wall {
   tile(i: number, j: number): Tile;
   /** The brick containing point (x, y) in cell units; finite |x|, |y| < 2^23. */
   brickAt(x: number, y: number): Brick;
+  /** As brickAt, but fills and returns `out` (no allocation: for hot loops). */
+  brickInto(x: number, y: number, out: Brick): Brick;
   /** The brick named by cell (i, j), whose bottom-left corner lies in it (one per cell); |i|, |j| < 2^23 - 1. */
   brick(i: number, j: number): Brick;
 }
@@ -110,7 +112,12 @@ export function createWall(options: WallOptions = {}): Wall {
     brickAt(x, y) {
       checkCoordinate('x', x);
       checkCoordinate('y', y);
-      return brickAt(p, x, y);
+      return brickAt(p, x, y, emptyBrick());
+    },
+    brickInto(x, y, out) {
+      checkCoordinate('x', x);
+      checkCoordinate('y', y);
+      return brickAt(p, x, y, out);
     },
     brick(i, j) {
       checkCell('i', i);
@@ -125,7 +132,7 @@ export function createWall(options: WallOptions = {}): Wall {
       const y = j + colourOffset(vertical ? right : left, colors) + inset;
       checkCoordinate('i', x);
       checkCoordinate('j', y);
-      return brickAt(p, x, y);
+      return brickAt(p, x, y, emptyBrick());
     },
   };
 }
