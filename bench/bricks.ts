@@ -67,12 +67,12 @@ for (let run = 0; run < RUNS; run++) {
 }
 const h = median(base);
 console.log('');
-console.log('| algorithm | ns per query (median) | paper, C++ | vs paper | hash + next calls per query | query / one hash call |');
+console.log('| algorithm | ns per query (median) | paper, C++ (ns) | paper time / ours | hash + next calls per query | query / one hash call |');
 console.log('| --- | --- | --- | --- | --- | --- |');
 for (const r of rows) {
   const t = median(times.get(r.name)!);
   const [c, n] = callsPerQuery(r.maxLine);
-  console.log(`| ${r.name} | ${t.toFixed(0)} | ${r.paper} | ${(r.paper / t).toFixed(2)}x faster | ${c.toFixed(2)} + ${n.toFixed(2)} | ${(t / h).toFixed(1)} |`);
+  console.log(`| ${r.name} | ${t.toFixed(0)} | ${r.paper} | ${(r.paper / t).toFixed(2)} | ${c.toFixed(2)} + ${n.toFixed(2)} | ${(t / h).toFixed(1)} |`);
 }
 console.log(`\none hash call (baseline, same run): ${h.toFixed(1)} ns`);
 for (const [k, v] of times) console.log(`  ${k}: ${v.map((x) => x.toFixed(0)).join(' ')} ns`);
