@@ -68,7 +68,7 @@ export function caseOf(e: Int32Array, o: number): number {
 /** The alternative of `kase` picked by solver word w3 (w3 mod 6 is uniform over 1, 2 or 3 choices). */
 export function choosePattern(kase: number, w3: number): number {
   const alts = ALTERNATIVES[kase]!;
-  return alts[(w3 - 6 * quotient(w3, 6)) % alts.length]!;
+  return alts[(w3 % 6) % alts.length]!;
 }
 
 /**
@@ -81,7 +81,8 @@ export function choosePattern(kase: number, w3: number): number {
 export function solveInner(nc: number, e: Int32Array, o: number, pattern: number, w3: number): void {
   const hB0 = e[o]!, hB1 = e[o + 1]!, hT0 = e[o + 4]!, hT1 = e[o + 5]!;
   const vL0 = e[o + 6]!, vL1 = e[o + 7]!, vR0 = e[o + 10]!, vR1 = e[o + 11]!;
-  const rA = quotient(w3, 6);
+  // floor(w3 / 6): exact in float64 (hash.glsl corrects its float32 estimate instead).
+  const rA = (w3 / 6) | 0;
   const rB = rA >> 6;
   e[o + 2] = pattern & BL ? hB0 : pattern & TL ? hT0 : between(nc, rA, hB0, hT0);
   e[o + 3] = pattern & BR ? hB1 : pattern & TR ? hT1 : between(nc, rB, hB1, hT1);
