@@ -9,8 +9,9 @@
  * quadratic of one lane, u*(u + c), to the other lane (and at most one key lane); the
  * constants c are the largest that keep that sum + m below 2^24 (tests/hash.test.ts).
  * x and y each enter both lanes (mod P and mod Q), so by the CRT the hash has period
- * P*Q = 16 744 463 along either axis. `hash.glsl` performs the same steps in the same
- * order; this file uses integer `%`, which gives the same exact values.
+ * P*Q = 16 744 463 along either axis. The GLSL port (shaders/hash.glsl) is to take
+ * the same steps in the same order; this file uses integer `%`, which gives the same
+ * exact values (tests/hash.test.ts replays the float32 steps).
  */
 
 /** First lane modulus (prime). */
@@ -87,7 +88,7 @@ const INV = Float64Array.from({ length: 4097 }, (_, m) => (m === 0 ? 0 : 1 / m))
 
 /**
  * floor(t / m) for integers t in [0, 2^24) and m in [1, 4096]: a multiply by 1/m and
- * one correction step, the same steps as `wallQuotient` in hash.glsl (a variable
+ * one correction step, the steps a float32 GLSL port takes (a variable
  * integer division would cost V8 an idiv per digit).
  */
 export function quotient(t: number, m: number): number {
