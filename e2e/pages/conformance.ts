@@ -1,0 +1,210 @@
+// Conformance harness: renders the GLSL library into float targets and compares it,
+// in the page, with the TypeScript core (the same modules the npm package ships).
+import * as twgl from 'twgl.js';
+import { createWall } from '../../src/index.js';
+import { hashKey } from '../../src/core/hash.js';
+import { dappingFor } from '../../src/core/dapping.js';
+import { solveBlock } from '../../src/core/tiling.js';
+import { CHUNKS } from '../../src/render/chunks.js';
+import { resolveIncludes } from '../../src/render/include.js';
+import { FULLSCREEN_VERTEX, fragmentSource } from '../../src/render/programs.js';
+import { buildShaderToy } from '../../src/render/shadertoy.js';
+import { createWallRenderer, VIEWS } from '../../src/render/renderer.js';
+
+const canvas = document.querySelector<HTMLCanvasElement>('#gl')!;
+const gl = canvas.getContext('webgl2', { antialias: false, preserveDrawingBuffer: true })!;
+if (!gl) throw new Error('no WebGL2');
+if (!gl.getExtension('EXT_color_buffer_float')) throw new Error('no EXT_color_buffer_float');
+
+const TILE_MAIN = `precision highp float;
+precision highp int;
+#include <tiling>
+uniform vec2 u_origin;
+uniform vec3 u_params;
+out vec4 outColor;
+void main() {
+  outColor = wallTile(u_origin + floor(gl_FragCoord.xy), WallParams(u_params.x, u_params.y, u_params.z));
+}`;
+
+const BRICK_MAIN = `precision highp float;
+precision highp int;
+#include <brick>
+uniform vec2 u_origin;
+uniform vec2 u_offset;
+uniform float u_scale;
+uniform vec3 u_params;
+uniform int u_pass;
+out vec4 outColor;
+void main() {
+  vec2 local = u_offset + gl_FragCoord.xy * u_scale;
+  WallBrick k = wallBrickAt(u_origin, local, WallParams(u_params.x, u_params.y, u_params.z));
+  outColor = u_pass == 0 ? k.rect : vec4(k.cell, k.random, k.distance);
+}`;
+
+function program(fragment: string): twgl.ProgramInfo {
+  let log = '';
+  const p = twgl.createProgramInfo(gl, [FULLSCREEN_VERTEX, fragment], { errorCallback: (m: string) => (log += m) });
+  if (!p) throw new Error(log);
+  return p;
+}
+
+const tileProgram = program(fragmentSource(TILE_MAIN));
+const brickProgram = program(fragmentSource(BRICK_MAIN));
+const vao = gl.createVertexArray();
+
+/** Draws `p` with `uniforms` into a size x size RGBA32F target and reads it back. */
+function drawFloat(p: twgl.ProgramInfo, uniforms: Record<string, unknown>, size: number): Float32Array {
+  const fb = twgl.createFramebufferInfo(gl, [{ internalFormat: gl.RGBA32F, format: gl.RGBA, type: gl.FLOAT, min: gl.NEAREST, mag: gl.NEAREST }], size, size);
+  gl.viewport(0, 0, size, size);
+  gl.useProgram(p.program);
+  gl.bindVertexArray(vao);
+  twgl.setUniforms(p, uniforms);
+  gl.drawArrays(gl.TRIANGLES, 0, 3);
+  const out = new Float32Array(size * size * 4);
+  gl.readPixels(0, 0, size, size, gl.RGBA, gl.FLOAT, out);
+  const err = gl.getError();
+  gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+  gl.deleteFramebuffer(fb.framebuffer);
+  for (const t of fb.attachments) gl.deleteTexture(t as WebGLTexture);
+  if (err !== gl.NO_ERROR) throw new Error(`GL error ${err}`);
+  return out;
+}
+
+interface TileCase { origin: [number, number]; size: number; seed: number; colors: number; maxLine: number }
+
+/** wallTile for size x size cells against the core: cells that differ (all four edges compared). */
+function tiles(c: TileCase): { total: number; mismatches: number; first: string } {
+  const px = drawFloat(tileProgram, { u_origin: c.origin, u_params: [c.seed, c.colors, c.maxLine === Infinity ? 0 : c.maxLine] }, c.size);
+  const t = { colors: c.colors, dapping: dappingFor(c.maxLine), key: hashKey(c.seed, 0) };
+  const e = new Int32Array(12);
+  let mismatches = 0, first = '';
+  let bx = NaN, by = NaN;
+  for (let y = 0; y < c.size; y++) {
+    for (let x = 0; x < c.size; x++) {
+      const i = c.origin[0] + x, j = c.origin[1] + y;
+      if (i >> 1 !== bx || j >> 1 !== by) {
+        bx = i >> 1;
+        by = j >> 1;
+        solveBlock(t, bx, by, e, 0);
+      }
+      const col = i - 2 * bx, row = j - 2 * by;
+      const want = [e[2 * row + col], e[2 * row + 2 + col], e[6 + 2 * col + row], e[8 + 2 * col + row]];
+      const k = 4 * (y * c.size + x);
+      if (want.some((w, n) => w !== px[k + n])) {
+        if (!mismatches) first = `cell (${i}, ${j}): gpu ${[...px.subarray(k, k + 4)]} cpu ${want}`;
+        mismatches++;
+      }
+    }
+  }
+  return { total: c.size * c.size, mismatches, first };
+}
+
+interface BrickCase { origin: [number, number]; offset: [number, number]; scale: number; size: number; seed: number; colors: number; maxLine: number }
+
+/** wallBrickAt at pixel centres against brickAt: identity, random and rectangle per pixel. */
+function bricks(c: BrickCase): { total: number; mismatches: number; worstDistance: number; first: string } {
+  const u = { u_origin: c.origin, u_offset: c.offset, u_scale: c.scale, u_params: [c.seed, c.colors, c.maxLine === Infinity ? 0 : c.maxLine] };
+  const rect = drawFloat(brickProgram, { ...u, u_pass: 0 }, c.size);
+  const ids = drawFloat(brickProgram, { ...u, u_pass: 1 }, c.size);
+  const wall = createWall({ seed: c.seed, colors: c.colors, maxLine: c.maxLine });
+  let mismatches = 0, worstDistance = 0, first = '';
+  for (let y = 0; y < c.size; y++) {
+    for (let x = 0; x < c.size; x++) {
+      const lx = c.offset[0] + (x + 0.5) * c.scale, ly = c.offset[1] + (y + 0.5) * c.scale;
+      const b = wall.brickAt(c.origin[0] + lx, c.origin[1] + ly);
+      const k = 4 * (y * c.size + x);
+      const same =
+        ids[k] === b.i && ids[k + 1] === b.j && ids[k + 2] === b.random &&
+        Math.abs(rect[k]! - (b.x0 - c.origin[0])) < 1e-3 && Math.abs(rect[k + 1]! - (b.y0 - c.origin[1])) < 1e-3 &&
+        Math.abs(rect[k + 2]! - (b.x1 - c.origin[0])) < 1e-3 && Math.abs(rect[k + 3]! - (b.y1 - c.origin[1])) < 1e-3;
+      if (!same) {
+        if (!mismatches) first = `pixel (${x}, ${y}) at (${lx}, ${ly}): gpu ${[...rect.subarray(k, k + 4)]} ${[...ids.subarray(k, k + 3)]} cpu ${[b.x0, b.y0, b.x1, b.y1, b.i, b.j, b.random]}`;
+        mismatches++;
+        worstDistance = Math.max(worstDistance, b.distance);
+      }
+    }
+  }
+  return { total: c.size * c.size, mismatches, worstDistance, first };
+}
+
+function pixelsOf(target: HTMLCanvasElement): Uint8Array {
+  const g = target.getContext('webgl2')!;
+  const out = new Uint8Array(target.width * target.height * 4);
+  g.readPixels(0, 0, target.width, target.height, g.RGBA, g.UNSIGNED_BYTE, out);
+  return out;
+}
+
+function digest(p: Uint8Array): { distinct: number; sum: number } {
+  const seen = new Set<number>();
+  let sum = 0;
+  for (let k = 0; k < p.length; k += 4) {
+    seen.add((p[k]! << 16) | (p[k + 1]! << 8) | p[k + 2]!);
+    sum = (sum * 31 + p[k]! + 3 * p[k + 1]! + 7 * p[k + 2]!) % 1000000007;
+  }
+  return { distinct: seen.size, sum };
+}
+
+/** Every view renders without GL error, is not constant, and renders the same twice. */
+function views(samples: number): Record<string, { distinct: number; sum: number; again: number; error: number }> {
+  const out: Record<string, { distinct: number; sum: number; again: number; error: number }> = {};
+  for (const view of VIEWS) {
+    const c = document.createElement('canvas');
+    c.width = 96;
+    c.height = 64;
+    const r = createWallRenderer(c, { seed: 3, view, samples });
+    r.render({ x: 10.3, y: -4.7, scale: 9 });
+    const a = digest(pixelsOf(c));
+    r.render({ x: 10.3, y: -4.7, scale: 9 });
+    const b = digest(pixelsOf(c));
+    out[view] = { ...a, again: b.sum, error: c.getContext('webgl2')!.getError() };
+    r.dispose();
+  }
+  return out;
+}
+
+/** The ShaderToy snippet in a ShaderToy-style wrapper, in the 'bricks' view, against the renderer. */
+function shadertoy(): { compiled: boolean; equal: boolean; distinct: number } {
+  const snippet = buildShaderToy(CHUNKS).replace('#define WALL_VIEW 0', '#define WALL_VIEW 3');
+  const harness = `#version 300 es
+precision highp float;
+precision highp int;
+uniform vec3 iResolution;
+uniform float iTime;
+uniform vec4 iMouse;
+out vec4 shadertoyColor;
+${snippet}
+void main() { mainImage(shadertoyColor, gl_FragCoord.xy); }`;
+  const size = 128;
+  const a = document.createElement('canvas');
+  a.width = a.height = size;
+  const g = a.getContext('webgl2', { preserveDrawingBuffer: true, antialias: false })!;
+  let log = '';
+  const p = twgl.createProgramInfo(g, [FULLSCREEN_VERTEX, harness], { errorCallback: (m: string) => (log += m) });
+  if (!p) throw new Error(log);
+  g.viewport(0, 0, size, size);
+  g.useProgram(p.program);
+  g.bindVertexArray(g.createVertexArray());
+  twgl.setUniforms(p, { iResolution: [size, size, 1], iTime: 0, iMouse: [0, 0, 0, 0] });
+  g.drawArrays(g.TRIANGLES, 0, 3);
+  const toy = pixelsOf(a);
+  const b = document.createElement('canvas');
+  b.width = b.height = size;
+  const r = createWallRenderer(b, { seed: 0, colors: 4, maxLine: 2, view: 'bricks' });
+  r.render({ x: 0, y: 0, scale: 32 });
+  const lib = pixelsOf(b);
+  let equal = true;
+  for (let k = 0; k < lib.length; k++) if (lib[k] !== toy[k]) equal = false;
+  return { compiled: true, equal, distinct: digest(toy).distinct };
+}
+
+/** The include resolver fails loudly on a missing chunk. */
+function missingChunk(): string {
+  try {
+    resolveIncludes('#include <nope>', CHUNKS);
+    return 'no error';
+  } catch (e) {
+    return (e as Error).message;
+  }
+}
+
+Object.assign(window, { wallTest: { tiles, bricks, views, shadertoy, missingChunk, ready: true } });

@@ -1,0 +1,61 @@
+// Exact float hash: the steps of src/core/hash.ts, in the same order.
+// Every value is an integer below 2^24, exact in float32 whatever the compiler fuses
+// or reorders (../shared/PRECISION-NOTES.md); every reduction is an estimate of the
+// quotient followed by one correction, exact for |t| + m < 2^24 even when a GPU's
+// division is a few ULP off. No int or uint operation is used.
+
+const float WALL_P = 4093.0;
+const float WALL_Q = 4091.0;
+
+// floor(t / m) for integer-valued t in [0, 2^24), m in [1, 4096].
+float wallQuotient(float t, float m) {
+  float q = floor(t / m);
+  float r = t - m * q;
+  q -= r < 0.0 ? 1.0 : 0.0;
+  q += r >= m ? 1.0 : 0.0;
+  return q;
+}
+
+// t mod m in [0, m) for integer-valued |t| + m < 2^24.
+float wallMod(float t, float m) {
+  float r = t - m * floor(t / m);
+  r += r < 0.0 ? m : 0.0;
+  r -= r >= m ? m : 0.0;
+  return r;
+}
+
+// Key lanes for a seed in [0, 2^20] and a domain (0 tiling, 1 brick values).
+vec2 wallHashKey(float seed, float domain) {
+  float k = seed + domain * 1048577.0;
+  return vec2(wallMod(k, WALL_P), wallMod(k, WALL_Q));
+}
+
+// Lanes (a mod P, b mod Q) of the hash of integer point p, |p| < 2^23: word 1 of a block.
+vec2 wallHash(vec2 p, vec2 key) {
+  float a = wallMod(p.x, WALL_P);
+  float b = wallMod(p.y, WALL_Q);
+  float xb = wallMod(p.x, WALL_Q);
+  float ya = wallMod(p.y, WALL_P);
+  b = wallMod(b + a * (a + 1.0) + key.y, WALL_Q);
+  a = wallMod(a + b * (b + 3.0) + ya, WALL_P);
+  b = wallMod(b + a * (a + 5.0) + xb, WALL_Q);
+  a = wallMod(a + b * (b + 7.0) + key.x, WALL_P);
+  return vec2(a, b);
+}
+
+// The next word of the same stream: one more Feistel round.
+vec2 wallHashNext(vec2 s) {
+  float b = wallMod(s.y + s.x * (s.x + 2.0), WALL_Q);
+  float a = wallMod(s.x + b * (b + 9.0), WALL_P);
+  return vec2(a, b);
+}
+
+// Packed word a*Q + b in [0, P*Q), as hash.ts returns it (exact: below 2^24).
+float wallWord(vec2 s) {
+  return s.x * WALL_Q + s.y;
+}
+
+// A value in [0, 1) from lanes, exact: (a*4096 + b) / 2^24, as unitFloat in hash.ts.
+float wallUnitFloat(vec2 s) {
+  return (s.x * 4096.0 + s.y) * (1.0 / 16777216.0);
+}

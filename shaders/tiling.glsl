@@ -1,0 +1,81 @@
+// Edge colouring of the plane (paper §4.2, §4.3), as src/core/tiling.ts: each 2 x 2
+// block owns its bottom pair (word 1) and left pair (word 2) of edges; word 3 feeds
+// its solver choices; the inner edges come from the 2 x 2 solver.
+#include <hash>
+#include <colour>
+#include <solver>
+#include <dapping>
+
+const float WALL_FREE = -1.0;
+
+// The pair of edges fed by `word`; a dapped pair avoids, edge by edge, the colours of
+// the pairs fed by words lo and hi.
+vec2 wallDappedPair(float nc, float word, float lo, float hi) {
+  if (lo == WALL_FREE) {
+    float q = wallQuotient(word, nc);
+    return vec2(word - q * nc, q - wallQuotient(q, nc) * nc);
+  }
+  float ql = wallQuotient(lo, nc), qh = wallQuotient(hi, nc);
+  float lo0 = lo - ql * nc, lo1 = ql - wallQuotient(ql, nc) * nc;
+  float hi0 = hi - qh * nc, hi1 = qh - wallQuotient(qh, nc) * nc;
+  float m0 = wallAvoidChoices(nc, lo0, hi0), m1 = wallAvoidChoices(nc, lo1, hi1);
+  float q = wallQuotient(word, m0);
+  return vec2(wallAvoid(word - q * m0, lo0, hi0), wallAvoid(q - wallQuotient(q, m1) * m1, lo1, hi1));
+}
+
+// Solves block b: its 12 edge colours, H(column c, row r) at 2r + c, V(c, r) at 6 + 2c + r.
+void wallSolveBlock(vec2 b, WallParams w, out float e[12]) {
+  float nc = w.colors;
+  vec2 key = wallHashKey(w.seed, 0.0);
+  vec2 s1 = wallHash(b, key);
+  vec2 s2 = wallHashNext(s1);
+  float w1 = wallWord(s1), w2 = wallWord(s2), w3 = wallWord(wallHashNext(s2));
+  float top = wallWord(wallHash(b + vec2(0.0, 1.0), key));
+  float right = wallWord(wallHashNext(wallHash(b + vec2(1.0, 0.0), key)));
+
+  float bottomLo = WALL_FREE, bottomHi = WALL_FREE, topLo = WALL_FREE, topHi = WALL_FREE;
+  float leftLo = WALL_FREE, leftHi = WALL_FREE, rightLo = WALL_FREE, rightHi = WALL_FREE;
+  float kind = wallDappingKind(w);
+  if (kind == 2.0) {
+    if (wallIsCheckerboard(w, b)) {
+      bottomLo = bottomHi = top;
+      leftLo = leftHi = right;
+    }
+    if (wallIsCheckerboard(w, b + vec2(0.0, 1.0))) topLo = topHi = wallWord(wallHash(b + vec2(0.0, 2.0), key));
+    if (wallIsCheckerboard(w, b + vec2(1.0, 0.0))) rightLo = rightHi = wallWord(wallHashNext(wallHash(b + vec2(2.0, 0.0), key)));
+  } else if (kind == 1.0) {
+    if (b.y - 2.0 * floor(b.y * 0.5) == 1.0) {
+      bottomLo = wallWord(wallHash(b - vec2(0.0, 1.0), key));
+      bottomHi = top;
+    } else {
+      topLo = w1;
+      topHi = wallWord(wallHash(b + vec2(0.0, 2.0), key));
+    }
+    if (b.x - 2.0 * floor(b.x * 0.5) == 1.0) {
+      leftLo = wallWord(wallHashNext(wallHash(b - vec2(1.0, 0.0), key)));
+      leftHi = right;
+    } else {
+      rightLo = w2;
+      rightHi = wallWord(wallHashNext(wallHash(b + vec2(2.0, 0.0), key)));
+    }
+  }
+  vec2 pb = wallDappedPair(nc, w1, bottomLo, bottomHi);
+  vec2 pt = wallDappedPair(nc, top, topLo, topHi);
+  vec2 pl = wallDappedPair(nc, w2, leftLo, leftHi);
+  vec2 pr = wallDappedPair(nc, right, rightLo, rightHi);
+  e[0] = pb.x; e[1] = pb.y; e[4] = pt.x; e[5] = pt.y;
+  e[6] = pl.x; e[7] = pl.y; e[10] = pr.x; e[11] = pr.y;
+  e[2] = 0.0; e[3] = 0.0; e[8] = 0.0; e[9] = 0.0;
+  int pattern = wallFixedType(w) && wallIsCheckerboard(w, b) ? WALL_CHECKERBOARD_VERTICAL : wallChoosePattern(wallCaseOf(e), w3);
+  wallSolveInner(nc, e, pattern, w3);
+}
+
+// (bottom, top, left, right) colours of integer cell `cell`, |cell| <= 2^23.
+vec4 wallTile(vec2 cell, WallParams w) {
+  vec2 b = floor(cell * 0.5);
+  vec2 l = cell - 2.0 * b;
+  float e[12];
+  wallSolveBlock(b, w, e);
+  int c = int(l.x), r = int(l.y);
+  return vec4(e[2 * r + c], e[2 * r + 2 + c], e[6 + 2 * c + r], e[8 + 2 * c + r]);
+}

@@ -1,0 +1,20 @@
+/**
+ * The include resolver of the GLSL chunks: `#include <name>` pastes chunk `name`
+ * once; a missing chunk throws. Pure, so Node scripts can use it on files they read.
+ */
+
+/**
+ * `source` with every `#include <name>` replaced by the chunk, recursively, each chunk
+ * pasted once; throws naming the chunk and its includer when one is missing.
+ */
+export function resolveIncludes(source: string, chunks: Readonly<Record<string, string>>, done = new Set<string>(), from = 'source'): string {
+  return source.replace(/^[ \t]*#include\s+<([\w-]+)>[ \t]*$/gm, (_, name: string) => {
+    const chunk = chunks[name];
+    if (chunk === undefined) {
+      throw new Error(`#include <${name}> in ${from}: no such chunk (have: ${Object.keys(chunks).sort().join(', ')})`);
+    }
+    if (done.has(name)) return `// <${name}> already included`;
+    done.add(name);
+    return `// ---- <${name}> ----\n${resolveIncludes(chunk, chunks, done, name)}`;
+  });
+}

@@ -1,0 +1,12 @@
+/**
+ * The ShaderToy snippet: shaders/shadertoy.glsl with its includes resolved into one
+ * self-contained text, with a `mainImage` using iResolution, iTime and iMouse.
+ */
+import { resolveIncludes } from './include.js';
+
+/** The snippet built from `chunks` (name to GLSL text, as in shaders/). */
+export function buildShaderToy(chunks: Readonly<Record<string, string>>): string {
+  const main = chunks.shadertoy;
+  if (main === undefined) throw new Error('no shadertoy chunk in shaders/');
+  return resolveIncludes(main, chunks, new Set(), 'shadertoy');
+}
