@@ -14,16 +14,14 @@ struct WallBrick {
   float distance; // to the nearest side, in cell units
 };
 
-// x offset of the vertical segment at height fy in cell (col, row) of a solved block.
-float wallLineX(float e[12], int col, int row, float fy, float nc) {
-  float bottom = e[2 * row + col], top = e[2 * row + 2 + col], left = e[6 + 2 * col + row];
-  return bottom == top || fy < wallColourOffset(left, nc) ? wallColourOffset(bottom, nc) : wallColourOffset(top, nc);
+// x offset of the vertical segment at height fy in a cell of edges t = (bottom, top, left, right).
+float wallLineX(vec4 t, float fy, float nc) {
+  return t.x == t.y || fy < wallColourOffset(t.z, nc) ? wallColourOffset(t.x, nc) : wallColourOffset(t.y, nc);
 }
 
-// y offset of the horizontal segment at abscissa fx in cell (col, row) of a solved block.
-float wallLineY(float e[12], int col, int row, float fx, float nc) {
-  float left = e[6 + 2 * col + row], right = e[8 + 2 * col + row], bottom = e[2 * row + col];
-  return left == right || fx < wallColourOffset(bottom, nc) ? wallColourOffset(left, nc) : wallColourOffset(right, nc);
+// y offset of the horizontal segment at abscissa fx in a cell of edges t.
+float wallLineY(vec4 t, float fx, float nc) {
+  return t.z == t.w || fx < wallColourOffset(t.x, nc) ? wallColourOffset(t.z, nc) : wallColourOffset(t.w, nc);
 }
 
 // The brick containing origin + local, for an integer-valued origin (|origin| <= 2^23)
@@ -34,30 +32,23 @@ WallBrick wallBrickAt(vec2 origin, vec2 local, WallParams w) {
   vec2 f = local - fl;
   vec2 cell = origin + fl;
   vec2 b = floor(cell * 0.5);
-  int col = int(cell.x - 2.0 * b.x), row = int(cell.y - 2.0 * b.y);
-  float c0[12], n[12];
-  wallSolveBlock(b, w, c0);
+  bool col = cell.x - 2.0 * b.x == 1.0, row = cell.y - 2.0 * b.y == 1.0;
+  WallBlock c0 = wallSolveBlock(b, w);
+  vec4 t = wallCellEdges(c0, col, row);
 
-  float xc = wallLineX(c0, col, row, f.y, nc);
+  // Walk left or right to the next vertical segment: inside the block, or in the next one.
+  float xc = wallLineX(t, f.y, nc);
   bool right = f.x >= xc;
-  int side = right ? col + 1 : col - 1;
-  float xn;
-  if (side < 0 || side > 1) {
-    wallSolveBlock(b + vec2(right ? 1.0 : -1.0, 0.0), w, n);
-    xn = wallLineX(n, right ? 0 : 1, row, f.y, nc);
-  } else {
-    xn = wallLineX(c0, side, row, f.y, nc);
-  }
-  float yc = wallLineY(c0, col, row, f.x, nc);
+  WallBlock nx = c0;
+  if (right == col) nx = wallSolveBlock(b + vec2(right ? 1.0 : -1.0, 0.0), w);
+  float xn = wallLineX(wallCellEdges(nx, !col, row), f.y, nc);
+
+  // Walk down or up to the next horizontal segment.
+  float yc = wallLineY(t, f.x, nc);
   bool up = f.y >= yc;
-  int level = up ? row + 1 : row - 1;
-  float yn;
-  if (level < 0 || level > 1) {
-    wallSolveBlock(b + vec2(0.0, up ? 1.0 : -1.0), w, n);
-    yn = wallLineY(n, col, up ? 0 : 1, f.x, nc);
-  } else {
-    yn = wallLineY(c0, col, level, f.x, nc);
-  }
+  WallBlock ny = c0;
+  if (up == row) ny = wallSolveBlock(b + vec2(0.0, up ? 1.0 : -1.0), w);
+  float yn = wallLineY(wallCellEdges(ny, col, !row), f.x, nc);
 
   WallBrick k;
   k.rect = vec4(right ? fl.x + xc : fl.x - 1.0 + xn, up ? fl.y + yc : fl.y - 1.0 + yn,

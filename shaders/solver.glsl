@@ -12,9 +12,14 @@ const int WALL_ALT[48] = int[48](
   5, 10, 15,   15, 0, 0,   15, 0, 0,   0, 15, 0);
 const int WALL_CHECKERBOARD_VERTICAL = 9;
 
-// Slots of a solved block: H(column c, row r) at 2r + c; V(column c, row r) at 6 + 2c + r.
-int wallCaseOf(float e[12]) {
-  return (e[4] == e[0] ? 8 : 0) + (e[1] == e[5] ? 4 : 0) + (e[7] == e[11] ? 2 : 0) + (e[6] == e[10] ? 1 : 0);
+// A solved block, without arrays (dynamic indexing is slow on many GPUs and on
+// SwiftShader): H edges by row (bottom, middle, top), .x for the left column, .y the
+// right; V edges by column (left, middle, right), .x for the bottom row, .y the top.
+// tiling.ts keeps the same edges in slots H(c, r) at 2r + c, V(c, r) at 6 + 2c + r.
+struct WallBlock { vec2 hB; vec2 hM; vec2 hT; vec2 vL; vec2 vM; vec2 vR; };
+
+int wallCaseOf(WallBlock k) {
+  return (k.hT.x == k.hB.x ? 8 : 0) + (k.hB.y == k.hT.y ? 4 : 0) + (k.vL.y == k.vR.y ? 2 : 0) + (k.vL.x == k.vR.x ? 1 : 0);
 }
 
 // The alternative of case k picked by solver word w3 (w3 mod 6, then mod the count).
@@ -28,19 +33,15 @@ float wallBetween(float colors, float r, float c1, float c2) {
   return wallAvoid(r - wallQuotient(r, m) * m, c1, c2);
 }
 
-bool wallVertical(int pattern, int bit) {
-  return (pattern / bit) % 2 == 1;
-}
-
 // The four inner edges: a vertical tile copies the H edge across it, a horizontal one
 // the V edge, an edge between two tiles that copy nothing avoids both outer edges.
-void wallSolveInner(float colors, inout float e[12], int pattern, float w3) {
+void wallSolveInner(float colors, inout WallBlock k, int pattern, float w3) {
   float rA = wallQuotient(w3, 6.0);
   float rB = floor(rA * (1.0 / 64.0));
-  bool bl = wallVertical(pattern, 1), br = wallVertical(pattern, 2);
-  bool tl = wallVertical(pattern, 4), tr = wallVertical(pattern, 8);
-  e[2] = bl ? e[0] : tl ? e[4] : wallBetween(colors, rA, e[0], e[4]);
-  e[3] = br ? e[1] : tr ? e[5] : wallBetween(colors, rB, e[1], e[5]);
-  e[8] = !bl ? e[6] : !br ? e[10] : wallBetween(colors, rA, e[6], e[10]);
-  e[9] = !tl ? e[7] : !tr ? e[11] : wallBetween(colors, rB, e[7], e[11]);
+  bool bl = (pattern & 1) != 0, br = (pattern & 2) != 0;
+  bool tl = (pattern & 4) != 0, tr = (pattern & 8) != 0;
+  k.hM.x = bl ? k.hB.x : tl ? k.hT.x : wallBetween(colors, rA, k.hB.x, k.hT.x);
+  k.hM.y = br ? k.hB.y : tr ? k.hT.y : wallBetween(colors, rB, k.hB.y, k.hT.y);
+  k.vM.x = !bl ? k.vL.x : !br ? k.vR.x : wallBetween(colors, rA, k.vL.x, k.vR.x);
+  k.vM.y = !tl ? k.vL.y : !tr ? k.vR.y : wallBetween(colors, rB, k.vL.y, k.vR.y);
 }

@@ -23,8 +23,8 @@ vec2 wallDappedPair(float nc, float word, float lo, float hi) {
   return vec2(wallAvoid(word - q * m0, lo0, hi0), wallAvoid(q - wallQuotient(q, m1) * m1, lo1, hi1));
 }
 
-// Solves block b: its 12 edge colours, H(column c, row r) at 2r + c, V(c, r) at 6 + 2c + r.
-void wallSolveBlock(vec2 b, WallParams w, out float e[12]) {
+// Solves block b: its 12 edge colours.
+WallBlock wallSolveBlock(vec2 b, WallParams w) {
   float nc = w.colors;
   vec2 key = wallHashKey(w.seed, 0.0);
   vec2 s1 = wallHash(b, key);
@@ -59,23 +59,32 @@ void wallSolveBlock(vec2 b, WallParams w, out float e[12]) {
       rightHi = wallWord(wallHashNext(wallHash(b + vec2(2.0, 0.0), key)));
     }
   }
-  vec2 pb = wallDappedPair(nc, w1, bottomLo, bottomHi);
-  vec2 pt = wallDappedPair(nc, top, topLo, topHi);
-  vec2 pl = wallDappedPair(nc, w2, leftLo, leftHi);
-  vec2 pr = wallDappedPair(nc, right, rightLo, rightHi);
-  e[0] = pb.x; e[1] = pb.y; e[4] = pt.x; e[5] = pt.y;
-  e[6] = pl.x; e[7] = pl.y; e[10] = pr.x; e[11] = pr.y;
-  e[2] = 0.0; e[3] = 0.0; e[8] = 0.0; e[9] = 0.0;
-  int pattern = wallFixedType(w) && wallIsCheckerboard(w, b) ? WALL_CHECKERBOARD_VERTICAL : wallChoosePattern(wallCaseOf(e), w3);
-  wallSolveInner(nc, e, pattern, w3);
+  WallBlock k;
+  k.hB = wallDappedPair(nc, w1, bottomLo, bottomHi);
+  k.hT = wallDappedPair(nc, top, topLo, topHi);
+  k.vL = wallDappedPair(nc, w2, leftLo, leftHi);
+  k.vR = wallDappedPair(nc, right, rightLo, rightHi);
+  k.hM = vec2(0.0);
+  k.vM = vec2(0.0);
+  int pattern = wallFixedType(w) && wallIsCheckerboard(w, b) ? WALL_CHECKERBOARD_VERTICAL : wallChoosePattern(wallCaseOf(k), w3);
+  wallSolveInner(nc, k, pattern, w3);
+  return k;
+}
+
+// Component x (first) or y of v: cell columns and rows are 0 or 1.
+float wallPick(vec2 v, bool second) {
+  return second ? v.y : v.x;
+}
+
+// (bottom, top, left, right) colours of cell (col, row) of a solved block.
+vec4 wallCellEdges(WallBlock k, bool col, bool row) {
+  return vec4(wallPick(row ? k.hM : k.hB, col), wallPick(row ? k.hT : k.hM, col),
+              wallPick(col ? k.vM : k.vL, row), wallPick(col ? k.vR : k.vM, row));
 }
 
 // (bottom, top, left, right) colours of integer cell `cell`, |cell| <= 2^23.
 vec4 wallTile(vec2 cell, WallParams w) {
   vec2 b = floor(cell * 0.5);
   vec2 l = cell - 2.0 * b;
-  float e[12];
-  wallSolveBlock(b, w, e);
-  int c = int(l.x), r = int(l.y);
-  return vec4(e[2 * r + c], e[2 * r + 2 + c], e[6 + 2 * c + r], e[8 + 2 * c + r]);
+  return wallCellEdges(wallSolveBlock(b, w), l.x == 1.0, l.y == 1.0);
 }

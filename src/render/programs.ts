@@ -10,12 +10,13 @@ void main() {
 }
 `;
 
-/** A fragment shader: `#version 300 es`, then `main` with its includes resolved. */
-export function fragmentSource(main: string): string {
-  return `#version 300 es\n${resolveIncludes(main, CHUNKS)}`;
+/** A fragment shader: `#version 300 es`, `#define`s, then `main` with its includes resolved. */
+export function fragmentSource(main: string, defines: Readonly<Record<string, number>> = {}): string {
+  const head = Object.entries(defines).map(([k, v]) => `#define ${k} ${v}\n`).join('');
+  return `#version 300 es\n${head}${resolveIncludes(main, CHUNKS)}`;
 }
 
-/** The renderer's fragment shader (shaders/view.glsl). */
-export function viewFragment(): string {
-  return fragmentSource(CHUNKS.view!);
+/** The renderer's fragment shader (shaders/view.glsl) for a view index, a dapping kind and samples per pixel. */
+export function viewFragment(view: number, dappingKind: number, samples: number): string {
+  return fragmentSource(CHUNKS.view!, { WALL_VIEW: view, WALL_DAPPING_KIND: dappingKind, WALL_SAMPLES: samples });
 }

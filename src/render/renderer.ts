@@ -50,6 +50,8 @@ function settle(base: Settings, o: WallRendererOptions): Settings {
 export class WallRenderer {
   readonly canvas: HTMLCanvasElement;
   private gl: WebGL2RenderingContext;
+  /** One program per (view, dapping kind, samples), compiled on first use. */
+  private programs = new Map<string, twgl.ProgramInfo>();
   private program: twgl.ProgramInfo | null = null;
   private vao: WebGLVertexArrayObject | null = null;
   private settings: Settings = { seed: 0, colors: 4, maxLine: 2, view: 'shaded', samples: 1 };
@@ -58,6 +60,7 @@ export class WallRenderer {
   private readonly onLost = (e: Event) => {
     e.preventDefault();
     this.lost = true;
+    this.programs.clear();
     this.program = null;
     this.vao = null;
   };
@@ -85,18 +88,32 @@ export class WallRenderer {
   }
 
   private build(): void {
-    const gl = this.gl;
-    let log = '';
-    // twgl reports the source line-numbered with the bad line marked (^^^).
-    const program = twgl.createProgramInfo(gl, [FULLSCREEN_VERTEX, viewFragment()], { errorCallback: (m: string) => (log += m + '\n') });
-    if (!program) throw new Error(`wall shader failed to compile or link:\n${log}`);
-    this.program = program;
-    this.vao = gl.createVertexArray();
+    this.vao = this.gl.createVertexArray();
+    this.program = this.programFor(this.settings);
+  }
+
+  /** The program of a view, dapping kind and sample count: specialised, so no other path runs. */
+  private programFor(s: Settings): twgl.ProgramInfo {
+    const view = VIEWS.indexOf(s.view);
+    const kind = s.maxLine === Infinity ? 0 : s.maxLine <= 2 ? 1 : 2;
+    const key = `${view}/${kind}/${s.samples}`;
+    let program = this.programs.get(key);
+    if (!program) {
+      let log = '';
+      // twgl reports the source line-numbered with the bad line marked (^^^).
+      const made = twgl.createProgramInfo(this.gl, [FULLSCREEN_VERTEX, viewFragment(view, kind, s.samples)], { errorCallback: (m: string) => (log += m + '\n') });
+      if (!made) throw new Error(`wall shader failed to compile or link:\n${log}`);
+      program = made;
+      this.programs.set(key, program);
+    }
+    return program;
   }
 
   /** Changes what is drawn; throws RangeError (nothing changed) on bad options. */
   set(options: WallRendererOptions): void {
-    this.settings = settle(this.settings, options);
+    const next = settle(this.settings, options);
+    if (!this.lost) this.program = this.programFor(next);
+    this.settings = next;
   }
 
   /** Sets the drawing-buffer size in pixels. */
@@ -123,8 +140,6 @@ export class WallRenderer {
       u_offset: [camera.x - ox - (width / 2) * perPixel, camera.y - oy - (height / 2) * perPixel],
       u_scale: perPixel,
       u_params: [s.seed, s.colors, s.maxLine === Infinity ? 0 : s.maxLine],
-      u_mode: VIEWS.indexOf(s.view),
-      u_samples: s.samples,
     });
     gl.drawArrays(gl.TRIANGLES, 0, 3);
   }
@@ -133,8 +148,9 @@ export class WallRenderer {
   dispose(): void {
     this.canvas.removeEventListener('webglcontextlost', this.onLost);
     this.canvas.removeEventListener('webglcontextrestored', this.onRestored);
-    if (this.program) this.gl.deleteProgram(this.program.program);
+    for (const p of this.programs.values()) this.gl.deleteProgram(p.program);
     if (this.vao) this.gl.deleteVertexArray(this.vao);
+    this.programs.clear();
     this.program = null;
     this.vao = null;
   }

@@ -1,0 +1,112 @@
+// Frame-time bench page: the wall renderer against 2D Worley F1 noise (3 x 3 search),
+// drawn on the same canvas, timed to completion (finish + 1-pixel read back).
+import * as twgl from 'twgl.js';
+import { createWallRenderer } from '../../src/render/renderer.js';
+import { FULLSCREEN_VERTEX, fragmentSource } from '../../src/render/programs.js';
+
+// Worley F1 with a 3 x 3 search, `samples` per pixel like the wall; `exact` picks the
+// wall's own float hash (wallHash), otherwise a cheap uint hash (PCG 2D).
+const worley = (exact: boolean) => `precision highp float;
+precision highp int;
+#include <hash>
+#include <shading>
+uniform vec2 u_offset;
+uniform float u_scale;
+out vec4 outColor;
+uvec2 pcg2d(uvec2 v) {
+  v = v * 1664525u + 1013904223u;
+  v.x += v.y * 1664525u; v.y += v.x * 1664525u;
+  v = v ^ (v >> 16u);
+  v.x += v.y * 1664525u; v.y += v.x * 1664525u;
+  return v ^ (v >> 16u);
+}
+vec2 feature(vec2 cell) {
+  ${exact ? 'return wallHash(cell, vec2(1.0, 2.0)) / vec2(WALL_P, WALL_Q);' : 'return vec2(pcg2d(uvec2(ivec2(cell) + 32768))) * (1.0 / 4294967296.0);'}
+}
+float f1(vec2 p) {
+  vec2 c = floor(p);
+  float d = 8.0;
+  for (int y = -1; y <= 1; y++) for (int x = -1; x <= 1; x++) {
+    vec2 n = c + vec2(x, y);
+    d = min(d, length(n + feature(n) - p));
+  }
+  return d;
+}
+void main() {
+#if WALL_SAMPLES == 1
+  outColor = vec4(vec3(f1(u_offset + (floor(gl_FragCoord.xy) + 0.5) * u_scale)), 1.0);
+#else
+  float sum = 0.0;
+  for (int s = 0; s < WALL_SAMPLES; s++) {
+    sum += f1(u_offset + (floor(gl_FragCoord.xy) + wallSampleOffset(s)) * u_scale);
+  }
+  outColor = vec4(vec3(sum / float(WALL_SAMPLES)), 1.0);
+#endif
+}`;
+
+const canvas = document.querySelector<HTMLCanvasElement>('#gl')!;
+
+function timeFrames(draw: () => void, gl: WebGL2RenderingContext, frames: number): number {
+  const px = new Uint8Array(4);
+  draw();
+  gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, px); // warm-up, compile
+  const times: number[] = [];
+  for (let k = 0; k < frames; k++) {
+    const t0 = performance.now();
+    draw();
+    gl.finish();
+    gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, px);
+    times.push(performance.now() - t0);
+  }
+  return times.sort((a, b) => a - b)[Math.floor(times.length / 2)]!;
+}
+
+/** Median frame times (ms) of the wall (shaded view) and of both Worley references. */
+function measure(width: number, height: number, samples: number, frames: number, maxLine: number, view: 'shaded' | 'orientation' | 'bricks' = 'shaded') {
+  canvas.width = width;
+  canvas.height = height;
+  const wall = createWallRenderer(canvas, { seed: 1, maxLine, samples, view });
+  const gl = canvas.getContext('webgl2')!;
+  const camera = { x: 100.25, y: -40.5, scale: 32 };
+  const wallMs = timeFrames(() => wall.render(camera), gl, frames);
+  const refs: number[] = [];
+  for (const exact of [true, false]) {
+    const p = twgl.createProgramInfo(gl, [FULLSCREEN_VERTEX, fragmentSource(worley(exact), { WALL_SAMPLES: samples })]);
+    const vao = gl.createVertexArray();
+    refs.push(timeFrames(() => {
+      gl.viewport(0, 0, width, height);
+      gl.useProgram(p.program);
+      gl.bindVertexArray(vao);
+      twgl.setUniforms(p, { u_offset: [100, -40], u_scale: 1 / 32 });
+      gl.drawArrays(gl.TRIANGLES, 0, 3);
+    }, gl, frames));
+    gl.deleteProgram(p.program);
+  }
+  wall.dispose();
+  const renderer = gl.getParameter(gl.RENDERER) as string;
+  return { wallMs, worleyExactMs: refs[0]!, worleyUintMs: refs[1]!, renderer };
+}
+
+Object.assign(window, { frameBench: { measure, ready: true } });
+
+/** Median frame time (ms) of any fragment `main` (includes resolved) at width x height. */
+function timeShader(main: string, width: number, height: number, frames: number, uniforms: Record<string, unknown> = {}): number {
+  canvas.width = width;
+  canvas.height = height;
+  const gl = canvas.getContext('webgl2')!;
+  let log = '';
+  const p = twgl.createProgramInfo(gl, [FULLSCREEN_VERTEX, fragmentSource(main)], { errorCallback: (m: string) => (log += m) });
+  if (!p) throw new Error(log);
+  const vao = gl.createVertexArray();
+  const ms = timeFrames(() => {
+    gl.viewport(0, 0, width, height);
+    gl.useProgram(p.program);
+    gl.bindVertexArray(vao);
+    twgl.setUniforms(p, uniforms);
+    gl.drawArrays(gl.TRIANGLES, 0, 3);
+  }, gl, frames);
+  gl.deleteProgram(p.program);
+  return ms;
+}
+
+Object.assign((window as unknown as { frameBench: object }).frameBench, { timeShader });
