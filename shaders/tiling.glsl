@@ -44,19 +44,26 @@ WallBlock wallSolveBlock(vec2 b, WallParams w) {
     if (wallIsCheckerboard(w, b + vec2(0.0, 1.0))) topLo = topHi = wallWord(wallHash(b + vec2(0.0, 2.0), key));
     if (wallIsCheckerboard(w, b + vec2(1.0, 0.0))) rightLo = rightHi = wallWord(wallHashNext(wallHash(b + vec2(2.0, 0.0), key)));
   } else if (kind == 1.0) {
-    if (b.y - 2.0 * floor(b.y * 0.5) == 1.0) {
-      bottomLo = wallWord(wallHash(b - vec2(0.0, 1.0), key));
+    // Odd block rows avoid both even neighbours: an odd row its own bottom pair (far
+    // words below and above), an even row its top pair (this block and two above).
+    // One hash per axis, its offset chosen by parity: no branch around a hash.
+    bool oddY = b.y - 2.0 * floor(b.y * 0.5) == 1.0;
+    float farY = wallWord(wallHash(b + vec2(0.0, oddY ? -1.0 : 2.0), key));
+    if (oddY) {
+      bottomLo = farY;
       bottomHi = top;
     } else {
       topLo = w1;
-      topHi = wallWord(wallHash(b + vec2(0.0, 2.0), key));
+      topHi = farY;
     }
-    if (b.x - 2.0 * floor(b.x * 0.5) == 1.0) {
-      leftLo = wallWord(wallHashNext(wallHash(b - vec2(1.0, 0.0), key)));
+    bool oddX = b.x - 2.0 * floor(b.x * 0.5) == 1.0;
+    float farX = wallWord(wallHashNext(wallHash(b + vec2(oddX ? -1.0 : 2.0, 0.0), key)));
+    if (oddX) {
+      leftLo = farX;
       leftHi = right;
     } else {
       rightLo = w2;
-      rightHi = wallWord(wallHashNext(wallHash(b + vec2(2.0, 0.0), key)));
+      rightHi = farX;
     }
   }
   WallBlock k;

@@ -79,20 +79,26 @@ export function solveBlock(t: TilingParams, bx: number, by: number, e: Int32Arra
     if (isCheckerboard(d, bx, by + 1)) topLo = topHi = hash(bx, by + 2, k);
     if (isCheckerboard(d, bx + 1, by)) rightLo = rightHi = hashNext(hash(bx + 2, by, k));
   } else if (d.kind === 'pairs') {
-    // Odd block rows and columns avoid both even neighbours (h_d2, v_d2).
-    if ((by & 1) === 1) {
-      bottomLo = hash(bx, by - 1, k);
+    // Odd block rows avoid both even neighbours: an odd row its own bottom pair (far
+    // words below and above), an even row its top pair (this block and two above).
+    // One hash per axis, its offset chosen by parity (as tiling.glsl, branch-free).
+    const oddY = (by & 1) === 1;
+    const farY = hash(bx, by + (oddY ? -1 : 2), k);
+    if (oddY) {
+      bottomLo = farY;
       bottomHi = top;
     } else {
       topLo = w1;
-      topHi = hash(bx, by + 2, k);
+      topHi = farY;
     }
-    if ((bx & 1) === 1) {
-      leftLo = hashNext(hash(bx - 1, by, k));
+    const oddX = (bx & 1) === 1;
+    const farX = hashNext(hash(bx + (oddX ? -1 : 2), by, k));
+    if (oddX) {
+      leftLo = farX;
       leftHi = right;
     } else {
       rightLo = w2;
-      rightHi = hashNext(hash(bx + 2, by, k));
+      rightHi = farX;
     }
   }
   dappedPair(nc, w1, bottomLo, bottomHi, e, o);
