@@ -1,5 +1,6 @@
 // The GLSL library against the TypeScript core in headless Chromium (SwiftShader).
 import { test, expect, type Page } from '@playwright/test';
+import { readFileSync } from 'node:fs';
 
 declare global {
   interface Window {
@@ -10,6 +11,8 @@ declare global {
       views(samples: number): Record<string, { distinct: number; sum: number; again: number; error: number }>;
       shadertoy(): { compiled: boolean; equal: boolean; distinct: number };
       missingChunk(): string;
+      readmeExample(code: string): { distinct: number };
+      badOptions(): string[];
     };
   }
 }
@@ -108,4 +111,18 @@ test('the ShaderToy snippet compiles in a ShaderToy-style harness and draws the 
 test('the include resolver fails loudly on a missing chunk', async ({ page }) => {
   await open(page);
   expect(await page.evaluate(() => window.wallTest.missingChunk())).toMatch(/#include <nope> in source: no such chunk \(have: brick, colour, /);
+});
+
+test('the README renderer example runs, and bad renderer options are RangeErrors', async ({ page }) => {
+  await open(page);
+  const readme = readFileSync(new URL('../README.md', import.meta.url), 'utf8');
+  const code = /```ts renderer\n([\s\S]*?)```/.exec(readme)![1]!;
+  const r = await page.evaluate((c) => window.wallTest.readmeExample(c), code);
+  expect(r.distinct).toBeGreaterThan(1);
+  expect(await page.evaluate(() => window.wallTest.badOptions())).toEqual([
+    'RangeError: samples must be an integer in [1, 32], got 0',
+    'RangeError: samples must be an integer in [1, 32], got 33',
+    'RangeError: view must be one of shaded, orientation, structure, bricks, uv, distance, got nope',
+    'RangeError: colors must be an integer in [3, 64], got 2',
+  ]);
 });

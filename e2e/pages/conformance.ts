@@ -207,4 +207,28 @@ function missingChunk(): string {
   }
 }
 
-Object.assign(window, { wallTest: { tiles, bricks, views, shadertoy, missingChunk, ready: true } });
+/** Runs the README's renderer example on a fresh canvas; returns the canvas's digest. */
+function readmeExample(code: string): { distinct: number } {
+  const c = document.createElement('canvas');
+  c.width = 64;
+  c.height = 48;
+  new Function('createWallRenderer', 'canvas', code)(createWallRenderer, c);
+  return { distinct: digest(pixelsOf(c)).distinct };
+}
+
+/** Bad renderer options throw RangeError naming the option. */
+function badOptions(): string[] {
+  const c = document.createElement('canvas');
+  const out: string[] = [];
+  for (const o of [{ samples: 0 }, { samples: 33 }, { view: 'nope' }, { colors: 2 }]) {
+    try {
+      createWallRenderer(c, o as never);
+      out.push('no error');
+    } catch (e) {
+      out.push(`${(e as Error).name}: ${(e as Error).message}`);
+    }
+  }
+  return out;
+}
+
+Object.assign(window, { wallTest: { tiles, bricks, views, shadertoy, missingChunk, readmeExample, badOptions, ready: true } });

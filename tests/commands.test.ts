@@ -1,0 +1,26 @@
+// The README's other commands run: `npm run bench` (shrunk by its environment knobs)
+// and `npm run shadertoy`.
+import { describe, expect, it } from 'vitest';
+import { execFileSync } from 'node:child_process';
+import { readFileSync } from 'node:fs';
+import { join } from 'node:path';
+
+const root = join(__dirname, '..');
+const run = (script: string, env: Record<string, string> = {}) =>
+  execFileSync('npm', ['run', '--silent', script], { cwd: root, env: { ...process.env, ...env }, encoding: 'utf8', timeout: 240_000 });
+
+describe('README commands', () => {
+  it('npm run bench prints the brick table and the frame table', () => {
+    const out = run('bench', { BENCH_QUERIES: '20000', BENCH_RUNS: '1', BENCH_FRAMES: '1', BENCH_SIZES: '64x48', BENCH_SAMPLES: '1,2' });
+    expect(out).toMatch(/\| PD \(maxLine 2\), brickAt \| \d+ \| 373 \|/);
+    expect(out).toMatch(/\| 64x48 \| 2 \| [\d.]+ \| [\d.]+ \| [\d.]+ \|/);
+    expect(out).toMatch(/renderer: .*SwiftShader|renderer: /);
+  });
+
+  it('npm run shadertoy writes the snippet', () => {
+    const out = run('shadertoy');
+    expect(out).toContain('stochastic-wall.shadertoy.glsl');
+    const toy = readFileSync(join(root, 'dist', 'stochastic-wall.shadertoy.glsl'), 'utf8');
+    expect(toy).toContain('void mainImage(out vec4 fragColor, in vec2 fragCoord)');
+  });
+});
