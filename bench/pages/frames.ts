@@ -83,7 +83,8 @@ function measure(width: number, height: number, samples: number, frames: number,
     gl.deleteProgram(p.program);
   }
   wall.dispose();
-  const renderer = gl.getParameter(gl.RENDERER) as string;
+  const info = gl.getExtension('WEBGL_debug_renderer_info');
+  const renderer = String(gl.getParameter(info ? info.UNMASKED_RENDERER_WEBGL : gl.RENDERER));
   return { wallMs, worleyExactMs: refs[0]!, worleyUintMs: refs[1]!, renderer };
 }
 

@@ -87,16 +87,13 @@ export function hashNext(word: number): number {
 const INV = Float64Array.from({ length: 4097 }, (_, m) => (m === 0 ? 0 : 1 / m));
 
 /**
- * floor(t / m) for integers t in [0, 2^24) and m in [1, 4096]: a multiply by 1/m and
- * one correction step, the steps a float32 GLSL port takes (a variable
- * integer division would cost V8 an idiv per digit).
+ * floor(t / m) for integers t in [0, 2^24) and m in [1, 4096], exact and branch-free:
+ * in float64, t * (1/m) is within 2^-28 of t/m, and every fraction below an integer
+ * is at least 1/m >= 2^-12 away from it, so adding 2^-20 before truncating lands on
+ * the right side. (hash.glsl, in float32, corrects its estimate instead: same values.)
  */
 export function quotient(t: number, m: number): number {
-  let q = (t * INV[m]!) | 0;
-  const r = t - q * m;
-  if (r < 0) q -= 1;
-  else if (r >= m) q += 1;
-  return q;
+  return (t * INV[m]! + 9.5367431640625e-7) | 0;
 }
 
 /** t mod m for t, m as in `quotient`. */

@@ -36,15 +36,9 @@ const FREE = -1;
  */
 export function dappedPair(nc: number, word: number, lo: number, hi: number, out: Int32Array, o: number): void {
   if (lo === FREE) {
-    // quotient(), written out: this is the hot path of every solve.
-    const inv = 1 / nc;
-    let q = (word * inv) | 0;
-    let r = word - q * nc;
-    if (r < 0) { q -= 1; r += nc; } else if (r >= nc) { q += 1; r -= nc; }
-    let r2 = q - ((q * inv) | 0) * nc;
-    if (r2 < 0) r2 += nc; else if (r2 >= nc) r2 -= nc;
-    out[o] = r;
-    out[o + 1] = r2;
+    const q = quotient(word, nc);
+    out[o] = word - q * nc;
+    out[o + 1] = q - quotient(q, nc) * nc;
     return;
   }
   const ql = quotient(lo, nc), qh = quotient(hi, nc);
