@@ -13,6 +13,9 @@ declare global {
       missingChunk(): string;
       readmeExample(code: string): { distinct: number };
       badOptions(): string[];
+      compileError(): string;
+      noWebGL2(): string;
+      contextLoss(): Promise<{ before: number; lostFlag: boolean; renderWhileLost: string; restoredFlag: boolean; after: number }>;
     };
   }
 }
@@ -125,4 +128,22 @@ test('the README renderer example runs, and bad renderer options are RangeErrors
     'RangeError: view must be one of shaded, orientation, structure, bricks, uv, distance, got nope',
     'RangeError: colors must be an integer in [3, 64], got 2',
   ]);
+});
+
+test('shader errors are line-numbered with the bad line marked; a missing WebGL2 is a clear error', async ({ page }) => {
+  await open(page);
+  const message = await page.evaluate(() => window.wallTest.compileError());
+  expect(message).toContain('wall shader failed to compile or link');
+  // Line 5 of the full source (after #version): numbered, marked, with its message.
+  expect(message).toMatch(/\n5: {3}o = vec4\(undefinedThing\);\n\^\^\^ 'undefinedThing' : undeclared identifier/);
+  expect(await page.evaluate(() => window.wallTest.noWebGL2())).toBe('WebGL2 is not available in this browser: the wall renderer needs it');
+});
+
+test('the renderer survives a lost WebGL context and draws the same image once it is restored', async ({ page }) => {
+  await open(page);
+  const r = await page.evaluate(() => window.wallTest.contextLoss());
+  expect(r.lostFlag).toBe(true);
+  expect(r.renderWhileLost).toBe('ok');
+  expect(r.restoredFlag).toBe(true);
+  expect(r.after).toBe(r.before);
 });

@@ -7,7 +7,7 @@ import { dappingFor } from '../../src/core/dapping.js';
 import { solveBlock } from '../../src/core/tiling.js';
 import { CHUNKS } from '../../src/render/chunks.js';
 import { resolveIncludes } from '../../src/render/include.js';
-import { FULLSCREEN_VERTEX, fragmentSource } from '../../src/render/programs.js';
+import { FULLSCREEN_VERTEX, fragmentSource, compileProgram } from '../../src/render/programs.js';
 import { buildShaderToy } from '../../src/render/shadertoy.js';
 import { createWallRenderer, VIEWS } from '../../src/render/renderer.js';
 
@@ -41,15 +41,8 @@ void main() {
   outColor = u_pass == 0 ? k.rect : vec4(k.cell, k.random, k.distance);
 }`;
 
-function program(fragment: string): twgl.ProgramInfo {
-  let log = '';
-  const p = twgl.createProgramInfo(gl, [FULLSCREEN_VERTEX, fragment], { errorCallback: (m: string) => (log += m) });
-  if (!p) throw new Error(log);
-  return p;
-}
-
-const tileProgram = program(fragmentSource(TILE_MAIN));
-const brickProgram = program(fragmentSource(BRICK_MAIN));
+const tileProgram = compileProgram(gl, fragmentSource(TILE_MAIN));
+const brickProgram = compileProgram(gl, fragmentSource(BRICK_MAIN));
 const vao = gl.createVertexArray();
 
 /** Draws `p` with `uniforms` into a size x size RGBA32F target and reads it back. */
@@ -178,9 +171,7 @@ void main() { mainImage(shadertoyColor, gl_FragCoord.xy); }`;
   const a = document.createElement('canvas');
   a.width = a.height = size;
   const g = a.getContext('webgl2', { preserveDrawingBuffer: true, antialias: false })!;
-  let log = '';
-  const p = twgl.createProgramInfo(g, [FULLSCREEN_VERTEX, harness], { errorCallback: (m: string) => (log += m) });
-  if (!p) throw new Error(log);
+  const p = compileProgram(g, harness);
   g.viewport(0, 0, size, size);
   g.useProgram(p.program);
   g.bindVertexArray(g.createVertexArray());
@@ -231,4 +222,56 @@ function badOptions(): string[] {
   return out;
 }
 
-Object.assign(window, { wallTest: { tiles, bricks, views, shadertoy, missingChunk, readmeExample, badOptions, ready: true } });
+/** A shader error: the message, which must number the source lines and mark the bad one. */
+function compileError(): string {
+  try {
+    compileProgram(gl, fragmentSource('precision highp float;\nout vec4 o;\nvoid main() {\n  o = vec4(undefinedThing);\n}\n'));
+    return 'no error';
+  } catch (e) {
+    return (e as Error).message;
+  }
+}
+
+/** The renderer on a canvas that has no WebGL2 (it holds a 2D context). */
+function noWebGL2(): string {
+  const c = document.createElement('canvas');
+  c.getContext('2d');
+  try {
+    createWallRenderer(c);
+    return 'no error';
+  } catch (e) {
+    return (e as Error).message;
+  }
+}
+
+/** Loses and restores the renderer's context: rendering pauses, then gives the same image. */
+async function contextLoss(): Promise<{ before: number; lostFlag: boolean; renderWhileLost: string; restoredFlag: boolean; after: number }> {
+  const c = document.createElement('canvas');
+  c.width = 48;
+  c.height = 32;
+  const r = createWallRenderer(c, { view: 'bricks' });
+  const camera = { x: 3.5, y: 1.25, scale: 8 };
+  r.render(camera);
+  const before = digest(pixelsOf(c)).sum;
+  const ext = c.getContext('webgl2')!.getExtension('WEBGL_lose_context')!;
+  const lost = new Promise((ok) => c.addEventListener('webglcontextlost', ok, { once: true }));
+  ext.loseContext();
+  await lost;
+  // Chrome allows a restore only once the lost event's dispatch has finished.
+  await new Promise((ok) => setTimeout(ok, 0));
+  let renderWhileLost = 'ok';
+  try {
+    r.render(camera);
+  } catch (e) {
+    renderWhileLost = (e as Error).message;
+  }
+  const lostFlag = r.contextLost;
+  const restored = new Promise((ok) => c.addEventListener('webglcontextrestored', ok, { once: true }));
+  ext.restoreContext();
+  await restored;
+  await new Promise((ok) => setTimeout(ok, 0));
+  const after = digest(pixelsOf(c)).sum;
+  return { before, lostFlag, renderWhileLost, restoredFlag: !r.contextLost, after };
+}
+
+Object.assign(window, { wallTest: { tiles, bricks, views, shadertoy, missingChunk, readmeExample, badOptions, compileError, noWebGL2, contextLoss, ready: true } });

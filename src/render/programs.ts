@@ -1,4 +1,5 @@
 /** Complete GLSL ES 3.00 sources for the renderer and the tests, built from shaders/. */
+import * as twgl from 'twgl.js';
 import { CHUNKS } from './chunks.js';
 import { resolveIncludes } from './include.js';
 
@@ -19,4 +20,46 @@ export function fragmentSource(main: string, defines: Readonly<Record<string, nu
 /** The renderer's fragment shader (shaders/view.glsl) for a view index, a dapping kind and samples per pixel. */
 export function viewFragment(view: number, dappingKind: number, samples: number): string {
   return fragmentSource(CHUNKS.view!, { WALL_VIEW: view, WALL_DAPPING_KIND: dappingKind, WALL_SAMPLES: samples });
+}
+
+/**
+ * Compiles and links the full-screen vertex shader with `fragment`; throws with twgl's
+ * report (the source line-numbered, the bad line marked ^^^) when that fails.
+ */
+export function compileProgram(gl: WebGL2RenderingContext, fragment: string): twgl.ProgramInfo {
+  let log = '';
+  const program = twgl.createProgramInfo(gl, [FULLSCREEN_VERTEX, fragment], { errorCallback: (m: string) => (log += m + '\n') });
+  if (program) return program;
+  // Compile the fragment shader alone for its info log, and show where it points.
+  const shader = gl.createShader(gl.FRAGMENT_SHADER)!;
+  gl.shaderSource(shader, fragment);
+  gl.compileShader(shader);
+  const info = gl.getShaderParameter(shader, gl.COMPILE_STATUS) ? '' : (gl.getShaderInfoLog(shader) ?? '');
+  gl.deleteShader(shader);
+  throw new Error(`wall shader failed to compile or link:\n${info ? markErrors(fragment, info) : log}`);
+}
+
+/**
+ * The source lines an info log names (ERROR: 0:LINE: ...), numbered, with three lines
+ * of context and the message under the bad line after ^^^ (twgl's format).
+ */
+export function markErrors(source: string, info: string): string {
+  const lines = source.split('\n');
+  const errors = new Map<number, string[]>();
+  for (const m of info.matchAll(/ERROR:\s*\d+:(\d+):\s*(.*)/g)) {
+    const n = Number(m[1]);
+    errors.set(n, [...(errors.get(n) ?? []), m[2]!.trim()]);
+  }
+  if (errors.size === 0) return info;
+  const shown = new Set<number>();
+  for (const n of errors.keys()) for (let k = n - 3; k <= n + 3; k++) if (k >= 1 && k <= lines.length) shown.add(k);
+  const out: string[] = [];
+  let last = 0;
+  for (const n of [...shown].sort((a, b) => a - b)) {
+    if (n > last + 1) out.push('...');
+    out.push(`${n}: ${lines[n - 1]}`);
+    for (const e of errors.get(n) ?? []) out.push(`^^^ ${e}`);
+    last = n;
+  }
+  return `${out.join('\n')}\n${info.trim()}`;
 }

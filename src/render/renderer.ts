@@ -4,7 +4,7 @@
  */
 import * as twgl from 'twgl.js';
 import { createWall } from '../core/wall.js';
-import { FULLSCREEN_VERTEX, viewFragment } from './programs.js';
+import { compileProgram, viewFragment } from './programs.js';
 
 /** Views of the renderer: the plain shading and the diagnostics of the paper's figures. */
 export const VIEWS = ['shaded', 'orientation', 'structure', 'bricks', 'uv', 'distance'] as const;
@@ -99,11 +99,7 @@ export class WallRenderer {
     const key = `${view}/${kind}/${s.samples}`;
     let program = this.programs.get(key);
     if (!program) {
-      let log = '';
-      // twgl reports the source line-numbered with the bad line marked (^^^).
-      const made = twgl.createProgramInfo(this.gl, [FULLSCREEN_VERTEX, viewFragment(view, kind, s.samples)], { errorCallback: (m: string) => (log += m + '\n') });
-      if (!made) throw new Error(`wall shader failed to compile or link:\n${log}`);
-      program = made;
+      program = compileProgram(this.gl, viewFragment(view, kind, s.samples));
       this.programs.set(key, program);
     }
     return program;
