@@ -27,27 +27,28 @@ float wallLineY(vec4 t, float fx, float nc) {
 // The brick containing origin + local, for an integer-valued origin (|origin| <= 2^23)
 // and a small local offset: the tiling stays exact and the shading smooth far out.
 WallBrick wallBrickAt(vec2 origin, vec2 local, WallParams w) {
+  WallTiling t = wallTiling(w);
   float nc = w.colors;
   vec2 fl = floor(local);
   vec2 f = local - fl;
   vec2 cell = origin + fl;
   vec2 b = floor(cell * 0.5);
   bool col = cell.x - 2.0 * b.x == 1.0, row = cell.y - 2.0 * b.y == 1.0;
-  WallBlock c0 = wallSolveBlock(b, w);
-  vec4 t = wallCellEdges(c0, col, row);
+  WallBlock c0 = wallSolveBlock(b, t);
+  vec4 here = wallCellEdges(c0, col, row);
 
   // Walk left or right to the next vertical segment: inside the block, or in the next one.
-  float xc = wallLineX(t, f.y, nc);
+  float xc = wallLineX(here, f.y, nc);
   bool right = f.x >= xc;
   WallBlock nx = c0;
-  if (right == col) nx = wallSolveBlock(b + vec2(right ? 1.0 : -1.0, 0.0), w);
+  if (right == col) nx = wallSolveBlock(b + vec2(right ? 1.0 : -1.0, 0.0), t);
   float xn = wallLineX(wallCellEdges(nx, !col, row), f.y, nc);
 
   // Walk down or up to the next horizontal segment.
-  float yc = wallLineY(t, f.x, nc);
+  float yc = wallLineY(here, f.x, nc);
   bool up = f.y >= yc;
   WallBlock ny = c0;
-  if (up == row) ny = wallSolveBlock(b + vec2(0.0, up ? 1.0 : -1.0), w);
+  if (up == row) ny = wallSolveBlock(b + vec2(0.0, up ? 1.0 : -1.0), t);
   float yn = wallLineY(wallCellEdges(ny, col, !row), f.x, nc);
 
   WallBrick k;
@@ -55,7 +56,7 @@ WallBrick wallBrickAt(vec2 origin, vec2 local, WallParams w) {
                 right ? fl.x + 1.0 + xn : fl.x + xc, up ? fl.y + 1.0 + yn : fl.y + yc);
   k.cell = cell - vec2(right ? 0.0 : 1.0, up ? 0.0 : 1.0);
   k.corner = k.rect.xy;
-  k.random = wallUnitFloat(wallHash(k.cell, wallHashKey(w.seed, 1.0)));
+  k.random = wallUnitFloat(wallHash(k.cell, t.brickKey));
   vec2 size = k.rect.zw - k.rect.xy;
   vec2 d0 = local - k.rect.xy, d1 = k.rect.zw - local;
   k.uv = clamp(d0 / size, 0.0, 1.0);

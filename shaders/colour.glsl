@@ -5,10 +5,7 @@ float wallColourOffset(float c, float colors) {
   return (c + 1.0) / (colors + 1.0);
 }
 
-// How many colours wallAvoid(., c1, c2) can return.
-float wallAvoidChoices(float colors, float c1, float c2) {
-  return c1 == c2 ? colors - 1.0 : colors - 2.0;
-}
+// How many colours wallAvoid(., c1, c2) can return: wallAvoidModulus in params.glsl.
 
 // The r-th colour different from c1 and c2 (h_d1 / v_d1 when equal, h_d2 / v_d2 otherwise).
 float wallAvoid(float r, float c1, float c2) {

@@ -7,18 +7,24 @@
 const float WALL_P = 4093.0;
 const float WALL_Q = 4091.0;
 
-// floor(t / m) for integer-valued t in [0, 2^24), m in [1, 4096].
-float wallQuotient(float t, float m) {
-  float q = floor(t / m);
+// floor(t / m) for integer-valued t in [0, 2^24), m in [1, 4096], given inv ~ 1/m
+// (any rounding of it: the correction absorbs an estimate one off).
+float wallQuotientInv(float t, float m, float inv) {
+  float q = floor(t * inv);
   float r = t - m * q;
   q -= r < 0.0 ? 1.0 : 0.0;
   q += r >= m ? 1.0 : 0.0;
   return q;
 }
 
+// floor(t / m) as above; for a constant m the compiler folds 1/m.
+float wallQuotient(float t, float m) {
+  return wallQuotientInv(t, m, 1.0 / m);
+}
+
 // t mod m in [0, m) for integer-valued |t| + m < 2^24.
 float wallMod(float t, float m) {
-  float r = t - m * floor(t / m);
+  float r = t - m * floor(t * (1.0 / m));
   r += r < 0.0 ? m : 0.0;
   r -= r >= m ? m : 0.0;
   return r;

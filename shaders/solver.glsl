@@ -3,6 +3,7 @@
 // equality bits. The table is ALTERNATIVES of solver.ts (tests/shaders.test.ts checks).
 #include <hash>
 #include <colour>
+#include <params>
 
 const int WALL_ALT_COUNT[16] = int[16](2, 3, 3, 3, 3, 2, 2, 1, 3, 2, 2, 1, 3, 1, 1, 2);
 const int WALL_ALT[48] = int[48](
@@ -28,20 +29,20 @@ int wallChoosePattern(int k, float w3) {
   return WALL_ALT[3 * k + r6 % WALL_ALT_COUNT[k]];
 }
 
-float wallBetween(float colors, float r, float c1, float c2) {
-  float m = wallAvoidChoices(colors, c1, c2);
-  return wallAvoid(r - wallQuotient(r, m) * m, c1, c2);
+float wallBetween(WallTiling t, float r, float c1, float c2) {
+  vec2 m = wallAvoidModulus(t, c1, c2);
+  return wallAvoid(r - wallQuotientInv(r, m.x, m.y) * m.x, c1, c2);
 }
 
 // The four inner edges: a vertical tile copies the H edge across it, a horizontal one
 // the V edge, an edge between two tiles that copy nothing avoids both outer edges.
-void wallSolveInner(float colors, inout WallBlock k, int pattern, float w3) {
+void wallSolveInner(WallTiling t, inout WallBlock k, int pattern, float w3) {
   float rA = wallQuotient(w3, 6.0);
   float rB = floor(rA * (1.0 / 64.0));
   bool bl = (pattern & 1) != 0, br = (pattern & 2) != 0;
   bool tl = (pattern & 4) != 0, tr = (pattern & 8) != 0;
-  k.hM.x = bl ? k.hB.x : tl ? k.hT.x : wallBetween(colors, rA, k.hB.x, k.hT.x);
-  k.hM.y = br ? k.hB.y : tr ? k.hT.y : wallBetween(colors, rB, k.hB.y, k.hT.y);
-  k.vM.x = !bl ? k.vL.x : !br ? k.vR.x : wallBetween(colors, rA, k.vL.x, k.vR.x);
-  k.vM.y = !tl ? k.vL.y : !tr ? k.vR.y : wallBetween(colors, rB, k.vL.y, k.vR.y);
+  k.hM.x = bl ? k.hB.x : tl ? k.hT.x : wallBetween(t, rA, k.hB.x, k.hT.x);
+  k.hM.y = br ? k.hB.y : tr ? k.hT.y : wallBetween(t, rB, k.hB.y, k.hT.y);
+  k.vM.x = !bl ? k.vL.x : !br ? k.vR.x : wallBetween(t, rA, k.vL.x, k.vR.x);
+  k.vM.y = !tl ? k.vL.y : !tr ? k.vR.y : wallBetween(t, rB, k.vL.y, k.vR.y);
 }

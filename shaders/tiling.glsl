@@ -3,6 +3,7 @@
 // its solver choices; the inner edges come from the 2 x 2 solver.
 #include <hash>
 #include <colour>
+#include <params>
 #include <solver>
 #include <dapping>
 
@@ -10,23 +11,24 @@ const float WALL_FREE = -1.0;
 
 // The pair of edges fed by `word`; a dapped pair avoids, edge by edge, the colours of
 // the pairs fed by words lo and hi.
-vec2 wallDappedPair(float nc, float word, float lo, float hi) {
-  if (lo == WALL_FREE) {
-    float q = wallQuotient(word, nc);
-    return vec2(word - q * nc, q - wallQuotient(q, nc) * nc);
-  }
-  float ql = wallQuotient(lo, nc), qh = wallQuotient(hi, nc);
-  float lo0 = lo - ql * nc, lo1 = ql - wallQuotient(ql, nc) * nc;
-  float hi0 = hi - qh * nc, hi1 = qh - wallQuotient(qh, nc) * nc;
-  float m0 = wallAvoidChoices(nc, lo0, hi0), m1 = wallAvoidChoices(nc, lo1, hi1);
-  float q = wallQuotient(word, m0);
-  return vec2(wallAvoid(word - q * m0, lo0, hi0), wallAvoid(q - wallQuotient(q, m1) * m1, lo1, hi1));
+// Two base-nc digits of a word: (word mod nc, floor(word / nc) mod nc).
+vec2 wallDigits(WallTiling t, float word) {
+  float nc = t.colors, inv = t.inv.x;
+  float q = wallQuotientInv(word, nc, inv);
+  return vec2(word - q * nc, q - wallQuotientInv(q, nc, inv) * nc);
+}
+
+vec2 wallDappedPair(WallTiling t, float word, float lo, float hi) {
+  if (lo == WALL_FREE) return wallDigits(t, word);
+  vec2 l = wallDigits(t, lo), h = wallDigits(t, hi);
+  vec2 m0 = wallAvoidModulus(t, l.x, h.x), m1 = wallAvoidModulus(t, l.y, h.y);
+  float q = wallQuotientInv(word, m0.x, m0.y);
+  return vec2(wallAvoid(word - q * m0.x, l.x, h.x), wallAvoid(q - wallQuotientInv(q, m1.x, m1.y) * m1.x, l.y, h.y));
 }
 
 // Solves block b: its 12 edge colours.
-WallBlock wallSolveBlock(vec2 b, WallParams w) {
-  float nc = w.colors;
-  vec2 key = wallHashKey(w.seed, 0.0);
+WallBlock wallSolveBlock(vec2 b, WallTiling t) {
+  vec2 key = t.key;
   vec2 s1 = wallHash(b, key);
   vec2 s2 = wallHashNext(s1);
   float w1 = wallWord(s1), w2 = wallWord(s2), w3 = wallWord(wallHashNext(s2));
@@ -35,14 +37,14 @@ WallBlock wallSolveBlock(vec2 b, WallParams w) {
 
   float bottomLo = WALL_FREE, bottomHi = WALL_FREE, topLo = WALL_FREE, topHi = WALL_FREE;
   float leftLo = WALL_FREE, leftHi = WALL_FREE, rightLo = WALL_FREE, rightHi = WALL_FREE;
-  float kind = wallDappingKind(w);
+  float kind = wallKind(t);
   if (kind == 2.0) {
-    if (wallIsCheckerboard(w, b)) {
+    if (wallIsCheckerboard(t, b)) {
       bottomLo = bottomHi = top;
       leftLo = leftHi = right;
     }
-    if (wallIsCheckerboard(w, b + vec2(0.0, 1.0))) topLo = topHi = wallWord(wallHash(b + vec2(0.0, 2.0), key));
-    if (wallIsCheckerboard(w, b + vec2(1.0, 0.0))) rightLo = rightHi = wallWord(wallHashNext(wallHash(b + vec2(2.0, 0.0), key)));
+    if (wallIsCheckerboard(t, b + vec2(0.0, 1.0))) topLo = topHi = wallWord(wallHash(b + vec2(0.0, 2.0), key));
+    if (wallIsCheckerboard(t, b + vec2(1.0, 0.0))) rightLo = rightHi = wallWord(wallHashNext(wallHash(b + vec2(2.0, 0.0), key)));
   } else if (kind == 1.0) {
     // Odd block rows avoid both even neighbours: an odd row its own bottom pair (far
     // words below and above), an even row its top pair (this block and two above).
@@ -67,14 +69,14 @@ WallBlock wallSolveBlock(vec2 b, WallParams w) {
     }
   }
   WallBlock k;
-  k.hB = wallDappedPair(nc, w1, bottomLo, bottomHi);
-  k.hT = wallDappedPair(nc, top, topLo, topHi);
-  k.vL = wallDappedPair(nc, w2, leftLo, leftHi);
-  k.vR = wallDappedPair(nc, right, rightLo, rightHi);
+  k.hB = wallDappedPair(t, w1, bottomLo, bottomHi);
+  k.hT = wallDappedPair(t, top, topLo, topHi);
+  k.vL = wallDappedPair(t, w2, leftLo, leftHi);
+  k.vR = wallDappedPair(t, right, rightLo, rightHi);
   k.hM = vec2(0.0);
   k.vM = vec2(0.0);
-  int pattern = wallFixedType(w) && wallIsCheckerboard(w, b) ? WALL_CHECKERBOARD_VERTICAL : wallChoosePattern(wallCaseOf(k), w3);
-  wallSolveInner(nc, k, pattern, w3);
+  int pattern = t.fixedType && wallIsCheckerboard(t, b) ? WALL_CHECKERBOARD_VERTICAL : wallChoosePattern(wallCaseOf(k), w3);
+  wallSolveInner(t, k, pattern, w3);
   return k;
 }
 
@@ -93,5 +95,5 @@ vec4 wallCellEdges(WallBlock k, bool col, bool row) {
 vec4 wallTile(vec2 cell, WallParams w) {
   vec2 b = floor(cell * 0.5);
   vec2 l = cell - 2.0 * b;
-  return wallCellEdges(wallSolveBlock(b, w), l.x == 1.0, l.y == 1.0);
+  return wallCellEdges(wallSolveBlock(b, wallTiling(w)), l.x == 1.0, l.y == 1.0);
 }

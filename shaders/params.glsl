@@ -1,0 +1,46 @@
+// Parameters: WallParams is what a user passes; WallTiling is derived from it once per
+// query (as TilingParams in src/core/tiling.ts), so that no solve recomputes a key or a
+// reciprocal: shader compilers that do little common-subexpression elimination
+// (SwiftShader's Subzero among them) would otherwise pay for each.
+#include <hash>
+
+// seed: integer in [0, 2^20]; colors: integer in [3, 64]; maxLine: integer >= 1, or 0.0 for no limit.
+struct WallParams { float seed; float colors; float maxLine; };
+
+struct WallTiling {
+  float colors;
+  vec3 inv;        // 1/colors, 1/(colors - 1), 1/(colors - 2)
+  float kind;      // 0: no dapping (§4.2), 1: 'pairs' (n = 1, 2), 2: 'diagonal' (n >= 3)
+  float period;    // blocks between checkerboard diagonals
+  bool fixedType;  // odd n: every checkerboard has a vertical bottom-left tile
+  vec2 key;        // hash key of the tiling
+  vec2 brickKey;   // hash key of the brick values
+};
+
+WallTiling wallTiling(WallParams w) {
+  WallTiling t;
+  t.colors = w.colors;
+  t.inv = vec3(1.0) / (vec3(w.colors) - vec3(0.0, 1.0, 2.0));
+  t.kind = w.maxLine == 0.0 ? 0.0 : w.maxLine <= 2.0 ? 1.0 : 2.0;
+  t.period = floor((w.maxLine + 1.0) * 0.5);
+  t.fixedType = w.maxLine > 0.0 && w.maxLine - 2.0 * floor(w.maxLine * 0.5) == 1.0;
+  t.key = wallHashKey(w.seed, 0.0);
+  t.brickKey = wallHashKey(w.seed, 1.0);
+  return t;
+}
+
+// The dapping kind. A shader whose maxLine is fixed may #define WALL_DAPPING_KIND to
+// that kind: the other paths then compile away (GPUs that run both sides of a
+// branch, SwiftShader among them, gain most).
+float wallKind(WallTiling t) {
+#ifdef WALL_DAPPING_KIND
+  return float(WALL_DAPPING_KIND);
+#else
+  return t.kind;
+#endif
+}
+
+// colors - |{c1, c2}| (how many colours wallAvoid can return) and its reciprocal.
+vec2 wallAvoidModulus(WallTiling t, float c1, float c2) {
+  return c1 == c2 ? vec2(t.colors - 1.0, t.inv.y) : vec2(t.colors - 2.0, t.inv.z);
+}
