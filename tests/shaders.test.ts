@@ -29,7 +29,7 @@ describe('shaders/', () => {
   it('resolves includes once each and fails loudly on a missing chunk', () => {
     const src = resolveIncludes(chunks.brick!, chunks);
     expect(src).not.toMatch(/#include/);
-    expect(src.match(/^float wallQuotient/gm)).toHaveLength(1);
+    expect(src.match(/^float wallQuotient\(/gm)).toHaveLength(1);
     expect(() => resolveIncludes('#include <nope>\n', chunks)).toThrow(/#include <nope> in source: no such chunk \(have: brick, colour, /);
   });
 
