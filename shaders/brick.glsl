@@ -34,22 +34,23 @@ WallBrick wallBrickAt(vec2 origin, vec2 local, WallParams w) {
   vec2 cell = origin + fl;
   vec2 b = floor(cell * 0.5);
   bool col = cell.x - 2.0 * b.x == 1.0, row = cell.y - 2.0 * b.y == 1.0;
+  // Keep cell edges (vec4), not blocks, alive: one solved block at a time.
   WallBlock c0 = wallSolveBlock(b, t);
   vec4 here = wallCellEdges(c0, col, row);
+  vec4 acrossX = wallCellEdges(c0, !col, row);
+  vec4 acrossY = wallCellEdges(c0, col, !row);
 
   // Walk left or right to the next vertical segment: inside the block, or in the next one.
   float xc = wallLineX(here, f.y, nc);
   bool right = f.x >= xc;
-  WallBlock nx = c0;
-  if (right == col) nx = wallSolveBlock(b + vec2(right ? 1.0 : -1.0, 0.0), t);
-  float xn = wallLineX(wallCellEdges(nx, !col, row), f.y, nc);
+  if (right == col) acrossX = wallCellEdges(wallSolveBlock(b + vec2(right ? 1.0 : -1.0, 0.0), t), !col, row);
+  float xn = wallLineX(acrossX, f.y, nc);
 
   // Walk down or up to the next horizontal segment.
   float yc = wallLineY(here, f.x, nc);
   bool up = f.y >= yc;
-  WallBlock ny = c0;
-  if (up == row) ny = wallSolveBlock(b + vec2(0.0, up ? 1.0 : -1.0), t);
-  float yn = wallLineY(wallCellEdges(ny, col, !row), f.x, nc);
+  if (up == row) acrossY = wallCellEdges(wallSolveBlock(b + vec2(0.0, up ? 1.0 : -1.0), t), col, !row);
+  float yn = wallLineY(acrossY, f.x, nc);
 
   WallBrick k;
   k.rect = vec4(right ? fl.x + xc : fl.x - 1.0 + xn, up ? fl.y + yc : fl.y - 1.0 + yn,
