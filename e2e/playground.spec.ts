@@ -4,13 +4,15 @@ import { test, expect, type Page } from '@playwright/test';
 async function pixels(page: Page): Promise<{ distinct: number; sum: number; redOrYellow: number }> {
   return page.evaluate(() => {
     const c = document.querySelector<HTMLCanvasElement>('#wall')!;
-    const d = c.getContext('2d')!.getImageData(0, 0, c.width, c.height).data;
+    const gl = c.getContext('webgl2')!;
+    const d = new Uint8Array(c.width * c.height * 4);
+    gl.readPixels(0, 0, c.width, c.height, gl.RGBA, gl.UNSIGNED_BYTE, d);
     const seen = new Set<number>();
     let sum = 0, ry = 0;
     for (let k = 0; k < d.length; k += 4) {
       const rgb = (d[k]! << 16) | (d[k + 1]! << 8) | d[k + 2]!;
       seen.add(rgb);
-      if (rgb === 0xdd3333 || rgb === 0xeecc33) ry++;
+      if (rgb === 0xd93333 || rgb === 0xedcc33) ry++;
       sum = (sum * 31 + d[k]! + d[k + 1]! * 7 + d[k + 2]! * 13) % 1000000007;
     }
     return { distinct: seen.size, sum, redOrYellow: ry / (d.length / 4) };
@@ -22,7 +24,8 @@ test('draws the wall, pans, and reports bad parameters', async ({ page }) => {
   page.on('pageerror', (e) => errors.push(e.message));
   page.on('console', (m) => m.type() === 'error' && errors.push(m.text()));
   await page.goto('/');
-  await expect.poll(async () => (await pixels(page)).distinct).toBeGreaterThan(20);
+  await expect(page.locator('#backend')).toHaveText('WebGL2 shader');
+  await expect.poll(async () => (await pixels(page)).distinct, { timeout: 20_000 }).toBeGreaterThan(20);
   const before = await pixels(page);
 
   await page.mouse.move(300, 200);
@@ -37,9 +40,13 @@ test('draws the wall, pans, and reports bad parameters', async ({ page }) => {
   await expect(page.locator('#error')).toContainText('colors must be an integer in [3, 64], got 2');
   await page.fill('input[name=colors]', '5');
   await expect(page.locator('#error')).toBeHidden();
+  await page.fill('input[name=samples]', '40');
+  await expect(page.locator('#error')).toContainText('samples must be an integer in [1, 32], got 40');
+  await page.fill('input[name=samples]', '2');
+  await expect(page.locator('#error')).toBeHidden();
   await page.fill('input[name=maxLine]', 'Infinity');
   await page.selectOption('select[name=view]', 'orientation');
-  // Fig. 14's colours: vertical tiles red, horizontal yellow (anti-aliased seams aside).
-  await expect.poll(async () => (await pixels(page)).redOrYellow).toBeGreaterThan(0.9);
+  // Fig. 14's colours: vertical tiles red, horizontal yellow (2 samples blend the seams).
+  await expect.poll(async () => (await pixels(page)).redOrYellow, { timeout: 20_000 }).toBeGreaterThan(0.9);
   expect(errors).toEqual([]);
 });

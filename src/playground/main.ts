@@ -1,25 +1,45 @@
-// The playground: a live, unbounded view of the wall with pan, zoom and parameters.
+// The playground: a live, unbounded view of the wall with pan, zoom and parameters,
+// drawn on the GPU by the WebGL2 renderer; where WebGL2 is missing, by the core on a
+// 2D canvas (bricks and orientation views only). Hover shows the core's brick there.
 import { createWall, type Wall } from '../index.js';
+import { createWallRenderer, type WallRenderer, type WallView } from '../render/renderer.js';
 import { drawWall, toWall, type View } from './draw.js';
 
 const canvas = document.querySelector<HTMLCanvasElement>('#wall')!;
 const form = document.querySelector<HTMLFormElement>('#controls')!;
 const error = document.querySelector<HTMLParagraphElement>('#error')!;
 const info = document.querySelector<HTMLParagraphElement>('#info')!;
-const ctx = canvas.getContext('2d')!;
+const backend = document.querySelector<HTMLParagraphElement>('#backend')!;
 const view: View = { cx: 0, cy: 0, scale: 36 };
-let wall: Wall | null = createWall();
-let mode: 'bricks' | 'orientation' = 'bricks';
+let wall: Wall = createWall();
+let mode: WallView = 'shaded';
 let queued = false;
+
+let gpu: WallRenderer | null = null;
+let ctx: CanvasRenderingContext2D | null = null;
+try {
+  gpu = createWallRenderer(canvas);
+  backend.textContent = 'WebGL2 shader';
+} catch (e) {
+  ctx = canvas.getContext('2d');
+  backend.textContent = `canvas 2D (${(e as Error).message})`;
+}
 
 function redraw(): void {
   if (queued) return;
   queued = true;
   requestAnimationFrame(() => {
     queued = false;
-    canvas.width = canvas.clientWidth * devicePixelRatio;
-    canvas.height = canvas.clientHeight * devicePixelRatio;
-    if (wall) drawWall(ctx, wall, { ...view, scale: view.scale * devicePixelRatio }, mode);
+    const width = canvas.clientWidth * devicePixelRatio, height = canvas.clientHeight * devicePixelRatio;
+    const scale = view.scale * devicePixelRatio;
+    if (gpu) {
+      gpu.resize(width, height);
+      gpu.render({ x: view.cx, y: view.cy, scale });
+    } else if (ctx) {
+      canvas.width = width;
+      canvas.height = height;
+      drawWall(ctx, wall, { ...view, scale }, mode === 'orientation' ? 'orientation' : 'bricks');
+    }
   });
 }
 
@@ -29,9 +49,13 @@ function readNumber(name: string): number {
 }
 
 function rebuild(): void {
-  mode = (form.elements.namedItem('view') as HTMLSelectElement).value as typeof mode;
+  const next = (form.elements.namedItem('view') as HTMLSelectElement).value as WallView;
   try {
-    wall = createWall({ seed: readNumber('seed'), colors: readNumber('colors'), maxLine: readNumber('maxLine') });
+    const options = { seed: readNumber('seed'), colors: readNumber('colors'), maxLine: readNumber('maxLine') };
+    const built = createWall(options);
+    gpu?.set({ ...options, view: next, samples: readNumber('samples') });
+    wall = built;
+    mode = next;
     error.hidden = true;
   } catch (e) {
     // Bad input is shown, never drawn as garbage: the canvas keeps the last good wall.
@@ -60,11 +84,9 @@ canvas.addEventListener('pointermove', (e) => {
     drag = { x: e.clientX, y: e.clientY };
     redraw();
   }
-  if (wall) {
-    const [x, y] = toWall(view, canvas.clientWidth, canvas.clientHeight, e.offsetX, e.offsetY);
-    const b = wall.brickAt(x, y);
-    info.textContent = `brick (${b.i}, ${b.j})\n${(b.x1 - b.x0).toFixed(2)} x ${(b.y1 - b.y0).toFixed(2)} cells\nrandom ${b.random.toFixed(4)}`;
-  }
+  const [x, y] = toWall(view, canvas.clientWidth, canvas.clientHeight, e.offsetX, e.offsetY);
+  const b = wall.brickAt(x, y);
+  info.textContent = `brick (${b.i}, ${b.j})\n${(b.x1 - b.x0).toFixed(2)} x ${(b.y1 - b.y0).toFixed(2)} cells\nrandom ${b.random.toFixed(4)}`;
 });
 canvas.addEventListener('wheel', (e) => {
   e.preventDefault();
