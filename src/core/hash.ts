@@ -9,9 +9,9 @@
  * quadratic of one lane, u*(u + c), to the other lane (and at most one key lane); the
  * constants c are the largest that keep that sum + m below 2^24 (tests/hash.test.ts).
  * x and y each enter both lanes (mod P and mod Q), so by the CRT the hash has period
- * P*Q = 16 744 463 along either axis. The GLSL port (shaders/hash.glsl) is to take
- * the same steps in the same order; this file uses integer `%`, which gives the same
- * exact values (tests/hash.test.ts replays the float32 steps).
+ * P*Q = 16 744 463 along either axis. shaders/hash.glsl takes the same steps in the
+ * same order; this file uses integer `%`, which gives the same exact values
+ * (tests/hash.test.ts replays the float32 steps; e2e/conformance.spec.ts compares).
  */
 
 /** First lane modulus (prime). */

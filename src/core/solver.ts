@@ -81,7 +81,7 @@ export function choosePattern(kase: number, w3: number): number {
 export function solveInner(nc: number, e: Int32Array, o: number, pattern: number, w3: number): void {
   const hB0 = e[o]!, hB1 = e[o + 1]!, hT0 = e[o + 4]!, hT1 = e[o + 5]!;
   const vL0 = e[o + 6]!, vL1 = e[o + 7]!, vR0 = e[o + 10]!, vR1 = e[o + 11]!;
-  // floor(w3 / 6): exact in float64 (a float32 port corrects its estimate instead).
+  // floor(w3 / 6): exact in float64 (hash.glsl corrects its float32 estimate instead).
   const rA = (w3 / 6) | 0;
   const rB = rA >> 6;
   e[o + 2] = pattern & BL ? hB0 : pattern & TL ? hT0 : between(nc, rA, hB0, hT0);

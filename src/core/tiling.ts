@@ -4,7 +4,8 @@
  * solver. One hash stream per block feeds all it owns: word 1 its bottom pair, word 2
  * its left pair, word 3 its solver choices (`hash.ts`). A solve hashes its blocks in
  * straight-line code, without memo, so the independent hash chains overlap on a CPU.
- * The GLSL port (shaders/tiling.glsl) is to take the same steps with the same names.
+ * shaders/tiling.glsl takes the same steps with the same names; its WallTiling is
+ * TilingParams here.
  */
 import { hash, hashNext, quotient, type HashKey } from './hash.js';
 import { avoid, avoidChoices } from './colour.js';
