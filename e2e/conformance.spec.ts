@@ -43,21 +43,28 @@ const ORIGINS: [number, number][] = [
 const SEEDS = [0, 12345, 2 ** 20];
 const LINES = [1, 2, 3, 4, 5, 10, Infinity];
 
-for (const [ox, oy] of ORIGINS) {
-  test(`wallTile equals the core at origin (${ox}, ${oy}): colors 3, 4, 7 x maxLine 1, 2, 3, 4, 5, 10, none x 3 seeds`, async ({ page }) => {
+const CASES: { origin: [number, number]; specialised: boolean }[] = [
+  ...ORIGINS.map((origin) => ({ origin, specialised: false })),
+  // As the renderer compiles it: WALL_DAPPING_KIND defined, other paths compiled away.
+  { origin: [0, 0], specialised: true },
+  { origin: [2 ** 22, -(2 ** 22)], specialised: true },
+];
+
+for (const { origin: [ox, oy], specialised } of CASES) {
+  test(`wallTile${specialised ? ' (specialised per dapping kind)' : ''} equals the core at origin (${ox}, ${oy}): colors 3, 4, 7 x maxLine 1, 2, 3, 4, 5, 10, none x 3 seeds`, async ({ page }) => {
     test.setTimeout(240_000);
     await open(page);
-    const results = await page.evaluate(({ ox, oy, SEEDS, LINES }) => {
+    const results = await page.evaluate(({ ox, oy, SEEDS, LINES, specialised }) => {
       const out: string[] = [];
       let total = 0, bad = 0;
       for (const colors of [3, 4, 7]) for (const maxLine of LINES) for (const seed of SEEDS) {
-        const r = window.wallTest.tiles({ origin: [ox, oy], size: 256, seed, colors, maxLine: maxLine === null ? Infinity : maxLine });
+        const r = window.wallTest.tiles({ origin: [ox, oy], size: 256, seed, colors, maxLine: maxLine === null ? Infinity : maxLine, specialised });
         total += r.total;
         bad += r.mismatches;
         if (r.mismatches) out.push(`colors ${colors} maxLine ${maxLine} seed ${seed}: ${r.mismatches} (${r.first})`);
       }
       return { out, total, bad };
-    }, { ox, oy, SEEDS, LINES: LINES.map((n) => (n === Infinity ? null : n)) });
+    }, { ox, oy, SEEDS, LINES: LINES.map((n) => (n === Infinity ? null : n)), specialised });
     expect(results.out).toEqual([]);
     expect(results.bad).toBe(0);
     expect(results.total).toBe(63 * 256 * 256);

@@ -40,16 +40,23 @@ WallBrick wallBrickAt(vec2 origin, vec2 local, WallParams w) {
   vec4 acrossX = wallCellEdges(c0, !col, row);
   vec4 acrossY = wallCellEdges(c0, col, !row);
 
-  // Walk left or right to the next vertical segment: inside the block, or in the next one.
+  // Walk left or right to the next vertical segment, and down or up to the next
+  // horizontal one: inside the block, or in the next block across.
   float xc = wallLineX(here, f.y, nc);
-  bool right = f.x >= xc;
-  if (right == col) acrossX = wallCellEdges(wallSolveBlock(b + vec2(right ? 1.0 : -1.0, 0.0), t), !col, row);
-  float xn = wallLineX(acrossX, f.y, nc);
-
-  // Walk down or up to the next horizontal segment.
   float yc = wallLineY(here, f.x, nc);
-  bool up = f.y >= yc;
-  if (up == row) acrossY = wallCellEdges(wallSolveBlock(b + vec2(0.0, up ? 1.0 : -1.0), t), col, !row);
+  bool right = f.x >= xc, up = f.y >= yc;
+  bool needX = right == col, needY = up == row;
+  // The neighbour blocks the walks enter, solved in a loop that runs once per block
+  // needed (0 to 2): some GPUs (SwiftShader among them) run both sides of every branch,
+  // but all stop a loop.
+  int needed = (needX ? 1 : 0) + (needY ? 1 : 0);
+  for (int n = 0; n < needed; n++) {
+    bool alongX = needX && n == 0;
+    WallBlock k = wallSolveBlock(b + (alongX ? vec2(right ? 1.0 : -1.0, 0.0) : vec2(0.0, up ? 1.0 : -1.0)), t);
+    if (alongX) acrossX = wallCellEdges(k, !col, row);
+    else acrossY = wallCellEdges(k, col, !row);
+  }
+  float xn = wallLineX(acrossX, f.y, nc);
   float yn = wallLineY(acrossY, f.x, nc);
 
   WallBrick k;

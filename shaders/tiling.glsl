@@ -35,48 +35,60 @@ WallBlock wallSolveBlock(vec2 b, WallTiling t) {
   float top = wallWord(wallHash(b + vec2(0.0, 1.0), key));
   float right = wallWord(wallHashNext(wallHash(b + vec2(1.0, 0.0), key)));
 
-  float bottomLo = WALL_FREE, bottomHi = WALL_FREE, topLo = WALL_FREE, topHi = WALL_FREE;
-  float leftLo = WALL_FREE, leftHi = WALL_FREE, rightLo = WALL_FREE, rightHi = WALL_FREE;
+  // Under dapping at most one pair per axis avoids far words (P >= 2 keeps checkerboard
+  // blocks apart; n = 1, 2 dap odd rows and columns only): the own pair (bottom, left)
+  // or the far one (top, right). So each axis computes one dapped and one free pair,
+  // whichever they are: less code for GPUs that run both sides of a branch.
+  bool ownY = true, ownX = true;
+  float yLo = WALL_FREE, yHi = WALL_FREE, xLo = WALL_FREE, xHi = WALL_FREE;
   float kind = wallKind(t);
   if (kind == 2.0) {
+    // A checkerboard block's pairs avoid the opposite pairs, owned by free blocks.
     if (wallIsCheckerboard(t, b)) {
-      bottomLo = bottomHi = top;
-      leftLo = leftHi = right;
+      yLo = yHi = top;
+      xLo = xHi = right;
+    } else {
+      if (wallIsCheckerboard(t, b + vec2(0.0, 1.0))) {
+        ownY = false;
+        yLo = yHi = wallWord(wallHash(b + vec2(0.0, 2.0), key));
+      }
+      if (wallIsCheckerboard(t, b + vec2(1.0, 0.0))) {
+        ownX = false;
+        xLo = xHi = wallWord(wallHashNext(wallHash(b + vec2(2.0, 0.0), key)));
+      }
     }
-    if (wallIsCheckerboard(t, b + vec2(0.0, 1.0))) topLo = topHi = wallWord(wallHash(b + vec2(0.0, 2.0), key));
-    if (wallIsCheckerboard(t, b + vec2(1.0, 0.0))) rightLo = rightHi = wallWord(wallHashNext(wallHash(b + vec2(2.0, 0.0), key)));
   } else if (kind == 1.0) {
     // Odd block rows avoid both even neighbours: an odd row its own bottom pair (far
     // words below and above), an even row its top pair (this block and two above).
-    // One hash per axis, its offset chosen by parity: no branch around a hash.
-    bool oddY = b.y - 2.0 * floor(b.y * 0.5) == 1.0;
-    float farY = wallWord(wallHash(b + vec2(0.0, oddY ? -1.0 : 2.0), key));
-    if (oddY) {
-      bottomLo = farY;
-      bottomHi = top;
-    } else {
-      topLo = w1;
-      topHi = farY;
-    }
-    bool oddX = b.x - 2.0 * floor(b.x * 0.5) == 1.0;
-    float farX = wallWord(wallHashNext(wallHash(b + vec2(oddX ? -1.0 : 2.0, 0.0), key)));
-    if (oddX) {
-      leftLo = farX;
-      leftHi = right;
-    } else {
-      rightLo = w2;
-      rightHi = farX;
-    }
+    // One hash per axis, its offset chosen by parity.
+    ownY = b.y - 2.0 * floor(b.y * 0.5) == 1.0;
+    float farY = wallWord(wallHash(b + vec2(0.0, ownY ? -1.0 : 2.0), key));
+    yLo = ownY ? farY : w1;
+    yHi = ownY ? top : farY;
+    ownX = b.x - 2.0 * floor(b.x * 0.5) == 1.0;
+    float farX = wallWord(wallHashNext(wallHash(b + vec2(ownX ? -1.0 : 2.0, 0.0), key)));
+    xLo = ownX ? farX : w2;
+    xHi = ownX ? right : farX;
   }
+  vec2 dappedY = wallDappedPair(t, ownY ? w1 : top, yLo, yHi), freeY = wallDigits(t, ownY ? top : w1);
+  vec2 dappedX = wallDappedPair(t, ownX ? w2 : right, xLo, xHi), freeX = wallDigits(t, ownX ? right : w2);
   WallBlock k;
-  k.hB = wallDappedPair(t, w1, bottomLo, bottomHi);
-  k.hT = wallDappedPair(t, top, topLo, topHi);
-  k.vL = wallDappedPair(t, w2, leftLo, leftHi);
-  k.vR = wallDappedPair(t, right, rightLo, rightHi);
+  k.hB = ownY ? dappedY : freeY;
+  k.hT = ownY ? freeY : dappedY;
+  k.vL = ownX ? dappedX : freeX;
+  k.vR = ownX ? freeX : dappedX;
   k.hM = vec2(0.0);
   k.vM = vec2(0.0);
   int pattern = t.fixedType && wallIsCheckerboard(t, b) ? WALL_CHECKERBOARD_VERTICAL : wallChoosePattern(wallCaseOf(k), w3);
+#if defined(WALL_DAPPING_KIND) && WALL_DAPPING_KIND == 1
+  // n = 1, 2: every block is a checkerboard (case 0000), whose inner edges only copy
+  // outer ones; wallSolveInner would give the same, with code that never runs here.
+  bool bl = pattern == WALL_CHECKERBOARD_VERTICAL;
+  k.hM = bl ? vec2(k.hB.x, k.hT.y) : vec2(k.hT.x, k.hB.y);
+  k.vM = bl ? vec2(k.vR.x, k.vL.y) : vec2(k.vL.x, k.vR.y);
+#else
   wallSolveInner(t, k, pattern, w3);
+#endif
   return k;
 }
 

@@ -42,6 +42,8 @@ void main() {
 }`;
 
 const tileProgram = compileProgram(gl, fragmentSource(TILE_MAIN));
+// The same, specialised per dapping kind as the renderer compiles it (WALL_DAPPING_KIND).
+const tileProgramsByKind = [0, 1, 2].map((kind) => compileProgram(gl, fragmentSource(TILE_MAIN, { WALL_DAPPING_KIND: kind })));
 const brickProgram = compileProgram(gl, fragmentSource(BRICK_MAIN));
 const vao = gl.createVertexArray();
 
@@ -63,11 +65,12 @@ function drawFloat(p: twgl.ProgramInfo, uniforms: Record<string, unknown>, size:
   return out;
 }
 
-interface TileCase { origin: [number, number]; size: number; seed: number; colors: number; maxLine: number }
+interface TileCase { origin: [number, number]; size: number; seed: number; colors: number; maxLine: number; specialised?: boolean }
 
 /** wallTile for size x size cells against the core: cells that differ (all four edges compared). */
 function tiles(c: TileCase): { total: number; mismatches: number; first: string } {
-  const px = drawFloat(tileProgram, { u_origin: c.origin, u_params: [c.seed, c.colors, c.maxLine === Infinity ? 0 : c.maxLine] }, c.size);
+  const kind = c.maxLine === Infinity ? 0 : c.maxLine <= 2 ? 1 : 2;
+  const px = drawFloat(c.specialised ? tileProgramsByKind[kind]! : tileProgram, { u_origin: c.origin, u_params: [c.seed, c.colors, c.maxLine === Infinity ? 0 : c.maxLine] }, c.size);
   const t = { colors: c.colors, dapping: dappingFor(c.maxLine), key: hashKey(c.seed, 0) };
   const e = new Int32Array(12);
   let mismatches = 0, first = '';

@@ -62,44 +62,43 @@ export function solveBlock(t: TilingParams, bx: number, by: number, e: Int32Arra
   const w2 = hashNext(w1);
   const w3 = hashNext(w2);
 
-  // Far words each owned pair must avoid under dapping (FREE: none).
-  let bottomLo = FREE, bottomHi = FREE, topLo = FREE, topHi = FREE;
-  let leftLo = FREE, leftHi = FREE, rightLo = FREE, rightHi = FREE;
+  // Under dapping at most one pair per axis avoids far words (P >= 2 keeps checkerboard
+  // blocks apart; n = 1, 2 dap odd rows and columns only): the own pair (bottom, left)
+  // or the far one (top, right). So each axis computes one dapped and one free pair.
+  let ownY = true, ownX = true;
+  let yLo = FREE, yHi = FREE, xLo = FREE, xHi = FREE;
   if (d.kind === 'diagonal') {
-    // A checkerboard block's pairs avoid the opposite pairs, owned by free blocks (P >= 2).
+    // A checkerboard block's pairs avoid the opposite pairs, owned by free blocks.
     if (isCheckerboard(d, bx, by)) {
-      bottomLo = bottomHi = top;
-      leftLo = leftHi = right;
+      yLo = yHi = top;
+      xLo = xHi = right;
+    } else {
+      if (isCheckerboard(d, bx, by + 1)) {
+        ownY = false;
+        yLo = yHi = hash(bx, by + 2, k);
+      }
+      if (isCheckerboard(d, bx + 1, by)) {
+        ownX = false;
+        xLo = xHi = hashNext(hash(bx + 2, by, k));
+      }
     }
-    if (isCheckerboard(d, bx, by + 1)) topLo = topHi = hash(bx, by + 2, k);
-    if (isCheckerboard(d, bx + 1, by)) rightLo = rightHi = hashNext(hash(bx + 2, by, k));
   } else if (d.kind === 'pairs') {
     // Odd block rows avoid both even neighbours: an odd row its own bottom pair (far
     // words below and above), an even row its top pair (this block and two above).
-    // One hash per axis, its offset chosen by parity (as tiling.glsl, branch-free).
-    const oddY = (by & 1) === 1;
-    const farY = hash(bx, by + (oddY ? -1 : 2), k);
-    if (oddY) {
-      bottomLo = farY;
-      bottomHi = top;
-    } else {
-      topLo = w1;
-      topHi = farY;
-    }
-    const oddX = (bx & 1) === 1;
-    const farX = hashNext(hash(bx + (oddX ? -1 : 2), by, k));
-    if (oddX) {
-      leftLo = farX;
-      leftHi = right;
-    } else {
-      rightLo = w2;
-      rightHi = farX;
-    }
+    // One hash per axis, its offset chosen by parity.
+    ownY = (by & 1) === 1;
+    const farY = hash(bx, by + (ownY ? -1 : 2), k);
+    yLo = ownY ? farY : w1;
+    yHi = ownY ? top : farY;
+    ownX = (bx & 1) === 1;
+    const farX = hashNext(hash(bx + (ownX ? -1 : 2), by, k));
+    xLo = ownX ? farX : w2;
+    xHi = ownX ? right : farX;
   }
-  dappedPair(nc, w1, bottomLo, bottomHi, e, o);
-  dappedPair(nc, top, topLo, topHi, e, o + 4);
-  dappedPair(nc, w2, leftLo, leftHi, e, o + 6);
-  dappedPair(nc, right, rightLo, rightHi, e, o + 10);
+  dappedPair(nc, ownY ? w1 : top, yLo, yHi, e, ownY ? o : o + 4);
+  dappedPair(nc, ownY ? top : w1, FREE, FREE, e, ownY ? o + 4 : o);
+  dappedPair(nc, ownX ? w2 : right, xLo, xHi, e, ownX ? o + 6 : o + 10);
+  dappedPair(nc, ownX ? right : w2, FREE, FREE, e, ownX ? o + 10 : o + 6);
   const pattern = d.fixedType && isCheckerboard(d, bx, by) ? CHECKERBOARD_VERTICAL : choosePattern(caseOf(e, o), w3);
   solveInner(nc, e, o, pattern, w3);
 }
