@@ -36,17 +36,42 @@ vec2 wallHashKey(float seed, float domain) {
   return vec2(wallMod(k, WALL_P), wallMod(k, WALL_Q));
 }
 
-// Lanes (a mod P, b mod Q) of the hash of integer point p, |p| < 2^23: word 1 of a block.
-vec2 wallHash(vec2 p, vec2 key) {
-  float a = wallMod(p.x, WALL_P);
-  float b = wallMod(p.y, WALL_Q);
-  float xb = wallMod(p.x, WALL_Q);
-  float ya = wallMod(p.y, WALL_P);
+// Input lanes of integer point p: (x mod P, x mod Q, y mod P, y mod Q).
+vec4 wallLanes(vec2 p) {
+  return vec4(wallMod(p.x, WALL_P), wallMod(p.x, WALL_Q), wallMod(p.y, WALL_P), wallMod(p.y, WALL_Q));
+}
+
+// Lane l of a coordinate moved by a small integer d (|d| < m): the lane of the neighbour.
+float wallShift(float l, float d, float m) {
+  float r = l + d;
+  r += r < 0.0 ? m : 0.0;
+  r -= r >= m ? m : 0.0;
+  return r;
+}
+
+// Lanes (a mod P, b mod Q) of the hash from input lanes: word 1 of a block.
+vec2 wallHashLanes(vec4 l, vec2 key) {
+  float a = l.x;
+  float b = l.w;
   b = wallMod(b + a * (a + 1.0) + key.y, WALL_Q);
-  a = wallMod(a + b * (b + 3.0) + ya, WALL_P);
-  b = wallMod(b + a * (a + 5.0) + xb, WALL_Q);
+  a = wallMod(a + b * (b + 3.0) + l.z, WALL_P);
+  b = wallMod(b + a * (a + 5.0) + l.y, WALL_Q);
   a = wallMod(a + b * (b + 7.0) + key.x, WALL_P);
   return vec2(a, b);
+}
+
+// Lanes of the hash of integer point p, |p| < 2^23 (hash in hash.ts).
+vec2 wallHash(vec2 p, vec2 key) {
+  return wallHashLanes(wallLanes(p), key);
+}
+
+// The hash of p + (0, dy) and of p + (dx, 0) from the input lanes of p: a solve
+// reduces its block once and shifts two lanes for each neighbour it hashes.
+vec2 wallHashUp(vec4 l, float dy, vec2 key) {
+  return wallHashLanes(vec4(l.xy, wallShift(l.z, dy, WALL_P), wallShift(l.w, dy, WALL_Q)), key);
+}
+vec2 wallHashRight(vec4 l, float dx, vec2 key) {
+  return wallHashLanes(vec4(wallShift(l.x, dx, WALL_P), wallShift(l.y, dx, WALL_Q), l.zw), key);
 }
 
 // The next word of the same stream: one more Feistel round.

@@ -19,7 +19,9 @@ vec2 wallDigits(WallTiling t, float word) {
 }
 
 vec2 wallDappedPair(WallTiling t, float word, float lo, float hi) {
-  if (lo == WALL_FREE) return wallDigits(t, word);
+#if !defined(WALL_DAPPING_KIND) || WALL_DAPPING_KIND != 1
+  if (lo == WALL_FREE) return wallDigits(t, word); // never with n = 1, 2: both run on some GPUs
+#endif
   vec2 l = wallDigits(t, lo), h = wallDigits(t, hi);
   vec2 m0 = wallAvoidModulus(t, l.x, h.x), m1 = wallAvoidModulus(t, l.y, h.y);
   float q = wallQuotientInv(word, m0.x, m0.y);
@@ -29,11 +31,12 @@ vec2 wallDappedPair(WallTiling t, float word, float lo, float hi) {
 // Solves block b: its 12 edge colours.
 WallBlock wallSolveBlock(vec2 b, WallTiling t) {
   vec2 key = t.key;
-  vec2 s1 = wallHash(b, key);
+  vec4 lanes = wallLanes(b);
+  vec2 s1 = wallHashLanes(lanes, key);
   vec2 s2 = wallHashNext(s1);
   float w1 = wallWord(s1), w2 = wallWord(s2), w3 = wallWord(wallHashNext(s2));
-  float top = wallWord(wallHash(b + vec2(0.0, 1.0), key));
-  float right = wallWord(wallHashNext(wallHash(b + vec2(1.0, 0.0), key)));
+  float top = wallWord(wallHashUp(lanes, 1.0, key));
+  float right = wallWord(wallHashNext(wallHashRight(lanes, 1.0, key)));
 
   // Under dapping at most one pair per axis avoids far words (P >= 2 keeps checkerboard
   // blocks apart; n = 1, 2 dap odd rows and columns only): the own pair (bottom, left)
@@ -50,11 +53,11 @@ WallBlock wallSolveBlock(vec2 b, WallTiling t) {
     } else {
       if (wallIsCheckerboard(t, b + vec2(0.0, 1.0))) {
         ownY = false;
-        yLo = yHi = wallWord(wallHash(b + vec2(0.0, 2.0), key));
+        yLo = yHi = wallWord(wallHashUp(lanes, 2.0, key));
       }
       if (wallIsCheckerboard(t, b + vec2(1.0, 0.0))) {
         ownX = false;
-        xLo = xHi = wallWord(wallHashNext(wallHash(b + vec2(2.0, 0.0), key)));
+        xLo = xHi = wallWord(wallHashNext(wallHashRight(lanes, 2.0, key)));
       }
     }
   } else if (kind == 1.0) {
@@ -62,11 +65,11 @@ WallBlock wallSolveBlock(vec2 b, WallTiling t) {
     // words below and above), an even row its top pair (this block and two above).
     // One hash per axis, its offset chosen by parity.
     ownY = b.y - 2.0 * floor(b.y * 0.5) == 1.0;
-    float farY = wallWord(wallHash(b + vec2(0.0, ownY ? -1.0 : 2.0), key));
+    float farY = wallWord(wallHashUp(lanes, ownY ? -1.0 : 2.0, key));
     yLo = ownY ? farY : w1;
     yHi = ownY ? top : farY;
     ownX = b.x - 2.0 * floor(b.x * 0.5) == 1.0;
-    float farX = wallWord(wallHashNext(wallHash(b + vec2(ownX ? -1.0 : 2.0, 0.0), key)));
+    float farX = wallWord(wallHashNext(wallHashRight(lanes, ownX ? -1.0 : 2.0, key)));
     xLo = ownX ? farX : w2;
     xHi = ownX ? right : farX;
   }
@@ -79,14 +82,15 @@ WallBlock wallSolveBlock(vec2 b, WallTiling t) {
   k.vR = ownX ? freeX : dappedX;
   k.hM = vec2(0.0);
   k.vM = vec2(0.0);
-  int pattern = t.fixedType && wallIsCheckerboard(t, b) ? WALL_CHECKERBOARD_VERTICAL : wallChoosePattern(wallCaseOf(k), w3);
 #if defined(WALL_DAPPING_KIND) && WALL_DAPPING_KIND == 1
-  // n = 1, 2: every block is a checkerboard (case 0000), whose inner edges only copy
-  // outer ones; wallSolveInner would give the same, with code that never runs here.
-  bool bl = pattern == WALL_CHECKERBOARD_VERTICAL;
+  // n = 1, 2: every block is a checkerboard (case 0000, alternatives 6 and 9), whose
+  // inner edges only copy outer ones: wallChoosePattern and wallSolveInner would give
+  // the same, with code that never runs here.
+  bool bl = t.fixedType || w3 - 2.0 * floor(w3 * 0.5) == 1.0;
   k.hM = bl ? vec2(k.hB.x, k.hT.y) : vec2(k.hT.x, k.hB.y);
   k.vM = bl ? vec2(k.vR.x, k.vL.y) : vec2(k.vL.x, k.vR.y);
 #else
+  int pattern = t.fixedType && wallIsCheckerboard(t, b) ? WALL_CHECKERBOARD_VERTICAL : wallChoosePattern(wallCaseOf(k), w3);
   wallSolveInner(t, k, pattern, w3);
 #endif
   return k;

@@ -20,15 +20,20 @@ uvec2 pcg2d(uvec2 v) {
   v.x += v.y * 1664525u; v.y += v.x * 1664525u;
   return v ^ (v >> 16u);
 }
-vec2 feature(vec2 cell) {
-  ${exact ? 'return wallHash(cell, vec2(1.0, 2.0)) / vec2(WALL_P, WALL_Q);' : 'return vec2(pcg2d(uvec2(ivec2(cell) + 32768))) * (1.0 / 4294967296.0);'}
+// The feature point of cell c + (x, y), given the input lanes of c (the exact hash
+// reduces the centre cell once and shifts lanes, as the wall's solves do).
+vec2 feature(vec2 c, vec4 lanes, float x, float y) {
+  ${exact
+    ? 'vec4 l = vec4(wallShift(lanes.x, x, WALL_P), wallShift(lanes.y, x, WALL_Q), wallShift(lanes.z, y, WALL_P), wallShift(lanes.w, y, WALL_Q));\n  return wallHashLanes(l, vec2(1.0, 2.0)) / vec2(WALL_P, WALL_Q);'
+    : 'return vec2(pcg2d(uvec2(ivec2(c + vec2(x, y)) + 32768))) * (1.0 / 4294967296.0);'}
 }
 float f1(vec2 p) {
   vec2 c = floor(p);
+  vec4 lanes = ${exact ? 'wallLanes(c)' : 'vec4(0.0)'};
   float d = 8.0;
   for (int y = -1; y <= 1; y++) for (int x = -1; x <= 1; x++) {
     vec2 n = c + vec2(x, y);
-    d = min(d, length(n + feature(n) - p));
+    d = min(d, length(n + feature(c, lanes, float(x), float(y)) - p));
   }
   return d;
 }
