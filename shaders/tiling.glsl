@@ -7,8 +7,6 @@
 #include <solver>
 #include <dapping>
 
-const float WALL_FREE = -1.0;
-
 // The pair of edges fed by `word`; a dapped pair avoids, edge by edge, the colours of
 // the pairs fed by words lo and hi.
 // Two base-nc digits of a word: (word mod nc, floor(word / nc) mod nc).
@@ -18,14 +16,12 @@ vec2 wallDigits(WallTiling t, float word) {
   return vec2(word - q * nc, q - wallQuotientInv(q, nc, inv) * nc);
 }
 
-vec2 wallDappedPair(WallTiling t, float word, float lo, float hi) {
-#if !defined(WALL_DAPPING_KIND) || WALL_DAPPING_KIND != 1
-  if (lo == WALL_FREE) return wallDigits(t, word); // never with n = 1, 2: both run on some GPUs
-#endif
-  vec2 l = wallDigits(t, lo), h = wallDigits(t, hi);
-  vec2 m0 = wallAvoidModulus(t, l.x, h.x), m1 = wallAvoidModulus(t, l.y, h.y);
+// The pair fed by `word`, each edge avoiding its colours in the pairs lo and hi
+// (h_d1 / v_d1 when they are equal, h_d2 / v_d2 otherwise).
+vec2 wallDappedPair(WallTiling t, float word, vec2 lo, vec2 hi) {
+  vec2 m0 = wallAvoidModulus(t, lo.x, hi.x), m1 = wallAvoidModulus(t, lo.y, hi.y);
   float q = wallQuotientInv(word, m0.x, m0.y);
-  return vec2(wallAvoid(word - q * m0.x, l.x, h.x), wallAvoid(q - wallQuotientInv(q, m1.x, m1.y) * m1.x, l.y, h.y));
+  return vec2(wallAvoid(word - q * m0.x, lo.x, hi.x), wallAvoid(q - wallQuotientInv(q, m1.x, m1.y) * m1.x, lo.y, hi.y));
 }
 
 // Solves block b: its 12 edge colours.
@@ -38,43 +34,52 @@ WallBlock wallSolveBlock(vec2 b, WallTiling t) {
   float top = wallWord(wallHashUp(lanes, 1.0, key));
   float right = wallWord(wallHashNext(wallHashRight(lanes, 1.0, key)));
 
-  // Under dapping at most one pair per axis avoids far words (P >= 2 keeps checkerboard
+  // Under dapping at most one pair per axis avoids far pairs (P >= 2 keeps checkerboard
   // blocks apart; n = 1, 2 dap odd rows and columns only): the own pair (bottom, left)
-  // or the far one (top, right). So each axis computes one dapped and one free pair,
-  // whichever they are: less code for GPUs that run both sides of a branch.
-  bool ownY = true, ownX = true;
-  float yLo = WALL_FREE, yHi = WALL_FREE, xLo = WALL_FREE, xHi = WALL_FREE;
+  // or the far one (top, right). So each axis computes one free pair, the colours of
+  // one far word, and the dapped pair from those: less code for GPUs that run both
+  // sides of every branch.
+  bool ownY = true, ownX = true, dapY = false, dapX = false;
+  float farY = 0.0, farX = 0.0;
   float kind = wallKind(t);
   if (kind == 2.0) {
     // A checkerboard block's pairs avoid the opposite pairs, owned by free blocks.
     if (wallIsCheckerboard(t, b)) {
-      yLo = yHi = top;
-      xLo = xHi = right;
+      dapY = dapX = true;
+      farY = top;
+      farX = right;
     } else {
       if (wallIsCheckerboard(t, b + vec2(0.0, 1.0))) {
         ownY = false;
-        yLo = yHi = wallWord(wallHashUp(lanes, 2.0, key));
+        dapY = true;
+        farY = wallWord(wallHashUp(lanes, 2.0, key));
       }
       if (wallIsCheckerboard(t, b + vec2(1.0, 0.0))) {
         ownX = false;
-        xLo = xHi = wallWord(wallHashNext(wallHashRight(lanes, 2.0, key)));
+        dapX = true;
+        farX = wallWord(wallHashNext(wallHashRight(lanes, 2.0, key)));
       }
     }
   } else if (kind == 1.0) {
     // Odd block rows avoid both even neighbours: an odd row its own bottom pair (far
-    // words below and above), an even row its top pair (this block and two above).
-    // One hash per axis, its offset chosen by parity.
+    // words below and above), an even row its top pair (this block and two above);
+    // one of the two is the free pair. One hash per axis, its offset chosen by parity.
     ownY = b.y - 2.0 * floor(b.y * 0.5) == 1.0;
-    float farY = wallWord(wallHashUp(lanes, ownY ? -1.0 : 2.0, key));
-    yLo = ownY ? farY : w1;
-    yHi = ownY ? top : farY;
     ownX = b.x - 2.0 * floor(b.x * 0.5) == 1.0;
-    float farX = wallWord(wallHashNext(wallHashRight(lanes, ownX ? -1.0 : 2.0, key)));
-    xLo = ownX ? farX : w2;
-    xHi = ownX ? right : farX;
+    dapY = dapX = true;
+    farY = wallWord(wallHashUp(lanes, ownY ? -1.0 : 2.0, key));
+    farX = wallWord(wallHashNext(wallHashRight(lanes, ownX ? -1.0 : 2.0, key)));
   }
-  vec2 dappedY = wallDappedPair(t, ownY ? w1 : top, yLo, yHi), freeY = wallDigits(t, ownY ? top : w1);
-  vec2 dappedX = wallDappedPair(t, ownX ? w2 : right, xLo, xHi), freeX = wallDigits(t, ownX ? right : w2);
+  float wordY = ownY ? w1 : top, wordX = ownX ? w2 : right;
+  vec2 freeY = wallDigits(t, ownY ? top : w1), freeX = wallDigits(t, ownX ? right : w2);
+  vec2 farYc = wallDigits(t, farY), farXc = wallDigits(t, farX);
+  bool pairs = kind == 1.0;
+  vec2 dappedY = wallDappedPair(t, wordY, pairs && !ownY ? freeY : farYc, pairs && ownY ? freeY : farYc);
+  vec2 dappedX = wallDappedPair(t, wordX, pairs && !ownX ? freeX : farXc, pairs && ownX ? freeX : farXc);
+#if !defined(WALL_DAPPING_KIND) || WALL_DAPPING_KIND != 1
+  if (!dapY) dappedY = wallDigits(t, wordY);
+  if (!dapX) dappedX = wallDigits(t, wordX);
+#endif
   WallBlock k;
   k.hB = ownY ? dappedY : freeY;
   k.hT = ownY ? freeY : dappedY;

@@ -26,29 +26,45 @@ export const V_SLOT = 6;
 /** Slots per solved block. */
 export const BLOCK_SLOTS = 12;
 
-/** No far word: the pair is free (plain hash colours). */
-const FREE = -1;
+/** Writes to out[o], out[o + 1] a free pair: two base-`colors` digits of `word`. */
+export function freePair(nc: number, word: number, out: Int32Array, o: number): void {
+  const q = quotient(word, nc);
+  out[o] = word - q * nc;
+  out[o + 1] = q - quotient(q, nc) * nc;
+}
 
 /**
- * Writes to out[o], out[o + 1] the pair of edges fed by `word`. A free pair (lo = FREE)
- * takes two base-`colors` digits of the word. A dapped pair avoids, edge by edge, the
- * colours of the pairs fed by words `lo` and `hi` (the same word for h_d1 / v_d1,
- * the two neighbours across for h_d2 / v_d2).
+ * Writes to out[o], out[o + 1] the pair fed by `word`, each edge avoiding its colours
+ * in the pairs (lo0, lo1) and (hi0, hi1): h_d1 / v_d1 when they are equal, h_d2 / v_d2
+ * otherwise.
  */
-export function dappedPair(nc: number, word: number, lo: number, hi: number, out: Int32Array, o: number): void {
-  if (lo === FREE) {
-    const q = quotient(word, nc);
-    out[o] = word - q * nc;
-    out[o + 1] = q - quotient(q, nc) * nc;
-    return;
-  }
-  const ql = quotient(lo, nc), qh = quotient(hi, nc);
-  const lo0 = lo - ql * nc, lo1 = ql - quotient(ql, nc) * nc;
-  const hi0 = hi - qh * nc, hi1 = qh - quotient(qh, nc) * nc;
+export function dappedPair(nc: number, word: number, lo0: number, lo1: number, hi0: number, hi1: number, out: Int32Array, o: number): void {
   const m0 = avoidChoices(nc, lo0, hi0), m1 = avoidChoices(nc, lo1, hi1);
   const q = quotient(word, m0);
   out[o] = avoid(word - q * m0, lo0, hi0);
   out[o + 1] = avoid(q - quotient(q, m1) * m1, lo1, hi1);
+}
+
+/**
+ * Writes the pair of one axis that dapping may constrain, at `slot`: from `word`,
+ * avoiding the colours of the far word `far` and, for n = 1, 2 ('pairs'), those of
+ * the free pair at `freeSlot` (on the side given by `own`).
+ */
+function axisPair(t: TilingParams, word: number, dapped: boolean, far: number, own: boolean, freeSlot: number, e: Int32Array, slot: number): void {
+  const nc = t.colors;
+  if (!dapped) {
+    freePair(nc, word, e, slot);
+    return;
+  }
+  const q = quotient(far, nc);
+  const f0 = far - q * nc, f1 = q - quotient(q, nc) * nc;
+  if (t.dapping.kind !== 'pairs') {
+    dappedPair(nc, word, f0, f1, f0, f1, e, slot);
+  } else if (own) {
+    dappedPair(nc, word, f0, f1, e[freeSlot]!, e[freeSlot + 1]!, e, slot);
+  } else {
+    dappedPair(nc, word, e[freeSlot]!, e[freeSlot + 1]!, f0, f1, e, slot);
+  }
 }
 
 /** Solves block (bx, by): writes its 12 edge colours to e[o .. o + 12) (slots above). */
@@ -62,43 +78,43 @@ export function solveBlock(t: TilingParams, bx: number, by: number, e: Int32Arra
   const w2 = hashNext(w1);
   const w3 = hashNext(w2);
 
-  // Under dapping at most one pair per axis avoids far words (P >= 2 keeps checkerboard
+  // Under dapping at most one pair per axis avoids far pairs (P >= 2 keeps checkerboard
   // blocks apart; n = 1, 2 dap odd rows and columns only): the own pair (bottom, left)
-  // or the far one (top, right). So each axis computes one dapped and one free pair.
-  let ownY = true, ownX = true;
-  let yLo = FREE, yHi = FREE, xLo = FREE, xHi = FREE;
+  // or the far one (top, right). So each axis computes one free pair, the colours of
+  // one far word, and the dapped pair from those (as tiling.glsl).
+  let ownY = true, ownX = true, dapY = false, dapX = false, farY = 0, farX = 0;
   if (d.kind === 'diagonal') {
     // A checkerboard block's pairs avoid the opposite pairs, owned by free blocks.
     if (isCheckerboard(d, bx, by)) {
-      yLo = yHi = top;
-      xLo = xHi = right;
+      dapY = dapX = true;
+      farY = top;
+      farX = right;
     } else {
       if (isCheckerboard(d, bx, by + 1)) {
         ownY = false;
-        yLo = yHi = hash(bx, by + 2, k);
+        dapY = true;
+        farY = hash(bx, by + 2, k);
       }
       if (isCheckerboard(d, bx + 1, by)) {
         ownX = false;
-        xLo = xHi = hashNext(hash(bx + 2, by, k));
+        dapX = true;
+        farX = hashNext(hash(bx + 2, by, k));
       }
     }
   } else if (d.kind === 'pairs') {
     // Odd block rows avoid both even neighbours: an odd row its own bottom pair (far
-    // words below and above), an even row its top pair (this block and two above).
-    // One hash per axis, its offset chosen by parity.
+    // words below and above), an even row its top pair (this block and two above);
+    // one of the two is the free pair. One hash per axis, its offset chosen by parity.
     ownY = (by & 1) === 1;
-    const farY = hash(bx, by + (ownY ? -1 : 2), k);
-    yLo = ownY ? farY : w1;
-    yHi = ownY ? top : farY;
     ownX = (bx & 1) === 1;
-    const farX = hashNext(hash(bx + (ownX ? -1 : 2), by, k));
-    xLo = ownX ? farX : w2;
-    xHi = ownX ? right : farX;
+    dapY = dapX = true;
+    farY = hash(bx, by + (ownY ? -1 : 2), k);
+    farX = hashNext(hash(bx + (ownX ? -1 : 2), by, k));
   }
-  dappedPair(nc, ownY ? w1 : top, yLo, yHi, e, ownY ? o : o + 4);
-  dappedPair(nc, ownY ? top : w1, FREE, FREE, e, ownY ? o + 4 : o);
-  dappedPair(nc, ownX ? w2 : right, xLo, xHi, e, ownX ? o + 6 : o + 10);
-  dappedPair(nc, ownX ? right : w2, FREE, FREE, e, ownX ? o + 10 : o + 6);
+  freePair(nc, ownY ? top : w1, e, ownY ? o + 4 : o);
+  freePair(nc, ownX ? right : w2, e, ownX ? o + 10 : o + 6);
+  axisPair(t, ownY ? w1 : top, dapY, farY, ownY, ownY ? o + 4 : o, e, ownY ? o : o + 4);
+  axisPair(t, ownX ? w2 : right, dapX, farX, ownX, ownX ? o + 10 : o + 6, e, ownX ? o + 6 : o + 10);
   const pattern = d.fixedType && isCheckerboard(d, bx, by) ? CHECKERBOARD_VERTICAL : choosePattern(caseOf(e, o), w3);
   solveInner(nc, e, o, pattern, w3);
 }
