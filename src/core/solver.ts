@@ -65,10 +65,15 @@ export function caseOf(e: Int32Array, o: number): number {
   return caseIndex(e[o + 4] === e[o], e[o + 1] === e[o + 5], e[o + 7] === e[o + 11], e[o + 6] === e[o + 10]);
 }
 
+/** PICK[6 * case + r] = ALTERNATIVES[case][r mod count]: one lookup, no division. */
+const PICK = Int8Array.from({ length: 96 }, (_, k) => {
+  const alts = ALTERNATIVES[Math.floor(k / 6)]!;
+  return alts[(k % 6) % alts.length]!;
+});
+
 /** The alternative of `kase` picked by solver word w3 (w3 mod 6 is uniform over 1, 2 or 3 choices). */
 export function choosePattern(kase: number, w3: number): number {
-  const alts = ALTERNATIVES[kase]!;
-  return alts[(w3 % 6) % alts.length]!;
+  return PICK[6 * kase + (w3 % 6)]!;
 }
 
 /**
