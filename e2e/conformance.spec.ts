@@ -10,6 +10,7 @@ declare global {
       bricks(c: object): { total: number; mismatches: number; worstDistance: number; first: string };
       views(samples: number): Record<string, { distinct: number; sum: number; again: number; error: number }>;
       shadertoy(): { compiled: boolean; equal: boolean; distinct: number };
+      library(): { total: number; mismatches: number };
       missingChunk(): string;
       readmeExample(code: string): { distinct: number };
       badOptions(): string[];
@@ -116,6 +117,13 @@ test('the ShaderToy snippet compiles in a ShaderToy-style harness and draws the 
   expect(r.compiled).toBe(true);
   expect(r.distinct).toBeGreaterThan(10);
   expect(r.equal).toBe(true);
+});
+
+test('the pasteable library compiles in front of a user main and gives the core bricks', async ({ page }) => {
+  await open(page);
+  const r = await page.evaluate(() => window.wallTest.library());
+  expect(r.total).toBe(4096);
+  expect(r.mismatches).toBe(0);
 });
 
 test('the include resolver fails loudly on a missing chunk', async ({ page }) => {

@@ -1,13 +1,16 @@
-// npm run shadertoy: writes dist/stochastic-wall.shadertoy.glsl, ready to paste into ShaderToy.
+// npm run shadertoy: writes dist/stochastic-wall.shadertoy.glsl, ready to paste into
+// ShaderToy, and dist/stochastic-wall.glsl, the library to paste in front of a main.
 import { readdirSync, readFileSync, writeFileSync, mkdirSync } from 'node:fs';
 import { join } from 'node:path';
-import { buildShaderToy } from '../src/render/shadertoy.js';
+import { buildLibrary, buildShaderToy } from '../src/render/shadertoy.js';
 
 const dir = join(import.meta.dirname, '..', 'shaders');
 const chunks = Object.fromEntries(
   readdirSync(dir).filter((f) => f.endsWith('.glsl')).map((f) => [f.slice(0, -5), readFileSync(join(dir, f), 'utf8')]),
 );
 mkdirSync(join(import.meta.dirname, '..', 'dist'), { recursive: true });
-const out = join(import.meta.dirname, '..', 'dist', 'stochastic-wall.shadertoy.glsl');
-writeFileSync(out, buildShaderToy(chunks));
-console.log(`wrote ${out}`);
+for (const [name, text] of [['stochastic-wall.shadertoy.glsl', buildShaderToy(chunks)], ['stochastic-wall.glsl', buildLibrary(chunks)]] as const) {
+  const out = join(import.meta.dirname, '..', 'dist', name);
+  writeFileSync(out, text);
+  console.log(`wrote ${out}`);
+}

@@ -22,5 +22,9 @@ describe('README commands', () => {
     expect(out).toContain('stochastic-wall.shadertoy.glsl');
     const toy = readFileSync(join(root, 'dist', 'stochastic-wall.shadertoy.glsl'), 'utf8');
     expect(toy).toContain('void mainImage(out vec4 fragColor, in vec2 fragCoord)');
+    expect(out).toContain('stochastic-wall.glsl');
+    const lib = readFileSync(join(root, 'dist', 'stochastic-wall.glsl'), 'utf8');
+    for (const f of ['struct WallParams', 'vec4 wallTile(', 'WallBrick wallBrick(', 'WallBrick wallBrickAt(']) expect(lib).toContain(f);
+    expect(lib).not.toMatch(/#include|void main\(|mainImage/);
   });
 });

@@ -8,7 +8,7 @@ import { solveBlock } from '../../src/core/tiling.js';
 import { CHUNKS } from '../../src/render/chunks.js';
 import { resolveIncludes } from '../../src/render/include.js';
 import { FULLSCREEN_VERTEX, fragmentSource, compileProgram } from '../../src/render/programs.js';
-import { buildShaderToy } from '../../src/render/shadertoy.js';
+import { buildLibrary, buildShaderToy } from '../../src/render/shadertoy.js';
 import { createWallRenderer, VIEWS } from '../../src/render/renderer.js';
 
 const canvas = document.querySelector<HTMLCanvasElement>('#gl')!;
@@ -225,6 +225,29 @@ function badOptions(): string[] {
   return out;
 }
 
+/** The pasteable library (dist/stochastic-wall.glsl) in front of a user's own main, against the core. */
+function library(): { total: number; mismatches: number } {
+  const source = `#version 300 es
+precision highp float;
+precision highp int;
+${buildLibrary(CHUNKS)}
+out vec4 color;
+void main() {
+  WallBrick k = wallBrick(gl_FragCoord.xy * 0.125 - 4.0, WallParams(9.0, 5.0, 3.0));
+  color = vec4(k.cell, k.random, 0.0);
+}`;
+  const size = 64;
+  const px = drawFloat(compileProgram(gl, source), {}, size);
+  const wall = createWall({ seed: 9, colors: 5, maxLine: 3 });
+  let mismatches = 0;
+  for (let y = 0; y < size; y++) for (let x = 0; x < size; x++) {
+    const b = wall.brickAt((x + 0.5) * 0.125 - 4, (y + 0.5) * 0.125 - 4);
+    const k = 4 * (y * size + x);
+    if (px[k] !== b.i || px[k + 1] !== b.j || px[k + 2] !== b.random) mismatches++;
+  }
+  return { total: size * size, mismatches };
+}
+
 /** A shader error: the message, which must number the source lines and mark the bad one. */
 function compileError(): string {
   try {
@@ -277,4 +300,4 @@ async function contextLoss(): Promise<{ before: number; lostFlag: boolean; rende
   return { before, lostFlag, renderWhileLost, restoredFlag: !r.contextLost, after };
 }
 
-Object.assign(window, { wallTest: { tiles, bricks, views, shadertoy, missingChunk, readmeExample, badOptions, compileError, noWebGL2, contextLoss, ready: true } });
+Object.assign(window, { wallTest: { tiles, bricks, views, shadertoy, library, missingChunk, readmeExample, badOptions, compileError, noWebGL2, contextLoss, ready: true } });

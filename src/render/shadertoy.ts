@@ -10,3 +10,11 @@ export function buildShaderToy(chunks: Readonly<Record<string, string>>): string
   if (main === undefined) throw new Error('no shadertoy chunk in shaders/');
   return resolveIncludes(main, chunks, new Set(), 'shadertoy');
 }
+
+/**
+ * The GLSL library alone, includes resolved, to paste in front of your own `main`:
+ * WallParams, wallTile, wallBrick, wallBrickAt, the shading and the views.
+ */
+export function buildLibrary(chunks: Readonly<Record<string, string>>): string {
+  return `// stochastic-wall: GLSL ES 3.00 library of procedural Wang-tile walls (Derouet-Jourdan, Salvati, Jonchier 2017)\n${resolveIncludes('#include <shading>', chunks, new Set(), 'library')}`;
+}
