@@ -18,9 +18,6 @@
 export const P = 4093;
 /** Second lane modulus (prime). */
 export const Q = 4091;
-/** Number of distinct packed hash words: a word is a*Q + b, in [0, P*Q). */
-export const WORDS = P * Q;
-
 /** Exact x mod P in [0, P) for integers |x| < 2^24 - P. */
 export function modP(x: number): number {
   const r = x % 4093; // literal: V8 turns % by a literal into a multiply
@@ -94,11 +91,6 @@ const INV = Float64Array.from({ length: 4097 }, (_, m) => (m === 0 ? 0 : 1 / m))
  */
 export function quotient(t: number, m: number): number {
   return (t * INV[m]! + 9.5367431640625e-7) | 0;
-}
-
-/** t mod m for t, m as in `quotient`. */
-export function remainder(t: number, m: number): number {
-  return t - m * quotient(t, m);
 }
 
 /**

@@ -19,9 +19,10 @@ export interface TilingParams {
   readonly key: HashKey;
 }
 
-/** Slots of a solved block: H edge (column c, row r) at 2r + c, r = 0 bottom, 1 middle, 2 top. */
-export const H_SLOT = 0;
-/** V edge (column c, row r) at 6 + 2c + r, c = 0 left, 1 middle, 2 right. */
+/**
+ * Slots of a solved block: H edge (column c, row r) at 2r + c, r = 0 bottom, 1 middle,
+ * 2 top; V edge (column c, row r) at V_SLOT + 2c + r, c = 0 left, 1 middle, 2 right.
+ */
 export const V_SLOT = 6;
 /** Slots per solved block. */
 export const BLOCK_SLOTS = 12;
