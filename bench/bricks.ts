@@ -22,26 +22,33 @@ let sink = 0;
 function timeQueries(maxLine: number, reuse: boolean): number {
   const wall = createWall({ seed: 1, maxLine });
   const out = wall.brickAt(0.5, 0.5);
+  // A local sum keeps the results alive; a module-level one would box a number per query.
+  let sum = 0;
   const t0 = performance.now();
   if (reuse) {
     for (let k = 0; k < QUERIES; k++) {
       const p = k & (POINTS - 1);
-      sink += wall.brickInto(xs[p]!, ys[p]!, out).random;
+      sum += wall.brickInto(xs[p]!, ys[p]!, out).random;
     }
   } else {
     for (let k = 0; k < QUERIES; k++) {
       const p = k & (POINTS - 1);
-      sink += wall.brickAt(xs[p]!, ys[p]!).random;
+      sum += wall.brickAt(xs[p]!, ys[p]!).random;
     }
   }
-  return ((performance.now() - t0) * 1e6) / QUERIES;
+  const ns = ((performance.now() - t0) * 1e6) / QUERIES;
+  sink += sum;
+  return ns;
 }
 
 function timeHash(): number {
   const key = hashKey(1, 0);
+  let sum = 0;
   const t0 = performance.now();
-  for (let k = 0; k < QUERIES; k++) sink += hash(k & 1023, k >> 10, key);
-  return ((performance.now() - t0) * 1e6) / QUERIES;
+  for (let k = 0; k < QUERIES; k++) sum += hash(k & 1023, k >> 10, key);
+  const ns = ((performance.now() - t0) * 1e6) / QUERIES;
+  sink += sum;
+  return ns;
 }
 
 function callsPerQuery(maxLine: number): [number, number] {

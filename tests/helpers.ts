@@ -23,7 +23,7 @@ export interface Window {
 export function solveWindow(t: TilingParams, i0: number, j0: number, w: number, h: number): Window {
   const H = new Int32Array(w * (h + 1)).fill(-1);
   const V = new Int32Array((w + 1) * h).fill(-1);
-  const e = new Int32Array(BLOCK_SLOTS);
+  const e = new Int8Array(BLOCK_SLOTS);
   let mismatches = 0;
   const put = (a: Int32Array, k: number, c: number) => {
     if (a[k] !== -1 && a[k] !== c) mismatches++;

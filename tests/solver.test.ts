@@ -41,7 +41,7 @@ function paperD2(m: number, c1: number, c2: number): number {
   return m + 2;
 }
 
-function paperEntry(e: Int32Array, entry: Entry, m: number): number {
+function paperEntry(e: Int8Array, entry: Entry, m: number): number {
   switch (entry) {
     case 'vd2 top': return paperD2(m, e[7]!, e[11]!);
     case 'vd2 bottom': return paperD2(m, e[6]!, e[10]!);
@@ -52,7 +52,7 @@ function paperEntry(e: Int32Array, entry: Entry, m: number): number {
 }
 
 /** Orientation pattern of the four tiles, or -1 if a tile is invalid (eq. 1, 2). */
-function tilesPattern(e: Int32Array, nc: number): number {
+function tilesPattern(e: Int8Array, nc: number): number {
   const cells = [
     [e[0], e[2], e[6], e[8]], [e[1], e[3], e[8], e[10]],
     [e[2], e[4], e[7], e[9]], [e[3], e[5], e[9], e[11]],
@@ -69,8 +69,8 @@ function tilesPattern(e: Int32Array, nc: number): number {
   return pattern;
 }
 
-function* colourings(nc: number): Generator<Int32Array> {
-  const e = new Int32Array(12);
+function* colourings(nc: number): Generator<Int8Array> {
+  const e = new Int8Array(12);
   const outer = [0, 1, 4, 5, 6, 7, 10, 11];
   const n = nc ** 8;
   for (let k = 0; k < n; k++) {

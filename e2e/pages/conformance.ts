@@ -72,7 +72,7 @@ function tiles(c: TileCase): { total: number; mismatches: number; first: string 
   const kind = c.maxLine === Infinity ? 0 : c.maxLine <= 2 ? 1 : 2;
   const px = drawFloat(c.specialised ? tileProgramsByKind[kind]! : tileProgram, { u_origin: c.origin, u_params: [c.seed, c.colors, c.maxLine === Infinity ? 0 : c.maxLine] }, c.size);
   const t = { colors: c.colors, dapping: dappingFor(c.maxLine), key: hashKey(c.seed, 0) };
-  const e = new Int32Array(12);
+  const e = new Int8Array(12);
   let mismatches = 0, first = '';
   let bx = NaN, by = NaN;
   for (let y = 0; y < c.size; y++) {

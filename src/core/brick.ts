@@ -5,11 +5,13 @@
  * by the cell holding its bottom-left corner. Each cell is crossed by exactly one
  * vertical mortar segment at any height and one horizontal segment at any abscissa,
  * and a brick spans at most 2 x 2 cells, so a query needs the point's cell and one
- * neighbour on each axis: at most three solved blocks.
+ * neighbour on each axis: at most three solved blocks (blocks.ts keeps them).
  */
 import { hash, unitFloat, type HashKey } from './hash.js';
 import { colourOffset } from './colour.js';
-import { solveBlock, BLOCK_SLOTS, V_SLOT, type TilingParams } from './tiling.js';
+import { below, pick, same } from './bits.js';
+import { V_SLOT } from './tiling.js';
+import { solved, type Blocks } from './blocks.js';
 
 /** A brick and where a point lies in it. Rectangles are half-open: [x0, x1) x [y0, y1). */
 export interface Brick {
@@ -37,34 +39,61 @@ export interface Brick {
   distance: number;
 }
 
-/** What a brick query depends on: the tiling, the key of brick values, colour offsets. */
-export interface BrickParams extends TilingParams {
+/** What a brick query depends on: the solved blocks, the key of brick values, colour offsets. */
+export interface BrickParams {
+  readonly blocks: Blocks;
   readonly brickKey: HashKey;
   /** colourOffset(c, colors) for each colour c. */
   readonly offsets: Float64Array;
+  /** [-Infinity, ...offsets, Infinity, Infinity], for offsetRank. */
+  readonly ranks: Float64Array;
 }
 
-const e = new Int32Array(3 * BLOCK_SLOTS);
+/**
+ * How many colours have their offset at most f, for f in [0, 1): then f < off[c]
+ * exactly when c >= rank, so every later comparison of the query is between small
+ * integers, and branch-free (bits.ts). The estimate k = floor(f * (colors + 1)) is at
+ * most one off (the offsets are 1/(colors + 1) apart, the rounding errors 2^-50), and
+ * one comparison on each side, against the very offsets a query compares with, makes
+ * it exact. `ranks` is [-Infinity, ...offsets, Infinity, Infinity]: k + 1 stays in it
+ * when f * (colors + 1) rounds up to colors + 1.
+ */
+function offsetRank(ranks: Float64Array, f: number): number {
+  const k = Math.floor(f * (ranks.length - 2)) | 0;
+  return k + +(ranks[k + 1]! <= f) - +(ranks[k]! > f);
+}
 
-/** x offset of the vertical segment crossing height fy in cell (col, row) of the block at e[o]. */
-function lineX(off: Float64Array, o: number, col: number, row: number, fy: number): number {
+/** The smaller of a and b, without a branch (exact: one term is x * 1, the other y * 0). */
+function least(a: number, b: number): number {
+  const c = +(a < b);
+  return a * c + b * (1 - c);
+}
+
+/**
+ * Colour of the vertical segment crossing cell (col, row) of the block at e[o], at the
+ * height of rank ky: the bottom edge's below the left stub (or for a vertical tile),
+ * the top edge's above it.
+ */
+function lineX(e: Int8Array, o: number, col: number, row: number, ky: number): number {
   const bottom = e[o + 2 * row + col]!;
   const top = e[o + 2 * row + 2 + col]!;
   const left = e[o + V_SLOT + 2 * col + row]!;
-  return bottom === top || fy < off[left]! ? off[bottom]! : off[top]!;
+  return pick(same(bottom, top) | (1 - below(left, ky)), bottom, top);
 }
 
-/** y offset of the horizontal segment crossing abscissa fx in cell (col, row) of the block at e[o]. */
-function lineY(off: Float64Array, o: number, col: number, row: number, fx: number): number {
+/** Colour of the horizontal segment crossing cell (col, row) of the block at e[o], at the abscissa of rank kx. */
+function lineY(e: Int8Array, o: number, col: number, row: number, kx: number): number {
   const left = e[o + V_SLOT + 2 * col + row]!;
   const right = e[o + V_SLOT + 2 * col + 2 + row]!;
   const bottom = e[o + 2 * row + col]!;
-  return left === right || fx < off[bottom]! ? off[left]! : off[right]!;
+  return pick(same(left, right) | (1 - below(bottom, kx)), left, right);
 }
 
 /** Brick-query parameters for a tiling and a brick key. */
-export function brickParams(t: TilingParams, brickKey: HashKey): BrickParams {
-  return { ...t, brickKey, offsets: Float64Array.from({ length: t.colors }, (_, c) => colourOffset(c, t.colors)) };
+export function brickParams(blocks: Blocks, brickKey: HashKey): BrickParams {
+  const nc = blocks.tiling.colors;
+  const offsets = Float64Array.from({ length: nc }, (_, c) => colourOffset(c, nc));
+  return { blocks, brickKey, offsets, ranks: Float64Array.of(-Infinity, ...offsets, Infinity, Infinity) };
 }
 
 /** A brick record with every field set, for `brickAt` to fill. */
@@ -77,45 +106,35 @@ export function emptyBrick(): Brick {
  * the caller checks the domain. Filling a reused record costs no allocation.
  */
 export function brickAt(t: BrickParams, x: number, y: number, out: Brick): Brick {
-  const off = t.offsets;
+  const off = t.offsets, blocks = t.blocks, e = blocks.edges;
   const i = Math.floor(x) | 0, j = Math.floor(y) | 0;
-  const fx = x - i, fy = y - j;
+  const kx = offsetRank(t.ranks, x - i), ky = offsetRank(t.ranks, y - j);
   const bx = i >> 1, by = j >> 1;
-  const col = i - 2 * bx, row = j - 2 * by;
-  solveBlock(t, bx, by, e, 0);
+  const col = i & 1, row = j & 1;
+  const o = solved(blocks, bx, by);
 
-  // Walk left or right along y to the next vertical segment.
-  const xc = lineX(off, 0, col, row, fy);
-  const right = fx >= xc;
-  let side = right ? col + 1 : col - 1;
-  let o = 0;
-  if (side < 0 || side > 1) {
-    solveBlock(t, bx + (right ? 1 : -1), by, e, BLOCK_SLOTS);
-    side = right ? 0 : 1;
-    o = BLOCK_SLOTS;
-  }
-  const xn = lineX(off, o, side, row, fy);
-  const x0 = right ? i + xc : i - 1 + xn;
-  const x1 = right ? i + 1 + xn : i + xc;
+  // Walk left or right along y to the next vertical segment: in the other column of
+  // this block, or in the next block when walking out of it (the only branch left:
+  // it saves a solve).
+  const cx = lineX(e, o, col, row, ky);
+  const right = below(cx, kx);
+  const ox = col === right ? solved(blocks, bx + 2 * right - 1, by) : o;
+  const nx = lineX(e, ox, 1 - col, row, ky);
+  const x0 = i - 1 + right + off[pick(right, cx, nx)]!;
+  const x1 = i + right + off[pick(right, nx, cx)]!;
 
   // Walk down or up along x to the next horizontal segment.
-  const yc = lineY(off, 0, col, row, fx);
-  const up = fy >= yc;
-  let level = up ? row + 1 : row - 1;
-  o = 0;
-  if (level < 0 || level > 1) {
-    solveBlock(t, bx, by + (up ? 1 : -1), e, 2 * BLOCK_SLOTS);
-    level = up ? 0 : 1;
-    o = 2 * BLOCK_SLOTS;
-  }
-  const yn = lineY(off, o, col, level, fx);
-  const y0 = up ? j + yc : j - 1 + yn;
-  const y1 = up ? j + 1 + yn : j + yc;
+  const cy = lineY(e, o, col, row, kx);
+  const up = below(cy, ky);
+  const oy = row === up ? solved(blocks, bx, by + 2 * up - 1) : o;
+  const ny = lineY(e, oy, col, 1 - row, kx);
+  const y0 = j - 1 + up + off[pick(up, cy, ny)]!;
+  const y1 = j + up + off[pick(up, ny, cy)]!;
 
-  const ci = right ? i : i - 1;
-  const cj = up ? j : j - 1;
+  const ci = i - 1 + right;
+  const cj = j - 1 + up;
   const dx0 = x - x0, dx1 = x1 - x, dy0 = y - y0, dy1 = y1 - y;
-  const distance = Math.min(Math.min(dx0, dx1), Math.min(dy0, dy1));
+  const distance = least(least(dx0, dx1), least(dy0, dy1));
   out.x0 = x0;
   out.y0 = y0;
   out.x1 = x1;

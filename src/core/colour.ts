@@ -3,6 +3,7 @@
  * line crosses it, at offset (c + 1) / (colors + 1) along the edge, so no line ever
  * touches a cell corner.
  */
+import { below, same } from './bits.js';
 
 /** Offset in (0, 1) along its edge of the line crossing an edge of colour `c`. */
 export function colourOffset(c: number, colors: number): number {
@@ -11,7 +12,7 @@ export function colourOffset(c: number, colors: number): number {
 
 /** How many colours `avoid(., c1, c2)` can return: colors - |{c1, c2}|. */
 export function avoidChoices(colors: number, c1: number, c2: number): number {
-  return c1 === c2 ? colors - 1 : colors - 2;
+  return colors - 2 + same(c1, c2);
 }
 
 /**
@@ -21,9 +22,9 @@ export function avoidChoices(colors: number, c1: number, c2: number): number {
  * does produce, e.g. case 0111; falling back to d1 keeps the choice uniform.)
  */
 export function avoid(r: number, c1: number, c2: number): number {
-  const lo = c1 < c2 ? c1 : c2;
-  const hi = c1 < c2 ? c2 : c1;
-  if (r >= lo) r += 1;
-  if (hi !== lo && r >= hi) r += 1;
-  return r;
+  // Branch-free (bits.ts): r steps over lo, then over hi when hi !== lo.
+  const d = (c1 - c2) & ((c1 - c2) >> 31); // min(c1 - c2, 0)
+  const lo = c2 + d, hi = c1 - d;
+  r += 1 - below(r, lo);
+  return r + ((1 - below(r, hi)) & (1 - same(hi, lo)));
 }

@@ -13,6 +13,7 @@
  */
 import { quotient } from './hash.js';
 import { avoid, avoidChoices } from './colour.js';
+import { pick, same } from './bits.js';
 
 /** Bit of cell k (0 BL, 1 BR, 2 TL, 3 TR) in an orientation pattern: set = vertical. */
 export const BL = 1;
@@ -61,8 +62,9 @@ export const ALTERNATIVES: readonly (readonly number[])[] = Array.from({ length:
  * The case of the block whose edges lie at e[o ..] in the slot layout of tiling.ts
  * (H edge column c, row r at 2r + c; V edge column c, row r at 6 + 2c + r).
  */
-export function caseOf(e: Int32Array, o: number): number {
-  return caseIndex(e[o + 4] === e[o], e[o + 1] === e[o + 5], e[o + 7] === e[o + 11], e[o + 6] === e[o + 10]);
+export function caseOf(e: Int8Array, o: number): number {
+  // caseIndex without branches (bits.ts): the four equalities are random.
+  return (same(e[o + 4]!, e[o]!) << 3) | (same(e[o + 1]!, e[o + 5]!) << 2) | (same(e[o + 7]!, e[o + 11]!) << 1) | same(e[o + 6]!, e[o + 10]!);
 }
 
 /** PICK[6 * case + r] = ALTERNATIVES[case][r mod count]: one lookup, no division. */
@@ -83,16 +85,31 @@ export function choosePattern(kase: number, w3: number): number {
  * with digits of solver word w3 (A for the bottom and left inner edges, B for the
  * others: no alternative uses two d2 of the same group).
  */
-export function solveInner(nc: number, e: Int32Array, o: number, pattern: number, w3: number): void {
+export function solveInner(nc: number, e: Int8Array, o: number, pattern: number, w3: number): void {
   const hB0 = e[o]!, hB1 = e[o + 1]!, hT0 = e[o + 4]!, hT1 = e[o + 5]!;
   const vL0 = e[o + 6]!, vL1 = e[o + 7]!, vR0 = e[o + 10]!, vR1 = e[o + 11]!;
   // floor(w3 / 6): exact in float64 (hash.glsl corrects its float32 estimate instead).
   const rA = (w3 / 6) | 0;
   const rB = rA >> 6;
+  // Branches, unlike the rest of the query: a between() costs more than a mispredicted
+  // branch, and most patterns need one or two of the four (measured).
   e[o + 2] = pattern & BL ? hB0 : pattern & TL ? hT0 : between(nc, rA, hB0, hT0);
   e[o + 3] = pattern & BR ? hB1 : pattern & TR ? hT1 : between(nc, rB, hB1, hT1);
   e[o + 8] = !(pattern & BL) ? vL0 : !(pattern & BR) ? vR0 : between(nc, rA, vL0, vR0);
   e[o + 9] = !(pattern & TL) ? vL1 : !(pattern & TR) ? vR1 : between(nc, rB, vL1, vR1);
+}
+
+/**
+ * The inner edges of a checkerboard block (case 0000, Fig. 15), as solveInner gives
+ * them: each copies the outer edge across its vertical or horizontal tile. `vertical`:
+ * the bottom-left tile is vertical (CHECKERBOARD_VERTICAL), else horizontal.
+ */
+export function solveCheckerboard(e: Int8Array, o: number, vertical: boolean): void {
+  const v = vertical ? 1 : 0;
+  e[o + 2] = pick(v, e[o]!, e[o + 4]!);
+  e[o + 3] = pick(v, e[o + 5]!, e[o + 1]!);
+  e[o + 8] = pick(v, e[o + 10]!, e[o + 6]!);
+  e[o + 9] = pick(v, e[o + 7]!, e[o + 11]!);
 }
 
 /** The colour of an inner edge that must differ from both outer edges c1, c2. */

@@ -9,8 +9,9 @@
  */
 import { hash, hashNext, quotient, type HashKey } from './hash.js';
 import { avoid, avoidChoices } from './colour.js';
-import { caseOf, choosePattern, solveInner, CHECKERBOARD_VERTICAL } from './solver.js';
+import { caseOf, choosePattern, solveCheckerboard, solveInner, CHECKERBOARD_VERTICAL } from './solver.js';
 import { isCheckerboard, type Dapping } from './dapping.js';
+import { pick } from './bits.js';
 
 /** What the tiling depends on. */
 export interface TilingParams {
@@ -28,7 +29,7 @@ export const V_SLOT = 6;
 export const BLOCK_SLOTS = 12;
 
 /** Writes to out[o], out[o + 1] a free pair: two base-`colors` digits of `word`. */
-export function freePair(nc: number, word: number, out: Int32Array, o: number): void {
+export function freePair(nc: number, word: number, out: Int8Array, o: number): void {
   const q = quotient(word, nc);
   out[o] = word - q * nc;
   out[o + 1] = q - quotient(q, nc) * nc;
@@ -39,7 +40,7 @@ export function freePair(nc: number, word: number, out: Int32Array, o: number): 
  * in the pairs (lo0, lo1) and (hi0, hi1): h_d1 / v_d1 when they are equal, h_d2 / v_d2
  * otherwise.
  */
-export function dappedPair(nc: number, word: number, lo0: number, lo1: number, hi0: number, hi1: number, out: Int32Array, o: number): void {
+export function dappedPair(nc: number, word: number, lo0: number, lo1: number, hi0: number, hi1: number, out: Int8Array, o: number): void {
   const m0 = avoidChoices(nc, lo0, hi0), m1 = avoidChoices(nc, lo1, hi1);
   const q = quotient(word, m0);
   out[o] = avoid(word - q * m0, lo0, hi0);
@@ -49,9 +50,9 @@ export function dappedPair(nc: number, word: number, lo0: number, lo1: number, h
 /**
  * Writes the pair of one axis that dapping may constrain, at `slot`: from `word`,
  * avoiding the colours of the far word `far` and, for n = 1, 2 ('pairs'), those of
- * the free pair at `freeSlot` (on the side given by `own`).
+ * the free pair at `freeSlot` (avoid is symmetric: which side each lies on is moot).
  */
-function axisPair(t: TilingParams, word: number, dapped: boolean, far: number, own: boolean, freeSlot: number, e: Int32Array, slot: number): void {
+function axisPair(t: TilingParams, word: number, dapped: boolean, far: number, freeSlot: number, e: Int8Array, slot: number): void {
   const nc = t.colors;
   if (!dapped) {
     freePair(nc, word, e, slot);
@@ -59,79 +60,77 @@ function axisPair(t: TilingParams, word: number, dapped: boolean, far: number, o
   }
   const q = quotient(far, nc);
   const f0 = far - q * nc, f1 = q - quotient(q, nc) * nc;
-  if (t.dapping.kind !== 'pairs') {
-    dappedPair(nc, word, f0, f1, f0, f1, e, slot);
-  } else if (own) {
-    dappedPair(nc, word, f0, f1, e[freeSlot]!, e[freeSlot + 1]!, e, slot);
-  } else {
-    dappedPair(nc, word, e[freeSlot]!, e[freeSlot + 1]!, f0, f1, e, slot);
-  }
+  const pairs = t.dapping.kind === 'pairs';
+  dappedPair(nc, word, f0, f1, pairs ? e[freeSlot]! : f0, pairs ? e[freeSlot + 1]! : f1, e, slot);
 }
 
+/** Hash inputs and outputs of one solve (module scratch: solves never nest). */
+const hx = new Int32Array(5), hy = new Int32Array(5), hw = new Int32Array(5);
+
 /** Solves block (bx, by): writes its 12 edge colours to e[o .. o + 12) (slots above). */
-export function solveBlock(t: TilingParams, bx: number, by: number, e: Int32Array, o: number): void {
+export function solveBlock(t: TilingParams, bx: number, by: number, e: Int8Array, o: number): void {
   const nc = t.colors, d = t.dapping, k = t.key;
-  // Words of this block, of the block above (its bottom pair is our top) and of the
-  // block to the right (its left pair is our right side).
-  const w1 = hash(bx, by, k);
-  const top = hash(bx, by + 1, k);
-  const right = hashNext(hash(bx + 1, by, k));
-  const w2 = hashNext(w1);
-  const w3 = hashNext(w2);
+  // Points hashed: this block (words 1 to 3), the block above (its bottom pair is our
+  // top), the block to the right (its left pair is our right side), and the far words
+  // of dapping. They are hashed in one loop: independent chains the CPU overlaps, and
+  // one call site that V8 inlines (five sites would exceed its inlining budget).
+  hx[0] = bx; hy[0] = by;
+  hx[1] = bx; hy[1] = by + 1;
+  hx[2] = bx + 1; hy[2] = by;
+  let n = 3, farYAt = 1, farXAt = 2;
 
   // Under dapping at most one pair per axis avoids far pairs (P >= 2 keeps checkerboard
-  // blocks apart; n = 1, 2 dap odd rows and columns only): the own pair (bottom, left)
-  // or the far one (top, right). So each axis computes one free pair, the colours of
-  // one far word, and the dapped pair from those (as tiling.glsl).
-  let ownY = true, ownX = true, dapY = false, dapX = false, farY = 0, farX = 0;
+  // blocks apart; n = 1, 2 dap odd rows and columns only): the own pair (bottom, left;
+  // own = 1) or the far one (top, right; own = 0). So each axis computes one free pair,
+  // the colours of one far word, and the dapped pair from those (as tiling.glsl).
+  // own is a bit, not a boolean: rows alternate, so it picks words without branches.
+  let ownY = 1, ownX = 1, dapY = false, dapX = false;
   if (d.kind === 'diagonal') {
-    // A checkerboard block's pairs avoid the opposite pairs, owned by free blocks.
+    // A checkerboard block's pairs avoid the opposite pairs (top, right), owned by free blocks.
     if (isCheckerboard(d, bx, by)) {
       dapY = dapX = true;
-      farY = top;
-      farX = right;
     } else {
       if (isCheckerboard(d, bx, by + 1)) {
-        ownY = false;
+        ownY = 0;
         dapY = true;
-        farY = hash(bx, by + 2, k);
+        hx[n] = bx; hy[n] = by + 2;
+        farYAt = n++;
       }
       if (isCheckerboard(d, bx + 1, by)) {
-        ownX = false;
+        ownX = 0;
         dapX = true;
-        farX = hashNext(hash(bx + 2, by, k));
+        hx[n] = bx + 2; hy[n] = by;
+        farXAt = n++;
       }
     }
   } else if (d.kind === 'pairs') {
     // Odd block rows avoid both even neighbours: an odd row its own bottom pair (far
     // words below and above), an even row its top pair (this block and two above);
     // one of the two is the free pair. One hash per axis, its offset chosen by parity.
-    ownY = (by & 1) === 1;
-    ownX = (bx & 1) === 1;
+    ownY = by & 1;
+    ownX = bx & 1;
     dapY = dapX = true;
-    farY = hash(bx, by + (ownY ? -1 : 2), k);
-    farX = hashNext(hash(bx + (ownX ? -1 : 2), by, k));
+    hx[3] = bx; hy[3] = by + 2 - 3 * ownY;
+    hx[4] = bx + 2 - 3 * ownX; hy[4] = by;
+    farYAt = 3;
+    farXAt = 4;
+    n = 5;
   }
-  freePair(nc, ownY ? top : w1, e, ownY ? o + 4 : o);
-  freePair(nc, ownX ? right : w2, e, ownX ? o + 10 : o + 6);
-  axisPair(t, ownY ? w1 : top, dapY, farY, ownY, ownY ? o + 4 : o, e, ownY ? o : o + 4);
-  axisPair(t, ownX ? w2 : right, dapX, farX, ownX, ownX ? o + 10 : o + 6, e, ownX ? o + 6 : o + 10);
+  for (let q = 0; q < n; q++) hw[q] = hash(hx[q]!, hy[q]!, k);
+  const w1 = hw[0]!, top = hw[1]!, right = hashNext(hw[2]!);
+  const w2 = hashNext(w1), w3 = hashNext(w2);
+  const farY = hw[farYAt]!, farX = farXAt === 2 ? right : hashNext(hw[farXAt]!);
+  const freeY = o + 4 * ownY, freeX = o + V_SLOT + 4 * ownX;
+  freePair(nc, pick(ownY, top, w1), e, freeY);
+  freePair(nc, pick(ownX, right, w2), e, freeX);
+  axisPair(t, pick(ownY, w1, top), dapY, farY, freeY, e, o + 4 - 4 * ownY);
+  axisPair(t, pick(ownX, w2, right), dapX, farX, freeX, e, o + V_SLOT + 4 - 4 * ownX);
+  if (d.kind === 'pairs') {
+    // n = 1, 2: every block is a checkerboard (case 0000, whose alternatives are the
+    // two checkerboards, picked by w3 mod 2), and its inner edges only copy outer ones.
+    solveCheckerboard(e, o, d.fixedType || (w3 & 1) === 1);
+    return;
+  }
   const pattern = d.fixedType && isCheckerboard(d, bx, by) ? CHECKERBOARD_VERTICAL : choosePattern(caseOf(e, o), w3);
   solveInner(nc, e, o, pattern, w3);
-}
-
-const scratch = new Int32Array(BLOCK_SLOTS);
-
-/** H(i, j): colour of the bottom edge of cell (i, j). */
-export function edgeH(t: TilingParams, i: number, j: number): number {
-  const bx = i >> 1, by = j >> 1;
-  solveBlock(t, bx, by, scratch, 0);
-  return scratch[2 * (j - 2 * by) + i - 2 * bx]!;
-}
-
-/** V(i, j): colour of the left edge of cell (i, j). */
-export function edgeV(t: TilingParams, i: number, j: number): number {
-  const bx = i >> 1, by = j >> 1;
-  solveBlock(t, bx, by, scratch, 0);
-  return scratch[V_SLOT + 2 * (i - 2 * bx) + j - 2 * by]!;
 }

@@ -4,7 +4,7 @@
 import { hashKey, MAX_SEED } from './hash.js';
 import { dappingFor } from './dapping.js';
 import { colourOffset } from './colour.js';
-import { edgeH, edgeV } from './tiling.js';
+import { createBlocks, edgeH, edgeV } from './blocks.js';
 import { brickAt, brickParams, emptyBrick, type Brick } from './brick.js';
 
 /** Options of `createWall`; every field is optional. */
@@ -86,7 +86,8 @@ export function createWall(options: WallOptions = {}): Wall {
   const colors = checkInteger('colors', options.colors ?? 4, 3, 64);
   const maxLine = options.maxLine ?? 2;
   if (maxLine !== Infinity) checkInteger('maxLine', maxLine, 1, MAX_LINE_LIMIT, ' or Infinity');
-  const p = brickParams({ colors, dapping: dappingFor(maxLine), key: hashKey(seed, 0) }, hashKey(seed, 1));
+  const blocks = createBlocks({ colors, dapping: dappingFor(maxLine), key: hashKey(seed, 0) });
+  const p = brickParams(blocks, hashKey(seed, 1));
 
   return {
     seed,
@@ -95,18 +96,18 @@ export function createWall(options: WallOptions = {}): Wall {
     h(i, j) {
       checkCell('i', i);
       checkCell('j', j);
-      return edgeH(p, i, j);
+      return edgeH(blocks, i, j);
     },
     v(i, j) {
       checkCell('i', i);
       checkCell('j', j);
-      return edgeV(p, i, j);
+      return edgeV(blocks, i, j);
     },
     tile(i, j) {
       checkCell('i', i);
       checkCell('j', j);
-      const bottom = edgeH(p, i, j), top = edgeH(p, i, j + 1);
-      const left = edgeV(p, i, j), right = edgeV(p, i + 1, j);
+      const bottom = edgeH(blocks, i, j), top = edgeH(blocks, i, j + 1);
+      const left = edgeV(blocks, i, j), right = edgeV(blocks, i + 1, j);
       return { bottom, top, left, right, orientation: bottom === top ? 'vertical' : 'horizontal' };
     },
     brickAt(x, y) {
@@ -125,7 +126,7 @@ export function createWall(options: WallOptions = {}): Wall {
       // The corner is the up-stub of a horizontal tile, the right stub of a vertical one.
       // Bricks are at least 1/(colors + 1) wide and high, so a point half that far
       // inside the corner lies in the brick, whatever the rounding of i + offset.
-      const bottom = edgeH(p, i, j), top = edgeH(p, i, j + 1), left = edgeV(p, i, j), right = edgeV(p, i + 1, j);
+      const bottom = edgeH(blocks, i, j), top = edgeH(blocks, i, j + 1), left = edgeV(blocks, i, j), right = edgeV(blocks, i + 1, j);
       const vertical = bottom === top;
       const inset = 0.5 / (colors + 1);
       const x = i + colourOffset(vertical ? bottom : top, colors) + inset;
