@@ -3,6 +3,10 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { createWall, colourOffset, type Brick, type Wall } from '../src/index.js';
+import { brickParams, least, offsetRank } from '../src/core/brick.js';
+import { createBlocks } from '../src/core/blocks.js';
+import { hashKey } from '../src/core/hash.js';
+import { params } from './helpers.js';
 
 const EPS = 1e-7;
 
@@ -136,5 +140,42 @@ describe('bricks on sampled regions', () => {
     expect(ids.size).toBe(10000);
     for (const n of buckets) expect(Math.abs(n - 1000)).toBeLessThan(150);
     expect(createWall({ seed: 3 }).brickAt(0.5, 0.5)).toEqual(wall.brickAt(0.5, 0.5));
+  });
+});
+
+/** The doubles next to f, below and above. */
+function neighbours(f: number): [number, number] {
+  const v = new DataView(new ArrayBuffer(8));
+  v.setFloat64(0, f);
+  const bits = v.getBigUint64(0);
+  v.setBigUint64(0, bits - 1n);
+  const down = v.getFloat64(0);
+  v.setBigUint64(0, bits + 1n);
+  return [down, v.getFloat64(0)];
+}
+
+describe('query steps', () => {
+  it('offsetRank counts the offsets at most f, exactly, at and next to every offset, for colors 3..64', () => {
+    for (let nc = 3; nc <= 64; nc++) {
+      const p = brickParams(createBlocks(params(0, nc, 2)), hashKey(0, 1));
+      const probes = [0, neighbours(1)[0], 0.5, 1 / 3, 2 / 3];
+      for (const o of p.offsets) probes.push(o, ...neighbours(o));
+      for (let k = 0; k < 200; k++) probes.push(Math.random());
+      for (const f of probes) {
+        const expected = p.offsets.filter((o) => o <= f).length;
+        if (offsetRank(p.ranks, f) !== expected) throw new Error(`offsetRank(${f}) at ${nc} colours`);
+      }
+    }
+    expect(offsetRank(brickParams(createBlocks(params(0, 4, 2)), hashKey(0, 1)).ranks, 0.2)).toBe(1);
+  });
+
+  it('least is Math.min on non-negative doubles (property test)', () => {
+    fc.assert(
+      fc.property(fc.double({ min: 0, max: 2 ** 24, noNaN: true }), fc.double({ min: 0, max: 2 ** 24, noNaN: true }), (a, b) => {
+        expect(least(a, b)).toBe(Math.min(a, b));
+        expect(least(a, a)).toBe(a);
+      }),
+      { numRuns: 2000, seed: 7 },
+    );
   });
 });

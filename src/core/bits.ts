@@ -3,11 +3,11 @@
  * dependent conditions (equal colours, which side of a line a point lies on) that are
  * true or false at random: as branches, each costs a misprediction about half the time
  * (measured: about 4 ns per such branch on this machine), more than the hashing does.
- * V8 compiles these bit operations on int32 without a branch. Domain: small integers,
- * |a|, |b| < 2^30, so no difference overflows.
+ * V8 compiles these bit operations on int32 without a branch. Domain: integers with
+ * |a|, |b| < 2^30, so no difference overflows; `same` wants them non-negative (colours).
  */
 
-/** 1 when a === b, else 0. */
+/** 1 when a === b, else 0; a, b in [0, 2^30). */
 export function same(a: number, b: number): number {
   return ((a ^ b) - 1) >>> 31;
 }

@@ -58,13 +58,13 @@ export interface BrickParams {
  * it exact. `ranks` is [-Infinity, ...offsets, Infinity, Infinity]: k + 1 stays in it
  * when f * (colors + 1) rounds up to colors + 1.
  */
-function offsetRank(ranks: Float64Array, f: number): number {
+export function offsetRank(ranks: Float64Array, f: number): number {
   const k = Math.floor(f * (ranks.length - 2)) | 0;
   return k + +(ranks[k + 1]! <= f) - +(ranks[k]! > f);
 }
 
 /** The smaller of a and b, without a branch (exact: one term is x * 1, the other y * 0). */
-function least(a: number, b: number): number {
+export function least(a: number, b: number): number {
   const c = +(a < b);
   return a * c + b * (1 - c);
 }

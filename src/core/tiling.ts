@@ -2,10 +2,10 @@
  * Edge colouring of the plane (paper §4.2 and §4.3): each 2 x 2 block (bx, by) owns its
  * two bottom edges and its two left edges; its four inner edges come from the 2 x 2
  * solver. One hash stream per block feeds all it owns: word 1 its bottom pair, word 2
- * its left pair, word 3 its solver choices (`hash.ts`). A solve hashes its blocks in
- * straight-line code, without memo, so the independent hash chains overlap on a CPU.
- * shaders/tiling.glsl takes the same steps with the same names; its WallTiling is
- * TilingParams here.
+ * its left pair, word 3 its solver choices (`hash.ts`). A solve hashes its points in one
+ * loop, without memo, so the independent hash chains overlap on a CPU; blocks.ts keeps
+ * solved blocks. shaders/tiling.glsl takes the same steps; its WallTiling is
+ * TilingParams here, its wallDigits and wallDappedPair are solveAxis.
  */
 import { hash, hashNext, quotient, type HashKey } from './hash.js';
 import { avoid, avoidChoices } from './colour.js';
@@ -28,52 +28,54 @@ export const V_SLOT = 6;
 /** Slots per solved block. */
 export const BLOCK_SLOTS = 12;
 
-/** Writes to out[o], out[o + 1] a free pair: two base-`colors` digits of `word`. */
-export function freePair(nc: number, word: number, out: Int8Array, o: number): void {
-  const q = quotient(word, nc);
-  out[o] = word - q * nc;
-  out[o + 1] = q - quotient(q, nc) * nc;
+/** word mod m, for word in [0, 2^24) and m in [1, 4096]. */
+function digit(word: number, m: number): number {
+  return word - quotient(word, m) * m;
 }
 
 /**
- * Writes to out[o], out[o + 1] the pair fed by `word`, each edge avoiding its colours
- * in the pairs (lo0, lo1) and (hi0, hi1): h_d1 / v_d1 when they are equal, h_d2 / v_d2
- * otherwise.
+ * Writes the two outer pairs of one axis of a block: at e[lo], e[lo + 1] the pair fed
+ * by word wLo (bottom or left), at e[lo + 4], e[lo + 5] the one fed by wHi (top or
+ * right); each edge colour is two base-`colors` digits of its word. Under dapping the
+ * pair on the `own` side (1: lo, 0: hi) avoids, edge by edge, the colours of the far
+ * word and, for n = 1, 2 ('pairs'), those of the other pair, which stays free (h_d1 /
+ * v_d1 when the two avoided colours are equal, h_d2 / v_d2 otherwise). As
+ * wallDigits and wallDappedPair in tiling.glsl.
  */
-export function dappedPair(nc: number, word: number, lo0: number, lo1: number, hi0: number, hi1: number, out: Int8Array, o: number): void {
-  const m0 = avoidChoices(nc, lo0, hi0), m1 = avoidChoices(nc, lo1, hi1);
-  const q = quotient(word, m0);
-  out[o] = avoid(word - q * m0, lo0, hi0);
-  out[o + 1] = avoid(q - quotient(q, m1) * m1, lo1, hi1);
-}
-
-/**
- * Writes the pair of one axis that dapping may constrain, at `slot`: from `word`,
- * avoiding the colours of the far word `far` and, for n = 1, 2 ('pairs'), those of
- * the free pair at `freeSlot` (avoid is symmetric: which side each lies on is moot).
- */
-function axisPair(t: TilingParams, word: number, dapped: boolean, far: number, freeSlot: number, e: Int8Array, slot: number): void {
+function solveAxis(t: TilingParams, wLo: number, wHi: number, own: number, dapped: boolean, far: number, e: Int8Array, lo: number): void {
   const nc = t.colors;
-  if (!dapped) {
-    freePair(nc, word, e, slot);
-    return;
+  const free = pick(own, wHi, wLo), word = pick(own, wLo, wHi);
+  const f0 = digit(free, nc), f1 = digit(quotient(free, nc), nc);
+  let c0, c1;
+  if (dapped) {
+    const g0 = digit(far, nc), g1 = digit(quotient(far, nc), nc);
+    const pairs = t.dapping.kind === 'pairs';
+    const h0 = pairs ? f0 : g0, h1 = pairs ? f1 : g1;
+    const m0 = avoidChoices(nc, g0, h0), m1 = avoidChoices(nc, g1, h1);
+    const q = quotient(word, m0);
+    c0 = avoid(word - q * m0, g0, h0);
+    c1 = avoid(digit(q, m1), g1, h1);
+  } else {
+    c0 = digit(word, nc);
+    c1 = digit(quotient(word, nc), nc);
   }
-  const q = quotient(far, nc);
-  const f0 = far - q * nc, f1 = q - quotient(q, nc) * nc;
-  const pairs = t.dapping.kind === 'pairs';
-  dappedPair(nc, word, f0, f1, pairs ? e[freeSlot]! : f0, pairs ? e[freeSlot + 1]! : f1, e, slot);
+  e[lo] = pick(own, c0, f0);
+  e[lo + 1] = pick(own, c1, f1);
+  e[lo + 4] = pick(own, f0, c0);
+  e[lo + 5] = pick(own, f1, c1);
 }
 
-/** Hash inputs and outputs of one solve (module scratch: solves never nest). */
+/**
+ * Points hashed by one solve, in this order: the block (words 1 to 3), the block above
+ * (its bottom pair is our top), the block to the right (its left pair is our right
+ * side), the far words of dapping on y, then on x; hw: their hashes (word 1). Module
+ * scratch: solves never nest.
+ */
 const hx = new Int32Array(5), hy = new Int32Array(5), hw = new Int32Array(5);
 
 /** Solves block (bx, by): writes its 12 edge colours to e[o .. o + 12) (slots above). */
 export function solveBlock(t: TilingParams, bx: number, by: number, e: Int8Array, o: number): void {
   const nc = t.colors, d = t.dapping, k = t.key;
-  // Points hashed: this block (words 1 to 3), the block above (its bottom pair is our
-  // top), the block to the right (its left pair is our right side), and the far words
-  // of dapping. They are hashed in one loop: independent chains the CPU overlaps, and
-  // one call site that V8 inlines (five sites would exceed its inlining budget).
   hx[0] = bx; hy[0] = by;
   hx[1] = bx; hy[1] = by + 1;
   hx[2] = bx + 1; hy[2] = by;
@@ -86,7 +88,8 @@ export function solveBlock(t: TilingParams, bx: number, by: number, e: Int8Array
   // own is a bit, not a boolean: rows alternate, so it picks words without branches.
   let ownY = 1, ownX = 1, dapY = false, dapX = false;
   if (d.kind === 'diagonal') {
-    // A checkerboard block's pairs avoid the opposite pairs (top, right), owned by free blocks.
+    // A checkerboard block's pairs avoid the opposite pairs (top, right), owned by free
+    // blocks; a free block's far pair avoids the one beyond it when that is a checkerboard.
     if (isCheckerboard(d, bx, by)) {
       dapY = dapX = true;
     } else {
@@ -116,15 +119,14 @@ export function solveBlock(t: TilingParams, bx: number, by: number, e: Int8Array
     farXAt = 4;
     n = 5;
   }
+  // One loop: the chains are independent, so the CPU overlaps them, and the loop is
+  // one call site that V8 inlines (five sites would exceed its inlining budget).
   for (let q = 0; q < n; q++) hw[q] = hash(hx[q]!, hy[q]!, k);
   const w1 = hw[0]!, top = hw[1]!, right = hashNext(hw[2]!);
   const w2 = hashNext(w1), w3 = hashNext(w2);
   const farY = hw[farYAt]!, farX = farXAt === 2 ? right : hashNext(hw[farXAt]!);
-  const freeY = o + 4 * ownY, freeX = o + V_SLOT + 4 * ownX;
-  freePair(nc, pick(ownY, top, w1), e, freeY);
-  freePair(nc, pick(ownX, right, w2), e, freeX);
-  axisPair(t, pick(ownY, w1, top), dapY, farY, freeY, e, o + 4 - 4 * ownY);
-  axisPair(t, pick(ownX, w2, right), dapX, farX, freeX, e, o + V_SLOT + 4 - 4 * ownX);
+  solveAxis(t, w1, top, ownY, dapY, farY, e, o);
+  solveAxis(t, w2, right, ownX, dapX, farX, e, o + V_SLOT);
   if (d.kind === 'pairs') {
     // n = 1, 2: every block is a checkerboard (case 0000, whose alternatives are the
     // two checkerboards, picked by w3 mod 2), and its inner edges only copy outer ones.
