@@ -1,5 +1,6 @@
 /**
- * The public wall: options checked once, then pure queries.
+ * The public wall: options checked once, then pure queries (a wall's table of solved
+ * blocks, blocks.ts, makes repeated ones fast and never changes an answer).
  */
 import { hashKey, MAX_SEED } from './hash.js';
 import { dappingFor } from './dapping.js';
@@ -74,7 +75,7 @@ function checkCoordinate(name: string, value: number): void {
 
 const KNOWN = new Set(['seed', 'colors', 'maxLine']);
 
-/** Creates a wall; throws RangeError naming the option and its range on bad input. */
+/** Creates a wall (80 KB, its table of solved blocks); throws RangeError naming the option and its range on bad input. */
 export function createWall(options: WallOptions = {}): Wall {
   if (typeof options !== 'object' || options === null) {
     throw new TypeError(`createWall takes an options object, got ${String(options)}`);
