@@ -11,13 +11,15 @@ const SIZES: [number, number][] = (process.env.BENCH_SIZES ?? '1024x768,1920x108
 const SAMPLES = (process.env.BENCH_SAMPLES ?? '1,2,8,16,32').split(',').map(Number);
 const PAPER: Record<string, number[]> = { '1024x768': [520, 515, 450, 180, 148], '1920x1080': [200, 220, 187, 70, 60] };
 
-// Hash calls per pixel: the GLSL takes the same steps as the core (no memo), so the
-// core's counters over pixel-like points give the shader's counts.
+// Hash calls per pixel: the GLSL takes the same steps as the core's solves, so the
+// core's counters over pixel-like points give the shader's counts, once the core's
+// table of solved blocks (src/core/blocks.ts; the shader has none) is kept from hitting:
+// each point lies 128 cells (one table width) from the last.
 function callsPerPixel(maxLine: number): string {
   const wall = createWall({ seed: 1, maxLine });
   hashCalls.hash = hashCalls.next = 0;
   const n = 20000;
-  for (let k = 0; k < n; k++) wall.brickAt(100 + (k % 200) / 7.3, -40 + Math.floor(k / 200) / 7.3);
+  for (let k = 0; k < n; k++) wall.brickAt(100 + 128 * k + (k % 200) / 7.3, -40 + Math.floor(k / 200) / 7.3);
   return `${(hashCalls.hash / n).toFixed(2)} + ${(hashCalls.next / n).toFixed(2)}`;
 }
 

@@ -7,8 +7,6 @@
 #include <solver>
 #include <dapping>
 
-// The pair of edges fed by `word`; a dapped pair avoids, edge by edge, the colours of
-// the pairs fed by words lo and hi.
 // Two base-nc digits of a word: (word mod nc, floor(word / nc) mod nc).
 vec2 wallDigits(WallTiling t, float word) {
   float nc = t.colors, inv = t.inv.x;
@@ -24,6 +22,21 @@ vec2 wallDappedPair(WallTiling t, float word, vec2 lo, vec2 hi) {
   return vec2(wallAvoid(word - q * m0.x, lo.x, hi.x), wallAvoid(q - wallQuotientInv(q, m1.x, m1.y) * m1.x, lo.y, hi.y));
 }
 
+// The two outer pairs of one axis of a block, (lo pair, hi pair): fed by words wLo
+// (bottom or left) and wHi (top or right). Under dapping the pair on the own side (lo
+// when own) avoids, edge by edge, the colours of the far word and, when pairs (n = 1,
+// 2), those of the other pair, which stays free. As solveAxis in src/core/tiling.ts.
+vec4 wallSolveAxis(WallTiling t, float wLo, float wHi, bool own, bool dapped, float far, bool pairs) {
+  vec2 free = wallDigits(t, own ? wHi : wLo);
+  float word = own ? wLo : wHi;
+  vec2 g = wallDigits(t, far);
+  vec2 c = wallDappedPair(t, word, g, pairs ? free : g);
+#if !defined(WALL_DAPPING_KIND) || WALL_DAPPING_KIND != 1
+  if (!dapped) c = wallDigits(t, word);
+#endif
+  return own ? vec4(c, free) : vec4(free, c);
+}
+
 // Solves block b: its 12 edge colours.
 WallBlock wallSolveBlock(vec2 b, WallTiling t) {
   vec2 key = t.key;
@@ -37,8 +50,8 @@ WallBlock wallSolveBlock(vec2 b, WallTiling t) {
   // Under dapping at most one pair per axis avoids far pairs (P >= 2 keeps checkerboard
   // blocks apart; n = 1, 2 dap odd rows and columns only): the own pair (bottom, left)
   // or the far one (top, right). So each axis computes one free pair, the colours of
-  // one far word, and the dapped pair from those: less code for GPUs that run both
-  // sides of every branch.
+  // one far word, and the dapped pair from those (wallSolveAxis): less code for GPUs
+  // that run both sides of every branch.
   bool ownY = true, ownX = true, dapY = false, dapX = false;
   float farY = 0.0, farX = 0.0;
   float kind = wallKind(t);
@@ -70,21 +83,13 @@ WallBlock wallSolveBlock(vec2 b, WallTiling t) {
     farY = wallWord(wallHashUp(lanes, ownY ? -1.0 : 2.0, key));
     farX = wallWord(wallHashNext(wallHashRight(lanes, ownX ? -1.0 : 2.0, key)));
   }
-  float wordY = ownY ? w1 : top, wordX = ownX ? w2 : right;
-  vec2 freeY = wallDigits(t, ownY ? top : w1), freeX = wallDigits(t, ownX ? right : w2);
-  vec2 farYc = wallDigits(t, farY), farXc = wallDigits(t, farX);
-  bool pairs = kind == 1.0;
-  vec2 dappedY = wallDappedPair(t, wordY, pairs && !ownY ? freeY : farYc, pairs && ownY ? freeY : farYc);
-  vec2 dappedX = wallDappedPair(t, wordX, pairs && !ownX ? freeX : farXc, pairs && ownX ? freeX : farXc);
-#if !defined(WALL_DAPPING_KIND) || WALL_DAPPING_KIND != 1
-  if (!dapY) dappedY = wallDigits(t, wordY);
-  if (!dapX) dappedX = wallDigits(t, wordX);
-#endif
+  vec4 y = wallSolveAxis(t, w1, top, ownY, dapY, farY, kind == 1.0);
+  vec4 x = wallSolveAxis(t, w2, right, ownX, dapX, farX, kind == 1.0);
   WallBlock k;
-  k.hB = ownY ? dappedY : freeY;
-  k.hT = ownY ? freeY : dappedY;
-  k.vL = ownX ? dappedX : freeX;
-  k.vR = ownX ? freeX : dappedX;
+  k.hB = y.xy;
+  k.hT = y.zw;
+  k.vL = x.xy;
+  k.vR = x.zw;
   k.hM = vec2(0.0);
   k.vM = vec2(0.0);
 #if defined(WALL_DAPPING_KIND) && WALL_DAPPING_KIND == 1
