@@ -6,7 +6,7 @@
  * again and again, so each wall keeps the last block solved at every position modulo
  * 64 x 64 blocks: a direct-mapped table that holds any 128 x 128-cell window, in
  * 80 KB. A hit costs two compares; results cannot depend on it, since a block's
- * colours are a pure function of its position (tests/wall.test.ts compares).
+ * colours are a pure function of its position (tests/blocks.test.ts compares).
  */
 import { solveBlock, BLOCK_SLOTS, V_SLOT, type TilingParams } from './tiling.js';
 

@@ -9,7 +9,7 @@
  */
 import { hash, unitFloat, type HashKey } from './hash.js';
 import { colourOffset } from './colour.js';
-import { below, pick, same } from './bits.js';
+import { below, pick } from './bits.js';
 import { V_SLOT } from './tiling.js';
 import { solved, type Blocks } from './blocks.js';
 
@@ -71,22 +71,22 @@ export function least(a: number, b: number): number {
 
 /**
  * Colour of the vertical segment crossing cell (col, row) of the block at e[o], at the
- * height of rank ky: the bottom edge's below the left stub (or for a vertical tile),
- * the top edge's above it.
+ * height of rank ky: the bottom edge's below the left stub, the top edge's above it
+ * (a vertical tile has the two equal).
  */
 function lineX(e: Int8Array, o: number, col: number, row: number, ky: number): number {
   const bottom = e[o + 2 * row + col]!;
   const top = e[o + 2 * row + 2 + col]!;
   const left = e[o + V_SLOT + 2 * col + row]!;
-  return pick(same(bottom, top) | (1 - below(left, ky)), bottom, top);
+  return pick(1 - below(left, ky), bottom, top);
 }
 
-/** Colour of the horizontal segment crossing cell (col, row) of the block at e[o], at the abscissa of rank kx. */
+/** Colour of the horizontal segment crossing cell (col, row) of the block at e[o], at the abscissa of rank kx (as lineX). */
 function lineY(e: Int8Array, o: number, col: number, row: number, kx: number): number {
   const left = e[o + V_SLOT + 2 * col + row]!;
   const right = e[o + V_SLOT + 2 * col + 2 + row]!;
   const bottom = e[o + 2 * row + col]!;
-  return pick(same(left, right) | (1 - below(bottom, kx)), left, right);
+  return pick(1 - below(bottom, kx), left, right);
 }
 
 /** Brick-query parameters for a tiling and a brick key. */

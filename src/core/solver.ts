@@ -36,11 +36,6 @@ function rowFits(leftVertical: boolean, rightVertical: boolean, equal: boolean):
   return true;
 }
 
-/** Case index in [0, 16) from the four equality bits, in the paper's order. */
-export function caseIndex(leftColumn: boolean, rightColumn: boolean, topRow: boolean, bottomRow: boolean): number {
-  return (leftColumn ? 8 : 0) | (rightColumn ? 4 : 0) | (topRow ? 2 : 0) | (bottomRow ? 1 : 0);
-}
-
 function alternativesOf(c: number): number[] {
   const out: number[] = [];
   for (let pattern = 0; pattern < 16; pattern++) {
@@ -59,11 +54,12 @@ function alternativesOf(c: number): number[] {
 export const ALTERNATIVES: readonly (readonly number[])[] = Array.from({ length: 16 }, (_, c) => alternativesOf(c));
 
 /**
- * The case of the block whose edges lie at e[o ..] in the slot layout of tiling.ts
- * (H edge column c, row r at 2r + c; V edge column c, row r at 6 + 2c + r).
+ * The case in [0, 16) of the block whose edges lie at e[o ..] in the slot layout of
+ * tiling.ts (H edge column c, row r at 2r + c; V edge column c, row r at 6 + 2c + r):
+ * its four equality bits in the paper's order (left column, right column, top row,
+ * bottom row), without branches (bits.ts), since the equalities are random.
  */
 export function caseOf(e: Int8Array, o: number): number {
-  // caseIndex without branches (bits.ts): the four equalities are random.
   return (same(e[o + 4]!, e[o]!) << 3) | (same(e[o + 1]!, e[o + 5]!) << 2) | (same(e[o + 7]!, e[o + 11]!) << 1) | same(e[o + 6]!, e[o + 10]!);
 }
 

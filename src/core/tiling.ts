@@ -5,7 +5,7 @@
  * its left pair, word 3 its solver choices (`hash.ts`). A solve hashes its points in one
  * loop, without memo, so the independent hash chains overlap on a CPU; blocks.ts keeps
  * solved blocks. shaders/tiling.glsl takes the same steps; its WallTiling is
- * TilingParams here, its wallDigits and wallDappedPair are solveAxis.
+ * TilingParams here, its wallSolveAxis solveAxis.
  */
 import { hash, hashNext, quotient, type HashKey } from './hash.js';
 import { avoid, avoidChoices } from './colour.js';
@@ -40,7 +40,7 @@ function digit(word: number, m: number): number {
  * pair on the `own` side (1: lo, 0: hi) avoids, edge by edge, the colours of the far
  * word and, for n = 1, 2 ('pairs'), those of the other pair, which stays free (h_d1 /
  * v_d1 when the two avoided colours are equal, h_d2 / v_d2 otherwise). As
- * wallDigits and wallDappedPair in tiling.glsl.
+ * wallSolveAxis in tiling.glsl.
  */
 function solveAxis(t: TilingParams, wLo: number, wHi: number, own: number, dapped: boolean, far: number, e: Int8Array, lo: number): void {
   const nc = t.colors;
