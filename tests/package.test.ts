@@ -3,7 +3,7 @@
 // runs the README example.
 import { describe, expect, it } from 'vitest';
 import { execFileSync } from 'node:child_process';
-import { cpSync, mkdtempSync, readFileSync, readdirSync, rmSync, symlinkSync, writeFileSync } from 'node:fs';
+import { cpSync, mkdirSync, mkdtempSync, readFileSync, readdirSync, rmSync, symlinkSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join, resolve } from 'node:path';
 
@@ -27,7 +27,7 @@ describe('npm package', () => {
       expect(files.filter((f) => /^package\/(src|tests|e2e|bench|node_modules)\//.test(f))).toEqual([]);
 
       const app = join(dir, 'app');
-      sh('mkdir', ['-p', app], dir);
+      mkdirSync(app);
       writeFileSync(join(app, 'package.json'), JSON.stringify({ name: 'app', private: true, type: 'module' }));
       sh('npm', ['install', '--silent', '--offline', '--no-audit', '--no-fund', join(dir, tarball)], app);
 
