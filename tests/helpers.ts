@@ -1,4 +1,6 @@
 // Shared helpers of the core tests: a window of the tiling solved block by block.
+import { readFileSync } from 'node:fs';
+import { resolve } from 'node:path';
 import { hashKey } from '../src/core/hash.js';
 import { dappingFor } from '../src/core/dapping.js';
 import { solveBlock, BLOCK_SLOTS, type TilingParams } from '../src/core/tiling.js';
@@ -104,4 +106,12 @@ export function homogeneityZ(table: number[][]): number {
   const k = (table.length - 1) * (colSum.filter((c) => c > 0).length - 1);
   const m = 1 - 2 / (9 * k);
   return (Math.cbrt(x / k) - m) / Math.sqrt(2 / (9 * k));
+}
+
+/** README.md's ```ts example block, and the output its console.log comments promise. */
+export function readmeExample(): { code: string; expected: string[] } {
+  const readme = readFileSync(resolve(__dirname, '../README.md'), 'utf8');
+  const code = /```ts example\n([\s\S]*?)```/.exec(readme)?.[1];
+  if (!code) throw new Error('README.md has no ```ts example block');
+  return { code, expected: [...code.matchAll(/console\.log\(.*\); \/\/ (.*)$/gm)].map((m) => m[1]!) };
 }

@@ -3,9 +3,10 @@
 // runs the README example.
 import { describe, expect, it } from 'vitest';
 import { execFileSync } from 'node:child_process';
-import { cpSync, mkdirSync, mkdtempSync, readFileSync, readdirSync, rmSync, symlinkSync, writeFileSync } from 'node:fs';
+import { cpSync, mkdirSync, mkdtempSync, readdirSync, rmSync, symlinkSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join, resolve } from 'node:path';
+import { readmeExample } from './helpers.js';
 
 const root = resolve(__dirname, '..');
 const sh = (cmd: string, args: string[], cwd: string) => execFileSync(cmd, args, { cwd, encoding: 'utf8', timeout: 120_000 });
@@ -31,14 +32,12 @@ describe('npm package', () => {
       writeFileSync(join(app, 'package.json'), JSON.stringify({ name: 'app', private: true, type: 'module' }));
       sh('npm', ['install', '--silent', '--offline', '--no-audit', '--no-fund', join(dir, tarball)], app);
 
-      const readme = readFileSync(join(root, 'README.md'), 'utf8');
-      const code = /```ts example\n([\s\S]*?)```/.exec(readme)![1]!;
+      const { code, expected } = readmeExample();
       writeFileSync(join(app, 'example.ts'), code);
       writeFileSync(join(app, 'example.mjs'), code);
       // The package's types resolve through its exports map, the way a user's compiler sees them.
       sh(join(root, 'node_modules/.bin/tsc'), ['--noEmit', '--strict', '--module', 'nodenext', '--moduleResolution', 'nodenext', '--target', 'es2022', 'example.ts'], app);
       const printed = sh('node', ['example.mjs'], app).trim().split('\n');
-      const expected = [...code.matchAll(/console\.log\(.*\); \/\/ (.*)$/gm)].map((m) => m[1]);
       expect(printed.length).toBeGreaterThan(0);
       expect(printed).toEqual(expected);
     } finally {

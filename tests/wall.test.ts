@@ -1,11 +1,11 @@
 // The public API: defaults, bad input, the README example, pinned line-length histograms.
 import { describe, expect, it } from 'vitest';
-import { readFileSync, writeFileSync, mkdtempSync } from 'node:fs';
+import { writeFileSync, mkdtempSync } from 'node:fs';
 import { join, resolve } from 'node:path';
 import { tmpdir } from 'node:os';
 import { pathToFileURL } from 'node:url';
 import { createWall } from '../src/index.js';
-import { params, solveWindow, runs, histogram } from './helpers.js';
+import { params, solveWindow, runs, histogram, readmeExample } from './helpers.js';
 
 describe('createWall options', () => {
   it('fills in the paper production defaults', () => {
@@ -60,19 +60,16 @@ describe('queries check their input', () => {
 
 describe('README', () => {
   it('runs the code example and prints what it says', async () => {
-    const readme = readFileSync(resolve(__dirname, '../README.md'), 'utf8');
-    const code = /```ts example\n([\s\S]*?)```/.exec(readme)?.[1];
-    expect(code, 'README has a ```ts example block').toBeTruthy();
+    const { code, expected } = readmeExample();
     const dir = mkdtempSync(join(tmpdir(), 'readme-'));
     const file = join(dir, 'example.ts');
     const lines: string[] = [];
-    const src = code!.replace("'stochastic-wall'", JSON.stringify(resolve(__dirname, '../src/index.ts')))
+    const src = code.replace("'stochastic-wall'", JSON.stringify(resolve(__dirname, '../src/index.ts')))
       .replaceAll('console.log(', '__log(');
     writeFileSync(file, `const __log = (...a: unknown[]) => (globalThis as any).__readme.push(a.join(' '));\n${src}`);
     (globalThis as unknown as { __readme: string[] }).__readme = lines;
     await import(pathToFileURL(file).href);
     // The comments after each console.log in the README are its expected output.
-    const expected = [...code!.matchAll(/console\.log\(.*\); \/\/ (.*)$/gm)].map((m) => m[1]);
     expect(lines.length).toBeGreaterThan(0);
     expect(lines).toEqual(expected);
   });
