@@ -4,14 +4,21 @@
 // run (one hash call), so the ratio survives a noisy machine. The "cold" rows spread
 // the queries over 2^22 x 2^22 cells, where a wall's table of solved blocks
 // (src/core/blocks.ts) never hits: every query solves its blocks afresh, as the paper's
-// stateless C++ does.
+// stateless C++ does. The "full table" rows make the wall's table of solved blocks its
+// largest from the start, as every wall had it before tables grew with use: the growing
+// table must answer as fast. Last, the bytes a wall holds, for 10,000 walls (run with
+// node --expose-gc).
 import { createWall, hash, hashKey } from '../src/index.js';
 import { hashCalls } from '../src/core/hash.js';
+import { wallWithTable } from '../src/core/wall.js';
 
 const QUERIES = Number(process.env.BENCH_QUERIES ?? 1e7);
 const RUNS = Number(process.env.BENCH_RUNS ?? 5);
+const WALLS = Number(process.env.BENCH_WALLS ?? 10000);
 const POINTS = 1 << 20;
-const TABLE2 = 100, COLD = 2 ** 22;
+const TABLE2 = 100, WINDOW = 128, COLD = 2 ** 22;
+/** log2 of the largest table side (src/core/blocks.ts). */
+const FULL = 6;
 
 let s = 12345;
 const rand = () => ((s = (Math.imul(s, 1103515245) + 12345) >>> 0) / 2 ** 32);
@@ -24,7 +31,7 @@ function points(size: number): [Float64Array, Float64Array] {
   }
   return [xs, ys];
 }
-const regions = new Map([TABLE2, COLD].map((size) => [size, points(size)]));
+const regions = new Map([TABLE2, WINDOW, COLD].map((size) => [size, points(size)]));
 
 const median = (a: number[]) => [...a].sort((p, q) => p - q)[Math.floor(a.length / 2)]!;
 let sink = 0;
@@ -35,10 +42,14 @@ interface Row {
   paper: number;
   reuse: boolean;
   region: number;
+  /** The table made full from the start. */
+  full?: boolean;
 }
 
+const wallFor = (r: Row) => wallWithTable({ seed: 1, maxLine: r.maxLine }, r.full ? FULL : undefined);
+
 function timeQueries(r: Row): number {
-  const wall = createWall({ seed: 1, maxLine: r.maxLine });
+  const wall = wallFor(r);
   const [xs, ys] = regions.get(r.region)!;
   const out = wall.brickAt(0.5, 0.5);
   // A local sum keeps the results alive; a module-level one would box a number per query.
@@ -72,7 +83,7 @@ function timeHash(): number {
 
 /** Hash and hashNext calls per query, over as many queries as a timed run makes. */
 function callsPerQuery(r: Row): [number, number] {
-  const wall = createWall({ seed: 1, maxLine: r.maxLine });
+  const wall = wallFor(r);
   const [xs, ys] = regions.get(r.region)!;
   const out = wall.brickAt(0.5, 0.5);
   hashCalls.hash = hashCalls.next = 0;
@@ -88,26 +99,62 @@ const rows: Row[] = [
   { name: 'P  (no dapping), brickInto', maxLine: Infinity, paper: 332, reuse: true, region: TABLE2 },
   { name: 'PD (maxLine 2), brickAt', maxLine: 2, paper: 373, reuse: false, region: TABLE2 },
   { name: 'PD (maxLine 2), brickInto', maxLine: 2, paper: 373, reuse: true, region: TABLE2 },
+  { name: 'PD (maxLine 2), brickInto, full table', maxLine: 2, paper: 373, reuse: true, region: TABLE2, full: true },
+  { name: 'PD (maxLine 2), brickInto', maxLine: 2, paper: 373, reuse: true, region: WINDOW },
+  { name: 'PD (maxLine 2), brickInto, full table', maxLine: 2, paper: 373, reuse: true, region: WINDOW, full: true },
   { name: 'P  cold, brickInto', maxLine: Infinity, paper: 332, reuse: true, region: COLD },
   { name: 'PD cold, brickInto', maxLine: 2, paper: 373, reuse: true, region: COLD },
 ];
-const times = new Map<string, number[]>(rows.map((r) => [r.name, []]));
+const key = (r: Row) => `${r.name} @ ${r.region}`;
+const times = new Map<string, number[]>(rows.map((r) => [key(r), []]));
 const base: number[] = [];
 console.log(`stochastic-wall brick queries: ${QUERIES.toExponential(0)} per run, ${RUNS} runs, node ${process.version}`);
 for (let run = 0; run < RUNS; run++) {
   base.push(timeHash());
-  for (const r of rows) times.get(r.name)!.push(timeQueries(r));
+  for (const r of rows) times.get(key(r))!.push(timeQueries(r));
 }
 const h = median(base);
 console.log('');
 console.log('| algorithm | region (cells) | ns per query (median) | paper, C++ (ns) | paper time / ours | hash + next calls per query | query / one hash call |');
 console.log('| --- | --- | --- | --- | --- | --- | --- |');
 for (const r of rows) {
-  const t = median(times.get(r.name)!);
+  const t = median(times.get(key(r))!);
   const [c, n] = callsPerQuery(r);
-  const region = r.region === TABLE2 ? '100²' : '2^22²';
+  const region = r.region === COLD ? '2^22²' : `${r.region}²`;
   console.log(`| ${r.name} | ${region} | ${t.toFixed(0)} | ${r.paper} | ${(r.paper / t).toFixed(2)} | ${c.toFixed(2)} + ${n.toFixed(2)} | ${(t / h).toFixed(1)} |`);
 }
 console.log(`\none hash call (baseline, same run): ${h.toFixed(1)} ns`);
 for (const [k, v] of times) console.log(`  ${k}: ${v.map((x) => x.toFixed(0)).join(' ')} ns`);
+
+/** Heap and array-buffer bytes in use after a full collection. */
+function used(): number {
+  const gc = (globalThis as { gc?: () => void }).gc;
+  if (!gc) throw new Error('bench/bricks.ts needs node --expose-gc to measure memory');
+  gc();
+  gc();
+  const m = process.memoryUsage();
+  return m.heapUsed + m.arrayBuffers;
+}
+
+/** Bytes per wall, over WALLS walls each queried QUERIED times in a size x size region (0: not queried). */
+function bytesPerWall(size: number, tableBits: number | undefined): number {
+  const QUERIED = size ? 2000 : 0;
+  const [xs, ys] = regions.get(TABLE2)!;
+  const before = used();
+  const walls = [];
+  for (let w = 0; w < WALLS; w++) {
+    const wall = wallWithTable({ seed: w % 1000, maxLine: 2 }, tableBits);
+    for (let k = 0; k < QUERIED; k++) sink += wall.brickAt((xs[k]! * size) / TABLE2, (ys[k]! * size) / TABLE2).random;
+    walls.push(wall);
+  }
+  const bytes = (used() - before) / WALLS;
+  sink += walls.length;
+  return bytes;
+}
+
+console.log(`\n| ${WALLS} walls, each | bytes per wall, full table from the start (before) | bytes per wall, growing table (now) |`);
+console.log('| --- | --- | --- |');
+for (const [label, size] of [['new, not queried', 0], ['queried 2000 times in 10 x 10 cells', 10], ['queried 2000 times in 128 x 128 cells', 128]] as const) {
+  console.log(`| ${label} | ${bytesPerWall(size, FULL).toFixed(0)} | ${bytesPerWall(size, undefined).toFixed(0)} |`);
+}
 if (sink === 42) console.log('');

@@ -9,10 +9,10 @@ declare global {
       tiles(c: object): { total: number; mismatches: number; first: string };
       bricks(c: object): { total: number; mismatches: number; worstDistance: number; first: string };
       views(samples: number): Record<string, { distinct: number; sum: number; again: number; error: number }>;
-      shadertoy(): { compiled: boolean; equal: boolean; distinct: number };
+      shadertoy(): { linked: boolean; equal: boolean; distinct: number };
       library(): { total: number; mismatches: number };
       missingChunk(): string;
-      readmeExample(code: string): { distinct: number };
+      readmeExample(code: string): { frames: { distinct: number; sum: number }[]; afterDispose: string };
       badOptions(): string[];
       compileError(): string;
       noWebGL2(): string;
@@ -81,6 +81,8 @@ test('wallBrick equals brickAt at pixel centres, power-of-two scales and integer
     { origin: [2 ** 22, -(2 ** 22)], offset: [-3, 5], scale: 0.0625, seed: 2 ** 20, colors: 7, maxLine: 5 },
     { origin: [2 * P * 1000 - 64, 2 * P * 3], offset: [0, -16], scale: 0.25, seed: 7, colors: 4, maxLine: 1 },
     { origin: [123, -456], offset: [0, 0], scale: 1 / 32, seed: 5, colors: 64, maxLine: 10 },
+    // Near both ends of the domain, where brick values once repeated (4093 x 4091 cells apart).
+    { origin: [-(2 ** 23) + 8, 2 ** 23 - 200], offset: [0, 0], scale: 0.25, seed: 3, colors: 5, maxLine: 4 },
   ];
   for (const c of cases) {
     const r = await page.evaluate((c) => window.wallTest.bricks({ ...c, size: 192, maxLine: c.maxLine ?? Infinity }), { ...c, maxLine: c.maxLine === Infinity ? null : c.maxLine });
@@ -114,7 +116,7 @@ test('every view renders without GL errors, is not constant, and renders the sam
 test('the ShaderToy snippet compiles in a ShaderToy-style harness and draws the same bricks as the library', async ({ page }) => {
   await open(page);
   const r = await page.evaluate(() => window.wallTest.shadertoy());
-  expect(r.compiled).toBe(true);
+  expect(r.linked).toBe(true);
   expect(r.distinct).toBeGreaterThan(10);
   expect(r.equal).toBe(true);
 });
@@ -136,11 +138,14 @@ test('the README renderer example runs, and bad renderer options are RangeErrors
   const readme = readFileSync(new URL('../README.md', import.meta.url), 'utf8');
   const code = /```ts renderer\n([\s\S]*?)```/.exec(readme)![1]!;
   const r = await page.evaluate((c) => window.wallTest.readmeExample(c), code);
-  expect(r.distinct).toBeGreaterThan(1);
+  expect(r.frames).toHaveLength(2);
+  for (const f of r.frames) expect(f.distinct).toBeGreaterThan(1);
+  expect(r.frames[0]!.sum).not.toBe(r.frames[1]!.sum);
+  expect(r.afterDispose).toBe('WallRenderer.render: the renderer was disposed; create a new one, on a new canvas');
   expect(await page.evaluate(() => window.wallTest.badOptions())).toEqual([
     'RangeError: samples must be an integer in [1, 32], got 0',
     'RangeError: samples must be an integer in [1, 32], got 33',
-    'RangeError: view must be one of shaded, orientation, structure, bricks, uv, distance, got nope',
+    'RangeError: view must be one of shaded, orientation, structure, bricks, uv, distance, got the string "nope"',
     'RangeError: colors must be an integer in [3, 64], got 2',
   ]);
 });

@@ -44,6 +44,29 @@ test('draws the wall, pans, and reports bad parameters', async ({ page }) => {
   await expect(page.locator('#error')).toContainText('samples must be an integer in [1, 32], got 40');
   await page.fill('input[name=samples]', '2');
   await expect(page.locator('#error')).toBeHidden();
+  // Fields parse strictly and quote what was typed.
+  await page.fill('input[name=seed]', '0x10');
+  await expect(page.locator('#error')).toContainText('seed: "0x10" is not a decimal number');
+  await page.fill('input[name=seed]', '16');
+  await expect(page.locator('#error')).toBeHidden();
+  await page.fill('input[name=colors]', '1e309');
+  await expect(page.locator('#error')).toContainText('colors: "1e309" is not a decimal number');
+  await page.fill('input[name=colors]', '5');
+  await page.fill('input[name=maxLine]', '2.5');
+  await expect(page.locator('#error')).toContainText('maxLine must be an integer in [1, 1048576] or Infinity, got 2.5');
+
+  // A drag far past the canvas, and past the domain's edge: no page error, a notice.
+  await page.evaluate(() => {
+    const c = document.querySelector('#wall')!;
+    const at = (x: number, y: number) => ({ clientX: x, clientY: y, pointerId: 1, bubbles: true });
+    c.dispatchEvent(new PointerEvent('pointerdown', at(300, 200)));
+    c.dispatchEvent(new PointerEvent('pointermove', at(-1e9, 1e9)));
+    c.dispatchEvent(new PointerEvent('pointermove', at(1e9, -1e9)));
+    c.dispatchEvent(new PointerEvent('pointerup', at(1e9, -1e9)));
+  });
+  await expect(page.locator('#info')).toContainText("outside the wall's domain");
+  await expect.poll(async () => (await pixels(page)).distinct, { timeout: 20_000 }).toBeGreaterThan(20);
+
   await page.fill('input[name=maxLine]', 'Infinity');
   await page.selectOption('select[name=view]', 'orientation');
   // Fig. 14's colours: vertical tiles red, horizontal yellow (2 samples blend the seams).

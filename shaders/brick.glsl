@@ -14,14 +14,26 @@ struct WallBrick {
   float distance; // to the nearest side, in cell units
 };
 
-// x offset of the vertical segment at height fy in a cell of edges t = (bottom, top, left, right).
-float wallLineX(vec4 t, float fy, float nc) {
-  return t.x == t.y || fy < wallColourOffset(t.z, nc) ? wallColourOffset(t.x, nc) : wallColourOffset(t.y, nc);
+// Where the lines crossing the edges of a cell lie, relative to the origin, for edge
+// colours t = (bottom, top, left, right) and the cell's corner fl: (x of the bottom
+// edge's line, x of the top edge's, y of the left edge's, y of the right edge's). Each
+// is the float32 sum fl + offset, computed once: every decision of a query and the
+// rectangle it reports use these same values, so the rectangle contains the point in
+// float32 by construction (docs/ALGORITHM.md), as the core's does in float64.
+vec4 wallLines(vec4 t, vec2 fl, float nc) {
+  return vec4(fl.xx, fl.yy) + (t + 1.0) / (nc + 1.0);
 }
 
-// y offset of the horizontal segment at abscissa fx in a cell of edges t.
-float wallLineY(vec4 t, float fx, float nc) {
-  return t.z == t.w || fx < wallColourOffset(t.x, nc) ? wallColourOffset(t.z, nc) : wallColourOffset(t.w, nc);
+// x of the vertical segment crossing a cell of edges t and lines l at height y: the
+// bottom edge's below the horizontal stub at height `stub`, the top edge's above it
+// (a vertical tile has the two equal).
+float wallLineX(vec4 t, vec4 l, float y, float stub) {
+  return t.x == t.y || y < stub ? l.x : l.y;
+}
+
+// y of the horizontal segment crossing a cell at abscissa x (as wallLineX).
+float wallLineY(vec4 t, vec4 l, float x, float stub) {
+  return t.z == t.w || x < stub ? l.z : l.w;
 }
 
 // The brick containing origin + local, for an integer-valued origin (|origin| <= 2^23)
@@ -30,7 +42,6 @@ WallBrick wallBrickAt(vec2 origin, vec2 local, WallParams w) {
   WallTiling t = wallTiling(w);
   float nc = w.colors;
   vec2 fl = floor(local);
-  vec2 f = local - fl;
   vec2 cell = origin + fl;
   vec2 b = floor(cell * 0.5);
   bool col = cell.x - 2.0 * b.x == 1.0, row = cell.y - 2.0 * b.y == 1.0;
@@ -39,12 +50,13 @@ WallBrick wallBrickAt(vec2 origin, vec2 local, WallParams w) {
   vec4 here = wallCellEdges(c0, col, row);
   vec4 acrossX = wallCellEdges(c0, !col, row);
   vec4 acrossY = wallCellEdges(c0, col, !row);
+  vec4 l = wallLines(here, fl, nc);
 
   // Walk left or right to the next vertical segment, and down or up to the next
   // horizontal one: inside the block, or in the next block across.
-  float xc = wallLineX(here, f.y, nc);
-  float yc = wallLineY(here, f.x, nc);
-  bool right = f.x >= xc, up = f.y >= yc;
+  float xc = wallLineX(here, l, local.y, l.z);
+  float yc = wallLineY(here, l, local.x, l.x);
+  bool right = local.x >= xc, up = local.y >= yc;
   bool needX = right == col, needY = up == row;
   // The neighbour blocks the walks enter, solved in a loop that runs once per block
   // needed (0 to 2): some GPUs (SwiftShader among them) run both sides of every branch,
@@ -56,15 +68,20 @@ WallBrick wallBrickAt(vec2 origin, vec2 local, WallParams w) {
     if (alongX) acrossX = wallCellEdges(k, !col, row);
     else acrossY = wallCellEdges(k, col, !row);
   }
-  float xn = wallLineX(acrossX, f.y, nc);
-  float yn = wallLineY(acrossY, f.x, nc);
+  // The neighbour's stub that decides is on the edge it shares with this cell: the
+  // same line, so the same value.
+  float xn = wallLineX(acrossX, wallLines(acrossX, fl + vec2(right ? 1.0 : -1.0, 0.0), nc), local.y, right ? l.w : l.z);
+  float yn = wallLineY(acrossY, wallLines(acrossY, fl + vec2(0.0, up ? 1.0 : -1.0), nc), local.x, up ? l.y : l.x);
 
   WallBrick k;
-  k.rect = vec4(right ? fl.x + xc : fl.x - 1.0 + xn, up ? fl.y + yc : fl.y - 1.0 + yn,
-                right ? fl.x + 1.0 + xn : fl.x + xc, up ? fl.y + 1.0 + yn : fl.y + yc);
+  k.rect = vec4(right ? xc : xn, up ? yc : yn, right ? xn : xc, up ? yn : yc);
   k.cell = cell - vec2(right ? 0.0 : 1.0, up ? 0.0 : 1.0);
   k.corner = k.rect.xy;
-  k.random = wallUnitFloat(wallHash(k.cell, t.brickKey));
+  // The brick's value hashes its block with one key per parity of its cell, as
+  // brickAt in src/core/brick.ts: values repeat only after 4093 x 4091 blocks.
+  vec2 kb = floor(k.cell * 0.5);
+  vec2 parity = k.cell - 2.0 * kb;
+  k.random = wallUnitFloat(wallHash(kb, wallHashKey(t.seed, 1.0 + parity.x + 2.0 * parity.y)));
   vec2 size = k.rect.zw - k.rect.xy;
   vec2 d0 = local - k.rect.xy, d1 = k.rect.zw - local;
   k.uv = clamp(d0 / size, 0.0, 1.0);

@@ -4,7 +4,7 @@
 
 bool wallIsCheckerboard(WallTiling t, vec2 b) {
   float kind = wallKind(t);
-  if (kind == 0.0) return false;
-  if (kind == 1.0) return true;
+  if (kind == float(WALL_KIND_NONE)) return false;
+  if (kind == float(WALL_KIND_PAIRS)) return true;
   return wallMod(b.x - b.y, t.period) == 0.0;
 }

@@ -1,6 +1,6 @@
 // Exact float hash: the steps of src/core/hash.ts, in the same order.
 // Every value is an integer below 2^24, exact in float32 whatever the compiler fuses
-// or reorders (../shared/PRECISION-NOTES.md); every reduction is an estimate of the
+// or reorders (docs/PRECISION.md); every reduction is an estimate of the
 // quotient followed by one correction, exact for |t| + m < 2^24 even when a GPU's
 // division is a few ULP off. No int or uint operation is used.
 

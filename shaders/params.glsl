@@ -3,29 +3,30 @@
 // reciprocal: shader compilers that do little common-subexpression elimination
 // (SwiftShader's Subzero among them) would otherwise pay for each.
 #include <hash>
+#include <constants>
 
-// seed: integer in [0, 2^20]; colors: integer in [3, 64]; maxLine: integer >= 1, or 0.0 for no limit.
+// seed: integer in [0, 2^20]; colors: integer in [3, 64]; maxLine: integer >= 1, or WALL_NO_LIMIT (0.0).
 struct WallParams { float seed; float colors; float maxLine; };
 
 struct WallTiling {
+  float seed;
   float colors;
   vec3 inv;        // 1/colors, 1/(colors - 1), 1/(colors - 2)
-  float kind;      // 0: no dapping (§4.2), 1: 'pairs' (n = 1, 2), 2: 'diagonal' (n >= 3)
+  float kind;      // WALL_KIND_NONE (§4.2), WALL_KIND_PAIRS (n = 1, 2), WALL_KIND_DIAGONAL (n >= 3)
   float period;    // blocks between checkerboard diagonals
   bool fixedType;  // odd n: every checkerboard has a vertical bottom-left tile
   vec2 key;        // hash key of the tiling
-  vec2 brickKey;   // hash key of the brick values
 };
 
 WallTiling wallTiling(WallParams w) {
   WallTiling t;
+  t.seed = w.seed;
   t.colors = w.colors;
   t.inv = vec3(1.0) / (vec3(w.colors) - vec3(0.0, 1.0, 2.0));
-  t.kind = w.maxLine == 0.0 ? 0.0 : w.maxLine <= 2.0 ? 1.0 : 2.0;
+  t.kind = float(w.maxLine == WALL_NO_LIMIT ? WALL_KIND_NONE : w.maxLine <= WALL_PAIRS_MAX_LINE ? WALL_KIND_PAIRS : WALL_KIND_DIAGONAL);
   t.period = floor((w.maxLine + 1.0) * 0.5);
-  t.fixedType = w.maxLine > 0.0 && w.maxLine - 2.0 * floor(w.maxLine * 0.5) == 1.0;
+  t.fixedType = w.maxLine != WALL_NO_LIMIT && w.maxLine - 2.0 * floor(w.maxLine * 0.5) == 1.0;
   t.key = wallHashKey(w.seed, 0.0);
-  t.brickKey = wallHashKey(w.seed, 1.0);
   return t;
 }
 

@@ -1,13 +1,8 @@
 // A first, plain shading of a brick (paper §3.2: a colour per brick id, mortar from the
 // distance to the brick edges) and the diagnostic views.
+// View ids (WALL_VIEW_*) come from <constants>, generated from src/render/views.ts.
 #include <brick>
-
-const int WALL_VIEW_SHADED = 0;
-const int WALL_VIEW_ORIENTATION = 1;
-const int WALL_VIEW_STRUCTURE = 2;
-const int WALL_VIEW_BRICKS = 3;
-const int WALL_VIEW_UV = 4;
-const int WALL_VIEW_DISTANCE = 5;
+#include <constants>
 
 // A flat colour per brick from its random value (views 'bricks' and 'shaded').
 vec3 wallBrickColour(float r) {

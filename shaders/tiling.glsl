@@ -31,7 +31,7 @@ vec4 wallSolveAxis(WallTiling t, float wLo, float wHi, bool own, bool dapped, fl
   float word = own ? wLo : wHi;
   vec2 g = wallDigits(t, far);
   vec2 c = wallDappedPair(t, word, g, pairs ? free : g);
-#if !defined(WALL_DAPPING_KIND) || WALL_DAPPING_KIND != 1
+#if !defined(WALL_DAPPING_KIND) || WALL_DAPPING_KIND != WALL_KIND_PAIRS
   if (!dapped) c = wallDigits(t, word);
 #endif
   return own ? vec4(c, free) : vec4(free, c);
@@ -55,7 +55,7 @@ WallBlock wallSolveBlock(vec2 b, WallTiling t) {
   bool ownY = true, ownX = true, dapY = false, dapX = false;
   float farY = 0.0, farX = 0.0;
   float kind = wallKind(t);
-  if (kind == 2.0) {
+  if (kind == float(WALL_KIND_DIAGONAL)) {
     // A checkerboard block's pairs avoid the opposite pairs, owned by free blocks.
     if (wallIsCheckerboard(t, b)) {
       dapY = dapX = true;
@@ -73,7 +73,7 @@ WallBlock wallSolveBlock(vec2 b, WallTiling t) {
         farX = wallWord(wallHashNext(wallHashRight(lanes, 2.0, key)));
       }
     }
-  } else if (kind == 1.0) {
+  } else if (kind == float(WALL_KIND_PAIRS)) {
     // Odd block rows avoid both even neighbours: an odd row its own bottom pair (far
     // words below and above), an even row its top pair (this block and two above);
     // one of the two is the free pair. One hash per axis, its offset chosen by parity.
@@ -83,8 +83,9 @@ WallBlock wallSolveBlock(vec2 b, WallTiling t) {
     farY = wallWord(wallHashUp(lanes, ownY ? -1.0 : 2.0, key));
     farX = wallWord(wallHashNext(wallHashRight(lanes, ownX ? -1.0 : 2.0, key)));
   }
-  vec4 y = wallSolveAxis(t, w1, top, ownY, dapY, farY, kind == 1.0);
-  vec4 x = wallSolveAxis(t, w2, right, ownX, dapX, farX, kind == 1.0);
+  bool pairs = kind == float(WALL_KIND_PAIRS);
+  vec4 y = wallSolveAxis(t, w1, top, ownY, dapY, farY, pairs);
+  vec4 x = wallSolveAxis(t, w2, right, ownX, dapX, farX, pairs);
   WallBlock k;
   k.hB = y.xy;
   k.hT = y.zw;
@@ -92,7 +93,7 @@ WallBlock wallSolveBlock(vec2 b, WallTiling t) {
   k.vR = x.zw;
   k.hM = vec2(0.0);
   k.vM = vec2(0.0);
-#if defined(WALL_DAPPING_KIND) && WALL_DAPPING_KIND == 1
+#if defined(WALL_DAPPING_KIND) && WALL_DAPPING_KIND == WALL_KIND_PAIRS
   // n = 1, 2: every block is a checkerboard (case 0000, alternatives 6 and 9), whose
   // inner edges only copy outer ones: wallChoosePattern and wallSolveInner would give
   // the same, with code that never runs here.

@@ -3,10 +3,10 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { createWall, colourOffset, type Brick, type Wall } from '../src/index.js';
-import { brickParams, least, offsetRank } from '../src/core/brick.js';
+import { P, Q } from '../src/core/hash.js';
+import { brickParams, least, lineRank } from '../src/core/brick.js';
 import { createBlocks } from '../src/core/blocks.js';
-import { hashKey } from '../src/core/hash.js';
-import { params } from './helpers.js';
+import { params, neighbours, chiSquareZ } from './helpers.js';
 
 const EPS = 1e-7;
 
@@ -143,30 +143,52 @@ describe('bricks on sampled regions', () => {
   });
 });
 
-/** The doubles next to f, below and above. */
-function neighbours(f: number): [number, number] {
-  const v = new DataView(new ArrayBuffer(8));
-  v.setFloat64(0, f);
-  const bits = v.getBigUint64(0);
-  v.setBigUint64(0, bits - 1n);
-  const down = v.getFloat64(0);
-  v.setBigUint64(0, bits + 1n);
-  return [down, v.getFloat64(0)];
-}
+describe('brick values', () => {
+  it('do not repeat along either axis anywhere in the domain (the hash period is 4093 x 4091 blocks, twice the domain)', () => {
+    const wall = createWall({ seed: 3 });
+    const period = P * Q;
+    let sameX = 0, sameY = 0;
+    for (let k = 0; k < 6000; k++) {
+      const c = -8388600 + k, r = (k * 7919) % 2000 - 1000;
+      sameX += +(wall.brick(c, r).random === wall.brick(c + period, r).random);
+      sameY += +(wall.brick(r, c).random === wall.brick(r, c + period).random);
+    }
+    // Two independent values in [0, 1) on a 2^24 grid agree with probability about 6e-8.
+    expect([sameX, sameY]).toEqual([0, 0]);
+  });
+
+  it('are independent between the four bricks of a block (chi-square of neighbour pairs)', () => {
+    const wall = createWall({ seed: 21, colors: 5, maxLine: 4 });
+    const B = 8;
+    const pairs = [[1, 0], [0, 1], [1, 1]].map(() => new Array(B * B).fill(0));
+    for (let bx = -128; bx < 128; bx++) for (let by = -128; by < 128; by++) {
+      const r = (di: number, dj: number) => Math.floor(wall.brick(2 * bx + di, 2 * by + dj).random * B);
+      const r0 = r(0, 0);
+      pairs[0]![r0 * B + r(1, 0)]++;
+      pairs[1]![r0 * B + r(0, 1)]++;
+      pairs[2]![r0 * B + r(1, 1)]++;
+    }
+    for (const counts of pairs) expect(chiSquareZ(counts, new Array(B * B).fill(65536 / (B * B)))).toBeLessThan(4.5);
+  });
+});
 
 describe('query steps', () => {
-  it('offsetRank counts the offsets at most f, exactly, at and next to every offset, for colors 3..64', () => {
+  it('lineRank counts the lines i + offset at or before x, exactly, at and next to every line, for colors 3..64 and cells up to 2^23', () => {
     for (let nc = 3; nc <= 64; nc++) {
-      const p = brickParams(createBlocks(params(0, nc, 2)), hashKey(0, 1));
-      const probes = [0, neighbours(1)[0], 0.5, 1 / 3, 2 / 3];
-      for (const o of p.offsets) probes.push(o, ...neighbours(o));
-      for (let k = 0; k < 200; k++) probes.push(Math.random());
-      for (const f of probes) {
-        const expected = p.offsets.filter((o) => o <= f).length;
-        if (offsetRank(p.ranks, f) !== expected) throw new Error(`offsetRank(${f}) at ${nc} colours`);
+      const p = brickParams(createBlocks(params(0, nc, 2)), 0);
+      for (const i of [0, 1, -1, 7, -4093, 2 ** 22 + 1, 2 ** 23 - 1, -(2 ** 23)]) {
+        const lines = [...p.offsets].map((o) => i + o);
+        const probes = [i, neighbours(i)[1], neighbours(i + 1)[0], i + 0.5, i + 1 / 3, i + 2 / 3];
+        for (const l of lines) probes.push(l, ...neighbours(l), (i * (nc + 1) + 1) / (nc + 1));
+        for (let k = 0; k < 50; k++) probes.push(i + Math.random());
+        for (const x of probes) {
+          if (Math.floor(x) !== i) continue;
+          const expected = lines.filter((l) => l <= x).length;
+          if (lineRank(p.ranks, i, x) !== expected) throw new Error(`lineRank(${i}, ${x}) at ${nc} colours`);
+        }
       }
     }
-    expect(offsetRank(brickParams(createBlocks(params(0, 4, 2)), hashKey(0, 1)).ranks, 0.2)).toBe(1);
+    expect(lineRank(brickParams(createBlocks(params(0, 4, 2)), 0).ranks, 1, 1.2)).toBe(1);
   });
 
   it('least is Math.min on non-negative doubles (property test)', () => {

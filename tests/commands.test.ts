@@ -11,11 +11,14 @@ const run = (script: string, env: Record<string, string> = {}) =>
 
 describe('README commands', () => {
   it('npm run bench prints the brick table and the frame table', () => {
-    const out = run('bench', { BENCH_QUERIES: '20000', BENCH_RUNS: '1', BENCH_FRAMES: '1', BENCH_SIZES: '64x48', BENCH_SAMPLES: '1,2' });
+    const out = run('bench', { BENCH_QUERIES: '20000', BENCH_RUNS: '1', BENCH_WALLS: '300', BENCH_FRAMES: '1', BENCH_SIZES: '64x48', BENCH_SAMPLES: '1,2' });
     expect(out).toMatch(/\| PD \(maxLine 2\), brickAt \| 100² \| \d+ \| 373 \|/);
+    expect(out).toMatch(/\| PD \(maxLine 2\), brickInto, full table \| 128² \| \d+ \| 373 \|/);
+    expect(out).toMatch(/\| queried 2000 times in 10 x 10 cells \| \d+ \| \d+ \|/);
     expect(out).toMatch(/\| PD cold, brickInto \| 2\^22² \| \d+ \| 373 \|/);
     expect(out).toMatch(/\| 64x48 \| 2 \| [\d.]+ \| [\d.]+ \| [\d.]+ \|/);
-    expect(out).toMatch(/renderer: .*SwiftShader|renderer: /);
+    // The browser tests run on SwiftShader: the bench reports the device it timed.
+    expect(out).toMatch(/^renderer: .*SwiftShader/m);
   });
 
   it('npm run shadertoy writes the snippet', () => {

@@ -108,11 +108,11 @@ describe('hash', () => {
 
   it('keeps seeds and domains apart', () => {
     const keys = new Set<string>();
-    for (let s = 0; s <= MAX_SEED; s += 4099) for (const d of [0, 1]) {
+    for (let s = 0; s <= MAX_SEED; s += 4099) for (const d of [0, 1, 2, 3, 4]) {
       const k = hashKey(s, d);
       keys.add(`${k.a},${k.b}`);
     }
-    expect(keys.size).toBe(2 * (Math.floor(MAX_SEED / 4099) + 1));
+    expect(keys.size).toBe(5 * (Math.floor(MAX_SEED / 4099) + 1));
   });
 });
 

@@ -3,7 +3,8 @@ import { readFileSync } from 'node:fs';
 import { resolve } from 'node:path';
 import { hashKey } from '../src/core/hash.js';
 import { dappingFor } from '../src/core/dapping.js';
-import { solveBlock, BLOCK_SLOTS, type TilingParams } from '../src/core/tiling.js';
+import { solveBlock, type TilingParams } from '../src/core/tiling.js';
+import { BLOCK_SLOTS, hSlot, vSlot } from '../src/core/slots.js';
 
 export function params(seed: number, colors: number, maxLine: number): TilingParams {
   return { colors, dapping: dappingFor(maxLine), key: hashKey(seed, 0) };
@@ -34,8 +35,8 @@ export function solveWindow(t: TilingParams, i0: number, j0: number, w: number, 
   for (let by = 0; by < h / 2; by++) {
     for (let bx = 0; bx < w / 2; bx++) {
       solveBlock(t, (i0 >> 1) + bx, (j0 >> 1) + by, e, 0);
-      for (let r = 0; r < 3; r++) for (let c = 0; c < 2; c++) put(H, (2 * by + r) * w + 2 * bx + c, e[2 * r + c]!);
-      for (let c = 0; c < 3; c++) for (let r = 0; r < 2; r++) put(V, (2 * by + r) * (w + 1) + 2 * bx + c, e[6 + 2 * c + r]!);
+      for (let r = 0; r < 3; r++) for (let c = 0; c < 2; c++) put(H, (2 * by + r) * w + 2 * bx + c, e[hSlot(c, r)]!);
+      for (let c = 0; c < 3; c++) for (let r = 0; r < 2; r++) put(V, (2 * by + r) * (w + 1) + 2 * bx + c, e[vSlot(c, r)]!);
     }
   }
   const o = new Int8Array(w * h);
@@ -114,4 +115,18 @@ export function readmeExample(): { code: string; expected: string[] } {
   const code = /```ts example\n([\s\S]*?)```/.exec(readme)?.[1];
   if (!code) throw new Error('README.md has no ```ts example block');
   return { code, expected: [...code.matchAll(/console\.log\(.*\); \/\/ (.*)$/gm)].map((m) => m[1]!) };
+}
+
+/** The double after f towards +Infinity (Math.nextafter-style, via the bit pattern); f finite. */
+export function nextUp(f: number): number {
+  if (f === 0) return Number.MIN_VALUE;
+  const v = new DataView(new ArrayBuffer(8));
+  v.setFloat64(0, f);
+  v.setBigUint64(0, v.getBigUint64(0) + (f > 0 ? 1n : -1n));
+  return v.getFloat64(0);
+}
+
+/** The doubles next to f, below and above; f finite. */
+export function neighbours(f: number): [number, number] {
+  return [-nextUp(-f), nextUp(f)];
 }

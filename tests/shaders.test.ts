@@ -5,9 +5,10 @@ import { join } from 'node:path';
 import { ALTERNATIVES, CHECKERBOARD_VERTICAL } from '../src/core/solver.js';
 import { resolveIncludes } from '../src/render/include.js';
 import { buildShaderToy } from '../src/render/shadertoy.js';
+import { withGenerated } from '../src/render/constants.js';
 
 const dir = join(__dirname, '..', 'shaders');
-const chunks = Object.fromEntries(readdirSync(dir).filter((f) => f.endsWith('.glsl')).map((f) => [f.slice(0, -5), readFileSync(join(dir, f), 'utf8')]));
+const chunks = withGenerated(Object.fromEntries(readdirSync(dir).filter((f) => f.endsWith('.glsl')).map((f) => [f.slice(0, -5), readFileSync(join(dir, f), 'utf8')])));
 const ints = (name: string) => {
   const m = new RegExp(`${name}\\[\\d+\\] = int\\[\\d+\\]\\(([^;]*)\\);`).exec(chunks.solver!);
   return m![1]!.split(',').map((v) => Number(v.trim()));

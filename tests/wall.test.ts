@@ -26,7 +26,7 @@ describe('createWall options', () => {
     [{ maxLine: 2.5 }, /maxLine/],
     [{ maxLine: -Infinity }, /maxLine/],
     [{ maxLine: NaN }, /maxLine/],
-    [{ colours: 4 }, /unknown option colours/],
+    [{ colours: 4 }, /unknown option "colours": createWall takes seed, colors, maxLine/],
   ];
   for (const [opts, message] of bad) {
     it(`rejects ${JSON.stringify(opts, (_, v) => (typeof v === 'number' && !Number.isFinite(v) ? String(v) : v))}`, () => {

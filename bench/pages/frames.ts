@@ -68,10 +68,11 @@ function timeFrames(draw: () => void, gl: WebGL2RenderingContext, frames: number
 
 /** Median frame times (ms) of the wall (shaded view) and of both Worley references. */
 function measure(width: number, height: number, samples: number, frames: number, maxLine: number, view: 'shaded' | 'orientation' | 'bricks' = 'shaded') {
-  canvas.width = width;
-  canvas.height = height;
-  const wall = createWallRenderer(canvas, { seed: 1, maxLine, samples, view });
-  const gl = canvas.getContext('webgl2')!;
+  // A canvas of its own: disposing the renderer releases its context.
+  const target = document.createElement('canvas');
+  const wall = createWallRenderer(target, { seed: 1, maxLine, samples, view });
+  wall.resize(width, height);
+  const gl = target.getContext('webgl2')!;
   const camera = { x: 100.25, y: -40.5, scale: 32 };
   const wallMs = timeFrames(() => wall.render(camera), gl, frames);
   const refs: number[] = [];
@@ -87,9 +88,9 @@ function measure(width: number, height: number, samples: number, frames: number,
     }, gl, frames));
     gl.deleteProgram(p.program);
   }
-  wall.dispose();
   const info = gl.getExtension('WEBGL_debug_renderer_info');
   const renderer = String(gl.getParameter(info ? info.UNMASKED_RENDERER_WEBGL : gl.RENDERER));
+  wall.dispose();
   return { wallMs, worleyExactMs: refs[0]!, worleyUintMs: refs[1]!, renderer };
 }
 

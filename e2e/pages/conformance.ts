@@ -3,13 +3,15 @@
 import * as twgl from 'twgl.js';
 import { createWall } from '../../src/index.js';
 import { hashKey } from '../../src/core/hash.js';
-import { dappingFor } from '../../src/core/dapping.js';
+import { DAPPING_KINDS, dappingFor, dappingKind } from '../../src/core/dapping.js';
+import { glslMaxLine } from '../../src/render/constants.js';
 import { solveBlock } from '../../src/core/tiling.js';
+import { BLOCK_SLOTS, hSlot, vSlot } from '../../src/core/slots.js';
 import { CHUNKS } from '../../src/render/chunks.js';
 import { resolveIncludes } from '../../src/render/include.js';
 import { FULLSCREEN_VERTEX, fragmentSource, compileProgram } from '../../src/render/programs.js';
 import { buildLibrary, buildShaderToy } from '../../src/render/shadertoy.js';
-import { createWallRenderer, VIEWS } from '../../src/render/renderer.js';
+import { createWallRenderer, VIEWS, type WallRenderer } from '../../src/render/renderer.js';
 
 const canvas = document.querySelector<HTMLCanvasElement>('#gl')!;
 const gl = canvas.getContext('webgl2', { antialias: false, preserveDrawingBuffer: true })!;
@@ -43,7 +45,7 @@ void main() {
 
 const tileProgram = compileProgram(gl, fragmentSource(TILE_MAIN));
 // The same, specialised per dapping kind as the renderer compiles it (WALL_DAPPING_KIND).
-const tileProgramsByKind = [0, 1, 2].map((kind) => compileProgram(gl, fragmentSource(TILE_MAIN, { WALL_DAPPING_KIND: kind })));
+const tileProgramsByKind = DAPPING_KINDS.map((_, kind) => compileProgram(gl, fragmentSource(TILE_MAIN, { WALL_DAPPING_KIND: kind })));
 const brickProgram = compileProgram(gl, fragmentSource(BRICK_MAIN));
 const vao = gl.createVertexArray();
 
@@ -69,10 +71,9 @@ interface TileCase { origin: [number, number]; size: number; seed: number; color
 
 /** wallTile for size x size cells against the core: cells that differ (all four edges compared). */
 function tiles(c: TileCase): { total: number; mismatches: number; first: string } {
-  const kind = c.maxLine === Infinity ? 0 : c.maxLine <= 2 ? 1 : 2;
-  const px = drawFloat(c.specialised ? tileProgramsByKind[kind]! : tileProgram, { u_origin: c.origin, u_params: [c.seed, c.colors, c.maxLine === Infinity ? 0 : c.maxLine] }, c.size);
+  const px = drawFloat(c.specialised ? tileProgramsByKind[dappingKind(c.maxLine)]! : tileProgram, { u_origin: c.origin, u_params: [c.seed, c.colors, glslMaxLine(c.maxLine)] }, c.size);
   const t = { colors: c.colors, dapping: dappingFor(c.maxLine), key: hashKey(c.seed, 0) };
-  const e = new Int8Array(12);
+  const e = new Int8Array(BLOCK_SLOTS);
   let mismatches = 0, first = '';
   let bx = NaN, by = NaN;
   for (let y = 0; y < c.size; y++) {
@@ -84,7 +85,7 @@ function tiles(c: TileCase): { total: number; mismatches: number; first: string 
         solveBlock(t, bx, by, e, 0);
       }
       const col = i - 2 * bx, row = j - 2 * by;
-      const want = [e[2 * row + col], e[2 * row + 2 + col], e[6 + 2 * col + row], e[8 + 2 * col + row]];
+      const want = [e[hSlot(col, row)], e[hSlot(col, row + 1)], e[vSlot(col, row)], e[vSlot(col + 1, row)]];
       const k = 4 * (y * c.size + x);
       if (want.some((w, n) => w !== px[k + n])) {
         if (!mismatches) first = `cell (${i}, ${j}): gpu ${[...px.subarray(k, k + 4)]} cpu ${want}`;
@@ -99,7 +100,7 @@ interface BrickCase { origin: [number, number]; offset: [number, number]; scale:
 
 /** wallBrickAt at pixel centres against brickAt: identity, random and rectangle per pixel. */
 function bricks(c: BrickCase): { total: number; mismatches: number; worstDistance: number; first: string } {
-  const u = { u_origin: c.origin, u_offset: c.offset, u_scale: c.scale, u_params: [c.seed, c.colors, c.maxLine === Infinity ? 0 : c.maxLine] };
+  const u = { u_origin: c.origin, u_offset: c.offset, u_scale: c.scale, u_params: [c.seed, c.colors, glslMaxLine(c.maxLine)] };
   const rect = drawFloat(brickProgram, { ...u, u_pass: 0 }, c.size);
   const ids = drawFloat(brickProgram, { ...u, u_pass: 1 }, c.size);
   const wall = createWall({ seed: c.seed, colors: c.colors, maxLine: c.maxLine });
@@ -159,7 +160,7 @@ function views(samples: number): Record<string, { distinct: number; sum: number;
 }
 
 /** The ShaderToy snippet in a ShaderToy-style wrapper, in the 'bricks' view, against the renderer. */
-function shadertoy(): { compiled: boolean; equal: boolean; distinct: number } {
+function shadertoy(): { linked: boolean; equal: boolean; distinct: number } {
   const snippet = buildShaderToy(CHUNKS).replace('#define WALL_VIEW 0', '#define WALL_VIEW 3');
   const harness = `#version 300 es
 precision highp float;
@@ -188,7 +189,7 @@ void main() { mainImage(shadertoyColor, gl_FragCoord.xy); }`;
   const lib = pixelsOf(b);
   let equal = true;
   for (let k = 0; k < lib.length; k++) if (lib[k] !== toy[k]) equal = false;
-  return { compiled: true, equal, distinct: digest(toy).distinct };
+  return { linked: g.getProgramParameter(p.program, g.LINK_STATUS) === true, equal, distinct: digest(toy).distinct };
 }
 
 /** The include resolver fails loudly on a missing chunk. */
@@ -201,13 +202,33 @@ function missingChunk(): string {
   }
 }
 
-/** Runs the README's renderer example on a fresh canvas; returns the canvas's digest. */
-function readmeExample(code: string): { distinct: number } {
+/**
+ * Runs the README's renderer example on a fresh canvas: the digest of the canvas after
+ * each render (the example ends by disposing), and what a render after that throws.
+ */
+function readmeExample(code: string): { frames: { distinct: number; sum: number }[]; afterDispose: string } {
   const c = document.createElement('canvas');
   c.width = 64;
   c.height = 48;
-  new Function('createWallRenderer', 'canvas', code)(createWallRenderer, c);
-  return { distinct: digest(pixelsOf(c)).distinct };
+  const frames: { distinct: number; sum: number }[] = [];
+  let last: WallRenderer | null = null;
+  const create = (canvas: HTMLCanvasElement, options: object) => {
+    const r = createWallRenderer(canvas, options);
+    const render = r.render.bind(r);
+    r.render = (camera) => {
+      render(camera);
+      frames.push(digest(pixelsOf(canvas)));
+    };
+    return (last = r);
+  };
+  new Function('createWallRenderer', 'canvas', code)(create, c);
+  let afterDispose = 'no error';
+  try {
+    last!.render({ x: 0, y: 0, scale: 32 });
+  } catch (e) {
+    afterDispose = (e as Error).message;
+  }
+  return { frames, afterDispose };
 }
 
 /** Bad renderer options throw RangeError naming the option. */

@@ -4,14 +4,18 @@
  * Queries near each other (a rendered window, a game world around the player, the
  * paper's Table 2 setup of random points in 100 x 100 cells) solve the same blocks
  * again and again, so each wall keeps the last block solved at every position modulo
- * 64 x 64 blocks: a direct-mapped table that holds any 128 x 128-cell window, in
- * 80 KB. A hit costs two compares; results cannot depend on it, since a block's
- * colours are a pure function of its position (tests/blocks.test.ts compares).
+ * side x side blocks: a direct-mapped table where a hit costs two compares. It starts
+ * at 4 x 4 blocks (under 1 KB) and doubles its side, up to 64 x 64 (80 KB, any
+ * 124 x 124-cell window with its neighbours), each time it has missed more than
+ * twice its entries since it last grew: a wall costs what its queries use. Results
+ * cannot depend on it, since a block's colours are a pure function of its position
+ * (tests/blocks.test.ts compares).
  */
-import { solveBlock, BLOCK_SLOTS, V_SLOT, type TilingParams } from './tiling.js';
+import { solveBlock, type TilingParams } from './tiling.js';
+import { BLOCK_SLOTS, hSlot, vSlot } from './slots.js';
 
-/** Side of the table, in blocks (a power of two). */
-const SIDE = 64;
+/** Side of a new table and of the largest, as powers of two (4 and 64 blocks). */
+const MIN_BITS = 2, MAX_BITS = 6;
 /** No block has this bx (|bx| < 2^23): the tag of an empty entry. */
 const EMPTY = 2 ** 30;
 
@@ -19,36 +23,71 @@ const EMPTY = 2 ** 30;
 export interface Blocks {
   readonly tiling: TilingParams;
   /** 12 colours per entry, in the slot layout of tiling.ts. */
-  readonly edges: Int8Array;
+  edges: Int8Array;
   /** bx, by of the block each entry holds. */
-  readonly tags: Int32Array;
+  tags: Int32Array;
+  /** log2 of the side; the side minus one (a mask). */
+  bits: number;
+  mask: number;
+  /** Misses since the table last grew, and how many make it grow. */
+  misses: number;
+  limit: number;
 }
 
-/** An empty table for `tiling`. */
-export function createBlocks(tiling: TilingParams): Blocks {
-  return { tiling, edges: new Int8Array(BLOCK_SLOTS * SIDE * SIDE), tags: new Int32Array(2 * SIDE * SIDE).fill(EMPTY) };
+/** Allocates an empty table of side 2^bits. */
+function allocate(b: Blocks, bits: number): void {
+  const entries = 1 << (2 * bits);
+  b.edges = new Int8Array(BLOCK_SLOTS * entries);
+  b.tags = new Int32Array(2 * entries).fill(EMPTY);
+  b.bits = bits;
+  b.mask = (1 << bits) - 1;
+  b.misses = 0;
+  b.limit = 2 * entries;
+}
+
+/** An empty table for `tiling`, of side 2^bits blocks (it grows from there). */
+export function createBlocks(tiling: TilingParams, bits = MIN_BITS): Blocks {
+  const b: Blocks = { tiling, edges: new Int8Array(0), tags: new Int32Array(0), bits: 0, mask: 0, misses: 0, limit: 0 };
+  allocate(b, bits);
+  return b;
+}
+
+/**
+ * Grows the table when it has missed too often. It drops every entry, so call it
+ * only where no offset from `solved` is held: at the start of a query.
+ */
+export function fit(b: Blocks): void {
+  if (b.misses > b.limit) {
+    if (b.bits < MAX_BITS) allocate(b, b.bits + 1);
+    else b.misses = 0;
+  }
 }
 
 /** Offset in `b.edges` of the 12 colours of block (bx, by), |bx|, |by| < 2^23, solving it on a miss. */
 export function solved(b: Blocks, bx: number, by: number): number {
-  const k = (by & (SIDE - 1)) * SIDE + (bx & (SIDE - 1));
+  const k = ((by & b.mask) << b.bits) | (bx & b.mask);
   const tags = b.tags;
   if (tags[2 * k] !== bx || tags[2 * k + 1] !== by) {
     solveBlock(b.tiling, bx, by, b.edges, k * BLOCK_SLOTS);
     tags[2 * k] = bx;
     tags[2 * k + 1] = by;
+    b.misses++;
   }
   return k * BLOCK_SLOTS;
 }
 
 /** H(i, j): colour of the bottom edge of cell (i, j). */
 export function edgeH(b: Blocks, i: number, j: number): number {
+  fit(b);
   const bx = i >> 1, by = j >> 1;
-  return b.edges[solved(b, bx, by) + 2 * (j - 2 * by) + i - 2 * bx]!;
+  const o = solved(b, bx, by);
+  return b.edges[o + hSlot(i - 2 * bx, j - 2 * by)]!;
 }
 
 /** V(i, j): colour of the left edge of cell (i, j). */
 export function edgeV(b: Blocks, i: number, j: number): number {
+  fit(b);
   const bx = i >> 1, by = j >> 1;
-  return b.edges[solved(b, bx, by) + V_SLOT + 2 * (i - 2 * bx) + j - 2 * by]!;
+  const o = solved(b, bx, by);
+  return b.edges[o + vSlot(i - 2 * bx, j - 2 * by)]!;
 }

@@ -7,11 +7,11 @@
  * and a brick spans at most 2 x 2 cells, so a query needs the point's cell and one
  * neighbour on each axis: at most three solved blocks (blocks.ts keeps them).
  */
-import { hash, unitFloat, type HashKey } from './hash.js';
+import { hash, hashKey, unitFloat, type HashKey } from './hash.js';
 import { colourOffset } from './colour.js';
 import { below, pick } from './bits.js';
-import { V_SLOT } from './tiling.js';
-import { solved, type Blocks } from './blocks.js';
+import { hSlot, vSlot } from './slots.js';
+import { edgeH, edgeV, fit, solved, type Blocks } from './blocks.js';
 
 /** A brick and where a point lies in it. Rectangles are half-open: [x0, x1) x [y0, y1). */
 export interface Brick {
@@ -39,28 +39,36 @@ export interface Brick {
   distance: number;
 }
 
-/** What a brick query depends on: the solved blocks, the key of brick values, colour offsets. */
+/** What a brick query depends on: the solved blocks, the keys of brick values, colour offsets. */
 export interface BrickParams {
   readonly blocks: Blocks;
-  readonly brickKey: HashKey;
+  /**
+   * Keys of brick values, by the parity of the brick's cell: (j & 1) * 2 + (i & 1). A
+   * brick's value hashes its block with one of these keys, so values repeat only
+   * after 4093 x 4091 blocks, twice the domain (hashing the cell would repeat after
+   * 4093 x 4091 cells, inside it).
+   */
+  readonly brickKeys: readonly HashKey[];
   /** colourOffset(c, colors) for each colour c. */
   readonly offsets: Float64Array;
-  /** [-Infinity, ...offsets, Infinity, Infinity], for offsetRank. */
+  /** [-Infinity, ...offsets, Infinity, Infinity], for lineRank. */
   readonly ranks: Float64Array;
 }
 
 /**
- * How many colours have their offset at most f, for f in [0, 1): then f < off[c]
- * exactly when c >= rank, so every later comparison of the query is between small
- * integers, and branch-free (bits.ts). The estimate k = floor(f * (colors + 1)) is at
- * most one off (the offsets are 1/(colors + 1) apart, the rounding errors 2^-50), and
- * one comparison on each side, against the very offsets a query compares with, makes
- * it exact. `ranks` is [-Infinity, ...offsets, Infinity, Infinity]: k + 1 stays in it
- * when f * (colors + 1) rounds up to colors + 1.
+ * How many of the lines crossing cell i (at i + offset(c), rounded to a double once,
+ * for each colour c) lie at or before x, for x in [i, i + 1). A line at that position
+ * p leaves x on its right exactly when p <= x: brickAt reports the very same sums
+ * i + offset as the brick's sides, so its half-open rectangle contains x by
+ * construction (docs/ALGORITHM.md). The estimate k = floor((x - i) * (colors + 1)) is
+ * at most one off (the lines are 1/(colors + 1) apart, rounding moves them by less than
+ * 2^-29), and one comparison on each side makes it exact; afterwards a query compares
+ * small integers only, without branches (bits.ts). `ranks` is [-Infinity, ...offsets,
+ * Infinity, Infinity]: k + 1 stays in it when the estimate rounds up to colors + 1.
  */
-export function offsetRank(ranks: Float64Array, f: number): number {
-  const k = Math.floor(f * (ranks.length - 2)) | 0;
-  return k + +(ranks[k + 1]! <= f) - +(ranks[k]! > f);
+export function lineRank(ranks: Float64Array, i: number, x: number): number {
+  const k = Math.floor((x - i) * (ranks.length - 2)) | 0;
+  return k + +(i + ranks[k + 1]! <= x) - +(i + ranks[k]! > x);
 }
 
 /** The smaller of a and b, without a branch (exact: one term is x * 1, the other y * 0). */
@@ -75,25 +83,45 @@ export function least(a: number, b: number): number {
  * (a vertical tile has the two equal).
  */
 function lineX(e: Int8Array, o: number, col: number, row: number, ky: number): number {
-  const bottom = e[o + 2 * row + col]!;
-  const top = e[o + 2 * row + 2 + col]!;
-  const left = e[o + V_SLOT + 2 * col + row]!;
+  const bottom = e[o + hSlot(col, row)]!;
+  const top = e[o + hSlot(col, row + 1)]!;
+  const left = e[o + vSlot(col, row)]!;
   return pick(1 - below(left, ky), bottom, top);
 }
 
 /** Colour of the horizontal segment crossing cell (col, row) of the block at e[o], at the abscissa of rank kx (as lineX). */
 function lineY(e: Int8Array, o: number, col: number, row: number, kx: number): number {
-  const left = e[o + V_SLOT + 2 * col + row]!;
-  const right = e[o + V_SLOT + 2 * col + 2 + row]!;
-  const bottom = e[o + 2 * row + col]!;
+  const left = e[o + vSlot(col, row)]!;
+  const right = e[o + vSlot(col + 1, row)]!;
+  const bottom = e[o + hSlot(col, row)]!;
   return pick(1 - below(bottom, kx), left, right);
 }
 
-/** Brick-query parameters for a tiling and a brick key. */
-export function brickParams(blocks: Blocks, brickKey: HashKey): BrickParams {
+/** Offsets and ranks by colour count: shared by every wall with that many colours. */
+const LINES = new Map<number, { offsets: Float64Array; ranks: Float64Array }>();
+
+/** Brick-query parameters for the solved blocks of a wall and its seed. */
+export function brickParams(blocks: Blocks, seed: number): BrickParams {
   const nc = blocks.tiling.colors;
-  const offsets = Float64Array.from({ length: nc }, (_, c) => colourOffset(c, nc));
-  return { blocks, brickKey, offsets, ranks: Float64Array.of(-Infinity, ...offsets, Infinity, Infinity) };
+  let lines = LINES.get(nc);
+  if (!lines) {
+    const offsets = Float64Array.from({ length: nc }, (_, c) => colourOffset(c, nc));
+    lines = { offsets, ranks: Float64Array.of(-Infinity, ...offsets, Infinity, Infinity) };
+    LINES.set(nc, lines);
+  }
+  return { blocks, brickKeys: [1, 2, 3, 4].map((d) => hashKey(seed, d)), ...lines };
+}
+
+/**
+ * The bottom-left corner of the brick named by cell (i, j): the up-stub of a
+ * horizontal tile, the right stub of a vertical one. Its coordinates are the sums
+ * brickAt reports as the brick's sides, so brickAt there gives that brick.
+ */
+export function brickCorner(t: BrickParams, i: number, j: number): [number, number] {
+  const b = t.blocks, off = t.offsets;
+  const bottom = edgeH(b, i, j), top = edgeH(b, i, j + 1), left = edgeV(b, i, j), right = edgeV(b, i + 1, j);
+  const vertical = bottom === top;
+  return [i + off[vertical ? bottom : top]!, j + off[vertical ? right : left]!];
 }
 
 /** A brick record with every field set, for `brickAt` to fill. */
@@ -106,14 +134,17 @@ export function emptyBrick(): Brick {
  * the caller checks the domain. Filling a reused record costs no allocation.
  */
 export function brickAt(t: BrickParams, x: number, y: number, out: Brick): Brick {
-  const off = t.offsets, blocks = t.blocks, e = blocks.edges;
+  const off = t.offsets, blocks = t.blocks;
+  fit(blocks);
+  const e = blocks.edges;
   const i = Math.floor(x) | 0, j = Math.floor(y) | 0;
-  const kx = offsetRank(t.ranks, x - i), ky = offsetRank(t.ranks, y - j);
+  const kx = lineRank(t.ranks, i, x), ky = lineRank(t.ranks, j, y);
   const bx = i >> 1, by = j >> 1;
   const col = i & 1, row = j & 1;
   const o = solved(blocks, bx, by);
 
-  // Walk left or right along y to the next vertical segment: in the other column of
+  // The sides are the sums i + offset that lineRank compares with (x0 <= x < x1 by
+  // construction). Walk left or right along y to the next vertical segment: in the other column of
   // this block, or in the next block when walking out of it (the only branch left:
   // it saves a solve).
   const cx = lineX(e, o, col, row, ky);
@@ -142,7 +173,7 @@ export function brickAt(t: BrickParams, x: number, y: number, out: Brick): Brick
   out.i = ci;
   out.j = cj;
   out.id = (ci + 16777216) * 33554432 + (cj + 16777216);
-  out.random = unitFloat(hash(ci, cj, t.brickKey));
+  out.random = unitFloat(hash(ci >> 1, cj >> 1, t.brickKeys[((cj & 1) << 1) | (ci & 1)]!));
   out.u = Math.min(1, Math.max(0, dx0 / (x1 - x0)));
   out.v = Math.min(1, Math.max(0, dy0 / (y1 - y0)));
   out.distance = distance > 0 ? distance : 0;

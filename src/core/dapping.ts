@@ -1,5 +1,5 @@
 /**
- * Procedural dapping (paper §4.3), read at block level as ../shared/ALGORITHM-NOTES.md
+ * Procedural dapping (paper §4.3), read at block level as docs/ALGORITHM.md
  * explains: the printed cell condition i % n == j % n only forces a block's left column
  * and bottom row, which lets runs of 15+ tiles through.
  *
@@ -14,10 +14,18 @@
  * columns avoid both even neighbours (h_d2 / v_d2), whose edges stay free.
  */
 
+/**
+ * The dapping kinds: 'none', the §4.2 general solution (maxLine Infinity); 'pairs', for
+ * maxLine up to PAIRS_MAX_LINE; 'diagonal' beyond. A kind's index is its id in GLSL
+ * (WALL_KIND_* and WALL_DAPPING_KIND, generated from this list by src/render/constants.ts).
+ */
+export const DAPPING_KINDS = ['none', 'pairs', 'diagonal'] as const;
+/** The largest maxLine dapped by pairs (P = 1: every block a checkerboard). */
+export const PAIRS_MAX_LINE = 2;
+
 /** How a wall limits its line length. */
 export interface Dapping {
-  /** 'none': §4.2 general solution; 'pairs': n = 1, 2; 'diagonal': n >= 3. */
-  readonly kind: 'none' | 'pairs' | 'diagonal';
+  readonly kind: (typeof DAPPING_KINDS)[number];
   /** Blocks between checkerboard diagonals (1 for 'pairs', 0 for 'none'). */
   readonly period: number;
   /** True when every checkerboard is the one with a vertical bottom-left tile (odd n). */
@@ -28,8 +36,13 @@ export interface Dapping {
 export function dappingFor(maxLine: number): Dapping {
   if (maxLine === Infinity) return { kind: 'none', period: 0, fixedType: false };
   const odd = maxLine % 2 === 1;
-  if (maxLine <= 2) return { kind: 'pairs', period: 1, fixedType: odd };
+  if (maxLine <= PAIRS_MAX_LINE) return { kind: 'pairs', period: 1, fixedType: odd };
   return { kind: 'diagonal', period: odd ? (maxLine + 1) / 2 : maxLine / 2, fixedType: odd };
+}
+
+/** The GLSL id of the dapping kind of `maxLine` (its index in DAPPING_KINDS). */
+export function dappingKind(maxLine: number): number {
+  return DAPPING_KINDS.indexOf(dappingFor(maxLine).kind);
 }
 
 /** True when block (bx, by) is a checkerboard block. */

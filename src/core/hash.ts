@@ -1,7 +1,7 @@
 /**
  * Exact float hash: a Feistel network on the pair (a mod P, b mod Q).
  *
- * Why this shape (../shared/PRECISION-NOTES.md): GLSL ES 3.00 guarantees correctly
+ * Why this shape (docs/PRECISION.md): GLSL ES 3.00 guarantees correctly
  * rounded `+ - *` only, so every intermediate here is a non-negative integer below
  * 2^24 (exact in float32 whatever the compiler fuses or reorders), and every
  * reduction is `t - m*floor(t/m)` followed by a one-step correction, which is exact
@@ -21,7 +21,7 @@ export const Q = 4091;
 /**
  * P * Q. Adding it keeps both residues and makes every |x| < 2^23 positive: then
  * `>>> 0` tells V8 the dividend is unsigned, and `%` by a literal becomes a multiply
- * with no sign fix-up (25% faster than signed `%`, measured).
+ * with no sign fix-up (faster than signed `%`: README, Performance).
  */
 const LIFT = 16744463;
 
@@ -38,8 +38,9 @@ export interface HashKey {
 export const MAX_SEED = 1 << 20;
 
 /**
- * Key for `seed` in [0, 2^20] and `domain` in {0, 1} (0: tiling, 1: brick values).
- * Distinct (seed, domain) pairs give distinct keys since seed + domain*(2^20 + 1) < P*Q.
+ * Key for `seed` in [0, 2^20] and `domain` in [0, 4] (0: tiling, 1 to 4: brick values,
+ * one per parity of the brick's cell). Distinct (seed, domain) pairs give distinct keys
+ * since seed + domain*(2^20 + 1) < P*Q.
  */
 export function hashKey(seed: number, domain: number): HashKey {
   const k = seed + domain * (MAX_SEED + 1);

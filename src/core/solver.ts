@@ -14,6 +14,12 @@
 import { quotient } from './hash.js';
 import { avoid, avoidChoices } from './colour.js';
 import { pick, same } from './bits.js';
+import { hSlot, vSlot } from './slots.js';
+
+// The 12 edges of a block (slots.ts): H bottom, middle, top (0 left column, 1 right);
+// V left, middle, right (0 bottom row, 1 top).
+const HB0 = hSlot(0, 0), HB1 = hSlot(1, 0), HM0 = hSlot(0, 1), HM1 = hSlot(1, 1), HT0 = hSlot(0, 2), HT1 = hSlot(1, 2);
+const VL0 = vSlot(0, 0), VL1 = vSlot(0, 1), VM0 = vSlot(1, 0), VM1 = vSlot(1, 1), VR0 = vSlot(2, 0), VR1 = vSlot(2, 1);
 
 /** Bit of cell k (0 BL, 1 BR, 2 TL, 3 TR) in an orientation pattern: set = vertical. */
 export const BL = 1;
@@ -54,13 +60,11 @@ function alternativesOf(c: number): number[] {
 export const ALTERNATIVES: readonly (readonly number[])[] = Array.from({ length: 16 }, (_, c) => alternativesOf(c));
 
 /**
- * The case in [0, 16) of the block whose edges lie at e[o ..] in the slot layout of
- * tiling.ts (H edge column c, row r at 2r + c; V edge column c, row r at 6 + 2c + r):
- * its four equality bits in the paper's order (left column, right column, top row,
+ * The case in [0, 16) of the block whose edges lie at e[o ..] (slots.ts): its four equality bits in the paper's order (left column, right column, top row,
  * bottom row), without branches (bits.ts), since the equalities are random.
  */
 export function caseOf(e: Int8Array, o: number): number {
-  return (same(e[o + 4]!, e[o]!) << 3) | (same(e[o + 1]!, e[o + 5]!) << 2) | (same(e[o + 7]!, e[o + 11]!) << 1) | same(e[o + 6]!, e[o + 10]!);
+  return (same(e[o + HT0]!, e[o + HB0]!) << 3) | (same(e[o + HB1]!, e[o + HT1]!) << 2) | (same(e[o + VL1]!, e[o + VR1]!) << 1) | same(e[o + VL0]!, e[o + VR0]!);
 }
 
 /** PICK[6 * case + r] = ALTERNATIVES[case][r mod count]: one lookup, no division. */
@@ -82,17 +86,17 @@ export function choosePattern(kase: number, w3: number): number {
  * others: no alternative uses two d2 of the same group).
  */
 export function solveInner(nc: number, e: Int8Array, o: number, pattern: number, w3: number): void {
-  const hB0 = e[o]!, hB1 = e[o + 1]!, hT0 = e[o + 4]!, hT1 = e[o + 5]!;
-  const vL0 = e[o + 6]!, vL1 = e[o + 7]!, vR0 = e[o + 10]!, vR1 = e[o + 11]!;
+  const hB0 = e[o + HB0]!, hB1 = e[o + HB1]!, hT0 = e[o + HT0]!, hT1 = e[o + HT1]!;
+  const vL0 = e[o + VL0]!, vL1 = e[o + VL1]!, vR0 = e[o + VR0]!, vR1 = e[o + VR1]!;
   // floor(w3 / 6): exact in float64 (hash.glsl corrects its float32 estimate instead).
   const rA = (w3 / 6) | 0;
   const rB = rA >> 6;
   // Branches, unlike the rest of the query: a between() costs more than a mispredicted
   // branch, and most patterns need one or two of the four (measured).
-  e[o + 2] = pattern & BL ? hB0 : pattern & TL ? hT0 : between(nc, rA, hB0, hT0);
-  e[o + 3] = pattern & BR ? hB1 : pattern & TR ? hT1 : between(nc, rB, hB1, hT1);
-  e[o + 8] = !(pattern & BL) ? vL0 : !(pattern & BR) ? vR0 : between(nc, rA, vL0, vR0);
-  e[o + 9] = !(pattern & TL) ? vL1 : !(pattern & TR) ? vR1 : between(nc, rB, vL1, vR1);
+  e[o + HM0] = pattern & BL ? hB0 : pattern & TL ? hT0 : between(nc, rA, hB0, hT0);
+  e[o + HM1] = pattern & BR ? hB1 : pattern & TR ? hT1 : between(nc, rB, hB1, hT1);
+  e[o + VM0] = !(pattern & BL) ? vL0 : !(pattern & BR) ? vR0 : between(nc, rA, vL0, vR0);
+  e[o + VM1] = !(pattern & TL) ? vL1 : !(pattern & TR) ? vR1 : between(nc, rB, vL1, vR1);
 }
 
 /**
@@ -102,10 +106,10 @@ export function solveInner(nc: number, e: Int8Array, o: number, pattern: number,
  */
 export function solveCheckerboard(e: Int8Array, o: number, vertical: boolean): void {
   const v = vertical ? 1 : 0;
-  e[o + 2] = pick(v, e[o]!, e[o + 4]!);
-  e[o + 3] = pick(v, e[o + 5]!, e[o + 1]!);
-  e[o + 8] = pick(v, e[o + 10]!, e[o + 6]!);
-  e[o + 9] = pick(v, e[o + 7]!, e[o + 11]!);
+  e[o + HM0] = pick(v, e[o + HB0]!, e[o + HT0]!);
+  e[o + HM1] = pick(v, e[o + HT1]!, e[o + HB1]!);
+  e[o + VM0] = pick(v, e[o + VR0]!, e[o + VL0]!);
+  e[o + VM1] = pick(v, e[o + VL1]!, e[o + VR1]!);
 }
 
 /** The colour of an inner edge that must differ from both outer edges c1, c2. */

@@ -12,6 +12,7 @@ import { avoid, avoidChoices } from './colour.js';
 import { caseOf, choosePattern, solveCheckerboard, solveInner, CHECKERBOARD_VERTICAL } from './solver.js';
 import { isCheckerboard, type Dapping } from './dapping.js';
 import { pick } from './bits.js';
+import { hSlot, vSlot } from './slots.js';
 
 /** What the tiling depends on. */
 export interface TilingParams {
@@ -20,13 +21,6 @@ export interface TilingParams {
   readonly key: HashKey;
 }
 
-/**
- * Slots of a solved block: H edge (column c, row r) at 2r + c, r = 0 bottom, 1 middle,
- * 2 top; V edge (column c, row r) at V_SLOT + 2c + r, c = 0 left, 1 middle, 2 right.
- */
-export const V_SLOT = 6;
-/** Slots per solved block. */
-export const BLOCK_SLOTS = 12;
 
 /** word mod m, for word in [0, 2^24) and m in [1, 4096]. */
 function digit(word: number, m: number): number {
@@ -36,7 +30,7 @@ function digit(word: number, m: number): number {
 /**
  * Writes the two outer pairs of one axis of a block: at e[lo], e[lo + 1] the pair fed
  * by word wLo (bottom or left), at e[lo + 4], e[lo + 5] the one fed by wHi (top or
- * right); each edge colour is two base-`colors` digits of its word. Under dapping the
+ * right), as slots.ts lays them out; each edge colour is two base-`colors` digits of its word. Under dapping the
  * pair on the `own` side (1: lo, 0: hi) avoids, edge by edge, the colours of the far
  * word and, for n = 1, 2 ('pairs'), those of the other pair, which stays free (h_d1 /
  * v_d1 when the two avoided colours are equal, h_d2 / v_d2 otherwise). As
@@ -73,7 +67,7 @@ function solveAxis(t: TilingParams, wLo: number, wHi: number, own: number, dappe
  */
 const hx = new Int32Array(5), hy = new Int32Array(5), hw = new Int32Array(5);
 
-/** Solves block (bx, by): writes its 12 edge colours to e[o .. o + 12) (slots above). */
+/** Solves block (bx, by): writes its 12 edge colours to e[o .. o + 12) (slots.ts). */
 export function solveBlock(t: TilingParams, bx: number, by: number, e: Int8Array, o: number): void {
   const nc = t.colors, d = t.dapping, k = t.key;
   hx[0] = bx; hy[0] = by;
@@ -125,8 +119,8 @@ export function solveBlock(t: TilingParams, bx: number, by: number, e: Int8Array
   const w1 = hw[0]!, top = hw[1]!, right = hashNext(hw[2]!);
   const w2 = hashNext(w1), w3 = hashNext(w2);
   const farY = hw[farYAt]!, farX = farXAt === 2 ? right : hashNext(hw[farXAt]!);
-  solveAxis(t, w1, top, ownY, dapY, farY, e, o);
-  solveAxis(t, w2, right, ownX, dapX, farX, e, o + V_SLOT);
+  solveAxis(t, w1, top, ownY, dapY, farY, e, o + hSlot(0, 0));
+  solveAxis(t, w2, right, ownX, dapX, farX, e, o + vSlot(0, 0));
   if (d.kind === 'pairs') {
     // n = 1, 2: every block is a checkerboard (case 0000, whose alternatives are the
     // two checkerboards, picked by w3 mod 2), and its inner edges only copy outer ones.

@@ -4,18 +4,18 @@
  */
 import { hashKey, MAX_SEED } from './hash.js';
 import { dappingFor } from './dapping.js';
-import { colourOffset } from './colour.js';
 import { createBlocks, edgeH, edgeV } from './blocks.js';
-import { brickAt, brickParams, emptyBrick, type Brick } from './brick.js';
+import { brickAt, brickCorner, brickParams, emptyBrick, type Brick } from './brick.js';
+import { checkBelow, checkInteger, checkOptions, formatValue } from './check.js';
 
-/** Options of `createWall`; every field is optional. */
+/** Options of `createWall`; every field is optional, and undefined means its default. */
 export interface WallOptions {
   /** Integer in [0, 2^20]; default 0. */
-  seed?: number;
+  seed?: number | undefined;
   /** Edge colours, an integer in [3, 64]; default 4. More colours, more brick sizes. */
-  colors?: number;
+  colors?: number | undefined;
   /** Longest run of same-orientation tiles: an integer in [1, 2^20], or Infinity (no limit, §4.2); default 2. */
-  maxLine?: number;
+  maxLine?: number | undefined;
 }
 
 /** A tile: its four edge colours and its orientation (eq. 1, 2). */
@@ -43,7 +43,7 @@ export interface Wall {
   brickAt(x: number, y: number): Brick;
   /** As brickAt, but fills and returns `out` (no allocation: for hot loops). */
   brickInto(x: number, y: number, out: Brick): Brick;
-  /** The brick named by cell (i, j), whose bottom-left corner lies in it (one per cell); |i|, |j| < 2^23 - 1. */
+  /** The brick named by cell (i, j), whose bottom-left corner lies in it (one per cell); integers in [-2^23 - 1, 2^23 - 1], every cell brickAt can name. */
   brick(i: number, j: number): Brick;
 }
 
@@ -53,56 +53,56 @@ export const CELL_LIMIT = 2 ** 23;
 export const COORD_LIMIT = 2 ** 23;
 /** Largest finite maxLine. */
 export const MAX_LINE_LIMIT = 2 ** 20;
+/**
+ * brick(i, j) takes integers in [-COORD_LIMIT - 1, COORD_LIMIT - 1]: exactly the cells
+ * brickAt can name (a point's cell is in [-COORD_LIMIT, COORD_LIMIT - 1], and its
+ * brick's corner lies in that cell or the one before it on each axis).
+ */
+const BRICK_LO = -COORD_LIMIT - 1, BRICK_HI = COORD_LIMIT - 1;
 
-function checkInteger(name: string, value: unknown, lo: number, hi: number, extra = ''): number {
-  if (typeof value !== 'number' || !Number.isInteger(value) || value < lo || value > hi) {
-    throw new RangeError(`${name} must be an integer in [${lo}, ${hi}]${extra}, got ${String(value)}`);
+const checkCell = (name: string, value: unknown) => checkInteger(name, value, -CELL_LIMIT, CELL_LIMIT);
+const checkPoint = (name: string, value: unknown) => checkBelow(name, value, COORD_LIMIT);
+
+function checkOut(out: unknown): Brick {
+  if (typeof out !== 'object' || out === null) {
+    throw new TypeError(`out must be an object (a Brick to fill), got ${formatValue(out)}`);
   }
-  return value;
+  return out as Brick;
 }
 
-function checkCell(name: string, value: number): void {
-  if (!Number.isInteger(value) || value < -CELL_LIMIT || value > CELL_LIMIT) {
-    throw new RangeError(`${name} must be an integer in [-${CELL_LIMIT}, ${CELL_LIMIT}], got ${String(value)}`);
-  }
-}
+const OPTIONS = ['seed', 'colors', 'maxLine'] as const;
 
-function checkCoordinate(name: string, value: number): void {
-  if (!(Math.abs(value) < COORD_LIMIT)) {
-    throw new RangeError(`${name} must be a finite number in (-${COORD_LIMIT}, ${COORD_LIMIT}), got ${String(value)}`);
-  }
-}
-
-const KNOWN = new Set(['seed', 'colors', 'maxLine']);
-
-/** Creates a wall (80 KB, its table of solved blocks); throws RangeError naming the option and its range on bad input. */
-export function createWall(options: WallOptions = {}): Wall {
-  if (typeof options !== 'object' || options === null) {
-    throw new TypeError(`createWall takes an options object, got ${String(options)}`);
-  }
-  for (const k of Object.keys(options)) {
-    if (!KNOWN.has(k)) throw new RangeError(`unknown option ${k}: allowed are seed, colors, maxLine`);
-  }
-  const seed = checkInteger('seed', options.seed ?? 0, 0, MAX_SEED);
-  const colors = checkInteger('colors', options.colors ?? 4, 3, 64);
-  const maxLine = options.maxLine ?? 2;
+/** The options in force: each field checked, undefined read as its default; throws RangeError naming the option. */
+export function wallOptions(options: WallOptions | undefined): { seed: number; colors: number; maxLine: number } {
+  const o = checkOptions('createWall', options, OPTIONS);
+  // undefined is the default; null, like any other non-number, is refused.
+  const seed = checkInteger('seed', o.seed === undefined ? 0 : o.seed, 0, MAX_SEED);
+  const colors = checkInteger('colors', o.colors === undefined ? 4 : o.colors, 3, 64);
+  const maxLine = o.maxLine === undefined ? 2 : o.maxLine;
   if (maxLine !== Infinity) checkInteger('maxLine', maxLine, 1, MAX_LINE_LIMIT, ' or Infinity');
-  const blocks = createBlocks({ colors, dapping: dappingFor(maxLine), key: hashKey(seed, 0) });
-  const p = brickParams(blocks, hashKey(seed, 1));
+  return { seed, colors, maxLine };
+}
+
+/** Creates a wall; throws RangeError naming the option and its range on bad input. Its table of solved blocks grows with the region it is queried in (1 KB new, 80 KB at most). */
+export function createWall(options?: WallOptions): Wall {
+  return wallWithTable(options);
+}
+
+/** createWall with its table of solved blocks made 2^tableBits blocks wide from the start (npm run bench compares). */
+export function wallWithTable(options: WallOptions | undefined, tableBits?: number): Wall {
+  const { seed, colors, maxLine } = wallOptions(options);
+  const blocks = createBlocks({ colors, dapping: dappingFor(maxLine), key: hashKey(seed, 0) }, tableBits);
+  const p = brickParams(blocks, seed);
 
   return {
     seed,
     colors,
     maxLine,
     h(i, j) {
-      checkCell('i', i);
-      checkCell('j', j);
-      return edgeH(blocks, i, j);
+      return edgeH(blocks, checkCell('i', i), checkCell('j', j));
     },
     v(i, j) {
-      checkCell('i', i);
-      checkCell('j', j);
-      return edgeV(blocks, i, j);
+      return edgeV(blocks, checkCell('i', i), checkCell('j', j));
     },
     tile(i, j) {
       checkCell('i', i);
@@ -112,29 +112,15 @@ export function createWall(options: WallOptions = {}): Wall {
       return { bottom, top, left, right, orientation: bottom === top ? 'vertical' : 'horizontal' };
     },
     brickAt(x, y) {
-      checkCoordinate('x', x);
-      checkCoordinate('y', y);
-      return brickAt(p, x, y, emptyBrick());
+      return brickAt(p, checkPoint('x', x), checkPoint('y', y), emptyBrick());
     },
     brickInto(x, y, out) {
-      checkCoordinate('x', x);
-      checkCoordinate('y', y);
-      return brickAt(p, x, y, out);
+      return brickAt(p, checkPoint('x', x), checkPoint('y', y), checkOut(out));
     },
     brick(i, j) {
-      checkCell('i', i);
-      checkCell('j', j);
-      // The corner is the up-stub of a horizontal tile, the right stub of a vertical one.
-      // Bricks are at least 1/(colors + 1) wide and high, so a point half that far
-      // inside the corner lies in the brick, whatever the rounding of i + offset.
-      const bottom = edgeH(blocks, i, j), top = edgeH(blocks, i, j + 1), left = edgeV(blocks, i, j), right = edgeV(blocks, i + 1, j);
-      const vertical = bottom === top;
-      const inset = 0.5 / (colors + 1);
-      const x = i + colourOffset(vertical ? bottom : top, colors) + inset;
-      const y = j + colourOffset(vertical ? right : left, colors) + inset;
-      checkCoordinate('i', x);
-      checkCoordinate('j', y);
-      return brickAt(p, x, y, emptyBrick());
+      checkInteger('i', i, BRICK_LO, BRICK_HI);
+      checkInteger('j', j, BRICK_LO, BRICK_HI);
+      return brickAt(p, ...brickCorner(p, i, j), emptyBrick());
     },
   };
 }

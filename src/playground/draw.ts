@@ -2,7 +2,7 @@
  * Draws a wall on a 2D canvas from the TypeScript core: one query per brick in view
  * (`wall.brick(i, j)`, one brick per cell), so it stays live while panning.
  */
-import type { Wall } from '../index.js';
+import { CELL_LIMIT, type Wall } from '../index.js';
 
 /** What part of the plane the canvas shows. */
 export interface View {
@@ -34,7 +34,9 @@ export function drawWall(ctx: CanvasRenderingContext2D, wall: Wall, view: View, 
   const [x1, y0] = toWall(view, width, height, width, height);
   const px = (x: number) => (x - view.cx) * view.scale + width / 2;
   const py = (y: number) => (view.cy - y) * view.scale + height / 2;
-  const i0 = Math.floor(x0) - 2, i1 = Math.ceil(x1) + 1, j0 = Math.floor(y0) - 2, j1 = Math.ceil(y1) + 1;
+  // Cells in view, kept inside the domain of tile and brick.
+  const clamp = (c: number) => Math.max(-CELL_LIMIT, Math.min(CELL_LIMIT - 1, c));
+  const i0 = clamp(Math.floor(x0) - 2), i1 = clamp(Math.ceil(x1) + 1), j0 = clamp(Math.floor(y0) - 2), j1 = clamp(Math.ceil(y1) + 1);
   if (mode === 'orientation') {
     for (let j = j0; j <= j1; j++) for (let i = i0; i <= i1; i++) {
       ctx.fillStyle = wall.tile(i, j).orientation === 'vertical' ? '#d33' : '#ec3';

@@ -1,8 +1,9 @@
 // The playground: a live, unbounded view of the wall with pan, zoom and parameters,
 // drawn on the GPU by the WebGL2 renderer; where WebGL2 is missing, by the core on a
 // 2D canvas (bricks and orientation views only). Hover shows the core's brick there.
-import { createWall, type Wall } from '../index.js';
-import { createWallRenderer, type WallRenderer, type WallView } from '../render/renderer.js';
+import { createWall, COORD_LIMIT, type Wall } from '../index.js';
+import { createWallRenderer, MAX_CANVAS, type WallRenderer, type WallView } from '../render/renderer.js';
+import { parseField } from './fields.js';
 import { drawWall, toWall, type View } from './draw.js';
 
 const canvas = document.querySelector<HTMLCanvasElement>('#wall')!;
@@ -14,6 +15,8 @@ const view: View = { cx: 0, cy: 0, scale: 36 };
 let wall: Wall = createWall();
 let mode: WallView = 'shaded';
 let queued = false;
+/** Farthest the view's centre may go: a cell inside the core's domain. */
+const LIMIT = COORD_LIMIT - 1;
 
 let gpu: WallRenderer | null = null;
 let ctx: CanvasRenderingContext2D | null = null;
@@ -30,7 +33,8 @@ function redraw(): void {
   queued = true;
   requestAnimationFrame(() => {
     queued = false;
-    const width = canvas.clientWidth * devicePixelRatio, height = canvas.clientHeight * devicePixelRatio;
+    const size = (css: number) => Math.min(MAX_CANVAS, Math.max(1, Math.round(css * devicePixelRatio)));
+    const width = size(canvas.clientWidth), height = size(canvas.clientHeight);
     const scale = view.scale * devicePixelRatio;
     if (gpu) {
       gpu.resize(width, height);
@@ -44,8 +48,7 @@ function redraw(): void {
 }
 
 function readNumber(name: string): number {
-  const raw = (form.elements.namedItem(name) as HTMLInputElement).value.trim();
-  return /^[+]?inf(inity)?$/i.test(raw) ? Infinity : raw === '' ? NaN : Number(raw);
+  return parseField(name, (form.elements.namedItem(name) as HTMLInputElement).value, name === 'maxLine');
 }
 
 function rebuild(): void {
@@ -78,15 +81,20 @@ canvas.addEventListener('pointermove', (e) => {
   if (drag) {
     view.cx -= (e.clientX - drag.x) / view.scale;
     view.cy += (e.clientY - drag.y) / view.scale;
-    // Stay inside the core's domain, |x|, |y| < 2^23.
-    view.cx = Math.max(-8e6, Math.min(8e6, view.cx));
-    view.cy = Math.max(-8e6, Math.min(8e6, view.cy));
+    // The centre stays inside the core's domain, |x|, |y| < 2^23.
+    view.cx = Math.max(-LIMIT, Math.min(LIMIT, view.cx));
+    view.cy = Math.max(-LIMIT, Math.min(LIMIT, view.cy));
     drag = { x: e.clientX, y: e.clientY };
     redraw();
   }
+  // A captured pointer can move far past the canvas, and past the domain's edge.
   const [x, y] = toWall(view, canvas.clientWidth, canvas.clientHeight, e.offsetX, e.offsetY);
-  const b = wall.brickAt(x, y);
-  info.textContent = `brick (${b.i}, ${b.j})\n${(b.x1 - b.x0).toFixed(2)} x ${(b.y1 - b.y0).toFixed(2)} cells\nrandom ${b.random.toFixed(4)}`;
+  if (Math.abs(x) < COORD_LIMIT && Math.abs(y) < COORD_LIMIT) {
+    const b = wall.brickAt(x, y);
+    info.textContent = `brick (${b.i}, ${b.j})\n${(b.x1 - b.x0).toFixed(2)} x ${(b.y1 - b.y0).toFixed(2)} cells\nrandom ${b.random.toFixed(4)}`;
+  } else {
+    info.textContent = `(${x.toFixed(0)}, ${y.toFixed(0)}) is outside the wall's domain, |x|, |y| < 2^23`;
+  }
 });
 canvas.addEventListener('wheel', (e) => {
   e.preventDefault();

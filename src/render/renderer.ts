@@ -1,32 +1,53 @@
 /**
  * WebGL2 renderer of the wall (twgl.js): one full-screen triangle running
  * shaders/view.glsl. It owns the GL state, so it is the one class of the project.
+ * Every input is checked as the core checks it, and no twgl or GL error reaches a
+ * caller unwrapped: a context lost at any moment (before its event arrives included)
+ * defers the work until the context is restored.
  */
 import * as twgl from 'twgl.js';
-import { createWall } from '../core/wall.js';
+import { COORD_LIMIT, wallOptions } from '../core/wall.js';
+import { dappingKind } from '../core/dapping.js';
+import { checkBelow, checkInteger, checkOptions, formatValue } from '../core/check.js';
 import { compileProgram, viewFragment } from './programs.js';
+import { glslMaxLine } from './constants.js';
+import { VIEWS, type WallView } from './views.js';
 
-/** Views of the renderer: the plain shading and the diagnostics of the paper's figures. */
-export const VIEWS = ['shaded', 'orientation', 'structure', 'bricks', 'uv', 'distance'] as const;
-/** One of VIEWS. */
-export type WallView = (typeof VIEWS)[number];
+export { VIEWS, type WallView };
 
-/** What to draw; every field optional, as `createWall` plus the view and samples per pixel. */
+/** What to draw; every field optional (left out or undefined: its default, or in `set` its current value). */
 export interface WallRendererOptions {
-  seed?: number;
-  colors?: number;
-  maxLine?: number;
-  view?: WallView;
+  seed?: number | undefined;
+  colors?: number | undefined;
+  maxLine?: number | undefined;
+  view?: WallView | undefined;
   /** Samples per pixel, an integer in [1, 32] (the paper's Table 1); default 1. */
-  samples?: number;
+  samples?: number | undefined;
 }
 
-/** Which part of the plane to show: the cell coordinates at the canvas centre and pixels per cell. */
+/**
+ * Which part of the plane to show: the cell coordinates at the canvas centre, finite
+ * with |x|, |y| < 2^23, and pixels per cell (canvas pixels), in [SCALE_MIN, SCALE_MAX].
+ */
 export interface Camera {
   x: number;
   y: number;
   scale: number;
 }
+
+/**
+ * Pixels per cell, at least: a canvas of MAX_CANVAS pixels centred anywhere in the
+ * domain then spans less than 2^24 cells from 0, where float32 cell indices and the
+ * hash stay exact (docs/PRECISION.md). Below one pixel per cell bricks alias anyway.
+ */
+export const SCALE_MIN = 1 / 256;
+/** Pixels per cell, at most: a pixel stays 128 float32 ulps wide or more in `local` (|local| < 2). */
+export const SCALE_MAX = 65536;
+/** Largest canvas side `resize` takes, in pixels. */
+export const MAX_CANVAS = 16384;
+
+const OPTIONS = ['seed', 'colors', 'maxLine', 'view', 'samples'] as const;
+const CAMERA = ['x', 'y', 'scale'] as const;
 
 interface Settings {
   seed: number;
@@ -36,14 +57,25 @@ interface Settings {
   samples: number;
 }
 
-function settle(base: Settings, o: WallRendererOptions): Settings {
-  const next = { ...base, ...o } as Settings;
-  const wall = createWall({ seed: next.seed, colors: next.colors, maxLine: next.maxLine }); // RangeError on bad input
-  if (!VIEWS.includes(next.view)) throw new RangeError(`view must be one of ${VIEWS.join(', ')}, got ${String(next.view)}`);
-  if (!Number.isInteger(next.samples) || next.samples < 1 || next.samples > 32) {
-    throw new RangeError(`samples must be an integer in [1, 32], got ${String(next.samples)}`);
+/** `base` changed by the fields of `o` that are not undefined; throws RangeError (naming the option) on bad input. */
+function settle(what: string, base: Settings, options: WallRendererOptions | undefined): Settings {
+  const o = checkOptions(what, options, OPTIONS);
+  const pick = <K extends keyof Settings>(k: K): Settings[K] => (o[k] === undefined ? base[k] : (o[k] as Settings[K]));
+  const wall = wallOptions({ seed: pick('seed'), colors: pick('colors'), maxLine: pick('maxLine') });
+  const view = pick('view');
+  if (!VIEWS.includes(view)) throw new RangeError(`view must be one of ${VIEWS.join(', ')}, got ${formatValue(view)}`);
+  const samples = checkInteger('samples', pick('samples'), 1, 32);
+  return { ...wall, view, samples };
+}
+
+function checkCamera(camera: Camera): Camera {
+  const c = checkOptions('render', camera, CAMERA, 'a camera { x, y, scale }');
+  const x = checkBelow('x', c.x, COORD_LIMIT), y = checkBelow('y', c.y, COORD_LIMIT);
+  const scale = c.scale;
+  if (typeof scale !== 'number' || !(scale >= SCALE_MIN && scale <= SCALE_MAX)) {
+    throw new RangeError(`scale must be a number of pixels per cell in [1/256, 65536], got ${formatValue(scale)}`);
   }
-  return { ...next, seed: wall.seed, colors: wall.colors, maxLine: wall.maxLine };
+  return { x, y, scale };
 }
 
 /** Renders a wall on a canvas with WebGL2. */
@@ -57,6 +89,7 @@ export class WallRenderer {
   private settings: Settings = { seed: 0, colors: 4, maxLine: 2, view: 'shaded', samples: 1 };
   private camera: Camera = { x: 0, y: 0, scale: 32 };
   private lost = false;
+  private disposed = false;
   private readonly onLost = (e: Event) => {
     e.preventDefault();
     this.lost = true;
@@ -70,36 +103,52 @@ export class WallRenderer {
     this.render(this.camera);
   };
 
-  /** Takes the canvas's WebGL2 context; throws when WebGL2 is missing or the shader fails to compile. */
-  constructor(canvas: HTMLCanvasElement, options: WallRendererOptions = {}) {
+  /** Takes the canvas's WebGL2 context; throws when WebGL2 is missing or lost, on bad options, or when the shader fails to compile. */
+  constructor(canvas: HTMLCanvasElement, options?: WallRendererOptions) {
+    this.settings = settle('createWallRenderer', this.settings, options);
     const gl = canvas.getContext('webgl2', { antialias: false, preserveDrawingBuffer: true });
     if (!gl) throw new Error('WebGL2 is not available in this browser: the wall renderer needs it');
+    if (gl.isContextLost()) {
+      throw new Error("the canvas's WebGL2 context is lost (a disposed renderer releases it for good): give the renderer a new canvas");
+    }
     this.canvas = canvas;
     this.gl = gl;
-    this.settings = settle(this.settings, options);
     canvas.addEventListener('webglcontextlost', this.onLost);
     canvas.addEventListener('webglcontextrestored', this.onRestored);
     this.build();
   }
 
-  /** True between a context loss and its restoration (rendering is skipped). */
+  /** True while the context is lost (rendering is deferred until it is restored). */
   get contextLost(): boolean {
-    return this.lost;
+    return this.lost || this.gl.isContextLost();
+  }
+
+  private alive(what: string): void {
+    if (this.disposed) throw new Error(`WallRenderer.${what}: the renderer was disposed; create a new one, on a new canvas`);
   }
 
   private build(): void {
+    if (this.contextLost) return;
     this.vao = this.gl.createVertexArray();
     this.program = this.programFor(this.settings);
   }
 
-  /** The program of a view, dapping kind and sample count: specialised, so no other path runs. */
-  private programFor(s: Settings): twgl.ProgramInfo {
+  /**
+   * The program of a view, dapping kind and sample count, specialised so that no other
+   * path runs; null when the context is lost meanwhile (the work waits for a restore).
+   */
+  private programFor(s: Settings): twgl.ProgramInfo | null {
     const view = VIEWS.indexOf(s.view);
-    const kind = s.maxLine === Infinity ? 0 : s.maxLine <= 2 ? 1 : 2;
+    const kind = dappingKind(s.maxLine);
     const key = `${view}/${kind}/${s.samples}`;
     let program = this.programs.get(key);
     if (!program) {
-      program = compileProgram(this.gl, viewFragment(view, kind, s.samples));
+      try {
+        program = compileProgram(this.gl, viewFragment(view, kind, s.samples));
+      } catch (e) {
+        if (this.contextLost) return null;
+        throw e;
+      }
       this.programs.set(key, program);
     }
     return program;
@@ -107,45 +156,69 @@ export class WallRenderer {
 
   /** Changes what is drawn; throws RangeError (nothing changed) on bad options. */
   set(options: WallRendererOptions): void {
-    const next = settle(this.settings, options);
-    if (!this.lost) this.program = this.programFor(next);
+    this.alive('set');
+    const next = settle('set', this.settings, options);
     this.settings = next;
+    if (!this.contextLost) this.program = this.programFor(next);
   }
 
-  /** Sets the drawing-buffer size in pixels. */
+  /** Sets the canvas size in pixels: integers in [1, MAX_CANVAS]. */
   resize(width: number, height: number): void {
-    this.canvas.width = Math.max(1, Math.floor(width));
-    this.canvas.height = Math.max(1, Math.floor(height));
+    this.alive('resize');
+    this.canvas.width = checkInteger('width', width, 1, MAX_CANVAS);
+    this.canvas.height = checkInteger('height', height, 1, MAX_CANVAS);
   }
 
-  /** Draws the wall for `camera`; skipped while the context is lost. */
+  /**
+   * Draws the wall for `camera` (default: the last one); deferred while the context is
+   * lost. Where the browser gives a drawing buffer smaller than the canvas, it draws the
+   * same view at the buffer's size, so nothing shifts or stretches.
+   */
   render(camera: Camera = this.camera): void {
-    this.camera = camera;
-    if (this.lost || !this.program) return;
+    this.alive('render');
+    this.camera = checkCamera(camera);
+    if (this.contextLost || !this.program) return;
     const gl = this.gl;
     const s = this.settings;
-    const { width, height } = this.canvas;
-    gl.viewport(0, 0, width, height);
+    const { x, y, scale } = this.camera;
+    const width = gl.drawingBufferWidth, height = gl.drawingBufferHeight;
+    // Cells per drawing-buffer pixel, on each axis: scale is per canvas pixel.
+    const px = this.canvas.width / (scale * width), py = this.canvas.height / (scale * height);
     // Integer origin + small offset: exact tiling and smooth shading far from 0.
-    const ox = Math.floor(camera.x), oy = Math.floor(camera.y);
-    const perPixel = 1 / camera.scale;
-    gl.useProgram(this.program.program);
-    gl.bindVertexArray(this.vao);
-    twgl.setUniforms(this.program, {
-      u_origin: [ox, oy],
-      u_offset: [camera.x - ox - (width / 2) * perPixel, camera.y - oy - (height / 2) * perPixel],
-      u_scale: perPixel,
-      u_params: [s.seed, s.colors, s.maxLine === Infinity ? 0 : s.maxLine],
-    });
-    gl.drawArrays(gl.TRIANGLES, 0, 3);
+    const ox = Math.floor(x), oy = Math.floor(y);
+    try {
+      gl.viewport(0, 0, width, height);
+      gl.useProgram(this.program.program);
+      gl.bindVertexArray(this.vao);
+      twgl.setUniforms(this.program, {
+        u_origin: [ox, oy],
+        u_offset: [x - ox - (width / 2) * px, y - oy - (height / 2) * py],
+        u_scale: [px, py],
+        u_params: [s.seed, s.colors, glslMaxLine(s.maxLine)],
+      });
+      gl.drawArrays(gl.TRIANGLES, 0, 3);
+    } catch (e) {
+      if (this.contextLost) return;
+      throw new Error(`wall renderer: drawing failed: ${(e as Error).message}`, { cause: e });
+    }
   }
 
-  /** Frees the GL objects and stops listening to the canvas. */
+  /**
+   * Frees the programs and the vertex array, and releases the canvas's context
+   * (WEBGL_lose_context), so that renderers made and disposed in a loop never make the
+   * browser evict other contexts. Afterwards every method throws.
+   */
   dispose(): void {
+    this.alive('dispose');
+    this.disposed = true;
     this.canvas.removeEventListener('webglcontextlost', this.onLost);
     this.canvas.removeEventListener('webglcontextrestored', this.onRestored);
-    for (const p of this.programs.values()) this.gl.deleteProgram(p.program);
-    if (this.vao) this.gl.deleteVertexArray(this.vao);
+    const gl = this.gl;
+    if (!gl.isContextLost()) {
+      for (const p of this.programs.values()) gl.deleteProgram(p.program);
+      if (this.vao) gl.deleteVertexArray(this.vao);
+      gl.getExtension('WEBGL_lose_context')?.loseContext();
+    }
     this.programs.clear();
     this.program = null;
     this.vao = null;
@@ -153,6 +226,6 @@ export class WallRenderer {
 }
 
 /** Creates a renderer on `canvas` (WebGL2); see WallRenderer. */
-export function createWallRenderer(canvas: HTMLCanvasElement, options: WallRendererOptions = {}): WallRenderer {
+export function createWallRenderer(canvas: HTMLCanvasElement, options?: WallRendererOptions): WallRenderer {
   return new WallRenderer(canvas, options);
 }

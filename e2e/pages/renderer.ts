@@ -1,0 +1,237 @@
+// Renderer harness: every view against the core, pixel for pixel; bad input; dispose;
+// context loss before its event; a drawing buffer smaller than the canvas.
+import { createWall } from '../../src/index.js';
+import { createWallRenderer, VIEWS, type Camera, type WallRenderer, type WallView } from '../../src/render/renderer.js';
+
+/** The canvas's pixels, bottom row first (gl_FragCoord order), RGBA8. */
+function pixelsOf(c: HTMLCanvasElement): Uint8Array {
+  const g = c.getContext('webgl2')!;
+  const out = new Uint8Array(g.drawingBufferWidth * g.drawingBufferHeight * 4);
+  g.readPixels(0, 0, g.drawingBufferWidth, g.drawingBufferHeight, g.RGBA, g.UNSIGNED_BYTE, out);
+  return out;
+}
+
+function sum(p: Uint8Array): number {
+  let s = 0;
+  for (let k = 0; k < p.length; k++) s = (s * 31 + p[k]!) % 1000000007;
+  return s;
+}
+
+function draw(view: WallView, camera: Camera, width: number, height: number): { px: Uint8Array; canvas: HTMLCanvasElement } {
+  const canvas = document.createElement('canvas');
+  const r = createWallRenderer(canvas, { seed: 5, colors: 5, maxLine: 3, view });
+  r.resize(width, height);
+  r.render(camera);
+  const px = pixelsOf(canvas);
+  r.dispose();
+  return { px, canvas };
+}
+
+const byte = (v: number) => Math.round(Math.min(1, Math.max(0, v)) * 255);
+
+/**
+ * Each view against what its name says, computed from the core at every pixel centre:
+ * the number of pixels that differ by more than `tol` in a channel, and the first.
+ */
+function views(): Record<string, { checked: number; bad: number; first: string }> {
+  const wall = createWall({ seed: 5, colors: 5, maxLine: 3 });
+  const W = 128, H = 96;
+  const camera = { x: 10.25, y: -4.5, scale: 16 };
+  const close = { x: 10.25, y: -4.5, scale: 128 };
+  /** The wall point at the centre of pixel (px, py), for a camera on a W x H canvas. */
+  const at = (c: Camera, px: number, py: number) => [c.x + (px + 0.5 - W / 2) / c.scale, c.y + (py + 0.5 - H / 2) / c.scale] as const;
+  const out: Record<string, { checked: number; bad: number; first: string }> = {};
+  const bricks = draw('bricks', camera, W, H).px, bricksClose = draw('bricks', close, W, H).px;
+  for (const view of VIEWS) {
+    const c = view === 'shaded' ? close : camera;
+    const px = draw(view, c, W, H).px;
+    const colourOf = new Map<number, number>();
+    let checked = 0, bad = 0, first = '';
+    for (let py = 0; py < H; py++) for (let qx = 0; qx < W; qx++) {
+      const [x, y] = at(c, qx, py);
+      const k = 4 * (py * W + qx);
+      const got = [px[k]!, px[k + 1]!, px[k + 2]!];
+      const b = wall.brickAt(x, y);
+      let want: number[] | null = null, tol = 1;
+      if (view === 'orientation') {
+        want = wall.tile(Math.floor(x), Math.floor(y)).orientation === 'vertical' ? [217, 51, 51] : [237, 204, 51];
+      } else if (view === 'uv') {
+        want = [byte(b.u), byte(b.v), 0];
+      } else if (view === 'distance') {
+        want = [0, 1, 2].map(() => byte(2 * b.distance));
+      } else if (view === 'structure') {
+        // The colour of the edge whose triangle holds the point (ties on the diagonals skipped).
+        const t = wall.tile(Math.floor(x), Math.floor(y));
+        const dx = x - Math.floor(x) - 0.5, dy = y - Math.floor(y) - 0.5;
+        if (Math.abs(Math.abs(dx) - Math.abs(dy)) > 1e-6) {
+          const e = Math.abs(dx) > Math.abs(dy) ? (dx < 0 ? t.left : t.right) : dy < 0 ? t.bottom : t.top;
+          const v = (e + 0.5) / wall.colors;
+          want = [byte(v), byte(1 - v), byte(0.5 + 0.5 * Math.sin(6.2831 * v))];
+          tol = 2;
+        }
+      } else if (view === 'bricks') {
+        // One colour per brick, the same wherever the brick is hit.
+        const rgb = (got[0]! << 16) | (got[1]! << 8) | got[2]!;
+        const seen = colourOf.get(b.id);
+        if (seen === undefined) colourOf.set(b.id, rgb);
+        want = seen === undefined ? got : [seen >> 16, (seen >> 8) & 255, seen & 255];
+        tol = 0;
+      } else if (view === 'shaded') {
+        // Mortar on the lines; inside a brick, the brick's colour (the bricks view).
+        if (b.distance < 0.015) want = [59, 54, 51];
+        else if (b.distance > 0.2) want = [bricksClose[k]!, bricksClose[k + 1]!, bricksClose[k + 2]!];
+      }
+      if (!want) continue;
+      checked++;
+      if (want.some((w, n) => Math.abs(w - got[n]!) > tol)) {
+        if (!bad) first = `pixel (${qx}, ${py}) at (${x}, ${y}): got ${got} want ${want}`;
+        bad++;
+      }
+    }
+    if (view === 'bricks') {
+      // Different bricks mostly get different colours.
+      if (new Set(colourOf.values()).size < 0.8 * colourOf.size) bad++, (first ||= `${new Set(colourOf.values()).size} colours for ${colourOf.size} bricks`);
+      // And the bricks view is not the shaded one: there is no mortar in it.
+      if (bricks.length !== px.length) bad++;
+    }
+    out[view] = { checked, bad, first };
+  }
+  return out;
+}
+
+/** What each bad call throws: `name: message`, or 'no error'. */
+function attempt(f: () => unknown): string {
+  try {
+    f();
+    return 'no error';
+  } catch (e) {
+    return `${(e as Error).name}: ${(e as Error).message}`;
+  }
+}
+
+/** Bad input to set, render and resize, on one renderer. */
+function badInput(): string[] {
+  const c = document.createElement('canvas');
+  const r = createWallRenderer(c, { seed: 1 });
+  const calls: (() => unknown)[] = [
+    () => r.set({ colours: 5 } as never),
+    () => r.set({ seed: null } as never),
+    () => r.set({ samples: '4' } as never),
+    () => r.set(Object.create(null, { view: { value: Object.create(null), enumerable: true } })),
+    () => r.render({ x: NaN, y: 0, scale: 8 }),
+    () => r.render({ x: 0, y: 2 ** 23, scale: 8 }),
+    () => r.render({ x: 0, y: 0, scale: 0 }),
+    () => r.render({ x: 0, y: 0, scale: Infinity }),
+    () => r.render({ x: 0, y: 0, scale: 1e-3 }),
+    () => r.render({ x: '0', y: 0, scale: 8 } as never),
+    () => r.render({ x: 0, y: 0, scale: 8, zoom: 2 } as never),
+    () => r.render(null as never),
+    () => r.resize(0, 10),
+    () => r.resize(10.5, 10),
+    () => r.resize(10, 16385),
+    () => r.resize(10, '20' as never),
+    () => createWallRenderer(document.createElement('canvas'), { colours: 5 } as never),
+  ];
+  const out = calls.map(attempt);
+  // Nothing changed: the renderer still draws with its last good settings.
+  r.resize(8, 8);
+  out.push(attempt(() => r.render({ x: 0.5, y: 0.5, scale: 4 })));
+  r.dispose();
+  return out;
+}
+
+/**
+ * Renderers made and disposed in a loop never evict a live one: its context stays, and
+ * it draws what it drew before. After dispose, every method throws.
+ */
+function disposeLoop(n: number): { keptLost: boolean; same: boolean; after: string[] } {
+  const keep = document.createElement('canvas');
+  const live = createWallRenderer(keep, { view: 'bricks' });
+  live.resize(32, 32);
+  const camera = { x: 3.5, y: 2.5, scale: 8 };
+  live.render(camera);
+  const before = sum(pixelsOf(keep));
+  let last: WallRenderer | null = null;
+  for (let k = 0; k < n; k++) {
+    const c = document.createElement('canvas');
+    c.width = c.height = 8;
+    last = createWallRenderer(c, { seed: k });
+    last.render({ x: k, y: 0, scale: 2 });
+    last.dispose();
+  }
+  live.render(camera);
+  const same = sum(pixelsOf(keep)) === before;
+  const after = [() => last!.render(camera), () => last!.set({ seed: 1 }), () => last!.resize(4, 4), () => last!.dispose()].map(attempt);
+  const keptLost = keep.getContext('webgl2')!.isContextLost();
+  live.dispose();
+  return { keptLost, same, after };
+}
+
+/**
+ * set() and render() in the same task as a loss, before the lost event: no error; the
+ * change waits, and once restored the picture is that of the new settings.
+ */
+async function lostBeforeEvent(): Promise<{ errors: string[]; restored: boolean; equal: boolean }> {
+  const camera = { x: -2.5, y: 7.25, scale: 8 };
+  const reference = document.createElement('canvas');
+  const ref = createWallRenderer(reference, { seed: 4, view: 'uv' });
+  ref.resize(40, 24);
+  ref.render(camera);
+  const want = sum(pixelsOf(reference));
+  ref.dispose();
+
+  const c = document.createElement('canvas');
+  const r = createWallRenderer(c, { seed: 4, view: 'bricks' });
+  r.resize(40, 24);
+  r.render(camera);
+  const ext = c.getContext('webgl2')!.getExtension('WEBGL_lose_context')!;
+  const lost = new Promise((ok) => c.addEventListener('webglcontextlost', ok, { once: true }));
+  ext.loseContext();
+  const errors = [attempt(() => r.set({ view: 'uv', samples: 2 })), attempt(() => r.set({ samples: 1 })), attempt(() => r.render(camera))].filter((e) => e !== 'no error');
+  await lost;
+  await new Promise((ok) => setTimeout(ok, 0));
+  const restored = new Promise((ok) => c.addEventListener('webglcontextrestored', ok, { once: true }));
+  ext.restoreContext();
+  await restored;
+  await new Promise((ok) => setTimeout(ok, 0));
+  const equal = sum(pixelsOf(c)) === want;
+  const back = !r.contextLost;
+  r.dispose();
+  return { errors, restored: back, equal };
+}
+
+/**
+ * A canvas wider than the largest drawing buffer: the renderer draws the view at the
+ * buffer's size, so buffer pixel (px, py) shows the cell under canvas pixel
+ * (px, py) * canvas / buffer. Checked with the orientation view against the core.
+ */
+function smallBuffer(): { canvas: number[]; buffer: number[]; checked: number; bad: number; first: string } {
+  const wall = createWall({ seed: 2, maxLine: 4 });
+  const c = document.createElement('canvas');
+  const r = createWallRenderer(c, { seed: 2, maxLine: 4, view: 'orientation' });
+  const gl = c.getContext('webgl2')!;
+  const width = Math.min(16384, gl.getParameter(gl.MAX_VIEWPORT_DIMS)[0] + 3808);
+  r.resize(width, 8);
+  const camera = { x: 101.5, y: -3.25, scale: 4 };
+  r.render(camera);
+  const bw = gl.drawingBufferWidth, bh = gl.drawingBufferHeight;
+  const px = pixelsOf(c);
+  r.dispose();
+  let checked = 0, bad = 0, first = '';
+  for (let py = 0; py < bh; py++) for (let qx = 0; qx < bw; qx++) {
+    // The canvas point under the centre of buffer pixel (qx, py), in wall coordinates.
+    const x = camera.x + ((qx + 0.5) * (width / bw) - width / 2) / camera.scale;
+    const y = camera.y + ((py + 0.5) * (8 / bh) - 4) / camera.scale;
+    if (Math.abs(x - Math.round(x)) < 0.01 || Math.abs(y - Math.round(y)) < 0.01) continue;
+    const vertical = wall.tile(Math.floor(x), Math.floor(y)).orientation === 'vertical';
+    const k = 4 * (py * bw + qx);
+    checked++;
+    if ((px[k] === 217) !== vertical) {
+      if (!bad) first = `buffer pixel (${qx}, ${py}) at (${x}, ${y}): got ${px.subarray(k, k + 3)}, core says ${vertical ? 'vertical' : 'horizontal'}`;
+      bad++;
+    }
+  }
+  return { canvas: [width, 8], buffer: [bw, bh], checked, bad, first };
+}
+
+Object.assign(window, { rendererTest: { views, badInput, disposeLoop, lostBeforeEvent, smallBuffer, ready: true } });

@@ -1,0 +1,92 @@
+// The renderer in headless Chromium (SwiftShader): each view draws what its name says,
+// every bad input is refused, dispose frees its context, a loss is survived at any
+// moment, and a drawing buffer smaller than the canvas keeps the pointer mapping.
+import { test, expect, type Page } from '@playwright/test';
+
+type Check = { checked: number; bad: number; first: string };
+declare global {
+  interface Window {
+    rendererTest: {
+      ready: boolean;
+      views(): Record<string, Check>;
+      badInput(): string[];
+      disposeLoop(n: number): { keptLost: boolean; same: boolean; after: string[] };
+      lostBeforeEvent(): Promise<{ errors: string[]; restored: boolean; equal: boolean }>;
+      smallBuffer(): Check & { canvas: number[]; buffer: number[] };
+    };
+  }
+}
+
+async function open(page: Page): Promise<string[]> {
+  const errors: string[] = [];
+  page.on('pageerror', (e) => errors.push(e.message));
+  page.on('console', (m) => (m.type() === 'error' || m.type() === 'warning') && errors.push(m.text()));
+  await page.goto('/e2e/pages/renderer.html');
+  await page.waitForFunction(() => window.rendererTest?.ready, undefined, { timeout: 30_000 }).catch(() => {
+    throw new Error(`renderer page did not start: ${errors.join('; ')}`);
+  });
+  return errors;
+}
+
+test('every view draws what its name says, pixel for pixel against the core', async ({ page }) => {
+  await open(page);
+  const r = await page.evaluate(() => window.rendererTest.views());
+  expect(Object.keys(r)).toEqual(['shaded', 'orientation', 'structure', 'bricks', 'uv', 'distance']);
+  for (const [view, c] of Object.entries(r)) {
+    expect(c.first, view).toBe('');
+    expect(c.bad, view).toBe(0);
+    expect(c.checked, view).toBeGreaterThan(view === 'shaded' ? 500 : 5000);
+  }
+});
+
+test('bad options, cameras and sizes are RangeErrors naming the field; nothing changes', async ({ page }) => {
+  await open(page);
+  expect(await page.evaluate(() => window.rendererTest.badInput())).toEqual([
+    'RangeError: unknown option "colours": set takes seed, colors, maxLine, view, samples',
+    'RangeError: seed must be an integer in [0, 1048576], got null',
+    'RangeError: samples must be an integer in [1, 32], got the string "4"',
+    'RangeError: view must be one of shaded, orientation, structure, bricks, uv, distance, got an object',
+    'RangeError: x must be a finite number in (-8388608, 8388608), got NaN',
+    'RangeError: y must be a finite number in (-8388608, 8388608), got 8388608',
+    'RangeError: scale must be a number of pixels per cell in [1/256, 65536], got 0',
+    'RangeError: scale must be a number of pixels per cell in [1/256, 65536], got Infinity',
+    'RangeError: scale must be a number of pixels per cell in [1/256, 65536], got 0.001',
+    'RangeError: x must be a finite number in (-8388608, 8388608), got the string "0"',
+    'RangeError: unknown option "zoom": render takes x, y, scale',
+    'TypeError: render takes a camera { x, y, scale }, got null',
+    'RangeError: width must be an integer in [1, 16384], got 0',
+    'RangeError: width must be an integer in [1, 16384], got 10.5',
+    'RangeError: height must be an integer in [1, 16384], got 16385',
+    'RangeError: height must be an integer in [1, 16384], got the string "20"',
+    'RangeError: unknown option "colours": createWallRenderer takes seed, colors, maxLine, view, samples',
+    'no error',
+  ]);
+});
+
+test('renderers made and disposed in a loop never evict a live one; after dispose every method throws', async ({ page }) => {
+  const errors = await open(page);
+  const r = await page.evaluate(() => window.rendererTest.disposeLoop(40));
+  expect(r.keptLost).toBe(false);
+  expect(r.same).toBe(true);
+  const disposed = (m: string) => `Error: WallRenderer.${m}: the renderer was disposed; create a new one, on a new canvas`;
+  expect(r.after).toEqual([disposed('render'), disposed('set'), disposed('resize'), disposed('dispose')]);
+  // Chromium warns "Too many active WebGL contexts" when it evicts one.
+  expect(errors.filter((e) => /WebGL/i.test(e))).toEqual([]);
+});
+
+test('set() and render() right after a loss, before its event, wait for the restore and then draw the new settings', async ({ page }) => {
+  await open(page);
+  const r = await page.evaluate(() => window.rendererTest.lostBeforeEvent());
+  expect(r.errors).toEqual([]);
+  expect(r.restored).toBe(true);
+  expect(r.equal).toBe(true);
+});
+
+test('a drawing buffer smaller than the canvas shows the same view, neither shifted nor stretched', async ({ page }) => {
+  await open(page);
+  const r = await page.evaluate(() => window.rendererTest.smallBuffer());
+  expect(r.buffer[0]).toBeLessThan(r.canvas[0]!);
+  expect(r.first).toBe('');
+  expect(r.bad).toBe(0);
+  expect(r.checked).toBeGreaterThan(10000);
+});
