@@ -5,7 +5,9 @@ import { join } from 'node:path';
 import { ALTERNATIVES, CHECKERBOARD_VERTICAL } from '../src/core/solver.js';
 import { resolveIncludes } from '../src/render/include.js';
 import { buildShaderToy } from '../src/render/shadertoy.js';
-import { withGenerated } from '../src/render/constants.js';
+import { constantsChunk, withGenerated } from '../src/render/constants.js';
+import { VIEWS } from '../src/render/views.js';
+import { DAPPING_KINDS, PAIRS_MAX_LINE, dappingFor, dappingKind } from '../src/core/dapping.js';
 
 const dir = join(__dirname, '..', 'shaders');
 const chunks = withGenerated(Object.fromEntries(readdirSync(dir).filter((f) => f.endsWith('.glsl')).map((f) => [f.slice(0, -5), readFileSync(join(dir, f), 'utf8')])));
@@ -39,5 +41,45 @@ describe('shaders/', () => {
     expect(toy).not.toMatch(/#include|#version|^\s*(uniform|out|precision)\b/m);
     expect(toy).toMatch(/void mainImage\(out vec4 fragColor, in vec2 fragCoord\)/);
     for (const u of ['iResolution', 'iTime', 'iMouse']) expect(toy).toContain(u);
+  });
+});
+
+describe('what both languages share has one definition', () => {
+  it('no file of shaders/ defines a view id, a dapping kind or the no-limit value by hand', () => {
+    for (const f of readdirSync(dir).filter((n) => n.endsWith('.glsl'))) {
+      const code = readFileSync(join(dir, f), 'utf8').replace(/\/\/.*$/gm, '');
+      expect(code, f).not.toMatch(/(const\s+int\s+|#define\s+)WALL_(VIEW_|KIND_|NO_LIMIT|PAIRS_MAX_LINE)/);
+    }
+  });
+
+  it('the generated <constants> chunk gives each view and dapping kind its index in the TypeScript lists', () => {
+    const text = constantsChunk();
+    VIEWS.forEach((v, id) => expect(text).toContain(`const int WALL_VIEW_${v.toUpperCase()} = ${id};`));
+    DAPPING_KINDS.forEach((k, id) => expect(text).toContain(`#define WALL_KIND_${k.toUpperCase()} ${id}`));
+    for (const n of [1, 2, 3, 10, Infinity]) expect(DAPPING_KINDS[dappingKind(n)]).toBe(dappingFor(n).kind);
+    expect(text).toContain(`#define WALL_PAIRS_MAX_LINE ${PAIRS_MAX_LINE}.0`);
+    expect(() => withGenerated({ constants: '' })).toThrow(/shadow the generated chunk <constants>/);
+  });
+});
+
+describe('comments cite this repository', () => {
+  const files = (d: string): string[] => readdirSync(d, { withFileTypes: true }).flatMap((e) => (e.isDirectory() ? files(join(d, e.name)) : [join(d, e.name)]));
+  const root = join(__dirname, '..');
+  const sources = ['src', 'shaders', 'scripts', 'bench'].flatMap((d) => files(join(root, d))).filter((f) => /\.(ts|glsl|mjs)$/.test(f));
+
+  it('no source cites ../shared/, and every docs/ file cited exists', () => {
+    for (const f of sources) {
+      const text = readFileSync(f, 'utf8');
+      expect(text, f).not.toContain('../shared');
+      for (const m of text.matchAll(/docs\/([\w-]+\.md)/g)) expect(readdirSync(join(root, 'docs')), `${f} cites docs/${m[1]}`).toContain(m[1]);
+    }
+    expect(readdirSync(join(root, 'docs'))).toEqual(expect.arrayContaining(['ALGORITHM.md', 'PRECISION.md']));
+  });
+
+  it('no comment of src/ or shaders/ holds a machine-specific timing (those live in README, Performance)', () => {
+    for (const f of sources.filter((p) => !p.includes(`${join(root, 'bench')}`))) {
+      const comments = [...readFileSync(f, 'utf8').matchAll(/\/\/.*$|\/\*[\s\S]*?\*\//gm)].map((m) => m[0]).join('\n');
+      expect(comments, f).not.toMatch(/\d\s*(ns|ms)\b|this machine|\d+% faster/);
+    }
   });
 });

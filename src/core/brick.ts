@@ -144,9 +144,9 @@ export function brickAt(t: BrickParams, x: number, y: number, out: Brick): Brick
   const o = solved(blocks, bx, by);
 
   // The sides are the sums i + offset that lineRank compares with (x0 <= x < x1 by
-  // construction). Walk left or right along y to the next vertical segment: in the other column of
-  // this block, or in the next block when walking out of it (the only branch left:
-  // it saves a solve).
+  // construction). Walk left or right along y to the next vertical segment: in the
+  // other column of this block, or in the next block when walking out of it (the only
+  // branch left: it saves a solve).
   const cx = lineX(e, o, col, row, ky);
   const right = below(cx, kx);
   const ox = col === right ? solved(blocks, bx + 2 * right - 1, by) : o;

@@ -83,12 +83,12 @@ export function wallOptions(options: WallOptions | undefined): { seed: number; c
   return { seed, colors, maxLine };
 }
 
-/** Creates a wall; throws RangeError naming the option and its range on bad input. Its table of solved blocks grows with the region it is queried in (1 KB new, 80 KB at most). */
+/** Creates a wall; throws RangeError naming the option, its range and the value on bad input. */
 export function createWall(options?: WallOptions): Wall {
   return wallWithTable(options);
 }
 
-/** createWall with its table of solved blocks made 2^tableBits blocks wide from the start (npm run bench compares). */
+/** createWall, its table of solved blocks made 2^tableBits blocks wide from the start (npm run bench compares). */
 export function wallWithTable(options: WallOptions | undefined, tableBits?: number): Wall {
   const { seed, colors, maxLine } = wallOptions(options);
   const blocks = createBlocks({ colors, dapping: dappingFor(maxLine), key: hashKey(seed, 0) }, tableBits);
