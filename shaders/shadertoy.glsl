@@ -1,9 +1,9 @@
 // stochastic-wall for ShaderToy: procedural Wang-tile walls (Derouet-Jourdan, Salvati,
 // Jonchier 2017), bit-exact with the TypeScript core. Drag to pan.
-#define WALL_VIEW 0
+#define WALL_VIEW WALL_VIEW_SHADED // or WALL_VIEW_ORIENTATION, _STRUCTURE, _BRICKS, _UV, _DISTANCE
 #define WALL_SEED 0.0
 #define WALL_COLORS 4.0
-#define WALL_MAX_LINE 2.0
+#define WALL_MAX_LINE 2.0 // an integer >= 1, or WALL_NO_LIMIT
 #define WALL_PIXELS_PER_CELL 32.0
 #include <shading>
 

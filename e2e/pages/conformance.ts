@@ -161,7 +161,7 @@ function views(samples: number): Record<string, { distinct: number; sum: number;
 
 /** The ShaderToy snippet in a ShaderToy-style wrapper, in the 'bricks' view, against the renderer. */
 function shadertoy(): { linked: boolean; equal: boolean; distinct: number } {
-  const snippet = buildShaderToy(CHUNKS).replace('#define WALL_VIEW 0', '#define WALL_VIEW 3');
+  const snippet = buildShaderToy(CHUNKS).replace(/^#define WALL_VIEW WALL_VIEW_SHADED\b/m, '#define WALL_VIEW WALL_VIEW_BRICKS');
   const harness = `#version 300 es
 precision highp float;
 precision highp int;

@@ -158,8 +158,10 @@ export class WallRenderer {
   set(options: WallRendererOptions): void {
     this.alive('set');
     const next = settle('set', this.settings, options);
+    // Compile first: a shader that fails leaves the renderer as it was.
+    const program = this.contextLost ? null : this.programFor(next);
     this.settings = next;
-    if (!this.contextLost) this.program = this.programFor(next);
+    if (program) this.program = program;
   }
 
   /** Sets the canvas size in pixels: integers in [1, MAX_CANVAS]. */
