@@ -8,7 +8,8 @@
 // largest from the start, as every wall had it before tables grew with use: the growing
 // table must answer as fast. Last, the bytes a wall holds, for 10,000 walls (run with
 // node --expose-gc).
-import { createWall, hash, hashKey } from '../src/index.js';
+import { createWall } from '../src/index.js';
+import { hash, hashKey } from '../src/internals.js';
 import { hashCalls } from '../src/core/hash.js';
 import { wallWithTable } from '../src/core/wall.js';
 
@@ -125,6 +126,44 @@ for (const r of rows) {
 }
 console.log(`\none hash call (baseline, same run): ${h.toFixed(1)} ns`);
 for (const [k, v] of times) console.log(`  ${k}: ${v.map((x) => x.toFixed(0)).join(' ')} ns`);
+
+/**
+ * bricksIn on the Table 2 region against a loop of brick(i, j) over the same cells, each
+ * on a new wall (every block solved once per call), in the same run: ns per brick.
+ */
+function timeRegion(maxLine: number): { region: number; loop: number; count: number } {
+  const reps = Math.max(1, Math.round(QUERIES / 1e5));
+  const region: number[] = [], loop: number[] = [];
+  let count = 0;
+  for (let run = 0; run < RUNS; run++) {
+    let t0 = performance.now(), n = 0;
+    for (let r = 0; r < reps; r++) {
+      const bricks = createWall({ seed: r, maxLine }).bricksIn(0, 0, TABLE2, TABLE2);
+      n += bricks.length;
+      sink += bricks[bricks.length >> 1]!.random;
+    }
+    region.push(((performance.now() - t0) * 1e6) / n);
+    count = n / reps;
+    t0 = performance.now();
+    let m = 0;
+    for (let r = 0; r < reps; r++) {
+      const wall = createWall({ seed: r, maxLine });
+      for (let j = -1; j < TABLE2; j++) for (let i = -1; i < TABLE2; i++) {
+        sink += wall.brick(i, j).random;
+        m++;
+      }
+    }
+    loop.push(((performance.now() - t0) * 1e6) / m);
+  }
+  return { region: median(region), loop: median(loop), count };
+}
+
+console.log('\n| bricks of the 100 x 100 region, a new wall each time | bricks | bricksIn, ns per brick | loop of brick(i, j) over the same cells, ns per brick |');
+console.log('| --- | --- | --- | --- |');
+for (const [name, maxLine] of [['P (no dapping)', Infinity], ['PD (maxLine 2)', 2]] as const) {
+  const reg = timeRegion(maxLine);
+  console.log(`| ${name} | ${reg.count} | ${reg.region.toFixed(1)} | ${reg.loop.toFixed(1)} |`);
+}
 
 /** Heap and array-buffer bytes in use after a full collection. */
 function used(): number {

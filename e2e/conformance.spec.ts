@@ -13,6 +13,8 @@ declare global {
       library(): { total: number; mismatches: number };
       missingChunk(): string;
       readmeExample(code: string): { frames: { distinct: number; sum: number }[]; afterDispose: string };
+      readmeGlsl(code: string): { total: number; mismatches: number };
+      pastingIncludes(): { pasted: number; total: number; mismatches: number };
       badOptions(): string[];
       compileError(): string;
       noWebGL2(): string;
@@ -121,10 +123,22 @@ test('the ShaderToy snippet compiles in a ShaderToy-style harness and draws the 
   expect(r.equal).toBe(true);
 });
 
-test('the pasteable library compiles in front of a user main and gives the core bricks', async ({ page }) => {
+test('the pasteable library compiles in front of a user main and gives the core bricks; so does the README GLSL example', async ({ page }) => {
   await open(page);
   const r = await page.evaluate(() => window.wallTest.library());
   expect(r.total).toBe(4096);
+  expect(r.mismatches).toBe(0);
+  const readme = readFileSync(new URL('../README.md', import.meta.url), 'utf8');
+  const code = /```ts glsl\n([\s\S]*?)```/.exec(readme)![1]!;
+  const g = await page.evaluate((c) => window.wallTest.readmeGlsl(c), code);
+  expect(g.total).toBe(4096);
+  expect(g.mismatches).toBe(0);
+});
+
+test('the raw chunks compile in an include table that pastes every repeat (three.js style), and give the core bricks', async ({ page }) => {
+  await open(page);
+  const r = await page.evaluate(() => window.wallTest.pastingIncludes());
+  expect(r.pasted).toBeGreaterThan(20);
   expect(r.mismatches).toBe(0);
 });
 

@@ -1,6 +1,8 @@
 // Brick queries, as src/core/brick.ts: every cell holds exactly one brick's bottom-left
 // corner, so the cell names the brick; a query walks from the point's cell to the next
 // vertical and horizontal segments, solving at most three blocks.
+#ifndef WALL_BRICK_GLSL
+#define WALL_BRICK_GLSL
 #include <hash>
 #include <colour>
 #include <tiling>
@@ -94,3 +96,4 @@ WallBrick wallBrickAt(vec2 origin, vec2 local, WallParams w) {
 WallBrick wallBrick(vec2 p, WallParams w) {
   return wallBrickAt(vec2(0.0), p, w);
 }
+#endif

@@ -1,5 +1,6 @@
 // Edge colours (paper §3.1), as src/core/colour.ts.
-
+#ifndef WALL_COLOUR_GLSL
+#define WALL_COLOUR_GLSL
 // Offset in (0, 1) along its edge of the line crossing an edge of colour c.
 float wallColourOffset(float c, float colors) {
   return (c + 1.0) / (colors + 1.0);
@@ -15,3 +16,4 @@ float wallAvoid(float r, float c1, float c2) {
   r += (hi != lo && r >= hi) ? 1.0 : 0.0;
   return r;
 }
+#endif

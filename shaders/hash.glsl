@@ -3,7 +3,8 @@
 // or reorders (docs/PRECISION.md); every reduction is an estimate of the
 // quotient followed by one correction, exact for |t| + m < 2^24 even when a GPU's
 // division is a few ULP off. No int or uint operation is used.
-
+#ifndef WALL_HASH_GLSL
+#define WALL_HASH_GLSL
 const float WALL_P = 4093.0;
 const float WALL_Q = 4091.0;
 
@@ -90,3 +91,4 @@ float wallWord(vec2 s) {
 float wallUnitFloat(vec2 s) {
   return (s.x * 4096.0 + s.y) * (1.0 / 16777216.0);
 }
+#endif

@@ -2,6 +2,8 @@
 // query (as TilingParams in src/core/tiling.ts), so that no solve recomputes a key or a
 // reciprocal: shader compilers that do little common-subexpression elimination
 // (SwiftShader's Subzero among them) would otherwise pay for each.
+#ifndef WALL_PARAMS_GLSL
+#define WALL_PARAMS_GLSL
 #include <hash>
 #include <constants>
 
@@ -45,3 +47,4 @@ float wallKind(WallTiling t) {
 vec2 wallAvoidModulus(WallTiling t, float c1, float c2) {
   return c1 == c2 ? vec2(t.colors - 1.0, t.inv.y) : vec2(t.colors - 2.0, t.inv.z);
 }
+#endif

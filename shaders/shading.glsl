@@ -1,6 +1,8 @@
 // A first, plain shading of a brick (paper §3.2: a colour per brick id, mortar from the
 // distance to the brick edges) and the diagnostic views.
 // View ids (WALL_VIEW_*) come from <constants>, generated from src/render/views.ts.
+#ifndef WALL_SHADING_GLSL
+#define WALL_SHADING_GLSL
 #include <brick>
 #include <constants>
 
@@ -48,3 +50,4 @@ vec3 wallView(int mode, vec2 origin, vec2 local, WallParams w, float pixel) {
 vec2 wallSampleOffset(int s) {
   return fract(vec2(0.5) + float(s) * vec2(0.7548776662, 0.5698402910));
 }
+#endif

@@ -1,6 +1,8 @@
 // The 2 x 2 base-case solver of Appendix B, as src/core/solver.ts. A pattern has bit k
 // set when cell k is vertical (0 BL, 1 BR, 2 TL, 3 TR); the case holds the paper's four
 // equality bits. The table is ALTERNATIVES of solver.ts (tests/shaders.test.ts checks).
+#ifndef WALL_SOLVER_GLSL
+#define WALL_SOLVER_GLSL
 #include <hash>
 #include <colour>
 #include <params>
@@ -46,3 +48,4 @@ void wallSolveInner(WallTiling t, inout WallBlock k, int pattern, float w3) {
   k.vM.x = !bl ? k.vL.x : !br ? k.vR.x : wallBetween(t, rA, k.vL.x, k.vR.x);
   k.vM.y = !tl ? k.vL.y : !tr ? k.vR.y : wallBetween(t, rB, k.vL.y, k.vR.y);
 }
+#endif

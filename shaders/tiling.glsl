@@ -1,6 +1,8 @@
 // Edge colouring of the plane (paper §4.2, §4.3), as src/core/tiling.ts: each 2 x 2
 // block owns its bottom pair (word 1) and left pair (word 2) of edges; word 3 feeds
 // its solver choices; the inner edges come from the 2 x 2 solver.
+#ifndef WALL_TILING_GLSL
+#define WALL_TILING_GLSL
 #include <hash>
 #include <colour>
 #include <params>
@@ -124,3 +126,4 @@ vec4 wallTile(vec2 cell, WallParams w) {
   vec2 l = cell - 2.0 * b;
   return wallCellEdges(wallSolveBlock(b, wallTiling(w)), l.x == 1.0, l.y == 1.0);
 }
+#endif

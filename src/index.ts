@@ -1,9 +1,9 @@
-// Wall: the paper's procedural Wang-tile tiling and brick queries.
+// stochastic-wall: the core. No DOM, no WebGL: it runs in Node, workers and browsers.
+
+// The wall: the paper's procedural Wang-tile tiling and brick queries.
 export { createWall, CELL_LIMIT, COORD_LIMIT, MAX_LINE_LIMIT } from './core/wall.js';
 export type { Wall, WallOptions, Tile } from './core/wall.js';
 export type { Brick } from './core/brick.js';
 
-// Building blocks, for tests against the shader and for custom shading.
-export { hash, hashNext, hashKey, unitFloat, P, Q, MAX_SEED } from './core/hash.js';
+// Geometry: where the line of an edge colour lies along its edge.
 export { colourOffset } from './core/colour.js';
-export { ALTERNATIVES } from './core/solver.js';

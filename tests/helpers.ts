@@ -109,11 +109,17 @@ export function homogeneityZ(table: number[][]): number {
   return (Math.cbrt(x / k) - m) / Math.sqrt(2 / (9 * k));
 }
 
+/** README.md's ```ts <tag> code block; throws when it has none. */
+export function readmeBlock(tag: string): string {
+  const readme = readFileSync(resolve(__dirname, '../README.md'), 'utf8');
+  const code = new RegExp('```ts ' + tag + '\\n([\\s\\S]*?)```').exec(readme)?.[1];
+  if (!code) throw new Error(`README.md has no \`\`\`ts ${tag} block`);
+  return code;
+}
+
 /** README.md's ```ts example block, and the output its console.log comments promise. */
 export function readmeExample(): { code: string; expected: string[] } {
-  const readme = readFileSync(resolve(__dirname, '../README.md'), 'utf8');
-  const code = /```ts example\n([\s\S]*?)```/.exec(readme)?.[1];
-  if (!code) throw new Error('README.md has no ```ts example block');
+  const code = readmeBlock('example');
   return { code, expected: [...code.matchAll(/console\.log\(.*\); \/\/ (.*)$/gm)].map((m) => m[1]!) };
 }
 

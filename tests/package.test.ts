@@ -1,41 +1,111 @@
 // The npm package as a user gets it: `npm pack`, then a fresh project installs the
-// tarball (no dependencies, so no network), imports it by name with its types, and
-// runs the README example.
+// tarball (its one dependency, twgl.js, from the npm cache: no network) and uses every
+// subpath: ESM imports in Node, `require` from CommonJS, the types under NodeNext and
+// Bundler resolution, a Vite build of a page, and the README example.
 import { describe, expect, it } from 'vitest';
 import { execFileSync } from 'node:child_process';
-import { cpSync, mkdirSync, mkdtempSync, readdirSync, rmSync, symlinkSync, writeFileSync } from 'node:fs';
+import { cpSync, mkdirSync, mkdtempSync, readdirSync, readFileSync, rmSync, symlinkSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join, resolve } from 'node:path';
-import { readmeExample } from './helpers.js';
+import { readmeBlock, readmeExample } from './helpers.js';
+import { withGenerated } from '../src/render/constants.js';
+import { buildLibrary } from '../src/render/shadertoy.js';
 
 const root = resolve(__dirname, '..');
-const sh = (cmd: string, args: string[], cwd: string) => execFileSync(cmd, args, { cwd, encoding: 'utf8', timeout: 120_000 });
+/** Runs a command; on failure, throws with what it printed. */
+function sh(cmd: string, args: string[], cwd: string): string {
+  try {
+    return execFileSync(cmd, args, { cwd, encoding: 'utf8', timeout: 180_000 });
+  } catch (e) {
+    const { stdout, stderr } = e as { stdout?: string; stderr?: string };
+    throw new Error(`${cmd} ${args.join(' ')} failed in ${cwd}:\n${stdout ?? ''}${stderr ?? ''}`);
+  }
+}
+const SUBPATHS = ['stochastic-wall', 'stochastic-wall/internals', 'stochastic-wall/glsl', 'stochastic-wall/render'];
 
 describe('npm package', () => {
-  it('packs, installs into a fresh project, type-checks and runs the README example', () => {
+  it('packs, installs into a fresh project, and every subpath works as documented', () => {
     const dir = mkdtempSync(join(tmpdir(), 'pack-'));
     try {
       // Packed from a copy of the sources: prepack rebuilds dist/, which other tests read.
       const copy = join(dir, 'src-copy');
-      for (const f of ['package.json', 'README.md', 'tsconfig.json', 'tsconfig.build.json', 'src', 'shaders', 'scripts']) cpSync(join(root, f), join(copy, f), { recursive: true });
+      for (const f of ['package.json', 'README.md', 'LICENSE', 'tsconfig.json', 'tsconfig.build.json', 'vite.lib.config.ts', 'src', 'shaders', 'scripts']) cpSync(join(root, f), join(copy, f), { recursive: true });
       symlinkSync(join(root, 'node_modules'), join(copy, 'node_modules'));
       sh('npm', ['pack', '--silent', '--pack-destination', dir], copy);
       const tarball = readdirSync(dir).find((f) => f.endsWith('.tgz'))!;
       const files = sh('tar', ['-tzf', join(dir, tarball)], dir).split('\n').filter(Boolean);
-      for (const f of ['package/dist/index.js', 'package/dist/index.d.ts', 'package/dist/stochastic-wall.glsl', 'package/shaders/tiling.glsl', 'package/README.md']) {
-        expect(files).toContain(f);
-      }
-      expect(files.filter((f) => /^package\/(src|tests|e2e|bench|node_modules)\//.test(f))).toEqual([]);
+      for (const f of ['index', 'internals', 'glsl', 'render']) for (const ext of ['js', 'd.ts']) expect(files).toContain(`package/dist/${f}.${ext}`);
+      for (const f of ['dist/shaders/tiling.glsl', 'dist/shaders/constants.glsl', 'dist/stochastic-wall.glsl', 'dist/render.js.map', 'README.md', 'LICENSE']) expect(files).toContain(`package/${f}`);
+      expect(files.filter((f) => /^package\/(src|tests|e2e|bench|node_modules|shaders)\//.test(f))).toEqual([]);
 
       const app = join(dir, 'app');
       mkdirSync(app);
       writeFileSync(join(app, 'package.json'), JSON.stringify({ name: 'app', private: true, type: 'module' }));
       sh('npm', ['install', '--silent', '--offline', '--no-audit', '--no-fund', join(dir, tarball)], app);
 
+      // ESM, every subpath; the GLSL strings equal shaders/ and the generated chunk.
+      writeFileSync(join(app, 'subpaths.mjs'), `
+import { readFileSync } from 'node:fs';
+const out = {};
+for (const s of ${JSON.stringify(SUBPATHS)}) out[s] = Object.keys(await import(s)).sort();
+const glsl = await import('stochastic-wall/glsl');
+out.chunks = Object.keys(glsl.chunks).sort();
+out.library = glsl.library;
+out.hash = glsl.hash;
+out.constants = glsl.constants === glsl.chunks.constants;
+out.raw = readFileSync(new URL(import.meta.resolve('stochastic-wall/shaders/tiling.glsl')), 'utf8');
+console.log(JSON.stringify(out));`);
+      const got = JSON.parse(sh('node', ['subpaths.mjs'], app));
+      expect(got['stochastic-wall']).toEqual(['CELL_LIMIT', 'COORD_LIMIT', 'MAX_LINE_LIMIT', 'colourOffset', 'createWall']);
+      expect(got['stochastic-wall/internals']).toEqual(expect.arrayContaining(['hash', 'hashNext', 'P', 'Q', 'ALTERNATIVES', 'solveBlock']));
+      expect(got['stochastic-wall/render']).toEqual(expect.arrayContaining(['createWallRenderer', 'WallRenderer', 'VIEWS']));
+      const shaders = readdirSync(join(root, 'shaders')).filter((f) => f.endsWith('.glsl')).map((f) => f.slice(0, -5));
+      expect(got.chunks).toEqual([...shaders, 'constants'].sort());
+      expect(got.hash).toBe(readFileSync(join(root, 'shaders/hash.glsl'), 'utf8'));
+      expect(got.raw).toBe(readFileSync(join(root, 'shaders/tiling.glsl'), 'utf8'));
+      const fromDisk = withGenerated(Object.fromEntries(shaders.map((n) => [n, readFileSync(join(root, 'shaders', `${n}.glsl`), 'utf8')])));
+      expect(got.library).toBe(buildLibrary(fromDisk));
+      expect(got.constants).toBe(true);
+
+      // CommonJS: require() of the ES module (Node >= 20.19).
+      writeFileSync(join(app, 'require.cjs'), "const { createWall } = require('stochastic-wall');\nconsole.log(createWall({ seed: 7 }).brickAt(1.2, 0.5).x1);\n");
+      expect(sh('node', ['require.cjs'], app).trim()).toBe('2.8');
+
+      // Types of every subpath, under NodeNext and Bundler resolution.
+      writeFileSync(join(app, 'consumer.ts'), `
+import { createWall, type Brick } from 'stochastic-wall';
+import { hash, hashKey } from 'stochastic-wall/internals';
+import { library, chunks, tiling } from 'stochastic-wall/glsl';
+import { createWallRenderer, type Camera, type WallView } from 'stochastic-wall/render';
+const b: Brick = createWall({ seed: 1 }).brickAt(0.5, 0.5);
+const n: number = hash(1, 2, hashKey(3, 0)) + b.x0;
+const s: string = library + chunks.brick + tiling;
+const view: WallView = 'uv';
+const camera: Camera = { x: 0, y: 0, scale: 8 };
+export const use = (canvas: HTMLCanvasElement) => createWallRenderer(canvas, { view }).render(camera);
+export { n, s };
+`);
+      for (const [mod, res] of [['nodenext', 'nodenext'], ['esnext', 'bundler']]) {
+        sh(join(root, 'node_modules/.bin/tsc'), ['--noEmit', '--strict', '--module', mod!, '--moduleResolution', res!, '--target', 'es2022', '--lib', 'es2022,dom', 'consumer.ts'], app);
+      }
+
+      // A Vite build of a page that imports the GLSL strings and the renderer.
+      writeFileSync(join(app, 'index.html'), '<!doctype html><canvas id="c"></canvas><script type="module" src="./page.js"></script>');
+      writeFileSync(join(app, 'page.js'), "import { library } from 'stochastic-wall/glsl';\nimport { createWallRenderer } from 'stochastic-wall/render';\nconst r = createWallRenderer(document.getElementById('c'));\nr.render({ x: 0, y: 0, scale: 16 });\nconsole.log(library.length);\n");
+      sh(process.execPath, [join(root, 'node_modules/vite/bin/vite.js'), 'build', '--logLevel', 'error'], app);
+      const assets = readdirSync(join(app, 'dist', 'assets'));
+      const bundle = assets.filter((f) => f.endsWith('.js')).map((f) => readFileSync(join(app, 'dist', 'assets', f), 'utf8')).join('\n');
+      expect(bundle).toContain('WallBrick wallBrickAt(vec2 origin, vec2 local, WallParams w)');
+      expect(bundle).toContain('createVertexArray');
+
+      // README's GLSL example, type-checked against the package (the browser test runs it).
+      writeFileSync(join(app, 'glsl-example.ts'), `${readmeBlock('glsl')}\nexport { fragment };\n`);
+      sh(join(root, 'node_modules/.bin/tsc'), ['--noEmit', '--strict', '--module', 'nodenext', '--moduleResolution', 'nodenext', '--target', 'es2022', 'glsl-example.ts'], app);
+
+      // The README example, type-checked against the package and run.
       const { code, expected } = readmeExample();
       writeFileSync(join(app, 'example.ts'), code);
       writeFileSync(join(app, 'example.mjs'), code);
-      // The package's types resolve through its exports map, the way a user's compiler sees them.
       sh(join(root, 'node_modules/.bin/tsc'), ['--noEmit', '--strict', '--module', 'nodenext', '--moduleResolution', 'nodenext', '--target', 'es2022', 'example.ts'], app);
       const printed = sh('node', ['example.mjs'], app).trim().split('\n');
       expect(printed.length).toBeGreaterThan(0);

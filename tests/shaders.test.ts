@@ -44,6 +44,18 @@ describe('shaders/', () => {
   });
 });
 
+describe('include guards', () => {
+  it('every chunk but the two mains (view, shadertoy) is wrapped in #ifndef WALL_<NAME>_GLSL ... #endif', () => {
+    for (const [name, text] of Object.entries(chunks)) {
+      if (name === 'view' || name === 'shadertoy') continue;
+      const code = text.replace(/^\/\/.*\n/gm, '');
+      const guard = `WALL_${name.toUpperCase()}_GLSL`;
+      expect(code.startsWith(`#ifndef ${guard}\n#define ${guard}\n`), name).toBe(true);
+      expect(code.trimEnd().endsWith('#endif'), name).toBe(true);
+    }
+  });
+});
+
 describe('what both languages share has one definition', () => {
   it('no file of shaders/ defines a view id, a dapping kind or the no-limit value by hand', () => {
     for (const f of readdirSync(dir).filter((n) => n.endsWith('.glsl'))) {

@@ -7,7 +7,7 @@ import { DAPPING_KINDS, dappingFor, dappingKind } from '../../src/core/dapping.j
 import { glslMaxLine } from '../../src/render/constants.js';
 import { solveBlock } from '../../src/core/tiling.js';
 import { BLOCK_SLOTS, hSlot, vSlot } from '../../src/core/slots.js';
-import { CHUNKS } from '../../src/render/chunks.js';
+import { chunks as CHUNKS } from '../../src/glsl.js';
 import { resolveIncludes } from '../../src/render/include.js';
 import { FULLSCREEN_VERTEX, fragmentSource, compileProgram } from '../../src/render/programs.js';
 import { buildLibrary, buildShaderToy } from '../../src/render/shadertoy.js';
@@ -231,6 +231,19 @@ function readmeExample(code: string): { frames: { distinct: number; sum: number 
   return { frames, afterDispose };
 }
 
+/** README's GLSL example (its import of `library` given here), drawn and compared with the core at pixel centres. */
+function readmeGlsl(code: string): { total: number; mismatches: number } {
+  const source = new Function('library', `${code.replace(/^import .*$/m, '')}\nreturn fragment;`)(buildLibrary(CHUNKS)) as string;
+  const size = 64;
+  const px = drawFloat(compileProgram(gl, source), {}, size);
+  const wall = createWall({ seed: 7, colors: 4, maxLine: 2 });
+  let mismatches = 0;
+  for (let y = 0; y < size; y++) for (let x = 0; x < size; x++) {
+    if (px[4 * (y * size + x)] !== wall.brickAt((x + 0.5) / 32, (y + 0.5) / 32).random) mismatches++;
+  }
+  return { total: size * size, mismatches };
+}
+
 /** Bad renderer options throw RangeError naming the option. */
 function badOptions(): string[] {
   const c = document.createElement('canvas');
@@ -267,6 +280,37 @@ void main() {
     if (px[k] !== b.i || px[k + 1] !== b.j || px[k + 2] !== b.random) mismatches++;
   }
   return { total: size * size, mismatches };
+}
+
+/**
+ * The raw chunks in an include table that pastes every repeat, as three.js's
+ * ShaderChunk does: the include guards keep it compiling. Bricks against the core.
+ */
+function pastingIncludes(): { pasted: number; total: number; mismatches: number } {
+  let pasted = 0;
+  const paste = (src: string): string => src.replace(/^[ \t]*#include\s+<([\w-]+)>[ \t]*$/gm, (_, name: string) => {
+    pasted++;
+    return paste(CHUNKS[name]!);
+  });
+  const source = `#version 300 es
+precision highp float;
+precision highp int;
+${paste('#include <shading>\n#include <brick>\n#include <tiling>\n#include <hash>')}
+out vec4 color;
+void main() {
+  WallBrick k = wallBrick(gl_FragCoord.xy * 0.25 + vec2(-9.0, 3.0), WallParams(2.0, 6.0, 4.0));
+  color = vec4(k.cell, k.random, 0.0);
+}`;
+  const size = 48;
+  const px = drawFloat(compileProgram(gl, source), {}, size);
+  const wall = createWall({ seed: 2, colors: 6, maxLine: 4 });
+  let mismatches = 0;
+  for (let y = 0; y < size; y++) for (let x = 0; x < size; x++) {
+    const b = wall.brickAt((x + 0.5) * 0.25 - 9, (y + 0.5) * 0.25 + 3);
+    const k = 4 * (y * size + x);
+    if (px[k] !== b.i || px[k + 1] !== b.j || px[k + 2] !== b.random) mismatches++;
+  }
+  return { pasted, total: size * size, mismatches };
 }
 
 /** A shader error: the message, which must number the source lines and mark the bad one. */
@@ -321,4 +365,4 @@ async function contextLoss(): Promise<{ before: number; lostFlag: boolean; rende
   return { before, lostFlag, renderWhileLost, restoredFlag: !r.contextLost, after };
 }
 
-Object.assign(window, { wallTest: { tiles, bricks, views, shadertoy, library, missingChunk, readmeExample, badOptions, compileError, noWebGL2, contextLoss, ready: true } });
+Object.assign(window, { wallTest: { tiles, bricks, views, shadertoy, library, pastingIncludes, missingChunk, readmeExample, readmeGlsl, badOptions, compileError, noWebGL2, contextLoss, ready: true } });

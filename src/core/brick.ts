@@ -9,9 +9,10 @@
  */
 import { hash, hashKey, unitFloat, type HashKey } from './hash.js';
 import { colourOffset } from './colour.js';
-import { below, pick } from './bits.js';
-import { hSlot, vSlot } from './slots.js';
-import { edgeH, edgeV, fit, solved, type Blocks } from './blocks.js';
+import { below, pick, same } from './bits.js';
+import { BLOCK_SLOTS, hSlot, vSlot } from './slots.js';
+import { solveBlock } from './tiling.js';
+import { fit, solved, type Blocks } from './blocks.js';
 
 /** A brick and where a point lies in it. Rectangles are half-open: [x0, x1) x [y0, y1). */
 export interface Brick {
@@ -113,15 +114,81 @@ export function brickParams(blocks: Blocks, seed: number): BrickParams {
 }
 
 /**
- * The bottom-left corner of the brick named by cell (i, j): the up-stub of a
- * horizontal tile, the right stub of a vertical one. Its coordinates are the sums
- * brickAt reports as the brick's sides, so brickAt there gives that brick.
+ * Writes to `out` the brick named by cell (i, j), whose bottom-left corner lies in it
+ * (the up-stub of a horizontal tile, the right stub of a vertical one), and returns
+ * it, with u, v and distance those of the corner (0). The corner lies on its lines, at
+ * rank colour + 1 in its cell, so the far sides are those brickAt finds there: the
+ * vertical segment of cell i + 1 at the corner's height, the horizontal one of cell
+ * j + 1 at its abscissa. `o`, `ox`, `oy`: where e holds the solved blocks of cells
+ * (i, j), (i + 1, j) and (i, j + 1).
  */
-export function brickCorner(t: BrickParams, i: number, j: number): [number, number] {
-  const b = t.blocks, off = t.offsets;
-  const bottom = edgeH(b, i, j), top = edgeH(b, i, j + 1), left = edgeV(b, i, j), right = edgeV(b, i + 1, j);
-  const vertical = bottom === top;
-  return [i + off[vertical ? bottom : top]!, j + off[vertical ? right : left]!];
+function brickFrom(t: BrickParams, e: Int8Array, o: number, ox: number, oy: number, i: number, j: number, out: Brick): Brick {
+  const off = t.offsets;
+  const col = i & 1, row = j & 1;
+  const bottom = e[o + hSlot(col, row)]!, top = e[o + hSlot(col, row + 1)]!;
+  const vertical = same(bottom, top);
+  const cx = pick(vertical, bottom, top), cy = pick(vertical, e[o + vSlot(col + 1, row)]!, e[o + vSlot(col, row)]!);
+  out.x0 = i + off[cx]!;
+  out.y0 = j + off[cy]!;
+  out.x1 = i + 1 + off[lineX(e, ox, 1 - col, row, cy + 1)]!;
+  out.y1 = j + 1 + off[lineY(e, oy, col, 1 - row, cx + 1)]!;
+  out.i = i;
+  out.j = j;
+  out.id = (i + 16777216) * 33554432 + (j + 16777216);
+  out.random = unitFloat(hash(i >> 1, j >> 1, t.brickKeys[(row << 1) | col]!));
+  out.u = 0;
+  out.v = 0;
+  out.distance = 0;
+  return out;
+}
+
+/** The brick named by cell (i, j) (brickFrom), its blocks read through the wall's table. */
+export function brickOfCell(t: BrickParams, i: number, j: number, out: Brick): Brick {
+  const blocks = t.blocks;
+  fit(blocks);
+  const bx = i >> 1, by = j >> 1;
+  const o = solved(blocks, bx, by);
+  // A table holds at least 4 x 4 blocks, so these lookups never evict o or each other.
+  const ox = i & 1 ? solved(blocks, bx + 1, by) : o;
+  const oy = j & 1 ? solved(blocks, bx, by + 1) : o;
+  return brickFrom(t, blocks.edges, o, ox, oy, i, j, out);
+}
+
+/**
+ * Every brick that meets [x0, x1) x [y0, y1), once each, bottom row first: the bricks
+ * whose corner cell lies in [floor(x0) - 1, ceil(x1) - 1] x [floor(y0) - 1, ceil(y1) - 1]
+ * (a brick spans at most 2 x 2 cells) and whose rectangle overlaps. It solves each block
+ * once, into two strips of one block row each (the row and the one above it), without
+ * the wall's table. The caller checks the domain and the size.
+ */
+export function bricksIn(t: BrickParams, x0: number, y0: number, x1: number, y1: number): Brick[] {
+  const out: Brick[] = [];
+  if (!(x0 < x1 && y0 < y1)) return out; // an empty rectangle meets nothing
+  const i0 = Math.floor(x0) - 1, i1 = Math.ceil(x1) - 1, j0 = Math.floor(y0) - 1, j1 = Math.ceil(y1) - 1;
+  const bx0 = i0 >> 1, blocks = (i1 >> 1) + 2 - bx0; // with the right neighbours of the last column
+  const strip = blocks * BLOCK_SLOTS;
+  const e = new Int8Array(2 * strip);
+  const tiling = t.blocks.tiling;
+  const solveRow = (by: number) => {
+    for (let k = 0; k < blocks; k++) solveBlock(tiling, bx0 + k, by, e, (by & 1) * strip + k * BLOCK_SLOTS);
+  };
+  solveRow(j0 >> 1);
+  let b = emptyBrick();
+  for (let by = j0 >> 1; by <= j1 >> 1; by++) {
+    solveRow(by + 1);
+    const here = (by & 1) * strip, above = ((by + 1) & 1) * strip;
+    for (let j = Math.max(j0, 2 * by); j <= Math.min(j1, 2 * by + 1); j++) {
+      for (let i = i0; i <= i1; i++) {
+        const o = here + ((i >> 1) - bx0) * BLOCK_SLOTS;
+        brickFrom(t, e, o, i & 1 ? o + BLOCK_SLOTS : o, j & 1 ? o - here + above : o, i, j, b);
+        if (b.x0 < x1 && x0 < b.x1 && b.y0 < y1 && y0 < b.y1) {
+          out.push(b);
+          b = emptyBrick();
+        }
+      }
+    }
+  }
+  return out;
 }
 
 /** A brick record with every field set, for `brickAt` to fill. */

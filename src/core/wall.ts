@@ -5,7 +5,7 @@
 import { hashKey, MAX_SEED } from './hash.js';
 import { dappingFor } from './dapping.js';
 import { createBlocks, edgeH, edgeV } from './blocks.js';
-import { brickAt, brickCorner, brickParams, emptyBrick, type Brick } from './brick.js';
+import { brickAt, brickOfCell, brickParams, bricksIn, emptyBrick, type Brick } from './brick.js';
 import { checkBelow, checkInteger, checkOptions, formatValue } from './check.js';
 
 /** Options of `createWall`; every field is optional, and undefined means its default. */
@@ -43,6 +43,8 @@ export interface Wall {
   brickAt(x: number, y: number): Brick;
   /** As brickAt, but fills and returns `out` (no allocation: for hot loops). */
   brickInto(x: number, y: number, out: Brick): Brick;
+  /** Every brick that meets [x0, x1) x [y0, y1) (finite, |.| < 2^23, at most 2^20 cells), once each, bottom row first; u, v, distance are those of its corner (0). */
+  bricksIn(x0: number, y0: number, x1: number, y1: number): Brick[];
   /** The brick named by cell (i, j), whose bottom-left corner lies in it (one per cell); integers in [-2^23 - 1, 2^23 - 1], every cell brickAt can name. */
   brick(i: number, j: number): Brick;
 }
@@ -59,6 +61,8 @@ export const MAX_LINE_LIMIT = 2 ** 20;
  * brick's corner lies in that cell or the one before it on each axis).
  */
 const BRICK_LO = -COORD_LIMIT - 1, BRICK_HI = COORD_LIMIT - 1;
+/** Most cells bricksIn scans at once: its answer is an array, a brick per cell at most. */
+const REGION_CELLS = 2 ** 20;
 
 const checkCell = (name: string, value: unknown) => checkInteger(name, value, -CELL_LIMIT, CELL_LIMIT);
 const checkPoint = (name: string, value: unknown) => checkBelow(name, value, COORD_LIMIT);
@@ -120,7 +124,17 @@ export function wallWithTable(options: WallOptions | undefined, tableBits?: numb
     brick(i, j) {
       checkInteger('i', i, BRICK_LO, BRICK_HI);
       checkInteger('j', j, BRICK_LO, BRICK_HI);
-      return brickAt(p, ...brickCorner(p, i, j), emptyBrick());
+      return brickOfCell(p, i, j, emptyBrick());
+    },
+    bricksIn(x0, y0, x1, y1) {
+      checkPoint('x0', x0);
+      checkPoint('y0', y0);
+      checkPoint('x1', x1);
+      checkPoint('y1', y1);
+      if (x1 < x0 || y1 < y0) throw new RangeError(`bricksIn needs x0 <= x1 and y0 <= y1, got [${x0}, ${x1}) x [${y0}, ${y1})`);
+      const cells = (Math.ceil(x1) - Math.floor(x0) + 1) * (Math.ceil(y1) - Math.floor(y0) + 1);
+      if (cells > REGION_CELLS) throw new RangeError(`bricksIn takes regions of at most ${REGION_CELLS} cells (1024 x 1024), got ${cells}: split it`);
+      return bricksIn(p, x0, y0, x1, y1);
     },
   };
 }

@@ -1,0 +1,68 @@
+// The three.js integration in headless Chromium: the wall's views equal the core at
+// pixel centres, the lit material shades mortar and stone, bad options are refused.
+import { test, expect, type Page } from '@playwright/test';
+
+declare global {
+  interface Window {
+    threeTest: {
+      ready: boolean;
+      uvView(o: object): { checked: number; bad: number; first: string };
+      lit(o: object): { mortar: number; stone: number; errors: string };
+      badOptions(): string[];
+    };
+  }
+}
+
+async function open(page: Page, path: string, ready: string): Promise<string[]> {
+  const errors: string[] = [];
+  page.on('pageerror', (e) => errors.push(e.message));
+  page.on('console', (m) => m.type() === 'error' && errors.push(m.text()));
+  await page.goto(path);
+  await page.waitForFunction(ready, undefined, { timeout: 30_000 }).catch(() => {
+    throw new Error(`${path} did not start: ${errors.join('; ')}`);
+  });
+  return errors;
+}
+
+test('wallShaderMaterial on a three.js plane: its bricks equal the core at pixel centres', async ({ page }) => {
+  const errors = await open(page, '/e2e/pages/three.html', 'window.threeTest?.ready');
+  for (const o of [{ seed: 3, scale: 8 }, { seed: 11, colors: 6, maxLine: 5, scale: 4, origin: [2 ** 22, -(2 ** 22)] }, { seed: 2, colors: 3, maxLine: Infinity, scale: 16, origin: [-40, 7] }]) {
+    const r = await page.evaluate((o) => window.threeTest.uvView(o), o);
+    expect(r.first, JSON.stringify(o)).toBe('');
+    expect(r.bad).toBe(0);
+  }
+  expect(errors).toEqual([]);
+});
+
+test('wallMaterial lights a MeshStandardMaterial: mortar darker than stone; bad options are RangeErrors', async ({ page }) => {
+  const errors = await open(page, '/e2e/pages/three.html', 'window.threeTest?.ready');
+  const r = await page.evaluate(() => window.threeTest.lit({ seed: 5, scale: 2, mortar: 0.06 }));
+  expect(r.errors).toBe('0');
+  // sRGB output compresses the albedo ratio (about 2.4 in linear light) to about 1.45.
+  expect(r.stone).toBeGreaterThan(r.mortar * 1.3);
+  expect(await page.evaluate(() => window.threeTest.badOptions())).toEqual([
+    'RangeError: scale must be a number in (0, 1048576], got 0',
+    'RangeError: mortar must be a number in [0, 0.25], got 1',
+    'RangeError: origin[0] must be an integer in [-8388607, 8388607], got 0.5',
+    'RangeError: unknown option "colours": wallMaterial takes seed, colors, maxLine, scale, origin, mortar, bevel, relief, material',
+    'RangeError: seed must be an integer in [0, 1048576], got null',
+  ]);
+  expect(errors).toEqual([]);
+});
+
+test('the three.js example draws a lit wall and names the brick under the pointer from the core', async ({ page }) => {
+  const errors = await open(page, '/examples/three/', 'window.example?.ready');
+  await page.mouse.move(320, 200);
+  await expect(page.locator('#info')).toContainText('brick (');
+  const r = await page.evaluate(() => {
+    const gl = (window as any).example.renderer.getContext() as WebGL2RenderingContext;
+    (window as any).example.renderer.render((window as any).example.scene, (window as any).example.camera);
+    const px = new Uint8Array(4 * 64 * 64);
+    gl.readPixels(gl.drawingBufferWidth / 2 - 32, gl.drawingBufferHeight / 2 - 32, 64, 64, gl.RGBA, gl.UNSIGNED_BYTE, px);
+    const seen = new Set<number>();
+    for (let k = 0; k < px.length; k += 4) seen.add((px[k]! << 16) | (px[k + 1]! << 8) | px[k + 2]!);
+    return { distinct: seen.size };
+  });
+  expect(r.distinct).toBeGreaterThan(50);
+  expect(errors.filter((e) => !/favicon|404/.test(e))).toEqual([]);
+});

@@ -1,0 +1,57 @@
+// bricksIn: every brick that meets a rectangle, once each, equal to the bricks the
+// point queries find; brick(i, j) from the solved blocks equals brickAt at its corner.
+import { describe, expect, it } from 'vitest';
+import fc from 'fast-check';
+import { createWall, COORD_LIMIT, type Brick } from '../src/index.js';
+
+const key = (b: Brick) => [b.id, b.x0, b.y0, b.x1, b.y1, b.random, b.i, b.j].join(',');
+
+describe('bricksIn', () => {
+  const walls = [createWall({ seed: 3, colors: 4, maxLine: 2 }), createWall({ seed: 40, colors: 7, maxLine: 5 }), createWall({ seed: 9, colors: 64, maxLine: Infinity })];
+
+  it('gives exactly the bricks that meet the rectangle, once each (property test against brick(i, j) and brickAt)', () => {
+    const corner = fc.double({ min: -COORD_LIMIT + 20, max: COORD_LIMIT - 40, noNaN: true });
+    const size = fc.double({ min: 0, max: 12, noNaN: true });
+    fc.assert(
+      fc.property(fc.integer({ min: 0, max: 2 }), corner, corner, size, size, (w, x0, y0, dx, dy) => {
+        const wall = walls[w]!;
+        const x1 = x0 + dx, y1 = y0 + dy;
+        const got = wall.bricksIn(x0, y0, x1, y1);
+        const ids = got.map((b) => b.id);
+        expect(new Set(ids).size).toBe(ids.length);
+        // Brute force: every brick named by a cell around the rectangle, kept when it overlaps.
+        const want: string[] = [];
+        for (let j = Math.floor(y0) - 3; j <= Math.ceil(y1) + 2; j++) for (let i = Math.floor(x0) - 3; i <= Math.ceil(x1) + 2; i++) {
+          const b = wall.brick(i, j);
+          if (x0 < x1 && y0 < y1 && b.x0 < x1 && x0 < b.x1 && b.y0 < y1 && y0 < b.y1) want.push(key(b));
+        }
+        expect(got.map(key).sort()).toEqual(want.sort());
+        // Every point of the rectangle lies in one of them.
+        const found = new Set(ids);
+        for (let a = 0; a < 5; a++) for (let c = 0; c < 5; c++) {
+          const x = x0 + (dx * a) / 5, y = y0 + (dy * c) / 5;
+          if (x0 < x1 && y0 < y1) expect(found.has(wall.brickAt(x, y).id)).toBe(true);
+        }
+      }),
+      { numRuns: 300, seed: 5 },
+    );
+  });
+
+  it('covers a region with its bricks: their areas add up to at least the region', () => {
+    const wall = walls[1]!;
+    const bricks = wall.bricksIn(-50.5, 20.25, 49.5, 120.25);
+    let inside = 0;
+    for (const b of bricks) inside += (Math.min(b.x1, 49.5) - Math.max(b.x0, -50.5)) * (Math.min(b.y1, 120.25) - Math.max(b.y0, 20.25));
+    expect(inside).toBeCloseTo(100 * 100, 6);
+    expect(bricks.length).toBeGreaterThan(9000);
+  });
+
+  it('is empty for an empty rectangle, and refuses bad corners and oversized regions by name', () => {
+    const wall = walls[0]!;
+    expect(wall.bricksIn(3.5, 2, 3.5, 8)).toEqual([]);
+    expect(() => wall.bricksIn(0, 0, -1, 1)).toThrow(new RangeError('bricksIn needs x0 <= x1 and y0 <= y1, got [0, -1) x [0, 1)'));
+    expect(() => wall.bricksIn(0, NaN, 1, 1)).toThrow(new RangeError('y0 must be a finite number in (-8388608, 8388608), got NaN'));
+    expect(() => wall.bricksIn(0, 0, '1' as never, 1)).toThrow(/^x1 must be a finite number .*got the string "1"$/);
+    expect(() => wall.bricksIn(0, 0, 2000, 2000)).toThrow(/bricksIn takes regions of at most 1048576 cells \(1024 x 1024\), got 4004001: split it/);
+  });
+});

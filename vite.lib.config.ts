@@ -1,0 +1,27 @@
+// The npm package's JavaScript: one ES module per subpath (src/<name>.ts to
+// dist/<name>.js), shared code split into chunks, GLSL files inlined as strings (so the
+// shipped code needs no bundler), dependencies left as imports. Types come from tsc
+// (tsconfig.build.json), never written by hand.
+import { defineConfig } from 'vite';
+
+/** The package's subpaths, by entry name: '.' is index. */
+export const ENTRIES = ['index', 'internals', 'glsl', 'render'] as const;
+
+export default defineConfig({
+  publicDir: false,
+  build: {
+    outDir: 'dist',
+    emptyOutDir: false,
+    sourcemap: true,
+    minify: false,
+    target: 'es2022',
+    lib: {
+      entry: Object.fromEntries(ENTRIES.map((e) => [e, `src/${e}.ts`])),
+      formats: ['es'],
+    },
+    rollupOptions: {
+      external: ['twgl.js', 'three', /^three\//],
+      output: { chunkFileNames: 'chunks/[name]-[hash].js' },
+    },
+  },
+});
