@@ -1,13 +1,16 @@
 // The npm package's JavaScript: one ES module per subpath (src/<name>.ts to
 // dist/<name>.js), shared code split into chunks, GLSL files inlined as strings (so the
-// shipped code needs no bundler), dependencies left as imports. Types come from tsc
+// shipped code needs no bundler; without their comments: scripts/vite-glsl.ts),
+// dependencies left as imports. Types come from tsc
 // (tsconfig.build.json), never written by hand.
 import { defineConfig } from 'vite';
+import { glslWithoutComments } from './scripts/vite-glsl.js';
 
 /** The package's subpaths, by entry name: '.' is index. */
-export const ENTRIES = ['index', 'internals', 'glsl', 'render'] as const;
+export const ENTRIES = ['index', 'internals', 'glsl', 'render', 'three', 'element'] as const;
 
 export default defineConfig({
+  plugins: [glslWithoutComments()],
   publicDir: false,
   build: {
     outDir: 'dist',

@@ -1,6 +1,7 @@
 // stochastic-wall/glsl: the GLSL ES 3.00 library as strings, built from shaders/ (the one
-// source: a bundler inlines the files, nothing is copied by hand) and from the chunk
-// <constants>, generated from the TypeScript definitions it shares with the core.
+// source: a bundler inlines the files, without their comments, and nothing is copied by
+// hand) and from the chunk <constants>, generated from the TypeScript definitions it
+// shares with the core. The commented files are stochastic-wall/shaders/*.glsl.
 import brickText from '../shaders/brick.glsl?raw';
 import colourText from '../shaders/colour.glsl?raw';
 import dappingText from '../shaders/dapping.glsl?raw';
@@ -14,11 +15,16 @@ import viewText from '../shaders/view.glsl?raw';
 import { withGenerated, constantsChunk } from './render/constants.js';
 import { buildLibrary } from './render/shadertoy.js';
 
-/** Every chunk by name (`#include <name>`), the generated <constants> included. */
-export const chunks: Readonly<Record<string, string>> = withGenerated({ brick: brickText, colour: colourText, dapping: dappingText, hash: hashText, params: paramsText, shadertoy: shadertoyText, shading: shadingText, solver: solverText, tiling: tilingText, view: viewText });
+const LIBRARY = { brick: brickText, colour: colourText, dapping: dappingText, hash: hashText, params: paramsText, shading: shadingText, solver: solverText, tiling: tilingText, view: viewText };
+
+/** The chunks a program of the library includes (all but the ShaderToy main), by name, the generated <constants> included. */
+export const libraryChunks: Readonly<Record<string, string>> = /* @__PURE__ */ withGenerated(LIBRARY);
+
+/** Every chunk by name (`#include <name>`), the generated <constants> and the ShaderToy main included. */
+export const chunks: Readonly<Record<string, string>> = /* @__PURE__ */ withGenerated({ ...LIBRARY, shadertoy: shadertoyText });
 
 /** The whole library, includes resolved: WallParams, wallTile, wallBrick, wallBrickAt, the shading and the views, to paste in front of a `main`. */
-export const library: string = buildLibrary(chunks);
+export const library: string = /* @__PURE__ */ buildLibrary(libraryChunks);
 
 /** The generated chunk <constants>: view ids, dapping kinds, WALL_NO_LIMIT. */
 export const constants: string = constantsChunk();

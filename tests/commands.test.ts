@@ -1,5 +1,5 @@
-// The README's other commands run: `npm run bench` (shrunk by its environment knobs)
-// and `npm run shadertoy`.
+// The README's other commands run: `npm run bench` (shrunk by its environment knobs),
+// `npm run size` and `npm run shadertoy`.
 import { describe, expect, it } from 'vitest';
 import { execFileSync } from 'node:child_process';
 import { readFileSync } from 'node:fs';
@@ -19,6 +19,14 @@ describe('README commands', () => {
     expect(out).toMatch(/\| 64x48 \| 2 \| [\d.]+ \| [\d.]+ \| [\d.]+ \|/);
     // The browser tests run on SwiftShader: the bench reports the device it timed.
     expect(out).toMatch(/^renderer: .*SwiftShader/m);
+  });
+
+  it('npm run size builds the package and reports every subpath within its budget', () => {
+    const out = run('size');
+    for (const s of ['stochastic-wall', 'stochastic-wall/render', 'stochastic-wall/three', 'stochastic-wall/element', 'stochastic-wall/glsl (library, gz)']) {
+      expect(out).toMatch(new RegExp(`^\\| ${s.replace(/[()/]/g, '\\$&')} \\| \\d+ \\| \\d+ \\| ok \\|$`, 'm'));
+    }
+    expect(out).not.toContain('OVER BUDGET');
   });
 
   it('npm run shadertoy writes the snippet', () => {

@@ -70,7 +70,7 @@ describe('wall methods take numbers only', () => {
     for (const bad of [null, undefined, 3, 'brick', Symbol('out')]) {
       const e = thrown(() => wall.brickInto(0.5, 0.5, bad as unknown as Brick));
       expect(e).toBeInstanceOf(TypeError);
-      expect(e.message).toMatch(/^out must be an object \(a Brick to fill\), got /);
+      expect(e.message).toMatch(/^out must be a Brick object to fill, got /);
     }
     expect(wall.brickInto(0.5, 0.5, {} as Brick).id).toBe(out.id);
   });

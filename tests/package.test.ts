@@ -10,6 +10,7 @@ import { join, resolve } from 'node:path';
 import { readmeBlock, readmeExample } from './helpers.js';
 import { withGenerated } from '../src/render/constants.js';
 import { buildLibrary } from '../src/render/shadertoy.js';
+import { stripComments } from '../src/render/include.js';
 
 const root = resolve(__dirname, '..');
 /** Runs a command; on failure, throws with what it printed. */
@@ -21,7 +22,7 @@ function sh(cmd: string, args: string[], cwd: string): string {
     throw new Error(`${cmd} ${args.join(' ')} failed in ${cwd}:\n${stdout ?? ''}${stderr ?? ''}`);
   }
 }
-const SUBPATHS = ['stochastic-wall', 'stochastic-wall/internals', 'stochastic-wall/glsl', 'stochastic-wall/render'];
+const SUBPATHS = ['stochastic-wall', 'stochastic-wall/internals', 'stochastic-wall/glsl', 'stochastic-wall/render', 'stochastic-wall/three', 'stochastic-wall/element'];
 
 describe('npm package', () => {
   it('packs, installs into a fresh project, and every subpath works as documented', () => {
@@ -34,14 +35,17 @@ describe('npm package', () => {
       sh('npm', ['pack', '--silent', '--pack-destination', dir], copy);
       const tarball = readdirSync(dir).find((f) => f.endsWith('.tgz'))!;
       const files = sh('tar', ['-tzf', join(dir, tarball)], dir).split('\n').filter(Boolean);
-      for (const f of ['index', 'internals', 'glsl', 'render']) for (const ext of ['js', 'd.ts']) expect(files).toContain(`package/dist/${f}.${ext}`);
-      for (const f of ['dist/shaders/tiling.glsl', 'dist/shaders/constants.glsl', 'dist/stochastic-wall.glsl', 'dist/render.js.map', 'README.md', 'LICENSE']) expect(files).toContain(`package/${f}`);
+      for (const f of ['index', 'internals', 'glsl', 'render', 'three', 'element']) for (const ext of ['js', 'd.ts']) expect(files).toContain(`package/dist/${f}.${ext}`);
+      for (const f of ['dist/shaders/tiling.glsl', 'dist/shaders/constants.glsl', 'dist/stochastic-wall.glsl', 'dist/three.js.map', 'README.md', 'LICENSE']) expect(files).toContain(`package/${f}`);
       expect(files.filter((f) => /^package\/(src|tests|e2e|bench|node_modules|shaders)\//.test(f))).toEqual([]);
 
       const app = join(dir, 'app');
       mkdirSync(app);
       writeFileSync(join(app, 'package.json'), JSON.stringify({ name: 'app', private: true, type: 'module' }));
       sh('npm', ['install', '--silent', '--offline', '--no-audit', '--no-fund', join(dir, tarball)], app);
+      // three is an optional peer: only users of stochastic-wall/three install it.
+      expect(readdirSync(join(app, 'node_modules'))).not.toContain('three');
+      sh('npm', ['install', '--silent', '--offline', '--no-audit', '--no-fund', 'three@0.187.0', '@types/three@0.187.0'], app);
 
       // ESM, every subpath; the GLSL strings equal shaders/ and the generated chunk.
       writeFileSync(join(app, 'subpaths.mjs'), `
@@ -59,11 +63,15 @@ console.log(JSON.stringify(out));`);
       expect(got['stochastic-wall']).toEqual(['CELL_LIMIT', 'COORD_LIMIT', 'MAX_LINE_LIMIT', 'colourOffset', 'createWall']);
       expect(got['stochastic-wall/internals']).toEqual(expect.arrayContaining(['hash', 'hashNext', 'P', 'Q', 'ALTERNATIVES', 'solveBlock']));
       expect(got['stochastic-wall/render']).toEqual(expect.arrayContaining(['createWallRenderer', 'WallRenderer', 'VIEWS']));
+      expect(got['stochastic-wall/three']).toEqual(['wallMaterial', 'wallPoint', 'wallShaderMaterial']);
+      // The element module imports on a server (no DOM) without throwing.
+      expect(got['stochastic-wall/element']).toEqual(['StochasticWallElement']);
       const shaders = readdirSync(join(root, 'shaders')).filter((f) => f.endsWith('.glsl')).map((f) => f.slice(0, -5));
       expect(got.chunks).toEqual([...shaders, 'constants'].sort());
-      expect(got.hash).toBe(readFileSync(join(root, 'shaders/hash.glsl'), 'utf8'));
+      // The strings are the files without comments; the raw chunks keep them.
+      expect(got.hash).toBe(stripComments(readFileSync(join(root, 'shaders/hash.glsl'), 'utf8')));
       expect(got.raw).toBe(readFileSync(join(root, 'shaders/tiling.glsl'), 'utf8'));
-      const fromDisk = withGenerated(Object.fromEntries(shaders.map((n) => [n, readFileSync(join(root, 'shaders', `${n}.glsl`), 'utf8')])));
+      const fromDisk = withGenerated(Object.fromEntries(shaders.filter((n) => n !== 'shadertoy').map((n) => [n, stripComments(readFileSync(join(root, 'shaders', `${n}.glsl`), 'utf8'))])));
       expect(got.library).toBe(buildLibrary(fromDisk));
       expect(got.constants).toBe(true);
 
@@ -77,6 +85,11 @@ import { createWall, type Brick } from 'stochastic-wall';
 import { hash, hashKey } from 'stochastic-wall/internals';
 import { library, chunks, tiling } from 'stochastic-wall/glsl';
 import { createWallRenderer, type Camera, type WallView } from 'stochastic-wall/render';
+import { wallMaterial, wallPoint } from 'stochastic-wall/three';
+import { StochasticWallElement } from 'stochastic-wall/element';
+export const material = wallMaterial({ seed: 2, scale: 4, material: { roughness: 0.7 } });
+export const point: [number, number] = wallPoint({ x: 0.5, y: 0.5 }, { scale: 4 });
+export const element: StochasticWallElement = document.createElement('stochastic-wall');
 const b: Brick = createWall({ seed: 1 }).brickAt(0.5, 0.5);
 const n: number = hash(1, 2, hashKey(3, 0)) + b.x0;
 const s: string = library + chunks.brick + tiling;
@@ -101,6 +114,10 @@ export { n, s };
       // README's GLSL example, type-checked against the package (the browser test runs it).
       writeFileSync(join(app, 'glsl-example.ts'), `${readmeBlock('glsl')}\nexport { fragment };\n`);
       sh(join(root, 'node_modules/.bin/tsc'), ['--noEmit', '--strict', '--module', 'nodenext', '--moduleResolution', 'nodenext', '--target', 'es2022', 'glsl-example.ts'], app);
+
+      // README's three.js example, type-checked against the package and three's types.
+      writeFileSync(join(app, 'three-example.ts'), `${readmeBlock('three')}\nexport { plane, brickUnder };\n`);
+      sh(join(root, 'node_modules/.bin/tsc'), ['--noEmit', '--strict', '--module', 'nodenext', '--moduleResolution', 'nodenext', '--target', 'es2022', '--lib', 'es2022,dom', 'three-example.ts'], app);
 
       // The README example, type-checked against the package and run.
       const { code, expected } = readmeExample();

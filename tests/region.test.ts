@@ -52,6 +52,6 @@ describe('bricksIn', () => {
     expect(() => wall.bricksIn(0, 0, -1, 1)).toThrow(new RangeError('bricksIn needs x0 <= x1 and y0 <= y1, got [0, -1) x [0, 1)'));
     expect(() => wall.bricksIn(0, NaN, 1, 1)).toThrow(new RangeError('y0 must be a finite number in (-8388608, 8388608), got NaN'));
     expect(() => wall.bricksIn(0, 0, '1' as never, 1)).toThrow(/^x1 must be a finite number .*got the string "1"$/);
-    expect(() => wall.bricksIn(0, 0, 2000, 2000)).toThrow(/bricksIn takes regions of at most 1048576 cells \(1024 x 1024\), got 4004001: split it/);
+    expect(() => wall.bricksIn(0, 0, 2000, 2000)).toThrow(/bricksIn takes at most 2\^20 cells, got 4004001: split the region/);
   });
 });

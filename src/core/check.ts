@@ -9,6 +9,8 @@
 export function formatValue(value: unknown): string {
   switch (typeof value) {
     case 'number':
+    case 'boolean':
+    case 'undefined':
       return String(value);
     case 'string':
       return `the string ${JSON.stringify(value)}`;
@@ -18,9 +20,6 @@ export function formatValue(value: unknown): string {
       return 'a symbol';
     case 'function':
       return 'a function';
-    case 'boolean':
-    case 'undefined':
-      return String(value);
   }
   if (value === null) return 'null';
   if (Array.isArray(value)) return 'an array';

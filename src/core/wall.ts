@@ -69,7 +69,7 @@ const checkPoint = (name: string, value: unknown) => checkBelow(name, value, COO
 
 function checkOut(out: unknown): Brick {
   if (typeof out !== 'object' || out === null) {
-    throw new TypeError(`out must be an object (a Brick to fill), got ${formatValue(out)}`);
+    throw new TypeError(`out must be a Brick object to fill, got ${formatValue(out)}`);
   }
   return out as Brick;
 }
@@ -133,7 +133,7 @@ export function wallWithTable(options: WallOptions | undefined, tableBits?: numb
       checkPoint('y1', y1);
       if (x1 < x0 || y1 < y0) throw new RangeError(`bricksIn needs x0 <= x1 and y0 <= y1, got [${x0}, ${x1}) x [${y0}, ${y1})`);
       const cells = (Math.ceil(x1) - Math.floor(x0) + 1) * (Math.ceil(y1) - Math.floor(y0) + 1);
-      if (cells > REGION_CELLS) throw new RangeError(`bricksIn takes regions of at most ${REGION_CELLS} cells (1024 x 1024), got ${cells}: split it`);
+      if (cells > REGION_CELLS) throw new RangeError(`bricksIn takes at most 2^20 cells, got ${cells}: split the region`);
       return bricksIn(p, x0, y0, x1, y1);
     },
   };

@@ -3,7 +3,7 @@
 // 2D canvas (bricks and orientation views only). Hover shows the core's brick there.
 import { createWall, COORD_LIMIT, type Wall } from '../index.js';
 import { createWallRenderer, MAX_CANVAS, type WallRenderer, type WallView } from '../render/renderer.js';
-import { parseField } from './fields.js';
+import { parseField } from '../core/parse.js';
 import { drawWall, toWall, type View } from './draw.js';
 
 const canvas = document.querySelector<HTMLCanvasElement>('#wall')!;

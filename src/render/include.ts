@@ -4,6 +4,19 @@
  */
 
 /**
+ * GLSL without its comments and blank lines, for the strings the package ships (the raw
+ * chunk files keep them). GLSL has no string literals, so a // or /* always starts a
+ * comment; a line comment ends at the newline, which is kept.
+ */
+export function stripComments(glsl: string): string {
+  return glsl
+    .replace(/\/\*[\s\S]*?\*\//g, '')
+    .replace(/[ \t]*\/\/.*$/gm, '')
+    .replace(/\n[ \t]*(?=\n)/g, '')
+    .replace(/^\n+/, '');
+}
+
+/**
  * `source` with every `#include <name>` replaced by the chunk, recursively, each chunk
  * pasted once; throws naming the chunk and its includer when one is missing.
  */

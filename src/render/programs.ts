@@ -1,6 +1,6 @@
 /** Complete GLSL ES 3.00 sources for the renderer and the tests, built from shaders/. */
 import * as twgl from 'twgl.js';
-import { chunks as CHUNKS } from '../glsl.js';
+import { libraryChunks as CHUNKS } from '../glsl.js';
 import { resolveIncludes } from './include.js';
 
 /** A full-screen triangle from gl_VertexID: no vertex buffer needed. */

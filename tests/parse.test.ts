@@ -1,6 +1,6 @@
-// The playground's fields: plain decimal only, and the message quotes what was typed.
+// Typed text (playground fields, element attributes): plain decimal only, and the message quotes what was typed.
 import { describe, expect, it } from 'vitest';
-import { parseField } from '../src/playground/fields.js';
+import { parseField } from '../src/core/parse.js';
 
 describe('parseField', () => {
   it('reads plain decimal numbers', () => {

@@ -1,0 +1,99 @@
+// <stochastic-wall> in a plain HTML page (examples/element/): it draws, follows its
+// attributes, shows a bad attribute or a missing WebGL2 in its box, pauses off screen.
+import { test, expect, type Page } from '@playwright/test';
+import { readFileSync } from 'node:fs';
+
+/** Frames drawn, the message shown, and a digest of the element's pixels. */
+async function state(page: Page, id: string): Promise<{ frames: number; error: string; distinct: number; sum: number }> {
+  return page.evaluate((id) => {
+    const el = document.getElementById(id) as HTMLElement & { frames: number; error: string };
+    const canvas = el.shadowRoot!.querySelector('canvas');
+    let distinct = 0, sum = 0;
+    const gl = canvas?.getContext('webgl2');
+    if (gl && !gl.isContextLost()) {
+      const px = new Uint8Array(gl.drawingBufferWidth * gl.drawingBufferHeight * 4);
+      gl.readPixels(0, 0, gl.drawingBufferWidth, gl.drawingBufferHeight, gl.RGBA, gl.UNSIGNED_BYTE, px);
+      const seen = new Set<number>();
+      for (let k = 0; k < px.length; k += 4) {
+        seen.add((px[k]! << 16) | (px[k + 1]! << 8) | px[k + 2]!);
+        sum = (sum * 31 + px[k]! + 3 * px[k + 1]! + 7 * px[k + 2]!) % 1000000007;
+      }
+      distinct = seen.size;
+    }
+    return { frames: el.frames, error: el.error, distinct, sum };
+  }, id);
+}
+
+test('the element draws, follows its attributes, and shows a bad one in its box', async ({ page }) => {
+  const errors: string[] = [];
+  page.on('pageerror', (e) => errors.push(e.message));
+  await page.goto('/examples/element/');
+  await expect.poll(async () => (await state(page, 'castle')).distinct, { timeout: 20_000 }).toBeGreaterThan(50);
+  await expect.poll(async () => (await state(page, 'tiles')).distinct, { timeout: 20_000 }).toBe(2);
+  const before = await state(page, 'castle');
+  await page.evaluate(() => document.getElementById('castle')!.setAttribute('seed', '8'));
+  await expect.poll(async () => (await state(page, 'castle')).sum).not.toBe(before.sum);
+
+  // A bad attribute: the message in the box, over the last good picture (never blank).
+  expect((await state(page, 'bad')).error).toBe('colors must be an integer in [3, 64], got 2');
+  await expect(page.locator('#bad').locator('p[role=alert]')).toBeVisible();
+  const good = await state(page, 'castle');
+  await page.evaluate(() => document.getElementById('castle')!.setAttribute('max-line', '0x10'));
+  await expect.poll(async () => (await state(page, 'castle')).error).toBe('max-line: "0x10" is not a decimal number, or Infinity for no limit');
+  expect((await state(page, 'castle')).sum).toBe(good.sum);
+  await page.evaluate(() => document.getElementById('castle')!.setAttribute('max-line', '4'));
+  await expect.poll(async () => (await state(page, 'castle')).error).toBe('');
+
+  // Interactive: a drag pans it.
+  const panned = await state(page, 'castle');
+  const box = (await page.locator('#castle').boundingBox())!;
+  await page.mouse.move(box.x + 200, box.y + 100);
+  await page.mouse.down();
+  await page.mouse.move(box.x + 120, box.y + 60, { steps: 3 });
+  await page.mouse.up();
+  await expect.poll(async () => (await state(page, 'castle')).sum).not.toBe(panned.sum);
+  expect(errors).toEqual([]);
+});
+
+test('the element draws nothing while off screen, and again once it is back', async ({ page }) => {
+  await page.goto('/examples/element/');
+  await expect.poll(async () => (await state(page, 'castle')).frames, { timeout: 20_000 }).toBeGreaterThan(0);
+  await page.evaluate(() => {
+    const el = document.getElementById('castle')!;
+    el.style.position = 'absolute';
+    el.style.top = '-5000px';
+  });
+  await page.waitForTimeout(300);
+  const hidden = (await state(page, 'castle')).frames;
+  await page.evaluate(() => document.getElementById('castle')!.setAttribute('seed', '99'));
+  await page.waitForTimeout(500);
+  expect((await state(page, 'castle')).frames).toBe(hidden);
+  await page.evaluate(() => (document.getElementById('castle')!.style.top = '0px'));
+  await expect.poll(async () => (await state(page, 'castle')).frames).toBeGreaterThan(hidden);
+});
+
+test('without WebGL2 the element says so in its box', async ({ page }) => {
+  await page.addInitScript(() => {
+    const get = HTMLCanvasElement.prototype.getContext;
+    HTMLCanvasElement.prototype.getContext = function (this: HTMLCanvasElement, type: string, ...rest: unknown[]) {
+      return type === 'webgl2' ? null : (get as (...a: unknown[]) => unknown).call(this, type, ...rest);
+    } as typeof get;
+  });
+  await page.goto('/examples/element/');
+  await expect(page.locator('#castle').locator('p[role=alert]')).toHaveText('WebGL2 is not available in this browser: the wall renderer needs it');
+});
+
+test("README's element snippet draws a wall", async ({ page }) => {
+  const readme = readFileSync(new URL('../README.md', import.meta.url), 'utf8');
+  const html = /```html element\n([\s\S]*?)```/.exec(readme)![1]!;
+  const [script, markup] = [/<script type="module">import '([^']+)';<\/script>/.exec(html)![1]!, html.replace(/<script[\s\S]*?<\/script>\n?/, '')];
+  expect(script).toBe('stochastic-wall/element');
+  await page.goto('/e2e/pages/renderer.html');
+  await page.evaluate(async (markup) => {
+    document.body.innerHTML = markup.replace('<stochastic-wall ', '<stochastic-wall id="readme" ');
+    const module = '/src/element.ts'; // served by Vite: the page's own copy of the sources
+    await import(module);
+  }, markup);
+  await expect.poll(async () => (await state(page, 'readme')).distinct, { timeout: 20_000 }).toBeGreaterThan(50);
+  expect((await state(page, 'readme')).error).toBe('');
+});
