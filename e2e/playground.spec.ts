@@ -25,6 +25,9 @@ test('draws the wall, pans, and reports bad parameters', async ({ page }) => {
   page.on('console', (m) => m.type() === 'error' && errors.push(m.text()));
   await page.goto('/');
   await expect(page.locator('#backend')).toHaveText('WebGL2 shader');
+  for (const [name, href] of [['three.js', '/examples/three/'], ['<stochastic-wall>', '/examples/element/'], ['WebGL2, no engine', '/examples/webgl2/']]) {
+    await expect(page.getByRole('link', { name: name! })).toHaveAttribute('href', href!);
+  }
   await expect.poll(async () => (await pixels(page)).distinct, { timeout: 20_000 }).toBeGreaterThan(20);
   const before = await pixels(page);
 

@@ -95,3 +95,15 @@ describe('comments cite this repository', () => {
     }
   });
 });
+
+describe("README's GLSL API block", () => {
+  it('declares what the library defines, signature by signature', () => {
+    const readme = readFileSync(join(__dirname, '..', 'README.md'), 'utf8');
+    const block = /```glsl\n([\s\S]*?)```/.exec(readme)![1]!;
+    const library = resolveIncludes('#include <shading>', chunks).replace(/\s+/g, ' ');
+    const declarations = block.split('\n').map((l) => l.replace(/\/\/.*$/, '').trim()).filter(Boolean);
+    expect(declarations.length).toBe(4);
+    for (const d of declarations) expect(library).toContain(d.replace(/;$/, '').replace(/\s+/g, ' '));
+    for (const field of ['vec4 rect;', 'vec2 cell;', 'vec2 corner;', 'float random;', 'vec2 uv;', 'float distance;']) expect(chunks.brick).toContain(field);
+  });
+});
