@@ -59,6 +59,7 @@ test('bad options, cameras and sizes are RangeErrors naming the field; nothing c
     'RangeError: height must be an integer in [1, 16384], got 16385',
     'RangeError: height must be an integer in [1, 16384], got the string "20"',
     'RangeError: unknown option "colours": createWallRenderer takes seed, colors, maxLine, view, samples',
+    '8x8',
     'no error',
   ]);
 });

@@ -132,9 +132,10 @@ function badInput(): string[] {
     () => r.resize(10, '20' as never),
     () => createWallRenderer(document.createElement('canvas'), { colours: 5 } as never),
   ];
-  const out = calls.map(attempt);
-  // Nothing changed: the renderer still draws with its last good settings.
   r.resize(8, 8);
+  const out = calls.map(attempt);
+  // Nothing changed: the size is the last good one, and the renderer still draws.
+  out.push(`${c.width}x${c.height}`);
   out.push(attempt(() => r.render({ x: 0.5, y: 0.5, scale: 4 })));
   r.dispose();
   return out;

@@ -167,8 +167,9 @@ export class WallRenderer {
   /** Sets the canvas size in pixels: integers in [1, MAX_CANVAS]. */
   resize(width: number, height: number): void {
     this.alive('resize');
-    this.canvas.width = checkInteger('width', width, 1, MAX_CANVAS);
-    this.canvas.height = checkInteger('height', height, 1, MAX_CANVAS);
+    const w = checkInteger('width', width, 1, MAX_CANVAS), h = checkInteger('height', height, 1, MAX_CANVAS);
+    this.canvas.width = w;
+    this.canvas.height = h;
   }
 
   /**
