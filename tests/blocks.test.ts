@@ -4,7 +4,7 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { createWall } from '../src/index.js';
-import { createBlocks, edgeH, edgeV, fit, solved } from '../src/core/blocks.js';
+import { createBlocks, edgeH, edgeV, maybeGrow, solved } from '../src/core/blocks.js';
 import { brickAt, brickParams, emptyBrick } from '../src/core/brick.js';
 import { hashCalls } from '../src/core/hash.js';
 import { solveBlock } from '../src/core/tiling.js';
@@ -84,7 +84,7 @@ describe('a wall costs what it uses', () => {
     const fresh = new Int8Array(BLOCK_SLOTS);
     for (let k = 0; k < 30000; k++) {
       const bx = Math.floor(200 * rand()) - 100, by = Math.floor(200 * rand()) - 100;
-      fit(blocks);
+      maybeGrow(blocks);
       const o = solved(blocks, bx, by);
       solveBlock(t, bx, by, fresh, 0);
       if (!fresh.every((c, q) => blocks.edges[o + q] === c)) throw new Error(`block ${bx}, ${by} after ${k} lookups`);

@@ -56,7 +56,7 @@ export function createBlocks(tiling: TilingParams, bits = MIN_BITS): Blocks {
  * Grows the table when it has missed too often. It drops every entry, so call it
  * only where no offset from `solved` is held: at the start of a query.
  */
-export function fit(b: Blocks): void {
+export function maybeGrow(b: Blocks): void {
   if (b.misses > b.limit) {
     if (b.bits < MAX_BITS) allocate(b, b.bits + 1);
     else b.misses = 0;
@@ -78,7 +78,7 @@ export function solved(b: Blocks, bx: number, by: number): number {
 
 /** H(i, j): colour of the bottom edge of cell (i, j). */
 export function edgeH(b: Blocks, i: number, j: number): number {
-  fit(b);
+  maybeGrow(b);
   const bx = i >> 1, by = j >> 1;
   const o = solved(b, bx, by);
   return b.edges[o + hSlot(i - 2 * bx, j - 2 * by)]!;
@@ -86,7 +86,7 @@ export function edgeH(b: Blocks, i: number, j: number): number {
 
 /** V(i, j): colour of the left edge of cell (i, j). */
 export function edgeV(b: Blocks, i: number, j: number): number {
-  fit(b);
+  maybeGrow(b);
   const bx = i >> 1, by = j >> 1;
   const o = solved(b, bx, by);
   return b.edges[o + vSlot(i - 2 * bx, j - 2 * by)]!;

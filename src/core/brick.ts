@@ -12,7 +12,7 @@ import { colourOffset } from './colour.js';
 import { below, pick, same } from './bits.js';
 import { BLOCK_SLOTS, hSlot, vSlot } from './slots.js';
 import { solveBlock } from './tiling.js';
-import { fit, solved, type Blocks } from './blocks.js';
+import { maybeGrow, solved, type Blocks } from './blocks.js';
 
 /** A brick and where a point lies in it. Rectangles are half-open: [x0, x1) x [y0, y1). */
 export interface Brick {
@@ -145,7 +145,7 @@ function brickFrom(t: BrickParams, e: Int8Array, o: number, ox: number, oy: numb
 /** The brick named by cell (i, j) (brickFrom), its blocks read through the wall's table. */
 export function brickOfCell(t: BrickParams, i: number, j: number, out: Brick): Brick {
   const blocks = t.blocks;
-  fit(blocks);
+  maybeGrow(blocks);
   const bx = i >> 1, by = j >> 1;
   const o = solved(blocks, bx, by);
   // A table holds at least 4 x 4 blocks, so these lookups never evict o or each other.
@@ -202,7 +202,7 @@ export function emptyBrick(): Brick {
  */
 export function brickAt(t: BrickParams, x: number, y: number, out: Brick): Brick {
   const off = t.offsets, blocks = t.blocks;
-  fit(blocks);
+  maybeGrow(blocks);
   const e = blocks.edges;
   const i = Math.floor(x) | 0, j = Math.floor(y) | 0;
   const kx = lineRank(t.ranks, i, x), ky = lineRank(t.ranks, j, y);
