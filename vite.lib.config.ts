@@ -11,6 +11,8 @@ export const ENTRIES = ['index', 'internals', 'glsl', 'render', 'three', 'elemen
 
 export default defineConfig({
   plugins: [glslWithoutComments()],
+  // The hash-call counters are for npm run bench, not for users (src/core/hash.ts).
+  define: { __WALL_COUNT_CALLS__: 'false' },
   publicDir: false,
   build: {
     outDir: 'dist',

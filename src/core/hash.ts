@@ -28,6 +28,10 @@ const LIFT = 16744463;
 /** Running counts of `hash` and `hashNext` calls, read by `npm run bench` (hash calls per query). */
 export const hashCalls = { hash: 0, next: 0 };
 
+declare const __WALL_COUNT_CALLS__: boolean | undefined;
+/** Whether to count: the package build defines __WALL_COUNT_CALLS__ false (vite.lib.config.ts), so the counting compiles away there. */
+const COUNT = typeof __WALL_COUNT_CALLS__ === 'undefined' || __WALL_COUNT_CALLS__;
+
 /** A hash key: the seed and a domain number, reduced to the two lanes. */
 export interface HashKey {
   readonly a: number;
@@ -52,7 +56,7 @@ export function hashKey(seed: number, domain: number): HashKey {
  * Output word 1 of the block hash; `hashNext` gives words 2 and 3.
  */
 export function hash(x: number, y: number, key: HashKey): number {
-  hashCalls.hash++;
+  if (COUNT) hashCalls.hash++;
   const xu = (x + LIFT) >>> 0, yu = (y + LIFT) >>> 0;
   let a = xu % 4093; // literals: V8 turns % by a literal into a multiply
   let b = yu % 4091;
@@ -67,7 +71,7 @@ export function hash(x: number, y: number, key: HashKey): number {
 
 /** The next word of the same hash stream: one more Feistel round on a packed word. */
 export function hashNext(word: number): number {
-  hashCalls.next++;
+  if (COUNT) hashCalls.next++;
   let a = ((word >>> 0) / 4091) | 0;
   let b = word - a * 4091;
   b = ((b + a * (a + 2)) >>> 0) % 4091;
