@@ -97,3 +97,13 @@ test("README's element snippet draws a wall", async ({ page }) => {
   await expect.poll(async () => (await state(page, 'readme')).distinct, { timeout: 20_000 }).toBeGreaterThan(50);
   expect((await state(page, 'readme')).error).toBe('');
 });
+
+test('a bad camera attribute is refused with the renderer\'s own message', async ({ page }) => {
+  await page.goto('/examples/element/');
+  await expect.poll(async () => (await state(page, 'tiles')).frames, { timeout: 20_000 }).toBeGreaterThan(0);
+  await page.evaluate(() => document.getElementById('tiles')!.setAttribute('scale', '0'));
+  await expect.poll(async () => (await state(page, 'tiles')).error).toBe('scale must be a number of pixels per cell in [1/256, 65536], got 0');
+  await page.evaluate(() => document.getElementById('tiles')!.setAttribute('x', '9000000'));
+  await page.evaluate(() => document.getElementById('tiles')!.setAttribute('scale', '12'));
+  await expect.poll(async () => (await state(page, 'tiles')).error).toBe('x must be a finite number in (-8388608, 8388608), got 9000000');
+});

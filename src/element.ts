@@ -6,7 +6,7 @@
 // to zoom). It resizes with its box, draws nothing while off screen, and shows in its
 // box why it cannot draw: WebGL2 missing, or the attribute that was refused and why
 // (over the last good picture).
-import { createWallRenderer, SCALE_MAX, SCALE_MIN, MAX_CANVAS, type WallRenderer, type WallRendererOptions, type WallView } from './render/renderer.js';
+import { checkCamera, createWallRenderer, SCALE_MAX, MAX_CANVAS, type WallRenderer, type WallRendererOptions, type WallView } from './render/renderer.js';
 import { COORD_LIMIT } from './core/wall.js';
 import { parseField } from './core/parse.js';
 
@@ -112,13 +112,9 @@ export class StochasticWallElement extends Base {
         const raw = this.getAttribute(attr);
         return raw === null ? fallback : parseField(attr, raw);
       };
-      const scale = read('scale', 32), x = read('x', 0), y = read('y', 0);
-      if (!(scale >= SCALE_MIN && scale <= SCALE_MAX)) throw new RangeError(`scale must be a number of pixels per cell in [1/256, 65536], got ${scale}`);
-      for (const [name, v] of [['x', x], ['y', y]] as const) {
-        if (!(Math.abs(v) < COORD_LIMIT)) throw new RangeError(`${name} must be a number in (-8388608, 8388608), got ${v}`);
-      }
+      const camera = checkCamera({ x: read('x', 0), y: read('y', 0), scale: read('scale', 32) });
       this.renderer!.set({ seed: 0, colors: 4, maxLine: 2, view: 'shaded', samples: 1, ...options });
-      this.camera = { x, y, scale };
+      this.camera = camera;
       this.show('');
     } catch (e) {
       this.show((e as Error).message);

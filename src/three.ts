@@ -8,10 +8,9 @@
 // than stone, and a normal from the brick's distance to its sides (a bevel).
 import { MeshStandardMaterial, ShaderMaterial, Vector2, Vector3, type MeshStandardMaterialParameters } from 'three';
 import { library } from './glsl.js';
-import { wallOptions, type WallOptions } from './core/wall.js';
+import { COORD_LIMIT, wallOptions, type WallOptions } from './core/wall.js';
 import { dappingKind } from './core/dapping.js';
 import { checkInteger, checkOptions, formatValue } from './core/check.js';
-import { COORD_LIMIT } from './core/wall.js';
 import { glslMaxLine } from './render/constants.js';
 import { VIEWS, type WallView } from './render/views.js';
 

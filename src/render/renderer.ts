@@ -68,7 +68,8 @@ function settle(what: string, base: Settings, options: WallRendererOptions | und
   return { ...wall, view, samples };
 }
 
-function checkCamera(camera: Camera): Camera {
+/** `camera` checked field by field (RangeError naming the field); the renderer and the element share it. */
+export function checkCamera(camera: Camera): Camera {
   const c = checkOptions('render', camera, CAMERA, 'a camera { x, y, scale }');
   const x = checkBelow('x', c.x, COORD_LIMIT), y = checkBelow('y', c.y, COORD_LIMIT);
   const scale = c.scale;
