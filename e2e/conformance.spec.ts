@@ -9,7 +9,7 @@ declare global {
       tiles(c: object): { total: number; mismatches: number; first: string };
       bricks(c: object): { total: number; mismatches: number; worstDistance: number; first: string };
       views(samples: number): Record<string, { distinct: number; sum: number; again: number; error: number }>;
-      shadertoy(): { linked: boolean; equal: boolean; distinct: number };
+      shadertoy(): { linked: boolean; equal: Record<string, number>; distinct: number };
       library(): { total: number; mismatches: number };
       missingChunk(): string;
       readmeExample(code: string): { frames: { distinct: number; sum: number }[]; afterDispose: string };
@@ -106,7 +106,7 @@ test('every view renders without GL errors, is not constant, and renders the sam
   await open(page);
   for (const samples of [1, 4]) {
     const v = await page.evaluate((s) => window.wallTest.views(s), samples);
-    expect(Object.keys(v)).toEqual(['shaded', 'orientation', 'structure', 'bricks', 'uv', 'distance']);
+    expect(Object.keys(v)).toEqual(['shaded', 'orientation', 'structure', 'bricks', 'uv', 'distance', 'albedo', 'height', 'normal', 'roughness']);
     for (const [name, r] of Object.entries(v)) {
       expect(r.error, name).toBe(0);
       expect(r.distinct, name).toBeGreaterThan(1);
@@ -115,12 +115,13 @@ test('every view renders without GL errors, is not constant, and renders the sam
   }
 });
 
-test('the ShaderToy snippet compiles in a ShaderToy-style harness and draws the same bricks as the library', async ({ page }) => {
+test('the ShaderToy snippet compiles in a ShaderToy-style harness and draws what the renderer draws: the same bricks, and the preset its #define picks', async ({ page }) => {
   await open(page);
   const r = await page.evaluate(() => window.wallTest.shadertoy());
   expect(r.linked).toBe(true);
   expect(r.distinct).toBeGreaterThan(10);
-  expect(r.equal).toBe(true);
+  // The largest channel difference: none.
+  expect(r.equal).toEqual({ bricks: 0, shaded: 0 });
 });
 
 test('the pasteable library compiles in front of a user main and gives the core bricks; so does the README GLSL example', async ({ page }) => {
@@ -159,7 +160,7 @@ test('the README renderer example runs, and bad renderer options are RangeErrors
   expect(await page.evaluate(() => window.wallTest.badOptions())).toEqual([
     'RangeError: samples must be an integer in [1, 32], got 0',
     'RangeError: samples must be an integer in [1, 32], got 33',
-    'RangeError: view must be one of shaded, orientation, structure, bricks, uv, distance, got the string "nope"',
+    'RangeError: view must be one of shaded, orientation, structure, bricks, uv, distance, albedo, height, normal, roughness, got the string "nope"',
     'RangeError: colors must be an integer in [3, 64], got 2',
   ]);
 });

@@ -31,7 +31,7 @@ async function open(page: Page): Promise<string[]> {
 test('every view draws what its name says, pixel for pixel against the core', async ({ page }) => {
   await open(page);
   const r = await page.evaluate(() => window.rendererTest.views());
-  expect(Object.keys(r)).toEqual(['shaded', 'orientation', 'structure', 'bricks', 'uv', 'distance']);
+  expect(Object.keys(r)).toEqual(['shaded', 'orientation', 'structure', 'bricks', 'uv', 'distance', 'albedo', 'height', 'normal', 'roughness']);
   for (const [view, c] of Object.entries(r)) {
     expect(c.first, view).toBe('');
     expect(c.bad, view).toBe(0);
@@ -42,10 +42,10 @@ test('every view draws what its name says, pixel for pixel against the core', as
 test('bad options, cameras and sizes are RangeErrors naming the field; nothing changes', async ({ page }) => {
   await open(page);
   expect(await page.evaluate(() => window.rendererTest.badInput())).toEqual([
-    'RangeError: unknown option "colours": set takes seed, colors, maxLine, view, samples',
+    'RangeError: unknown option "colours": set takes seed, colors, maxLine, view, samples, shading',
     'RangeError: seed must be an integer in [0, 1048576], got null',
     'RangeError: samples must be an integer in [1, 32], got the string "4"',
-    'RangeError: view must be one of shaded, orientation, structure, bricks, uv, distance, got an object',
+    'RangeError: view must be one of shaded, orientation, structure, bricks, uv, distance, albedo, height, normal, roughness, got an object',
     'RangeError: x must be a finite number in (-8388608, 8388608), got NaN',
     'RangeError: y must be a finite number in (-8388608, 8388608), got 8388608',
     'RangeError: scale must be a number of pixels per cell in [1/256, 65536], got 0',
@@ -58,7 +58,7 @@ test('bad options, cameras and sizes are RangeErrors naming the field; nothing c
     'RangeError: width must be an integer in [1, 16384], got 10.5',
     'RangeError: height must be an integer in [1, 16384], got 16385',
     'RangeError: height must be an integer in [1, 16384], got the string "20"',
-    'RangeError: unknown option "colours": createWallRenderer takes seed, colors, maxLine, view, samples',
+    'RangeError: unknown option "colours": createWallRenderer takes seed, colors, maxLine, view, samples, shading',
     '8x8',
     'no error',
   ]);

@@ -7,8 +7,12 @@ import { existsSync } from 'node:fs';
 import { join } from 'node:path';
 
 const root = join(import.meta.dirname, '..');
-/** Budgets in bytes, min+gz (the glsl row: the library string alone, gz). */
-const BUDGETS: Record<string, number> = { index: 4096, render: 12288, glsl: 8192, three: 14336, element: 14336, internals: 8192 };
+/**
+ * Budgets in bytes, min+gz (the glsl row: the library string alone, gz). The surface
+ * of §3.2 (issue 9) raised them: the core carries the presets and their check (about
+ * 1.6 KB), and the GLSL library the surface and the presets' constructors (about 4 KB).
+ */
+const BUDGETS: Record<string, number> = { index: 6144, render: 16384, glsl: 10240, three: 16384, element: 16384, internals: 8192 };
 
 if (!existsSync(join(root, 'dist', 'index.js'))) throw new Error('no dist/: run npm run build first');
 const rows: [string, number, number][] = [];

@@ -1,25 +1,17 @@
-// A first, plain shading of a brick (paper §3.2: a colour per brick id, mortar from the
-// distance to the brick edges) and the diagnostic views.
+// The views of the wall (the lit surface of <surface>, its maps, and the diagnostics of
+// the paper's figures) and supersampling that shares the structure between samples.
 // View ids (WALL_VIEW_*) come from <constants>, generated from src/render/views.ts.
 #ifndef WALL_SHADING_GLSL
 #define WALL_SHADING_GLSL
 #include <brick>
+#include <surface>
 #include <constants>
 
-// A flat colour per brick from its random value (views 'bricks' and 'shaded').
+// A flat colour per brick from its random value (view 'bricks').
 vec3 wallBrickColour(float r) {
   vec3 warm = vec3(0.62, 0.47, 0.37), cool = vec3(0.50, 0.50, 0.42);
   float tone = fract(r * 7.0);
   return mix(warm, cool, fract(r * 3.0)) * (0.72 + 0.45 * tone);
-}
-
-// Stone with mortar: darker near the edges, mortar where the distance is below ~0.035 cells.
-vec3 wallShaded(WallBrick k, float pixel) {
-  vec3 stone = wallBrickColour(k.random);
-  float bevel = smoothstep(0.0, 0.18, k.distance);
-  stone *= 0.78 + 0.22 * bevel;
-  float mortar = 1.0 - smoothstep(0.03 - pixel, 0.03 + pixel, k.distance);
-  return mix(stone, vec3(0.23, 0.21, 0.2), mortar);
 }
 
 // Edge colours of the point's cell as triangles towards each edge (view 'structure').
@@ -30,8 +22,24 @@ vec3 wallStructure(vec4 tile, vec2 f, float colors) {
   return vec3(t, 1.0 - t, 0.5 + 0.5 * sin(6.2831 * t));
 }
 
-// The colour of view `mode` at origin + local; `pixel` is the pixel size in cells.
-vec3 wallView(int mode, vec2 origin, vec2 local, WallParams w, float pixel) {
+// The colour of view `mode` (not orientation or structure) at p for a sample whose
+// pixel met brick f; pixel: the pixel's size in cell heights.
+vec3 wallFacetView(int mode, WallFacet f, vec2 p, WallShading s, float pixel) {
+  if (mode == WALL_VIEW_BRICKS) return wallBrickColour(f.random);
+  // As WallBrick.uv and .distance (brick.glsl), from the same rectangle and point.
+  vec2 d0 = p - f.rect.xy, d1 = f.rect.zw - p;
+  if (mode == WALL_VIEW_UV) return vec3(clamp(d0 / (f.rect.zw - f.rect.xy), 0.0, 1.0), 0.0);
+  if (mode == WALL_VIEW_DISTANCE) return vec3(clamp(max(0.0, min(min(d0.x, d1.x), min(d0.y, d1.y))) * 2.0, 0.0, 1.0));
+  WallSurface o = wallSurface(f, p, s, pixel);
+  if (mode == WALL_VIEW_ALBEDO) return o.albedo;
+  if (mode == WALL_VIEW_HEIGHT) return vec3(o.height);
+  if (mode == WALL_VIEW_NORMAL) return o.normal * 0.5 + 0.5;
+  if (mode == WALL_VIEW_ROUGHNESS) return vec3(o.roughness);
+  return wallLit(o, s);
+}
+
+// The colour of view `mode` at origin + local (one sample); pixel: its size in cell heights.
+vec3 wallView(int mode, vec2 origin, vec2 local, WallParams w, WallShading s, float pixel) {
   if (mode == WALL_VIEW_ORIENTATION || mode == WALL_VIEW_STRUCTURE) {
     vec2 fl = floor(local);
     vec4 tile = wallTile(origin + fl, w);
@@ -39,15 +47,59 @@ vec3 wallView(int mode, vec2 origin, vec2 local, WallParams w, float pixel) {
     // Fig. 14: vertical tiles red, horizontal yellow.
     return tile.x == tile.y ? vec3(0.85, 0.2, 0.2) : vec3(0.93, 0.8, 0.2);
   }
-  WallBrick k = wallBrickAt(origin, local, w);
-  if (mode == WALL_VIEW_BRICKS) return wallBrickColour(k.random);
-  if (mode == WALL_VIEW_UV) return vec3(k.uv, 0.0);
-  if (mode == WALL_VIEW_DISTANCE) return vec3(clamp(k.distance * 2.0, 0.0, 1.0));
-  return wallShaded(k, pixel);
+  return wallFacetView(mode, wallFacet(wallBrickAt(origin, local, w), local, s, pixel), local, s, pixel);
 }
 
 // Offset in [0, 1)^2 of sample s of a pixel (R2 sequence; sample 0 is the centre).
 vec2 wallSampleOffset(int s) {
   return fract(vec2(0.5) + float(s) * vec2(0.7548776662, 0.5698402910));
+}
+
+// Whether p lies in the half-open rectangle r (the containment rule of brick.glsl).
+bool wallInside(vec4 r, vec2 p) {
+  return p.x >= r.x && p.x < r.z && p.y >= r.y && p.y < r.w;
+}
+
+// The mean of `samples` samples of pixel `fragment` (integer, e.g.
+// floor(gl_FragCoord.xy)) of a grid of pixels `size` cells wide from `offset` (cells,
+// the origin's frame): sample i lies at offset + (fragment + wallSampleOffset(i)) * size. The brick of the pixel's centre and its facet are found
+// once; a sample outside it and outside the last other brick met queries again, in a
+// loop that runs 0 or 1 times (GPUs that run both sides of a branch still stop a
+// loop). Equal to wallPixelPerSample: a brick's rectangle is the same floats whichever
+// of its points found it (brick.glsl), and a facet depends only on the brick and the
+// centre.
+vec3 wallPixel(int mode, vec2 origin, vec2 offset, vec2 fragment, vec2 size, int samples, WallParams w, WallShading s) {
+  float pixel = size.y;
+  vec2 centre = offset + (fragment + wallSampleOffset(0)) * size;
+  vec3 sum = vec3(0.0);
+  if (mode == WALL_VIEW_ORIENTATION || mode == WALL_VIEW_STRUCTURE) {
+    for (int i = 0; i < samples; i++) sum += wallView(mode, origin, offset + (fragment + wallSampleOffset(i)) * size, w, s, pixel);
+    return sum / float(samples);
+  }
+  WallFacet a = wallFacet(wallBrickAt(origin, centre, w), centre, s, pixel);
+  WallFacet b = a;
+  for (int i = 0; i < samples; i++) {
+    vec2 p = offset + (fragment + wallSampleOffset(i)) * size;
+    bool inA = wallInside(a.rect, p);
+    int need = inA || wallInside(b.rect, p) ? 0 : 1;
+    for (int q = 0; q < need; q++) b = wallFacet(wallBrickAt(origin, p, w), centre, s, pixel);
+    WallFacet f = a;
+    if (!inA) f = b; // (GLSL ES has no ?: on structures; this is a select)
+    sum += wallFacetView(mode, f, p, s, pixel);
+  }
+  return sum / float(samples);
+}
+
+// wallPixel with a brick query and a facet for every sample: the reference it equals.
+vec3 wallPixelPerSample(int mode, vec2 origin, vec2 offset, vec2 fragment, vec2 size, int samples, WallParams w, WallShading s) {
+  float pixel = size.y;
+  vec2 centre = offset + (fragment + wallSampleOffset(0)) * size;
+  vec3 sum = vec3(0.0);
+  for (int i = 0; i < samples; i++) {
+    vec2 p = offset + (fragment + wallSampleOffset(i)) * size;
+    if (mode == WALL_VIEW_ORIENTATION || mode == WALL_VIEW_STRUCTURE) sum += wallView(mode, origin, p, w, s, pixel);
+    else sum += wallFacetView(mode, wallFacet(wallBrickAt(origin, p, w), centre, s, pixel), p, s, pixel);
+  }
+  return sum / float(samples);
 }
 #endif

@@ -10,12 +10,13 @@ import paramsText from '../shaders/params.glsl?raw';
 import shadertoyText from '../shaders/shadertoy.glsl?raw';
 import shadingText from '../shaders/shading.glsl?raw';
 import solverText from '../shaders/solver.glsl?raw';
+import surfaceText from '../shaders/surface.glsl?raw';
 import tilingText from '../shaders/tiling.glsl?raw';
 import viewText from '../shaders/view.glsl?raw';
 import { withGenerated, constantsChunk } from './render/constants.js';
 import { buildLibrary } from './render/shadertoy.js';
 
-const LIBRARY = { brick: brickText, colour: colourText, dapping: dappingText, hash: hashText, params: paramsText, shading: shadingText, solver: solverText, tiling: tilingText, view: viewText };
+const LIBRARY = { brick: brickText, colour: colourText, dapping: dappingText, hash: hashText, params: paramsText, shading: shadingText, solver: solverText, surface: surfaceText, tiling: tilingText, view: viewText };
 
 /** The chunks a program of the library includes (all but the ShaderToy main), by name, the generated <constants> included. */
 export const libraryChunks: Readonly<Record<string, string>> = /* @__PURE__ */ withGenerated(LIBRARY);
@@ -23,10 +24,10 @@ export const libraryChunks: Readonly<Record<string, string>> = /* @__PURE__ */ w
 /** Every chunk by name (`#include <name>`), the generated <constants> and the ShaderToy main included. */
 export const chunks: Readonly<Record<string, string>> = /* @__PURE__ */ withGenerated({ ...LIBRARY, shadertoy: shadertoyText });
 
-/** The whole library, includes resolved: WallParams, wallTile, wallBrick, wallBrickAt, the shading and the views, to paste in front of a `main`. */
+/** The whole library, includes resolved: WallParams, wallTile, wallBrick, wallBrickAt, WallShading and the presets, the surface, the views and wallPixel, to paste in front of a `main`. */
 export const library: string = /* @__PURE__ */ buildLibrary(libraryChunks);
 
-/** The generated chunk <constants>: view ids, dapping kinds, WALL_NO_LIMIT. */
+/** The generated chunk <constants>: view ids, dapping kinds, WALL_NO_LIMIT, WallShading, its layout and the presets. */
 export const constants: string = constantsChunk();
 /** The chunk <brick> (shaders/brick.glsl). */
 export const brick: string = brickText;
@@ -44,6 +45,8 @@ export const shadertoy: string = shadertoyText;
 export const shading: string = shadingText;
 /** The chunk <solver> (shaders/solver.glsl). */
 export const solver: string = solverText;
+/** The chunk <surface> (shaders/surface.glsl). */
+export const surface: string = surfaceText;
 /** The chunk <tiling> (shaders/tiling.glsl). */
 export const tiling: string = tilingText;
 /** The chunk <view> (shaders/view.glsl). */

@@ -7,3 +7,7 @@ export type { Brick } from './core/brick.js';
 
 // Geometry: where the line of an edge colour lies along its edge.
 export { colourOffset } from './core/colour.js';
+
+// The look (paper §3.2): the shading parameters, their presets and their check.
+export { presets, createShading, SHADING_FIELDS, SHADING_FEATURES, PALETTE_MAX } from './core/shading.js';
+export type { Shading, ShadingField, ShadingFieldSpec, ShadingGroup, PaletteEntry, PresetName, Rgb } from './core/shading.js';

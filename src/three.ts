@@ -12,6 +12,7 @@ import { COORD_LIMIT, wallOptions, type WallOptions } from './core/wall.js';
 import { dappingKind } from './core/dapping.js';
 import { checkInteger, checkOptions, formatValue } from './core/check.js';
 import { glslMaxLine } from './render/constants.js';
+import { createShading, packShading, presets, shadingFeatures, type PresetName, type Shading } from './core/shading.js';
 import { VIEWS, type WallView } from './render/views.js';
 
 /** Options of `wallMaterial` and `wallShaderMaterial`; every field optional. */
@@ -140,28 +141,41 @@ export function wallMaterial(options?: WallMaterialOptions & { material?: MeshSt
   return material;
 }
 
+/** A shading option (a preset's name or fields over presets.castle) as a Shading; RangeError on a bad one. */
+function shadingOf(input: PresetName | Partial<Shading> | undefined): Shading {
+  if (typeof input !== 'string') return createShading(input);
+  if (!Object.hasOwn(presets, input)) throw new RangeError(`shading must be one of ${Object.keys(presets).join(', ')} or an object of Shading fields, got ${formatValue(input)}`);
+  return presets[input as PresetName];
+}
+
 /**
  * An unlit ShaderMaterial drawing one of the renderer's views (VIEWS; default
- * 'shaded') in the mesh's UV space; the uniforms are in `material.uniforms`.
+ * 'shaded', the maps included) in the mesh's UV space with a shading (a preset's name
+ * or fields over presets.castle); the uniforms are in `material.uniforms`
+ * (`wallShading.value`: packShading of the look).
  */
-export function wallShaderMaterial(options?: WallMaterialOptions & { view?: WallView }): ShaderMaterial {
-  const { view = 'shaded', ...wall } = checkOptions('wallShaderMaterial', options, [...KNOWN, 'view']);
+export function wallShaderMaterial(options?: WallMaterialOptions & { view?: WallView; shading?: PresetName | Partial<Shading> }): ShaderMaterial {
+  const { view = 'shaded', shading, ...wall } = checkOptions('wallShaderMaterial', options, [...KNOWN, 'view', 'shading']);
   if (!VIEWS.includes(view)) throw new RangeError(`view must be one of ${VIEWS.join(', ')}, got ${formatValue(view)}`);
   const { uniforms, kind } = wallUniforms('wallShaderMaterial', wall);
+  const look = shadingOf(shading);
   return new ShaderMaterial({
-    uniforms: { ...uniforms },
-    defines: { WALL_DAPPING_KIND: kind, WALL_VIEW: VIEWS.indexOf(view) },
+    uniforms: { ...uniforms, wallShading: { value: packShading(look) } },
+    defines: { WALL_DAPPING_KIND: kind, WALL_VIEW: VIEWS.indexOf(view), WALL_FEATURES: shadingFeatures(look) },
     vertexShader: 'varying vec2 vWallUv;\nvoid main() {\n  vWallUv = uv;\n  gl_Position = projectionMatrix * modelViewMatrix * vec4(position, 1.0);\n}',
     fragmentShader: `${FRAGMENT_HEAD}
+uniform vec4 wallShading[WALL_SHADING_SLOTS];
 void main() {
-  vec2 local = vWallUv * wallScale;
-  gl_FragColor = vec4(wallView(WALL_VIEW, wallOrigin, local, WallParams(wallParams.x, wallParams.y, wallParams.z), length(fwidth(local))), 1.0);
+  WallShading s = wallShadingFromSlots(wallShading);
+  // wallScale cells per UV unit vertically; a cell is s.aspect heights wide.
+  vec2 local = vWallUv * wallScale * vec2(1.0 / s.aspect, 1.0);
+  gl_FragColor = vec4(wallView(WALL_VIEW, wallOrigin, local, WallParams(wallParams.x, wallParams.y, wallParams.z), s, fwidth(local.y)), 1.0);
 }`,
   });
 }
 
 /** The wall point (cells) at texture coordinates (u, v) of a mesh drawn with these options: for picking, `wall.brickAt(...wallPoint(hit.uv, options))`. */
-export function wallPoint(uv: { x: number; y: number }, options?: Pick<WallMaterialOptions, 'scale' | 'origin'>): [number, number] {
+export function wallPoint(uv: { x: number; y: number }, options?: Pick<WallMaterialOptions, 'scale' | 'origin'> & { shading?: PresetName | Partial<Shading> }): [number, number] {
   const scale = options?.scale ?? 8, [ox, oy] = options?.origin ?? [0, 0];
-  return [ox + uv.x * scale, oy + uv.y * scale];
+  return [ox + (uv.x * scale) / shadingOf(options?.shading).aspect, oy + uv.y * scale];
 }

@@ -159,10 +159,21 @@ function views(samples: number): Record<string, { distinct: number; sum: number;
   return out;
 }
 
-/** The ShaderToy snippet in a ShaderToy-style wrapper, in the 'bricks' view, against the renderer. */
-function shadertoy(): { linked: boolean; equal: boolean; distinct: number } {
-  const snippet = buildShaderToy(CHUNKS).replace(/^#define WALL_VIEW WALL_VIEW_SHADED\b/m, '#define WALL_VIEW WALL_VIEW_BRICKS');
-  const harness = `#version 300 es
+/**
+ * The ShaderToy snippet in a ShaderToy-style wrapper against the renderer, at 4 samples:
+ * in the 'bricks' view, and shaded with the preset `magma` chosen by the snippet's
+ * #define (the generated wallPresetMagma(), all features compiled in) against the
+ * renderer's uniforms (packShading, only magma's features compiled in).
+ */
+function shadertoy(): { linked: boolean; equal: Record<string, number>; distinct: number } {
+  const size = 128;
+  const equal: Record<string, number> = {};
+  let linked = true, distinct = 0;
+  for (const [view, preset] of [['BRICKS', 'Castle'], ['SHADED', 'Magma']] as const) {
+    const snippet = buildShaderToy(CHUNKS)
+      .replace(/^#define WALL_VIEW WALL_VIEW_SHADED\b/m, `#define WALL_VIEW WALL_VIEW_${view}`)
+      .replace(/^#define WALL_PRESET wallPresetCastle\b/m, `#define WALL_PRESET wallPreset${preset}`);
+    const harness = `#version 300 es
 precision highp float;
 precision highp int;
 uniform vec3 iResolution;
@@ -171,25 +182,29 @@ uniform vec4 iMouse;
 out vec4 shadertoyColor;
 ${snippet}
 void main() { mainImage(shadertoyColor, gl_FragCoord.xy); }`;
-  const size = 128;
-  const a = document.createElement('canvas');
-  a.width = a.height = size;
-  const g = a.getContext('webgl2', { preserveDrawingBuffer: true, antialias: false })!;
-  const p = compileProgram(g, harness);
-  g.viewport(0, 0, size, size);
-  g.useProgram(p.program);
-  g.bindVertexArray(g.createVertexArray());
-  twgl.setUniforms(p, { iResolution: [size, size, 1], iTime: 0, iMouse: [0, 0, 0, 0] });
-  g.drawArrays(g.TRIANGLES, 0, 3);
-  const toy = pixelsOf(a);
-  const b = document.createElement('canvas');
-  b.width = b.height = size;
-  const r = createWallRenderer(b, { seed: 0, colors: 4, maxLine: 2, view: 'bricks' });
-  r.render({ x: 0, y: 0, scale: 32 });
-  const lib = pixelsOf(b);
-  let equal = true;
-  for (let k = 0; k < lib.length; k++) if (lib[k] !== toy[k]) equal = false;
-  return { linked: g.getProgramParameter(p.program, g.LINK_STATUS) === true, equal, distinct: digest(toy).distinct };
+    const a = document.createElement('canvas');
+    a.width = a.height = size;
+    const g = a.getContext('webgl2', { preserveDrawingBuffer: true, antialias: false })!;
+    const p = compileProgram(g, harness);
+    g.viewport(0, 0, size, size);
+    g.useProgram(p.program);
+    g.bindVertexArray(g.createVertexArray());
+    twgl.setUniforms(p, { iResolution: [size, size, 1], iTime: 0, iMouse: [0, 0, 0, 0] });
+    g.drawArrays(g.TRIANGLES, 0, 3);
+    const toy = pixelsOf(a);
+    linked &&= g.getProgramParameter(p.program, g.LINK_STATUS) === true;
+    const b = document.createElement('canvas');
+    b.width = b.height = size;
+    const r = createWallRenderer(b, { seed: 0, colors: 4, maxLine: 2, view: view === 'BRICKS' ? 'bricks' : 'shaded', shading: preset === 'Castle' ? 'castle' : 'magma', samples: 4 });
+    r.render({ x: 0, y: 0, scale: 32 });
+    const lib = pixelsOf(b);
+    let worst = 0;
+    for (let k = 0; k < lib.length; k++) worst = Math.max(worst, Math.abs(lib[k]! - toy[k]!));
+    equal[view.toLowerCase()] = worst;
+    distinct = Math.max(distinct, digest(toy).distinct);
+    r.dispose();
+  }
+  return { linked, equal, distinct };
 }
 
 /** The include resolver fails loudly on a missing chunk. */

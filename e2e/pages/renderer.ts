@@ -1,7 +1,17 @@
 // Renderer harness: every view against the core, pixel for pixel; bad input; dispose;
 // context loss before its event; a drawing buffer smaller than the canvas.
-import { createWall } from '../../src/index.js';
+import { createShading, createWall, type Shading } from '../../src/index.js';
 import { createWallRenderer, VIEWS, type Camera, type WallRenderer, type WallView } from '../../src/render/renderer.js';
+
+/**
+ * A shading whose every pixel follows from the core's brick: no noise, no corners, no
+ * material, flat tones from a two-colour palette; a gap 0.1 wide, a bevel 0.1 wide.
+ */
+const PLAIN: Shading = createShading({
+  palette: [{ color: [0.8, 0.2, 0.4], weight: 1 }, { color: [0.2, 0.6, 1], weight: 3 }],
+  jitter: 0, gradient: 0, mortarWidth: 0.1, mortarNoise: 0, mortarColor: [0.1, 0.3, 0.2], mortarGlow: 0, cornerRadius: 0, bevel: 0.1,
+  chips: 0, highlight: 0, scratches: 0, stamps: 0, grain: 0, relief: 2, roughness: 0.4, glass: 0,
+});
 
 /** The canvas's pixels, bottom row first (gl_FragCoord order), RGBA8. */
 function pixelsOf(c: HTMLCanvasElement): Uint8Array {
@@ -19,7 +29,7 @@ function sum(p: Uint8Array): number {
 
 function draw(view: WallView, camera: Camera, width: number, height: number): { px: Uint8Array; canvas: HTMLCanvasElement } {
   const canvas = document.createElement('canvas');
-  const r = createWallRenderer(canvas, { seed: 5, colors: 5, maxLine: 3, view });
+  const r = createWallRenderer(canvas, { seed: 5, colors: 5, maxLine: 3, view, shading: PLAIN });
   r.resize(width, height);
   r.render(camera);
   const px = pixelsOf(canvas);
@@ -41,9 +51,10 @@ function views(): Record<string, { checked: number; bad: number; first: string }
   /** The wall point at the centre of pixel (px, py), for a camera on a W x H canvas. */
   const at = (c: Camera, px: number, py: number) => [c.x + (px + 0.5 - W / 2) / c.scale, c.y + (py + 0.5 - H / 2) / c.scale] as const;
   const out: Record<string, { checked: number; bad: number; first: string }> = {};
-  const bricks = draw('bricks', camera, W, H).px, bricksClose = draw('bricks', close, W, H).px;
+  const bricks = draw('bricks', camera, W, H).px;
+  const surface = ['shaded', 'albedo', 'height', 'normal', 'roughness'];
   for (const view of VIEWS) {
-    const c = view === 'shaded' ? close : camera;
+    const c = surface.includes(view) ? close : camera;
     const px = draw(view, c, W, H).px;
     const colourOf = new Map<number, number>();
     let checked = 0, bad = 0, first = '';
@@ -76,10 +87,24 @@ function views(): Record<string, { checked: number; bad: number; first: string }
         if (seen === undefined) colourOf.set(b.id, rgb);
         want = seen === undefined ? got : [seen >> 16, (seen >> 8) & 255, seen & 255];
         tol = 0;
-      } else if (view === 'shaded') {
-        // Mortar on the lines; inside a brick, the brick's colour (the bricks view).
-        if (b.distance < 0.015) want = [59, 54, 51];
-        else if (b.distance > 0.2) want = [bricksClose[k]!, bricksClose[k + 1]!, bricksClose[k + 2]!];
+      } else {
+        // The surface: mortar within half the gap of a side, the stone's top beyond the
+        // bevel, its tone the palette entry the brick's random value picks by weight
+        // (1 : 3). Pixels within a pixel of either line are left out.
+        const gap = PLAIN.mortarWidth / 2, pixel = 1 / c.scale;
+        const mortar = b.distance < gap - pixel, top = b.distance > gap + PLAIN.bevel + pixel;
+        const tone = PLAIN.palette[Math.fround(b.random * 4) >= 1 ? 1 : 0]!.color;
+        if (view === 'albedo') want = mortar ? PLAIN.mortarColor.map(byte) : top ? tone.map(byte) : null;
+        else if (view === 'height') want = mortar ? [0, 0, 0] : top ? [0, 1, 2].map(() => byte(0.85)) : null;
+        else if (view === 'roughness') want = mortar ? [0, 1, 2].map(() => byte(0.95)) : top ? [0, 1, 2].map(() => byte(PLAIN.roughness)) : null;
+        else if (view === 'normal') want = mortar || top ? [128, 128, 255] : null;
+        else if (view === 'shaded') {
+          // Lambert under the default light (elevation 45 degrees), occluded in the gap;
+          // the specular term of a flat face is below 1/1000 for these roughnesses.
+          const lit = (albedo: number, occlusion: number) => byte(albedo * (0.3 + 0.85 * Math.SQRT1_2) * occlusion);
+          want = mortar ? PLAIN.mortarColor.map((a) => lit(a, 0.55)) : top ? tone.map((a) => lit(a, 1)) : null;
+          tol = 3;
+        }
       }
       if (!want) continue;
       checked++;

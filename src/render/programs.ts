@@ -17,9 +17,26 @@ export function fragmentSource(main: string, defines: Readonly<Record<string, nu
   return `#version 300 es\n${head}${resolveIncludes(main, CHUNKS)}`;
 }
 
-/** The renderer's fragment shader (shaders/view.glsl) for a view index, a dapping kind and samples per pixel. */
-export function viewFragment(view: number, dappingKind: number, samples: number): string {
-  return fragmentSource(CHUNKS.view!, { WALL_VIEW: view, WALL_DAPPING_KIND: dappingKind, WALL_SAMPLES: samples });
+/** What a renderer program is specialised for (the defines of shaders/view.glsl). */
+export interface ProgramKey {
+  view: number;
+  dappingKind: number;
+  samples: number;
+  /** Bits of SHADING_FEATURES compiled in. */
+  features: number;
+  /** The reference loop: a brick query for every sample (tests and bench). */
+  perSample?: boolean;
+}
+
+/** The renderer's fragment shader (shaders/view.glsl) for a program key. */
+export function viewFragment(k: ProgramKey): string {
+  return fragmentSource(CHUNKS.view!, {
+    WALL_VIEW: k.view,
+    WALL_DAPPING_KIND: k.dappingKind,
+    WALL_SAMPLES: k.samples,
+    WALL_FEATURES: k.features,
+    WALL_PER_SAMPLE: k.perSample ? 1 : 0,
+  });
 }
 
 /**

@@ -9,6 +9,7 @@ import * as twgl from 'twgl.js';
 import { COORD_LIMIT, wallOptions } from '../core/wall.js';
 import { dappingKind } from '../core/dapping.js';
 import { checkBelow, checkInteger, checkOptions, formatValue } from '../core/check.js';
+import { createShading, packShading, presets, shadingFeatures, type PresetName, type Shading } from '../core/shading.js';
 import { compileProgram, viewFragment } from './programs.js';
 import { glslMaxLine } from './constants.js';
 import { VIEWS, type WallView } from './views.js';
@@ -23,6 +24,11 @@ export interface WallRendererOptions {
   view?: WallView | undefined;
   /** Samples per pixel, an integer in [1, 32] (the paper's Table 1); default 1. */
   samples?: number | undefined;
+  /**
+   * The look (core/shading.ts): a preset's name, or Shading fields that replace the
+   * current ones (default: presets.castle); RangeError naming a bad field.
+   */
+  shading?: PresetName | Partial<Shading> | undefined;
 }
 
 /**
@@ -46,7 +52,7 @@ export const SCALE_MAX = 65536;
 /** Largest canvas side `resize` takes, in pixels. */
 export const MAX_CANVAS = 16384;
 
-const OPTIONS = ['seed', 'colors', 'maxLine', 'view', 'samples'] as const;
+const OPTIONS = ['seed', 'colors', 'maxLine', 'view', 'samples', 'shading'] as const;
 const CAMERA = ['x', 'y', 'scale'] as const;
 
 interface Settings {
@@ -55,6 +61,7 @@ interface Settings {
   maxLine: number;
   view: WallView;
   samples: number;
+  shading: Shading;
 }
 
 /** `base` changed by the fields of `o` that are not undefined; throws RangeError (naming the option) on bad input. */
@@ -65,7 +72,16 @@ function settle(what: string, base: Settings, options: WallRendererOptions | und
   const view = pick('view');
   if (!VIEWS.includes(view)) throw new RangeError(`view must be one of ${VIEWS.join(', ')}, got ${formatValue(view)}`);
   const samples = checkInteger('samples', pick('samples'), 1, 32);
-  return { ...wall, view, samples };
+  return { ...wall, view, samples, shading: settleShading(base.shading, o.shading) };
+}
+
+/** The shading `input` asks for, over `base`. */
+function settleShading(base: Shading, input: PresetName | Partial<Shading> | undefined): Shading {
+  if (typeof input === 'string') {
+    if (!Object.hasOwn(presets, input)) throw new RangeError(`shading must be one of ${Object.keys(presets).join(', ')} or an object of Shading fields, got ${formatValue(input)}`);
+    return presets[input as PresetName];
+  }
+  return input === undefined ? base : createShading(input, base);
 }
 
 /** `camera` checked field by field (RangeError naming the field); the renderer and the element share it. */
@@ -87,7 +103,7 @@ export class WallRenderer {
   private programs = new Map<string, twgl.ProgramInfo>();
   private program: twgl.ProgramInfo | null = null;
   private vao: WebGLVertexArrayObject | null = null;
-  private settings: Settings = { seed: 0, colors: 4, maxLine: 2, view: 'shaded', samples: 1 };
+  private settings: Settings = { seed: 0, colors: 4, maxLine: 2, view: 'shaded', samples: 1, shading: presets.castle };
   private camera: Camera = { x: 0, y: 0, scale: 32 };
   private lost = false;
   private disposed = false;
@@ -135,17 +151,17 @@ export class WallRenderer {
   }
 
   /**
-   * The program of a view, dapping kind and sample count, specialised so that no other
-   * path runs; null when the context is lost meanwhile (the work waits for a restore).
+   * The program of a view, dapping kind, sample count and set of shading features,
+   * specialised so that no other path runs; null when the context is lost meanwhile
+   * (the work waits for a restore).
    */
   private programFor(s: Settings): twgl.ProgramInfo | null {
-    const view = VIEWS.indexOf(s.view);
-    const kind = dappingKind(s.maxLine);
-    const key = `${view}/${kind}/${s.samples}`;
+    const k = { view: VIEWS.indexOf(s.view), dappingKind: dappingKind(s.maxLine), samples: s.samples, features: shadingFeatures(s.shading) };
+    const key = `${k.view}/${k.dappingKind}/${k.samples}/${k.features}`;
     let program = this.programs.get(key);
     if (!program) {
       try {
-        program = compileProgram(this.gl, viewFragment(view, kind, s.samples));
+        program = compileProgram(this.gl, viewFragment(k));
       } catch (e) {
         if (this.contextLost) return null;
         throw e;
@@ -186,8 +202,9 @@ export class WallRenderer {
     const s = this.settings;
     const { x, y, scale } = this.camera;
     const width = gl.drawingBufferWidth, height = gl.drawingBufferHeight;
-    // Cells per drawing-buffer pixel, on each axis: scale is per canvas pixel.
-    const px = this.canvas.width / (scale * width), py = this.canvas.height / (scale * height);
+    // Cells per drawing-buffer pixel, on each axis: scale is canvas pixels per cell
+    // height, and a cell is `aspect` heights wide.
+    const px = this.canvas.width / (scale * width * s.shading.aspect), py = this.canvas.height / (scale * height);
     // Integer origin + small offset: exact tiling and smooth shading far from 0.
     const ox = Math.floor(x), oy = Math.floor(y);
     try {
@@ -199,6 +216,7 @@ export class WallRenderer {
         u_offset: [x - ox - (width / 2) * px, y - oy - (height / 2) * py],
         u_scale: [px, py],
         u_params: [s.seed, s.colors, glslMaxLine(s.maxLine)],
+        u_shading: packShading(s.shading),
       });
       gl.drawArrays(gl.TRIANGLES, 0, 3);
     } catch (e) {

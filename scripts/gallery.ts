@@ -1,0 +1,63 @@
+// npm run gallery: renders every preset and the paper's figure set-ups in headless
+// Chromium (SwiftShader) into docs/gallery/*.png, and writes docs/gallery.md with the
+// parameters that made each picture.
+import { chromium } from '@playwright/test';
+import { createServer } from 'vite';
+import { mkdirSync, writeFileSync } from 'node:fs';
+import { join } from 'node:path';
+import { presets } from '../src/index.js';
+import type { Shot } from './gallery/page.js';
+
+const root = join(import.meta.dirname, '..');
+const out = join(root, 'docs', 'gallery');
+const SIZE = Number(process.env.GALLERY_SIZE ?? 512);
+const only = process.env.GALLERY_ONLY?.split(',');
+
+interface Entry extends Shot {
+  name: string;
+  title: string;
+}
+
+const camera = { x: 10.5, y: 4.25, scale: 48 };
+const entries: Entry[] = [
+  ...Object.keys(presets).map((p): Entry => ({ name: `preset-${p}`, title: `Preset \`${p}\``, options: { shading: p as keyof typeof presets, samples: 8 }, camera, size: SIZE })),
+  { name: 'fig14-no-dapping', title: 'Fig. 14, dapping off (orientation view)', options: { view: 'orientation', maxLine: Infinity, seed: 3 }, camera: { x: 0, y: 0, scale: 16 }, size: SIZE },
+  { name: 'fig14-n2', title: 'Fig. 14, n = 2 (orientation view)', options: { view: 'orientation', maxLine: 2, seed: 3 }, camera: { x: 0, y: 0, scale: 16 }, size: SIZE },
+  ...[1, 3, 5].map((n): Entry => ({ name: `fig17-n${n}`, title: `Fig. 17, n = ${n}`, options: { maxLine: n, seed: 5, samples: 8 }, camera: { x: 0, y: 0, scale: 24 }, size: SIZE })),
+  ...(['albedo', 'height', 'normal', 'roughness'] as const).map((view): Entry => ({ name: `map-${view}`, title: `Castle, ${view} map`, options: { view, samples: 8 }, camera, size: SIZE })),
+];
+
+const server = await createServer({ server: { port: 4178, strictPort: true, host: '127.0.0.1' }, logLevel: 'error' });
+await server.listen();
+const browser = await chromium.launch({
+  executablePath: process.env.CHROMIUM_PATH || '/usr/bin/chromium',
+  args: ['--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run', '--no-sandbox'],
+});
+try {
+  mkdirSync(out, { recursive: true });
+  const page = await browser.newPage();
+  page.on('pageerror', (e) => console.error(e));
+  await page.goto('http://127.0.0.1:4178/scripts/gallery/page.html');
+  await page.waitForFunction(() => (window as unknown as { gallery?: { ready: boolean } }).gallery?.ready);
+  for (const e of entries.filter((e) => !only || only.includes(e.name))) {
+    const shot: Shot = { options: e.options, camera: e.camera, size: e.size };
+    const t0 = performance.now();
+    const url = await page.evaluate((s) => (window as any).gallery.shoot(s), shot);
+    writeFileSync(join(out, `${e.name}.png`), Buffer.from(url.slice(url.indexOf(',') + 1), 'base64'));
+    console.log(`${e.name}.png (${((performance.now() - t0) / 1000).toFixed(1)} s)`);
+  }
+  if (!only) {
+    const json = (v: unknown) => JSON.stringify(v, (_, x) => (x === Infinity ? 'Infinity' : x));
+    const md = [
+      '# Gallery',
+      '',
+      `Made by \`npm run gallery\` (scripts/gallery.ts): each picture is the renderer in headless Chromium (SwiftShader), ${SIZE} x ${SIZE} pixels, with the options and camera below. A preset's fields are in \`src/core/shading.ts\`; docs/SHADING.md says what each does.`,
+      '',
+      ...entries.flatMap((e) => [`## ${e.title}`, '', `![${e.title}](gallery/${e.name}.png)`, '', `\`createWallRenderer(canvas, ${json(e.options)})\`, camera \`${json(e.camera)}\``, '']),
+    ].join('\n');
+    writeFileSync(join(root, 'docs', 'gallery.md'), md);
+  }
+} finally {
+  await browser.close();
+  await server.close();
+}
