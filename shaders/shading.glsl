@@ -60,32 +60,61 @@ bool wallInside(vec4 r, vec2 p) {
   return p.x >= r.x && p.x < r.z && p.y >= r.y && p.y < r.w;
 }
 
+// Sample i of pixel `fragment` of a grid of pixels `size` cells wide from `offset`.
+vec2 wallSamplePoint(vec2 offset, vec2 fragment, vec2 size, int i) {
+  return offset + (fragment + wallSampleOffset(i)) * size;
+}
+
 // The mean of `samples` samples of pixel `fragment` (integer, e.g.
 // floor(gl_FragCoord.xy)) of a grid of pixels `size` cells wide from `offset` (cells,
-// the origin's frame): sample i lies at offset + (fragment + wallSampleOffset(i)) * size. The brick of the pixel's centre and its facet are found
-// once; a sample outside it and outside the last other brick met queries again, in a
-// loop that runs 0 or 1 times (GPUs that run both sides of a branch still stop a
-// loop). Equal to wallPixelPerSample: a brick's rectangle is the same floats whichever
-// of its points found it (brick.glsl), and a facet depends only on the brick and the
-// centre.
+// the origin's frame); sample 0 is the pixel's centre.
+// The structure is shared: brick a of the centre and brick b of the first sample
+// outside a are queried once, with their facets, and every sample in a or b is shaded
+// from them; a sample in neither (a pixel on a corner meets 3 or 4 bricks) is queried
+// alone afterwards. Each query sits in a loop whose trip count is how many are needed
+// (0 or 1 for b, usually 0 for the rest): no branch around it, since some GPUs
+// (SwiftShader among them) run both sides of every branch. The result equals
+// wallPixelPerSample: a brick's rectangle is the same floats whichever of its points
+// found it (brick.glsl), and a facet depends only on the brick and the centre.
 vec3 wallPixel(int mode, vec2 origin, vec2 offset, vec2 fragment, vec2 size, int samples, WallParams w, WallShading s) {
   float pixel = size.y;
-  vec2 centre = offset + (fragment + wallSampleOffset(0)) * size;
+  vec2 centre = wallSamplePoint(offset, fragment, size, 0);
   vec3 sum = vec3(0.0);
   if (mode == WALL_VIEW_ORIENTATION || mode == WALL_VIEW_STRUCTURE) {
-    for (int i = 0; i < samples; i++) sum += wallView(mode, origin, offset + (fragment + wallSampleOffset(i)) * size, w, s, pixel);
+    for (int i = 0; i < samples; i++) sum += wallView(mode, origin, wallSamplePoint(offset, fragment, size, i), w, s, pixel);
     return sum / float(samples);
   }
   WallFacet a = wallFacet(wallBrickAt(origin, centre, w), centre, s, pixel);
+  vec2 out_ = centre;
+  int outside = 0;
+  for (int i = samples - 1; i > 0; i--) {
+    vec2 p = wallSamplePoint(offset, fragment, size, i);
+    bool o = !wallInside(a.rect, p);
+    out_ = o ? p : out_;
+    outside += o ? 1 : 0;
+  }
   WallFacet b = a;
+  for (int q = 0; q < min(outside, 1); q++) b = wallFacet(wallBrickAt(origin, out_, w), centre, s, pixel);
+  int missing = 0;
   for (int i = 0; i < samples; i++) {
-    vec2 p = offset + (fragment + wallSampleOffset(i)) * size;
-    bool inA = wallInside(a.rect, p);
-    int need = inA || wallInside(b.rect, p) ? 0 : 1;
-    for (int q = 0; q < need; q++) b = wallFacet(wallBrickAt(origin, p, w), centre, s, pixel);
+    vec2 p = wallSamplePoint(offset, fragment, size, i);
+    bool inA = wallInside(a.rect, p), inB = wallInside(b.rect, p);
     WallFacet f = a;
     if (!inA) f = b; // (GLSL ES has no ?: on structures; this is a select)
-    sum += wallFacetView(mode, f, p, s, pixel);
+    sum += inA || inB ? wallFacetView(mode, f, p, s, pixel) : vec3(0.0);
+    missing += inA || inB ? 0 : 1;
+  }
+  for (int k = 0; k < missing; k++) {
+    // The k-th sample in neither a nor b.
+    vec2 p = centre;
+    int seen = 0;
+    for (int i = 0; i < samples; i++) {
+      vec2 q = wallSamplePoint(offset, fragment, size, i);
+      bool miss = !wallInside(a.rect, q) && !wallInside(b.rect, q);
+      p = miss && seen == k ? q : p;
+      seen += miss ? 1 : 0;
+    }
+    sum += wallFacetView(mode, wallFacet(wallBrickAt(origin, p, w), centre, s, pixel), p, s, pixel);
   }
   return sum / float(samples);
 }
@@ -93,10 +122,10 @@ vec3 wallPixel(int mode, vec2 origin, vec2 offset, vec2 fragment, vec2 size, int
 // wallPixel with a brick query and a facet for every sample: the reference it equals.
 vec3 wallPixelPerSample(int mode, vec2 origin, vec2 offset, vec2 fragment, vec2 size, int samples, WallParams w, WallShading s) {
   float pixel = size.y;
-  vec2 centre = offset + (fragment + wallSampleOffset(0)) * size;
+  vec2 centre = wallSamplePoint(offset, fragment, size, 0);
   vec3 sum = vec3(0.0);
   for (int i = 0; i < samples; i++) {
-    vec2 p = offset + (fragment + wallSampleOffset(i)) * size;
+    vec2 p = wallSamplePoint(offset, fragment, size, i);
     if (mode == WALL_VIEW_ORIENTATION || mode == WALL_VIEW_STRUCTURE) sum += wallView(mode, origin, p, w, s, pixel);
     else sum += wallFacetView(mode, wallFacet(wallBrickAt(origin, p, w), centre, s, pixel), p, s, pixel);
   }

@@ -20,7 +20,7 @@
 #endif
 // Stamps of the rock material per brick (texture bombing).
 #ifndef WALL_STAMPS
-#define WALL_STAMPS 4
+#define WALL_STAMPS 3
 #endif
 
 struct WallSurface {
@@ -75,13 +75,16 @@ vec2 wallSmooth(float t) {
 // A brick's tone: a palette entry picked by weight with its random value, its
 // brightness varied by jitter with the value's low bits (exact: r * 4096 is).
 vec3 wallTone(float r, WallShading s) {
-  float u = r * (s.palette[0].w + s.palette[1].w + s.palette[2].w + s.palette[3].w);
-  vec3 c = s.palette[0].rgb;
-  float start = s.palette[0].w;
-  for (int i = 1; i < 4; i++) {
-    c = u >= start && s.palette[i].w > 0.0 ? s.palette[i].rgb : c;
-    start += s.palette[i].w;
-  }
+  vec4 p0 = s.palette[0], p1 = s.palette[1], p2 = s.palette[2], p3 = s.palette[3];
+  float u = r * (p0.w + p1.w + p2.w + p3.w);
+  // Unrolled by hand: an indexed array would live in memory on some compilers.
+  float start = p0.w;
+  vec3 c = p0.rgb;
+  c = u >= start && p1.w > 0.0 ? p1.rgb : c;
+  start += p1.w;
+  c = u >= start && p2.w > 0.0 ? p2.rgb : c;
+  start += p2.w;
+  c = u >= start && p3.w > 0.0 ? p3.rgb : c;
   return c * (1.0 + s.jitter * 0.8 * (fract(r * 4096.0) - 0.5));
 }
 
@@ -126,12 +129,16 @@ WallFacet wallFacet(WallBrick k, vec2 c, WallShading s, float pixel) {
     st = wallHashNext(st);
     vec2 d = q - st / vec2(WALL_P, WALL_Q) * size;
     st = wallHashNext(st);
-    float angle = st.x * (6.2831853 / WALL_P);
-    vec2 axis = vec2(cos(angle), sin(angle));
-    vec2 radius = s.stampSize * (0.6 + 0.8 * st.y / WALL_Q) * vec2(1.0, 0.5);
+    // A direction without trigonometry (costly on CPU rasterisers): the lanes as a
+    // point of the square around 0 (never 0: the offsets are odd halves); the size and
+    // the sign from the low bits of the second lane (exact: b / 64 is).
+    vec2 u = st - vec2(2046.5, 2045.5);
+    vec2 axis = u * inversesqrt(dot(u, u));
+    float low = fract(st.y * (1.0 / 64.0));
+    vec2 radius = s.stampSize * (0.6 + 0.8 * low) * vec2(1.0, 0.5);
     vec2 e = vec2(dot(d, axis), dot(d, vec2(-axis.y, axis.x))) / radius;
     float v = max(0.0, 1.0 - dot(e, e));
-    float sign = st.y - 2.0 * floor(st.y * 0.5) == 0.0 ? 1.0 : -1.0;
+    float sign = fract(st.y * 0.5) == 0.0 ? 1.0 : -1.0;
     dabs += sign * vec3(v * v, -4.0 * v * (e.x / radius.x * axis + e.y / radius.y * vec2(-axis.y, axis.x)));
   }
   f.relief += s.stamps * 0.12 * dabs;
@@ -223,15 +230,15 @@ WallSurface wallSurfaceAt(WallBrick k, vec2 p, WallShading s, float pixel) {
   return wallSurface(wallFacet(k, p, s, pixel), p, s, pixel);
 }
 
-// The surface lit from the shading's light direction, seen from above: Lambert and
-// Blinn-Phong, occluded in the gap, plus emission.
+// The surface lit from the shading's light direction, seen from above: Lambert and a
+// Blinn-Phong lobe (pow(x, n) as exp2(n (x - 1) / ln 2): the same peak, one
+// transcendental), occluded in the gap, plus emission.
 vec3 wallLit(WallSurface o, WallShading s) {
-  float az = radians(s.lightAzimuth), el = radians(s.lightElevation);
-  vec3 light = vec3(cos(el) * vec2(cos(az), sin(az)), sin(el));
-  float diffuse = max(dot(o.normal, light), 0.0);
-  vec3 half_ = normalize(light + vec3(0.0, 0.0, 1.0));
+  float diffuse = max(dot(o.normal, s.light), 0.0);
   float gloss = 1.0 - o.roughness;
-  float specular = gloss * gloss * pow(max(dot(o.normal, half_), 0.0), exp2(2.0 + 8.0 * gloss));
+  float g2 = gloss * gloss;
+  float shininess = 4.0 + 1020.0 * g2 * g2;
+  float specular = g2 * exp2(shininess * 1.442695 * (max(dot(o.normal, s.halfway), 0.0) - 1.0));
   float occlusion = 0.55 + 0.45 * clamp(o.height * (1.0 / 0.6), 0.0, 1.0);
   return o.albedo * (0.3 + 0.85 * diffuse) * occlusion + 0.5 * specular + o.emission;
 }

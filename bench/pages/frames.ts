@@ -2,7 +2,10 @@
 // drawn on the same canvas, timed to completion (finish + 1-pixel read back).
 import * as twgl from 'twgl.js';
 import { createWallRenderer } from '../../src/render/renderer.js';
-import { FULLSCREEN_VERTEX, fragmentSource } from '../../src/render/programs.js';
+import { FULLSCREEN_VERTEX, fragmentSource, viewFragment } from '../../src/render/programs.js';
+import { createShading, packShading, presets, SHADING_FEATURES, shadingFeatures, type Shading } from '../../src/core/shading.js';
+import { dappingKind } from '../../src/core/dapping.js';
+import { VIEWS, type WallView } from '../../src/render/views.js';
 
 // Worley F1 with a 3 x 3 search, `samples` per pixel like the wall; `exact` picks the
 // wall's own float hash (wallHash), otherwise a cheap uint hash (PCG 2D).
@@ -117,3 +120,19 @@ function timeShader(main: string, width: number, height: number, frames: number,
 }
 
 Object.assign((window as unknown as { frameBench: object }).frameBench, { timeShader });
+
+/**
+ * Median frame time (ms) of the renderer's own program for a view, a shading (its
+ * features compiled in, as the renderer does, or all of them) and samples, with the
+ * shared-structure loop or the per-sample reference; the camera of measure().
+ */
+function timeView(o: { width: number; height: number; samples: number; frames: number; view?: WallView; shading?: Partial<Shading>; perSample?: boolean; allFeatures?: boolean }): number {
+  const s = createShading(o.shading ?? {}, presets.castle);
+  const main = viewFragment({ view: VIEWS.indexOf(o.view ?? 'shaded'), dappingKind: dappingKind(2), samples: o.samples, features: o.allFeatures ? (1 << SHADING_FEATURES.length) - 1 : shadingFeatures(s), perSample: o.perSample ?? false });
+  const px = 1 / 32;
+  // As the renderer's render() for camera { x: 100.25, y: -40.5, scale: 32 } (aspect 1).
+  const uniforms = { u_origin: [100, -41], u_offset: [0.25 - (o.width / 2) * px, 0.5 - (o.height / 2) * px], u_scale: [px / s.aspect, px], u_params: [1, 4, 2], u_shading: packShading(s) };
+  return timeShader(main.replace(/^#version 300 es\n/, ''), o.width, o.height, o.frames, uniforms);
+}
+
+Object.assign((window as unknown as { frameBench: object }).frameBench, { timeView });

@@ -242,7 +242,21 @@ export function createShading(changes?: Partial<Shading>, base: Shading = preset
   return deepFreeze(out as unknown as Shading);
 }
 
-/** The shading packed as the uniform vec4 array WallShading is read from (layout of SHADING_FIELDS). */
+/**
+ * Values derived from the fields, packed after them so that no shader computes them
+ * per pixel: unit vectors towards the light and halfway between it and the viewer.
+ */
+export const SHADING_DERIVED = ['light', 'halfway'] as const;
+
+function lightVectors(s: Shading): number[] {
+  const az = (s.lightAzimuth * Math.PI) / 180, el = (s.lightElevation * Math.PI) / 180;
+  const l = [Math.cos(el) * Math.cos(az), Math.cos(el) * Math.sin(az), Math.sin(el)];
+  const h = [l[0]!, l[1]!, l[2]! + 1];
+  const n = Math.hypot(...h);
+  return [...l, ...h.map((v) => v / n)];
+}
+
+/** The shading packed as the uniform vec4 array WallShading is read from (SHADING_FIELDS, then SHADING_DERIVED). */
 export function packShading(s: Shading): Float32Array {
   const out: number[] = [];
   for (const spec of SHADING_FIELDS) {
@@ -253,6 +267,7 @@ export function packShading(s: Shading): Float32Array {
     } else if (spec.floats === 3) out.push(...(v as Rgb));
     else out.push(v as number);
   }
+  out.push(...lightVectors(s));
   while (out.length % 4) out.push(0);
   return new Float32Array(out);
 }

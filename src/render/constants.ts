@@ -5,7 +5,7 @@
  * step by hand; every GLSL chunk that needs one of them includes <constants>.
  */
 import { DAPPING_KINDS, PAIRS_MAX_LINE } from '../core/dapping.js';
-import { PALETTE_MAX, presets, SHADING_FEATURES, SHADING_FIELDS, packShading, type Shading } from '../core/shading.js';
+import { PALETTE_MAX, presets, SHADING_DERIVED, SHADING_FEATURES, SHADING_FIELDS, packShading, type Shading } from '../core/shading.js';
 import { VIEWS } from './views.js';
 
 /** maxLine as WallParams.maxLine holds it: 0.0 stands for Infinity (no limit). */
@@ -60,7 +60,7 @@ function shadingGlsl(name: (s: string) => string): string[] {
   const members: string[] = [];
   const reads: string[] = [];
   let k = 0;
-  for (const f of SHADING_FIELDS) {
+  for (const f of [...SHADING_FIELDS, ...SHADING_DERIVED.map((name) => ({ name, floats: 3 }))]) {
     if (f.floats === 16) {
       members.push(`  vec4 ${f.name}[${PALETTE_MAX}];`);
       for (let e = 0; e < PALETTE_MAX; e++, k += 4) reads.push(`  h.${f.name}[${e}] = s[${k >> 2}];`);
@@ -83,7 +83,8 @@ function shadingGlsl(name: (s: string) => string): string[] {
     '// Shading features (core/shading.ts SHADING_FEATURES): bits of WALL_FEATURES; a 0 bit compiles the feature out.',
     ...SHADING_FEATURES.map((f, bit) => `#define WALL_FEATURE_${name(f)} ${1 << bit}`),
     `#define WALL_FEATURES_ALL ${(1 << SHADING_FEATURES.length) - 1}`,
-    '// The shading parameters (core/shading.ts SHADING_FIELDS), in cell heights; palette[i] = (rgb, weight).',
+    '// The shading parameters (core/shading.ts SHADING_FIELDS), in cell heights; palette[i] = (rgb, weight);',
+    '// then SHADING_DERIVED: light (unit, towards the light) and halfway (between it and the viewer).',
     `#define WALL_SHADING_SLOTS ${slots}`,
     'struct WallShading {',
     ...members,
