@@ -44,6 +44,15 @@ test('the element draws, follows its attributes, and shows a bad one in its box'
   await page.evaluate(() => document.getElementById('castle')!.setAttribute('max-line', '4'));
   await expect.poll(async () => (await state(page, 'castle')).error).toBe('');
 
+  // The shading attribute picks a preset; a name that is none is refused.
+  const castle = await state(page, 'castle');
+  await page.evaluate(() => document.getElementById('castle')!.setAttribute('shading', 'magma'));
+  await expect.poll(async () => (await state(page, 'castle')).sum).not.toBe(castle.sum);
+  await page.evaluate(() => document.getElementById('castle')!.setAttribute('shading', 'marble'));
+  await expect.poll(async () => (await state(page, 'castle')).error).toContain('shading must be one of castle, ashlar, cobblestone');
+  await page.evaluate(() => document.getElementById('castle')!.removeAttribute('shading'));
+  await expect.poll(async () => (await state(page, 'castle')).sum).toBe(castle.sum);
+
   // Interactive: a drag pans it.
   const panned = await state(page, 'castle');
   const box = (await page.locator('#castle').boundingBox())!;

@@ -8,7 +8,7 @@ declare global {
   interface Window {
     rendererTest: {
       ready: boolean;
-      views(): Record<string, Check>;
+      views(x?: number, y?: number): Record<string, Check>;
       badInput(): string[];
       disposeLoop(n: number): { keptLost: boolean; same: boolean; after: string[] };
       lostBeforeEvent(): Promise<{ errors: string[]; restored: boolean; equal: boolean }>;
@@ -28,14 +28,17 @@ async function open(page: Page): Promise<string[]> {
   return errors;
 }
 
-test('every view draws what its name says, pixel for pixel against the core', async ({ page }) => {
+test('every view draws what its name says, pixel for pixel against the core, near the origin and 2^23 away', async ({ page }) => {
   await open(page);
-  const r = await page.evaluate(() => window.rendererTest.views());
-  expect(Object.keys(r)).toEqual(['shaded', 'orientation', 'structure', 'bricks', 'uv', 'distance', 'albedo', 'height', 'normal', 'roughness']);
-  for (const [view, c] of Object.entries(r)) {
-    expect(c.first, view).toBe('');
-    expect(c.bad, view).toBe(0);
-    expect(c.checked, view).toBeGreaterThan(view === 'shaded' ? 500 : 5000);
+  for (const [x, y] of [[10.25, -4.5], [8386000.25, -8388000.5]]) {
+    const r = await page.evaluate(([x, y]) => window.rendererTest.views(x, y), [x, y]);
+    expect(Object.keys(r)).toEqual(['shaded', 'orientation', 'structure', 'bricks', 'uv', 'distance', 'albedo', 'height', 'normal', 'roughness']);
+    for (const [view, c] of Object.entries(r)) {
+      const what = `${view} at (${x}, ${y})`;
+      expect(c.first, what).toBe('');
+      expect(c.bad, what).toBe(0);
+      expect(c.checked, what).toBeGreaterThan(5000);
+    }
   }
 });
 
@@ -59,6 +62,11 @@ test('bad options, cameras and sizes are RangeErrors naming the field; nothing c
     'RangeError: height must be an integer in [1, 16384], got 16385',
     'RangeError: height must be an integer in [1, 16384], got the string "20"',
     'RangeError: unknown option "colours": createWallRenderer takes seed, colors, maxLine, view, samples, shading',
+    'RangeError: shading must be one of castle, ashlar, cobblestone, flagstone, magma, mosaic, stainedGlass or an object of Shading fields, got the string "marble"',
+    'RangeError: shading must be one of castle, ashlar, cobblestone, flagstone, magma, mosaic, stainedGlass or an object of Shading fields, got null',
+    'RangeError: shading.relief must be a number in [0, 4], got 9',
+    'RangeError: shading.palette must be an array of 1 to 4 { color, weight } entries, got 0 entries',
+    'RangeError: scale x shading.aspect (pixels per cell width) must be in [1/256, 65536], got 0.0009765625 (scale 0.00390625, aspect 0.25)',
     '8x8',
     'no error',
   ]);

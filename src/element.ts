@@ -1,13 +1,14 @@
 // stochastic-wall/element: <stochastic-wall>, a live wall in any web page with one
 // module script. Importing this module defines the element (its one side effect).
 //
-// Attributes: seed, colors, max-line ("Infinity" for no limit), view, samples, scale
-// (pixels per cell), x, y (the cell at the centre), and interactive (drag to pan, wheel
-// to zoom). It resizes with its box, draws nothing while off screen, and shows in its
+// Attributes: seed, colors, max-line ("Infinity" for no limit), view, samples, shading
+// (a preset's name), scale (pixels per cell height), x, y (the cell at the centre), and
+// interactive (drag to pan, wheel to zoom). It resizes with its box, draws nothing while off screen, and shows in its
 // box why it cannot draw: WebGL2 missing, or the attribute that was refused and why
 // (over the last good picture).
 import { checkCamera, createWallRenderer, SCALE_MAX, MAX_CANVAS, type WallRenderer, type WallRendererOptions, type WallView } from './render/renderer.js';
 import { COORD_LIMIT } from './core/wall.js';
+import { presets, type PresetName } from './core/shading.js';
 import { parseField } from './core/parse.js';
 
 const STYLE = `
@@ -18,16 +19,18 @@ p[hidden] { display: none; }
 `;
 
 /** Attribute name to renderer option, for the wall's own options. */
-const OPTIONS: Readonly<Record<string, keyof WallRendererOptions>> = { seed: 'seed', colors: 'colors', 'max-line': 'maxLine', view: 'view', samples: 'samples' };
+const OPTIONS: Readonly<Record<string, keyof WallRendererOptions>> = { seed: 'seed', colors: 'colors', 'max-line': 'maxLine', view: 'view', samples: 'samples', shading: 'shading' };
 
 /** HTMLElement where there is a DOM; a plain class elsewhere, so that importing this module on a server does not throw. */
 const Base = (globalThis.HTMLElement ?? class {}) as typeof HTMLElement;
 
 /** The <stochastic-wall> element. */
 export class StochasticWallElement extends Base {
-  static readonly observedAttributes = ['seed', 'colors', 'max-line', 'view', 'samples', 'scale', 'x', 'y', 'interactive'];
+  static readonly observedAttributes = ['seed', 'colors', 'max-line', 'view', 'samples', 'shading', 'scale', 'x', 'y', 'interactive'];
   private readonly root: ShadowRoot;
   private canvas: HTMLCanvasElement | null = null;
+  /** The shading's cell aspect, for the largest scale the renderer takes. */
+  private aspect = 1;
   private readonly message: HTMLParagraphElement;
   private renderer: WallRenderer | null = null;
   private camera = { x: 0, y: 0, scale: 32 };
@@ -106,15 +109,18 @@ export class StochasticWallElement extends Base {
       for (const [attr, option] of Object.entries(OPTIONS)) {
         const raw = this.getAttribute(attr);
         if (raw === null) continue;
-        options[option] = option === 'view' ? (raw.trim() as WallView) : parseField(attr, raw, attr === 'max-line');
+        options[option] = option === 'view' || option === 'shading' ? raw.trim() : parseField(attr, raw, attr === 'max-line');
       }
       const read = (attr: string, fallback: number) => {
         const raw = this.getAttribute(attr);
         return raw === null ? fallback : parseField(attr, raw);
       };
-      const camera = checkCamera({ x: read('x', 0), y: read('y', 0), scale: read('scale', 32) });
-      this.renderer!.set({ seed: 0, colors: 4, maxLine: 2, view: 'shaded', samples: 1, ...options });
+      const look = (options.shading ?? 'castle') as PresetName;
+      const aspect = Object.hasOwn(presets, look) ? presets[look].aspect : 1;
+      const camera = checkCamera({ x: read('x', 0), y: read('y', 0), scale: read('scale', 32) }, aspect);
+      this.renderer!.set({ seed: 0, colors: 4, maxLine: 2, view: 'shaded', samples: 1, shading: 'castle', ...options });
       this.camera = camera;
+      this.aspect = aspect;
       this.show('');
     } catch (e) {
       this.show((e as Error).message);
@@ -131,7 +137,7 @@ export class StochasticWallElement extends Base {
       const dpr = devicePixelRatio || 1;
       const size = (css: number) => Math.min(MAX_CANVAS, Math.max(1, Math.round(css * dpr)));
       this.renderer.resize(size(this.clientWidth), size(this.clientHeight));
-      this.renderer.render({ ...this.camera, scale: Math.min(SCALE_MAX, this.camera.scale * dpr) });
+      this.renderer.render({ ...this.camera, scale: Math.min(SCALE_MAX / Math.max(1, this.aspect), this.camera.scale * dpr) });
       this.frames++;
     });
   }

@@ -10,4 +10,4 @@ export { colourOffset } from './core/colour.js';
 
 // The look (paper §3.2): the shading parameters, their presets and their check.
 export { presets, createShading, SHADING_FIELDS, SHADING_FEATURES, PALETTE_MAX } from './core/shading.js';
-export type { Shading, ShadingField, ShadingFieldSpec, ShadingGroup, PaletteEntry, PresetName, Rgb } from './core/shading.js';
+export type { Shading, ShadingChanges, ShadingField, ShadingFieldSpec, ShadingGroup, PaletteEntry, PresetName, Rgb } from './core/shading.js';

@@ -12,7 +12,7 @@ import { COORD_LIMIT, wallOptions, type WallOptions } from './core/wall.js';
 import { dappingKind } from './core/dapping.js';
 import { checkInteger, checkOptions, formatValue } from './core/check.js';
 import { glslMaxLine } from './render/constants.js';
-import { createShading, packShading, presets, shadingFeatures, type PresetName, type Shading } from './core/shading.js';
+import { createShading, packShading, presets, shadingFeatures, type PresetName, type Shading, type ShadingChanges } from './core/shading.js';
 import { VIEWS, type WallView } from './render/views.js';
 
 /** Options of `wallMaterial` and `wallShaderMaterial`; every field optional. */
@@ -142,7 +142,7 @@ export function wallMaterial(options?: WallMaterialOptions & { material?: MeshSt
 }
 
 /** A shading option (a preset's name or fields over presets.castle) as a Shading; RangeError on a bad one. */
-function shadingOf(input: PresetName | Partial<Shading> | undefined): Shading {
+function shadingOf(input: PresetName | ShadingChanges | undefined): Shading {
   if (typeof input !== 'string') return createShading(input);
   if (!Object.hasOwn(presets, input)) throw new RangeError(`shading must be one of ${Object.keys(presets).join(', ')} or an object of Shading fields, got ${formatValue(input)}`);
   return presets[input as PresetName];
@@ -154,7 +154,7 @@ function shadingOf(input: PresetName | Partial<Shading> | undefined): Shading {
  * or fields over presets.castle); the uniforms are in `material.uniforms`
  * (`wallShading.value`: packShading of the look).
  */
-export function wallShaderMaterial(options?: WallMaterialOptions & { view?: WallView; shading?: PresetName | Partial<Shading> }): ShaderMaterial {
+export function wallShaderMaterial(options?: WallMaterialOptions & { view?: WallView; shading?: PresetName | ShadingChanges }): ShaderMaterial {
   const { view = 'shaded', shading, ...wall } = checkOptions('wallShaderMaterial', options, [...KNOWN, 'view', 'shading']);
   if (!VIEWS.includes(view)) throw new RangeError(`view must be one of ${VIEWS.join(', ')}, got ${formatValue(view)}`);
   const { uniforms, kind } = wallUniforms('wallShaderMaterial', wall);
@@ -175,7 +175,7 @@ void main() {
 }
 
 /** The wall point (cells) at texture coordinates (u, v) of a mesh drawn with these options: for picking, `wall.brickAt(...wallPoint(hit.uv, options))`. */
-export function wallPoint(uv: { x: number; y: number }, options?: Pick<WallMaterialOptions, 'scale' | 'origin'> & { shading?: PresetName | Partial<Shading> }): [number, number] {
+export function wallPoint(uv: { x: number; y: number }, options?: Pick<WallMaterialOptions, 'scale' | 'origin'> & { shading?: PresetName | ShadingChanges }): [number, number] {
   const scale = options?.scale ?? 8, [ox, oy] = options?.origin ?? [0, 0];
   return [ox + (uv.x * scale) / shadingOf(options?.shading).aspect, oy + uv.y * scale];
 }

@@ -43,11 +43,11 @@ const byte = (v: number) => Math.round(Math.min(1, Math.max(0, v)) * 255);
  * Each view against what its name says, computed from the core at every pixel centre:
  * the number of pixels that differ by more than `tol` in a channel, and the first.
  */
-function views(): Record<string, { checked: number; bad: number; first: string }> {
+function views(x = 10.25, y = -4.5): Record<string, { checked: number; bad: number; first: string }> {
   const wall = createWall({ seed: 5, colors: 5, maxLine: 3 });
   const W = 128, H = 96;
-  const camera = { x: 10.25, y: -4.5, scale: 16 };
-  const close = { x: 10.25, y: -4.5, scale: 128 };
+  const camera = { x, y, scale: 16 };
+  const close = { x, y, scale: 128 };
   /** The wall point at the centre of pixel (px, py), for a camera on a W x H canvas. */
   const at = (c: Camera, px: number, py: number) => [c.x + (px + 0.5 - W / 2) / c.scale, c.y + (py + 0.5 - H / 2) / c.scale] as const;
   const out: Record<string, { checked: number; bad: number; first: string }> = {};
@@ -156,6 +156,14 @@ function badInput(): string[] {
     () => r.resize(10, 16385),
     () => r.resize(10, '20' as never),
     () => createWallRenderer(document.createElement('canvas'), { colours: 5 } as never),
+    () => r.set({ shading: 'marble' } as never),
+    () => r.set({ shading: null } as never),
+    () => r.set({ shading: { relief: 9 } }),
+    () => r.set({ shading: { palette: [] } }),
+    () => {
+      r.set({ shading: { aspect: 0.25 } });
+      r.render({ x: 0, y: 0, scale: 1 / 256 });
+    },
   ];
   r.resize(8, 8);
   const out = calls.map(attempt);

@@ -62,6 +62,9 @@ export interface Shading {
   readonly lightElevation: number;
 }
 
+/** Some fields of a Shading; a field left out or undefined keeps its value. */
+export type ShadingChanges = { readonly [K in keyof Shading]?: Shading[K] | undefined };
+
 /** Names of Shading's fields. */
 export type ShadingField = keyof Shading;
 
@@ -231,7 +234,7 @@ function checkPalette(value: unknown): PaletteEntry[] {
  * A complete, valid, frozen Shading: `base` (default presets.castle) with the fields of
  * `changes` that are not undefined. Throws a RangeError naming the first bad field.
  */
-export function createShading(changes?: Partial<Shading>, base: Shading = presets.castle): Shading {
+export function createShading(changes?: ShadingChanges, base: Shading = presets.castle): Shading {
   const o = checkOptions('createShading', changes, NAMES, 'an object of Shading fields');
   const out: Record<string, unknown> = {};
   for (const spec of SHADING_FIELDS) {

@@ -9,7 +9,7 @@ import * as twgl from 'twgl.js';
 import { COORD_LIMIT, wallOptions } from '../core/wall.js';
 import { dappingKind } from '../core/dapping.js';
 import { checkBelow, checkInteger, checkOptions, formatValue } from '../core/check.js';
-import { createShading, packShading, presets, shadingFeatures, type PresetName, type Shading } from '../core/shading.js';
+import { createShading, packShading, presets, shadingFeatures, type PresetName, type Shading, type ShadingChanges } from '../core/shading.js';
 import { compileProgram, viewFragment } from './programs.js';
 import { glslMaxLine } from './constants.js';
 import { VIEWS, type WallView } from './views.js';
@@ -28,7 +28,7 @@ export interface WallRendererOptions {
    * The look (core/shading.ts): a preset's name, or Shading fields that replace the
    * current ones (default: presets.castle); RangeError naming a bad field.
    */
-  shading?: PresetName | Partial<Shading> | undefined;
+  shading?: PresetName | ShadingChanges | undefined;
 }
 
 /**
@@ -76,21 +76,30 @@ function settle(what: string, base: Settings, options: WallRendererOptions | und
 }
 
 /** The shading `input` asks for, over `base`. */
-function settleShading(base: Shading, input: PresetName | Partial<Shading> | undefined): Shading {
-  if (typeof input === 'string') {
-    if (!Object.hasOwn(presets, input)) throw new RangeError(`shading must be one of ${Object.keys(presets).join(', ')} or an object of Shading fields, got ${formatValue(input)}`);
-    return presets[input as PresetName];
+function settleShading(base: Shading, input: PresetName | ShadingChanges | undefined): Shading {
+  if (input === undefined) return base;
+  if (typeof input === 'string' && Object.hasOwn(presets, input)) return presets[input as PresetName];
+  if (typeof input !== 'object' || input === null || Array.isArray(input)) {
+    throw new RangeError(`shading must be one of ${Object.keys(presets).join(', ')} or an object of Shading fields, got ${formatValue(input)}`);
   }
-  return input === undefined ? base : createShading(input, base);
+  return createShading(input, base);
 }
 
-/** `camera` checked field by field (RangeError naming the field); the renderer and the element share it. */
-export function checkCamera(camera: Camera): Camera {
+/**
+ * `camera` checked field by field (RangeError naming the field), for cells `aspect`
+ * heights wide (the shading's aspect: the scale across a cell must be in range too);
+ * the renderer and the element share it.
+ */
+export function checkCamera(camera: Camera, aspect = 1): Camera {
   const c = checkOptions('render', camera, CAMERA, 'a camera { x, y, scale }');
   const x = checkBelow('x', c.x, COORD_LIMIT), y = checkBelow('y', c.y, COORD_LIMIT);
   const scale = c.scale;
   if (typeof scale !== 'number' || !(scale >= SCALE_MIN && scale <= SCALE_MAX)) {
     throw new RangeError(`scale must be a number of pixels per cell in [1/256, 65536], got ${formatValue(scale)}`);
+  }
+  const across = scale * aspect;
+  if (!(across >= SCALE_MIN && across <= SCALE_MAX)) {
+    throw new RangeError(`scale x shading.aspect (pixels per cell width) must be in [1/256, 65536], got ${across} (scale ${scale}, aspect ${aspect})`);
   }
   return { x, y, scale };
 }
@@ -196,10 +205,10 @@ export class WallRenderer {
    */
   render(camera: Camera = this.camera): void {
     this.alive('render');
-    this.camera = checkCamera(camera);
+    const s = this.settings;
+    this.camera = checkCamera(camera, s.shading.aspect);
     if (this.contextLost || !this.program) return;
     const gl = this.gl;
-    const s = this.settings;
     const { x, y, scale } = this.camera;
     const width = gl.drawingBufferWidth, height = gl.drawingBufferHeight;
     // Cells per drawing-buffer pixel, on each axis: scale is canvas pixels per cell
