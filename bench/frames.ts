@@ -29,25 +29,48 @@ const browser = await chromium.launch({
   executablePath: process.env.CHROMIUM_PATH || '/usr/bin/chromium',
   args: ['--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run', '--no-sandbox', '--ignore-gpu-blocklist'],
 });
+
+type ViewCase = { samples: number; view?: string; shading?: Record<string, number>; perSample?: boolean };
 try {
   const page = await browser.newPage();
   await page.goto('http://127.0.0.1:4177/bench/pages/frames.html');
   await page.waitForFunction(() => (window as unknown as { frameBench?: { ready: boolean } }).frameBench?.ready);
-  for (const maxLine of [2]) {
-    console.log(`\nframe time, shaded view, maxLine ${maxLine}, median of ${FRAMES} frames; hash + next calls per sample: ${callsPerPixel(maxLine)} (Worley: 9 + 0)`);
-    console.log('| size | samples | wall ms | Worley (wall hash) ms | Worley (uint PCG) ms | wall / Worley (wall hash) | wall / Worley (uint) | wall fps | paper fps (Quadro K620) |');
-    console.log('| --- | --- | --- | --- | --- | --- | --- | --- | --- |');
-    let renderer = '';
-    for (const [w, h] of SIZES) {
-      for (const s of SAMPLES) {
-        const r = await page.evaluate(({ w, h, s, f, m }) => (window as any).frameBench.measure(w, h, s, f, m), { w, h, s, f: FRAMES, m: maxLine });
-        renderer = r.renderer;
-        const paper = PAPER[`${w}x${h}`]?.[[1, 2, 8, 16, 32].indexOf(s)] ?? '-';
-        console.log(`| ${w}x${h} | ${s} | ${r.wallMs.toFixed(1)} | ${r.worleyExactMs.toFixed(1)} | ${r.worleyUintMs.toFixed(1)} | ${(r.wallMs / r.worleyExactMs).toFixed(2)} | ${(r.wallMs / r.worleyUintMs).toFixed(2)} | ${(1000 / r.wallMs).toFixed(1)} | ${paper} |`);
-      }
+  const wall = (w: number, h: number, c: ViewCase) => page.evaluate((o) => (window as any).frameBench.timeView(o) as number, { width: w, height: h, frames: FRAMES, ...c });
+  const worley = (w: number, h: number, s: number) => page.evaluate(([w, h, s, f]) => (window as any).frameBench.worleyMs(w, h, s, f) as { exact: number; uint: number }, [w, h, s, FRAMES]);
+  const renderer = await page.evaluate(() => (window as any).frameBench.rendererName() as string);
+  console.log(`\ndevice: ${renderer}`);
+  console.log(`\nTable 1: the shaded view, preset castle (every feature), maxLine 2, median of ${FRAMES} frames; hash + next calls per sample of the structure: ${callsPerPixel(2)} (Worley: 9 + 0)`);
+  console.log('| size | samples | shared ms | per-sample ms | Worley (wall hash) ms | Worley (uint) ms | shared / Worley (wall hash) | shared / shared at 1 | shared fps | paper fps (Quadro K620) |');
+  console.log('| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |');
+  for (const [w, h] of SIZES) {
+    let one = 0;
+    for (const s of SAMPLES) {
+      const shared = await wall(w, h, { samples: s });
+      const perSample = s === 1 ? shared : await wall(w, h, { samples: s, perSample: true });
+      const ref = await worley(w, h, s);
+      if (s === 1) one = shared;
+      const paper = PAPER[`${w}x${h}`]?.[[1, 2, 8, 16, 32].indexOf(s)] ?? '-';
+      console.log(`| ${w}x${h} | ${s} | ${shared.toFixed(1)} | ${perSample.toFixed(1)} | ${ref.exact.toFixed(1)} | ${ref.uint.toFixed(1)} | ${(shared / ref.exact).toFixed(2)} | ${one ? (shared / one).toFixed(2) : '-'} | ${(1000 / shared).toFixed(1)} | ${paper} |`);
     }
-    console.log(`renderer: ${renderer}`);
   }
+
+  // What each part costs at 1 sample: the structure alone (the 'uv' view needs the whole
+  // brick query), the surface with every feature off, then each feature as the
+  // difference between the full look and the look without it (compiled out).
+  const [w, h] = SIZES[0]!;
+  const OFF = { mortarNoise: 0, cornerRadius: 0, chips: 0, highlight: 0, scratches: 0, stamps: 0, grain: 0, gradient: 0 };
+  const ref = await worley(w, h, 1);
+  const full = await wall(w, h, { samples: 1 });
+  const structure = await wall(w, h, { samples: 1, view: 'uv' });
+  const base = await wall(w, h, { samples: 1, shading: OFF });
+  console.log(`\nCost of each part, ${w}x${h}, 1 sample (ms, and x Worley F1 with the wall hash, ${ref.exact.toFixed(1)} ms in this run)`);
+  console.log('| part | ms | x Worley |');
+  console.log('| --- | --- | --- |');
+  const row = (name: string, ms: number) => console.log(`| ${name} | ${ms.toFixed(1)} | ${(ms / ref.exact).toFixed(2)} |`);
+  row('structure: brick query, rectangle (uv view)', structure);
+  row('surface with every feature off, lit', base - structure);
+  for (const f of Object.keys(OFF)) row(`feature ${f}`, full - (await wall(w, h, { samples: 1, shading: { [f]: 0 } })));
+  row('full look (castle)', full);
 } finally {
   await browser.close();
   await server.close();

@@ -65,17 +65,18 @@ vec2 wallSamplePoint(vec2 offset, vec2 fragment, vec2 size, int i) {
   return offset + (fragment + wallSampleOffset(i)) * size;
 }
 
-// The mean of `samples` samples of pixel `fragment` (integer, e.g.
+// The mean of `samples` (1 to 32) samples of pixel `fragment` (integer, e.g.
 // floor(gl_FragCoord.xy)) of a grid of pixels `size` cells wide from `offset` (cells,
 // the origin's frame); sample 0 is the pixel's centre.
-// The structure is shared: brick a of the centre and brick b of the first sample
-// outside a are queried once, with their facets, and every sample in a or b is shaded
-// from them; a sample in neither (a pixel on a corner meets 3 or 4 bricks) is queried
-// alone afterwards. Each query sits in a loop whose trip count is how many are needed
-// (0 or 1 for b, usually 0 for the rest): no branch around it, since some GPUs
-// (SwiftShader among them) run both sides of every branch. The result equals
-// wallPixelPerSample: a brick's rectangle is the same floats whichever of its points
-// found it (brick.glsl), and a facet depends only on the brick and the centre.
+// The structure is shared: one brick query and one facet per brick the pixel meets,
+// not per sample. Each round queries the brick of the first sample not yet shaded
+// (the centre first), then shades every remaining sample in that brick; a pixel inside
+// one brick takes one round, one on a line two, one on a corner three or four. The
+// rounds are a loop whose trip count is the number of bricks: no branch around a
+// query, since some GPUs (SwiftShader among them) run both sides of every branch.
+// The result equals wallPixelPerSample: a brick's rectangle is the same floats
+// whichever of its points found it (brick.glsl), and a facet depends only on the brick
+// and the centre; the sum only adds the samples in another order.
 vec3 wallPixel(int mode, vec2 origin, vec2 offset, vec2 fragment, vec2 size, int samples, WallParams w, WallShading s) {
   float pixel = size.y;
   vec2 centre = wallSamplePoint(offset, fragment, size, 0);
@@ -84,37 +85,25 @@ vec3 wallPixel(int mode, vec2 origin, vec2 offset, vec2 fragment, vec2 size, int
     for (int i = 0; i < samples; i++) sum += wallView(mode, origin, wallSamplePoint(offset, fragment, size, i), w, s, pixel);
     return sum / float(samples);
   }
-  WallFacet a = wallFacet(wallBrickAt(origin, centre, w), centre, s, pixel);
-  vec2 out_ = centre;
-  int outside = 0;
-  for (int i = samples - 1; i > 0; i--) {
-    vec2 p = wallSamplePoint(offset, fragment, size, i);
-    bool o = !wallInside(a.rect, p);
-    out_ = o ? p : out_;
-    outside += o ? 1 : 0;
-  }
-  WallFacet b = a;
-  for (int q = 0; q < min(outside, 1); q++) b = wallFacet(wallBrickAt(origin, out_, w), centre, s, pixel);
-  int missing = 0;
-  for (int i = 0; i < samples; i++) {
-    vec2 p = wallSamplePoint(offset, fragment, size, i);
-    bool inA = wallInside(a.rect, p), inB = wallInside(b.rect, p);
-    WallFacet f = a;
-    if (!inA) f = b; // (GLSL ES has no ?: on structures; this is a select)
-    sum += inA || inB ? wallFacetView(mode, f, p, s, pixel) : vec3(0.0);
-    missing += inA || inB ? 0 : 1;
-  }
-  for (int k = 0; k < missing; k++) {
-    // The k-th sample in neither a nor b.
-    vec2 p = centre;
-    int seen = 0;
+  // The samples not yet shaded, one bit each.
+  uint todo = samples >= 32 ? 0xffffffffu : (1u << uint(samples)) - 1u;
+  vec2 p = centre;
+  for (int round_ = 0; round_ < samples && todo != 0u; round_++) {
+    WallFacet f = wallFacet(wallBrickAt(origin, p, w), centre, s, pixel);
+    uint left = 0u;
+    bool found = false;
     for (int i = 0; i < samples; i++) {
+      uint bit = 1u << uint(i);
       vec2 q = wallSamplePoint(offset, fragment, size, i);
-      bool miss = !wallInside(a.rect, q) && !wallInside(b.rect, q);
-      p = miss && seen == k ? q : p;
-      seen += miss ? 1 : 0;
+      bool open_ = (todo & bit) != 0u;
+      bool here = open_ && wallInside(f.rect, q);
+      sum += here ? wallFacetView(mode, f, q, s, pixel) : vec3(0.0);
+      bool rest = open_ && !here;
+      left |= rest ? bit : 0u;
+      p = rest && !found ? q : p;
+      found = found || rest;
     }
-    sum += wallFacetView(mode, wallFacet(wallBrickAt(origin, p, w), centre, s, pixel), p, s, pixel);
+    todo = left;
   }
   return sum / float(samples);
 }

@@ -41,8 +41,10 @@ struct WallFacet {
   vec3 width;     // half the gap at the centre, and its gradient (cell heights)
   vec3 relief;    // the material's height at the centre, and its gradient
   float shade;    // the material's albedo factor
-  vec2 scratch;   // a scratch's strength at the centre, and how far it runs in
+  vec2 scratch;   // a scratch's strength at the centre, and 1 / how far it runs in
   float glow;     // the mortar's glow factor
+  vec3 inv;       // 1 / the pixel, 1 / the half gap at the centre (glow), and 0
+  vec2 invSize;   // 1 / the brick's size (cell heights)
 };
 
 // The permutation polynomial (34 x + 1) x mod 289 (Gustavson's value-noise lattice):
@@ -107,7 +109,8 @@ WallFacet wallFacet(WallBrick k, vec2 c, WallShading s, float pixel) {
   f.glow = 1.0;
   f.relief = vec3(0.0);
   f.shade = 1.0;
-  f.scratch = vec2(0.0);
+  f.scratch = vec2(0.0, 1.0);
+  f.invSize = 1.0 / size;
 #if (WALL_FEATURES & WALL_FEATURE_MORTAR_NOISE) != 0
   // Irregular gaps (Fig. 9 c): the width varies along the edges by noise.
   vec3 n = wallNoise(q * 3.0, vec2(la, lb));
@@ -127,7 +130,7 @@ WallFacet wallFacet(WallBrick k, vec2 c, WallShading s, float pixel) {
   vec3 dabs = vec3(0.0);
   for (int i = 0; i < WALL_STAMPS; i++) {
     st = wallHashNext(st);
-    vec2 d = q - st / vec2(WALL_P, WALL_Q) * size;
+    vec2 d = q - st * vec2(1.0 / WALL_P, 1.0 / WALL_Q) * size;
     st = wallHashNext(st);
     // A direction without trigonometry (costly on CPU rasterisers): the lanes as a
     // point of the square around 0 (never 0: the offsets are odd halves); the size and
@@ -135,11 +138,11 @@ WallFacet wallFacet(WallBrick k, vec2 c, WallShading s, float pixel) {
     vec2 u = st - vec2(2046.5, 2045.5);
     vec2 axis = u * inversesqrt(dot(u, u));
     float low = fract(st.y * (1.0 / 64.0));
-    vec2 radius = s.stampSize * (0.6 + 0.8 * low) * vec2(1.0, 0.5);
-    vec2 e = vec2(dot(d, axis), dot(d, vec2(-axis.y, axis.x))) / radius;
+    vec2 inv = vec2(1.0, 2.0) / (s.stampSize * (0.6 + 0.8 * low)); // 1 / the dab's radii
+    vec2 e = vec2(dot(d, axis), dot(d, vec2(-axis.y, axis.x))) * inv;
     float v = max(0.0, 1.0 - dot(e, e));
     float sign = fract(st.y * 0.5) == 0.0 ? 1.0 : -1.0;
-    dabs += sign * vec3(v * v, -4.0 * v * (e.x / radius.x * axis + e.y / radius.y * vec2(-axis.y, axis.x)));
+    dabs += sign * vec3(v * v, -4.0 * v * (e.x * inv.x * axis + e.y * inv.y * vec2(-axis.y, axis.x)));
   }
   f.relief += s.stamps * 0.12 * dabs;
   f.shade += s.stamps * 0.22 * dabs.x;
@@ -161,8 +164,9 @@ WallFacet wallFacet(WallBrick k, vec2 c, WallShading s, float pixel) {
   float h = wallPermute(wallMod(cellT + (vertical ? la : lb), WALL_PERM)) * (1.0 / 288.0);
   float hit = h < 0.55 * s.scratches ? 1.0 : 0.0;
   float at = 0.25 + 0.5 * fract(h * 37.0);
-  f.scratch = vec2(hit * (1.0 - smoothstep(0.06, 0.06 + 9.0 * pixel, abs(t - cellT - at))), 0.06 + 0.22 * fract(h * 53.0));
+  f.scratch = vec2(hit * (1.0 - smoothstep(0.06, 0.06 + 9.0 * pixel, abs(t - cellT - at))), 1.0 / (0.06 + 0.22 * fract(h * 53.0)));
 #endif
+  f.inv = vec3(1.0 / pixel, 1.0 / max(f.width.x, 1e-4), 0.0);
   return f;
 }
 
@@ -190,24 +194,25 @@ WallSurface wallSurface(WallFacet f, vec2 p, WallShading s, float pixel) {
   vec3 width = f.width;
   float edge = dist - (width.x + dot(width.yz, dp));
   WallSurface o;
-  o.stone = smoothstep(-0.5 * pixel, 0.5 * pixel, edge);
-  vec2 rim = wallSmooth(edge / s.bevel);
+  // (Divisions by per-pixel constants are multiplications by their reciprocals.)
+  o.stone = wallSmooth(edge * f.inv.x + 0.5).x;
+  vec2 rim = wallSmooth(edge * s.invBevel);
   o.height = o.stone * (0.4 + 0.45 * rim.x + f.relief.x + dot(f.relief.yz, dp));
-  vec2 slope = o.stone * (0.45 * rim.y / s.bevel * (grad - width.yz) + f.relief.yz);
+  vec2 slope = o.stone * (0.45 * rim.y * s.invBevel * (grad - width.yz) + f.relief.yz);
   o.normal = normalize(vec3(-0.1 * s.relief * slope, 1.0));
   vec3 albedo = f.tone * f.shade;
 #if (WALL_FEATURES & WALL_FEATURE_GRADIENT) != 0
   // Gradations (Fig. 19): the tone falls off from the brick's centre to its sides.
-  vec2 uv = d0 / (d0 + d1);
+  vec2 uv = d0 * f.invSize;
   albedo *= 1.0 - s.gradient * 0.6 * (1.0 - sqrt(clamp(16.0 * uv.x * (1.0 - uv.x) * uv.y * (1.0 - uv.y), 0.0, 1.0)));
 #endif
-  float near = 1.0 - smoothstep(0.0, 1.5 * s.bevel, edge);
+  float near = 1.0 - wallSmooth(edge * s.invBevel * (1.0 / 1.5)).x;
 #if (WALL_FEATURES & WALL_FEATURE_HIGHLIGHT) != 0
   albedo = mix(albedo, albedo * 1.45 + 0.06, s.highlight * near);
 #endif
   float rough = s.roughness;
 #if (WALL_FEATURES & WALL_FEATURE_SCRATCHES) != 0
-  float scratch = f.scratch.x * (1.0 - smoothstep(0.0, f.scratch.y, edge));
+  float scratch = f.scratch.x * (1.0 - wallSmooth(edge * f.scratch.y).x);
   albedo = mix(albedo, albedo * 1.6 + 0.1, 0.7 * scratch);
   rough *= 1.0 - 0.4 * scratch;
 #endif
@@ -216,7 +221,7 @@ WallSurface wallSurface(WallFacet f, vec2 p, WallShading s, float pixel) {
   o.emission = vec3(0.0);
 #if (WALL_FEATURES & WALL_FEATURE_MORTAR_GLOW) != 0
   // Magma: the gap glows, brightest at its middle.
-  o.emission += (1.0 - o.stone) * s.mortarGlow * s.mortarColor * f.glow * (0.35 + 0.65 * clamp(-edge / max(width.x, 1e-4), 0.0, 1.0));
+  o.emission += (1.0 - o.stone) * s.mortarGlow * s.mortarColor * f.glow * (0.35 + 0.65 * clamp(-edge * f.inv.y, 0.0, 1.0));
 #endif
 #if (WALL_FEATURES & WALL_FEATURE_GLASS) != 0
   // Stained glass: the stones are lit from behind in their own colour.

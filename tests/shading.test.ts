@@ -63,7 +63,7 @@ describe('the uniform layout and the generated GLSL', () => {
   it('packShading lays every field out in SHADING_FIELDS order, then the derived light vectors', () => {
     const s = createShading({ aspect: 1.5, mortarColor: [0.25, 0.5, 0.75], palette: [{ color: [0.1, 0.2, 0.3], weight: 2 }], lightAzimuth: 90, lightElevation: 30 });
     const p = packShading(s);
-    const floats = SHADING_FIELDS.reduce((n, f) => n + f.floats, 0) + 3 * SHADING_DERIVED.length;
+    const floats = [...SHADING_FIELDS, ...SHADING_DERIVED].reduce((n, f) => n + f.floats, 0);
     expect(p.length).toBe(Math.ceil(floats / 4) * 4);
     expect([...p.slice(0, 8)]).toEqual([0.1, 0.2, 0.3, 2, 0, 0, 0, 0].map(Math.fround));
     expect([...p.slice(16, 20)]).toEqual([0.25, 0.5, 0.75, 1.5]);
@@ -72,6 +72,7 @@ describe('the uniform layout and the generated GLSL', () => {
     expect([...p.slice(at, at + 3)].map((v) => +v.toFixed(6))).toEqual([0, +Math.cos(Math.PI / 6).toFixed(6), 0.5]);
     const h = [0, Math.cos(Math.PI / 6), 1.5], n = Math.hypot(...h);
     expect([...p.slice(at + 3, at + 6)].map((v) => +v.toFixed(6))).toEqual(h.map((v) => +(v / n).toFixed(6)));
+    expect(p[at + 6]).toBe(Math.fround(1 / s.bevel));
   });
 
   it('<constants> declares one WallShading member per field, reads each from its slot, and constructs every preset from its packed floats', () => {

@@ -69,6 +69,31 @@ function timeFrames(draw: () => void, gl: WebGL2RenderingContext, frames: number
   return times.sort((a, b) => a - b)[Math.floor(times.length / 2)]!;
 }
 
+/** Median frame times (ms) of Worley F1 with the wall's exact hash and with a uint hash. */
+function worleyMs(width: number, height: number, samples: number, frames: number): { exact: number; uint: number } {
+  const target = document.createElement('canvas');
+  target.width = width;
+  target.height = height;
+  const gl = target.getContext('webgl2')!;
+  const refs: number[] = [];
+  for (const exact of [true, false]) {
+    const p = twgl.createProgramInfo(gl, [FULLSCREEN_VERTEX, fragmentSource(worley(exact), { WALL_SAMPLES: samples })]);
+    const vao = gl.createVertexArray();
+    refs.push(timeFrames(() => {
+      gl.viewport(0, 0, width, height);
+      gl.useProgram(p.program);
+      gl.bindVertexArray(vao);
+      twgl.setUniforms(p, { u_offset: [100, -40], u_scale: 1 / 32 });
+      gl.drawArrays(gl.TRIANGLES, 0, 3);
+    }, gl, frames));
+    gl.deleteProgram(p.program);
+  }
+  gl.getExtension('WEBGL_lose_context')?.loseContext();
+  return { exact: refs[0]!, uint: refs[1]! };
+}
+
+Object.assign(window, { frameBench: { worleyMs } });
+
 /** Median frame times (ms) of the wall (shaded view) and of both Worley references. */
 function measure(width: number, height: number, samples: number, frames: number, maxLine: number, view: 'shaded' | 'orientation' | 'bricks' = 'shaded') {
   // A canvas of its own: disposing the renderer releases its context.
@@ -97,7 +122,7 @@ function measure(width: number, height: number, samples: number, frames: number,
   return { wallMs, worleyExactMs: refs[0]!, worleyUintMs: refs[1]!, renderer };
 }
 
-Object.assign(window, { frameBench: { measure, ready: true } });
+Object.assign((window as unknown as { frameBench: object }).frameBench, { measure, ready: true });
 
 /** Median frame time (ms) of any fragment `main` (includes resolved) at width x height. */
 function timeShader(main: string, width: number, height: number, frames: number, uniforms: Record<string, unknown> = {}): number {
@@ -136,3 +161,14 @@ function timeView(o: { width: number; height: number; samples: number; frames: n
 }
 
 Object.assign((window as unknown as { frameBench: object }).frameBench, { timeView });
+
+/** The WebGL renderer string (the device the frames ran on). */
+function rendererName(): string {
+  const gl = document.createElement('canvas').getContext('webgl2')!;
+  const info = gl.getExtension('WEBGL_debug_renderer_info');
+  const name = String(gl.getParameter(info ? info.UNMASKED_RENDERER_WEBGL : gl.RENDERER));
+  gl.getExtension('WEBGL_lose_context')?.loseContext();
+  return name;
+}
+
+Object.assign((window as unknown as { frameBench: object }).frameBench, { rendererName });

@@ -247,16 +247,21 @@ export function createShading(changes?: ShadingChanges, base: Shading = presets.
 
 /**
  * Values derived from the fields, packed after them so that no shader computes them
- * per pixel: unit vectors towards the light and halfway between it and the viewer.
+ * per pixel: unit vectors towards the light and halfway between it and the viewer,
+ * and 1 / bevel (a division costs a CPU rasteriser several multiplications).
  */
-export const SHADING_DERIVED = ['light', 'halfway'] as const;
+export const SHADING_DERIVED: readonly { readonly name: string; readonly floats: 1 | 3 }[] = [
+  { name: 'light', floats: 3 },
+  { name: 'halfway', floats: 3 },
+  { name: 'invBevel', floats: 1 },
+];
 
-function lightVectors(s: Shading): number[] {
+function derived(s: Shading): number[] {
   const az = (s.lightAzimuth * Math.PI) / 180, el = (s.lightElevation * Math.PI) / 180;
   const l = [Math.cos(el) * Math.cos(az), Math.cos(el) * Math.sin(az), Math.sin(el)];
   const h = [l[0]!, l[1]!, l[2]! + 1];
   const n = Math.hypot(...h);
-  return [...l, ...h.map((v) => v / n)];
+  return [...l, ...h.map((v) => v / n), 1 / s.bevel];
 }
 
 /** The shading packed as the uniform vec4 array WallShading is read from (SHADING_FIELDS, then SHADING_DERIVED). */
@@ -270,7 +275,7 @@ export function packShading(s: Shading): Float32Array {
     } else if (spec.floats === 3) out.push(...(v as Rgb));
     else out.push(v as number);
   }
-  out.push(...lightVectors(s));
+  out.push(...derived(s));
   while (out.length % 4) out.push(0);
   return new Float32Array(out);
 }

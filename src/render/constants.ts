@@ -60,7 +60,7 @@ function shadingGlsl(name: (s: string) => string): string[] {
   const members: string[] = [];
   const reads: string[] = [];
   let k = 0;
-  for (const f of [...SHADING_FIELDS, ...SHADING_DERIVED.map((name) => ({ name, floats: 3 }))]) {
+  for (const f of [...SHADING_FIELDS, ...SHADING_DERIVED]) {
     if (f.floats === 16) {
       members.push(`  vec4 ${f.name}[${PALETTE_MAX}];`);
       for (let e = 0; e < PALETTE_MAX; e++, k += 4) reads.push(`  h.${f.name}[${e}] = s[${k >> 2}];`);
@@ -84,7 +84,7 @@ function shadingGlsl(name: (s: string) => string): string[] {
     ...SHADING_FEATURES.map((f, bit) => `#define WALL_FEATURE_${name(f)} ${1 << bit}`),
     `#define WALL_FEATURES_ALL ${(1 << SHADING_FEATURES.length) - 1}`,
     '// The shading parameters (core/shading.ts SHADING_FIELDS), in cell heights; palette[i] = (rgb, weight);',
-    '// then SHADING_DERIVED: light (unit, towards the light) and halfway (between it and the viewer).',
+    '// then SHADING_DERIVED: light (unit, towards the light), halfway (between it and the viewer), invBevel.',
     `#define WALL_SHADING_SLOTS ${slots}`,
     'struct WallShading {',
     ...members,
