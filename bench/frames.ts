@@ -6,7 +6,8 @@ import { createServer } from 'vite';
 import { createWall } from '../src/index.js';
 import { hashCalls } from '../src/core/hash.js';
 
-const FRAMES = Number(process.env.BENCH_FRAMES ?? 3);
+const FRAMES = Number(process.env.BENCH_FRAMES ?? 5);
+const PART_RUNS = Number(process.env.BENCH_PART_RUNS ?? 3);
 const SIZES: [number, number][] = (process.env.BENCH_SIZES ?? '1024x768,1920x1080').split(',').map((s) => s.split('x').map(Number) as [number, number]);
 const SAMPLES = (process.env.BENCH_SAMPLES ?? '1,2,8,16,32').split(',').map(Number);
 const PAPER: Record<string, number[]> = { '1024x768': [520, 515, 450, 180, 148], '1920x1080': [200, 220, 187, 70, 60] };
@@ -56,20 +57,33 @@ try {
 
   // What each part costs at 1 sample: the structure alone (the 'uv' view needs the whole
   // brick query), the surface with every feature off, then each feature as the
-  // difference between the full look and the look without it (compiled out).
+  // difference between the full look and the look without it (compiled out). Each is
+  // the median of PART_RUNS runs, interleaved, so that drift hits every part alike.
   const [w, h] = SIZES[0]!;
   const OFF = { mortarNoise: 0, cornerRadius: 0, chips: 0, highlight: 0, scratches: 0, stamps: 0, grain: 0, gradient: 0 };
-  const ref = await worley(w, h, 1);
-  const full = await wall(w, h, { samples: 1 });
-  const structure = await wall(w, h, { samples: 1, view: 'uv' });
-  const base = await wall(w, h, { samples: 1, shading: OFF });
-  console.log(`\nCost of each part, ${w}x${h}, 1 sample (ms, and x Worley F1 with the wall hash, ${ref.exact.toFixed(1)} ms in this run)`);
+  const parts: [string, ViewCase][] = [
+    ['full', { samples: 1 }],
+    ['structure', { samples: 1, view: 'uv' }],
+    ['base', { samples: 1, shading: OFF }],
+    ...Object.keys(OFF).map((f): [string, ViewCase] => [f, { samples: 1, shading: { [f]: 0 } }]),
+  ];
+  const times: Record<string, number[]> = { worley: [] };
+  for (let run = 0; run < PART_RUNS; run++) {
+    times.worley!.push((await worley(w, h, 1)).exact);
+    for (const [name, c] of parts) (times[name] ??= []).push(await wall(w, h, c));
+  }
+  const med = (name: string) => {
+    const t = [...times[name]!].sort((a, b) => a - b);
+    return t[Math.floor(t.length / 2)]!;
+  };
+  const ref = med('worley'), full = med('full'), structure = med('structure');
+  console.log(`\nCost of each part, ${w}x${h}, 1 sample, medians of ${PART_RUNS} runs (ms, and x Worley F1 with the wall hash, ${ref.toFixed(1)} ms)`);
   console.log('| part | ms | x Worley |');
   console.log('| --- | --- | --- |');
-  const row = (name: string, ms: number) => console.log(`| ${name} | ${ms.toFixed(1)} | ${(ms / ref.exact).toFixed(2)} |`);
+  const row = (name: string, ms: number) => console.log(`| ${name} | ${ms.toFixed(1)} | ${(ms / ref).toFixed(2)} |`);
   row('structure: brick query, rectangle (uv view)', structure);
-  row('surface with every feature off, lit', base - structure);
-  for (const f of Object.keys(OFF)) row(`feature ${f}`, full - (await wall(w, h, { samples: 1, shading: { [f]: 0 } })));
+  row('surface with every feature off, lit', med('base') - structure);
+  for (const f of Object.keys(OFF)) row(`feature ${f}`, full - med(f));
   row('full look (castle)', full);
 } finally {
   await browser.close();

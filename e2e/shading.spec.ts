@@ -17,6 +17,9 @@ declare global {
       featuresCompileOut(): Record<string, number>;
       normals(preset: string, origin: [number, number]): Normals;
       normalView(preset: string): number;
+      toneMap(x: number, y: number): { checked: number; worst: number };
+      stampMap(): { black: number; disc: number };
+      badMaps(): string[];
     };
   }
 }
@@ -106,4 +109,24 @@ test('a feature whose field is 0 draws the same compiled out (as the renderer do
   const r = await page.evaluate(() => window.shadingTest.featuresCompileOut());
   expect(Object.keys(r).length).toBe(30);
   for (const [feature, worst] of Object.entries(r)) expect(worst, feature).toBe(0);
+});
+
+test('a tone map colours each brick from the map under its centre, near 0 and 2^23 away; a stamp map shapes the dabs', async ({ page }) => {
+  const errors = await open(page);
+  for (const [x, y] of [[10.25, -4.5], [8386000.25, -8388000.5]] as [number, number][]) {
+    const t = await page.evaluate(([x, y]) => window.shadingTest.toneMap(x, y), [x, y] as [number, number]);
+    expect(t.checked, `${x}, ${y}`).toBeGreaterThan(1500);
+    expect(t.worst, `${x}, ${y}`).toBeLessThanOrEqual(2);
+  }
+  const s = await page.evaluate(() => window.shadingTest.stampMap());
+  expect(s.black).toBe(0);
+  expect(s.disc).toBeGreaterThan(1000);
+  expect(await page.evaluate(() => window.shadingTest.badMaps())).toEqual([
+    'RangeError: toneMap.image must be an image, canvas, ImageBitmap, ImageData or video frame, or null, got the string "wall.png"',
+    'RangeError: toneMap.cells must be an integer in [1, 4096], got 0',
+    'RangeError: unknown option "scale": toneMap takes image, cells',
+    'RangeError: stampMap must be an image, canvas, ImageBitmap, ImageData or video frame, or null, got an object',
+    'RangeError: stampMap has no pixels (0 x 0): wait for the image to load',
+  ]);
+  expect(errors).toEqual([]);
 });

@@ -4,12 +4,13 @@
 import { chromium } from '@playwright/test';
 import { createServer } from 'vite';
 import { mkdirSync, writeFileSync } from 'node:fs';
-import { join } from 'node:path';
+import { basename, dirname, join } from 'node:path';
 import { presets } from '../src/index.js';
 import type { Shot } from './gallery/page.js';
 
 const root = join(import.meta.dirname, '..');
-const out = join(root, 'docs', 'gallery');
+// GALLERY_OUT: another folder for the pictures (gallery.md then goes beside it).
+const out = process.env.GALLERY_OUT ?? join(root, 'docs', 'gallery');
 const SIZE = Number(process.env.GALLERY_SIZE ?? 512);
 const only = process.env.GALLERY_ONLY?.split(',');
 
@@ -42,7 +43,7 @@ try {
   for (const e of entries.filter((e) => !only || only.includes(e.name))) {
     const shot: Shot = { options: e.options, camera: e.camera, size: e.size };
     const t0 = performance.now();
-    const url = await page.evaluate((s) => (window as any).gallery.shoot(s), shot);
+    const url: string = await page.evaluate((s) => (window as any).gallery.shoot(s), shot as never);
     writeFileSync(join(out, `${e.name}.png`), Buffer.from(url.slice(url.indexOf(',') + 1), 'base64'));
     console.log(`${e.name}.png (${((performance.now() - t0) / 1000).toFixed(1)} s)`);
   }
@@ -53,9 +54,9 @@ try {
       '',
       `Made by \`npm run gallery\` (scripts/gallery.ts): each picture is the renderer in headless Chromium (SwiftShader), ${SIZE} x ${SIZE} pixels, with the options and camera below. A preset's fields are in \`src/core/shading.ts\`; docs/SHADING.md says what each does.`,
       '',
-      ...entries.flatMap((e) => [`## ${e.title}`, '', `![${e.title}](gallery/${e.name}.png)`, '', `\`createWallRenderer(canvas, ${json(e.options)})\`, camera \`${json(e.camera)}\``, '']),
+      ...entries.flatMap((e) => [`## ${e.title}`, '', `![${e.title}](${basename(out)}/${e.name}.png)`, '', `\`createWallRenderer(canvas, ${json(e.options)})\`, camera \`${json(e.camera)}\``, '']),
     ].join('\n');
-    writeFileSync(join(root, 'docs', 'gallery.md'), md);
+    writeFileSync(join(dirname(out), 'gallery.md'), md);
   }
 } finally {
   await browser.close();

@@ -18,6 +18,17 @@
 #ifndef WALL_FEATURES
 #define WALL_FEATURES WALL_FEATURES_ALL
 #endif
+// User maps (the renderer binds them when given): with WALL_TONE_MAP a brick's tone is
+// wallToneMap under its centre, the map repeating every wallToneMapCells cells (an
+// integer in [1, 4096]); with WALL_STAMP_MAP a dab's shape is wallStampMap's red
+// channel over the dab's square instead of the procedural one.
+#ifdef WALL_TONE_MAP
+uniform sampler2D wallToneMap;
+uniform float wallToneMapCells;
+#endif
+#ifdef WALL_STAMP_MAP
+uniform sampler2D wallStampMap;
+#endif
 // Stamps of the rock material per brick (texture bombing).
 #ifndef WALL_STAMPS
 #define WALL_STAMPS 3
@@ -35,6 +46,7 @@ struct WallSurface {
 // A brick as one pixel sees it: what its samples in that brick share.
 struct WallFacet {
   vec4 rect;      // the brick (WallBrick.rect), in cells, relative to the origin
+  vec2 cell;      // WallBrick.cell
   float random;   // WallBrick.random
   vec2 centre;    // where the pixel-rate terms were evaluated, in cells
   vec3 tone;      // the brick's colour
@@ -74,6 +86,11 @@ vec2 wallSmooth(float t) {
   return vec2(t * t * (3.0 - 2.0 * t), 6.0 * t * (1.0 - t));
 }
 
+// A brick's brightness factor from jitter and the low bits of its random value.
+float wallJitter(float r, WallShading s) {
+  return 1.0 + s.jitter * 0.8 * (fract(r * 4096.0) - 0.5);
+}
+
 // A brick's tone: a palette entry picked by weight with its random value, its
 // brightness varied by jitter with the value's low bits (exact: r * 4096 is).
 vec3 wallTone(float r, WallShading s) {
@@ -87,7 +104,7 @@ vec3 wallTone(float r, WallShading s) {
   c = u >= start && p2.w > 0.0 ? p2.rgb : c;
   start += p2.w;
   c = u >= start && p3.w > 0.0 ? p3.rgb : c;
-  return c * (1.0 + s.jitter * 0.8 * (fract(r * 4096.0) - 0.5));
+  return c * wallJitter(r, s);
 }
 
 // The pixel-rate terms of brick k seen from a pixel centred at c (cells, the origin's
@@ -95,6 +112,7 @@ vec3 wallTone(float r, WallShading s) {
 WallFacet wallFacet(WallBrick k, vec2 c, WallShading s, float pixel) {
   WallFacet f;
   f.rect = k.rect;
+  f.cell = k.cell;
   f.random = k.random;
   f.centre = c;
   vec2 asp = vec2(s.aspect, 1.0);
@@ -104,7 +122,15 @@ WallFacet wallFacet(WallBrick k, vec2 c, WallShading s, float pixel) {
   // seeds of its noise and the stream of its stamps.
   float la = floor(k.random * 4096.0);
   float lb = k.random * 16777216.0 - la * 4096.0;
+#ifdef WALL_TONE_MAP
+  // The map under the brick's centre: from its exact cell (wallMod keeps it exact at
+  // any distance) plus the centre's offset from that cell.
+  vec2 mid = 0.5 * (k.rect.xy + k.rect.zw) - floor(k.rect.xy);
+  vec2 at = vec2(wallMod(k.cell.x, wallToneMapCells), wallMod(k.cell.y, wallToneMapCells)) + mid;
+  f.tone = textureLod(wallToneMap, at / wallToneMapCells, 0.0).rgb * wallJitter(k.random, s);
+#else
   f.tone = wallTone(k.random, s);
+#endif
   f.width = vec3(0.5 * s.mortarWidth, 0.0, 0.0);
   f.glow = 1.0;
   f.relief = vec3(0.0);
@@ -124,25 +150,35 @@ WallFacet wallFacet(WallBrick k, vec2 c, WallShading s, float pixel) {
   f.width += s.chips * 0.12 * vec3(bite.x, bite.y * (7.0 / 0.3) * m.yz);
 #endif
 #if (WALL_FEATURES & WALL_FEATURE_STAMPS) != 0
-  // Texture bombing [6]: WALL_STAMPS soft, elongated dabs per brick, placed, rotated,
-  // scaled and signed by the brick's hash stream (wallHashNext, the exact hash).
+  // Texture bombing [6]: WALL_STAMPS soft, elongated dabs per brick, each from one
+  // word of the brick's hash stream (wallHashNext, the exact hash): its lanes (a, b)
+  // place it; their low 6 bits give its direction (a point of the square around 0,
+  // never 0: the offsets are odd halves; no trigonometry), and a * b its size and sign
+  // (every step exact: integers below 2^24, power-of-two scalings).
   vec2 st = vec2(la, lb);
   vec3 dabs = vec3(0.0);
   for (int i = 0; i < WALL_STAMPS; i++) {
     st = wallHashNext(st);
     vec2 d = q - st * vec2(1.0 / WALL_P, 1.0 / WALL_Q) * size;
-    st = wallHashNext(st);
-    // A direction without trigonometry (costly on CPU rasterisers): the lanes as a
-    // point of the square around 0 (never 0: the offsets are odd halves); the size and
-    // the sign from the low bits of the second lane (exact: b / 64 is).
-    vec2 u = st - vec2(2046.5, 2045.5);
+    vec2 u = fract(st * (1.0 / 64.0)) - (31.5 / 64.0);
     vec2 axis = u * inversesqrt(dot(u, u));
-    float low = fract(st.y * (1.0 / 64.0));
-    vec2 inv = vec2(1.0, 2.0) / (s.stampSize * (0.6 + 0.8 * low)); // 1 / the dab's radii
+    float mixed = fract(st.x * st.y * (1.0 / 4096.0));
+    vec2 inv = vec2(1.0, 2.0) / (s.stampSize * (0.6 + 0.8 * fract(mixed * 2.0))); // 1 / the dab's radii
     vec2 e = vec2(dot(d, axis), dot(d, vec2(-axis.y, axis.x))) * inv;
+    float sign = mixed < 0.5 ? 1.0 : -1.0;
+#ifdef WALL_STAMP_MAP
+    // The map over the dab's square (e in [-1, 1]^2), its slope by central differences
+    // of one texel, carried to the brick's frame as the procedural dab's is.
+    vec2 uvs = e * 0.5 + 0.5;
+    vec2 texel = 1.0 / vec2(textureSize(wallStampMap, 0));
+    float in_ = abs(e.x) < 1.0 && abs(e.y) < 1.0 ? 1.0 : 0.0;
+    vec2 slope = vec2(textureLod(wallStampMap, uvs + vec2(texel.x, 0.0), 0.0).r - textureLod(wallStampMap, uvs - vec2(texel.x, 0.0), 0.0).r,
+                      textureLod(wallStampMap, uvs + vec2(0.0, texel.y), 0.0).r - textureLod(wallStampMap, uvs - vec2(0.0, texel.y), 0.0).r) * (0.25 / texel);
+    dabs += sign * in_ * vec3(textureLod(wallStampMap, uvs, 0.0).r, slope.x * inv.x * axis + slope.y * inv.y * vec2(-axis.y, axis.x));
+#else
     float v = max(0.0, 1.0 - dot(e, e));
-    float sign = fract(st.y * 0.5) == 0.0 ? 1.0 : -1.0;
     dabs += sign * vec3(v * v, -4.0 * v * (e.x * inv.x * axis + e.y * inv.y * vec2(-axis.y, axis.x)));
+#endif
   }
   f.relief += s.stamps * 0.12 * dabs;
   f.shade += s.stamps * 0.22 * dabs.x;

@@ -1,8 +1,9 @@
 // The README's other commands run: `npm run bench` (shrunk by its environment knobs),
-// `npm run size` and `npm run shadertoy`.
+// `npm run size`, `npm run shadertoy` and `npm run gallery` (small, into a temporary folder).
 import { describe, expect, it } from 'vitest';
 import { execFileSync } from 'node:child_process';
-import { readFileSync } from 'node:fs';
+import { mkdtempSync, readdirSync, readFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 
 const root = join(__dirname, '..');
@@ -11,14 +12,17 @@ const run = (script: string, env: Record<string, string> = {}) =>
 
 describe('README commands', () => {
   it('npm run bench prints the brick table and the frame table', () => {
-    const out = run('bench', { BENCH_QUERIES: '20000', BENCH_RUNS: '1', BENCH_WALLS: '300', BENCH_FRAMES: '1', BENCH_SIZES: '64x48', BENCH_SAMPLES: '1,2' });
+    const out = run('bench', { BENCH_QUERIES: '20000', BENCH_RUNS: '1', BENCH_WALLS: '300', BENCH_FRAMES: '1', BENCH_SIZES: '64x48', BENCH_SAMPLES: '1,2', BENCH_PART_RUNS: '1' });
     expect(out).toMatch(/\| PD \(maxLine 2\), brickAt \| 100² \| \d+ \| 373 \|/);
     expect(out).toMatch(/\| PD \(maxLine 2\), brickInto, full table \| 128² \| \d+ \| 373 \|/);
     expect(out).toMatch(/\| queried 2000 times in 10 x 10 cells \| \d+ \| \d+ \|/);
     expect(out).toMatch(/\| PD cold, brickInto \| 2\^22² \| \d+ \| 373 \|/);
-    expect(out).toMatch(/\| 64x48 \| 2 \| [\d.]+ \| [\d.]+ \| [\d.]+ \|/);
+    expect(out).toMatch(/\| 64x48 \| 2 \| [\d.]+ \| [\d.]+ \| [\d.]+ \| [\d.]+ \| [\d.]+ \| [\d.]+ \|/);
+    for (const part of ['structure: brick query, rectangle (uv view)', 'surface with every feature off, lit', 'feature stamps', 'full look (castle)']) {
+      expect(out).toMatch(new RegExp(`^\\| ${part.replace(/[()]/g, '\\$&')} \\| -?[\\d.]+ \\| -?[\\d.]+ \\|$`, 'm'));
+    }
     // The browser tests run on SwiftShader: the bench reports the device it timed.
-    expect(out).toMatch(/^renderer: .*SwiftShader/m);
+    expect(out).toMatch(/^device: .*SwiftShader/m);
   });
 
   it('npm run size builds the package and reports every subpath within its budget', () => {
@@ -27,6 +31,17 @@ describe('README commands', () => {
       expect(out).toMatch(new RegExp(`^\\| ${s.replace(/[()/]/g, '\\$&')} \\| \\d+ \\| \\d+ \\| ok \\|$`, 'm'));
     }
     expect(out).not.toContain('OVER BUDGET');
+  });
+
+  it('npm run gallery renders every picture and writes its page', () => {
+    const dir = join(mkdtempSync(join(tmpdir(), 'wall-gallery-')), 'gallery');
+    run('gallery', { GALLERY_SIZE: '48', GALLERY_OUT: dir });
+    const pictures = readdirSync(dir).sort();
+    for (const p of ['preset-castle.png', 'preset-stainedGlass.png', 'fig14-n2.png', 'fig17-n5.png', 'map-normal.png']) expect(pictures).toContain(p);
+    expect(pictures.length).toBe(16);
+    const md = readFileSync(join(dir, '..', 'gallery.md'), 'utf8');
+    for (const p of pictures) expect(md).toContain(`(gallery/${p})`);
+    expect(readFileSync(join(dir, 'preset-castle.png')).subarray(1, 4).toString()).toBe('PNG');
   });
 
   it('npm run shadertoy writes the snippet', () => {

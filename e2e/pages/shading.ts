@@ -237,3 +237,80 @@ function normalView(preset: PresetName): number {
 }
 
 Object.assign(window, { shadingTest: { ready: true, presetPictures, locality, sharedEqualsPerSample, aliasing, featuresCompileOut, normals, normalView } });
+
+/** A canvas of w x h pixels filled by `paint`. */
+function canvasOf(w: number, h: number, paint: (g: CanvasRenderingContext2D) => void): HTMLCanvasElement {
+  const c = document.createElement('canvas');
+  c.width = w;
+  c.height = h;
+  paint(c.getContext('2d')!);
+  return c;
+}
+
+/**
+ * A tone map: a 2 x 2 map of four colours repeating every 2 cells, against the core:
+ * each stone's top shows the map (bilinear, repeating) under its brick's centre.
+ * Near the origin and 2^23 away; returns pixels checked and the worst channel error.
+ */
+function toneMap(x: number, y: number): { checked: number; worst: number } {
+  const colours = [[255, 0, 0], [0, 255, 0], [0, 0, 255], [255, 255, 0]]; // image rows top first: (0,0) (1,0) / (0,1) (1,1)
+  const image = canvasOf(2, 2, (g) => colours.forEach((c, k) => ((g.fillStyle = `rgb(${c})`), g.fillRect(k % 2, k >> 1, 1, 1))));
+  const shading = createShading({ jitter: 0, gradient: 0, highlight: 0, scratches: 0, stamps: 0, grain: 0, chips: 0, mortarNoise: 0, cornerRadius: 0, mortarWidth: 0.1, bevel: 0.1 });
+  const camera = { x, y, scale: 64 };
+  const px = draw({ seed: 3, shading, view: 'albedo', toneMap: { image, cells: 2 } }, camera).px;
+  const wall = createWall({ seed: 3 });
+  // Texel (i, j) with j counted from the bottom (the texture is uploaded flipped).
+  const texel = (i: number, j: number) => colours[((i % 2) + 2) % 2 + 2 * (1 - (((j % 2) + 2) % 2))]!;
+  let checked = 0, worst = 0;
+  for (let py = 0; py < H; py++) for (let qx = 0; qx < W; qx++) {
+    const b = wall.brickAt(x + (qx + 0.5 - W / 2) / camera.scale, y + (py + 0.5 - H / 2) / camera.scale);
+    if (b.distance < 0.05 + 0.1 + 2 / 64) continue;
+    // The centre in texels (2 cells = 2 texels), less half a texel for bilinear filtering.
+    const u = ((b.x0 + b.x1) / 2) % 2 - 0.5, v = ((b.y0 + b.y1) / 2) % 2 - 0.5;
+    const i = Math.floor(u), j = Math.floor(v), fu = u - i, fv = v - j;
+    const want = [0, 1, 2].map((c) => (texel(i, j)[c]! * (1 - fu) + texel(i + 1, j)[c]! * fu) * (1 - fv) + (texel(i, j + 1)[c]! * (1 - fu) + texel(i + 1, j + 1)[c]! * fu) * fv);
+    const k = 4 * (py * W + qx);
+    worst = Math.max(worst, ...want.map((w, c) => Math.abs(w - px[k + c]!)));
+    checked++;
+  }
+  return { checked, worst };
+}
+
+/**
+ * A stamp map: a black one draws what stamps 0 draws, bit for bit (the dabs add 0); a
+ * white disc changes the stones. Returns the pixels that differ in each case.
+ */
+function stampMap(): { black: number; disc: number } {
+  const black = canvasOf(16, 16, (g) => g.fillRect(0, 0, 16, 16));
+  const disc = canvasOf(16, 16, (g) => ((g.fillStyle = '#000'), g.fillRect(0, 0, 16, 16), (g.fillStyle = '#fff'), g.beginPath(), g.arc(8, 8, 6, 0, 7), g.fill()));
+  const none = draw({ seed: 3, shading: { stamps: 0 } }, CAMERA).px;
+  const count = (a: number[], b: number[]) => a.filter((v, k) => v !== b[k]).length;
+  return {
+    black: count(draw({ seed: 3, shading: { stamps: 1 }, stampMap: black }, CAMERA).px, none),
+    disc: count(draw({ seed: 3, shading: { stamps: 1 }, stampMap: disc }, CAMERA).px, none),
+  };
+}
+
+/** What bad maps throw. */
+function badMaps(): string[] {
+  const r = createWallRenderer(document.createElement('canvas'));
+  const attempts = [
+    () => r.set({ toneMap: { image: 'wall.png' as never, cells: 2 } }),
+    () => r.set({ toneMap: { image: canvasOf(2, 2, () => {}), cells: 0 } }),
+    () => r.set({ toneMap: { image: canvasOf(2, 2, () => {}), cells: 2, scale: 1 } as never }),
+    () => r.set({ stampMap: {} as never }),
+    () => r.set({ stampMap: new Image() }),
+  ];
+  const out = attempts.map((f) => {
+    try {
+      f();
+      return 'no error';
+    } catch (e) {
+      return `${(e as Error).name}: ${(e as Error).message}`;
+    }
+  });
+  r.dispose();
+  return out;
+}
+
+Object.assign((window as unknown as { shadingTest: object }).shadingTest, { toneMap, stampMap, badMaps });

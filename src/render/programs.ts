@@ -26,6 +26,9 @@ export interface ProgramKey {
   features: number;
   /** The reference loop: a brick query for every sample (tests and bench). */
   perSample?: boolean;
+  /** A tone map and a stamp map are bound (WALL_TONE_MAP, WALL_STAMP_MAP). */
+  toneMap?: boolean;
+  stampMap?: boolean;
 }
 
 /** The renderer's fragment shader (shaders/view.glsl) for a program key. */
@@ -36,6 +39,8 @@ export function viewFragment(k: ProgramKey): string {
     WALL_SAMPLES: k.samples,
     WALL_FEATURES: k.features,
     WALL_PER_SAMPLE: k.perSample ? 1 : 0,
+    ...(k.toneMap ? { WALL_TONE_MAP: 1 } : {}),
+    ...(k.stampMap ? { WALL_STAMP_MAP: 1 } : {}),
   });
 }
 

@@ -29,6 +29,13 @@ export interface WallRendererOptions {
    * current ones (default: presets.castle); RangeError naming a bad field.
    */
   shading?: PresetName | ShadingChanges | undefined;
+  /**
+   * A picture for the bricks' tones: each brick takes the colour under its centre, the
+   * map repeating every `cells` cells (an integer in [1, 4096]); null: the palette.
+   */
+  toneMap?: { image: TexImageSource; cells: number } | null | undefined;
+  /** A picture for the dabs of the rock material: its red channel over each dab's square (keep its border black); null: the procedural dab. */
+  stampMap?: TexImageSource | null | undefined;
 }
 
 /**
@@ -52,7 +59,7 @@ export const SCALE_MAX = 65536;
 /** Largest canvas side `resize` takes, in pixels. */
 export const MAX_CANVAS = 16384;
 
-const OPTIONS = ['seed', 'colors', 'maxLine', 'view', 'samples', 'shading'] as const;
+const OPTIONS = ['seed', 'colors', 'maxLine', 'view', 'samples', 'shading', 'toneMap', 'stampMap'] as const;
 const CAMERA = ['x', 'y', 'scale'] as const;
 
 interface Settings {
@@ -62,6 +69,8 @@ interface Settings {
   view: WallView;
   samples: number;
   shading: Shading;
+  toneMap: { image: TexImageSource; cells: number } | null;
+  stampMap: TexImageSource | null;
 }
 
 /** `base` changed by the fields of `o` that are not undefined; throws RangeError (naming the option) on bad input. */
@@ -72,7 +81,26 @@ function settle(what: string, base: Settings, options: WallRendererOptions | und
   const view = pick('view');
   if (!VIEWS.includes(view)) throw new RangeError(`view must be one of ${VIEWS.join(', ')}, got ${formatValue(view)}`);
   const samples = checkInteger('samples', pick('samples'), 1, 32);
-  return { ...wall, view, samples, shading: settleShading(base.shading, o.shading) };
+  const toneMap = o.toneMap === undefined ? base.toneMap : o.toneMap === null ? null : checkToneMap(o.toneMap);
+  const stampMap = o.stampMap === undefined ? base.stampMap : o.stampMap === null ? null : checkImage('stampMap', o.stampMap);
+  return { ...wall, view, samples, shading: settleShading(base.shading, o.shading), toneMap, stampMap };
+}
+
+/** `image` when it is something WebGL can upload (an image, a canvas, a bitmap, image data or a video frame). */
+function checkImage(name: string, image: unknown): TexImageSource {
+  const ok = ['ImageBitmap', 'ImageData', 'HTMLImageElement', 'HTMLCanvasElement', 'HTMLVideoElement', 'OffscreenCanvas', 'VideoFrame'].some((t) => {
+    const type = (globalThis as Record<string, unknown>)[t];
+    return typeof type === 'function' && image instanceof (type as new () => object);
+  });
+  if (!ok) throw new RangeError(`${name} must be an image, canvas, ImageBitmap, ImageData or video frame, or null, got ${formatValue(image)}`);
+  const w = (image as { width: number }).width, h = (image as { height: number }).height;
+  if (!(w > 0 && h > 0)) throw new RangeError(`${name} has no pixels (${w} x ${h}): wait for the image to load`);
+  return image as TexImageSource;
+}
+
+function checkToneMap(m: unknown): { image: TexImageSource; cells: number } {
+  const o = checkOptions('toneMap', m as { image: TexImageSource; cells: number }, ['image', 'cells'], 'a { image, cells } object or null');
+  return { image: checkImage('toneMap.image', o.image), cells: checkInteger('toneMap.cells', o.cells, 1, 4096) };
 }
 
 /** The shading `input` asks for, over `base`. */
@@ -112,7 +140,9 @@ export class WallRenderer {
   private programs = new Map<string, twgl.ProgramInfo>();
   private program: twgl.ProgramInfo | null = null;
   private vao: WebGLVertexArrayObject | null = null;
-  private settings: Settings = { seed: 0, colors: 4, maxLine: 2, view: 'shaded', samples: 1, shading: presets.castle };
+  private settings: Settings = { seed: 0, colors: 4, maxLine: 2, view: 'shaded', samples: 1, shading: presets.castle, toneMap: null, stampMap: null };
+  /** The uploaded maps, by the source they were made from. */
+  private maps = new Map<TexImageSource, WebGLTexture>();
   private camera: Camera = { x: 0, y: 0, scale: 32 };
   private lost = false;
   private disposed = false;
@@ -120,6 +150,7 @@ export class WallRenderer {
     e.preventDefault();
     this.lost = true;
     this.programs.clear();
+    this.maps.clear();
     this.program = null;
     this.vao = null;
   };
@@ -165,8 +196,8 @@ export class WallRenderer {
    * (the work waits for a restore).
    */
   private programFor(s: Settings): twgl.ProgramInfo | null {
-    const k = { view: VIEWS.indexOf(s.view), dappingKind: dappingKind(s.maxLine), samples: s.samples, features: shadingFeatures(s.shading) };
-    const key = `${k.view}/${k.dappingKind}/${k.samples}/${k.features}`;
+    const k = { view: VIEWS.indexOf(s.view), dappingKind: dappingKind(s.maxLine), samples: s.samples, features: shadingFeatures(s.shading), toneMap: s.toneMap !== null, stampMap: s.stampMap !== null };
+    const key = `${k.view}/${k.dappingKind}/${k.samples}/${k.features}/${+k.toneMap}${+k.stampMap}`;
     let program = this.programs.get(key);
     if (!program) {
       try {
@@ -188,6 +219,24 @@ export class WallRenderer {
     const program = this.contextLost ? null : this.programFor(next);
     this.settings = next;
     if (program) this.program = program;
+    // Maps no longer used are freed (uploaded again if set again).
+    for (const [source, texture] of this.maps) {
+      if (source !== next.toneMap?.image && source !== next.stampMap) {
+        if (!this.contextLost) this.gl.deleteTexture(texture);
+        this.maps.delete(source);
+      }
+    }
+  }
+
+  /** The texture of a map, uploaded on first use (again after a context loss). */
+  private map(source: TexImageSource, wrap: number): WebGLTexture {
+    let t = this.maps.get(source);
+    if (!t) {
+      const gl = this.gl;
+      t = twgl.createTexture(gl, { src: source as TexImageSource & HTMLImageElement, wrap, min: gl.LINEAR, mag: gl.LINEAR, auto: false, flipY: 1 });
+      this.maps.set(source, t);
+    }
+    return t;
   }
 
   /** Sets the canvas size in pixels: integers in [1, MAX_CANVAS]. */
@@ -226,6 +275,8 @@ export class WallRenderer {
         u_scale: [px, py],
         u_params: [s.seed, s.colors, glslMaxLine(s.maxLine)],
         u_shading: packShading(s.shading),
+        ...(s.toneMap ? { wallToneMap: this.map(s.toneMap.image, gl.REPEAT), wallToneMapCells: s.toneMap.cells } : {}),
+        ...(s.stampMap ? { wallStampMap: this.map(s.stampMap, gl.CLAMP_TO_EDGE) } : {}),
       });
       gl.drawArrays(gl.TRIANGLES, 0, 3);
     } catch (e) {
@@ -247,10 +298,12 @@ export class WallRenderer {
     const gl = this.gl;
     if (!gl.isContextLost()) {
       for (const p of this.programs.values()) gl.deleteProgram(p.program);
+      for (const t of this.maps.values()) gl.deleteTexture(t);
       if (this.vao) gl.deleteVertexArray(this.vao);
       gl.getExtension('WEBGL_lose_context')?.loseContext();
     }
     this.programs.clear();
+    this.maps.clear();
     this.program = null;
     this.vao = null;
   }
