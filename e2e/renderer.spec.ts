@@ -45,7 +45,7 @@ test('every view draws what its name says, pixel for pixel against the core, nea
 test('bad options, cameras and sizes are RangeErrors naming the field; nothing changes', async ({ page }) => {
   await open(page);
   expect(await page.evaluate(() => window.rendererTest.badInput())).toEqual([
-    'RangeError: unknown option "colours": set takes seed, colors, maxLine, view, samples, shading',
+    'RangeError: unknown option "colours": set takes seed, colors, maxLine, view, samples, shading, toneMap, stampMap',
     'RangeError: seed must be an integer in [0, 1048576], got null',
     'RangeError: samples must be an integer in [1, 32], got the string "4"',
     'RangeError: view must be one of shaded, orientation, structure, bricks, uv, distance, albedo, height, normal, roughness, got an object',
@@ -61,7 +61,7 @@ test('bad options, cameras and sizes are RangeErrors naming the field; nothing c
     'RangeError: width must be an integer in [1, 16384], got 10.5',
     'RangeError: height must be an integer in [1, 16384], got 16385',
     'RangeError: height must be an integer in [1, 16384], got the string "20"',
-    'RangeError: unknown option "colours": createWallRenderer takes seed, colors, maxLine, view, samples, shading',
+    'RangeError: unknown option "colours": createWallRenderer takes seed, colors, maxLine, view, samples, shading, toneMap, stampMap',
     'RangeError: shading must be one of castle, ashlar, cobblestone, flagstone, magma, mosaic, stainedGlass or an object of Shading fields, got the string "marble"',
     'RangeError: shading must be one of castle, ashlar, cobblestone, flagstone, magma, mosaic, stainedGlass or an object of Shading fields, got null',
     'RangeError: shading.relief must be a number in [0, 4], got 9',

@@ -34,17 +34,21 @@ test('wallShaderMaterial on a three.js plane: its bricks equal the core at pixel
   expect(errors).toEqual([]);
 });
 
-test('wallMaterial lights a MeshStandardMaterial: mortar darker than stone; bad options are RangeErrors', async ({ page }) => {
+test('wallMaterial lights a MeshStandardMaterial with the surface: mortar darker than stone, a glowing gap for magma; bad options are RangeErrors', async ({ page }) => {
   const errors = await open(page, '/e2e/pages/three.html', 'window.threeTest?.ready');
-  const r = await page.evaluate(() => window.threeTest.lit({ seed: 5, scale: 2, mortar: 0.06 }));
+  const r = await page.evaluate(() => window.threeTest.lit({ seed: 5, scale: 2, shading: { mortarWidth: 0.12 } }));
   expect(r.errors).toBe('0');
-  // sRGB output compresses the albedo ratio (about 2.4 in linear light) to about 1.45.
-  expect(r.stone).toBeGreaterThan(r.mortar * 1.3);
+  // Castle: dark mortar (0x2e2822) against stones about three times lighter.
+  expect(r.stone).toBeGreaterThan(r.mortar * 2);
+  // Magma: the emission reaches three's output, and the gap outshines the rock.
+  const m = await page.evaluate(() => window.threeTest.lit({ seed: 5, scale: 2, shading: 'magma' }));
+  expect(m.mortar).toBeGreaterThan(m.stone * 2);
   expect(await page.evaluate(() => window.threeTest.badOptions())).toEqual([
     'RangeError: scale must be a number in (0, 1048576], got 0',
-    'RangeError: mortar must be a number in [0, 0.25], got 1',
+    'RangeError: shading.mortarWidth must be a number in [0, 0.5], got 1',
+    'RangeError: shading must be one of castle, ashlar, cobblestone, flagstone, magma, mosaic, stainedGlass or an object of Shading fields, got the string "marble"',
     'RangeError: origin[0] must be an integer in [-8388607, 8388607], got 0.5',
-    'RangeError: unknown option "colours": wallMaterial takes seed, colors, maxLine, scale, origin, mortar, bevel, relief, material',
+    'RangeError: unknown option "colours": wallMaterial takes seed, colors, maxLine, scale, origin, shading, material',
     'RangeError: seed must be an integer in [0, 1048576], got null',
   ]);
   expect(errors).toEqual([]);

@@ -4,42 +4,39 @@
 // The wall is drawn in the mesh's UV space: a point with texture coordinates uv lies at
 // wall coordinates origin + uv * scale (cells), queried with wallBrickAt so that the
 // tiling stays exact and the shading smooth far from 0 (docs/PRECISION.md). The look is
-// the plain one of the renderer's 'shaded' view, lit: albedo per brick, mortar rougher
-// than stone, and a normal from the brick's distance to its sides (a bevel).
+// the renderer's surface (docs/SHADING.md), one shading for both materials: three.js
+// lights wallMaterial with its albedo, roughness, normal and emission.
 import { MeshStandardMaterial, ShaderMaterial, Vector2, Vector3, type MeshStandardMaterialParameters } from 'three';
 import { library } from './glsl.js';
 import { COORD_LIMIT, wallOptions, type WallOptions } from './core/wall.js';
 import { dappingKind } from './core/dapping.js';
 import { checkInteger, checkOptions, formatValue } from './core/check.js';
 import { glslMaxLine } from './render/constants.js';
-import { createShading, packShading, presets, shadingFeatures, type PresetName, type Shading, type ShadingChanges } from './core/shading.js';
+import { packShading, shadingFeatures, shadingOption, type PresetName, type ShadingChanges } from './core/shading.js';
 import { VIEWS, type WallView } from './render/views.js';
 
 /** Options of `wallMaterial` and `wallShaderMaterial`; every field optional. */
 export interface WallMaterialOptions extends WallOptions {
-  /** Cells per UV unit, finite in (0, 2^20]; default 8. */
+  /** Cell heights per UV unit, finite in (0, 2^20]; default 8 (a cell is shading.aspect heights wide). */
   scale?: number | undefined;
   /** The integer cell at uv (0, 0), |x|, |y| < 2^23; default [0, 0]. */
   origin?: readonly [number, number] | undefined;
-  /** Mortar half-width, in cells, in [0, 0.25]; default 0.03. */
-  mortar?: number | undefined;
-  /** Bevel width, in cells, in (0, 0.5]: how far from its sides a brick's face is flat; default 0.15. */
-  bevel?: number | undefined;
-  /** Slope of the bevel (height over width), in [0, 4]; default 1. */
-  relief?: number | undefined;
+  /** The look: a preset's name or Shading fields over presets.castle; default 'castle'. */
+  shading?: PresetName | ShadingChanges | undefined;
 }
 
-/** The uniforms a wall material reads; change `.value` to update a live material. */
+/**
+ * The uniforms a wall material reads; change `.value` to update a live material
+ * (`wallShading.value.set(packShading(...))` for a look with the same features).
+ */
 export interface WallUniforms {
   wallParams: { value: Vector3 };
   wallOrigin: { value: Vector2 };
   wallScale: { value: number };
-  wallMortar: { value: number };
-  wallBevel: { value: number };
-  wallRelief: { value: number };
+  wallShading: { value: Float32Array };
 }
 
-const KNOWN = ['seed', 'colors', 'maxLine', 'scale', 'origin', 'mortar', 'bevel', 'relief'] as const;
+const KNOWN = ['seed', 'colors', 'maxLine', 'scale', 'origin', 'shading'] as const;
 
 function checkRange(name: string, value: unknown, lo: number, hi: number, fallback: number, open = false): number {
   const v = value === undefined ? fallback : value;
@@ -49,23 +46,22 @@ function checkRange(name: string, value: unknown, lo: number, hi: number, fallba
   return v;
 }
 
-/** Checked uniforms and the dapping kind for `options`; RangeError naming the field on bad input. */
-function wallUniforms(what: string, options: WallMaterialOptions | undefined): { uniforms: WallUniforms; kind: number } {
+/** Checked uniforms, the dapping kind and the shading features for `options`; RangeError naming the field on bad input. */
+function wallUniforms(what: string, options: WallMaterialOptions | undefined): { uniforms: WallUniforms; kind: number; features: number } {
   const o = checkOptions(what, options, KNOWN);
   const w = wallOptions({ seed: o.seed, colors: o.colors, maxLine: o.maxLine });
   const origin = o.origin === undefined ? [0, 0] : o.origin;
   if (!Array.isArray(origin) || origin.length !== 2) throw new RangeError(`origin must be [x, y], two integers, got ${formatValue(origin)}`);
   const ox = checkInteger('origin[0]', origin[0], -COORD_LIMIT + 1, COORD_LIMIT - 1);
   const oy = checkInteger('origin[1]', origin[1], -COORD_LIMIT + 1, COORD_LIMIT - 1);
+  const look = shadingOption(o.shading);
   const uniforms: WallUniforms = {
     wallParams: { value: new Vector3(w.seed, w.colors, glslMaxLine(w.maxLine)) },
     wallOrigin: { value: new Vector2(ox, oy) },
     wallScale: { value: checkRange('scale', o.scale, 0, 2 ** 20, 8, true) },
-    wallMortar: { value: checkRange('mortar', o.mortar, 0, 0.25, 0.03) },
-    wallBevel: { value: checkRange('bevel', o.bevel, 0, 0.5, 0.15, true) },
-    wallRelief: { value: checkRange('relief', o.relief, 0, 4, 1) },
+    wallShading: { value: packShading(look) },
   };
-  return { uniforms, kind: dappingKind(w.maxLine) };
+  return { uniforms, kind: dappingKind(w.maxLine), features: shadingFeatures(look) };
 }
 
 /** The uniforms, the varying and the library, for the top of a fragment shader. */
@@ -73,33 +69,29 @@ const FRAGMENT_HEAD = `
 uniform vec3 wallParams;
 uniform vec2 wallOrigin;
 uniform float wallScale;
-uniform float wallMortar;
-uniform float wallBevel;
-uniform float wallRelief;
 varying vec2 vWallUv;
 ${library}
-// The wall at this fragment: its brick, mortar mask, albedo, and the slope of its bevel
-// (d height / d cell coordinates), from the distance to the nearest side.
-struct WallFragment { WallBrick brick; float mortar; vec3 albedo; vec2 slope; };
+uniform vec4 wallShading[WALL_SHADING_SLOTS];
+// This fragment's point in cells (a cell is aspect heights wide), and its pixel size in cell heights.
+vec2 wallLocal(WallShading s) {
+  return vWallUv * wallScale * vec2(1.0 / s.aspect, 1.0);
+}
+// The wall's surface at this fragment, and the slope of its relief (d height / d wall
+// coordinates in cell heights, as the normal sees it).
+struct WallFragment { WallSurface surface; vec2 slope; };
 WallFragment wallFragment() {
+  WallShading s = wallShadingFromSlots(wallShading);
+  vec2 local = wallLocal(s);
+  WallBrick k = wallBrickAt(wallOrigin, local, WallParams(wallParams.x, wallParams.y, wallParams.z));
   WallFragment f;
-  vec2 local = vWallUv * wallScale;
-  f.brick = wallBrickAt(wallOrigin, local, WallParams(wallParams.x, wallParams.y, wallParams.z));
-  float pixel = length(fwidth(local));
-  f.mortar = 1.0 - smoothstep(wallMortar - pixel, wallMortar + pixel, f.brick.distance);
-  f.albedo = mix(wallBrickColour(f.brick.random), vec3(0.23, 0.21, 0.2), f.mortar);
-  // The nearest side's inward direction, and how steep the bevel is at this distance.
-  vec2 d0 = local - f.brick.rect.xy, d1 = f.brick.rect.zw - local;
-  float m = min(min(d0.x, d1.x), min(d0.y, d1.y));
-  vec2 inward = m == d0.x ? vec2(1.0, 0.0) : m == d1.x ? vec2(-1.0, 0.0) : m == d0.y ? vec2(0.0, 1.0) : vec2(0.0, -1.0);
-  float t = clamp((f.brick.distance - wallMortar) / wallBevel, 0.0, 1.0);
-  f.slope = (1.0 - f.mortar) * wallRelief * 6.0 * t * (1.0 - t) * inward;
+  f.surface = wallSurfaceAt(k, local, s, fwidth(local.y));
+  f.slope = -f.surface.normal.xy / f.surface.normal.z;
   return f;
 }
 // The normal tilted by a slope in wall coordinates, in view space, through the
 // cotangent frame of the wall coordinates (no tangent attribute needed).
 vec3 wallPerturb(vec3 normal, vec3 viewPosition, vec2 slope) {
-  vec2 st = vWallUv * wallScale;
+  vec2 st = vWallUv * wallScale; // cell heights on both axes, as the slope is
   vec3 q0 = dFdx(viewPosition), q1 = dFdy(viewPosition);
   vec2 st0 = dFdx(st), st1 = dFdy(st);
   vec3 q1perp = cross(q1, normal), q0perp = cross(normal, q0);
@@ -125,57 +117,49 @@ function after(source: string, anchor: string, add: string): string {
  */
 export function wallMaterial(options?: WallMaterialOptions & { material?: MeshStandardMaterialParameters }): MeshStandardMaterial {
   const { material: params, ...wall } = checkOptions('wallMaterial', options, [...KNOWN, 'material']);
-  const { uniforms, kind } = wallUniforms('wallMaterial', wall);
-  const material = new MeshStandardMaterial({ roughness: 0.8, metalness: 0, ...params });
-  material.defines = { ...material.defines, WALL_DAPPING_KIND: kind };
+  const { uniforms, kind, features } = wallUniforms('wallMaterial', wall);
+  const material = new MeshStandardMaterial({ roughness: 1, metalness: 0, ...params });
+  material.defines = { ...material.defines, WALL_DAPPING_KIND: kind, WALL_FEATURES: features };
   material.userData.wall = uniforms;
   material.onBeforeCompile = (shader) => {
     Object.assign(shader.uniforms, uniforms);
     shader.vertexShader = after(after(shader.vertexShader, '#include <common>', 'varying vec2 vWallUv;'), '#include <uv_vertex>', 'vWallUv = uv;');
     let f = after(shader.fragmentShader, '#include <common>', FRAGMENT_HEAD);
-    f = after(f, '#include <map_fragment>', 'WallFragment wall = wallFragment();\ndiffuseColor.rgb *= wall.albedo;');
-    f = after(f, '#include <roughnessmap_fragment>', 'roughnessFactor = mix(roughnessFactor, 1.0, wall.mortar);');
+    // The albedo is a display (sRGB) colour, as the palette gives it: to linear for three's lighting.
+    f = after(f, '#include <map_fragment>', 'WallFragment wall = wallFragment();\ndiffuseColor.rgb *= pow(wall.surface.albedo, vec3(2.2));');
+    f = after(f, '#include <roughnessmap_fragment>', 'roughnessFactor *= wall.surface.roughness;');
     f = after(f, '#include <normal_fragment_maps>', 'normal = wallPerturb(normal, -vViewPosition, wall.slope);');
+    f = after(f, '#include <emissivemap_fragment>', 'totalEmissiveRadiance += pow(wall.surface.emission, vec3(2.2));');
     shader.fragmentShader = f;
   };
   return material;
 }
 
-/** A shading option (a preset's name or fields over presets.castle) as a Shading; RangeError on a bad one. */
-function shadingOf(input: PresetName | ShadingChanges | undefined): Shading {
-  if (typeof input !== 'string') return createShading(input);
-  if (!Object.hasOwn(presets, input)) throw new RangeError(`shading must be one of ${Object.keys(presets).join(', ')} or an object of Shading fields, got ${formatValue(input)}`);
-  return presets[input as PresetName];
-}
 
 /**
  * An unlit ShaderMaterial drawing one of the renderer's views (VIEWS; default
- * 'shaded', the maps included) in the mesh's UV space with a shading (a preset's name
- * or fields over presets.castle); the uniforms are in `material.uniforms`
- * (`wallShading.value`: packShading of the look).
+ * 'shaded', the maps included: bake one into a render target for a game's texture) in
+ * the mesh's UV space; the uniforms are in `material.uniforms`.
  */
-export function wallShaderMaterial(options?: WallMaterialOptions & { view?: WallView; shading?: PresetName | ShadingChanges }): ShaderMaterial {
-  const { view = 'shaded', shading, ...wall } = checkOptions('wallShaderMaterial', options, [...KNOWN, 'view', 'shading']);
+export function wallShaderMaterial(options?: WallMaterialOptions & { view?: WallView }): ShaderMaterial {
+  const { view = 'shaded', ...wall } = checkOptions('wallShaderMaterial', options, [...KNOWN, 'view']);
   if (!VIEWS.includes(view)) throw new RangeError(`view must be one of ${VIEWS.join(', ')}, got ${formatValue(view)}`);
-  const { uniforms, kind } = wallUniforms('wallShaderMaterial', wall);
-  const look = shadingOf(shading);
+  const { uniforms, kind, features } = wallUniforms('wallShaderMaterial', wall);
   return new ShaderMaterial({
-    uniforms: { ...uniforms, wallShading: { value: packShading(look) } },
-    defines: { WALL_DAPPING_KIND: kind, WALL_VIEW: VIEWS.indexOf(view), WALL_FEATURES: shadingFeatures(look) },
+    uniforms: { ...uniforms },
+    defines: { WALL_DAPPING_KIND: kind, WALL_VIEW: VIEWS.indexOf(view), WALL_FEATURES: features },
     vertexShader: 'varying vec2 vWallUv;\nvoid main() {\n  vWallUv = uv;\n  gl_Position = projectionMatrix * modelViewMatrix * vec4(position, 1.0);\n}',
     fragmentShader: `${FRAGMENT_HEAD}
-uniform vec4 wallShading[WALL_SHADING_SLOTS];
 void main() {
   WallShading s = wallShadingFromSlots(wallShading);
-  // wallScale cells per UV unit vertically; a cell is s.aspect heights wide.
-  vec2 local = vWallUv * wallScale * vec2(1.0 / s.aspect, 1.0);
+  vec2 local = wallLocal(s);
   gl_FragColor = vec4(wallView(WALL_VIEW, wallOrigin, local, WallParams(wallParams.x, wallParams.y, wallParams.z), s, fwidth(local.y)), 1.0);
 }`,
   });
 }
 
 /** The wall point (cells) at texture coordinates (u, v) of a mesh drawn with these options: for picking, `wall.brickAt(...wallPoint(hit.uv, options))`. */
-export function wallPoint(uv: { x: number; y: number }, options?: Pick<WallMaterialOptions, 'scale' | 'origin'> & { shading?: PresetName | ShadingChanges }): [number, number] {
+export function wallPoint(uv: { x: number; y: number }, options?: Pick<WallMaterialOptions, 'scale' | 'origin' | 'shading'>): [number, number] {
   const scale = options?.scale ?? 8, [ox, oy] = options?.origin ?? [0, 0];
-  return [ox + (uv.x * scale) / shadingOf(options?.shading).aspect, oy + uv.y * scale];
+  return [ox + (uv.x * scale) / shadingOption(options?.shading).aspect, oy + uv.y * scale];
 }

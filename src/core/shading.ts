@@ -279,3 +279,17 @@ export function packShading(s: Shading): Float32Array {
   while (out.length % 4) out.push(0);
   return new Float32Array(out);
 }
+
+/**
+ * The shading an option asks for: undefined keeps `base`, a preset's name is that
+ * preset, an object gives fields over `base`; anything else is a RangeError. The
+ * renderer's, the element's and the three.js materials' `shading` option.
+ */
+export function shadingOption(input: PresetName | ShadingChanges | undefined, base: Shading = presets.castle): Shading {
+  if (input === undefined) return base;
+  if (typeof input === 'string' && Object.hasOwn(presets, input)) return presets[input as PresetName];
+  if (typeof input !== 'object' || input === null || Array.isArray(input)) {
+    throw new RangeError(`shading must be one of ${Object.keys(presets).join(', ')} or an object of Shading fields, got ${formatValue(input)}`);
+  }
+  return createShading(input, base);
+}

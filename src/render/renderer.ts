@@ -9,7 +9,7 @@ import * as twgl from 'twgl.js';
 import { COORD_LIMIT, wallOptions } from '../core/wall.js';
 import { dappingKind } from '../core/dapping.js';
 import { checkBelow, checkInteger, checkOptions, formatValue } from '../core/check.js';
-import { createShading, packShading, presets, shadingFeatures, type PresetName, type Shading, type ShadingChanges } from '../core/shading.js';
+import { packShading, presets, shadingFeatures, shadingOption, type PresetName, type Shading, type ShadingChanges } from '../core/shading.js';
 import { compileProgram, viewFragment } from './programs.js';
 import { glslMaxLine } from './constants.js';
 import { VIEWS, type WallView } from './views.js';
@@ -83,7 +83,7 @@ function settle(what: string, base: Settings, options: WallRendererOptions | und
   const samples = checkInteger('samples', pick('samples'), 1, 32);
   const toneMap = o.toneMap === undefined ? base.toneMap : o.toneMap === null ? null : checkToneMap(o.toneMap);
   const stampMap = o.stampMap === undefined ? base.stampMap : o.stampMap === null ? null : checkImage('stampMap', o.stampMap);
-  return { ...wall, view, samples, shading: settleShading(base.shading, o.shading), toneMap, stampMap };
+  return { ...wall, view, samples, shading: shadingOption(o.shading, base.shading), toneMap, stampMap };
 }
 
 /** `image` when it is something WebGL can upload (an image, a canvas, a bitmap, image data or a video frame). */
@@ -103,15 +103,6 @@ function checkToneMap(m: unknown): { image: TexImageSource; cells: number } {
   return { image: checkImage('toneMap.image', o.image), cells: checkInteger('toneMap.cells', o.cells, 1, 4096) };
 }
 
-/** The shading `input` asks for, over `base`. */
-function settleShading(base: Shading, input: PresetName | ShadingChanges | undefined): Shading {
-  if (input === undefined) return base;
-  if (typeof input === 'string' && Object.hasOwn(presets, input)) return presets[input as PresetName];
-  if (typeof input !== 'object' || input === null || Array.isArray(input)) {
-    throw new RangeError(`shading must be one of ${Object.keys(presets).join(', ')} or an object of Shading fields, got ${formatValue(input)}`);
-  }
-  return createShading(input, base);
-}
 
 /**
  * `camera` checked field by field (RangeError naming the field), for cells `aspect`
