@@ -153,9 +153,11 @@ test('the README renderer example runs, and bad renderer options are RangeErrors
   const readme = readFileSync(new URL('../README.md', import.meta.url), 'utf8');
   const code = /```ts renderer\n([\s\S]*?)```/.exec(readme)![1]!;
   const r = await page.evaluate((c) => window.wallTest.readmeExample(c), code);
-  expect(r.frames).toHaveLength(2);
+  // Three renders: castle, cobblestone, the normal map; each different from the last.
+  expect(r.frames).toHaveLength(3);
   for (const f of r.frames) expect(f.distinct).toBeGreaterThan(1);
   expect(r.frames[0]!.sum).not.toBe(r.frames[1]!.sum);
+  expect(r.frames[1]!.sum).not.toBe(r.frames[2]!.sum);
   expect(r.afterDispose).toBe('WallRenderer.render: the renderer was disposed; create a new one, on a new canvas');
   expect(await page.evaluate(() => window.wallTest.badOptions())).toEqual([
     'RangeError: samples must be an integer in [1, 32], got 0',

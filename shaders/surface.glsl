@@ -18,17 +18,11 @@
 #ifndef WALL_FEATURES
 #define WALL_FEATURES WALL_FEATURES_ALL
 #endif
-// User maps (the renderer binds them when given): with WALL_TONE_MAP a brick's tone is
-// wallToneMap under its centre, the map repeating every wallToneMapCells cells (an
-// integer in [1, 4096]); with WALL_STAMP_MAP a dab's shape is wallStampMap's red
-// channel over the dab's square instead of the procedural one.
-#ifdef WALL_TONE_MAP
-uniform sampler2D wallToneMap;
-uniform float wallToneMapCells;
-#endif
-#ifdef WALL_STAMP_MAP
-uniform sampler2D wallStampMap;
-#endif
+// User maps: with WALL_TONE_MAP a brick's tone is wallToneMap under its centre, the map
+// repeating every wallToneMapCells cells (an integer in [1, 4096]); with
+// WALL_STAMP_MAP a dab's shape is wallStampMap's red channel over the dab's square
+// instead of the procedural one. The program declares those uniforms before this
+// chunk (view.glsl does), so that the library itself declares none.
 // Stamps of the rock material per brick (texture bombing).
 #ifndef WALL_STAMPS
 #define WALL_STAMPS 3

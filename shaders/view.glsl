@@ -4,6 +4,14 @@
 // WALL_PER_SAMPLE 1 picks the reference loop (a query per sample; tests and bench).
 precision highp float;
 precision highp int;
+// The user maps surface.glsl reads when the renderer defines them.
+#ifdef WALL_TONE_MAP
+uniform sampler2D wallToneMap;
+uniform float wallToneMapCells;
+#endif
+#ifdef WALL_STAMP_MAP
+uniform sampler2D wallStampMap;
+#endif
 #include <shading>
 
 uniform vec2 u_origin;  // integer cell origin of the view
