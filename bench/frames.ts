@@ -5,9 +5,11 @@ import { chromium } from '@playwright/test';
 import { createServer } from 'vite';
 import { createWall } from '../src/index.js';
 import { hashCalls } from '../src/core/hash.js';
+import { presets } from '../src/core/shading.js';
 
 const FRAMES = Number(process.env.BENCH_FRAMES ?? 5);
 const PART_RUNS = Number(process.env.BENCH_PART_RUNS ?? 3);
+const ROW_RUNS = Number(process.env.BENCH_ROW_RUNS ?? 3);
 const SIZES: [number, number][] = (process.env.BENCH_SIZES ?? '1024x768,1920x1080').split(',').map((s) => s.split('x').map(Number) as [number, number]);
 const SAMPLES = (process.env.BENCH_SAMPLES ?? '1,2,8,16,32').split(',').map(Number);
 const PAPER: Record<string, number[]> = { '1024x768': [520, 515, 450, 180, 148], '1920x1080': [200, 220, 187, 70, 60] };
@@ -43,15 +45,24 @@ try {
   console.log(`\nTable 1: the shaded view, preset castle (every feature), maxLine 2, median of ${FRAMES} frames; hash + next calls per sample of the structure: ${callsPerPixel(2)} (Worley: 9 + 0)`);
   console.log('| size | samples | shared ms | per-sample ms | Worley (wall hash) ms | Worley (uint) ms | shared / Worley (wall hash) | shared / shared at 1 | shared fps | paper fps (Quadro K620) |');
   console.log('| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |');
+  // Each row: the shared program and Worley measured ROW_RUNS times, interleaved, and
+  // their medians (drift between the two hits both alike); the per-sample reference once.
+  const median = (t: number[]) => [...t].sort((a, b) => a - b)[Math.floor(t.length / 2)]!;
   for (const [w, h] of SIZES) {
     let one = 0;
     for (const s of SAMPLES) {
-      const shared = await wall(w, h, { samples: s });
-      const perSample = s === 1 ? shared : await wall(w, h, { samples: s, perSample: true });
-      const ref = await worley(w, h, s);
-      if (s === 1) one = shared;
+      const shared: number[] = [], exact: number[] = [], uint: number[] = [];
+      for (let run = 0; run < ROW_RUNS; run++) {
+        shared.push(await wall(w, h, { samples: s }));
+        const ref = await worley(w, h, s);
+        exact.push(ref.exact);
+        uint.push(ref.uint);
+      }
+      const ms = median(shared);
+      const perSample = s === 1 ? ms : await wall(w, h, { samples: s, perSample: true });
+      if (s === 1) one = ms;
       const paper = PAPER[`${w}x${h}`]?.[[1, 2, 8, 16, 32].indexOf(s)] ?? '-';
-      console.log(`| ${w}x${h} | ${s} | ${shared.toFixed(1)} | ${perSample.toFixed(1)} | ${ref.exact.toFixed(1)} | ${ref.uint.toFixed(1)} | ${(shared / ref.exact).toFixed(2)} | ${one ? (shared / one).toFixed(2) : '-'} | ${(1000 / shared).toFixed(1)} | ${paper} |`);
+      console.log(`| ${w}x${h} | ${s} | ${ms.toFixed(1)} | ${perSample.toFixed(1)} | ${median(exact).toFixed(1)} | ${median(uint).toFixed(1)} | ${(ms / median(exact)).toFixed(2)} | ${(ms / one).toFixed(2)} | ${(1000 / ms).toFixed(1)} | ${paper} |`);
     }
   }
 
@@ -65,25 +76,22 @@ try {
     ['full', { samples: 1 }],
     ['structure', { samples: 1, view: 'uv' }],
     ['base', { samples: 1, shading: OFF }],
-    ...Object.keys(OFF).map((f): [string, ViewCase] => [f, { samples: 1, shading: { [f]: 0 } }]),
+    ...Object.keys(OFF).map((f): [string, ViewCase] => [f, { samples: 1, shading: { ...OFF, [f]: (presets.castle as unknown as Record<string, number>)[f]! } }]),
   ];
   const times: Record<string, number[]> = { worley: [] };
   for (let run = 0; run < PART_RUNS; run++) {
     times.worley!.push((await worley(w, h, 1)).exact);
     for (const [name, c] of parts) (times[name] ??= []).push(await wall(w, h, c));
   }
-  const med = (name: string) => {
-    const t = [...times[name]!].sort((a, b) => a - b);
-    return t[Math.floor(t.length / 2)]!;
-  };
-  const ref = med('worley'), full = med('full'), structure = med('structure');
-  console.log(`\nCost of each part, ${w}x${h}, 1 sample, medians of ${PART_RUNS} runs (ms, and x Worley F1 with the wall hash, ${ref.toFixed(1)} ms)`);
+  const med = (name: string) => median(times[name]!);
+  const ref = med('worley'), full = med('full'), structure = med('structure'), base = med('base');
+  console.log(`\nCost of each part, ${w}x${h}, 1 sample, medians of ${PART_RUNS} interleaved runs (ms, and x Worley F1 with the wall hash, ${ref.toFixed(1)} ms); each feature on its own, over the surface with every feature off`);
   console.log('| part | ms | x Worley |');
   console.log('| --- | --- | --- |');
   const row = (name: string, ms: number) => console.log(`| ${name} | ${ms.toFixed(1)} | ${(ms / ref).toFixed(2)} |`);
   row('structure: brick query, rectangle (uv view)', structure);
-  row('surface with every feature off, lit', med('base') - structure);
-  for (const f of Object.keys(OFF)) row(`feature ${f}`, full - med(f));
+  row('surface with every feature off, lit', base - structure);
+  for (const f of Object.keys(OFF)) row(`feature ${f}`, med(f) - base);
   row('full look (castle)', full);
 } finally {
   await browser.close();

@@ -60,12 +60,13 @@ float wallPermute(float x) {
   return wallMod((34.0 * x + 1.0) * x, WALL_PERM);
 }
 
-// Value noise in [0, 1] and its gradient (quintic fade, differentiated analytically) at
-// p, on the integer lattice shifted by o (integers, |o| < 2^23).
+// Value noise in [0, 1] and its gradient (cubic fade, differentiated analytically: the
+// height stays C1, all a normal needs) at p, on the integer lattice shifted by o
+// (integers, |o| < 2^23).
 vec3 wallNoise(vec2 p, vec2 o) {
   vec2 i = floor(p), f = p - i;
-  vec2 u = f * f * f * (f * (f * 6.0 - 15.0) + 10.0);
-  vec2 du = 30.0 * f * f * (f * (f - 2.0) + 1.0);
+  vec2 u = f * f * (3.0 - 2.0 * f);
+  vec2 du = 6.0 * f * (1.0 - f);
   vec2 a = vec2(wallMod(i.x + o.x, WALL_PERM), wallMod(i.y + o.y, WALL_PERM));
   vec2 b = vec2(wallShift(a.x, 1.0, WALL_PERM), wallShift(a.y, 1.0, WALL_PERM));
   float x0 = wallPermute(a.x), x1 = wallPermute(b.x);
@@ -157,7 +158,7 @@ WallFacet wallFacet(WallBrick k, vec2 c, WallShading s, float pixel) {
     vec2 u = fract(st * (1.0 / 64.0)) - (31.5 / 64.0);
     vec2 axis = u * inversesqrt(dot(u, u));
     float mixed = fract(st.x * st.y * (1.0 / 4096.0));
-    vec2 inv = vec2(1.0, 2.0) / (s.stampSize * (0.6 + 0.8 * fract(mixed * 2.0))); // 1 / the dab's radii
+    vec2 inv = vec2(1.0, 2.0) * (s.invStampSize / (0.6 + 0.8 * fract(mixed * 2.0))); // 1 / the dab's radii
     vec2 e = vec2(dot(d, axis), dot(d, vec2(-axis.y, axis.x))) * inv;
     float sign = mixed < 0.5 ? 1.0 : -1.0;
 #ifdef WALL_STAMP_MAP

@@ -248,12 +248,13 @@ export function createShading(changes?: ShadingChanges, base: Shading = presets.
 /**
  * Values derived from the fields, packed after them so that no shader computes them
  * per pixel: unit vectors towards the light and halfway between it and the viewer,
- * and 1 / bevel (a division costs a CPU rasteriser several multiplications).
+ * 1 / bevel and 1 / stampSize (a division costs a CPU rasteriser several multiplications).
  */
 export const SHADING_DERIVED: readonly { readonly name: string; readonly floats: 1 | 3 }[] = [
   { name: 'light', floats: 3 },
   { name: 'halfway', floats: 3 },
   { name: 'invBevel', floats: 1 },
+  { name: 'invStampSize', floats: 1 },
 ];
 
 function derived(s: Shading): number[] {
@@ -261,7 +262,7 @@ function derived(s: Shading): number[] {
   const l = [Math.cos(el) * Math.cos(az), Math.cos(el) * Math.sin(az), Math.sin(el)];
   const h = [l[0]!, l[1]!, l[2]! + 1];
   const n = Math.hypot(...h);
-  return [...l, ...h.map((v) => v / n), 1 / s.bevel];
+  return [...l, ...h.map((v) => v / n), 1 / s.bevel, 1 / s.stampSize];
 }
 
 /** The shading packed as the uniform vec4 array WallShading is read from (SHADING_FIELDS, then SHADING_DERIVED). */
