@@ -41,6 +41,8 @@ try {
   const wall = (w: number, h: number, c: ViewCase) => page.evaluate((o) => (window as any).frameBench.timeView(o) as number, { width: w, height: h, frames: FRAMES, ...c });
   const worley = (w: number, h: number, s: number) => page.evaluate(([w, h, s, f]) => (window as any).frameBench.worleyMs(w, h, s, f) as { exact: number; uint: number }, [w, h, s, FRAMES]);
   const renderer = await page.evaluate(() => (window as any).frameBench.rendererName() as string);
+  // Warm up (the first frames after start run slower: threads spin up), untimed.
+  for (let k = 0; k < 2; k++) await wall(SIZES[0]![0], SIZES[0]![1], { samples: 1 }), await worley(SIZES[0]![0], SIZES[0]![1], 1);
   console.log(`\ndevice: ${renderer}`);
   console.log(`\nTable 1: the shaded view, preset castle (every feature), maxLine 2, median of ${FRAMES} frames; hash + next calls per sample of the structure: ${callsPerPixel(2)} (Worley: 9 + 0)`);
   console.log('| size | samples | shared ms | per-sample ms | Worley (wall hash) ms | Worley (uint) ms | shared / Worley (wall hash) | shared / shared at 1 | shared fps | paper fps (Quadro K620) |');
