@@ -8,7 +8,7 @@
 // (over the last good picture).
 import { checkCamera, createWallRenderer, SCALE_MAX, MAX_CANVAS, type WallRenderer, type WallRendererOptions, type WallView } from './render/renderer.js';
 import { COORD_LIMIT } from './core/wall.js';
-import { presets, type PresetName } from './core/shading.js';
+import { shadingOption, type PresetName } from './core/shading.js';
 import { parseField } from './core/parse.js';
 
 const STYLE = `
@@ -115,8 +115,7 @@ export class StochasticWallElement extends Base {
         const raw = this.getAttribute(attr);
         return raw === null ? fallback : parseField(attr, raw);
       };
-      const look = (options.shading ?? 'castle') as PresetName;
-      const aspect = Object.hasOwn(presets, look) ? presets[look].aspect : 1;
+      const { aspect } = shadingOption(options.shading as PresetName | undefined);
       const camera = checkCamera({ x: read('x', 0), y: read('y', 0), scale: read('scale', 32) }, aspect);
       this.renderer!.set({ seed: 0, colors: 4, maxLine: 2, view: 'shaded', samples: 1, shading: 'castle', ...options });
       this.camera = camera;

@@ -1,9 +1,8 @@
-// Frame-time bench page: the wall renderer against 2D Worley F1 noise (3 x 3 search),
+// Frame-time bench page: the renderer's programs against 2D Worley F1 noise (3 x 3 search),
 // drawn on the same canvas, timed to completion (finish + 1-pixel read back).
 import * as twgl from 'twgl.js';
-import { createWallRenderer } from '../../src/render/renderer.js';
 import { FULLSCREEN_VERTEX, fragmentSource, viewFragment } from '../../src/render/programs.js';
-import { createShading, packShading, presets, SHADING_FEATURES, shadingFeatures, type Shading } from '../../src/core/shading.js';
+import { createShading, packShading, presets, shadingFeatures, type Shading } from '../../src/core/shading.js';
 import { dappingKind } from '../../src/core/dapping.js';
 import { VIEWS, type WallView } from '../../src/render/views.js';
 
@@ -94,35 +93,7 @@ function worleyMs(width: number, height: number, samples: number, frames: number
 
 Object.assign(window, { frameBench: { worleyMs } });
 
-/** Median frame times (ms) of the wall (shaded view) and of both Worley references. */
-function measure(width: number, height: number, samples: number, frames: number, maxLine: number, view: 'shaded' | 'orientation' | 'bricks' = 'shaded') {
-  // A canvas of its own: disposing the renderer releases its context.
-  const target = document.createElement('canvas');
-  const wall = createWallRenderer(target, { seed: 1, maxLine, samples, view });
-  wall.resize(width, height);
-  const gl = target.getContext('webgl2')!;
-  const camera = { x: 100.25, y: -40.5, scale: 32 };
-  const wallMs = timeFrames(() => wall.render(camera), gl, frames);
-  const refs: number[] = [];
-  for (const exact of [true, false]) {
-    const p = twgl.createProgramInfo(gl, [FULLSCREEN_VERTEX, fragmentSource(worley(exact), { WALL_SAMPLES: samples })]);
-    const vao = gl.createVertexArray();
-    refs.push(timeFrames(() => {
-      gl.viewport(0, 0, width, height);
-      gl.useProgram(p.program);
-      gl.bindVertexArray(vao);
-      twgl.setUniforms(p, { u_offset: [100, -40], u_scale: 1 / 32 });
-      gl.drawArrays(gl.TRIANGLES, 0, 3);
-    }, gl, frames));
-    gl.deleteProgram(p.program);
-  }
-  const info = gl.getExtension('WEBGL_debug_renderer_info');
-  const renderer = String(gl.getParameter(info ? info.UNMASKED_RENDERER_WEBGL : gl.RENDERER));
-  wall.dispose();
-  return { wallMs, worleyExactMs: refs[0]!, worleyUintMs: refs[1]!, renderer };
-}
-
-Object.assign((window as unknown as { frameBench: object }).frameBench, { measure, ready: true });
+Object.assign((window as unknown as { frameBench: object }).frameBench, { ready: true });
 
 /** Median frame time (ms) of any fragment `main` (includes resolved) at width x height. */
 function timeShader(main: string, width: number, height: number, frames: number, uniforms: Record<string, unknown> = {}): number {
@@ -148,14 +119,14 @@ Object.assign((window as unknown as { frameBench: object }).frameBench, { timeSh
 
 /**
  * Median frame time (ms) of the renderer's own program for a view, a shading (its
- * features compiled in, as the renderer does, or all of them) and samples, with the
- * shared-structure loop or the per-sample reference; the camera of measure().
+ * features compiled in, as the renderer does) and samples, with the
+ * shared-structure loop or the per-sample reference; camera { x: 100.25, y: -40.5, scale: 32 }.
  */
-function timeView(o: { width: number; height: number; samples: number; frames: number; view?: WallView; shading?: Partial<Shading>; perSample?: boolean; allFeatures?: boolean }): number {
+function timeView(o: { width: number; height: number; samples: number; frames: number; view?: WallView; shading?: Partial<Shading>; perSample?: boolean }): number {
   const s = createShading(o.shading ?? {}, presets.castle);
-  const main = viewFragment({ view: VIEWS.indexOf(o.view ?? 'shaded'), dappingKind: dappingKind(2), samples: o.samples, features: o.allFeatures ? (1 << SHADING_FEATURES.length) - 1 : shadingFeatures(s), perSample: o.perSample ?? false });
+  const main = viewFragment({ view: VIEWS.indexOf(o.view ?? 'shaded'), dappingKind: dappingKind(2), samples: o.samples, features: shadingFeatures(s), perSample: o.perSample ?? false });
   const px = 1 / 32;
-  // As the renderer's render() for camera { x: 100.25, y: -40.5, scale: 32 } (aspect 1).
+  // As the renderer's render() for that camera.
   const uniforms = { u_origin: [100, -41], u_offset: [0.25 - (o.width / 2) * px, 0.5 - (o.height / 2) * px], u_scale: [px / s.aspect, px], u_params: [1, 4, 2], u_shading: packShading(s) };
   return timeShader(main.replace(/^#version 300 es\n/, ''), o.width, o.height, o.frames, uniforms);
 }

@@ -8,6 +8,7 @@ import { glslMaxLine } from '../../src/render/constants.js';
 import { solveBlock } from '../../src/core/tiling.js';
 import { BLOCK_SLOTS, hSlot, vSlot } from '../../src/core/slots.js';
 import { chunks as CHUNKS } from '../../src/glsl.js';
+import { drawFloat as drawFloatIn } from './float.js';
 import { resolveIncludes } from '../../src/render/include.js';
 import { FULLSCREEN_VERTEX, fragmentSource, compileProgram } from '../../src/render/programs.js';
 import { buildLibrary, buildShaderToy } from '../../src/render/shadertoy.js';
@@ -51,20 +52,7 @@ const vao = gl.createVertexArray();
 
 /** Draws `p` with `uniforms` into a size x size RGBA32F target and reads it back. */
 function drawFloat(p: twgl.ProgramInfo, uniforms: Record<string, unknown>, size: number): Float32Array {
-  const fb = twgl.createFramebufferInfo(gl, [{ internalFormat: gl.RGBA32F, format: gl.RGBA, type: gl.FLOAT, min: gl.NEAREST, mag: gl.NEAREST }], size, size);
-  gl.viewport(0, 0, size, size);
-  gl.useProgram(p.program);
-  gl.bindVertexArray(vao);
-  twgl.setUniforms(p, uniforms);
-  gl.drawArrays(gl.TRIANGLES, 0, 3);
-  const out = new Float32Array(size * size * 4);
-  gl.readPixels(0, 0, size, size, gl.RGBA, gl.FLOAT, out);
-  const err = gl.getError();
-  gl.bindFramebuffer(gl.FRAMEBUFFER, null);
-  gl.deleteFramebuffer(fb.framebuffer);
-  for (const t of fb.attachments) gl.deleteTexture(t as WebGLTexture);
-  if (err !== gl.NO_ERROR) throw new Error(`GL error ${err}`);
-  return out;
+  return drawFloatIn(gl, vao, p, uniforms, size, size);
 }
 
 interface TileCase { origin: [number, number]; size: number; seed: number; colors: number; maxLine: number; specialised?: boolean }

@@ -9,6 +9,7 @@ import { packShading, shadingFeatures } from '../../src/core/shading.js';
 import { dappingKind } from '../../src/core/dapping.js';
 import { glslMaxLine } from '../../src/render/constants.js';
 import { VIEWS, type WallView } from '../../src/render/views.js';
+import { drawFloat as drawFloatIn } from './float.js';
 
 const W = 96, H = 64;
 
@@ -85,18 +86,7 @@ const vao = gl.createVertexArray();
 
 /** Draws program `p` into a w x h RGBA32F target and reads it back. */
 function drawFloat(p: twgl.ProgramInfo, uniforms: Record<string, unknown>, w: number, h: number): Float32Array {
-  const fb = twgl.createFramebufferInfo(gl, [{ internalFormat: gl.RGBA32F, format: gl.RGBA, type: gl.FLOAT, min: gl.NEAREST, mag: gl.NEAREST }], w, h);
-  gl.viewport(0, 0, w, h);
-  gl.useProgram(p.program);
-  gl.bindVertexArray(vao);
-  twgl.setUniforms(p, uniforms);
-  gl.drawArrays(gl.TRIANGLES, 0, 3);
-  const out = new Float32Array(w * h * 4);
-  gl.readPixels(0, 0, w, h, gl.RGBA, gl.FLOAT, out);
-  gl.bindFramebuffer(gl.FRAMEBUFFER, null);
-  gl.deleteFramebuffer(fb.framebuffer);
-  for (const t of fb.attachments) gl.deleteTexture(t as WebGLTexture);
-  return out;
+  return drawFloatIn(gl, vao, p, uniforms, w, h);
 }
 
 /** The uniforms of the renderer's program for `camera` on a w x h canvas (as WallRenderer.render). */
