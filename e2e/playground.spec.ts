@@ -1,78 +1,493 @@
-// The playground in headless Chromium: it draws the wall, pans, and shows bad input.
+// The playground in headless Chromium (SwiftShader): it draws, every control changes
+// the picture, the URL restores it, pan and zoom move it, the line histogram proves the
+// limit, the exports equal the screen, the inspector names the core's brick, and touch
+// works at phone width.
 import { test, expect, type Page } from '@playwright/test';
+import { readFileSync } from 'node:fs';
+import { createWall, SHADING_FIELDS, presets } from '../src/index.js';
 
-async function pixels(page: Page): Promise<{ distinct: number; sum: number; redOrYellow: number }> {
-  return page.evaluate(() => {
-    const c = document.querySelector<HTMLCanvasElement>('#wall')!;
-    const gl = c.getContext('webgl2')!;
-    const d = new Uint8Array(c.width * c.height * 4);
-    gl.readPixels(0, 0, c.width, c.height, gl.RGBA, gl.UNSIGNED_BYTE, d);
-    const seen = new Set<number>();
-    let sum = 0, ry = 0;
-    for (let k = 0; k < d.length; k += 4) {
-      const rgb = (d[k]! << 16) | (d[k + 1]! << 8) | d[k + 2]!;
-      seen.add(rgb);
-      if (rgb === 0xd93333 || rgb === 0xedcc33) ry++;
-      sum = (sum * 31 + d[k]! + d[k + 1]! * 7 + d[k + 2]! * 13) % 1000000007;
-    }
-    return { distinct: seen.size, sum, redOrYellow: ry / (d.length / 4) };
-  });
+declare global {
+  interface Window {
+    /** The playground canvas's pixels, top row first. */
+    grab(): { w: number; h: number; d: Uint8Array };
+    digest(): string;
+    shots: Record<string, { w: number; h: number; d: Uint8Array }>;
+  }
 }
 
-test('draws the wall, pans, and reports bad parameters', async ({ page }) => {
+/** Helpers every page gets before its scripts run. */
+function helpers(): void {
+  window.shots = {};
+  window.grab = () => {
+    const c = document.querySelector<HTMLCanvasElement>('#wall')!;
+    const gl = c.getContext('webgl2')!;
+    const w = c.width, h = c.height, raw = new Uint8Array(w * h * 4), d = new Uint8Array(w * h * 4);
+    gl.readPixels(0, 0, w, h, gl.RGBA, gl.UNSIGNED_BYTE, raw);
+    for (let y = 0; y < h; y++) d.set(raw.subarray((h - 1 - y) * w * 4, (h - y) * w * 4), y * w * 4);
+    return { w, h, d };
+  };
+  window.digest = () => {
+    const { d } = window.grab();
+    let a = 0x811c9dc5;
+    const seen = new Set<number>();
+    for (let k = 0; k < d.length; k += 4) {
+      seen.add((d[k]! << 16) | (d[k + 1]! << 8) | d[k + 2]!);
+      for (let c = 0; c < 3; c++) a = Math.imul(a ^ d[k + c]!, 16777619);
+    }
+    return `${(a >>> 0).toString(16)}/${seen.size}`;
+  };
+}
+
+/** Waits until the page has drawn what its last event asked for (the redraw is one animation frame later). */
+async function settled(page: Page): Promise<string> {
+  await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+  return page.evaluate(() => window.digest());
+}
+
+async function open(page: Page, query = ''): Promise<string[]> {
   const errors: string[] = [];
   page.on('pageerror', (e) => errors.push(e.message));
   page.on('console', (m) => m.type() === 'error' && errors.push(m.text()));
-  await page.goto('/');
+  await page.addInitScript(helpers);
+  await page.goto(`/${query}`);
   await expect(page.locator('#backend')).toHaveText('WebGL2 shader');
+  await expect.poll(() => page.evaluate(() => Number(document.querySelector<HTMLCanvasElement>('#wall')!.dataset.frames ?? 0)), { timeout: 30_000 }).toBeGreaterThan(0);
+  return errors;
+}
+
+const distinct = (digest: string) => Number(digest.split('/')[1]);
+const param = (page: Page, name: string) => new URL(page.url()).searchParams.get(name);
+
+test('loads with no console errors and draws a non-blank wall; every control has a label', async ({ page }) => {
+  const errors = await open(page);
+  expect(distinct(await settled(page))).toBeGreaterThan(200);
   for (const [name, href] of [['three.js', '/examples/three/'], ['<stochastic-wall>', '/examples/element/'], ['WebGL2, no engine', '/examples/webgl2/']]) {
     await expect(page.getByRole('link', { name: name! })).toHaveAttribute('href', href!);
   }
-  await expect.poll(async () => (await pixels(page)).distinct, { timeout: 20_000 }).toBeGreaterThan(20);
-  const before = await pixels(page);
-
-  await page.mouse.move(300, 200);
-  await page.mouse.down();
-  await page.mouse.move(200, 150, { steps: 4 });
-  await page.mouse.up();
-  await expect.poll(async () => (await pixels(page)).sum).not.toBe(before.sum);
-  await expect(page.locator('#info')).toContainText('brick (');
-
-  await page.fill('input[name=colors]', '2');
-  await expect(page.locator('#error')).toBeVisible();
-  await expect(page.locator('#error')).toContainText('colors must be an integer in [3, 64], got 2');
-  await page.fill('input[name=colors]', '5');
-  await expect(page.locator('#error')).toBeHidden();
-  await page.fill('input[name=samples]', '40');
-  await expect(page.locator('#error')).toContainText('samples must be an integer in [1, 32], got 40');
-  await page.fill('input[name=samples]', '2');
-  await expect(page.locator('#error')).toBeHidden();
-  // Fields parse strictly and quote what was typed.
-  await page.fill('input[name=seed]', '0x10');
-  await expect(page.locator('#error')).toContainText('seed: "0x10" is not a decimal number');
-  await page.fill('input[name=seed]', '16');
-  await expect(page.locator('#error')).toBeHidden();
-  await page.fill('input[name=colors]', '1e309');
-  await expect(page.locator('#error')).toContainText('colors: "1e309" is not a decimal number');
-  await page.fill('input[name=colors]', '5');
-  await page.fill('input[name=maxLine]', '2.5');
-  await expect(page.locator('#error')).toContainText('maxLine must be an integer in [1, 1048576] or Infinity, got 2.5');
-
-  // A drag far past the canvas, and past the domain's edge: no page error, a notice.
-  await page.evaluate(() => {
-    const c = document.querySelector('#wall')!;
-    const at = (x: number, y: number) => ({ clientX: x, clientY: y, pointerId: 1, bubbles: true });
-    c.dispatchEvent(new PointerEvent('pointerdown', at(300, 200)));
-    c.dispatchEvent(new PointerEvent('pointermove', at(-1e9, 1e9)));
-    c.dispatchEvent(new PointerEvent('pointermove', at(1e9, -1e9)));
-    c.dispatchEvent(new PointerEvent('pointerup', at(1e9, -1e9)));
-  });
-  await expect(page.locator('#info')).toContainText("outside the wall's domain");
-  await expect.poll(async () => (await pixels(page)).distinct, { timeout: 20_000 }).toBeGreaterThan(20);
-
-  await page.fill('input[name=maxLine]', 'Infinity');
-  await page.selectOption('select[name=view]', 'orientation');
-  // Fig. 14's colours: vertical tiles red, horizontal yellow (2 samples blend the seams).
-  await expect.poll(async () => (await pixels(page)).redOrYellow, { timeout: 20_000 }).toBeGreaterThan(0.9);
+  for (const name of ['seed', 'colors', 'maxLine', 'view', 'samples', 'x', 'y', 'scale', 'preset', ...SHADING_FIELDS.filter((f) => f.name !== 'palette').map((f) => f.name), 'palette 1 color', 'palette 1 weight']) {
+    await expect(page.getByLabel(name, { exact: true }), name).toHaveCount(1);
+  }
+  const unlabelled = await page.evaluate(() => Array.from(document.querySelectorAll('input, select, textarea')).filter((e) => !(e as HTMLInputElement).labels?.length).map((e) => e.outerHTML));
+  expect(unlabelled).toEqual([]);
+  await expect(page.locator('#lines')).toHaveAttribute('data-limit', '2');
+  await expect(page.locator('#frame')).toContainText('ms');
   expect(errors).toEqual([]);
+});
+
+test('each control changes the picture; bad text is reported and changes nothing', async ({ page }) => {
+  test.setTimeout(180_000);
+  const errors = await open(page);
+  let last = await settled(page);
+  const changed = async (what: string) => {
+    const now = await settled(page);
+    expect(now, what).not.toBe(last);
+    last = now;
+  };
+  for (const [name, value] of [['seed', '5'], ['colors', '6'], ['samples', '2'], ['x', '3.5'], ['y', '-2.25']] as const) {
+    await page.getByLabel(name, { exact: true }).fill(value);
+    await changed(name);
+  }
+  for (const [name, value] of [['maxLine', '5'], ['maxLine', 'off'], ['view', 'bricks'], ['view', 'shaded'], ['preset', 'cobblestone']] as const) {
+    await page.getByLabel(name, { exact: true }).selectOption(value);
+    await changed(`${name} ${value}`);
+  }
+  await page.getByLabel('scale', { exact: true }).fill('5.5');
+  await changed('scale');
+  const current = presets.cobblestone as unknown as Record<string, number>;
+  for (const f of SHADING_FIELDS) {
+    if (f.floats === 16) continue;
+    const input = page.getByLabel(f.name, { exact: true });
+    if (f.floats === 3) await input.fill('#ff00aa');
+    else await input.fill(String(current[f.name] === f.min + 0.3 * (f.max - f.min) ? f.max : f.min + 0.3 * (f.max - f.min)));
+    await changed(f.name);
+  }
+  await page.getByLabel('palette 2 color', { exact: true }).fill('#00ff00');
+  await changed('palette colour');
+  await page.getByLabel('palette 1 weight', { exact: true }).fill('9');
+  await changed('palette weight');
+  await page.getByRole('button', { name: 'remove palette 1' }).click();
+  await changed('remove a colour');
+  await page.getByRole('button', { name: 'add a colour' }).click();
+  await expect(page.getByLabel('palette 4 color', { exact: true })).toHaveCount(1);
+  await page.getByLabel('palette 4 color', { exact: true }).fill('#0000ff');
+  await changed('add a colour');
+  await page.getByRole('button', { name: 'reset to the preset' }).click();
+  await changed('reset');
+  await page.getByRole('button', { name: 'random seed' }).click();
+  await changed('dice');
+
+  // Text is read strictly and refused with the API's message; the picture stays.
+  for (const [name, text, message] of [
+    ['colors', '2', 'colors must be an integer in [3, 64], got 2'],
+    ['samples', '40', 'samples must be an integer in [1, 32], got 40'],
+    ['seed', '0x10', 'seed: "0x10" is not a decimal number'],
+    ['x', '9000000', 'x must be a finite number in (-8388608, 8388608), got 9000000'],
+  ] as const) {
+    await page.getByLabel(name, { exact: true }).fill(text);
+    await expect(page.locator('#error')).toHaveText(message);
+    expect(await settled(page)).toBe(last);
+  }
+  await page.getByLabel('colors', { exact: true }).fill('4');
+  await expect(page.locator('#error')).toBeHidden();
+  expect(errors).toEqual([]);
+});
+
+test('the URL holds the state: a link restores the same pixels; seeds differ; a malformed URL is reported and drawn with the defaults', async ({ page, browser }) => {
+  await open(page, '?seed=7&maxLine=5&preset=mosaic&mortarWidth=0.2&x=3.5&y=-2&scale=20&samples=2');
+  const a = await settled(page);
+  const entries = await page.evaluate(() => history.length);
+  await page.getByLabel('seed', { exact: true }).fill('9');
+  await page.getByLabel('jitter', { exact: true }).fill('0.9');
+  const b = await settled(page);
+  await expect.poll(() => param(page, 'seed')).toBe('9');
+  await expect.poll(() => param(page, 'jitter')).toBe('0.9');
+  expect(param(page, 'mortarWidth')).toBe('0.2');
+  expect(param(page, 'preset')).toBe('mosaic');
+  const link = page.url();
+  // replaceState: the changes made no history entries.
+  expect(await page.evaluate(() => history.length)).toBe(entries);
+
+  const other = await browser.newPage();
+  await open(other, new URL(link).search);
+  expect(await settled(other)).toBe(b);
+  expect(b).not.toBe(a);
+
+  await open(other, '?seed=7');
+  const seven = await settled(other);
+  await open(other, '?seed=8');
+  expect(await settled(other)).not.toBe(seven);
+
+  await open(other, '');
+  const defaults = await settled(other);
+  await open(other, '?seed=abc&maxLine=-3');
+  await expect(other.locator('#notices')).toBeVisible();
+  await expect(other.locator('#notices')).toContainText('seed="abc" was ignored');
+  await expect(other.locator('#notices')).toContainText('maxLine="-3" was ignored (maxLine must be an integer in [1, 16] or off, got -3)');
+  expect(await settled(other)).toBe(defaults);
+  // Nothing from the URL becomes markup.
+  await open(other, `?view=${encodeURIComponent('<img src=x onerror=alert(1)>')}`);
+  await expect(other.locator('#notices')).toContainText('view="<img src=x onerror=alert(1)>" was ignored');
+  expect(await other.locator('#notices img').count()).toBe(0);
+  await other.close();
+});
+
+/** Fraction of the overlap where the current picture at (x + dx, y + dy) equals shot `name` at (x, y). */
+async function shifted(page: Page, name: string, dx: number, dy: number): Promise<number> {
+  return page.evaluate(([name, dx, dy]) => {
+    const a = window.shots[name as string]!, b = window.grab();
+    let same = 0, all = 0;
+    for (let y = 0; y < a.h; y++) for (let x = 0; x < a.w; x++) {
+      const X = x + (dx as number), Y = y + (dy as number);
+      if (X < 0 || Y < 0 || X >= b.w || Y >= b.h) continue;
+      all++;
+      const p = 4 * (y * a.w + x), q = 4 * (Y * b.w + X);
+      if (a.d[p] === b.d[q] && a.d[p + 1] === b.d[q + 1] && a.d[p + 2] === b.d[q + 2]) same++;
+    }
+    return same / all;
+  }, [name, dx, dy] as const);
+}
+
+test('pan and zoom move the picture as expected: drag, wheel, arrows, + and -, 0 resets', async ({ page }) => {
+  await open(page, '?view=bricks');
+  const home = await settled(page);
+  const shoot = (name: string) => page.evaluate((n) => (window.shots[n] = window.grab()), name);
+  await shoot('a');
+  await page.mouse.move(450, 200);
+  await page.mouse.down();
+  await page.mouse.move(430, 190, { steps: 2 });
+  await page.mouse.move(410, 176, { steps: 2 });
+  await page.mouse.up();
+  await settled(page);
+  // The wall follows the pointer: what was at (x, y) is now at (x - 40, y - 24).
+  expect(await shifted(page, 'a', -40, -24)).toBeGreaterThan(0.99);
+  await expect.poll(() => Number(param(page, 'x'))).toBeCloseTo(40 / 36, 12);
+
+  await shoot('b');
+  await page.keyboard.press('ArrowLeft');
+  await settled(page);
+  expect(await shifted(page, 'b', 50, 0)).toBeGreaterThan(0.99);
+
+  // + zooms 1.25x about the centre: a point d from the centre moves to 1.25 d.
+  await shoot('c');
+  await page.keyboard.press('+');
+  await settled(page);
+  const zoomed = await page.evaluate(() => {
+    const a = window.shots.c!, b = window.grab();
+    let same = 0, all = 0;
+    for (let y = 20; y < b.h - 20; y += 7) for (let x = 20; x < b.w - 20; x += 7) {
+      const X = Math.floor(320 + (x + 0.5 - 320) / 1.25), Y = Math.floor(200 + (y + 0.5 - 200) / 1.25);
+      const p = 4 * (Y * a.w + X), q = 4 * (y * b.w + x);
+      all++;
+      if (a.d[p] === b.d[q] && a.d[p + 1] === b.d[q + 1] && a.d[p + 2] === b.d[q + 2]) same++;
+    }
+    return same / all;
+  });
+  expect(zoomed).toBeGreaterThan(0.95);
+  await expect.poll(() => Number(param(page, 'scale'))).toBeCloseTo(45, 9);
+  await page.keyboard.press('-');
+  await expect.poll(() => Number(param(page, 'scale'))).toBeCloseTo(36, 9);
+
+  // The wheel zooms about the pointer: the brick under it stays under it.
+  await page.mouse.move(500, 120);
+  await shoot('d');
+  await page.mouse.wheel(0, -200);
+  await settled(page);
+  expect(await page.evaluate(() => {
+    const a = window.shots.d!, b = window.grab(), k = 4 * (120 * a.w + 500);
+    return [a.d[k], a.d[k + 1], a.d[k + 2]].join() === [b.d[k], b.d[k + 1], b.d[k + 2]].join();
+  })).toBe(true);
+  await expect.poll(() => Number(param(page, 'scale'))).toBeGreaterThan(40);
+
+  await page.keyboard.press('0');
+  expect(await settled(page)).toBe(home);
+});
+
+test('the histogram of line lengths: the longest is at most n for each n tried, and exceeds it when the limit is off', async ({ page }) => {
+  await open(page, '?view=orientation&scale=4&seed=3');
+  const figure = page.locator('#lines');
+  for (const n of [1, 2, 3, 5, 8]) {
+    await page.getByLabel('maxLine', { exact: true }).selectOption(String(n));
+    await expect(figure).toHaveAttribute('data-limit', String(n));
+    const longest = Number(await figure.getAttribute('data-longest'));
+    expect(longest, `n = ${n}`).toBeLessThanOrEqual(n);
+    expect(longest, `n = ${n}`).toBeGreaterThanOrEqual(Math.min(n, 3));
+    await expect(figure.locator('svg line.limit')).toHaveCount(1);
+    await expect(figure.locator('tbody tr')).toHaveCount(longest);
+    await expect(figure.locator('tbody tr.over')).toHaveCount(0);
+    await expect(figure).toContainText(`≤ n = ${n}`);
+  }
+  await page.getByLabel('maxLine', { exact: true }).selectOption('off');
+  await expect(figure).toHaveAttribute('data-limit', 'off');
+  expect(Number(await figure.getAttribute('data-longest'))).toBeGreaterThan(8);
+  // The table's numbers are the bars' numbers.
+  const rows = await figure.locator('tbody tr').allInnerTexts();
+  expect(rows[0]).toMatch(/^1\s+\d+\s+\d+$/);
+  // Panning counts the new region.
+  const before = await figure.innerText();
+  await page.keyboard.press('ArrowRight');
+  await expect.poll(() => figure.innerText()).not.toBe(before);
+});
+
+/** The last export, decoded by the browser, compared with the screen at an offset: the largest channel difference over the overlap, and the overlap's size. */
+async function exportedAgainstScreen(page: Page, dx: number, dy: number): Promise<{ w: number; h: number; worst: number; overlap: number }> {
+  return page.evaluate(async ([dx, dy]) => {
+    const blob = await (await fetch(document.querySelector<HTMLAnchorElement>('#export-link')!.href)).blob();
+    const bitmap = await createImageBitmap(blob, { colorSpaceConversion: 'none', premultiplyAlpha: 'none' });
+    const c = new OffscreenCanvas(bitmap.width, bitmap.height);
+    const g = c.getContext('2d')!;
+    g.drawImage(bitmap, 0, 0);
+    const img = g.getImageData(0, 0, bitmap.width, bitmap.height).data;
+    const s = window.grab();
+    let worst = 0, overlap = 0;
+    for (let y = 0; y < s.h; y++) for (let x = 0; x < s.w; x++) {
+      const X = x + dx!, Y = y + dy!;
+      if (X < 0 || Y < 0 || X >= bitmap.width || Y >= bitmap.height) continue;
+      overlap++;
+      for (let k = 0; k < 4; k++) worst = Math.max(worst, Math.abs(img[4 * (Y * bitmap.width + X) + k]! - s.d[4 * (y * s.w + x) + k]!));
+    }
+    return { w: bitmap.width, h: bitmap.height, worst, overlap };
+  }, [dx, dy]);
+}
+
+test('an exported PNG decodes, has the size asked for, and equals the screen where they overlap; maps export; a slow export cancels', async ({ page }) => {
+  test.setTimeout(180_000);
+  await open(page, '?seed=3&samples=2&x=0.3&y=-7.6');
+  await settled(page);
+  for (const [w, h] of [[800, 500], [300, 200]] as const) {
+    await page.getByLabel('width', { exact: true }).fill(String(w));
+    await page.getByLabel('height', { exact: true }).fill(String(h));
+    const download = page.waitForEvent('download');
+    await page.getByRole('button', { name: 'export PNG' }).click();
+    expect((await download).suggestedFilename()).toBe(`stochastic-wall-3-shaded-${w}x${h}.png`);
+    await expect(page.locator('#export-status')).toContainText('MB in');
+    // The centres line up: floor(width / 2) from the left, height - floor(height / 2) from the top.
+    const r = await exportedAgainstScreen(page, Math.floor(w / 2) - 320, h - Math.floor(h / 2) - 200);
+    expect([r.w, r.h]).toEqual([w, h]);
+    expect(r.overlap).toBe(Math.min(w, 640) * Math.min(h, 400));
+    expect(r.worst).toBe(0);
+  }
+  // The normal map: its own picture, the size asked for, equal to the normal view on screen.
+  await page.getByLabel('picture', { exact: true }).selectOption('normal');
+  const download = page.waitForEvent('download');
+  await page.getByRole('button', { name: 'export PNG' }).click();
+  expect((await download).suggestedFilename()).toBe('stochastic-wall-3-normal-300x200.png');
+  await expect(page.locator('#export-status')).toContainText('normal');
+  await page.getByLabel('view', { exact: true }).selectOption('normal');
+  await settled(page);
+  const normal = await exportedAgainstScreen(page, 150 - 320, 100 - 200);
+  expect([normal.w, normal.h, normal.worst]).toEqual([300, 200, 0]);
+
+  // 8192 x 8192: started, then cancelled.
+  await page.getByLabel('width', { exact: true }).fill('8192');
+  await page.getByLabel('height', { exact: true }).fill('8192');
+  await page.getByRole('button', { name: 'export PNG' }).click();
+  await expect(page.locator('#export-progress')).toBeVisible();
+  await expect.poll(() => page.locator('#export-progress progress').evaluate((p) => (p as HTMLProgressElement).value)).toBeGreaterThan(0);
+  await page.getByRole('button', { name: 'cancel' }).click();
+  await expect(page.locator('#export-status')).toHaveText('export cancelled');
+  await expect(page.locator('#export-progress')).toBeHidden();
+  await page.getByLabel('width', { exact: true }).fill('9000');
+  await page.getByRole('button', { name: 'export PNG' }).click();
+  await expect(page.locator('#export-status')).toHaveText('export failed: export width must be an integer in [1, 8192], got "9000"');
+});
+
+test('the SVG export parses, and its rectangles are the core bricks, tiling the view without overlap', async ({ page }) => {
+  await open(page, '?scale=40&x=12.25&y=-3.5&preset=ashlar');
+  const download = page.waitForEvent('download');
+  await page.getByRole('button', { name: 'export SVG' }).click();
+  const file = await (await download).path();
+  const text = readFileSync(file!, 'utf8');
+  expect(await page.evaluate((t) => new DOMParser().parseFromString(t, 'image/svg+xml').querySelector('parsererror') === null, text)).toBe(true);
+  const [vx, vy, vw, vh] = /viewBox="([^"]+)"/.exec(text)![1]!.split(' ').map(Number) as [number, number, number, number];
+  const rects = [...text.matchAll(/<rect x="([^"]+)" y="([^"]+)" width="([^"]+)" height="([^"]+)" fill="#[0-9a-f]{6}" data-i="(-?\d+)" data-j="(-?\d+)"\/>/g)].map((m) => m.slice(1).map(Number));
+  // The view: 640 x 400 CSS pixels at 40 per cell height, cells 2 wide (ashlar).
+  expect(vw).toBeCloseTo(640 / 40, 9);
+  expect(vh).toBeCloseTo(400 / 40, 9);
+  const area = rects.reduce((s, [, , w, h]) => s + w! * h!, 0);
+  expect(area / (vw * vh)).toBeCloseTo(1, 9);
+  for (let a = 0; a < rects.length; a++) {
+    const [x, y, w, h] = rects[a]!;
+    expect(x! >= vx - 1e-9 && y! >= vy - 1e-9 && x! + w! <= vx + vw + 1e-9 && y! + h! <= vy + vh + 1e-9).toBe(true);
+    for (let b = a + 1; b < rects.length; b++) {
+      const [X, Y, W, H] = rects[b]!;
+      const ox = Math.min(x! + w!, X! + W!) - Math.max(x!, X!), oy = Math.min(y! + h!, Y! + H!) - Math.max(y!, Y!);
+      expect(ox > 1e-7 && oy > 1e-7, `bricks ${a} and ${b} overlap`).toBe(false);
+    }
+  }
+  const core = createWall().bricksIn(vx / 2, -(vy + vh), (vx + vw) / 2, -vy);
+  expect(rects.map(([, , , , i, j]) => `${i},${j}`).sort()).toEqual(core.map((b) => `${b.i},${b.j}`).sort());
+});
+
+test("the hover inspector's brick is the core's brickAt at that point, outlined where the GPU drew it", async ({ page }) => {
+  await open(page, '?view=bricks&seed=11&x=-100.5&y=30&scale=24');
+  for (const [px, py] of [[450, 150], [320, 190], [600, 60]] as const) {
+    // The renderer's convention: the centre at the pixel corner floor(w/2), floor(h/2) from the bottom-left.
+    // The pointer at the pixel's centre, where the GPU sampled it.
+    const b = createWall({ seed: 11 }).brickAt(-100.5 + (px + 0.5 - 320) / 24, 30 + (400 - py - 0.5 - 200) / 24);
+    await page.mouse.move(px + 0.5, py + 0.5);
+    await expect(page.locator('#inspector')).toContainText(`brick of cell (${b.i}, ${b.j})`);
+    const d = await page.locator('#inspector').evaluate((e) => ({ ...(e as HTMLElement).dataset }));
+    expect(d).toEqual({ i: String(b.i), j: String(b.j), x0: String(b.x0), y0: String(b.y0), x1: String(b.x1), y1: String(b.y1), random: String(b.random) });
+    await expect(page.locator('#inspector')).toContainText(`random ${b.random}`);
+    // Inside the outline the GPU drew one flat colour: that of the pixel under the pointer.
+    const box = (await page.locator('#outline').boundingBox())!;
+    // (CSS layout rounds to 1/64 pixel.)
+    expect(Math.abs(box.width - (b.x1 - b.x0) * 24)).toBeLessThan(0.02);
+    expect(Math.abs(box.height - (b.y1 - b.y0) * 24)).toBeLessThan(0.02);
+    const colours = await page.evaluate(([box, px, py]) => {
+      const s = window.grab();
+      const at = (x: number, y: number) => { const k = 4 * (Math.floor(y) * s.w + Math.floor(x)); return [s.d[k], s.d[k + 1], s.d[k + 2]].join(); };
+      const inside = [];
+      for (const fx of [0.15, 0.5, 0.85]) for (const fy of [0.15, 0.5, 0.85]) inside.push(at(box.x + fx * box.width, box.y + fy * box.height));
+      return { pointer: at(px, py), inside, outside: at(box.x - 3, box.y + box.height / 2) };
+    }, [box, px, py] as const);
+    expect(new Set(colours.inside)).toEqual(new Set([colours.pointer]));
+    expect(colours.outside).not.toBe(colours.pointer);
+  }
+});
+
+test('phone width with touch: the panel folds away, one finger pans, two pinch', async ({ browser }) => {
+  const context = await browser.newContext({ viewport: { width: 390, height: 740 }, hasTouch: true, isMobile: true, deviceScaleFactor: 1 });
+  const page = await context.newPage();
+  const errors = await open(page, '?view=bricks');
+  await expect(page.locator('#panel')).toBeHidden();
+  await expect(page.getByRole('button', { name: 'controls' })).toHaveAttribute('aria-expanded', 'false');
+  const cdp = await context.newCDPSession(page);
+  const touch = (type: 'touchStart' | 'touchMove' | 'touchEnd', points: [number, number][]) =>
+    cdp.send('Input.dispatchTouchEvent', { type, touchPoints: points.map(([x, y], id) => ({ x, y, id })) });
+  const before = await settled(page);
+  await touch('touchStart', [[200, 400]]);
+  await touch('touchMove', [[180, 390]]);
+  await touch('touchMove', [[160, 380]]);
+  await touch('touchEnd', []);
+  expect(await settled(page)).not.toBe(before);
+  await expect.poll(() => Number(param(page, 'x'))).toBeCloseTo(40 / 36, 9);
+  await expect.poll(() => Number(param(page, 'y'))).toBeCloseTo(-20 / 36, 9);
+  // Pinch out to twice the distance: twice the scale.
+  await touch('touchStart', [[150, 400], [250, 400]]);
+  await touch('touchMove', [[125, 400], [275, 400]]);
+  await touch('touchMove', [[100, 400], [300, 400]]);
+  await touch('touchEnd', []);
+  await expect.poll(() => Number(param(page, 'scale'))).toBeCloseTo(72, 6);
+  // A tap inspects.
+  await touch('touchStart', [[200, 300]]);
+  await touch('touchEnd', []);
+  await expect(page.locator('#inspector')).toContainText('brick of cell');
+  await page.getByRole('button', { name: 'controls' }).click();
+  await expect(page.locator('#panel')).toBeVisible();
+  expect(errors).toEqual([]);
+  await context.close();
+});
+
+test('a lost WebGL context is shown, and the same wall comes back when it is restored', async ({ page }) => {
+  await open(page, '?seed=4');
+  const before = await settled(page);
+  await page.evaluate(() => (window as unknown as { lose: WEBGL_lose_context }).lose = document.querySelector<HTMLCanvasElement>('#wall')!.getContext('webgl2')!.getExtension('WEBGL_lose_context')!);
+  await page.evaluate(() => (window as unknown as { lose: WEBGL_lose_context }).lose.loseContext());
+  await expect(page.locator('#status')).toContainText('The WebGL context was lost');
+  await page.evaluate(() => (window as unknown as { lose: WEBGL_lose_context }).lose.restoreContext());
+  await expect(page.locator('#status')).toBeHidden();
+  await expect.poll(() => settled(page), { timeout: 20_000 }).toBe(before);
+});
+
+test('the code snippets draw what the playground shows: the npm renderer, the element and the ShaderToy snippet', async ({ page }) => {
+  test.setTimeout(120_000);
+  await open(page, '?seed=7&view=bricks&preset=mosaic&mortarWidth=0.2&samples=2&x=5.5&y=-3&scale=32');
+  const screen = await settled(page);
+  const kind = page.getByLabel('snippet', { exact: true });
+  const code = page.getByLabel('snippet code', { exact: true });
+
+  await kind.selectOption('npm');
+  const npm = await code.inputValue();
+  expect(npm).toContain("seed: 7, colors: 4, maxLine: 2, view: 'bricks', samples: 2, shading: { ...presets.mosaic, mortarWidth: 0.2 }");
+  // Run it as written, on a canvas the playground's size, with the imports pointed at the sources.
+  const drawn = await page.evaluate(async (source) => {
+    const canvas = Object.assign(document.createElement('canvas'), { id: 'copy' });
+    canvas.style.cssText = 'position: fixed; left: 0; top: 0; width: 640px; height: 400px; visibility: hidden';
+    document.body.append(canvas);
+    const body = source
+      .replace(/^import .*$/gm, '')
+      .replace("document.querySelector('canvas')", "document.getElementById('copy')");
+    const { createWallRenderer } = await import('/src/render.ts' as string);
+    const { presets } = await import('/src/index.ts' as string);
+    new Function('createWallRenderer', 'presets', body)(createWallRenderer, presets);
+    const main = window.grab();
+    const gl = canvas.getContext('webgl2')!;
+    const d = new Uint8Array(640 * 400 * 4);
+    gl.readPixels(0, 0, 640, 400, gl.RGBA, gl.UNSIGNED_BYTE, d);
+    let worst = 0;
+    for (let y = 0; y < 400; y++) for (let k = 0; k < 640 * 4; k++) worst = Math.max(worst, Math.abs(d[(399 - y) * 640 * 4 + k]! - main.d[y * 640 * 4 + k]!));
+    return worst;
+  }, npm);
+  expect(drawn).toBe(0);
+
+  await kind.selectOption('element');
+  const element = await code.inputValue();
+  expect(element).toContain('seed="7" colors="4" max-line="2" view="bricks" samples="2" shading="mosaic" x="5.5" y="-3" scale="32"');
+  expect(element).toContain('the changed fields (mortarWidth)');
+
+  await kind.selectOption('shadertoy');
+  const toy = await code.inputValue();
+  expect(toy).toContain('#define WALL_PRESET wallShadingCustom');
+  const worst = await page.evaluate(async (snippet) => {
+    const { compileProgram } = await import('/src/render/programs.ts' as string);
+    const c = document.createElement('canvas');
+    c.width = 640;
+    c.height = 400;
+    const g = c.getContext('webgl2', { preserveDrawingBuffer: true })!;
+    const p = compileProgram(g, `#version 300 es\nprecision highp float;\nprecision highp int;\nuniform vec3 iResolution;\nuniform float iTime;\nuniform vec4 iMouse;\nout vec4 toyColor;\n${snippet}\nvoid main() { mainImage(toyColor, gl_FragCoord.xy); }`);
+    g.viewport(0, 0, 640, 400);
+    g.useProgram(p.program);
+    g.bindVertexArray(g.createVertexArray());
+    g.uniform3f(g.getUniformLocation(p.program, 'iResolution'), 640, 400, 1);
+    g.drawArrays(g.TRIANGLES, 0, 3);
+    const d = new Uint8Array(640 * 400 * 4);
+    g.readPixels(0, 0, 640, 400, g.RGBA, g.UNSIGNED_BYTE, d);
+    const main = window.grab();
+    let worst = 0;
+    for (let y = 0; y < 400; y++) for (let k = 0; k < 640 * 4; k++) worst = Math.max(worst, Math.abs(d[(399 - y) * 640 * 4 + k]! - main.d[y * 640 * 4 + k]!));
+    return worst;
+  }, toy);
+  expect(worst).toBe(0);
+  expect(await settled(page)).toBe(screen);
 });

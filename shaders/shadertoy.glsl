@@ -6,16 +6,19 @@
 #define WALL_COLORS 4.0
 #define WALL_MAX_LINE 2.0 // an integer >= 1, or WALL_NO_LIMIT
 #define WALL_PIXELS_PER_CELL 32.0 // per cell height
+#define WALL_CELL vec2(0.0, 0.0) // the integer cell at the centre, |.| < 2^23 (exact as an integer)
+#define WALL_IN_CELL vec2(0.0, 0.0) // where in that cell, in [0, 1)
 #define WALL_SAMPLES 4 // per pixel; those in the pixel's brick share its query
 #include <shading>
 
 void mainImage(out vec4 fragColor, in vec2 fragCoord) {
   WallParams w = WallParams(WALL_SEED, WALL_COLORS, WALL_MAX_LINE);
   WallShading s = WALL_PRESET();
-  // Pan with the mouse and drift slowly with time; origin + offset keeps it exact.
+  // Pan with the mouse and drift slowly with time; an integer origin + a small offset
+  // keeps it exact, and pixels counted from the centre place it as the renderer does.
   vec2 toCells = vec2(1.0 / s.aspect, 1.0) / WALL_PIXELS_PER_CELL;
-  vec2 centre = vec2(iTime * 0.25, 0.0) - iMouse.xy * toCells;
-  vec2 origin = floor(centre);
-  vec2 offset = (centre - origin) - 0.5 * iResolution.xy * toCells;
-  fragColor = vec4(wallPixel(WALL_VIEW, origin, offset, floor(fragCoord), toCells, WALL_SAMPLES, w, s), 1.0);
+  vec2 moved = WALL_IN_CELL + vec2(iTime * 0.25, 0.0) - iMouse.xy * toCells;
+  vec2 origin = WALL_CELL + floor(moved);
+  vec2 fragment = floor(fragCoord) - floor(0.5 * iResolution.xy);
+  fragColor = vec4(wallPixel(WALL_VIEW, origin, moved - floor(moved), fragment, toCells, WALL_SAMPLES, w, s), 1.0);
 }

@@ -15,8 +15,9 @@ uniform sampler2D wallStampMap;
 #include <shading>
 
 uniform vec2 u_origin;  // integer cell origin of the view
-uniform vec2 u_offset;  // cells from the origin to the canvas's bottom-left corner
+uniform vec2 u_offset;  // cells from the origin to the picture's centre pixel corner
 uniform vec2 u_scale;   // cells per drawing-buffer pixel, on each axis
+uniform vec2 u_pixel;   // this buffer's bottom-left pixel, counted from the picture's centre (an integer)
 uniform vec3 u_params;  // seed, colors, maxLine (0: no limit)
 uniform vec4 u_shading[WALL_SHADING_SLOTS]; // packShading (core/shading.ts)
 out vec4 outColor;
@@ -24,7 +25,9 @@ out vec4 outColor;
 void main() {
   WallParams w = WallParams(u_params.x, u_params.y, u_params.z);
   WallShading s = wallShadingFromSlots(u_shading);
-  vec2 fragment = floor(gl_FragCoord.xy);
+  // Integers all along: a pixel gets the same position whichever tile of a big picture
+  // it is drawn in (docs/PLAYGROUND.md, tiled export).
+  vec2 fragment = floor(gl_FragCoord.xy) + u_pixel;
 #if WALL_SAMPLES == 1
   // No loop at all for one sample: a loop around this much code costs SwiftShader twice.
   outColor = vec4(wallView(WALL_VIEW, u_origin, u_offset + (fragment + wallSampleOffset(0)) * u_scale, w, s, u_scale.y), 1.0);

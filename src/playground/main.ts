@@ -1,105 +1,354 @@
-// The playground: a live, unbounded view of the wall with pan, zoom and parameters,
-// drawn on the GPU by the WebGL2 renderer; where WebGL2 is missing, by the core on a
-// 2D canvas (bricks and orientation views only). Hover shows the core's brick there.
-import { createWall, COORD_LIMIT, type Wall } from '../index.js';
-import { createWallRenderer, MAX_CANVAS, type WallRenderer, type WallView } from '../render/renderer.js';
-import { parseField } from '../core/parse.js';
-import { drawWall, toWall, type View } from './draw.js';
+// The playground (docs/PLAYGROUND.md): an unbounded wall to explore, tune, check and
+// export. The WebGL2 renderer draws it; where WebGL2 is missing, the core draws the
+// bricks and orientation views on a 2D canvas. Every parameter lives in the URL.
+import { COORD_LIMIT, createWall, type Brick, type Wall } from '../index.js';
+import { createWallRenderer, MAX_CANVAS, type WallRenderer, type WallRendererOptions } from '../render/renderer.js';
+import { buildControls } from './controls.js';
+import { drawWall } from './draw.js';
+import { exportPng, exportSvg } from './export.js';
+import { showLines } from './chart.js';
+import type { LinesReply, LinesRequest } from './lines.worker.js';
+import { DEFAULTS, readQuery, SCALE_HI, SCALE_LO, writeQuery, type PlaygroundState } from './params.js';
+import { snippet, type SnippetKind } from './snippets.js';
+import { toScreen, toWall, visibleRect, type Camera2, type Frame } from './view.js';
 
-const canvas = document.querySelector<HTMLCanvasElement>('#wall')!;
-const form = document.querySelector<HTMLFormElement>('#controls')!;
-const error = document.querySelector<HTMLParagraphElement>('#error')!;
-const info = document.querySelector<HTMLParagraphElement>('#info')!;
-const backend = document.querySelector<HTMLParagraphElement>('#backend')!;
-const view: View = { cx: 0, cy: 0, scale: 36 };
-let wall: Wall = createWall();
-let mode: WallView = 'shaded';
-let queued = false;
-/** Farthest the view's centre may go: a cell inside the core's domain. */
-const LIMIT = COORD_LIMIT - 1;
+const $ = <T extends HTMLElement>(id: string) => document.getElementById(id) as T;
+const canvas = $<HTMLCanvasElement>('wall');
+const outline = $<HTMLDivElement>('outline');
+const errorBox = $<HTMLParagraphElement>('error');
+const statusBox = $<HTMLParagraphElement>('status');
+const noticeBox = $<HTMLDivElement>('notices');
+const inspector = $<HTMLParagraphElement>('inspector');
+const frameBox = $<HTMLParagraphElement>('frame');
+const lines = $<HTMLElement>('lines');
+
+const loaded = readQuery(location.search);
+let state: PlaygroundState = loaded.state;
+const wallOf = (s: PlaygroundState) => createWall({ seed: s.seed, colors: s.colors, maxLine: s.maxLine });
+let wall: Wall = wallOf(state);
+
+// The notices of the URL, as text (nothing from the URL becomes markup).
+function notify(messages: string[]): void {
+  noticeBox.replaceChildren();
+  if (!messages.length) return void (noticeBox.hidden = true);
+  const list = document.createElement('ul');
+  for (const m of messages) list.append(Object.assign(document.createElement('li'), { textContent: m }));
+  const close = Object.assign(document.createElement('button'), { type: 'button', textContent: 'dismiss' });
+  close.addEventListener('click', () => (noticeBox.hidden = true));
+  noticeBox.append(list, close);
+  noticeBox.hidden = false;
+}
+notify(loaded.notices);
+
+function options(s: PlaygroundState): WallRendererOptions {
+  return { seed: s.seed, colors: s.colors, maxLine: s.maxLine, view: s.view, samples: s.samples, shading: s.shading };
+}
 
 let gpu: WallRenderer | null = null;
 let ctx: CanvasRenderingContext2D | null = null;
 try {
-  gpu = createWallRenderer(canvas);
-  backend.textContent = 'WebGL2 shader';
+  gpu = createWallRenderer(canvas, options(state));
+  $('backend').textContent = 'WebGL2 shader';
 } catch (e) {
   ctx = canvas.getContext('2d');
-  backend.textContent = `canvas 2D (${(e as Error).message})`;
+  $('backend').textContent = `canvas 2D: ${(e as Error).message}; the core draws the bricks and orientation views only`;
+}
+canvas.addEventListener('webglcontextlost', () => {
+  statusBox.textContent = 'The WebGL context was lost (the GPU was reset or reclaimed): the wall is drawn again as soon as the browser restores it.';
+  statusBox.hidden = false;
+});
+canvas.addEventListener('webglcontextrestored', () => {
+  statusBox.hidden = true;
+  redraw();
+});
+
+/** The canvas in device pixels. */
+function frame(): Frame {
+  const ratio = devicePixelRatio || 1;
+  const size = (css: number) => Math.min(MAX_CANVAS, Math.max(1, Math.round(css * ratio)));
+  return { width: size(canvas.clientWidth), height: size(canvas.clientHeight), ratio };
+}
+const camera = (s: PlaygroundState): Camera2 => ({ x: s.x, y: s.y, scale: s.scale, aspect: s.shading.aspect });
+
+/** `s` with its centre kept where the whole view lies inside the domain, |x|, |y| < 2^23. */
+function clampCentre(s: PlaygroundState): PlaygroundState {
+  const f = frame();
+  const hx = f.width / f.ratio / 2 / (s.scale * s.shading.aspect) + 1, hy = f.height / f.ratio / 2 / s.scale + 1;
+  const lx = COORD_LIMIT - hx, ly = COORD_LIMIT - hy;
+  return { ...s, x: Math.max(-lx, Math.min(lx, s.x)), y: Math.max(-ly, Math.min(ly, s.y)) };
 }
 
+// Frame times: the render and a one-pixel read-back that waits for it, median of the last 15.
+const times: number[] = [];
+const probe = new Uint8Array(4);
+let queued = false;
 function redraw(): void {
   if (queued) return;
   queued = true;
   requestAnimationFrame(() => {
     queued = false;
-    const size = (css: number) => Math.min(MAX_CANVAS, Math.max(1, Math.round(css * devicePixelRatio)));
-    const width = size(canvas.clientWidth), height = size(canvas.clientHeight);
-    const scale = view.scale * devicePixelRatio;
+    const f = frame();
+    const t = performance.now();
     if (gpu) {
-      gpu.resize(width, height);
-      gpu.render({ x: view.cx, y: view.cy, scale });
+      if (gpu.contextLost) return;
+      gpu.resize(f.width, f.height);
+      gpu.render({ x: state.x, y: state.y, scale: state.scale * f.ratio });
+      const gl = canvas.getContext('webgl2')!;
+      gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, probe);
     } else if (ctx) {
-      canvas.width = width;
-      canvas.height = height;
-      drawWall(ctx, wall, { ...view, scale }, mode === 'orientation' ? 'orientation' : 'bricks');
+      canvas.width = f.width;
+      canvas.height = f.height;
+      drawWall(ctx, wall, state.shading, { ...camera(state), scale: state.scale * f.ratio }, state.view === 'orientation' ? 'orientation' : 'bricks');
     }
+    times.push(performance.now() - t);
+    canvas.dataset.frames = String(Number(canvas.dataset.frames ?? 0) + 1);
+    if (times.length > 15) times.shift();
+    const median = [...times].sort((a, b) => a - b)[times.length >> 1]!;
+    frameBox.textContent = `${f.width} x ${f.height} px · frame ${median.toFixed(1)} ms (median of ${times.length})`;
+    placeOutline();
   });
 }
 
-function readNumber(name: string): number {
-  return parseField(name, (form.elements.namedItem(name) as HTMLInputElement).value, name === 'maxLine');
+// The URL follows the state, replaced in place (a history entry per change would flood it).
+let urlTimer = 0;
+function writeUrl(): void {
+  clearTimeout(urlTimer);
+  urlTimer = window.setTimeout(() => history.replaceState(null, '', `?${writeQuery(state)}`), 150);
 }
 
-function rebuild(): void {
-  const next = (form.elements.namedItem('view') as HTMLSelectElement).value as WallView;
+const controls = buildControls($('controls'), {
+  change: (next) => update(next(state)),
+  error: (message) => {
+    errorBox.textContent = message ?? '';
+    errorBox.hidden = message === null;
+  },
+});
+
+/** Makes `next` the state: checked by the renderer first, so that a bad one changes nothing. */
+function update(next: PlaygroundState): void {
+  next = clampCentre(next);
   try {
-    const options = { seed: readNumber('seed'), colors: readNumber('colors'), maxLine: readNumber('maxLine') };
-    const built = createWall(options);
-    gpu?.set({ ...options, view: next, samples: readNumber('samples') });
-    wall = built;
-    mode = next;
-    error.hidden = true;
+    gpu?.set(options(next));
+    if (next.seed !== wall.seed || next.colors !== wall.colors || next.maxLine !== wall.maxLine) wall = wallOf(next);
   } catch (e) {
-    // Bad input is shown, never drawn as garbage: the canvas keeps the last good wall.
-    error.textContent = (e as Error).message;
-    error.hidden = false;
+    errorBox.textContent = (e as Error).message;
+    errorBox.hidden = false;
+    return;
   }
+  state = next;
+  controls.show(state);
+  writeUrl();
   redraw();
+  countLines();
+  refreshSnippet();
+  if (inspected) inspectPoint(...inspected);
 }
 
-form.addEventListener('input', rebuild);
-form.addEventListener('submit', (e) => e.preventDefault());
+// The line lengths in view, counted in a worker; one request in flight, the latest waiting.
+const worker = new Worker(new URL('./lines.worker.ts', import.meta.url), { type: 'module' });
+let asked = 0, busy = false, waiting = false, lastKey = '';
+function countLines(): void {
+  const r = visibleRect(camera(state), frame());
+  const region = { i0: Math.floor(r.x0), j0: Math.floor(r.y0), width: Math.ceil(r.x1) - Math.floor(r.x0), height: Math.ceil(r.y1) - Math.floor(r.y0) };
+  const key = JSON.stringify([state.seed, state.colors, state.maxLine, region]);
+  if (key === lastKey) return;
+  if (busy) return void (waiting = true);
+  lastKey = key;
+  busy = true;
+  worker.postMessage({ id: ++asked, seed: state.seed, colors: state.colors, maxLine: state.maxLine, region } satisfies LinesRequest);
+}
+worker.onmessage = (e: MessageEvent<LinesReply>) => {
+  busy = false;
+  const r = e.data;
+  if ('error' in r) lines.textContent = `line count failed: ${r.error}`;
+  else showLines(lines, r.counts, r.maxLine);
+  if (waiting) {
+    waiting = false;
+    countLines();
+  }
+};
+worker.onerror = (e) => (lines.textContent = `line count failed: ${e.message}`);
 
-let drag: { x: number; y: number } | null = null;
+// The inspector: the core's brick under the pointer, outlined where the GPU drew it; it
+// stays on that point of the wall as the view moves.
+let shown: Brick | null = null;
+let inspected: [number, number] | null = null;
+function inspect(cx: number, cy: number): void {
+  inspectPoint(...toWall(camera(state), frame(), cx, cy));
+}
+function inspectPoint(x: number, y: number): void {
+  inspected = [x, y];
+  if (!(Math.abs(x) < COORD_LIMIT && Math.abs(y) < COORD_LIMIT)) {
+    shown = null;
+    inspector.textContent = `(${x.toFixed(0)}, ${y.toFixed(0)}) is outside the wall's domain, |x|, |y| < 2^23`;
+    placeOutline();
+    return;
+  }
+  const b = (shown = wall.brickAt(x, y));
+  const f = (v: number) => String(Number(v.toFixed(4)));
+  inspector.textContent = [
+    `point (${f(x)}, ${f(y)})`,
+    `brick of cell (${b.i}, ${b.j})`,
+    `rectangle [${f(b.x0)}, ${f(b.x1)}) x [${f(b.y0)}, ${f(b.y1)})`,
+    `size ${f(b.x1 - b.x0)} x ${f(b.y1 - b.y0)} cells`,
+    `random ${b.random}`,
+    `id ${b.id}`,
+  ].join('\n');
+  Object.assign(inspector.dataset, { i: String(b.i), j: String(b.j), x0: String(b.x0), y0: String(b.y0), x1: String(b.x1), y1: String(b.y1), random: String(b.random) });
+  placeOutline();
+}
+function placeOutline(): void {
+  outline.hidden = !shown;
+  if (!shown) return;
+  const f = frame(), c = camera(state);
+  const [left, top] = toScreen(c, f, shown.x0, shown.y1), [right, bottom] = toScreen(c, f, shown.x1, shown.y0);
+  Object.assign(outline.style, { left: `${left}px`, top: `${top}px`, width: `${right - left}px`, height: `${bottom - top}px` });
+}
+
+// Pan and zoom: a pointer drags, two pinch; the wheel and the keys zoom about a point.
+function pan(dx: number, dy: number): void {
+  update({ ...state, x: state.x - dx / (state.scale * state.shading.aspect), y: state.y + dy / state.scale });
+}
+function zoomAt(factor: number, cx: number, cy: number): void {
+  const scale = Math.max(SCALE_LO, Math.min(SCALE_HI, state.scale * factor));
+  const f = frame();
+  const [x0, y0] = toWall(camera(state), f, cx, cy);
+  const [x1, y1] = toWall({ ...camera(state), scale }, f, cx, cy);
+  update({ ...state, scale, x: state.x + x0 - x1, y: state.y + y0 - y1 });
+}
+const pointers = new Map<number, { x: number; y: number }>();
+let moved = 0;
+const local = (e: PointerEvent | WheelEvent): [number, number] => {
+  const r = canvas.getBoundingClientRect();
+  return [e.clientX - r.left, e.clientY - r.top];
+};
 canvas.addEventListener('pointerdown', (e) => {
-  drag = { x: e.clientX, y: e.clientY };
   canvas.setPointerCapture(e.pointerId);
+  pointers.set(e.pointerId, { x: e.clientX, y: e.clientY });
+  moved = 0;
 });
-canvas.addEventListener('pointerup', () => (drag = null));
 canvas.addEventListener('pointermove', (e) => {
-  if (drag) {
-    view.cx -= (e.clientX - drag.x) / view.scale;
-    view.cy += (e.clientY - drag.y) / view.scale;
-    // The centre stays inside the core's domain, |x|, |y| < 2^23.
-    view.cx = Math.max(-LIMIT, Math.min(LIMIT, view.cx));
-    view.cy = Math.max(-LIMIT, Math.min(LIMIT, view.cy));
-    drag = { x: e.clientX, y: e.clientY };
-    redraw();
+  const last = pointers.get(e.pointerId);
+  if (!last) {
+    if (e.pointerType === 'mouse') inspect(...local(e));
+    return;
   }
-  // A captured pointer can move far past the canvas, and past the domain's edge.
-  const [x, y] = toWall(view, canvas.clientWidth, canvas.clientHeight, e.offsetX, e.offsetY);
-  if (Math.abs(x) < COORD_LIMIT && Math.abs(y) < COORD_LIMIT) {
-    const b = wall.brickAt(x, y);
-    info.textContent = `brick (${b.i}, ${b.j})\n${(b.x1 - b.x0).toFixed(2)} x ${(b.y1 - b.y0).toFixed(2)} cells\nrandom ${b.random.toFixed(4)}`;
-  } else {
-    info.textContent = `(${x.toFixed(0)}, ${y.toFixed(0)}) is outside the wall's domain, |x|, |y| < 2^23`;
+  const now = { x: e.clientX, y: e.clientY };
+  moved += Math.hypot(now.x - last.x, now.y - last.y);
+  if (pointers.size === 1) pan(now.x - last.x, now.y - last.y);
+  else if (pointers.size === 2) {
+    const other = [...pointers.entries()].find(([id]) => id !== e.pointerId)![1];
+    const r = canvas.getBoundingClientRect();
+    const before = Math.hypot(last.x - other.x, last.y - other.y), after = Math.hypot(now.x - other.x, now.y - other.y);
+    // The midpoint follows the fingers, and the distance between them scales the wall.
+    pan((now.x - last.x) / 2, (now.y - last.y) / 2);
+    if (before > 0) zoomAt(after / before, (now.x + other.x) / 2 - r.left, (now.y + other.y) / 2 - r.top);
   }
+  pointers.set(e.pointerId, now);
 });
+const release = (e: PointerEvent) => {
+  if (pointers.delete(e.pointerId) && pointers.size === 0 && moved < 4) inspect(...local(e));
+};
+canvas.addEventListener('pointerup', release);
+canvas.addEventListener('pointercancel', (e) => pointers.delete(e.pointerId));
 canvas.addEventListener('wheel', (e) => {
   e.preventDefault();
-  view.scale = Math.max(4, Math.min(400, view.scale * Math.exp(-e.deltaY * 0.001)));
-  redraw();
+  zoomAt(Math.exp(-e.deltaY * 0.002), ...local(e));
 }, { passive: false });
-addEventListener('resize', redraw);
-rebuild();
+addEventListener('keydown', (e) => {
+  const t = e.target as HTMLElement;
+  if (t.closest('input, select, textarea') || e.ctrlKey || e.metaKey || e.altKey) return;
+  const w = canvas.clientWidth, h = canvas.clientHeight, step = Math.min(w, h) / 8;
+  const keys: Record<string, () => void> = {
+    ArrowLeft: () => pan(step, 0),
+    ArrowRight: () => pan(-step, 0),
+    ArrowUp: () => pan(0, step),
+    ArrowDown: () => pan(0, -step),
+    '+': () => zoomAt(1.25, w / 2, h / 2),
+    '=': () => zoomAt(1.25, w / 2, h / 2),
+    '-': () => zoomAt(1 / 1.25, w / 2, h / 2),
+    '0': () => update({ ...state, x: DEFAULTS.x, y: DEFAULTS.y, scale: DEFAULTS.scale }),
+  };
+  const act = keys[e.key];
+  if (act) {
+    e.preventDefault();
+    act();
+  }
+});
+addEventListener('resize', () => update(state));
+
+// The panel folds away (phones).
+const toggle = $<HTMLButtonElement>('toggle');
+toggle.addEventListener('click', () => {
+  const open = toggle.getAttribute('aria-expanded') !== 'true';
+  toggle.setAttribute('aria-expanded', String(open));
+  $('panel').hidden = !open;
+});
+if (matchMedia('(max-width: 560px)').matches) toggle.click();
+
+// Export: a PNG in tiles, or an SVG of the bricks, with progress and cancel.
+const progressRow = $<HTMLDivElement>('export-progress');
+const progress = progressRow.querySelector('progress')!;
+const exportStatus = $<HTMLParagraphElement>('export-status');
+const exportLink = $<HTMLAnchorElement>('export-link');
+let cancel: AbortController | null = null;
+async function runExport(kind: 'png' | 'svg'): Promise<void> {
+  if (cancel) return;
+  const what = ($('export-picture') as HTMLSelectElement).value as 'view' | 'height' | 'normal';
+  const job = (cancel = new AbortController());
+  progressRow.hidden = false;
+  progress.value = 0;
+  const started = performance.now();
+  const text = `stochastic-wall playground ?${writeQuery(state)}`;
+  try {
+    let blob: Blob, name: string;
+    if (kind === 'png') {
+      const read = (id: string) => {
+        const v = Number(($(id) as HTMLInputElement).value.trim());
+        if (!Number.isInteger(v) || v < 1 || v > 8192) throw new RangeError(`export ${id.slice(7)} must be an integer in [1, 8192], got ${JSON.stringify(($(id) as HTMLInputElement).value)}`);
+        return v;
+      };
+      const width = read('export-width'), height = read('export-height');
+      const f = frame();
+      // Same pixels per cell: the view, grown or cut about its centre; same area: the view's cells fill the picture's width.
+      const area = ($('export-fit') as HTMLSelectElement).value === 'area';
+      const scale = state.scale * f.ratio * (area ? width / f.width : 1);
+      const view = what === 'view' ? state.view : what;
+      blob = await exportPng({ ...options(state), view }, { x: state.x, y: state.y, scale }, width, height, text, (d) => (progress.value = d), job.signal);
+      name = `stochastic-wall-${state.seed}-${view}-${width}x${height}.png`;
+    } else {
+      blob = await exportSvg(wall, state.shading, visibleRect(camera(state), frame()), text, (d) => (progress.value = d), job.signal);
+      name = `stochastic-wall-${state.seed}-bricks.svg`;
+    }
+    if (exportLink.href) URL.revokeObjectURL(exportLink.href);
+    Object.assign(exportLink, { href: URL.createObjectURL(blob), download: name, textContent: `download ${name} again`, hidden: false });
+    exportLink.click();
+    exportStatus.textContent = `${name}: ${(blob.size / 1e6).toFixed(2)} MB in ${((performance.now() - started) / 1000).toFixed(1)} s`;
+  } catch (e) {
+    exportStatus.textContent = (e as Error).name === 'AbortError' ? 'export cancelled' : `export failed: ${(e as Error).message}`;
+  } finally {
+    cancel = null;
+    progressRow.hidden = true;
+  }
+}
+$('export-png').addEventListener('click', () => void runExport('png'));
+$('export-svg').addEventListener('click', () => void runExport('svg'));
+$('export-cancel').addEventListener('click', () => cancel?.abort());
+if (!gpu) ($('export-png') as HTMLButtonElement).disabled = true;
+
+// Code to copy, with the current parameters.
+const snippetKind = $<HTMLSelectElement>('snippet-kind');
+const snippetCode = $<HTMLTextAreaElement>('snippet-code');
+function refreshSnippet(): void {
+  snippetCode.value = snippet(snippetKind.value as SnippetKind, state);
+}
+snippetKind.addEventListener('input', refreshSnippet);
+$('snippet-copy').addEventListener('click', () => {
+  const done = (m: string) => ($('snippet-status').textContent = m);
+  navigator.clipboard.writeText(snippetCode.value).then(() => done('copied'), (e: Error) => {
+    snippetCode.select();
+    done(`select and copy by hand (${e.message})`);
+  });
+});
+
+update(state);

@@ -34,7 +34,7 @@ export function constantsChunk(): string {
 }
 
 /** A float32 value as a GLSL literal that parses to exactly the float packShading uploads. */
-function literal(v: number): string {
+export function literal(v: number): string {
   const f = Math.fround(v);
   let s = String(f);
   // The shortest decimal that still reads back as the same float32 (at most 9 digits).
@@ -54,8 +54,7 @@ function literal(v: number): string {
  * fills with packShading, and one constructor per preset (wallPresetCastle() ...).
  */
 function shadingGlsl(name: (s: string) => string): string[] {
-  const floats = (s: Shading) => packShading(s);
-  const slots = floats(presets.castle).length / 4;
+  const slots = packShading(presets.castle).length / 4;
   const at = (k: number) => `s[${k >> 2}].${'xyzw'[k & 3]}`;
   const members: string[] = [];
   const reads: string[] = [];
@@ -74,11 +73,7 @@ function shadingGlsl(name: (s: string) => string): string[] {
       k += 1;
     }
   }
-  const preset = ([n, s]: [string, Shading]) => {
-    const v = [...floats(s)].map(literal);
-    const vecs = Array.from({ length: slots }, (_, j) => `vec4(${v.slice(4 * j, 4 * j + 4).join(', ')})`);
-    return `WallShading wallPreset${n[0]!.toUpperCase()}${n.slice(1)}() {\n  vec4 s[WALL_SHADING_SLOTS] = vec4[WALL_SHADING_SLOTS](\n    ${vecs.join(',\n    ')});\n  return wallShadingFromSlots(s);\n}`;
-  };
+  const preset = ([n, s]: [string, Shading]) => shadingConstructor(`wallPreset${n[0]!.toUpperCase()}${n.slice(1)}`, s);
   return [
     '// Shading features (core/shading.ts SHADING_FEATURES): bits of WALL_FEATURES; a 0 bit compiles the feature out.',
     ...SHADING_FEATURES.map((f, bit) => `#define WALL_FEATURE_${name(f)} ${1 << bit}`),
@@ -98,6 +93,13 @@ function shadingGlsl(name: (s: string) => string): string[] {
     '// The presets (core/shading.ts presets).',
     ...Object.entries(presets).map(preset),
   ];
+}
+
+/** A GLSL function `name()` returning `s` as the renderer would upload it (the presets' constructors, the playground's ShaderToy snippet). */
+export function shadingConstructor(name: string, s: Shading): string {
+  const v = [...packShading(s)].map(literal);
+  const vecs = Array.from({ length: v.length / 4 }, (_, j) => `vec4(${v.slice(4 * j, 4 * j + 4).join(', ')})`);
+  return `WallShading ${name}() {\n  vec4 s[WALL_SHADING_SLOTS] = vec4[WALL_SHADING_SLOTS](\n    ${vecs.join(',\n    ')});\n  return wallShadingFromSlots(s);\n}`;
 }
 
 /** GLSL chunks by name from shaders/, with the generated ones added; throws if a file would shadow one. */

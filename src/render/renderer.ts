@@ -61,6 +61,17 @@ export const MAX_CANVAS = 16384;
 
 const OPTIONS = ['seed', 'colors', 'maxLine', 'view', 'samples', 'shading', 'toneMap', 'stampMap'] as const;
 const CAMERA = ['x', 'y', 'scale'] as const;
+const TILE = ['width', 'height', 'x', 'y'] as const;
+/** Largest picture side renderTile takes: pixel indices stay exact float32 integers. */
+const TILE_MAX = 2 ** 24;
+
+/** Which part of a bigger picture `renderTile` draws: the picture's size and the tile's top-left pixel. */
+export interface PictureTile {
+  width: number;
+  height: number;
+  x: number;
+  y: number;
+}
 
 interface Settings {
   seed: number;
@@ -241,28 +252,61 @@ export class WallRenderer {
   /**
    * Draws the wall for `camera` (default: the last one); deferred while the context is
    * lost. Where the browser gives a drawing buffer smaller than the canvas, it draws the
-   * same view at the buffer's size, so nothing shifts or stretches.
+   * same view at the buffer's size, so nothing shifts or stretches. The camera's centre
+   * is the pixel corner floor(width / 2), floor(height / 2) from the bottom-left.
    */
   render(camera: Camera = this.camera): void {
     this.alive('render');
+    const gl = this.gl;
+    const width = gl.drawingBufferWidth, height = gl.drawingBufferHeight;
+    this.draw(camera, width, height, 0, 0, this.canvas.width / width, this.canvas.height / height);
+  }
+
+  /**
+   * Draws one tile of a bigger picture: the pixels [x, x + canvas width) x
+   * [y, y + canvas height), counted from the top-left, of the `width` x `height` picture
+   * a canvas that big would show for `camera` (`render` on it), each pixel equal to that
+   * one bit for bit, so a picture of any size can be drawn and read back in tiles.
+   * width, height: integers in [1, 2^24]; x, y: integers in [0, 2^24].
+   */
+  renderTile(camera: Camera, tile: PictureTile): void {
+    this.alive('renderTile');
+    const t = checkOptions('renderTile', tile, TILE, 'a tile { width, height, x, y }');
+    const width = checkInteger('width', t.width, 1, TILE_MAX), height = checkInteger('height', t.height, 1, TILE_MAX);
+    const x = checkInteger('x', t.x, 0, TILE_MAX), y = checkInteger('y', t.y, 0, TILE_MAX);
+    const gl = this.gl;
+    if (!this.contextLost && (gl.drawingBufferWidth !== this.canvas.width || gl.drawingBufferHeight !== this.canvas.height)) {
+      throw new Error(`renderTile: the browser gave a ${gl.drawingBufferWidth} x ${gl.drawingBufferHeight} drawing buffer for a ${this.canvas.width} x ${this.canvas.height} canvas: use a smaller canvas`);
+    }
+    // GL counts rows from the bottom: the tile's bottom row is picture row height - y - canvas height.
+    this.draw(camera, width, height, x, height - y - this.canvas.height, 1, 1);
+  }
+
+  /**
+   * Draws the drawing buffer as the part of a width x height picture whose bottom-left
+   * pixel is (left, bottom); stretch: canvas pixels per buffer pixel, on each axis.
+   */
+  private draw(camera: Camera, width: number, height: number, left: number, bottom: number, sx: number, sy: number): void {
     const s = this.settings;
     this.camera = checkCamera(camera, s.shading.aspect);
     if (this.contextLost || !this.program) return;
     const gl = this.gl;
     const { x, y, scale } = this.camera;
-    const width = gl.drawingBufferWidth, height = gl.drawingBufferHeight;
     // Cells per drawing-buffer pixel, on each axis: scale is canvas pixels per cell
     // height, and a cell is `aspect` heights wide.
-    const px = this.canvas.width / (scale * width * s.shading.aspect), py = this.canvas.height / (scale * height);
-    // Integer origin + small offset: exact tiling and smooth shading far from 0.
+    const px = sx / (scale * s.shading.aspect), py = sy / scale;
+    // Integer origin + small offset: exact tiling and smooth shading far from 0. The
+    // pixel's place enters as an integer counted from the centre, so the offset does not
+    // depend on the picture's size or on the tile (docs/PLAYGROUND.md, tiled export).
     const ox = Math.floor(x), oy = Math.floor(y);
     try {
-      gl.viewport(0, 0, width, height);
+      gl.viewport(0, 0, gl.drawingBufferWidth, gl.drawingBufferHeight);
       gl.useProgram(this.program.program);
       gl.bindVertexArray(this.vao);
       twgl.setUniforms(this.program, {
         u_origin: [ox, oy],
-        u_offset: [x - ox - (width / 2) * px, y - oy - (height / 2) * py],
+        u_offset: [x - ox, y - oy],
+        u_pixel: [left - Math.floor(width / 2), bottom - Math.floor(height / 2)],
         u_scale: [px, py],
         u_params: [s.seed, s.colors, glslMaxLine(s.maxLine)],
         u_shading: packShading(s.shading),

@@ -3,6 +3,9 @@
  * self-contained text, with a `mainImage` using iResolution, iTime and iMouse.
  */
 import { resolveIncludes } from './include.js';
+import { literal, shadingConstructor } from './constants.js';
+import { presets, type PresetName, type Shading } from '../core/shading.js';
+import type { WallView } from './views.js';
 
 /** The snippet built from `chunks` (name to GLSL text, as in shaders/). */
 export function buildShaderToy(chunks: Readonly<Record<string, string>>): string {
@@ -17,4 +20,52 @@ export function buildShaderToy(chunks: Readonly<Record<string, string>>): string
  */
 export function buildLibrary(chunks: Readonly<Record<string, string>>): string {
   return `// stochastic-wall: GLSL ES 3.00 library of procedural Wang-tile walls (Derouet-Jourdan, Salvati, Jonchier 2017)\n${resolveIncludes('#include <shading>', chunks, new Set(), 'library')}`;
+}
+
+/** What a ShaderToy snippet shows: the wall, its look and where its centre is. */
+export interface ShaderToySettings {
+  seed: number;
+  colors: number;
+  maxLine: number;
+  view: WallView;
+  samples: number;
+  /** The look; `preset` names it when it is that preset unchanged. */
+  shading: Shading;
+  preset?: PresetName | undefined;
+  /** The cell coordinates at the centre and the pixels per cell height. */
+  x: number;
+  y: number;
+  scale: number;
+}
+
+/**
+ * The ShaderToy snippet showing `o` (the playground's "copy for ShaderToy"): its
+ * #defines set, and a look that is no preset written as its own constructor, in the
+ * float32 values the renderer uploads.
+ */
+export function shaderToySnippet(chunks: Readonly<Record<string, string>>, o: ShaderToySettings): string {
+  const set = (text: string, name: string, value: string) => {
+    const re = new RegExp(`^#define ${name} .*?(?= //|$)`, 'm');
+    if (!re.test(text)) throw new Error(`the ShaderToy snippet has no #define ${name}`);
+    return text.replace(re, `#define ${name} ${value}`);
+  };
+  const preset = o.preset !== undefined && presets[o.preset] === o.shading ? o.preset : undefined;
+  const ctor = preset ? `wallPreset${preset[0]!.toUpperCase()}${preset.slice(1)}` : 'wallShadingCustom';
+  const cx = Math.floor(o.x), cy = Math.floor(o.y);
+  let text = buildShaderToy(chunks);
+  text = set(text, 'WALL_VIEW', `WALL_VIEW_${o.view.toUpperCase()}`);
+  text = set(text, 'WALL_PRESET', ctor);
+  text = set(text, 'WALL_SEED', literal(o.seed));
+  text = set(text, 'WALL_COLORS', literal(o.colors));
+  text = set(text, 'WALL_MAX_LINE', o.maxLine === Infinity ? 'WALL_NO_LIMIT' : literal(o.maxLine));
+  text = set(text, 'WALL_PIXELS_PER_CELL', literal(o.scale));
+  text = set(text, 'WALL_CELL', `vec2(${literal(cx)}, ${literal(cy)})`);
+  text = set(text, 'WALL_IN_CELL', `vec2(${literal(o.x - cx)}, ${literal(o.y - cy)})`);
+  text = set(text, 'WALL_SAMPLES', String(o.samples));
+  if (!preset) {
+    const at = text.indexOf('\nvoid mainImage');
+    if (at < 0) throw new Error('the ShaderToy snippet has no mainImage');
+    text = `${text.slice(0, at)}\n// This wall's look (stochastic-wall playground).\n${shadingConstructor(ctor, o.shading)}\n${text.slice(at)}`;
+  }
+  return text;
 }

@@ -1,0 +1,179 @@
+/**
+ * The controls: one labelled input per parameter (a `<label for>` each, so a screen
+ * reader and `getByLabel` find it by its API name), the shading fields as sliders in the
+ * groups of SHADING_FIELDS. Text is read strictly; a bad value is reported and changes
+ * nothing.
+ */
+import { PALETTE_MAX, presets, SHADING_FIELDS, createShading, type PaletteEntry, type Rgb, type Shading, type ShadingField, type ShadingGroup } from '../index.js';
+import { VIEWS } from '../render/views.js';
+import { MAX_LINE_SHOWN, readers, SCALE_HI, SCALE_LO, type PlaygroundState } from './params.js';
+
+/** What the controls ask of the page: a new state, or an error to show (null: none). */
+export interface ControlEvents {
+  change(next: (s: PlaygroundState) => PlaygroundState): void;
+  error(message: string | null): void;
+}
+
+/** The controls built into a form; `show` writes a state into them. */
+export interface Controls {
+  show(s: PlaygroundState): void;
+}
+
+const GROUPS: readonly ShadingGroup[] = ['cell', 'colour', 'mortar', 'corner', 'edges', 'material', 'relief'];
+/** The palette weights the slider spans (the URL takes up to 1000). */
+const WEIGHT_LO = 0.1, WEIGHT_HI = 10;
+
+const hex = (c: Rgb) => `#${c.map((v) => Math.round(v * 255).toString(16).padStart(2, '0')).join('')}`;
+const rgb = (h: string): Rgb => [1, 3, 5].map((k) => parseInt(h.slice(k, k + 2), 16) / 255) as unknown as Rgb;
+/** Up to 4 significant digits, for an <output>. */
+const short = (v: number) => String(Number(v.toPrecision(4)));
+
+function make<K extends keyof HTMLElementTagNameMap>(tag: K, props: Partial<HTMLElementTagNameMap[K]> & Record<string, unknown> = {}): HTMLElementTagNameMap[K] {
+  return Object.assign(document.createElement(tag), props);
+}
+
+/** Builds the controls into `form`. */
+export function buildControls(form: HTMLElement, on: ControlEvents): Controls {
+  const writers: ((s: PlaygroundState) => void)[] = [];
+  const set = <T extends HTMLInputElement | HTMLSelectElement>(input: T, value: string) => {
+    if (document.activeElement !== input) input.value = value;
+  };
+
+  /** A row: a label tied to its input, and an optional <output> or button after it. */
+  const row = (parent: HTMLElement, name: string, input: HTMLElement, ...after: HTMLElement[]) => {
+    const id = `control-${name.replace(/\W+/g, '-')}`;
+    input.id = id;
+    const r = make('div', { className: 'row' });
+    r.append(make('label', { htmlFor: id, textContent: name }), input, ...after);
+    parent.append(r);
+  };
+  const group = (title: string) => {
+    const f = make('fieldset');
+    f.append(make('legend', { textContent: title }));
+    form.append(f);
+    return f;
+  };
+  /** A text field read by readers[name]. */
+  const text = (parent: HTMLElement, name: 'seed' | 'colors' | 'samples' | 'x' | 'y', hint: string, ...after: HTMLElement[]) => {
+    const input = make('input', { type: 'text', name, title: hint, spellcheck: false });
+    input.setAttribute('inputmode', name === 'x' || name === 'y' ? 'decimal' : 'numeric');
+    input.addEventListener('input', () => {
+      try {
+        const v = readers[name](input.value);
+        on.error(null);
+        on.change((s) => ({ ...s, [name]: v }));
+      } catch (e) {
+        on.error((e as Error).message);
+      }
+    });
+    writers.push((s) => set(input, String(s[name])));
+    row(parent, name, input, ...after);
+  };
+  const select = (parent: HTMLElement, name: 'maxLine' | 'view' | 'preset', values: readonly string[], apply: (v: string, s: PlaygroundState) => PlaygroundState, value: (s: PlaygroundState) => string) => {
+    const input = make('select', { name });
+    for (const v of values) input.append(make('option', { value: v, textContent: v }));
+    input.addEventListener('input', () => on.change((s) => apply(input.value, s)));
+    writers.push((s) => set(input, value(s)));
+    row(parent, name, input);
+  };
+  const slider = (parent: HTMLElement, name: string, lo: number, hi: number, read: (s: PlaygroundState) => number, apply: (v: number, s: PlaygroundState) => PlaygroundState, log = false) => {
+    const to = (v: number) => (log ? Math.log2(v) : v), from = (v: number) => (log ? 2 ** v : v);
+    const input = make('input', { type: 'range', name, min: String(to(lo)), max: String(to(hi)), step: 'any' });
+    const out = make('output');
+    input.addEventListener('input', () => on.change((s) => apply(Math.min(hi, Math.max(lo, from(Number(input.value)))), s)));
+    writers.push((s) => {
+      set(input, String(to(read(s))));
+      out.textContent = short(read(s));
+    });
+    row(parent, name, input, out);
+  };
+  const colour = (parent: HTMLElement, name: string, read: (s: PlaygroundState) => Rgb, apply: (c: Rgb, s: PlaygroundState) => PlaygroundState) => {
+    const input = make('input', { type: 'color', name });
+    input.addEventListener('input', () => on.change((s) => apply(rgb(input.value), s)));
+    writers.push((s) => set(input, hex(read(s))));
+    row(parent, name, input);
+  };
+  const withShading = (s: PlaygroundState, changes: Partial<Record<ShadingField, unknown>>): PlaygroundState => ({ ...s, shading: createShading(changes as Partial<Shading>, s.shading) });
+
+  // The wall (§3.1, §4.3).
+  const wall = group('wall');
+  const dice = make('button', { type: 'button', textContent: 'dice', title: 'a random seed' });
+  dice.setAttribute('aria-label', 'random seed');
+  dice.addEventListener('click', () => {
+    on.error(null);
+    on.change((s) => ({ ...s, seed: Math.floor(Math.random() * 1048577) }));
+  });
+  text(wall, 'seed', 'an integer in [0, 1048576]', dice);
+  text(wall, 'colors', 'edge colours, an integer in [3, 64]');
+  select(wall, 'maxLine', [...Array.from({ length: MAX_LINE_SHOWN }, (_, k) => String(k + 1)), 'off'], (v, s) => ({ ...s, maxLine: v === 'off' ? Infinity : Number(v) }), (s) => (s.maxLine === Infinity ? 'off' : String(s.maxLine)));
+  select(wall, 'view', VIEWS, (v, s) => ({ ...s, view: v as PlaygroundState['view'] }), (s) => s.view);
+  text(wall, 'samples', 'samples per pixel, an integer in [1, 32]');
+
+  // The camera.
+  const camera = group('camera');
+  text(camera, 'x', 'the cell at the centre, |x| < 2^23');
+  text(camera, 'y', 'the cell at the centre, |y| < 2^23');
+  slider(camera, 'scale', SCALE_LO, SCALE_HI, (s) => s.scale, (v, s) => ({ ...s, scale: v }), true);
+
+  // The look (§3.2), by the groups of SHADING_FIELDS.
+  const look = group('look');
+  select(look, 'preset', Object.keys(presets), (v, s) => ({ ...s, preset: v as PlaygroundState['preset'], shading: presets[v as PlaygroundState['preset']] }), (s) => s.preset);
+  const reset = make('button', { type: 'button', textContent: 'reset to the preset' });
+  reset.addEventListener('click', () => on.change((s) => ({ ...s, shading: presets[s.preset] })));
+  look.append(reset);
+  for (const g of GROUPS) {
+    const f = make('fieldset', { className: 'group' });
+    f.append(make('legend', { textContent: g }));
+    look.append(f);
+    for (const spec of SHADING_FIELDS.filter((x) => x.group === g)) {
+      const name = spec.name;
+      if (name === 'palette') palette(f);
+      else if (spec.floats === 3) colour(f, name, (s) => s.shading[name] as Rgb, (c, s) => withShading(s, { [name]: c }));
+      else slider(f, name, spec.min, spec.max, (s) => s.shading[name] as number, (v, s) => withShading(s, { [name]: v }));
+    }
+  }
+
+  /** 1 to PALETTE_MAX entries, each a colour and a weight; add and remove buttons. */
+  function palette(parent: HTMLElement) {
+    const list = make('div', { className: 'palette' });
+    const add = make('button', { type: 'button', textContent: 'add a colour' });
+    const edit = (s: PlaygroundState, k: number, e: Partial<PaletteEntry> | null) => {
+      const p = s.shading.palette.map((x) => ({ ...x }));
+      if (e) p[k] = { ...p[k]!, ...e };
+      else p.splice(k, 1);
+      return withShading(s, { palette: p });
+    };
+    add.addEventListener('click', () => on.change((s) => withShading(s, { palette: [...s.shading.palette, { color: s.shading.palette.at(-1)!.color, weight: 1 }] })));
+    parent.append(list, add);
+    let shown = -1;
+    writers.push((s) => {
+      const p = s.shading.palette;
+      add.disabled = p.length >= PALETTE_MAX;
+      if (p.length !== shown) {
+        shown = p.length;
+        list.replaceChildren();
+        p.forEach((_, k) => {
+          const c = make('input', { type: 'color', name: `palette${k}` });
+          c.addEventListener('input', () => on.change((t) => edit(t, k, { color: rgb(c.value) })));
+          const w = make('input', { type: 'range', name: `weight${k}`, min: String(WEIGHT_LO), max: String(WEIGHT_HI), step: 'any' });
+          w.addEventListener('input', () => on.change((t) => edit(t, k, { weight: Number(w.value) })));
+          const remove = make('button', { type: 'button', textContent: '×', disabled: p.length === 1 });
+          remove.setAttribute('aria-label', `remove palette ${k + 1}`);
+          remove.addEventListener('click', () => on.change((t) => edit(t, k, null)));
+          row(list, `palette ${k + 1} color`, c);
+          row(list, `palette ${k + 1} weight`, w, remove);
+        });
+      }
+      p.forEach((e, k) => {
+        set(list.querySelector<HTMLInputElement>(`[name=palette${k}]`)!, hex(e.color));
+        set(list.querySelector<HTMLInputElement>(`[name=weight${k}]`)!, String(e.weight));
+      });
+    });
+  }
+
+  return {
+    show(s) {
+      for (const w of writers) w(s);
+    },
+  };
+}

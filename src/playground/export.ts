@@ -1,0 +1,108 @@
+/**
+ * Exports of the view (docs/PLAYGROUND.md): a PNG of any size up to 8192 x 8192 drawn in
+ * tiles by a renderer of its own (`renderTile`: every pixel equals the one a canvas that
+ * big would show), and an SVG of the bricks in view from the core (`bricksIn`). Both
+ * report progress and stop when their signal aborts.
+ */
+import { type Shading, type Wall } from '../index.js';
+import { createWallRenderer, type Camera, type WallRendererOptions } from '../render/renderer.js';
+import { createPng } from './png.js';
+import { brickTone, type Rect } from './view.js';
+
+/** Largest side of an exported PNG. */
+export const EXPORT_MAX = 8192;
+/** Side of the tiles a PNG is drawn in. */
+export const TILE = 512;
+/** Most cells an SVG export covers (bricksIn's limit): a brick per cell at most. */
+export const SVG_CELLS = 2 ** 20;
+
+/** Progress in [0, 1]. */
+export type Progress = (done: number) => void;
+
+const aborted = (signal: AbortSignal) => {
+  if (signal.aborted) throw new DOMException('the export was cancelled', 'AbortError');
+};
+/** Lets the page paint (the progress bar) and take a click (cancel) between tiles. */
+const breathe = () => new Promise<void>((r) => setTimeout(r, 0));
+
+/**
+ * A width x height PNG of what `options` and `camera` show (camera.scale in pixels of
+ * the picture per cell), drawn in TILE x TILE tiles and read back strip by strip.
+ */
+export async function exportPng(options: WallRendererOptions, camera: Camera, width: number, height: number, text: string, progress: Progress, signal: AbortSignal): Promise<Blob> {
+  for (const [name, v] of [['width', width], ['height', height]] as const) {
+    if (!Number.isInteger(v) || v < 1 || v > EXPORT_MAX) throw new RangeError(`export ${name} must be an integer in [1, ${EXPORT_MAX}], got ${v}`);
+  }
+  const canvas = document.createElement('canvas');
+  canvas.width = Math.min(TILE, width);
+  canvas.height = Math.min(TILE, height);
+  const renderer = createWallRenderer(canvas, options);
+  const gl = canvas.getContext('webgl2')!;
+  const png = createPng(width, height, text);
+  try {
+    const tile = new Uint8Array(canvas.width * canvas.height * 4);
+    const tiles = Math.ceil(width / canvas.width) * Math.ceil(height / canvas.height);
+    let done = 0;
+    for (let y = 0; y < height; y += canvas.height) {
+      const rows = Math.min(canvas.height, height - y);
+      const strip = new Uint8Array(rows * width * 4);
+      for (let x = 0; x < width; x += canvas.width) {
+        aborted(signal);
+        renderer.renderTile(camera, { width, height, x, y });
+        if (renderer.contextLost) throw new Error('the WebGL context was lost during the export: try again');
+        gl.readPixels(0, 0, canvas.width, canvas.height, gl.RGBA, gl.UNSIGNED_BYTE, tile);
+        // GL rows go bottom first; the tile's top row is the strip's first.
+        const cols = Math.min(canvas.width, width - x);
+        for (let r = 0; r < rows; r++) {
+          const from = (canvas.height - 1 - r) * canvas.width * 4;
+          strip.set(tile.subarray(from, from + cols * 4), (r * width + x) * 4);
+        }
+        progress(++done / tiles);
+        await breathe();
+      }
+      await png.rows(strip, rows);
+    }
+    return await png.finish();
+  } catch (e) {
+    png.abort();
+    throw e;
+  } finally {
+    renderer.dispose();
+  }
+}
+
+/** Shortest text of a coordinate in an SVG (1e-9 cell: far below any print). */
+const num = (v: number) => String(Math.round(v * 1e9) / 1e9);
+
+/**
+ * An SVG of the bricks meeting `rect` (cells), each clipped to it, so that the
+ * rectangles tile it exactly; x scaled by the cell aspect, y up the page, 1 unit = 1 cell
+ * height. Fill: each brick's tone.
+ */
+export async function exportSvg(wall: Wall, shading: Shading, rect: Rect, text: string, progress: Progress, signal: AbortSignal): Promise<Blob> {
+  const cells = Math.ceil(rect.x1 - rect.x0) * Math.ceil(rect.y1 - rect.y0);
+  if (cells > SVG_CELLS) throw new RangeError(`the view spans ${cells} cells; an SVG export takes at most ${SVG_CELLS}: zoom in`);
+  const a = shading.aspect;
+  const parts: string[] = [
+    `<svg xmlns="http://www.w3.org/2000/svg" viewBox="${num(rect.x0 * a)} ${num(-rect.y1)} ${num((rect.x1 - rect.x0) * a)} ${num(rect.y1 - rect.y0)}">\n`,
+    `<desc>${text.replace(/[<>&]/g, (c) => `&#${c.charCodeAt(0)};`)}</desc>\n<g stroke="#222" stroke-width="0.02">\n`,
+  ];
+  const hex = (c: readonly number[]) => `#${c.map((v) => Math.round(Math.min(1, v) * 255).toString(16).padStart(2, '0')).join('')}`;
+  // Bands of rows, so that progress shows and cancel works on big views.
+  const band = Math.max(1, Math.floor(SVG_CELLS / 16 / Math.max(1, Math.ceil(rect.x1 - rect.x0))));
+  const seen = new Set<number>();
+  for (let y = rect.y0; y < rect.y1; y += band) {
+    aborted(signal);
+    const y1 = Math.min(rect.y1, y + band);
+    for (const b of wall.bricksIn(rect.x0, y, rect.x1, y1)) {
+      if (seen.has(b.id)) continue;
+      seen.add(b.id);
+      const x0 = Math.max(b.x0, rect.x0), x1 = Math.min(b.x1, rect.x1), y0 = Math.max(b.y0, rect.y0), top = Math.min(b.y1, rect.y1);
+      parts.push(`<rect x="${num(x0 * a)}" y="${num(-top)}" width="${num((x1 - x0) * a)}" height="${num(top - y0)}" fill="${hex(brickTone(b.random, shading))}" data-i="${b.i}" data-j="${b.j}"/>\n`);
+    }
+    progress((y1 - rect.y0) / (rect.y1 - rect.y0));
+    await breathe();
+  }
+  parts.push('</g>\n</svg>\n');
+  return new Blob(parts, { type: 'image/svg+xml' });
+}

@@ -1,0 +1,95 @@
+/**
+ * A streaming PNG encoder (docs/PLAYGROUND.md, export): rows go in a strip at a time and
+ * are deflated as they come (CompressionStream's "deflate" is the zlib stream a PNG's
+ * IDAT holds), so an 8192 x 8192 picture never exists uncompressed in one piece. 8-bit
+ * RGB, each row with the Sub filter (each byte less the one 3 to its left).
+ */
+
+const CRC_TABLE = /* @__PURE__ */ (() => {
+  const t = new Uint32Array(256);
+  for (let n = 0; n < 256; n++) {
+    let c = n;
+    for (let k = 0; k < 8; k++) c = c & 1 ? 0xedb88320 ^ (c >>> 1) : c >>> 1;
+    t[n] = c >>> 0;
+  }
+  return t;
+})();
+
+/** CRC-32 of bytes, as PNG chunks carry it. */
+export function crc32(bytes: Uint8Array, crc = 0xffffffff): number {
+  for (let k = 0; k < bytes.length; k++) crc = CRC_TABLE[(crc ^ bytes[k]!) & 255]! ^ (crc >>> 8);
+  return crc;
+}
+
+/** One PNG chunk: length, type, data, CRC of type and data. */
+function chunk(type: string, data: Uint8Array): Uint8Array<ArrayBuffer> {
+  const out = new Uint8Array(12 + data.length);
+  const view = new DataView(out.buffer);
+  view.setUint32(0, data.length);
+  for (let k = 0; k < 4; k++) out[4 + k] = type.charCodeAt(k);
+  out.set(data, 8);
+  view.setUint32(8 + data.length, (crc32(out.subarray(4, 8 + data.length)) ^ 0xffffffff) >>> 0);
+  return out;
+}
+
+/** A PNG being written: `rows` takes RGBA rows top first, `finish` gives the file. */
+export interface PngWriter {
+  /** Appends `count` rows of RGBA pixels (alpha is dropped), top first. */
+  rows(rgba: Uint8Array, count: number): Promise<void>;
+  finish(): Promise<Blob>;
+  /** Stops: the file is dropped. */
+  abort(): void;
+}
+
+/** Starts a width x height PNG; `text` (ASCII) is stored as its Comment. */
+export function createPng(width: number, height: number, text = ''): PngWriter {
+  const header = new Uint8Array(13);
+  const hv = new DataView(header.buffer);
+  hv.setUint32(0, width);
+  hv.setUint32(4, height);
+  header.set([8, 2, 0, 0, 0], 8); // 8 bits, RGB, deflate, adaptive filters, no interlace
+  const comment = new TextEncoder().encode(`Comment\0${text.replace(/[^\x20-\x7e]/g, '?')}`);
+  const parts: BlobPart[] = [new Uint8Array([137, 80, 78, 71, 13, 10, 26, 10]), chunk('IHDR', header), chunk('tEXt', comment)];
+  const deflate = new CompressionStream('deflate');
+  const writer = deflate.writable.getWriter();
+  const reader = deflate.readable.getReader();
+  // Compressed bytes become IDAT chunks as they arrive (a PNG may split IDAT anywhere).
+  const pump = (async () => {
+    for (;;) {
+      const { done, value } = await reader.read();
+      if (done) return;
+      parts.push(chunk('IDAT', value));
+    }
+  })();
+  let written = 0;
+  const stride = 1 + 3 * width;
+  return {
+    async rows(rgba, count) {
+      if (written + count > height) throw new RangeError(`the PNG is ${height} rows high: ${written + count} rows were given`);
+      const out = new Uint8Array(count * stride);
+      for (let r = 0; r < count; r++) {
+        const o = r * stride, s = r * 4 * width;
+        out[o] = 1; // Sub
+        for (let x = 0; x < width; x++) {
+          for (let c = 0; c < 3; c++) {
+            const v = rgba[s + 4 * x + c]!;
+            out[o + 1 + 3 * x + c] = x === 0 ? v : v - rgba[s + 4 * (x - 1) + c]!;
+          }
+        }
+      }
+      written += count;
+      await writer.write(out);
+    },
+    async finish() {
+      if (written !== height) throw new RangeError(`the PNG is ${height} rows high: only ${written} were given`);
+      await writer.close();
+      await pump;
+      parts.push(chunk('IEND', new Uint8Array(0)));
+      return new Blob(parts, { type: 'image/png' });
+    },
+    abort() {
+      writer.abort().catch(() => undefined);
+      reader.cancel().catch(() => undefined);
+    },
+  };
+}

@@ -1,0 +1,49 @@
+/**
+ * Code that draws what the playground shows, to copy: the npm package's renderer, the
+ * custom element, and the ShaderToy snippet, each with the current parameters.
+ */
+import { presets } from '../index.js';
+import { chunks } from '../glsl.js';
+import { shaderToySnippet } from '../render/shadertoy.js';
+import { changedFields, shadingFieldText, type PlaygroundState } from './params.js';
+
+/** The kinds of snippet. */
+export const SNIPPETS = ['npm', 'element', 'shadertoy'] as const;
+export type SnippetKind = (typeof SNIPPETS)[number];
+
+const js = (v: number) => (v === Infinity ? 'Infinity' : String(v));
+
+/** The renderer options of `s` as a TypeScript object literal (the preset by name, changed fields over it). */
+function optionsLiteral(s: PlaygroundState): string {
+  const changed = changedFields(s);
+  const shading = changed.length === 0
+    ? `'${s.preset}'`
+    : `{ ...presets.${s.preset}, ${changed.map((n) => `${n}: ${JSON.stringify(s.shading[n])}`).join(', ')} }`;
+  return `{ seed: ${s.seed}, colors: ${s.colors}, maxLine: ${js(s.maxLine)}, view: '${s.view}', samples: ${s.samples}, shading: ${shading} }`;
+}
+
+/** The snippet of `kind` for state `s`. */
+export function snippet(kind: SnippetKind, s: PlaygroundState): string {
+  const changed = changedFields(s);
+  if (kind === 'npm') {
+    const imports = changed.length ? "import { presets } from 'stochastic-wall';\n" : '';
+    return `// npm install stochastic-wall
+${imports}import { createWallRenderer } from 'stochastic-wall/render';
+
+const canvas = document.querySelector('canvas');
+const wall = createWallRenderer(canvas, ${optionsLiteral(s)});
+wall.resize(Math.round(canvas.clientWidth * devicePixelRatio), Math.round(canvas.clientHeight * devicePixelRatio));
+// scale: canvas pixels per cell height (the playground's ${s.scale} CSS pixels, times devicePixelRatio).
+wall.render({ x: ${s.x}, y: ${s.y}, scale: ${s.scale} * devicePixelRatio });
+`;
+  }
+  if (kind === 'element') {
+    const note = changed.length
+      ? `\n<!-- The element takes a preset's name; for the changed fields (${changed.join(', ')}) use the npm snippet, or: ${changed.map((n) => `${n}=${shadingFieldText(n, s.shading)}`).join(' ')} -->`
+      : '';
+    return `<script type="module">import 'stochastic-wall/element';</script>
+<stochastic-wall seed="${s.seed}" colors="${s.colors}" max-line="${js(s.maxLine)}" view="${s.view}" samples="${s.samples}" shading="${s.preset}" x="${s.x}" y="${s.y}" scale="${s.scale}" interactive style="width: 100%; height: 400px"></stochastic-wall>${note}
+`;
+  }
+  return shaderToySnippet(chunks, { ...s, preset: changed.length ? undefined : s.preset, shading: changed.length ? s.shading : presets[s.preset] });
+}

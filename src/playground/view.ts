@@ -1,0 +1,62 @@
+/**
+ * Where the view is: the playground's camera on its canvas, in the renderer's convention
+ * (the camera's cell lies at the pixel corner floor(width / 2), floor(height / 2) from
+ * the bottom-left, a cell is `aspect` heights wide), so that a point under the pointer
+ * is the point the GPU drew there.
+ */
+import type { Rgb, Shading } from '../index.js';
+
+/** The camera: the cell coordinates at the centre, CSS pixels per cell height, and the cell aspect. */
+export interface Camera2 {
+  x: number;
+  y: number;
+  scale: number;
+  aspect: number;
+}
+
+/** The canvas: its drawing-buffer size and device pixels per CSS pixel. */
+export interface Frame {
+  width: number;
+  height: number;
+  ratio: number;
+}
+
+/** A rectangle of the wall, in cells: [x0, x1) x [y0, y1). */
+export interface Rect {
+  x0: number;
+  y0: number;
+  x1: number;
+  y1: number;
+}
+
+/** The wall point at CSS pixel (cx, cy) from the canvas's top-left. */
+export function toWall(c: Camera2, f: Frame, cx: number, cy: number): [number, number] {
+  const s = c.scale * f.ratio;
+  return [c.x + (cx * f.ratio - Math.floor(f.width / 2)) / (s * c.aspect), c.y + (f.height - cy * f.ratio - Math.floor(f.height / 2)) / s];
+}
+
+/** The CSS pixel from the canvas's top-left where wall point (x, y) is drawn. */
+export function toScreen(c: Camera2, f: Frame, x: number, y: number): [number, number] {
+  const s = c.scale * f.ratio;
+  return [(Math.floor(f.width / 2) + (x - c.x) * s * c.aspect) / f.ratio, (f.height - Math.floor(f.height / 2) - (y - c.y) * s) / f.ratio];
+}
+
+/** The part of the wall the canvas shows. */
+export function visibleRect(c: Camera2, f: Frame): Rect {
+  const [x0, y1] = toWall(c, f, 0, 0);
+  const [x1, y0] = toWall(c, f, f.width / f.ratio, f.height / f.ratio);
+  return { x0, y0, x1, y1 };
+}
+
+/** A brick's tone from its random value, as wallTone (shaders/surface.glsl) picks it: by weight, brightness jittered. */
+export function brickTone(random: number, s: Shading): Rgb {
+  const total = s.palette.reduce((t, e) => t + e.weight, 0);
+  const u = random * total;
+  let start = 0, color = s.palette[0]!.color;
+  for (const e of s.palette) {
+    if (u >= start) color = e.color;
+    start += e.weight;
+  }
+  const jitter = 1 + s.jitter * 0.8 * (((random * 4096) % 1) - 0.5);
+  return color.map((v) => v * jitter) as unknown as Rgb;
+}

@@ -1,0 +1,224 @@
+// The playground's pure parts: its URL, its line counts, its PNG encoder, its snippets.
+import { describe, expect, it } from 'vitest';
+import fc from 'fast-check';
+import { inflateSync } from 'node:zlib';
+import { createWall, presets, SHADING_FIELDS, type PresetName } from '../src/index.js';
+import { chunks } from '../src/glsl.js';
+import { packShading } from '../src/core/shading.js';
+import { DEFAULTS, decimal, readQuery, writeQuery, type PlaygroundState } from '../src/playground/params.js';
+import { countLines, MARGIN } from '../src/playground/lines.js';
+import { createPng, crc32 } from '../src/playground/png.js';
+import { snippet } from '../src/playground/snippets.js';
+import { shaderToySnippet } from '../src/render/shadertoy.js';
+import { VIEWS } from '../src/render/views.js';
+import { histogram, params, runs, solveWindow } from './helpers.js';
+
+const state = fc.record({
+  seed: fc.integer({ min: 0, max: 2 ** 20 }),
+  colors: fc.integer({ min: 3, max: 64 }),
+  maxLine: fc.oneof(fc.integer({ min: 1, max: 16 }), fc.constant(Infinity)),
+  view: fc.constantFrom(...VIEWS),
+  samples: fc.integer({ min: 1, max: 32 }),
+  preset: fc.constantFrom(...(Object.keys(presets) as PresetName[])),
+  x: fc.double({ min: -(2 ** 23) + 1, max: 2 ** 23 - 1, noNaN: true }),
+  y: fc.double({ min: -(2 ** 23) + 1, max: 2 ** 23 - 1, noNaN: true }),
+  scale: fc.double({ min: 1, max: 1024, noNaN: true }),
+  mortarWidth: fc.double({ min: 0, max: 0.5, noNaN: true }),
+  color: fc.tuple(fc.double({ min: 0, max: 1, noNaN: true }), fc.double({ min: 0, max: 1, noNaN: true }), fc.double({ min: 0, max: 1, noNaN: true })),
+  weights: fc.array(fc.double({ min: 0.001, max: 1000, noNaN: true }), { minLength: 1, maxLength: 4 }),
+}).map(({ mortarWidth, color, weights, ...s }): PlaygroundState => ({
+  ...s,
+  shading: { ...presets[s.preset], mortarWidth, mortarColor: color, palette: weights.map((weight, k) => ({ color: presets.castle.palette[k]!.color, weight })) },
+}));
+
+describe('the playground URL', () => {
+  it('reads back every state it writes, exactly, with no notice', () => {
+    fc.assert(fc.property(state, (s) => {
+      const back = readQuery(writeQuery(s));
+      expect(back.notices).toEqual([]);
+      expect(JSON.parse(JSON.stringify(back.state))).toEqual(JSON.parse(JSON.stringify(s)));
+      expect(back.state.maxLine).toBe(s.maxLine);
+    }), { numRuns: 300 });
+  });
+
+  it('writes numbers in plain decimal, which reads back exactly', () => {
+    for (const v of [5e-324, 1e-7, -2.5e-10, 1.25e-6, 123.5, 8388607.999]) expect(Number(decimal(v))).toBe(v);
+    expect(decimal(1e-7)).toBe('0.0000001');
+    expect(decimal(-2.5e-10)).toBe('-0.00000000025');
+  });
+
+  it('writes every main parameter, and only the shading fields that differ from the preset', () => {
+    expect(writeQuery(DEFAULTS)).toBe('seed=0&colors=4&maxLine=2&view=shaded&samples=1&preset=castle&x=0&y=0&scale=36');
+    const q = writeQuery({ ...DEFAULTS, maxLine: Infinity, shading: { ...presets.castle, mortarColor: [0.5, 0.25, 1] } });
+    expect(q).toContain('maxLine=off');
+    expect(q).toContain('mortarColor=0.5,0.25,1');
+    expect(q.split('&')).toHaveLength(10);
+  });
+
+  it('replaces each bad value by its default and says which parameter and why', () => {
+    const { state: s, notices } = readQuery('?seed=abc&maxLine=-3&view=%3Cimg%3E&mortarWidth=2&palette=1,0,0&bogus=1&scale=0.5&x=1e9');
+    expect(s).toEqual(DEFAULTS);
+    expect(notices).toHaveLength(8);
+    expect(notices[0]).toBe('seed="abc" was ignored (seed: "abc" is not a decimal number); it is 0 (the default)');
+    expect(notices[1]).toBe('maxLine="-3" was ignored (maxLine must be an integer in [1, 16] or off, got -3); it is 2 (the default)');
+    expect(notices.join('\n')).toMatch(/view="<img>" was ignored \(view must be one of shaded, .*got the string "<img>"\)/);
+    expect(notices.join('\n')).toContain('x="1e9" was ignored (x: "1e9" is not a decimal number)');
+    expect(notices.join('\n')).toContain('scale="0.5" was ignored (scale must be a number of pixels per cell in [1, 1024], got 0.5)');
+    expect(notices.join('\n')).toContain("mortarWidth=\"2\" was ignored (shading.mortarWidth must be a number in [0, 0.5], got 2); it is the preset's value");
+    expect(notices.join('\n')).toContain('palette="1,0,0" was ignored (palette[0] must be 4 numbers separated by commas');
+    expect(notices.join('\n')).toContain('unknown parameter "bogus" was ignored');
+  });
+
+  it('takes a preset and fields over it', () => {
+    const { state: s, notices } = readQuery('?preset=magma&mortarGlow=2&palette=1,0,0,1;0,0,1,3');
+    expect(notices).toEqual([]);
+    expect(s.shading).toEqual({ ...presets.magma, mortarGlow: 2, palette: [{ color: [1, 0, 0], weight: 1 }, { color: [0, 0, 1], weight: 3 }] });
+  });
+});
+
+describe('the line counts of the view', () => {
+  it('equal the runs of the tiling, whole lines, for maxLine 1 to 16 and off; none is longer than n', () => {
+    for (const n of [1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, Infinity]) {
+      const wall = createWall({ seed: 5, colors: 4, maxLine: n });
+      const c = countLines(wall, { i0: 10, j0: -30, width: 120, height: 90 });
+      // The reference: a window with the margin, runs wholly inside it (tests/helpers.ts).
+      const r = runs(solveWindow(params(5, 4, n), 10 - MARGIN, -30 - MARGIN, 120 + 2 * MARGIN, 90 + 2 * MARGIN));
+      if (n !== Infinity) {
+        expect(c.longest, `n = ${n}`).toBeLessThanOrEqual(n);
+        if (n <= 8) expect(c.longest, `n = ${n}`).toBe(n);
+        expect(c.cut).toBe(0);
+      } else expect(c.longest).toBeGreaterThan(10);
+      // Every line counted here is one of the reference's (those wholly in the window).
+      const count = (h: Record<number, number>, k: number) => h[k] ?? 0;
+      const vRef = histogram(r.cols[1]!), hRef = histogram(r.rows[0]!);
+      for (let k = 1; k < c.vertical.length; k++) expect(c.vertical[k]!).toBeLessThanOrEqual(count(vRef, k));
+      for (let k = 1; k < c.horizontal.length; k++) expect(c.horizontal[k]!).toBeLessThanOrEqual(count(hRef, k));
+    }
+  });
+
+  it('count a line once, whichever way it meets the region, by hand on a small case', () => {
+    const wall = createWall({ seed: 3, colors: 5, maxLine: Infinity });
+    const region = { i0: -4, j0: 7, width: 6, height: 5 };
+    const c = countLines(wall, region);
+    const vertical = (i: number, j: number) => wall.tile(i, j).orientation === 'vertical';
+    const expected: number[] = [0];
+    for (let i = region.i0; i < region.i0 + region.width; i++) {
+      for (let j = region.j0 - MARGIN; j < region.j0 + region.height; j++) {
+        if (!vertical(i, j) || vertical(i, j - 1)) continue; // a line starts here
+        let k = 0;
+        while (vertical(i, j + k)) k++;
+        if (j + k > region.j0) expected[k] = (expected[k] ?? 0) + 1;
+      }
+    }
+    expect(c.vertical.map((v) => v)).toEqual(Array.from({ length: expected.length }, (_, k) => expected[k] ?? 0));
+  });
+
+  it('cut a huge region to its central cells, and stay in the domain at its edge', () => {
+    const wall = createWall();
+    const c = countLines(wall, { i0: 2 ** 23 - 10, j0: -(2 ** 23), width: 5000, height: 40 });
+    expect(c.region.width).toBe(768);
+    expect(c.region.i0 + c.region.width + MARGIN).toBeLessThanOrEqual(2 ** 23);
+    expect(c.region.j0 - MARGIN).toBeGreaterThanOrEqual(-(2 ** 23));
+    expect(c.longest).toBe(2);
+  });
+});
+
+/** A PNG decoded by hand: chunks and their CRCs checked, IDAT inflated, filters undone (0 and 1 only: what the encoder writes). */
+function decodePng(bytes: Uint8Array): { width: number; height: number; rgb: Uint8Array; text: string } {
+  expect([...bytes.subarray(0, 8)]).toEqual([137, 80, 78, 71, 13, 10, 26, 10]);
+  const view = new DataView(bytes.buffer, bytes.byteOffset);
+  let at = 8, width = 0, height = 0, text = '';
+  const idat: Uint8Array[] = [];
+  for (;;) {
+    const length = view.getUint32(at), type = String.fromCharCode(...bytes.subarray(at + 4, at + 8));
+    const data = bytes.subarray(at + 8, at + 8 + length);
+    expect((crc32(bytes.subarray(at + 4, at + 8 + length)) ^ 0xffffffff) >>> 0).toBe(view.getUint32(at + 8 + length));
+    if (type === 'IHDR') {
+      width = view.getUint32(at + 8);
+      height = view.getUint32(at + 12);
+      expect([...data.subarray(8)]).toEqual([8, 2, 0, 0, 0]);
+    } else if (type === 'IDAT') idat.push(data);
+    else if (type === 'tEXt') text = new TextDecoder().decode(data);
+    at += 12 + length;
+    if (type === 'IEND') break;
+  }
+  expect(at).toBe(bytes.length);
+  const raw = inflateSync(Buffer.concat(idat));
+  const stride = 1 + 3 * width;
+  expect(raw.length).toBe(stride * height);
+  const rgb = new Uint8Array(3 * width * height);
+  for (let y = 0; y < height; y++) {
+    const f = raw[y * stride]!;
+    expect([0, 1]).toContain(f);
+    for (let k = 0; k < 3 * width; k++) {
+      const v = raw[y * stride + 1 + k]!;
+      rgb[y * 3 * width + k] = f === 1 && k >= 3 ? (v + rgb[y * 3 * width + k - 3]!) & 255 : v;
+    }
+  }
+  return { width, height, rgb, text };
+}
+
+describe('the streaming PNG encoder', () => {
+  it('writes the rows it is given, strip by strip, as a valid PNG', async () => {
+    const width = 37, height = 23;
+    const rgba = new Uint8Array(width * height * 4).map((_, k) => (k * 7919 + (k >> 5) * 31) & 255);
+    const png = createPng(width, height, 'seed=7&x=<1>');
+    for (let y = 0; y < height; y += 5) {
+      const rows = Math.min(5, height - y);
+      await png.rows(rgba.subarray(y * width * 4, (y + rows) * width * 4), rows);
+    }
+    const d = decodePng(new Uint8Array(await (await png.finish()).arrayBuffer()));
+    expect([d.width, d.height]).toEqual([width, height]);
+    expect(d.text).toBe('Comment\0seed=7&x=<1>');
+    for (let p = 0; p < width * height; p++) for (let c = 0; c < 3; c++) expect(d.rgb[3 * p + c]).toBe(rgba[4 * p + c]);
+  });
+
+  it('refuses too many or too few rows', async () => {
+    const png = createPng(2, 2);
+    await expect(png.rows(new Uint8Array(48), 3)).rejects.toThrow('the PNG is 2 rows high: 3 rows were given');
+    await png.rows(new Uint8Array(16), 1);
+    await expect(png.finish()).rejects.toThrow('only 1 were given');
+  });
+});
+
+describe('the snippets', () => {
+  const s: PlaygroundState = { ...DEFAULTS, seed: 7, colors: 5, maxLine: Infinity, view: 'bricks', samples: 4, x: -3.25, y: 8388000.5, scale: 20, preset: 'magma', shading: presets.magma };
+
+  it('carry the current parameters', () => {
+    const npm = snippet('npm', s);
+    expect(npm).toContain("{ seed: 7, colors: 5, maxLine: Infinity, view: 'bricks', samples: 4, shading: 'magma' }");
+    expect(npm).toContain('wall.render({ x: -3.25, y: 8388000.5, scale: 20 * devicePixelRatio })');
+    expect(npm).not.toContain('presets');
+    const el = snippet('element', s);
+    expect(el).toContain('seed="7" colors="5" max-line="Infinity" view="bricks" samples="4" shading="magma" x="-3.25" y="8388000.5" scale="20"');
+    const toy = snippet('shadertoy', s);
+    for (const line of ['#define WALL_VIEW WALL_VIEW_BRICKS', '#define WALL_PRESET wallPresetMagma', '#define WALL_SEED 7.0', '#define WALL_COLORS 5.0', '#define WALL_MAX_LINE WALL_NO_LIMIT', '#define WALL_PIXELS_PER_CELL 20.0', '#define WALL_CELL vec2(-4.0, 8388000.0)', '#define WALL_IN_CELL vec2(0.75, 0.5)', '#define WALL_SAMPLES 4']) {
+      expect(toy).toContain(line);
+    }
+  });
+
+  it('write a changed look as fields over the preset, and in ShaderToy as a constructor of the exact uploaded floats', () => {
+    const shading = { ...presets.magma, mortarWidth: 0.1, mortarColor: [0.1, 0.2, 0.3] as const };
+    const c = { ...s, shading };
+    expect(snippet('npm', c)).toContain("shading: { ...presets.magma, mortarColor: [0.1,0.2,0.3], mortarWidth: 0.1 } }");
+    expect(snippet('npm', c)).toContain("import { presets } from 'stochastic-wall';");
+    expect(snippet('element', c)).toContain('the changed fields (mortarColor, mortarWidth)');
+    const toy = shaderToySnippet(chunks, { ...c, preset: undefined });
+    expect(toy).toContain('#define WALL_PRESET wallShadingCustom');
+    const body = /WallShading wallShadingCustom\(\) \{([\s\S]*?)\}/.exec(toy)![1]!;
+    const floats = [...body.matchAll(/(?<![\w.])-?\d+(\.\d+)?(e-?\d+)?/g)].map((m) => Math.fround(Number(m[0])));
+    expect(floats).toEqual([...packShading(shading)]);
+    expect(toy.indexOf('wallShadingCustom()')).toBeLessThan(toy.indexOf('void mainImage'));
+  });
+
+  it('fail loudly if the ShaderToy text loses a #define it sets', () => {
+    expect(() => shaderToySnippet({ ...chunks, shadertoy: chunks.shadertoy!.replace('#define WALL_SEED', '#define WALL_SEEDS') }, { ...s })).toThrow('the ShaderToy snippet has no #define WALL_SEED');
+  });
+});
+
+it('SHADING_FIELDS all have a URL form', () => {
+  for (const f of SHADING_FIELDS) {
+    const q = `?preset=castle&${f.name}=${f.floats === 16 ? '0.5,0.5,0.5,1' : f.floats === 3 ? '0.5,0.5,0.5' : String(f.max)}`;
+    expect(readQuery(q).notices, f.name).toEqual([]);
+  }
+});
