@@ -491,3 +491,31 @@ test('the code snippets draw what the playground shows: the npm renderer, the el
   expect(worst).toBe(0);
   expect(await settled(page)).toBe(screen);
 });
+
+test('without WebGL2 the core draws the wall on a 2D canvas and the page says so', async ({ page }) => {
+  await page.addInitScript(() => {
+    const get = HTMLCanvasElement.prototype.getContext;
+    HTMLCanvasElement.prototype.getContext = function (this: HTMLCanvasElement, type: string, ...rest: unknown[]) {
+      return type === 'webgl2' ? null : (get as (...a: unknown[]) => RenderingContext | null).call(this, type, ...rest);
+    } as typeof get;
+  });
+  const errors: string[] = [];
+  page.on('pageerror', (e) => errors.push(e.message));
+  await page.goto('/?view=bricks');
+  await expect(page.locator('#backend')).toContainText('canvas 2D: WebGL2 is not available in this browser');
+  await expect(page.locator('#backend')).toContainText('the core draws the bricks and orientation views only');
+  await expect(page.getByRole('button', { name: 'export PNG' })).toBeDisabled();
+  const colours = () => page.evaluate(() => {
+    const c = document.querySelector<HTMLCanvasElement>('#wall')!;
+    const d = c.getContext('2d')!.getImageData(0, 0, c.width, c.height).data;
+    const seen = new Set<number>();
+    for (let k = 0; k < d.length; k += 4) seen.add((d[k]! << 16) | (d[k + 1]! << 8) | d[k + 2]!);
+    return seen.size;
+  });
+  await expect.poll(colours).toBeGreaterThan(20);
+  // The inspector and the line counts need no GPU.
+  await page.mouse.move(450, 150);
+  await expect(page.locator('#inspector')).toContainText('brick of cell');
+  await expect(page.locator('#lines')).toHaveAttribute('data-limit', '2');
+  expect(errors).toEqual([]);
+});

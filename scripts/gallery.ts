@@ -47,6 +47,20 @@ try {
     writeFileSync(join(out, `${e.name}.png`), Buffer.from(url.slice(url.indexOf(',') + 1), 'base64'));
     console.log(`${e.name}.png (${((performance.now() - t0) / 1000).toFixed(1)} s)`);
   }
+  if (!only || only.includes('playground')) {
+    // The playground itself, as README shows it: 4 samples, a brick inspected, the line histogram.
+    const t0 = performance.now();
+    const ui = await browser.newPage({ viewport: { width: 1280, height: 800 } });
+    ui.on('pageerror', (e) => console.error(e));
+    await ui.goto('http://127.0.0.1:4178/?seed=7&samples=4&x=4.5&y=2&scale=44');
+    await ui.waitForFunction(() => document.querySelector('#lines table') !== null && Number(document.querySelector<HTMLCanvasElement>('#wall')!.dataset.frames ?? 0) > 0);
+    await ui.mouse.move(760, 330);
+    await ui.locator('#outline').waitFor();
+    await ui.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+    await ui.screenshot({ path: join(out, 'playground.png') });
+    await ui.close();
+    console.log(`playground.png (${((performance.now() - t0) / 1000).toFixed(1)} s)`);
+  }
   if (!only) {
     const json = (v: unknown) => JSON.stringify(v, (_, x) => (x === Infinity ? 'Infinity' : x));
     const md = [
@@ -55,6 +69,12 @@ try {
       `Made by \`npm run gallery\` (scripts/gallery.ts): each picture is the renderer in headless Chromium (SwiftShader), ${SIZE} x ${SIZE} pixels, with the options and camera below. A preset's fields are in \`src/core/shading.ts\`; docs/SHADING.md says what each does.`,
       '',
       ...entries.flatMap((e) => [`## ${e.title}`, '', `![${e.title}](${basename(out)}/${e.name}.png)`, '', `\`createWallRenderer(canvas, ${json(e.options)})\`, camera \`${json(e.camera)}\``, '']),
+      '## The playground',
+      '',
+      `![The playground](${basename(out)}/playground.png)`,
+      '',
+      '`npm start`, 1280 x 800, `?seed=7&samples=4&x=4.5&y=2&scale=44`, a brick under the pointer (docs/PLAYGROUND.md).',
+      '',
     ].join('\n');
     writeFileSync(join(dirname(out), 'gallery.md'), md);
   }

@@ -38,7 +38,7 @@ export function showLines(figure: HTMLElement, c: LineCounts, maxLine: number): 
   }
   if (n) {
     const x = left + n * bw;
-    svg.append(el('line', { x1: x, x2: x, y1: 4, y2: H - bottom, class: 'limit' }), el('text', { x: x + 2, y: 12, class: 'limit-label' }, `n = ${n}`));
+    svg.append(el('line', { x1: x, x2: x, y1: 4, y2: H - bottom, class: 'limit' }), el('text', { x: x + 2, y: 22, class: 'limit-label' }, `n = ${n}`));
   }
   const summary = document.createElement('p');
   summary.className = 'summary';
