@@ -328,7 +328,10 @@ test('an exported PNG decodes, has the size asked for, and equals the screen whe
   await expect(page.locator('#export-progress')).toBeHidden();
   await page.getByLabel('width', { exact: true }).fill('9000');
   await page.getByRole('button', { name: 'export PNG' }).click();
-  await expect(page.locator('#export-status')).toHaveText('export failed: export width must be an integer in [1, 8192], got "9000"');
+  await expect(page.locator('#export-status')).toHaveText('export failed: export width must be an integer in [1, 8192], got 9000');
+  await page.getByLabel('width', { exact: true }).fill('0x10');
+  await page.getByRole('button', { name: 'export PNG' }).click();
+  await expect(page.locator('#export-status')).toHaveText('export failed: export width: "0x10" is not a decimal number');
 });
 
 test('the SVG export parses, and its rectangles are the core bricks, tiling the view without overlap', async ({ page }) => {
@@ -360,10 +363,15 @@ test('the SVG export parses, and its rectangles are the core bricks, tiling the 
 
 test("the hover inspector's brick is the core's brickAt at that point, outlined where the GPU drew it", async ({ page }) => {
   await open(page, '?view=bricks&seed=11&x=-100.5&y=30&scale=24');
-  for (const [px, py] of [[450, 150], [320, 190], [600, 60]] as const) {
+  const wall = createWall({ seed: 11 });
+  const at = (px: number, py: number) => wall.brickAt(-100.5 + (px + 0.5 - 320) / 24, 30 + (400 - py - 0.5 - 200) / 24).id;
+  // Pixels just past a brick's side, across and down: a pixel off either way names another brick.
+  const across = Array.from({ length: 200 }, (_, k) => 420 + k).find((x) => at(x, 150) !== at(x - 1, 150) && at(x, 150) === at(x + 1, 150))!;
+  const down = Array.from({ length: 100 }, (_, k) => 20 + k).find((y) => at(500, y) !== at(500, y - 1) && at(500, y) === at(500, y + 1))!;
+  for (const [px, py] of [[450, 150], [320, 190], [600, 60], [across, 150], [500, down]] as const) {
     // The renderer's convention: the centre at the pixel corner floor(w/2), floor(h/2) from the bottom-left.
     // The pointer at the pixel's centre, where the GPU sampled it.
-    const b = createWall({ seed: 11 }).brickAt(-100.5 + (px + 0.5 - 320) / 24, 30 + (400 - py - 0.5 - 200) / 24);
+    const b = wall.brickAt(-100.5 + (px + 0.5 - 320) / 24, 30 + (400 - py - 0.5 - 200) / 24);
     await page.mouse.move(px + 0.5, py + 0.5);
     await expect(page.locator('#inspector')).toContainText(`brick of cell (${b.i}, ${b.j})`);
     const d = await page.locator('#inspector').evaluate((e) => ({ ...(e as HTMLElement).dataset }));

@@ -5,6 +5,7 @@
  * report progress and stop when their signal aborts.
  */
 import { type Shading, type Wall } from '../index.js';
+import { checkInteger } from '../core/check.js';
 import { createWallRenderer, type Camera, type WallRendererOptions } from '../render/renderer.js';
 import { createPng } from './png.js';
 import { brickTone, type Rect } from './view.js';
@@ -30,9 +31,8 @@ const breathe = () => new Promise<void>((r) => setTimeout(r, 0));
  * the picture per cell), drawn in TILE x TILE tiles and read back strip by strip.
  */
 export async function exportPng(options: WallRendererOptions, camera: Camera, width: number, height: number, text: string, progress: Progress, signal: AbortSignal): Promise<Blob> {
-  for (const [name, v] of [['width', width], ['height', height]] as const) {
-    if (!Number.isInteger(v) || v < 1 || v > EXPORT_MAX) throw new RangeError(`export ${name} must be an integer in [1, ${EXPORT_MAX}], got ${v}`);
-  }
+  checkInteger('export width', width, 1, EXPORT_MAX);
+  checkInteger('export height', height, 1, EXPORT_MAX);
   const canvas = document.createElement('canvas');
   canvas.width = Math.min(TILE, width);
   canvas.height = Math.min(TILE, height);

@@ -3,6 +3,7 @@
 // bricks and orientation views on a 2D canvas. Every parameter lives in the URL.
 import { COORD_LIMIT, createWall, type Brick, type Wall } from '../index.js';
 import { createWallRenderer, MAX_CANVAS, type WallRenderer, type WallRendererOptions } from '../render/renderer.js';
+import { parseField } from '../core/parse.js';
 import { buildControls } from './controls.js';
 import { drawWall } from './draw.js';
 import { exportPng, exportSvg } from './export.js';
@@ -303,12 +304,9 @@ async function runExport(kind: 'png' | 'svg'): Promise<void> {
   try {
     let blob: Blob, name: string;
     if (kind === 'png') {
-      const read = (id: string) => {
-        const v = Number(($(id) as HTMLInputElement).value.trim());
-        if (!Number.isInteger(v) || v < 1 || v > 8192) throw new RangeError(`export ${id.slice(7)} must be an integer in [1, 8192], got ${JSON.stringify(($(id) as HTMLInputElement).value)}`);
-        return v;
-      };
-      const width = read('export-width'), height = read('export-height');
+      // Read as the other fields are; exportPng checks the range.
+      const read = (side: 'width' | 'height') => parseField(`export ${side}`, ($(`export-${side}`) as HTMLInputElement).value);
+      const width = read('width'), height = read('height');
       const f = frame();
       // Same pixels per cell: the view, grown or cut about its centre; same area: the view's cells fill the picture's width.
       const area = ($('export-fit') as HTMLSelectElement).value === 'area';
