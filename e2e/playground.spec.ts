@@ -293,7 +293,7 @@ test('an exported PNG decodes, has the size asked for, and equals the screen whe
   test.setTimeout(180_000);
   await open(page, '?seed=3&samples=2&x=0.3&y=-7.6');
   await settled(page);
-  for (const [w, h] of [[800, 500], [300, 200]] as const) {
+  for (const [w, h] of [[800, 500], [517, 203], [300, 200]] as const) {
     await page.getByLabel('width', { exact: true }).fill(String(w));
     await page.getByLabel('height', { exact: true }).fill(String(h));
     const download = page.waitForEvent('download');

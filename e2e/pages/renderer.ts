@@ -160,6 +160,12 @@ function badInput(): string[] {
     () => r.set({ shading: null } as never),
     () => r.set({ shading: { relief: 9 } }),
     () => r.set({ shading: { palette: [] } }),
+    () => r.renderTile({ x: 0, y: 0, scale: 4 }, { width: 0, height: 8, x: 0, y: 0 }),
+    () => r.renderTile({ x: 0, y: 0, scale: 4 }, { width: 8, height: 8, x: -1, y: 0 }),
+    () => r.renderTile({ x: 0, y: 0, scale: 4 }, { width: 8, height: 8, x: 0 } as never),
+    () => r.renderTile({ x: 0, y: 0, scale: 4 }, { width: 8, height: 8, x: 0, y: 0, z: 1 } as never),
+    () => r.renderTile({ x: 0, y: 0, scale: 4 }, null as never),
+    () => r.renderTile({ x: 0, y: 0, scale: 0 }, { width: 8, height: 8, x: 0, y: 0 }),
     () => {
       r.set({ shading: { aspect: 0.25 } });
       r.render({ x: 0, y: 0, scale: 1 / 256 });
