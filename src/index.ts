@@ -5,6 +5,10 @@ export { createWall, CELL_LIMIT, COORD_LIMIT, MAX_LINE_LIMIT } from './core/wall
 export type { Wall, WallOptions, Tile } from './core/wall.js';
 export type { Brick } from './core/brick.js';
 
+// A wall that repeats: Appendix A's non-procedural tiling (NPD), for seamless textures.
+export { createTileableWall, PERIOD_MAX } from './baselines/tileable.js';
+export type { TileableWall, TileableWallOptions } from './baselines/tileable.js';
+
 // Geometry: where the line of an edge colour lies along its edge.
 export { colourOffset } from './core/colour.js';
 

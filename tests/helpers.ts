@@ -1,5 +1,7 @@
 // Shared helpers of the core tests: a window of the tiling solved block by block.
 import { readFileSync } from 'node:fs';
+import { expect } from 'vitest';
+import { colourOffset, type Brick, type Wall } from '../src/index.js';
 import { resolve } from 'node:path';
 import { hashKey } from '../src/core/hash.js';
 import { dappingFor } from '../src/core/dapping.js';
@@ -135,4 +137,98 @@ export function nextUp(f: number): number {
 /** The doubles next to f, below and above; f finite. */
 export function neighbours(f: number): [number, number] {
   return [-nextUp(-f), nextUp(f)];
+}
+
+export const EPS = 1e-7;
+
+/** The bottom-left brick corner held by cell (i, j): the up-stub of a horizontal tile, the right stub of a vertical one. */
+export function cornerOf(wall: Wall, i: number, j: number): [number, number] {
+  const t = wall.tile(i, j);
+  const off = (c: number) => colourOffset(c, wall.colors);
+  return t.orientation === 'horizontal' ? [i + off(t.top), j + off(t.left)] : [i + off(t.bottom), j + off(t.right)];
+}
+
+export function checkBrick(wall: Wall, b: Brick, x: number, y: number): void {
+  expect(b.x0).toBeLessThanOrEqual(x);
+  expect(x).toBeLessThan(b.x1);
+  expect(b.y0).toBeLessThanOrEqual(y);
+  expect(y).toBeLessThan(b.y1);
+  // At most 2 x 2 cells (paper §3.1): the brick meets at most two columns and two rows.
+  expect(Math.ceil(b.x1) - Math.floor(b.x0)).toBeLessThanOrEqual(2);
+  expect(Math.ceil(b.y1) - Math.floor(b.y0)).toBeLessThanOrEqual(2);
+  expect(b.i).toBe(Math.floor(b.x0));
+  expect(b.j).toBe(Math.floor(b.y0));
+  expect(b.random).toBeGreaterThanOrEqual(0);
+  expect(b.random).toBeLessThan(1);
+  for (const u of [b.u, b.v]) {
+    expect(u).toBeGreaterThanOrEqual(0);
+    expect(u).toBeLessThanOrEqual(1);
+  }
+  expect(b.u).toBeCloseTo((x - b.x0) / (b.x1 - b.x0), 9);
+  expect(b.distance).toBeCloseTo(Math.min(x - b.x0, b.x1 - x, y - b.y0, b.y1 - y), 9);
+  // Sides sit where the edge colours say (the offset rule): the left side crosses
+  // the bottom or the top edge of its cell at the point's height, on that edge's colour.
+  const ci = Math.floor(b.x0), rowAtY = Math.floor(y);
+  const xs = [wall.h(ci, rowAtY), wall.h(ci, rowAtY + 1)].map((c) => ci + colourOffset(c, wall.colors));
+  expect(xs.some((v) => Math.abs(v - b.x0) < 1e-9)).toBe(true);
+  const cj = Math.floor(b.y0), colAtX = Math.floor(x);
+  const ys = [wall.v(colAtX, cj), wall.v(colAtX + 1, cj)].map((c) => cj + colourOffset(c, wall.colors));
+  expect(ys.some((v) => Math.abs(v - b.y0) < 1e-9)).toBe(true);
+}
+
+/**
+ * The bricks of a 24 x 24-cell region from (x0, y0) partition it with T-junctions only,
+ * one brick per cell, each where its cell's colours say (tests/brick.test.ts, and the
+ * tileable wall's tests).
+ */
+export function checkPartition(wall: Wall, x0: number, y0: number): void {
+  const S = 24, step = 1 / 8;
+  const byId = new Map<number, Brick>();
+  // A fine grid of points: each lies in its brick; every point of one brick sees the same brick.
+  for (let a = 0; a < S / step; a++) for (let b = 0; b < S / step; b++) {
+    const x = x0 + (a + 0.37) * step, y = y0 + (b + 0.61) * step;
+    const brick = wall.brickAt(x, y);
+    const seen = byId.get(brick.id);
+    if (seen) {
+      if (seen.x0 !== brick.x0 || seen.y1 !== brick.y1 || seen.random !== brick.random || seen.i !== brick.i) {
+        expect.fail(`brick ${brick.id} differs between points`);
+      }
+    } else {
+      checkBrick(wall, brick, x, y);
+      byId.set(brick.id, brick);
+    }
+  }
+  // Distinct bricks never overlap (rectangles of neighbours in the sample).
+  const list = [...byId.values()];
+  for (let p = 0; p < list.length; p++) for (let q = p + 1; q < list.length; q++) {
+    const A = list[p]!, B = list[q]!;
+    const overlap = Math.min(A.x1, B.x1) - Math.max(A.x0, B.x0) > EPS && Math.min(A.y1, B.y1) - Math.max(A.y0, B.y0) > EPS;
+    if (overlap) expect.fail(`bricks ${A.id} and ${B.id} overlap`);
+  }
+  // Every cell holds exactly one bottom-left corner; the brick there is named by it,
+  // and exactly three bricks meet at it (a T, never a cross).
+  const ci0 = Math.floor(x0) + 2, cj0 = Math.floor(y0) + 2;
+  for (let i = ci0; i < ci0 + S - 4; i++) for (let j = cj0; j < cj0 + S - 4; j++) {
+    const [cx, cy] = cornerOf(wall, i, j);
+    const b = wall.brickAt(cx + EPS, cy + EPS);
+    expect([b.i, b.j]).toEqual([i, j]);
+    const named = wall.brick(i, j);
+    expect([named.id, named.x0, named.y0, named.x1, named.y1]).toEqual([b.id, b.x0, b.y0, b.x1, b.y1]);
+    expect(b.x0).toBeCloseTo(cx, 9);
+    expect(b.y0).toBeCloseTo(cy, 9);
+    const seen = byId.get(b.id);
+    if (seen) expect([seen.x0, seen.y0, seen.x1, seen.y1, seen.random]).toEqual([b.x0, b.y0, b.x1, b.y1, b.random]);
+    const around = new Set([[-1, -1], [1, -1], [-1, 1], [1, 1]].map(([dx, dy]) => wall.brickAt(cx + dx! * EPS, cy + dy! * EPS).id));
+    expect(around.size).toBe(3);
+  }
+  // Areas: the bricks whose corner lies in a block of cells cover as much as the cells.
+  let area = 0;
+  const cells = 256;
+  for (let i = ci0; i < ci0 + 16; i++) for (let j = cj0; j < cj0 + 16; j++) {
+    const [cx, cy] = cornerOf(wall, i, j);
+    const b = wall.brickAt(cx + EPS, cy + EPS);
+    area += (b.x1 - b.x0) * (b.y1 - b.y0);
+  }
+  expect(area / cells).toBeGreaterThan(0.8);
+  expect(area / cells).toBeLessThan(1.25);
 }

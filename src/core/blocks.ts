@@ -19,9 +19,14 @@ const MIN_BITS = 2, MAX_BITS = 6;
 /** No block has this bx (|bx| < 2^23): the tag of an empty entry. */
 const EMPTY = 2 ** 30;
 
+/** Writes the 12 colours of block (bx, by) to e[o], in the slot layout of slots.ts. */
+export type BlockSolver = (bx: number, by: number, e: Int8Array, o: number) => void;
+
 /** A wall's tiling and its table of solved blocks. */
 export interface Blocks {
   readonly tiling: TilingParams;
+  /** Where a block's colours come from: the procedural solve, or a tileable wall's grid. */
+  readonly solve: BlockSolver;
   /** 12 colours per entry, in the slot layout of tiling.ts. */
   edges: Int8Array;
   /** bx, by of the block each entry holds. */
@@ -45,10 +50,14 @@ function allocate(b: Blocks, bits: number): void {
   b.limit = 2 * entries;
 }
 
-/** An empty table for `tiling`, of side 2^bits blocks (it grows from there). */
-export function createBlocks(tiling: TilingParams, bits = MIN_BITS): Blocks {
-  const b: Blocks = { tiling, edges: new Int8Array(0), tags: new Int32Array(0), bits: 0, mask: 0, misses: 0, limit: 0 };
-  allocate(b, bits);
+/**
+ * An empty table for `tiling`, of side 2^bits blocks (default 4; it grows from there),
+ * filled by `solve` (default: the procedural solve of tiling.ts).
+ */
+export function createBlocks(tiling: TilingParams, options: { bits?: number | undefined; solve?: BlockSolver } = {}): Blocks {
+  const solve = options.solve ?? ((bx: number, by: number, e: Int8Array, o: number) => solveBlock(tiling, bx, by, e, o));
+  const b: Blocks = { tiling, solve, edges: new Int8Array(0), tags: new Int32Array(0), bits: 0, mask: 0, misses: 0, limit: 0 };
+  allocate(b, options.bits ?? MIN_BITS);
   return b;
 }
 
@@ -68,7 +77,7 @@ export function solved(b: Blocks, bx: number, by: number): number {
   const k = ((by & b.mask) << b.bits) | (bx & b.mask);
   const tags = b.tags;
   if (tags[2 * k] !== bx || tags[2 * k + 1] !== by) {
-    solveBlock(b.tiling, bx, by, b.edges, k * BLOCK_SLOTS);
+    b.solve(bx, by, b.edges, k * BLOCK_SLOTS);
     tags[2 * k] = bx;
     tags[2 * k + 1] = by;
     b.misses++;

@@ -11,7 +11,6 @@ import { hash, hashKey, unitFloat, type HashKey } from './hash.js';
 import { colourOffset } from './colour.js';
 import { below, pick, same } from './bits.js';
 import { BLOCK_SLOTS, hSlot, vSlot } from './slots.js';
-import { solveBlock } from './tiling.js';
 import { maybeGrow, solved, type Blocks } from './blocks.js';
 
 /** A brick and where a point lies in it. Rectangles are half-open: [x0, x1) x [y0, y1). */
@@ -54,6 +53,8 @@ export interface BrickParams {
   readonly offsets: Float64Array;
   /** [-Infinity, ...offsets, Infinity, Infinity], for lineRank. */
   readonly ranks: Float64Array;
+  /** A tileable wall's period in cells (width, height): a brick's value is that of its cell modulo it; null for the procedural wall. */
+  readonly period: readonly [number, number] | null;
 }
 
 /**
@@ -102,7 +103,7 @@ function lineY(e: Int8Array, o: number, col: number, row: number, kx: number): n
 const LINES = new Map<number, { offsets: Float64Array; ranks: Float64Array }>();
 
 /** Brick-query parameters for the solved blocks of a wall and its seed. */
-export function brickParams(blocks: Blocks, seed: number): BrickParams {
+export function brickParams(blocks: Blocks, seed: number, period: readonly [number, number] | null = null): BrickParams {
   const nc = blocks.tiling.colors;
   let lines = LINES.get(nc);
   if (!lines) {
@@ -110,7 +111,17 @@ export function brickParams(blocks: Blocks, seed: number): BrickParams {
     lines = { offsets, ranks: Float64Array.of(-Infinity, ...offsets, Infinity, Infinity) };
     LINES.set(nc, lines);
   }
-  return { blocks, brickKeys: [1, 2, 3, 4].map((d) => hashKey(seed, d)), ...lines };
+  return { blocks, brickKeys: [1, 2, 3, 4].map((d) => hashKey(seed, d)), ...lines, period };
+}
+
+/** The value of the brick of cell (i, j): its block hashed with the key of its parity (taken modulo the period of a tileable wall, which is even). */
+function brickRandom(t: BrickParams, i: number, j: number): number {
+  const p = t.period;
+  if (p) {
+    i = ((i % p[0]) + p[0]) % p[0];
+    j = ((j % p[1]) + p[1]) % p[1];
+  }
+  return unitFloat(hash(i >> 1, j >> 1, t.brickKeys[((j & 1) << 1) | (i & 1)]!));
 }
 
 /**
@@ -135,7 +146,7 @@ function brickFrom(t: BrickParams, e: Int8Array, o: number, ox: number, oy: numb
   out.i = i;
   out.j = j;
   out.id = (i + 16777216) * 33554432 + (j + 16777216);
-  out.random = unitFloat(hash(i >> 1, j >> 1, t.brickKeys[(row << 1) | col]!));
+  out.random = brickRandom(t, i, j);
   out.u = 0;
   out.v = 0;
   out.distance = 0;
@@ -168,9 +179,9 @@ export function bricksIn(t: BrickParams, x0: number, y0: number, x1: number, y1:
   const bx0 = i0 >> 1, blocks = (i1 >> 1) + 2 - bx0; // with the right neighbours of the last column
   const strip = blocks * BLOCK_SLOTS;
   const e = new Int8Array(2 * strip);
-  const tiling = t.blocks.tiling;
+  const solve = t.blocks.solve;
   const solveRow = (by: number) => {
-    for (let k = 0; k < blocks; k++) solveBlock(tiling, bx0 + k, by, e, (by & 1) * strip + k * BLOCK_SLOTS);
+    for (let k = 0; k < blocks; k++) solve(bx0 + k, by, e, (by & 1) * strip + k * BLOCK_SLOTS);
   };
   solveRow(j0 >> 1);
   let b = emptyBrick();
@@ -240,7 +251,7 @@ export function brickAt(t: BrickParams, x: number, y: number, out: Brick): Brick
   out.i = ci;
   out.j = cj;
   out.id = (ci + 16777216) * 33554432 + (cj + 16777216);
-  out.random = unitFloat(hash(ci >> 1, cj >> 1, t.brickKeys[((cj & 1) << 1) | (ci & 1)]!));
+  out.random = brickRandom(t, ci, cj);
   out.u = Math.min(1, Math.max(0, dx0 / (x1 - x0)));
   out.v = Math.min(1, Math.max(0, dy0 / (y1 - y0)));
   out.distance = distance > 0 ? distance : 0;

@@ -5,7 +5,7 @@
 import { hashKey, MAX_SEED } from './hash.js';
 import { dappingFor } from './dapping.js';
 import { createBlocks, edgeH, edgeV } from './blocks.js';
-import { brickAt, brickOfCell, brickParams, bricksIn, emptyBrick, type Brick } from './brick.js';
+import { brickAt, brickOfCell, brickParams, bricksIn, emptyBrick, type Brick, type BrickParams } from './brick.js';
 import { checkBelow, checkInteger, checkOptions, formatValue } from './check.js';
 
 /** Options of `createWall`; every field is optional, and undefined means its default. */
@@ -95,9 +95,13 @@ export function createWall(options?: WallOptions): Wall {
 /** createWall, its table of solved blocks made 2^tableBits blocks wide from the start (npm run bench compares). */
 export function wallWithTable(options: WallOptions | undefined, tableBits?: number): Wall {
   const { seed, colors, maxLine } = wallOptions(options);
-  const blocks = createBlocks({ colors, dapping: dappingFor(maxLine), key: hashKey(seed, 0) }, tableBits);
-  const p = brickParams(blocks, seed);
+  const blocks = createBlocks({ colors, dapping: dappingFor(maxLine), key: hashKey(seed, 0) }, { bits: tableBits });
+  return wallFrom(seed, colors, maxLine, brickParams(blocks, seed));
+}
 
+/** The queries of a wall, checked, over brick parameters `p` (the procedural wall's, or a tileable wall's). */
+export function wallFrom(seed: number, colors: number, maxLine: number, p: BrickParams): Wall {
+  const blocks = p.blocks;
   return {
     seed,
     colors,
