@@ -8,7 +8,8 @@ declare global {
   interface Window {
     rendererTest: {
       ready: boolean;
-      views(x?: number, y?: number): Record<string, Check>;
+      views(x?: number, y?: number, tileable?: { width: number; height: number } | null): Record<string, Check>;
+      seams(): Record<string, { worst: number; share: number }>;
       badInput(): string[];
       disposeLoop(n: number): { keptLost: boolean; same: boolean; after: string[] };
       lostBeforeEvent(): Promise<{ errors: string[]; restored: boolean; equal: boolean }>;
@@ -42,10 +43,29 @@ test('every view draws what its name says, pixel for pixel against the core, nea
   }
 });
 
+test("a tileable wall draws, in every view, what the core's createTileableWall says, near the origin and 2^23 away; two periods side by side are the same picture", async ({ page }) => {
+  await open(page);
+  for (const [x, y] of [[10.25, -4.5], [8386000.25, -8388000.5]]) {
+    const r = await page.evaluate(([x, y]) => window.rendererTest.views(x, y, { width: 16, height: 12 }), [x, y]);
+    for (const [view, c] of Object.entries(r)) {
+      const what = `tileable ${view} at (${x}, ${y})`;
+      expect(c.first, what).toBe('');
+      expect(c.bad, what).toBe(0);
+      expect(c.checked, what).toBeGreaterThan(5000);
+    }
+  }
+  const seams = await page.evaluate(() => window.rendererTest.seams());
+  console.log('tileable seams:', JSON.stringify(seams));
+  expect(seams.bricks!.worst).toBe(0);
+  expect(seams.orientation!.worst).toBe(0);
+  expect(seams.shaded!.share).toBeLessThan(0.02);
+  expect(seams.normal!.share).toBeLessThan(0.02);
+});
+
 test('bad options, cameras and sizes are RangeErrors naming the field; nothing changes', async ({ page }) => {
   await open(page);
   expect(await page.evaluate(() => window.rendererTest.badInput())).toEqual([
-    'RangeError: unknown option "colours": set takes seed, colors, maxLine, view, samples, shading, toneMap, stampMap',
+    'RangeError: unknown option "colours": set takes seed, colors, maxLine, view, samples, shading, toneMap, stampMap, tileable',
     'RangeError: seed must be an integer in [0, 1048576], got null',
     'RangeError: samples must be an integer in [1, 32], got the string "4"',
     'RangeError: view must be one of shaded, orientation, structure, bricks, uv, distance, albedo, height, normal, roughness, got an object',
@@ -61,7 +81,7 @@ test('bad options, cameras and sizes are RangeErrors naming the field; nothing c
     'RangeError: width must be an integer in [1, 16384], got 10.5',
     'RangeError: height must be an integer in [1, 16384], got 16385',
     'RangeError: height must be an integer in [1, 16384], got the string "20"',
-    'RangeError: unknown option "colours": createWallRenderer takes seed, colors, maxLine, view, samples, shading, toneMap, stampMap',
+    'RangeError: unknown option "colours": createWallRenderer takes seed, colors, maxLine, view, samples, shading, toneMap, stampMap, tileable',
     'RangeError: shading must be one of castle, ashlar, cobblestone, flagstone, magma, mosaic, stainedGlass or an object of Shading fields, got the string "marble"',
     'RangeError: shading must be one of castle, ashlar, cobblestone, flagstone, magma, mosaic, stainedGlass or an object of Shading fields, got null',
     'RangeError: shading.relief must be a number in [0, 4], got 9',

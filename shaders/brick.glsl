@@ -81,8 +81,14 @@ WallBrick wallBrickAt(vec2 origin, vec2 local, WallParams w) {
   k.corner = k.rect.xy;
   // The brick's value hashes its block with one key per parity of its cell, as
   // brickAt in src/core/brick.ts: values repeat only after 4093 x 4091 blocks.
-  vec2 kb = floor(k.cell * 0.5);
-  vec2 parity = k.cell - 2.0 * kb;
+#ifdef WALL_EDGE_MAP
+  // A tileable wall's bricks repeat with it: the value of the cell modulo the period.
+  vec2 named = vec2(wallMod(k.cell.x, 2.0 * wallEdgeBlocks.x), wallMod(k.cell.y, 2.0 * wallEdgeBlocks.y));
+#else
+  vec2 named = k.cell;
+#endif
+  vec2 kb = floor(named * 0.5);
+  vec2 parity = named - 2.0 * kb;
   k.random = wallUnitFloat(wallHash(kb, wallHashKey(t.seed, 1.0 + parity.x + 2.0 * parity.y)));
   vec2 size = k.rect.zw - k.rect.xy;
   vec2 d0 = local - k.rect.xy, d1 = k.rect.zw - local;

@@ -39,6 +39,17 @@ vec4 wallSolveAxis(WallTiling t, float wLo, float wHi, bool own, bool dapped, fl
   return own ? vec4(c, free) : vec4(free, c);
 }
 
+#ifdef WALL_EDGE_MAP
+// A tileable wall (src/baselines/tileable.ts): block b's 12 colours read from the
+// edge map, 3 texels per block in the slot order of src/core/slots.ts (hB, hM | hT,
+// vL | vM, vR), the map repeating every wallEdgeBlocks blocks. The declarations of
+// wallEdgeMap (a usampler2D) and wallEdgeBlocks come before the library (view.glsl).
+WallBlock wallSolveBlock(vec2 b, WallTiling t) {
+  ivec2 at = ivec2(3.0 * wallMod(b.x, wallEdgeBlocks.x), wallMod(b.y, wallEdgeBlocks.y));
+  vec4 s0 = vec4(texelFetch(wallEdgeMap, at, 0)), s1 = vec4(texelFetch(wallEdgeMap, at + ivec2(1, 0), 0)), s2 = vec4(texelFetch(wallEdgeMap, at + ivec2(2, 0), 0));
+  return WallBlock(s0.xy, s0.zw, s1.xy, s1.zw, s2.xy, s2.zw);
+}
+#else
 // Solves block b: its 12 edge colours.
 WallBlock wallSolveBlock(vec2 b, WallTiling t) {
   vec2 key = t.key;
@@ -108,6 +119,7 @@ WallBlock wallSolveBlock(vec2 b, WallTiling t) {
 #endif
   return k;
 }
+#endif
 
 // Component x (first) or y of v: cell columns and rows are 0 or 1.
 float wallPick(vec2 v, bool second) {

@@ -12,6 +12,11 @@ uniform float wallToneMapCells;
 #ifdef WALL_STAMP_MAP
 uniform sampler2D wallStampMap;
 #endif
+// A tileable wall's edge colours, which tiling.glsl reads instead of solving.
+#ifdef WALL_EDGE_MAP
+uniform highp usampler2D wallEdgeMap;
+uniform vec2 wallEdgeBlocks;
+#endif
 #include <shading>
 
 uniform vec2 u_origin;  // integer cell origin of the view

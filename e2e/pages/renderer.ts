@@ -1,6 +1,6 @@
 // Renderer harness: every view against the core, pixel for pixel; bad input; dispose;
 // context loss before its event; a drawing buffer smaller than the canvas.
-import { createShading, createWall, type Shading } from '../../src/index.js';
+import { createShading, createTileableWall, createWall, type Shading } from '../../src/index.js';
 import { createWallRenderer, VIEWS, type Camera, type WallRenderer, type WallView } from '../../src/render/renderer.js';
 
 /**
@@ -27,9 +27,11 @@ function sum(p: Uint8Array): number {
   return s;
 }
 
-function draw(view: WallView, camera: Camera, width: number, height: number): { px: Uint8Array; canvas: HTMLCanvasElement } {
+type Period = { width: number; height: number } | null;
+
+function draw(view: WallView, camera: Camera, width: number, height: number, tileable: Period = null, shading: Shading = PLAIN): { px: Uint8Array; canvas: HTMLCanvasElement } {
   const canvas = document.createElement('canvas');
-  const r = createWallRenderer(canvas, { seed: 5, colors: 5, maxLine: 3, view, shading: PLAIN });
+  const r = createWallRenderer(canvas, { seed: 5, colors: 5, maxLine: 3, view, shading, tileable });
   r.resize(width, height);
   r.render(camera);
   const px = pixelsOf(canvas);
@@ -43,19 +45,19 @@ const byte = (v: number) => Math.round(Math.min(1, Math.max(0, v)) * 255);
  * Each view against what its name says, computed from the core at every pixel centre:
  * the number of pixels that differ by more than `tol` in a channel, and the first.
  */
-function views(x = 10.25, y = -4.5): Record<string, { checked: number; bad: number; first: string }> {
-  const wall = createWall({ seed: 5, colors: 5, maxLine: 3 });
+function views(x = 10.25, y = -4.5, tileable: Period = null): Record<string, { checked: number; bad: number; first: string }> {
+  const wall = tileable ? createTileableWall({ ...tileable, seed: 5, colors: 5, maxLine: 3 }) : createWall({ seed: 5, colors: 5, maxLine: 3 });
   const W = 128, H = 96;
   const camera = { x, y, scale: 16 };
   const close = { x, y, scale: 128 };
   /** The wall point at the centre of pixel (px, py), for a camera on a W x H canvas. */
   const at = (c: Camera, px: number, py: number) => [c.x + (px + 0.5 - W / 2) / c.scale, c.y + (py + 0.5 - H / 2) / c.scale] as const;
   const out: Record<string, { checked: number; bad: number; first: string }> = {};
-  const bricks = draw('bricks', camera, W, H).px;
+  const bricks = draw('bricks', camera, W, H, tileable).px;
   const surface = ['shaded', 'albedo', 'height', 'normal', 'roughness'];
   for (const view of VIEWS) {
     const c = surface.includes(view) ? close : camera;
-    const px = draw(view, c, W, H).px;
+    const px = draw(view, c, W, H, tileable).px;
     const colourOf = new Map<number, number>();
     let checked = 0, bad = 0, first = '';
     for (let py = 0; py < H; py++) for (let qx = 0; qx < W; qx++) {
@@ -120,6 +122,30 @@ function views(x = 10.25, y = -4.5): Record<string, { checked: number; bad: numb
       if (bricks.length !== px.length) bad++;
     }
     out[view] = { checked, bad, first };
+  }
+  return out;
+}
+
+/**
+ * A picture two periods wide of a tileable wall, in four views, the surface with the
+ * castle look: the largest channel difference between its two halves, and the share of
+ * pixels that differ by more than 2 (float32 rounds a side a period away differently,
+ * which moves an edge pixel now and then; the structure itself repeats exactly).
+ */
+function seams(): Record<string, { worst: number; share: number }> {
+  const period = { width: 16, height: 12 }, scale = 8;
+  const W = 2 * period.width * scale, H = period.height * scale;
+  const out: Record<string, { worst: number; share: number }> = {};
+  for (const view of ['bricks', 'orientation', 'shaded', 'normal'] as const) {
+    const px = draw(view, { x: 8003.25, y: -40.5, scale }, W, H, period, view === 'shaded' || view === 'normal' ? createShading() : PLAIN).px;
+    let worst = 0, differ = 0;
+    for (let y = 0; y < H; y++) for (let x = 0; x < W / 2; x++) {
+      let d = 0;
+      for (let c = 0; c < 3; c++) d = Math.max(d, Math.abs(px[4 * (y * W + x) + c]! - px[4 * (y * W + x + W / 2) + c]!));
+      worst = Math.max(worst, d);
+      differ += +(d > 2);
+    }
+    out[view] = { worst, share: differ / ((W / 2) * H) };
   }
   return out;
 }
@@ -274,4 +300,4 @@ function smallBuffer(): { canvas: number[]; buffer: number[]; checked: number; b
   return { canvas: [width, 8], buffer: [bw, bh], checked, bad, first };
 }
 
-Object.assign(window, { rendererTest: { views, badInput, disposeLoop, lostBeforeEvent, smallBuffer, ready: true } });
+Object.assign(window, { rendererTest: { views, seams, badInput, disposeLoop, lostBeforeEvent, smallBuffer, ready: true } });

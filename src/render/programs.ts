@@ -29,6 +29,8 @@ export interface ProgramKey {
   /** A tone map and a stamp map are bound (WALL_TONE_MAP, WALL_STAMP_MAP). */
   toneMap?: boolean;
   stampMap?: boolean;
+  /** A tileable wall's edge map is bound (WALL_EDGE_MAP). */
+  edgeMap?: boolean;
 }
 
 /** The renderer's fragment shader (shaders/view.glsl) for a program key. */
@@ -41,6 +43,7 @@ export function viewFragment(k: ProgramKey): string {
     WALL_PER_SAMPLE: k.perSample ? 1 : 0,
     ...(k.toneMap ? { WALL_TONE_MAP: 1 } : {}),
     ...(k.stampMap ? { WALL_STAMP_MAP: 1 } : {}),
+    ...(k.edgeMap ? { WALL_EDGE_MAP: 1 } : {}),
   });
 }
 

@@ -11,6 +11,7 @@ import { dappingKind } from '../core/dapping.js';
 import { checkBelow, checkInteger, checkOptions, formatValue } from '../core/check.js';
 import { packShading, presets, shadingFeatures, shadingOption, type PresetName, type Shading, type ShadingChanges } from '../core/shading.js';
 import { compileProgram, viewFragment } from './programs.js';
+import { createTileableWall, type TileableWall } from '../baselines/tileable.js';
 import { glslMaxLine } from './constants.js';
 import { VIEWS, type WallView } from './views.js';
 
@@ -36,6 +37,12 @@ export interface WallRendererOptions {
   toneMap?: { image: TexImageSource; cells: number } | null | undefined;
   /** A picture for the dabs of the rock material: its red channel over each dab's square (keep its border black); null: the procedural dab. */
   stampMap?: TexImageSource | null | undefined;
+  /**
+   * Draw the tileable wall (createTileableWall) of this period in cells, with the seed,
+   * colors and maxLine in force, so that a picture of a whole number of periods tiles
+   * seamlessly; null: the procedural wall (the default).
+   */
+  tileable?: { width: number; height: number } | null | undefined;
 }
 
 /**
@@ -59,7 +66,7 @@ export const SCALE_MAX = 65536;
 /** Largest canvas side `resize` takes, in pixels. */
 export const MAX_CANVAS = 16384;
 
-const OPTIONS = ['seed', 'colors', 'maxLine', 'view', 'samples', 'shading', 'toneMap', 'stampMap'] as const;
+const OPTIONS = ['seed', 'colors', 'maxLine', 'view', 'samples', 'shading', 'toneMap', 'stampMap', 'tileable'] as const;
 const CAMERA = ['x', 'y', 'scale'] as const;
 const TILE = ['width', 'height', 'x', 'y'] as const;
 /** Largest picture side renderTile takes: pixel indices stay exact float32 integers. */
@@ -82,6 +89,7 @@ interface Settings {
   shading: Shading;
   toneMap: { image: TexImageSource; cells: number } | null;
   stampMap: TexImageSource | null;
+  tileable: TileableWall | null;
 }
 
 /** `base` changed by the fields of `o` that are not undefined; throws RangeError (naming the option) on bad input. */
@@ -94,7 +102,15 @@ function settle(what: string, base: Settings, options: WallRendererOptions | und
   const samples = checkInteger('samples', pick('samples'), 1, 32);
   const toneMap = o.toneMap === undefined ? base.toneMap : o.toneMap === null ? null : checkToneMap(o.toneMap);
   const stampMap = o.stampMap === undefined ? base.stampMap : o.stampMap === null ? null : checkImage('stampMap', o.stampMap);
-  return { ...wall, view, samples, shading: shadingOption(o.shading, base.shading), toneMap, stampMap };
+  return { ...wall, view, samples, shading: shadingOption(o.shading, base.shading), toneMap, stampMap, tileable: tileableOption(o.tileable, base.tileable, wall) };
+}
+
+/** The tileable wall the options ask for: kept when nothing it depends on changed. */
+function tileableOption(input: unknown, base: TileableWall | null, wall: { seed: number; colors: number; maxLine: number }): TileableWall | null {
+  if (input === null || (input === undefined && base === null)) return null;
+  const period = input === undefined ? base! : checkOptions('tileable', input as { width: number; height: number }, ['width', 'height'], 'a { width, height } object or null');
+  if (base && base.width === period.width && base.height === period.height && base.seed === wall.seed && base.colors === wall.colors && base.maxLine === wall.maxLine) return base;
+  return createTileableWall({ width: period.width!, height: period.height!, ...wall });
 }
 
 /** `image` when it is something WebGL can upload (an image, a canvas, a bitmap, image data or a video frame). */
@@ -142,9 +158,11 @@ export class WallRenderer {
   private programs = new Map<string, twgl.ProgramInfo>();
   private program: twgl.ProgramInfo | null = null;
   private vao: WebGLVertexArrayObject | null = null;
-  private settings: Settings = { seed: 0, colors: 4, maxLine: 2, view: 'shaded', samples: 1, shading: presets.castle, toneMap: null, stampMap: null };
+  private settings: Settings = { seed: 0, colors: 4, maxLine: 2, view: 'shaded', samples: 1, shading: presets.castle, toneMap: null, stampMap: null, tileable: null };
   /** The uploaded maps, by the source they were made from. */
   private maps = new Map<TexImageSource, WebGLTexture>();
+  /** The edge map of the tileable wall drawn, and the wall it was made from. */
+  private edges: { wall: TileableWall; texture: WebGLTexture } | null = null;
   private camera: Camera = { x: 0, y: 0, scale: 32 };
   private lost = false;
   private disposed = false;
@@ -153,6 +171,7 @@ export class WallRenderer {
     this.lost = true;
     this.programs.clear();
     this.maps.clear();
+    this.edges = null;
     this.program = null;
     this.vao = null;
   };
@@ -198,8 +217,8 @@ export class WallRenderer {
    * (the work waits for a restore).
    */
   private programFor(s: Settings): twgl.ProgramInfo | null {
-    const k = { view: VIEWS.indexOf(s.view), dappingKind: dappingKind(s.maxLine), samples: s.samples, features: shadingFeatures(s.shading), toneMap: s.toneMap !== null, stampMap: s.stampMap !== null };
-    const key = `${k.view}/${k.dappingKind}/${k.samples}/${k.features}/${+k.toneMap}${+k.stampMap}`;
+    const k = { view: VIEWS.indexOf(s.view), dappingKind: dappingKind(s.maxLine), samples: s.samples, features: shadingFeatures(s.shading), toneMap: s.toneMap !== null, stampMap: s.stampMap !== null, edgeMap: s.tileable !== null };
+    const key = `${k.view}/${k.dappingKind}/${k.samples}/${k.features}/${+k.toneMap}${+k.stampMap}${+k.edgeMap}`;
     let program = this.programs.get(key);
     if (!program) {
       try {
@@ -222,12 +241,30 @@ export class WallRenderer {
     this.settings = next;
     if (program) this.program = program;
     // Maps no longer used are freed (uploaded again if set again).
+    if (this.edges && next.tileable !== this.edges.wall) {
+      if (!this.contextLost) this.gl.deleteTexture(this.edges.texture);
+      this.edges = null;
+    }
     for (const [source, texture] of this.maps) {
       if (source !== next.toneMap?.image && source !== next.stampMap) {
         if (!this.contextLost) this.gl.deleteTexture(texture);
         this.maps.delete(source);
       }
     }
+  }
+
+  /** The edge map of a tileable wall: 3 RGBA8UI texels per block (its 12 slots), uploaded on first use. */
+  private edgeMap(wall: TileableWall): WebGLTexture {
+    if (this.edges?.wall !== wall) {
+      const gl = this.gl;
+      if (this.edges) gl.deleteTexture(this.edges.texture);
+      const texture = twgl.createTexture(gl, {
+        src: Uint8Array.from(wall.blocks), width: 3 * (wall.width / 2), height: wall.height / 2,
+        internalFormat: gl.RGBA8UI, format: gl.RGBA_INTEGER, type: gl.UNSIGNED_BYTE, min: gl.NEAREST, mag: gl.NEAREST, wrap: gl.CLAMP_TO_EDGE, auto: false, flipY: 0,
+      });
+      this.edges = { wall, texture };
+    }
+    return this.edges.texture;
   }
 
   /** The texture of a map, uploaded on first use (again after a context loss). */
@@ -312,6 +349,7 @@ export class WallRenderer {
         u_shading: packShading(s.shading),
         ...(s.toneMap ? { wallToneMap: this.map(s.toneMap.image, gl.REPEAT), wallToneMapCells: s.toneMap.cells } : {}),
         ...(s.stampMap ? { wallStampMap: this.map(s.stampMap, gl.CLAMP_TO_EDGE) } : {}),
+        ...(s.tileable ? { wallEdgeMap: this.edgeMap(s.tileable), wallEdgeBlocks: [s.tileable.width / 2, s.tileable.height / 2] } : {}),
       });
       gl.drawArrays(gl.TRIANGLES, 0, 3);
     } catch (e) {
@@ -334,11 +372,13 @@ export class WallRenderer {
     if (!gl.isContextLost()) {
       for (const p of this.programs.values()) gl.deleteProgram(p.program);
       for (const t of this.maps.values()) gl.deleteTexture(t);
+      if (this.edges) gl.deleteTexture(this.edges.texture);
       if (this.vao) gl.deleteVertexArray(this.vao);
       gl.getExtension('WEBGL_lose_context')?.loseContext();
     }
     this.programs.clear();
     this.maps.clear();
+    this.edges = null;
     this.program = null;
     this.vao = null;
   }
