@@ -71,30 +71,33 @@ try {
   // What each part costs at 1 sample: the structure alone (the 'uv' view needs the whole
   // brick query), the surface with every feature off, then each feature as the
   // difference between the full look and the look without it (compiled out). Each is
-  // the median of PART_RUNS runs, interleaved, so that drift hits every part alike.
-  const [w, h] = SIZES[0]!;
-  const OFF = { mortarNoise: 0, cornerRadius: 0, chips: 0, highlight: 0, scratches: 0, stamps: 0, grain: 0, gradient: 0 };
-  const parts: [string, ViewCase][] = [
-    ['full', { samples: 1 }],
-    ['structure', { samples: 1, view: 'uv' }],
-    ['base', { samples: 1, shading: OFF }],
-    ...Object.keys(OFF).map((f): [string, ViewCase] => [f, { samples: 1, shading: { ...OFF, [f]: (presets.castle as unknown as Record<string, number>)[f]! } }]),
-  ];
-  const times: Record<string, number[]> = { worley: [] };
-  for (let run = 0; run < PART_RUNS; run++) {
-    times.worley!.push((await worley(w, h, 1)).exact);
-    for (const [name, c] of parts) (times[name] ??= []).push(await wall(w, h, c));
+  // the median of PART_RUNS runs, interleaved, so that drift hits every part alike
+  // (BENCH_PART_RUNS=0 skips it: npm run bench:paper wants Table 1 only).
+  if (PART_RUNS > 0) {
+    const [w, h] = SIZES[0]!;
+    const OFF = { mortarNoise: 0, cornerRadius: 0, chips: 0, highlight: 0, scratches: 0, stamps: 0, grain: 0, gradient: 0 };
+    const parts: [string, ViewCase][] = [
+      ['full', { samples: 1 }],
+      ['structure', { samples: 1, view: 'uv' }],
+      ['base', { samples: 1, shading: OFF }],
+      ...Object.keys(OFF).map((f): [string, ViewCase] => [f, { samples: 1, shading: { ...OFF, [f]: (presets.castle as unknown as Record<string, number>)[f]! } }]),
+    ];
+    const times: Record<string, number[]> = { worley: [] };
+    for (let run = 0; run < PART_RUNS; run++) {
+      times.worley!.push((await worley(w, h, 1)).exact);
+      for (const [name, c] of parts) (times[name] ??= []).push(await wall(w, h, c));
+    }
+    const med = (name: string) => median(times[name]!);
+    const ref = med('worley'), full = med('full'), structure = med('structure'), base = med('base');
+    console.log(`\nCost of each part, ${w}x${h}, 1 sample, medians of ${PART_RUNS} interleaved runs (ms, and x Worley F1 with the wall hash, ${ref.toFixed(1)} ms); each feature on its own, over the surface with every feature off`);
+    console.log('| part | ms | x Worley |');
+    console.log('| --- | --- | --- |');
+    const row = (name: string, ms: number) => console.log(`| ${name} | ${ms.toFixed(1)} | ${(ms / ref).toFixed(2)} |`);
+    row('structure: brick query, rectangle (uv view)', structure);
+    row('surface with every feature off, lit', base - structure);
+    for (const f of Object.keys(OFF)) row(`feature ${f}`, med(f) - base);
+    row('full look (castle)', full);
   }
-  const med = (name: string) => median(times[name]!);
-  const ref = med('worley'), full = med('full'), structure = med('structure'), base = med('base');
-  console.log(`\nCost of each part, ${w}x${h}, 1 sample, medians of ${PART_RUNS} interleaved runs (ms, and x Worley F1 with the wall hash, ${ref.toFixed(1)} ms); each feature on its own, over the surface with every feature off`);
-  console.log('| part | ms | x Worley |');
-  console.log('| --- | --- | --- |');
-  const row = (name: string, ms: number) => console.log(`| ${name} | ${ms.toFixed(1)} | ${(ms / ref).toFixed(2)} |`);
-  row('structure: brick query, rectangle (uv view)', structure);
-  row('surface with every feature off, lit', base - structure);
-  for (const f of Object.keys(OFF)) row(`feature ${f}`, med(f) - base);
-  row('full look (castle)', full);
 } finally {
   await browser.close();
   await server.close();

@@ -27,6 +27,23 @@ describe('README commands', () => {
     expect(out).toMatch(/^device: .*SwiftShader/m);
   });
 
+  it('npm run bench:paper writes every table and figure of docs/BENCHMARKS.md', () => {
+    const dir = mkdtempSync(join(tmpdir(), 'wall-paper-'));
+    const out = run('bench:paper', { PAPER_QUERIES: '20000', PAPER_RUNS: '1', PAPER_AREA: '64', PAPER_SEEDS: '2', PAPER_FRAMES: '0', PAPER_OUT: dir });
+    const md = readFileSync(join(dir, 'BENCHMARKS.md'), 'utf8');
+    expect(out).toContain('## Table 2');
+    for (const row of ['NP', 'NPD \\(n = 2\\)', 'P', 'PD \\(n = 2\\)', 'PD \\(n = 2\\) cold \\(2\\^22 x 2\\^22 cells\\)']) {
+      expect(md).toMatch(new RegExp(`^\\| ${row} \\| [\\d.]+ \\| \\d+ \\| [\\d.]+ \\|`, 'm'));
+    }
+    for (const n of [3, 4, 5, 10]) {
+      expect(md).toContain(`](fig22-n${n}.svg)`);
+      expect(readFileSync(join(dir, `fig22-n${n}.svg`), 'utf8')).toMatch(/^<svg [^>]*>[\s\S]*<\/svg>$/);
+    }
+    for (const colors of [3, 5, 10]) expect(md).toMatch(new RegExp(`^\\| ${colors} \\| \\d+ \\| \\d+ \\| \\d+ \\| \\d+ \\|$`, 'm'));
+    expect(md).toMatch(/^\| 100 x 100 \| 2 \| \d+ % \| \d+ % \|$/m);
+    expect(md).toContain('npm run bench:paper');
+  });
+
   it('npm run size builds the package and reports every subpath within its budget', () => {
     const out = run('size');
     for (const s of ['stochastic-wall', 'stochastic-wall/render', 'stochastic-wall/three', 'stochastic-wall/element', 'stochastic-wall/glsl (library, gz)']) {

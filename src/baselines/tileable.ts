@@ -68,7 +68,7 @@ export function createTileableWall(options: TileableWallOptions): TileableWall {
   const bw = width / 2, bh = height / 2;
   const solve = (bx: number, by: number, e: Int8Array, at: number) => {
     const k = ((((by % bh) + bh) % bh) * bw + (((bx % bw) + bw) % bw)) * BLOCK_SLOTS;
-    e.set(slots.subarray(k, k + BLOCK_SLOTS), at);
+    for (let n = 0; n < BLOCK_SLOTS; n++) e[at + n] = slots[k + n]!;
   };
   const blocks = createBlocks({ colors, dapping: dappingFor(maxLine), key: hashKey(seed, 0) }, { solve });
   return { ...wallFrom(seed, colors, maxLine, brickParams(blocks, seed, [width, height])), width, height, blocks: slots };
