@@ -13,6 +13,11 @@ import { lineRuns, orientations } from '../src/baselines/grid.js';
 import { randomBorder, sequentialTiling } from '../src/baselines/sequential.js';
 import { createRandom } from '../src/baselines/random.js';
 import { countLines } from '../src/playground/lines.js';
+import { wallFrom } from '../src/core/wall.js';
+import { brickParams } from '../src/core/brick.js';
+import { createBlocks } from '../src/core/blocks.js';
+import { dappingFor, type Dapping } from '../src/core/dapping.js';
+import { hashKey } from '../src/core/hash.js';
 
 const QUERIES = Number(process.env.PAPER_QUERIES ?? 1e7);
 const RUNS = Number(process.env.PAPER_RUNS ?? 3);
@@ -92,7 +97,7 @@ say(
 
 // Fig. 22: vertical line lengths, NPD (one period, on the torus) against PD (the same area, lines followed whole).
 const bar = (title: string, series: { name: string; share: number[]; colour: string }[], mark: number): string => {
-  const n = Math.max(...series.map((x) => x.share.length - 1));
+  const n = Math.max(mark + 1, ...series.map((x) => x.share.length - 1));
   const W = 480, H = 220, left = 40, bottom = 30, top = Math.max(...series.flatMap((x) => x.share.slice(1)));
   const bw = (W - left - 10) / n;
   const parts = [`<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 ${W} ${H}" font-family="sans-serif" font-size="11">`, `<rect width="${W}" height="${H}" fill="white"/>`, `<text x="${left}" y="14" font-size="12">${title}</text>`];
@@ -103,7 +108,7 @@ const bar = (title: string, series: { name: string; share: number[]; colour: str
     });
     parts.push(`<text x="${(left + (k - 0.5) * bw).toFixed(1)}" y="${H - bottom + 14}" text-anchor="middle">${k}</text>`);
   }
-  parts.push(`<line x1="${left + mark * bw}" x2="${left + mark * bw}" y1="24" y2="${H - bottom}" stroke="#1565c0" stroke-dasharray="4 3"/>`, `<text x="${left + mark * bw + 3}" y="34" fill="#1565c0">n = ${mark}</text>`);
+  parts.push(`<line x1="${left + mark * bw}" x2="${left + mark * bw}" y1="24" y2="${H - bottom}" stroke="#1565c0" stroke-dasharray="4 3"/>`, `<text x="${left + mark * bw + 3}" y="${H - bottom - 6}" fill="#1565c0">n = ${mark}</text>`);
   parts.push(`<text x="4" y="${H - bottom}">0</text><text x="4" y="40">${(top * 100).toFixed(0)} %</text><text x="${W / 2}" y="${H - 4}" text-anchor="middle">line length (cells)</text>`);
   series.forEach((x, c) => parts.push(`<rect x="${W - 150}" y="${20 + 14 * c}" width="10" height="10" fill="${x.colour}"/><text x="${W - 136}" y="${29 + 14 * c}">${x.name}</text>`));
   parts.push('</svg>');
@@ -129,8 +134,8 @@ for (const n of [3, 4, 5, 10]) {
   writeFileSync(join(OUT, file), bar(`Fig. 22, n = ${n}: vertical line lengths`, [{ name: 'PD (procedural)', share: b.share, colour: '#c0392b' }, { name: 'NPD (Appendix A)', share: a.share, colour: '#7f8c8d' }], n));
   say(`### n = ${n}`, '', `![Fig. 22, n = ${n}](${file})`, '', '| length | PD lines | PD share | NPD lines | NPD share |', '| --- | --- | --- | --- | --- |');
   for (let k = 1; k <= Math.max(b.share.length, a.share.length) - 1; k++) say(`| ${k} | ${b.counts[k] ?? 0} | ${(((b.share[k] ?? 0)) * 100).toFixed(1)} % | ${a.counts[k] ?? 0} | ${((a.share[k] ?? 0) * 100).toFixed(1)} % |`);
-  const bump = (x: number[]) => (x[n] ?? 0) / (x[n - 1] || 1);
-  say('', `Share at n over share at n - 1: PD ${bump(b.share).toFixed(2)}, NPD ${bump(a.share).toFixed(2)}${n % 2 ? ' (odd n: the procedural bump at n, docs/ALGORITHM.md)' : ''}.`, '');
+  const ratio = (x: number[], k: number) => ((x[k] ?? 0) / (x[k - 1] || 1)).toFixed(2);
+  say('', `Share at n over share at n - 1 (above 1: a pile at n): PD ${ratio(b.share, n)}, NPD ${ratio(a.share, n)}; at n - 1: PD ${ratio(b.share, n - 1)}, NPD ${ratio(a.share, n - 1)}.`, '');
 }
 
 // Fig. 12: the sequential tiling's longest lines along its sides, by colours.
@@ -163,6 +168,30 @@ for (const size of [16, 100]) for (const n of [1, 2, 3, 4, 5]) {
   say(`| ${size} x ${size} | ${n} | ${((100 * plain) / tries).toFixed(0)} % | ${((100 * cyclic) / tries).toFixed(0)} % |`);
 }
 say('');
+
+// Beyond the paper: odd n without the bump at n. Each attempt is a dapping the core can
+// be given (src/core/dapping.ts), measured as Fig. 22 is.
+say('## Odd n without the bump: what was tried', '', `For odd n the procedural dapping makes every checkerboard the same type; an earlier note expected a bump in its histogram at n from that. Measured here, the histogram decreases for every n, odd or even, with a kink at n where the ratio of successive shares rises (even n as much as odd n). Each construction below is measured over ${AREA} x ${AREA} cells, seed 1, vertical and horizontal lines followed whole: the longest line, and the ratios of successive shares, at n - 1 (share n - 1 over share n - 2) and at n (share n over share n - 1); a geometric histogram has them equal, a bump has the second above 1. The last column is the ratio at n for runs of same-orientation tiles of both orientations along rows and columns inside the area, the count docs/ALGORITHM.md pins.`, '', '| n | construction | longest line | lines: ratio at n - 1 | lines: ratio at n | tile runs: ratio at n |', '| --- | --- | --- | --- | --- | --- |');
+for (const n of [3, 4, 5, 6, 7]) {
+  const attempts: [string, Dapping][] = n % 2 === 0 ? [['the paper (even n): P = n / 2, both checkerboard types', dappingFor(n)]] : [
+    ['the paper: P = (n + 1) / 2, one checkerboard type', dappingFor(n)],
+    ['P = (n + 1) / 2, both checkerboard types (as for even n)', { kind: 'diagonal', period: (n + 1) / 2, fixedType: false }],
+    ['the even dapping of n - 1: P = (n - 1) / 2, both types', dappingFor(n - 1)],
+  ];
+  for (const [name, dapping] of attempts) {
+    const wall = wallFrom(1, 4, n, brickParams(createBlocks({ colors: 4, dapping, key: hashKey(1, 0) }), 1));
+    const c = countLines(wall, { i0: 0, j0: 0, width: Math.min(AREA, 768), height: Math.min(AREA, 768) });
+    const all = c.vertical.map((v, k) => v + (c.horizontal[k] ?? 0));
+    const ratio = (h: number[], k: number) => ((h[k] ?? 0) / ((h[k - 1] ?? 0) || 1)).toFixed(2);
+    // Runs of same-orientation tiles, both orientations along rows and columns (what docs/ALGORITHM.md pins), inside the area.
+    const side = Math.min(AREA, 768);
+    const o = Uint8Array.from({ length: side * side }, (_, k) => +(wall.tile(k % side, Math.floor(k / side)).orientation === 'vertical'));
+    const runs = [lineRuns(o, side, side, false), lineRuns(o.map((v) => 1 - v), side, side, false)].flatMap((r) => [...r.vertical, ...r.horizontal]);
+    const tiles = shares(runs).counts;
+    say(`| ${n} | ${name} | ${c.longest} | ${ratio(all, n - 1)} | ${ratio(all, n)} | ${ratio(tiles, n)} |`);
+  }
+}
+say('', 'The paper\'s construction already decreases for odd n, and its kink at n is no larger than even n\'s. Both checkerboard types (as for even n) smooth the kink but let a run of n + 1 through: a row can leave a checkerboard of one type on a horizontal tile and, n - 1 free cells on, enter one of the other type on a horizontal tile. The even dapping of n - 1 has no kink at n because it stops at n - 1. Removing the kink while reaching n needs the free cells next to a checkerboard to depend on the next checkerboard\'s type, which the 2 x 2 solver of a free block does not see; no such construction was found in this work.', '');
 
 // Table 1: frames per second in headless Chromium (bench/frames.ts, its Table 1 only).
 if (FRAMES) {

@@ -119,9 +119,9 @@ export function readmeBlock(tag: string): string {
   return code;
 }
 
-/** README.md's ```ts example block, and the output its console.log comments promise. */
-export function readmeExample(): { code: string; expected: string[] } {
-  const code = readmeBlock('example');
+/** README.md's ```ts <tag> block (default: example), and the output its console.log comments promise. */
+export function readmeExample(tag = 'example'): { code: string; expected: string[] } {
+  const code = readmeBlock(tag);
   return { code, expected: [...code.matchAll(/console\.log\(.*\); \/\/ (.*)$/gm)].map((m) => m[1]!) };
 }
 

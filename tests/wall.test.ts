@@ -59,8 +59,8 @@ describe('queries check their input', () => {
 });
 
 describe('README', () => {
-  it('runs the code example and prints what it says', async () => {
-    const { code, expected } = readmeExample();
+  it.each(['example', 'tileable'])('runs the %s code block and prints what it says', async (tag) => {
+    const { code, expected } = readmeExample(tag);
     const dir = mkdtempSync(join(tmpdir(), 'readme-'));
     const file = join(dir, 'example.ts');
     const lines: string[] = [];
