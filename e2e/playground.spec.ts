@@ -4,7 +4,7 @@
 // works at phone width.
 import { test, expect, type Page } from '@playwright/test';
 import { readFileSync } from 'node:fs';
-import { createWall, SHADING_FIELDS, presets } from '../src/index.js';
+import { createTileableWall, createWall, SHADING_FIELDS, presets } from '../src/index.js';
 
 declare global {
   interface Window {
@@ -525,5 +525,57 @@ test('without WebGL2 the core draws the wall on a 2D canvas and the page says so
   await page.mouse.move(450, 150);
   await expect(page.locator('#inspector')).toContainText('brick of cell');
   await expect(page.locator('#lines')).toHaveAttribute('data-limit', '2');
+  expect(errors).toEqual([]);
+});
+
+test('a tileable wall: from the URL, counted, inspected, exported as one seamless period, and in the npm snippet', async ({ page }) => {
+  test.setTimeout(120_000);
+  const errors = await open(page, '?tileable=16x12&maxLine=3&view=bricks&seed=5&x=3.5&y=-1&scale=24');
+  await expect(page.getByLabel('tileable', { exact: true })).toHaveValue('16x12');
+  const figure = page.locator('#lines');
+  await expect(figure).toHaveAttribute('data-limit', '3');
+  expect(Number(await figure.getAttribute('data-longest'))).toBeLessThanOrEqual(3);
+  // The inspector names the core's tileable brick.
+  const tiles = createTileableWall({ width: 16, height: 12, seed: 5, maxLine: 3 });
+  const b = tiles.brickAt(3.5 + (450.5 - 320) / 24, -1 + (400 - 150.5 - 200) / 24);
+  await page.mouse.move(450.5, 150.5);
+  await expect(page.locator('#inspector')).toContainText(`brick of cell (${b.i}, ${b.j})`);
+  await expect(page.locator('#inspector')).toContainText(`random ${b.random}`);
+  // One period, 256 pixels wide: 192 high, and the same picture one period further on.
+  await page.getByLabel('keep', { exact: true }).selectOption('period');
+  await page.getByLabel('width', { exact: true }).fill('256');
+  const download = page.waitForEvent('download');
+  await page.getByRole('button', { name: 'export PNG' }).click();
+  expect((await download).suggestedFilename()).toBe('stochastic-wall-5-bricks-256x192.png');
+  await expect(page.getByLabel('height', { exact: true })).toHaveValue('192');
+  const worst = await page.evaluate(async () => {
+    const blob = await (await fetch(document.querySelector<HTMLAnchorElement>('#export-link')!.href)).blob();
+    const bitmap = await createImageBitmap(blob, { colorSpaceConversion: 'none', premultiplyAlpha: 'none' });
+    const g = new OffscreenCanvas(bitmap.width, bitmap.height).getContext('2d')!;
+    g.drawImage(bitmap, 0, 0);
+    const png = g.getImageData(0, 0, bitmap.width, bitmap.height).data;
+    const { createWallRenderer } = await import('/src/render.ts' as string);
+    const c = Object.assign(document.createElement('canvas'), { width: 256, height: 192 });
+    const r = createWallRenderer(c, { seed: 5, maxLine: 3, view: 'bricks', tileable: { width: 16, height: 12 } });
+    r.renderTile({ x: 3.5 + 16, y: -1 - 12, scale: 16 }, { width: 256, height: 192, x: 0, y: 0 });
+    const gl = c.getContext('webgl2')!;
+    const d = new Uint8Array(256 * 192 * 4);
+    gl.readPixels(0, 0, 256, 192, gl.RGBA, gl.UNSIGNED_BYTE, d);
+    let worst = 0;
+    for (let y = 0; y < 192; y++) for (let k = 0; k < 256 * 4; k++) worst = Math.max(worst, Math.abs(png[y * 256 * 4 + k]! - d[(191 - y) * 256 * 4 + k]!));
+    r.dispose();
+    return { worst, size: [bitmap.width, bitmap.height] };
+  });
+  expect(worst).toEqual({ worst: 0, size: [256, 192] });
+  // Without a period there is nothing to tile: a clear message.
+  await page.getByLabel('tileable', { exact: true }).fill('');
+  await page.getByRole('button', { name: 'export PNG' }).click();
+  await expect(page.locator('#export-status')).toHaveText('export failed: a seamless export needs a tileable wall: set tileable to a period, e.g. 16x16');
+  await page.getByLabel('tileable', { exact: true }).fill('15x12');
+  await expect(page.locator('#error')).toContainText('width must be an even integer in [6, 4096] for maxLine 3');
+  await page.getByLabel('tileable', { exact: true }).fill('16x12');
+  await expect(page.locator('#error')).toBeHidden();
+  await page.getByLabel('snippet', { exact: true }).selectOption('npm');
+  await expect(page.getByLabel('snippet code', { exact: true })).toHaveValue(/tileable: \{ width: 16, height: 12 \}/);
   expect(errors).toEqual([]);
 });

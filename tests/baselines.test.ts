@@ -3,6 +3,7 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { createTileableWall, PERIOD_MAX } from '../src/index.js';
+import { wallOfGrid } from '../src/baselines/tileable.js';
 import { countViolations, dapple } from '../src/baselines/dappled.js';
 import { sequentialTiling, randomBorder } from '../src/baselines/sequential.js';
 import { colourLine, nonProcedural, randomOrientations } from '../src/baselines/appendixA.js';
@@ -69,6 +70,20 @@ describe('the sequential tiling of [2]', () => {
     const three = side(3), ten = side(10);
     expect(ten.last).toBeGreaterThan(ten.inner * 1.5);
     expect(ten.last).toBeGreaterThan(three.last);
+  });
+});
+
+describe('every periodic baseline, read by the core\'s brick code', () => {
+  it('the periodic sequential tiling and NP give valid, periodic bricks that partition the plane with T-junctions only', () => {
+    for (const [name, grid] of [
+      ['sequential, periodic', (() => { const r = createRandom(8); return sequentialTiling(20, 14, 5, randomBorder(20, 14, 5, true, r), r); })()],
+      ['NP', nonProcedural(20, 14, 5, Infinity, 8)],
+      ['NPD, n = 3', nonProcedural(20, 14, 5, 3, 8)],
+    ] as const) {
+      const wall = wallOfGrid(grid, 8, Infinity);
+      for (const [x0, y0] of [[0, 0], [-7.5, 13.25]]) checkPartition(wall, x0!, y0!);
+      for (let i = 0; i < 20; i++) for (let j = 0; j < 14; j++) expect(wall.tile(i, j), name).toEqual(wall.tile(i - 20, j + 14));
+    }
   });
 });
 

@@ -26,6 +26,7 @@ const state = fc.record({
   mortarWidth: fc.double({ min: 0, max: 0.5, noNaN: true }),
   color: fc.tuple(fc.double({ min: 0, max: 1, noNaN: true }), fc.double({ min: 0, max: 1, noNaN: true }), fc.double({ min: 0, max: 1, noNaN: true })),
   weights: fc.array(fc.double({ min: 0.001, max: 1000, noNaN: true }), { minLength: 1, maxLength: 4 }),
+  tileable: fc.option(fc.record({ width: fc.integer({ min: 9, max: 2048 }).map((k) => 2 * k), height: fc.integer({ min: 9, max: 2048 }).map((k) => 2 * k) }), { nil: null }),
 }).map(({ mortarWidth, color, weights, ...s }): PlaygroundState => ({
   ...s,
   shading: { ...presets[s.preset], mortarWidth, mortarColor: color, palette: weights.map((weight, k) => ({ color: presets.castle.palette[k]!.color, weight })) },
@@ -67,6 +68,16 @@ describe('the playground URL', () => {
     expect(notices.join('\n')).toContain("mortarWidth=\"2\" was ignored (shading.mortarWidth must be a number in [0, 0.5], got 2); it is the preset's value");
     expect(notices.join('\n')).toContain('palette="1,0,0" was ignored (palette[0] must be 4 numbers separated by commas');
     expect(notices.join('\n')).toContain('unknown parameter "bogus" was ignored');
+  });
+
+  it('takes a tileable period, checked against maxLine, and leaves it out when there is none', () => {
+    expect(readQuery('?tileable=16x12').state.tileable).toEqual({ width: 16, height: 12 });
+    expect(writeQuery({ ...DEFAULTS, tileable: { width: 16, height: 12 } })).toContain('&tileable=16x12');
+    expect(writeQuery(DEFAULTS)).not.toContain('tileable');
+    const bad = readQuery('?maxLine=8&tileable=8x12');
+    expect(bad.state.tileable).toBe(null);
+    expect(bad.notices[0]).toContain('tileable="8x12" was ignored (width must be an even integer in [10, 4096] for maxLine 8');
+    expect(readQuery('?tileable=16').notices[0]).toContain('tileable must be a period "W x H" in cells');
   });
 
   it('takes a preset and fields over it', () => {

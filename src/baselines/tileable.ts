@@ -38,7 +38,8 @@ export function periodMin(maxLine: number): number {
   return maxLine === Infinity || maxLine >= PERIOD_MAX ? 4 : Math.max(4, maxLine + 2 + ((maxLine + 2) & 1));
 }
 
-function checkSide(name: string, value: unknown, maxLine: number): number {
+/** `value` when it is a period side createTileableWall takes for maxLine; else a RangeError saying why. */
+export function checkSide(name: string, value: unknown, maxLine: number): number {
   const lo = periodMin(maxLine);
   if (typeof value !== 'number' || !Number.isInteger(value) || value % 2 !== 0 || value < lo || value > PERIOD_MAX) {
     throw new RangeError(`${name} must be an even integer in [${lo}, ${PERIOD_MAX}] for maxLine ${maxLine} (even: the wall is read in 2 x 2 blocks; at least max(4, maxLine + 2): every row needs two vertical tiles and every column two horizontal ones to close onto itself), got ${formatValue(value)}`);
@@ -64,7 +65,17 @@ export function createTileableWall(options: TileableWallOptions): TileableWall {
   const o = checkOptions('createTileableWall', options, ['width', 'height', 'seed', 'colors', 'maxLine'], 'an options object { width, height, seed, colors, maxLine }');
   const { seed, colors, maxLine } = wallOptions({ seed: o.seed, colors: o.colors, maxLine: o.maxLine });
   const width = checkSide('width', o.width, maxLine), height = checkSide('height', o.height, maxLine);
-  const slots = blockSlots(nonProcedural(width, height, colors, maxLine, seed));
+  return wallOfGrid(nonProcedural(width, height, colors, maxLine, seed), seed, maxLine);
+}
+
+/**
+ * The wall of any periodic grid of even sides (a baseline's, for its tests; NPD's for
+ * createTileableWall): the core's queries over its blocks, its brick values those of
+ * `seed`, `maxLine` reported as given.
+ */
+export function wallOfGrid(g: EdgeGrid, seed: number, maxLine: number): TileableWall {
+  const { width, height, colors } = g;
+  const slots = blockSlots(g);
   const bw = width / 2, bh = height / 2;
   const solve = (bx: number, by: number, e: Int8Array, at: number) => {
     const k = ((((by % bh) + bh) % bh) * bw + (((bx % bw) + bw) % bw)) * BLOCK_SLOTS;

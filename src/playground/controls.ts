@@ -6,7 +6,7 @@
  */
 import { PALETTE_MAX, presets, SHADING_FIELDS, createShading, type PaletteEntry, type Rgb, type Shading, type ShadingField, type ShadingGroup } from '../index.js';
 import { VIEWS } from '../render/views.js';
-import { MAX_LINE_SHOWN, readers, SCALE_HI, SCALE_LO, type PlaygroundState } from './params.js';
+import { MAX_LINE_SHOWN, readers, readPeriod, SCALE_HI, SCALE_LO, type PlaygroundState } from './params.js';
 
 /** What the controls ask of the page: a new state, or an error to show (null: none). */
 export interface ControlEvents {
@@ -108,6 +108,20 @@ export function buildControls(form: HTMLElement, on: ControlEvents): Controls {
   select(wall, 'maxLine', [...Array.from({ length: MAX_LINE_SHOWN }, (_, k) => String(k + 1)), 'off'], (v, s) => ({ ...s, maxLine: v === 'off' ? Infinity : Number(v) }), (s) => (s.maxLine === Infinity ? 'off' : String(s.maxLine)));
   select(wall, 'view', VIEWS, (v, s) => ({ ...s, view: v as PlaygroundState['view'] }), (s) => s.view);
   text(wall, 'samples', 'samples per pixel, an integer in [1, 32]');
+  // The tileable wall's period, read against the maxLine in force.
+  const period = make('input', { type: 'text', name: 'tileable', title: 'a period "W x H" in cells (even), for a texture that tiles; empty: the unbounded wall', spellcheck: false, placeholder: 'off' });
+  period.addEventListener('input', () => on.change((s) => {
+    try {
+      const tileable = readPeriod(period.value, s.maxLine);
+      on.error(null);
+      return { ...s, tileable };
+    } catch (e) {
+      on.error((e as Error).message);
+      return s;
+    }
+  }));
+  writers.push((s) => set(period, s.tileable ? `${s.tileable.width}x${s.tileable.height}` : ''));
+  row(wall, 'tileable', period);
 
   // The camera.
   const camera = group('camera');

@@ -1,5 +1,5 @@
 // The line counts of the view, off the main thread: the view never waits for them.
-import { createWall, type Wall } from '../index.js';
+import { createTileableWall, createWall, type Wall } from '../index.js';
 import { countLines, type CellRegion, type LineCounts } from './lines.js';
 
 /** A request: the wall's options and the region in view. */
@@ -8,18 +8,24 @@ export interface LinesRequest {
   seed: number;
   colors: number;
   maxLine: number;
+  /** A tileable wall's period, or null. */
+  tileable: { width: number; height: number } | null;
   region: CellRegion;
 }
 
 /** The answer to request `id`, or why it failed. */
 export type LinesReply = { id: number; maxLine: number; counts: LineCounts; ms: number } | { id: number; error: string };
 
-let wall: Wall | null = null;
+let wall: Wall | null = null, made = '';
 
 self.onmessage = (e: MessageEvent<LinesRequest>) => {
-  const { id, seed, colors, maxLine, region } = e.data;
+  const { id, seed, colors, maxLine, tileable, region } = e.data;
   try {
-    if (!wall || wall.seed !== seed || wall.colors !== colors || wall.maxLine !== maxLine) wall = createWall({ seed, colors, maxLine });
+    const key = JSON.stringify([seed, colors, maxLine, tileable]);
+    if (!wall || key !== made) {
+      wall = tileable ? createTileableWall({ ...tileable, seed, colors, maxLine }) : createWall({ seed, colors, maxLine });
+      made = key;
+    }
     const t = performance.now();
     const counts = countLines(wall, region);
     self.postMessage({ id, maxLine, counts, ms: performance.now() - t } satisfies LinesReply);

@@ -1,7 +1,7 @@
 // The playground (docs/PLAYGROUND.md): an unbounded wall to explore, tune, check and
 // export. The WebGL2 renderer draws it; where WebGL2 is missing, the core draws the
 // bricks and orientation views on a 2D canvas. Every parameter lives in the URL.
-import { COORD_LIMIT, createWall, type Brick, type Wall } from '../index.js';
+import { COORD_LIMIT, createTileableWall, createWall, type Brick, type Wall } from '../index.js';
 import { createWallRenderer, MAX_CANVAS, type WallRenderer, type WallRendererOptions } from '../render/renderer.js';
 import { parseField } from '../core/parse.js';
 import { buildControls } from './controls.js';
@@ -25,7 +25,7 @@ const lines = $<HTMLElement>('lines');
 
 const loaded = readQuery(location.search);
 let state: PlaygroundState = loaded.state;
-const wallOf = (s: PlaygroundState) => createWall({ seed: s.seed, colors: s.colors, maxLine: s.maxLine });
+const wallOf = (s: PlaygroundState): Wall => (s.tileable ? createTileableWall({ ...s.tileable, seed: s.seed, colors: s.colors, maxLine: s.maxLine }) : createWall({ seed: s.seed, colors: s.colors, maxLine: s.maxLine }));
 let wall: Wall = wallOf(state);
 
 // The notices of the URL, as text (nothing from the URL becomes markup).
@@ -42,7 +42,7 @@ function notify(messages: string[]): void {
 notify(loaded.notices);
 
 function options(s: PlaygroundState): WallRendererOptions {
-  return { seed: s.seed, colors: s.colors, maxLine: s.maxLine, view: s.view, samples: s.samples, shading: s.shading };
+  return { seed: s.seed, colors: s.colors, maxLine: s.maxLine, view: s.view, samples: s.samples, shading: s.shading, tileable: s.tileable };
 }
 
 let gpu: WallRenderer | null = null;
@@ -130,7 +130,7 @@ function update(next: PlaygroundState): void {
   next = clampCentre(next);
   try {
     gpu?.set(options(next));
-    if (next.seed !== wall.seed || next.colors !== wall.colors || next.maxLine !== wall.maxLine) wall = wallOf(next);
+    if (next.seed !== state.seed || next.colors !== state.colors || next.maxLine !== state.maxLine || JSON.stringify(next.tileable) !== JSON.stringify(state.tileable)) wall = wallOf(next);
   } catch (e) {
     errorBox.textContent = (e as Error).message;
     errorBox.hidden = false;
@@ -151,12 +151,12 @@ let asked = 0, busy = false, waiting = false, lastKey = '';
 function countLines(): void {
   const r = visibleRect(camera(state), frame());
   const region = { i0: Math.floor(r.x0), j0: Math.floor(r.y0), width: Math.ceil(r.x1) - Math.floor(r.x0), height: Math.ceil(r.y1) - Math.floor(r.y0) };
-  const key = JSON.stringify([state.seed, state.colors, state.maxLine, region]);
+  const key = JSON.stringify([state.seed, state.colors, state.maxLine, state.tileable, region]);
   if (key === lastKey) return;
   if (busy) return void (waiting = true);
   lastKey = key;
   busy = true;
-  worker.postMessage({ id: ++asked, seed: state.seed, colors: state.colors, maxLine: state.maxLine, region } satisfies LinesRequest);
+  worker.postMessage({ id: ++asked, seed: state.seed, colors: state.colors, maxLine: state.maxLine, tileable: state.tileable, region } satisfies LinesRequest);
 }
 worker.onmessage = (e: MessageEvent<LinesReply>) => {
   busy = false;
@@ -306,11 +306,23 @@ async function runExport(kind: 'png' | 'svg'): Promise<void> {
     if (kind === 'png') {
       // Read as the other fields are; exportPng checks the range.
       const read = (side: 'width' | 'height') => parseField(`export ${side}`, ($(`export-${side}`) as HTMLInputElement).value);
-      const width = read('width'), height = read('height');
+      const width = read('width');
+      let height = read('height');
       const f = frame();
-      // Same pixels per cell: the view, grown or cut about its centre; same area: the view's cells fill the picture's width.
-      const area = ($('export-fit') as HTMLSelectElement).value === 'area';
-      const scale = state.scale * f.ratio * (area ? width / f.width : 1);
+      // Same pixels per cell: the view, grown or cut about its centre; same area: the view's
+      // cells fill the picture's width; one period: the picture is exactly one period of
+      // the tileable wall, so that it tiles with no seam.
+      const fit = ($('export-fit') as HTMLSelectElement).value;
+      let scale = state.scale * f.ratio * (fit === 'area' ? width / f.width : 1);
+      if (fit === 'period') {
+        const p = state.tileable;
+        if (!p) throw new RangeError('a seamless export needs a tileable wall: set tileable to a period, e.g. 16x16');
+        scale = width / (p.width * state.shading.aspect);
+        const exact = p.height * scale;
+        if (!Number.isInteger(exact)) throw new RangeError(`one period of ${p.width} x ${p.height} cells (aspect ${state.shading.aspect}) ${width} pixels wide is ${exact} pixels high: pick a width that makes it a whole number`);
+        if (exact !== height) ($('export-height') as HTMLInputElement).value = String(exact);
+        height = exact;
+      }
       const view = what === 'view' ? state.view : what;
       blob = await exportPng({ ...options(state), view }, { x: state.x, y: state.y, scale }, width, height, text, (d) => (progress.value = d), job.signal);
       name = `stochastic-wall-${state.seed}-${view}-${width}x${height}.png`;

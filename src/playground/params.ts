@@ -9,6 +9,7 @@ import { checkBelow, checkInteger, formatValue } from '../core/check.js';
 import { MAX_SEED } from '../core/hash.js';
 import { parseField } from '../core/parse.js';
 import { VIEWS, type WallView } from '../render/views.js';
+import { checkSide } from '../baselines/tileable.js';
 
 /** Everything the playground shows: the wall, the look and the camera. */
 export interface PlaygroundState {
@@ -26,6 +27,8 @@ export interface PlaygroundState {
   readonly y: number;
   /** CSS pixels per cell height. */
   readonly scale: number;
+  /** A tileable wall's period in cells (createTileableWall), or null: the unbounded wall. */
+  readonly tileable: { readonly width: number; readonly height: number } | null;
 }
 
 /** Longest line the controls offer (and the URL takes), besides off. */
@@ -35,11 +38,22 @@ export const SCALE_LO = 1;
 export const SCALE_HI = 1024;
 
 export const DEFAULTS: PlaygroundState = Object.freeze({
-  seed: 0, colors: 4, maxLine: 2, view: 'shaded', samples: 1, preset: 'castle', shading: presets.castle, x: 0, y: 0, scale: 36,
+  seed: 0, colors: 4, maxLine: 2, view: 'shaded', samples: 1, preset: 'castle', shading: presets.castle, x: 0, y: 0, scale: 36, tileable: null,
 });
 
 const PRESETS = Object.keys(presets) as PresetName[];
 const MAIN = ['seed', 'colors', 'maxLine', 'view', 'samples', 'preset', 'x', 'y', 'scale'] as const;
+
+/**
+ * A period as text: "W x H" (or "WxH"), empty for none; its sides checked as
+ * createTileableWall checks them for `maxLine`.
+ */
+export function readPeriod(raw: string, maxLine: number): PlaygroundState['tileable'] {
+  if (raw.trim() === '') return null;
+  const m = /^\s*(\d+)\s*x\s*(\d+)\s*$/i.exec(raw);
+  if (!m) throw new RangeError(`tileable must be a period "W x H" in cells (even integers), or empty for the unbounded wall, got ${formatValue(raw)}`);
+  return { width: checkSide('width', Number(m[1]), maxLine), height: checkSide('height', Number(m[2]), maxLine) };
+}
 
 /** Checks of the main parameters, text in, value out; each throws a RangeError naming the parameter. */
 export const readers: { readonly [K in (typeof MAIN)[number]]: (raw: string) => PlaygroundState[K] } = {
@@ -133,10 +147,11 @@ export function readQuery(query: string): { state: PlaygroundState; notices: str
     }
   };
   for (const name of MAIN) attempt(name, () => (out[name] = readers[name](q.get(name)!)));
+  attempt('tileable', () => (out.tileable = readPeriod(q.get('tileable')!, out.maxLine as number)));
   let shading = presets[out.preset as PresetName];
   for (const f of SHADING_FIELDS) attempt(f.name, () => (shading = readShadingField(f.name, q.get(f.name)!, shading)));
   out.shading = shading;
-  const known = new Set<string>([...MAIN, ...SHADING_FIELDS.map((f) => f.name)]);
+  const known = new Set<string>([...MAIN, 'tileable', ...SHADING_FIELDS.map((f) => f.name)]);
   for (const name of new Set(q.keys())) {
     if (!known.has(name)) notices.push(`unknown parameter ${JSON.stringify(name)} was ignored: the playground takes ${[...known].join(', ')}`);
   }
@@ -145,12 +160,13 @@ export function readQuery(query: string): { state: PlaygroundState; notices: str
 
 function defaultText(name: string): string {
   const v = (DEFAULTS as unknown as Record<string, unknown>)[name];
-  return `${v === Infinity ? 'off' : String(v)} (the default)`;
+  return `${v === Infinity || v === null ? 'off' : String(v)} (the default)`;
 }
 
 /** The query string of `s`: every main parameter, and the shading fields that differ from the preset. */
 export function writeQuery(s: PlaygroundState): string {
   const pairs: [string, string][] = MAIN.map((n) => [n, n === 'maxLine' && s.maxLine === Infinity ? 'off' : typeof s[n] === 'number' ? decimal(s[n]) : s[n]]);
+  if (s.tileable) pairs.push(['tileable', `${s.tileable.width}x${s.tileable.height}`]);
   for (const n of changedFields(s)) pairs.push([n, shadingFieldText(n, s.shading)]);
   // Commas and semicolons stay readable: URLSearchParams decodes them either way.
   return pairs.map(([k, v]) => `${k}=${encodeURIComponent(v).replace(/%2C/g, ',').replace(/%3B/g, ';')}`).join('&');

@@ -19,7 +19,8 @@ function optionsLiteral(s: PlaygroundState): string {
   const shading = changed.length === 0
     ? `'${s.preset}'`
     : `{ ...presets.${s.preset}, ${changed.map((n) => `${n}: ${JSON.stringify(s.shading[n])}`).join(', ')} }`;
-  return `{ seed: ${s.seed}, colors: ${s.colors}, maxLine: ${js(s.maxLine)}, view: '${s.view}', samples: ${s.samples}, shading: ${shading} }`;
+  const tileable = s.tileable ? `, tileable: { width: ${s.tileable.width}, height: ${s.tileable.height} }` : '';
+  return `{ seed: ${s.seed}, colors: ${s.colors}, maxLine: ${js(s.maxLine)}, view: '${s.view}', samples: ${s.samples}, shading: ${shading}${tileable} }`;
 }
 
 /** The snippet of `kind` for state `s`. */
@@ -38,12 +39,14 @@ wall.render({ x: ${s.x}, y: ${s.y}, scale: ${s.scale} * devicePixelRatio });
 `;
   }
   if (kind === 'element') {
-    const note = changed.length
+    const note = (changed.length
       ? `\n<!-- The element takes a preset's name; for the changed fields (${changed.join(', ')}) use the npm snippet, or: ${changed.map((n) => `${n}=${shadingFieldText(n, s.shading)}`).join(' ')} -->`
-      : '';
+      : '') + (s.tileable ? '\n<!-- The element draws the unbounded wall; for the tileable one use the npm snippet. -->' : '');
     return `<script type="module">import 'stochastic-wall/element';</script>
 <stochastic-wall seed="${s.seed}" colors="${s.colors}" max-line="${js(s.maxLine)}" view="${s.view}" samples="${s.samples}" shading="${s.preset}" x="${s.x}" y="${s.y}" scale="${s.scale}" interactive style="width: 100%; height: 400px"></stochastic-wall>${note}
 `;
   }
-  return shaderToySnippet(chunks, { ...s, preset: changed.length ? undefined : s.preset, shading: changed.length ? s.shading : presets[s.preset] });
+  const toy = shaderToySnippet(chunks, { ...s, preset: changed.length ? undefined : s.preset, shading: changed.length ? s.shading : presets[s.preset] });
+  // A tileable wall needs its edge map, a texture no ShaderToy snippet can hold.
+  return s.tileable ? `// This is the unbounded wall: the tileable one needs its edge map (a texture); use the npm snippet.\n${toy}` : toy;
 }
