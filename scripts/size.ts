@@ -12,7 +12,11 @@ const root = join(import.meta.dirname, '..');
  * of §3.2 (issue 9) raised them: the core carries the presets and their check (about
  * 1.6 KB), and the GLSL library the surface and the presets' constructors (about 4 KB).
  */
-const BUDGETS: Record<string, number> = { index: 6144, render: 16384, glsl: 10240, three: 16384, element: 16384, internals: 8192 };
+/* The tileable wall and the playground (issues 10, 11) raised them again: the core carries
+ * createTileableWall and the baselines it is built on (+1.9 KB), the renderer and the
+ * element one period's data (Appendix A and the dappled tiling, without the brick code),
+ * renderTile and the edge-map GLSL (+2.5 KB each). */
+const BUDGETS: Record<string, number> = { index: 8192, render: 18432, glsl: 10240, three: 16384, element: 19456, internals: 8192 };
 
 if (!existsSync(join(root, 'dist', 'index.js'))) throw new Error('no dist/: run npm run build first');
 const rows: [string, number, number][] = [];

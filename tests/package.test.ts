@@ -60,7 +60,7 @@ out.constants = glsl.constants === glsl.chunks.constants;
 out.raw = readFileSync(new URL(import.meta.resolve('stochastic-wall/shaders/tiling.glsl')), 'utf8');
 console.log(JSON.stringify(out));`);
       const got = JSON.parse(sh('node', ['subpaths.mjs'], app));
-      expect(got['stochastic-wall']).toEqual(['CELL_LIMIT', 'COORD_LIMIT', 'MAX_LINE_LIMIT', 'PALETTE_MAX', 'SHADING_FEATURES', 'SHADING_FIELDS', 'colourOffset', 'createShading', 'createWall', 'presets']);
+      expect(got['stochastic-wall']).toEqual(['CELL_LIMIT', 'COORD_LIMIT', 'MAX_LINE_LIMIT', 'PALETTE_MAX', 'PERIOD_MAX', 'SHADING_FEATURES', 'SHADING_FIELDS', 'colourOffset', 'createShading', 'createTileableWall', 'createWall', 'presets']);
       expect(got['stochastic-wall/internals']).toEqual(expect.arrayContaining(['hash', 'hashNext', 'P', 'Q', 'ALTERNATIVES', 'solveBlock']));
       expect(got['stochastic-wall/render']).toEqual(expect.arrayContaining(['createWallRenderer', 'WallRenderer', 'VIEWS']));
       expect(got['stochastic-wall/three']).toEqual(['wallMaterial', 'wallPoint', 'wallShaderMaterial']);

@@ -9,7 +9,7 @@ import { checkBelow, checkInteger, formatValue } from '../core/check.js';
 import { MAX_SEED } from '../core/hash.js';
 import { parseField } from '../core/parse.js';
 import { VIEWS, type WallView } from '../render/views.js';
-import { checkSide } from '../baselines/tileable.js';
+import { checkSide } from '../baselines/period.js';
 
 /** Everything the playground shows: the wall, the look and the camera. */
 export interface PlaygroundState {

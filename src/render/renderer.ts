@@ -11,7 +11,7 @@ import { dappingKind } from '../core/dapping.js';
 import { checkBelow, checkInteger, checkOptions, formatValue } from '../core/check.js';
 import { packShading, presets, shadingFeatures, shadingOption, type PresetName, type Shading, type ShadingChanges } from '../core/shading.js';
 import { compileProgram, viewFragment } from './programs.js';
-import { createTileableWall, type TileableWall } from '../baselines/tileable.js';
+import { createPeriod, type Period } from '../baselines/period.js';
 import { glslMaxLine } from './constants.js';
 import { VIEWS, type WallView } from './views.js';
 
@@ -89,7 +89,7 @@ interface Settings {
   shading: Shading;
   toneMap: { image: TexImageSource; cells: number } | null;
   stampMap: TexImageSource | null;
-  tileable: TileableWall | null;
+  tileable: Period | null;
 }
 
 /** `base` changed by the fields of `o` that are not undefined; throws RangeError (naming the option) on bad input. */
@@ -106,11 +106,11 @@ function settle(what: string, base: Settings, options: WallRendererOptions | und
 }
 
 /** The tileable wall the options ask for: kept when nothing it depends on changed. */
-function tileableOption(input: unknown, base: TileableWall | null, wall: { seed: number; colors: number; maxLine: number }): TileableWall | null {
+function tileableOption(input: unknown, base: Period | null, wall: { seed: number; colors: number; maxLine: number }): Period | null {
   if (input === null || (input === undefined && base === null)) return null;
   const period = input === undefined ? base! : checkOptions('tileable', input as { width: number; height: number }, ['width', 'height'], 'a { width, height } object or null');
   if (base && base.width === period.width && base.height === period.height && base.seed === wall.seed && base.colors === wall.colors && base.maxLine === wall.maxLine) return base;
-  return createTileableWall({ width: period.width!, height: period.height!, ...wall });
+  return createPeriod({ width: period.width!, height: period.height!, ...wall });
 }
 
 /** `image` when it is something WebGL can upload (an image, a canvas, a bitmap, image data or a video frame). */
@@ -162,7 +162,7 @@ export class WallRenderer {
   /** The uploaded maps, by the source they were made from. */
   private maps = new Map<TexImageSource, WebGLTexture>();
   /** The edge map of the tileable wall drawn, and the wall it was made from. */
-  private edges: { wall: TileableWall; texture: WebGLTexture } | null = null;
+  private edges: { wall: Period; texture: WebGLTexture } | null = null;
   private camera: Camera = { x: 0, y: 0, scale: 32 };
   private lost = false;
   private disposed = false;
@@ -254,7 +254,7 @@ export class WallRenderer {
   }
 
   /** The edge map of a tileable wall: 3 RGBA8UI texels per block (its 12 slots), uploaded on first use. */
-  private edgeMap(wall: TileableWall): WebGLTexture {
+  private edgeMap(wall: Period): WebGLTexture {
     if (this.edges?.wall !== wall) {
       const gl = this.gl;
       if (this.edges) gl.deleteTexture(this.edges.texture);

@@ -1,0 +1,67 @@
+/**
+ * A tileable wall's data without its queries (docs/BASELINES.md): the options checked,
+ * Appendix A's grid for one period, cut into the 2 x 2 blocks of the slot layout. The
+ * renderer uploads these blocks and needs nothing else, so it does not carry the brick
+ * code; createTileableWall (tileable.ts) puts the core's queries over them.
+ */
+import { wallOptions, type WallOptions } from '../core/wall.js';
+import { checkOptions, formatValue } from '../core/check.js';
+import { BLOCK_SLOTS, hSlot, vSlot } from '../core/slots.js';
+import { nonProcedural } from './appendixA.js';
+import { H, V, type EdgeGrid } from './grid.js';
+
+/** Options of `createTileableWall`: the period in cells and the wall's own options. */
+export interface TileableWallOptions extends WallOptions {
+  /** Cells across one period: an even integer in [max(4, maxLine + 2), 4096]. */
+  width: number;
+  /** Cells up one period: as width. */
+  height: number;
+}
+
+/** One period of a tileable wall: its options in force and the 12 colours of each 2 x 2 block, block row by block row. */
+export interface Period {
+  readonly width: number;
+  readonly height: number;
+  readonly seed: number;
+  readonly colors: number;
+  readonly maxLine: number;
+  readonly blocks: Int8Array;
+}
+
+/** Largest period side. */
+export const PERIOD_MAX = 4096;
+
+/** The smallest side for maxLine: every row needs two vertical tiles and every column two horizontal ones (Appendix A), even. */
+export function periodMin(maxLine: number): number {
+  return maxLine === Infinity || maxLine >= PERIOD_MAX ? 4 : Math.max(4, maxLine + 2 + ((maxLine + 2) & 1));
+}
+
+/** `value` when it is a period side createTileableWall takes for maxLine; else a RangeError saying why. */
+export function checkSide(name: string, value: unknown, maxLine: number): number {
+  const lo = periodMin(maxLine);
+  if (typeof value !== 'number' || !Number.isInteger(value) || value % 2 !== 0 || value < lo || value > PERIOD_MAX) {
+    throw new RangeError(`${name} must be an even integer in [${lo}, ${PERIOD_MAX}] for maxLine ${maxLine} (even: the wall is read in 2 x 2 blocks; at least max(4, maxLine + 2): every row needs two vertical tiles and every column two horizontal ones to close onto itself), got ${formatValue(value)}`);
+  }
+  return value;
+}
+
+/** The 12 slots of every block of a periodic grid of even sides, block row by block row. */
+export function blockSlots(g: EdgeGrid): Int8Array {
+  const bw = g.width / 2, bh = g.height / 2;
+  const out = new Int8Array(bw * bh * BLOCK_SLOTS);
+  for (let by = 0; by < bh; by++) for (let bx = 0; bx < bw; bx++) {
+    const o = (by * bw + bx) * BLOCK_SLOTS;
+    // Row 2 of the last block row is the grid's top edge (= row 0) and column 2 of the last block column its right edge (= column 0).
+    for (let r = 0; r < 3; r++) for (let c = 0; c < 2; c++) out[o + hSlot(c, r)] = H(g, 2 * bx + c, 2 * by + r);
+    for (let c = 0; c < 3; c++) for (let r = 0; r < 2; r++) out[o + vSlot(c, r)] = V(g, 2 * bx + c, 2 * by + r);
+  }
+  return out;
+}
+
+/** One period of the tileable wall `options` asks for; throws RangeError naming the option, its range and why. */
+export function createPeriod(options: TileableWallOptions): Period {
+  const o = checkOptions('createTileableWall', options, ['width', 'height', 'seed', 'colors', 'maxLine'], 'an options object { width, height, seed, colors, maxLine }');
+  const { seed, colors, maxLine } = wallOptions({ seed: o.seed, colors: o.colors, maxLine: o.maxLine });
+  const width = checkSide('width', o.width, maxLine), height = checkSide('height', o.height, maxLine);
+  return { width, height, seed, colors, maxLine, blocks: blockSlots(nonProcedural(width, height, colors, maxLine, seed)) };
+}
