@@ -9,6 +9,7 @@ import { presets } from '../src/core/shading.js';
 
 const FRAMES = Number(process.env.BENCH_FRAMES ?? 5);
 const PART_RUNS = Number(process.env.BENCH_PART_RUNS ?? 3);
+const ANGLE = process.env.BENCH_ANGLE ?? 'swiftshader';
 const ROW_RUNS = Number(process.env.BENCH_ROW_RUNS ?? 3);
 const SIZES: [number, number][] = (process.env.BENCH_SIZES ?? '1024x768,1920x1080').split(',').map((s) => s.split('x').map(Number) as [number, number]);
 const SAMPLES = (process.env.BENCH_SAMPLES ?? '1,2,8,16,32').split(',').map(Number);
@@ -30,7 +31,9 @@ const server = await createServer({ server: { port: 4177, strictPort: true, host
 await server.listen();
 const browser = await chromium.launch({
   executablePath: process.env.CHROMIUM_PATH || '/usr/bin/chromium',
-  args: ['--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run', '--no-sandbox', '--ignore-gpu-blocklist'],
+  // BENCH_ANGLE picks the backend: swiftshader (the default, a CPU rasteriser), or vulkan,
+  // gl, ... on a machine with a GPU; the table names the device that ran it either way.
+  args: [`--use-angle=${ANGLE}`, ...(ANGLE === 'swiftshader' ? ['--enable-unsafe-swiftshader'] : ['--enable-gpu', '--use-gl=angle']), '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run', '--no-sandbox', '--ignore-gpu-blocklist'],
 });
 
 type ViewCase = { samples: number; view?: string; shading?: Record<string, number>; perSample?: boolean };

@@ -200,6 +200,6 @@ if (FRAMES) {
   const device = /^device: (.*)$/m.exec(out)?.[1] ?? 'unknown';
   say('## Table 1: frames in headless Chromium', '', `Device: ${device}. The shaded view (preset castle), maxLine 2, by samples per pixel; \`npm run bench\` prints the same table with the cost of each part. On a CPU rasteriser, compare the ratios, not the frame rates.`, '', ...table, '');
 }
-say('## Rerun', '', '```sh', 'npm run bench:paper   # every table and figure above, into docs/', '```', '', 'Knobs: `PAPER_QUERIES`, `PAPER_RUNS`, `PAPER_AREA` (Fig. 22\'s side), `PAPER_SEEDS`, `PAPER_FRAMES=0` (skip Table 1), `PAPER_OUT` (another folder).');
+say('## Rerun', '', '```sh', 'npm run bench:paper   # every table and figure above, into docs/', '```', '', 'Knobs: `PAPER_QUERIES`, `PAPER_RUNS`, `PAPER_AREA` (Fig. 22\'s side), `PAPER_SEEDS`, `PAPER_FRAMES=0` (skip Table 1), `PAPER_OUT` (another folder); `BENCH_ANGLE=vulkan` (or `gl`) runs Table 1 on a real GPU instead of SwiftShader, and the table names the device.');
 writeFileSync(join(OUT, 'BENCHMARKS.md'), md.join('\n') + '\n');
 if (sink === 42) console.log('');
