@@ -25,6 +25,7 @@ const entries: Entry[] = [
   { name: 'fig14-no-dapping', title: 'Fig. 14, dapping off (orientation view)', options: { view: 'orientation', maxLine: Infinity, seed: 3 }, camera: { x: 0, y: 0, scale: 16 }, size: SIZE },
   { name: 'fig14-n2', title: 'Fig. 14, n = 2 (orientation view)', options: { view: 'orientation', maxLine: 2, seed: 3 }, camera: { x: 0, y: 0, scale: 16 }, size: SIZE },
   ...[1, 3, 5].map((n): Entry => ({ name: `fig17-n${n}`, title: `Fig. 17, n = ${n}`, options: { maxLine: n, seed: 5, samples: 8 }, camera: { x: 0, y: 0, scale: 24 }, size: SIZE })),
+  { name: 'tileable-16x16', title: 'A tileable wall, 16 x 16 cells, 2 x 2 periods (castle, maxLine 3)', options: { tileable: { width: 16, height: 16 }, maxLine: 3, seed: 2, samples: 8 }, camera: { x: 16, y: 16, scale: SIZE / 32 }, size: SIZE },
   ...(['albedo', 'height', 'normal', 'roughness'] as const).map((view): Entry => ({ name: `map-${view}`, title: `Castle, ${view} map`, options: { view, samples: 8 }, camera, size: SIZE })),
 ];
 
