@@ -575,7 +575,12 @@ test('a tileable wall: from the URL, counted, inspected, exported as one seamles
   await expect(page.locator('#error')).toContainText('width must be an even integer in [6, 4096] for maxLine 3');
   await page.getByLabel('tileable', { exact: true }).fill('16x12');
   await expect(page.locator('#error')).toBeHidden();
+  // A limit the period cannot honour is refused, and said, until a good change.
+  await page.getByLabel('maxLine', { exact: true }).selectOption('12');
+  await expect(page.locator('#error')).toContainText('height must be an even integer in [14, 4096] for maxLine 12');
+  await page.getByLabel('maxLine', { exact: true }).selectOption('4');
+  await expect(page.locator('#error')).toBeHidden();
   await page.getByLabel('snippet', { exact: true }).selectOption('npm');
-  await expect(page.getByLabel('snippet code', { exact: true })).toHaveValue(/tileable: \{ width: 16, height: 12 \}/);
+  await expect(page.getByLabel('snippet code', { exact: true })).toHaveValue(/maxLine: 4, .*tileable: \{ width: 16, height: 12 \}/);
   expect(errors).toEqual([]);
 });

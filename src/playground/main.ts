@@ -125,7 +125,8 @@ const controls = buildControls($('controls'), {
   },
 });
 
-/** Makes `next` the state: checked by the renderer first, so that a bad one changes nothing. */
+/** Makes `next` the state: checked by the renderer first, so that a bad one changes nothing (and says why until a good one comes). */
+let refused = false;
 function update(next: PlaygroundState): void {
   next = clampCentre(next);
   try {
@@ -134,7 +135,12 @@ function update(next: PlaygroundState): void {
   } catch (e) {
     errorBox.textContent = (e as Error).message;
     errorBox.hidden = false;
+    refused = true;
     return;
+  }
+  if (refused) {
+    errorBox.hidden = true;
+    refused = false;
   }
   state = next;
   controls.show(state);
