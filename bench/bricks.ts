@@ -6,9 +6,11 @@
 // (src/core/blocks.ts) never hits: every query solves its blocks afresh, as the paper's
 // stateless C++ does. The "full table" rows make the wall's table of solved blocks its
 // largest from the start, as every wall had it before tables grew with use: the growing
-// table must answer as fast. Last, the bytes a wall holds, for 10,000 walls (run with
-// node --expose-gc).
-import { createWall } from '../src/index.js';
+// table must answer as fast. Then the bytes a wall holds, for 10,000 walls (run with
+// node --expose-gc). Last, how long createTileableWall takes for large periods, per
+// cell beside Appendix A's NPD (the construction it replaced) in the same run.
+import { createTileableWall, createWall } from '../src/index.js';
+import { nonProcedural } from '../src/baselines/appendixA.js';
 import { hash, hashKey } from '../src/internals.js';
 import { hashCalls } from '../src/core/hash.js';
 import { wallWithTable } from '../src/core/wall.js';
@@ -195,5 +197,25 @@ console.log(`\n| ${WALLS} walls, each | bytes per wall, full table from the star
 console.log('| --- | --- | --- |');
 for (const [label, size] of [['new, not queried', 0], ['queried 2000 times in 10 x 10 cells', 10], ['queried 2000 times in 128 x 128 cells', 128]] as const) {
   console.log(`| ${label} | ${bytesPerWall(size, FULL).toFixed(0)} | ${bytesPerWall(size, undefined).toFixed(0)} |`);
+}
+
+/** Median ms of `runs` calls of f. */
+function timeMs(f: () => unknown, runs: number): number {
+  const t: number[] = [];
+  for (let k = 0; k < runs; k++) {
+    const t0 = performance.now();
+    sink += +!!f();
+    t.push(performance.now() - t0);
+  }
+  return median(t);
+}
+
+const npd = timeMs(() => nonProcedural(256, 256, 4, 4, 3), 5);
+console.log(`\n| createTileableWall (median of 3) | ms | ns per cell | x Appendix A's NPD per cell (256 x 256, maxLine 4: ${npd.toFixed(1)} ms, same run) |`);
+console.log('| --- | --- | --- | --- |');
+for (const side of [2048, 4096]) for (const maxLine of [2, 3]) {
+  const ms = timeMs(() => createTileableWall({ width: side, height: side, maxLine, seed: 5 }), 3);
+  const perCell = (ms * 1e6) / side ** 2;
+  console.log(`| ${side} x ${side}, maxLine ${maxLine} | ${ms.toFixed(0)} | ${perCell.toFixed(1)} | ${(perCell / ((npd * 1e6) / 256 ** 2)).toFixed(2)} |`);
 }
 if (sink === 42) console.log('');

@@ -7,8 +7,9 @@ import { execFileSync } from 'node:child_process';
 import { mkdirSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { createTileableWall, createWall, type Wall } from '../src/index.js';
+import { wallOfGrid } from '../src/baselines/tileable.js';
 import { dapple } from '../src/baselines/dappled.js';
-import { randomOrientations } from '../src/baselines/appendixA.js';
+import { nonProcedural, randomOrientations } from '../src/baselines/appendixA.js';
 import { lineRuns, orientations } from '../src/baselines/grid.js';
 import { randomBorder, sequentialTiling } from '../src/baselines/sequential.js';
 import { createRandom } from '../src/baselines/random.js';
@@ -18,6 +19,9 @@ import { brickParams } from '../src/core/brick.js';
 import { createBlocks } from '../src/core/blocks.js';
 import { dappingFor, type Dapping } from '../src/core/dapping.js';
 import { hashKey } from '../src/core/hash.js';
+
+/** Appendix A's NP (maxLine Infinity) or NPD wall: a side x side period, read by the core's brick code. */
+const appendixA = (side: number, seed: number, maxLine: number): Wall => wallOfGrid(nonProcedural(side, side, 4, maxLine, seed), seed, maxLine);
 
 const QUERIES = Number(process.env.PAPER_QUERIES ?? 1e7);
 const RUNS = Number(process.env.PAPER_RUNS ?? 3);
@@ -57,8 +61,8 @@ function retrievals(wall: Wall, [xs, ys]: readonly [Float64Array, Float64Array])
   return performance.now() - t0;
 }
 const ALGORITHMS = [
-  { name: 'NP', make: () => createTileableWall({ width: 100, height: 100, seed: 1, maxLine: Infinity }), paper: [2.1, 790] },
-  { name: 'NPD (n = 2)', make: () => createTileableWall({ width: 100, height: 100, seed: 1, maxLine: 2 }), paper: [2.5, 790] },
+  { name: 'NP', make: () => appendixA(100, 1, Infinity), paper: [2.1, 790] },
+  { name: 'NPD (n = 2)', make: () => appendixA(100, 1, 2), paper: [2.5, 790] },
   { name: 'P', make: () => createWall({ seed: 1, maxLine: Infinity }), paper: [0, 3320] },
   { name: 'PD (n = 2)', make: () => createWall({ seed: 1, maxLine: 2 }), paper: [0, 3726] },
 ];
@@ -86,7 +90,7 @@ say(
   '',
   `## Table 2: brick retrievals on the CPU`,
   '',
-  `${QUERIES.toExponential(0)} retrievals (\`brickInto\`) at random points of a 100 x 100 grid, median of ${RUNS} interleaved runs, Node ${process.versions.node}; times scaled to 10^7. NP and NPD are \`createTileableWall\` (Appendix A on a 100 x 100 period, answered from its precomputed grid through the same brick code), P and PD \`createWall\`. The cold rows spread the queries over 2^22 x 2^22 cells, where no block is solved twice: the stateless cost the paper's C++ pays.`,
+  `${QUERIES.toExponential(0)} retrievals (\`brickInto\`) at random points of a 100 x 100 grid, median of ${RUNS} interleaved runs, Node ${process.versions.node}; times scaled to 10^7. NP and NPD are Appendix A on a 100 x 100 period, answered from its precomputed grid through the same brick code (\`wallOfGrid\`), P and PD \`createWall\`. The cold rows spread the queries over 2^22 x 2^22 cells, where no block is solved twice: the stateless cost the paper's C++ pays.`,
   '',
   '| algorithm | initialisation ms | ms for 10^7 | x NP | paper: initialisation ms | paper: ms for 10^7 | paper: x NP |',
   '| --- | --- | --- | --- | --- | --- | --- |',
@@ -95,7 +99,7 @@ say(
   '',
 );
 
-// Fig. 22: vertical line lengths, NPD (one period, on the torus) against PD (the same area, lines followed whole).
+// Fig. 22: vertical line lengths, NPD and the tileable wall (one period, on the torus) against PD (the same area, lines followed whole).
 const bar = (title: string, series: { name: string; share: number[]; colour: string }[], mark: number): string => {
   const n = Math.max(mark + 1, ...series.map((x) => x.share.length - 1));
   const W = 480, H = 220, left = 40, bottom = 30, top = Math.max(...series.flatMap((x) => x.share.slice(1)));
@@ -108,7 +112,8 @@ const bar = (title: string, series: { name: string; share: number[]; colour: str
     });
     parts.push(`<text x="${(left + (k - 0.5) * bw).toFixed(1)}" y="${H - bottom + 14}" text-anchor="middle">${k}</text>`);
   }
-  parts.push(`<line x1="${left + mark * bw}" x2="${left + mark * bw}" y1="24" y2="${H - bottom}" stroke="#1565c0" stroke-dasharray="4 3"/>`, `<text x="${left + mark * bw + 3}" y="${H - bottom - 6}" fill="#1565c0">n = ${mark}</text>`);
+  // The marker starts below the legend (top right), so the two never overlap.
+  parts.push(`<line x1="${left + mark * bw}" x2="${left + mark * bw}" y1="${26 + 14 * series.length}" y2="${H - bottom}" stroke="#1565c0" stroke-dasharray="4 3"/>`, `<text x="${left + mark * bw + 3}" y="${H - bottom - 6}" fill="#1565c0">n = ${mark}</text>`);
   parts.push(`<text x="4" y="${H - bottom}">0</text><text x="4" y="40">${(top * 100).toFixed(0)} %</text><text x="${W / 2}" y="${H - 4}" text-anchor="middle">line length (cells)</text>`);
   series.forEach((x, c) => parts.push(`<rect x="${W - 150}" y="${20 + 14 * c}" width="10" height="10" fill="${x.colour}"/><text x="${W - 136}" y="${29 + 14 * c}">${x.name}</text>`));
   parts.push('</svg>');
@@ -122,20 +127,20 @@ const shares = (lengths: number[]) => {
   return { counts: c, share: c.map((v) => v / total), total };
 };
 mkdirSync(OUT, { recursive: true });
-say('## Fig. 22: line lengths, NPD against PD', '', `Vertical lines (runs of vertical tiles up a column) over ${AREA} x ${AREA} cells, seed 1: NPD is one period of \`createTileableWall\` (Appendix A on the cyclic dappled tiling of [7]), counted on the torus; PD is \`createWall\` over the same area, every line that crosses it followed whole. Share of lines of each length.`, '');
+say('## Fig. 22: line lengths, NPD against PD', '', `Vertical lines (runs of vertical tiles up a column) over ${AREA} x ${AREA} cells, seed 1: NPD is one period of Appendix A on the cyclic dappled tiling of [7], counted on the torus; PD is \`createWall\` over the same area, every line that crosses it followed whole; the tileable wall (\`createTileableWall\`: PD closed onto a torus) one period, counted on the torus. Share of lines of each length.`, '');
+const torusRuns = (w: Wall) => lineRuns(Uint8Array.from({ length: AREA * AREA }, (_, k) => +(w.tile(k % AREA, Math.floor(k / AREA)).orientation === 'vertical')), AREA, AREA, true).vertical;
 for (const n of [3, 4, 5, 10]) {
-  const npd = createTileableWall({ width: AREA, height: AREA, seed: 1, maxLine: n });
-  const o = Uint8Array.from({ length: AREA * AREA }, (_, k) => +(npd.tile(k % AREA, Math.floor(k / AREA)).orientation === 'vertical'));
-  const a = shares(lineRuns(o, AREA, AREA, true).vertical);
+  const a = shares(torusRuns(appendixA(AREA, 1, n)));
+  const t = shares(torusRuns(createTileableWall({ width: AREA, height: AREA, seed: 1, maxLine: n })));
   const pd = countLines(createWall({ seed: 1, maxLine: n }), { i0: 0, j0: 0, width: AREA, height: AREA });
   const pdLengths = pd.vertical.flatMap((count, k) => Array(count).fill(k) as number[]);
   const b = shares(pdLengths);
   const file = `fig22-n${n}.svg`;
-  writeFileSync(join(OUT, file), bar(`Fig. 22, n = ${n}: vertical line lengths`, [{ name: 'PD (procedural)', share: b.share, colour: '#c0392b' }, { name: 'NPD (Appendix A)', share: a.share, colour: '#7f8c8d' }], n));
-  say(`### n = ${n}`, '', `![Fig. 22, n = ${n}](${file})`, '', '| length | PD lines | PD share | NPD lines | NPD share |', '| --- | --- | --- | --- | --- |');
-  for (let k = 1; k <= Math.max(b.share.length, a.share.length) - 1; k++) say(`| ${k} | ${b.counts[k] ?? 0} | ${(((b.share[k] ?? 0)) * 100).toFixed(1)} % | ${a.counts[k] ?? 0} | ${((a.share[k] ?? 0) * 100).toFixed(1)} % |`);
+  writeFileSync(join(OUT, file), bar(`Fig. 22, n = ${n}: vertical line lengths`, [{ name: 'PD (procedural)', share: b.share, colour: '#c0392b' }, { name: 'NPD (Appendix A)', share: a.share, colour: '#7f8c8d' }, { name: 'tileable (PD on a torus)', share: t.share, colour: '#2e86c1' }], n));
+  say(`### n = ${n}`, '', `![Fig. 22, n = ${n}](${file})`, '', '| length | PD lines | PD share | NPD lines | NPD share | tileable lines | tileable share |', '| --- | --- | --- | --- | --- | --- | --- |');
+  for (let k = 1; k <= Math.max(b.share.length, a.share.length, t.share.length) - 1; k++) say(`| ${k} | ${b.counts[k] ?? 0} | ${(((b.share[k] ?? 0)) * 100).toFixed(1)} % | ${a.counts[k] ?? 0} | ${((a.share[k] ?? 0) * 100).toFixed(1)} % | ${t.counts[k] ?? 0} | ${((t.share[k] ?? 0) * 100).toFixed(1)} % |`);
   const ratio = (x: number[], k: number) => ((x[k] ?? 0) / (x[k - 1] || 1)).toFixed(2);
-  say('', `Share at n over share at n - 1 (above 1: a pile at n): PD ${ratio(b.share, n)}, NPD ${ratio(a.share, n)}; at n - 1: PD ${ratio(b.share, n - 1)}, NPD ${ratio(a.share, n - 1)}.`, '');
+  say('', `Share at n over share at n - 1 (above 1: a pile at n): PD ${ratio(b.share, n)}, NPD ${ratio(a.share, n)}, tileable ${ratio(t.share, n)}; at n - 1: PD ${ratio(b.share, n - 1)}, NPD ${ratio(a.share, n - 1)}, tileable ${ratio(t.share, n - 1)}.`, '');
 }
 
 // Fig. 12: the sequential tiling's longest lines along its sides, by colours.
@@ -156,7 +161,7 @@ for (const colors of [3, 5, 10]) {
 say('');
 
 // Where the cyclic dappled tiling of [7] fails.
-say('## The dappled tiling of [7]: where it fails', '', `${SEEDS * 5} random 2-colourings per cell, each dappled with both limits n; the share left with a run over n. Plain (a rectangle) and cyclic (a torus, the runs that start a row or a column capped one short). \`createTileableWall\` retries from the next random grid until one is valid, and uses the checkerboard for n = 1.`, '', '| size | n | plain fails | cyclic fails |', '| --- | --- | --- | --- |');
+say('## The dappled tiling of [7]: where it fails', '', `${SEEDS * 5} random 2-colourings per cell, each dappled with both limits n; the share left with a run over n. Plain (a rectangle) and cyclic (a torus, the runs that start a row or a column capped one short). Appendix A's NPD retries from the next random grid until one is valid (256 tries), and uses the checkerboard for n = 1; that is why \`createTileableWall\` no longer uses it (a 2048 x 2048 period with n = 2 almost never succeeds).`, '', '| size | n | plain fails | cyclic fails |', '| --- | --- | --- | --- |');
 for (const size of [16, 100]) for (const n of [1, 2, 3, 4, 5]) {
   let plain = 0, cyclic = 0;
   const tries = SEEDS * 5;

@@ -3,16 +3,15 @@
 import { test, expect, type Page } from '@playwright/test';
 import { readFileSync } from 'node:fs';
 
-/** Frames drawn, the message shown, and a digest of the element's pixels. */
+/** Frames drawn, the message shown, and a digest of the element's pixels (its 2D canvas, a copy of the shared renderer's frame). */
 async function state(page: Page, id: string): Promise<{ frames: number; error: string; distinct: number; sum: number }> {
   return page.evaluate((id) => {
     const el = document.getElementById(id) as HTMLElement & { frames: number; error: string };
     const canvas = el.shadowRoot!.querySelector('canvas');
     let distinct = 0, sum = 0;
-    const gl = canvas?.getContext('webgl2');
-    if (gl && !gl.isContextLost()) {
-      const px = new Uint8Array(gl.drawingBufferWidth * gl.drawingBufferHeight * 4);
-      gl.readPixels(0, 0, gl.drawingBufferWidth, gl.drawingBufferHeight, gl.RGBA, gl.UNSIGNED_BYTE, px);
+    const g = canvas?.getContext('2d');
+    if (g && canvas!.width > 0 && canvas!.height > 0) {
+      const px = g.getImageData(0, 0, canvas!.width, canvas!.height).data;
       const seen = new Set<number>();
       for (let k = 0; k < px.length; k += 4) {
         seen.add((px[k]! << 16) | (px[k + 1]! << 8) | px[k + 2]!);
@@ -22,6 +21,16 @@ async function state(page: Page, id: string): Promise<{ frames: number; error: s
     }
     return { frames: el.frames, error: el.error, distinct, sum };
   }, id);
+}
+
+/** A page of `n` small elements (seeds 0 .. n - 1), the module loaded from the sources. */
+async function gallery(page: Page, n: number): Promise<void> {
+  await page.goto('/e2e/pages/renderer.html');
+  await page.evaluate(async (n) => {
+    document.body.innerHTML = Array.from({ length: n }, (_, k) => `<stochastic-wall id="w${k}" seed="${k}" view="bricks" scale="6" style="width: 40px; height: 30px; display: inline-block"></stochastic-wall>`).join('');
+    const module = '/src/element.ts';
+    await import(module);
+  }, n);
 }
 
 test('the element draws, follows its attributes, and shows a bad one in its box', async ({ page }) => {
@@ -115,4 +124,76 @@ test('a bad camera attribute is refused with the renderer\'s own message', async
   await page.evaluate(() => document.getElementById('tiles')!.setAttribute('x', '9000000'));
   await page.evaluate(() => document.getElementById('tiles')!.setAttribute('scale', '12'));
   await expect.poll(async () => (await state(page, 'tiles')).error).toBe('x must be a finite number in (-8388608, 8388608), got 9000000');
+});
+
+for (const n of [40, 100]) {
+  test(`${n} elements on one page all draw, each its own wall, in one shared WebGL2 context`, async ({ page }) => {
+    test.setTimeout(120_000);
+    const errors: string[] = [];
+    page.on('pageerror', (e) => errors.push(e.message));
+    page.on('console', (m) => m.type() === 'warning' && /WebGL/i.test(m.text()) && errors.push(m.text()));
+    await page.addInitScript(() => {
+      const get = HTMLCanvasElement.prototype.getContext;
+      (window as unknown as { contexts: number }).contexts = 0;
+      HTMLCanvasElement.prototype.getContext = function (this: HTMLCanvasElement, type: string, ...rest: unknown[]) {
+        if (type === 'webgl2') (window as unknown as { contexts: number }).contexts++;
+        return (get as (...a: unknown[]) => unknown).call(this, type, ...rest);
+      } as typeof get;
+    });
+    await gallery(page, n);
+    await expect.poll(async () => {
+      const all = await Promise.all(Array.from({ length: n }, (_, k) => state(page, `w${k}`)));
+      return all.filter((s) => s.frames > 0 && s.distinct > 3 && s.error === '').length;
+    }, { timeout: 90_000 }).toBe(n);
+    const sums = new Set((await Promise.all(Array.from({ length: n }, (_, k) => state(page, `w${k}`)))).map((s) => s.sum));
+    expect(sums.size).toBe(n);
+    expect(await page.evaluate(() => (window as unknown as { contexts: number }).contexts)).toBe(1);
+    expect(errors).toEqual([]);
+  });
+}
+
+test('an element at devicePixelRatio 0.5 and a tiny scale draws, and says nothing is wrong', async ({ browser }) => {
+  const page = await browser.newPage({ deviceScaleFactor: 0.5 });
+  const errors: string[] = [];
+  page.on('pageerror', (e) => errors.push(e.message));
+  await page.goto('/e2e/pages/renderer.html');
+  await page.evaluate(async () => {
+    document.body.innerHTML = '<stochastic-wall id="tiny" scale="0.004" view="bricks" style="width: 200px; height: 100px"></stochastic-wall><stochastic-wall id="half" scale="20" style="width: 200px; height: 100px"></stochastic-wall>';
+    const module = '/src/element.ts';
+    await import(module);
+  });
+  expect(await page.evaluate(() => devicePixelRatio)).toBe(0.5);
+  await expect.poll(async () => (await state(page, 'tiny')).frames, { timeout: 20_000 }).toBeGreaterThan(0);
+  await expect.poll(async () => (await state(page, 'half')).distinct, { timeout: 20_000 }).toBeGreaterThan(20);
+  expect((await state(page, 'tiny')).error).toBe('');
+  expect(errors).toEqual([]);
+  await page.close();
+});
+
+test('a lost context is said in every box, and the walls come back when it is restored', async ({ page }) => {
+  await page.addInitScript(() => {
+    const get = HTMLCanvasElement.prototype.getContext;
+    HTMLCanvasElement.prototype.getContext = function (this: HTMLCanvasElement, type: string, ...rest: unknown[]) {
+      const c = (get as (...a: unknown[]) => unknown).call(this, type, ...rest);
+      if (type === 'webgl2' && c) (window as unknown as { gl: WebGL2RenderingContext }).gl = c as WebGL2RenderingContext;
+      return c;
+    } as typeof get;
+  });
+  await gallery(page, 3);
+  await expect.poll(async () => (await state(page, 'w2')).frames, { timeout: 20_000 }).toBeGreaterThan(0);
+  const before = await state(page, 'w1');
+  await page.evaluate(() => ((window as unknown as { lose: WEBGL_lose_context }).lose = (window as unknown as { gl: WebGL2RenderingContext }).gl.getExtension('WEBGL_lose_context')!).loseContext());
+  for (const id of ['w0', 'w1', 'w2']) await expect.poll(async () => (await state(page, id)).error).toContain('The WebGL context was lost');
+  // The last picture stays under the message.
+  expect((await state(page, 'w1')).sum).toBe(before.sum);
+  await page.evaluate(() => (window as unknown as { lose: WEBGL_lose_context }).lose.restoreContext());
+  for (const id of ['w0', 'w1', 'w2']) await expect.poll(async () => (await state(page, id)).error).toBe('');
+  await expect.poll(async () => (await state(page, 'w1')).frames).toBeGreaterThan(before.frames);
+  expect((await state(page, 'w1')).sum).toBe(before.sum);
+  // Lost and never restored (as an evicted context): a change of attribute brings a fresh context.
+  await page.evaluate(() => (window as unknown as { lose: WEBGL_lose_context }).lose.loseContext());
+  await expect.poll(async () => (await state(page, 'w1')).error).toContain('The WebGL context was lost');
+  await page.evaluate(() => document.getElementById('w1')!.setAttribute('seed', '1'));
+  await expect.poll(async () => (await state(page, 'w1')).error).toBe('');
+  await expect.poll(async () => (await state(page, 'w1')).frames).toBeGreaterThan(before.frames + 1);
 });

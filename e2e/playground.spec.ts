@@ -531,6 +531,8 @@ test('without WebGL2 the core draws the wall on a 2D canvas and the page says so
 test('a tileable wall: from the URL, counted, inspected, exported as one seamless period, and in the npm snippet', async ({ page }) => {
   test.setTimeout(120_000);
   const errors = await open(page, '?tileable=16x12&maxLine=3&view=bricks&seed=5&x=3.5&y=-1&scale=24');
+  // The period is built in a worker, then comes into force.
+  await expect(page.locator('#wall')).toHaveAttribute('data-tileable', '16x12');
   await expect(page.getByLabel('tileable', { exact: true })).toHaveValue('16x12');
   const figure = page.locator('#lines');
   await expect(figure).toHaveAttribute('data-limit', '3');
@@ -572,15 +574,48 @@ test('a tileable wall: from the URL, counted, inspected, exported as one seamles
   await page.getByRole('button', { name: 'export PNG' }).click();
   await expect(page.locator('#export-status')).toHaveText('export failed: a seamless export needs a tileable wall: set tileable to a period, e.g. 16x16');
   await page.getByLabel('tileable', { exact: true }).fill('15x12');
-  await expect(page.locator('#error')).toContainText('width must be an even integer in [6, 4096] for maxLine 3');
+  await expect(page.locator('#error')).toContainText('width must be an even integer in [4, 4096] (even: the wall is read in 2 x 2 blocks), got 15');
   await page.getByLabel('tileable', { exact: true }).fill('16x12');
   await expect(page.locator('#error')).toBeHidden();
-  // A limit the period cannot honour is refused, and said, until a good change.
+  await expect(page.locator('#wall')).toHaveAttribute('data-tileable', '16x12');
+  // Every limit fits every period: a new maxLine builds the period again.
   await page.getByLabel('maxLine', { exact: true }).selectOption('12');
-  await expect(page.locator('#error')).toContainText('height must be an even integer in [14, 4096] for maxLine 12');
+  await expect(figure).toHaveAttribute('data-limit', '12');
   await page.getByLabel('maxLine', { exact: true }).selectOption('4');
+  await expect(figure).toHaveAttribute('data-limit', '4');
   await expect(page.locator('#error')).toBeHidden();
   await page.getByLabel('snippet', { exact: true }).selectOption('npm');
   await expect(page.getByLabel('snippet code', { exact: true })).toHaveValue(/maxLine: 4, .*tileable: \{ width: 16, height: 12 \}/);
+  expect(errors).toEqual([]);
+});
+
+test('a 4096 x 4096 period with maxLine 2 builds in a worker with progress, never freezing the page, and a build can be cancelled', async ({ page }) => {
+  test.setTimeout(180_000);
+  // From the first moment: the page answers every 5 ms while the worker builds, and sees the progress bar move.
+  await page.addInitScript(() => {
+    const seen: number[] = ((window as unknown as { seen: number[] }).seen = []);
+    const look = () => {
+      const bar = document.querySelector<HTMLProgressElement>('#period-progress progress');
+      if (bar && !bar.closest('div')!.hidden) seen.push(bar.value);
+      setTimeout(look, 5);
+    };
+    look();
+  });
+  const errors = await open(page, '?tileable=4096x4096&maxLine=2&view=bricks&scale=8');
+  await expect(page.locator('#wall')).toHaveAttribute('data-tileable', '4096x4096', { timeout: 60_000 });
+  const seen = await page.evaluate(() => (window as unknown as { seen: number[] }).seen);
+  expect(seen.some((v) => v > 0 && v < 1), `progress seen: ${seen.slice(0, 20).join(', ')}`).toBe(true);
+  await expect(page.locator('#period-progress')).toBeHidden();
+  await page.mouse.move(300, 200);
+  await expect(page.locator('#inspector')).toContainText('brick of cell');
+  await expect(page.locator('#lines')).toHaveAttribute('data-limit', '2');
+  expect(Number(await page.locator('#lines').getAttribute('data-longest'))).toBeLessThanOrEqual(2);
+  // Another period, cancelled: the one in force stays, and so does its field.
+  await page.getByLabel('tileable', { exact: true }).fill('4094x4096');
+  await expect(page.locator('#period-progress')).toBeVisible();
+  await page.locator('#period-cancel').click();
+  await expect(page.locator('#period-progress')).toBeHidden();
+  await expect(page.getByLabel('tileable', { exact: true })).toHaveValue('4096x4096');
+  await expect(page.locator('#wall')).toHaveAttribute('data-tileable', '4096x4096');
   expect(errors).toEqual([]);
 });

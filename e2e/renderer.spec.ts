@@ -11,6 +11,7 @@ declare global {
       views(x?: number, y?: number, tileable?: { width: number; height: number } | null): Record<string, Check>;
       seams(): Record<string, { worst: number; share: number }>;
       badInput(): string[];
+      attacks(): string[];
       disposeLoop(n: number): { keptLost: boolean; same: boolean; after: string[] };
       lostBeforeEvent(): Promise<{ errors: string[]; restored: boolean; equal: boolean }>;
       smallBuffer(): Check & { canvas: number[]; buffer: number[] };
@@ -86,10 +87,10 @@ test('bad options, cameras and sizes are RangeErrors naming the field; nothing c
     'RangeError: shading must be one of castle, ashlar, cobblestone, flagstone, magma, mosaic, stainedGlass or an object of Shading fields, got null',
     'RangeError: shading.relief must be a number in [0, 4], got 9',
     'RangeError: shading.palette must be an array of 1 to 4 { color, weight } entries, got 0 entries',
-    'RangeError: width must be an even integer in [4, 4096] for maxLine 2 (even: the wall is read in 2 x 2 blocks; at least max(4, maxLine + 2): every row needs two vertical tiles and every column two horizontal ones to close onto itself), got 15',
-    'RangeError: height must be an even integer in [4, 4096] for maxLine 2 (even: the wall is read in 2 x 2 blocks; at least max(4, maxLine + 2): every row needs two vertical tiles and every column two horizontal ones to close onto itself), got undefined',
-    'TypeError: tileable takes a { width, height } object or null, got 5',
-    'RangeError: width must be an even integer in [32, 4096] for maxLine 30 (even: the wall is read in 2 x 2 blocks; at least max(4, maxLine + 2): every row needs two vertical tiles and every column two horizontal ones to close onto itself), got 16',
+    'RangeError: tileable.width must be an even integer in [4, 4096] (even: the wall is read in 2 x 2 blocks), got 15',
+    'RangeError: tileable.height must be an even integer in [4, 4096] (even: the wall is read in 2 x 2 blocks), got undefined',
+    'TypeError: tileable takes a { width, height } object, a TileableWall, or null, got 5',
+    'no error',
     'RangeError: width must be an integer in [1, 16777216], got 0',
     'RangeError: x must be an integer in [0, 16777216], got -1',
     'RangeError: y must be an integer in [0, 16777216], got undefined',
@@ -97,9 +98,19 @@ test('bad options, cameras and sizes are RangeErrors naming the field; nothing c
     'TypeError: renderTile takes a tile { width, height, x, y }, got null',
     'RangeError: scale must be a number of pixels per cell in [1/256, 65536], got 0',
     'RangeError: scale x shading.aspect (pixels per cell width) must be in [1/256, 65536], got 0.0009765625 (scale 0.00390625, aspect 0.25)',
+    'TypeError: createWallRenderer takes a canvas (an HTMLCanvasElement), got null',
+    'TypeError: createWallRenderer takes a canvas (an HTMLCanvasElement), got an object',
+    "RangeError: tileable was built for seed 2, but the renderer draws seed 1: build it with the renderer's options, or pass { width, height }",
+    'RangeError: tileable.blocks must be the Int8Array of 192 colours a 8 x 8 period has, got an object',
+    'no error',
     '8x8',
     'no error',
   ]);
+});
+
+test('createWallRenderer and every method and option refuse the attack values of tests/attacks.ts, naming the argument', async ({ page }) => {
+  await open(page);
+  expect(await page.evaluate(() => window.rendererTest.attacks())).toEqual([]);
 });
 
 test('renderers made and disposed in a loop never evict a live one; after dispose every method throws', async ({ page }) => {

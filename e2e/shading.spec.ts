@@ -19,6 +19,7 @@ declare global {
       normalView(preset: string): number;
       toneMap(x: number, y: number): { checked: number; worst: number };
       stampMap(): { black: number; disc: number };
+      repaintedMap(): { before: number[]; after: number[] };
       badMaps(): string[];
     };
   }
@@ -118,6 +119,12 @@ test('a tone map colours each brick from the map under its centre, near 0 and 2^
     expect(t.checked, `${x}, ${y}`).toBeGreaterThan(1500);
     expect(t.worst, `${x}, ${y}`).toBeLessThanOrEqual(2);
   }
+  // The same canvas, repainted and set again, is uploaded again.
+  const m = await page.evaluate(() => window.shadingTest.repaintedMap());
+  expect(m.before[0]).toBeGreaterThan(200);
+  expect(m.before[1]).toBeLessThan(20);
+  expect(m.after[0]).toBeLessThan(20);
+  expect(m.after[1]).toBeGreaterThan(200);
   const s = await page.evaluate(() => window.shadingTest.stampMap());
   expect(s.black).toBe(0);
   expect(s.disc).toBeGreaterThan(1000);

@@ -26,6 +26,8 @@ const entries: Entry[] = [
   { name: 'fig14-n2', title: 'Fig. 14, n = 2 (orientation view)', options: { view: 'orientation', maxLine: 2, seed: 3 }, camera: { x: 0, y: 0, scale: 16 }, size: SIZE },
   ...[1, 3, 5].map((n): Entry => ({ name: `fig17-n${n}`, title: `Fig. 17, n = ${n}`, options: { maxLine: n, seed: 5, samples: 8 }, camera: { x: 0, y: 0, scale: 24 }, size: SIZE })),
   { name: 'tileable-16x16', title: 'A tileable wall, 16 x 16 cells, 2 x 2 periods (castle, maxLine 3)', options: { tileable: { width: 16, height: 16 }, maxLine: 3, seed: 2, samples: 8 }, camera: { x: 16, y: 16, scale: SIZE / 32 }, size: SIZE },
+  // 7 x 7 blocks: the checkerboard diagonals (P = 2 for maxLine 4) cannot close onto the torus, so some gaps get one more (docs/BASELINES.md).
+  { name: 'tileable-14x14-mosaic', title: 'A tileable wall, 14 x 14 cells (7 x 7 blocks), 2 x 2 periods, maxLine 4 (mosaic)', options: { tileable: { width: 14, height: 14 }, maxLine: 4, seed: 6, shading: 'mosaic', samples: 4 }, camera: { x: 14, y: 14, scale: SIZE / 28 }, size: SIZE },
   ...(['albedo', 'height', 'normal', 'roughness'] as const).map((view): Entry => ({ name: `map-${view}`, title: `Castle, ${view} map`, options: { view, samples: 8 }, camera, size: SIZE })),
 ];
 
@@ -62,6 +64,24 @@ try {
     await ui.close();
     console.log(`playground.png (${((performance.now() - t0) / 1000).toFixed(1)} s)`);
   }
+  if (!only || only.includes('elements')) {
+    // 100 <stochastic-wall> thumbnails on one page: one shared WebGL2 context draws them all.
+    const t0 = performance.now();
+    const ui = await browser.newPage({ viewport: { width: 1000, height: 690 } });
+    ui.on('pageerror', (e) => console.error(e));
+    await ui.goto('http://127.0.0.1:4178/e2e/pages/renderer.html');
+    await ui.evaluate(async () => {
+      const looks = ['castle', 'ashlar', 'cobblestone', 'flagstone', 'magma', 'mosaic', 'stainedGlass'];
+      document.body.style.margin = '0';
+      document.body.innerHTML = Array.from({ length: 100 }, (_, k) => `<stochastic-wall id="w${k}" seed="${k}" shading="${looks[k % 7]}" scale="12" style="display: inline-block; width: 96px; height: 60px; margin: 2px"></stochastic-wall>`).join('');
+      const module = '/src/element.ts';
+      await import(module);
+    });
+    await ui.waitForFunction(() => Array.from(document.querySelectorAll('stochastic-wall')).every((e) => (e as unknown as { frames: number }).frames > 0), undefined, { timeout: 60_000 });
+    await ui.screenshot({ path: join(out, 'elements.png') });
+    await ui.close();
+    console.log(`elements.png (${((performance.now() - t0) / 1000).toFixed(1)} s)`);
+  }
   if (!only) {
     const json = (v: unknown) => JSON.stringify(v, (_, x) => (x === Infinity ? 'Infinity' : x));
     const md = [
@@ -75,6 +95,12 @@ try {
       `![The playground](${basename(out)}/playground.png)`,
       '',
       '`npm start`, 1280 x 800, `?seed=7&samples=4&x=4.5&y=2&scale=44`, a brick under the pointer (docs/PLAYGROUND.md).',
+      '',
+      '## 100 elements on one page',
+      '',
+      `![100 <stochastic-wall> elements](${basename(out)}/elements.png)`,
+      '',
+      'One hundred `<stochastic-wall>` thumbnails (seeds 0 to 99, the seven presets in turn), drawn by one shared WebGL2 context.',
       '',
     ].join('\n');
     writeFileSync(join(dirname(out), 'gallery.md'), md);

@@ -121,8 +121,8 @@ WallFacet wallFacet(WallBrick k, vec2 c, WallShading s, float pixel) {
   // The map under the brick's centre: from its exact cell (wallMod keeps it exact at
   // any distance) plus the centre's offset from that cell.
   vec2 mid = 0.5 * (k.rect.xy + k.rect.zw) - floor(k.rect.xy);
-  vec2 at = vec2(wallMod(k.cell.x, wallToneMapCells), wallMod(k.cell.y, wallToneMapCells)) + mid;
-  f.tone = textureLod(wallToneMap, at / wallToneMapCells, 0.0).rgb * wallJitter(k.random, s);
+  vec2 toneAt = vec2(wallMod(k.cell.x, wallToneMapCells), wallMod(k.cell.y, wallToneMapCells)) + mid;
+  f.tone = textureLod(wallToneMap, toneAt / wallToneMapCells, 0.0).rgb * wallJitter(k.random, s);
 #else
   f.tone = wallTone(k.random, s);
 #endif
@@ -194,8 +194,8 @@ WallFacet wallFacet(WallBrick k, vec2 c, WallShading s, float pixel) {
   float cellT = floor(t);
   float h = wallPermute(wallMod(cellT + (vertical ? la : lb), WALL_PERM)) * (1.0 / 288.0);
   float hit = h < 0.55 * s.scratches ? 1.0 : 0.0;
-  float at = 0.25 + 0.5 * fract(h * 37.0);
-  f.scratch = vec2(hit * (1.0 - smoothstep(0.06, 0.06 + 9.0 * pixel, abs(t - cellT - at))), 1.0 / (0.06 + 0.22 * fract(h * 53.0)));
+  float scratchAt = 0.25 + 0.5 * fract(h * 37.0);
+  f.scratch = vec2(hit * (1.0 - smoothstep(0.06, 0.06 + 9.0 * pixel, abs(t - cellT - scratchAt))), 1.0 / (0.06 + 0.22 * fract(h * 53.0)));
 #endif
   f.inv = vec3(1.0 / pixel, 1.0 / max(f.width.x, 1e-4), 0.0);
   return f;

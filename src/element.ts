@@ -3,10 +3,16 @@
 //
 // Attributes: seed, colors, max-line ("Infinity" for no limit), view, samples, shading
 // (a preset's name), scale (pixels per cell height), x, y (the cell at the centre), and
-// interactive (drag to pan, wheel to zoom). It resizes with its box, draws nothing while off screen, and shows in its
-// box why it cannot draw: WebGL2 missing, or the attribute that was refused and why
-// (over the last good picture).
-import { checkCamera, createWallRenderer, SCALE_MAX, MAX_CANVAS, type WallRenderer, type WallRendererOptions, type WallView } from './render/renderer.js';
+// interactive (drag to pan, wheel to zoom). It resizes with its box, draws nothing while
+// off screen, and shows in its box why it cannot draw: WebGL2 missing or its context
+// lost, or the attribute that was refused and why (over the last good picture).
+//
+// Every element of a page shares one WebGL2 context: a browser keeps about 16 live
+// contexts per page and evicts the oldest beyond that, so one context per element would
+// blank a gallery of thumbnails. The shared renderer draws each element's frame in turn
+// on a canvas of its own, copied into the element's 2D canvas (as pages with many
+// three.js views do).
+import { checkCamera, createWallRenderer, SCALE_MAX, SCALE_MIN, MAX_CANVAS, type WallRenderer, type WallRendererOptions } from './render/renderer.js';
 import { COORD_LIMIT } from './core/wall.js';
 import { shadingOption, type PresetName } from './core/shading.js';
 import { parseField } from './core/parse.js';
@@ -20,19 +26,48 @@ p[hidden] { display: none; }
 
 /** Attribute name to renderer option, for the wall's own options. */
 const OPTIONS: Readonly<Record<string, keyof WallRendererOptions>> = { seed: 'seed', colors: 'colors', 'max-line': 'maxLine', view: 'view', samples: 'samples', shading: 'shading' };
+/** The options an element draws with where its attributes say nothing. */
+const DEFAULTS: WallRendererOptions = { seed: 0, colors: 4, maxLine: 2, view: 'shaded', samples: 1, shading: 'castle' };
+
+const LOST = 'The WebGL context was lost (the GPU was reset or reclaimed): the wall comes back as soon as the browser restores it.';
 
 /** HTMLElement where there is a DOM; a plain class elsewhere, so that importing this module on a server does not throw. */
 const Base = (globalThis.HTMLElement ?? class {}) as typeof HTMLElement;
+
+/** The elements on the page, and the renderer they share (made for the first, disposed after the last). */
+const live = new Set<StochasticWallElement>();
+let shared: WallRenderer | null = null;
+
+/** The shared renderer, made on first use (on a fresh canvas again when its context was lost for good); throws when WebGL2 is missing. */
+function sharedRenderer(fresh = false): WallRenderer {
+  if (shared && fresh) {
+    shared.dispose();
+    shared = null;
+  }
+  if (!shared) {
+    const canvas = document.createElement('canvas');
+    const renderer = createWallRenderer(canvas);
+    canvas.addEventListener('webglcontextlost', () => live.forEach((e) => e.contextChanged()));
+    // After the renderer's own handler (added first), which rebuilds its programs.
+    canvas.addEventListener('webglcontextrestored', () => live.forEach((e) => e.contextChanged()));
+    shared = renderer;
+  }
+  return shared;
+}
 
 /** The <stochastic-wall> element. */
 export class StochasticWallElement extends Base {
   static readonly observedAttributes = ['seed', 'colors', 'max-line', 'view', 'samples', 'shading', 'scale', 'x', 'y', 'interactive'];
   private readonly root: ShadowRoot;
   private canvas: HTMLCanvasElement | null = null;
-  /** The shading's cell aspect, for the largest scale the renderer takes. */
+  private context: CanvasRenderingContext2D | null = null;
+  /** The shading's cell aspect, for the scale range across a cell. */
   private aspect = 1;
   private readonly message: HTMLParagraphElement;
-  private renderer: WallRenderer | null = null;
+  /** The options the attributes give (checked), and why the last change was refused ('' when it was not). */
+  private options: WallRendererOptions = DEFAULTS;
+  private refused = '';
+  private connected = false;
   private camera = { x: 0, y: 0, scale: 32 };
   private visible = true;
   private queued = false;
@@ -60,7 +95,6 @@ export class StochasticWallElement extends Base {
   }
 
   connectedCallback(): void {
-    // A canvas per connection: a disposed renderer releases its canvas's context.
     const canvas = (this.canvas = document.createElement('canvas'));
     canvas.setAttribute('part', 'canvas');
     canvas.addEventListener('pointerdown', this.onDown);
@@ -68,8 +102,11 @@ export class StochasticWallElement extends Base {
     canvas.addEventListener('pointerup', this.onUp);
     canvas.addEventListener('wheel', this.onWheel, { passive: false });
     this.root.prepend(canvas);
+    this.context = canvas.getContext('2d');
+    this.connected = true;
+    live.add(this);
     try {
-      this.renderer = createWallRenderer(canvas);
+      sharedRenderer();
     } catch (e) {
       this.show((e as Error).message);
       return;
@@ -85,16 +122,27 @@ export class StochasticWallElement extends Base {
   }
 
   disconnectedCallback(): void {
+    this.connected = false;
     this.resizes?.disconnect();
     this.sightings?.disconnect();
-    this.renderer?.dispose();
-    this.renderer = null;
+    live.delete(this);
+    if (live.size === 0 && shared) {
+      shared.dispose();
+      shared = null;
+    }
     this.canvas?.remove();
     this.canvas = null;
+    this.context = null;
   }
 
   attributeChangedCallback(): void {
-    if (this.renderer) this.apply();
+    if (this.connected && shared) this.apply();
+  }
+
+  /** The shared context was lost or restored: say so, or draw again. */
+  contextChanged(): void {
+    this.show(this.refused || (shared?.contextLost ? LOST : ''));
+    this.redraw();
   }
 
   private show(text: string): void {
@@ -117,28 +165,54 @@ export class StochasticWallElement extends Base {
       };
       const { aspect } = shadingOption(options.shading as PresetName | undefined);
       const camera = checkCamera({ x: read('x', 0), y: read('y', 0), scale: read('scale', 32) }, aspect);
-      this.renderer!.set({ seed: 0, colors: 4, maxLine: 2, view: 'shaded', samples: 1, shading: 'castle', ...options });
+      const next = { ...DEFAULTS, ...options };
+      // Checked (and compiled) by the renderer itself, so a refusal is its own message. A
+      // context still lost when the page asks for a change gets a fresh one (the browser
+      // does not restore a context it evicted).
+      sharedRenderer(shared?.contextLost === true).set(next);
+      this.options = next;
       this.camera = camera;
       this.aspect = aspect;
-      this.show('');
+      this.refused = '';
     } catch (e) {
-      this.show((e as Error).message);
+      this.refused = (e as Error).message;
     }
+    this.show(this.refused || (shared?.contextLost ? LOST : ''));
     this.redraw();
   }
 
   private redraw(): void {
-    if (this.queued || !this.renderer) return;
+    if (this.queued || !this.connected || !shared) return;
     this.queued = true;
     requestAnimationFrame(() => {
       this.queued = false;
-      if (!this.renderer || !this.visible) return;
-      const dpr = devicePixelRatio || 1;
-      const size = (css: number) => Math.min(MAX_CANVAS, Math.max(1, Math.round(css * dpr)));
-      this.renderer.resize(size(this.clientWidth), size(this.clientHeight));
-      this.renderer.render({ ...this.camera, scale: Math.min(SCALE_MAX / Math.max(1, this.aspect), this.camera.scale * dpr) });
-      this.frames++;
+      if (!this.connected || !this.visible || !this.context || !shared) return;
+      try {
+        this.draw(shared, this.context);
+      } catch (e) {
+        this.show((e as Error).message);
+      }
     });
+  }
+
+  /** Draws this element's frame with the shared renderer and copies it into the box. */
+  private draw(renderer: WallRenderer, context: CanvasRenderingContext2D): void {
+    if (renderer.contextLost) return;
+    const dpr = devicePixelRatio || 1;
+    const size = (css: number) => Math.min(MAX_CANVAS, Math.max(1, Math.round(css * dpr)));
+    const width = size(this.clientWidth), height = size(this.clientHeight);
+    // In device pixels, kept inside the renderer's range across a cell and up it (a
+    // devicePixelRatio below 1 included).
+    const scale = Math.min(SCALE_MAX / Math.max(1, this.aspect), Math.max(SCALE_MIN / Math.min(1, this.aspect), this.camera.scale * dpr));
+    renderer.set(this.options);
+    renderer.resize(width, height);
+    renderer.render({ ...this.camera, scale });
+    if (renderer.contextLost) return;
+    const canvas = context.canvas;
+    if (canvas.width !== width || canvas.height !== height) Object.assign(canvas, { width, height });
+    context.imageSmoothingEnabled = false;
+    context.drawImage(renderer.canvas, 0, 0);
+    this.frames++;
   }
 
   private readonly onDown = (e: PointerEvent) => {

@@ -10,9 +10,9 @@ import { MeshStandardMaterial, ShaderMaterial, Vector2, Vector3, type MeshStanda
 import { library } from './glsl.js';
 import { COORD_LIMIT, wallOptions, type WallOptions } from './core/wall.js';
 import { dappingKind } from './core/dapping.js';
-import { checkInteger, checkOptions, formatValue } from './core/check.js';
+import { checkInteger, checkOptions, formatValue, ownElements, readField } from './core/check.js';
 import { glslMaxLine } from './render/constants.js';
-import { packShading, shadingFeatures, shadingOption, type PresetName, type ShadingChanges } from './core/shading.js';
+import { packShading, shadingFeatures, shadingOption, type PresetName, type Shading, type ShadingChanges } from './core/shading.js';
 import { VIEWS, type WallView } from './render/views.js';
 
 /** Options of `wallMaterial` and `wallShaderMaterial`; every field optional. */
@@ -46,19 +46,24 @@ function checkRange(name: string, value: unknown, lo: number, hi: number, fallba
   return v;
 }
 
+/** Where the wall lies on the mesh: scale, origin and look, checked (RangeError naming the field). */
+function placement(o: Partial<WallMaterialOptions>): { scale: number; ox: number; oy: number; look: Shading } {
+  const origin = o.origin === undefined ? [0, 0] : ownElements('origin', o.origin);
+  if (!origin || origin.length !== 2) throw new RangeError(`origin must be [x, y], two integers, got ${formatValue(o.origin)}`);
+  const ox = checkInteger('origin[0]', origin[0], -COORD_LIMIT + 1, COORD_LIMIT - 1);
+  const oy = checkInteger('origin[1]', origin[1], -COORD_LIMIT + 1, COORD_LIMIT - 1);
+  return { scale: checkRange('scale', o.scale, 0, 2 ** 20, 8, true), ox, oy, look: shadingOption(o.shading) };
+}
+
 /** Checked uniforms, the dapping kind and the shading features for `options`; RangeError naming the field on bad input. */
 function wallUniforms(what: string, options: WallMaterialOptions | undefined): { uniforms: WallUniforms; kind: number; features: number } {
   const o = checkOptions(what, options, KNOWN);
   const w = wallOptions({ seed: o.seed, colors: o.colors, maxLine: o.maxLine });
-  const origin = o.origin === undefined ? [0, 0] : o.origin;
-  if (!Array.isArray(origin) || origin.length !== 2) throw new RangeError(`origin must be [x, y], two integers, got ${formatValue(origin)}`);
-  const ox = checkInteger('origin[0]', origin[0], -COORD_LIMIT + 1, COORD_LIMIT - 1);
-  const oy = checkInteger('origin[1]', origin[1], -COORD_LIMIT + 1, COORD_LIMIT - 1);
-  const look = shadingOption(o.shading);
+  const { scale, ox, oy, look } = placement(o);
   const uniforms: WallUniforms = {
     wallParams: { value: new Vector3(w.seed, w.colors, glslMaxLine(w.maxLine)) },
     wallOrigin: { value: new Vector2(ox, oy) },
-    wallScale: { value: checkRange('scale', o.scale, 0, 2 ** 20, 8, true) },
+    wallScale: { value: scale },
     wallShading: { value: packShading(look) },
   };
   return { uniforms, kind: dappingKind(w.maxLine), features: shadingFeatures(look) };
@@ -158,8 +163,18 @@ void main() {
   });
 }
 
-/** The wall point (cells) at texture coordinates (u, v) of a mesh drawn with these options: for picking, `wall.brickAt(...wallPoint(hit.uv, options))`. */
-export function wallPoint(uv: { x: number; y: number }, options?: Pick<WallMaterialOptions, 'scale' | 'origin' | 'shading'>): [number, number] {
-  const scale = options?.scale ?? 8, [ox, oy] = options?.origin ?? [0, 0];
-  return [ox + (uv.x * scale) / shadingOption(options?.shading).aspect, oy + uv.y * scale];
+/**
+ * The wall point (cells) at texture coordinates uv = { x, y } (finite numbers) of a mesh
+ * drawn with these options (a material's own options object will do): for picking,
+ * `wall.brickAt(...wallPoint(hit.uv, options))`. RangeError naming a bad argument.
+ */
+export function wallPoint(uv: { x: number; y: number }, options?: WallMaterialOptions & { view?: WallView; material?: MeshStandardMaterialParameters }): [number, number] {
+  if (typeof uv !== 'object' || uv === null) throw new TypeError(`wallPoint takes uv, an { x, y } object (a three.js Vector2), got ${formatValue(uv)}`);
+  const [u, v] = (['x', 'y'] as const).map((k) => {
+    const value = readField(`uv.${k}`, uv, k);
+    if (typeof value !== 'number' || !Number.isFinite(value)) throw new RangeError(`uv.${k} must be a finite number, got ${formatValue(value)}`);
+    return value;
+  }) as [number, number];
+  const { scale, ox, oy, look } = placement(checkOptions('wallPoint', options, [...KNOWN, 'view', 'material']));
+  return [ox + (u * scale) / look.aspect, oy + v * scale];
 }

@@ -1,9 +1,12 @@
 // The paper's baselines (src/baselines, docs/BASELINES.md): the dappled tiling of [7],
-// the sequential tiling of [2], Appendix A (NP / NPD) and the tileable wall built on it.
+// the sequential tiling of [2], Appendix A (NP / NPD), and the tileable wall (the
+// procedural construction closed onto a torus, torus.ts).
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { createTileableWall, PERIOD_MAX } from '../src/index.js';
 import { wallOfGrid } from '../src/baselines/tileable.js';
+import { torusBlocks } from '../src/baselines/torus.js';
+import { BLOCK_SLOTS, hSlot, vSlot } from '../src/core/slots.js';
 import { countViolations, dapple } from '../src/baselines/dappled.js';
 import { sequentialTiling, randomBorder } from '../src/baselines/sequential.js';
 import { colourLine, nonProcedural, randomOrientations } from '../src/baselines/appendixA.js';
@@ -160,10 +163,46 @@ describe('createTileableWall', () => {
     expect([...a.blocks]).not.toEqual([...c.blocks]);
   });
 
+  it('builds every even size for every maxLine: valid tiles, no line over maxLine across the wrap, none around it (torus.ts)', () => {
+    // Odd block counts (6, 10, 14, 22, 30, 50: the diagonals cannot close) and periods shorter than maxLine included.
+    const sizes = [[4, 4], [6, 4], [4, 6], [6, 10], [14, 22], [16, 16], [30, 8], [64, 50], [4, 200], [200, 4], [98, 102]];
+    for (const n of [1, 2, 3, 4, 5, 6, 7, 8, 9, 16, 4095, Infinity]) for (const [w, h] of sizes) for (const seed of [0, 1, 2]) {
+      const blocks = torusBlocks(w!, h!, seed, 3 + (seed % 3), n);
+      const o = blockOrientations(blocks, w!, h!);
+      expect(o.includes(-1), `invalid tile, n ${n}, ${w} x ${h}`).toBe(false);
+      const runs = lineRuns(o, w!, h!, true);
+      // No row all horizontal and no column all vertical: such a line never ends on the plane.
+      expect(runs.horizontal.includes(w!) || runs.vertical.includes(h!), `a line around the torus, n ${n}, ${w} x ${h}`).toBe(false);
+      expect(runs.longest, `n ${n}, ${w} x ${h}, seed ${seed}`).toBeLessThanOrEqual(n);
+    }
+  });
+
+  it('the dapping still decreases the run lengths with a kink at n, as on the plane (Fig. 22)', () => {
+    const o = blockOrientations(torusBlocks(256, 256, 7, 4, 4), 256, 256);
+    const counts = [0, 0, 0, 0, 0];
+    for (const r of lineRuns(o, 256, 256, true).vertical) counts[r]!++;
+    expect(counts[1]! > counts[2]! && counts[2]! > counts[3]! && counts[3]! > counts[4]!).toBe(true);
+    expect(counts[4]! / counts[3]!).toBeGreaterThan(counts[3]! / counts[2]!);
+  });
+
+  it('builds 2048^2 and 4096^2 periods with maxLine 2 and 3 (npm run bench times them), valid across the wrap', () => {
+    for (const side of [2048, 4096]) for (const maxLine of [2, 3]) {
+      const t0 = performance.now();
+      const wall = createTileableWall({ width: side, height: side, maxLine, seed: 11 });
+      console.log(`createTileableWall ${side} x ${side}, maxLine ${maxLine}: ${(performance.now() - t0).toFixed(0)} ms`);
+      const o = blockOrientations(wall.blocks, side, side);
+      expect(o.includes(-1)).toBe(false);
+      expect(lineRuns(o, side, side, true).longest).toBeLessThanOrEqual(maxLine);
+      checkPartition(wall, side - 6.5, side - 5.5);
+    }
+  });
+
   it('refuses sizes it cannot honour, and bad options, with a RangeError saying why', () => {
-    expect(() => createTileableWall({ width: 15, height: 16 })).toThrow('width must be an even integer in [4, 4096] for maxLine 2 (even: the wall is read in 2 x 2 blocks; at least max(4, maxLine + 2): every row needs two vertical tiles and every column two horizontal ones to close onto itself), got 15');
-    expect(() => createTileableWall({ width: 16, height: 6, maxLine: 5 })).toThrow('height must be an even integer in [8, 4096] for maxLine 5');
+    expect(() => createTileableWall({ width: 15, height: 16 })).toThrow('width must be an even integer in [4, 4096] (even: the wall is read in 2 x 2 blocks), got 15');
+    expect(() => createTileableWall({ width: 16, height: 2, maxLine: 5 })).toThrow('height must be an even integer in [4, 4096]');
     expect(() => createTileableWall({ width: PERIOD_MAX + 2, height: 16 })).toThrow('width must be an even integer in [4, 4096]');
+    // Every maxLine takes the same range: 4 x 4 at maxLine 4095 and 2^20 included.
+    for (const maxLine of [4095, 4096, 2 ** 20]) expect(createTileableWall({ width: 4, height: 4, maxLine }).width).toBe(4);
     expect(() => createTileableWall({ height: 16 } as never)).toThrow('got undefined');
     expect(() => createTileableWall({ width: 16, height: 16, colors: 2 })).toThrow('colors must be an integer in [3, 64], got 2');
     expect(() => createTileableWall({ width: 16, height: 16, size: 3 } as never)).toThrow('unknown option "size"');
@@ -173,3 +212,14 @@ describe('createTileableWall', () => {
     expect(() => w.tile(0.5, 0)).toThrow(RangeError);
   });
 });
+
+/** The orientation of every cell of a period's blocks (1 vertical, 0 horizontal, -1 no tile of the set), row by row. */
+function blockOrientations(blocks: Int8Array, width: number, height: number): Int8Array {
+  const o = new Int8Array(width * height);
+  for (let j = 0; j < height; j++) for (let i = 0; i < width; i++) {
+    const b = ((j >> 1) * (width / 2) + (i >> 1)) * BLOCK_SLOTS, c = i & 1, r = j & 1;
+    const vertical = blocks[b + hSlot(c, r)] === blocks[b + hSlot(c, r + 1)], horizontal = blocks[b + vSlot(c, r)] === blocks[b + vSlot(c + 1, r)];
+    o[j * width + i] = vertical === horizontal ? -1 : vertical ? 1 : 0;
+  }
+  return o;
+}

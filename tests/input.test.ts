@@ -70,9 +70,17 @@ describe('wall methods take numbers only', () => {
     for (const bad of [null, undefined, 3, 'brick', Symbol('out')]) {
       const e = thrown(() => wall.brickInto(0.5, 0.5, bad as unknown as Brick));
       expect(e).toBeInstanceOf(TypeError);
-      expect(e.message).toMatch(/^out must be a Brick object to fill, got /);
+      expect(e.message).toMatch(/^out must be a writable Brick object to fill \(not frozen\), got /);
     }
     expect(wall.brickInto(0.5, 0.5, {} as Brick).id).toBe(out.id);
+    // A frozen record is refused before anything is written; a sealed one is filled.
+    const frozen = Object.freeze(wall.brickAt(3.5, 3.5));
+    expect(() => wall.brickInto(0.5, 0.5, frozen)).toThrow('out must be a writable Brick object to fill (not frozen), got a frozen or revoked object');
+    expect(frozen).toEqual(wall.brickAt(3.5, 3.5));
+    expect(wall.brickInto(0.5, 0.5, Object.seal(wall.brickAt(3.5, 3.5))).id).toBe(out.id);
+    // A field that cannot be written is a TypeError naming out.
+    const stubborn = Object.defineProperty(wall.brickAt(3.5, 3.5), 'random', { value: 7, writable: false });
+    expect(() => wall.brickInto(0.5, 0.5, stubborn)).toThrow(/^out could not be written: /);
   });
 });
 

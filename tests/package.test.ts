@@ -1,5 +1,5 @@
 // The npm package as a user gets it: `npm pack`, then a fresh project installs the
-// tarball (its one dependency, twgl.js, from the npm cache: no network) and uses every
+// tarball (its one dependency, twgl.js, from the npm cache when it is there, else the registry) and uses every
 // subpath: ESM imports in Node, `require` from CommonJS, the types under NodeNext and
 // Bundler resolution, a Vite build of a page, and the README example.
 import { describe, expect, it } from 'vitest';
@@ -42,10 +42,10 @@ describe('npm package', () => {
       const app = join(dir, 'app');
       mkdirSync(app);
       writeFileSync(join(app, 'package.json'), JSON.stringify({ name: 'app', private: true, type: 'module' }));
-      sh('npm', ['install', '--silent', '--offline', '--no-audit', '--no-fund', join(dir, tarball)], app);
+      sh('npm', ['install', '--silent', '--prefer-offline', '--no-audit', '--no-fund', join(dir, tarball)], app);
       // three is an optional peer: only users of stochastic-wall/three install it.
       expect(readdirSync(join(app, 'node_modules'))).not.toContain('three');
-      sh('npm', ['install', '--silent', '--offline', '--no-audit', '--no-fund', 'three@0.187.0', '@types/three@0.187.0'], app);
+      sh('npm', ['install', '--silent', '--prefer-offline', '--no-audit', '--no-fund', 'three@0.187.0', '@types/three@0.187.0'], app);
 
       // ESM, every subpath; the GLSL strings equal shaders/ and the generated chunk.
       writeFileSync(join(app, 'subpaths.mjs'), `

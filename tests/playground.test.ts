@@ -70,13 +70,21 @@ describe('the playground URL', () => {
     expect(notices.join('\n')).toContain('unknown parameter "bogus" was ignored');
   });
 
-  it('takes a tileable period, checked against maxLine, and leaves it out when there is none', () => {
+  it('says so when a parameter is given twice, and uses the first', () => {
+    const { state: s, notices } = readQuery('?seed=3&seed=4&view=bricks');
+    expect(s.seed).toBe(3);
+    expect(notices).toEqual(['seed was given 2 times: the first, "3", is used and the others were ignored']);
+  });
+
+  it('takes a tileable period, checked, and leaves it out when there is none', () => {
     expect(readQuery('?tileable=16x12').state.tileable).toEqual({ width: 16, height: 12 });
     expect(writeQuery({ ...DEFAULTS, tileable: { width: 16, height: 12 } })).toContain('&tileable=16x12');
     expect(writeQuery(DEFAULTS)).not.toContain('tileable');
-    const bad = readQuery('?maxLine=8&tileable=8x12');
+    // Every maxLine takes every even size in [4, 4096] (the torus construction always succeeds).
+    expect(readQuery('?maxLine=8&tileable=4x4096').state.tileable).toEqual({ width: 4, height: 4096 });
+    const bad = readQuery('?maxLine=8&tileable=8x4098');
     expect(bad.state.tileable).toBe(null);
-    expect(bad.notices[0]).toContain('tileable="8x12" was ignored (width must be an even integer in [10, 4096] for maxLine 8');
+    expect(bad.notices[0]).toContain('tileable="8x4098" was ignored (height must be an even integer in [4, 4096]');
     expect(readQuery('?tileable=16').notices[0]).toContain('tileable must be a period "W x H" in cells');
   });
 
@@ -202,6 +210,8 @@ describe('the snippets', () => {
     expect(npm).not.toContain('presets');
     const el = snippet('element', s);
     expect(el).toContain('seed="7" colors="5" max-line="Infinity" view="bricks" samples="4" shading="magma" x="-3.25" y="8388000.5" scale="20"');
+    // Tiny and huge camera values in plain decimal, which the element's strict reading takes.
+    expect(snippet('element', { ...s, x: 1e-7, y: -2.5e-8 })).toContain('x="0.0000001" y="-0.000000025"');
     const toy = snippet('shadertoy', s);
     for (const line of ['#define WALL_VIEW WALL_VIEW_BRICKS', '#define WALL_PRESET wallPresetMagma', '#define WALL_SEED 7.0', '#define WALL_COLORS 5.0', '#define WALL_MAX_LINE WALL_NO_LIMIT', '#define WALL_PIXELS_PER_CELL 20.0', '#define WALL_CELL vec2(-4.0, 8388000.0)', '#define WALL_IN_CELL vec2(0.75, 0.5)', '#define WALL_SAMPLES 4']) {
       expect(toy).toContain(line);

@@ -52,6 +52,15 @@ describe('bricksIn', () => {
     expect(() => wall.bricksIn(0, 0, -1, 1)).toThrow(new RangeError('bricksIn needs x0 <= x1 and y0 <= y1, got [0, -1) x [0, 1)'));
     expect(() => wall.bricksIn(0, NaN, 1, 1)).toThrow(new RangeError('y0 must be a finite number in (-8388608, 8388608), got NaN'));
     expect(() => wall.bricksIn(0, 0, '1' as never, 1)).toThrow(/^x1 must be a finite number .*got the string "1"$/);
-    expect(() => wall.bricksIn(0, 0, 2000, 2000)).toThrow(/bricksIn takes at most 2\^20 cells, got 4004001: split the region/);
+    expect(() => wall.bricksIn(0, 0, 2000, 2000)).toThrow('bricksIn takes a region of at most 2^20 cells, got 4000000 (2000 x 2000): split it');
+  });
+
+  it('takes a region of exactly 2^20 cells, refuses one more column, and answers [] for a zero-height strip however wide', () => {
+    const wall = walls[0]!;
+    // 1024 x 1024 cells from 0 (the documented limit), and shifted by half a cell: 1025 x 1024.
+    expect(wall.bricksIn(0, 0, 1024, 1024).length).toBeGreaterThan(500_000);
+    expect(() => wall.bricksIn(-0.5, 0, 1023.5, 1024)).toThrow('got 1049600 (1025 x 1024)');
+    expect(wall.bricksIn(-1e6, 5.5, 1e6, 5.5)).toEqual([]);
+    expect(wall.bricksIn(7, -1e6, 7, 1e6)).toEqual([]);
   });
 });

@@ -2,6 +2,7 @@
 // context loss before its event; a drawing buffer smaller than the canvas.
 import { createShading, createTileableWall, createWall, type Shading } from '../../src/index.js';
 import { createWallRenderer, VIEWS, type Camera, type WallRenderer, type WallView } from '../../src/render/renderer.js';
+import { NOT_OBJECTS, is, isBelow, isInt, or, probe, revoked, trapProxy } from '../../tests/attacks.js';
 
 /**
  * A shading whose every pixel follows from the core's brick: no noise, no corners, no
@@ -200,6 +201,23 @@ function badInput(): string[] {
       r.set({ shading: { aspect: 0.25 } });
       r.render({ x: 0, y: 0, scale: 1 / 256 });
     },
+    () => createWallRenderer(null as never),
+    () => createWallRenderer({ getContext: () => null } as never),
+    // A built period: it must be the wall in force.
+    () => r.set({ tileable: createTileableWall({ width: 8, height: 8, seed: 2 }) }),
+    () => r.set({ tileable: { ...createTileableWall({ width: 8, height: 8, seed: 1 }), blocks: new Int8Array(3) } }),
+    // Options on Object.prototype are no options: the renderer draws its defaults.
+    () => {
+      const proto = Object.prototype as Record<string, unknown>;
+      Object.assign(proto, { seed: 'x', samples: 99, tileable: 7, shading: 3 });
+      try {
+        const polluted = createWallRenderer(document.createElement('canvas'));
+        polluted.set({});
+        polluted.dispose();
+      } finally {
+        for (const k of ['seed', 'samples', 'tileable', 'shading']) delete proto[k];
+      }
+    },
   ];
   r.resize(8, 8);
   const out = calls.map(attempt);
@@ -208,6 +226,45 @@ function badInput(): string[] {
   out.push(attempt(() => r.render({ x: 0.5, y: 0.5, scale: 4 })));
   r.dispose();
   return out;
+}
+
+/**
+ * The attack values of tests/attacks.ts against createWallRenderer and every method and
+ * option of a renderer on a 4 x 4 canvas: what went wrong, one line each.
+ */
+function attacks(): string[] {
+  const c = document.createElement('canvas');
+  const r = createWallRenderer(c, { seed: 1 });
+  r.resize(4, 4);
+  const camera = { x: 0.5, y: 0.5, scale: 4 };
+  const tile = { width: 4, height: 4, x: 0, y: 0 };
+  // An object of no own fields is no change (a Date included); a Proxy whose traps throw or a revoked one is refused.
+  const keyless = (v: unknown) => typeof v === 'object' && v !== null && v !== trapProxy && v !== revoked && !Array.isArray(v) && Object.keys(v).length === 0;
+  const wrong = [
+    ...probe('createWallRenderer', (v) => createWallRenderer(v as never).dispose(), () => false),
+    ...probe('createWallRenderer', (v) => createWallRenderer(document.createElement('canvas'), v as never).dispose(), or(is(undefined), keyless), NOT_OBJECTS),
+    ...probe('set', (v) => r.set(v as never), or(is(undefined), keyless), NOT_OBJECTS),
+    ...probe('seed', (v) => r.set({ seed: v as number }), or(is(undefined), isInt(0, 2 ** 20))),
+    ...probe('colors', (v) => r.set({ colors: v as number }), or(is(undefined), isInt(3, 64))),
+    ...probe('maxLine', (v) => r.set({ maxLine: v as number }), or(is(undefined, Infinity), isInt(1, 2 ** 20))),
+    ...probe('view', (v) => r.set({ view: v as never }), is(undefined)),
+    ...probe('samples', (v) => r.set({ samples: v as number }), or(is(undefined), isInt(1, 32))),
+    ...probe('shading', (v) => r.set({ shading: v as never }), or(is(undefined), keyless)),
+    ...probe('toneMap', (v) => r.set({ toneMap: v as never }), is(undefined, null)),
+    ...probe('stampMap', (v) => r.set({ stampMap: v as never }), is(undefined, null)),
+    ...probe('tileable', (v) => r.set({ tileable: v as never }), is(undefined, null)),
+    ...probe('width', (v) => r.resize(v as number, 4), () => false),
+    ...probe('height', (v) => r.resize(4, v as number), () => false),
+    ...probe('render', (v) => r.render(v as never), is(undefined), NOT_OBJECTS),
+    ...probe('x', (v) => r.render({ ...camera, x: v as number }), isBelow(2 ** 23)),
+    ...probe('y', (v) => r.render({ ...camera, y: v as number }), isBelow(2 ** 23)),
+    ...probe('scale', (v) => r.render({ ...camera, scale: v as number }), (v) => typeof v === 'number' && v >= 1 / 256 && v <= 65536),
+    ...probe('renderTile', (v) => r.renderTile(camera, v as never), () => false, NOT_OBJECTS),
+    ...probe('width', (v) => r.renderTile(camera, { ...tile, width: v as number }), isInt(1, 2 ** 24)),
+    ...probe('x', (v) => r.renderTile(camera, { ...tile, x: v as number }), isInt(0, 2 ** 24)),
+  ];
+  r.dispose();
+  return wrong;
 }
 
 /**
@@ -304,4 +361,4 @@ function smallBuffer(): { canvas: number[]; buffer: number[]; checked: number; b
   return { canvas: [width, 8], buffer: [bw, bh], checked, bad, first };
 }
 
-Object.assign(window, { rendererTest: { views, seams, badInput, disposeLoop, lostBeforeEvent, smallBuffer, ready: true } });
+Object.assign(window, { rendererTest: { views, seams, badInput, attacks, disposeLoop, lostBeforeEvent, smallBuffer, ready: true } });

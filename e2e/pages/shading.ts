@@ -281,6 +281,32 @@ function stampMap(): { black: number; disc: number } {
   };
 }
 
+/**
+ * A tone map canvas repainted and given again to `set` (the same canvas): the new colour
+ * is drawn, not the texture of the first upload. Returns the mean red and blue of the
+ * stones' albedo before and after.
+ */
+function repaintedMap(): { before: number[]; after: number[] } {
+  const image = canvasOf(2, 2, (g) => ((g.fillStyle = '#f00'), g.fillRect(0, 0, 2, 2)));
+  const canvas = document.createElement('canvas');
+  const r = createWallRenderer(canvas, { seed: 3, view: 'albedo', shading: { jitter: 0, gradient: 0, mortarWidth: 0 }, toneMap: { image, cells: 2 } });
+  r.resize(W, H);
+  const mean = () => {
+    r.render(CAMERA);
+    const px = pixelsOf(canvas);
+    const m = [0, 0];
+    for (let k = 0; k < px.length; k += 4) (m[0]! += px[k]!), (m[1]! += px[k + 2]!);
+    return m.map((v) => v / (px.length / 4));
+  };
+  const before = mean();
+  image.getContext('2d')!.fillStyle = '#00f';
+  image.getContext('2d')!.fillRect(0, 0, 2, 2);
+  r.set({ toneMap: { image, cells: 2 } });
+  const after = mean();
+  r.dispose();
+  return { before, after };
+}
+
 /** What bad maps throw. */
 function badMaps(): string[] {
   const r = createWallRenderer(document.createElement('canvas'));
@@ -303,4 +329,4 @@ function badMaps(): string[] {
   return out;
 }
 
-Object.assign((window as unknown as { shadingTest: object }).shadingTest, { toneMap, stampMap, badMaps });
+Object.assign((window as unknown as { shadingTest: object }).shadingTest, { toneMap, stampMap, badMaps, repaintedMap });

@@ -1,18 +1,18 @@
 /**
  * A tileable wall's data without its queries (docs/BASELINES.md): the options checked,
- * Appendix A's grid for one period, cut into the 2 x 2 blocks of the slot layout. The
+ * and the 2 x 2 blocks of one period in the slot layout (torus.ts builds them). The
  * renderer uploads these blocks and needs nothing else, so it does not carry the brick
  * code; createTileableWall (tileable.ts) puts the core's queries over them.
  */
 import { wallOptions, type WallOptions } from '../core/wall.js';
 import { checkOptions, formatValue } from '../core/check.js';
 import { BLOCK_SLOTS, hSlot, vSlot } from '../core/slots.js';
-import { nonProcedural } from './appendixA.js';
+import { torusBlocks } from './torus.js';
 import { H, V, type EdgeGrid } from './grid.js';
 
 /** Options of `createTileableWall`: the period in cells and the wall's own options. */
 export interface TileableWallOptions extends WallOptions {
-  /** Cells across one period: an even integer in [max(4, maxLine + 2), 4096]. */
+  /** Cells across one period: an even integer in [4, 4096], for every maxLine. */
   width: number;
   /** Cells up one period: as width. */
   height: number;
@@ -30,17 +30,13 @@ export interface Period {
 
 /** Largest period side. */
 export const PERIOD_MAX = 4096;
+/** Smallest period side: two blocks, so that a block's neighbours on the torus are other blocks. */
+export const PERIOD_MIN = 4;
 
-/** The smallest side for maxLine: every row needs two vertical tiles and every column two horizontal ones (Appendix A), even. */
-export function periodMin(maxLine: number): number {
-  return maxLine === Infinity || maxLine >= PERIOD_MAX ? 4 : Math.max(4, maxLine + 2 + ((maxLine + 2) & 1));
-}
-
-/** `value` when it is a period side createTileableWall takes for maxLine; else a RangeError saying why. */
-export function checkSide(name: string, value: unknown, maxLine: number): number {
-  const lo = periodMin(maxLine);
-  if (typeof value !== 'number' || !Number.isInteger(value) || value % 2 !== 0 || value < lo || value > PERIOD_MAX) {
-    throw new RangeError(`${name} must be an even integer in [${lo}, ${PERIOD_MAX}] for maxLine ${maxLine} (even: the wall is read in 2 x 2 blocks; at least max(4, maxLine + 2): every row needs two vertical tiles and every column two horizontal ones to close onto itself), got ${formatValue(value)}`);
+/** `value` when it is a period side createTileableWall takes; else a RangeError saying why. */
+export function checkSide(name: string, value: unknown): number {
+  if (typeof value !== 'number' || !Number.isInteger(value) || value % 2 !== 0 || value < PERIOD_MIN || value > PERIOD_MAX) {
+    throw new RangeError(`${name} must be an even integer in [${PERIOD_MIN}, ${PERIOD_MAX}] (even: the wall is read in 2 x 2 blocks), got ${formatValue(value)}`);
   }
   return value;
 }
@@ -58,10 +54,10 @@ export function blockSlots(g: EdgeGrid): Int8Array {
   return out;
 }
 
-/** One period of the tileable wall `options` asks for; throws RangeError naming the option, its range and why. */
-export function createPeriod(options: TileableWallOptions): Period {
+/** One period of the tileable wall `options` asks for (torus.ts: it always exists); throws RangeError naming the option and its range. `progress` as torusBlocks. */
+export function createPeriod(options: TileableWallOptions, progress?: (done: number) => void): Period {
   const o = checkOptions('createTileableWall', options, ['width', 'height', 'seed', 'colors', 'maxLine'], 'an options object { width, height, seed, colors, maxLine }');
   const { seed, colors, maxLine } = wallOptions({ seed: o.seed, colors: o.colors, maxLine: o.maxLine });
-  const width = checkSide('width', o.width, maxLine), height = checkSide('height', o.height, maxLine);
-  return { width, height, seed, colors, maxLine, blocks: blockSlots(nonProcedural(width, height, colors, maxLine, seed)) };
+  const width = checkSide('width', o.width), height = checkSide('height', o.height);
+  return { width, height, seed, colors, maxLine, blocks: torusBlocks(width, height, seed, colors, maxLine, progress) };
 }

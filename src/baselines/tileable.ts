@@ -30,8 +30,8 @@ export function wallOfGrid(g: EdgeGrid, seed: number, maxLine: number): Tileable
   return wallOfPeriod({ width: g.width, height: g.height, seed, colors: g.colors, maxLine, blocks: blockSlots(g) });
 }
 
-/** The core's queries over a period's blocks. */
-function wallOfPeriod(p: Period): TileableWall {
+/** The core's queries over a period's blocks (the playground's, built in a worker). */
+export function wallOfPeriod(p: Period): TileableWall {
   const { width, height, seed, colors, maxLine, blocks: slots } = p;
   const bw = width / 2, bh = height / 2;
   const solve = (bx: number, by: number, e: Int8Array, at: number) => {

@@ -8,7 +8,7 @@
  * neighbour on each axis: at most three solved blocks (blocks.ts keeps them).
  */
 import { hash, hashKey, unitFloat, type HashKey } from './hash.js';
-import { colourOffset } from './colour.js';
+import { offsetOf } from './colour.js';
 import { below, pick, same } from './bits.js';
 import { BLOCK_SLOTS, hSlot, vSlot } from './slots.js';
 import { maybeGrow, solved, type Blocks } from './blocks.js';
@@ -107,7 +107,7 @@ export function brickParams(blocks: Blocks, seed: number, period: readonly [numb
   const nc = blocks.tiling.colors;
   let lines = LINES.get(nc);
   if (!lines) {
-    const offsets = Float64Array.from({ length: nc }, (_, c) => colourOffset(c, nc));
+    const offsets = Float64Array.from({ length: nc }, (_, c) => offsetOf(c, nc));
     lines = { offsets, ranks: Float64Array.of(-Infinity, ...offsets, Infinity, Infinity) };
     LINES.set(nc, lines);
   }

@@ -22,8 +22,8 @@ export function formatValue(value: unknown): string {
       return 'a function';
   }
   if (value === null) return 'null';
-  if (Array.isArray(value)) return 'an array';
   try {
+    if (Array.isArray(value)) return 'an array';
     if (value instanceof Date) return 'a Date';
   } catch {
     // A Proxy may throw from its traps: it is still an object.
@@ -47,17 +47,69 @@ export function checkBelow(name: string, value: unknown, limit: number): number 
   return value;
 }
 
+/** The message of anything thrown, for wrapping it: never throws. */
+function messageOf(e: unknown): string {
+  try {
+    return e instanceof Error ? e.message : formatValue(e);
+  } catch {
+    return 'an unreadable error';
+  }
+}
+
 /**
- * Checks that `options` is undefined or a plain object whose keys are all in `known`;
- * returns it (or {}). `what` names the function for the message, `noun` what it takes.
+ * Checks that `options` is undefined or a plain object whose own enumerable keys are all
+ * in `known`, and returns a snapshot of them (null prototype, each read once): a field
+ * set on Object.prototype is never read, a getter cannot answer twice, and a getter or a
+ * Proxy trap that throws is a TypeError naming `what` and the field. `what` names the
+ * function for the message, `noun` what it takes.
  */
 export function checkOptions<T extends object>(what: string, options: T | undefined, known: readonly string[], noun = 'an options object'): Partial<T> {
-  if (options === undefined) return {};
-  if (typeof options !== 'object' || options === null || Array.isArray(options)) {
-    throw new TypeError(`${what} takes ${noun}, got ${formatValue(options)}`);
+  if (options === undefined) return Object.create(null) as Partial<T>;
+  let keys: string[];
+  try {
+    if (typeof options !== 'object' || options === null || Array.isArray(options)) throw new TypeError(`${what} takes ${noun}, got ${formatValue(options)}`);
+    keys = Object.keys(options);
+  } catch (e) {
+    throw e instanceof TypeError && e.message.startsWith(what) ? e : new TypeError(`${what} takes ${noun}; its keys could not be read: ${messageOf(e)}`);
   }
-  for (const k of Object.keys(options)) {
+  const out: Record<string, unknown> = Object.create(null);
+  for (const k of keys) {
     if (!known.includes(k)) throw new RangeError(`unknown option ${JSON.stringify(k)}: ${what} takes ${known.join(', ')}`);
+    out[k] = readField(`${what}: ${k}`, options, k);
   }
-  return options;
+  return out as Partial<T>;
+}
+
+/** `object[key]` when it is an own property, else undefined; a throwing getter or Proxy trap is a TypeError naming `name`. */
+export function readField(name: string, object: object, key: string | number): unknown {
+  try {
+    return Object.hasOwn(object, key) ? (object as Record<string | number, unknown>)[key] : undefined;
+  } catch (e) {
+    throw new TypeError(`${name} could not be read: ${messageOf(e)}`);
+  }
+}
+
+/**
+ * The elements of an array argument `name` as a plain array (own elements only, each
+ * read once: a hole or a Proxy trap cannot slip a prototype's value in), or null when
+ * `value` is not an array; a trap that throws is a TypeError naming it.
+ */
+export function ownElements(name: string, value: unknown): unknown[] | null {
+  try {
+    if (!Array.isArray(value)) return null;
+    const n = value.length;
+    if (!(n <= 2 ** 16)) return null;
+    return Array.from({ length: n }, (_, k) => (Object.hasOwn(value, k) ? value[k] : undefined));
+  } catch (e) {
+    throw new TypeError(`${name} could not be read: ${messageOf(e)}`);
+  }
+}
+
+/** `value` frozen, and everything it holds (every exported table and preset is). */
+export function deepFreeze<T>(value: T): T {
+  if (typeof value === 'object' && value !== null) {
+    for (const v of Object.values(value)) deepFreeze(v);
+    Object.freeze(value);
+  }
+  return value;
 }

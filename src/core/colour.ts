@@ -4,9 +4,16 @@
  * touches a cell corner.
  */
 import { below, same } from './bits.js';
+import { checkInteger } from './check.js';
 
-/** Offset in (0, 1) along its edge of the line crossing an edge of colour `c`. */
+/** Offset in (0, 1) along its edge of the line crossing an edge of colour `c`, an integer in [0, colors), for `colors` an integer in [3, 64]; RangeError naming a bad argument. */
 export function colourOffset(c: number, colors: number): number {
+  checkInteger('colors', colors, 3, 64);
+  return offsetOf(checkInteger('c', c, 0, colors - 1), colors);
+}
+
+/** colourOffset unchecked, for the core's own tables. */
+export function offsetOf(c: number, colors: number): number {
   return (c + 1) / (colors + 1);
 }
 

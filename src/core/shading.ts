@@ -5,7 +5,7 @@
  * presets' GLSL constructors are generated from SHADING_FIELDS and PRESETS
  * (src/render/constants.ts), so the two languages cannot drift apart.
  */
-import { checkOptions, formatValue } from './check.js';
+import { checkOptions, deepFreeze, formatValue, ownElements, readField } from './check.js';
 
 /** A linear RGB colour, each channel in [0, 1]. */
 export type Rgb = readonly [number, number, number];
@@ -82,8 +82,8 @@ export interface ShadingFieldSpec {
 
 const f = (name: ShadingField, min: number, max: number, group: ShadingGroup, floats: 1 | 3 | 16 = 1): ShadingFieldSpec => ({ name, floats, min, max, group });
 
-/** Every field in uniform order: the one definition of the GLSL struct and its layout. */
-export const SHADING_FIELDS: readonly ShadingFieldSpec[] = [
+/** Every field in uniform order: the one definition of the GLSL struct and its layout (frozen, as every exported table). */
+export const SHADING_FIELDS: readonly ShadingFieldSpec[] = /* @__PURE__ */ deepFreeze([
   f('palette', 0, 1, 'colour', 16),
   f('mortarColor', 0, 1, 'mortar', 3),
   f('aspect', 0.25, 4, 'cell'),
@@ -105,7 +105,7 @@ export const SHADING_FIELDS: readonly ShadingFieldSpec[] = [
   f('glass', 0, 4, 'relief'),
   f('lightAzimuth', -180, 180, 'relief'),
   f('lightElevation', 0, 90, 'relief'),
-];
+]);
 
 /** Most palette entries, and the largest weight. */
 export const PALETTE_MAX = 4;
@@ -115,7 +115,7 @@ export const WEIGHT_MAX = 1000;
  * Features the renderer compiles out when their field is 0 (a preset pays only for what
  * it shows); the GLSL ids WALL_FEATURE_* are generated from this list.
  */
-export const SHADING_FEATURES = ['mortarNoise', 'cornerRadius', 'chips', 'highlight', 'scratches', 'stamps', 'grain', 'gradient', 'mortarGlow', 'glass'] as const;
+export const SHADING_FEATURES = /* @__PURE__ */ deepFreeze(['mortarNoise', 'cornerRadius', 'chips', 'highlight', 'scratches', 'stamps', 'grain', 'gradient', 'mortarGlow', 'glass'] as const);
 
 /** The bit mask of SHADING_FEATURES whose field is not 0 in `s`. */
 export function shadingFeatures(s: Shading): number {
@@ -198,14 +198,6 @@ export const presets = /* @__PURE__ */ deepFreeze({
 /** The name of a preset. */
 export type PresetName = keyof typeof presets;
 
-function deepFreeze<T>(value: T): T {
-  if (typeof value === 'object' && value !== null) {
-    for (const v of Object.values(value)) deepFreeze(v);
-    Object.freeze(value);
-  }
-  return value;
-}
-
 const NAMES = SHADING_FIELDS.map((s) => s.name);
 
 function checkNumber(name: string, value: unknown, min: number, max: number, open = false): number {
@@ -216,17 +208,19 @@ function checkNumber(name: string, value: unknown, min: number, max: number, ope
 }
 
 function checkRgb(name: string, value: unknown): Rgb {
-  if (!Array.isArray(value) || value.length !== 3) throw new RangeError(`${name} must be an [r, g, b] array of numbers in [0, 1], got ${formatValue(value)}`);
-  return [0, 1, 2].map((k) => checkNumber(`${name}[${k}]`, value[k], 0, 1)) as unknown as Rgb;
+  const v = ownElements(name, value);
+  if (!v || v.length !== 3) throw new RangeError(`${name} must be an [r, g, b] array of numbers in [0, 1], got ${formatValue(value)}`);
+  return [0, 1, 2].map((k) => checkNumber(`${name}[${k}]`, v[k], 0, 1)) as unknown as Rgb;
 }
 
-function checkPalette(value: unknown): PaletteEntry[] {
-  if (!Array.isArray(value) || value.length < 1 || value.length > PALETTE_MAX) {
-    throw new RangeError(`shading.palette must be an array of 1 to ${PALETTE_MAX} { color, weight } entries, got ${Array.isArray(value) ? `${value.length} entries` : formatValue(value)}`);
+function checkPalette(name: string, value: unknown): PaletteEntry[] {
+  const v = ownElements(name, value);
+  if (!v || v.length < 1 || v.length > PALETTE_MAX) {
+    throw new RangeError(`${name} must be an array of 1 to ${PALETTE_MAX} { color, weight } entries, got ${v ? `${v.length} entries` : formatValue(value)}`);
   }
-  return value.map((e: unknown, k) => {
-    const o = checkOptions(`shading.palette[${k}]`, e as PaletteEntry, ['color', 'weight'], 'a { color: [r, g, b], weight } entry');
-    return { color: checkRgb(`shading.palette[${k}].color`, o.color), weight: checkNumber(`shading.palette[${k}].weight`, o.weight, 0, WEIGHT_MAX, true) };
+  return v.map((e: unknown, k) => {
+    const o = checkOptions(`${name}[${k}]`, e as PaletteEntry, ['color', 'weight'], 'a { color: [r, g, b], weight } entry');
+    return { color: checkRgb(`${name}[${k}].color`, o.color), weight: checkNumber(`${name}[${k}].weight`, o.weight, 0, WEIGHT_MAX, true) };
   });
 }
 
@@ -235,12 +229,21 @@ function checkPalette(value: unknown): PaletteEntry[] {
  * `changes` that are not undefined. Throws a RangeError naming the first bad field.
  */
 export function createShading(changes?: ShadingChanges, base: Shading = presets.castle): Shading {
-  const o = checkOptions('createShading', changes, NAMES, 'an object of Shading fields');
+  return shadingFrom('createShading', changes, base);
+}
+
+/** createShading, its messages naming `what` (createShading, or a renderer's shading option). */
+function shadingFrom(what: string, changes: ShadingChanges | undefined, base: Shading): Shading {
+  const o = checkOptions(what, changes, NAMES, 'an object of Shading fields');
+  if (typeof base !== 'object' || base === null) throw new TypeError(`createShading: base must be a Shading (a preset, or what createShading returned), got ${formatValue(base)}`);
   const out: Record<string, unknown> = {};
   for (const spec of SHADING_FIELDS) {
-    const v = o[spec.name] === undefined ? base[spec.name] : o[spec.name];
-    const name = `shading.${spec.name}`;
-    out[spec.name] = spec.floats === 16 ? checkPalette(v) : spec.floats === 3 ? checkRgb(name, v) : checkNumber(name, v, spec.min, spec.max);
+    // The base's own fields only: a field on Object.prototype is no default. A bad value
+    // is named where it came from: the changes (shading.x) or the base (base.x).
+    const fromBase = o[spec.name] === undefined;
+    const name = `${fromBase ? 'base' : 'shading'}.${spec.name}`;
+    const v = fromBase ? readField(`createShading: base.${spec.name}`, base, spec.name) : o[spec.name];
+    out[spec.name] = spec.floats === 16 ? checkPalette(name, v) : spec.floats === 3 ? checkRgb(name, v) : checkNumber(name, v, spec.min, spec.max);
   }
   return deepFreeze(out as unknown as Shading);
 }
@@ -250,12 +253,12 @@ export function createShading(changes?: ShadingChanges, base: Shading = presets.
  * per pixel: unit vectors towards the light and halfway between it and the viewer,
  * 1 / bevel and 1 / stampSize (a division costs a CPU rasteriser several multiplications).
  */
-export const SHADING_DERIVED: readonly { readonly name: string; readonly floats: 1 | 3 }[] = [
+export const SHADING_DERIVED: readonly { readonly name: string; readonly floats: 1 | 3 }[] = /* @__PURE__ */ deepFreeze([
   { name: 'light', floats: 3 },
   { name: 'halfway', floats: 3 },
   { name: 'invBevel', floats: 1 },
   { name: 'invStampSize', floats: 1 },
-];
+]);
 
 function derived(s: Shading): number[] {
   const az = (s.lightAzimuth * Math.PI) / 180, el = (s.lightElevation * Math.PI) / 180;
@@ -281,6 +284,15 @@ export function packShading(s: Shading): Float32Array {
   return new Float32Array(out);
 }
 
+/** Array.isArray, false for a revoked Proxy (which checkOptions then refuses). */
+function isArray(v: unknown): boolean {
+  try {
+    return Array.isArray(v);
+  } catch {
+    return false;
+  }
+}
+
 /**
  * The shading an option asks for: undefined keeps `base`, a preset's name is that
  * preset, an object gives fields over `base`; anything else is a RangeError. The
@@ -289,8 +301,8 @@ export function packShading(s: Shading): Float32Array {
 export function shadingOption(input: PresetName | ShadingChanges | undefined, base: Shading = presets.castle): Shading {
   if (input === undefined) return base;
   if (typeof input === 'string' && Object.hasOwn(presets, input)) return presets[input as PresetName];
-  if (typeof input !== 'object' || input === null || Array.isArray(input)) {
+  if (typeof input !== 'object' || input === null || isArray(input)) {
     throw new RangeError(`shading must be one of ${Object.keys(presets).join(', ')} or an object of Shading fields, got ${formatValue(input)}`);
   }
-  return createShading(input, base);
+  return shadingFrom('shading', input, base);
 }

@@ -57,7 +57,7 @@ function alternativesOf(c: number): number[] {
 }
 
 /** For each case, the orientation patterns that tile it, in increasing order (1 to 3 each). */
-export const ALTERNATIVES: readonly (readonly number[])[] = Array.from({ length: 16 }, (_, c) => alternativesOf(c));
+export const ALTERNATIVES: readonly (readonly number[])[] = /* @__PURE__ */ Object.freeze(Array.from({ length: 16 }, (_, c) => Object.freeze(alternativesOf(c))));
 
 /**
  * The case in [0, 16) of the block whose edges lie at e[o ..] (slots.ts): its four equality bits in the paper's order (left column, right column, top row,

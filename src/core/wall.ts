@@ -61,17 +61,31 @@ export const MAX_LINE_LIMIT = 2 ** 20;
  * brick's corner lies in that cell or the one before it on each axis).
  */
 const BRICK_LO = -COORD_LIMIT - 1, BRICK_HI = COORD_LIMIT - 1;
-/** Most cells bricksIn scans at once: its answer is an array, a brick per cell at most. */
+/** Most cells a bricksIn region may meet: its answer is an array, about a brick per cell. */
 const REGION_CELLS = 2 ** 20;
 
 const checkCell = (name: string, value: unknown) => checkInteger(name, value, -CELL_LIMIT, CELL_LIMIT);
 const checkPoint = (name: string, value: unknown) => checkBelow(name, value, COORD_LIMIT);
 
+/** `out` when brickInto can fill it: an object not frozen (a frozen one is refused before anything is written). */
 function checkOut(out: unknown): Brick {
-  if (typeof out !== 'object' || out === null) {
-    throw new TypeError(`out must be a Brick object to fill, got ${formatValue(out)}`);
+  let frozen = true;
+  try {
+    frozen = typeof out !== 'object' || out === null || Object.isFrozen(out);
+  } catch {
+    // A revoked Proxy: nothing can be written to it.
   }
+  if (frozen) throw new TypeError(`out must be a writable Brick object to fill (not frozen), got ${out !== null && typeof out === 'object' ? 'a frozen or revoked object' : formatValue(out)}`);
   return out as Brick;
+}
+
+/** brickAt into a caller's `out`: a write its setters or Proxy traps refuse is a TypeError naming it. */
+function fill(p: BrickParams, x: number, y: number, out: Brick): Brick {
+  try {
+    return brickAt(p, x, y, out);
+  } catch (e) {
+    throw new TypeError(`out could not be written: ${e instanceof Error ? e.message : formatValue(e)}`);
+  }
 }
 
 const OPTIONS = ['seed', 'colors', 'maxLine'] as const;
@@ -123,7 +137,7 @@ export function wallFrom(seed: number, colors: number, maxLine: number, p: Brick
       return brickAt(p, checkPoint('x', x), checkPoint('y', y), emptyBrick());
     },
     brickInto(x, y, out) {
-      return brickAt(p, checkPoint('x', x), checkPoint('y', y), checkOut(out));
+      return fill(p, checkPoint('x', x), checkPoint('y', y), checkOut(out));
     },
     brick(i, j) {
       checkInteger('i', i, BRICK_LO, BRICK_HI);
@@ -136,8 +150,9 @@ export function wallFrom(seed: number, colors: number, maxLine: number, p: Brick
       checkPoint('x1', x1);
       checkPoint('y1', y1);
       if (x1 < x0 || y1 < y0) throw new RangeError(`bricksIn needs x0 <= x1 and y0 <= y1, got [${x0}, ${x1}) x [${y0}, ${y1})`);
-      const cells = (Math.ceil(x1) - Math.floor(x0) + 1) * (Math.ceil(y1) - Math.floor(y0) + 1);
-      if (cells > REGION_CELLS) throw new RangeError(`bricksIn takes at most 2^20 cells, got ${cells}: split the region`);
+      // The cells the region meets: an empty region (x0 == x1 or y0 == y1) meets none.
+      const cells = x0 < x1 && y0 < y1 ? (Math.ceil(x1) - Math.floor(x0)) * (Math.ceil(y1) - Math.floor(y0)) : 0;
+      if (cells > REGION_CELLS) throw new RangeError(`bricksIn takes a region of at most 2^20 cells, got ${cells} (${Math.ceil(x1) - Math.floor(x0)} x ${Math.ceil(y1) - Math.floor(y0)}): split it`);
       return bricksIn(p, x0, y0, x1, y1);
     },
   };

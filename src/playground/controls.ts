@@ -108,11 +108,11 @@ export function buildControls(form: HTMLElement, on: ControlEvents): Controls {
   select(wall, 'maxLine', [...Array.from({ length: MAX_LINE_SHOWN }, (_, k) => String(k + 1)), 'off'], (v, s) => ({ ...s, maxLine: v === 'off' ? Infinity : Number(v) }), (s) => (s.maxLine === Infinity ? 'off' : String(s.maxLine)));
   select(wall, 'view', VIEWS, (v, s) => ({ ...s, view: v as PlaygroundState['view'] }), (s) => s.view);
   text(wall, 'samples', 'samples per pixel, an integer in [1, 32]');
-  // The tileable wall's period, read against the maxLine in force.
+  // The tileable wall's period (built in a worker by main.ts).
   const period = make('input', { type: 'text', name: 'tileable', title: 'a period "W x H" in cells (even), for a texture that tiles; empty: the unbounded wall', spellcheck: false, placeholder: 'off' });
   period.addEventListener('input', () => on.change((s) => {
     try {
-      const tileable = readPeriod(period.value, s.maxLine);
+      const tileable = readPeriod(period.value);
       on.error(null);
       return { ...s, tileable };
     } catch (e) {

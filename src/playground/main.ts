@@ -1,7 +1,9 @@
 // The playground (docs/PLAYGROUND.md): an unbounded wall to explore, tune, check and
 // export. The WebGL2 renderer draws it; where WebGL2 is missing, the core draws the
 // bricks and orientation views on a 2D canvas. Every parameter lives in the URL.
-import { COORD_LIMIT, createTileableWall, createWall, type Brick, type Wall } from '../index.js';
+import { COORD_LIMIT, createWall, type Brick, type Wall } from '../index.js';
+import { wallOfPeriod } from '../baselines/tileable.js';
+import type { Period } from '../baselines/period.js';
 import { createWallRenderer, MAX_CANVAS, type WallRenderer, type WallRendererOptions } from '../render/renderer.js';
 import { parseField } from '../core/parse.js';
 import { buildControls } from './controls.js';
@@ -9,6 +11,7 @@ import { drawWall } from './draw.js';
 import { exportPng, exportSvg } from './export.js';
 import { showLines } from './chart.js';
 import type { LinesReply, LinesRequest } from './lines.worker.js';
+import type { PeriodReply, PeriodRequest } from './period.worker.js';
 import { DEFAULTS, readQuery, SCALE_HI, SCALE_LO, writeQuery, type PlaygroundState } from './params.js';
 import { snippet, type SnippetKind } from './snippets.js';
 import { toScreen, toWall, visibleRect, type Camera2, type Frame } from './view.js';
@@ -24,8 +27,15 @@ const frameBox = $<HTMLParagraphElement>('frame');
 const lines = $<HTMLElement>('lines');
 
 const loaded = readQuery(location.search);
-let state: PlaygroundState = loaded.state;
-const wallOf = (s: PlaygroundState): Wall => (s.tileable ? createTileableWall({ ...s.tileable, seed: s.seed, colors: s.colors, maxLine: s.maxLine }) : createWall({ seed: s.seed, colors: s.colors, maxLine: s.maxLine }));
+// A tileable period is built in a worker (period.worker.ts) before a state that asks
+// for it comes into force: the page starts on the unbounded wall and never blocks.
+let state: PlaygroundState = { ...loaded.state, tileable: null };
+/** The tileable wall's period last built, or null. */
+let period: Period | null = null;
+/** True when `s` asks for no period, or for the one built. */
+const periodFits = (s: PlaygroundState): boolean =>
+  s.tileable === null || (period !== null && period.width === s.tileable.width && period.height === s.tileable.height && period.seed === s.seed && period.colors === s.colors && period.maxLine === s.maxLine);
+const wallOf = (s: PlaygroundState): Wall => (s.tileable && period ? wallOfPeriod(period) : createWall({ seed: s.seed, colors: s.colors, maxLine: s.maxLine }));
 let wall: Wall = wallOf(state);
 
 // The notices of the URL, as text (nothing from the URL becomes markup).
@@ -42,7 +52,8 @@ function notify(messages: string[]): void {
 notify(loaded.notices);
 
 function options(s: PlaygroundState): WallRendererOptions {
-  return { seed: s.seed, colors: s.colors, maxLine: s.maxLine, view: s.view, samples: s.samples, shading: s.shading, tileable: s.tileable };
+  // The period built (periodFits), so that the renderer does not build it again.
+  return { seed: s.seed, colors: s.colors, maxLine: s.maxLine, view: s.view, samples: s.samples, shading: s.shading, tileable: s.tileable ? period : null };
 }
 
 let gpu: WallRenderer | null = null;
@@ -129,6 +140,9 @@ const controls = buildControls($('controls'), {
 let refused = false;
 function update(next: PlaygroundState): void {
   next = clampCentre(next);
+  if (!periodFits(next)) return buildPeriod(next);
+  // A new period asked for (or none) supersedes the one being built; other changes let it go on.
+  if (building && next.tileable !== state.tileable) stopBuilding();
   try {
     gpu?.set(options(next));
     if (next.seed !== state.seed || next.colors !== state.colors || next.maxLine !== state.maxLine || JSON.stringify(next.tileable) !== JSON.stringify(state.tileable)) wall = wallOf(next);
@@ -143,6 +157,8 @@ function update(next: PlaygroundState): void {
     refused = false;
   }
   state = next;
+  // The period in force, for the tests (a period asked for is built first).
+  canvas.dataset.tileable = state.tileable ? `${state.tileable.width}x${state.tileable.height}` : '';
   controls.show(state);
   writeUrl();
   redraw();
@@ -150,6 +166,45 @@ function update(next: PlaygroundState): void {
   refreshSnippet();
   if (inspected) inspectPoint(...inspected);
 }
+
+// Building a period: progress, cancel, and the state that asked for it once it is there.
+const periodRow = $<HTMLDivElement>('period-progress');
+const periodBar = periodRow.querySelector('progress')!;
+let building: Worker | null = null;
+function stopBuilding(): void {
+  building?.terminate();
+  building = null;
+  periodRow.hidden = true;
+}
+function buildPeriod(next: PlaygroundState): void {
+  stopBuilding();
+  const { width, height } = next.tileable!;
+  const worker = (building = new Worker(new URL('./period.worker.ts', import.meta.url), { type: 'module' }));
+  $('period-label').textContent = `building the ${width} x ${height} period…`;
+  periodBar.value = 0;
+  periodRow.hidden = false;
+  const failed = (message: string) => {
+    stopBuilding();
+    errorBox.textContent = `tileable: ${message}`;
+    errorBox.hidden = false;
+    controls.show(state);
+  };
+  worker.onmessage = (e: MessageEvent<PeriodReply>) => {
+    if (worker !== building) return;
+    const r = e.data;
+    if ('progress' in r) return void (periodBar.value = r.progress);
+    if ('error' in r) return failed(r.error);
+    stopBuilding();
+    period = r.period;
+    update({ ...state, seed: next.seed, colors: next.colors, maxLine: next.maxLine, tileable: next.tileable });
+  };
+  worker.onerror = (e) => failed(e.message);
+  worker.postMessage({ width, height, seed: next.seed, colors: next.colors, maxLine: next.maxLine } satisfies PeriodRequest);
+}
+$('period-cancel').addEventListener('click', () => {
+  stopBuilding();
+  controls.show(state);
+});
 
 // The line lengths in view, counted in a worker; one request in flight, the latest waiting.
 const worker = new Worker(new URL('./lines.worker.ts', import.meta.url), { type: 'module' });
@@ -367,4 +422,4 @@ $('snippet-copy').addEventListener('click', () => {
   });
 });
 
-update(state);
+update(loaded.state);

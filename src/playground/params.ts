@@ -44,15 +44,12 @@ export const DEFAULTS: PlaygroundState = Object.freeze({
 const PRESETS = Object.keys(presets) as PresetName[];
 const MAIN = ['seed', 'colors', 'maxLine', 'view', 'samples', 'preset', 'x', 'y', 'scale'] as const;
 
-/**
- * A period as text: "W x H" (or "WxH"), empty for none; its sides checked as
- * createTileableWall checks them for `maxLine`.
- */
-export function readPeriod(raw: string, maxLine: number): PlaygroundState['tileable'] {
+/** A period as text: "W x H" (or "WxH"), empty for none; its sides checked as createTileableWall checks them. */
+export function readPeriod(raw: string): PlaygroundState['tileable'] {
   if (raw.trim() === '') return null;
   const m = /^\s*(\d+)\s*x\s*(\d+)\s*$/i.exec(raw);
   if (!m) throw new RangeError(`tileable must be a period "W x H" in cells (even integers), or empty for the unbounded wall, got ${formatValue(raw)}`);
-  return { width: checkSide('width', Number(m[1]), maxLine), height: checkSide('height', Number(m[2]), maxLine) };
+  return { width: checkSide('width', Number(m[1])), height: checkSide('height', Number(m[2])) };
 }
 
 /** Checks of the main parameters, text in, value out; each throws a RangeError naming the parameter. */
@@ -147,13 +144,14 @@ export function readQuery(query: string): { state: PlaygroundState; notices: str
     }
   };
   for (const name of MAIN) attempt(name, () => (out[name] = readers[name](q.get(name)!)));
-  attempt('tileable', () => (out.tileable = readPeriod(q.get('tileable')!, out.maxLine as number)));
+  attempt('tileable', () => (out.tileable = readPeriod(q.get('tileable')!)));
   let shading = presets[out.preset as PresetName];
   for (const f of SHADING_FIELDS) attempt(f.name, () => (shading = readShadingField(f.name, q.get(f.name)!, shading)));
   out.shading = shading;
   const known = new Set<string>([...MAIN, 'tileable', ...SHADING_FIELDS.map((f) => f.name)]);
   for (const name of new Set(q.keys())) {
     if (!known.has(name)) notices.push(`unknown parameter ${JSON.stringify(name)} was ignored: the playground takes ${[...known].join(', ')}`);
+    else if (q.getAll(name).length > 1) notices.push(`${name} was given ${q.getAll(name).length} times: the first, ${JSON.stringify(q.get(name))}, is used and the others were ignored`);
   }
   return { state: Object.freeze(out as unknown as PlaygroundState), notices };
 }

@@ -5,7 +5,7 @@
 import { presets } from '../index.js';
 import { chunks } from '../glsl.js';
 import { shaderToySnippet } from '../render/shadertoy.js';
-import { changedFields, shadingFieldText, type PlaygroundState } from './params.js';
+import { changedFields, decimal, shadingFieldText, type PlaygroundState } from './params.js';
 
 /** The kinds of snippet. */
 export const SNIPPETS = ['npm', 'element', 'shadertoy'] as const;
@@ -43,7 +43,7 @@ wall.render({ x: ${s.x}, y: ${s.y}, scale: ${s.scale} * devicePixelRatio });
       ? `\n<!-- The element takes a preset's name; for the changed fields (${changed.join(', ')}) use the npm snippet, or: ${changed.map((n) => `${n}=${shadingFieldText(n, s.shading)}`).join(' ')} -->`
       : '') + (s.tileable ? '\n<!-- The element draws the unbounded wall; for the tileable one use the npm snippet. -->' : '');
     return `<script type="module">import 'stochastic-wall/element';</script>
-<stochastic-wall seed="${s.seed}" colors="${s.colors}" max-line="${js(s.maxLine)}" view="${s.view}" samples="${s.samples}" shading="${s.preset}" x="${s.x}" y="${s.y}" scale="${s.scale}" interactive style="width: 100%; height: 400px"></stochastic-wall>${note}
+<stochastic-wall seed="${s.seed}" colors="${s.colors}" max-line="${js(s.maxLine)}" view="${s.view}" samples="${s.samples}" shading="${s.preset}" x="${decimal(s.x)}" y="${decimal(s.y)}" scale="${decimal(s.scale)}" interactive style="width: 100%; height: 400px"></stochastic-wall>${note}
 `;
   }
   const toy = shaderToySnippet(chunks, { ...s, preset: changed.length ? undefined : s.preset, shading: changed.length ? s.shading : presets[s.preset] });

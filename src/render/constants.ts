@@ -105,5 +105,5 @@ export function shadingConstructor(name: string, s: Shading): string {
 /** GLSL chunks by name from shaders/, with the generated ones added; throws if a file would shadow one. */
 export function withGenerated(files: Readonly<Record<string, string>>): Readonly<Record<string, string>> {
   if ('constants' in files) throw new Error('shaders/constants.glsl would shadow the generated chunk <constants>: remove it');
-  return { ...files, constants: constantsChunk() };
+  return Object.freeze({ ...files, constants: constantsChunk() });
 }

@@ -2,6 +2,7 @@
 import * as twgl from 'twgl.js';
 import { libraryChunks as CHUNKS } from '../glsl.js';
 import { resolveIncludes } from './include.js';
+import { PROGRAM_MAPS, type ProgramMap } from './maps.js';
 
 /** A full-screen triangle from gl_VertexID: no vertex buffer needed. */
 export const FULLSCREEN_VERTEX = `#version 300 es
@@ -18,7 +19,7 @@ export function fragmentSource(main: string, defines: Readonly<Record<string, nu
 }
 
 /** What a renderer program is specialised for (the defines of shaders/view.glsl). */
-export interface ProgramKey {
+export interface ProgramKey extends Partial<Record<ProgramMap, boolean>> {
   view: number;
   dappingKind: number;
   samples: number;
@@ -26,24 +27,18 @@ export interface ProgramKey {
   features: number;
   /** The reference loop: a brick query for every sample (tests and bench). */
   perSample?: boolean;
-  /** A tone map and a stamp map are bound (WALL_TONE_MAP, WALL_STAMP_MAP). */
-  toneMap?: boolean;
-  stampMap?: boolean;
-  /** A tileable wall's edge map is bound (WALL_EDGE_MAP). */
-  edgeMap?: boolean;
 }
 
 /** The renderer's fragment shader (shaders/view.glsl) for a program key. */
 export function viewFragment(k: ProgramKey): string {
+  const maps = Object.entries(PROGRAM_MAPS).filter(([name]) => k[name as ProgramMap]);
   return fragmentSource(CHUNKS.view!, {
     WALL_VIEW: k.view,
     WALL_DAPPING_KIND: k.dappingKind,
     WALL_SAMPLES: k.samples,
     WALL_FEATURES: k.features,
     WALL_PER_SAMPLE: k.perSample ? 1 : 0,
-    ...(k.toneMap ? { WALL_TONE_MAP: 1 } : {}),
-    ...(k.stampMap ? { WALL_STAMP_MAP: 1 } : {}),
-    ...(k.edgeMap ? { WALL_EDGE_MAP: 1 } : {}),
+    ...Object.fromEntries(maps.map(([, define]) => [define, 1])),
   });
 }
 

@@ -8,10 +8,11 @@
 import * as twgl from 'twgl.js';
 import { COORD_LIMIT, wallOptions } from '../core/wall.js';
 import { dappingKind } from '../core/dapping.js';
-import { checkBelow, checkInteger, checkOptions, formatValue } from '../core/check.js';
+import { checkBelow, checkInteger, checkOptions, formatValue, readField } from '../core/check.js';
+import { BLOCK_SLOTS } from '../core/slots.js';
 import { packShading, presets, shadingFeatures, shadingOption, type PresetName, type Shading, type ShadingChanges } from '../core/shading.js';
 import { compileProgram, viewFragment } from './programs.js';
-import { createPeriod, type Period } from '../baselines/period.js';
+import { checkSide, createPeriod, type Period } from '../baselines/period.js';
 import { glslMaxLine } from './constants.js';
 import { VIEWS, type WallView } from './views.js';
 
@@ -40,9 +41,10 @@ export interface WallRendererOptions {
   /**
    * Draw the tileable wall (createTileableWall) of this period in cells, with the seed,
    * colors and maxLine in force, so that a picture of a whole number of periods tiles
-   * seamlessly; null: the procedural wall (the default).
+   * seamlessly; or a wall createTileableWall already built with those options (no
+   * second build); null: the procedural wall (the default).
    */
-  tileable?: { width: number; height: number } | null | undefined;
+  tileable?: { width: number; height: number } | Period | null | undefined;
 }
 
 /**
@@ -92,8 +94,8 @@ interface Settings {
   tileable: Period | null;
 }
 
-/** `base` changed by the fields of `o` that are not undefined; throws RangeError (naming the option) on bad input. */
-function settle(what: string, base: Settings, options: WallRendererOptions | undefined): Settings {
+/** `base` changed by the fields of `options` that are not undefined, and the fields given; throws RangeError (naming the option) on bad input. */
+function settle(what: string, base: Settings, options: WallRendererOptions | undefined): [Settings, Partial<WallRendererOptions>] {
   const o = checkOptions(what, options, OPTIONS);
   const pick = <K extends keyof Settings>(k: K): Settings[K] => (o[k] === undefined ? base[k] : (o[k] as Settings[K]));
   const wall = wallOptions({ seed: pick('seed'), colors: pick('colors'), maxLine: pick('maxLine') });
@@ -102,22 +104,46 @@ function settle(what: string, base: Settings, options: WallRendererOptions | und
   const samples = checkInteger('samples', pick('samples'), 1, 32);
   const toneMap = o.toneMap === undefined ? base.toneMap : o.toneMap === null ? null : checkToneMap(o.toneMap);
   const stampMap = o.stampMap === undefined ? base.stampMap : o.stampMap === null ? null : checkImage('stampMap', o.stampMap);
-  return { ...wall, view, samples, shading: shadingOption(o.shading, base.shading), toneMap, stampMap, tileable: tileableOption(o.tileable, base.tileable, wall) };
+  return [{ ...wall, view, samples, shading: shadingOption(o.shading, base.shading), toneMap, stampMap, tileable: tileableOption(o.tileable, base.tileable, wall) }, o];
 }
 
-/** The tileable wall the options ask for: kept when nothing it depends on changed. */
+/**
+ * The tileable wall the options ask for: a period { width, height } (built here, or kept
+ * when nothing it depends on changed), or a period already built (createTileableWall's
+ * wall, or a worker's createPeriod) for the seed, colors and maxLine in force.
+ */
 function tileableOption(input: unknown, base: Period | null, wall: { seed: number; colors: number; maxLine: number }): Period | null {
   if (input === null || (input === undefined && base === null)) return null;
-  const period = input === undefined ? base! : checkOptions('tileable', input as { width: number; height: number }, ['width', 'height'], 'a { width, height } object or null');
-  if (base && base.width === period.width && base.height === period.height && base.seed === wall.seed && base.colors === wall.colors && base.maxLine === wall.maxLine) return base;
-  return createPeriod({ width: period.width!, height: period.height!, ...wall });
+  if (typeof input === 'object' && readField('tileable', input, 'blocks') !== undefined) return builtPeriod(input as Period, wall);
+  const period = input === undefined ? base! : checkOptions('tileable', input as { width: number; height: number }, ['width', 'height'], 'a { width, height } object, a TileableWall, or null');
+  const width = checkSide('tileable.width', period.width), height = checkSide('tileable.height', period.height);
+  if (base && base.width === width && base.height === height && base.seed === wall.seed && base.colors === wall.colors && base.maxLine === wall.maxLine) return base;
+  return createPeriod({ width, height, ...wall });
+}
+
+/** `p` when it is a whole built period of the wall in force; else a RangeError saying what differs. */
+function builtPeriod(p: Period, wall: { seed: number; colors: number; maxLine: number }): Period {
+  const [width, height, blocks] = (['width', 'height', 'blocks'] as const).map((k) => readField(`tileable.${k}`, p, k)) as [unknown, unknown, unknown];
+  const w = checkSide('tileable.width', width), h = checkSide('tileable.height', height);
+  if (!(blocks instanceof Int8Array) || blocks.length !== (w / 2) * (h / 2) * BLOCK_SLOTS) {
+    throw new RangeError(`tileable.blocks must be the Int8Array of ${(w / 2) * (h / 2) * BLOCK_SLOTS} colours a ${w} x ${h} period has, got ${formatValue(blocks)}`);
+  }
+  for (const k of ['seed', 'colors', 'maxLine'] as const) {
+    const v = readField(`tileable.${k}`, p, k);
+    if (v !== wall[k]) throw new RangeError(`tileable was built for ${k} ${formatValue(v)}, but the renderer draws ${k} ${wall[k]}: build it with the renderer's options, or pass { width, height }`);
+  }
+  return p;
 }
 
 /** `image` when it is something WebGL can upload (an image, a canvas, a bitmap, image data or a video frame). */
 function checkImage(name: string, image: unknown): TexImageSource {
   const ok = ['ImageBitmap', 'ImageData', 'HTMLImageElement', 'HTMLCanvasElement', 'HTMLVideoElement', 'OffscreenCanvas', 'VideoFrame'].some((t) => {
     const type = (globalThis as Record<string, unknown>)[t];
-    return typeof type === 'function' && image instanceof (type as new () => object);
+    try {
+      return typeof type === 'function' && image instanceof (type as new () => object);
+    } catch {
+      return false; // a revoked Proxy
+    }
   });
   if (!ok) throw new RangeError(`${name} must be an image, canvas, ImageBitmap, ImageData or video frame, or null, got ${formatValue(image)}`);
   const w = (image as { width: number }).width, h = (image as { height: number }).height;
@@ -183,7 +209,15 @@ export class WallRenderer {
 
   /** Takes the canvas's WebGL2 context; throws when WebGL2 is missing or lost, on bad options, or when the shader fails to compile. */
   constructor(canvas: HTMLCanvasElement, options?: WallRendererOptions) {
-    this.settings = settle('createWallRenderer', this.settings, options);
+    [this.settings] = settle('createWallRenderer', this.settings, options);
+    const HTMLCanvas = (globalThis as { HTMLCanvasElement?: typeof HTMLCanvasElement }).HTMLCanvasElement;
+    let isCanvas = false;
+    try {
+      isCanvas = HTMLCanvas !== undefined && canvas instanceof HTMLCanvas;
+    } catch {
+      // A revoked Proxy: no canvas.
+    }
+    if (!isCanvas) throw new TypeError(`createWallRenderer takes a canvas (an HTMLCanvasElement), got ${formatValue(canvas)}`);
     const gl = canvas.getContext('webgl2', { antialias: false, preserveDrawingBuffer: true });
     if (!gl) throw new Error('WebGL2 is not available in this browser: the wall renderer needs it');
     if (gl.isContextLost()) {
@@ -232,21 +266,26 @@ export class WallRenderer {
     return program;
   }
 
-  /** Changes what is drawn; throws RangeError (nothing changed) on bad options. */
+  /**
+   * Changes what is drawn; throws RangeError (nothing changed) on bad options. A map given
+   * again (the same canvas, repainted) is uploaded again.
+   */
   set(options: WallRendererOptions): void {
     this.alive('set');
-    const next = settle('set', this.settings, options);
+    const [next, given] = settle('set', this.settings, options);
     // Compile first: a shader that fails leaves the renderer as it was.
     const program = this.contextLost ? null : this.programFor(next);
     this.settings = next;
     if (program) this.program = program;
-    // Maps no longer used are freed (uploaded again if set again).
+    // Maps no longer used are freed (uploaded again if set again), and maps given now
+    // are uploaded afresh: their pixels may have changed.
     if (this.edges && next.tileable !== this.edges.wall) {
       if (!this.contextLost) this.gl.deleteTexture(this.edges.texture);
       this.edges = null;
     }
+    const fresh = [given.toneMap ? next.toneMap?.image : undefined, given.stampMap ? next.stampMap : undefined];
     for (const [source, texture] of this.maps) {
-      if (source !== next.toneMap?.image && source !== next.stampMap) {
+      if ((source !== next.toneMap?.image && source !== next.stampMap) || fresh.includes(source)) {
         if (!this.contextLost) this.gl.deleteTexture(texture);
         this.maps.delete(source);
       }
@@ -308,6 +347,7 @@ export class WallRenderer {
    */
   renderTile(camera: Camera, tile: PictureTile): void {
     this.alive('renderTile');
+    if (tile === undefined) throw new TypeError('renderTile takes a tile { width, height, x, y }, got undefined');
     const t = checkOptions('renderTile', tile, TILE, 'a tile { width, height, x, y }');
     const width = checkInteger('width', t.width, 1, TILE_MAX), height = checkInteger('height', t.height, 1, TILE_MAX);
     const x = checkInteger('x', t.x, 0, TILE_MAX), y = checkInteger('y', t.y, 0, TILE_MAX);

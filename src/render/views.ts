@@ -4,6 +4,6 @@
  * A view's index is its id in GLSL (WALL_VIEW_*, generated from this list by
  * constants.ts), so the list is the one definition of both.
  */
-export const VIEWS = ['shaded', 'orientation', 'structure', 'bricks', 'uv', 'distance', 'albedo', 'height', 'normal', 'roughness'] as const;
+export const VIEWS = /* @__PURE__ */ Object.freeze(['shaded', 'orientation', 'structure', 'bricks', 'uv', 'distance', 'albedo', 'height', 'normal', 'roughness'] as const);
 /** One of VIEWS. */
 export type WallView = (typeof VIEWS)[number];
