@@ -8,7 +8,7 @@ import { presets } from '../src/index.js';
 
 declare global {
   interface Window {
-    matrixTest: { ready: boolean; draw(row: Row): string; mapOptions(): Record<string, string[]> };
+    matrixTest: { ready: boolean; draw(row: Row): string; mapOptions(): Record<string, string> };
   }
 }
 

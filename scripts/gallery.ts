@@ -64,6 +64,19 @@ try {
     await ui.close();
     console.log(`playground.png (${((performance.now() - t0) / 1000).toFixed(1)} s)`);
   }
+  if (!only || only.includes('playground-period')) {
+    // A 4096 x 4096 tileable period being built in the playground's worker: its progress and cancel.
+    const t0 = performance.now();
+    const ui = await browser.newPage({ viewport: { width: 1100, height: 700 } });
+    ui.on('pageerror', (e) => console.error(e));
+    await ui.goto('http://127.0.0.1:4178/?tileable=16x16&maxLine=2&scale=20');
+    await ui.waitForFunction(() => document.querySelector<HTMLCanvasElement>('#wall')!.dataset.tileable === '16x16', undefined, { timeout: 60_000 });
+    await ui.getByLabel('tileable', { exact: true }).fill('4096x4096');
+    await ui.waitForFunction(() => document.querySelector<HTMLProgressElement>('#period-progress progress')!.value > 0.3, undefined, { timeout: 60_000, polling: 5 });
+    await ui.screenshot({ path: join(out, 'playground-period.png'), clip: { x: 0, y: 0, width: 320, height: 260 } });
+    await ui.close();
+    console.log(`playground-period.png (${((performance.now() - t0) / 1000).toFixed(1)} s)`);
+  }
   if (!only || only.includes('elements')) {
     // 100 <stochastic-wall> thumbnails on one page: one shared WebGL2 context draws them all.
     const t0 = performance.now();
@@ -95,6 +108,12 @@ try {
       `![The playground](${basename(out)}/playground.png)`,
       '',
       '`npm start`, 1280 x 800, `?seed=7&samples=4&x=4.5&y=2&scale=44`, a brick under the pointer (docs/PLAYGROUND.md).',
+      '',
+      '## Building a tileable period',
+      '',
+      `![The playground building a 4096 x 4096 period](${basename(out)}/playground-period.png)`,
+      '',
+      'The playground building a 4096 x 4096 period in its worker (progress and cancel; the wall in force stays on screen).',
       '',
       '## 100 elements on one page',
       '',

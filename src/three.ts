@@ -69,6 +69,23 @@ function wallUniforms(what: string, options: WallMaterialOptions | undefined): {
   return { uniforms, kind: dappingKind(w.maxLine), features: shadingFeatures(look) };
 }
 
+/** A copy of the `material` option (three's own parameters, checked by three): undefined or an object whose own fields can be read. */
+function materialParameters(params: unknown): MeshStandardMaterialParameters {
+  if (params === undefined) return {};
+  let array = false;
+  try {
+    array = Array.isArray(params);
+  } catch {
+    // A revoked Proxy: its copy below throws.
+  }
+  if (typeof params !== 'object' || params === null || array) throw new TypeError(`material must be an object of MeshStandardMaterial parameters, got ${formatValue(params)}`);
+  try {
+    return { ...params };
+  } catch (e) {
+    throw new TypeError(`material could not be read: ${(e as Error).message}`);
+  }
+}
+
 /** The uniforms, the varying and the library, for the top of a fragment shader. */
 const FRAGMENT_HEAD = `
 uniform vec3 wallParams;
@@ -123,7 +140,7 @@ function after(source: string, anchor: string, add: string): string {
 export function wallMaterial(options?: WallMaterialOptions & { material?: MeshStandardMaterialParameters }): MeshStandardMaterial {
   const { material: params, ...wall } = checkOptions('wallMaterial', options, [...KNOWN, 'material']);
   const { uniforms, kind, features } = wallUniforms('wallMaterial', wall);
-  const material = new MeshStandardMaterial({ roughness: 1, metalness: 0, ...params });
+  const material = new MeshStandardMaterial({ roughness: 1, metalness: 0, ...materialParameters(params) });
   material.defines = { ...material.defines, WALL_DAPPING_KIND: kind, WALL_FEATURES: features };
   material.userData.wall = uniforms;
   material.onBeforeCompile = (shader) => {

@@ -133,6 +133,8 @@ describe('stochastic-wall/three refuses every attack value, naming the argument'
       // An object of no fields is the default look (an own-keyless object, a Date included); the rest are refused.
       attack('shading', (v) => make({ shading: v as never }), (v) => v === undefined || (typeof v === 'object' && v !== null && v !== revoked && v !== trapProxy && !Array.isArray(v) && Object.keys(v).length === 0));
     }
+    // three's own parameters: any object whose fields can be read (three checks them).
+    attack('material', (v) => wallMaterial({ material: v as never }), (v) => v === undefined || (typeof v === 'object' && v !== null && v !== trapProxy && v !== revoked && v !== throwing && !Array.isArray(v)), ATTACKS.filter((v) => v !== protoKey));
     attack('view', (v) => wallShaderMaterial({ view: v as never }), is(undefined));
     attack('uv', (v) => wallPoint(v as never), () => false, ATTACKS.filter((v) => typeof v !== 'object' || v === null));
     attack('uv.x', (v) => wallPoint(v as never), () => false, [{}, [], trapProxy, revoked]);

@@ -22,11 +22,11 @@ function picture(): HTMLCanvasElement {
 }
 const image = picture();
 
-/** The renderer option each program map comes from: a matrix row names the maps, not the options. */
-const MAP_OPTIONS: Record<ProgramMap, Partial<WallRendererOptions>> = {
-  toneMap: { toneMap: { image, cells: 8 } },
-  stampMap: { stampMap: image },
-  edgeMap: { tileable: { width: 8, height: 8 } },
+/** The renderer option each program map comes from, and its value when a row binds it (null when not). */
+const MAP_OPTIONS: Record<ProgramMap, [keyof WallRendererOptions, unknown]> = {
+  toneMap: ['toneMap', { image, cells: 8 }],
+  stampMap: ['stampMap', image],
+  edgeMap: ['tileable', { width: 8, height: 8 }],
 };
 
 /** The options of a row: a preset named by `preset`, or each shading feature at castle's value (or half its range) or 0. */
@@ -36,9 +36,9 @@ function optionsOf(row: Row): WallRendererOptions {
     const spec = SHADING_FIELDS.find((f) => f.name === name)!;
     shading[name] = row[name] ? ((presets.castle[name] as number) || Math.min(1, spec.max) / 2) : 0;
   }
-  const maps = (Object.keys(MAP_OPTIONS) as ProgramMap[]).map((m) => (row[m] ? MAP_OPTIONS[m] : { [Object.keys(MAP_OPTIONS[m])[0]!]: null }));
+  const maps = Object.fromEntries(Object.entries(MAP_OPTIONS).map(([m, [option, value]]) => [option, row[m] ? value : null]));
   const look = typeof row.preset === 'string' ? (row.preset as PresetName) : { ...presets.castle, ...(shading as ShadingChanges) };
-  return Object.assign({ seed: 3, colors: 5, view: row.view as WallView, maxLine: row.maxLine as number, samples: row.samples as number, shading: look }, ...maps);
+  return { seed: 3, colors: 5, view: row.view as WallView, maxLine: row.maxLine as number, samples: row.samples as number, shading: look, ...maps };
 }
 
 /** Draws `row` once: '' when it compiled and drew opaque pixels without a GL error, else what went wrong. */
@@ -57,7 +57,7 @@ function draw(row: Row): string {
   }
 }
 
-/** The maps a row set, by option name (the spec checks that every program map has one). */
-const mapOptions = () => Object.fromEntries(Object.entries(MAP_OPTIONS).map(([m, o]) => [m, Object.keys(o)]));
+/** The option each program map is set by (the spec checks that every program map has one). */
+const mapOptions = () => Object.fromEntries(Object.entries(MAP_OPTIONS).map(([m, [option]]) => [m, option]));
 
 Object.assign(window, { matrixTest: { draw, mapOptions, ready: true } });
