@@ -10,7 +10,7 @@ import { MeshStandardMaterial, ShaderMaterial, Vector2, Vector3, type MeshStanda
 import { library } from './glsl.js';
 import { COORD_LIMIT, wallOptions, type WallOptions } from './core/wall.js';
 import { dappingKind } from './core/dapping.js';
-import { checkInteger, checkOptions, formatValue, ownElements, readField } from './core/check.js';
+import { checkInteger, checkOptions, formatValue, isArray, ownElements, readField } from './core/check.js';
 import { glslMaxLine } from './render/constants.js';
 import { packShading, shadingFeatures, shadingOption, type PresetName, type Shading, type ShadingChanges } from './core/shading.js';
 import { VIEWS, type WallView } from './render/views.js';
@@ -72,13 +72,7 @@ function wallUniforms(what: string, options: WallMaterialOptions | undefined): {
 /** A copy of the `material` option (three's own parameters, checked by three): undefined or an object whose own fields can be read. */
 function materialParameters(params: unknown): MeshStandardMaterialParameters {
   if (params === undefined) return {};
-  let array = false;
-  try {
-    array = Array.isArray(params);
-  } catch {
-    // A revoked Proxy: its copy below throws.
-  }
-  if (typeof params !== 'object' || params === null || array) throw new TypeError(`material must be an object of MeshStandardMaterial parameters, got ${formatValue(params)}`);
+  if (typeof params !== 'object' || params === null || isArray(params)) throw new TypeError(`material must be an object of MeshStandardMaterial parameters, got ${formatValue(params)}`);
   try {
     return { ...params };
   } catch (e) {

@@ -33,6 +33,11 @@ export const PERIOD_MAX = 4096;
 /** Smallest period side: two blocks, so that a block's neighbours on the torus are other blocks. */
 export const PERIOD_MIN = 4;
 
+/** True when `p` is the period of these options (the renderer and the playground keep a built one while this holds). */
+export function periodIs(p: Period, o: { width: number; height: number; seed: number; colors: number; maxLine: number }): boolean {
+  return p.width === o.width && p.height === o.height && p.seed === o.seed && p.colors === o.colors && p.maxLine === o.maxLine;
+}
+
 /** `value` when it is a period side createTileableWall takes; else a RangeError saying why. */
 export function checkSide(name: string, value: unknown): number {
   if (typeof value !== 'number' || !Number.isInteger(value) || value % 2 !== 0 || value < PERIOD_MIN || value > PERIOD_MAX) {

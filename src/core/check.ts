@@ -31,6 +31,15 @@ export function formatValue(value: unknown): string {
   return 'an object';
 }
 
+/** Array.isArray that never throws: false for a revoked Proxy (whose every use throws, so the caller refuses it next). */
+export function isArray(value: unknown): boolean {
+  try {
+    return Array.isArray(value);
+  } catch {
+    return false;
+  }
+}
+
 /** `value` when it is an integer in [lo, hi]; else a RangeError naming it. */
 export function checkInteger(name: string, value: unknown, lo: number, hi: number, extra = ''): number {
   if (typeof value !== 'number' || !Number.isInteger(value) || value < lo || value > hi) {

@@ -5,7 +5,7 @@
  * presets' GLSL constructors are generated from SHADING_FIELDS and PRESETS
  * (src/render/constants.ts), so the two languages cannot drift apart.
  */
-import { checkOptions, deepFreeze, formatValue, ownElements, readField } from './check.js';
+import { checkOptions, deepFreeze, formatValue, isArray, ownElements, readField } from './check.js';
 
 /** A linear RGB colour, each channel in [0, 1]. */
 export type Rgb = readonly [number, number, number];
@@ -282,15 +282,6 @@ export function packShading(s: Shading): Float32Array {
   out.push(...derived(s));
   while (out.length % 4) out.push(0);
   return new Float32Array(out);
-}
-
-/** Array.isArray, false for a revoked Proxy (which checkOptions then refuses). */
-function isArray(v: unknown): boolean {
-  try {
-    return Array.isArray(v);
-  } catch {
-    return false;
-  }
 }
 
 /**

@@ -3,7 +3,7 @@
 // bricks and orientation views on a 2D canvas. Every parameter lives in the URL.
 import { COORD_LIMIT, createWall, type Brick, type Wall } from '../index.js';
 import { wallOfPeriod } from '../baselines/tileable.js';
-import type { Period } from '../baselines/period.js';
+import { periodIs, type Period } from '../baselines/period.js';
 import { createWallRenderer, MAX_CANVAS, type WallRenderer, type WallRendererOptions } from '../render/renderer.js';
 import { parseField } from '../core/parse.js';
 import { buildControls } from './controls.js';
@@ -33,8 +33,7 @@ let state: PlaygroundState = { ...loaded.state, tileable: null };
 /** The tileable wall's period last built, or null. */
 let period: Period | null = null;
 /** True when `s` asks for no period, or for the one built. */
-const periodFits = (s: PlaygroundState): boolean =>
-  s.tileable === null || (period !== null && period.width === s.tileable.width && period.height === s.tileable.height && period.seed === s.seed && period.colors === s.colors && period.maxLine === s.maxLine);
+const periodFits = (s: PlaygroundState): boolean => s.tileable === null || (period !== null && periodIs(period, { ...s.tileable, seed: s.seed, colors: s.colors, maxLine: s.maxLine }));
 const wallOf = (s: PlaygroundState): Wall => (s.tileable && period ? wallOfPeriod(period) : createWall({ seed: s.seed, colors: s.colors, maxLine: s.maxLine }));
 let wall: Wall = wallOf(state);
 

@@ -12,7 +12,7 @@ import { checkBelow, checkInteger, checkOptions, formatValue, readField } from '
 import { BLOCK_SLOTS } from '../core/slots.js';
 import { packShading, presets, shadingFeatures, shadingOption, type PresetName, type Shading, type ShadingChanges } from '../core/shading.js';
 import { compileProgram, viewFragment } from './programs.js';
-import { checkSide, createPeriod, type Period } from '../baselines/period.js';
+import { checkSide, createPeriod, periodIs, type Period } from '../baselines/period.js';
 import { glslMaxLine } from './constants.js';
 import { VIEWS, type WallView } from './views.js';
 
@@ -117,7 +117,7 @@ function tileableOption(input: unknown, base: Period | null, wall: { seed: numbe
   if (typeof input === 'object' && readField('tileable', input, 'blocks') !== undefined) return builtPeriod(input as Period, wall);
   const period = input === undefined ? base! : checkOptions('tileable', input as { width: number; height: number }, ['width', 'height'], 'a { width, height } object, a TileableWall, or null');
   const width = checkSide('tileable.width', period.width), height = checkSide('tileable.height', period.height);
-  if (base && base.width === width && base.height === height && base.seed === wall.seed && base.colors === wall.colors && base.maxLine === wall.maxLine) return base;
+  if (base && periodIs(base, { width, height, ...wall })) return base;
   return createPeriod({ width, height, ...wall });
 }
 
