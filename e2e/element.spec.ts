@@ -52,6 +52,8 @@ test('the element draws, follows its attributes, and shows a bad one in its box'
   expect((await state(page, 'castle')).sum).toBe(good.sum);
   await page.evaluate(() => document.getElementById('castle')!.setAttribute('max-line', '4'));
   await expect.poll(async () => (await state(page, 'castle')).error).toBe('');
+  // The message clears at once, the picture at the next frame: wait for max-line 4's picture.
+  await expect.poll(async () => (await state(page, 'castle')).sum).not.toBe(good.sum);
 
   // The shading attribute picks a preset; a name that is none is refused.
   const castle = await state(page, 'castle');
