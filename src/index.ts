@@ -2,7 +2,7 @@
 
 // The wall: the paper's procedural Wang-tile tiling and brick queries.
 export { createWall, CELL_LIMIT, COORD_LIMIT, MAX_LINE_LIMIT } from './core/wall.js';
-export type { Wall, WallOptions, Tile } from './core/wall.js';
+export type { Wall, WallOptions, Tile, BrickArrays } from './core/wall.js';
 export type { Brick } from './core/brick.js';
 
 // A wall that repeats: Appendix A's non-procedural tiling (NPD), for seamless textures.

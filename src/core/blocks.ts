@@ -11,7 +11,7 @@
  * cannot depend on it, since a block's colours are a pure function of its position
  * (tests/blocks.test.ts compares).
  */
-import { solveBlock, type TilingParams } from './tiling.js';
+import { createRowSolver, solveBlock, type RowSolver, type TilingParams } from './tiling.js';
 import { BLOCK_SLOTS, hSlot, vSlot } from './slots.js';
 
 /** Side of a new table and of the largest, as powers of two (4 and 64 blocks). */
@@ -27,10 +27,14 @@ export interface Blocks {
   readonly tiling: TilingParams;
   /** Where a block's colours come from: the procedural solve, or a tileable wall's grid. */
   readonly solve: BlockSolver;
+  /** A solver of the blocks bx0 .. bx0 + count - 1 of consecutive rows, for scans (bricksIn): the procedural one shares hashes between rows. */
+  readonly rows: (bx0: number, count: number) => RowSolver;
   /** 12 colours per entry, in the slot layout of tiling.ts. */
   edges: Int8Array;
   /** bx, by of the block each entry holds. */
   tags: Int32Array;
+  /** The values of the bricks of each entry's four cells, by parity (brick.ts keeps them), -1 until asked for: a warm query then skips their hash. */
+  values: Float32Array;
   /** log2 of the side; the side minus one (a mask). */
   bits: number;
   mask: number;
@@ -44,6 +48,7 @@ function allocate(b: Blocks, bits: number): void {
   const entries = 1 << (2 * bits);
   b.edges = new Int8Array(BLOCK_SLOTS * entries);
   b.tags = new Int32Array(2 * entries).fill(EMPTY);
+  b.values = new Float32Array(4 * entries).fill(-1);
   b.bits = bits;
   b.mask = (1 << bits) - 1;
   b.misses = 0;
@@ -56,7 +61,12 @@ function allocate(b: Blocks, bits: number): void {
  */
 export function createBlocks(tiling: TilingParams, options: { bits?: number | undefined; solve?: BlockSolver } = {}): Blocks {
   const solve = options.solve ?? ((bx: number, by: number, e: Int8Array, o: number) => solveBlock(tiling, bx, by, e, o));
-  const b: Blocks = { tiling, solve, edges: new Int8Array(0), tags: new Int32Array(0), bits: 0, mask: 0, misses: 0, limit: 0 };
+  const rows = options.solve
+    ? (bx0: number, count: number): RowSolver => (by, e, o) => {
+        for (let k = 0; k < count; k++) solve(bx0 + k, by, e, o + k * BLOCK_SLOTS);
+      }
+    : (bx0: number, count: number) => createRowSolver(tiling, bx0, count);
+  const b: Blocks = { tiling, solve, rows, edges: new Int8Array(0), tags: new Int32Array(0), values: new Float32Array(0), bits: 0, mask: 0, misses: 0, limit: 0 };
   allocate(b, options.bits ?? MIN_BITS);
   return b;
 }
@@ -72,17 +82,26 @@ export function maybeGrow(b: Blocks): void {
   }
 }
 
+/** Entry of block (bx, by) in the table: where it is, or would be, kept. */
+export function entryOf(b: Blocks, bx: number, by: number): number {
+  return ((by & b.mask) << b.bits) | (bx & b.mask);
+}
+
 /** Offset in `b.edges` of the 12 colours of block (bx, by), |bx|, |by| < 2^23, solving it on a miss. */
 export function solved(b: Blocks, bx: number, by: number): number {
-  const k = ((by & b.mask) << b.bits) | (bx & b.mask);
-  const tags = b.tags;
-  if (tags[2 * k] !== bx || tags[2 * k + 1] !== by) {
-    b.solve(bx, by, b.edges, k * BLOCK_SLOTS);
-    tags[2 * k] = bx;
-    tags[2 * k + 1] = by;
-    b.misses++;
-  }
+  const k = entryOf(b, bx, by);
+  if (b.tags[2 * k] !== bx || b.tags[2 * k + 1] !== by) fillEntry(b, bx, by, k);
   return k * BLOCK_SLOTS;
+}
+
+/** Solves block (bx, by) into entry k. Apart from solved, so that solved stays small enough for V8 to inline at each of a query's three calls. */
+function fillEntry(b: Blocks, bx: number, by: number, k: number): void {
+  b.solve(bx, by, b.edges, k * BLOCK_SLOTS);
+  b.tags[2 * k] = bx;
+  b.tags[2 * k + 1] = by;
+  const v = b.values;
+  v[4 * k] = v[4 * k + 1] = v[4 * k + 2] = v[4 * k + 3] = -1;
+  b.misses++;
 }
 
 /** H(i, j): colour of the bottom edge of cell (i, j). */

@@ -57,11 +57,22 @@ export function hashKey(seed: number, domain: number): HashKey {
  */
 export function hash(x: number, y: number, key: HashKey): number {
   if (COUNT) hashCalls.hash++;
-  const xu = (x + LIFT) >>> 0, yu = (y + LIFT) >>> 0;
-  let a = xu % 4093; // literals: V8 turns % by a literal into a multiply
-  let b = yu % 4091;
-  const xb = xu % 4091;
-  const ya = yu % 4093;
+  const xu = lift(x), yu = lift(y);
+  return hashRounds(xu % 4093, yu % 4091, xu % 4091, yu % 4093, key); // literals: V8 turns % by a literal into a multiply
+}
+
+/** x + P*Q as an unsigned int32, for |x| < 2^23: what hash reduces (see LIFT). */
+export function lift(x: number): number {
+  return (x + LIFT) >>> 0;
+}
+
+/**
+ * The four Feistel rounds of `hash`, from the residues of its point: a = x mod P,
+ * b = y mod Q, xb = x mod Q, ya = y mod P. hash.glsl does both steps in one function;
+ * here they are split so that a scan over a region (brick.ts) reduces each column and
+ * each row once, not once per cell (the same values, so the same hash).
+ */
+export function hashRounds(a: number, b: number, xb: number, ya: number, key: HashKey): number {
   b = ((b + a * (a + 1) + key.b) >>> 0) % 4091;
   a = ((a + b * (b + 3) + ya) >>> 0) % 4093;
   b = ((b + a * (a + 5) + xb) >>> 0) % 4091;

@@ -5,7 +5,7 @@
 import { hashKey, MAX_SEED } from './hash.js';
 import { dappingFor } from './dapping.js';
 import { createBlocks, edgeH, edgeV } from './blocks.js';
-import { brickAt, brickOfCell, brickParams, bricksIn, emptyBrick, type Brick, type BrickParams } from './brick.js';
+import { brickAt, brickColumns, brickOf, brickOfCell, brickParams, emptyBrick, scanBricks, type Brick, type BrickColumns, type BrickParams } from './brick.js';
 import { checkBelow, checkInteger, checkOptions, formatValue } from './check.js';
 
 /** Options of `createWall`; every field is optional, and undefined means its default. */
@@ -45,8 +45,17 @@ export interface Wall {
   brickInto(x: number, y: number, out: Brick): Brick;
   /** Every brick that meets [x0, x1) x [y0, y1) (finite, |.| < 2^23, at most 2^20 cells), once each, bottom row first; u, v, distance are those of its corner (0). */
   bricksIn(x0: number, y0: number, x1: number, y1: number): Brick[];
+  /** The bricks of bricksIn, in its order, passed one by one to `visit` in one reused record (copy what you keep); returns how many. */
+  forEachBrickIn(x0: number, y0: number, x1: number, y1: number, visit: (brick: Brick) => void): number;
+  /** The bricks of bricksIn, in its order, as columns of typed arrays: no object per brick. */
+  brickArraysIn(x0: number, y0: number, x1: number, y1: number): BrickArrays;
   /** The brick named by cell (i, j), whose bottom-left corner lies in it (one per cell); integers in [-2^23 - 1, 2^23 - 1], every cell brickAt can name. */
   brick(i: number, j: number): Brick;
+}
+
+/** Bricks as columns: brick k is [x0[k], x1[k]) x [y0[k], y1[k]), named by cell (i[k], j[k]), with value random[k]; each array holds `count` entries. */
+export interface BrickArrays extends BrickColumns {
+  readonly count: number;
 }
 
 /** Largest |cell index| accepted by h, v and tile. */
@@ -67,23 +76,47 @@ const REGION_CELLS = 2 ** 20;
 const checkCell = (name: string, value: unknown) => checkInteger(name, value, -CELL_LIMIT, CELL_LIMIT);
 const checkPoint = (name: string, value: unknown) => checkBelow(name, value, COORD_LIMIT);
 
-/** `out` when brickInto can fill it: an object not frozen (a frozen one is refused before anything is written). */
-function checkOut(out: unknown): Brick {
-  let frozen = true;
-  try {
-    frozen = typeof out !== 'object' || out === null || Object.isFrozen(out);
-  } catch {
-    // A revoked Proxy: nothing can be written to it.
-  }
-  if (frozen) throw new TypeError(`out must be a writable Brick object to fill (not frozen), got ${out !== null && typeof out === 'object' ? 'a frozen or revoked object' : formatValue(out)}`);
-  return out as Brick;
+/** How many cells [x0, x1) x [y0, y1) meets, each bound checked; RangeError when it is not a region or meets more than REGION_CELLS. */
+function checkRegion(what: string, x0: unknown, y0: unknown, x1: unknown, y1: unknown): number {
+  const a = checkPoint('x0', x0), b = checkPoint('y0', y0), c = checkPoint('x1', x1), d = checkPoint('y1', y1);
+  if (c < a || d < b) throw new RangeError(`${what} needs x0 <= x1 and y0 <= y1, got [${a}, ${c}) x [${b}, ${d})`);
+  // An empty region (x0 == x1 or y0 == y1) meets no cell.
+  const w = Math.ceil(c) - Math.floor(a), h = Math.ceil(d) - Math.floor(b);
+  const cells = a < c && b < d ? w * h : 0;
+  if (cells > REGION_CELLS) throw new RangeError(`${what} takes a region of at most 2^20 cells, got ${cells} (${w} x ${h}): split it`);
+  return cells;
 }
 
-/** brickAt into a caller's `out`: a write its setters or Proxy traps refuse is a TypeError naming it. */
+/** bricksIn's bricks as typed arrays, sized for the candidates (a brick per cell of the region grown by one on each axis). */
+function brickArrays(p: BrickParams, x0: number, y0: number, x1: number, y1: number, cells: number): BrickArrays {
+  const a = brickColumns(cells ? (Math.ceil(x1) - Math.floor(x0) + 1) * (Math.ceil(y1) - Math.floor(y0) + 1) : 0);
+  const columns = Object.keys(a) as (keyof BrickColumns)[];
+  let k = 0;
+  const count = scanBricks(p, x0, y0, x1, y1, (c, n) => {
+    for (const name of columns) a[name].set(c[name].subarray(0, n), k);
+    k += n;
+  });
+  const cut = Object.fromEntries(columns.map((name) => [name, a[name].subarray(0, count)])) as unknown as BrickColumns;
+  return { count, ...cut };
+}
+
+/**
+ * brickAt into a caller's `out`, an object: a frozen one is refused (strict code throws
+ * at the first write, so nothing is written), and a write its setters or Proxy traps
+ * refuse is a TypeError naming it. Object.isFrozen is asked only then, off the hot path.
+ */
 function fill(p: BrickParams, x: number, y: number, out: Brick): Brick {
+  if (typeof out !== 'object' || out === null) throw new TypeError(`out must be a writable Brick object to fill (not frozen), got ${formatValue(out)}`);
   try {
     return brickAt(p, x, y, out);
   } catch (e) {
+    let frozen = true;
+    try {
+      frozen = Object.isFrozen(out);
+    } catch {
+      // A revoked Proxy: nothing can be written to it.
+    }
+    if (frozen) throw new TypeError('out must be a writable Brick object to fill (not frozen), got a frozen or revoked object');
     throw new TypeError(`out could not be written: ${e instanceof Error ? e.message : formatValue(e)}`);
   }
 }
@@ -137,7 +170,7 @@ export function wallFrom(seed: number, colors: number, maxLine: number, p: Brick
       return brickAt(p, checkPoint('x', x), checkPoint('y', y), emptyBrick());
     },
     brickInto(x, y, out) {
-      return fill(p, checkPoint('x', x), checkPoint('y', y), checkOut(out));
+      return fill(p, checkPoint('x', x), checkPoint('y', y), out);
     },
     brick(i, j) {
       checkInteger('i', i, BRICK_LO, BRICK_HI);
@@ -145,15 +178,23 @@ export function wallFrom(seed: number, colors: number, maxLine: number, p: Brick
       return brickOfCell(p, i, j, emptyBrick());
     },
     bricksIn(x0, y0, x1, y1) {
-      checkPoint('x0', x0);
-      checkPoint('y0', y0);
-      checkPoint('x1', x1);
-      checkPoint('y1', y1);
-      if (x1 < x0 || y1 < y0) throw new RangeError(`bricksIn needs x0 <= x1 and y0 <= y1, got [${x0}, ${x1}) x [${y0}, ${y1})`);
-      // The cells the region meets: an empty region (x0 == x1 or y0 == y1) meets none.
-      const cells = x0 < x1 && y0 < y1 ? (Math.ceil(x1) - Math.floor(x0)) * (Math.ceil(y1) - Math.floor(y0)) : 0;
-      if (cells > REGION_CELLS) throw new RangeError(`bricksIn takes a region of at most 2^20 cells, got ${cells} (${Math.ceil(x1) - Math.floor(x0)} x ${Math.ceil(y1) - Math.floor(y0)}): split it`);
-      return bricksIn(p, x0, y0, x1, y1);
+      checkRegion('bricksIn', x0, y0, x1, y1);
+      const out: Brick[] = [];
+      scanBricks(p, x0, y0, x1, y1, (c, n) => {
+        for (let k = 0; k < n; k++) out.push(brickOf(c, k, emptyBrick()));
+      });
+      return out;
+    },
+    forEachBrickIn(x0, y0, x1, y1, visit) {
+      checkRegion('forEachBrickIn', x0, y0, x1, y1);
+      if (typeof visit !== 'function') throw new TypeError(`visit must be a function, got ${formatValue(visit)}`);
+      const b = emptyBrick();
+      return scanBricks(p, x0, y0, x1, y1, (c, n) => {
+        for (let k = 0; k < n; k++) visit(brickOf(c, k, b));
+      });
+    },
+    brickArraysIn(x0, y0, x1, y1) {
+      return brickArrays(p, x0, y0, x1, y1, checkRegion('brickArraysIn', x0, y0, x1, y1));
     },
   };
 }
