@@ -9,11 +9,13 @@
 // table must answer as fast. Then the bytes a wall holds, for 10,000 walls (run with
 // node --expose-gc). Last, how long createTileableWall takes for large periods, per
 // cell beside Appendix A's NPD (the construction it replaced) in the same run.
-import { createTileableWall, createWall } from '../src/index.js';
+// npm run bench bundles this file as the package build does (hash-call counters compiled
+// away, so the times are a user's), and bench/counts.ts apart, with the counters on.
+import { createTileableWall, createWall, type Wall } from '../src/index.js';
 import { nonProcedural } from '../src/baselines/appendixA.js';
 import { hash, hashKey } from '../src/internals.js';
-import { hashCalls } from '../src/core/hash.js';
 import { wallWithTable } from '../src/core/wall.js';
+import { callsPerQuery } from './counts.js';
 
 const QUERIES = Number(process.env.BENCH_QUERIES ?? 1e7);
 const RUNS = Number(process.env.BENCH_RUNS ?? 5);
@@ -84,19 +86,6 @@ function timeHash(): number {
   return ns;
 }
 
-/** Hash and hashNext calls per query, over as many queries as a timed run makes. */
-function callsPerQuery(r: Row): [number, number] {
-  const wall = wallFor(r);
-  const [xs, ys] = regions.get(r.region)!;
-  const out = wall.brickAt(0.5, 0.5);
-  hashCalls.hash = hashCalls.next = 0;
-  for (let k = 0; k < QUERIES; k++) {
-    const p = k & (POINTS - 1);
-    sink += wall.brickInto(xs[p]!, ys[p]!, out).random;
-  }
-  return [hashCalls.hash / QUERIES, hashCalls.next / QUERIES];
-}
-
 const rows: Row[] = [
   { name: 'P  (no dapping), brickAt', maxLine: Infinity, paper: 332, reuse: false, region: TABLE2 },
   { name: 'P  (no dapping), brickInto', maxLine: Infinity, paper: 332, reuse: true, region: TABLE2 },
@@ -122,50 +111,75 @@ console.log('| algorithm | region (cells) | ns per query (median) | paper, C++ (
 console.log('| --- | --- | --- | --- | --- | --- | --- |');
 for (const r of rows) {
   const t = median(times.get(key(r))!);
-  const [c, n] = callsPerQuery(r);
+  const [c, n] = callsPerQuery(r.maxLine, r.full ? FULL : undefined, ...regions.get(r.region)!, QUERIES);
   const region = r.region === COLD ? '2^22²' : `${r.region}²`;
   console.log(`| ${r.name} | ${region} | ${t.toFixed(0)} | ${r.paper} | ${(r.paper / t).toFixed(2)} | ${c.toFixed(2)} + ${n.toFixed(2)} | ${(t / h).toFixed(1)} |`);
 }
 console.log(`\none hash call (baseline, same run): ${h.toFixed(1)} ns`);
 for (const [k, v] of times) console.log(`  ${k}: ${v.map((x) => x.toFixed(0)).join(' ')} ns`);
 
+/** The three output forms of a region's bricks, each returning how many it gave. */
+const FORMS: [string, (w: Wall, size: number) => number][] = [
+  ['bricksIn (an object per brick)', (w, n) => {
+    const b = w.bricksIn(0, 0, n, n);
+    sink += b[b.length >> 1]!.random;
+    return b.length;
+  }],
+  ['forEachBrickIn (one reused record)', (w, n) => {
+    const acc = new Float64Array(1); // a closure's number would be boxed per brick
+    const count = w.forEachBrickIn(0, 0, n, n, (b) => {
+      acc[0]! += b.random;
+    });
+    sink += acc[0]!;
+    return count;
+  }],
+  ['brickArraysIn (typed arrays)', (w, n) => {
+    const a = w.brickArraysIn(0, 0, n, n);
+    sink += a.random[a.count >> 1]!;
+    return a.count;
+  }],
+];
+
 /**
- * bricksIn on the Table 2 region against a loop of brick(i, j) over the same cells, each
- * on a new wall (every block solved once per call), in the same run: ns per brick.
+ * ns per brick of one form over n x n cells from the origin, maxLine 2, median of RUNS
+ * runs of about 2e6 bricks each: on a new wall each call, or (twice) the second call on
+ * the same wall, the first one untimed.
  */
-function timeRegion(maxLine: number): { region: number; loop: number; count: number } {
-  const reps = Math.max(1, Math.round(QUERIES / 1e5));
-  const region: number[] = [], loop: number[] = [];
-  let count = 0;
+function timeForm(form: (w: Wall, n: number) => number, n: number, twice: boolean): number {
+  const reps = Math.max(2, Math.round(2e6 / n ** 2));
+  const t: number[] = [];
   for (let run = 0; run < RUNS; run++) {
-    let t0 = performance.now(), n = 0;
-    for (let r = 0; r < reps; r++) {
-      const bricks = createWall({ seed: r, maxLine }).bricksIn(0, 0, TABLE2, TABLE2);
-      n += bricks.length;
-      sink += bricks[bricks.length >> 1]!.random;
-    }
-    region.push(((performance.now() - t0) * 1e6) / n);
-    count = n / reps;
-    t0 = performance.now();
-    let m = 0;
-    for (let r = 0; r < reps; r++) {
-      const wall = createWall({ seed: r, maxLine });
-      for (let j = -1; j < TABLE2; j++) for (let i = -1; i < TABLE2; i++) {
-        sink += wall.brick(i, j).random;
-        m++;
-      }
-    }
-    loop.push(((performance.now() - t0) * 1e6) / m);
+    const walls = Array.from({ length: reps }, (_, r) => createWall({ seed: r, maxLine: 2 }));
+    if (twice) for (const w of walls) form(w, n);
+    let count = 0;
+    const t0 = performance.now();
+    for (const w of walls) count += form(w, n);
+    t.push(((performance.now() - t0) * 1e6) / count);
   }
-  return { region: median(region), loop: median(loop), count };
+  return median(t);
 }
 
-console.log('\n| bricks of the 100 x 100 region, a new wall each time | bricks | bricksIn, ns per brick | loop of brick(i, j) over the same cells, ns per brick |');
-console.log('| --- | --- | --- | --- |');
-for (const [name, maxLine] of [['P (no dapping)', Infinity], ['PD (maxLine 2)', 2]] as const) {
-  const reg = timeRegion(maxLine);
-  console.log(`| ${name} | ${reg.count} | ${reg.region.toFixed(1)} | ${reg.loop.toFixed(1)} |`);
+/** ns per brick of a loop of brick(i, j) over the cells bricksIn looks at, on a new wall: the random-access way to the same bricks. */
+function timeLoop(n: number): number {
+  const t: number[] = [];
+  for (let run = 0; run < RUNS; run++) {
+    const wall = createWall({ seed: run, maxLine: 2 });
+    const acc = new Float64Array(1);
+    const t0 = performance.now();
+    for (let j = -1; j < n; j++) for (let i = -1; i < n; i++) acc[0]! += wall.brick(i, j).random;
+    t.push(((performance.now() - t0) * 1e6) / (n + 1) ** 2);
+    sink += acc[0]!;
+  }
+  return median(t);
 }
+
+const hashNs = timeHash();
+const REGION_SIZES = (process.env.BENCH_REGIONS ?? '100,300,1000').split(',').map(Number);
+console.log(`\n| bricks of n x n cells, maxLine 2, ns per brick (median of ${RUNS}) | ${REGION_SIZES.map((n) => `${n}², new wall | ${n}², asked twice`).join(' | ')} |`);
+console.log(`| --- | ${REGION_SIZES.map(() => '--- | ---').join(' | ')} |`);
+for (const [name, form] of FORMS) console.log(`| ${name} | ${REGION_SIZES.map((n) => `${timeForm(form, n, false).toFixed(1)} | ${timeForm(form, n, true).toFixed(1)}`).join(' | ')} |`);
+console.log(`| baseline: loop of brick(i, j), new wall | ${REGION_SIZES.map((n) => `${timeLoop(n).toFixed(1)} | `).join(' | ')} |`);
+console.log(`| baseline: one hash call, same run | ${REGION_SIZES.map(() => `${hashNs.toFixed(1)} | `).join(' | ')} |`);
 
 /** Heap and array-buffer bytes in use after a full collection. */
 function used(): number {

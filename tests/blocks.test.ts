@@ -53,7 +53,8 @@ describe('row solver (the scans of bricksIn)', () => {
     const at = fc.integer({ min: -(2 ** 22), max: 2 ** 22 - 100 });
     fc.assert(
       fc.property(fc.integer({ min: 0, max: cases.length - 1 }), fc.oneof(at, fc.integer({ min: -40, max: 40 })), at, fc.integer({ min: 1, max: 40 }), fc.integer({ min: 1, max: 12 }), (c, bx0, by0, count, rows) => {
-        const t = params(...cases[c]!);
+        const [seed, colors, maxLine] = cases[c]!;
+        const t = params(seed, colors, maxLine);
         const solve = createRowSolver(t, bx0, count);
         const e = new Int8Array(count * BLOCK_SLOTS), fresh = new Int8Array(BLOCK_SLOTS);
         // Rows in increasing order, as a scan asks for them, one skipped now and then.
@@ -71,7 +72,7 @@ describe('row solver (the scans of bricksIn)', () => {
 });
 
 describe('a wall costs what it uses', () => {
-  const bytes = (b: ReturnType<typeof createBlocks>) => b.edges.byteLength + b.tags.byteLength + b.values.byteLength;
+  const bytes = (b: ReturnType<typeof createBlocks>) => b.edges.byteLength + b.tags.byteLength; // values share the tags' buffer
   /** A table and a query on it, as a wall makes them. */
   function table(colors: number, maxLine: number) {
     const blocks = createBlocks(params(4, colors, maxLine));

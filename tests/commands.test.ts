@@ -12,11 +12,16 @@ const run = (script: string, env: Record<string, string> = {}) =>
 
 describe('README commands', () => {
   it('npm run bench prints the brick table and the frame table', () => {
-    const out = run('bench', { BENCH_QUERIES: '20000', BENCH_RUNS: '1', BENCH_WALLS: '300', BENCH_FRAMES: '1', BENCH_SIZES: '64x48', BENCH_SAMPLES: '1,2', BENCH_PART_RUNS: '1', BENCH_ROW_RUNS: '1', BENCH_EXPORT: '300' });
+    const out = run('bench', { BENCH_QUERIES: '20000', BENCH_RUNS: '1', BENCH_WALLS: '300', BENCH_FRAMES: '1', BENCH_SIZES: '64x48', BENCH_SAMPLES: '1,2', BENCH_PART_RUNS: '1', BENCH_ROW_RUNS: '1', BENCH_EXPORT: '300', BENCH_REGIONS: '30,64' });
     expect(out).toMatch(/\| PD \(maxLine 2\), brickAt \| 100² \| \d+ \| 373 \|/);
     expect(out).toMatch(/\| PD \(maxLine 2\), brickInto, full table \| 128² \| \d+ \| 373 \|/);
     expect(out).toMatch(/\| queried 2000 times in 10 x 10 cells \| \d+ \| \d+ \|/);
-    expect(out).toMatch(/\| PD cold, brickInto \| 2\^22² \| \d+ \| 373 \|/);
+    // Timed with the counters compiled away, counted with them on: a cold query hashes.
+    expect(out).toMatch(/\| PD cold, brickInto \| 2\^22² \| \d+ \| 373 \| [\d.]+ \| [1-9][\d.]* \+ [1-9][\d.]* \|/);
+    for (const form of ['bricksIn (an object per brick)', 'forEachBrickIn (one reused record)', 'brickArraysIn (typed arrays)']) {
+      expect(out).toMatch(new RegExp(`^\\| ${form.replace(/[()]/g, '\\$&')}( \\| [\\d.]+){4} \\|$`, 'm'));
+    }
+    expect(out).toMatch(/^\| baseline: loop of brick\(i, j\), new wall \| [\d.]+ \| {2}\| [\d.]+ \| {2}\|$/m);
     expect(out).toMatch(/\| 64x48 \| 2 \| [\d.]+ \| [\d.]+ \| [\d.]+ \| [\d.]+ \| [\d.]+ \| [\d.]+ \|/);
     for (const part of ['structure: brick query, rectangle (uv view)', 'surface with every feature off, lit', 'feature stamps', 'full look (castle)']) {
       expect(out).toMatch(new RegExp(`^\\| ${part.replace(/[()]/g, '\\$&')} \\| -?[\\d.]+ \\| -?[\\d.]+ \\|$`, 'm'));

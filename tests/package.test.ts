@@ -11,6 +11,9 @@ import { readmeBlock, readmeExample } from './helpers.js';
 import { withGenerated } from '../src/render/constants.js';
 import { buildLibrary } from '../src/render/shadertoy.js';
 import { stripComments } from '../src/render/include.js';
+import { WALL_ALONE } from '../scripts/budgets.js';
+import { build } from 'esbuild';
+import { gzipSync } from 'node:zlib';
 
 const root = resolve(__dirname, '..');
 /** Runs a command; on failure, throws with what it printed. */
@@ -25,7 +28,7 @@ function sh(cmd: string, args: string[], cwd: string): string {
 const SUBPATHS = ['stochastic-wall', 'stochastic-wall/internals', 'stochastic-wall/glsl', 'stochastic-wall/render', 'stochastic-wall/three', 'stochastic-wall/element'];
 
 describe('npm package', () => {
-  it('packs, installs into a fresh project, and every subpath works as documented', () => {
+  it('packs, installs into a fresh project, and every subpath works as documented', async () => {
     const dir = mkdtempSync(join(tmpdir(), 'pack-'));
     try {
       // Packed from a copy of the sources: prepack rebuilds dist/, which other tests read.
@@ -110,6 +113,13 @@ export { n, s };
       const bundle = assets.filter((f) => f.endsWith('.js')).map((f) => readFileSync(join(app, 'dist', 'assets', f), 'utf8')).join('\n');
       expect(bundle).toContain('WallBrick wallBrickAt(vec2 origin, vec2 local, WallParams w)');
       expect(bundle).toContain('createVertexArray');
+
+      // createWall alone, tree-shaken by a bundler that is not Vite: the wall without the
+      // shading presets, within its budget (npm run size prints the same from dist/).
+      const alone = await build({ stdin: { contents: "import { createWall } from 'stochastic-wall';\nconsole.log(createWall().brickAt(0.5, 0.5).x1);", resolveDir: app }, bundle: true, minify: true, format: 'esm', write: false, logLevel: 'silent' });
+      const shaken = alone.outputFiles[0]!.text;
+      expect(shaken).not.toContain('castle');
+      expect(gzipSync(shaken, { level: 9 }).length).toBeLessThanOrEqual(WALL_ALONE);
 
       // README's GLSL example, type-checked against the package (the browser test runs it).
       writeFileSync(join(app, 'glsl-example.ts'), `${readmeBlock('glsl')}\nexport { fragment };\n`);

@@ -4,12 +4,15 @@
  * Queries near each other (a rendered window, a game world around the player, the
  * paper's Table 2 setup of random points in 100 x 100 cells) solve the same blocks
  * again and again, so each wall keeps the last block solved at every position modulo
- * side x side blocks: a direct-mapped table where a hit costs two compares. It starts
- * at 4 x 4 blocks (under 1 KB) and doubles its side, up to 64 x 64 (80 KB, any
- * 124 x 124-cell window with its neighbours), each time it has missed more than
- * twice its entries since it last grew: a wall costs what its queries use. Results
- * cannot depend on it, since a block's colours are a pure function of its position
- * (tests/blocks.test.ts compares).
+ * side x side blocks: a direct-mapped table where a hit costs two compares. Beside each
+ * block it keeps the values of its four cells' bricks once asked for (a hash each), so
+ * a warm query hashes nothing. It starts at 4 x 4 blocks (under 1 KB) and doubles its
+ * side, up to 64 x 64 (144 KB: 12 colours, 2 tags and 4 float32 values per block; any
+ * 124 x 124-cell window with its neighbours), each time it has missed more than twice
+ * its entries since it last grew: a wall costs what its queries use. Results cannot
+ * depend on it, since a block's colours and values are pure functions of its position
+ * (tests/blocks.test.ts compares). Region scans (bricksIn) solve their blocks apart,
+ * row by row (`rows`), and leave the table alone.
  */
 import { createRowSolver, solveBlock, type RowSolver, type TilingParams } from './tiling.js';
 import { BLOCK_SLOTS, hSlot, vSlot } from './slots.js';
@@ -18,6 +21,8 @@ import { BLOCK_SLOTS, hSlot, vSlot } from './slots.js';
 const MIN_BITS = 2, MAX_BITS = 6;
 /** No block has this bx (|bx| < 2^23): the tag of an empty entry. */
 const EMPTY = 2 ** 30;
+/** Words per entry in tags and values: two tags, four values. */
+export const TAG_STRIDE = 6;
 
 /** Writes the 12 colours of block (bx, by) to e[o], in the slot layout of slots.ts. */
 export type BlockSolver = (bx: number, by: number, e: Int8Array, o: number) => void;
@@ -31,9 +36,13 @@ export interface Blocks {
   readonly rows: (bx0: number, count: number) => RowSolver;
   /** 12 colours per entry, in the slot layout of tiling.ts. */
   edges: Int8Array;
-  /** bx, by of the block each entry holds. */
+  /**
+   * Per entry, TAG_STRIDE words of one buffer: bx and by of the block it holds (tags, at
+   * TAG_STRIDE * k), then the values of the bricks of its four cells by parity (values,
+   * float32 at TAG_STRIDE * k + 2 + parity; brick.ts keeps them), -1 until asked for. A
+   * query then reads a block's tags and its brick's value from one cache line.
+   */
   tags: Int32Array;
-  /** The values of the bricks of each entry's four cells, by parity (brick.ts keeps them), -1 until asked for: a warm query then skips their hash. */
   values: Float32Array;
   /** log2 of the side; the side minus one (a mask). */
   bits: number;
@@ -47,8 +56,10 @@ export interface Blocks {
 function allocate(b: Blocks, bits: number): void {
   const entries = 1 << (2 * bits);
   b.edges = new Int8Array(BLOCK_SLOTS * entries);
-  b.tags = new Int32Array(2 * entries).fill(EMPTY);
-  b.values = new Float32Array(4 * entries).fill(-1);
+  const words = new ArrayBuffer(4 * TAG_STRIDE * entries);
+  b.tags = new Int32Array(words).fill(EMPTY);
+  b.values = new Float32Array(words);
+  for (let k = 0; k < entries; k++) b.values.fill(-1, TAG_STRIDE * k + 2, TAG_STRIDE * k + 6);
   b.bits = bits;
   b.mask = (1 << bits) - 1;
   b.misses = 0;
@@ -90,17 +101,17 @@ export function entryOf(b: Blocks, bx: number, by: number): number {
 /** Offset in `b.edges` of the 12 colours of block (bx, by), |bx|, |by| < 2^23, solving it on a miss. */
 export function solved(b: Blocks, bx: number, by: number): number {
   const k = entryOf(b, bx, by);
-  if (b.tags[2 * k] !== bx || b.tags[2 * k + 1] !== by) fillEntry(b, bx, by, k);
+  if (b.tags[TAG_STRIDE * k] !== bx || b.tags[TAG_STRIDE * k + 1] !== by) fillEntry(b, bx, by, k);
   return k * BLOCK_SLOTS;
 }
 
 /** Solves block (bx, by) into entry k. Apart from solved, so that solved stays small enough for V8 to inline at each of a query's three calls. */
 function fillEntry(b: Blocks, bx: number, by: number, k: number): void {
   b.solve(bx, by, b.edges, k * BLOCK_SLOTS);
-  b.tags[2 * k] = bx;
-  b.tags[2 * k + 1] = by;
-  const v = b.values;
-  v[4 * k] = v[4 * k + 1] = v[4 * k + 2] = v[4 * k + 3] = -1;
+  const at = TAG_STRIDE * k, v = b.values;
+  b.tags[at] = bx;
+  b.tags[at + 1] = by;
+  v[at + 2] = v[at + 3] = v[at + 4] = v[at + 5] = -1;
   b.misses++;
 }
 

@@ -11,7 +11,7 @@ import { hash, hashKey, hashRounds, lift, unitFloat, type HashKey } from './hash
 import { offsetOf } from './colour.js';
 import { below, pick, same } from './bits.js';
 import { BLOCK_SLOTS, hSlot, vSlot } from './slots.js';
-import { entryOf, maybeGrow, solved, type Blocks } from './blocks.js';
+import { entryOf, maybeGrow, solved, TAG_STRIDE, type Blocks } from './blocks.js';
 
 /** A brick and where a point lies in it. Rectangles are half-open: [x0, x1) x [y0, y1). */
 export interface Brick {
@@ -180,8 +180,8 @@ function copyRows(e: Int8Array, o: number, up: number, i: number, j: number, n: 
  */
 function keptRandom(t: BrickParams, i: number, j: number): number {
   const b = t.blocks, bx = i >> 1, by = j >> 1, k = entryOf(b, bx, by);
-  if (b.tags[2 * k] !== bx || b.tags[2 * k + 1] !== by) return brickRandom(t, i, j);
-  const at = 4 * k + (((j & 1) << 1) | (i & 1));
+  if (b.tags[TAG_STRIDE * k] !== bx || b.tags[TAG_STRIDE * k + 1] !== by) return brickRandom(t, i, j);
+  const at = TAG_STRIDE * k + 2 + (((j & 1) << 1) | (i & 1));
   const v = b.values[at]!;
   return v >= 0 ? v : (b.values[at] = brickRandom(t, i, j));
 }

@@ -1,0 +1,16 @@
+// Size budgets, min+gz bytes, read by npm run size (scripts/size.ts) and tests/package.test.ts.
+/**
+ * Budgets in bytes, min+gz (the glsl row: the library string alone, gz). The surface
+ * of §3.2 (issue 9) raised them: the core carries the presets and their check (about
+ * 1.6 KB), and the GLSL library the surface and the presets' constructors (about 4 KB).
+ */
+/* The tileable wall and the playground (issues 10, 11) raised them again: the core carries
+ * createTileableWall and the baselines it is built on (+1.9 KB), the renderer and the
+ * element one period's data (Appendix A and the dappled tiling, without the brick code),
+ * renderTile and the edge-map GLSL (+2.5 KB each). */
+export const BUDGETS: Record<string, number> = { index: 8704, render: 18432, glsl: 10240, three: 16384, element: 19456, internals: 8192 };
+
+/* The region scan of bricksIn, forEachBrickIn and brickArraysIn (issue 21) added about
+ * 1.1 KB to the wall: its row solver, the edge rows, the column values, the three forms. */
+/** createWall imported alone and tree-shaken (esbuild), min+gz: the wall's queries and checks, no presets. */
+export const WALL_ALONE = 5760;
