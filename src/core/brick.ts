@@ -154,6 +154,7 @@ interface EdgeRows {
   readonly v1: Int32Array;
 }
 
+/** Edge rows for n cells. */
 function edgeRows(n: number): EdgeRows {
   return { h0: new Int32Array(n), h1: new Int32Array(n), v0: new Int32Array(n), v1: new Int32Array(n) };
 }
