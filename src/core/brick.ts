@@ -160,18 +160,18 @@ function edgeRows(n: number): EdgeRows {
 }
 
 /**
- * Copies the edges of cells (i, j) .. (i + n - 1, j) into rows r at at .. at + n - 1,
- * from solved blocks side by side in e: the block of cell i at o, the next ones
- * BLOCK_SLOTS further each, and the block above each at `up` from it.
+ * Copies the edges of cells (i, j) .. (i + n - 1, j) into rows r at 0 .. n - 1, from
+ * solved blocks side by side in e: the block of cell i at o, the next ones BLOCK_SLOTS
+ * further each, and the block above each at `up` from it.
  */
-function copyRows(e: Int8Array, o: number, up: number, i: number, j: number, n: number, r: EdgeRows, at: number): void {
+function copyRows(e: Int8Array, o: number, up: number, i: number, j: number, n: number, r: EdgeRows): void {
   const row = j & 1, first = i >> 1;
   for (let k = 0; k < n; k++) {
     const ok = o + (((i + k) >> 1) - first) * BLOCK_SLOTS, col = (i + k) & 1;
-    r.h0[at + k] = e[ok + hSlot(col, row)]!;
-    r.h1[at + k] = e[ok + hSlot(col, row + 1)]!;
-    r.v0[at + k] = e[ok + vSlot(col, row)]!;
-    r.v1[at + k] = e[ok + (row ? up + vSlot(col, 0) : vSlot(col, 1))]!;
+    r.h0[k] = e[ok + hSlot(col, row)]!;
+    r.h1[k] = e[ok + hSlot(col, row + 1)]!;
+    r.v0[k] = e[ok + vSlot(col, row)]!;
+    r.v1[k] = e[ok + (row ? up + vSlot(col, 0) : vSlot(col, 1))]!;
   }
 }
 
@@ -234,13 +234,22 @@ const one = /* @__PURE__ */ brickColumns(1), pair = /* @__PURE__ */ edgeRows(2);
 export function brickOfCell(t: BrickParams, i: number, j: number, out: Brick): Brick {
   const blocks = t.blocks;
   maybeGrow(blocks);
-  const by = j >> 1;
-  // Cells i and i + 1 and the blocks above them: a table holds at least 4 x 4 blocks,
-  // so these lookups never evict each other.
-  for (let k = 0; k < 2; k++) {
-    const bx = (i + k) >> 1, o = solved(blocks, bx, by);
-    copyRows(blocks.edges, o, solved(blocks, bx, by + 1) - o, i + k, j, 1, pair, k);
-  }
+  const bx = i >> 1, by = j >> 1, col = i & 1, row = j & 1;
+  // The blocks of cells (i, j), (i + 1, j) and (i, j + 1): a table holds at least 4 x 4
+  // blocks, so these lookups never evict o or each other. A block holds its right V
+  // edges, so V(i + 1, j) and V(i + 1, j + 1) come from o and oy.
+  const o = solved(blocks, bx, by);
+  const ox = col ? solved(blocks, bx + 1, by) : o;
+  const oy = row ? solved(blocks, bx, by + 1) : o;
+  const e = blocks.edges, r = pair;
+  r.h0[0] = e[o + hSlot(col, row)]!;
+  r.h1[0] = e[o + hSlot(col, row + 1)]!;
+  r.h0[1] = e[ox + hSlot(1 - col, row)]!;
+  r.h1[1] = e[ox + hSlot(1 - col, row + 1)]!;
+  r.v0[0] = e[o + vSlot(col, row)]!;
+  r.v0[1] = e[o + vSlot(col + 1, row)]!;
+  r.v1[0] = e[oy + vSlot(col, 1 - row)]!;
+  r.v1[1] = e[oy + vSlot(col + 1, 1 - row)]!;
   brickFrom(t.offsets, pair, 0, i, j, one, 0);
   one.random[0] = keptRandom(t, i, j);
   return brickOf(one, 0, out);
@@ -280,7 +289,7 @@ export function scanBricks(t: BrickParams, x0: number, y0: number, x1: number, y
     solveRow(by + 1, e, ((by + 1) & 1) * strip);
     const here = (by & 1) * strip;
     for (let j = Math.max(j0, 2 * by); j <= Math.min(j1, 2 * by + 1); j++) {
-      copyRows(e, here, (1 - 2 * (by & 1)) * strip, i0, j, width + 1, r, 0);
+      copyRows(e, here, (1 - 2 * (by & 1)) * strip, i0, j, width + 1, r);
       const v = lift(valueCell(j, py) >> 1), rowP = v % 4093, rowQ = v % 4091;
       for (let p = 0; p < 2; p++) {
         const key = keys[((j & 1) << 1) | ((i0 + p) & 1)]!;
