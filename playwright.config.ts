@@ -1,5 +1,6 @@
 import { defineConfig } from '@playwright/test';
 import { existsSync } from 'node:fs';
+import { freePort, portFrom } from './scripts/port.js';
 
 // Debian's Chromium on SwiftShader (browsers cannot be downloaded here); the
 // background-networking flags stop it calling out of a closed network.
@@ -8,13 +9,18 @@ if (!existsSync(executablePath)) {
   throw new Error(`Chromium not found at ${executablePath}: run "node scripts/setup.mjs --chromium" or set CHROMIUM_PATH`);
 }
 
+// WALL_TEST_PORT: the test server's port, else a free one. The runner picks it once and
+// puts it in its environment, which the workers inherit (they load this file again).
+process.env.WALL_TEST_PORT = String(portFrom('WALL_TEST_PORT', process.env) || freePort());
+const origin = `http://127.0.0.1:${process.env.WALL_TEST_PORT}`;
+
 export default defineConfig({
   testDir: 'e2e',
   timeout: 60_000,
   workers: 1,
   reporter: [['list']],
   use: {
-    baseURL: 'http://127.0.0.1:4174',
+    baseURL: origin,
     viewport: { width: 640, height: 400 },
     launchOptions: {
       executablePath,
@@ -31,9 +37,11 @@ export default defineConfig({
     },
   },
   webServer: {
-    // The README's start command itself, on a test port.
-    command: 'npm start -- --port 4174 --strictPort --host 127.0.0.1',
-    url: 'http://127.0.0.1:4174',
+    // The README's start command itself, on the test port, with its own Vite cache so that
+    // it runs beside a playground started from the same checkout.
+    command: `npm start -- --port ${process.env.WALL_TEST_PORT} --strictPort --host 127.0.0.1`,
+    env: { WALL_VITE_CACHE: 'node_modules/.vite-test' },
+    url: origin,
     reuseExistingServer: false,
     timeout: 60_000,
   },

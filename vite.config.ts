@@ -7,6 +7,9 @@ import { glslWithoutComments } from './scripts/vite-glsl.js';
 const src = fileURLToPath(new URL('./src/', import.meta.url));
 
 export default defineConfig({
+  // WALL_VITE_CACHE: the browser tests' server keeps its own cache, so that it runs beside
+  // npm start (Vite allows one dev process per cache folder; docs/PLAYGROUND.md, "Ports").
+  cacheDir: process.env.WALL_VITE_CACHE || 'node_modules/.vite',
   plugins: [glslWithoutComments()],
   server: { port: 5173 },
   preview: { port: 4173 },

@@ -2,12 +2,11 @@
 // as a user runs it (the export button, tiles of 512, a streamed PNG), median of
 // BENCH_EXPORT_RUNS runs, next to one frame of the view on screen in the same run.
 import { chromium } from '@playwright/test';
-import { createServer } from 'vite';
+import { serve } from '../scripts/serve.js';
 
 const SIZE = Number(process.env.BENCH_EXPORT ?? 8192);
 const RUNS = Number(process.env.BENCH_EXPORT_RUNS ?? 1);
-const server = await createServer({ server: { port: 4179, strictPort: true, host: '127.0.0.1' }, logLevel: 'error' });
-await server.listen();
+const server = await serve('WALL_BENCH_PORT');
 const browser = await chromium.launch({
   executablePath: process.env.CHROMIUM_PATH || '/usr/bin/chromium',
   args: ['--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run', '--no-sandbox', '--ignore-gpu-blocklist'],
@@ -17,7 +16,7 @@ try {
   console.log(`\nPNG export from the playground, ${SIZE} x ${SIZE}, shaded (castle), 1 sample, in 512 x 512 tiles; median of ${RUNS}`);
   console.log('| picture | seconds | MB | Mpixel / s |');
   console.log('| --- | --- | --- | --- |');
-  await page.goto('http://127.0.0.1:4179/?samples=1');
+  await page.goto(server.origin + '/?samples=1');
   await page.waitForFunction(() => Number(document.querySelector<HTMLCanvasElement>('#wall')!.dataset.frames ?? 0) > 0);
   await page.getByLabel('width', { exact: true }).fill(String(SIZE));
   await page.getByLabel('height', { exact: true }).fill(String(SIZE));

@@ -2,7 +2,7 @@
 // the paper's Table 1 sizes and sample counts, next to Worley F1 noise (3 x 3 search)
 // measured in the same run, with the hash calls per pixel of the wall's structure.
 import { chromium } from '@playwright/test';
-import { createServer } from 'vite';
+import { serve } from '../scripts/serve.js';
 import { createWall } from '../src/index.js';
 import { hashCalls } from '../src/core/hash.js';
 import { presets } from '../src/core/shading.js';
@@ -27,8 +27,7 @@ function callsPerPixel(maxLine: number): string {
   return `${(hashCalls.hash / n).toFixed(2)} + ${(hashCalls.next / n).toFixed(2)}`;
 }
 
-const server = await createServer({ server: { port: 4177, strictPort: true, host: '127.0.0.1' }, logLevel: 'error' });
-await server.listen();
+const server = await serve('WALL_BENCH_PORT');
 const browser = await chromium.launch({
   executablePath: process.env.CHROMIUM_PATH || '/usr/bin/chromium',
   // BENCH_ANGLE picks the backend: swiftshader (the default, a CPU rasteriser), or vulkan,
@@ -39,7 +38,7 @@ const browser = await chromium.launch({
 type ViewCase = { samples: number; view?: string; shading?: Record<string, number>; perSample?: boolean };
 try {
   const page = await browser.newPage();
-  await page.goto('http://127.0.0.1:4177/bench/pages/frames.html');
+  await page.goto(server.origin + '/bench/pages/frames.html');
   await page.waitForFunction(() => (window as unknown as { frameBench?: { ready: boolean } }).frameBench?.ready);
   const wall = (w: number, h: number, c: ViewCase) => page.evaluate((o) => (window as any).frameBench.timeView(o) as number, { width: w, height: h, frames: FRAMES, ...c });
   const worley = (w: number, h: number, s: number) => page.evaluate(([w, h, s, f]) => (window as any).frameBench.worleyMs(w, h, s, f) as { exact: number; uint: number }, [w, h, s, FRAMES]);

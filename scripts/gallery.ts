@@ -2,7 +2,7 @@
 // Chromium (SwiftShader) into docs/gallery/*.png, and writes docs/gallery.md with the
 // parameters that made each picture.
 import { chromium } from '@playwright/test';
-import { createServer } from 'vite';
+import { serve } from './serve.js';
 import { mkdirSync, writeFileSync } from 'node:fs';
 import { basename, dirname, join } from 'node:path';
 import { presets } from '../src/index.js';
@@ -31,8 +31,7 @@ const entries: Entry[] = [
   ...(['albedo', 'height', 'normal', 'roughness'] as const).map((view): Entry => ({ name: `map-${view}`, title: `Castle, ${view} map`, options: { view, samples: 8 }, camera, size: SIZE })),
 ];
 
-const server = await createServer({ server: { port: 4178, strictPort: true, host: '127.0.0.1' }, logLevel: 'error' });
-await server.listen();
+const server = await serve('WALL_GALLERY_PORT');
 const browser = await chromium.launch({
   executablePath: process.env.CHROMIUM_PATH || '/usr/bin/chromium',
   args: ['--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run', '--no-sandbox'],
@@ -41,7 +40,7 @@ try {
   mkdirSync(out, { recursive: true });
   const page = await browser.newPage();
   page.on('pageerror', (e) => console.error(e));
-  await page.goto('http://127.0.0.1:4178/scripts/gallery/page.html');
+  await page.goto(server.origin + '/scripts/gallery/page.html');
   await page.waitForFunction(() => (window as unknown as { gallery?: { ready: boolean } }).gallery?.ready);
   for (const e of entries.filter((e) => !only || only.includes(e.name))) {
     const shot: Shot = { options: e.options, camera: e.camera, size: e.size };
@@ -55,7 +54,7 @@ try {
     const t0 = performance.now();
     const ui = await browser.newPage({ viewport: { width: 1280, height: 800 } });
     ui.on('pageerror', (e) => console.error(e));
-    await ui.goto('http://127.0.0.1:4178/?seed=7&samples=4&x=4.5&y=2&scale=44');
+    await ui.goto(server.origin + '/?seed=7&samples=4&x=4.5&y=2&scale=44');
     await ui.waitForFunction(() => document.querySelector('#lines table') !== null && Number(document.querySelector<HTMLCanvasElement>('#wall')!.dataset.frames ?? 0) > 0);
     await ui.mouse.move(760, 330);
     await ui.locator('#outline').waitFor();
@@ -69,7 +68,7 @@ try {
     const t0 = performance.now();
     const ui = await browser.newPage({ viewport: { width: 1100, height: 700 } });
     ui.on('pageerror', (e) => console.error(e));
-    await ui.goto('http://127.0.0.1:4178/?tileable=16x16&maxLine=2&scale=20');
+    await ui.goto(server.origin + '/?tileable=16x16&maxLine=2&scale=20');
     await ui.waitForFunction(() => document.querySelector<HTMLCanvasElement>('#wall')!.dataset.tileable === '16x16', undefined, { timeout: 60_000 });
     await ui.getByLabel('tileable', { exact: true }).fill('4096x4096');
     await ui.waitForFunction(() => document.querySelector<HTMLProgressElement>('#period-progress progress')!.value > 0.3, undefined, { timeout: 60_000, polling: 5 });
@@ -82,7 +81,7 @@ try {
     const t0 = performance.now();
     const ui = await browser.newPage({ viewport: { width: 1000, height: 690 } });
     ui.on('pageerror', (e) => console.error(e));
-    await ui.goto('http://127.0.0.1:4178/e2e/pages/renderer.html');
+    await ui.goto(server.origin + '/e2e/pages/renderer.html');
     await ui.evaluate(async () => {
       const looks = ['castle', 'ashlar', 'cobblestone', 'flagstone', 'magma', 'mosaic', 'stainedGlass'];
       document.body.style.margin = '0';
