@@ -123,12 +123,19 @@ test('each control changes the picture; bad text is reported and changes nothing
     ['seed', '0x10', 'seed: "0x10" is not a decimal number'],
     ['x', '9000000', 'x must be a finite number in (-8388608, 8388608), got 9000000'],
   ] as const) {
-    await page.getByLabel(name, { exact: true }).fill(text);
-    await expect(page.locator('#error')).toHaveText(message);
+    // At its field: the field is marked invalid and described by the message.
+    const field = page.getByLabel(name, { exact: true });
+    await field.fill(text);
+    await expect(field).toHaveAttribute('aria-invalid', 'true');
+    await expect(field).toHaveAccessibleDescription(message);
+    await expect(page.locator(`#control-${name}-error`)).toBeVisible();
+    await expect(page.locator('#error')).toBeHidden();
     expect(await settled(page)).toBe(last);
   }
   await page.getByLabel('colors', { exact: true }).fill('4');
-  await expect(page.locator('#error')).toBeHidden();
+  // A good value clears its field; the change redraws the others from the state, clearing theirs.
+  await expect(page.locator('[aria-invalid="true"]')).toHaveCount(0);
+  await expect(page.locator('.field-error:visible')).toHaveCount(0);
   expect(errors).toEqual([]);
 });
 
@@ -291,7 +298,7 @@ async function exportedAgainstScreen(page: Page, dx: number, dy: number): Promis
 
 test('an exported PNG decodes, has the size asked for, and equals the screen where they overlap; maps export; a slow export cancels', async ({ page }) => {
   test.setTimeout(180_000);
-  await open(page, '?seed=3&samples=2&x=0.3&y=-7.6');
+  const errors = await open(page, '?seed=3&samples=2&x=0.3&y=-7.6');
   await settled(page);
   for (const [w, h] of [[800, 500], [517, 203], [300, 200]] as const) {
     await page.getByLabel('width', { exact: true }).fill(String(w));
@@ -332,6 +339,17 @@ test('an exported PNG decodes, has the size asked for, and equals the screen whe
   await page.getByLabel('width', { exact: true }).fill('0x10');
   await page.getByRole('button', { name: 'export PNG' }).click();
   await expect(page.locator('#export-status')).toHaveText('export failed: export width: "0x10" is not a decimal number');
+  // The next export says it runs; the last one's failure does not stay. Cancelling it
+  // throws nothing into the page (the PNG stream's reader is let go quietly).
+  await page.getByLabel('width', { exact: true }).fill('8192');
+  await page.getByRole('button', { name: 'export PNG' }).click();
+  await expect(page.locator('#export-progress')).toBeVisible();
+  await expect(page.locator('#export-status')).toHaveText('exporting 8192 x 8192 PNG…');
+  await expect.poll(() => page.locator('#export-progress progress').evaluate((p) => (p as HTMLProgressElement).value)).toBeGreaterThan(0);
+  await page.getByRole('button', { name: 'cancel' }).click();
+  await expect(page.locator('#export-status')).toHaveText('export cancelled');
+  await settled(page);
+  expect(errors).toEqual([]);
 });
 
 test('the SVG export parses, and its rectangles are the core bricks, tiling the view without overlap', async ({ page }) => {
@@ -394,10 +412,43 @@ test("the hover inspector's brick is the core's brickAt at that point, outlined 
   }
 });
 
+test('from the keyboard, export and code are a few tab stops away; the inspector does not speak on every pointer move', async ({ page }) => {
+  const errors = await open(page, '?view=bricks');
+  // From the wall (the page's first tab stop): Tab to the panel's jump links, Enter, Tab to the button.
+  const tabUntil = async (done: () => Promise<boolean>, most: number) => {
+    for (let k = 1; k <= most; k++) {
+      await page.keyboard.press('Tab');
+      if (await done()) return k;
+    }
+    return Infinity;
+  };
+  const focused = (name: string) => () => page.evaluate((n) => (document.activeElement as HTMLElement | null)?.textContent?.trim() === n, name);
+  await page.locator('#wall').focus();
+  expect(await tabUntil(focused('export'), 6)).toBeLessThanOrEqual(6);
+  await page.keyboard.press('Enter');
+  expect(await tabUntil(focused('export PNG'), 6)).toBeLessThanOrEqual(6);
+  await page.locator('#wall').focus();
+  expect(await tabUntil(focused('code'), 6)).toBeLessThanOrEqual(6);
+  await page.keyboard.press('Enter');
+  expect(await tabUntil(focused('copy'), 6)).toBeLessThanOrEqual(6);
+  // Hover readouts change on every move: not a live region (a screen reader would read each one).
+  await page.mouse.move(400, 200);
+  await expect(page.locator('#inspector')).toContainText('brick of cell');
+  const live = await page.evaluate(() => ['#frame', '#inspector'].filter((id) => {
+    for (let e: Element | null = document.querySelector(id); e; e = e.parentElement) {
+      const role = e.getAttribute('role'), polite = e.getAttribute('aria-live');
+      if ((polite && polite !== 'off') || (role && ['status', 'alert', 'log'].includes(role))) return true;
+    }
+    return false;
+  }));
+  expect(live).toEqual([]);
+  expect(errors).toEqual([]);
+});
+
 test('phone width with touch: the panel folds away, one finger pans, two pinch', async ({ browser }) => {
   const context = await browser.newContext({ viewport: { width: 390, height: 740 }, hasTouch: true, isMobile: true, deviceScaleFactor: 1 });
   const page = await context.newPage();
-  const errors = await open(page, '?view=bricks');
+  const errors = await open(page, '?view=bricks&seed=abc');
   await expect(page.locator('#panel')).toBeHidden();
   await expect(page.getByRole('button', { name: 'controls' })).toHaveAttribute('aria-expanded', 'false');
   const cdp = await context.newCDPSession(page);
@@ -411,6 +462,12 @@ test('phone width with touch: the panel folds away, one finger pans, two pinch',
   expect(await settled(page)).not.toBe(before);
   await expect.poll(() => Number(param(page, 'x'))).toBeCloseTo(40 / 36, 9);
   await expect.poll(() => Number(param(page, 'y'))).toBeCloseTo(-20 / 36, 9);
+  // The fields show the centre to a hundredth of a pixel (4 decimals at 36 pixels per
+  // cell), not 16 digits; the URL keeps it exact.
+  await page.getByRole('button', { name: 'controls' }).click();
+  await expect(page.getByLabel('x', { exact: true })).toHaveValue('1.1111');
+  await expect(page.getByLabel('y', { exact: true })).toHaveValue('-0.5556');
+  await page.getByRole('button', { name: 'controls' }).click();
   // Pinch out to twice the distance: twice the scale.
   await touch('touchStart', [[150, 400], [250, 400]]);
   await touch('touchMove', [[125, 400], [275, 400]]);
@@ -421,8 +478,22 @@ test('phone width with touch: the panel folds away, one finger pans, two pinch',
   await touch('touchStart', [[200, 300]]);
   await touch('touchEnd', []);
   await expect(page.locator('#inspector')).toContainText('brick of cell');
+  // The URL's notice (seed="abc") and the readouts each keep their own place.
+  await expect(page.locator('#notices')).toContainText('seed="abc" was ignored');
+  const boxes = await Promise.all(['#notices', '#frame', '#inspector', '#lines'].map(async (id) => [id, (await page.locator(id).boundingBox())!] as const));
+  for (const [a, p] of boxes) for (const [b, q] of boxes) {
+    if (a < b) expect(p.x + p.width <= q.x || q.x + q.width <= p.x || p.y + p.height <= q.y || q.y + q.height <= p.y, `${a} overlaps ${b}`).toBe(true);
+  }
   await page.getByRole('button', { name: 'controls' }).click();
   await expect(page.locator('#panel')).toBeVisible();
+  // The open panel hides the histogram: it is on top, and opaque (no text showing through).
+  const under = await page.evaluate(() => {
+    const r = document.querySelector('#lines')!.getBoundingClientRect();
+    const top = document.elementFromPoint(r.x + r.width / 2, r.y + r.height / 2);
+    return { inPanel: !!top?.closest('#panel'), background: getComputedStyle(document.querySelector('#panel')!).backgroundColor };
+  });
+  expect(under.inPanel).toBe(true);
+  expect(under.background).toMatch(/^rgb\(/);
   expect(errors).toEqual([]);
   await context.close();
 });
@@ -574,8 +645,9 @@ test('a tileable wall: from the URL, counted, inspected, exported as one seamles
   await page.getByRole('button', { name: 'export PNG' }).click();
   await expect(page.locator('#export-status')).toHaveText('export failed: a seamless export needs a tileable wall: set tileable to a period, e.g. 16x16');
   await page.getByLabel('tileable', { exact: true }).fill('15x12');
-  await expect(page.locator('#error')).toContainText('width must be an even integer in [4, 4096] (even: the wall is read in 2 x 2 blocks), got 15');
+  await expect(page.getByLabel('tileable', { exact: true })).toHaveAccessibleDescription(/width must be an even integer in \[4, 4096\] \(even: the wall is read in 2 x 2 blocks\), got 15/);
   await page.getByLabel('tileable', { exact: true }).fill('16x12');
+  await expect(page.getByLabel('tileable', { exact: true })).not.toHaveAttribute('aria-invalid', 'true');
   await expect(page.locator('#error')).toBeHidden();
   await expect(page.locator('#wall')).toHaveAttribute('data-tileable', '16x12');
   // Every limit fits every period: a new maxLine builds the period again.

@@ -20,11 +20,15 @@ interface Entry extends Shot {
 }
 
 const camera = { x: 10.5, y: 4.25, scale: 48 };
+/** Flat white stones and thin black joints, no relief or detail: the tiling's lines alone. */
+const LINE_DRAWING = { palette: [{ color: [0.97, 0.96, 0.93] as const, weight: 1 }], mortarColor: [0.08, 0.08, 0.08] as const, mortarWidth: 0.05, jitter: 0, gradient: 0, mortarNoise: 0, mortarGlow: 0, cornerRadius: 0, chips: 0, highlight: 0, scratches: 0, stamps: 0, grain: 0, relief: 0, glass: 0 };
 const entries: Entry[] = [
   ...Object.keys(presets).map((p): Entry => ({ name: `preset-${p}`, title: `Preset \`${p}\``, options: { shading: p as keyof typeof presets, samples: 8 }, camera, size: SIZE })),
   { name: 'fig14-no-dapping', title: 'Fig. 14, dapping off (orientation view)', options: { view: 'orientation', maxLine: Infinity, seed: 3 }, camera: { x: 0, y: 0, scale: 16 }, size: SIZE },
   { name: 'fig14-n2', title: 'Fig. 14, n = 2 (orientation view)', options: { view: 'orientation', maxLine: 2, seed: 3 }, camera: { x: 0, y: 0, scale: 16 }, size: SIZE },
-  ...[1, 3, 5].map((n): Entry => ({ name: `fig17-n${n}`, title: `Fig. 17, n = ${n}`, options: { maxLine: n, seed: 5, samples: 8 }, camera: { x: 0, y: 0, scale: 24 }, size: SIZE })),
+  // Drawn as the paper's figure is, joints as ink lines on flat stones, so that the
+  // straight lines the limit bounds can be seen (the shaded look hides them).
+  ...[1, 3, 5].map((n): Entry => ({ name: `fig17-n${n}`, title: `Fig. 17, n = ${n} (joints as lines)`, options: { maxLine: n, seed: 5, samples: 8, shading: LINE_DRAWING }, camera: { x: 0, y: 0, scale: 24 }, size: SIZE })),
   { name: 'tileable-16x16', title: 'A tileable wall, 16 x 16 cells, 2 x 2 periods (castle, maxLine 3)', options: { tileable: { width: 16, height: 16 }, maxLine: 3, seed: 2, samples: 8 }, camera: { x: 16, y: 16, scale: SIZE / 32 }, size: SIZE },
   // 7 x 7 blocks: the checkerboard diagonals (P = 2 for maxLine 4) cannot close onto the torus, so some gaps get one more (docs/BASELINES.md).
   { name: 'tileable-14x14-mosaic', title: 'A tileable wall, 14 x 14 cells (7 x 7 blocks), 2 x 2 periods, maxLine 4 (mosaic)', options: { tileable: { width: 14, height: 14 }, maxLine: 4, seed: 6, shading: 'mosaic', samples: 4 }, camera: { x: 14, y: 14, scale: SIZE / 28 }, size: SIZE },
@@ -62,6 +66,24 @@ try {
     await ui.screenshot({ path: join(out, 'playground.png') });
     await ui.close();
     console.log(`playground.png (${((performance.now() - t0) / 1000).toFixed(1)} s)`);
+  }
+  if (!only || only.includes('playground-phone')) {
+    // Phone width with touch: a URL notice above the readouts, a tapped brick; then the panel open over the histogram.
+    const t0 = performance.now();
+    const phone = await browser.newContext({ viewport: { width: 390, height: 740 }, hasTouch: true, isMobile: true, deviceScaleFactor: 1 });
+    const ui = await phone.newPage();
+    ui.on('pageerror', (e) => console.error(e));
+    await ui.goto(server.origin + '/?seed=abc&x=2.5&scale=40');
+    await ui.waitForFunction(() => document.querySelector('#lines svg') !== null && Number(document.querySelector<HTMLCanvasElement>('#wall')!.dataset.frames ?? 0) > 0);
+    await ui.touchscreen.tap(200, 420);
+    await ui.locator('#outline').waitFor();
+    await ui.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+    await ui.screenshot({ path: join(out, 'playground-phone.png') });
+    await ui.getByRole('button', { name: 'controls' }).click();
+    await ui.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+    await ui.screenshot({ path: join(out, 'playground-phone-panel.png') });
+    await phone.close();
+    console.log(`playground-phone.png, playground-phone-panel.png (${((performance.now() - t0) / 1000).toFixed(1)} s)`);
   }
   if (!only || only.includes('playground-period')) {
     // A 4096 x 4096 tileable period being built in the playground's worker: its progress and cancel.
@@ -107,6 +129,12 @@ try {
       `![The playground](${basename(out)}/playground.png)`,
       '',
       '`npm start`, 1280 x 800, `?seed=7&samples=4&x=4.5&y=2&scale=44`, a brick under the pointer (docs/PLAYGROUND.md).',
+      '',
+      '## At phone width',
+      '',
+      `![The playground at phone width](${basename(out)}/playground-phone.png) ![Its panel open](${basename(out)}/playground-phone-panel.png)`,
+      '',
+      '390 x 740 with touch, `?seed=abc&x=2.5&scale=40`: the URL\'s notice sits above the readouts in one column, a tapped brick is inspected; with the panel open it covers the histogram, opaque.',
       '',
       '## Building a tileable period',
       '',

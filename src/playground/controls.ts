@@ -1,17 +1,16 @@
 /**
  * The controls: one labelled input per parameter (a `<label for>` each, so a screen
  * reader and `getByLabel` find it by its API name), the shading fields as sliders in the
- * groups of SHADING_FIELDS. Text is read strictly; a bad value is reported and changes
- * nothing.
+ * groups of SHADING_FIELDS. Text is read strictly; a bad value is reported at its field
+ * and changes nothing.
  */
 import { PALETTE_MAX, presets, SHADING_FIELDS, createShading, type PaletteEntry, type Rgb, type Shading, type ShadingField, type ShadingGroup } from '../index.js';
 import { VIEWS } from '../render/views.js';
 import { MAX_LINE_SHOWN, readers, readPeriod, SCALE_HI, SCALE_LO, type PlaygroundState } from './params.js';
 
-/** What the controls ask of the page: a new state, or an error to show (null: none). */
+/** What the controls ask of the page: a new state. */
 export interface ControlEvents {
   change(next: (s: PlaygroundState) => PlaygroundState): void;
-  error(message: string | null): void;
 }
 
 /** The controls built into a form; `show` writes a state into them. */
@@ -27,6 +26,8 @@ const hex = (c: Rgb) => `#${c.map((v) => Math.round(v * 255).toString(16).padSta
 const rgb = (h: string): Rgb => [1, 3, 5].map((k) => parseInt(h.slice(k, k + 2), 16) / 255) as unknown as Rgb;
 /** Up to 4 significant digits, for an <output>. */
 const short = (v: number) => String(Number(v.toPrecision(4)));
+/** A centre coordinate to a hundredth of a pixel at `scale` pixels per cell (the URL keeps it exact). */
+export const centreText = (v: number, scale: number) => String(Number(v.toFixed(Math.min(8, Math.max(0, Math.ceil(Math.log10(100 * scale)))))));
 
 function make<K extends keyof HTMLElementTagNameMap>(tag: K, props: Partial<HTMLElementTagNameMap[K]> & Record<string, unknown> = {}): HTMLElementTagNameMap[K] {
   return Object.assign(document.createElement(tag), props);
@@ -35,8 +36,24 @@ function make<K extends keyof HTMLElementTagNameMap>(tag: K, props: Partial<HTML
 /** Builds the controls into `form`. */
 export function buildControls(form: HTMLElement, on: ControlEvents): Controls {
   const writers: ((s: PlaygroundState) => void)[] = [];
+  /** Shows `value` unless the field is being typed in; true when it did. */
   const set = <T extends HTMLInputElement | HTMLSelectElement>(input: T, value: string) => {
-    if (document.activeElement !== input) input.value = value;
+    if (document.activeElement === input) return false;
+    input.value = value;
+    return true;
+  };
+  /** A refused text is said at its own field (described by the message, marked invalid); null: accepted. */
+  const refuse = (input: HTMLInputElement, message: string | null) => {
+    const note = document.getElementById(`${input.id}-error`)!;
+    note.textContent = message ?? '';
+    note.hidden = message === null;
+    if (message === null) {
+      input.removeAttribute('aria-invalid');
+      input.removeAttribute('aria-describedby');
+    } else {
+      input.setAttribute('aria-invalid', 'true');
+      input.setAttribute('aria-describedby', note.id);
+    }
   };
 
   /** A row: a label tied to its input, and an optional <output> or button after it. */
@@ -46,6 +63,12 @@ export function buildControls(form: HTMLElement, on: ControlEvents): Controls {
     const r = make('div', { className: 'row' });
     r.append(make('label', { htmlFor: id, textContent: name }), input, ...after);
     parent.append(r);
+    // A typed field's message, under it (see refuse).
+    if (input instanceof HTMLInputElement && input.type === 'text') {
+      const note = make('p', { className: 'field-error', id: `${id}-error`, hidden: true });
+      note.setAttribute('aria-live', 'polite');
+      parent.append(note);
+    }
   };
   const group = (title: string) => {
     const f = make('fieldset');
@@ -60,13 +83,15 @@ export function buildControls(form: HTMLElement, on: ControlEvents): Controls {
     input.addEventListener('input', () => {
       try {
         const v = readers[name](input.value);
-        on.error(null);
+        refuse(input, null);
         on.change((s) => ({ ...s, [name]: v }));
       } catch (e) {
-        on.error((e as Error).message);
+        refuse(input, (e as Error).message);
       }
     });
-    writers.push((s) => set(input, String(s[name])));
+    const show = name === 'x' || name === 'y' ? (s: PlaygroundState) => centreText(s[name], s.scale) : (s: PlaygroundState) => String(s[name]);
+    // A value written from the state replaces a refused text, and its message with it.
+    writers.push((s) => set(input, show(s)) && refuse(input, null));
     row(parent, name, input, ...after);
   };
   const select = (parent: HTMLElement, name: 'maxLine' | 'view' | 'preset', values: readonly string[], apply: (v: string, s: PlaygroundState) => PlaygroundState, value: (s: PlaygroundState) => string) => {
@@ -99,10 +124,7 @@ export function buildControls(form: HTMLElement, on: ControlEvents): Controls {
   const wall = group('wall');
   const dice = make('button', { type: 'button', textContent: 'dice', title: 'a random seed' });
   dice.setAttribute('aria-label', 'random seed');
-  dice.addEventListener('click', () => {
-    on.error(null);
-    on.change((s) => ({ ...s, seed: Math.floor(Math.random() * 1048577) }));
-  });
+  dice.addEventListener('click', () => on.change((s) => ({ ...s, seed: Math.floor(Math.random() * 1048577) })));
   text(wall, 'seed', 'an integer in [0, 1048576]', dice);
   text(wall, 'colors', 'edge colours, an integer in [3, 64]');
   select(wall, 'maxLine', [...Array.from({ length: MAX_LINE_SHOWN }, (_, k) => String(k + 1)), 'off'], (v, s) => ({ ...s, maxLine: v === 'off' ? Infinity : Number(v) }), (s) => (s.maxLine === Infinity ? 'off' : String(s.maxLine)));
@@ -113,14 +135,14 @@ export function buildControls(form: HTMLElement, on: ControlEvents): Controls {
   period.addEventListener('input', () => on.change((s) => {
     try {
       const tileable = readPeriod(period.value);
-      on.error(null);
+      refuse(period, null);
       return { ...s, tileable };
     } catch (e) {
-      on.error((e as Error).message);
+      refuse(period, (e as Error).message);
       return s;
     }
   }));
-  writers.push((s) => set(period, s.tileable ? `${s.tileable.width}x${s.tileable.height}` : ''));
+  writers.push((s) => set(period, s.tileable ? `${s.tileable.width}x${s.tileable.height}` : '') && refuse(period, null));
   row(wall, 'tileable', period);
 
   // The camera.

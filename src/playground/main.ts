@@ -127,13 +127,7 @@ function writeUrl(): void {
   urlTimer = window.setTimeout(() => history.replaceState(null, '', `?${writeQuery(state)}`), 150);
 }
 
-const controls = buildControls($('controls'), {
-  change: (next) => update(next(state)),
-  error: (message) => {
-    errorBox.textContent = message ?? '';
-    errorBox.hidden = message === null;
-  },
-});
+const controls = buildControls($('controls'), { change: (next) => update(next(state)) });
 
 /** Makes `next` the state: checked by the renderer first, so that a bad one changes nothing (and says why until a good one comes). */
 let refused = false;
@@ -347,6 +341,15 @@ toggle.addEventListener('click', () => {
 });
 if (matchMedia('(max-width: 560px)').matches) toggle.click();
 
+// Jumps past the controls (over 50 tab stops) to the export and the code.
+for (const b of Array.from(document.querySelectorAll<HTMLButtonElement>('#jump button'))) {
+  b.addEventListener('click', () => {
+    const to = $(b.dataset.to!);
+    to.scrollIntoView({ block: 'center' });
+    to.focus();
+  });
+}
+
 // Export: a PNG in tiles, or an SVG of the bricks, with progress and cancel.
 const progressRow = $<HTMLDivElement>('export-progress');
 const progress = progressRow.querySelector('progress')!;
@@ -359,6 +362,7 @@ async function runExport(kind: 'png' | 'svg'): Promise<void> {
   const job = (cancel = new AbortController());
   progressRow.hidden = false;
   progress.value = 0;
+  exportStatus.textContent = '';
   const started = performance.now();
   const text = `stochastic-wall playground ?${writeQuery(state)}`;
   try {
@@ -384,9 +388,11 @@ async function runExport(kind: 'png' | 'svg'): Promise<void> {
         height = exact;
       }
       const view = what === 'view' ? state.view : what;
+      exportStatus.textContent = `exporting ${width} x ${height} PNG…`;
       blob = await exportPng({ ...options(state), view }, { x: state.x, y: state.y, scale }, width, height, text, (d) => (progress.value = d), job.signal);
       name = `stochastic-wall-${state.seed}-${view}-${width}x${height}.png`;
     } else {
+      exportStatus.textContent = 'exporting SVG…';
       blob = await exportSvg(wall, state.shading, visibleRect(camera(state), frame()), text, (d) => (progress.value = d), job.signal);
       name = `stochastic-wall-${state.seed}-bricks.svg`;
     }

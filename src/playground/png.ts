@@ -88,6 +88,9 @@ export function createPng(width: number, height: number, text = ''): PngWriter {
       return new Blob(parts, { type: 'image/png' });
     },
     abort() {
+      // Aborting the writer errors the stream, so the pump's pending read rejects (with the
+      // abort's reason, undefined); nobody awaits the pump after an abort, so it is caught here.
+      pump.catch(() => undefined);
       writer.abort().catch(() => undefined);
       reader.cancel().catch(() => undefined);
     },
