@@ -412,6 +412,87 @@ test("the hover inspector's brick is the core's brickAt at that point, outlined 
   }
 });
 
+test('undo and redo: the dice, a slider drag as one step, a preset; the camera stays; reset all, copy link, the shortcut list', async ({ page, context }) => {
+  await context.grantPermissions(['clipboard-read', 'clipboard-write']);
+  const errors = await open(page, '?seed=3&view=bricks&scale=30');
+  const undoButton = page.getByRole('button', { name: 'undo' }), redoButton = page.getByRole('button', { name: 'redo' });
+  // The URL's state is where the page starts: nothing to undo.
+  await expect(undoButton).toBeDisabled();
+  const start = await settled(page);
+  await page.getByRole('button', { name: 'random seed' }).click();
+  await expect.poll(() => param(page, 'seed')).not.toBe('3');
+  const rolled = await settled(page);
+  expect(rolled).not.toBe(start);
+  await undoButton.click();
+  await expect(page.getByLabel('seed', { exact: true })).toHaveValue('3');
+  expect(await settled(page)).toBe(start);
+  await redoButton.click();
+  expect(await settled(page)).toBe(rolled);
+  // From the keyboard, the focus on the wall.
+  await page.locator('#wall').focus();
+  await page.keyboard.press('Control+z');
+  expect(await settled(page)).toBe(start);
+  await page.keyboard.press('Control+Shift+z');
+  expect(await settled(page)).toBe(rolled);
+  await page.keyboard.press('Control+z');
+
+  // A drag of the mortar slider (many input events in a burst) is one step; the camera is not a step.
+  await page.getByLabel('view', { exact: true }).selectOption('shaded');
+  const shaded = await settled(page);
+  const slider = page.getByLabel('mortarWidth', { exact: true });
+  await slider.scrollIntoViewIfNeeded();
+  const box = (await slider.boundingBox())!;
+  await page.mouse.move(box.x + 4, box.y + box.height / 2);
+  await page.mouse.down();
+  for (let k = 1; k <= 10; k++) await page.mouse.move(box.x + 4 + k * (box.width - 8) / 10, box.y + box.height / 2);
+  await page.mouse.up();
+  await expect.poll(() => param(page, 'mortarWidth')).toBe('0.5');
+  await page.locator('#wall').focus();
+  await page.keyboard.press('ArrowLeft');
+  await expect.poll(() => param(page, 'x')).not.toBe('0');
+  const x = param(page, 'x');
+  await undoButton.click();
+  await expect.poll(() => param(page, 'mortarWidth')).toBe(null);
+  expect(param(page, 'x')).toBe(x);
+  await undoButton.click();
+  await expect(page.getByLabel('view', { exact: true })).toHaveValue('bricks');
+  await page.getByRole('button', { name: 'redo' }).click();
+  await page.locator('#wall').focus();
+  await page.keyboard.press('ArrowRight');
+  expect(await settled(page)).toBe(shaded);
+  // A new change after an undo drops what could be redone.
+  await undoButton.click();
+  await page.getByLabel('preset', { exact: true }).selectOption('magma');
+  await expect(redoButton).toBeDisabled();
+
+  // Reset all: the defaults, camera too; undo brings the parameters back.
+  await page.getByRole('button', { name: 'reset all' }).click();
+  await expect(page.getByLabel('preset', { exact: true })).toHaveValue('castle');
+  await expect(page.getByLabel('seed', { exact: true })).toHaveValue('0');
+  await undoButton.click();
+  await expect(page.getByLabel('preset', { exact: true })).toHaveValue('magma');
+
+  // Copy link: the clipboard holds this picture's URL, and it draws the same.
+  await page.getByRole('button', { name: 'copy link' }).click();
+  await expect(page.locator('#link-status')).toHaveText('link copied');
+  const link = await page.evaluate(() => navigator.clipboard.readText());
+  expect(link).toBe(page.url());
+  const here = await settled(page);
+  const other = await context.newPage();
+  await open(other, new URL(link).search);
+  expect(await settled(other)).toBe(here);
+  await other.close();
+
+  // ? lists the shortcuts; Escape closes the list.
+  await page.locator('#wall').focus();
+  await page.keyboard.press('?');
+  await expect(page.getByRole('dialog', { name: 'keyboard shortcuts' })).toBeVisible();
+  await expect(page.getByRole('dialog')).toContainText('undo the last change');
+  await page.keyboard.press('Escape');
+  await expect(page.getByRole('dialog')).toBeHidden();
+  expect(errors).toEqual([]);
+});
+
 test('from the keyboard, export and code are a few tab stops away; the inspector does not speak on every pointer move', async ({ page }) => {
   const errors = await open(page, '?view=bricks');
   // From the wall (the page's first tab stop): Tab to the panel's jump links, Enter, Tab to the button.

@@ -9,6 +9,7 @@ import { DEFAULTS, decimal, readQuery, writeQuery, type PlaygroundState } from '
 import { countLines, MARGIN } from '../src/playground/lines.js';
 import { createPng, crc32 } from '../src/playground/png.js';
 import { snippet } from '../src/playground/snippets.js';
+import { createUndo } from '../src/playground/undo.js';
 import { shaderToySnippet } from '../src/render/shadertoy.js';
 import { VIEWS } from '../src/render/views.js';
 import { histogram, params, runs, solveWindow } from './helpers.js';
@@ -242,4 +243,61 @@ it('SHADING_FIELDS all have a URL form', () => {
     const q = `?preset=castle&${f.name}=${f.floats === 16 ? '0.5,0.5,0.5,1' : f.floats === 3 ? '0.5,0.5,0.5' : String(f.max)}`;
     expect(readQuery(q).notices, f.name).toEqual([]);
   }
+});
+
+describe('undo and redo', () => {
+  const at = (seed: number, x = 0): PlaygroundState => ({ ...DEFAULTS, seed, x });
+
+  it('walks back and forth over any sequence of changes, keeping the camera it is given', () => {
+    fc.assert(fc.property(fc.array(fc.integer({ min: 0, max: 5 }), { maxLength: 30 }), fc.array(fc.boolean(), { maxLength: 40 }), (seeds, moves) => {
+      const u = createUndo({ limit: 100, burstMs: 0 });
+      // The states a user made, one change each (repeats of a value are no change).
+      const made: number[] = [0];
+      let s = at(0), t = 0;
+      for (const seed of seeds) {
+        const next = at(seed, s.x + 1);
+        u.record(s, next, (t += 10));
+        if (seed !== made.at(-1)) made.push(seed);
+        s = next;
+      }
+      let k = made.length - 1;
+      for (const back of moves) {
+        const to = back ? u.undo(s) : u.redo(s);
+        if (back ? k === 0 : k === made.length - 1) expect(to).toBeNull();
+        else {
+          k += back ? -1 : 1;
+          expect(to!.seed).toBe(made[k]);
+          expect(to!.x).toBe(s.x);
+          s = to!;
+        }
+        expect(u.canUndo).toBe(k > 0);
+        expect(u.canRedo).toBe(k < made.length - 1);
+      }
+    }));
+  });
+
+  it('takes a burst as one step, not the camera, and drops the redo on a new change', () => {
+    const u = createUndo({ limit: 100, burstMs: 500 });
+    u.record(at(0), at(0, 5), 0);
+    expect(u.canUndo).toBe(false);
+    u.record(at(0), at(1), 1000);
+    u.record(at(1), at(2), 1200);
+    u.record(at(2), at(3), 1600);
+    expect(u.undo(at(3))!.seed).toBe(0);
+    expect(u.canUndo).toBe(false);
+    expect(u.redo(at(0))!.seed).toBe(3);
+    u.undo(at(3));
+    u.record(at(0), at(9), 5000);
+    expect(u.canRedo).toBe(false);
+  });
+
+  it('keeps at most limit steps, and checks its options', () => {
+    const u = createUndo({ limit: 3, burstMs: 0 });
+    for (let k = 0; k < 10; k++) u.record(at(k), at(k + 1), k * 10);
+    let s = at(10), steps = 0;
+    for (let to = u.undo(s); to; to = u.undo(s)) (s = to), steps++;
+    expect([steps, s.seed]).toEqual([3, 7]);
+    expect(() => createUndo({ limit: 0, burstMs: 0 })).toThrow(new RangeError('limit must be an integer in [1, 10000], got 0'));
+    expect(() => createUndo({ limit: 5, burstMs: NaN })).toThrow(new RangeError('burstMs must be a finite number of milliseconds >= 0, got NaN'));
+  });
 });

@@ -14,6 +14,7 @@ import type { LinesReply, LinesRequest } from './lines.worker.js';
 import type { PeriodReply, PeriodRequest } from './period.worker.js';
 import { DEFAULTS, readQuery, SCALE_HI, SCALE_LO, writeQuery, type PlaygroundState } from './params.js';
 import { snippet, type SnippetKind } from './snippets.js';
+import { createUndo } from './undo.js';
 import { toScreen, toWall, visibleRect, type Camera2, type Frame } from './view.js';
 
 const $ = <T extends HTMLElement>(id: string) => document.getElementById(id) as T;
@@ -129,6 +130,32 @@ function writeUrl(): void {
 
 const controls = buildControls($('controls'), { change: (next) => update(next(state)) });
 
+// Undo and redo (undo.ts): a step per change of the wall or the look, a gesture's burst
+// of changes as one; a state brought back by them is not recorded again.
+const undo = createUndo({ limit: 500, burstMs: 500 });
+let replaying = false;
+function travel(to: PlaygroundState | null): void {
+  if (!to) return;
+  replaying = true;
+  try {
+    update(to);
+  } finally {
+    replaying = false;
+  }
+}
+const undoButton = $<HTMLButtonElement>('undo'), redoButton = $<HTMLButtonElement>('redo');
+undoButton.addEventListener('click', () => travel(undo.undo(state)));
+redoButton.addEventListener('click', () => travel(undo.redo(state)));
+$('reset-all').addEventListener('click', () => update({ ...DEFAULTS }));
+$('copy-link').addEventListener('click', () => {
+  clearTimeout(urlTimer);
+  history.replaceState(null, '', `?${writeQuery(state)}`);
+  const said = (m: string) => ($('link-status').textContent = m);
+  navigator.clipboard.writeText(location.href).then(() => said('link copied'), (e: Error) => said(`copy this link by hand: ${location.href} (${e.message})`));
+});
+const shortcuts = $<HTMLDialogElement>('shortcuts');
+$('help').addEventListener('click', () => shortcuts.showModal());
+
 /** Makes `next` the state: checked by the renderer first, so that a bad one changes nothing (and says why until a good one comes). */
 let refused = false;
 function update(next: PlaygroundState): void {
@@ -149,6 +176,9 @@ function update(next: PlaygroundState): void {
     errorBox.hidden = true;
     refused = false;
   }
+  if (!replaying) undo.record(state, next, performance.now());
+  undoButton.disabled = !undo.canUndo;
+  redoButton.disabled = !undo.canRedo;
   state = next;
   // The period in force, for the tests (a period asked for is built first).
   canvas.dataset.tileable = state.tileable ? `${state.tileable.width}x${state.tileable.height}` : '';
@@ -173,6 +203,7 @@ function buildPeriod(next: PlaygroundState): void {
   stopBuilding();
   const { width, height } = next.tileable!;
   const worker = (building = new Worker(new URL('./period.worker.ts', import.meta.url), { type: 'module' }));
+  const quiet = replaying;
   $('period-label').textContent = `building the ${width} x ${height} period…`;
   periodBar.value = 0;
   periodRow.hidden = false;
@@ -189,7 +220,10 @@ function buildPeriod(next: PlaygroundState): void {
     if ('error' in r) return failed(r.error);
     stopBuilding();
     period = r.period;
-    update({ ...state, seed: next.seed, colors: next.colors, maxLine: next.maxLine, tileable: next.tileable });
+    const arrived = { ...state, seed: next.seed, colors: next.colors, maxLine: next.maxLine, tileable: next.tileable };
+    // Asked for by undo, redo or the page's load: not a step of its own.
+    if (quiet) travel(arrived);
+    else update(arrived);
   };
   worker.onerror = (e) => failed(e.message);
   worker.postMessage({ width, height, seed: next.seed, colors: next.colors, maxLine: next.maxLine } satisfies PeriodRequest);
@@ -312,7 +346,17 @@ canvas.addEventListener('wheel', (e) => {
 }, { passive: false });
 addEventListener('keydown', (e) => {
   const t = e.target as HTMLElement;
+  // Ctrl+Z and Ctrl+Shift+Z (or Ctrl+Y) anywhere but in a text field, which undoes its own typing.
+  const typing = t.closest('input[type=text], textarea') !== null;
+  if ((e.ctrlKey || e.metaKey) && !e.altKey && !typing && /^[zy]$/i.test(e.key)) {
+    e.preventDefault();
+    return travel(e.key.toLowerCase() === 'y' || e.shiftKey ? undo.redo(state) : undo.undo(state));
+  }
   if (t.closest('input, select, textarea') || e.ctrlKey || e.metaKey || e.altKey) return;
+  if (e.key === '?') {
+    e.preventDefault();
+    return shortcuts.open ? shortcuts.close() : shortcuts.showModal();
+  }
   const w = canvas.clientWidth, h = canvas.clientHeight, step = Math.min(w, h) / 8;
   const keys: Record<string, () => void> = {
     ArrowLeft: () => pan(step, 0),
@@ -427,4 +471,5 @@ $('snippet-copy').addEventListener('click', () => {
   });
 });
 
-update(loaded.state);
+// The state of the URL is where the page starts, not a change to undo.
+travel(loaded.state);
