@@ -38,9 +38,14 @@ function helpers(): void {
   };
 }
 
-/** Waits until the page has drawn what its last event asked for (the redraw is one animation frame later). */
+/**
+ * Waits until the page has drawn what its last event asked for at full resolution (the
+ * redraw is one animation frame later; after a burst of changes the full frame follows a
+ * reduced-resolution preview once the changes stop).
+ */
 async function settled(page: Page): Promise<string> {
   await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+  await page.waitForFunction(() => document.querySelector<HTMLCanvasElement>('#wall')!.dataset.owed === undefined, undefined, { timeout: 30_000 });
   return page.evaluate(() => window.digest());
 }
 
@@ -410,6 +415,52 @@ test("the hover inspector's brick is the core's brickAt at that point, outlined 
     expect(new Set(colours.inside)).toEqual(new Set([colours.pointer]));
     expect(colours.outside).not.toBe(colours.pointer);
   }
+});
+
+test('a 10-step slider drag answers at once: no main-thread task over 400 ms, a reduced-resolution preview, then the full frame', async ({ browser }) => {
+  test.setTimeout(120_000);
+  // A desktop window: a full frame takes about a second on SwiftShader here.
+  const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
+  const errors = await open(page, '?seed=4');
+  page.on('console', (m) => m.text().startsWith('DBG') && console.log(m.text()));
+  await settled(page);
+  await page.evaluate(() => {
+    const w = window as unknown as { longest: number; details: string[] };
+    w.longest = 0;
+    w.details = [];
+    new PerformanceObserver((list) => {
+      for (const e of list.getEntries()) w.longest = Math.max(w.longest, e.duration);
+    }).observe({ type: 'longtask' });
+    new MutationObserver(() => w.details.push(document.querySelector<HTMLCanvasElement>('#wall')!.dataset.detail ?? '')).observe(document.querySelector('#wall')!, { attributeFilter: ['data-detail'] });
+  });
+  const slider = page.getByLabel('jitter', { exact: true });
+  await slider.scrollIntoViewIfNeeded();
+  const box = (await slider.boundingBox())!;
+  await page.mouse.move(box.x + 4, box.y + box.height / 2);
+  await page.mouse.down();
+  for (let k = 1; k <= 10; k++) {
+    await page.mouse.move(box.x + 4 + (k * (box.width - 8)) / 10, box.y + box.height / 2);
+    await page.waitForTimeout(50);
+  }
+  await page.mouse.up();
+  const done = await settled(page);
+  const { longest, details } = await page.evaluate(() => {
+    const w = window as unknown as { longest: number; details: string[] };
+    return { longest: w.longest, details: w.details };
+  });
+  console.log(`longest main-thread task ${longest.toFixed(0)} ms; details ${details.join(' ')}; ${await page.locator('#frame').innerText()}`);
+  expect(longest, 'the longest main-thread task, ms').toBeLessThan(400);
+  expect(details).toContain('preview');
+  await expect(page.locator('#wall')).toHaveAttribute('data-detail', 'full');
+  // The frame it ends on is the full one: the same pixels as a page opened at that URL.
+  await expect.poll(() => param(page, 'jitter')).toBe('1');
+  const other = await browser.newPage({ viewport: { width: 1280, height: 800 } });
+  await open(other, new URL(page.url()).search);
+  expect(await settled(other)).toBe(done);
+  await other.close();
+  await expect(page.locator('#frame')).toContainText('ms');
+  expect(errors).toEqual([]);
+  await page.close();
 });
 
 test('undo and redo: the dice, a slider drag as one step, a preset; the camera stays; reset all, copy link, the shortcut list', async ({ page, context }) => {

@@ -15,6 +15,7 @@ declare global {
       disposeLoop(n: number): { keptLost: boolean; same: boolean; after: string[] };
       lostBeforeEvent(): Promise<{ errors: string[]; restored: boolean; equal: boolean }>;
       smallBuffer(): Check & { canvas: number[]; buffer: number[] };
+      reducedResolution(): { bad: Record<string, number>; back: boolean; low: number };
     };
   }
 }
@@ -66,9 +67,11 @@ test("a tileable wall draws, in every view, what the core's createTileableWall s
 test('bad options, cameras and sizes are RangeErrors naming the field; nothing changes', async ({ page }) => {
   await open(page);
   expect(await page.evaluate(() => window.rendererTest.badInput())).toEqual([
-    'RangeError: unknown option "colours": set takes seed, colors, maxLine, view, samples, shading, toneMap, stampMap, tileable',
+    'RangeError: unknown option "colours": set takes seed, colors, maxLine, view, samples, shading, toneMap, stampMap, tileable, resolution',
     'RangeError: seed must be an integer in [0, 1048576], got null',
     'RangeError: samples must be an integer in [1, 32], got the string "4"',
+    'RangeError: resolution must be a number in [0.0625, 1], got 0.05',
+    'RangeError: resolution must be a number in [0.0625, 1], got NaN',
     'RangeError: view must be one of shaded, orientation, structure, bricks, uv, distance, albedo, height, normal, roughness, got an object',
     'RangeError: x must be a finite number in (-8388608, 8388608), got NaN',
     'RangeError: y must be a finite number in (-8388608, 8388608), got 8388608',
@@ -82,7 +85,7 @@ test('bad options, cameras and sizes are RangeErrors naming the field; nothing c
     'RangeError: width must be an integer in [1, 16384], got 10.5',
     'RangeError: height must be an integer in [1, 16384], got 16385',
     'RangeError: height must be an integer in [1, 16384], got the string "20"',
-    'RangeError: unknown option "colours": createWallRenderer takes seed, colors, maxLine, view, samples, shading, toneMap, stampMap, tileable',
+    'RangeError: unknown option "colours": createWallRenderer takes seed, colors, maxLine, view, samples, shading, toneMap, stampMap, tileable, resolution',
     'RangeError: shading must be one of castle, ashlar, cobblestone, flagstone, magma, mosaic, stainedGlass or an object of Shading fields, got the string "marble"',
     'RangeError: shading must be one of castle, ashlar, cobblestone, flagstone, magma, mosaic, stainedGlass or an object of Shading fields, got null',
     'RangeError: shading.relief must be a number in [0, 4], got 9',
@@ -139,4 +142,11 @@ test('a drawing buffer smaller than the canvas shows the same view, neither shif
   expect(r.first).toBe('');
   expect(r.bad).toBe(0);
   expect(r.checked).toBeGreaterThan(10000);
+});
+
+test('a reduced resolution draws each pixel as a canvas that small would, stretched nearest; back at 1 it draws every pixel', async ({ page }) => {
+  const errors = await open(page);
+  const r = await page.evaluate(() => window.rendererTest.reducedResolution());
+  expect(r).toEqual({ bad: { '1/2': 0, '1/4': 0 }, back: true, low: 0 });
+  expect(errors).toEqual([]);
 });

@@ -289,6 +289,13 @@ describe('undo and redo', () => {
     u.undo(at(3));
     u.record(at(0), at(9), 5000);
     expect(u.canRedo).toBe(false);
+    // Other fields at once: a step of their own (the preset, then reset all, within 100 ms).
+    u.record(at(9), { ...at(9), colors: 7 }, 5100);
+    u.record({ ...at(9), colors: 7 }, { ...at(9), colors: 7, shading: { ...DEFAULTS.shading, jitter: 0.9 } }, 5150);
+    u.record({ ...at(9), colors: 7, shading: { ...DEFAULTS.shading, jitter: 0.9 } }, { ...at(9), colors: 7, shading: { ...DEFAULTS.shading, jitter: 0.8 } }, 5200);
+    expect(u.undo(at(0))!.shading.jitter).toBe(DEFAULTS.shading.jitter);
+    expect(u.undo(at(0))!.colors).toBe(DEFAULTS.colors);
+    expect(u.undo(at(0))!.seed).toBe(0);
   });
 
   it('keeps at most limit steps, and checks its options', () => {

@@ -169,6 +169,8 @@ function badInput(): string[] {
     () => r.set({ colours: 5 } as never),
     () => r.set({ seed: null } as never),
     () => r.set({ samples: '4' } as never),
+    () => r.set({ resolution: 0.05 }),
+    () => r.set({ resolution: NaN }),
     () => r.set(Object.create(null, { view: { value: Object.create(null), enumerable: true } })),
     () => r.render({ x: NaN, y: 0, scale: 8 }),
     () => r.render({ x: 0, y: 2 ** 23, scale: 8 }),
@@ -361,4 +363,44 @@ function smallBuffer(): { canvas: number[]; buffer: number[]; checked: number; b
   return { canvas: [width, 8], buffer: [bw, bh], checked, bad, first };
 }
 
-Object.assign(window, { rendererTest: { views, seams, badInput, attacks, disposeLoop, lostBeforeEvent, smallBuffer, ready: true } });
+/**
+ * A reduced resolution: each pixel of a 64 x 40 canvas drawn at resolution 1/k equals the
+ * pixel (floor(x / k), floor(y / k)) of a 64/k x 40/k canvas drawn at full resolution and a
+ * k times smaller scale; back at resolution 1 it equals a fresh full-resolution picture.
+ */
+function reducedResolution(): { bad: Record<string, number>; back: boolean; low: number } {
+  const options = { seed: 6, maxLine: 3, shading: 'cobblestone' as const };
+  const camera = { x: -3.25, y: 7.5, scale: 16 };
+  const draw = (w: number, h: number, scale: number, resolution: number) => {
+    const c = document.createElement('canvas');
+    const r = createWallRenderer(c, { ...options, resolution });
+    r.resize(w, h);
+    r.render({ ...camera, scale });
+    const px = pixelsOf(c);
+    return { r, px };
+  };
+  const bad: Record<string, number> = {};
+  for (const k of [2, 4]) {
+    const small = draw(64 / k, 40 / k, 16 / k, 1), big = draw(64, 40, 16, 1 / k);
+    small.r.dispose();
+    let n = 0;
+    for (let y = 0; y < 40; y++) for (let x = 0; x < 64; x++) for (let c = 0; c < 4; c++) {
+      n += +(big.px[4 * (y * 64 + x) + c] !== small.px[4 * (Math.floor(y / k) * (64 / k) + Math.floor(x / k)) + c]);
+    }
+    bad[`1/${k}`] = n;
+    if (k === 4) {
+      big.r.set({ resolution: 1 });
+      big.r.render({ ...camera, scale: 16 });
+      const again = pixelsOf(big.r.canvas);
+      const full = draw(64, 40, 16, 1);
+      const back = sum(again) === sum(full.px);
+      full.r.dispose();
+      big.r.dispose();
+      return { bad, back, low: sum(again) === sum(big.px) ? 1 : 0 };
+    }
+    big.r.dispose();
+  }
+  throw new Error('unreachable');
+}
+
+Object.assign(window, { rendererTest: { views, seams, badInput, attacks, disposeLoop, lostBeforeEvent, smallBuffer, reducedResolution, ready: true } });

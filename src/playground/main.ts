@@ -90,35 +90,101 @@ function clampCentre(s: PlaygroundState): PlaygroundState {
   return { ...s, x: Math.max(-lx, Math.min(lx, s.x)), y: Math.max(-ly, Math.min(ly, s.y)) };
 }
 
-// Frame times: the render and a one-pixel read-back that waits for it, median of the last 15.
+// Frames (docs/PLAYGROUND.md, "A page that answers at once"). Nothing on the page's thread
+// waits for the GPU: a fence after each frame is polled, so the GPU time of a frame is
+// known a few milliseconds after it ends, off the interaction path. While changes come
+// faster than the GPU draws full frames, each is drawn at a resolution the GPU draws in
+// about PREVIEW_MS; the full frame follows IDLE_MS after the last change.
+const PREVIEW_MS = 60, IDLE_MS = 250, TIMES = 15;
+/** The least share of a side a preview draws: the renderer's limit. */
+const SHARE_MIN = 1 / 8;
 const times: number[] = [];
-const probe = new Uint8Array(4);
-let queued = false;
+/** GPU milliseconds per pixel of the last full frame (0: not known yet, so no preview). */
+let msPerPixel = 0;
+let queued = false, lastChange = -Infinity, fullTimer = 0;
+// A drag (of the wall, a slider, a pinch) is a gesture until its pointers are up: a slow
+// GPU delays the pointer events to its frames, so the gaps between them say nothing.
+let held = 0;
+const owe = () => {
+  clearTimeout(fullTimer);
+  if (!held && canvas.dataset.owed) fullTimer = window.setTimeout(() => draw(false), IDLE_MS);
+};
+addEventListener('pointerdown', () => held++, true);
+for (const type of ['pointerup', 'pointercancel'] as const) {
+  addEventListener(type, () => {
+    held = Math.max(0, held - 1);
+    owe();
+  }, true);
+}
+// A release the page never hears (the window left mid-drag) must not hold previews forever.
+addEventListener('blur', () => {
+  held = 0;
+  owe();
+});
 function redraw(): void {
+  const now = performance.now();
+  const moving = held > 0 || now - lastChange < IDLE_MS;
+  lastChange = now;
+  canvas.dataset.owed = '1';
+  if (moving) owe();
   if (queued) return;
   queued = true;
   requestAnimationFrame(() => {
     queued = false;
-    const f = frame();
-    const t = performance.now();
-    if (gpu) {
-      if (gpu.contextLost) return;
-      gpu.resize(f.width, f.height);
-      gpu.render({ x: state.x, y: state.y, scale: state.scale * f.ratio });
-      const gl = canvas.getContext('webgl2')!;
-      gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, probe);
-    } else if (ctx) {
-      canvas.width = f.width;
-      canvas.height = f.height;
-      drawWall(ctx, wall, state.shading, { ...camera(state), scale: state.scale * f.ratio }, state.view === 'orientation' ? 'orientation' : 'bricks');
-    }
-    times.push(performance.now() - t);
-    canvas.dataset.frames = String(Number(canvas.dataset.frames ?? 0) + 1);
-    if (times.length > 15) times.shift();
-    const median = [...times].sort((a, b) => a - b)[times.length >> 1]!;
-    frameBox.textContent = `${f.width} x ${f.height} px · frame ${median.toFixed(1)} ms (median of ${times.length})`;
-    placeOutline();
+    // The full frame may have come first (the timer, while a slow GPU held this back).
+    if (canvas.dataset.owed) draw(moving);
   });
+}
+function draw(hurry: boolean): void {
+  const f = frame();
+  const pixels = f.width * f.height;
+  // The share of each side that fits PREVIEW_MS, at least SHARE_MIN; 1 when the full frame fits.
+  const share = hurry && msPerPixel > 0 ? Math.min(1, Math.max(SHARE_MIN, Math.sqrt(PREVIEW_MS / (msPerPixel * pixels)))) : 1;
+  const full = share === 1;
+  const t = performance.now();
+  if (gpu) {
+    if (gpu.contextLost) return;
+    // The canvas keeps its size (a resize waits for the frame before: a stall of a whole
+    // frame on a slow GPU); the renderer draws fewer pixels and stretches them.
+    if (canvas.width !== f.width || canvas.height !== f.height) gpu.resize(f.width, f.height);
+    gpu.set({ resolution: share });
+    gpu.render({ x: state.x, y: state.y, scale: state.scale * f.ratio });
+    timeGpu(t, Math.round(f.width * share) * Math.round(f.height * share), full);
+  } else if (ctx) {
+    canvas.width = f.width;
+    canvas.height = f.height;
+    drawWall(ctx, wall, state.shading, { ...camera(state), scale: state.scale * f.ratio }, state.view === 'orientation' ? 'orientation' : 'bricks');
+    showTime(performance.now() - t, f);
+  }
+  canvas.dataset.detail = full ? 'full' : 'preview';
+  if (full) delete canvas.dataset.owed;
+  canvas.dataset.frames = String(Number(canvas.dataset.frames ?? 0) + 1);
+  placeOutline();
+}
+/** Polls a fence put after the frame, every few milliseconds, until the GPU has passed it. */
+function timeGpu(t0: number, pixels: number, full: boolean): void {
+  const gl = canvas.getContext('webgl2')!;
+  const fence = gl.fenceSync(gl.SYNC_GPU_COMMANDS_COMPLETE, 0);
+  if (!fence) return;
+  gl.flush();
+  const poll = () => {
+    if (gl.isContextLost()) return;
+    if (gl.getSyncParameter(fence, gl.SYNC_STATUS) !== gl.SIGNALED) return void setTimeout(poll, 4);
+    gl.deleteSync(fence);
+    const ms = performance.now() - t0;
+    if (full) {
+      msPerPixel = ms / pixels;
+      showTime(ms, frame());
+    }
+  };
+  setTimeout(poll, 0);
+}
+/** The median time of the last TIMES full frames. */
+function showTime(ms: number, f: Frame): void {
+  times.push(ms);
+  if (times.length > TIMES) times.shift();
+  const median = [...times].sort((a, b) => a - b)[times.length >> 1]!;
+  frameBox.textContent = `${f.width} x ${f.height} px · frame ${median.toFixed(1)} ms (median of ${times.length})`;
 }
 
 // The URL follows the state, replaced in place (a history entry per change would flood it).

@@ -2,8 +2,9 @@
  * Undo and redo over the playground's parameters (docs/PLAYGROUND.md): every change of the
  * wall or the look is a step; the camera (x, y, scale) is where one looks, not what one
  * made, so it is neither recorded nor restored. The changes of one gesture (a slider
- * dragged, a field typed in) come as a burst of states; those within `burstMs` of each
- * other are one step.
+ * dragged, a field typed in) come as a burst of states that each change the same fields;
+ * those within `burstMs` of each other are one step. A change of other fields (the dice
+ * after a slider, a preset after a colour) is a step of its own, however soon it comes.
  */
 import type { PlaygroundState } from './params.js';
 
@@ -29,15 +30,21 @@ export interface UndoOptions {
 }
 
 const parametersOf = ({ x: _x, y: _y, scale: _s, ...p }: PlaygroundState): Parameters => p;
-/** Shading and tileable are replaced whole on a change, never edited in place, but compare by value all the same. */
-const same = (a: Parameters, b: Parameters) => JSON.stringify(a) === JSON.stringify(b);
+/** The fields that differ between two parameter sets, the look's field by field ("shading.jitter"), as one key. */
+function changed(a: Parameters, b: Parameters): string {
+  const differ = (x: unknown, y: unknown) => JSON.stringify(x) !== JSON.stringify(y);
+  const keys = (Object.keys(a) as (keyof Parameters)[]).filter((k) => k !== 'shading' && differ(a[k], b[k]));
+  const looks = (Object.keys(a.shading) as (keyof Parameters['shading'])[]).filter((k) => differ(a.shading[k], b.shading[k])).map((k) => `shading.${k}`);
+  return [...keys, ...looks].join(' ');
+}
 
 /** An empty history. */
 export function createUndo({ limit, burstMs }: UndoOptions): Undo {
   if (!(Number.isInteger(limit) && limit >= 1 && limit <= 10000)) throw new RangeError(`limit must be an integer in [1, 10000], got ${limit}`);
   if (!(burstMs >= 0 && burstMs < Infinity)) throw new RangeError(`burstMs must be a finite number of milliseconds >= 0, got ${burstMs}`);
   const back: Parameters[] = [], forward: Parameters[] = [];
-  let last = -Infinity;
+  /** When the last recorded change came, and which fields it changed. */
+  let last = -Infinity, fields = '';
   const move = (from: Parameters[], to: Parameters[], current: PlaygroundState): PlaygroundState | null => {
     const p = from.pop();
     if (!p) return null;
@@ -47,12 +54,13 @@ export function createUndo({ limit, burstMs }: UndoOptions): Undo {
   };
   return {
     record(before, after, now) {
-      const b = parametersOf(before);
-      if (same(b, parametersOf(after))) return;
+      const b = parametersOf(before), what = changed(b, parametersOf(after));
+      if (!what) return;
       forward.length = 0;
-      if (now - last > burstMs || !back.length) back.push(b);
+      if (now - last > burstMs || what !== fields || !back.length) back.push(b);
       if (back.length > limit) back.shift();
       last = now;
+      fields = what;
     },
     undo: (current) => move(back, forward, current),
     redo: (current) => move(forward, back, current),

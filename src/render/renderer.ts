@@ -45,6 +45,15 @@ export interface WallRendererOptions {
    * second build); null: the procedural wall (the default).
    */
   tileable?: { width: number; height: number } | Period | null | undefined;
+  /**
+   * The share of each side of the drawing buffer that `render` draws, in
+   * [RESOLUTION_MIN, 1] (default 1): below 1 it draws that many pixels into a buffer of its
+   * own and stretches them over the canvas, nearest pixel, so a slow GPU answers a moving
+   * camera or slider (the playground's preview) without resizing the canvas, which would
+   * wait for the frame before. Each drawn pixel equals the one a canvas that small shows.
+   * `renderTile` always draws every pixel.
+   */
+  resolution?: number | undefined;
 }
 
 /**
@@ -68,7 +77,9 @@ export const SCALE_MAX = 65536;
 /** Largest canvas side `resize` takes, in pixels. */
 export const MAX_CANVAS = 16384;
 
-const OPTIONS = ['seed', 'colors', 'maxLine', 'view', 'samples', 'shading', 'toneMap', 'stampMap', 'tileable'] as const;
+const OPTIONS = ['seed', 'colors', 'maxLine', 'view', 'samples', 'shading', 'toneMap', 'stampMap', 'tileable', 'resolution'] as const;
+/** Smallest `resolution`: one pixel drawn per 16 x 16. */
+export const RESOLUTION_MIN = 1 / 16;
 const CAMERA = ['x', 'y', 'scale'] as const;
 const TILE = ['width', 'height', 'x', 'y'] as const;
 /** Largest picture side renderTile takes: pixel indices stay exact float32 integers. */
@@ -92,6 +103,7 @@ interface Settings {
   toneMap: { image: TexImageSource; cells: number } | null;
   stampMap: TexImageSource | null;
   tileable: Period | null;
+  resolution: number;
 }
 
 /** `base` changed by the fields of `options` that are not undefined, and the fields given; throws RangeError (naming the option) on bad input. */
@@ -104,7 +116,9 @@ function settle(what: string, base: Settings, options: WallRendererOptions | und
   const samples = checkInteger('samples', pick('samples'), 1, 32);
   const toneMap = o.toneMap === undefined ? base.toneMap : o.toneMap === null ? null : checkToneMap(o.toneMap);
   const stampMap = o.stampMap === undefined ? base.stampMap : o.stampMap === null ? null : checkImage('stampMap', o.stampMap);
-  return [{ ...wall, view, samples, shading: shadingOption(o.shading, base.shading), toneMap, stampMap, tileable: tileableOption(o.tileable, base.tileable, wall) }, o];
+  const resolution = pick('resolution');
+  if (!(typeof resolution === 'number' && resolution >= RESOLUTION_MIN && resolution <= 1)) throw new RangeError(`resolution must be a number in [${RESOLUTION_MIN}, 1], got ${formatValue(resolution)}`);
+  return [{ ...wall, view, samples, shading: shadingOption(o.shading, base.shading), toneMap, stampMap, tileable: tileableOption(o.tileable, base.tileable, wall), resolution }, o];
 }
 
 /**
@@ -184,7 +198,9 @@ export class WallRenderer {
   private programs = new Map<string, twgl.ProgramInfo>();
   private program: twgl.ProgramInfo | null = null;
   private vao: WebGLVertexArrayObject | null = null;
-  private settings: Settings = { seed: 0, colors: 4, maxLine: 2, view: 'shaded', samples: 1, shading: presets.castle, toneMap: null, stampMap: null, tileable: null };
+  private settings: Settings = { seed: 0, colors: 4, maxLine: 2, view: 'shaded', samples: 1, shading: presets.castle, toneMap: null, stampMap: null, tileable: null, resolution: 1 };
+  /** The buffer of a reduced `resolution`, made on first use at the size it is drawn at. */
+  private low: { framebuffer: WebGLFramebuffer; texture: WebGLTexture; width: number; height: number } | null = null;
   /** The uploaded maps, by the source they were made from. */
   private maps = new Map<TexImageSource, WebGLTexture>();
   /** The edge map of the tileable wall drawn, and the wall it was made from. */
@@ -198,6 +214,7 @@ export class WallRenderer {
     this.programs.clear();
     this.maps.clear();
     this.edges = null;
+    this.low = null;
     this.program = null;
     this.vao = null;
   };
@@ -334,8 +351,42 @@ export class WallRenderer {
   render(camera: Camera = this.camera): void {
     this.alive('render');
     const gl = this.gl;
-    const width = gl.drawingBufferWidth, height = gl.drawingBufferHeight;
-    this.draw(camera, width, height, 0, 0, this.canvas.width / width, this.canvas.height / height);
+    const width = gl.drawingBufferWidth, height = gl.drawingBufferHeight, r = this.settings.resolution;
+    if (r === 1 || this.contextLost) return this.draw(camera, width, height, 0, 0, width, height);
+    const w = Math.max(1, Math.round(width * r)), h = Math.max(1, Math.round(height * r));
+    const low = this.lowBuffer(w, h);
+    gl.bindFramebuffer(gl.FRAMEBUFFER, low.framebuffer);
+    try {
+      this.draw(camera, w, h, 0, 0, w, h);
+    } finally {
+      gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+    }
+    gl.bindFramebuffer(gl.READ_FRAMEBUFFER, low.framebuffer);
+    gl.blitFramebuffer(0, 0, w, h, 0, 0, width, height, gl.COLOR_BUFFER_BIT, gl.NEAREST);
+    gl.bindFramebuffer(gl.READ_FRAMEBUFFER, null);
+  }
+
+  /** The w x h buffer of a reduced resolution (RGBA8, as the canvas), made again when the size changes. */
+  private lowBuffer(w: number, h: number): NonNullable<WallRenderer['low']> {
+    const gl = this.gl;
+    if (this.low?.width !== w || this.low.height !== h) {
+      this.freeLow();
+      const texture = twgl.createTexture(gl, { width: w, height: h, internalFormat: gl.RGBA8, min: gl.NEAREST, mag: gl.NEAREST, wrap: gl.CLAMP_TO_EDGE, auto: false });
+      const framebuffer = gl.createFramebuffer()!;
+      gl.bindFramebuffer(gl.FRAMEBUFFER, framebuffer);
+      gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_2D, texture, 0);
+      gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+      this.low = { framebuffer, texture, width: w, height: h };
+    }
+    return this.low;
+  }
+
+  private freeLow(): void {
+    if (this.low && !this.gl.isContextLost()) {
+      this.gl.deleteFramebuffer(this.low.framebuffer);
+      this.gl.deleteTexture(this.low.texture);
+    }
+    this.low = null;
   }
 
   /**
@@ -356,14 +407,16 @@ export class WallRenderer {
       throw new Error(`renderTile: the browser gave a ${gl.drawingBufferWidth} x ${gl.drawingBufferHeight} drawing buffer for a ${this.canvas.width} x ${this.canvas.height} canvas: use a smaller canvas`);
     }
     // GL counts rows from the bottom: the tile's bottom row is picture row height - y - canvas height.
-    this.draw(camera, width, height, x, height - y - this.canvas.height, 1, 1);
+    this.draw(camera, width, height, x, height - y - this.canvas.height, this.canvas.width, this.canvas.height);
   }
 
   /**
-   * Draws the drawing buffer as the part of a width x height picture whose bottom-left
-   * pixel is (left, bottom); stretch: canvas pixels per buffer pixel, on each axis.
+   * Draws a vw x vh viewport (of the drawing buffer, or of the reduced-resolution buffer)
+   * as the part of a width x height picture whose bottom-left pixel is (left, bottom); the
+   * camera's scale is in canvas pixels, so each viewport pixel spans canvas / viewport
+   * canvas pixels on each axis.
    */
-  private draw(camera: Camera, width: number, height: number, left: number, bottom: number, sx: number, sy: number): void {
+  private draw(camera: Camera, width: number, height: number, left: number, bottom: number, vw: number, vh: number): void {
     const s = this.settings;
     this.camera = checkCamera(camera, s.shading.aspect);
     if (this.contextLost || !this.program) return;
@@ -371,13 +424,14 @@ export class WallRenderer {
     const { x, y, scale } = this.camera;
     // Cells per drawing-buffer pixel, on each axis: scale is canvas pixels per cell
     // height, and a cell is `aspect` heights wide.
+    const sx = this.canvas.width / vw, sy = this.canvas.height / vh;
     const px = sx / (scale * s.shading.aspect), py = sy / scale;
     // Integer origin + small offset: exact tiling and smooth shading far from 0. The
     // pixel's place enters as an integer counted from the centre, so the offset does not
     // depend on the picture's size or on the tile (docs/PLAYGROUND.md, tiled export).
     const ox = Math.floor(x), oy = Math.floor(y);
     try {
-      gl.viewport(0, 0, gl.drawingBufferWidth, gl.drawingBufferHeight);
+      gl.viewport(0, 0, vw, vh);
       gl.useProgram(this.program.program);
       gl.bindVertexArray(this.vao);
       twgl.setUniforms(this.program, {
@@ -413,6 +467,7 @@ export class WallRenderer {
       for (const p of this.programs.values()) gl.deleteProgram(p.program);
       for (const t of this.maps.values()) gl.deleteTexture(t);
       if (this.edges) gl.deleteTexture(this.edges.texture);
+      this.freeLow();
       if (this.vao) gl.deleteVertexArray(this.vao);
       gl.getExtension('WEBGL_lose_context')?.loseContext();
     }
