@@ -463,6 +463,32 @@ test('a 10-step slider drag answers at once: no main-thread task over 400 ms, a 
   await page.close();
 });
 
+test('a preset whose shader is not compiled yet says "compiling" before the page waits for it, then draws it', async ({ page }) => {
+  const errors = await open(page, '?seed=2');
+  await settled(page);
+  // Watch the status from the page itself: it is up only between two frames.
+  await page.evaluate(() => {
+    const w = window as unknown as { said: string[] };
+    w.said = [];
+    const box = document.querySelector('#compiling')!;
+    new MutationObserver(() => w.said.push((box as HTMLElement).hidden ? 'hidden' : box.textContent!)).observe(box, { attributes: true, childList: true });
+  });
+  await page.getByLabel('preset', { exact: true }).selectOption('stainedGlass');
+  const glass = await settled(page);
+  const said = await page.evaluate(() => (window as unknown as { said: string[] }).said);
+  expect(said).toContain('compiling the shader…');
+  expect(said.at(-1)).toBe('hidden');
+  await expect.poll(() => param(page, 'preset')).toBe('stainedGlass');
+  // Compiled now: back and forth again says nothing.
+  await page.getByLabel('preset', { exact: true }).selectOption('castle');
+  await settled(page);
+  await page.evaluate(() => ((window as unknown as { said: string[] }).said = []));
+  await page.getByLabel('preset', { exact: true }).selectOption('stainedGlass');
+  expect(await settled(page)).toBe(glass);
+  expect(await page.evaluate(() => (window as unknown as { said: string[] }).said)).toEqual([]);
+  expect(errors).toEqual([]);
+});
+
 test('undo and redo: the dice, a slider drag as one step, a preset; the camera stays; reset all, copy link, the shortcut list', async ({ page, context }) => {
   await context.grantPermissions(['clipboard-read', 'clipboard-write']);
   const errors = await open(page, '?seed=3&view=bricks&scale=30');

@@ -16,6 +16,7 @@ declare global {
       lostBeforeEvent(): Promise<{ errors: string[]; restored: boolean; equal: boolean }>;
       smallBuffer(): Check & { canvas: number[]; buffer: number[] };
       reducedResolution(): { bad: Record<string, number>; back: boolean; low: number };
+      compiledCheck(): (boolean | string)[];
     };
   }
 }
@@ -149,4 +150,9 @@ test('a reduced resolution draws each pixel as a canvas that small would, stretc
   const r = await page.evaluate(() => window.rendererTest.reducedResolution());
   expect(r).toEqual({ bad: { '1/2': 0, '1/4': 0 }, back: true, low: 0 });
   expect(errors).toEqual([]);
+});
+
+test('compiled() says whether set() would compile a program first, and checks its options as set does', async ({ page }) => {
+  await open(page);
+  expect(await page.evaluate(() => window.rendererTest.compiledCheck())).toEqual([true, false, true, true, false, 'RangeError: samples must be an integer in [1, 32], got 0']);
 });

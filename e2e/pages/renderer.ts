@@ -255,6 +255,8 @@ function attacks(): string[] {
     ...probe('toneMap', (v) => r.set({ toneMap: v as never }), is(undefined, null)),
     ...probe('stampMap', (v) => r.set({ stampMap: v as never }), is(undefined, null)),
     ...probe('tileable', (v) => r.set({ tileable: v as never }), is(undefined, null)),
+    ...probe('resolution', (v) => r.set({ resolution: v as number }), (v) => v === undefined || (typeof v === 'number' && v >= 1 / 16 && v <= 1)),
+    ...probe('compiled', (v) => r.compiled(v as never), or(is(undefined), keyless), NOT_OBJECTS),
     ...probe('width', (v) => r.resize(v as number, 4), () => false),
     ...probe('height', (v) => r.resize(4, v as number), () => false),
     ...probe('render', (v) => r.render(v as never), is(undefined), NOT_OBJECTS),
@@ -403,4 +405,19 @@ function reducedResolution(): { bad: Record<string, number>; back: boolean; low:
   throw new Error('unreachable');
 }
 
-Object.assign(window, { rendererTest: { views, seams, badInput, attacks, disposeLoop, lostBeforeEvent, smallBuffer, reducedResolution, ready: true } });
+/** compiled(): false for a program not built yet, true once set() built it and for what needs no new program; bad options throw as set does. */
+function compiledCheck(): (boolean | string)[] {
+  const r = createWallRenderer(document.createElement('canvas'), { seed: 1 });
+  const out: (boolean | string)[] = [r.compiled({ seed: 9, resolution: 0.5 }), r.compiled({ view: 'normal' })];
+  r.set({ view: 'normal' });
+  out.push(r.compiled({ view: 'normal' }), r.compiled({ view: 'shaded' }), r.compiled({ shading: 'stainedGlass' }));
+  try {
+    r.compiled({ samples: 0 });
+  } catch (e) {
+    out.push(String(e));
+  }
+  r.dispose();
+  return out;
+}
+
+Object.assign(window, { rendererTest: { views, seams, badInput, attacks, disposeLoop, lostBeforeEvent, smallBuffer, reducedResolution, compiledCheck, ready: true } });

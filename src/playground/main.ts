@@ -209,6 +209,16 @@ function travel(to: PlaygroundState | null): void {
     replaying = false;
   }
 }
+/** Brings in a state whose program is compiled now, as the change (or the undo) that asked for it. */
+function compile(next: PlaygroundState, quiet: boolean): void {
+  try {
+    gpu?.set(options(next));
+  } catch {
+    // set() in update refuses it again, and says why
+  }
+  if (quiet) travel(next);
+  else update(next);
+}
 const undoButton = $<HTMLButtonElement>('undo'), redoButton = $<HTMLButtonElement>('redo');
 undoButton.addEventListener('click', () => travel(undo.undo(state)));
 redoButton.addEventListener('click', () => travel(undo.redo(state)));
@@ -222,6 +232,19 @@ $('copy-link').addEventListener('click', () => {
 const shortcuts = $<HTMLDialogElement>('shortcuts');
 $('help').addEventListener('click', () => shortcuts.showModal());
 
+// A program to compile holds the page's thread (seconds on SwiftShader): the page says so
+// and paints first, and the state comes into force a frame later; changes made meanwhile
+// replace the one waiting.
+const compilingBox = $<HTMLParagraphElement>('compiling');
+let compiling: { next: PlaygroundState; quiet: boolean } | null = null;
+function needsCompile(next: PlaygroundState): boolean {
+  try {
+    return gpu !== null && !gpu.compiled(options(next));
+  } catch {
+    return false; // bad options: set() below refuses them and says why
+  }
+}
+
 /** Makes `next` the state: checked by the renderer first, so that a bad one changes nothing (and says why until a good one comes). */
 let refused = false;
 function update(next: PlaygroundState): void {
@@ -229,6 +252,21 @@ function update(next: PlaygroundState): void {
   if (!periodFits(next)) return buildPeriod(next);
   // A new period asked for (or none) supersedes the one being built; other changes let it go on.
   if (building && next.tileable !== state.tileable) stopBuilding();
+  if (compiling || needsCompile(next)) {
+    const waiting = compiling !== null;
+    compiling = { next, quiet: replaying };
+    if (waiting) return;
+    compilingBox.textContent = 'compiling the shader…';
+    compilingBox.hidden = false;
+    canvas.dataset.owed = '1';
+    requestAnimationFrame(() => setTimeout(() => {
+      const { next: n, quiet } = compiling!;
+      compiling = null;
+      compile(n, quiet);
+      compilingBox.hidden = true;
+    }, 0));
+    return;
+  }
   try {
     gpu?.set(options(next));
     if (next.seed !== state.seed || next.colors !== state.colors || next.maxLine !== state.maxLine || JSON.stringify(next.tileable) !== JSON.stringify(state.tileable)) wall = wallOf(next);

@@ -106,6 +106,15 @@ interface Settings {
   resolution: number;
 }
 
+/** What a program is specialised on: the view, dapping kind, samples, shading features and maps. */
+function programOf(s: Settings) {
+  return { view: VIEWS.indexOf(s.view), dappingKind: dappingKind(s.maxLine), samples: s.samples, features: shadingFeatures(s.shading), toneMap: s.toneMap !== null, stampMap: s.stampMap !== null, edgeMap: s.tileable !== null };
+}
+function programKey(s: Settings): string {
+  const k = programOf(s);
+  return `${k.view}/${k.dappingKind}/${k.samples}/${k.features}/${+k.toneMap}${+k.stampMap}${+k.edgeMap}`;
+}
+
 /** `base` changed by the fields of `options` that are not undefined, and the fields given; throws RangeError (naming the option) on bad input. */
 function settle(what: string, base: Settings, options: WallRendererOptions | undefined): [Settings, Partial<WallRendererOptions>] {
   const o = checkOptions(what, options, OPTIONS);
@@ -268,12 +277,11 @@ export class WallRenderer {
    * (the work waits for a restore).
    */
   private programFor(s: Settings): twgl.ProgramInfo | null {
-    const k = { view: VIEWS.indexOf(s.view), dappingKind: dappingKind(s.maxLine), samples: s.samples, features: shadingFeatures(s.shading), toneMap: s.toneMap !== null, stampMap: s.stampMap !== null, edgeMap: s.tileable !== null };
-    const key = `${k.view}/${k.dappingKind}/${k.samples}/${k.features}/${+k.toneMap}${+k.stampMap}${+k.edgeMap}`;
+    const key = programKey(s);
     let program = this.programs.get(key);
     if (!program) {
       try {
-        program = compileProgram(this.gl, viewFragment(k));
+        program = compileProgram(this.gl, viewFragment(programOf(s)));
       } catch (e) {
         if (this.contextLost) return null;
         throw e;
@@ -281,6 +289,17 @@ export class WallRenderer {
       this.programs.set(key, program);
     }
     return program;
+  }
+
+  /**
+   * True when `set(options)` would draw with a program already compiled, false when it
+   * would compile one first (a wait of up to seconds on a slow GPU, the page's thread
+   * held: a caller can say so on screen before). Throws as `set` does on bad options.
+   */
+  compiled(options: WallRendererOptions): boolean {
+    this.alive('compiled');
+    const [next] = settle('compiled', this.settings, options);
+    return this.contextLost || this.programs.has(programKey(next));
   }
 
   /**
