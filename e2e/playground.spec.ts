@@ -61,17 +61,32 @@ async function open(page: Page, query = ''): Promise<string[]> {
 }
 
 const distinct = (digest: string) => Number(digest.split('/')[1]);
+/** A control of the panel by its API name: its label is in words, with the name beside it. */
+const field = (page: Page, api: string) => page.locator(`#control-${api.replace(/\W+/g, '-')}`);
 const param = (page: Page, name: string) => new URL(page.url()).searchParams.get(name);
 
-test('loads with no console errors and draws a non-blank wall; every control has a label', async ({ page }) => {
+test('loads with no console errors and draws a non-blank wall; every control has a label in words with its API name, and a description', async ({ page }) => {
   const errors = await open(page);
   expect(distinct(await settled(page))).toBeGreaterThan(200);
   for (const [name, href] of [['three.js', '/examples/three/'], ['<stochastic-wall>', '/examples/element/'], ['WebGL2, no engine', '/examples/webgl2/']]) {
     await expect(page.getByRole('link', { name: name! })).toHaveAttribute('href', href!);
   }
-  for (const name of ['seed', 'colors', 'maxLine', 'view', 'samples', 'x', 'y', 'scale', 'preset', ...SHADING_FIELDS.filter((f) => f.name !== 'palette').map((f) => f.name), 'palette 1 color', 'palette 1 weight']) {
-    await expect(page.getByLabel(name, { exact: true }), name).toHaveCount(1);
+  for (const name of ['seed', 'colors', 'maxLine', 'view', 'samples', 'tileable', 'x', 'y', 'scale', 'preset', ...SHADING_FIELDS.filter((f) => f.name !== 'palette').map((f) => f.name), 'palette 1 color', 'palette 1 weight']) {
+    await expect(field(page, name), name).toHaveCount(1);
+    // Words first, the API name after in brackets ("brick-size variety (colors)").
+    const api = name.replace(/ \d+ (color|weight)$/, '');
+    await expect(field(page, name), name).toHaveAccessibleName(new RegExp(`^[a-z].* \\(${api}\\)$`));
   }
+  await expect(field(page, 'colors')).toHaveAccessibleName('brick-size variety (colors)');
+  await expect(field(page, 'maxLine')).toHaveAccessibleName('longest straight joint (maxLine)');
+  // Every visible control says what it does (and its unit) in a tooltip.
+  const silent = await page.evaluate(() => Array.from(document.querySelectorAll<HTMLElement>('input, select, textarea, button')).filter((e) => e.offsetParent !== null && !e.title && !e.closest('[title]')).map((e) => e.outerHTML.slice(0, 80)));
+  expect(silent).toEqual([]);
+  // The debug views sit in a group of their own.
+  expect(await field(page, 'view').locator('optgroup').evaluateAll((gs) => gs.map((g) => `${(g as HTMLOptGroupElement).label}: ${Array.from(g.children).map((o) => (o as HTMLOptionElement).value).join(' ')}`))).toEqual([
+    'the wall: shaded albedo height normal roughness',
+    'debug: the tiling: orientation structure bricks uv distance',
+  ]);
   const unlabelled = await page.evaluate(() => Array.from(document.querySelectorAll('input, select, textarea')).filter((e) => !(e as HTMLInputElement).labels?.length).map((e) => e.outerHTML));
   expect(unlabelled).toEqual([]);
   await expect(page.locator('#lines')).toHaveAttribute('data-limit', '2');
@@ -89,32 +104,32 @@ test('each control changes the picture; bad text is reported and changes nothing
     last = now;
   };
   for (const [name, value] of [['seed', '5'], ['colors', '6'], ['samples', '2'], ['x', '3.5'], ['y', '-2.25']] as const) {
-    await page.getByLabel(name, { exact: true }).fill(value);
+    await field(page, name).fill(value);
     await changed(name);
   }
   for (const [name, value] of [['maxLine', '5'], ['maxLine', 'off'], ['view', 'bricks'], ['view', 'shaded'], ['preset', 'cobblestone']] as const) {
-    await page.getByLabel(name, { exact: true }).selectOption(value);
+    await field(page, name).selectOption(value);
     await changed(`${name} ${value}`);
   }
-  await page.getByLabel('scale', { exact: true }).fill('5.5');
+  await field(page, 'scale').fill('5.5');
   await changed('scale');
   const current = presets.cobblestone as unknown as Record<string, number>;
   for (const f of SHADING_FIELDS) {
     if (f.floats === 16) continue;
-    const input = page.getByLabel(f.name, { exact: true });
+    const input = field(page, f.name);
     if (f.floats === 3) await input.fill('#ff00aa');
     else await input.fill(String(current[f.name] === f.min + 0.3 * (f.max - f.min) ? f.max : f.min + 0.3 * (f.max - f.min)));
     await changed(f.name);
   }
-  await page.getByLabel('palette 2 color', { exact: true }).fill('#00ff00');
+  await field(page, 'palette 2 color').fill('#00ff00');
   await changed('palette colour');
-  await page.getByLabel('palette 1 weight', { exact: true }).fill('9');
+  await field(page, 'palette 1 weight').fill('9');
   await changed('palette weight');
   await page.getByRole('button', { name: 'remove palette 1' }).click();
   await changed('remove a colour');
   await page.getByRole('button', { name: 'add a colour' }).click();
-  await expect(page.getByLabel('palette 4 color', { exact: true })).toHaveCount(1);
-  await page.getByLabel('palette 4 color', { exact: true }).fill('#0000ff');
+  await expect(field(page, 'palette 4 color')).toHaveCount(1);
+  await field(page, 'palette 4 color').fill('#0000ff');
   await changed('add a colour');
   await page.getByRole('button', { name: 'reset to the preset' }).click();
   await changed('reset');
@@ -129,15 +144,15 @@ test('each control changes the picture; bad text is reported and changes nothing
     ['x', '9000000', 'x must be a finite number in (-8388608, 8388608), got 9000000'],
   ] as const) {
     // At its field: the field is marked invalid and described by the message.
-    const field = page.getByLabel(name, { exact: true });
-    await field.fill(text);
-    await expect(field).toHaveAttribute('aria-invalid', 'true');
-    await expect(field).toHaveAccessibleDescription(message);
+    const input = field(page, name);
+    await input.fill(text);
+    await expect(input).toHaveAttribute('aria-invalid', 'true');
+    await expect(input).toHaveAccessibleDescription(message);
     await expect(page.locator(`#control-${name}-error`)).toBeVisible();
     await expect(page.locator('#error')).toBeHidden();
     expect(await settled(page)).toBe(last);
   }
-  await page.getByLabel('colors', { exact: true }).fill('4');
+  await field(page, 'colors').fill('4');
   // A good value clears its field; the change redraws the others from the state, clearing theirs.
   await expect(page.locator('[aria-invalid="true"]')).toHaveCount(0);
   await expect(page.locator('.field-error:visible')).toHaveCount(0);
@@ -148,8 +163,8 @@ test('the URL holds the state: a link restores the same pixels; seeds differ; a 
   await open(page, '?seed=7&maxLine=5&preset=mosaic&mortarWidth=0.2&x=3.5&y=-2&scale=20&samples=2');
   const a = await settled(page);
   const entries = await page.evaluate(() => history.length);
-  await page.getByLabel('seed', { exact: true }).fill('9');
-  await page.getByLabel('jitter', { exact: true }).fill('0.9');
+  await field(page, 'seed').fill('9');
+  await field(page, 'jitter').fill('0.9');
   const b = await settled(page);
   await expect.poll(() => param(page, 'seed')).toBe('9');
   await expect.poll(() => param(page, 'jitter')).toBe('0.9');
@@ -258,7 +273,7 @@ test('the histogram of line lengths: the longest is at most n for each n tried, 
   await open(page, '?view=orientation&scale=4&seed=3');
   const figure = page.locator('#lines');
   for (const n of [1, 2, 3, 5, 8]) {
-    await page.getByLabel('maxLine', { exact: true }).selectOption(String(n));
+    await field(page, 'maxLine').selectOption(String(n));
     await expect(figure).toHaveAttribute('data-limit', String(n));
     const longest = Number(await figure.getAttribute('data-longest'));
     expect(longest, `n = ${n}`).toBeLessThanOrEqual(n);
@@ -268,7 +283,7 @@ test('the histogram of line lengths: the longest is at most n for each n tried, 
     await expect(figure.locator('tbody tr.over')).toHaveCount(0);
     await expect(figure).toContainText(`≤ n = ${n}`);
   }
-  await page.getByLabel('maxLine', { exact: true }).selectOption('off');
+  await field(page, 'maxLine').selectOption('off');
   await expect(figure).toHaveAttribute('data-limit', 'off');
   expect(Number(await figure.getAttribute('data-longest'))).toBeGreaterThan(8);
   // The table's numbers are the bars' numbers.
@@ -324,7 +339,7 @@ test('an exported PNG decodes, has the size asked for, and equals the screen whe
   await page.getByRole('button', { name: 'export PNG' }).click();
   expect((await download).suggestedFilename()).toBe('stochastic-wall-3-normal-300x200.png');
   await expect(page.locator('#export-status')).toContainText('normal');
-  await page.getByLabel('view', { exact: true }).selectOption('normal');
+  await field(page, 'view').selectOption('normal');
   await settled(page);
   const normal = await exportedAgainstScreen(page, 150 - 320, 100 - 200);
   expect([normal.w, normal.h, normal.worst]).toEqual([300, 200, 0]);
@@ -384,9 +399,18 @@ test('the SVG export parses, and its rectangles are the core bricks, tiling the 
   expect(rects.map(([, , , , i, j]) => `${i},${j}`).sort()).toEqual(core.map((b) => `${b.i},${b.j}`).sort());
 });
 
-test("the hover inspector's brick is the core's brickAt at that point, outlined where the GPU drew it", async ({ page }) => {
+test("the hover inspector's brick is the core's brickAt at that point, said in words, outlined where the GPU drew it", async ({ page }) => {
   await open(page, '?view=bricks&seed=11&x=-100.5&y=30&scale=24');
   const wall = createWall({ seed: 11 });
+  /** Bricks sharing a side with b, found by probing just outside each side (corners left out). */
+  const sideNeighbours = (b: { x0: number; y0: number; x1: number; y1: number; id: number }) => {
+    const ids = new Set<number>();
+    for (let t = 0.005; t < 1; t += 0.005) {
+      const x = b.x0 + t * (b.x1 - b.x0), y = b.y0 + t * (b.y1 - b.y0);
+      for (const [px, py] of [[x, b.y0 - 1e-4], [x, b.y1 + 1e-4], [b.x0 - 1e-4, y], [b.x1 + 1e-4, y]] as const) ids.add(wall.brickAt(px, py).id);
+    }
+    return ids.size;
+  };
   const at = (px: number, py: number) => wall.brickAt(-100.5 + (px + 0.5 - 320) / 24, 30 + (400 - py - 0.5 - 200) / 24).id;
   // Pixels just past a brick's side, across and down: a pixel off either way names another brick.
   const across = Array.from({ length: 200 }, (_, k) => 420 + k).find((x) => at(x, 150) !== at(x - 1, 150) && at(x, 150) === at(x + 1, 150))!;
@@ -396,10 +420,20 @@ test("the hover inspector's brick is the core's brickAt at that point, outlined 
     // The pointer at the pixel's centre, where the GPU sampled it.
     const b = wall.brickAt(-100.5 + (px + 0.5 - 320) / 24, 30 + (400 - py - 0.5 - 200) / 24);
     await page.mouse.move(px + 0.5, py + 0.5);
-    await expect(page.locator('#inspector')).toContainText(`brick of cell (${b.i}, ${b.j})`);
+    await expect(page.locator('#inspector')).toContainText(`its corner cell (${b.i}, ${b.j})`);
     const d = await page.locator('#inspector').evaluate((e) => ({ ...(e as HTMLElement).dataset }));
     expect(d).toEqual({ i: String(b.i), j: String(b.j), x0: String(b.x0), y0: String(b.y0), x1: String(b.x1), y1: String(b.y1), random: String(b.random) });
+    // In words: its size, its colour of the palette (castle: 4 by weights 3, 2, 2, 1), its neighbours.
+    const size = (v: number) => String(Number(v.toFixed(4)));
+    const u = b.random * 8, tone = u >= 7 ? 4 : u >= 5 ? 3 : u >= 3 ? 2 : 1;
+    await expect(page.locator('#inspector')).toContainText(`a stone ${size(b.x1 - b.x0)} x ${size(b.y1 - b.y0)} cells\ncolour ${tone} of 4, here #`);
+    await expect(page.locator('#inspector')).toContainText(`${sideNeighbours(b)} stones share a side with it`);
+    // The ids only on request.
+    await expect(page.locator('#inspector')).not.toContainText('random');
+    await page.getByLabel('ids in the inspector').check();
     await expect(page.locator('#inspector')).toContainText(`random ${b.random}`);
+    await expect(page.locator('#inspector')).toContainText(`id ${b.id}`);
+    await page.getByLabel('ids in the inspector').uncheck();
     // Inside the outline the GPU drew one flat colour: that of the pixel under the pointer.
     const box = (await page.locator('#outline').boundingBox())!;
     // (CSS layout rounds to 1/64 pixel.)
@@ -433,7 +467,7 @@ test('a 10-step slider drag answers at once: no main-thread task over 400 ms, a 
     }).observe({ type: 'longtask' });
     new MutationObserver(() => w.details.push(document.querySelector<HTMLCanvasElement>('#wall')!.dataset.detail ?? '')).observe(document.querySelector('#wall')!, { attributeFilter: ['data-detail'] });
   });
-  const slider = page.getByLabel('jitter', { exact: true });
+  const slider = field(page, 'jitter');
   await slider.scrollIntoViewIfNeeded();
   const box = (await slider.boundingBox())!;
   await page.mouse.move(box.x + 4, box.y + box.height / 2);
@@ -473,17 +507,17 @@ test('a preset whose shader is not compiled yet says "compiling" before the page
     const box = document.querySelector('#compiling')!;
     new MutationObserver(() => w.said.push((box as HTMLElement).hidden ? 'hidden' : box.textContent!)).observe(box, { attributes: true, childList: true });
   });
-  await page.getByLabel('preset', { exact: true }).selectOption('stainedGlass');
+  await field(page, 'preset').selectOption('stainedGlass');
   const glass = await settled(page);
   const said = await page.evaluate(() => (window as unknown as { said: string[] }).said);
   expect(said).toContain('compiling the shader…');
   expect(said.at(-1)).toBe('hidden');
   await expect.poll(() => param(page, 'preset')).toBe('stainedGlass');
   // Compiled now: back and forth again says nothing.
-  await page.getByLabel('preset', { exact: true }).selectOption('castle');
+  await field(page, 'preset').selectOption('castle');
   await settled(page);
   await page.evaluate(() => ((window as unknown as { said: string[] }).said = []));
-  await page.getByLabel('preset', { exact: true }).selectOption('stainedGlass');
+  await field(page, 'preset').selectOption('stainedGlass');
   expect(await settled(page)).toBe(glass);
   expect(await page.evaluate(() => (window as unknown as { said: string[] }).said)).toEqual([]);
   expect(errors).toEqual([]);
@@ -501,7 +535,7 @@ test('undo and redo: the dice, a slider drag as one step, a preset; the camera s
   const rolled = await settled(page);
   expect(rolled).not.toBe(start);
   await undoButton.click();
-  await expect(page.getByLabel('seed', { exact: true })).toHaveValue('3');
+  await expect(field(page, 'seed')).toHaveValue('3');
   expect(await settled(page)).toBe(start);
   await redoButton.click();
   expect(await settled(page)).toBe(rolled);
@@ -514,9 +548,9 @@ test('undo and redo: the dice, a slider drag as one step, a preset; the camera s
   await page.keyboard.press('Control+z');
 
   // A drag of the mortar slider (many input events in a burst) is one step; the camera is not a step.
-  await page.getByLabel('view', { exact: true }).selectOption('shaded');
+  await field(page, 'view').selectOption('shaded');
   const shaded = await settled(page);
-  const slider = page.getByLabel('mortarWidth', { exact: true });
+  const slider = field(page, 'mortarWidth');
   await slider.scrollIntoViewIfNeeded();
   const box = (await slider.boundingBox())!;
   await page.mouse.move(box.x + 4, box.y + box.height / 2);
@@ -532,22 +566,22 @@ test('undo and redo: the dice, a slider drag as one step, a preset; the camera s
   await expect.poll(() => param(page, 'mortarWidth')).toBe(null);
   expect(param(page, 'x')).toBe(x);
   await undoButton.click();
-  await expect(page.getByLabel('view', { exact: true })).toHaveValue('bricks');
+  await expect(field(page, 'view')).toHaveValue('bricks');
   await page.getByRole('button', { name: 'redo' }).click();
   await page.locator('#wall').focus();
   await page.keyboard.press('ArrowRight');
   expect(await settled(page)).toBe(shaded);
   // A new change after an undo drops what could be redone.
   await undoButton.click();
-  await page.getByLabel('preset', { exact: true }).selectOption('magma');
+  await field(page, 'preset').selectOption('magma');
   await expect(redoButton).toBeDisabled();
 
   // Reset all: the defaults, camera too; undo brings the parameters back.
   await page.getByRole('button', { name: 'reset all' }).click();
-  await expect(page.getByLabel('preset', { exact: true })).toHaveValue('castle');
-  await expect(page.getByLabel('seed', { exact: true })).toHaveValue('0');
+  await expect(field(page, 'preset')).toHaveValue('castle');
+  await expect(field(page, 'seed')).toHaveValue('0');
   await undoButton.click();
-  await expect(page.getByLabel('preset', { exact: true })).toHaveValue('magma');
+  await expect(field(page, 'preset')).toHaveValue('magma');
 
   // Copy link: the clipboard holds this picture's URL, and it draws the same.
   await page.getByRole('button', { name: 'copy link' }).click();
@@ -591,7 +625,7 @@ test('from the keyboard, export and code are a few tab stops away; the inspector
   expect(await tabUntil(focused('copy'), 6)).toBeLessThanOrEqual(6);
   // Hover readouts change on every move: not a live region (a screen reader would read each one).
   await page.mouse.move(400, 200);
-  await expect(page.locator('#inspector')).toContainText('brick of cell');
+  await expect(page.locator('#inspector')).toContainText('corner cell');
   const live = await page.evaluate(() => ['#frame', '#inspector'].filter((id) => {
     for (let e: Element | null = document.querySelector(id); e; e = e.parentElement) {
       const role = e.getAttribute('role'), polite = e.getAttribute('aria-live');
@@ -623,8 +657,8 @@ test('phone width with touch: the panel folds away, one finger pans, two pinch',
   // The fields show the centre to a hundredth of a pixel (4 decimals at 36 pixels per
   // cell), not 16 digits; the URL keeps it exact.
   await page.getByRole('button', { name: 'controls' }).click();
-  await expect(page.getByLabel('x', { exact: true })).toHaveValue('1.1111');
-  await expect(page.getByLabel('y', { exact: true })).toHaveValue('-0.5556');
+  await expect(field(page, 'x')).toHaveValue('1.1111');
+  await expect(field(page, 'y')).toHaveValue('-0.5556');
   await page.getByRole('button', { name: 'controls' }).click();
   // Pinch out to twice the distance: twice the scale.
   await touch('touchStart', [[150, 400], [250, 400]]);
@@ -635,7 +669,7 @@ test('phone width with touch: the panel folds away, one finger pans, two pinch',
   // A tap inspects.
   await touch('touchStart', [[200, 300]]);
   await touch('touchEnd', []);
-  await expect(page.locator('#inspector')).toContainText('brick of cell');
+  await expect(page.locator('#inspector')).toContainText('corner cell');
   // The URL's notice (seed="abc") and the readouts each keep their own place.
   await expect(page.locator('#notices')).toContainText('seed="abc" was ignored');
   const boxes = await Promise.all(['#notices', '#frame', '#inspector', '#lines'].map(async (id) => [id, (await page.locator(id).boundingBox())!] as const));
@@ -752,7 +786,7 @@ test('without WebGL2 the core draws the wall on a 2D canvas and the page says so
   await expect.poll(colours).toBeGreaterThan(20);
   // The inspector and the line counts need no GPU.
   await page.mouse.move(450, 150);
-  await expect(page.locator('#inspector')).toContainText('brick of cell');
+  await expect(page.locator('#inspector')).toContainText('corner cell');
   await expect(page.locator('#lines')).toHaveAttribute('data-limit', '2');
   expect(errors).toEqual([]);
 });
@@ -762,15 +796,16 @@ test('a tileable wall: from the URL, counted, inspected, exported as one seamles
   const errors = await open(page, '?tileable=16x12&maxLine=3&view=bricks&seed=5&x=3.5&y=-1&scale=24');
   // The period is built in a worker, then comes into force.
   await expect(page.locator('#wall')).toHaveAttribute('data-tileable', '16x12');
-  await expect(page.getByLabel('tileable', { exact: true })).toHaveValue('16x12');
+  await expect(field(page, 'tileable')).toHaveValue('16x12');
   const figure = page.locator('#lines');
   await expect(figure).toHaveAttribute('data-limit', '3');
   expect(Number(await figure.getAttribute('data-longest'))).toBeLessThanOrEqual(3);
   // The inspector names the core's tileable brick.
   const tiles = createTileableWall({ width: 16, height: 12, seed: 5, maxLine: 3 });
   const b = tiles.brickAt(3.5 + (450.5 - 320) / 24, -1 + (400 - 150.5 - 200) / 24);
+  await page.getByLabel('ids in the inspector').check();
   await page.mouse.move(450.5, 150.5);
-  await expect(page.locator('#inspector')).toContainText(`brick of cell (${b.i}, ${b.j})`);
+  await expect(page.locator('#inspector')).toContainText(`its corner cell (${b.i}, ${b.j})`);
   await expect(page.locator('#inspector')).toContainText(`random ${b.random}`);
   // One period, 256 pixels wide: 192 high, and the same picture one period further on.
   await page.getByLabel('keep', { exact: true }).selectOption('period');
@@ -799,19 +834,19 @@ test('a tileable wall: from the URL, counted, inspected, exported as one seamles
   });
   expect(worst).toEqual({ worst: 0, size: [256, 192] });
   // Without a period there is nothing to tile: a clear message.
-  await page.getByLabel('tileable', { exact: true }).fill('');
+  await field(page, 'tileable').fill('');
   await page.getByRole('button', { name: 'export PNG' }).click();
   await expect(page.locator('#export-status')).toHaveText('export failed: a seamless export needs a tileable wall: set tileable to a period, e.g. 16x16');
-  await page.getByLabel('tileable', { exact: true }).fill('15x12');
-  await expect(page.getByLabel('tileable', { exact: true })).toHaveAccessibleDescription(/width must be an even integer in \[4, 4096\] \(even: the wall is read in 2 x 2 blocks\), got 15/);
-  await page.getByLabel('tileable', { exact: true }).fill('16x12');
-  await expect(page.getByLabel('tileable', { exact: true })).not.toHaveAttribute('aria-invalid', 'true');
+  await field(page, 'tileable').fill('15x12');
+  await expect(field(page, 'tileable')).toHaveAccessibleDescription(/width must be an even integer in \[4, 4096\] \(even: the wall is read in 2 x 2 blocks\), got 15/);
+  await field(page, 'tileable').fill('16x12');
+  await expect(field(page, 'tileable')).not.toHaveAttribute('aria-invalid', 'true');
   await expect(page.locator('#error')).toBeHidden();
   await expect(page.locator('#wall')).toHaveAttribute('data-tileable', '16x12');
   // Every limit fits every period: a new maxLine builds the period again.
-  await page.getByLabel('maxLine', { exact: true }).selectOption('12');
+  await field(page, 'maxLine').selectOption('12');
   await expect(figure).toHaveAttribute('data-limit', '12');
-  await page.getByLabel('maxLine', { exact: true }).selectOption('4');
+  await field(page, 'maxLine').selectOption('4');
   await expect(figure).toHaveAttribute('data-limit', '4');
   await expect(page.locator('#error')).toBeHidden();
   await page.getByLabel('snippet', { exact: true }).selectOption('npm');
@@ -837,15 +872,15 @@ test('a 4096 x 4096 period with maxLine 2 builds in a worker with progress, neve
   expect(seen.some((v) => v > 0 && v < 1), `progress seen: ${seen.slice(0, 20).join(', ')}`).toBe(true);
   await expect(page.locator('#period-progress')).toBeHidden();
   await page.mouse.move(300, 200);
-  await expect(page.locator('#inspector')).toContainText('brick of cell');
+  await expect(page.locator('#inspector')).toContainText('corner cell');
   await expect(page.locator('#lines')).toHaveAttribute('data-limit', '2');
   expect(Number(await page.locator('#lines').getAttribute('data-longest'))).toBeLessThanOrEqual(2);
   // Another period, cancelled: the one in force stays, and so does its field.
-  await page.getByLabel('tileable', { exact: true }).fill('4094x4096');
+  await field(page, 'tileable').fill('4094x4096');
   await expect(page.locator('#period-progress')).toBeVisible();
   await page.locator('#period-cancel').click();
   await expect(page.locator('#period-progress')).toBeHidden();
-  await expect(page.getByLabel('tileable', { exact: true })).toHaveValue('4096x4096');
+  await expect(field(page, 'tileable')).toHaveValue('4096x4096');
   await expect(page.locator('#wall')).toHaveAttribute('data-tileable', '4096x4096');
   expect(errors).toEqual([]);
 });

@@ -92,7 +92,7 @@ try {
     ui.on('pageerror', (e) => console.error(e));
     await ui.goto(server.origin + '/?tileable=16x16&maxLine=2&scale=20');
     await ui.waitForFunction(() => document.querySelector<HTMLCanvasElement>('#wall')!.dataset.tileable === '16x16', undefined, { timeout: 60_000 });
-    await ui.getByLabel('tileable', { exact: true }).fill('4096x4096');
+    await ui.locator('#control-tileable').fill('4096x4096');
     await ui.waitForFunction(() => document.querySelector<HTMLProgressElement>('#period-progress progress')!.value > 0.3, undefined, { timeout: 60_000, polling: 5 });
     await ui.screenshot({ path: join(out, 'playground-period.png'), clip: { x: 0, y: 0, width: 320, height: 260 } });
     await ui.close();

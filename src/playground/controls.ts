@@ -7,6 +7,7 @@
 import { PALETTE_MAX, presets, SHADING_FIELDS, createShading, type PaletteEntry, type Rgb, type Shading, type ShadingField, type ShadingGroup } from '../index.js';
 import { VIEWS } from '../render/views.js';
 import { MAX_LINE_SHOWN, readers, readPeriod, SCALE_HI, SCALE_LO, type PlaygroundState } from './params.js';
+import { paletteWords, WORDS, type Words } from './words.js';
 
 /** What the controls ask of the page: a new state. */
 export interface ControlEvents {
@@ -19,6 +20,8 @@ export interface Controls {
 }
 
 const GROUPS: readonly ShadingGroup[] = ['cell', 'colour', 'mortar', 'corner', 'edges', 'material', 'relief'];
+/** Views that show how the tiling works rather than the wall: a group of their own. */
+const DEBUG_VIEWS: readonly string[] = ['orientation', 'structure', 'bricks', 'uv', 'distance'];
 /** The palette weights the slider spans (the URL takes up to 1000). */
 const WEIGHT_LO = 0.1, WEIGHT_HI = 10;
 
@@ -56,12 +59,18 @@ export function buildControls(form: HTMLElement, on: ControlEvents): Controls {
     }
   };
 
-  /** A row: a label tied to its input, and an optional <output> or button after it. */
-  const row = (parent: HTMLElement, name: string, input: HTMLElement, ...after: HTMLElement[]) => {
+  /**
+   * A row: a label in words with the API name beside it (its id is made from the name),
+   * the tooltip on both, and an optional <output> or button after the input.
+   */
+  const row = (parent: HTMLElement, name: string, input: HTMLElement, words: Words, ...after: HTMLElement[]) => {
     const id = `control-${name.replace(/\W+/g, '-')}`;
     input.id = id;
+    input.title = words.tip;
+    const label = make('label', { htmlFor: id, title: words.tip });
+    label.append(words.label, ' ', make('span', { className: 'api', textContent: `(${name.replace(/ \d+ (color|weight)$/, '')})` }));
     const r = make('div', { className: 'row' });
-    r.append(make('label', { htmlFor: id, textContent: name }), input, ...after);
+    r.append(label, input, ...after);
     parent.append(r);
     // A typed field's message, under it (see refuse).
     if (input instanceof HTMLInputElement && input.type === 'text') {
@@ -77,8 +86,8 @@ export function buildControls(form: HTMLElement, on: ControlEvents): Controls {
     return f;
   };
   /** A text field read by readers[name]. */
-  const text = (parent: HTMLElement, name: 'seed' | 'colors' | 'samples' | 'x' | 'y', hint: string, ...after: HTMLElement[]) => {
-    const input = make('input', { type: 'text', name, title: hint, spellcheck: false });
+  const text = (parent: HTMLElement, name: 'seed' | 'colors' | 'samples' | 'x' | 'y', ...after: HTMLElement[]) => {
+    const input = make('input', { type: 'text', name, spellcheck: false });
     input.setAttribute('inputmode', name === 'x' || name === 'y' ? 'decimal' : 'numeric');
     input.addEventListener('input', () => {
       try {
@@ -92,14 +101,23 @@ export function buildControls(form: HTMLElement, on: ControlEvents): Controls {
     const show = name === 'x' || name === 'y' ? (s: PlaygroundState) => centreText(s[name], s.scale) : (s: PlaygroundState) => String(s[name]);
     // A value written from the state replaces a refused text, and its message with it.
     writers.push((s) => set(input, show(s)) && refuse(input, null));
-    row(parent, name, input, ...after);
+    row(parent, name, input, WORDS[name], ...after);
   };
-  const select = (parent: HTMLElement, name: 'maxLine' | 'view' | 'preset', values: readonly string[], apply: (v: string, s: PlaygroundState) => PlaygroundState, value: (s: PlaygroundState) => string) => {
+  /** A list of values, or of groups of them (an <optgroup> each). */
+  const select = (parent: HTMLElement, name: 'maxLine' | 'view' | 'preset', values: readonly string[] | readonly (readonly [string, readonly string[]])[], apply: (v: string, s: PlaygroundState) => PlaygroundState, value: (s: PlaygroundState) => string) => {
     const input = make('select', { name });
-    for (const v of values) input.append(make('option', { value: v, textContent: v }));
+    const options = (parent: HTMLElement, list: readonly string[]) => list.forEach((v) => parent.append(make('option', { value: v, textContent: v })));
+    for (const v of values) {
+      if (typeof v === 'string') options(input, [v]);
+      else {
+        const g = make('optgroup', { label: v[0] });
+        options(g, v[1]);
+        input.append(g);
+      }
+    }
     input.addEventListener('input', () => on.change((s) => apply(input.value, s)));
     writers.push((s) => set(input, value(s)));
-    row(parent, name, input);
+    row(parent, name, input, WORDS[name]);
   };
   const slider = (parent: HTMLElement, name: string, lo: number, hi: number, read: (s: PlaygroundState) => number, apply: (v: number, s: PlaygroundState) => PlaygroundState, log = false) => {
     const to = (v: number) => (log ? Math.log2(v) : v), from = (v: number) => (log ? 2 ** v : v);
@@ -110,13 +128,13 @@ export function buildControls(form: HTMLElement, on: ControlEvents): Controls {
       set(input, String(to(read(s))));
       out.textContent = short(read(s));
     });
-    row(parent, name, input, out);
+    row(parent, name, input, WORDS[name as keyof typeof WORDS], out);
   };
   const colour = (parent: HTMLElement, name: string, read: (s: PlaygroundState) => Rgb, apply: (c: Rgb, s: PlaygroundState) => PlaygroundState) => {
     const input = make('input', { type: 'color', name });
     input.addEventListener('input', () => on.change((s) => apply(rgb(input.value), s)));
     writers.push((s) => set(input, hex(read(s))));
-    row(parent, name, input);
+    row(parent, name, input, WORDS[name as keyof typeof WORDS]);
   };
   const withShading = (s: PlaygroundState, changes: Partial<Record<ShadingField, unknown>>): PlaygroundState => ({ ...s, shading: createShading(changes as Partial<Shading>, s.shading) });
 
@@ -125,13 +143,13 @@ export function buildControls(form: HTMLElement, on: ControlEvents): Controls {
   const dice = make('button', { type: 'button', textContent: 'dice', title: 'a random seed' });
   dice.setAttribute('aria-label', 'random seed');
   dice.addEventListener('click', () => on.change((s) => ({ ...s, seed: Math.floor(Math.random() * 1048577) })));
-  text(wall, 'seed', 'an integer in [0, 1048576]', dice);
-  text(wall, 'colors', 'edge colours, an integer in [3, 64]');
+  text(wall, 'seed', dice);
+  text(wall, 'colors');
   select(wall, 'maxLine', [...Array.from({ length: MAX_LINE_SHOWN }, (_, k) => String(k + 1)), 'off'], (v, s) => ({ ...s, maxLine: v === 'off' ? Infinity : Number(v) }), (s) => (s.maxLine === Infinity ? 'off' : String(s.maxLine)));
-  select(wall, 'view', VIEWS, (v, s) => ({ ...s, view: v as PlaygroundState['view'] }), (s) => s.view);
-  text(wall, 'samples', 'samples per pixel, an integer in [1, 32]');
+  select(wall, 'view', [['the wall', VIEWS.filter((v) => !DEBUG_VIEWS.includes(v))], ['debug: the tiling', DEBUG_VIEWS]], (v, s) => ({ ...s, view: v as PlaygroundState['view'] }), (s) => s.view);
+  text(wall, 'samples');
   // The tileable wall's period (built in a worker by main.ts).
-  const period = make('input', { type: 'text', name: 'tileable', title: 'a period "W x H" in cells (even), for a texture that tiles; empty: the unbounded wall', spellcheck: false, placeholder: 'off' });
+  const period = make('input', { type: 'text', name: 'tileable', spellcheck: false, placeholder: 'off' });
   period.addEventListener('input', () => on.change((s) => {
     try {
       const tileable = readPeriod(period.value);
@@ -143,18 +161,18 @@ export function buildControls(form: HTMLElement, on: ControlEvents): Controls {
     }
   }));
   writers.push((s) => set(period, s.tileable ? `${s.tileable.width}x${s.tileable.height}` : '') && refuse(period, null));
-  row(wall, 'tileable', period);
+  row(wall, 'tileable', period, WORDS.tileable);
 
   // The camera.
   const camera = group('camera');
-  text(camera, 'x', 'the cell at the centre, |x| < 2^23');
-  text(camera, 'y', 'the cell at the centre, |y| < 2^23');
+  text(camera, 'x');
+  text(camera, 'y');
   slider(camera, 'scale', SCALE_LO, SCALE_HI, (s) => s.scale, (v, s) => ({ ...s, scale: v }), true);
 
   // The look (§3.2), by the groups of SHADING_FIELDS.
   const look = group('look');
   select(look, 'preset', Object.keys(presets), (v, s) => ({ ...s, preset: v as PlaygroundState['preset'], shading: presets[v as PlaygroundState['preset']] }), (s) => s.preset);
-  const reset = make('button', { type: 'button', textContent: 'reset to the preset' });
+  const reset = make('button', { type: 'button', textContent: 'reset to the preset', title: 'every field of the look back to the style picked' });
   reset.addEventListener('click', () => on.change((s) => ({ ...s, shading: presets[s.preset] })));
   look.append(reset);
   for (const g of GROUPS) {
@@ -172,7 +190,7 @@ export function buildControls(form: HTMLElement, on: ControlEvents): Controls {
   /** 1 to PALETTE_MAX entries, each a colour and a weight; add and remove buttons. */
   function palette(parent: HTMLElement) {
     const list = make('div', { className: 'palette' });
-    const add = make('button', { type: 'button', textContent: 'add a colour' });
+    const add = make('button', { type: 'button', textContent: 'add a colour', title: `another stone colour (at most ${PALETTE_MAX})` });
     const edit = (s: PlaygroundState, k: number, e: Partial<PaletteEntry> | null) => {
       const p = s.shading.palette.map((x) => ({ ...x }));
       if (e) p[k] = { ...p[k]!, ...e };
@@ -193,11 +211,11 @@ export function buildControls(form: HTMLElement, on: ControlEvents): Controls {
           c.addEventListener('input', () => on.change((t) => edit(t, k, { color: rgb(c.value) })));
           const w = make('input', { type: 'range', name: `weight${k}`, min: String(WEIGHT_LO), max: String(WEIGHT_HI), step: 'any' });
           w.addEventListener('input', () => on.change((t) => edit(t, k, { weight: Number(w.value) })));
-          const remove = make('button', { type: 'button', textContent: '×', disabled: p.length === 1 });
+          const remove = make('button', { type: 'button', textContent: '×', disabled: p.length === 1, title: `remove stone colour ${k + 1}` });
           remove.setAttribute('aria-label', `remove palette ${k + 1}`);
           remove.addEventListener('click', () => on.change((t) => edit(t, k, null)));
-          row(list, `palette ${k + 1} color`, c);
-          row(list, `palette ${k + 1} weight`, w, remove);
+          row(list, `palette ${k + 1} color`, c, paletteWords(k + 1, 'color'));
+          row(list, `palette ${k + 1} weight`, w, paletteWords(k + 1, 'weight'), remove);
         });
       }
       p.forEach((e, k) => {

@@ -15,7 +15,7 @@ import type { PeriodReply, PeriodRequest } from './period.worker.js';
 import { DEFAULTS, readQuery, SCALE_HI, SCALE_LO, writeQuery, type PlaygroundState } from './params.js';
 import { snippet, type SnippetKind } from './snippets.js';
 import { createUndo } from './undo.js';
-import { toScreen, toWall, visibleRect, type Camera2, type Frame } from './view.js';
+import { brickTone, paletteEntry, toScreen, toWall, visibleRect, type Camera2, type Frame } from './view.js';
 
 const $ = <T extends HTMLElement>(id: string) => document.getElementById(id) as T;
 const canvas = $<HTMLCanvasElement>('wall');
@@ -379,17 +379,28 @@ function inspectPoint(x: number, y: number): void {
   }
   const b = (shown = wall.brickAt(x, y));
   const f = (v: number) => String(Number(v.toFixed(4)));
+  const tone = paletteEntry(b.random, state.shading);
+  const hex = `#${brickTone(b.random, state.shading).map((v) => Math.round(Math.min(1, v) * 255).toString(16).padStart(2, '0')).join('')}`;
   inspector.textContent = [
-    `point (${f(x)}, ${f(y)})`,
-    `brick of cell (${b.i}, ${b.j})`,
-    `rectangle [${f(b.x0)}, ${f(b.x1)}) x [${f(b.y0)}, ${f(b.y1)})`,
-    `size ${f(b.x1 - b.x0)} x ${f(b.y1 - b.y0)} cells`,
-    `random ${b.random}`,
-    `id ${b.id}`,
+    `a stone ${f(b.x1 - b.x0)} x ${f(b.y1 - b.y0)} cells`,
+    `colour ${tone + 1} of ${state.shading.palette.length}, here ${hex}`,
+    `${neighbours(b)} stones share a side with it`,
+    `its corner cell (${b.i}, ${b.j})`,
+    ...(idsBox.checked ? [`point (${f(x)}, ${f(y)})`, `rectangle [${f(b.x0)}, ${f(b.x1)}) x [${f(b.y0)}, ${f(b.y1)})`, `random ${b.random}`, `id ${b.id}`] : []),
   ].join('\n');
   Object.assign(inspector.dataset, { i: String(b.i), j: String(b.j), x0: String(b.x0), y0: String(b.y0), x1: String(b.x1), y1: String(b.y1), random: String(b.random) });
   placeOutline();
 }
+/** How many bricks share a side (a stretch of edge, not a corner alone) with `b`. */
+function neighbours(b: Brick): number {
+  const e = 1e-6;
+  const around = wall.bricksIn(b.x0 - e, b.y0 - e, b.x1 + e, b.y1 + e);
+  const overlap = (a0: number, a1: number, c0: number, c1: number) => Math.min(a1, c1) - Math.max(a0, c0) > e;
+  const touch = (a0: number, a1: number, c0: number, c1: number) => Math.abs(a1 - c0) < e || Math.abs(c1 - a0) < e;
+  return around.filter((n) => n.id !== b.id && ((touch(b.x0, b.x1, n.x0, n.x1) && overlap(b.y0, b.y1, n.y0, n.y1)) || (touch(b.y0, b.y1, n.y0, n.y1) && overlap(b.x0, b.x1, n.x0, n.x1)))).length;
+}
+const idsBox = $<HTMLInputElement>('inspector-ids');
+idsBox.addEventListener('input', () => inspected && inspectPoint(...inspected));
 function placeOutline(): void {
   outline.hidden = !shown;
   if (!shown) return;

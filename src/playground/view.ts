@@ -48,15 +48,21 @@ export function visibleRect(c: Camera2, f: Frame): Rect {
   return { x0, y0, x1, y1 };
 }
 
-/** A brick's tone from its random value, as wallTone (shaders/surface.glsl) picks it: by weight, brightness jittered. */
-export function brickTone(random: number, s: Shading): Rgb {
+/** The palette entry (0-based) a brick's random value picks, by weight, as wallTone (shaders/surface.glsl) does. */
+export function paletteEntry(random: number, s: Shading): number {
   const total = s.palette.reduce((t, e) => t + e.weight, 0);
   const u = random * total;
-  let start = 0, color = s.palette[0]!.color;
-  for (const e of s.palette) {
-    if (u >= start) color = e.color;
+  let start = 0, k = 0;
+  s.palette.forEach((e, n) => {
+    if (u >= start) k = n;
     start += e.weight;
-  }
+  });
+  return k;
+}
+
+/** A brick's tone from its random value, as wallTone (shaders/surface.glsl) picks it: by weight, brightness jittered. */
+export function brickTone(random: number, s: Shading): Rgb {
+  const color = s.palette[paletteEntry(random, s)]!.color;
   const jitter = 1 + s.jitter * 0.8 * (((random * 4096) % 1) - 0.5);
   return color.map((v) => v * jitter) as unknown as Rgb;
 }
