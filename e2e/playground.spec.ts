@@ -372,7 +372,7 @@ test('an exported PNG decodes, has the size asked for, and equals the screen whe
   expect(errors).toEqual([]);
 });
 
-test('the SVG export parses, and its rectangles are the core bricks, tiling the view without overlap', async ({ page }) => {
+test('the SVG export parses, opens at its real size in mm, its bricks are the core bricks tiling the view, its joints at the look\'s width and colour', async ({ page }) => {
   await open(page, '?scale=40&x=12.25&y=-3.5&preset=ashlar');
   const download = page.waitForEvent('download');
   await page.getByRole('button', { name: 'export SVG' }).click();
@@ -380,10 +380,37 @@ test('the SVG export parses, and its rectangles are the core bricks, tiling the 
   const text = readFileSync(file!, 'utf8');
   expect(await page.evaluate((t) => new DOMParser().parseFromString(t, 'image/svg+xml').querySelector('parsererror') === null, text)).toBe(true);
   const [vx, vy, vw, vh] = /viewBox="([^"]+)"/.exec(text)![1]!.split(' ').map(Number) as [number, number, number, number];
-  const rects = [...text.matchAll(/<rect x="([^"]+)" y="([^"]+)" width="([^"]+)" height="([^"]+)" fill="#[0-9a-f]{6}" data-i="(-?\d+)" data-j="(-?\d+)"\/>/g)].map((m) => m.slice(1).map(Number));
+  const drawn = [...text.matchAll(/<rect x="([^"]+)" y="([^"]+)" width="([^"]+)" height="([^"]+)" fill="#[0-9a-f]{6}" data-i="(-?\d+)" data-j="(-?\d+)" data-brick="([^"]+)"\/>/g)];
+  // The bricks' rectangles (clipped to the view), and the stones drawn inside them.
+  const rects = drawn.map((m) => [...m[7]!.split(' ').map(Number), Number(m[5]), Number(m[6])]);
+  const stones = drawn.map((m) => m.slice(1, 5).map(Number));
   // The view: 640 x 400 CSS pixels at 40 per cell height, cells 2 wide (ashlar).
   expect(vw).toBeCloseTo(640 / 40, 9);
   expect(vh).toBeCloseTo(400 / 40, 9);
+  // At its real size: 100 mm per cell height by default.
+  expect(/ width="([^"]+)mm" height="([^"]+)mm"/.exec(text)!.slice(1).map(Number)).toEqual([1600, 1000]);
+  // The joints at the look's width and colour: the mortar behind, each stone inset by half
+  // the joint on its own sides and not where the view cuts it.
+  const ashlar = presets.ashlar, hex = `#${ashlar.mortarColor.map((v) => Math.round(v * 255).toString(16).padStart(2, '0')).join('')}`;
+  expect(text).toContain(`<rect id="mortar" x="${vx}" y="${vy}" width="${vw}" height="${vh}" fill="${hex}"/>`);
+  const half = ashlar.mortarWidth / 2;
+  stones.forEach(([x, y, w, h], k) => {
+    const [X, Y, W, H] = rects[k]!;
+    const near = (a: number, b: number) => Math.abs(a - b) < 1e-6;
+    expect(near(x!, X! + (near(X!, vx) ? 0 : half)), `stone ${k} left`).toBe(true);
+    expect(near(y!, Y! + (near(Y!, vy) ? 0 : half)), `stone ${k} top`).toBe(true);
+    expect(near(x! + w!, X! + W! - (near(X! + W!, vx + vw) ? 0 : half)), `stone ${k} right`).toBe(true);
+    expect(near(y! + h!, Y! + H! - (near(Y! + H!, vy + vh) ? 0 : half)), `stone ${k} bottom`).toBe(true);
+  });
+  // Another cell size: another real size, the same drawing.
+  await page.getByLabel('cell size, mm').fill('12.5');
+  const again = page.waitForEvent('download');
+  await page.getByRole('button', { name: 'export SVG' }).click();
+  const second = readFileSync((await (await again).path())!, 'utf8');
+  expect(/ width="([^"]+)mm" height="([^"]+)mm"/.exec(second)!.slice(1).map(Number)).toEqual([200, 125]);
+  await page.getByLabel('cell size, mm').fill('0');
+  await page.getByRole('button', { name: 'export SVG' }).click();
+  await expect(page.locator('#export-status')).toHaveText('export failed: cell size must be a number of millimetres in (0, 10000], got 0');
   const area = rects.reduce((s, [, , w, h]) => s + w! * h!, 0);
   expect(area / (vw * vh)).toBeCloseTo(1, 9);
   for (let a = 0; a < rects.length; a++) {

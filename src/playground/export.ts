@@ -74,20 +74,29 @@ export async function exportPng(options: WallRendererOptions, camera: Camera, wi
 /** Shortest text of a coordinate in an SVG (1e-9 cell: far below any print). */
 const num = (v: number) => String(Math.round(v * 1e9) / 1e9);
 
+/** Largest cell height an SVG export is drawn at, in millimetres. */
+export const CELL_MM_MAX = 10000;
+
 /**
- * An SVG of the bricks meeting `rect` (cells), each clipped to it, so that the
- * rectangles tile it exactly; x scaled by the cell aspect, y up the page, 1 unit = 1 cell
- * height. Fill: each brick's tone.
+ * An SVG of the bricks meeting `rect` (cells), each clipped to it, at its real size:
+ * `cellMm` millimetres per cell height (width and height in mm; 1 unit = 1 cell height,
+ * x scaled by the cell aspect, y up the page). The view is filled with the look's mortar
+ * colour, and each stone is drawn in its tone inset by half the look's joint width on its
+ * own sides (not where the view cuts it), so the joints show at the look's width and
+ * colour; `data-brick` holds the brick's clipped rectangle, which tile the view exactly.
  */
-export async function exportSvg(wall: Wall, shading: Shading, rect: Rect, text: string, progress: Progress, signal: AbortSignal): Promise<Blob> {
+export async function exportSvg(wall: Wall, shading: Shading, rect: Rect, text: string, cellMm: number, progress: Progress, signal: AbortSignal): Promise<Blob> {
   const cells = Math.ceil(rect.x1 - rect.x0) * Math.ceil(rect.y1 - rect.y0);
   if (cells > SVG_CELLS) throw new RangeError(`the view spans ${cells} cells; an SVG export takes at most ${SVG_CELLS}: zoom in`);
-  const a = shading.aspect;
-  const parts: string[] = [
-    `<svg xmlns="http://www.w3.org/2000/svg" viewBox="${num(rect.x0 * a)} ${num(-rect.y1)} ${num((rect.x1 - rect.x0) * a)} ${num(rect.y1 - rect.y0)}">\n`,
-    `<desc>${text.replace(/[<>&]/g, (c) => `&#${c.charCodeAt(0)};`)}</desc>\n<g stroke="#222" stroke-width="0.02">\n`,
-  ];
+  if (!(typeof cellMm === 'number' && cellMm > 0 && cellMm <= CELL_MM_MAX)) throw new RangeError(`cell size must be a number of millimetres in (0, ${CELL_MM_MAX}], got ${cellMm}`);
+  const a = shading.aspect, half = shading.mortarWidth / 2;
   const hex = (c: readonly number[]) => `#${c.map((v) => Math.round(Math.min(1, v) * 255).toString(16).padStart(2, '0')).join('')}`;
+  const [vx, vy, vw, vh] = [rect.x0 * a, -rect.y1, (rect.x1 - rect.x0) * a, rect.y1 - rect.y0];
+  const parts: string[] = [
+    `<svg xmlns="http://www.w3.org/2000/svg" width="${num(vw * cellMm)}mm" height="${num(vh * cellMm)}mm" viewBox="${num(vx)} ${num(vy)} ${num(vw)} ${num(vh)}">\n`,
+    `<desc>${text.replace(/[<>&]/g, (c) => `&#${c.charCodeAt(0)};`)}; ${num(cellMm)} mm per cell</desc>\n`,
+    `<rect id="mortar" x="${num(vx)}" y="${num(vy)}" width="${num(vw)}" height="${num(vh)}" fill="${hex(shading.mortarColor)}"/>\n<g id="stones">\n`,
+  ];
   // Bands of rows, so that progress shows and cancel works on big views.
   const band = Math.max(1, Math.floor(SVG_CELLS / 16 / Math.max(1, Math.ceil(rect.x1 - rect.x0))));
   const seen = new Set<number>();
@@ -98,7 +107,11 @@ export async function exportSvg(wall: Wall, shading: Shading, rect: Rect, text: 
       if (seen.has(b.id)) continue;
       seen.add(b.id);
       const x0 = Math.max(b.x0, rect.x0), x1 = Math.min(b.x1, rect.x1), y0 = Math.max(b.y0, rect.y0), top = Math.min(b.y1, rect.y1);
-      parts.push(`<rect x="${num(x0 * a)}" y="${num(-top)}" width="${num((x1 - x0) * a)}" height="${num(top - y0)}" fill="${hex(brickTone(b.random, shading))}" data-i="${b.i}" data-j="${b.j}"/>\n`);
+      // Half the joint off each side that is the brick's own (a cut side has no joint).
+      const l = x0 * a + (b.x0 >= rect.x0 ? half : 0), r = x1 * a - (b.x1 <= rect.x1 ? half : 0);
+      const t = -top + (b.y1 <= rect.y1 ? half : 0), u = -y0 - (b.y0 >= rect.y0 ? half : 0);
+      if (r <= l || u <= t) continue;
+      parts.push(`<rect x="${num(l)}" y="${num(t)}" width="${num(r - l)}" height="${num(u - t)}" fill="${hex(brickTone(b.random, shading))}" data-i="${b.i}" data-j="${b.j}" data-brick="${num(x0 * a)} ${num(-top)} ${num((x1 - x0) * a)} ${num(top - y0)}"/>\n`);
     }
     progress((y1 - rect.y0) / (rect.y1 - rect.y0));
     await breathe();

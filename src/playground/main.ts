@@ -552,7 +552,8 @@ async function runExport(kind: 'png' | 'svg'): Promise<void> {
       name = `stochastic-wall-${state.seed}-${view}-${width}x${height}.png`;
     } else {
       exportStatus.textContent = 'exporting SVG…';
-      blob = await exportSvg(wall, state.shading, visibleRect(camera(state), frame()), text, (d) => (progress.value = d), job.signal);
+      const cellMm = parseField('cell size', ($('export-cell-mm') as HTMLInputElement).value);
+      blob = await exportSvg(wall, state.shading, visibleRect(camera(state), frame()), text, cellMm, (d) => (progress.value = d), job.signal);
       name = `stochastic-wall-${state.seed}-bricks.svg`;
     }
     if (exportLink.href) URL.revokeObjectURL(exportLink.href);
