@@ -5,6 +5,7 @@
 import { test, expect, type Page } from '@playwright/test';
 import { readFileSync } from 'node:fs';
 import { createTileableWall, createWall, SHADING_FIELDS, presets } from '../src/index.js';
+import { decodePng, unzip } from '../tests/files.js';
 
 declare global {
   interface Window {
@@ -369,6 +370,68 @@ test('an exported PNG decodes, has the size asked for, and equals the screen whe
   await page.getByRole('button', { name: 'cancel' }).click();
   await expect(page.locator('#export-status')).toHaveText('export cancelled');
   await settled(page);
+  expect(errors).toEqual([]);
+});
+
+test('the material set: albedo, normal (OpenGL or DirectX), roughness and a 16-bit height of one picture, in a zip or as four files, the parameters in each', async ({ page }) => {
+  test.setTimeout(180_000);
+  const errors = await open(page, '?seed=3&scale=24&x=0.3&y=-7.6');
+  await settled(page);
+  await page.getByLabel('width', { exact: true }).fill('96');
+  await page.getByLabel('height', { exact: true }).fill('64');
+  const read = async (d: Promise<import('@playwright/test').Download>) => new Uint8Array(readFileSync((await (await d).path())!));
+  // One zip, OpenGL normals.
+  const archive = page.waitForEvent('download');
+  await page.getByRole('button', { name: 'export material set' }).click();
+  expect((await archive).suggestedFilename()).toBe('stochastic-wall-3-material-opengl-96x64.zip');
+  const files = unzip(await read(archive));
+  expect(files.map((f) => f.name)).toEqual(['albedo', 'normal-opengl', 'roughness', 'height16'].map((m) => `stochastic-wall-3-${m}-96x64.png`));
+  const [albedo, normal, roughness, height] = files.map((f) => decodePng(f.data));
+  for (const p of [albedo!, normal!, roughness!, height!]) {
+    expect([p.width, p.height]).toEqual([96, 64]);
+    expect(p.text).toContain(`stochastic-wall playground ?`);
+    expect(p.text).toContain('seed=3');
+  }
+  expect(normal!.text).toContain('normal map, OpenGL (+y up)');
+  expect(height!.text).toContain('height, 16-bit');
+  expect(albedo!.text).toContain('albedo (no lighting)');
+  // The height has 16 bits: more than 256 levels, and the 8-bit height map is its rounding.
+  expect(new Set(height!.grey).size).toBeGreaterThan(256);
+  await page.getByLabel('picture', { exact: true }).selectOption('height');
+  const h8 = page.waitForEvent('download');
+  await page.getByRole('button', { name: 'export PNG' }).click();
+  const eight = decodePng(await read(h8));
+  let worst = 0;
+  for (let p = 0; p < 96 * 64; p++) worst = Math.max(worst, Math.abs(height!.grey[p]! / 257 - eight.rgb[3 * p]!));
+  expect(worst).toBeLessThanOrEqual(1);
+  // The albedo map is the albedo view (no light): grey stones would differ from the lit view.
+  await page.getByLabel('picture', { exact: true }).selectOption('view');
+  await field(page, 'view').selectOption('albedo');
+  await settled(page);
+  const view = page.waitForEvent('download');
+  await page.getByRole('button', { name: 'export PNG' }).click();
+  expect([...decodePng(await read(view)).rgb]).toEqual([...albedo!.rgb]);
+  expect(new Set(roughness!.rgb).size).toBeGreaterThan(1);
+
+  // Four files, DirectX normals: green inverted, red and blue the same.
+  await page.getByLabel('normal map', { exact: true }).selectOption('directx');
+  await page.getByLabel('material set as', { exact: true }).selectOption('files');
+  const downloads: Promise<Uint8Array>[] = [], names: string[] = [];
+  page.on('download', (d) => {
+    names.push(d.suggestedFilename());
+    downloads.push(d.path().then((p) => new Uint8Array(readFileSync(p!))));
+  });
+  await page.getByRole('button', { name: 'export material set' }).click();
+  await expect(page.locator('#export-status')).toContainText('MB in');
+  await expect.poll(() => names.length).toBe(4);
+  expect(names).toEqual(['albedo', 'normal-directx', 'roughness', 'height16'].map((m) => `stochastic-wall-3-${m}-96x64.png`));
+  const dx = decodePng((await Promise.all(downloads))[1]!);
+  expect(dx.text).toContain('normal map, DirectX (+y down)');
+  let same = true;
+  for (let p = 0; p < 96 * 64; p++) {
+    same &&= dx.rgb[3 * p] === normal!.rgb[3 * p] && dx.rgb[3 * p + 1] === 255 - normal!.rgb[3 * p + 1]! && dx.rgb[3 * p + 2] === normal!.rgb[3 * p + 2];
+  }
+  expect(same).toBe(true);
   expect(errors).toEqual([]);
 });
 

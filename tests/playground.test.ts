@@ -1,7 +1,6 @@
 // The playground's pure parts: its URL, its line counts, its PNG encoder, its snippets.
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
-import { inflateSync } from 'node:zlib';
 import { createWall, presets, SHADING_FIELDS, type PresetName } from '../src/index.js';
 import { chunks } from '../src/glsl.js';
 import { packShading } from '../src/core/shading.js';
@@ -10,6 +9,8 @@ import { countLines, MARGIN } from '../src/playground/lines.js';
 import { createPng, crc32 } from '../src/playground/png.js';
 import { snippet } from '../src/playground/snippets.js';
 import { createUndo } from '../src/playground/undo.js';
+import { zip } from '../src/playground/zip.js';
+import { decodePng, unzip } from './files.js';
 import { shaderToySnippet } from '../src/render/shadertoy.js';
 import { VIEWS } from '../src/render/views.js';
 import { histogram, params, runs, solveWindow } from './helpers.js';
@@ -144,45 +145,11 @@ describe('the line counts of the view', () => {
 });
 
 /** A PNG decoded by hand: chunks and their CRCs checked, IDAT inflated, filters undone (0 and 1 only: what the encoder writes). */
-function decodePng(bytes: Uint8Array): { width: number; height: number; rgb: Uint8Array; text: string } {
-  expect([...bytes.subarray(0, 8)]).toEqual([137, 80, 78, 71, 13, 10, 26, 10]);
-  const view = new DataView(bytes.buffer, bytes.byteOffset);
-  let at = 8, width = 0, height = 0, text = '';
-  const idat: Uint8Array[] = [];
-  for (;;) {
-    const length = view.getUint32(at), type = String.fromCharCode(...bytes.subarray(at + 4, at + 8));
-    const data = bytes.subarray(at + 8, at + 8 + length);
-    expect((crc32(bytes.subarray(at + 4, at + 8 + length)) ^ 0xffffffff) >>> 0).toBe(view.getUint32(at + 8 + length));
-    if (type === 'IHDR') {
-      width = view.getUint32(at + 8);
-      height = view.getUint32(at + 12);
-      expect([...data.subarray(8)]).toEqual([8, 2, 0, 0, 0]);
-    } else if (type === 'IDAT') idat.push(data);
-    else if (type === 'tEXt') text = new TextDecoder().decode(data);
-    at += 12 + length;
-    if (type === 'IEND') break;
-  }
-  expect(at).toBe(bytes.length);
-  const raw = inflateSync(Buffer.concat(idat));
-  const stride = 1 + 3 * width;
-  expect(raw.length).toBe(stride * height);
-  const rgb = new Uint8Array(3 * width * height);
-  for (let y = 0; y < height; y++) {
-    const f = raw[y * stride]!;
-    expect([0, 1]).toContain(f);
-    for (let k = 0; k < 3 * width; k++) {
-      const v = raw[y * stride + 1 + k]!;
-      rgb[y * 3 * width + k] = f === 1 && k >= 3 ? (v + rgb[y * 3 * width + k - 3]!) & 255 : v;
-    }
-  }
-  return { width, height, rgb, text };
-}
-
 describe('the streaming PNG encoder', () => {
   it('writes the rows it is given, strip by strip, as a valid PNG', async () => {
     const width = 37, height = 23;
     const rgba = new Uint8Array(width * height * 4).map((_, k) => (k * 7919 + (k >> 5) * 31) & 255);
-    const png = createPng(width, height, 'seed=7&x=<1>');
+    const png = createPng(width, height, 'seed=7&x=<1>', 'rgb8');
     for (let y = 0; y < height; y += 5) {
       const rows = Math.min(5, height - y);
       await png.rows(rgba.subarray(y * width * 4, (y + rows) * width * 4), rows);
@@ -193,8 +160,20 @@ describe('the streaming PNG encoder', () => {
     for (let p = 0; p < width * height; p++) for (let c = 0; c < 3; c++) expect(d.rgb[3 * p + c]).toBe(rgba[4 * p + c]);
   });
 
+  it('writes 16-bit grey from floats: 65536 levels, rounded and clamped', async () => {
+    const width = 300, height = 7;
+    const rgba = new Float32Array(width * height * 4).map((_, k) => (k % 4 === 0 ? ((k >> 2) % 301) / 300 + (k % 13 === 0 ? 0.5 : 0) - 0.02 : 9));
+    const png = createPng(width, height, 'height', 'grey16');
+    await png.rows(rgba.subarray(0, 3 * width * 4), 3);
+    await png.rows(rgba.subarray(3 * width * 4), 4);
+    const d = decodePng(new Uint8Array(await (await png.finish()).arrayBuffer()));
+    expect([d.width, d.height, d.grey.length]).toEqual([width, height, width * height]);
+    for (let p = 0; p < width * height; p++) expect(d.grey[p]).toBe(Math.round(Math.min(1, Math.max(0, rgba[4 * p]!)) * 65535));
+    expect(new Set(d.grey).size).toBeGreaterThan(256);
+  });
+
   it('refuses too many or too few rows', async () => {
-    const png = createPng(2, 2);
+    const png = createPng(2, 2, '', 'rgb8');
     await expect(png.rows(new Uint8Array(48), 3)).rejects.toThrow('the PNG is 2 rows high: 3 rows were given');
     await png.rows(new Uint8Array(16), 1);
     await expect(png.finish()).rejects.toThrow('only 1 were given');
@@ -306,5 +285,23 @@ describe('undo and redo', () => {
     expect([steps, s.seed]).toEqual([3, 7]);
     expect(() => createUndo({ limit: 0, burstMs: 0 })).toThrow(new RangeError('limit must be an integer in [1, 10000], got 0'));
     expect(() => createUndo({ limit: 5, burstMs: NaN })).toThrow(new RangeError('burstMs must be a finite number of milliseconds >= 0, got NaN'));
+  });
+});
+
+describe('the zip of a material set', () => {
+  it('stores each file whole, named in UTF-8, with its CRC-32', async () => {
+    const files = [
+      { name: 'stochastic-wall-7-albedo-64x32.png', bytes: Uint8Array.from({ length: 1000 }, (_, k) => (k * 31) & 255) },
+      { name: 'höhe-16.png', bytes: new Uint8Array(0) },
+      { name: 'c.bin', bytes: Uint8Array.from({ length: 70000 }, (_, k) => (k * k) & 255) },
+    ];
+    const read = unzip(new Uint8Array(await zip(files, new Date(2026, 11, 21, 20, 30, 10)).arrayBuffer()));
+    expect(read.map((f) => f.name)).toEqual(files.map((f) => f.name));
+    read.forEach((f, k) => {
+      expect([...f.data]).toEqual([...files[k]!.bytes]);
+      expect(f.crc).toBe((crc32(files[k]!.bytes) ^ 0xffffffff) >>> 0);
+    });
+    // The CRC of a known string, as every zip tool computes it.
+    expect((crc32(new TextEncoder().encode('123456789')) ^ 0xffffffff) >>> 0).toBe(0xcbf43926);
   });
 });

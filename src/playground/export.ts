@@ -7,7 +7,7 @@
 import { type Shading, type Wall } from '../index.js';
 import { checkInteger } from '../core/check.js';
 import { createWallRenderer, type Camera, type WallRendererOptions } from '../render/renderer.js';
-import { createPng } from './png.js';
+import { createPng, type PngFormat } from './png.js';
 import { brickTone, type Rect } from './view.js';
 
 /** Largest side of an exported PNG. */
@@ -26,11 +26,19 @@ const aborted = (signal: AbortSignal) => {
 /** Lets the page paint (the progress bar) and take a click (cancel) between tiles. */
 const breathe = () => new Promise<void>((r) => setTimeout(r, 0));
 
+/** How a picture is written: 8-bit RGB, or 16-bit grey (read back as floats); green inverted (a DirectX normal map). */
+export interface PictureFormat {
+  format: PngFormat;
+  invertGreen: boolean;
+}
+/** 8-bit RGB as drawn: the view, the albedo, the roughness, an OpenGL normal map. */
+export const RGB8: PictureFormat = { format: 'rgb8', invertGreen: false };
+
 /**
  * A width x height PNG of what `options` and `camera` show (camera.scale in pixels of
  * the picture per cell), drawn in TILE x TILE tiles and read back strip by strip.
  */
-export async function exportPng(options: WallRendererOptions, camera: Camera, width: number, height: number, text: string, progress: Progress, signal: AbortSignal): Promise<Blob> {
+export async function exportPng(options: WallRendererOptions, camera: Camera, width: number, height: number, text: string, progress: Progress, signal: AbortSignal, picture: PictureFormat): Promise<Blob> {
   checkInteger('export width', width, 1, EXPORT_MAX);
   checkInteger('export height', height, 1, EXPORT_MAX);
   const canvas = document.createElement('canvas');
@@ -38,19 +46,23 @@ export async function exportPng(options: WallRendererOptions, camera: Camera, wi
   canvas.height = Math.min(TILE, height);
   const renderer = createWallRenderer(canvas, options);
   const gl = canvas.getContext('webgl2')!;
-  const png = createPng(width, height, text);
+  const png = createPng(width, height, text, picture.format);
+  const floats = picture.format === 'grey16';
   try {
-    const tile = new Uint8Array(canvas.width * canvas.height * 4);
+    let tile: Uint8Array | Float32Array = new Uint8Array(canvas.width * canvas.height * 4);
     const tiles = Math.ceil(width / canvas.width) * Math.ceil(height / canvas.height);
     let done = 0;
     for (let y = 0; y < height; y += canvas.height) {
       const rows = Math.min(canvas.height, height - y);
-      const strip = new Uint8Array(rows * width * 4);
+      const strip = floats ? new Float32Array(rows * width * 4) : new Uint8Array(rows * width * 4);
       for (let x = 0; x < width; x += canvas.width) {
         aborted(signal);
-        renderer.renderTile(camera, { width, height, x, y });
+        if (floats) tile = renderer.renderTileFloat(camera, { width, height, x, y });
+        else renderer.renderTile(camera, { width, height, x, y });
         if (renderer.contextLost) throw new Error('the WebGL context was lost during the export: try again');
-        gl.readPixels(0, 0, canvas.width, canvas.height, gl.RGBA, gl.UNSIGNED_BYTE, tile);
+        if (!floats) gl.readPixels(0, 0, canvas.width, canvas.height, gl.RGBA, gl.UNSIGNED_BYTE, tile as Uint8Array);
+        // A DirectX normal map: +y down the picture, so its green is the OpenGL one inverted.
+        if (picture.invertGreen) for (let k = 1; k < tile.length; k += 4) tile[k] = 255 - tile[k]!;
         // GL rows go bottom first; the tile's top row is the strip's first.
         const cols = Math.min(canvas.width, width - x);
         for (let r = 0; r < rows; r++) {
@@ -69,6 +81,39 @@ export async function exportPng(options: WallRendererOptions, camera: Camera, wi
   } finally {
     renderer.dispose();
   }
+}
+
+/** A file of a material set. */
+export interface NamedBlob {
+  name: string;
+  blob: Blob;
+}
+
+/** The maps of a material set, in the order they are made: what each is, and how it is written. */
+const MAPS = [
+  { view: 'albedo', what: 'albedo (no lighting)', picture: RGB8 },
+  { view: 'normal', what: 'normal map', picture: RGB8 },
+  { view: 'roughness', what: 'roughness', picture: RGB8 },
+  { view: 'height', what: 'height, 16-bit', picture: { format: 'grey16', invertGreen: false } },
+] as const satisfies readonly { view: string; what: string; picture: PictureFormat }[];
+
+/**
+ * The four maps a PBR material takes, of the same picture: albedo, normal (OpenGL: +y up,
+ * or DirectX: +y down, named in the file's name and comment), roughness, and height as
+ * 16-bit grey. `stem` starts each file's name; `text` goes in each file's comment, with
+ * what the map is.
+ */
+export async function exportMaterialSet(options: WallRendererOptions, camera: Camera, width: number, height: number, stem: string, text: string, normal: 'opengl' | 'directx', progress: Progress, signal: AbortSignal): Promise<NamedBlob[]> {
+  const files: NamedBlob[] = [];
+  for (const [k, m] of MAPS.entries()) {
+    const isNormal = m.view === 'normal';
+    const picture = isNormal ? { ...m.picture, invertGreen: normal === 'directx' } : m.picture;
+    const label = isNormal ? `${m.what}, ${normal === 'directx' ? 'DirectX (+y down)' : 'OpenGL (+y up)'}` : m.what;
+    const blob = await exportPng({ ...options, view: m.view }, camera, width, height, `${label}; ${text}`, (d) => progress((k + d) / MAPS.length), signal, picture);
+    const name = `${stem}-${m.view === 'height' ? 'height16' : isNormal ? `normal-${normal}` : m.view}-${width}x${height}.png`;
+    files.push({ name, blob });
+  }
+  return files;
 }
 
 /** Shortest text of a coordinate in an SVG (1e-9 cell: far below any print). */

@@ -8,12 +8,13 @@ import { createWallRenderer, MAX_CANVAS, type WallRenderer, type WallRendererOpt
 import { parseField } from '../core/parse.js';
 import { buildControls } from './controls.js';
 import { drawWall } from './draw.js';
-import { exportPng, exportSvg } from './export.js';
+import { exportMaterialSet, exportPng, exportSvg, RGB8 } from './export.js';
 import { showLines } from './chart.js';
 import type { LinesReply, LinesRequest } from './lines.worker.js';
 import type { PeriodReply, PeriodRequest } from './period.worker.js';
 import { DEFAULTS, readQuery, SCALE_HI, SCALE_LO, writeQuery, type PlaygroundState } from './params.js';
 import { snippet, type SnippetKind } from './snippets.js';
+import { zip } from './zip.js';
 import { createUndo } from './undo.js';
 import { brickTone, paletteEntry, toScreen, toWall, visibleRect, type Camera2, type Frame } from './view.js';
 
@@ -515,50 +516,80 @@ const progress = progressRow.querySelector('progress')!;
 const exportStatus = $<HTMLParagraphElement>('export-status');
 const exportLink = $<HTMLAnchorElement>('export-link');
 let cancel: AbortController | null = null;
-async function runExport(kind: 'png' | 'svg'): Promise<void> {
+/**
+ * The picture's size and scale from the export fields. Same pixels per cell: the view,
+ * grown or cut about its centre; same area: the view's cells fill the picture's width;
+ * one period: the picture is exactly one period of the tileable wall, so that it tiles
+ * with no seam (its height follows from its width).
+ */
+function pictureSize(): { width: number; height: number; scale: number } {
+  // Read as the other fields are; exportPng checks the range.
+  const read = (side: 'width' | 'height') => parseField(`export ${side}`, ($(`export-${side}`) as HTMLInputElement).value);
+  const width = read('width');
+  let height = read('height');
+  const f = frame();
+  const fit = ($('export-fit') as HTMLSelectElement).value;
+  let scale = state.scale * f.ratio * (fit === 'area' ? width / f.width : 1);
+  if (fit === 'period') {
+    const p = state.tileable;
+    if (!p) throw new RangeError('a seamless export needs a tileable wall: set tileable to a period, e.g. 16x16');
+    scale = width / (p.width * state.shading.aspect);
+    const exact = p.height * scale;
+    if (!Number.isInteger(exact)) throw new RangeError(`one period of ${p.width} x ${p.height} cells (aspect ${state.shading.aspect}) ${width} pixels wide is ${exact} pixels high: pick a width that makes it a whole number`);
+    if (exact !== height) ($('export-height') as HTMLInputElement).value = String(exact);
+    height = exact;
+  }
+  return { width, height, scale };
+}
+/** Hands `blob` to the browser as a download named `name`. */
+function download(blob: Blob, name: string, link: HTMLAnchorElement): void {
+  if (link.href) URL.revokeObjectURL(link.href);
+  Object.assign(link, { href: URL.createObjectURL(blob), download: name });
+  link.click();
+}
+async function runExport(kind: 'png' | 'svg' | 'set'): Promise<void> {
   if (cancel) return;
-  const what = ($('export-picture') as HTMLSelectElement).value as 'view' | 'height' | 'normal';
+  const what = ($('export-picture') as HTMLSelectElement).value as 'view' | 'albedo' | 'normal' | 'roughness' | 'height';
   const job = (cancel = new AbortController());
   progressRow.hidden = false;
   progress.value = 0;
   exportStatus.textContent = '';
   const started = performance.now();
   const text = `stochastic-wall playground ?${writeQuery(state)}`;
+  const onProgress = (d: number) => (progress.value = d);
   try {
     let blob: Blob, name: string;
-    if (kind === 'png') {
-      // Read as the other fields are; exportPng checks the range.
-      const read = (side: 'width' | 'height') => parseField(`export ${side}`, ($(`export-${side}`) as HTMLInputElement).value);
-      const width = read('width');
-      let height = read('height');
-      const f = frame();
-      // Same pixels per cell: the view, grown or cut about its centre; same area: the view's
-      // cells fill the picture's width; one period: the picture is exactly one period of
-      // the tileable wall, so that it tiles with no seam.
-      const fit = ($('export-fit') as HTMLSelectElement).value;
-      let scale = state.scale * f.ratio * (fit === 'area' ? width / f.width : 1);
-      if (fit === 'period') {
-        const p = state.tileable;
-        if (!p) throw new RangeError('a seamless export needs a tileable wall: set tileable to a period, e.g. 16x16');
-        scale = width / (p.width * state.shading.aspect);
-        const exact = p.height * scale;
-        if (!Number.isInteger(exact)) throw new RangeError(`one period of ${p.width} x ${p.height} cells (aspect ${state.shading.aspect}) ${width} pixels wide is ${exact} pixels high: pick a width that makes it a whole number`);
-        if (exact !== height) ($('export-height') as HTMLInputElement).value = String(exact);
-        height = exact;
-      }
-      const view = what === 'view' ? state.view : what;
-      exportStatus.textContent = `exporting ${width} x ${height} PNG…`;
-      blob = await exportPng({ ...options(state), view }, { x: state.x, y: state.y, scale }, width, height, text, (d) => (progress.value = d), job.signal);
-      name = `stochastic-wall-${state.seed}-${view}-${width}x${height}.png`;
-    } else {
+    if (kind === 'svg') {
       exportStatus.textContent = 'exporting SVG…';
       const cellMm = parseField('cell size', ($('export-cell-mm') as HTMLInputElement).value);
-      blob = await exportSvg(wall, state.shading, visibleRect(camera(state), frame()), text, cellMm, (d) => (progress.value = d), job.signal);
+      blob = await exportSvg(wall, state.shading, visibleRect(camera(state), frame()), text, cellMm, onProgress, job.signal);
       name = `stochastic-wall-${state.seed}-bricks.svg`;
+    } else {
+      const { width, height, scale } = pictureSize();
+      const view = { x: state.x, y: state.y, scale };
+      if (kind === 'png') {
+        const shown = what === 'view' ? state.view : what;
+        exportStatus.textContent = `exporting ${width} x ${height} PNG…`;
+        blob = await exportPng({ ...options(state), view: shown }, view, width, height, text, onProgress, job.signal, RGB8);
+        name = `stochastic-wall-${state.seed}-${shown}-${width}x${height}.png`;
+      } else {
+        exportStatus.textContent = `exporting the ${width} x ${height} material set…`;
+        const normal = ($('export-normal') as HTMLSelectElement).value as 'opengl' | 'directx';
+        const files = await exportMaterialSet(options(state), view, width, height, `stochastic-wall-${state.seed}`, text, normal, onProgress, job.signal);
+        if (($('export-pack') as HTMLSelectElement).value === 'files') {
+          // One download per map, each from a link of its own (a link's URL lives until it is reused).
+          files.forEach((f, k) => download(f.blob, f.name, setLinks[k]!));
+          const mb = files.reduce((n, f) => n + f.blob.size, 0) / 1e6;
+          exportStatus.textContent = `${files.map((f) => f.name).join(', ')}: ${mb.toFixed(2)} MB in ${((performance.now() - started) / 1000).toFixed(1)} s`;
+          return;
+        }
+        const entries = await Promise.all(files.map(async (f) => ({ name: f.name, bytes: new Uint8Array(await f.blob.arrayBuffer()) })));
+        blob = zip(entries, new Date());
+        name = `stochastic-wall-${state.seed}-material-${normal}-${width}x${height}.zip`;
+      }
     }
-    if (exportLink.href) URL.revokeObjectURL(exportLink.href);
-    Object.assign(exportLink, { href: URL.createObjectURL(blob), download: name, textContent: `download ${name} again`, hidden: false });
-    exportLink.click();
+    download(blob, name, exportLink);
+    Object.assign(exportLink, { textContent: `download ${name} again`, hidden: false });
     exportStatus.textContent = `${name}: ${(blob.size / 1e6).toFixed(2)} MB in ${((performance.now() - started) / 1000).toFixed(1)} s`;
   } catch (e) {
     exportStatus.textContent = (e as Error).name === 'AbortError' ? 'export cancelled' : `export failed: ${(e as Error).message}`;
@@ -567,10 +598,13 @@ async function runExport(kind: 'png' | 'svg'): Promise<void> {
     progressRow.hidden = true;
   }
 }
+/** The links a material set's separate files download from. */
+const setLinks = Array.from({ length: 4 }, () => document.createElement('a'));
 $('export-png').addEventListener('click', () => void runExport('png'));
 $('export-svg').addEventListener('click', () => void runExport('svg'));
+$('export-set').addEventListener('click', () => void runExport('set'));
 $('export-cancel').addEventListener('click', () => cancel?.abort());
-if (!gpu) ($('export-png') as HTMLButtonElement).disabled = true;
+if (!gpu) for (const id of ['export-png', 'export-set']) ($(id) as HTMLButtonElement).disabled = true;
 
 // Code to copy, with the current parameters.
 const snippetKind = $<HTMLSelectElement>('snippet-kind');

@@ -2,7 +2,9 @@
  * A streaming PNG encoder (docs/PLAYGROUND.md, export): rows go in a strip at a time and
  * are deflated as they come (CompressionStream's "deflate" is the zlib stream a PNG's
  * IDAT holds), so an 8192 x 8192 picture never exists uncompressed in one piece. 8-bit
- * RGB, each row with the Sub filter (each byte less the one 3 to its left).
+ * RGB from RGBA bytes, or 16-bit grey from the red channel of RGBA floats in [0, 1] (a
+ * height map with 65536 levels, not 256); each row with the Sub filter (each byte less
+ * the one a pixel to its left).
  */
 
 const CRC_TABLE = /* @__PURE__ */ (() => {
@@ -32,22 +34,27 @@ function chunk(type: string, data: Uint8Array): Uint8Array<ArrayBuffer> {
   return out;
 }
 
+/** What a PNG holds: 8-bit RGB, or 16-bit grey. */
+export type PngFormat = 'rgb8' | 'grey16';
+
 /** A PNG being written: `rows` takes RGBA rows top first, `finish` gives the file. */
 export interface PngWriter {
-  /** Appends `count` rows of RGBA pixels (alpha is dropped), top first. */
-  rows(rgba: Uint8Array, count: number): Promise<void>;
+  /** Appends `count` rows of RGBA pixels, top first: bytes for rgb8 (alpha dropped), floats in [0, 1] for grey16 (red kept, clamped). */
+  rows(rgba: Uint8Array | Float32Array, count: number): Promise<void>;
   finish(): Promise<Blob>;
   /** Stops: the file is dropped. */
   abort(): void;
 }
 
-/** Starts a width x height PNG; `text` (ASCII) is stored as its Comment. */
-export function createPng(width: number, height: number, text = ''): PngWriter {
+/** Starts a width x height PNG of `format`; `text` (ASCII) is stored as its Comment. */
+export function createPng(width: number, height: number, text: string, format: PngFormat): PngWriter {
   const header = new Uint8Array(13);
   const hv = new DataView(header.buffer);
   hv.setUint32(0, width);
   hv.setUint32(4, height);
-  header.set([8, 2, 0, 0, 0], 8); // 8 bits, RGB, deflate, adaptive filters, no interlace
+  const grey = format === 'grey16';
+  // 8 bits RGB or 16 bits grey, deflate, adaptive filters, no interlace.
+  header.set(grey ? [16, 0, 0, 0, 0] : [8, 2, 0, 0, 0], 8);
   const comment = new TextEncoder().encode(`Comment\0${text.replace(/[^\x20-\x7e]/g, '?')}`);
   const parts: BlobPart[] = [new Uint8Array([137, 80, 78, 71, 13, 10, 26, 10]), chunk('IHDR', header), chunk('tEXt', comment)];
   const deflate = new CompressionStream('deflate');
@@ -62,20 +69,23 @@ export function createPng(width: number, height: number, text = ''): PngWriter {
     }
   })();
   let written = 0;
-  const stride = 1 + 3 * width;
+  const bpp = grey ? 2 : 3, stride = 1 + bpp * width;
   return {
     async rows(rgba, count) {
       if (written + count > height) throw new RangeError(`the PNG is ${height} rows high: ${written + count} rows were given`);
       const out = new Uint8Array(count * stride);
       for (let r = 0; r < count; r++) {
-        const o = r * stride, s = r * 4 * width;
-        out[o] = 1; // Sub
+        const o = r * stride + 1, s = r * 4 * width;
+        out[o - 1] = 1; // Sub
+        // The row's bytes, then each less the one a pixel to its left (mod 256), right to left.
         for (let x = 0; x < width; x++) {
-          for (let c = 0; c < 3; c++) {
-            const v = rgba[s + 4 * x + c]!;
-            out[o + 1 + 3 * x + c] = x === 0 ? v : v - rgba[s + 4 * (x - 1) + c]!;
-          }
+          if (grey) {
+            const v = Math.round(Math.min(1, Math.max(0, rgba[s + 4 * x]!)) * 65535);
+            out[o + 2 * x] = v >> 8;
+            out[o + 2 * x + 1] = v & 255;
+          } else for (let c = 0; c < 3; c++) out[o + 3 * x + c] = rgba[s + 4 * x + c]!;
         }
+        for (let k = bpp * width - 1; k >= bpp; k--) out[o + k] = out[o + k]! - out[o + k - bpp]!;
       }
       written += count;
       await writer.write(out);

@@ -106,6 +106,14 @@ interface Settings {
   resolution: number;
 }
 
+/** A framebuffer of the renderer's own and its colour texture. */
+interface Target {
+  framebuffer: WebGLFramebuffer;
+  texture: WebGLTexture;
+  width: number;
+  height: number;
+}
+
 /** What a program is specialised on: the view, dapping kind, samples, shading features and maps. */
 function programOf(s: Settings) {
   return { view: VIEWS.indexOf(s.view), dappingKind: dappingKind(s.maxLine), samples: s.samples, features: shadingFeatures(s.shading), toneMap: s.toneMap !== null, stampMap: s.stampMap !== null, edgeMap: s.tileable !== null };
@@ -208,8 +216,8 @@ export class WallRenderer {
   private program: twgl.ProgramInfo | null = null;
   private vao: WebGLVertexArrayObject | null = null;
   private settings: Settings = { seed: 0, colors: 4, maxLine: 2, view: 'shaded', samples: 1, shading: presets.castle, toneMap: null, stampMap: null, tileable: null, resolution: 1 };
-  /** The buffer of a reduced `resolution`, made on first use at the size it is drawn at. */
-  private low: { framebuffer: WebGLFramebuffer; texture: WebGLTexture; width: number; height: number } | null = null;
+  /** Buffers of its own: 'rgba8' for a reduced `resolution`, 'float' for renderTileFloat; made on first use at the size drawn. */
+  private targets = new Map<'rgba8' | 'float', Target>();
   /** The uploaded maps, by the source they were made from. */
   private maps = new Map<TexImageSource, WebGLTexture>();
   /** The edge map of the tileable wall drawn, and the wall it was made from. */
@@ -223,7 +231,7 @@ export class WallRenderer {
     this.programs.clear();
     this.maps.clear();
     this.edges = null;
-    this.low = null;
+    this.targets.clear();
     this.program = null;
     this.vao = null;
   };
@@ -373,7 +381,7 @@ export class WallRenderer {
     const width = gl.drawingBufferWidth, height = gl.drawingBufferHeight, r = this.settings.resolution;
     if (r === 1 || this.contextLost) return this.draw(camera, width, height, 0, 0, width, height);
     const w = Math.max(1, Math.round(width * r)), h = Math.max(1, Math.round(height * r));
-    const low = this.lowBuffer(w, h);
+    const low = this.target('rgba8', w, h);
     gl.bindFramebuffer(gl.FRAMEBUFFER, low.framebuffer);
     try {
       this.draw(camera, w, h, 0, 0, w, h);
@@ -385,27 +393,29 @@ export class WallRenderer {
     gl.bindFramebuffer(gl.READ_FRAMEBUFFER, null);
   }
 
-  /** The w x h buffer of a reduced resolution (RGBA8, as the canvas), made again when the size changes. */
-  private lowBuffer(w: number, h: number): NonNullable<WallRenderer['low']> {
+  /** A w x h buffer of its own (RGBA8 as the canvas, or RGBA32F), made again when the size changes. */
+  private target(kind: 'rgba8' | 'float', w: number, h: number): Target {
     const gl = this.gl;
-    if (this.low?.width !== w || this.low.height !== h) {
-      this.freeLow();
-      const texture = twgl.createTexture(gl, { width: w, height: h, internalFormat: gl.RGBA8, min: gl.NEAREST, mag: gl.NEAREST, wrap: gl.CLAMP_TO_EDGE, auto: false });
+    let t = this.targets.get(kind);
+    if (t?.width !== w || t.height !== h) {
+      this.free(kind);
+      const texture = twgl.createTexture(gl, { width: w, height: h, internalFormat: kind === 'float' ? gl.RGBA32F : gl.RGBA8, min: gl.NEAREST, mag: gl.NEAREST, wrap: gl.CLAMP_TO_EDGE, auto: false });
       const framebuffer = gl.createFramebuffer()!;
       gl.bindFramebuffer(gl.FRAMEBUFFER, framebuffer);
       gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_2D, texture, 0);
       gl.bindFramebuffer(gl.FRAMEBUFFER, null);
-      this.low = { framebuffer, texture, width: w, height: h };
+      this.targets.set(kind, (t = { framebuffer, texture, width: w, height: h }));
     }
-    return this.low;
+    return t;
   }
 
-  private freeLow(): void {
-    if (this.low && !this.gl.isContextLost()) {
-      this.gl.deleteFramebuffer(this.low.framebuffer);
-      this.gl.deleteTexture(this.low.texture);
+  private free(kind: 'rgba8' | 'float'): void {
+    const t = this.targets.get(kind);
+    if (t && !this.gl.isContextLost()) {
+      this.gl.deleteFramebuffer(t.framebuffer);
+      this.gl.deleteTexture(t.texture);
     }
-    this.low = null;
+    this.targets.delete(kind);
   }
 
   /**
@@ -427,6 +437,28 @@ export class WallRenderer {
     }
     // GL counts rows from the bottom: the tile's bottom row is picture row height - y - canvas height.
     this.draw(camera, width, height, x, height - y - this.canvas.height, this.canvas.width, this.canvas.height);
+  }
+
+  /**
+   * renderTile into a float buffer of its own, read back: the canvas's width x height
+   * pixels, RGBA float32, rows bottom first, unquantised (a height map for 16 bits, not 8).
+   * Throws where the browser has no float render targets (EXT_color_buffer_float), and
+   * returns zeros while the context is lost.
+   */
+  renderTileFloat(camera: Camera, tile: PictureTile): Float32Array {
+    this.alive('renderTileFloat');
+    const gl = this.gl, w = this.canvas.width, h = this.canvas.height;
+    const out = new Float32Array(w * h * 4);
+    if (this.contextLost) return out;
+    if (!gl.getExtension('EXT_color_buffer_float')) throw new Error('renderTileFloat needs float render targets (EXT_color_buffer_float), which this browser lacks');
+    gl.bindFramebuffer(gl.FRAMEBUFFER, this.target('float', w, h).framebuffer);
+    try {
+      this.renderTile(camera, tile);
+      gl.readPixels(0, 0, w, h, gl.RGBA, gl.FLOAT, out);
+    } finally {
+      gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+    }
+    return out;
   }
 
   /**
@@ -486,7 +518,8 @@ export class WallRenderer {
       for (const p of this.programs.values()) gl.deleteProgram(p.program);
       for (const t of this.maps.values()) gl.deleteTexture(t);
       if (this.edges) gl.deleteTexture(this.edges.texture);
-      this.freeLow();
+      this.free('rgba8');
+      this.free('float');
       if (this.vao) gl.deleteVertexArray(this.vao);
       gl.getExtension('WEBGL_lose_context')?.loseContext();
     }
