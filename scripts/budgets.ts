@@ -8,7 +8,10 @@
  * createTileableWall and the baselines it is built on (+1.9 KB), the renderer and the
  * element one period's data (Appendix A and the dappled tiling, without the brick code),
  * renderTile and the edge-map GLSL (+2.5 KB each). */
-export const BUDGETS: Record<string, number> = { index: 8704, render: 18432, glsl: 10240, three: 16384, element: 19456, internals: 8192 };
+/* The playground's answers (issue 19) raised them again: the renderer's resolution option
+ * (a buffer of its own, blitted), compiled(options) and renderTileFloat (a float buffer
+ * read back) add about 0.6 KB to the renderer and to the element that carries it. */
+export const BUDGETS: Record<string, number> = { index: 8704, render: 19456, glsl: 10240, three: 16384, element: 20480, internals: 8192 };
 
 /* The region scan of bricksIn, forEachBrickIn and brickArraysIn (issue 21) added about
  * 1.1 KB to the wall: its row solver, the edge rows, the column values, the three forms. */
