@@ -708,7 +708,8 @@ test('from the keyboard, export and code are a few tab stops away; the inspector
   await page.locator('#wall').focus();
   expect(await tabUntil(focused('export'), 6)).toBeLessThanOrEqual(6);
   await page.keyboard.press('Enter');
-  expect(await tabUntil(focused('export PNG'), 6)).toBeLessThanOrEqual(6);
+  // Past the export's own fields (picture, width, height, keep, normal map, material set as, cell size).
+  expect(await tabUntil(focused('export PNG'), 8)).toBeLessThanOrEqual(8);
   await page.locator('#wall').focus();
   expect(await tabUntil(focused('code'), 6)).toBeLessThanOrEqual(6);
   await page.keyboard.press('Enter');
