@@ -97,7 +97,7 @@ function clampCentre(s: PlaygroundState): PlaygroundState {
 // faster than the GPU draws full frames, each is drawn at a resolution the GPU draws in
 // about PREVIEW_MS; the full frame follows IDLE_MS after the last change.
 const PREVIEW_MS = 60, IDLE_MS = 250, TIMES = 15;
-/** The least share of a side a preview draws: the renderer's limit. */
+/** The least share of a side a preview draws (the renderer goes to 1/16; coarser than 1/8 shows too little to steer by). */
 const SHARE_MIN = 1 / 8;
 const times: number[] = [];
 /** GPU milliseconds per pixel of the last full frame (0: not known yet, so no preview). */
@@ -195,7 +195,8 @@ function writeUrl(): void {
   urlTimer = window.setTimeout(() => history.replaceState(null, '', `?${writeQuery(state)}`), 150);
 }
 
-const controls = buildControls($('controls'), { change: (next) => update(next(state)) });
+// A change made while a compile waits builds on the state waiting, not on the one shown.
+const controls = buildControls($('controls'), { change: (next) => update(next(compiling ? compiling.next : state)) });
 
 // Undo and redo (undo.ts): a step per change of the wall or the look, a gesture's burst
 // of changes as one; a state brought back by them is not recorded again.
