@@ -583,6 +583,9 @@ test('a 10-step slider drag answers at once: no main-thread task over 400 ms, a 
   expect(await settled(other)).toBe(done);
   await other.close();
   await expect(page.locator('#frame')).toContainText('ms');
+  // Timed by the GPU's own clock where the browser has it (SwiftShader does), never by a read-back.
+  const timing = await page.evaluate(() => !!document.createElement('canvas').getContext('webgl2')!.getExtension('EXT_disjoint_timer_query_webgl2'));
+  await expect(page.locator('#frame')).toHaveAttribute('data-timing', timing ? 'GPU timer' : 'fence');
   expect(errors).toEqual([]);
   await page.close();
 });

@@ -149,43 +149,72 @@ function draw(hurry: boolean): void {
     // frame on a slow GPU); the renderer draws fewer pixels and stretches them.
     if (canvas.width !== f.width || canvas.height !== f.height) gpu.resize(f.width, f.height);
     gpu.set({ resolution: share });
+    const query = beginTimer();
     gpu.render({ x: state.x, y: state.y, scale: state.scale * f.ratio });
-    timeGpu(t, Math.round(f.width * share) * Math.round(f.height * share), full);
+    timeGpu(t, query, Math.round(f.width * share) * Math.round(f.height * share), full);
   } else if (ctx) {
     canvas.width = f.width;
     canvas.height = f.height;
     drawWall(ctx, wall, state.shading, { ...camera(state), scale: state.scale * f.ratio }, state.view === 'orientation' ? 'orientation' : 'bricks');
-    showTime(performance.now() - t, f);
+    showTime(performance.now() - t, f, 'page clock');
   }
   canvas.dataset.detail = full ? 'full' : 'preview';
   if (full) delete canvas.dataset.owed;
   canvas.dataset.frames = String(Number(canvas.dataset.frames ?? 0) + 1);
   placeOutline();
 }
-/** Polls a fence put after the frame, every few milliseconds, until the GPU has passed it. */
-function timeGpu(t0: number, pixels: number, full: boolean): void {
+// The GPU's own clock where it has one (EXT_disjoint_timer_query_webgl2): the frame's
+// time on the GPU, not counting the wait for the frames before it.
+// (Asked of the context each frame: a restored context needs it enabled again.)
+type Timer = { query: WebGLQuery; ext: { TIME_ELAPSED_EXT: number; GPU_DISJOINT_EXT: number } };
+function beginTimer(): Timer | null {
   const gl = canvas.getContext('webgl2')!;
+  const ext = gl.getExtension('EXT_disjoint_timer_query_webgl2') as Timer['ext'] | null;
+  const query = ext ? gl.createQuery() : null;
+  if (!ext || !query) return null;
+  gl.beginQuery(ext.TIME_ELAPSED_EXT, query);
+  return { query, ext };
+}
+/**
+ * Polls, every few milliseconds, a fence put after the frame until the GPU has passed
+ * it, then the frame's timer query (if any) until its result is there: the GPU time when
+ * it is (and no disjoint event spoilt it), else the time from the render call to the fence.
+ */
+function timeGpu(t0: number, timer: Timer | null, pixels: number, full: boolean): void {
+  const gl = canvas.getContext('webgl2')!;
+  const query = timer?.query;
+  if (timer) gl.endQuery(timer.ext.TIME_ELAPSED_EXT);
   const fence = gl.fenceSync(gl.SYNC_GPU_COMMANDS_COMPLETE, 0);
   if (!fence) return;
   gl.flush();
+  let passed = 0;
+  const done = (ms: number, how: string) => {
+    if (query) gl.deleteQuery(query);
+    if (!full) return;
+    msPerPixel = ms / pixels;
+    showTime(ms, frame(), how);
+  };
   const poll = () => {
     if (gl.isContextLost()) return;
-    if (gl.getSyncParameter(fence, gl.SYNC_STATUS) !== gl.SIGNALED) return void setTimeout(poll, 4);
-    gl.deleteSync(fence);
-    const ms = performance.now() - t0;
-    if (full) {
-      msPerPixel = ms / pixels;
-      showTime(ms, frame());
+    if (!passed) {
+      if (gl.getSyncParameter(fence, gl.SYNC_STATUS) !== gl.SIGNALED) return void setTimeout(poll, 4);
+      gl.deleteSync(fence);
+      passed = performance.now();
     }
+    if (query && !gl.getQueryParameter(query, gl.QUERY_RESULT_AVAILABLE) && performance.now() - passed < 100) return void setTimeout(poll, 4);
+    const ns = query && gl.getQueryParameter(query, gl.QUERY_RESULT_AVAILABLE) && !gl.getParameter(timer!.ext.GPU_DISJOINT_EXT) ? (gl.getQueryParameter(query, gl.QUERY_RESULT) as number) : 0;
+    if (ns > 0) done(ns / 1e6, 'GPU timer');
+    else done(passed - t0, 'fence');
   };
   setTimeout(poll, 0);
 }
-/** The median time of the last TIMES full frames. */
-function showTime(ms: number, f: Frame): void {
+/** The median time of the last TIMES full frames, and how they were timed. */
+function showTime(ms: number, f: Frame, how: string): void {
   times.push(ms);
   if (times.length > TIMES) times.shift();
   const median = [...times].sort((a, b) => a - b)[times.length >> 1]!;
-  frameBox.textContent = `${f.width} x ${f.height} px · frame ${median.toFixed(1)} ms (median of ${times.length})`;
+  frameBox.textContent = `${f.width} x ${f.height} px · frame ${median.toFixed(1)} ms (median of ${times.length}, ${how})`;
+  frameBox.dataset.timing = how;
 }
 
 // The URL follows the state, replaced in place (a history entry per change would flood it).
