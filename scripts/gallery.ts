@@ -85,6 +85,24 @@ try {
     await phone.close();
     console.log(`playground-phone.png, playground-phone-panel.png (${((performance.now() - t0) / 1000).toFixed(1)} s)`);
   }
+  if (!only || only.includes('playground-export')) {
+    // The export section after a material set: its fields, its buttons and what it wrote.
+    const t0 = performance.now();
+    const ui = await browser.newPage({ viewport: { width: 1100, height: 1400 }, acceptDownloads: true });
+    ui.on('pageerror', (e) => console.error(e));
+    await ui.goto(server.origin + '/?seed=7&scale=30');
+    await ui.waitForFunction(() => Number(document.querySelector<HTMLCanvasElement>('#wall')!.dataset.frames ?? 0) > 0);
+    await ui.getByLabel('width', { exact: true }).fill('256');
+    await ui.getByLabel('height', { exact: true }).fill('256');
+    await ui.getByLabel('normal map', { exact: true }).selectOption('directx');
+    const download = ui.waitForEvent('download');
+    await ui.getByRole('button', { name: 'export material set' }).click();
+    await download;
+    await ui.locator('#export-status').filter({ hasText: 'MB in' }).waitFor({ timeout: 120_000 });
+    await ui.locator('#export').screenshot({ path: join(out, 'playground-export.png') });
+    await ui.close();
+    console.log(`playground-export.png (${((performance.now() - t0) / 1000).toFixed(1)} s)`);
+  }
   if (!only || only.includes('playground-period')) {
     // A 4096 x 4096 tileable period being built in the playground's worker: its progress and cancel.
     const t0 = performance.now();
@@ -129,6 +147,12 @@ try {
       `![The playground](${basename(out)}/playground.png)`,
       '',
       '`npm start`, 1280 x 800, `?seed=7&samples=4&x=4.5&y=2&scale=44`, a brick under the pointer (docs/PLAYGROUND.md).',
+      '',
+      '## The material set',
+      '',
+      `![The export section after a material set](${basename(out)}/playground-export.png)`,
+      '',
+      'The export section after "export material set" at 256 x 256 with DirectX normals: one zip of albedo, normal, roughness and a 16-bit height.',
       '',
       '## At phone width',
       '',
