@@ -6,6 +6,7 @@ import { test, expect, type Page } from '@playwright/test';
 import { readFileSync } from 'node:fs';
 import { createTileableWall, createWall, SHADING_FIELDS, presets } from '../src/index.js';
 import { decodePng, unzip } from '../tests/files.js';
+import { THUMB_CAMERA } from '../src/playground/view.js';
 
 declare global {
   interface Window {
@@ -616,6 +617,43 @@ test('a preset whose shader is not compiled yet says "compiling" before the page
   expect(errors).toEqual([]);
 });
 
+test("preset thumbnails: drawn by the renderer in a worker, each the renderer's own picture of that preset; a click picks it", async ({ page }) => {
+  test.setTimeout(120_000);
+  const errors = await open(page, '?seed=5');
+  await expect(page.locator('#thumbs button[data-drawn]')).toHaveCount(Object.keys(presets).length, { timeout: 60_000 });
+  // Each thumbnail against the renderer on the page, same options, same camera.
+  const worst = await page.evaluate(async (camera) => {
+    const { createWallRenderer } = await import('/src/render/renderer.ts' as string);
+    const out: Record<string, number> = {};
+    for (const b of Array.from(document.querySelectorAll<HTMLButtonElement>('#thumbs button'))) {
+      const img = b.querySelector('img')!;
+      await img.decode();
+      const c2 = new OffscreenCanvas(64, 40), g = c2.getContext('2d')!;
+      g.drawImage(img, 0, 0);
+      const shown = g.getImageData(0, 0, 64, 40).data;
+      const c = document.createElement('canvas');
+      const r = createWallRenderer(c, { seed: 0, colors: 4, maxLine: 2, shading: b.dataset.preset });
+      r.resize(64, 40);
+      r.render(camera);
+      const gl = c.getContext('webgl2')!, px = new Uint8Array(64 * 40 * 4);
+      gl.readPixels(0, 0, 64, 40, gl.RGBA, gl.UNSIGNED_BYTE, px);
+      r.dispose();
+      let w = 0;
+      for (let y = 0; y < 40; y++) for (let k = 0; k < 64 * 4; k++) w = Math.max(w, Math.abs(shown[y * 256 + k]! - px[(39 - y) * 256 + k]!));
+      out[b.dataset.preset!] = w;
+    }
+    return out;
+  }, THUMB_CAMERA);
+  expect(worst).toEqual(Object.fromEntries(Object.keys(presets).map((p) => [p, 0])));
+  await expect(page.getByRole('button', { name: 'style castle' })).toHaveAttribute('aria-pressed', 'true');
+  await page.getByRole('button', { name: 'style magma' }).click();
+  await expect.poll(() => param(page, 'preset')).toBe('magma');
+  await expect(field(page, 'preset')).toHaveValue('magma');
+  await expect(page.getByRole('button', { name: 'style magma' })).toHaveAttribute('aria-pressed', 'true');
+  await expect(page.getByRole('button', { name: 'style castle' })).toHaveAttribute('aria-pressed', 'false');
+  expect(errors).toEqual([]);
+});
+
 test('undo and redo: the dice, a slider drag as one step, a preset; the camera stays; reset all, copy link, the shortcut list', async ({ page, context }) => {
   await context.grantPermissions(['clipboard-read', 'clipboard-write']);
   const errors = await open(page, '?seed=3&view=bricks&scale=30');
@@ -970,9 +1008,17 @@ test('a 4096 x 4096 period with maxLine 2 builds in a worker with progress, neve
   await expect(page.locator('#lines')).toHaveAttribute('data-limit', '2');
   expect(Number(await page.locator('#lines').getAttribute('data-longest'))).toBeLessThanOrEqual(2);
   // Another period, cancelled: the one in force stays, and so does its field.
-  await field(page, 'tileable').fill('4094x4096');
-  await expect(page.locator('#period-progress')).toBeVisible();
-  await page.locator('#period-cancel').click();
+  // (Asked and cancelled in one task, so the build cannot finish in between.)
+  const shown = await page.evaluate(() => {
+    const f = document.querySelector<HTMLInputElement>('#control-tileable')!;
+    f.value = '4094x4096';
+    f.dispatchEvent(new Event('input', { bubbles: true }));
+    const visible = !document.querySelector<HTMLElement>('#period-progress')!.hidden;
+    document.querySelector<HTMLButtonElement>('#period-cancel')!.click();
+    f.blur();
+    return visible;
+  });
+  expect(shown).toBe(true);
   await expect(page.locator('#period-progress')).toBeHidden();
   await expect(field(page, 'tileable')).toHaveValue('4096x4096');
   await expect(page.locator('#wall')).toHaveAttribute('data-tileable', '4096x4096');

@@ -17,6 +17,7 @@ declare global {
       smallBuffer(): Check & { canvas: number[]; buffer: number[] };
       reducedResolution(): { bad: Record<string, number>; back: boolean; low: number };
       compiledCheck(): (boolean | string)[];
+      offscreen(): boolean;
     };
   }
 }
@@ -102,8 +103,8 @@ test('bad options, cameras and sizes are RangeErrors naming the field; nothing c
     'TypeError: renderTile takes a tile { width, height, x, y }, got null',
     'RangeError: scale must be a number of pixels per cell in [1/256, 65536], got 0',
     'RangeError: scale x shading.aspect (pixels per cell width) must be in [1/256, 65536], got 0.0009765625 (scale 0.00390625, aspect 0.25)',
-    'TypeError: createWallRenderer takes a canvas (an HTMLCanvasElement), got null',
-    'TypeError: createWallRenderer takes a canvas (an HTMLCanvasElement), got an object',
+    'TypeError: createWallRenderer takes a canvas (an HTMLCanvasElement or an OffscreenCanvas), got null',
+    'TypeError: createWallRenderer takes a canvas (an HTMLCanvasElement or an OffscreenCanvas), got an object',
     "RangeError: tileable was built for seed 2, but the renderer draws seed 1: build it with the renderer's options, or pass { width, height }",
     'RangeError: tileable.blocks must be the Int8Array of 192 colours a 8 x 8 period has, got an object',
     'no error',
@@ -155,4 +156,9 @@ test('a reduced resolution draws each pixel as a canvas that small would, stretc
 test('compiled() says whether set() would compile a program first, and checks its options as set does', async ({ page }) => {
   await open(page);
   expect(await page.evaluate(() => window.rendererTest.compiledCheck())).toEqual([true, false, true, true, false, 'RangeError: samples must be an integer in [1, 32], got 0']);
+});
+
+test('an OffscreenCanvas takes a renderer too (a worker can draw), and draws the same pixels', async ({ page }) => {
+  await open(page);
+  expect(await page.evaluate(() => window.rendererTest.offscreen())).toBe(true);
 });

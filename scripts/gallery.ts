@@ -60,6 +60,7 @@ try {
     ui.on('pageerror', (e) => console.error(e));
     await ui.goto(server.origin + '/?seed=7&samples=4&x=4.5&y=2&scale=44');
     await ui.waitForFunction(() => document.querySelector('#lines table') !== null && Number(document.querySelector<HTMLCanvasElement>('#wall')!.dataset.frames ?? 0) > 0);
+    await ui.waitForFunction(() => document.querySelectorAll('#thumbs button[data-drawn]').length === document.querySelectorAll('#thumbs button').length, undefined, { timeout: 60_000 });
     await ui.mouse.move(760, 330);
     await ui.locator('#outline').waitFor();
     await ui.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
@@ -80,6 +81,7 @@ try {
     await ui.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
     await ui.screenshot({ path: join(out, 'playground-phone.png') });
     await ui.getByRole('button', { name: 'controls' }).click();
+    await ui.waitForFunction(() => document.querySelectorAll('#thumbs button[data-drawn]').length === document.querySelectorAll('#thumbs button').length, undefined, { timeout: 60_000 });
     await ui.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
     await ui.screenshot({ path: join(out, 'playground-phone-panel.png') });
     await phone.close();

@@ -15,8 +15,8 @@ const PLAIN: Shading = createShading({
 });
 
 /** The canvas's pixels, bottom row first (gl_FragCoord order), RGBA8. */
-function pixelsOf(c: HTMLCanvasElement): Uint8Array {
-  const g = c.getContext('webgl2')!;
+function pixelsOf(c: HTMLCanvasElement | OffscreenCanvas): Uint8Array {
+  const g = c.getContext('webgl2') as WebGL2RenderingContext;
   const out = new Uint8Array(g.drawingBufferWidth * g.drawingBufferHeight * 4);
   g.readPixels(0, 0, g.drawingBufferWidth, g.drawingBufferHeight, g.RGBA, g.UNSIGNED_BYTE, out);
   return out;
@@ -405,6 +405,20 @@ function reducedResolution(): { bad: Record<string, number>; back: boolean; low:
   throw new Error('unreachable');
 }
 
+/** A renderer on an OffscreenCanvas draws what one on a page's canvas draws, pixel for pixel. */
+function offscreen(): boolean {
+  const options = { seed: 3, maxLine: 2, shading: 'mosaic' as const };
+  const a = createWallRenderer(new OffscreenCanvas(48, 32), options), b = createWallRenderer(document.createElement('canvas'), options);
+  for (const r of [a, b]) {
+    r.resize(48, 32);
+    r.render({ x: 2.5, y: -1, scale: 12 });
+  }
+  const same = sum(pixelsOf(a.canvas)) === sum(pixelsOf(b.canvas));
+  a.dispose();
+  b.dispose();
+  return same;
+}
+
 /** compiled(): false for a program not built yet, true once set() built it and for what needs no new program; bad options throw as set does. */
 function compiledCheck(): (boolean | string)[] {
   const r = createWallRenderer(document.createElement('canvas'), { seed: 1 });
@@ -420,4 +434,4 @@ function compiledCheck(): (boolean | string)[] {
   return out;
 }
 
-Object.assign(window, { rendererTest: { views, seams, badInput, attacks, disposeLoop, lostBeforeEvent, smallBuffer, reducedResolution, compiledCheck, ready: true } });
+Object.assign(window, { rendererTest: { views, seams, badInput, attacks, disposeLoop, lostBeforeEvent, smallBuffer, reducedResolution, compiledCheck, offscreen, ready: true } });

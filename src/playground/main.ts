@@ -1,7 +1,7 @@
 // The playground (docs/PLAYGROUND.md): an unbounded wall to explore, tune, check and
 // export. The WebGL2 renderer draws it; where WebGL2 is missing, the core draws the
 // bricks and orientation views on a 2D canvas. Every parameter lives in the URL.
-import { COORD_LIMIT, createWall, type Brick, type Wall } from '../index.js';
+import { COORD_LIMIT, createWall, presets, type Brick, type PresetName, type Wall } from '../index.js';
 import { wallOfPeriod } from '../baselines/tileable.js';
 import { periodIs, type Period } from '../baselines/period.js';
 import { createWallRenderer, MAX_CANVAS, type WallRenderer, type WallRendererOptions } from '../render/renderer.js';
@@ -12,6 +12,7 @@ import { exportMaterialSet, exportPng, exportSvg, RGB8 } from './export.js';
 import { showLines } from './chart.js';
 import type { LinesReply, LinesRequest } from './lines.worker.js';
 import type { PeriodReply, PeriodRequest } from './period.worker.js';
+import type { ThumbsReply, ThumbsRequest } from './thumbs.worker.js';
 import { DEFAULTS, readQuery, SCALE_HI, SCALE_LO, writeQuery, type PlaygroundState } from './params.js';
 import { snippet, type SnippetKind } from './snippets.js';
 import { zip } from './zip.js';
@@ -227,6 +228,35 @@ function writeUrl(): void {
 // A change made while a compile waits builds on the state waiting, not on the one shown.
 const controls = buildControls($('controls'), { change: (next) => update(next(compiling ? compiling.next : state)) });
 
+// Preset thumbnails, drawn by the renderer in a worker (thumbs.worker.ts) once the page's
+// own first frame is up; a click picks the preset, as the list does.
+const thumbs = $<HTMLDivElement>('thumbs');
+function drawThumbs(): void {
+  if (!gpu || typeof OffscreenCanvas === 'undefined') return void (thumbs.hidden = true);
+  const worker = new Worker(new URL('./thumbs.worker.ts', import.meta.url), { type: 'module' });
+  worker.onmessage = (e: MessageEvent<ThumbsReply>) => {
+    const r = e.data;
+    if ('error' in r) {
+      thumbs.hidden = true;
+      return worker.terminate();
+    }
+    const button = thumbs.querySelector<HTMLButtonElement>(`[data-preset="${r.preset}"]`)!;
+    button.querySelector('img')!.src = URL.createObjectURL(r.png);
+    button.dataset.drawn = '1';
+    if (!thumbs.querySelector('button:not([data-drawn])')) worker.terminate();
+  };
+  worker.postMessage({ width: THUMB_W, height: THUMB_H, seed: DEFAULTS.seed, colors: DEFAULTS.colors, maxLine: DEFAULTS.maxLine } satisfies ThumbsRequest);
+}
+const THUMB_W = 64, THUMB_H = 40;
+for (const name of Object.keys(presets) as PresetName[]) {
+  const b = Object.assign(document.createElement('button'), { type: 'button', title: `the ${name} style` });
+  b.dataset.preset = name;
+  b.setAttribute('aria-label', `style ${name}`);
+  b.append(Object.assign(document.createElement('img'), { alt: '', width: THUMB_W, height: THUMB_H }), name);
+  b.addEventListener('click', () => update({ ...(compiling ? compiling.next : state), preset: name, shading: presets[name] }));
+  thumbs.append(b);
+}
+
 // Undo and redo (undo.ts): a step per change of the wall or the look, a gesture's burst
 // of changes as one; a state brought back by them is not recorded again.
 const undo = createUndo({ limit: 500, burstMs: 500 });
@@ -315,6 +345,7 @@ function update(next: PlaygroundState): void {
   undoButton.disabled = !undo.canUndo;
   redoButton.disabled = !undo.canRedo;
   state = next;
+  for (const b of Array.from(thumbs.children)) b.setAttribute('aria-pressed', String((b as HTMLElement).dataset.preset === state.preset));
   // The period in force, for the tests (a period asked for is built first).
   canvas.dataset.tileable = state.tileable ? `${state.tileable.width}x${state.tileable.height}` : '';
   controls.show(state);
@@ -653,3 +684,5 @@ $('snippet-copy').addEventListener('click', () => {
 
 // The state of the URL is where the page starts, not a change to undo.
 travel(loaded.state);
+// The thumbnails once the first frame has been drawn (its program compiled first).
+requestAnimationFrame(() => setTimeout(drawThumbs, 0));

@@ -66,3 +66,6 @@ export function brickTone(random: number, s: Shading): Rgb {
   const jitter = 1 + s.jitter * 0.8 * (((random * 4096) % 1) - 0.5);
   return color.map((v) => v * jitter) as unknown as Rgb;
 }
+
+/** The camera of every preset thumbnail (thumbs.worker.ts): a few bricks near the origin, 14 pixels per cell. */
+export const THUMB_CAMERA = Object.freeze({ x: 0.5, y: 0.25, scale: 14 });

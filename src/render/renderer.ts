@@ -209,7 +209,7 @@ export function checkCamera(camera: Camera, aspect = 1): Camera {
 
 /** Renders a wall on a canvas with WebGL2. */
 export class WallRenderer {
-  readonly canvas: HTMLCanvasElement;
+  readonly canvas: HTMLCanvasElement | OffscreenCanvas;
   private gl: WebGL2RenderingContext;
   /** One program per (view, dapping kind, samples), compiled on first use. */
   private programs = new Map<string, twgl.ProgramInfo>();
@@ -241,18 +241,22 @@ export class WallRenderer {
     this.render(this.camera);
   };
 
-  /** Takes the canvas's WebGL2 context; throws when WebGL2 is missing or lost, on bad options, or when the shader fails to compile. */
-  constructor(canvas: HTMLCanvasElement, options?: WallRendererOptions) {
+  /**
+   * Takes the canvas's WebGL2 context (a page's canvas, or an OffscreenCanvas, in a worker
+   * too); throws when WebGL2 is missing or lost, on bad options, or when the shader fails
+   * to compile.
+   */
+  constructor(canvas: HTMLCanvasElement | OffscreenCanvas, options?: WallRendererOptions) {
     [this.settings] = settle('createWallRenderer', this.settings, options);
-    const HTMLCanvas = (globalThis as { HTMLCanvasElement?: typeof HTMLCanvasElement }).HTMLCanvasElement;
+    const kinds = ['HTMLCanvasElement', 'OffscreenCanvas'].map((k) => (globalThis as Record<string, unknown>)[k]).filter((k): k is new () => object => typeof k === 'function');
     let isCanvas = false;
     try {
-      isCanvas = HTMLCanvas !== undefined && canvas instanceof HTMLCanvas;
+      isCanvas = kinds.some((k) => canvas instanceof k);
     } catch {
       // A revoked Proxy: no canvas.
     }
-    if (!isCanvas) throw new TypeError(`createWallRenderer takes a canvas (an HTMLCanvasElement), got ${formatValue(canvas)}`);
-    const gl = canvas.getContext('webgl2', { antialias: false, preserveDrawingBuffer: true });
+    if (!isCanvas) throw new TypeError(`createWallRenderer takes a canvas (an HTMLCanvasElement or an OffscreenCanvas), got ${formatValue(canvas)}`);
+    const gl = canvas.getContext('webgl2', { antialias: false, preserveDrawingBuffer: true }) as WebGL2RenderingContext | null;
     if (!gl) throw new Error('WebGL2 is not available in this browser: the wall renderer needs it');
     if (gl.isContextLost()) {
       throw new Error("the canvas's WebGL2 context is lost (a disposed renderer releases it for good): give the renderer a new canvas");
@@ -532,6 +536,6 @@ export class WallRenderer {
 }
 
 /** Creates a renderer on `canvas` (WebGL2); see WallRenderer. */
-export function createWallRenderer(canvas: HTMLCanvasElement, options?: WallRendererOptions): WallRenderer {
+export function createWallRenderer(canvas: HTMLCanvasElement | OffscreenCanvas, options?: WallRendererOptions): WallRenderer {
   return new WallRenderer(canvas, options);
 }
