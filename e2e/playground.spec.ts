@@ -6,7 +6,7 @@ import { test, expect, type Page } from '@playwright/test';
 import { readFileSync } from 'node:fs';
 import { createTileableWall, createWall, SHADING_FIELDS, presets } from '../src/index.js';
 import { decodePng, unzip } from '../tests/files.js';
-import { THUMB_CAMERA } from '../src/playground/view.js';
+import { THUMB_CAMERA, THUMB_HEIGHT, THUMB_WIDTH } from '../src/playground/view.js';
 
 declare global {
   interface Window {
@@ -622,28 +622,28 @@ test("preset thumbnails: drawn by the renderer in a worker, each the renderer's 
   const errors = await open(page, '?seed=5');
   await expect(page.locator('#thumbs button[data-drawn]')).toHaveCount(Object.keys(presets).length, { timeout: 60_000 });
   // Each thumbnail against the renderer on the page, same options, same camera.
-  const worst = await page.evaluate(async (camera) => {
+  const worst = await page.evaluate(async ([camera, W, H]) => {
     const { createWallRenderer } = await import('/src/render/renderer.ts' as string);
     const out: Record<string, number> = {};
     for (const b of Array.from(document.querySelectorAll<HTMLButtonElement>('#thumbs button'))) {
       const img = b.querySelector('img')!;
       await img.decode();
-      const c2 = new OffscreenCanvas(64, 40), g = c2.getContext('2d')!;
+      const c2 = new OffscreenCanvas(W, H), g = c2.getContext('2d')!;
       g.drawImage(img, 0, 0);
-      const shown = g.getImageData(0, 0, 64, 40).data;
+      const shown = g.getImageData(0, 0, W, H).data;
       const c = document.createElement('canvas');
       const r = createWallRenderer(c, { seed: 0, colors: 4, maxLine: 2, shading: b.dataset.preset });
-      r.resize(64, 40);
+      r.resize(W, H);
       r.render(camera);
-      const gl = c.getContext('webgl2')!, px = new Uint8Array(64 * 40 * 4);
-      gl.readPixels(0, 0, 64, 40, gl.RGBA, gl.UNSIGNED_BYTE, px);
+      const gl = c.getContext('webgl2')!, px = new Uint8Array(W * H * 4);
+      gl.readPixels(0, 0, W, H, gl.RGBA, gl.UNSIGNED_BYTE, px);
       r.dispose();
       let w = 0;
-      for (let y = 0; y < 40; y++) for (let k = 0; k < 64 * 4; k++) w = Math.max(w, Math.abs(shown[y * 256 + k]! - px[(39 - y) * 256 + k]!));
+      for (let y = 0; y < H; y++) for (let k = 0; k < W * 4; k++) w = Math.max(w, Math.abs(shown[y * W * 4 + k]! - px[(H - 1 - y) * W * 4 + k]!));
       out[b.dataset.preset!] = w;
     }
     return out;
-  }, THUMB_CAMERA);
+  }, [THUMB_CAMERA, THUMB_WIDTH, THUMB_HEIGHT] as const);
   expect(worst).toEqual(Object.fromEntries(Object.keys(presets).map((p) => [p, 0])));
   await expect(page.getByRole('button', { name: 'style castle' })).toHaveAttribute('aria-pressed', 'true');
   await page.getByRole('button', { name: 'style magma' }).click();

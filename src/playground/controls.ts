@@ -7,6 +7,7 @@
 import { PALETTE_MAX, presets, SHADING_FIELDS, createShading, type PaletteEntry, type Rgb, type Shading, type ShadingField, type ShadingGroup } from '../index.js';
 import { VIEWS } from '../render/views.js';
 import { MAX_LINE_SHOWN, readers, readPeriod, SCALE_HI, SCALE_LO, type PlaygroundState } from './params.js';
+import { hexOf } from './view.js';
 import { paletteWords, WORDS, type Words } from './words.js';
 
 /** What the controls ask of the page: a new state. */
@@ -25,7 +26,6 @@ const DEBUG_VIEWS: readonly string[] = ['orientation', 'structure', 'bricks', 'u
 /** The palette weights the slider spans (the URL takes up to 1000). */
 const WEIGHT_LO = 0.1, WEIGHT_HI = 10;
 
-const hex = (c: Rgb) => `#${c.map((v) => Math.round(v * 255).toString(16).padStart(2, '0')).join('')}`;
 const rgb = (h: string): Rgb => [1, 3, 5].map((k) => parseInt(h.slice(k, k + 2), 16) / 255) as unknown as Rgb;
 /** Up to 4 significant digits, for an <output>. */
 const short = (v: number) => String(Number(v.toPrecision(4)));
@@ -133,7 +133,7 @@ export function buildControls(form: HTMLElement, on: ControlEvents): Controls {
   const colour = (parent: HTMLElement, name: string, read: (s: PlaygroundState) => Rgb, apply: (c: Rgb, s: PlaygroundState) => PlaygroundState) => {
     const input = make('input', { type: 'color', name });
     input.addEventListener('input', () => on.change((s) => apply(rgb(input.value), s)));
-    writers.push((s) => set(input, hex(read(s))));
+    writers.push((s) => set(input, hexOf(read(s))));
     row(parent, name, input, WORDS[name as keyof typeof WORDS]);
   };
   const withShading = (s: PlaygroundState, changes: Partial<Record<ShadingField, unknown>>): PlaygroundState => ({ ...s, shading: createShading(changes as Partial<Shading>, s.shading) });
@@ -219,7 +219,7 @@ export function buildControls(form: HTMLElement, on: ControlEvents): Controls {
         });
       }
       p.forEach((e, k) => {
-        set(list.querySelector<HTMLInputElement>(`[name=palette${k}]`)!, hex(e.color));
+        set(list.querySelector<HTMLInputElement>(`[name=palette${k}]`)!, hexOf(e.color));
         set(list.querySelector<HTMLInputElement>(`[name=weight${k}]`)!, String(e.weight));
       });
     });

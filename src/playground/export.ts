@@ -8,7 +8,7 @@ import { type Shading, type Wall } from '../index.js';
 import { checkInteger } from '../core/check.js';
 import { createWallRenderer, type Camera, type WallRendererOptions } from '../render/renderer.js';
 import { createPng, type PngFormat } from './png.js';
-import { brickTone, type Rect } from './view.js';
+import { brickTone, hexOf, type Rect } from './view.js';
 
 /** Largest side of an exported PNG. */
 export const EXPORT_MAX = 8192;
@@ -135,12 +135,11 @@ export async function exportSvg(wall: Wall, shading: Shading, rect: Rect, text: 
   if (cells > SVG_CELLS) throw new RangeError(`the view spans ${cells} cells; an SVG export takes at most ${SVG_CELLS}: zoom in`);
   if (!(typeof cellMm === 'number' && cellMm > 0 && cellMm <= CELL_MM_MAX)) throw new RangeError(`cell size must be a number of millimetres in (0, ${CELL_MM_MAX}], got ${cellMm}`);
   const a = shading.aspect, half = shading.mortarWidth / 2;
-  const hex = (c: readonly number[]) => `#${c.map((v) => Math.round(Math.min(1, v) * 255).toString(16).padStart(2, '0')).join('')}`;
   const [vx, vy, vw, vh] = [rect.x0 * a, -rect.y1, (rect.x1 - rect.x0) * a, rect.y1 - rect.y0];
   const parts: string[] = [
     `<svg xmlns="http://www.w3.org/2000/svg" width="${num(vw * cellMm)}mm" height="${num(vh * cellMm)}mm" viewBox="${num(vx)} ${num(vy)} ${num(vw)} ${num(vh)}">\n`,
     `<desc>${text.replace(/[<>&]/g, (c) => `&#${c.charCodeAt(0)};`)}; ${num(cellMm)} mm per cell</desc>\n`,
-    `<rect id="mortar" x="${num(vx)}" y="${num(vy)}" width="${num(vw)}" height="${num(vh)}" fill="${hex(shading.mortarColor)}"/>\n<g id="stones">\n`,
+    `<rect id="mortar" x="${num(vx)}" y="${num(vy)}" width="${num(vw)}" height="${num(vh)}" fill="${hexOf(shading.mortarColor)}"/>\n<g id="stones">\n`,
   ];
   // Bands of rows, so that progress shows and cancel works on big views.
   const band = Math.max(1, Math.floor(SVG_CELLS / 16 / Math.max(1, Math.ceil(rect.x1 - rect.x0))));
@@ -156,7 +155,7 @@ export async function exportSvg(wall: Wall, shading: Shading, rect: Rect, text: 
       const l = x0 * a + (b.x0 >= rect.x0 ? half : 0), r = x1 * a - (b.x1 <= rect.x1 ? half : 0);
       const t = -top + (b.y1 <= rect.y1 ? half : 0), u = -y0 - (b.y0 >= rect.y0 ? half : 0);
       if (r <= l || u <= t) continue;
-      parts.push(`<rect x="${num(l)}" y="${num(t)}" width="${num(r - l)}" height="${num(u - t)}" fill="${hex(brickTone(b.random, shading))}" data-i="${b.i}" data-j="${b.j}" data-brick="${num(x0 * a)} ${num(-top)} ${num((x1 - x0) * a)} ${num(top - y0)}"/>\n`);
+      parts.push(`<rect x="${num(l)}" y="${num(t)}" width="${num(r - l)}" height="${num(u - t)}" fill="${hexOf(brickTone(b.random, shading))}" data-i="${b.i}" data-j="${b.j}" data-brick="${num(x0 * a)} ${num(-top)} ${num((x1 - x0) * a)} ${num(top - y0)}"/>\n`);
     }
     progress((y1 - rect.y0) / (rect.y1 - rect.y0));
     await breathe();

@@ -17,7 +17,7 @@ import { DEFAULTS, readQuery, SCALE_HI, SCALE_LO, writeQuery, type PlaygroundSta
 import { snippet, type SnippetKind } from './snippets.js';
 import { zip } from './zip.js';
 import { createUndo } from './undo.js';
-import { brickTone, paletteEntry, toScreen, toWall, visibleRect, type Camera2, type Frame } from './view.js';
+import { brickTone, hexOf, paletteEntry, THUMB_HEIGHT, THUMB_WIDTH, toScreen, toWall, visibleRect, type Camera2, type Frame } from './view.js';
 
 const $ = <T extends HTMLElement>(id: string) => document.getElementById(id) as T;
 const canvas = $<HTMLCanvasElement>('wall');
@@ -245,14 +245,13 @@ function drawThumbs(): void {
     button.dataset.drawn = '1';
     if (!thumbs.querySelector('button:not([data-drawn])')) worker.terminate();
   };
-  worker.postMessage({ width: THUMB_W, height: THUMB_H, seed: DEFAULTS.seed, colors: DEFAULTS.colors, maxLine: DEFAULTS.maxLine } satisfies ThumbsRequest);
+  worker.postMessage({ width: THUMB_WIDTH, height: THUMB_HEIGHT, seed: DEFAULTS.seed, colors: DEFAULTS.colors, maxLine: DEFAULTS.maxLine } satisfies ThumbsRequest);
 }
-const THUMB_W = 64, THUMB_H = 40;
 for (const name of Object.keys(presets) as PresetName[]) {
   const b = Object.assign(document.createElement('button'), { type: 'button', title: `the ${name} style` });
   b.dataset.preset = name;
   b.setAttribute('aria-label', `style ${name}`);
-  b.append(Object.assign(document.createElement('img'), { alt: '', width: THUMB_W, height: THUMB_H }), name);
+  b.append(Object.assign(document.createElement('img'), { alt: '', width: THUMB_WIDTH, height: THUMB_HEIGHT }), name);
   b.addEventListener('click', () => update({ ...(compiling ? compiling.next : state), preset: name, shading: presets[name] }));
   thumbs.append(b);
 }
@@ -277,6 +276,10 @@ function compile(next: PlaygroundState, quiet: boolean): void {
   } catch {
     // set() in update refuses it again, and says why
   }
+  bringIn(next, quiet);
+}
+/** A state that had to wait (a compile, a period), as what asked for it: undo, redo or the page's load is not a step of its own. */
+function bringIn(next: PlaygroundState, quiet: boolean): void {
   if (quiet) travel(next);
   else update(next);
 }
@@ -387,9 +390,7 @@ function buildPeriod(next: PlaygroundState): void {
     stopBuilding();
     period = r.period;
     const arrived = { ...state, seed: next.seed, colors: next.colors, maxLine: next.maxLine, tileable: next.tileable };
-    // Asked for by undo, redo or the page's load: not a step of its own.
-    if (quiet) travel(arrived);
-    else update(arrived);
+    bringIn(arrived, quiet);
   };
   worker.onerror = (e) => failed(e.message);
   worker.postMessage({ width, height, seed: next.seed, colors: next.colors, maxLine: next.maxLine } satisfies PeriodRequest);
@@ -442,10 +443,9 @@ function inspectPoint(x: number, y: number): void {
   const b = (shown = wall.brickAt(x, y));
   const f = (v: number) => String(Number(v.toFixed(4)));
   const tone = paletteEntry(b.random, state.shading);
-  const hex = `#${brickTone(b.random, state.shading).map((v) => Math.round(Math.min(1, v) * 255).toString(16).padStart(2, '0')).join('')}`;
   inspector.textContent = [
     `a stone ${f(b.x1 - b.x0)} x ${f(b.y1 - b.y0)} cells`,
-    `colour ${tone + 1} of ${state.shading.palette.length}, here ${hex}`,
+    `colour ${tone + 1} of ${state.shading.palette.length}, here ${hexOf(brickTone(b.random, state.shading))}`,
     `${neighbours(b)} stones share a side with it`,
     `its corner cell (${b.i}, ${b.j})`,
     ...(idsBox.checked ? [`point (${f(x)}, ${f(y)})`, `rectangle [${f(b.x0)}, ${f(b.x1)}) x [${f(b.y0)}, ${f(b.y1)})`, `random ${b.random}`, `id ${b.id}`] : []),

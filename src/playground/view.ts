@@ -48,6 +48,12 @@ export function visibleRect(c: Camera2, f: Frame): Rect {
   return { x0, y0, x1, y1 };
 }
 
+/** A colour in [0, 1] as #rrggbb (a tone brighter than 1, jittered up, is clipped). */
+export const hexOf = (c: readonly number[]) => `#${c.map((v) => Math.round(Math.min(1, Math.max(0, v)) * 255).toString(16).padStart(2, '0')).join('')}`;
+
+/** The thumbnails' size in pixels (thumbs.worker.ts), and their camera (below). */
+export const THUMB_WIDTH = 64, THUMB_HEIGHT = 40;
+
 /** The palette entry (0-based) a brick's random value picks, by weight, as wallTone (shaders/surface.glsl) does. */
 export function paletteEntry(random: number, s: Shading): number {
   const total = s.palette.reduce((t, e) => t + e.weight, 0);
