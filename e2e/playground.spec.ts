@@ -988,15 +988,17 @@ test('a tileable wall: from the URL, counted, inspected, exported as one seamles
 
 test('a 4096 x 4096 period with maxLine 2 builds in a worker with progress, never freezing the page, and a build can be cancelled', async ({ page }) => {
   test.setTimeout(180_000);
-  // From the first moment: the page answers every 5 ms while the worker builds, and sees the progress bar move.
+  // Every value the bar takes while its row is shown, from the first moment. (A MutationObserver, not a
+  // timer: on a fast machine the worker's messages can queue behind a frame and run back to back, so a
+  // timer between them would see only 0 and then the hidden row.)
   await page.addInitScript(() => {
     const seen: number[] = ((window as unknown as { seen: number[] }).seen = []);
-    const look = () => {
-      const bar = document.querySelector<HTMLProgressElement>('#period-progress progress');
-      if (bar && !bar.closest('div')!.hidden) seen.push(bar.value);
-      setTimeout(look, 5);
-    };
-    look();
+    new MutationObserver((changes) => {
+      for (const c of changes) {
+        const bar = c.target as Element;
+        if (bar instanceof HTMLProgressElement && !bar.closest('div')!.hidden) seen.push(bar.value);
+      }
+    }).observe(document, { subtree: true, attributes: true, attributeFilter: ['value'] });
   });
   const errors = await open(page, '?tileable=4096x4096&maxLine=2&view=bricks&scale=8');
   await expect(page.locator('#wall')).toHaveAttribute('data-tileable', '4096x4096', { timeout: 60_000 });
