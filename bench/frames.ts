@@ -35,7 +35,8 @@ const browser = await chromium.launch({
   args: [`--use-angle=${ANGLE}`, ...(ANGLE === 'swiftshader' ? ['--enable-unsafe-swiftshader'] : ['--enable-gpu', '--use-gl=angle']), '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run', '--no-sandbox', '--ignore-gpu-blocklist'],
 });
 
-type ViewCase = { samples: number; view?: string; shading?: Record<string, number>; perSample?: boolean };
+type ViewCase = { samples: number; view?: string; shading?: Record<string, number>; preset?: string; perSample?: boolean; antialias?: boolean };
+const FILTER_RUNS = Number(process.env.BENCH_FILTER_RUNS ?? 5);
 try {
   const page = await browser.newPage();
   await page.goto(server.origin + '/bench/pages/frames.html');
@@ -77,7 +78,7 @@ try {
   // (BENCH_PART_RUNS=0 skips it: npm run bench:paper wants Table 1 only).
   if (PART_RUNS > 0) {
     const [w, h] = SIZES[0]!;
-    const OFF = { mortarNoise: 0, cornerRadius: 0, chips: 0, highlight: 0, scratches: 0, stamps: 0, grain: 0, gradient: 0 };
+    const OFF = { mortarNoise: 0, cornerRadius: 0, chips: 0, highlight: 0, scratches: 0, stamps: 0, grain: 0, gradient: 0, tilt: 0 };
     const parts: [string, ViewCase][] = [
       ['full', { samples: 1 }],
       ['structure', { samples: 1, view: 'uv' }],
@@ -99,6 +100,37 @@ try {
     row('surface with every feature off, lit', base - structure);
     for (const f of Object.keys(OFF)) row(`feature ${f}`, med(f) - base);
     row('full look (castle)', full);
+  }
+
+  // Filtering (docs/SHADING.md, "Every distance"): what antialias costs, frames with and
+  // without it interleaved (BENCH_FILTER_RUNS each, medians), and how near each comes
+  // to the truth (e2e/pages/filter.ts: 48 x 32 pixels against the same look drawn at 8x
+  // and box-filtered; mean absolute luminance error, 0 to 255).
+  if (FILTER_RUNS > 0) {
+    const [w, h] = SIZES[0]!;
+    console.log(`
+Filtering, ${w}x${h}, 1 sample, medians of ${FILTER_RUNS} interleaved runs`);
+    console.log('| preset | antialias ms | point-sampled ms | ratio |');
+    console.log('| --- | --- | --- | --- |');
+    for (const preset of ['castle', 'cobblestone', 'magma']) {
+      const on: number[] = [], off: number[] = [];
+      for (let run = 0; run < FILTER_RUNS; run++) {
+        on.push(await wall(w, h, { samples: 1, preset, antialias: true }));
+        off.push(await wall(w, h, { samples: 1, preset, antialias: false }));
+      }
+      console.log(`| ${preset} | ${median(on).toFixed(1)} | ${median(off).toFixed(1)} | ${(median(on) / median(off)).toFixed(2)} |`);
+    }
+    await page.goto(server.origin + '/e2e/pages/filter.html');
+    await page.waitForFunction(() => (window as unknown as { filterTest?: { ready: boolean } }).filterTest?.ready);
+    console.log('\nError from the 8x box-filtered truth (mean absolute luminance, 0-255): 1 sample antialiased, 1 and 8 shared samples point-sampled');
+    console.log('| preset | px per cell | antialias | point | 8 point samples | antialias / point | antialias / 8 point samples |');
+    console.log('| --- | --- | --- | --- | --- | --- | --- |');
+    for (const preset of ['castle', 'cobblestone', 'magma']) {
+      for (const scale of [1.5, 2, 4, 8, 16]) {
+        const e = await page.evaluate(([p, s]) => (window as any).filterTest.errors(p, s) as { aa: number; point: number; point8: number }, [preset, scale] as const);
+        console.log(`| ${preset} | ${scale} | ${e.aa.toFixed(2)} | ${e.point.toFixed(2)} | ${e.point8.toFixed(2)} | ${(e.aa / e.point).toFixed(2)} | ${(e.aa / e.point8).toFixed(2)} |`);
+      }
+    }
   }
 } finally {
   await browser.close();

@@ -115,13 +115,13 @@ test('every view renders without GL errors, is not constant, and renders the sam
   }
 });
 
-test('the ShaderToy snippet compiles in a ShaderToy-style harness and draws what the renderer draws: the same bricks, and the preset its #define picks', async ({ page }) => {
+test('the ShaderToy snippet compiles in a ShaderToy-style harness and draws what the renderer draws: the same bricks, the preset its #define picks, filtered or not (WALL_ANTIALIAS)', async ({ page }) => {
   await open(page);
   const r = await page.evaluate(() => window.wallTest.shadertoy());
   expect(r.linked).toBe(true);
   expect(r.distinct).toBeGreaterThan(10);
   // The largest channel difference: none.
-  expect(r.equal).toEqual({ bricks: 0, shaded: 0 });
+  expect(r.equal).toEqual({ bricks: 0, shaded: 0, 'shaded, point-sampled': 0 });
 });
 
 test('the pasteable library compiles in front of a user main and gives the core bricks; so does the README GLSL example', async ({ page }) => {

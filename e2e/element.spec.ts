@@ -64,6 +64,15 @@ test('the element draws, follows its attributes, and shows a bad one in its box'
   await page.evaluate(() => document.getElementById('castle')!.removeAttribute('shading'));
   await expect.poll(async () => (await state(page, 'castle')).sum).toBe(castle.sum);
 
+  // antialias="false" point-samples (another picture); a value that is not true or false is refused; true is the default.
+  await page.evaluate(() => document.getElementById('castle')!.setAttribute('antialias', 'false'));
+  await expect.poll(async () => (await state(page, 'castle')).sum).not.toBe(castle.sum);
+  await page.evaluate(() => document.getElementById('castle')!.setAttribute('antialias', 'off'));
+  await expect.poll(async () => (await state(page, 'castle')).error).toBe('antialias: "off" is not true or false');
+  await page.evaluate(() => document.getElementById('castle')!.setAttribute('antialias', ' TRUE '));
+  await expect.poll(async () => (await state(page, 'castle')).sum).toBe(castle.sum);
+  expect((await state(page, 'castle')).error).toBe('');
+
   // Interactive: a drag pans it.
   const panned = await state(page, 'castle');
   const box = (await page.locator('#castle').boundingBox())!;

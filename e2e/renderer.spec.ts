@@ -69,9 +69,10 @@ test("a tileable wall draws, in every view, what the core's createTileableWall s
 test('bad options, cameras and sizes are RangeErrors naming the field; nothing changes', async ({ page }) => {
   await open(page);
   expect(await page.evaluate(() => window.rendererTest.badInput())).toEqual([
-    'RangeError: unknown option "colours": set takes seed, colors, maxLine, view, samples, shading, toneMap, stampMap, tileable, resolution',
+    'RangeError: unknown option "colours": set takes seed, colors, maxLine, view, samples, antialias, shading, toneMap, stampMap, tileable, resolution',
     'RangeError: seed must be an integer in [0, 1048576], got null',
     'RangeError: samples must be an integer in [1, 32], got the string "4"',
+    'RangeError: antialias must be true or false, got the string "no"',
     'RangeError: resolution must be a number in [0.0625, 1], got 0.05',
     'RangeError: resolution must be a number in [0.0625, 1], got NaN',
     'RangeError: view must be one of shaded, orientation, structure, bricks, uv, distance, albedo, height, normal, roughness, got an object',
@@ -87,7 +88,7 @@ test('bad options, cameras and sizes are RangeErrors naming the field; nothing c
     'RangeError: width must be an integer in [1, 16384], got 10.5',
     'RangeError: height must be an integer in [1, 16384], got 16385',
     'RangeError: height must be an integer in [1, 16384], got the string "20"',
-    'RangeError: unknown option "colours": createWallRenderer takes seed, colors, maxLine, view, samples, shading, toneMap, stampMap, tileable, resolution',
+    'RangeError: unknown option "colours": createWallRenderer takes seed, colors, maxLine, view, samples, antialias, shading, toneMap, stampMap, tileable, resolution',
     'RangeError: shading must be one of castle, ashlar, cobblestone, flagstone, magma, mosaic, stainedGlass or an object of Shading fields, got the string "marble"',
     'RangeError: shading must be one of castle, ashlar, cobblestone, flagstone, magma, mosaic, stainedGlass or an object of Shading fields, got null',
     'RangeError: shading.relief must be a number in [0, 4], got 9',

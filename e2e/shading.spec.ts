@@ -99,7 +99,7 @@ test('supersampling that shares the structure equals the per-sample program, and
   // of an 8-bit step.
   for (const [what, worst] of Object.entries(eq)) expect(worst, what).toBeLessThan(0.01);
   const a = await page.evaluate(() => window.shadingTest.aliasing());
-  console.log(`mean absolute difference from 64 samples: ${JSON.stringify(a)}; shared vs per-sample, worst: ${Math.max(...Object.values(eq))}/255`);
+  console.log(`mean absolute difference from 64 point samples: ${JSON.stringify(a)}; shared vs per-sample, worst: ${Math.max(...Object.values(eq))}/255`);
   expect(a[4]!).toBeLessThan(a[1]!);
   expect(a[16]!).toBeLessThan(a[4]!);
   expect(a[16]!).toBeLessThan(0.5 * a[1]!);
@@ -108,7 +108,7 @@ test('supersampling that shares the structure equals the per-sample program, and
 test('a feature whose field is 0 draws the same compiled out (as the renderer does) as compiled in', async ({ page }) => {
   await open(page);
   const r = await page.evaluate(() => window.shadingTest.featuresCompileOut());
-  expect(Object.keys(r).length).toBe(30);
+  expect(Object.keys(r).length).toBe(33);
   for (const [feature, worst] of Object.entries(r)) expect(worst, feature).toBe(0);
 });
 

@@ -11,7 +11,11 @@
 /* The playground's answers (issue 19) raised them again: the renderer's resolution option
  * (a buffer of its own, blitted), compiled(options) and renderTileFloat (a float buffer
  * read back) add about 0.6 KB to the renderer and to the element that carries it. */
-export const BUDGETS: Record<string, number> = { index: 8704, render: 19456, glsl: 10240, three: 16384, element: 20480, internals: 8192 };
+/* The look at every distance (issue 16) raised them again: the filtered surface (the gap's
+ * pulse train, the filtered smoothsteps and their squares, gradient noise and its octaves,
+ * the scratches' strokes, the chips' scar, the shoulder) adds about 1 KB gz to the GLSL
+ * library and so to the renderer, the element and the three.js materials that carry it. */
+export const BUDGETS: Record<string, number> = { index: 8704, render: 20992, glsl: 11776, three: 17408, element: 22784, internals: 8192 };
 
 /* The region scan of bricksIn, forEachBrickIn and brickArraysIn (issue 21) added about
  * 1.1 KB to the wall: its row solver, the edge rows, the column values, the three forms. */

@@ -20,10 +20,18 @@ interface Entry extends Shot {
 }
 
 const camera = { x: 10.5, y: 4.25, scale: 48 };
+const CLOSE = { x: 11.02, y: 4.05, scale: 400 };
+const FILTERED = ['castle', 'magma'];
+const FAR = { x: 10.5, y: 4.25, scale: 2 };
 /** Flat white stones and thin black joints, no relief or detail: the tiling's lines alone. */
 const LINE_DRAWING = { palette: [{ color: [0.97, 0.96, 0.93] as const, weight: 1 }], mortarColor: [0.08, 0.08, 0.08] as const, mortarWidth: 0.05, jitter: 0, gradient: 0, mortarNoise: 0, mortarGlow: 0, cornerRadius: 0, chips: 0, highlight: 0, scratches: 0, stamps: 0, grain: 0, relief: 0, glass: 0 };
 const entries: Entry[] = [
   ...Object.keys(presets).map((p): Entry => ({ name: `preset-${p}`, title: `Preset \`${p}\``, options: { shading: p as keyof typeof presets, samples: 8 }, camera, size: SIZE })),
+  // Every preset up close (400 pixels per cell: the stone's detail) and far (2 pixels per
+  // cell: filtered, at one sample), and castle far point-sampled for comparison.
+  ...Object.keys(presets).map((p): Entry => ({ name: `close-${p}`, title: `Preset \`${p}\` up close, 400 px per cell, 1 sample`, options: { shading: p as keyof typeof presets }, camera: CLOSE, size: SIZE })),
+  ...Object.keys(presets).map((p): Entry => ({ name: `far-${p}`, title: `Preset \`${p}\` far, 2 px per cell, 1 sample`, options: { shading: p as keyof typeof presets }, camera: FAR, size: SIZE })),
+  { name: 'far-castle-point', title: 'Preset `castle` far, 2 px per cell, 1 sample, antialias off (point samples)', options: { antialias: false }, camera: FAR, size: SIZE },
   { name: 'fig14-no-dapping', title: 'Fig. 14, dapping off (orientation view)', options: { view: 'orientation', maxLine: Infinity, seed: 3 }, camera: { x: 0, y: 0, scale: 16 }, size: SIZE },
   { name: 'fig14-n2', title: 'Fig. 14, n = 2 (orientation view)', options: { view: 'orientation', maxLine: 2, seed: 3 }, camera: { x: 0, y: 0, scale: 16 }, size: SIZE },
   // Drawn as the paper's figure is, joints as ink lines on flat stones, so that the
@@ -52,6 +60,17 @@ try {
     const url: string = await page.evaluate((s) => (window as any).gallery.shoot(s), shot as never);
     writeFileSync(join(out, `${e.name}.png`), Buffer.from(url.slice(url.indexOf(',') + 1), 'base64'));
     console.log(`${e.name}.png (${((performance.now() - t0) / 1000).toFixed(1)} s)`);
+  }
+  if (!only || only.includes('filter')) {
+    // The filter against its truth (e2e/pages/filter.ts): castle and magma at 4 px per cell.
+    const t0 = performance.now();
+    await page.goto(server.origin + '/e2e/pages/filter.html');
+    await page.waitForFunction(() => (window as unknown as { filterTest?: { ready: boolean } }).filterTest?.ready);
+    for (const preset of FILTERED) {
+      const url: string = await page.evaluate((p) => (window as any).filterTest.sideBySide(p, 4, 4), preset);
+      writeFileSync(join(out, `filter-${preset}-4.png`), Buffer.from(url.slice(url.indexOf(',') + 1), 'base64'));
+    }
+    console.log(`${FILTERED.map((p) => `filter-${p}-4.png`).join(', ')} (${((performance.now() - t0) / 1000).toFixed(1)} s)`);
   }
   if (!only || only.includes('playground')) {
     // The playground itself, as README shows it: 4 samples, a brick inspected, the line histogram.
@@ -144,6 +163,11 @@ try {
       `Made by \`npm run gallery\` (scripts/gallery.ts): each picture is the renderer in headless Chromium (SwiftShader), ${SIZE} x ${SIZE} pixels, with the options and camera below. A preset's fields are in \`src/core/shading.ts\`; docs/SHADING.md says what each does.`,
       '',
       ...entries.flatMap((e) => [`## ${e.title}`, '', `![${e.title}](${basename(out)}/${e.name}.png)`, '', `\`createWallRenderer(canvas, ${json(e.options)})\`, camera \`${json(e.camera)}\``, '']),
+      '## Filtered against its truth',
+      '',
+      ...FILTERED.flatMap((p) => [`![${p} at 4 px per cell: the truth, antialiased, point-sampled](${basename(out)}/filter-${p}-4.png)`, '']),
+      `Each picture, left to right: the truth (the look drawn at 8 x 8 the resolution and box-filtered), one antialiased sample, one point sample (\`antialias: false\`); 48 x 32 pixels at 4 pixels per cell, each shown 4 x 4 (e2e/pages/filter.ts, docs/SHADING.md, "Every distance").`,
+      '',
       '## The playground',
       '',
       `![The playground](${basename(out)}/playground.png)`,

@@ -9,6 +9,7 @@
 #define WALL_CELL vec2(0.0, 0.0) // the integer cell at the centre, |.| < 2^23 (exact as an integer)
 #define WALL_IN_CELL vec2(0.0, 0.0) // where in that cell, in [0, 1)
 #define WALL_SAMPLES 4 // per pixel; those in the pixel's brick share its query
+#define WALL_ANTIALIAS 1 // 1: each sample filtered over its share of the pixel; 0: point samples
 #include <shading>
 
 void mainImage(out vec4 fragColor, in vec2 fragCoord) {

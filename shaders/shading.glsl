@@ -23,8 +23,8 @@ vec3 wallStructure(vec4 tile, vec2 f, float colors) {
 }
 
 // The colour of view `mode` (not orientation or structure) at p for a sample whose
-// pixel met brick f; pixel: the pixel's size in cell heights.
-vec3 wallFacetView(int mode, WallFacet f, vec2 p, WallShading s, float pixel) {
+// pixel met brick f; pixel: the sample's footprint on the wall's axes (cells).
+vec3 wallFacetView(int mode, WallFacet f, vec2 p, WallShading s, vec2 pixel) {
   if (mode == WALL_VIEW_BRICKS) return wallBrickColour(f.random);
   // As WallBrick.uv and .distance (brick.glsl), from the same rectangle and point.
   vec2 d0 = p - f.rect.xy, d1 = f.rect.zw - p;
@@ -38,8 +38,10 @@ vec3 wallFacetView(int mode, WallFacet f, vec2 p, WallShading s, float pixel) {
   return wallLit(o, s);
 }
 
-// The colour of view `mode` at origin + local (one sample); pixel: its size in cell heights.
-vec3 wallView(int mode, vec2 origin, vec2 local, WallParams w, WallShading s, float pixel) {
+// The colour of view `mode` at origin + local (one sample); pixel: its footprint on the
+// wall's axes (cells): abs(dFdx(local)) + abs(dFdy(local)) taken before any branch, the
+// cells per pixel of a flat view, or vec2(0) for a point sample.
+vec3 wallView(int mode, vec2 origin, vec2 local, WallParams w, WallShading s, vec2 pixel) {
   if (mode == WALL_VIEW_ORIENTATION || mode == WALL_VIEW_STRUCTURE) {
     vec2 fl = floor(local);
     vec4 tile = wallTile(origin + fl, w);
@@ -78,7 +80,8 @@ vec2 wallSamplePoint(vec2 offset, vec2 fragment, vec2 size, int i) {
 // whichever of its points found it (brick.glsl), and a facet depends only on the brick
 // and the centre; the sum only adds the samples in another order.
 vec3 wallPixel(int mode, vec2 origin, vec2 offset, vec2 fragment, vec2 size, int samples, WallParams w, WallShading s) {
-  float pixel = size.y;
+  // Each sample filters over its share of the pixel; the facet over the whole pixel.
+  vec2 pixel = size * inversesqrt(float(samples));
   vec2 centre = wallSamplePoint(offset, fragment, size, 0);
   vec3 sum = vec3(0.0);
   if (mode == WALL_VIEW_ORIENTATION || mode == WALL_VIEW_STRUCTURE) {
@@ -89,7 +92,7 @@ vec3 wallPixel(int mode, vec2 origin, vec2 offset, vec2 fragment, vec2 size, int
   uint todo = samples >= 32 ? 0xffffffffu : (1u << uint(samples)) - 1u;
   vec2 p = centre;
   for (int round_ = 0; round_ < samples && todo != 0u; round_++) {
-    WallFacet f = wallFacet(wallBrickAt(origin, p, w), centre, s, pixel);
+    WallFacet f = wallFacet(wallBrickAt(origin, p, w), centre, s, size);
     uint left = 0u;
     bool found = false;
     for (int i = 0; i < samples; i++) {
@@ -110,13 +113,13 @@ vec3 wallPixel(int mode, vec2 origin, vec2 offset, vec2 fragment, vec2 size, int
 
 // wallPixel with a brick query and a facet for every sample: the reference it equals.
 vec3 wallPixelPerSample(int mode, vec2 origin, vec2 offset, vec2 fragment, vec2 size, int samples, WallParams w, WallShading s) {
-  float pixel = size.y;
+  vec2 pixel = size * inversesqrt(float(samples));
   vec2 centre = wallSamplePoint(offset, fragment, size, 0);
   vec3 sum = vec3(0.0);
   for (int i = 0; i < samples; i++) {
     vec2 p = wallSamplePoint(offset, fragment, size, i);
     if (mode == WALL_VIEW_ORIENTATION || mode == WALL_VIEW_STRUCTURE) sum += wallView(mode, origin, p, w, s, pixel);
-    else sum += wallFacetView(mode, wallFacet(wallBrickAt(origin, p, w), centre, s, pixel), p, s, pixel);
+    else sum += wallFacetView(mode, wallFacet(wallBrickAt(origin, p, w), centre, s, size), p, s, pixel);
   }
   return sum / float(samples);
 }

@@ -28,13 +28,27 @@
 #define WALL_STAMPS 3
 #endif
 
+// Filtering (docs/SHADING.md, "Every distance"): with WALL_ANTIALIAS 1 (the default)
+// every term is box-filtered over the pixel's footprint, which the caller passes as
+// `pixel` (its extent on the wall's two axes, in cells); with 0 the surface is point
+// sampled (hard mortar edges, every detail at full strength), for comparison.
+#ifndef WALL_ANTIALIAS
+#define WALL_ANTIALIAS 1
+#endif
+// Scratches per brick.
+#ifndef WALL_SCRATCHES
+#define WALL_SCRATCHES 4
+#endif
+
 struct WallSurface {
   vec3 albedo;     // colour without light (as written to the canvas), in [0, 1]
   float height;    // in [0, 1]: 0 deep in the mortar, about 0.85 on a stone's top
   vec3 normal;     // unit; z towards the viewer
   float roughness; // in [0, 1]
   vec3 emission;   // light emitted (magma mortar, stained glass), added after lighting
-  float stone;     // 1 on a stone, 0 in the mortar, antialiased over a pixel between
+  float stone;     // 1 on a stone, 0 in the mortar; the stone's share of the footprint between
+  float occlusion; // ambient light reaching the point: 1 on a stone and mid-gap, less at the gap's walls
+  float normalLength; // length of the mean of the unit normals over the footprint, in (0, 1]: 1 where the relief is smooth at the pixel
 };
 
 // A brick as one pixel sees it: what its samples in that brick share.
@@ -43,14 +57,19 @@ struct WallFacet {
   vec2 cell;      // WallBrick.cell
   float random;   // WallBrick.random
   vec2 centre;    // where the pixel-rate terms were evaluated, in cells
-  vec3 tone;      // the brick's colour
+  vec3 tone;      // the brick's colour (towards the palette's mean as the brick nears a pixel)
   vec3 width;     // half the gap at the centre, and its gradient (cell heights)
+  float joint;    // the other stone's half gap, as expected from here (its noise and chips unseen)
   vec3 relief;    // the material's height at the centre, and its gradient
   float shade;    // the material's albedo factor
-  vec2 scratch;   // a scratch's strength at the centre, and 1 / how far it runs in
+  float scratch;  // the share of the footprint the scratches cover, in [0, 1]
   float glow;     // the mortar's glow factor
-  vec3 inv;       // 1 / the pixel, 1 / the half gap at the centre (glow), and 0
-  vec2 invSize;   // 1 / the brick's size (cell heights)
+  vec3 chip;      // how much of the edge is broken off here, in [0, chips], and its gradient
+  float mortar;   // the mortar's albedo factor (its own texture)
+  float lod;      // 0: the brick spans many pixels; 1: about one (its mean is drawn)
+  float spread;   // variance of the normal's slope filtered away (widens the roughness)
+  vec2 size;      // the brick's size (cell heights)
+  vec2 invSize;   // 1 / size
 };
 
 // The permutation polynomial (34 x + 1) x mod 289 (Gustavson's value-noise lattice):
@@ -75,10 +94,87 @@ vec3 wallNoise(vec2 p, vec2 o) {
   return vec3(h.x + (h.y - h.x) * u.x + (h.z - h.x) * u.y + k * u.x * u.y, du * (vec2(h.y - h.x, h.z - h.x) + k * u.yx));
 }
 
+// Gradient noise (Perlin's) in about [-1, 1] and its gradient, on the same exact
+// lattice as wallNoise: each corner's gradient is two permutations of its hash, a point
+// of [-1, 1]^2. Unlike value noise it has little energy below its lattice's frequency,
+// so once faded out past the pixel (wallBand) what a box filter would have kept of it
+// is small: the grain is made of it.
+vec3 wallGradientNoise(vec2 p, vec2 o) {
+  vec2 i = floor(p), f = p - i;
+  vec2 u = f * f * (3.0 - 2.0 * f);
+  vec2 du = 6.0 * f * (1.0 - f);
+  vec2 a = vec2(wallMod(i.x + o.x, WALL_PERM), wallMod(i.y + o.y, WALL_PERM));
+  vec2 b = vec2(wallShift(a.x, 1.0, WALL_PERM), wallShift(a.y, 1.0, WALL_PERM));
+  float x0 = wallPermute(a.x), x1 = wallPermute(b.x);
+  vec4 h = vec4(wallPermute(x0 + a.y), wallPermute(x1 + a.y), wallPermute(x0 + b.y), wallPermute(x1 + b.y));
+  vec4 hy = vec4(wallPermute(h.x), wallPermute(h.y), wallPermute(h.z), wallPermute(h.w));
+  const float k = 2.0 / (WALL_PERM - 1.0);
+  vec2 g00 = vec2(h.x, hy.x) * k - 1.0, g10 = vec2(h.y, hy.y) * k - 1.0, g01 = vec2(h.z, hy.z) * k - 1.0, g11 = vec2(h.w, hy.w) * k - 1.0;
+  float n00 = dot(g00, f), n10 = dot(g10, f - vec2(1.0, 0.0)), n01 = dot(g01, f - vec2(0.0, 1.0)), n11 = dot(g11, f - 1.0);
+  float c = n00 - n10 - n01 + n11;
+  vec2 gc = g00 - g10 - g01 + g11;
+  float n = n00 + u.x * (n10 - n00) + u.y * (n01 - n00) + u.x * u.y * c;
+  vec2 d = g00 + u.x * (g10 - g00) + u.y * (g01 - g00) + u.x * u.y * gc + du * (vec2(n10 - n00, n01 - n00) + c * u.yx);
+  return vec3(n, d);
+}
+
 // smoothstep(0, 1, t) of a clamped t and its derivative in t.
 vec2 wallSmooth(float t) {
   t = clamp(t, 0.0, 1.0);
   return vec2(t * t * (3.0 - 2.0 * t), 6.0 * t * (1.0 - t));
+}
+
+// The integral of wallSmooth(t).x from 0 to x: t^3 - t^4 / 2 on [0, 1], then linear.
+float wallSmoothIntegral(float x) {
+  float t = clamp(x, 0.0, 1.0);
+  return t * t * t * (1.0 - 0.5 * t) + max(x - 1.0, 0.0);
+}
+
+// wallSmooth box-filtered over [x - h, x + h] (h >= 0, in t's units): the mean value,
+// and the mean derivative (a difference quotient of the value: exact for a box).
+// Below h = 1e-3 the point values (the cancellation would cost more than the filter gains).
+vec2 wallSmoothBox(float x, float h) {
+  float k = max(h, 1e-3);
+  float inv = 0.5 / k;
+  vec2 box = vec2(wallSmoothIntegral(x + k) - wallSmoothIntegral(x - k), wallSmooth(x + k).x - wallSmooth(x - k).x) * inv;
+  return h > 1e-3 ? box : wallSmooth(x);
+}
+
+// The mean of wallSmooth(t).y^2 (the squared slope of the rim) over [x - h, x + h]:
+// the integral of 36 t^2 (1 - t)^2 is 36 (t^3 / 3 - t^4 / 2 + t^5 / 5), constant outside [0, 1].
+float wallSmoothSquareIntegral(float x) {
+  float t = clamp(x, 0.0, 1.0);
+  return 36.0 * t * t * t * (1.0 / 3.0 - t * (0.5 - 0.2 * t));
+}
+float wallSmoothSquareBox(float x, float h) {
+  float k = max(h, 1e-3);
+  float d = wallSmooth(x).y;
+  return h > 1e-3 ? (wallSmoothSquareIntegral(x + k) - wallSmoothSquareIntegral(x - k)) * (0.5 / k) : d * d;
+}
+
+// The share of [t - h, t + h] that the gaps cover, for gaps [k L - a, k L + b] (every
+// integer k; a, b >= 0): the mortar along one axis of a brick of size L, seen as the
+// periodic pulse a filtered grid line is, so that a gap thinner than a pixel fades by
+// its area share instead of flickering, and a pixel wider than the brick sees the
+// mortar's mean share b + a over L. h = 0 is a point sample.
+float wallGapIntegral(float u, float period, float width) {
+  float k = floor(u / period);
+  return k * width + min(u - k * period, width);
+}
+float wallGap(float t, float h, float period, float a, float b) {
+  float width = min(a + b, period);
+  float u = t + a;
+  float k = max(h, 1e-5);
+  float box = (wallGapIntegral(u + k, period, width) - wallGapIntegral(u - k, period, width)) * (0.5 / k);
+  float point = u - floor(u / period) * period < width ? 1.0 : 0.0;
+  return h > 1e-5 ? box : point;
+}
+
+// How much of a detail of `period` (cell heights) a footprint `fp` keeps: 1 while the
+// pixel is under a quarter of the period, 0 from one period on (its box filter's first
+// zero), so a detail fades to its mean as it passes the pixel rather than aliasing.
+float wallBand(float fp, float period) {
+  return 1.0 - smoothstep(0.25, 1.0, fp / period);
 }
 
 // A brick's brightness factor from jitter and the low bits of its random value.
@@ -102,9 +198,35 @@ vec3 wallTone(float r, WallShading s) {
   return c * wallJitter(r, s);
 }
 
+// A colour kept below 1 without changing its hue: up to 0.9 as it is, above that the
+// largest channel rolls off towards 1 (a Reinhard shoulder) and the others keep their
+// ratio to it; so emission and glass saturate softly instead of clipping to primaries.
+vec3 wallShoulder(vec3 c) {
+  float m = max(max(c.r, c.g), max(c.b, 1e-6));
+  float x = max(m - 0.9, 0.0);
+  float t = m > 0.9 ? 0.9 + 0.1 * x / (x + 0.1) : m;
+  return c * (t / m);
+}
+
+// A chip widens the gap by up to WALL_CHIP_GAP and breaks the stone's top off as far as
+// WALL_CHIP_REACH in from its edge, WALL_CHIP_DEPTH deep, behind a wall WALL_CHIP_WALL
+// wide (cell heights, height units): a scar with a sharp broken edge, not a melted one.
+const float WALL_CHIP_GAP = 0.04;
+const float WALL_CHIP_REACH = 0.12;
+const float WALL_CHIP_DEPTH = 0.22;
+const float WALL_CHIP_WALL = 0.015;
+
+// The fine grain's octaves: lattices of 1/16 to 1/256 cell heights (about 1/200 of a
+// cell at the finest), each half as strong in height as the one before (so each adds
+// the same slope).
+const float WALL_GRAIN_OCTAVES = 5.0;
+
 // The pixel-rate terms of brick k seen from a pixel centred at c (cells, the origin's
-// frame); pixel: the pixel's size in cell heights.
-WallFacet wallFacet(WallBrick k, vec2 c, WallShading s, float pixel) {
+// frame); pixel: the pixel's footprint on the wall's axes (cells), vec2(0) for a point.
+WallFacet wallFacet(WallBrick k, vec2 c, WallShading s, vec2 pixel) {
+#if WALL_ANTIALIAS == 0
+  pixel = vec2(0.0);
+#endif
   WallFacet f;
   f.rect = k.rect;
   f.cell = k.cell;
@@ -113,8 +235,14 @@ WallFacet wallFacet(WallBrick k, vec2 c, WallShading s, float pixel) {
   vec2 asp = vec2(s.aspect, 1.0);
   vec2 q = (c - k.rect.xy) * asp;
   vec2 size = (k.rect.zw - k.rect.xy) * asp;
+  vec2 fp = pixel * asp;
+  float fpMax = max(fp.x, fp.y);
+  f.size = size;
+  f.invSize = 1.0 / size;
+  // Distance LOD: as the brick shrinks towards a pixel, what the pixel averages.
+  f.lod = smoothstep(0.3, 1.2, fpMax * max(f.invSize.x, f.invSize.y));
   // The two lanes of the brick's hash (random = (a * 4096 + b) / 2^24, exactly): the
-  // seeds of its noise and the stream of its stamps.
+  // seeds of its noise and the streams of its stamps and scratches.
   float la = floor(k.random * 4096.0);
   float lb = k.random * 16777216.0 - la * 4096.0;
 #ifdef WALL_TONE_MAP
@@ -124,25 +252,51 @@ WallFacet wallFacet(WallBrick k, vec2 c, WallShading s, float pixel) {
   vec2 toneAt = vec2(wallMod(k.cell.x, wallToneMapCells), wallMod(k.cell.y, wallToneMapCells)) + mid;
   f.tone = textureLod(wallToneMap, toneAt / wallToneMapCells, 0.0).rgb * wallJitter(k.random, s);
 #else
-  f.tone = wallTone(k.random, s);
+  f.tone = mix(wallTone(k.random, s), s.meanTone, f.lod);
 #endif
   f.width = vec3(0.5 * s.mortarWidth, 0.0, 0.0);
   f.glow = 1.0;
-  f.relief = vec3(0.0);
+  f.mortar = 1.0;
+  f.chip = vec3(0.0);
   f.shade = 1.0;
-  f.scratch = vec2(0.0, 1.0);
-  f.invSize = 1.0 / size;
+  f.scratch = 0.0;
+  f.spread = 0.0;
+  f.relief = vec3(0.0);
+#if (WALL_FEATURES & WALL_FEATURE_TILT) != 0
+  // Each stone sits at its own height and leans its own way (bits of its random value,
+  // exact), so that the relief is not one extruded plateau.
+  vec3 tilt = s.tilt * (vec3(fract(k.random * 64.0), fract(k.random * 512.0), fract(k.random * 32768.0)) - 0.5);
+  f.relief = vec3(0.08 * tilt.x, 0.2 * tilt.yz * min(f.invSize.x, f.invSize.y));
+  f.relief.x += dot(f.relief.yz, q - 0.5 * size);
+#endif
 #if (WALL_FEATURES & WALL_FEATURE_MORTAR_NOISE) != 0
   // Irregular gaps (Fig. 9 c): the width varies along the edges by noise.
+  float bandN = wallBand(fpMax, 1.0 / 3.0);
   vec3 n = wallNoise(q * 3.0, vec2(la, lb));
-  f.width += 0.5 * s.mortarWidth * s.mortarNoise * vec3(2.0 * n.x - 1.0, 6.0 * n.yz);
-  f.glow = 1.0 + s.mortarNoise * (n.x - 0.5);
+  f.width += bandN * 0.5 * s.mortarWidth * s.mortarNoise * vec3(2.0 * n.x - 1.0, 6.0 * n.yz);
+  f.glow = 1.0 + bandN * s.mortarNoise * (n.x - 0.5);
 #endif
+  // The other stone of a joint is not seen from here: its edge is expected at the
+  // plain half gap plus its chips' mean bite.
+  f.joint = 0.5 * s.mortarWidth;
 #if (WALL_FEATURES & WALL_FEATURE_CHIPS) != 0
-  // Chips: where a finer noise is high the stone's edge is bitten back.
-  vec3 m = wallNoise(q * 7.0, vec2(lb, la));
-  vec2 bite = wallSmooth((m.x - 0.6) * (1.0 / 0.3));
-  f.width += s.chips * 0.12 * vec3(bite.x, bite.y * (7.0 / 0.3) * m.yz);
+  f.joint += s.chips * WALL_CHIP_GAP * 0.25;
+  // Chips: where a two-octave noise is high the stone's edge is bitten back, with a
+  // steep flank (broken edges, not melted ones). Band-limited towards the mean: the
+  // finer octave fades to its mean, then the bite to its own mean over the noise, 0.25
+  // (by simulation of this noise; docs/SHADING.md), so a far wall keeps the mortar's
+  // share the chips give it.
+  // The bite is a smoothstep of the noise, box-filtered over the range the noise sweeps
+  // on the footprint: the footprint times the noise's mean slope (about 0.6 per lattice
+  // step for this noise), a constant over the brick, so that the bite's derivative stays
+  // the derivative of its value (the normal agrees with the height).
+  float band19 = wallBand(fpMax, 1.0 / 19.0);
+  vec3 m = wallNoise(q * 7.0, vec2(lb, la)) * vec3(1.0, 7.0, 7.0);
+  m += (wallNoise(q * 19.0, vec2(la, la + lb)) - vec3(0.5, 0.0, 0.0)) * vec3(0.35, 6.65, 6.65) * band19;
+  vec2 bite = wallSmoothBox((m.x - 0.62) * (1.0 / 0.12), 0.5 * fpMax * 0.6 * (7.0 + 6.65 * band19) * (1.0 / 0.12));
+  float band7 = wallBand(fpMax, 1.0 / 7.0);
+  f.chip = s.chips * vec3(mix(0.25, bite.x, band7), band7 * bite.y * (1.0 / 0.12) * m.yz);
+  f.width += WALL_CHIP_GAP * f.chip;
 #endif
 #if (WALL_FEATURES & WALL_FEATURE_STAMPS) != 0
   // Texture bombing [6]: WALL_STAMPS soft, elongated dabs per brick, each from one
@@ -160,7 +314,7 @@ WallFacet wallFacet(WallBrick k, vec2 c, WallShading s, float pixel) {
     float mixed = fract(st.x * st.y * (1.0 / 4096.0));
     vec2 inv = vec2(1.0, 2.0) * (s.invStampSize / (0.6 + 0.8 * fract(mixed * 2.0))); // 1 / the dab's radii
     vec2 e = vec2(dot(d, axis), dot(d, vec2(-axis.y, axis.x))) * inv;
-    float sign = mixed < 0.5 ? 1.0 : -1.0;
+    float sign = (mixed < 0.5 ? 1.0 : -1.0) * wallBand(fpMax, 2.0 / inv.y);
 #ifdef WALL_STAMP_MAP
     // The map over the dab's square (e in [-1, 1]^2), its slope by central differences
     // of one texel, carried to the brick's frame as the procedural dab's is.
@@ -179,30 +333,60 @@ WallFacet wallFacet(WallBrick k, vec2 c, WallShading s, float pixel) {
   f.shade += s.stamps * 0.22 * dabs.x;
 #endif
 #if (WALL_FEATURES & WALL_FEATURE_GRAIN) != 0
-  // Fine grain, faded out where it would be finer than the pixel (no aliasing).
-  float fine = s.grain * (1.0 - smoothstep(0.015, 0.06, pixel));
-  vec3 g = wallNoise(q * 16.0, vec2(la + lb, lb));
-  f.relief += fine * 0.05 * vec3(g.x - 0.5, 16.0 * g.yz);
-  f.shade *= 1.0 + fine * 0.3 * (g.x - 0.5);
+  // Fine grain in WALL_GRAIN_OCTAVES octaves, each faded out as its lattice passes the
+  // pixel (towards its mean: the height's 0, the albedo's 1). The octaves a pixel would
+  // fade entirely are not computed: a loop whose trip count varies, not a branch. What
+  // they would have added to the normal's slope widens the roughness instead.
+  int octaves = int(clamp(floor(log2(1.0 / (16.0 * max(fpMax, 1e-6)))) + 1.0, 0.0, WALL_GRAIN_OCTAVES));
+  float freq = 16.0, amp = 1.0;
+  for (int i = 0; i < octaves; i++) {
+    float band = wallBand(fpMax, 1.0 / freq);
+    vec3 g = 0.5 * wallGradientNoise(q * freq, vec2(la + lb + float(i) * 61.0, lb));
+    f.relief += s.grain * 0.05 * amp * band * vec3(g.x, freq * g.yz);
+    f.shade *= 1.0 + s.grain * 0.3 * amp * band * g.x;
+    f.mortar *= 1.0 + s.grain * (i == 1 ? 1.2 : 0.4) * band * g.x;
+    freq *= 2.0;
+    amp *= 0.5;
+  }
+  float lost = 0.0;
+  for (float i = 0.0; i < WALL_GRAIN_OCTAVES; i++) lost += 1.0 - wallBand(fpMax, exp2(-4.0 - i));
+  f.spread += lost * (0.1 * 0.05 * 16.0 * 0.5) * (0.1 * 0.05 * 16.0 * 0.5) * s.grain * s.grain * s.relief * s.relief;
 #endif
 #if (WALL_FEATURES & WALL_FEATURE_SCRATCHES) != 0
-  // Scratches: thin strokes across the nearest side, one chance per ninth of a cell
-  // along it, running in by a random reach (the highlights and scratches of Fig. 9 c).
-  vec2 v2 = min(q, size - q);
-  bool vertical = v2.x < v2.y;
-  float t = (vertical ? q.y : q.x) * 9.0;
-  float cellT = floor(t);
-  float h = wallPermute(wallMod(cellT + (vertical ? la : lb), WALL_PERM)) * (1.0 / 288.0);
-  float hit = h < 0.55 * s.scratches ? 1.0 : 0.0;
-  float scratchAt = 0.25 + 0.5 * fract(h * 37.0);
-  f.scratch = vec2(hit * (1.0 - smoothstep(0.06, 0.06 + 9.0 * pixel, abs(t - cellT - scratchAt))), 1.0 / (0.06 + 0.22 * fract(h * 53.0)));
+  // Scratches (the highlights and scratches of Fig. 9 c): WALL_SCRATCHES thin strokes per
+  // brick from its hash stream, each of its own direction, length and bend (a parabola
+  // along it), present with probability `scratches`. A stroke is drawn as its coverage
+  // of the footprint: a triangle across it of the larger of its half width and the
+  // footprint's, its height scaled so that its area stays the stroke's (so a stroke
+  // thinner than a pixel fades, never widens).
+  vec2 sc = vec2(lb, la);
+  for (int i = 0; i < WALL_SCRATCHES; i++) {
+    sc = wallHashNext(sc);
+    vec2 d = q - sc * vec2(1.0 / WALL_P, 1.0 / WALL_Q) * size;
+    vec2 u = fract(sc * (1.0 / 64.0)) - (31.5 / 64.0);
+    vec2 axis = u * inversesqrt(dot(u, u));
+    vec2 across_ = vec2(-axis.y, axis.x);
+    float mixed = fract(sc.x * sc.y * (1.0 / 4096.0));
+    float half_ = (0.12 + 0.3 * fract(mixed * 4.0)) * min(size.x, size.y);
+    float along = dot(d, axis) / half_;
+    float bend = (fract(mixed * 16.0) - 0.5) * 0.3 * half_;
+    float off = abs(dot(d, across_) - bend * along * along);
+    float thin = 0.004 + 0.005 * fract(mixed * 64.0);
+    float reach = max(thin, 0.5 * dot(abs(across_), fp));
+    float on = fract(mixed * 256.0) < s.scratches ? 1.0 : 0.0;
+    f.scratch += on * (thin / reach) * max(0.0, 1.0 - off / reach) * max(0.0, 1.0 - along * along);
+  }
+  f.scratch = min(f.scratch, 1.0);
 #endif
-  f.inv = vec3(1.0 / pixel, 1.0 / max(f.width.x, 1e-4), 0.0);
   return f;
 }
 
-// The surface at p (cells, the origin's frame) of a sample whose pixel met brick f.
-WallSurface wallSurface(WallFacet f, vec2 p, WallShading s, float pixel) {
+// The surface at p (cells, the origin's frame) of a sample whose pixel met brick f;
+// pixel: the sample's footprint on the wall's axes (cells), vec2(0) for a point.
+WallSurface wallSurface(WallFacet f, vec2 p, WallShading s, vec2 pixel) {
+#if WALL_ANTIALIAS == 0
+  pixel = vec2(0.0);
+#endif
   vec2 asp = vec2(s.aspect, 1.0);
   vec2 d0 = (p - f.rect.xy) * asp, d1 = (f.rect.zw - p) * asp;
   vec2 v = min(d0, d1);
@@ -220,62 +404,125 @@ WallSurface wallSurface(WallFacet f, vec2 p, WallShading s, float pixel) {
   dist = radius - len - min(max(e.x, e.y), 0.0);
   grad = e.x > 0.0 && e.y > 0.0 && len > 0.0 ? e / len * toward : side;
 #endif
+  // Half the footprint along each axis, and across the edge (cell heights): across the
+  // nearest side, so that it is constant but on the medial lines (a filter width that
+  // varied along the edge would put its own slope into the height).
+  vec2 h = 0.5 * pixel * asp;
+  float across = dot(abs(side), h);
   // The pixel-rate terms, carried to the sample by their gradients.
   vec2 dp = (p - f.centre) * asp;
   vec3 width = f.width;
-  float edge = dist - (width.x + dot(width.yz, dp));
+  float w = max(width.x + dot(width.yz, dp), 0.0);
+  float wn = f.joint;
+  float edge = dist - w;
   WallSurface o;
-  // (Divisions by per-pixel constants are multiplications by their reciprocals.)
-  o.stone = wallSmooth(edge * f.inv.x + 0.5).x;
-  vec2 rim = wallSmooth(edge * s.invBevel);
-  o.height = o.stone * (0.4 + 0.45 * rim.x + f.relief.x + dot(f.relief.yz, dp));
-  vec2 slope = o.stone * (0.45 * rim.y * s.invBevel * (grad - width.yz) + f.relief.yz);
-  o.normal = normalize(vec3(-0.1 * s.relief * slope, 1.0));
-  vec3 albedo = f.tone * f.shade;
-#if (WALL_FEATURES & WALL_FEATURE_GRADIENT) != 0
-  // Gradations (Fig. 19): the tone falls off from the brick's centre to its sides.
-  vec2 uv = d0 * f.invSize;
-  albedo *= 1.0 - s.gradient * 0.6 * (1.0 - sqrt(clamp(16.0 * uv.x * (1.0 - uv.x) * uv.y * (1.0 - uv.y), 0.0, 1.0)));
+  // The mortar as coverage: each axis's gaps (ours of half width w, the neighbour's as
+  // expected) filtered over the footprint; a rounded corner removes the share
+  // of the rectangle's stone that the rounded one lacks (the ratio of the two edges'
+  // filtered steps, 1 away from the corners where the distances agree).
+  o.stone = (1.0 - wallGap(v.x, h.x, f.size.x, wn, w)) * (1.0 - wallGap(v.y, h.y, f.size.y, wn, w));
+#if (WALL_FEATURES & WALL_FEATURE_CORNER_RADIUS) != 0
+  float k = max(across, 1e-5);
+  float rounded = clamp(edge * (0.5 / k) + 0.5, 0.0, 1.0), square = clamp((min(v.x, v.y) - w) * (0.5 / k) + 0.5, 0.0, 1.0);
+  float point = edge > 0.0 ? 1.0 : 0.0;
+  o.stone *= across > 1e-5 ? (square > 0.0 ? min(rounded / square, 1.0) : 1.0) : point;
 #endif
-  float near = 1.0 - wallSmooth(edge * s.invBevel * (1.0 / 1.5)).x;
+  vec2 rim = wallSmoothBox(edge * s.invBevel, across * s.invBevel);
+  float flat_ = 1.0 - f.lod;
+  float top = 0.4 + 0.45 * rim.x + f.relief.x + dot(f.relief.yz, dp);
+  vec2 rise = 0.45 * rim.y * s.invBevel * (grad - width.yz) + f.relief.yz;
+  float scar = 0.0;
+#if (WALL_FEATURES & WALL_FEATURE_CHIPS) != 0
+  // The chip's scar, filtered across its wall as the rim is; its slope from both the
+  // wall and the chip's own variation along the edge.
+  vec2 cliff = wallSmoothBox((edge - WALL_CHIP_REACH) * (1.0 / WALL_CHIP_WALL), across * (1.0 / WALL_CHIP_WALL));
+  float chip = f.chip.x + dot(f.chip.yz, dp);
+  scar = chip * (1.0 - cliff.x);
+  top -= WALL_CHIP_DEPTH * scar;
+  rise -= WALL_CHIP_DEPTH * ((1.0 - cliff.x) * f.chip.yz - chip * cliff.y * (1.0 / WALL_CHIP_WALL) * (grad - width.yz));
+#endif
+  o.height = o.stone * top;
+  vec2 slope = o.stone * flat_ * rise;
+  o.normal = normalize(vec3(-0.1 * s.relief * slope, 1.0));
+  // A fresh break is lighter than the weathered face.
+  vec3 albedo = f.tone * f.shade * (1.0 + 0.25 * scar);
+#if (WALL_FEATURES & WALL_FEATURE_GRADIENT) != 0
+  // Gradations (Fig. 19): the tone falls off from the brick's centre to its sides; a
+  // brick near a pixel's size takes the fall-off's mean (E[sqrt(16 u(1-u) v(1-v))] = (pi/4)^2).
+  vec2 uv = d0 * f.invSize;
+  float fall = 1.0 - sqrt(clamp(16.0 * uv.x * (1.0 - uv.x) * uv.y * (1.0 - uv.y), 0.0, 1.0));
+  albedo *= 1.0 - s.gradient * 0.6 * mix(fall, 1.0 - 0.61685, f.lod);
+#endif
+  // The light rim and the scratches brighten towards white (a screen blend: the albedo stays in [0, 1]).
 #if (WALL_FEATURES & WALL_FEATURE_HIGHLIGHT) != 0
-  albedo = mix(albedo, albedo * 1.45 + 0.06, s.highlight * near);
+  // The rim filtered across the nearest edge; as the brick shrinks, the rim's share of
+  // the stone over the footprint (a band as wide as the rim's integral, 1.125 bevels,
+  // inside each gap, by wallGap as the mortar is).
+  float near = 1.0 - wallSmoothBox(edge * s.invBevel * (1.0 / 1.5), across * s.invBevel * (1.0 / 1.5)).x;
+  float band = 1.125 * s.bevel;
+  float beyond = (1.0 - wallGap(v.x, h.x, f.size.x, wn, w + band)) * (1.0 - wallGap(v.y, h.y, f.size.y, wn, w + band));
+  near = mix(near, clamp((o.stone - beyond) / max(o.stone, 1e-4), 0.0, 1.0), f.lod);
+  albedo = mix(albedo, 1.0 - (1.0 - albedo) * 0.55, s.highlight * near);
 #endif
   float rough = s.roughness;
+  // The spread of the normal's slope over the footprint (Toksvig): the rim's (its mean
+  // squared slope over the footprint less its mean slope squared), the details faded
+  // out (f.spread) and, as the brick shrinks, the bevel's. It widens the roughness so
+  // that the highlight does not sparkle, and shortens the mean of the unit normals the
+  // footprint spans (normalLength), which is what a mean Lambert term sees.
+  float kn = 0.1 * s.relief;
+  float rimSlope = 0.45 * s.invBevel * length(grad - width.yz) * o.stone * flat_;
+  float bevelSlope = kn * 0.45 * 1.5 * s.invBevel;
+  float spread = kn * kn * rimSlope * rimSlope * max(wallSmoothSquareBox(edge * s.invBevel, across * s.invBevel) - rim.y * rim.y, 0.0)
+    + f.spread + f.lod * min(s.bevel * 4.0 * min(f.invSize.x, f.invSize.y), 1.0) * bevelSlope * bevelSlope * 0.5;
+  float mean2 = kn * kn * dot(slope, slope);
+  o.normalLength = sqrt((1.0 + mean2) / (1.0 + mean2 + spread));
 #if (WALL_FEATURES & WALL_FEATURE_SCRATCHES) != 0
-  float scratch = f.scratch.x * (1.0 - wallSmooth(edge * f.scratch.y).x);
-  albedo = mix(albedo, albedo * 1.6 + 0.1, 0.7 * scratch);
-  rough *= 1.0 - 0.4 * scratch;
+  albedo = mix(albedo, 1.0 - (1.0 - albedo) * 0.45, 0.8 * f.scratch);
+  rough *= 1.0 - 0.4 * f.scratch;
 #endif
-  o.albedo = clamp(mix(s.mortarColor, albedo, o.stone), 0.0, 1.0);
-  o.roughness = mix(0.95, rough, o.stone);
+  o.albedo = clamp(mix(s.mortarColor * f.mortar, albedo, o.stone), 0.0, 1.0);
+  o.roughness = mix(0.95, min(sqrt(rough * rough + spread), 1.0), o.stone);
+  // The gap's walls shade the mortar near the stones; its middle, and a gap thinner
+  // than the footprint (its mean: 0.85), keep the mortar's colour.
+  float thin = smoothstep(0.5, 2.0, across / max(w, 1e-4));
+  float wall_ = 1.0 - clamp(-edge / max(w, 1e-4), 0.0, 1.0);
+  o.occlusion = mix(1.0, mix(1.0 - 0.45 * wall_ * wall_, 0.85, thin), 1.0 - o.stone);
   o.emission = vec3(0.0);
+  // Emission is tone-mapped where it is emitted, before the stone and the gap are mixed
+  // by their coverage: the shoulder is not linear, so shouldering the mix would make a
+  // glowing line thinner than a pixel as bright as a wide one. Each part gives what
+  // takes its flat-lit colour to the shoulder of that colour plus its light.
 #if (WALL_FEATURES & WALL_FEATURE_MORTAR_GLOW) != 0
   // Magma: the gap glows, brightest at its middle.
-  o.emission += (1.0 - o.stone) * s.mortarGlow * s.mortarColor * f.glow * (0.35 + 0.65 * clamp(-edge * f.inv.y, 0.0, 1.0));
+  vec3 gap = s.mortarColor * f.mortar * o.occlusion;
+  o.emission += (1.0 - o.stone) * (wallShoulder(gap + s.mortarGlow * s.mortarColor * f.glow * (0.35 + 0.65 * mix(1.0 - wall_, 0.5, thin))) - gap);
 #endif
 #if (WALL_FEATURES & WALL_FEATURE_GLASS) != 0
   // Stained glass: the stones are lit from behind in their own colour.
-  o.emission += o.stone * s.glass * o.albedo;
+  vec3 pane = clamp(albedo, 0.0, 1.0);
+  o.emission += o.stone * (wallShoulder(pane * (1.0 + s.glass)) - pane);
 #endif
   return o;
 }
 
-// The surface of brick k at p, everything evaluated at p (one sample per pixel).
-WallSurface wallSurfaceAt(WallBrick k, vec2 p, WallShading s, float pixel) {
+// The surface of brick k at p, everything evaluated at p (one sample per pixel);
+// pixel: the footprint on the wall's axes (cells), abs(dFdx(p)) + abs(dFdy(p)) taken
+// before any branch, or vec2(0) for a point.
+WallSurface wallSurfaceAt(WallBrick k, vec2 p, WallShading s, vec2 pixel) {
   return wallSurface(wallFacet(k, p, s, pixel), p, s, pixel);
 }
 
-// The surface lit from the shading's light direction, seen from above: Lambert and a
-// Blinn-Phong lobe (pow(x, n) as exp2(n (x - 1) / ln 2): the same peak, one
-// transcendental), occluded in the gap, plus emission.
+// The surface lit from the shading's light direction, seen from above: a Lambert term
+// scaled so that a flat face shows its albedo as picked (the light modulates around
+// it), a Blinn-Phong lobe (pow(x, n) as exp2(n (x - 1) / ln 2): the same peak, one
+// transcendental), the occlusion, then emission, through the shoulder.
 vec3 wallLit(WallSurface o, WallShading s) {
-  float diffuse = max(dot(o.normal, s.light), 0.0);
+  float diffuse = max(dot(o.normal, s.light), 0.0) * o.normalLength;
   float gloss = 1.0 - o.roughness;
   float g2 = gloss * gloss;
   float shininess = 4.0 + 1020.0 * g2 * g2;
   float specular = g2 * exp2(shininess * 1.442695 * (max(dot(o.normal, s.halfway), 0.0) - 1.0));
-  float occlusion = 0.55 + 0.45 * clamp(o.height * (1.0 / 0.6), 0.0, 1.0);
-  return o.albedo * (0.3 + 0.85 * diffuse) * occlusion + 0.5 * specular + o.emission;
+  return wallShoulder(o.albedo * (0.3 + 0.85 * diffuse) * s.invFlat * o.occlusion + 0.5 * specular + o.emission);
 }
 #endif

@@ -35,7 +35,7 @@ void main() {
   vec2 fragment = floor(gl_FragCoord.xy) + u_pixel;
 #if WALL_SAMPLES == 1
   // No loop at all for one sample: a loop around this much code costs SwiftShader twice.
-  outColor = vec4(wallView(WALL_VIEW, u_origin, u_offset + (fragment + wallSampleOffset(0)) * u_scale, w, s, u_scale.y), 1.0);
+  outColor = vec4(wallView(WALL_VIEW, u_origin, u_offset + (fragment + wallSampleOffset(0)) * u_scale, w, s, u_scale), 1.0);
 #elif defined(WALL_PER_SAMPLE) && WALL_PER_SAMPLE == 1
   outColor = vec4(wallPixelPerSample(WALL_VIEW, u_origin, u_offset, fragment, u_scale, WALL_SAMPLES, w, s), 1.0);
 #else

@@ -1,8 +1,8 @@
 // stochastic-wall/element: <stochastic-wall>, a live wall in any web page with one
 // module script. Importing this module defines the element (its one side effect).
 //
-// Attributes: seed, colors, max-line ("Infinity" for no limit), view, samples, shading
-// (a preset's name), scale (pixels per cell height), x, y (the cell at the centre), and
+// Attributes: seed, colors, max-line ("Infinity" for no limit), view, samples,
+// antialias ("true" or "false"), shading (a preset's name), scale (pixels per cell height), x, y (the cell at the centre), and
 // interactive (drag to pan, wheel to zoom). It resizes with its box, draws nothing while
 // off screen, and shows in its box why it cannot draw: WebGL2 missing or its context
 // lost, or the attribute that was refused and why (over the last good picture).
@@ -25,11 +25,18 @@ p[hidden] { display: none; }
 `;
 
 /** Attribute name to renderer option, for the wall's own options. */
-const OPTIONS: Readonly<Record<string, keyof WallRendererOptions>> = { seed: 'seed', colors: 'colors', 'max-line': 'maxLine', view: 'view', samples: 'samples', shading: 'shading' };
+const OPTIONS: Readonly<Record<string, keyof WallRendererOptions>> = { seed: 'seed', colors: 'colors', 'max-line': 'maxLine', view: 'view', samples: 'samples', antialias: 'antialias', shading: 'shading' };
 /** The options an element draws with where its attributes say nothing. */
-const DEFAULTS: WallRendererOptions = { seed: 0, colors: 4, maxLine: 2, view: 'shaded', samples: 1, shading: 'castle' };
+const DEFAULTS: WallRendererOptions = { seed: 0, colors: 4, maxLine: 2, view: 'shaded', samples: 1, antialias: true, shading: 'castle' };
 
 const LOST = 'The WebGL context was lost (the GPU was reset or reclaimed): the wall comes back as soon as the browser restores it.';
+
+/** A boolean attribute's text: "true" or "false" (any case, spaces around); RangeError naming it otherwise. */
+function parseSwitch(name: string, raw: string): boolean {
+  const text = raw.trim().toLowerCase();
+  if (text !== 'true' && text !== 'false') throw new RangeError(`${name}: ${JSON.stringify(raw)} is not true or false`);
+  return text === 'true';
+}
 
 /** HTMLElement where there is a DOM; a plain class elsewhere, so that importing this module on a server does not throw. */
 const Base = (globalThis.HTMLElement ?? class {}) as typeof HTMLElement;
@@ -57,7 +64,7 @@ function sharedRenderer(fresh = false): WallRenderer {
 
 /** The <stochastic-wall> element. */
 export class StochasticWallElement extends Base {
-  static readonly observedAttributes = ['seed', 'colors', 'max-line', 'view', 'samples', 'shading', 'scale', 'x', 'y', 'interactive'];
+  static readonly observedAttributes = ['seed', 'colors', 'max-line', 'view', 'samples', 'antialias', 'shading', 'scale', 'x', 'y', 'interactive'];
   private readonly root: ShadowRoot;
   private canvas: HTMLCanvasElement | null = null;
   private context: CanvasRenderingContext2D | null = null;
@@ -157,7 +164,7 @@ export class StochasticWallElement extends Base {
       for (const [attr, option] of Object.entries(OPTIONS)) {
         const raw = this.getAttribute(attr);
         if (raw === null) continue;
-        options[option] = option === 'view' || option === 'shading' ? raw.trim() : parseField(attr, raw, attr === 'max-line');
+        options[option] = option === 'view' || option === 'shading' ? raw.trim() : option === 'antialias' ? parseSwitch(attr, raw) : parseField(attr, raw, attr === 'max-line');
       }
       const read = (attr: string, fallback: number) => {
         const raw = this.getAttribute(attr);

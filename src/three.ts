@@ -23,6 +23,8 @@ export interface WallMaterialOptions extends WallOptions {
   origin?: readonly [number, number] | undefined;
   /** The look: a preset's name or Shading fields over presets.castle; default 'castle'. */
   shading?: PresetName | ShadingChanges | undefined;
+  /** Filter the look over each pixel's footprint (both screen derivatives); default true; false point-samples it. */
+  antialias?: boolean | undefined;
 }
 
 /**
@@ -36,7 +38,7 @@ export interface WallUniforms {
   wallShading: { value: Float32Array };
 }
 
-const KNOWN = ['seed', 'colors', 'maxLine', 'scale', 'origin', 'shading'] as const;
+const KNOWN = ['seed', 'colors', 'maxLine', 'scale', 'origin', 'shading', 'antialias'] as const;
 
 function checkRange(name: string, value: unknown, lo: number, hi: number, fallback: number, open = false): number {
   const v = value === undefined ? fallback : value;
@@ -56,8 +58,9 @@ function placement(o: Partial<WallMaterialOptions>): { scale: number; ox: number
 }
 
 /** Checked uniforms, the dapping kind and the shading features for `options`; RangeError naming the field on bad input. */
-function wallUniforms(what: string, options: WallMaterialOptions | undefined): { uniforms: WallUniforms; kind: number; features: number } {
+function wallUniforms(what: string, options: WallMaterialOptions | undefined): { uniforms: WallUniforms; defines: Record<string, number> } {
   const o = checkOptions(what, options, KNOWN);
+  if (o.antialias !== undefined && typeof o.antialias !== 'boolean') throw new RangeError(`antialias must be true or false, got ${formatValue(o.antialias)}`);
   const w = wallOptions({ seed: o.seed, colors: o.colors, maxLine: o.maxLine });
   const { scale, ox, oy, look } = placement(o);
   const uniforms: WallUniforms = {
@@ -66,7 +69,7 @@ function wallUniforms(what: string, options: WallMaterialOptions | undefined): {
     wallScale: { value: scale },
     wallShading: { value: packShading(look) },
   };
-  return { uniforms, kind: dappingKind(w.maxLine), features: shadingFeatures(look) };
+  return { uniforms, defines: { WALL_DAPPING_KIND: dappingKind(w.maxLine), WALL_FEATURES: shadingFeatures(look), WALL_ANTIALIAS: o.antialias === false ? 0 : 1 } };
 }
 
 /** A copy of the `material` option (three's own parameters, checked by three): undefined or an object whose own fields can be read. */
@@ -88,9 +91,15 @@ uniform float wallScale;
 varying vec2 vWallUv;
 ${library}
 uniform vec4 wallShading[WALL_SHADING_SLOTS];
-// This fragment's point in cells (a cell is aspect heights wide), and its pixel size in cell heights.
+// This fragment's point in cells (a cell is aspect heights wide).
 vec2 wallLocal(WallShading s) {
   return vWallUv * wallScale * vec2(1.0 / s.aspect, 1.0);
+}
+// The pixel's footprint on the wall's axes (cells): the bounding box of the
+// parallelogram both screen derivatives span. Called first in main, outside any branch
+// (derivatives are undefined in non-uniform control flow, an error in WGSL).
+vec2 wallFootprint(vec2 local) {
+  return abs(dFdx(local)) + abs(dFdy(local));
 }
 // The wall's surface at this fragment, and the slope of its relief (d height / d wall
 // coordinates in cell heights, as the normal sees it).
@@ -100,7 +109,7 @@ WallFragment wallFragment() {
   vec2 local = wallLocal(s);
   WallBrick k = wallBrickAt(wallOrigin, local, WallParams(wallParams.x, wallParams.y, wallParams.z));
   WallFragment f;
-  f.surface = wallSurfaceAt(k, local, s, fwidth(local.y));
+  f.surface = wallSurfaceAt(k, local, s, wallFootprint(local));
   f.slope = -f.surface.normal.xy / f.surface.normal.z;
   return f;
 }
@@ -133,9 +142,9 @@ function after(source: string, anchor: string, add: string): string {
  */
 export function wallMaterial(options?: WallMaterialOptions & { material?: MeshStandardMaterialParameters }): MeshStandardMaterial {
   const { material: params, ...wall } = checkOptions('wallMaterial', options, [...KNOWN, 'material']);
-  const { uniforms, kind, features } = wallUniforms('wallMaterial', wall);
+  const { uniforms, defines } = wallUniforms('wallMaterial', wall);
   const material = new MeshStandardMaterial({ roughness: 1, metalness: 0, ...materialParameters(params) });
-  material.defines = { ...material.defines, WALL_DAPPING_KIND: kind, WALL_FEATURES: features };
+  material.defines = { ...material.defines, ...defines };
   material.userData.wall = uniforms;
   material.onBeforeCompile = (shader) => {
     Object.assign(shader.uniforms, uniforms);
@@ -160,16 +169,17 @@ export function wallMaterial(options?: WallMaterialOptions & { material?: MeshSt
 export function wallShaderMaterial(options?: WallMaterialOptions & { view?: WallView }): ShaderMaterial {
   const { view = 'shaded', ...wall } = checkOptions('wallShaderMaterial', options, [...KNOWN, 'view']);
   if (!VIEWS.includes(view)) throw new RangeError(`view must be one of ${VIEWS.join(', ')}, got ${formatValue(view)}`);
-  const { uniforms, kind, features } = wallUniforms('wallShaderMaterial', wall);
+  const { uniforms, defines } = wallUniforms('wallShaderMaterial', wall);
   return new ShaderMaterial({
     uniforms: { ...uniforms },
-    defines: { WALL_DAPPING_KIND: kind, WALL_VIEW: VIEWS.indexOf(view), WALL_FEATURES: features },
+    defines: { ...defines, WALL_VIEW: VIEWS.indexOf(view) },
     vertexShader: 'varying vec2 vWallUv;\nvoid main() {\n  vWallUv = uv;\n  gl_Position = projectionMatrix * modelViewMatrix * vec4(position, 1.0);\n}',
     fragmentShader: `${FRAGMENT_HEAD}
 void main() {
   WallShading s = wallShadingFromSlots(wallShading);
   vec2 local = wallLocal(s);
-  gl_FragColor = vec4(wallView(WALL_VIEW, wallOrigin, local, WallParams(wallParams.x, wallParams.y, wallParams.z), s, fwidth(local.y)), 1.0);
+  vec2 pixel = wallFootprint(local);
+  gl_FragColor = vec4(wallView(WALL_VIEW, wallOrigin, local, WallParams(wallParams.x, wallParams.y, wallParams.z), s, pixel), 1.0);
 }`,
   });
 }

@@ -44,6 +44,24 @@ describe('shaders/', () => {
   });
 });
 
+describe('derivatives outside branches (WGSL makes it a compile error)', () => {
+  const derivative = /\b(dFdx|dFdy|fwidth|dpdx|dpdy)\s*\(/;
+  it('no chunk of the library takes a derivative: the caller passes the footprint', () => {
+    for (const [name, text] of Object.entries(chunks)) expect(text.replace(/\/\/.*$/gm, ''), name).not.toMatch(derivative);
+  });
+  it("three.js's shader takes them only in wallFootprint and wallPerturb, each a straight-line function, called outside any if", () => {
+    const source = readFileSync(join(__dirname, '..', 'src', 'three.ts'), 'utf8');
+    const functions = [...source.matchAll(/^(?:vec[234]|float|void|WallFragment) (\w+)\([^)]*\) \{\n([\s\S]*?)^\}/gm)];
+    const taking = functions.filter((m) => derivative.test(m[2]!)).map((m) => m[1]);
+    expect(taking).toEqual(['wallFootprint', 'wallPerturb']);
+    for (const m of functions.filter((f) => taking.includes(f[1]))) expect(m[2]).not.toMatch(/\b(if|for|while)\b/);
+    // Their callers: wallFragment's and the ShaderMaterial's straight-line code, and three's normal_fragment_maps splice.
+    for (const m of functions.filter((f) => /wallFootprint\(/.test(f[2]!))) expect(m[2], m[1]).not.toMatch(/\b(if|for|while)\b/);
+    expect(source).toMatch(/'#include <normal_fragment_maps>', 'normal = wallPerturb\(/);
+    expect(source).toMatch(/^  vec2 pixel = wallFootprint\(local\);$/m);
+  });
+});
+
 describe('include guards', () => {
   it('every chunk but the two mains (view, shadertoy) is wrapped in #ifndef WALL_<NAME>_GLSL ... #endif', () => {
     for (const [name, text] of Object.entries(chunks)) {

@@ -122,9 +122,9 @@ Object.assign((window as unknown as { frameBench: object }).frameBench, { timeSh
  * features compiled in, as the renderer does) and samples, with the
  * shared-structure loop or the per-sample reference; camera { x: 100.25, y: -40.5, scale: 32 }.
  */
-function timeView(o: { width: number; height: number; samples: number; frames: number; view?: WallView; shading?: Partial<Shading>; perSample?: boolean }): number {
-  const s = createShading(o.shading ?? {}, presets.castle);
-  const main = viewFragment({ view: VIEWS.indexOf(o.view ?? 'shaded'), dappingKind: dappingKind(2), samples: o.samples, features: shadingFeatures(s), perSample: o.perSample ?? false });
+function timeView(o: { width: number; height: number; samples: number; frames: number; view?: WallView; shading?: Partial<Shading>; preset?: keyof typeof presets; perSample?: boolean; antialias?: boolean }): number {
+  const s = createShading(o.shading ?? {}, presets[o.preset ?? 'castle']);
+  const main = viewFragment({ view: VIEWS.indexOf(o.view ?? 'shaded'), dappingKind: dappingKind(2), samples: o.samples, features: shadingFeatures(s), perSample: o.perSample ?? false, antialias: o.antialias ?? true });
   const px = 1 / 32;
   // As the renderer's render() for that camera.
   const uniforms = { u_origin: [100, -41], u_offset: [0.25 - (o.width / 2) * px, 0.5 - (o.height / 2) * px], u_scale: [px / s.aspect, px], u_params: [1, 4, 2], u_shading: packShading(s) };

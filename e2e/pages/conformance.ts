@@ -157,10 +157,11 @@ function shadertoy(): { linked: boolean; equal: Record<string, number>; distinct
   const size = 128;
   const equal: Record<string, number> = {};
   let linked = true, distinct = 0;
-  for (const [view, preset] of [['BRICKS', 'Castle'], ['SHADED', 'Magma']] as const) {
+  for (const [view, preset, antialias] of [['BRICKS', 'Castle', 1], ['SHADED', 'Magma', 1], ['SHADED', 'Magma', 0]] as const) {
     const snippet = buildShaderToy(CHUNKS)
       .replace(/^#define WALL_VIEW WALL_VIEW_SHADED\b/m, `#define WALL_VIEW WALL_VIEW_${view}`)
-      .replace(/^#define WALL_PRESET wallPresetCastle\b/m, `#define WALL_PRESET wallPreset${preset}`);
+      .replace(/^#define WALL_PRESET wallPresetCastle\b/m, `#define WALL_PRESET wallPreset${preset}`)
+      .replace(/^#define WALL_ANTIALIAS 1\b/m, `#define WALL_ANTIALIAS ${antialias}`);
     const harness = `#version 300 es
 precision highp float;
 precision highp int;
@@ -183,12 +184,12 @@ void main() { mainImage(shadertoyColor, gl_FragCoord.xy); }`;
     linked &&= g.getProgramParameter(p.program, g.LINK_STATUS) === true;
     const b = document.createElement('canvas');
     b.width = b.height = size;
-    const r = createWallRenderer(b, { seed: 0, colors: 4, maxLine: 2, view: view === 'BRICKS' ? 'bricks' : 'shaded', shading: preset === 'Castle' ? 'castle' : 'magma', samples: 4 });
+    const r = createWallRenderer(b, { seed: 0, colors: 4, maxLine: 2, view: view === 'BRICKS' ? 'bricks' : 'shaded', shading: preset === 'Castle' ? 'castle' : 'magma', samples: 4, antialias: antialias === 1 });
     r.render({ x: 0, y: 0, scale: 32 });
     const lib = pixelsOf(b);
     let worst = 0;
     for (let k = 0; k < lib.length; k++) worst = Math.max(worst, Math.abs(lib[k]! - toy[k]!));
-    equal[view.toLowerCase()] = worst;
+    equal[`${view.toLowerCase()}${antialias ? '' : ', point-sampled'}`] = worst;
     distinct = Math.max(distinct, digest(toy).distinct);
     r.dispose();
   }

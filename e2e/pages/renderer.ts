@@ -11,8 +11,15 @@ import { NOT_OBJECTS, is, isBelow, isInt, or, probe, revoked, trapProxy } from '
 const PLAIN: Shading = createShading({
   palette: [{ color: [0.8, 0.2, 0.4], weight: 1 }, { color: [0.2, 0.6, 1], weight: 3 }],
   jitter: 0, gradient: 0, mortarWidth: 0.1, mortarNoise: 0, mortarColor: [0.1, 0.3, 0.2], mortarGlow: 0, cornerRadius: 0, bevel: 0.1,
-  chips: 0, highlight: 0, scratches: 0, stamps: 0, grain: 0, relief: 2, roughness: 0.4, glass: 0,
+  chips: 0, highlight: 0, scratches: 0, stamps: 0, grain: 0, tilt: 0, relief: 2, roughness: 0.4, glass: 0,
 });
+
+/** shaders/surface.glsl's wallShoulder: up to 0.9 as it is, the largest channel rolled off above, the hue kept. */
+function shoulder(c: readonly number[]): number[] {
+  const m = Math.max(...c, 1e-6);
+  const t = m > 0.9 ? 0.9 + (0.1 * (m - 0.9)) / (m - 0.9 + 0.1) : m;
+  return c.map((v) => (v * t) / m);
+}
 
 /** The canvas's pixels, bottom row first (gl_FragCoord order), RGBA8. */
 function pixelsOf(c: HTMLCanvasElement | OffscreenCanvas): Uint8Array {
@@ -102,10 +109,11 @@ function views(x = 10.25, y = -4.5, tileable: Period = null): Record<string, { c
         else if (view === 'roughness') want = mortar ? [0, 1, 2].map(() => byte(0.95)) : top ? [0, 1, 2].map(() => byte(PLAIN.roughness)) : null;
         else if (view === 'normal') want = mortar || top ? [128, 128, 255] : null;
         else if (view === 'shaded') {
-          // Lambert under the default light (elevation 45 degrees), occluded in the gap;
-          // the specular term of a flat face is below 1/1000 for these roughnesses.
-          const lit = (albedo: number, occlusion: number) => byte(albedo * (0.3 + 0.85 * Math.SQRT1_2) * occlusion);
-          want = mortar ? PLAIN.mortarColor.map((a) => lit(a, 0.55)) : top ? tone.map((a) => lit(a, 1)) : null;
+          // A flat face lit shows its albedo (through the shoulder); the gap's walls shade
+          // the mortar, 1 - 0.45 (d / half gap)^2 at distance d from the brick's side.
+          // The specular term of a flat face is below 1/1000 for these roughnesses.
+          const occlusion = 1 - 0.45 * (b.distance / gap) ** 2;
+          want = mortar ? shoulder(PLAIN.mortarColor.map((a) => a * occlusion)).map(byte) : top ? shoulder(tone).map(byte) : null;
           tol = 3;
         }
       }
@@ -169,6 +177,7 @@ function badInput(): string[] {
     () => r.set({ colours: 5 } as never),
     () => r.set({ seed: null } as never),
     () => r.set({ samples: '4' } as never),
+    () => r.set({ antialias: 'no' } as never),
     () => r.set({ resolution: 0.05 }),
     () => r.set({ resolution: NaN }),
     () => r.set(Object.create(null, { view: { value: Object.create(null), enumerable: true } })),

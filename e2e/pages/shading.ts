@@ -97,18 +97,18 @@ function uniformsFor(s: Shading, camera: Camera, w: number, h: number, seed = 3)
 }
 
 const programs = new Map<string, twgl.ProgramInfo>();
-function viewProgram(view: WallView, samples: number, features: number, perSample: boolean): twgl.ProgramInfo {
-  const key = `${view}/${samples}/${features}/${perSample}`;
+function viewProgram(view: WallView, samples: number, features: number, perSample: boolean, antialias = true): twgl.ProgramInfo {
+  const key = `${view}/${samples}/${features}/${perSample}/${antialias}`;
   let p = programs.get(key);
-  if (!p) programs.set(key, (p = compileProgram(gl, viewFragment({ view: VIEWS.indexOf(view), dappingKind: dappingKind(2), samples, features, perSample }))));
+  if (!p) programs.set(key, (p = compileProgram(gl, viewFragment({ view: VIEWS.indexOf(view), dappingKind: dappingKind(2), samples, features, perSample, antialias }))));
   return p;
 }
 
 const ALL = (1 << SHADING_FEATURES.length) - 1;
 
 /** The picture of a view at `samples` per pixel, float, from the shared loop or the per-sample reference. */
-function picture(view: WallView, s: Shading, camera: Camera, samples: number, perSample: boolean, features = shadingFeatures(s)): Float32Array {
-  return drawFloat(viewProgram(view, samples, features, perSample), uniformsFor(s, camera, W, H), W, H);
+function picture(view: WallView, s: Shading, camera: Camera, samples: number, perSample: boolean, features = shadingFeatures(s), antialias = true): Float32Array {
+  return drawFloat(viewProgram(view, samples, features, perSample, antialias), uniformsFor(s, camera, W, H), W, H);
 }
 
 /** The largest channel difference between two pictures, in units of 1/255. */
@@ -133,14 +133,14 @@ function sharedEqualsPerSample(): Record<string, number> {
   return out;
 }
 
-/** Mean absolute difference from a 64-sample reference, for 1, 4 and 16 samples (shaded castle). */
+/** Mean absolute difference from a 64-sample reference, for 1, 4 and 16 point samples (shaded castle, antialias off: what supersampling alone does). */
 function aliasing(): Record<number, number> {
   const camera = { x: 10.25, y: -4.5, scale: 12 };
   const s = presets.castle;
-  const ref = picture('shaded', s, camera, 64, true);
+  const ref = picture('shaded', s, camera, 64, true, shadingFeatures(s), false);
   const out: Record<number, number> = {};
   for (const n of [1, 4, 16]) {
-    const p = picture('shaded', s, camera, n, false);
+    const p = picture('shaded', s, camera, n, false, shadingFeatures(s), false);
     let sum = 0;
     for (let k = 0; k < p.length; k++) if (k % 4 !== 3) sum += Math.abs(p[k]! - ref[k]!);
     out[n] = sum / (W * H * 3);
@@ -171,8 +171,8 @@ function featuresCompileOut(): Record<string, number> {
  * Returns the worst and the 99th-percentile error of the slope, the pixels compared,
  * and the worst | |n| - 1 |.
  */
-function normals(preset: PresetName, origin: [number, number]) {
-  const s = presets[preset];
+function normals(preset: PresetName | Shading, origin: [number, number]) {
+  const s = typeof preset === 'string' ? presets[preset] : preset;
   const eps = 1e-4;
   const main = `precision highp float;
 #include <shading>
@@ -186,7 +186,7 @@ void main() {
   WallParams w = WallParams(u_params.x, u_params.y, u_params.z);
   WallShading s = wallShadingFromSlots(u_shading);
   vec2 p = u_offset + (floor(gl_FragCoord.xy) + 0.5) * u_scale;
-  float pixel = u_scale.y;
+  vec2 pixel = u_scale;
   WallBrick k = wallBrickAt(u_origin, p, w);
   WallSurface o = wallSurfaceAt(k, p, s, pixel);
   vec2 e = vec2(${eps} / s.aspect, ${eps});
@@ -289,7 +289,7 @@ function stampMap(): { black: number; disc: number } {
 function repaintedMap(): { before: number[]; after: number[] } {
   const image = canvasOf(2, 2, (g) => ((g.fillStyle = '#f00'), g.fillRect(0, 0, 2, 2)));
   const canvas = document.createElement('canvas');
-  const r = createWallRenderer(canvas, { seed: 3, view: 'albedo', shading: { jitter: 0, gradient: 0, mortarWidth: 0 }, toneMap: { image, cells: 2 } });
+  const r = createWallRenderer(canvas, { seed: 3, view: 'albedo', shading: { jitter: 0, gradient: 0, mortarWidth: 0, highlight: 0, scratches: 0 }, toneMap: { image, cells: 2 } });
   r.resize(W, H);
   const mean = () => {
     r.render(CAMERA);
@@ -329,4 +329,4 @@ function badMaps(): string[] {
   return out;
 }
 
-Object.assign((window as unknown as { shadingTest: object }).shadingTest, { toneMap, stampMap, badMaps, repaintedMap });
+Object.assign((window as unknown as { shadingTest: object }).shadingTest, { toneMap, stampMap, badMaps, repaintedMap, createShading });

@@ -62,7 +62,7 @@ function lit(options: WallMaterialOptions): { mortar: number; stone: number; err
 }
 
 function badOptions(): string[] {
-  return [{ scale: 0 }, { shading: { mortarWidth: 1 } }, { shading: 'marble' }, { origin: [0.5, 0] }, { colours: 4 }, { seed: null }].map((o) => {
+  return [{ scale: 0 }, { shading: { mortarWidth: 1 } }, { shading: 'marble' }, { origin: [0.5, 0] }, { colours: 4 }, { seed: null }, { antialias: 'no' }].map((o) => {
     try {
       wallMaterial(o as never);
       return 'no error';
@@ -72,4 +72,17 @@ function badOptions(): string[] {
   });
 }
 
-Object.assign(window, { threeTest: { uvView, lit, badOptions, ready: true } });
+/**
+ * A wall of many cells per pixel drawn filtered and point-sampled: the share of pixels
+ * that differ, and the mean absolute difference between neighbouring pixels of each
+ * (point samples alias: neighbours jump between stone and mortar).
+ */
+function antialiasing(): { differ: number; roughFiltered: number; roughPoint: number } {
+  const a = draw(wallMaterial({ seed: 5, scale: 120 })), b = draw(wallMaterial({ seed: 5, scale: 120, antialias: false }));
+  let differ = 0, ra = 0, rb = 0;
+  for (let k = 0; k < a.length; k += 4) if (a[k] !== b[k]) differ++;
+  for (let k = 4; k < a.length; k += 4) (ra += Math.abs(a[k]! - a[k - 4]!)), (rb += Math.abs(b[k]! - b[k - 4]!));
+  return { differ: differ / (a.length / 4), roughFiltered: ra / (a.length / 4), roughPoint: rb / (a.length / 4) };
+}
+
+Object.assign(window, { threeTest: { uvView, lit, badOptions, antialiasing, ready: true } });

@@ -50,6 +50,8 @@ export interface Shading {
   readonly stampSize: number;
   /** Fine grain of the material, in [0, 1]. */
   readonly grain: number;
+  /** How far each stone sits up or down and leans its own way, in [0, 1]. */
+  readonly tilt: number;
   /** Height of the relief as the normal sees it, in [0, 4]. */
   readonly relief: number;
   /** Roughness of the stone (the mortar's is 0.95), in [0, 1]. */
@@ -100,6 +102,7 @@ export const SHADING_FIELDS: readonly ShadingFieldSpec[] = /* @__PURE__ */ deepF
   f('stamps', 0, 1, 'material'),
   f('stampSize', 0.05, 1, 'material'),
   f('grain', 0, 1, 'material'),
+  f('tilt', 0, 1, 'relief'),
   f('relief', 0, 4, 'relief'),
   f('roughness', 0, 1, 'relief'),
   f('glass', 0, 4, 'relief'),
@@ -115,7 +118,7 @@ export const WEIGHT_MAX = 1000;
  * Features the renderer compiles out when their field is 0 (a preset pays only for what
  * it shows); the GLSL ids WALL_FEATURE_* are generated from this list.
  */
-export const SHADING_FEATURES = /* @__PURE__ */ deepFreeze(['mortarNoise', 'cornerRadius', 'chips', 'highlight', 'scratches', 'stamps', 'grain', 'gradient', 'mortarGlow', 'glass'] as const);
+export const SHADING_FEATURES = /* @__PURE__ */ deepFreeze(['mortarNoise', 'cornerRadius', 'chips', 'highlight', 'scratches', 'stamps', 'grain', 'gradient', 'mortarGlow', 'glass', 'tilt'] as const);
 
 /** The bit mask of SHADING_FEATURES whose field is not 0 in `s`. */
 export function shadingFeatures(s: Shading): number {
@@ -142,6 +145,7 @@ const CASTLE: Shading = {
   stamps: 0.6,
   stampSize: 0.35,
   grain: 0.35,
+  tilt: 0.6,
   relief: 1.2,
   roughness: 0.8,
   glass: 0,
@@ -165,8 +169,8 @@ export const presets = /* @__PURE__ */ deepFreeze({
   cobblestone: {
     ...CASTLE,
     palette: palette([0x6d6a66, 3], [0x57534e, 2], [0x7e7465, 2], [0x4a4e52, 1]),
-    jitter: 0.45, gradient: 0.35, mortarWidth: 0.16, mortarNoise: 0.8, mortarColor: rgb(0x3a3128),
-    cornerRadius: 0.35, bevel: 0.3, chips: 0.3, highlight: 0.35, scratches: 0.1, stamps: 0.45, stampSize: 0.3, grain: 0.6, relief: 2, roughness: 0.6, lightAzimuth: 120, lightElevation: 55,
+    jitter: 0.45, gradient: 0.35, mortarWidth: 0.08, mortarNoise: 0.5, mortarColor: rgb(0x4d4336),
+    cornerRadius: 0.22, bevel: 0.22, chips: 0.3, highlight: 0.35, scratches: 0.1, stamps: 0.45, stampSize: 0.3, grain: 0.6, relief: 2, roughness: 0.6, lightAzimuth: 120, lightElevation: 55,
   },
   flagstone: {
     ...CASTLE,
@@ -251,13 +255,16 @@ function shadingFrom(what: string, changes: ShadingChanges | undefined, base: Sh
 /**
  * Values derived from the fields, packed after them so that no shader computes them
  * per pixel: unit vectors towards the light and halfway between it and the viewer,
- * 1 / bevel and 1 / stampSize (a division costs a CPU rasteriser several multiplications).
+ * 1 / bevel and 1 / stampSize (a division costs a CPU rasteriser several multiplications),
+ * the palette's mean tone by weight (distance LOD) and 1 / the light on a flat face.
  */
 export const SHADING_DERIVED: readonly { readonly name: string; readonly floats: 1 | 3 }[] = /* @__PURE__ */ deepFreeze([
   { name: 'light', floats: 3 },
   { name: 'halfway', floats: 3 },
   { name: 'invBevel', floats: 1 },
   { name: 'invStampSize', floats: 1 },
+  { name: 'meanTone', floats: 3 },
+  { name: 'invFlat', floats: 1 },
 ]);
 
 function derived(s: Shading): number[] {
@@ -265,7 +272,11 @@ function derived(s: Shading): number[] {
   const l = [Math.cos(el) * Math.cos(az), Math.cos(el) * Math.sin(az), Math.sin(el)];
   const h = [l[0]!, l[1]!, l[2]! + 1];
   const n = Math.hypot(...h);
-  return [...l, ...h.map((v) => v / n), 1 / s.bevel, 1 / s.stampSize];
+  // The palette's mean by weight (what a pixel over many bricks averages), and the
+  // light's factor on a flat face inverted, so that a flat lit face shows its albedo.
+  const total = s.palette.reduce((t, e) => t + e.weight, 0);
+  const mean = [0, 1, 2].map((c) => s.palette.reduce((t, e) => t + e.color[c]! * e.weight, 0) / total);
+  return [...l, ...h.map((v) => v / n), 1 / s.bevel, 1 / s.stampSize, ...mean, 1 / (0.3 + 0.85 * l[2]!)];
 }
 
 /** The shading packed as the uniform vec4 array WallShading is read from (SHADING_FIELDS, then SHADING_DERIVED). */

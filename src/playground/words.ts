@@ -40,6 +40,7 @@ export const WORDS: Readonly<Record<Named | Exclude<ShadingField, 'palette'>, Wo
   stamps: { label: 'blotches', tip: 'soft dabs on each stone, lighter or darker, raised or sunk; 0 to 1' },
   stampSize: { label: 'blotch size', tip: 'the dabs\' size, in cells (0.05 to 1)' },
   grain: { label: 'grain', tip: 'fine noise in the surface and its colour; 0 to 1' },
+  tilt: { label: 'stone tilt', tip: 'how far each stone sits up or down and leans its own way; 0 to 1' },
   relief: { label: 'depth', tip: 'how steep the relief looks to the light; 0 (flat) to 4' },
   roughness: { label: 'roughness', tip: 'how matte the stone is: 0 polished, 1 matte (the mortar is always matte)' },
   glass: { label: 'glow of the stones', tip: 'light given off by the stones in their own colour (stained glass); 0 to 4' },

@@ -79,7 +79,7 @@ function shadingGlsl(name: (s: string) => string): string[] {
     ...SHADING_FEATURES.map((f, bit) => `#define WALL_FEATURE_${name(f)} ${1 << bit}`),
     `#define WALL_FEATURES_ALL ${(1 << SHADING_FEATURES.length) - 1}`,
     '// The shading parameters (core/shading.ts SHADING_FIELDS), in cell heights; palette[i] = (rgb, weight);',
-    '// then SHADING_DERIVED: light (unit, towards the light), halfway (between it and the viewer), invBevel.',
+    '// then SHADING_DERIVED: light (unit, towards the light), halfway (between it and the viewer), invBevel, invStampSize, meanTone, invFlat.',
     `#define WALL_SHADING_SLOTS ${slots}`,
     'struct WallShading {',
     ...members,

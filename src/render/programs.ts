@@ -23,6 +23,8 @@ export interface ProgramKey extends Partial<Record<ProgramMap, boolean>> {
   view: number;
   dappingKind: number;
   samples: number;
+  /** The look filtered over the pixel (WALL_ANTIALIAS); default true. */
+  antialias?: boolean;
   /** Bits of SHADING_FEATURES compiled in. */
   features: number;
   /** The reference loop: a brick query for every sample (tests and bench). */
@@ -36,6 +38,7 @@ export function viewFragment(k: ProgramKey): string {
     WALL_VIEW: k.view,
     WALL_DAPPING_KIND: k.dappingKind,
     WALL_SAMPLES: k.samples,
+    WALL_ANTIALIAS: k.antialias === false ? 0 : 1,
     WALL_FEATURES: k.features,
     WALL_PER_SAMPLE: k.perSample ? 1 : 0,
     ...Object.fromEntries(maps.map(([, define]) => [define, 1])),

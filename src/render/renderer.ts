@@ -27,6 +27,12 @@ export interface WallRendererOptions {
   /** Samples per pixel, an integer in [1, 32] (the paper's Table 1); default 1. */
   samples?: number | undefined;
   /**
+   * Filter the look over each pixel (each sample's share of it): mortar as coverage,
+   * details faded as they pass the pixel, bricks near a pixel drawn as their mean
+   * (docs/SHADING.md); default true. false point-samples it, for comparison.
+   */
+  antialias?: boolean | undefined;
+  /**
    * The look (core/shading.ts): a preset's name, or Shading fields that replace the
    * current ones (default: presets.castle); RangeError naming a bad field.
    */
@@ -77,7 +83,7 @@ export const SCALE_MAX = 65536;
 /** Largest canvas side `resize` takes, in pixels. */
 export const MAX_CANVAS = 16384;
 
-const OPTIONS = ['seed', 'colors', 'maxLine', 'view', 'samples', 'shading', 'toneMap', 'stampMap', 'tileable', 'resolution'] as const;
+const OPTIONS = ['seed', 'colors', 'maxLine', 'view', 'samples', 'antialias', 'shading', 'toneMap', 'stampMap', 'tileable', 'resolution'] as const;
 /** Smallest `resolution`: one pixel drawn per 16 x 16. */
 export const RESOLUTION_MIN = 1 / 16;
 const CAMERA = ['x', 'y', 'scale'] as const;
@@ -99,6 +105,7 @@ interface Settings {
   maxLine: number;
   view: WallView;
   samples: number;
+  antialias: boolean;
   shading: Shading;
   toneMap: { image: TexImageSource; cells: number } | null;
   stampMap: TexImageSource | null;
@@ -116,11 +123,11 @@ interface Target {
 
 /** What a program is specialised on: the view, dapping kind, samples, shading features and maps. */
 function programOf(s: Settings) {
-  return { view: VIEWS.indexOf(s.view), dappingKind: dappingKind(s.maxLine), samples: s.samples, features: shadingFeatures(s.shading), toneMap: s.toneMap !== null, stampMap: s.stampMap !== null, edgeMap: s.tileable !== null };
+  return { view: VIEWS.indexOf(s.view), dappingKind: dappingKind(s.maxLine), samples: s.samples, antialias: s.antialias, features: shadingFeatures(s.shading), toneMap: s.toneMap !== null, stampMap: s.stampMap !== null, edgeMap: s.tileable !== null };
 }
 function programKey(s: Settings): string {
   const k = programOf(s);
-  return `${k.view}/${k.dappingKind}/${k.samples}/${k.features}/${+k.toneMap}${+k.stampMap}${+k.edgeMap}`;
+  return `${k.view}/${k.dappingKind}/${k.samples}/${+k.antialias}/${k.features}/${+k.toneMap}${+k.stampMap}${+k.edgeMap}`;
 }
 
 /** `base` changed by the fields of `options` that are not undefined, and the fields given; throws RangeError (naming the option) on bad input. */
@@ -131,11 +138,13 @@ function settle(what: string, base: Settings, options: WallRendererOptions | und
   const view = pick('view');
   if (!VIEWS.includes(view)) throw new RangeError(`view must be one of ${VIEWS.join(', ')}, got ${formatValue(view)}`);
   const samples = checkInteger('samples', pick('samples'), 1, 32);
+  const antialias = pick('antialias');
+  if (typeof antialias !== 'boolean') throw new RangeError(`antialias must be true or false, got ${formatValue(antialias)}`);
   const toneMap = o.toneMap === undefined ? base.toneMap : o.toneMap === null ? null : checkToneMap(o.toneMap);
   const stampMap = o.stampMap === undefined ? base.stampMap : o.stampMap === null ? null : checkImage('stampMap', o.stampMap);
   const resolution = pick('resolution');
   if (!(typeof resolution === 'number' && resolution >= RESOLUTION_MIN && resolution <= 1)) throw new RangeError(`resolution must be a number in [${RESOLUTION_MIN}, 1], got ${formatValue(resolution)}`);
-  return [{ ...wall, view, samples, shading: shadingOption(o.shading, base.shading), toneMap, stampMap, tileable: tileableOption(o.tileable, base.tileable, wall), resolution }, o];
+  return [{ ...wall, view, samples, antialias, shading: shadingOption(o.shading, base.shading), toneMap, stampMap, tileable: tileableOption(o.tileable, base.tileable, wall), resolution }, o];
 }
 
 /**
@@ -215,7 +224,7 @@ export class WallRenderer {
   private programs = new Map<string, twgl.ProgramInfo>();
   private program: twgl.ProgramInfo | null = null;
   private vao: WebGLVertexArrayObject | null = null;
-  private settings: Settings = { seed: 0, colors: 4, maxLine: 2, view: 'shaded', samples: 1, shading: presets.castle, toneMap: null, stampMap: null, tileable: null, resolution: 1 };
+  private settings: Settings = { seed: 0, colors: 4, maxLine: 2, view: 'shaded', samples: 1, antialias: true, shading: presets.castle, toneMap: null, stampMap: null, tileable: null, resolution: 1 };
   /** Buffers of its own: 'rgba8' for a reduced `resolution`, 'float' for renderTileFloat; made on first use at the size drawn. */
   private targets = new Map<'rgba8' | 'float', Target>();
   /** The uploaded maps, by the source they were made from. */
