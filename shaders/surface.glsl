@@ -79,17 +79,24 @@ float wallPermute(float x) {
   return wallMod((34.0 * x + 1.0) * x, WALL_PERM);
 }
 
-// Value noise in [0, 1] and its gradient (cubic fade, differentiated analytically: the
-// height stays C1, all a normal needs) at p, on the integer lattice shifted by o
-// (integers, |o| < 2^23).
-vec3 wallNoise(vec2 p, vec2 o) {
-  vec2 i = floor(p), f = p - i;
-  vec2 u = f * f * (3.0 - 2.0 * f);
-  vec2 du = 6.0 * f * (1.0 - f);
+// The hashes (integers in [0, 288]) of the four corners (00, 10, 01, 11) of p's cell of
+// the integer lattice shifted by o (integers, |o| < 2^23), and p's place in that cell.
+vec4 wallLattice(vec2 p, vec2 o, out vec2 f) {
+  vec2 i = floor(p);
+  f = p - i;
   vec2 a = vec2(wallMod(i.x + o.x, WALL_PERM), wallMod(i.y + o.y, WALL_PERM));
   vec2 b = vec2(wallShift(a.x, 1.0, WALL_PERM), wallShift(a.y, 1.0, WALL_PERM));
   float x0 = wallPermute(a.x), x1 = wallPermute(b.x);
-  vec4 h = vec4(wallPermute(x0 + a.y), wallPermute(x1 + a.y), wallPermute(x0 + b.y), wallPermute(x1 + b.y)) * (1.0 / (WALL_PERM - 1.0));
+  return vec4(wallPermute(x0 + a.y), wallPermute(x1 + a.y), wallPermute(x0 + b.y), wallPermute(x1 + b.y));
+}
+
+// Value noise in [0, 1] and its gradient (cubic fade, differentiated analytically: the
+// height stays C1, all a normal needs) at p, on the integer lattice shifted by o.
+vec3 wallNoise(vec2 p, vec2 o) {
+  vec2 f;
+  vec4 h = wallLattice(p, o, f) * (1.0 / (WALL_PERM - 1.0));
+  vec2 u = f * f * (3.0 - 2.0 * f);
+  vec2 du = 6.0 * f * (1.0 - f);
   float k = h.x - h.y - h.z + h.w;
   return vec3(h.x + (h.y - h.x) * u.x + (h.z - h.x) * u.y + k * u.x * u.y, du * (vec2(h.y - h.x, h.z - h.x) + k * u.yx));
 }
@@ -100,13 +107,10 @@ vec3 wallNoise(vec2 p, vec2 o) {
 // so once faded out past the pixel (wallBand) what a box filter would have kept of it
 // is small: the grain is made of it.
 vec3 wallGradientNoise(vec2 p, vec2 o) {
-  vec2 i = floor(p), f = p - i;
+  vec2 f;
+  vec4 h = wallLattice(p, o, f);
   vec2 u = f * f * (3.0 - 2.0 * f);
   vec2 du = 6.0 * f * (1.0 - f);
-  vec2 a = vec2(wallMod(i.x + o.x, WALL_PERM), wallMod(i.y + o.y, WALL_PERM));
-  vec2 b = vec2(wallShift(a.x, 1.0, WALL_PERM), wallShift(a.y, 1.0, WALL_PERM));
-  float x0 = wallPermute(a.x), x1 = wallPermute(b.x);
-  vec4 h = vec4(wallPermute(x0 + a.y), wallPermute(x1 + a.y), wallPermute(x0 + b.y), wallPermute(x1 + b.y));
   vec4 hy = vec4(wallPermute(h.x), wallPermute(h.y), wallPermute(h.z), wallPermute(h.w));
   const float k = 2.0 / (WALL_PERM - 1.0);
   vec2 g00 = vec2(h.x, hy.x) * k - 1.0, g10 = vec2(h.y, hy.y) * k - 1.0, g01 = vec2(h.z, hy.z) * k - 1.0, g11 = vec2(h.w, hy.w) * k - 1.0;
@@ -492,16 +496,17 @@ WallSurface wallSurface(WallFacet f, vec2 p, WallShading s, vec2 pixel) {
   // Emission is tone-mapped where it is emitted, before the stone and the gap are mixed
   // by their coverage: the shoulder is not linear, so shouldering the mix would make a
   // glowing line thinner than a pixel as bright as a wide one. Each part gives what
-  // takes its flat-lit colour to the shoulder of that colour plus its light.
+  // takes the shoulder of its flat-lit colour to the shoulder of that colour plus its
+  // light (0 where the light is 0, so a field at 0 compiled in draws as compiled out).
 #if (WALL_FEATURES & WALL_FEATURE_MORTAR_GLOW) != 0
   // Magma: the gap glows, brightest at its middle.
   vec3 gap = s.mortarColor * f.mortar * o.occlusion;
-  o.emission += (1.0 - o.stone) * (wallShoulder(gap + s.mortarGlow * s.mortarColor * f.glow * (0.35 + 0.65 * mix(1.0 - wall_, 0.5, thin))) - gap);
+  o.emission += (1.0 - o.stone) * (wallShoulder(gap + s.mortarGlow * s.mortarColor * f.glow * (0.35 + 0.65 * mix(1.0 - wall_, 0.5, thin))) - wallShoulder(gap));
 #endif
 #if (WALL_FEATURES & WALL_FEATURE_GLASS) != 0
   // Stained glass: the stones are lit from behind in their own colour.
   vec3 pane = clamp(albedo, 0.0, 1.0);
-  o.emission += o.stone * (wallShoulder(pane * (1.0 + s.glass)) - pane);
+  o.emission += o.stone * (wallShoulder(pane * (1.0 + s.glass)) - wallShoulder(pane));
 #endif
   return o;
 }
