@@ -37,6 +37,7 @@ const browser = await chromium.launch({
 
 type ViewCase = { samples: number; view?: string; shading?: Record<string, number>; preset?: string; perSample?: boolean; antialias?: boolean };
 const FILTER_RUNS = Number(process.env.BENCH_FILTER_RUNS ?? 5);
+const FILTER_SCALES = (process.env.BENCH_FILTER_SCALES ?? '1.5,2,4,8,16').split(',').map(Number);
 try {
   const page = await browser.newPage();
   await page.goto(server.origin + '/bench/pages/frames.html');
@@ -126,7 +127,7 @@ Filtering, ${w}x${h}, 1 sample, medians of ${FILTER_RUNS} interleaved runs`);
     console.log('| preset | px per cell | antialias | point | 8 point samples | antialias / point | antialias / 8 point samples |');
     console.log('| --- | --- | --- | --- | --- | --- | --- |');
     for (const preset of ['castle', 'cobblestone', 'magma']) {
-      for (const scale of [1.5, 2, 4, 8, 16]) {
+      for (const scale of FILTER_SCALES) {
         const e = await page.evaluate(([p, s]) => (window as any).filterTest.errors(p, s) as { aa: number; point: number; point8: number }, [preset, scale] as const);
         console.log(`| ${preset} | ${scale} | ${e.aa.toFixed(2)} | ${e.point.toFixed(2)} | ${e.point8.toFixed(2)} | ${(e.aa / e.point).toFixed(2)} | ${(e.aa / e.point8).toFixed(2)} |`);
       }

@@ -75,6 +75,14 @@ describe('the uniform layout and the generated GLSL', () => {
     expect(p[at + 6]).toBe(Math.fround(1 / s.bevel));
   });
 
+  it('packs the palette mean by weight (distance LOD) and 1 / the light on a flat face (colours kept)', () => {
+    const s = createShading({ palette: [{ color: [1, 0, 0.5], weight: 3 }, { color: [0, 1, 0.5], weight: 1 }], lightElevation: 30 });
+    const p = packShading(s);
+    const at = SHADING_FIELDS.reduce((n, f) => n + f.floats, 0) + 3 + 3 + 1 + 1;
+    expect([...p.slice(at, at + 3)]).toEqual([0.75, 0.25, 0.5]);
+    expect(p[at + 3]).toBe(Math.fround(1 / (0.3 + 0.85 * Math.sin(Math.PI / 6))));
+  });
+
   it('<constants> declares one WallShading member per field, reads each from its slot, and constructs every preset from its packed floats', () => {
     const text = constantsChunk();
     const slots = packShading(presets.castle).length / 4;
