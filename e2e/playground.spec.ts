@@ -109,10 +109,16 @@ test('each control changes the picture; bad text is reported and changes nothing
     await field(page, name).fill(value);
     await changed(name);
   }
-  for (const [name, value] of [['maxLine', '5'], ['maxLine', 'off'], ['view', 'bricks'], ['view', 'shaded'], ['preset', 'cobblestone']] as const) {
+  for (const [name, value] of [['maxLine', '5'], ['maxLine', 'off'], ['view', 'bricks'], ['view', 'shaded'], ['antialias', 'off'], ['antialias', 'on'], ['preset', 'cobblestone']] as const) {
     await field(page, name).selectOption(value);
     await changed(`${name} ${value}`);
   }
+  // The filter's switch is in the URL when off, and a link restores it.
+  await field(page, 'antialias').selectOption('off');
+  await changed('antialias off again');
+  await expect(page).toHaveURL(/[?&]antialias=off(&|$)/);
+  await field(page, 'antialias').selectOption('on');
+  await changed('antialias on again');
   await field(page, 'scale').fill('5.5');
   await changed('scale');
   const current = presets.cobblestone as unknown as Record<string, number>;

@@ -49,9 +49,12 @@ test('wallMaterial lights a MeshStandardMaterial with the surface: mortar darker
     'RangeError: shading.mortarWidth must be a number in [0, 0.5], got 1',
     'RangeError: shading must be one of castle, ashlar, cobblestone, flagstone, magma, mosaic, stainedGlass or an object of Shading fields, got the string "marble"',
     'RangeError: origin[0] must be an integer in [-8388607, 8388607], got 0.5',
-    'RangeError: unknown option "colours": wallMaterial takes seed, colors, maxLine, scale, origin, shading, antialias, material',
+    'RangeError: unknown option "colours": wallMaterial takes seed, colors, maxLine, scale, origin, shading, antialias, samples, anisotropy, material',
     'RangeError: seed must be an integer in [0, 1048576], got null',
     'RangeError: antialias must be true or false, got the string "no"',
+    'RangeError: samples must be an integer in [1, 32], got 0',
+    'RangeError: anisotropy must be an integer in [1, 16], got 17',
+    'RangeError: samples must be an integer in [1, 32], got 2.5',
   ]);
   // Far away (about 1.6 cells per pixel), filtered and point-sampled differ, and the point samples are the noisier.
   const aa = await page.evaluate(() => window.threeTest.antialiasing());

@@ -15,7 +15,10 @@
  * pulse train, the filtered smoothsteps and their squares, gradient noise and its octaves,
  * the scratches' strokes, the chips' scar, the shoulder) adds about 1 KB gz to the GLSL
  * library and so to the renderer, the element and the three.js materials that carry it. */
-export const BUDGETS: Record<string, number> = { index: 8704, render: 20992, glsl: 11776, three: 17408, element: 22784, internals: 8192 };
+/* Anisotropic filtering (issue 16, the ground at eye height): wallSurfaceOver and
+ * wallViewOver, the probes along a footprint's longer side, add about 0.2 KB gz to the
+ * library and to everything that carries it. */
+export const BUDGETS: Record<string, number> = { index: 8704, render: 21504, glsl: 12288, three: 17920, element: 23552, internals: 8192 };
 
 /* The region scan of bricksIn, forEachBrickIn and brickArraysIn (issue 21) added about
  * 1.1 KB to the wall: its row solver, the edge rows, the column values, the three forms. */

@@ -21,6 +21,9 @@ interface Entry extends Shot {
 
 const camera = { x: 10.5, y: 4.25, scale: 48 };
 const CLOSE = { x: 11.02, y: 4.05, scale: 400 };
+const GROUNDS = ['castle', 'cobblestone'];
+/** The ground pictures' size: 640 x 360 at the default SIZE. */
+const GROUND = [Math.round(SIZE * 1.25), Math.round(SIZE * 0.703125)] as const;
 const FILTERED = ['castle', 'magma'];
 const FAR = { x: 10.5, y: 4.25, scale: 2 };
 /** Flat white stones and thin black joints, no relief or detail: the tiling's lines alone. */
@@ -71,6 +74,17 @@ try {
       writeFileSync(join(out, `filter-${preset}-4.png`), Buffer.from(url.slice(url.indexOf(',') + 1), 'base64'));
     }
     console.log(`${FILTERED.map((p) => `filter-${p}-4.png`).join(', ')} (${((performance.now() - t0) / 1000).toFixed(1)} s)`);
+  }
+  if (!only || only.includes('ground')) {
+    // A three.js ground at eye height (e2e/pages/ground.ts): point-sampled, filtered, the truth.
+    const t0 = performance.now();
+    await page.goto(server.origin + '/e2e/pages/ground.html');
+    await page.waitForFunction(() => (window as unknown as { groundTest?: { ready: boolean } }).groundTest?.ready);
+    for (const preset of GROUNDS) {
+      const url: string = await page.evaluate(([p, s]) => (window as any).groundTest.picture({ shading: p }, [{ antialias: false }, {}], s[0], s[1]), [preset, GROUND] as const);
+      writeFileSync(join(out, `ground-${preset}.png`), Buffer.from(url.slice(url.indexOf(',') + 1), 'base64'));
+    }
+    console.log(`${GROUNDS.map((p) => `ground-${p}.png`).join(', ')} (${((performance.now() - t0) / 1000).toFixed(1)} s)`);
   }
   if (!only || only.includes('playground')) {
     // The playground itself, as README shows it: 4 samples, a brick inspected, the line histogram.
@@ -167,6 +181,11 @@ try {
       '',
       ...FILTERED.flatMap((p) => [`![${p} at 4 px per cell: the truth, antialiased, point-sampled](${basename(out)}/filter-${p}-4.png)`, '']),
       `Each picture, left to right: the truth (the look drawn at 8 x 8 the resolution and box-filtered), one antialiased sample, one point sample (\`antialias: false\`); 48 x 32 pixels at 4 pixels per cell, each shown 4 x 4 (e2e/pages/filter.ts, docs/SHADING.md, "Every distance").`,
+      '',
+      '## A ground at eye height',
+      '',
+      ...GROUNDS.flatMap((p) => [`![A three.js ground of ${p} from eye height: point-sampled, filtered, the truth](${basename(out)}/ground-${p}.png)`, '']),
+      `wallMaterial on a three.js ground, 4 cells per metre, seen from 1.7 m up, ${GROUND[0]} x ${GROUND[1]}, top to bottom: point samples (\`antialias: false\`; before), one filtered sample (the default; after), the truth (the same frame at 4 x 4 the resolution, box-filtered). e2e/pages/ground.ts; docs/SHADING.md, "A ground at eye height".`,
       '',
       '## The playground',
       '',

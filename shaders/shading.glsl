@@ -111,6 +111,86 @@ vec3 wallPixel(int mode, vec2 origin, vec2 offset, vec2 fragment, vec2 size, int
   return sum / float(samples);
 }
 
+// Anisotropic filtering, for a footprint seen at an angle (a ground from eye height):
+// the pixel's footprint is the parallelogram its screen derivatives dx, dy (cells) span,
+// and a footprint many times longer than wide, filtered as its bounding box, would be
+// blurred over its length in both directions. It is split along its longer side into
+// up to WALL_ANISOTROPY probes, each about as long as the footprint is wide, filtered
+// over its own bounding box, and their surfaces averaged (as texture units filter
+// anisotropically). A loop whose trip count varies: a pixel seen face on pays one probe.
+#ifndef WALL_ANISOTROPY
+#define WALL_ANISOTROPY 8
+#endif
+
+// How probe j of sample i of `samples` (R2 offsets over the parallelogram, as
+// wallPixel's) lies: its point, from the pixel's centre `local`, and its footprint.
+struct WallProbe { vec2 point; vec2 pixel; };
+struct WallProbes { vec2 major; vec2 minor; int along; vec2 shift; };
+
+// The split of the footprint (dx, dy) of one of `samples` samples: its longer side, its
+// other side, and how many probes go along the longer one (1 when point-sampled).
+WallProbes wallProbes(vec2 dx, vec2 dy, int samples, WallShading s) {
+  vec2 asp = vec2(s.aspect, 1.0);
+  float k = inversesqrt(float(samples));
+  bool xMajor = dot(dx * asp, dx * asp) >= dot(dy * asp, dy * asp);
+  WallProbes p;
+  p.major = (xMajor ? dx : dy) * k;
+  p.minor = (xMajor ? dy : dx) * k;
+  // The parallelogram's length over its width: |major|^2 / |det|.
+  vec2 a = p.major * asp, b = p.minor * asp;
+  float ratio = dot(a, a) / max(abs(a.x * b.y - a.y * b.x), 1e-30);
+  p.along = WALL_ANTIALIAS == 0 ? 1 : int(clamp(ceil(ratio - 0.25), 1.0, float(WALL_ANISOTROPY)));
+  // The mean of the samples' offsets, taken off each: the first few points of the R2
+  // sequence are not centred on the pixel (4 of them by about 0.14 pixel), and a filter
+  // off its pixel's centre shifts every edge.
+  p.shift = vec2(0.0);
+  for (int i = 0; i < samples; i++) p.shift += wallSampleOffset(i) - 0.5;
+  p.shift /= float(samples);
+  return p;
+}
+
+WallProbe wallProbe(vec2 local, vec2 dx, vec2 dy, int samples, WallProbes p, int i, int j) {
+  vec2 o = wallSampleOffset(i) - 0.5 - p.shift;
+  WallProbe q;
+  q.point = local + dx * o.x + dy * o.y + p.major * ((float(j) + 0.5) / float(p.along) - 0.5);
+  q.pixel = abs(p.major) / float(p.along) + abs(p.minor);
+  return q;
+}
+
+// The surface over a pixel whose centre is at origin + local and whose footprint is
+// spanned by dx, dy (cells; dFdx and dFdy of local, taken before any branch): the mean
+// of `samples` (1 to 32) samples, each filtered anisotropically. The normal is the mean
+// of the probes' mean normals, its length the normalLength.
+WallSurface wallSurfaceOver(vec2 origin, vec2 local, vec2 dx, vec2 dy, int samples, WallParams w, WallShading s) {
+  WallProbes p = wallProbes(dx, dy, samples, s);
+  WallSurface sum = WallSurface(vec3(0.0), 0.0, vec3(0.0), 0.0, vec3(0.0), 0.0, 0.0, 0.0);
+  for (int i = 0; i < samples; i++) for (int j = 0; j < p.along; j++) {
+    WallProbe q = wallProbe(local, dx, dy, samples, p, i, j);
+    WallSurface o = wallSurfaceAt(wallBrickAt(origin, q.point, w), q.point, s, q.pixel);
+    sum.albedo += o.albedo;
+    sum.height += o.height;
+    sum.normal += o.normal * o.normalLength;
+    sum.roughness += o.roughness;
+    sum.emission += o.emission;
+    sum.stone += o.stone;
+    sum.occlusion += o.occlusion;
+  }
+  float n = 1.0 / float(samples * p.along);
+  WallSurface o = WallSurface(sum.albedo * n, sum.height * n, normalize(sum.normal), sum.roughness * n, sum.emission * n, sum.stone * n, sum.occlusion * n, length(sum.normal) * n);
+  return o;
+}
+
+// View `mode` over a pixel as wallSurfaceOver takes it: the mean of its probes' views.
+vec3 wallViewOver(int mode, vec2 origin, vec2 local, vec2 dx, vec2 dy, int samples, WallParams w, WallShading s) {
+  WallProbes p = wallProbes(dx, dy, samples, s);
+  vec3 sum = vec3(0.0);
+  for (int i = 0; i < samples; i++) for (int j = 0; j < p.along; j++) {
+    WallProbe q = wallProbe(local, dx, dy, samples, p, i, j);
+    sum += wallView(mode, origin, q.point, w, s, q.pixel);
+  }
+  return sum / float(samples * p.along);
+}
+
 // wallPixel with a brick query and a facet for every sample: the reference it equals.
 vec3 wallPixelPerSample(int mode, vec2 origin, vec2 offset, vec2 fragment, vec2 size, int samples, WallParams w, WallShading s) {
   vec2 pixel = size * inversesqrt(float(samples));

@@ -256,7 +256,16 @@ WallFacet wallFacet(WallBrick k, vec2 c, WallShading s, vec2 pixel) {
   vec2 toneAt = vec2(wallMod(k.cell.x, wallToneMapCells), wallMod(k.cell.y, wallToneMapCells)) + mid;
   f.tone = textureLod(wallToneMap, toneAt / wallToneMapCells, 0.0).rgb * wallJitter(k.random, s);
 #else
-  f.tone = mix(wallTone(k.random, s), s.meanTone, f.lod);
+  // The brick's share of what a pixel averages: the rest of a footprint r times the
+  // brick's size (per axis) lies on bricks this query does not see, whose expected tone
+  // is the palette's mean. The share is 1 / (1 + r min(r / 2, 1) / 2) per axis: about
+  // 2 / r once the footprint spans bricks, and 1 - r^2 / 4 while it is small (a pixel
+  // near the middle of a brick sees only it; the linear start 1 - r / 2 of a uniformly
+  // placed footprint was measured to do worse, near and far). So the tone goes to the
+  // mean smoothly as the bricks shrink, with no threshold.
+  vec2 r = fp * f.invSize;
+  vec2 bricks = 1.0 + 0.5 * r * min(0.5 * r, 1.0);
+  f.tone = mix(s.meanTone, wallTone(k.random, s), 1.0 / (bricks.x * bricks.y));
 #endif
   f.width = vec3(0.5 * s.mortarWidth, 0.0, 0.0);
   f.glow = 1.0;
@@ -459,13 +468,18 @@ WallSurface wallSurface(WallFacet f, vec2 p, WallShading s, vec2 pixel) {
 #endif
   // The light rim and the scratches brighten towards white (a screen blend: the albedo stays in [0, 1]).
 #if (WALL_FEATURES & WALL_FEATURE_HIGHLIGHT) != 0
-  // The rim filtered across the nearest edge; as the brick shrinks, the rim's share of
-  // the stone over the footprint (a band as wide as the rim's integral, 1.125 bevels,
-  // inside each gap, by wallGap as the mortar is).
-  float near = 1.0 - wallSmoothBox(edge * s.invBevel * (1.0 / 1.5), across * s.invBevel * (1.0 / 1.5)).x;
-  float band = 1.125 * s.bevel;
-  float beyond = (1.0 - wallGap(v.x, h.x, f.size.x, wn, w + band)) * (1.0 - wallGap(v.y, h.y, f.size.y, wn, w + band));
-  near = mix(near, clamp((o.stone - beyond) / max(o.stone, 1e-4), 0.0, 1.0), f.lod);
+  // The rim, 1 at the stone's edge falling to 0 1.5 bevels in, is the stone's alone: its
+  // mean over the stone's part of the footprint across the nearest edge (the mortar
+  // beyond the edge must not bleed into it, or a wider footprint would brighten the
+  // stone). As the brick shrinks, the rim's share of the stone over the footprint (a
+  // band as wide as the rim's integral, 0.75 bevels, inside each gap, by wallGap as
+  // the mortar is).
+  float rimIn = 1.5 * s.bevel;
+  float x1 = max(edge - across, 0.0), x2 = max(edge + across, 0.0);
+  float near = x2 - x1 > 1e-6 ? 1.0 - rimIn * (wallSmoothIntegral(x2 / rimIn) - wallSmoothIntegral(x1 / rimIn)) / (x2 - x1) : 1.0 - wallSmooth(edge / rimIn).x;
+  float band = 0.75 * s.bevel;
+  float beyond = (1.0 - wallGap(v.x, h.x, f.size.x, wn + band, w + band)) * (1.0 - wallGap(v.y, h.y, f.size.y, wn + band, w + band));
+  near = mix(near, clamp((o.stone - beyond) / max(o.stone, 1e-4), 0.0, 1.0), max(f.lod, smoothstep(0.25, 1.0, across / rimIn)));
   albedo = mix(albedo, 1.0 - (1.0 - albedo) * 0.55, s.highlight * near);
 #endif
   float rough = s.roughness;

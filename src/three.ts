@@ -23,8 +23,12 @@ export interface WallMaterialOptions extends WallOptions {
   origin?: readonly [number, number] | undefined;
   /** The look: a preset's name or Shading fields over presets.castle; default 'castle'. */
   shading?: PresetName | ShadingChanges | undefined;
-  /** Filter the look over each pixel's footprint (both screen derivatives); default true; false point-samples it. */
+  /** Filter the look over each pixel's footprint (both screen derivatives, anisotropically); default true; false point-samples it. */
   antialias?: boolean | undefined;
+  /** Samples per pixel, an integer in [1, 32] (each filtered over its share of the pixel); default 1. */
+  samples?: number | undefined;
+  /** Most probes along a footprint seen at an angle, an integer in [1, 16] (1: its bounding box); default 8. */
+  anisotropy?: number | undefined;
 }
 
 /**
@@ -38,7 +42,7 @@ export interface WallUniforms {
   wallShading: { value: Float32Array };
 }
 
-const KNOWN = ['seed', 'colors', 'maxLine', 'scale', 'origin', 'shading', 'antialias'] as const;
+const KNOWN = ['seed', 'colors', 'maxLine', 'scale', 'origin', 'shading', 'antialias', 'samples', 'anisotropy'] as const;
 
 function checkRange(name: string, value: unknown, lo: number, hi: number, fallback: number, open = false): number {
   const v = value === undefined ? fallback : value;
@@ -61,6 +65,8 @@ function placement(o: Partial<WallMaterialOptions>): { scale: number; ox: number
 function wallUniforms(what: string, options: WallMaterialOptions | undefined): { uniforms: WallUniforms; defines: Record<string, number> } {
   const o = checkOptions(what, options, KNOWN);
   if (o.antialias !== undefined && typeof o.antialias !== 'boolean') throw new RangeError(`antialias must be true or false, got ${formatValue(o.antialias)}`);
+  const samples = checkInteger('samples', o.samples ?? 1, 1, 32);
+  const anisotropy = checkInteger('anisotropy', o.anisotropy ?? 8, 1, 16);
   const w = wallOptions({ seed: o.seed, colors: o.colors, maxLine: o.maxLine });
   const { scale, ox, oy, look } = placement(o);
   const uniforms: WallUniforms = {
@@ -69,7 +75,7 @@ function wallUniforms(what: string, options: WallMaterialOptions | undefined): {
     wallScale: { value: scale },
     wallShading: { value: packShading(look) },
   };
-  return { uniforms, defines: { WALL_DAPPING_KIND: dappingKind(w.maxLine), WALL_FEATURES: shadingFeatures(look), WALL_ANTIALIAS: o.antialias === false ? 0 : 1 } };
+  return { uniforms, defines: { WALL_DAPPING_KIND: dappingKind(w.maxLine), WALL_FEATURES: shadingFeatures(look), WALL_ANTIALIAS: o.antialias === false ? 0 : 1, WALL_SAMPLES: samples, WALL_ANISOTROPY: anisotropy } };
 }
 
 /** A copy of the `material` option (three's own parameters, checked by three): undefined or an object whose own fields can be read. */
@@ -95,21 +101,17 @@ uniform vec4 wallShading[WALL_SHADING_SLOTS];
 vec2 wallLocal(WallShading s) {
   return vWallUv * wallScale * vec2(1.0 / s.aspect, 1.0);
 }
-// The pixel's footprint on the wall's axes (cells): the bounding box of the
-// parallelogram both screen derivatives span. Called first in main, outside any branch
-// (derivatives are undefined in non-uniform control flow, an error in WGSL).
-vec2 wallFootprint(vec2 local) {
-  return abs(dFdx(local)) + abs(dFdy(local));
-}
-// The wall's surface at this fragment, and the slope of its relief (d height / d wall
-// coordinates in cell heights, as the normal sees it).
+// The wall's surface at this fragment, filtered over its footprint (both screen
+// derivatives of the wall point, taken first, outside any branch: derivatives are
+// undefined in non-uniform control flow, an error in WGSL), and the slope of its
+// relief (d height / d wall coordinates in cell heights, as the normal sees it).
 struct WallFragment { WallSurface surface; vec2 slope; };
 WallFragment wallFragment() {
   WallShading s = wallShadingFromSlots(wallShading);
   vec2 local = wallLocal(s);
-  WallBrick k = wallBrickAt(wallOrigin, local, WallParams(wallParams.x, wallParams.y, wallParams.z));
+  vec2 dx = dFdx(local), dy = dFdy(local);
   WallFragment f;
-  f.surface = wallSurfaceAt(k, local, s, wallFootprint(local));
+  f.surface = wallSurfaceOver(wallOrigin, local, dx, dy, WALL_SAMPLES, WallParams(wallParams.x, wallParams.y, wallParams.z), s);
   f.slope = -f.surface.normal.xy / f.surface.normal.z;
   return f;
 }
@@ -151,7 +153,8 @@ export function wallMaterial(options?: WallMaterialOptions & { material?: MeshSt
     shader.vertexShader = after(after(shader.vertexShader, '#include <common>', 'varying vec2 vWallUv;'), '#include <uv_vertex>', 'vWallUv = uv;');
     let f = after(shader.fragmentShader, '#include <common>', FRAGMENT_HEAD);
     // The albedo is a display (sRGB) colour, as the palette gives it: to linear for three's lighting.
-    f = after(f, '#include <map_fragment>', 'WallFragment wall = wallFragment();\ndiffuseColor.rgb *= pow(wall.surface.albedo, vec3(2.2));');
+    // The occlusion and the shortened mean normal dim the diffuse light as wallLit's do.
+    f = after(f, '#include <map_fragment>', 'WallFragment wall = wallFragment();\ndiffuseColor.rgb *= pow(wall.surface.albedo * wall.surface.occlusion, vec3(2.2)) * wall.surface.normalLength;');
     f = after(f, '#include <roughnessmap_fragment>', 'roughnessFactor *= wall.surface.roughness;');
     f = after(f, '#include <normal_fragment_maps>', 'normal = wallPerturb(normal, -vViewPosition, wall.slope);');
     f = after(f, '#include <emissivemap_fragment>', 'totalEmissiveRadiance += pow(wall.surface.emission, vec3(2.2));');
@@ -178,8 +181,8 @@ export function wallShaderMaterial(options?: WallMaterialOptions & { view?: Wall
 void main() {
   WallShading s = wallShadingFromSlots(wallShading);
   vec2 local = wallLocal(s);
-  vec2 pixel = wallFootprint(local);
-  gl_FragColor = vec4(wallView(WALL_VIEW, wallOrigin, local, WallParams(wallParams.x, wallParams.y, wallParams.z), s, pixel), 1.0);
+  vec2 dx = dFdx(local), dy = dFdy(local);
+  gl_FragColor = vec4(wallViewOver(WALL_VIEW, wallOrigin, local, dx, dy, WALL_SAMPLES, WallParams(wallParams.x, wallParams.y, wallParams.z), s), 1.0);
 }`,
   });
 }

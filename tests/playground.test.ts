@@ -28,6 +28,7 @@ const state = fc.record({
   mortarWidth: fc.double({ min: 0, max: 0.5, noNaN: true }),
   color: fc.tuple(fc.double({ min: 0, max: 1, noNaN: true }), fc.double({ min: 0, max: 1, noNaN: true }), fc.double({ min: 0, max: 1, noNaN: true })),
   weights: fc.array(fc.double({ min: 0.001, max: 1000, noNaN: true }), { minLength: 1, maxLength: 4 }),
+  antialias: fc.boolean(),
   tileable: fc.option(fc.record({ width: fc.integer({ min: 9, max: 2048 }).map((k) => 2 * k), height: fc.integer({ min: 9, max: 2048 }).map((k) => 2 * k) }), { nil: null }),
 }).map(({ mortarWidth, color, weights, ...s }): PlaygroundState => ({
   ...s,
@@ -56,6 +57,10 @@ describe('the playground URL', () => {
     expect(q).toContain('maxLine=off');
     expect(q).toContain('mortarColor=0.5,0.25,1');
     expect(q.split('&')).toHaveLength(10);
+    // The filter is written only when it is off.
+    expect(writeQuery({ ...DEFAULTS, antialias: false })).toBe('seed=0&colors=4&maxLine=2&view=shaded&samples=1&preset=castle&x=0&y=0&scale=36&antialias=off');
+    expect(readQuery('?antialias=off').state.antialias).toBe(false);
+    expect(readQuery('?antialias=no').notices).toEqual(['antialias="no" was ignored (antialias must be on or off, got the string "no"); it is on (the default)']);
   });
 
   it('replaces each bad value by its default and says which parameter and why', () => {
@@ -196,6 +201,14 @@ describe('the snippets', () => {
     for (const line of ['#define WALL_VIEW WALL_VIEW_BRICKS', '#define WALL_PRESET wallPresetMagma', '#define WALL_SEED 7.0', '#define WALL_COLORS 5.0', '#define WALL_MAX_LINE WALL_NO_LIMIT', '#define WALL_PIXELS_PER_CELL 20.0', '#define WALL_CELL vec2(-4.0, 8388000.0)', '#define WALL_IN_CELL vec2(0.75, 0.5)', '#define WALL_SAMPLES 4']) {
       expect(toy).toContain(line);
     }
+    expect(toy).toContain('#define WALL_ANTIALIAS 1');
+  });
+
+  it('carry the filter switched off', () => {
+    const off = { ...s, antialias: false };
+    expect(snippet('npm', off)).toContain("samples: 4, antialias: false, shading: 'magma' }");
+    expect(snippet('element', off)).toContain('samples="4" antialias="false" shading="magma"');
+    expect(snippet('shadertoy', off)).toContain('#define WALL_ANTIALIAS 0');
   });
 
   it('write a changed look as fields over the preset, and in ShaderToy as a constructor of the exact uploaded floats', () => {

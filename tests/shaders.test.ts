@@ -49,16 +49,15 @@ describe('derivatives outside branches (WGSL makes it a compile error)', () => {
   it('no chunk of the library takes a derivative: the caller passes the footprint', () => {
     for (const [name, text] of Object.entries(chunks)) expect(text.replace(/\/\/.*$/gm, ''), name).not.toMatch(derivative);
   });
-  it("three.js's shader takes them only in wallFootprint and wallPerturb, each a straight-line function, called outside any if", () => {
+  it("three.js's shaders take them only in straight-line code: wallFragment, the ShaderMaterial's main and wallPerturb", () => {
     const source = readFileSync(join(__dirname, '..', 'src', 'three.ts'), 'utf8');
     const functions = [...source.matchAll(/^(?:vec[234]|float|void|WallFragment) (\w+)\([^)]*\) \{\n([\s\S]*?)^\}/gm)];
     const taking = functions.filter((m) => derivative.test(m[2]!)).map((m) => m[1]);
-    expect(taking).toEqual(['wallFootprint', 'wallPerturb']);
-    for (const m of functions.filter((f) => taking.includes(f[1]))) expect(m[2]).not.toMatch(/\b(if|for|while)\b/);
-    // Their callers: wallFragment's and the ShaderMaterial's straight-line code, and three's normal_fragment_maps splice.
-    for (const m of functions.filter((f) => /wallFootprint\(/.test(f[2]!))) expect(m[2], m[1]).not.toMatch(/\b(if|for|while)\b/);
+    expect(taking).toEqual(['wallFragment', 'wallPerturb', 'main']);
+    for (const m of functions.filter((f) => taking.includes(f[1]))) expect(m[2], m[1]).not.toMatch(/\b(if|for|while)\b/);
+    // Both derivatives of the wall point first, before the filter's loops (wallSurfaceOver, wallViewOver).
+    expect(source.match(/^  vec2 dx = dFdx\(local\), dy = dFdy\(local\);$/gm)).toHaveLength(2);
     expect(source).toMatch(/'#include <normal_fragment_maps>', 'normal = wallPerturb\(/);
-    expect(source).toMatch(/^  vec2 pixel = wallFootprint\(local\);$/m);
   });
 });
 

@@ -62,7 +62,7 @@ function lit(options: WallMaterialOptions): { mortar: number; stone: number; err
 }
 
 function badOptions(): string[] {
-  return [{ scale: 0 }, { shading: { mortarWidth: 1 } }, { shading: 'marble' }, { origin: [0.5, 0] }, { colours: 4 }, { seed: null }, { antialias: 'no' }].map((o) => {
+  return [{ scale: 0 }, { shading: { mortarWidth: 1 } }, { shading: 'marble' }, { origin: [0.5, 0] }, { colours: 4 }, { seed: null }, { antialias: 'no' }, { samples: 0 }, { anisotropy: 17 }, { samples: 2.5 }].map((o) => {
     try {
       wallMaterial(o as never);
       return 'no error';

@@ -104,7 +104,7 @@ export function buildControls(form: HTMLElement, on: ControlEvents): Controls {
     row(parent, name, input, WORDS[name], ...after);
   };
   /** A list of values, or of groups of them (an <optgroup> each). */
-  const select = (parent: HTMLElement, name: 'maxLine' | 'view' | 'preset', values: readonly string[] | readonly (readonly [string, readonly string[]])[], apply: (v: string, s: PlaygroundState) => PlaygroundState, value: (s: PlaygroundState) => string) => {
+  const select = (parent: HTMLElement, name: 'maxLine' | 'view' | 'antialias' | 'preset', values: readonly string[] | readonly (readonly [string, readonly string[]])[], apply: (v: string, s: PlaygroundState) => PlaygroundState, value: (s: PlaygroundState) => string) => {
     const input = make('select', { name });
     const options = (parent: HTMLElement, list: readonly string[]) => list.forEach((v) => parent.append(make('option', { value: v, textContent: v })));
     for (const v of values) {
@@ -148,6 +148,7 @@ export function buildControls(form: HTMLElement, on: ControlEvents): Controls {
   select(wall, 'maxLine', [...Array.from({ length: MAX_LINE_SHOWN }, (_, k) => String(k + 1)), 'off'], (v, s) => ({ ...s, maxLine: v === 'off' ? Infinity : Number(v) }), (s) => (s.maxLine === Infinity ? 'off' : String(s.maxLine)));
   select(wall, 'view', [['the wall', VIEWS.filter((v) => !DEBUG_VIEWS.includes(v))], ['debug: the tiling', DEBUG_VIEWS]], (v, s) => ({ ...s, view: v as PlaygroundState['view'] }), (s) => s.view);
   text(wall, 'samples');
+  select(wall, 'antialias', ['on', 'off'], (v, s) => ({ ...s, antialias: v === 'on' }), (s) => (s.antialias ? 'on' : 'off'));
   // The tileable wall's period (built in a worker by main.ts).
   const period = make('input', { type: 'text', name: 'tileable', spellcheck: false, placeholder: 'off' });
   period.addEventListener('input', () => on.change((s) => {

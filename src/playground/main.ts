@@ -55,7 +55,7 @@ notify(loaded.notices);
 
 function options(s: PlaygroundState): WallRendererOptions {
   // The period built (periodFits), so that the renderer does not build it again.
-  return { seed: s.seed, colors: s.colors, maxLine: s.maxLine, view: s.view, samples: s.samples, shading: s.shading, tileable: s.tileable ? period : null };
+  return { seed: s.seed, colors: s.colors, maxLine: s.maxLine, view: s.view, samples: s.samples, antialias: s.antialias, shading: s.shading, tileable: s.tileable ? period : null };
 }
 
 let gpu: WallRenderer | null = null;

@@ -19,6 +19,8 @@ export interface PlaygroundState {
   readonly maxLine: number;
   readonly view: WallView;
   readonly samples: number;
+  /** The look filtered over each pixel (the renderer's `antialias`); false point-samples it, for comparison. */
+  readonly antialias: boolean;
   /** The preset the look starts from; `shading` is it, changed field by field. */
   readonly preset: PresetName;
   readonly shading: Shading;
@@ -38,7 +40,7 @@ export const SCALE_LO = 1;
 export const SCALE_HI = 1024;
 
 export const DEFAULTS: PlaygroundState = Object.freeze({
-  seed: 0, colors: 4, maxLine: 2, view: 'shaded', samples: 1, preset: 'castle', shading: presets.castle, x: 0, y: 0, scale: 36, tileable: null,
+  seed: 0, colors: 4, maxLine: 2, view: 'shaded', samples: 1, antialias: true, preset: 'castle', shading: presets.castle, x: 0, y: 0, scale: 36, tileable: null,
 });
 
 const PRESETS = Object.keys(presets) as PresetName[];
@@ -50,6 +52,12 @@ export function readPeriod(raw: string): PlaygroundState['tileable'] {
   const m = /^\s*(\d+)\s*x\s*(\d+)\s*$/i.exec(raw);
   if (!m) throw new RangeError(`tileable must be a period "W x H" in cells (even integers), or empty for the unbounded wall, got ${formatValue(raw)}`);
   return { width: checkSide('width', Number(m[1])), height: checkSide('height', Number(m[2])) };
+}
+
+/** The filter switch as text: "on" or "off". */
+export function readSwitch(name: string, raw: string): boolean {
+  if (raw === 'on' || raw === 'off') return raw === 'on';
+  throw new RangeError(`${name} must be on or off, got ${formatValue(raw)}`);
 }
 
 /** Checks of the main parameters, text in, value out; each throws a RangeError naming the parameter. */
@@ -145,10 +153,11 @@ export function readQuery(query: string): { state: PlaygroundState; notices: str
   };
   for (const name of MAIN) attempt(name, () => (out[name] = readers[name](q.get(name)!)));
   attempt('tileable', () => (out.tileable = readPeriod(q.get('tileable')!)));
+  attempt('antialias', () => (out.antialias = readSwitch('antialias', q.get('antialias')!)));
   let shading = presets[out.preset as PresetName];
   for (const f of SHADING_FIELDS) attempt(f.name, () => (shading = readShadingField(f.name, q.get(f.name)!, shading)));
   out.shading = shading;
-  const known = new Set<string>([...MAIN, 'tileable', ...SHADING_FIELDS.map((f) => f.name)]);
+  const known = new Set<string>([...MAIN, 'antialias', 'tileable', ...SHADING_FIELDS.map((f) => f.name)]);
   for (const name of new Set(q.keys())) {
     if (!known.has(name)) notices.push(`unknown parameter ${JSON.stringify(name)} was ignored: the playground takes ${[...known].join(', ')}`);
     else if (q.getAll(name).length > 1) notices.push(`${name} was given ${q.getAll(name).length} times: the first, ${JSON.stringify(q.get(name))}, is used and the others were ignored`);
@@ -158,12 +167,13 @@ export function readQuery(query: string): { state: PlaygroundState; notices: str
 
 function defaultText(name: string): string {
   const v = (DEFAULTS as unknown as Record<string, unknown>)[name];
-  return `${v === Infinity || v === null ? 'off' : String(v)} (the default)`;
+  return `${v === Infinity || v === null ? 'off' : v === true ? 'on' : String(v)} (the default)`;
 }
 
-/** The query string of `s`: every main parameter, and the shading fields that differ from the preset. */
+/** The query string of `s`: every main parameter, antialias when off, the period when set, and the shading fields that differ from the preset. */
 export function writeQuery(s: PlaygroundState): string {
   const pairs: [string, string][] = MAIN.map((n) => [n, n === 'maxLine' && s.maxLine === Infinity ? 'off' : typeof s[n] === 'number' ? decimal(s[n]) : s[n]]);
+  if (!s.antialias) pairs.push(['antialias', 'off']);
   if (s.tileable) pairs.push(['tileable', `${s.tileable.width}x${s.tileable.height}`]);
   for (const n of changedFields(s)) pairs.push([n, shadingFieldText(n, s.shading)]);
   // Commas and semicolons stay readable: URLSearchParams decodes them either way.

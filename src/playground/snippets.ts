@@ -20,7 +20,7 @@ function optionsLiteral(s: PlaygroundState): string {
     ? `'${s.preset}'`
     : `{ ...presets.${s.preset}, ${changed.map((n) => `${n}: ${JSON.stringify(s.shading[n])}`).join(', ')} }`;
   const tileable = s.tileable ? `, tileable: { width: ${s.tileable.width}, height: ${s.tileable.height} }` : '';
-  return `{ seed: ${s.seed}, colors: ${s.colors}, maxLine: ${js(s.maxLine)}, view: '${s.view}', samples: ${s.samples}, shading: ${shading}${tileable} }`;
+  return `{ seed: ${s.seed}, colors: ${s.colors}, maxLine: ${js(s.maxLine)}, view: '${s.view}', samples: ${s.samples}${s.antialias ? '' : ', antialias: false'}, shading: ${shading}${tileable} }`;
 }
 
 /** The snippet of `kind` for state `s`. */
@@ -43,7 +43,7 @@ wall.render({ x: ${s.x}, y: ${s.y}, scale: ${s.scale} * devicePixelRatio });
       ? `\n<!-- The element takes a preset's name; for the changed fields (${changed.join(', ')}) use the npm snippet, or: ${changed.map((n) => `${n}=${shadingFieldText(n, s.shading)}`).join(' ')} -->`
       : '') + (s.tileable ? '\n<!-- The element draws the unbounded wall; for the tileable one use the npm snippet. -->' : '');
     return `<script type="module">import 'stochastic-wall/element';</script>
-<stochastic-wall seed="${s.seed}" colors="${s.colors}" max-line="${js(s.maxLine)}" view="${s.view}" samples="${s.samples}" shading="${s.preset}" x="${decimal(s.x)}" y="${decimal(s.y)}" scale="${decimal(s.scale)}" interactive style="width: 100%; height: 400px"></stochastic-wall>${note}
+<stochastic-wall seed="${s.seed}" colors="${s.colors}" max-line="${js(s.maxLine)}" view="${s.view}" samples="${s.samples}"${s.antialias ? '' : ' antialias="false"'} shading="${s.preset}" x="${decimal(s.x)}" y="${decimal(s.y)}" scale="${decimal(s.scale)}" interactive style="width: 100%; height: 400px"></stochastic-wall>${note}
 `;
   }
   const toy = shaderToySnippet(chunks, { ...s, preset: changed.length ? undefined : s.preset, shading: changed.length ? s.shading : presets[s.preset] });

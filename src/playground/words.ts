@@ -11,7 +11,7 @@ export interface Words {
   tip: string;
 }
 
-type Named = 'seed' | 'colors' | 'maxLine' | 'view' | 'samples' | 'tileable' | 'x' | 'y' | 'scale' | 'preset';
+type Named = 'seed' | 'colors' | 'maxLine' | 'view' | 'samples' | 'antialias' | 'tileable' | 'x' | 'y' | 'scale' | 'preset';
 
 /** Every control of the panel by its API name (palette rows are numbered: see paletteWords). */
 export const WORDS: Readonly<Record<Named | Exclude<ShadingField, 'palette'>, Words>> = {
@@ -20,6 +20,7 @@ export const WORDS: Readonly<Record<Named | Exclude<ShadingField, 'palette'>, Wo
   maxLine: { label: 'longest straight joint', tip: 'the longest a joint may run straight, in cells (1 to 16), or off for no limit' },
   view: { label: 'show', tip: 'the lit wall, one of its maps (albedo, height, normal, roughness), or a debug view of the tiling' },
   samples: { label: 'smoothing', tip: 'samples per pixel: more smooths the edges and costs time; an integer in [1, 32]' },
+  antialias: { label: 'filtering', tip: 'on: each pixel shows the mean of the wall it covers (no sparkle far away); off: one point per sample, to compare' },
   tileable: { label: 'repeat every', tip: 'a period in cells, W x H (even sides, 4 to 4096), for a texture that tiles with no seam; empty for the endless wall' },
   x: { label: 'centre x', tip: 'the cell at the middle of the view, across; |x| < 2^23 cells' },
   y: { label: 'centre y', tip: 'the cell at the middle of the view, up; |y| < 2^23 cells' },

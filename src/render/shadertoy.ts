@@ -29,6 +29,8 @@ export interface ShaderToySettings {
   maxLine: number;
   view: WallView;
   samples: number;
+  /** The look filtered over each pixel (WALL_ANTIALIAS); default true. */
+  antialias?: boolean | undefined;
   /** The look; `preset` names it when it is that preset unchanged. */
   shading: Shading;
   preset?: PresetName | undefined;
@@ -62,6 +64,7 @@ export function shaderToySnippet(chunks: Readonly<Record<string, string>>, o: Sh
   text = set(text, 'WALL_CELL', `vec2(${literal(cx)}, ${literal(cy)})`);
   text = set(text, 'WALL_IN_CELL', `vec2(${literal(o.x - cx)}, ${literal(o.y - cy)})`);
   text = set(text, 'WALL_SAMPLES', String(o.samples));
+  text = set(text, 'WALL_ANTIALIAS', o.antialias === false ? '0' : '1');
   if (!preset) {
     const at = text.indexOf('\nvoid mainImage');
     if (at < 0) throw new Error('the ShaderToy snippet has no mainImage');

@@ -1,0 +1,154 @@
+// A three.js ground seen from eye height (issue 16): wallMaterial on a plane, 4 cells per
+// metre, the camera 1.7 m up. Each frame is compared with the truth, the same frame drawn
+// at 4 x 4 the resolution and box-filtered, in bands of distance along the pixel's ray,
+// and the camera moved 1/7 cell forward: how much the far band changes, against how
+// much the truth changes.
+import * as THREE from 'three';
+import { wallMaterial, type WallMaterialOptions } from '../../src/three.js';
+
+/** Cell heights per metre, the eye's height (m), the plane's side (m), the truth's supersampling per axis. */
+const CELLS = 4, EYE = 1.7, SIDE = 1000, TRUTH = 4;
+/** The bands of distance (m) the error is measured in. */
+const BANDS: [number, number][] = [[8, 30], [30, 150]];
+
+const canvas = document.createElement('canvas');
+document.body.append(canvas);
+const renderer = new THREE.WebGLRenderer({ canvas, antialias: false, preserveDrawingBuffer: true });
+renderer.setPixelRatio(1);
+
+/** The camera at eye height, yawed 25 degrees from the wall's rows and pitched 8 degrees down, `forward` metres along its heading. */
+function eye(w: number, h: number, forward: number): THREE.PerspectiveCamera {
+  const camera = new THREE.PerspectiveCamera(50, w / h, 0.1, 2 * SIDE);
+  const yaw = (25 * Math.PI) / 180;
+  camera.position.set(3.3 - Math.sin(yaw) * forward, EYE, 2.1 - Math.cos(yaw) * forward);
+  camera.rotation.set((-8 * Math.PI) / 180, yaw, 0, 'YXZ');
+  camera.updateMatrixWorld();
+  return camera;
+}
+
+/** The scene: the ground with `options`, a sun and a sky light. */
+function scene(options: WallMaterialOptions): { scene: THREE.Scene; dispose(): void } {
+  const s = new THREE.Scene();
+  s.background = new THREE.Color(0x9bb4cc);
+  // In 5 m squares: SwiftShader interpolates the UVs of a two-triangle kilometre with an
+  // error of about half a pixel near the camera (measured), which would read as filter error.
+  const geometry = new THREE.PlaneGeometry(SIDE, SIDE, 200, 200);
+  geometry.rotateX(-Math.PI / 2);
+  const material = wallMaterial({ scale: CELLS * SIDE, seed: 11, ...options });
+  s.add(new THREE.Mesh(geometry, material));
+  const sun = new THREE.DirectionalLight(0xffffff, 2.2);
+  sun.position.set(-3, 4, 2);
+  s.add(sun, new THREE.HemisphereLight(0xdfe8f0, 0x6b5a48, 0.9));
+  return { scene: s, dispose: () => (geometry.dispose(), material.dispose()) };
+}
+
+/** The frame of `options` at w x h, the camera `forward` metres on: RGBA8, bottom row first. */
+function draw(options: WallMaterialOptions, w: number, h: number, forward: number): Uint8Array {
+  const { scene: s, dispose } = scene(options);
+  renderer.setSize(w, h, false);
+  renderer.render(s, eye(w, h, forward));
+  const gl = renderer.getContext();
+  const out = new Uint8Array(w * h * 4);
+  gl.readPixels(0, 0, w, h, gl.RGBA, gl.UNSIGNED_BYTE, out);
+  dispose();
+  return out;
+}
+
+/** Rec. 709 luminance (0 to 255) of each pixel of an RGBA8 picture, box-filtered `n` x `n` down to w x h. */
+function luminance(p: Uint8Array, w: number, h: number, n = 1): Float64Array {
+  const out = new Float64Array(w * h);
+  for (let y = 0; y < h * n; y++) for (let x = 0; x < w * n; x++) {
+    const k = 4 * (y * w * n + x);
+    out[Math.floor(y / n) * w + Math.floor(x / n)]! += (0.2126 * p[k]! + 0.7152 * p[k + 1]! + 0.0722 * p[k + 2]!) / (n * n);
+  }
+  return out;
+}
+
+/** Each pixel's distance (m) along its centre's ray to the ground, Infinity above the horizon. */
+function distances(w: number, h: number): Float64Array {
+  const camera = eye(w, h, 0), v = new THREE.Vector3(), out = new Float64Array(w * h);
+  for (let y = 0; y < h; y++) for (let x = 0; x < w; x++) {
+    v.set(((x + 0.5) / w) * 2 - 1, ((y + 0.5) / h) * 2 - 1, 0.5).unproject(camera).sub(camera.position).normalize();
+    out[y * w + x] = v.y < 0 ? EYE / -v.y : Infinity;
+  }
+  return out;
+}
+
+/** The mean of f(k) over the pixels k whose distance is in [lo, hi). */
+function bandMean(d: Float64Array, [lo, hi]: [number, number], f: (k: number) => number): number {
+  let sum = 0, n = 0;
+  for (let k = 0; k < d.length; k++) if (d[k]! >= lo && d[k]! < hi) (sum += f(k)), n++;
+  return sum / n;
+}
+
+/** One measurement of a material's options at w x h. */
+export interface GroundErrors {
+  /** Mean absolute luminance error (0 to 255) from the truth, per band. */
+  error: number[];
+  /** Mean luminance difference from the truth, per band (what of the error is a bias). */
+  bias: number[];
+  /** How much the far band changes when the camera moves 1/7 cell, over how much the truth changes. */
+  motion: number;
+  /** The pixels in each band. */
+  pixels: number[];
+}
+
+/**
+ * The errors of each of `cases` (material options, 1 sample unless they say) against the
+ * truth (the default options, antialiased, at TRUTH x TRUTH the resolution, box-filtered),
+ * at w x h.
+ */
+function errors(base: WallMaterialOptions, cases: WallMaterialOptions[], w = 320, h = 180, bands = BANDS): GroundErrors[] {
+  const step = 1 / (7 * CELLS);
+  const d = distances(w, h);
+  const truth = [0, step].map((f) => luminance(draw({ ...base, antialias: true }, w * TRUTH, h * TRUTH, f), w, h, TRUTH));
+  const change = (a: Float64Array, b: Float64Array) => bandMean(d, BANDS[1]!, (k) => Math.abs(a[k]! - b[k]!));
+  const truthMotion = change(truth[0]!, truth[1]!);
+  return cases.map((c) => {
+    const frames = [0, step].map((f) => luminance(draw({ ...base, ...c }, w, h, f), w, h));
+    return {
+      error: bands.map((band) => bandMean(d, band, (k) => Math.abs(frames[0]![k]! - truth[0]![k]!))),
+      bias: bands.map((band) => bandMean(d, band, (k) => frames[0]![k]! - truth[0]![k]!)),
+      motion: change(frames[0]!, frames[1]!) / truthMotion,
+      pixels: bands.map(([lo, hi]) => d.filter((v) => v >= lo && v < hi).length),
+    };
+  });
+}
+
+/** The frame of each of `cases` and the truth of `base`, at w x h, stacked top to bottom, as a PNG data URL (for looking, not for testing). */
+function picture(base: WallMaterialOptions, cases: WallMaterialOptions[], w = 640, h = 360): string {
+  const truth = draw({ ...base, antialias: true }, w * TRUTH, h * TRUTH, 0);
+  const sum = new Float64Array(w * h * 4);
+  for (let y = 0; y < h * TRUTH; y++) for (let x = 0; x < w * TRUTH; x++) for (let i = 0; i < 4; i++) {
+    sum[4 * (Math.floor(y / TRUTH) * w + Math.floor(x / TRUTH)) + i]! += truth[4 * (y * w * TRUTH + x) + i]! / (TRUTH * TRUTH);
+  }
+  const box = new Uint8Array(Uint8ClampedArray.from(sum).buffer);
+  const frames = [...cases.map((c) => draw({ ...base, ...c }, w, h, 0)), box];
+  const c = document.createElement('canvas');
+  c.width = w;
+  c.height = frames.length * h;
+  const g = c.getContext('2d')!;
+  frames.forEach((p, n) => {
+    const image = g.createImageData(w, h);
+    for (let y = 0; y < h; y++) image.data.set(p.subarray(4 * (h - 1 - y) * w, 4 * (h - y) * w), 4 * y * w);
+    g.putImageData(image, 0, n * h);
+  });
+  return c.toDataURL('image/png');
+}
+
+/** The median time (ms) of `frames` frames of `options` at w x h, each waited for by a one-pixel read (after two untimed). */
+function frameMs(options: WallMaterialOptions, w: number, h: number, frames = 5): number {
+  const { scene: s, dispose } = scene(options);
+  renderer.setSize(w, h, false);
+  const camera = eye(w, h, 0), gl = renderer.getContext(), px = new Uint8Array(4), times: number[] = [];
+  for (let k = 0; k < frames + 2; k++) {
+    const t0 = performance.now();
+    renderer.render(s, camera);
+    gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, px);
+    if (k >= 2) times.push(performance.now() - t0);
+  }
+  dispose();
+  return times.sort((a, b) => a - b)[Math.floor(times.length / 2)]!;
+}
+
+Object.assign(window, { groundTest: { ready: true, errors, picture, frameMs, BANDS } });
