@@ -17,8 +17,8 @@ test('a ground at eye height: 1 filtered sample within 2.5 (8-30 m) and 3.0 (30-
   page.on('console', (m) => (m.type() === 'error' || m.type() === 'warning') && errors.push(m.text()));
   await page.goto('/e2e/pages/ground.html');
   await page.waitForFunction(() => window.groundTest?.ready, undefined, { timeout: 30_000 });
-  const [aa, box, point] = await page.evaluate(() => window.groundTest.errors({ shading: 'castle' }, [{}, { anisotropy: 1 }, { antialias: false }]));
-  console.log(`ground, castle, 320x180: antialias ${JSON.stringify(aa)}; anisotropy 1 ${JSON.stringify(box)}; point ${JSON.stringify(point)}`);
+  const [aa, box, point, four] = await page.evaluate(() => window.groundTest.errors({ shading: 'castle' }, [{}, { anisotropy: 1 }, { antialias: false }, { samples: 4 }]));
+  console.log(`ground, castle, 320x180: antialias ${JSON.stringify(aa)}; anisotropy 1 ${JSON.stringify(box)}; point ${JSON.stringify(point)}; 4 samples ${JSON.stringify(four)}`);
   // Both bands hold thousands of pixels.
   for (const n of aa!.pixels) expect(n).toBeGreaterThan(2000);
   expect(aa!.error[0]).toBeLessThanOrEqual(2.5);
@@ -29,5 +29,8 @@ test('a ground at eye height: 1 filtered sample within 2.5 (8-30 m) and 3.0 (30-
   // Point samples sparkle: ten times the error, and the far band crawls.
   expect(point!.error[1]).toBeGreaterThan(10 * aa!.error[1]!);
   expect(point!.motion).toBeGreaterThan(10);
+  // Samples compose with the filter: 4 of them (centred on the pixel) come nearer still in both bands.
+  expect(four!.error[0]).toBeLessThan(aa!.error[0]!);
+  expect(four!.error[1]).toBeLessThan(aa!.error[1]!);
   expect(errors).toEqual([]);
 });

@@ -119,7 +119,7 @@ describe("README's GLSL API block", () => {
     const block = /```glsl\n([\s\S]*?)```/.exec(readme)![1]!;
     const library = resolveIncludes('#include <shading>', chunks).replace(/\s+/g, ' ');
     const declarations = block.split('\n').map((l) => l.replace(/\/\/.*$/, '').trim()).filter(Boolean);
-    expect(declarations.length).toBe(8);
+    expect(declarations.length).toBe(10);
     for (const d of declarations) expect(library).toContain(d.replace(/;$/, '').replace(/\s+/g, ' '));
     for (const field of ['vec4 rect;', 'vec2 cell;', 'vec2 corner;', 'float random;', 'vec2 uv;', 'float distance;']) expect(chunks.brick).toContain(field);
     for (const field of ['vec3 albedo;', 'float height;', 'vec3 normal;', 'float roughness;', 'vec3 emission;', 'float stone;']) expect(chunks.surface).toContain(field);
