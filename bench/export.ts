@@ -1,16 +1,13 @@
 // npm run bench (third part): the playground's PNG export, 8192 x 8192 by default, timed
 // as a user runs it (the export button, tiles of 512, a streamed PNG), median of
 // BENCH_EXPORT_RUNS runs, next to one frame of the view on screen in the same run.
-import { chromium } from '@playwright/test';
+import { launchChromium } from '../scripts/browser.js';
 import { serve } from '../scripts/serve.js';
 
 const SIZE = Number(process.env.BENCH_EXPORT ?? 8192);
 const RUNS = Number(process.env.BENCH_EXPORT_RUNS ?? 1);
 const server = await serve('WALL_BENCH_PORT');
-const browser = await chromium.launch({
-  executablePath: process.env.CHROMIUM_PATH || '/usr/bin/chromium',
-  args: ['--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run', '--no-sandbox', '--ignore-gpu-blocklist'],
-});
+const browser = await launchChromium();
 try {
   const page = await browser.newPage({ viewport: { width: 1024, height: 768 }, acceptDownloads: true });
   console.log(`\nPNG export from the playground, ${SIZE} x ${SIZE}, shaded (castle), 1 sample, in 512 x 512 tiles; median of ${RUNS}`);

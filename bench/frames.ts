@@ -1,7 +1,7 @@
 // npm run bench (second part): frame time of the wall shader in headless Chromium at
 // the paper's Table 1 sizes and sample counts, next to Worley F1 noise (3 x 3 search)
 // measured in the same run, with the hash calls per pixel of the wall's structure.
-import { chromium } from '@playwright/test';
+import { launchChromium } from '../scripts/browser.js';
 import { serve } from '../scripts/serve.js';
 import { createWall } from '../src/index.js';
 import { hashCalls } from '../src/core/hash.js';
@@ -28,12 +28,8 @@ function callsPerPixel(maxLine: number): string {
 }
 
 const server = await serve('WALL_BENCH_PORT');
-const browser = await chromium.launch({
-  executablePath: process.env.CHROMIUM_PATH || '/usr/bin/chromium',
-  // BENCH_ANGLE picks the backend: swiftshader (the default, a CPU rasteriser), or vulkan,
-  // gl, ... on a machine with a GPU; the table names the device that ran it either way.
-  args: [`--use-angle=${ANGLE}`, ...(ANGLE === 'swiftshader' ? ['--enable-unsafe-swiftshader'] : ['--enable-gpu', '--use-gl=angle']), '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run', '--no-sandbox', '--ignore-gpu-blocklist'],
-});
+// BENCH_ANGLE picks the backend; the table names the device that ran it either way.
+const browser = await launchChromium(ANGLE);
 
 type ViewCase = { samples: number; view?: string; shading?: Record<string, number>; preset?: string; perSample?: boolean; antialias?: boolean };
 const FILTER_RUNS = Number(process.env.BENCH_FILTER_RUNS ?? 5);

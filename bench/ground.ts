@@ -2,7 +2,7 @@
 // docs/SHADING.md, "A ground at eye height"): each filter's mean luminance error from
 // the 4 x 4 box-filtered truth in two bands of distance, how much its far band changes
 // when the camera moves 1/7 cell (over the truth's own change), and the frame time.
-import { chromium } from '@playwright/test';
+import { launchChromium } from '../scripts/browser.js';
 import { serve } from '../scripts/serve.js';
 
 const size = (v: string) => v.split('x').map(Number) as [number, number];
@@ -19,10 +19,7 @@ const CASES: [string, object][] = [
 ];
 
 const server = await serve('WALL_BENCH_PORT');
-const browser = await chromium.launch({
-  executablePath: process.env.CHROMIUM_PATH || '/usr/bin/chromium',
-  args: ['--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run', '--no-sandbox'],
-});
+const browser = await launchChromium(process.env.BENCH_ANGLE ?? 'swiftshader');
 type Errors = { error: number[]; bias: number[]; motion: number };
 try {
   const page = await browser.newPage();

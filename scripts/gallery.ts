@@ -1,7 +1,7 @@
 // npm run gallery: renders every preset and the paper's figure set-ups in headless
 // Chromium (SwiftShader) into docs/gallery/*.png, and writes docs/gallery.md with the
 // parameters that made each picture.
-import { chromium } from '@playwright/test';
+import { launchChromium } from './browser.js';
 import { serve } from './serve.js';
 import { mkdirSync, writeFileSync } from 'node:fs';
 import { basename, dirname, join } from 'node:path';
@@ -47,10 +47,7 @@ const entries: Entry[] = [
 ];
 
 const server = await serve('WALL_GALLERY_PORT');
-const browser = await chromium.launch({
-  executablePath: process.env.CHROMIUM_PATH || '/usr/bin/chromium',
-  args: ['--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run', '--no-sandbox'],
-});
+const browser = await launchChromium();
 try {
   mkdirSync(out, { recursive: true });
   const page = await browser.newPage();

@@ -54,14 +54,19 @@ function draw(options: WallMaterialOptions, w: number, h: number, forward: numbe
   return out;
 }
 
-/** Rec. 709 luminance (0 to 255) of each pixel of an RGBA8 picture, box-filtered `n` x `n` down to w x h. */
-function luminance(p: Uint8Array, w: number, h: number, n = 1): Float64Array {
-  const out = new Float64Array(w * h);
-  for (let y = 0; y < h * n; y++) for (let x = 0; x < w * n; x++) {
-    const k = 4 * (y * w * n + x);
-    out[Math.floor(y / n) * w + Math.floor(x / n)]! += (0.2126 * p[k]! + 0.7152 * p[k + 1]! + 0.0722 * p[k + 2]!) / (n * n);
+/** The mean of each channel of an RGBA8 picture of (w n) x (h n) pixels over each n x n block: w x h RGBA, 0 to 255. */
+function box(p: Uint8Array, w: number, h: number, n: number): Float64Array {
+  const out = new Float64Array(w * h * 4);
+  for (let y = 0; y < h * n; y++) for (let x = 0; x < w * n; x++) for (let i = 0; i < 4; i++) {
+    out[4 * (Math.floor(y / n) * w + Math.floor(x / n)) + i]! += p[4 * (y * w * n + x) + i]! / (n * n);
   }
   return out;
+}
+
+/** Rec. 709 luminance (0 to 255) of each pixel of an RGBA8 picture, box-filtered `n` x `n` down to w x h. */
+function luminance(p: Uint8Array, w: number, h: number, n = 1): Float64Array {
+  const rgba = box(p, w, h, n);
+  return Float64Array.from({ length: w * h }, (_, k) => 0.2126 * rgba[4 * k]! + 0.7152 * rgba[4 * k + 1]! + 0.0722 * rgba[4 * k + 2]!);
 }
 
 /** Each pixel's distance (m) along its centre's ray to the ground, Infinity above the horizon. */
@@ -117,13 +122,8 @@ function errors(base: WallMaterialOptions, cases: WallMaterialOptions[], w = 320
 
 /** The frame of each of `cases` and the truth of `base`, at w x h, stacked top to bottom, as a PNG data URL (for looking, not for testing). */
 function picture(base: WallMaterialOptions, cases: WallMaterialOptions[], w = 640, h = 360): string {
-  const truth = draw({ ...base, antialias: true }, w * TRUTH, h * TRUTH, 0);
-  const sum = new Float64Array(w * h * 4);
-  for (let y = 0; y < h * TRUTH; y++) for (let x = 0; x < w * TRUTH; x++) for (let i = 0; i < 4; i++) {
-    sum[4 * (Math.floor(y / TRUTH) * w + Math.floor(x / TRUTH)) + i]! += truth[4 * (y * w * TRUTH + x) + i]! / (TRUTH * TRUTH);
-  }
-  const box = new Uint8Array(Uint8ClampedArray.from(sum).buffer);
-  const frames = [...cases.map((c) => draw({ ...base, ...c }, w, h, 0)), box];
+  const truth = box(draw({ ...base, antialias: true }, w * TRUTH, h * TRUTH, 0), w, h, TRUTH);
+  const frames = [...cases.map((c) => draw({ ...base, ...c }, w, h, 0)), new Uint8Array(Uint8ClampedArray.from(truth).buffer)];
   const c = document.createElement('canvas');
   c.width = w;
   c.height = frames.length * h;
