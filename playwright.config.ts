@@ -27,6 +27,8 @@ export default defineConfig({
       args: [
         '--use-angle=swiftshader',
         '--enable-unsafe-swiftshader',
+        // WebGPU (e2e/webgpu.spec.ts): on SwiftShader too, for pages served over http.
+        '--enable-unsafe-webgpu',
         '--disable-background-networking',
         '--disable-component-update',
         '--disable-sync',

@@ -1,5 +1,5 @@
 // The npm package's JavaScript: one ES module per subpath (src/<name>.ts to
-// dist/<name>.js), shared code split into chunks, GLSL files inlined as strings (so the
+// dist/<name>.js), shared code split into chunks, GLSL and WGSL files inlined as strings (so the
 // shipped code needs no bundler; without their comments: scripts/vite-glsl.ts),
 // dependencies left as imports. Types come from tsc
 // (tsconfig.build.json), never written by hand.
@@ -7,7 +7,7 @@ import { defineConfig } from 'vite';
 import { glslWithoutComments } from './scripts/vite-glsl.js';
 
 /** The package's subpaths, by entry name: '.' is index. */
-export const ENTRIES = ['index', 'internals', 'glsl', 'render', 'three', 'element'] as const;
+export const ENTRIES = ['index', 'internals', 'glsl', 'wgsl', 'render', 'three', 'element'] as const;
 
 export default defineConfig({
   plugins: [glslWithoutComments()],

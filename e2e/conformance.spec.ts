@@ -1,13 +1,11 @@
 // The GLSL library against the TypeScript core in headless Chromium (SwiftShader).
 import { test, expect, type Page } from '@playwright/test';
 import { readFileSync } from 'node:fs';
+import { type Harness, expectArbitraryScale, expectBricks, expectTiles, TILE_CASES, tileTitle } from './cases.js';
 
 declare global {
   interface Window {
-    wallTest: {
-      ready: boolean;
-      tiles(c: object): { total: number; mismatches: number; first: string };
-      bricks(c: object): { total: number; mismatches: number; worstDistance: number; first: string };
+    wallTest: Harness & {
       views(samples: number): Record<string, { distinct: number; sum: number; again: number; error: number }>;
       shadertoy(): { linked: boolean; equal: Record<string, number>; distinct: number };
       library(): { total: number; mismatches: number };
@@ -32,74 +30,24 @@ async function open(page: Page): Promise<void> {
   });
 }
 
-const P = 4093, Q = 4091;
-// Origins in cells: 0, negative, +-2^22, and multiples of each hash modulus (blocks are
-// 2 cells, so a block multiple of P is a cell multiple of 2P).
-const ORIGINS: [number, number][] = [
-  [0, 0],
-  [-1000, -333],
-  [2 ** 22, -(2 ** 22)],
-  [-(2 ** 22) - 256, 2 ** 22 - 256],
-  [2 * P * 5, 2 * Q * 3 - 128],
-  [2 * P * 1000, -2 * Q * 1000 - 99],
-];
-const SEEDS = [0, 12345, 2 ** 20];
-const LINES = [1, 2, 3, 4, 5, 10, Infinity];
-
-const CASES: { origin: [number, number]; specialised: boolean }[] = [
-  ...ORIGINS.map((origin) => ({ origin, specialised: false })),
-  // As the renderer compiles it: WALL_DAPPING_KIND defined, other paths compiled away.
-  { origin: [0, 0], specialised: true },
-  { origin: [2 ** 22, -(2 ** 22)], specialised: true },
-];
-
-for (const { origin: [ox, oy], specialised } of CASES) {
-  test(`wallTile${specialised ? ' (specialised per dapping kind)' : ''} equals the core at origin (${ox}, ${oy}): colors 3, 4, 7 x maxLine 1, 2, 3, 4, 5, 10, none x 3 seeds`, async ({ page }) => {
+for (const c of TILE_CASES) {
+  test(tileTitle(c), async ({ page }) => {
     test.setTimeout(240_000);
     await open(page);
-    const results = await page.evaluate(({ ox, oy, SEEDS, LINES, specialised }) => {
-      const out: string[] = [];
-      let total = 0, bad = 0;
-      for (const colors of [3, 4, 7]) for (const maxLine of LINES) for (const seed of SEEDS) {
-        const r = window.wallTest.tiles({ origin: [ox, oy], size: 256, seed, colors, maxLine: maxLine === null ? Infinity : maxLine, specialised });
-        total += r.total;
-        bad += r.mismatches;
-        if (r.mismatches) out.push(`colors ${colors} maxLine ${maxLine} seed ${seed}: ${r.mismatches} (${r.first})`);
-      }
-      return { out, total, bad };
-    }, { ox, oy, SEEDS, LINES: LINES.map((n) => (n === Infinity ? null : n)), specialised });
-    expect(results.out).toEqual([]);
-    expect(results.bad).toBe(0);
-    expect(results.total).toBe(63 * 256 * 256);
+    await expectTiles(page, 'wallTest', c);
   });
 }
 
 test('wallBrick equals brickAt at pixel centres, power-of-two scales and integer offsets: 100 %', async ({ page }) => {
   test.setTimeout(240_000);
   await open(page);
-  const cases = [
-    { origin: [0, 0], offset: [-64, -64], scale: 0.5, seed: 0, colors: 4, maxLine: 2 },
-    { origin: [-5000, 77], offset: [0, 0], scale: 0.125, seed: 99, colors: 3, maxLine: Infinity },
-    { origin: [2 ** 22, -(2 ** 22)], offset: [-3, 5], scale: 0.0625, seed: 2 ** 20, colors: 7, maxLine: 5 },
-    { origin: [2 * P * 1000 - 64, 2 * P * 3], offset: [0, -16], scale: 0.25, seed: 7, colors: 4, maxLine: 1 },
-    { origin: [123, -456], offset: [0, 0], scale: 1 / 32, seed: 5, colors: 64, maxLine: 10 },
-    // Near both ends of the domain, where brick values once repeated (4093 x 4091 cells apart).
-    { origin: [-(2 ** 23) + 8, 2 ** 23 - 200], offset: [0, 0], scale: 0.25, seed: 3, colors: 5, maxLine: 4 },
-  ];
-  for (const c of cases) {
-    const r = await page.evaluate((c) => window.wallTest.bricks({ ...c, size: 192, maxLine: c.maxLine ?? Infinity }), { ...c, maxLine: c.maxLine === Infinity ? null : c.maxLine });
-    expect(r.first, JSON.stringify(c)).toBe('');
-    expect(r.mismatches).toBe(0);
-  }
+  await expectBricks(page, 'wallTest');
 });
 
 test('wallBrick at an arbitrary scale: >= 99.9 % of pixels equal, mismatches only on mortar lines', async ({ page }) => {
   test.setTimeout(120_000);
   await open(page);
-  const r = await page.evaluate(() => window.wallTest.bricks({ origin: [31, -17], offset: [0.3183, -0.7071], scale: 0.0137, size: 256, seed: 1, colors: 5, maxLine: 3 }));
-  console.log(`arbitrary scale: ${r.total - r.mismatches} / ${r.total} pixels equal, worst mismatch ${r.worstDistance.toExponential(2)} cells from a mortar line`);
-  expect((r.total - r.mismatches) / r.total).toBeGreaterThanOrEqual(0.999);
-  expect(r.worstDistance).toBeLessThan(1e-5);
+  await expectArbitraryScale(page, 'wallTest');
 });
 
 test('every view renders without GL errors, is not constant, and renders the same twice', async ({ page }) => {

@@ -1,12 +1,12 @@
 // npm run build (and prepack): the npm package in dist/, from nothing.
 // - dist/<entry>.js: one ES module per subpath, by Vite's library mode (vite.lib.config.ts);
 // - dist/**/*.d.ts: the types, by tsc (tsconfig.build.json);
-// - dist/shaders/*.glsl: the raw chunks of shaders/ with the generated <constants>;
-// - dist/stochastic-wall.glsl, dist/stochastic-wall.shadertoy.glsl (scripts/shadertoy.ts).
+// - dist/shaders/*.glsl, *.wgsl: the raw chunks of shaders/ with the generated <constants>;
+// - dist/stochastic-wall.glsl, dist/stochastic-wall.shadertoy.glsl, dist/stochastic-wall.wgsl (scripts/shadertoy.ts).
 import { execFileSync } from 'node:child_process';
 import { mkdirSync, readdirSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
-import { withGenerated } from '../src/render/constants.js';
+import { withGenerated, withGeneratedWgsl } from '../src/render/constants.js';
 
 const root = join(import.meta.dirname, '..');
 const bin = (name: string) => join(root, 'node_modules', '.bin', name);
@@ -16,8 +16,9 @@ rmSync(join(root, 'dist'), { recursive: true, force: true });
 run(bin('vite'), ['build', '--config', 'vite.lib.config.ts', '--logLevel', 'warn']);
 run(bin('tsc'), ['-p', 'tsconfig.build.json']);
 const dir = join(root, 'shaders');
-const chunks = withGenerated(Object.fromEntries(readdirSync(dir).filter((f) => f.endsWith('.glsl')).map((f) => [f.slice(0, -5), readFileSync(join(dir, f), 'utf8')])));
+const files = (ext: string) => Object.fromEntries(readdirSync(dir).filter((f) => f.endsWith(ext)).map((f) => [f.slice(0, -ext.length), readFileSync(join(dir, f), 'utf8')]));
 mkdirSync(join(root, 'dist', 'shaders'), { recursive: true });
-for (const [name, text] of Object.entries(chunks)) writeFileSync(join(root, 'dist', 'shaders', `${name}.glsl`), text);
+for (const [name, text] of Object.entries(withGenerated(files('.glsl')))) writeFileSync(join(root, 'dist', 'shaders', `${name}.glsl`), text);
+for (const [name, text] of Object.entries(withGeneratedWgsl(files('.wgsl')))) writeFileSync(join(root, 'dist', 'shaders', `${name}.wgsl`), text);
 run(process.execPath, ['--import', 'tsx', join(root, 'scripts', 'shadertoy.ts')]);
 console.log(`built dist/: ${readdirSync(join(root, 'dist')).length} entries`);

@@ -1,6 +1,6 @@
 // npm run size: what each subpath of the package costs a user, minified and gzipped
 // (each dist/<entry>.js bundled with its shared chunks, dependencies left out), and
-// the GLSL library gzipped; exits non-zero when one is over its budget.
+// the GLSL and WGSL libraries gzipped; exits non-zero when one is over its budget.
 import { build } from 'esbuild';
 import { gzipSync } from 'node:zlib';
 import { existsSync } from 'node:fs';
@@ -20,6 +20,8 @@ const alone = await build({ stdin: { contents: "import { createWall } from './di
 rows.push(['createWall', gzipSync(alone.outputFiles[0]!.contents, { level: 9 }).length, WALL_ALONE]);
 const { library } = await import(join(root, 'dist', 'glsl.js'));
 rows.push(['glsl', gzipSync(Buffer.from(library as string), { level: 9 }).length, BUDGETS.glsl!]);
+const wgsl = await import(join(root, 'dist', 'wgsl.js'));
+rows.push(['wgsl', gzipSync(Buffer.from(wgsl.library as string), { level: 9 }).length, BUDGETS.wgsl!]);
 
 console.log('| subpath | min+gz bytes | budget | |');
 console.log('| --- | --- | --- | --- |');
@@ -27,7 +29,7 @@ let over = 0;
 for (const [name, bytes, budget] of rows) {
   const ok = bytes <= budget;
   over += ok ? 0 : 1;
-  const label = name === 'index' ? 'stochastic-wall' : name === 'glsl' ? 'stochastic-wall/glsl (library, gz)' : name === 'createWall' ? 'createWall alone (tree-shaken)' : `stochastic-wall/${name}`;
+  const label = name === 'index' ? 'stochastic-wall' : name === 'glsl' || name === 'wgsl' ? `stochastic-wall/${name} (library, gz)` : name === 'createWall' ? 'createWall alone (tree-shaken)' : `stochastic-wall/${name}`;
   console.log(`| ${label} | ${bytes} | ${budget} | ${ok ? 'ok' : 'OVER BUDGET'} |`);
 }
 if (over) {

@@ -1,4 +1,4 @@
-// A Vite plugin for the GLSL of shaders/: a `?raw` import of a .glsl file gives its text
+// A Vite plugin for the GLSL and WGSL of shaders/: a `?raw` import of a .glsl or .wgsl file gives its text
 // without comments or blank lines (src/render/include.ts, stripComments), in the dev
 // server, the tests and the package alike. The files themselves, and the raw chunks the
 // package ships under stochastic-wall/shaders/, keep their comments.
@@ -11,7 +11,7 @@ export function glslWithoutComments(): Plugin {
     name: 'stochastic-wall:glsl-without-comments',
     enforce: 'pre',
     load(id) {
-      if (!id.endsWith('.glsl?raw')) return null;
+      if (!id.endsWith('.glsl?raw') && !id.endsWith('.wgsl?raw')) return null;
       const file = id.slice(0, -'?raw'.length);
       this.addWatchFile(file);
       return `export default ${JSON.stringify(stripComments(readFileSync(file, 'utf8')))};`;

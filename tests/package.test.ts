@@ -8,9 +8,9 @@ import { cpSync, mkdirSync, mkdtempSync, readdirSync, readFileSync, rmSync, syml
 import { tmpdir } from 'node:os';
 import { join, resolve } from 'node:path';
 import { readmeBlock, readmeExample } from './helpers.js';
-import { withGenerated } from '../src/render/constants.js';
+import { withGenerated, withGeneratedWgsl } from '../src/render/constants.js';
 import { buildLibrary } from '../src/render/shadertoy.js';
-import { stripComments } from '../src/render/include.js';
+import { buildWgslLibrary, stripComments } from '../src/render/include.js';
 import { WALL_ALONE } from '../scripts/budgets.js';
 import { build } from 'esbuild';
 import { gzipSync } from 'node:zlib';
@@ -25,7 +25,7 @@ function sh(cmd: string, args: string[], cwd: string): string {
     throw new Error(`${cmd} ${args.join(' ')} failed in ${cwd}:\n${stdout ?? ''}${stderr ?? ''}`);
   }
 }
-const SUBPATHS = ['stochastic-wall', 'stochastic-wall/internals', 'stochastic-wall/glsl', 'stochastic-wall/render', 'stochastic-wall/three', 'stochastic-wall/element'];
+const SUBPATHS = ['stochastic-wall', 'stochastic-wall/internals', 'stochastic-wall/glsl', 'stochastic-wall/wgsl', 'stochastic-wall/render', 'stochastic-wall/three', 'stochastic-wall/element'];
 
 describe('npm package', () => {
   it('packs, installs into a fresh project, and every subpath works as documented', async () => {
@@ -38,8 +38,8 @@ describe('npm package', () => {
       sh('npm', ['pack', '--silent', '--pack-destination', dir], copy);
       const tarball = readdirSync(dir).find((f) => f.endsWith('.tgz'))!;
       const files = sh('tar', ['-tzf', join(dir, tarball)], dir).split('\n').filter(Boolean);
-      for (const f of ['index', 'internals', 'glsl', 'render', 'three', 'element']) for (const ext of ['js', 'd.ts']) expect(files).toContain(`package/dist/${f}.${ext}`);
-      for (const f of ['dist/shaders/tiling.glsl', 'dist/shaders/constants.glsl', 'dist/stochastic-wall.glsl', 'dist/three.js.map', 'README.md', 'LICENSE']) expect(files).toContain(`package/${f}`);
+      for (const f of ['index', 'internals', 'glsl', 'wgsl', 'render', 'three', 'element']) for (const ext of ['js', 'd.ts']) expect(files).toContain(`package/dist/${f}.${ext}`);
+      for (const f of ['dist/shaders/tiling.glsl', 'dist/shaders/constants.glsl', 'dist/stochastic-wall.glsl', 'dist/shaders/tiling.wgsl', 'dist/shaders/constants.wgsl', 'dist/stochastic-wall.wgsl', 'dist/three.js.map', 'README.md', 'LICENSE']) expect(files).toContain(`package/${f}`);
       expect(files.filter((f) => /^package\/(src|tests|e2e|bench|node_modules|shaders)\//.test(f))).toEqual([]);
 
       const app = join(dir, 'app');
@@ -61,6 +61,10 @@ out.library = glsl.library;
 out.hash = glsl.hash;
 out.constants = glsl.constants === glsl.chunks.constants;
 out.raw = readFileSync(new URL(import.meta.resolve('stochastic-wall/shaders/tiling.glsl')), 'utf8');
+const wgsl = await import('stochastic-wall/wgsl');
+out.wgslChunks = Object.keys(wgsl.chunks).sort();
+out.wgslLibrary = wgsl.library;
+out.wgslRaw = readFileSync(new URL(import.meta.resolve('stochastic-wall/shaders/tiling.wgsl')), 'utf8');
 console.log(JSON.stringify(out));`);
       const got = JSON.parse(sh('node', ['subpaths.mjs'], app));
       expect(got['stochastic-wall']).toEqual(['CELL_LIMIT', 'COORD_LIMIT', 'MAX_LINE_LIMIT', 'PALETTE_MAX', 'PERIOD_MAX', 'SHADING_FEATURES', 'SHADING_FIELDS', 'colourOffset', 'createShading', 'createTileableWall', 'createWall', 'presets']);
@@ -77,6 +81,11 @@ console.log(JSON.stringify(out));`);
       const fromDisk = withGenerated(Object.fromEntries(shaders.filter((n) => n !== 'shadertoy').map((n) => [n, stripComments(readFileSync(join(root, 'shaders', `${n}.glsl`), 'utf8'))])));
       expect(got.library).toBe(buildLibrary(fromDisk));
       expect(got.constants).toBe(true);
+      // The WGSL likewise: its chunks are the .wgsl files, its library every chunk once.
+      const wgslShaders = readdirSync(join(root, 'shaders')).filter((f) => f.endsWith('.wgsl')).map((f) => f.slice(0, -5));
+      expect(got.wgslChunks).toEqual([...wgslShaders, 'constants'].sort());
+      expect(got.wgslRaw).toBe(readFileSync(join(root, 'shaders/tiling.wgsl'), 'utf8'));
+      expect(got.wgslLibrary).toBe(buildWgslLibrary(withGeneratedWgsl(Object.fromEntries(wgslShaders.map((n) => [n, stripComments(readFileSync(join(root, 'shaders', `${n}.wgsl`), 'utf8'))])))));
 
       // CommonJS: require() of the ES module (Node >= 20.19).
       writeFileSync(join(app, 'require.cjs'), "const { createWall } = require('stochastic-wall');\nconsole.log(createWall({ seed: 7 }).brickAt(1.2, 0.5).x1);\n");
@@ -87,6 +96,7 @@ console.log(JSON.stringify(out));`);
 import { createWall, type Brick } from 'stochastic-wall';
 import { hash, hashKey } from 'stochastic-wall/internals';
 import { library, chunks, tiling } from 'stochastic-wall/glsl';
+import { library as wgslLibrary } from 'stochastic-wall/wgsl';
 import { createWallRenderer, type Camera, type WallView } from 'stochastic-wall/render';
 import { wallMaterial, wallPoint } from 'stochastic-wall/three';
 import { StochasticWallElement } from 'stochastic-wall/element';
@@ -95,7 +105,7 @@ export const point: [number, number] = wallPoint({ x: 0.5, y: 0.5 }, { scale: 4 
 export const element: StochasticWallElement = document.createElement('stochastic-wall');
 const b: Brick = createWall({ seed: 1 }).brickAt(0.5, 0.5);
 const n: number = hash(1, 2, hashKey(3, 0)) + b.x0;
-const s: string = library + chunks.brick + tiling;
+const s: string = library + chunks.brick + tiling + wgslLibrary;
 const view: WallView = 'uv';
 const camera: Camera = { x: 0, y: 0, scale: 8 };
 export const use = (canvas: HTMLCanvasElement) => createWallRenderer(canvas, { view }).render(camera);

@@ -2,13 +2,11 @@
 // in the page, with the TypeScript core (the same modules the npm package ships).
 import * as twgl from 'twgl.js';
 import { createWall } from '../../src/index.js';
-import { hashKey } from '../../src/core/hash.js';
-import { DAPPING_KINDS, dappingFor, dappingKind } from '../../src/core/dapping.js';
+import { DAPPING_KINDS, dappingKind } from '../../src/core/dapping.js';
 import { glslMaxLine } from '../../src/render/constants.js';
-import { solveBlock } from '../../src/core/tiling.js';
-import { BLOCK_SLOTS, hSlot, vSlot } from '../../src/core/slots.js';
 import { chunks as CHUNKS } from '../../src/glsl.js';
 import { drawFloat as drawFloatIn } from './float.js';
+import { compareBricks, compareTiles, type BrickCase, type TileCase } from './reference.js';
 import { resolveIncludes } from '../../src/render/include.js';
 import { FULLSCREEN_VERTEX, fragmentSource, compileProgram } from '../../src/render/programs.js';
 import { buildLibrary, buildShaderToy } from '../../src/render/shadertoy.js';
@@ -55,61 +53,15 @@ function drawFloat(p: twgl.ProgramInfo, uniforms: Record<string, unknown>, size:
   return drawFloatIn(gl, vao, p, uniforms, size, size);
 }
 
-interface TileCase { origin: [number, number]; size: number; seed: number; colors: number; maxLine: number; specialised?: boolean }
-
 /** wallTile for size x size cells against the core: cells that differ (all four edges compared). */
 function tiles(c: TileCase): { total: number; mismatches: number; first: string } {
-  const px = drawFloat(c.specialised ? tileProgramsByKind[dappingKind(c.maxLine)]! : tileProgram, { u_origin: c.origin, u_params: [c.seed, c.colors, glslMaxLine(c.maxLine)] }, c.size);
-  const t = { colors: c.colors, dapping: dappingFor(c.maxLine), key: hashKey(c.seed, 0) };
-  const e = new Int8Array(BLOCK_SLOTS);
-  let mismatches = 0, first = '';
-  let bx = NaN, by = NaN;
-  for (let y = 0; y < c.size; y++) {
-    for (let x = 0; x < c.size; x++) {
-      const i = c.origin[0] + x, j = c.origin[1] + y;
-      if (i >> 1 !== bx || j >> 1 !== by) {
-        bx = i >> 1;
-        by = j >> 1;
-        solveBlock(t, bx, by, e, 0);
-      }
-      const col = i - 2 * bx, row = j - 2 * by;
-      const want = [e[hSlot(col, row)], e[hSlot(col, row + 1)], e[vSlot(col, row)], e[vSlot(col + 1, row)]];
-      const k = 4 * (y * c.size + x);
-      if (want.some((w, n) => w !== px[k + n])) {
-        if (!mismatches) first = `cell (${i}, ${j}): gpu ${[...px.subarray(k, k + 4)]} cpu ${want}`;
-        mismatches++;
-      }
-    }
-  }
-  return { total: c.size * c.size, mismatches, first };
+  return compareTiles(c, drawFloat(c.specialised ? tileProgramsByKind[dappingKind(c.maxLine)]! : tileProgram, { u_origin: c.origin, u_params: [c.seed, c.colors, glslMaxLine(c.maxLine)] }, c.size));
 }
-
-interface BrickCase { origin: [number, number]; offset: [number, number]; scale: number; size: number; seed: number; colors: number; maxLine: number }
 
 /** wallBrickAt at pixel centres against brickAt: identity, random and rectangle per pixel. */
 function bricks(c: BrickCase): { total: number; mismatches: number; worstDistance: number; first: string } {
   const u = { u_origin: c.origin, u_offset: c.offset, u_scale: c.scale, u_params: [c.seed, c.colors, glslMaxLine(c.maxLine)] };
-  const rect = drawFloat(brickProgram, { ...u, u_pass: 0 }, c.size);
-  const ids = drawFloat(brickProgram, { ...u, u_pass: 1 }, c.size);
-  const wall = createWall({ seed: c.seed, colors: c.colors, maxLine: c.maxLine });
-  let mismatches = 0, worstDistance = 0, first = '';
-  for (let y = 0; y < c.size; y++) {
-    for (let x = 0; x < c.size; x++) {
-      const lx = c.offset[0] + (x + 0.5) * c.scale, ly = c.offset[1] + (y + 0.5) * c.scale;
-      const b = wall.brickAt(c.origin[0] + lx, c.origin[1] + ly);
-      const k = 4 * (y * c.size + x);
-      const same =
-        ids[k] === b.i && ids[k + 1] === b.j && ids[k + 2] === b.random &&
-        Math.abs(rect[k]! - (b.x0 - c.origin[0])) < 1e-3 && Math.abs(rect[k + 1]! - (b.y0 - c.origin[1])) < 1e-3 &&
-        Math.abs(rect[k + 2]! - (b.x1 - c.origin[0])) < 1e-3 && Math.abs(rect[k + 3]! - (b.y1 - c.origin[1])) < 1e-3;
-      if (!same) {
-        if (!mismatches) first = `pixel (${x}, ${y}) at (${lx}, ${ly}): gpu ${[...rect.subarray(k, k + 4)]} ${[...ids.subarray(k, k + 3)]} cpu ${[b.x0, b.y0, b.x1, b.y1, b.i, b.j, b.random]}`;
-        mismatches++;
-        worstDistance = Math.max(worstDistance, b.distance);
-      }
-    }
-  }
-  return { total: c.size * c.size, mismatches, worstDistance, first };
+  return compareBricks(c, drawFloat(brickProgram, { ...u, u_pass: 0 }, c.size), drawFloat(brickProgram, { ...u, u_pass: 1 }, c.size));
 }
 
 function pixelsOf(target: HTMLCanvasElement): Uint8Array {

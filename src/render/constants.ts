@@ -48,39 +48,50 @@ export function literal(v: number): string {
   return /[.e]/.test(s) ? s : `${s}.0`;
 }
 
+/** One member of WallShading and the uniform slot floats it reads, in packShading's order. */
+interface ShadingMember { name: string; floats: 1 | 3 | 16; at: number }
+
+/** WallShading's members with the float index each starts at (SHADING_FIELDS, then SHADING_DERIVED). */
+function shadingMembers(): ShadingMember[] {
+  let at = 0;
+  return [...SHADING_FIELDS, ...SHADING_DERIVED].map((f) => {
+    const m = { name: f.name, floats: f.floats, at };
+    at += f.floats;
+    return m;
+  });
+}
+
+/** Float k of the slots as `s[k / 4].x` (GLSL and WGSL alike). */
+const slot = (k: number) => `s[${k >> 2}].${'xyzw'[k & 3]}`;
+
 /**
  * The shading part of <constants> (core/shading.ts): the feature bits, the struct
  * WallShading with one member per field, its reader from the uniform slots the renderer
  * fills with packShading, and one constructor per preset (wallPresetCastle() ...).
  */
 function shadingGlsl(name: (s: string) => string): string[] {
-  const slots = packShading(presets.castle).length / 4;
-  const at = (k: number) => `s[${k >> 2}].${'xyzw'[k & 3]}`;
   const members: string[] = [];
   const reads: string[] = [];
-  let k = 0;
-  for (const f of [...SHADING_FIELDS, ...SHADING_DERIVED]) {
-    if (f.floats === 16) {
-      members.push(`  vec4 ${f.name}[${PALETTE_MAX}];`);
-      for (let e = 0; e < PALETTE_MAX; e++, k += 4) reads.push(`  h.${f.name}[${e}] = s[${k >> 2}];`);
-    } else if (f.floats === 3) {
-      members.push(`  vec3 ${f.name};`);
-      reads.push(`  h.${f.name} = vec3(${at(k)}, ${at(k + 1)}, ${at(k + 2)});`);
-      k += 3;
+  for (const m of shadingMembers()) {
+    if (m.floats === 16) {
+      members.push(`  vec4 ${m.name}[${PALETTE_MAX}];`);
+      for (let e = 0; e < PALETTE_MAX; e++) reads.push(`  h.${m.name}[${e}] = s[${(m.at >> 2) + e}];`);
+    } else if (m.floats === 3) {
+      members.push(`  vec3 ${m.name};`);
+      reads.push(`  h.${m.name} = vec3(${slot(m.at)}, ${slot(m.at + 1)}, ${slot(m.at + 2)});`);
     } else {
-      members.push(`  float ${f.name};`);
-      reads.push(`  h.${f.name} = ${at(k)};`);
-      k += 1;
+      members.push(`  float ${m.name};`);
+      reads.push(`  h.${m.name} = ${slot(m.at)};`);
     }
   }
-  const preset = ([n, s]: [string, Shading]) => shadingConstructor(`wallPreset${n[0]!.toUpperCase()}${n.slice(1)}`, s);
+  const preset = ([n, s]: [string, Shading]) => shadingConstructor(presetName(n), s);
   return [
     '// Shading features (core/shading.ts SHADING_FEATURES): bits of WALL_FEATURES; a 0 bit compiles the feature out.',
     ...SHADING_FEATURES.map((f, bit) => `#define WALL_FEATURE_${name(f)} ${1 << bit}`),
     `#define WALL_FEATURES_ALL ${(1 << SHADING_FEATURES.length) - 1}`,
-    '// The shading parameters (core/shading.ts SHADING_FIELDS), in cell heights; palette[i] = (rgb, weight);',
-    '// then SHADING_DERIVED: light (unit, towards the light), halfway (between it and the viewer), invBevel, invStampSize, meanTone, invFlat.',
-    `#define WALL_SHADING_SLOTS ${slots}`,
+    SHADING_COMMENT[0]!,
+    SHADING_COMMENT[1]!,
+    `#define WALL_SHADING_SLOTS ${shadingSlots()}`,
     'struct WallShading {',
     ...members,
     '};',
@@ -95,6 +106,75 @@ function shadingGlsl(name: (s: string) => string): string[] {
   ];
 }
 
+const SHADING_COMMENT = [
+  '// The shading parameters (core/shading.ts SHADING_FIELDS), in cell heights; palette[i] = (rgb, weight);',
+  '// then SHADING_DERIVED: light (unit, towards the light), halfway (between it and the viewer), invBevel, invStampSize, meanTone, invFlat.',
+];
+
+/** vec4 slots of packShading's output. */
+const shadingSlots = () => packShading(presets.castle).length / 4;
+
+/** The constructor name of preset `n`: wallPresetCastle, wallPresetStainedGlass ... */
+const presetName = (n: string) => `wallPreset${n[0]!.toUpperCase()}${n.slice(1)}`;
+
+/**
+ * The text of the generated WGSL chunk `constants` (stochastic-wall/wgsl): the same
+ * definitions as the GLSL's, as typed WGSL constants (kinds and maxLine f32, views i32,
+ * feature bits u32), WallShading, wallShadingFromSlots and the presets.
+ */
+export function constantsWgsl(): string {
+  const name = (s: string) => s.replace(/[A-Z]/g, (c) => `_${c}`).toUpperCase();
+  const members: string[] = [];
+  const reads: string[] = [];
+  for (const m of shadingMembers()) {
+    if (m.floats === 16) {
+      members.push(`  ${m.name}: array<vec4f, ${PALETTE_MAX}>,`);
+      reads.push(`  h.${m.name} = array<vec4f, ${PALETTE_MAX}>(${Array.from({ length: PALETTE_MAX }, (_, e) => `s[${(m.at >> 2) + e}]`).join(', ')});`);
+    } else if (m.floats === 3) {
+      members.push(`  ${m.name}: vec3f,`);
+      reads.push(`  h.${m.name} = vec3f(${slot(m.at)}, ${slot(m.at + 1)}, ${slot(m.at + 2)});`);
+    } else {
+      members.push(`  ${m.name}: f32,`);
+      reads.push(`  h.${m.name} = ${slot(m.at)};`);
+    }
+  }
+  return [
+    '// Generated from the TypeScript (src/render/constants.ts): the one definition of what both languages share.',
+    '// Dapping kinds (core/dapping.ts): WallTiling.kind and the override WALL_DAPPING_KIND take these ids.',
+    ...DAPPING_KINDS.map((k, id) => `const WALL_KIND_${name(k)}: f32 = ${id}.0;`),
+    `// The largest maxLine dapped by pairs; WallParams.maxLine ${glslMaxLine(Infinity).toFixed(1)} means no limit.`,
+    `const WALL_PAIRS_MAX_LINE: f32 = ${PAIRS_MAX_LINE.toFixed(1)};`,
+    `const WALL_NO_LIMIT: f32 = ${glslMaxLine(Infinity).toFixed(1)};`,
+    '// Views (render/views.ts): the mode argument of wallView.',
+    ...VIEWS.map((v, id) => `const WALL_VIEW_${name(v)}: i32 = ${id};`),
+    '// Shading features (core/shading.ts SHADING_FEATURES): bits of the override WALL_FEATURES; a 0 bit folds the feature away.',
+    ...SHADING_FEATURES.map((f, bit) => `const WALL_FEATURE_${name(f)}: u32 = ${1 << bit}u;`),
+    `const WALL_FEATURES_ALL: u32 = ${(1 << SHADING_FEATURES.length) - 1}u;`,
+    SHADING_COMMENT[0]!,
+    SHADING_COMMENT[1]!,
+    `const WALL_SHADING_SLOTS: u32 = ${shadingSlots()}u;`,
+    'struct WallShading {',
+    ...members,
+    '}',
+    '// WallShading from the uniform slots the renderer fills (packShading in core/shading.ts).',
+    'fn wallShadingFromSlots(s: array<vec4f, WALL_SHADING_SLOTS>) -> WallShading {',
+    '  var h: WallShading;',
+    ...reads,
+    '  return h;',
+    '}',
+    '// The presets (core/shading.ts presets).',
+    ...Object.entries(presets).map(([n, s]) => shadingConstructorWgsl(presetName(n), s)),
+    '',
+  ].join('\n');
+}
+
+/** A WGSL function `name()` returning `s` as the renderer would upload it: f32 literals (suffix f) that parse to exactly packShading's floats. */
+export function shadingConstructorWgsl(name: string, s: Shading): string {
+  const v = [...packShading(s)].map((x) => `${literal(x)}f`);
+  const vecs = Array.from({ length: v.length / 4 }, (_, j) => `vec4f(${v.slice(4 * j, 4 * j + 4).join(', ')})`);
+  return `fn ${name}() -> WallShading {\n  return wallShadingFromSlots(array<vec4f, WALL_SHADING_SLOTS>(\n    ${vecs.join(',\n    ')}));\n}`;
+}
+
 /** A GLSL function `name()` returning `s` as the renderer would upload it (the presets' constructors, the playground's ShaderToy snippet). */
 export function shadingConstructor(name: string, s: Shading): string {
   const v = [...packShading(s)].map(literal);
@@ -104,6 +184,15 @@ export function shadingConstructor(name: string, s: Shading): string {
 
 /** GLSL chunks by name from shaders/, with the generated ones added; throws if a file would shadow one. */
 export function withGenerated(files: Readonly<Record<string, string>>): Readonly<Record<string, string>> {
-  if ('constants' in files) throw new Error('shaders/constants.glsl would shadow the generated chunk <constants>: remove it');
-  return Object.freeze({ ...files, constants: constantsChunk() });
+  return addConstants(files, 'glsl', constantsChunk());
+}
+
+/** WGSL chunks by name from shaders/, with the generated <constants> added; throws if a file would shadow it. */
+export function withGeneratedWgsl(files: Readonly<Record<string, string>>): Readonly<Record<string, string>> {
+  return addConstants(files, 'wgsl', constantsWgsl());
+}
+
+function addConstants(files: Readonly<Record<string, string>>, language: string, constants: string): Readonly<Record<string, string>> {
+  if ('constants' in files) throw new Error(`shaders/constants.${language} would shadow the generated chunk <constants>: remove it`);
+  return Object.freeze({ ...files, constants });
 }

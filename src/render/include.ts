@@ -31,3 +31,13 @@ export function resolveIncludes(source: string, chunks: Readonly<Record<string, 
     return `// ---- <${name}> ----\n${resolveIncludes(chunk, chunks, done, name)}`;
   });
 }
+
+/**
+ * The WGSL library: every chunk, each once, its includes resolved. WGSL declarations may
+ * come in any order, so a chunk's includes only say what it needs; the text is one
+ * module-scope block that a user pastes in front of their own.
+ */
+export function buildWgslLibrary(chunks: Readonly<Record<string, string>>): string {
+  const all = Object.keys(chunks).map((name) => `#include <${name}>`).join('\n');
+  return `// stochastic-wall: WGSL library of procedural Wang-tile walls (Derouet-Jourdan, Salvati, Jonchier 2017)\n${resolveIncludes(all, chunks, new Set(), 'library')}`;
+}

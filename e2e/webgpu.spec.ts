@@ -1,0 +1,88 @@
+// The WGSL library (stochastic-wall/wgsl) against the TypeScript core in headless
+// Chromium's WebGPU (SwiftShader): compute shaders write tiles and bricks to a storage
+// buffer, compared bit for bit with the core, as conformance.spec.ts does for the GLSL.
+import { test, expect, type Page } from '@playwright/test';
+type Difference = { max: number; mean: number; distinct: number };
+import { type Harness, expectArbitraryScale, expectBricks, expectTiles, TILE_CASES, tileTitle } from './cases.js';
+
+declare global {
+  interface Window {
+    wallGpu: Harness & {
+      adapter: { vendor: string; architecture: string };
+      views(c: object): Promise<Difference>;
+      over(c: object): Promise<Difference>;
+    };
+  }
+}
+
+async function open(page: Page): Promise<void> {
+  const errors: string[] = [];
+  page.on('pageerror', (e) => errors.push(e.message));
+  await page.goto('/e2e/pages/webgpu.html');
+  await page.waitForFunction(() => window.wallGpu?.ready, undefined, { timeout: 60_000 }).catch(() => {
+    throw new Error(`WebGPU page did not start (Chromium needs --enable-unsafe-webgpu and an http page): ${errors.join('; ')}`);
+  });
+}
+
+test('WebGPU runs here, on SwiftShader', async ({ page }) => {
+  await open(page);
+  const a = await page.evaluate(() => window.wallGpu.adapter);
+  console.log(`WebGPU adapter: ${a.vendor} ${a.architecture}`);
+  expect(a.vendor).not.toBe('');
+});
+
+for (const c of TILE_CASES) {
+  test(`WGSL ${tileTitle(c)}`, async ({ page }) => {
+    test.setTimeout(240_000);
+    await open(page);
+    await expectTiles(page, 'wallGpu', c);
+  });
+}
+
+test('WGSL wallBrickAt equals brickAt at pixel centres, power-of-two scales and integer offsets: 100 %', async ({ page }) => {
+  test.setTimeout(240_000);
+  await open(page);
+  await expectBricks(page, 'wallGpu');
+});
+
+test('WGSL wallBrickAt at an arbitrary scale: >= 99.9 % of pixels equal, mismatches only on mortar lines', async ({ page }) => {
+  test.setTimeout(120_000);
+  await open(page);
+  await expectArbitraryScale(page, 'wallGpu');
+});
+
+// WGSL's look against GLSL's: every preset, filtered (1 and 4 samples) and point-sampled,
+// at the filter tests' scales (1.5, 4 and 16 pixels per cell), and every map view. The
+// two compile to one machine here (SwiftShader), where they agree to the float; another
+// GPU's two compilers may round differently, hence half a level of 8 bits.
+const PRESETS = ['castle', 'ashlar', 'cobblestone', 'flagstone', 'magma', 'mosaic', 'stainedGlass'];
+
+test('WGSL wallPixel draws what the GLSL renderer draws: every preset, filtered and point-sampled, at 1.5, 4 and 16 px per cell, every view', async ({ page }) => {
+  test.setTimeout(240_000);
+  await open(page);
+  const cases: object[] = [];
+  for (const preset of PRESETS) {
+    for (const [samples, antialias] of [[1, true], [4, true], [1, false]] as const) for (const scale of [1.5, 4, 16]) cases.push({ preset, view: 'shaded', samples, antialias, scale });
+  }
+  for (const view of ['orientation', 'structure', 'bricks', 'uv', 'distance', 'albedo', 'height', 'normal', 'roughness']) cases.push({ preset: 'castle', view, samples: 4, antialias: true, scale: 9 });
+  const out: string[] = [];
+  let worst = 0;
+  for (const c of cases) {
+    const r = await page.evaluate((c) => window.wallGpu.views({ ...c, width: 48, height: 32, x: 10.3, y: -4.7 }), c);
+    worst = Math.max(worst, r.max);
+    if (!(r.max < 0.5 && r.mean < 0.01 && r.distinct > 1)) out.push(`${JSON.stringify(c)}: max ${r.max} mean ${r.mean} distinct ${r.distinct}`);
+  }
+  console.log(`WGSL against GLSL, ${cases.length} pictures: largest channel difference ${worst.toFixed(5)} / 255`);
+  expect(out).toEqual([]);
+});
+
+test('WGSL wallViewOver filters anisotropically as the GLSL does: probes along a footprint 8 times longer than wide, 1 and 4 samples', async ({ page }) => {
+  await open(page);
+  const out: string[] = [];
+  for (const preset of ['castle', 'cobblestone', 'magma']) for (const samples of [1, 4]) for (const view of ['shaded', 'albedo', 'normal']) {
+    const c = { preset, view, samples, size: 48, origin: [1000, -2000], offset: [0.25, 0.5], scale: 0.11, dx: [0.6, 0.05], dy: [0.02, 0.07] };
+    const r = await page.evaluate((c) => window.wallGpu.over(c), c);
+    if (!(r.max < 0.5 && r.mean < 0.01 && r.distinct > 100)) out.push(`${preset} ${view} ${samples}: max ${r.max} mean ${r.mean} distinct ${r.distinct}`);
+  }
+  expect(out).toEqual([]);
+});

@@ -1,0 +1,458 @@
+// The surface of a brick (paper §3.2; docs/SHADING.md), as shaders/surface.glsl, step
+// for step: albedo, height, normal, roughness and emission from one WallShading. The
+// terms that vary slowly across a pixel form a WallFacet, evaluated once per pixel and
+// brick; the terms that make the edges are evaluated per sample from the facet. All
+// noise lives in the brick's own frame, from its corner, seeded by its random value.
+// GLSL's #if on WALL_FEATURES, WALL_ANTIALIAS, WALL_STAMPS and WALL_SCRATCHES are
+// overrides here (a pipeline sets them; their defaults are the GLSL's): a test on one
+// folds away when the pipeline is created. The user maps of the GLSL (WALL_TONE_MAP,
+// WALL_STAMP_MAP) need bindings and are not part of the WGSL library (docs/WGSL.md).
+#include <brick>
+#include <constants>
+
+// The features compiled in (bits WALL_FEATURE_*).
+override WALL_FEATURES: u32 = WALL_FEATURES_ALL;
+// Stamps of the rock material per brick (texture bombing).
+override WALL_STAMPS: i32 = 3;
+// Filtering (docs/SHADING.md, "Every distance"): true box-filters every term over the
+// footprint the caller passes as `pixel`; false point-samples the surface.
+override WALL_ANTIALIAS: bool = true;
+// Scratches per brick.
+override WALL_SCRATCHES: i32 = 4;
+
+// Whether feature bit `bit` is compiled in.
+fn wallHas(bit: u32) -> bool {
+  return (WALL_FEATURES & bit) != 0u;
+}
+
+struct WallSurface {
+  albedo: vec3f,      // colour without light (as written to the canvas), in [0, 1]
+  height: f32,        // in [0, 1]: 0 deep in the mortar, about 0.85 on a stone's top
+  normal: vec3f,      // unit; z towards the viewer
+  roughness: f32,     // in [0, 1]
+  emission: vec3f,    // light emitted (magma mortar, stained glass), added after lighting
+  stone: f32,         // 1 on a stone, 0 in the mortar; the stone's share of the footprint between
+  occlusion: f32,     // ambient light reaching the point: 1 on a stone and mid-gap, less at the gap's walls
+  normalLength: f32,  // length of the mean of the unit normals over the footprint, in (0, 1]
+}
+
+// A brick as one pixel sees it: what its samples in that brick share.
+struct WallFacet {
+  rect: vec4f,      // the brick (WallBrick.rect), in cells, relative to the origin
+  cell: vec2f,      // WallBrick.cell
+  random: f32,      // WallBrick.random
+  centre: vec2f,    // where the pixel-rate terms were evaluated, in cells
+  tone: vec3f,      // the brick's colour (towards the palette's mean as the brick nears a pixel)
+  width: vec3f,     // half the gap at the centre, and its gradient (cell heights)
+  joint: f32,       // the other stone's half gap, as expected from here
+  relief: vec3f,    // the material's height at the centre, and its gradient
+  shade: f32,       // the material's albedo factor
+  scratch: f32,     // the share of the footprint the scratches cover, in [0, 1]
+  glow: f32,        // the mortar's glow factor
+  chip: vec3f,      // how much of the edge is broken off here, in [0, chips], and its gradient
+  mortar: f32,      // the mortar's albedo factor (its own texture)
+  lod: f32,         // 0: the brick spans many pixels; 1: about one (its mean is drawn)
+  spread: f32,      // variance of the normal's slope filtered away (widens the roughness)
+  size: vec2f,      // the brick's size (cell heights)
+  invSize: vec2f,   // 1 / size
+}
+
+// The permutation polynomial (34 x + 1) x mod 289: for x < 578 every product stays
+// below 2^24, so it is exact in f32 (docs/PRECISION.md).
+const WALL_PERM = 289.0;
+fn wallPermute(x: f32) -> f32 {
+  return wallMod((34.0 * x + 1.0) * x, WALL_PERM);
+}
+
+// The hashes (integers in [0, 288]) of the four corners (00, 10, 01, 11) of p's cell of
+// the integer lattice shifted by o (integers, |o| < 2^23), and p's place in that cell.
+fn wallLattice(p: vec2f, o: vec2f, f: ptr<function, vec2f>) -> vec4f {
+  let i = floor(p);
+  *f = p - i;
+  let a = vec2f(wallMod(i.x + o.x, WALL_PERM), wallMod(i.y + o.y, WALL_PERM));
+  let b = vec2f(wallShift(a.x, 1.0, WALL_PERM), wallShift(a.y, 1.0, WALL_PERM));
+  let x0 = wallPermute(a.x);
+  let x1 = wallPermute(b.x);
+  return vec4f(wallPermute(x0 + a.y), wallPermute(x1 + a.y), wallPermute(x0 + b.y), wallPermute(x1 + b.y));
+}
+
+// Value noise in [0, 1] and its gradient (cubic fade, differentiated analytically) at p,
+// on the integer lattice shifted by o.
+fn wallNoise(p: vec2f, o: vec2f) -> vec3f {
+  var f: vec2f;
+  let h = wallLattice(p, o, &f) * (1.0 / (WALL_PERM - 1.0));
+  let u = f * f * (3.0 - 2.0 * f);
+  let du = 6.0 * f * (1.0 - f);
+  let k = h.x - h.y - h.z + h.w;
+  return vec3f(h.x + (h.y - h.x) * u.x + (h.z - h.x) * u.y + k * u.x * u.y, du * (vec2f(h.y - h.x, h.z - h.x) + k * u.yx));
+}
+
+// Gradient noise (Perlin's) in about [-1, 1] and its gradient, on the same exact
+// lattice as wallNoise: each corner's gradient is two permutations of its hash.
+fn wallGradientNoise(p: vec2f, o: vec2f) -> vec3f {
+  var f: vec2f;
+  let h = wallLattice(p, o, &f);
+  let u = f * f * (3.0 - 2.0 * f);
+  let du = 6.0 * f * (1.0 - f);
+  let hy = vec4f(wallPermute(h.x), wallPermute(h.y), wallPermute(h.z), wallPermute(h.w));
+  const k = 2.0 / (WALL_PERM - 1.0);
+  let g00 = vec2f(h.x, hy.x) * k - 1.0;
+  let g10 = vec2f(h.y, hy.y) * k - 1.0;
+  let g01 = vec2f(h.z, hy.z) * k - 1.0;
+  let g11 = vec2f(h.w, hy.w) * k - 1.0;
+  let n00 = dot(g00, f);
+  let n10 = dot(g10, f - vec2f(1.0, 0.0));
+  let n01 = dot(g01, f - vec2f(0.0, 1.0));
+  let n11 = dot(g11, f - 1.0);
+  let c = n00 - n10 - n01 + n11;
+  let gc = g00 - g10 - g01 + g11;
+  let n = n00 + u.x * (n10 - n00) + u.y * (n01 - n00) + u.x * u.y * c;
+  let d = g00 + u.x * (g10 - g00) + u.y * (g01 - g00) + u.x * u.y * gc + du * (vec2f(n10 - n00, n01 - n00) + c * u.yx);
+  return vec3f(n, d);
+}
+
+// smoothstep(0, 1, t) of a clamped t and its derivative in t.
+fn wallSmooth(x: f32) -> vec2f {
+  let t = clamp(x, 0.0, 1.0);
+  return vec2f(t * t * (3.0 - 2.0 * t), 6.0 * t * (1.0 - t));
+}
+
+// The integral of wallSmooth(t).x from 0 to x: t^3 - t^4 / 2 on [0, 1], then linear.
+fn wallSmoothIntegral(x: f32) -> f32 {
+  let t = clamp(x, 0.0, 1.0);
+  return t * t * t * (1.0 - 0.5 * t) + max(x - 1.0, 0.0);
+}
+
+// wallSmooth box-filtered over [x - h, x + h] (h >= 0, in t's units): the mean value,
+// and the mean derivative. Below h = 1e-3 the point values.
+fn wallSmoothBox(x: f32, h: f32) -> vec2f {
+  let k = max(h, 1e-3);
+  let inv = 0.5 / k;
+  let box = vec2f(wallSmoothIntegral(x + k) - wallSmoothIntegral(x - k), wallSmooth(x + k).x - wallSmooth(x - k).x) * inv;
+  return select(wallSmooth(x), box, h > 1e-3);
+}
+
+// The mean of wallSmooth(t).y^2 (the squared slope of the rim) over [x - h, x + h].
+fn wallSmoothSquareIntegral(x: f32) -> f32 {
+  let t = clamp(x, 0.0, 1.0);
+  return 36.0 * t * t * t * (1.0 / 3.0 - t * (0.5 - 0.2 * t));
+}
+fn wallSmoothSquareBox(x: f32, h: f32) -> f32 {
+  let k = max(h, 1e-3);
+  let d = wallSmooth(x).y;
+  return select(d * d, (wallSmoothSquareIntegral(x + k) - wallSmoothSquareIntegral(x - k)) * (0.5 / k), h > 1e-3);
+}
+
+// The share of [t - h, t + h] that the gaps cover, for gaps [k L - a, k L + b] (every
+// integer k; a, b >= 0): the mortar along one axis of a brick of size L, filtered as a
+// grid line is. h = 0 is a point sample.
+fn wallGapIntegral(u: f32, period: f32, width: f32) -> f32 {
+  let k = floor(u / period);
+  return k * width + min(u - k * period, width);
+}
+fn wallGap(t: f32, h: f32, period: f32, a: f32, b: f32) -> f32 {
+  let width = min(a + b, period);
+  let u = t + a;
+  let k = max(h, 1e-5);
+  let box = (wallGapIntegral(u + k, period, width) - wallGapIntegral(u - k, period, width)) * (0.5 / k);
+  let point = select(0.0, 1.0, u - floor(u / period) * period < width);
+  return select(point, box, h > 1e-5);
+}
+
+// How much of a detail of `period` (cell heights) a footprint `fp` keeps: 1 while the
+// pixel is under a quarter of the period, 0 from one period on.
+fn wallBand(fp: f32, period: f32) -> f32 {
+  return 1.0 - smoothstep(0.25, 1.0, fp / period);
+}
+
+// A brick's brightness factor from jitter and the low bits of its random value.
+fn wallJitter(r: f32, s: WallShading) -> f32 {
+  return 1.0 + s.jitter * 0.8 * (fract(r * 4096.0) - 0.5);
+}
+
+// A brick's tone: a palette entry picked by weight with its random value, its
+// brightness varied by jitter with the value's low bits (exact: r * 4096 is).
+fn wallTone(r: f32, s: WallShading) -> vec3f {
+  let p0 = s.palette[0];
+  let p1 = s.palette[1];
+  let p2 = s.palette[2];
+  let p3 = s.palette[3];
+  let u = r * (p0.w + p1.w + p2.w + p3.w);
+  var start = p0.w;
+  var c = p0.rgb;
+  c = select(c, p1.rgb, u >= start && p1.w > 0.0);
+  start += p1.w;
+  c = select(c, p2.rgb, u >= start && p2.w > 0.0);
+  start += p2.w;
+  c = select(c, p3.rgb, u >= start && p3.w > 0.0);
+  return c * wallJitter(r, s);
+}
+
+// A colour kept below 1 without changing its hue: up to 0.9 as it is, above that the
+// largest channel rolls off towards 1 (a Reinhard shoulder), the others keep their ratio.
+fn wallShoulder(c: vec3f) -> vec3f {
+  let m = max(max(c.r, c.g), max(c.b, 1e-6));
+  let x = max(m - 0.9, 0.0);
+  let t = select(m, 0.9 + 0.1 * x / (x + 0.1), m > 0.9);
+  return c * (t / m);
+}
+
+// Chips (as surface.glsl): the gap widens by up to WALL_CHIP_GAP, the stone's top breaks
+// off as far as WALL_CHIP_REACH in, WALL_CHIP_DEPTH deep, behind a wall WALL_CHIP_WALL wide.
+const WALL_CHIP_GAP = 0.04;
+const WALL_CHIP_REACH = 0.12;
+const WALL_CHIP_DEPTH = 0.22;
+const WALL_CHIP_WALL = 0.015;
+
+// The fine grain's octaves: lattices of 1/16 to 1/256 cell heights.
+const WALL_GRAIN_OCTAVES = 5.0;
+
+// The pixel-rate terms of brick k seen from a pixel centred at c (cells, the origin's
+// frame); footprint: the pixel's extent on the wall's axes (cells), vec2f(0) for a point.
+fn wallFacet(k: WallBrick, c: vec2f, s: WallShading, footprint: vec2f) -> WallFacet {
+  let pixel = select(vec2f(0.0), footprint, WALL_ANTIALIAS);
+  var f: WallFacet;
+  f.rect = k.rect;
+  f.cell = k.cell;
+  f.random = k.random;
+  f.centre = c;
+  let asp = vec2f(s.aspect, 1.0);
+  let q = (c - k.rect.xy) * asp;
+  let size = (k.rect.zw - k.rect.xy) * asp;
+  let fp = pixel * asp;
+  let fpMax = max(fp.x, fp.y);
+  f.size = size;
+  f.invSize = 1.0 / size;
+  // Distance LOD: as the brick shrinks towards a pixel, what the pixel averages.
+  f.lod = smoothstep(0.3, 1.2, fpMax * max(f.invSize.x, f.invSize.y));
+  // The two lanes of the brick's hash (random = (a * 4096 + b) / 2^24, exactly).
+  let la = floor(k.random * 4096.0);
+  let lb = k.random * 16777216.0 - la * 4096.0;
+  // The brick's share of what a pixel averages; the rest goes to the palette's mean
+  // (surface.glsl: 1 / (1 + r min(r / 2, 1) / 2) per axis).
+  let r = fp * f.invSize;
+  let bricks = 1.0 + 0.5 * r * min(0.5 * r, vec2f(1.0));
+  f.tone = mix(s.meanTone, wallTone(k.random, s), 1.0 / (bricks.x * bricks.y));
+  f.width = vec3f(0.5 * s.mortarWidth, 0.0, 0.0);
+  f.glow = 1.0;
+  f.mortar = 1.0;
+  f.chip = vec3f(0.0);
+  f.shade = 1.0;
+  f.scratch = 0.0;
+  f.spread = 0.0;
+  f.relief = vec3f(0.0);
+  if (wallHas(WALL_FEATURE_TILT)) {
+    // Each stone sits at its own height and leans its own way (bits of its random value).
+    let tilt = s.tilt * (vec3f(fract(k.random * 64.0), fract(k.random * 512.0), fract(k.random * 32768.0)) - 0.5);
+    f.relief = vec3f(0.08 * tilt.x, 0.2 * tilt.yz * min(f.invSize.x, f.invSize.y));
+    f.relief.x += dot(f.relief.yz, q - 0.5 * size);
+  }
+  if (wallHas(WALL_FEATURE_MORTAR_NOISE)) {
+    // Irregular gaps (Fig. 9 c): the width varies along the edges by noise.
+    let bandN = wallBand(fpMax, 1.0 / 3.0);
+    let n = wallNoise(q * 3.0, vec2f(la, lb));
+    f.width += bandN * 0.5 * s.mortarWidth * s.mortarNoise * vec3f(2.0 * n.x - 1.0, 6.0 * n.yz);
+    f.glow = 1.0 + bandN * s.mortarNoise * (n.x - 0.5);
+  }
+  // The other stone of a joint is not seen from here: its edge is expected at the
+  // plain half gap plus its chips' mean bite.
+  f.joint = 0.5 * s.mortarWidth;
+  if (wallHas(WALL_FEATURE_CHIPS)) {
+    f.joint += s.chips * WALL_CHIP_GAP * 0.25;
+    // Chips: a two-octave noise bites the stone's edge back, band-limited towards its
+    // mean bite 0.25 (surface.glsl).
+    let band19 = wallBand(fpMax, 1.0 / 19.0);
+    var m = wallNoise(q * 7.0, vec2f(lb, la)) * vec3f(1.0, 7.0, 7.0);
+    m += (wallNoise(q * 19.0, vec2f(la, la + lb)) - vec3f(0.5, 0.0, 0.0)) * vec3f(0.35, 6.65, 6.65) * band19;
+    let bite = wallSmoothBox((m.x - 0.62) * (1.0 / 0.12), 0.5 * fpMax * 0.6 * (7.0 + 6.65 * band19) * (1.0 / 0.12));
+    let band7 = wallBand(fpMax, 1.0 / 7.0);
+    f.chip = s.chips * vec3f(mix(0.25, bite.x, band7), band7 * bite.y * (1.0 / 0.12) * m.yz);
+    f.width += WALL_CHIP_GAP * f.chip;
+  }
+  if (wallHas(WALL_FEATURE_STAMPS)) {
+    // Texture bombing [6]: WALL_STAMPS soft, elongated dabs per brick, each from one
+    // word of the brick's hash stream (every step exact, as surface.glsl).
+    var st = vec2f(la, lb);
+    var dabs = vec3f(0.0);
+    for (var i = 0; i < WALL_STAMPS; i++) {
+      st = wallHashNext(st);
+      let d = q - st * vec2f(1.0 / WALL_P, 1.0 / WALL_Q) * size;
+      let u = fract(st * (1.0 / 64.0)) - (31.5 / 64.0);
+      let axis = u * inverseSqrt(dot(u, u));
+      let mixed = fract(st.x * st.y * (1.0 / 4096.0));
+      let inv = vec2f(1.0, 2.0) * (s.invStampSize / (0.6 + 0.8 * fract(mixed * 2.0)));
+      let e = vec2f(dot(d, axis), dot(d, vec2f(-axis.y, axis.x))) * inv;
+      let lobe = select(-1.0, 1.0, mixed < 0.5) * wallBand(fpMax, 2.0 / inv.y);
+      let v = max(0.0, 1.0 - dot(e, e));
+      dabs += lobe * vec3f(v * v, -4.0 * v * (e.x * inv.x * axis + e.y * inv.y * vec2f(-axis.y, axis.x)));
+    }
+    f.relief += s.stamps * 0.12 * dabs;
+    f.shade += s.stamps * 0.22 * dabs.x;
+  }
+  if (wallHas(WALL_FEATURE_GRAIN)) {
+    // Fine grain in WALL_GRAIN_OCTAVES octaves, each faded out as its lattice passes the
+    // pixel; the octaves a pixel would fade entirely are not computed (a loop whose
+    // trip count varies, not a branch).
+    let octaves = i32(clamp(floor(log2(1.0 / (16.0 * max(fpMax, 1e-6)))) + 1.0, 0.0, WALL_GRAIN_OCTAVES));
+    var freq = 16.0;
+    var amp = 1.0;
+    for (var i = 0; i < octaves; i++) {
+      let band = wallBand(fpMax, 1.0 / freq);
+      let g = 0.5 * wallGradientNoise(q * freq, vec2f(la + lb + f32(i) * 61.0, lb));
+      f.relief += s.grain * 0.05 * amp * band * vec3f(g.x, freq * g.yz);
+      f.shade *= 1.0 + s.grain * 0.3 * amp * band * g.x;
+      f.mortar *= 1.0 + s.grain * select(0.4, 1.2, i == 1) * band * g.x;
+      freq *= 2.0;
+      amp *= 0.5;
+    }
+    var lost = 0.0;
+    for (var i = 0.0; i < WALL_GRAIN_OCTAVES; i += 1.0) { lost += 1.0 - wallBand(fpMax, exp2(-4.0 - i)); }
+    f.spread += lost * (0.1 * 0.05 * 16.0 * 0.5) * (0.1 * 0.05 * 16.0 * 0.5) * s.grain * s.grain * s.relief * s.relief;
+  }
+  if (wallHas(WALL_FEATURE_SCRATCHES)) {
+    // Scratches: WALL_SCRATCHES thin strokes per brick from its hash stream, each drawn
+    // as its coverage of the footprint (surface.glsl).
+    var sc = vec2f(lb, la);
+    for (var i = 0; i < WALL_SCRATCHES; i++) {
+      sc = wallHashNext(sc);
+      let d = q - sc * vec2f(1.0 / WALL_P, 1.0 / WALL_Q) * size;
+      let u = fract(sc * (1.0 / 64.0)) - (31.5 / 64.0);
+      let axis = u * inverseSqrt(dot(u, u));
+      let across_ = vec2f(-axis.y, axis.x);
+      let mixed = fract(sc.x * sc.y * (1.0 / 4096.0));
+      let half_ = (0.12 + 0.3 * fract(mixed * 4.0)) * min(size.x, size.y);
+      let along = dot(d, axis) / half_;
+      let bend = (fract(mixed * 16.0) - 0.5) * 0.3 * half_;
+      let off = abs(dot(d, across_) - bend * along * along);
+      let thin = 0.004 + 0.005 * fract(mixed * 64.0);
+      let reach = max(thin, 0.5 * dot(abs(across_), fp));
+      let on = select(0.0, 1.0, fract(mixed * 256.0) < s.scratches);
+      f.scratch += on * (thin / reach) * max(0.0, 1.0 - off / reach) * max(0.0, 1.0 - along * along);
+    }
+    f.scratch = min(f.scratch, 1.0);
+  }
+  return f;
+}
+
+// The surface at p (cells, the origin's frame) of a sample whose pixel met brick f;
+// footprint: the sample's extent on the wall's axes (cells), vec2f(0) for a point.
+fn wallSurface(f: WallFacet, p: vec2f, s: WallShading, footprint: vec2f) -> WallSurface {
+  let pixel = select(vec2f(0.0), footprint, WALL_ANTIALIAS);
+  let asp = vec2f(s.aspect, 1.0);
+  let d0 = (p - f.rect.xy) * asp;
+  let d1 = (f.rect.zw - p) * asp;
+  let v = min(d0, d1);
+  let toward = vec2f(select(-1.0, 1.0, d0.x < d1.x), select(-1.0, 1.0, d0.y < d1.y));
+  let side = select(vec2f(0.0, toward.y), vec2f(toward.x, 0.0), v.x < v.y);
+  var dist = min(v.x, v.y);
+  var grad = side;
+  if (wallHas(WALL_FEATURE_CORNER_RADIUS)) {
+    // The polar parameterisation of Fig. 10 near a corner; the Cartesian one elsewhere.
+    let radius = min(s.cornerRadius, 0.5 * min(d0.x + d1.x, d0.y + d1.y));
+    let e = radius - v;
+    let len = length(max(e, vec2f(0.0)));
+    dist = radius - len - min(max(e.x, e.y), 0.0);
+    grad = select(side, e / len * toward, e.x > 0.0 && e.y > 0.0 && len > 0.0);
+  }
+  // Half the footprint along each axis, and across the nearest side (cell heights).
+  let h = 0.5 * pixel * asp;
+  let across = dot(abs(side), h);
+  // The pixel-rate terms, carried to the sample by their gradients.
+  let dp = (p - f.centre) * asp;
+  let width = f.width;
+  let w = max(width.x + dot(width.yz, dp), 0.0);
+  let wn = f.joint;
+  let edge = dist - w;
+  var o: WallSurface;
+  // The mortar as coverage: each axis's gaps filtered over the footprint.
+  o.stone = (1.0 - wallGap(v.x, h.x, f.size.x, wn, w)) * (1.0 - wallGap(v.y, h.y, f.size.y, wn, w));
+  if (wallHas(WALL_FEATURE_CORNER_RADIUS)) {
+    let k = max(across, 1e-5);
+    let rounded = clamp(edge * (0.5 / k) + 0.5, 0.0, 1.0);
+    let square = clamp((min(v.x, v.y) - w) * (0.5 / k) + 0.5, 0.0, 1.0);
+    let point = select(0.0, 1.0, edge > 0.0);
+    o.stone *= select(point, select(1.0, min(rounded / square, 1.0), square > 0.0), across > 1e-5);
+  }
+  let rim = wallSmoothBox(edge * s.invBevel, across * s.invBevel);
+  let flat_ = 1.0 - f.lod;
+  var top = 0.4 + 0.45 * rim.x + f.relief.x + dot(f.relief.yz, dp);
+  var rise = 0.45 * rim.y * s.invBevel * (grad - width.yz) + f.relief.yz;
+  var scar = 0.0;
+  if (wallHas(WALL_FEATURE_CHIPS)) {
+    // The chip's scar, filtered across its wall as the rim is.
+    let cliff = wallSmoothBox((edge - WALL_CHIP_REACH) * (1.0 / WALL_CHIP_WALL), across * (1.0 / WALL_CHIP_WALL));
+    let chip = f.chip.x + dot(f.chip.yz, dp);
+    scar = chip * (1.0 - cliff.x);
+    top -= WALL_CHIP_DEPTH * scar;
+    rise -= WALL_CHIP_DEPTH * ((1.0 - cliff.x) * f.chip.yz - chip * cliff.y * (1.0 / WALL_CHIP_WALL) * (grad - width.yz));
+  }
+  o.height = o.stone * top;
+  let slope = o.stone * flat_ * rise;
+  o.normal = normalize(vec3f(-0.1 * s.relief * slope, 1.0));
+  // A fresh break is lighter than the weathered face.
+  var albedo = f.tone * f.shade * (1.0 + 0.25 * scar);
+  if (wallHas(WALL_FEATURE_GRADIENT)) {
+    // Gradations (Fig. 19): the tone falls off from the brick's centre to its sides.
+    let uv = d0 * f.invSize;
+    let fall = 1.0 - sqrt(clamp(16.0 * uv.x * (1.0 - uv.x) * uv.y * (1.0 - uv.y), 0.0, 1.0));
+    albedo *= 1.0 - s.gradient * 0.6 * mix(fall, 1.0 - 0.61685, f.lod);
+  }
+  if (wallHas(WALL_FEATURE_HIGHLIGHT)) {
+    // The rim is the stone's alone: its mean over the stone's part of the footprint
+    // (surface.glsl, "The highlight is the stone's alone" in docs/SHADING.md).
+    let rimIn = 1.5 * s.bevel;
+    let x1 = max(edge - across, 0.0);
+    let x2 = max(edge + across, 0.0);
+    var near = select(1.0 - wallSmooth(edge / rimIn).x, 1.0 - rimIn * (wallSmoothIntegral(x2 / rimIn) - wallSmoothIntegral(x1 / rimIn)) / (x2 - x1), x2 - x1 > 1e-6);
+    let band = 0.75 * s.bevel;
+    let beyond = (1.0 - wallGap(v.x, h.x, f.size.x, wn + band, w + band)) * (1.0 - wallGap(v.y, h.y, f.size.y, wn + band, w + band));
+    near = mix(near, clamp((o.stone - beyond) / max(o.stone, 1e-4), 0.0, 1.0), max(f.lod, smoothstep(0.25, 1.0, across / rimIn)));
+    albedo = mix(albedo, 1.0 - (1.0 - albedo) * 0.55, s.highlight * near);
+  }
+  var rough = s.roughness;
+  // The spread of the normal's slope over the footprint (Toksvig) widens the roughness
+  // and shortens the mean normal (normalLength).
+  let kn = 0.1 * s.relief;
+  let rimSlope = 0.45 * s.invBevel * length(grad - width.yz) * o.stone * flat_;
+  let bevelSlope = kn * 0.45 * 1.5 * s.invBevel;
+  let spread = kn * kn * rimSlope * rimSlope * max(wallSmoothSquareBox(edge * s.invBevel, across * s.invBevel) - rim.y * rim.y, 0.0)
+    + f.spread + f.lod * min(s.bevel * 4.0 * min(f.invSize.x, f.invSize.y), 1.0) * bevelSlope * bevelSlope * 0.5;
+  let mean2 = kn * kn * dot(slope, slope);
+  o.normalLength = sqrt((1.0 + mean2) / (1.0 + mean2 + spread));
+  if (wallHas(WALL_FEATURE_SCRATCHES)) {
+    albedo = mix(albedo, 1.0 - (1.0 - albedo) * 0.45, 0.8 * f.scratch);
+    rough *= 1.0 - 0.4 * f.scratch;
+  }
+  o.albedo = clamp(mix(s.mortarColor * f.mortar, albedo, o.stone), vec3f(0.0), vec3f(1.0));
+  o.roughness = mix(0.95, min(sqrt(rough * rough + spread), 1.0), o.stone);
+  // The gap's walls shade the mortar near the stones; its middle keeps the mortar's colour.
+  let thin = smoothstep(0.5, 2.0, across / max(w, 1e-4));
+  let wall_ = 1.0 - clamp(-edge / max(w, 1e-4), 0.0, 1.0);
+  o.occlusion = mix(1.0, mix(1.0 - 0.45 * wall_ * wall_, 0.85, thin), 1.0 - o.stone);
+  o.emission = vec3f(0.0);
+  // Emission is tone-mapped where it is emitted, before the coverage mix (surface.glsl).
+  if (wallHas(WALL_FEATURE_MORTAR_GLOW)) {
+    let gap = s.mortarColor * f.mortar * o.occlusion;
+    o.emission += (1.0 - o.stone) * (wallShoulder(gap + s.mortarGlow * s.mortarColor * f.glow * (0.35 + 0.65 * mix(1.0 - wall_, 0.5, thin))) - wallShoulder(gap));
+  }
+  if (wallHas(WALL_FEATURE_GLASS)) {
+    let pane = clamp(albedo, vec3f(0.0), vec3f(1.0));
+    o.emission += o.stone * (wallShoulder(pane * (1.0 + s.glass)) - wallShoulder(pane));
+  }
+  return o;
+}
+
+// The surface of brick k at p, everything evaluated at p (one sample per pixel).
+fn wallSurfaceAt(k: WallBrick, p: vec2f, s: WallShading, pixel: vec2f) -> WallSurface {
+  return wallSurface(wallFacet(k, p, s, pixel), p, s, pixel);
+}
+
+// The surface lit from the shading's light direction, seen from above (surface.glsl).
+fn wallLit(o: WallSurface, s: WallShading) -> vec3f {
+  let diffuse = max(dot(o.normal, s.light), 0.0) * o.normalLength;
+  let gloss = 1.0 - o.roughness;
+  let g2 = gloss * gloss;
+  let shininess = 4.0 + 1020.0 * g2 * g2;
+  let specular = g2 * exp2(shininess * 1.442695 * (max(dot(o.normal, s.halfway), 0.0) - 1.0));
+  return wallShoulder(o.albedo * (0.3 + 0.85 * diffuse) * s.invFlat * o.occlusion + 0.5 * specular + o.emission);
+}

@@ -1,0 +1,84 @@
+// The WGSL twins of shaders/: each GLSL function has its WGSL twin of the same name,
+// the tables and constants come from the TypeScript, the hash stays float-only, and the
+// package's strings are the files without comments.
+import { describe, expect, it } from 'vitest';
+import { readdirSync, readFileSync } from 'node:fs';
+import { join } from 'node:path';
+import { ALTERNATIVES, CHECKERBOARD_VERTICAL } from '../src/core/solver.js';
+import { constantsWgsl, withGeneratedWgsl } from '../src/render/constants.js';
+import { stripComments } from '../src/render/include.js';
+import { VIEWS } from '../src/render/views.js';
+import { DAPPING_KINDS, PAIRS_MAX_LINE } from '../src/core/dapping.js';
+import { PALETTE_MAX, SHADING_FEATURES, SHADING_FIELDS, packShading, presets } from '../src/core/shading.js';
+import * as wgsl from '../src/wgsl.js';
+
+const dir = join(__dirname, '..', 'shaders');
+const read = (ext: string) => Object.fromEntries(readdirSync(dir).filter((f) => f.endsWith(ext)).map((f) => [f.slice(0, -ext.length), readFileSync(join(dir, f), 'utf8')]));
+const glsl = read('.glsl');
+const chunks = withGeneratedWgsl(read('.wgsl'));
+const code = (text: string) => text.replace(/\/\/.*$/gm, '');
+
+describe('shaders/*.wgsl, the twins of shaders/*.glsl', () => {
+  it('every GLSL chunk of the library has a WGSL twin, and every GLSL function its WGSL function of the same name', () => {
+    // view.glsl and shadertoy.glsl are mains of their own, not library chunks.
+    const library = Object.keys(glsl).filter((n) => n !== 'view' && n !== 'shadertoy').sort();
+    expect(Object.keys(chunks).filter((n) => n !== 'constants').sort()).toEqual(library);
+    for (const name of library) {
+      const functions = (text: string, re: RegExp) => [...new Set([...code(text).matchAll(re)].map((m) => m[1]))].sort();
+      const g = functions(glsl[name]!, /^(?:\w+) (wall\w+)\(/gm);
+      expect(functions(chunks[name]!, /^fn (wall\w+)\(/gm).filter((f) => f !== 'wallHas'), name).toEqual(g);
+    }
+  });
+
+  it('solver.wgsl holds the alternatives of solver.ts', () => {
+    const ints = (name: string) => new RegExp(`const ${name} = array<i32, \\d+>\\(([^;]*)\\);`).exec(chunks.solver!)![1]!.split(',').map((v) => Number(v.trim()));
+    expect(ints('WALL_ALT_COUNT')).toEqual(ALTERNATIVES.map((a) => a.length));
+    const table = ints('WALL_ALT');
+    ALTERNATIVES.forEach((alts, k) => expect(table.slice(3 * k, 3 * k + alts.length)).toEqual([...alts]));
+    expect(chunks.solver).toContain(`WALL_CHECKERBOARD_VERTICAL = ${CHECKERBOARD_VERTICAL};`);
+  });
+
+  it('hashes with floats only: no integer type, bit operation, sin, fract or % in hash.wgsl', () => {
+    expect(code(chunks.hash!)).not.toMatch(/\b(i32|u32|vec\du|vec\di)\b|<<|>>|[&|^%](?![&|])|\bsin\b|\bfract\b/);
+  });
+
+  it('no chunk takes a derivative (WGSL allows them only in uniform control flow): the caller passes the footprint', () => {
+    for (const [name, text] of Object.entries(chunks)) expect(code(text), name).not.toMatch(/\b(dpdx|dpdy|fwidth)\w*\s*\(/);
+  });
+
+  it('no file defines a view id, a dapping kind, a feature bit or the no-limit value by hand: they come from <constants>', () => {
+    for (const [name, text] of Object.entries(read('.wgsl'))) expect(code(text), name).not.toMatch(/const\s+WALL_(VIEW_|KIND_|FEATURE_|NO_LIMIT|PAIRS_MAX_LINE|SHADING_SLOTS)/);
+    expect(() => withGeneratedWgsl({ constants: '' })).toThrow(/shaders\/constants.wgsl would shadow the generated chunk <constants>/);
+  });
+});
+
+describe('the generated WGSL <constants>', () => {
+  const text = constantsWgsl();
+  it('gives each view, dapping kind and feature its index in the TypeScript lists', () => {
+    VIEWS.forEach((v, id) => expect(text).toContain(`const WALL_VIEW_${v.toUpperCase()}: i32 = ${id};`));
+    DAPPING_KINDS.forEach((k, id) => expect(text).toContain(`const WALL_KIND_${k.toUpperCase()}: f32 = ${id}.0;`));
+    expect(text).toContain(`const WALL_PAIRS_MAX_LINE: f32 = ${PAIRS_MAX_LINE}.0;`);
+    SHADING_FEATURES.forEach((f, bit) => expect(text).toMatch(new RegExp(`const WALL_FEATURE_[A-Z_]+: u32 = ${1 << bit}u;\\n`)));
+  });
+
+  it('declares one WallShading member per field and constructs every preset from its packed floats, exactly', () => {
+    expect(text).toContain(`const WALL_SHADING_SLOTS: u32 = ${packShading(presets.castle).length / 4}u;`);
+    for (const f of SHADING_FIELDS) expect(text).toContain(f.floats === 16 ? `${f.name}: array<vec4f, ${PALETTE_MAX}>,` : `${f.name}: ${f.floats === 3 ? 'vec3f' : 'f32'},`);
+    for (const [name, p] of Object.entries(presets)) {
+      const fn = new RegExp(`fn wallPreset${name[0]!.toUpperCase()}${name.slice(1)}\\(\\) -> WallShading \\{\\n  return wallShadingFromSlots\\(array<vec4f, WALL_SHADING_SLOTS>\\(([\\s\\S]*?)\\)\\);`).exec(text);
+      expect(fn, name).not.toBeNull();
+      const literals = fn![1]!.replace(/vec4f\(|\)/g, '').split(',').map((v) => Math.fround(Number(v.trim().replace(/f$/, ''))));
+      expect(literals, name).toEqual([...packShading(p)]);
+    }
+  });
+});
+
+describe('stochastic-wall/wgsl', () => {
+  it('ships each chunk without its comments, and a library with every chunk once, no include and no entry point', () => {
+    for (const name of Object.keys(read('.wgsl'))) expect(stripComments((wgsl as unknown as Record<string, string>)[name]!), name).toBe(stripComments(readFileSync(join(dir, `${name}.wgsl`), 'utf8')));
+    expect(wgsl.constants).toBe(constantsWgsl());
+    expect(wgsl.library).not.toMatch(/#include|@(compute|vertex|fragment)|@group|@binding/);
+    expect(wgsl.library.match(/^fn wallQuotientInv\(/gm)).toHaveLength(1);
+    expect(wgsl.library.match(/^struct WallShading \{/gm)).toHaveLength(1);
+  });
+});
