@@ -7,7 +7,7 @@ import { defineConfig } from 'vite';
 import { glslWithoutComments } from './scripts/vite-glsl.js';
 
 /** The package's subpaths, by entry name: '.' is index. */
-export const ENTRIES = ['index', 'internals', 'glsl', 'wgsl', 'render', 'three', 'element'] as const;
+export const ENTRIES = ['index', 'internals', 'glsl', 'wgsl', 'render', 'three', 'tsl', 'element'] as const;
 
 export default defineConfig({
   plugins: [glslWithoutComments()],

@@ -532,6 +532,20 @@ WallSurface wallSurfaceAt(WallBrick k, vec2 p, WallShading s, vec2 pixel) {
   return wallSurface(wallFacet(k, p, s, pixel), p, s, pixel);
 }
 
+// A mesh's normal tilted by the relief's slope (d height / d wall coordinates, in cell
+// heights: -normal.xy / normal.z of a WallSurface) through the cotangent frame of the
+// wall coordinates st (cell heights on both axes), so that no tangent attribute is
+// needed: q0, q1 are the screen derivatives of the view-space position, st0, st1 those
+// of st, all taken by the caller in uniform control flow.
+vec3 wallTiltNormal(vec3 normal, vec3 q0, vec3 q1, vec2 st0, vec2 st1, vec2 slope) {
+  vec3 q1perp = cross(q1, normal), q0perp = cross(normal, q0);
+  vec3 T = q1perp * st0.x + q0perp * st1.x;
+  vec3 B = q1perp * st0.y + q0perp * st1.y;
+  float det = max(dot(T, T), dot(B, B));
+  float s = det == 0.0 ? 0.0 : inversesqrt(det);
+  return normalize(normal - slope.x * T * s - slope.y * B * s);
+}
+
 // The surface lit from the shading's light direction, seen from above: a Lambert term
 // scaled so that a flat face shows its albedo as picked (the light modulates around
 // it), a Blinn-Phong lobe (pow(x, n) as exp2(n (x - 1) / ln 2): the same peak, one

@@ -447,6 +447,18 @@ fn wallSurfaceAt(k: WallBrick, p: vec2f, s: WallShading, pixel: vec2f) -> WallSu
   return wallSurface(wallFacet(k, p, s, pixel), p, s, pixel);
 }
 
+// A mesh's normal tilted by the relief's slope through the cotangent frame of the wall
+// coordinates (surface.glsl); the derivatives taken by the caller in uniform control flow.
+fn wallTiltNormal(normal: vec3f, q0: vec3f, q1: vec3f, st0: vec2f, st1: vec2f, slope: vec2f) -> vec3f {
+  let q1perp = cross(q1, normal);
+  let q0perp = cross(normal, q0);
+  let T = q1perp * st0.x + q0perp * st1.x;
+  let B = q1perp * st0.y + q0perp * st1.y;
+  let det = max(dot(T, T), dot(B, B));
+  let s = select(inverseSqrt(det), 0.0, det == 0.0);
+  return normalize(normal - slope.x * T * s - slope.y * B * s);
+}
+
 // The surface lit from the shading's light direction, seen from above (surface.glsl).
 fn wallLit(o: WallSurface, s: WallShading) -> vec3f {
   let diffuse = max(dot(o.normal, s.light), 0.0) * o.normalLength;

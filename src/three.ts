@@ -6,30 +6,14 @@
 // tiling stays exact and the shading smooth far from 0 (docs/PRECISION.md). The look is
 // the renderer's surface (docs/SHADING.md), one shading for both materials: three.js
 // lights wallMaterial with its albedo, roughness, normal and emission.
-import { MeshStandardMaterial, ShaderMaterial, Vector2, Vector3, type MeshStandardMaterialParameters } from 'three';
+import { MeshStandardMaterial, ShaderMaterial, Vector2, Vector3, type Material, type MeshStandardMaterialParameters } from 'three';
 import { library } from './glsl.js';
-import { COORD_LIMIT, wallOptions, type WallOptions } from './core/wall.js';
-import { dappingKind } from './core/dapping.js';
-import { checkInteger, checkOptions, formatValue, isArray, ownElements, readField } from './core/check.js';
-import { glslMaxLine } from './render/constants.js';
-import { packShading, shadingFeatures, shadingOption, type PresetName, type Shading, type ShadingChanges } from './core/shading.js';
+import { checkOptions, formatValue, readField } from './core/check.js';
+import { MATERIAL_KNOWN as KNOWN, materialParameters, materialSettings, placement, type WallMaterialOptions } from './render/material.js';
 import { VIEWS, type WallView } from './render/views.js';
 
-/** Options of `wallMaterial` and `wallShaderMaterial`; every field optional. */
-export interface WallMaterialOptions extends WallOptions {
-  /** Cell heights per UV unit, finite in (0, 2^20]; default 8 (a cell is shading.aspect heights wide). */
-  scale?: number | undefined;
-  /** The integer cell at uv (0, 0), |x|, |y| < 2^23; default [0, 0]. */
-  origin?: readonly [number, number] | undefined;
-  /** The look: a preset's name or Shading fields over presets.castle; default 'castle'. */
-  shading?: PresetName | ShadingChanges | undefined;
-  /** Filter the look over each pixel's footprint (both screen derivatives, anisotropically); default true; false point-samples it. */
-  antialias?: boolean | undefined;
-  /** Samples per pixel, an integer in [1, 32] (each filtered over its share of the pixel); default 1. */
-  samples?: number | undefined;
-  /** Most probes along a footprint seen at an angle, an integer in [1, 16] (1: its bounding box); default 8. */
-  anisotropy?: number | undefined;
-}
+/** Options of `wallMaterial` and `wallShaderMaterial` (and of stochastic-wall/tsl's `wallNodeMaterial`); every field optional. */
+export type { WallMaterialOptions };
 
 /**
  * The uniforms a wall material reads; change `.value` to update a live material
@@ -42,51 +26,16 @@ export interface WallUniforms {
   wallShading: { value: Float32Array };
 }
 
-const KNOWN = ['seed', 'colors', 'maxLine', 'scale', 'origin', 'shading', 'antialias', 'samples', 'anisotropy'] as const;
-
-function checkRange(name: string, value: unknown, lo: number, hi: number, fallback: number, open = false): number {
-  const v = value === undefined ? fallback : value;
-  if (typeof v !== 'number' || !(open ? v > lo : v >= lo) || !(v <= hi)) {
-    throw new RangeError(`${name} must be a number in ${open ? '(' : '['}${lo}, ${hi}], got ${formatValue(v)}`);
-  }
-  return v;
-}
-
-/** Where the wall lies on the mesh: scale, origin and look, checked (RangeError naming the field). */
-function placement(o: Partial<WallMaterialOptions>): { scale: number; ox: number; oy: number; look: Shading } {
-  const origin = o.origin === undefined ? [0, 0] : ownElements('origin', o.origin);
-  if (!origin || origin.length !== 2) throw new RangeError(`origin must be [x, y], two integers, got ${formatValue(o.origin)}`);
-  const ox = checkInteger('origin[0]', origin[0], -COORD_LIMIT + 1, COORD_LIMIT - 1);
-  const oy = checkInteger('origin[1]', origin[1], -COORD_LIMIT + 1, COORD_LIMIT - 1);
-  return { scale: checkRange('scale', o.scale, 0, 2 ** 20, 8, true), ox, oy, look: shadingOption(o.shading) };
-}
-
 /** Checked uniforms, the dapping kind and the shading features for `options`; RangeError naming the field on bad input. */
 function wallUniforms(what: string, options: WallMaterialOptions | undefined): { uniforms: WallUniforms; defines: Record<string, number> } {
-  const o = checkOptions(what, options, KNOWN);
-  if (o.antialias !== undefined && typeof o.antialias !== 'boolean') throw new RangeError(`antialias must be true or false, got ${formatValue(o.antialias)}`);
-  const samples = checkInteger('samples', o.samples ?? 1, 1, 32);
-  const anisotropy = checkInteger('anisotropy', o.anisotropy ?? 8, 1, 16);
-  const w = wallOptions({ seed: o.seed, colors: o.colors, maxLine: o.maxLine });
-  const { scale, ox, oy, look } = placement(o);
+  const m = materialSettings(what, options);
   const uniforms: WallUniforms = {
-    wallParams: { value: new Vector3(w.seed, w.colors, glslMaxLine(w.maxLine)) },
-    wallOrigin: { value: new Vector2(ox, oy) },
-    wallScale: { value: scale },
-    wallShading: { value: packShading(look) },
+    wallParams: { value: new Vector3(...m.params) },
+    wallOrigin: { value: new Vector2(...m.origin) },
+    wallScale: { value: m.scale },
+    wallShading: { value: m.shading },
   };
-  return { uniforms, defines: { WALL_DAPPING_KIND: dappingKind(w.maxLine), WALL_FEATURES: shadingFeatures(look), WALL_ANTIALIAS: o.antialias === false ? 0 : 1, WALL_SAMPLES: samples, WALL_ANISOTROPY: anisotropy } };
-}
-
-/** A copy of the `material` option (three's own parameters, checked by three): undefined or an object whose own fields can be read. */
-function materialParameters(params: unknown): MeshStandardMaterialParameters {
-  if (params === undefined) return {};
-  if (typeof params !== 'object' || params === null || isArray(params)) throw new TypeError(`material must be an object of MeshStandardMaterial parameters, got ${formatValue(params)}`);
-  try {
-    return { ...params };
-  } catch (e) {
-    throw new TypeError(`material could not be read: ${(e as Error).message}`);
-  }
+  return { uniforms, defines: m.defines };
 }
 
 /** The uniforms, the varying and the library, for the top of a fragment shader. */
@@ -115,20 +64,32 @@ WallFragment wallFragment() {
   f.slope = -f.surface.normal.xy / f.surface.normal.z;
   return f;
 }
-// The normal tilted by a slope in wall coordinates, in view space, through the
-// cotangent frame of the wall coordinates (no tangent attribute needed).
+// The normal tilted by a slope in wall coordinates, in view space (wallTiltNormal).
 vec3 wallPerturb(vec3 normal, vec3 viewPosition, vec2 slope) {
   vec2 st = vWallUv * wallScale; // cell heights on both axes, as the slope is
-  vec3 q0 = dFdx(viewPosition), q1 = dFdy(viewPosition);
-  vec2 st0 = dFdx(st), st1 = dFdy(st);
-  vec3 q1perp = cross(q1, normal), q0perp = cross(normal, q0);
-  vec3 T = q1perp * st0.x + q0perp * st1.x;
-  vec3 B = q1perp * st0.y + q0perp * st1.y;
-  float det = max(dot(T, T), dot(B, B));
-  float s = det == 0.0 ? 0.0 : inversesqrt(det);
-  return normalize(normal - slope.x * T * s - slope.y * B * s);
+  return wallTiltNormal(normal, dFdx(viewPosition), dFdy(viewPosition), dFdx(st), dFdy(st), slope);
 }
 `;
+
+/**
+ * Makes `material` say, once, that it draws nothing under three's WebGPURenderer (which
+ * ignores onBeforeCompile and ShaderMaterial) and that stochastic-wall/tsl is the one to
+ * use. WebGPURenderer's node builder reads every material's `contextNode` before it
+ * builds; WebGLRenderer never does, so a getter there tells the two apart.
+ */
+function sayWhenOnWebGPU(material: Material, what: string): void {
+  let said = false;
+  Object.defineProperty(material, 'contextNode', {
+    configurable: true,
+    get() {
+      if (!said) {
+        said = true;
+        console.error(`stochastic-wall/three: ${what} is for WebGLRenderer; three's WebGPURenderer draws it ${what === 'wallMaterial' ? 'as a plain white MeshStandardMaterial' : 'black'}. Use wallNodeMaterial from stochastic-wall/tsl (the same options, both of WebGPURenderer's backends).`);
+      }
+      return null;
+    },
+  });
+}
 
 /** Splices `add` after `anchor` in `source`; throws when three's shader lacks it. */
 function after(source: string, anchor: string, add: string): string {
@@ -145,9 +106,10 @@ function after(source: string, anchor: string, add: string): string {
 export function wallMaterial(options?: WallMaterialOptions & { material?: MeshStandardMaterialParameters }): MeshStandardMaterial {
   const { material: params, ...wall } = checkOptions('wallMaterial', options, [...KNOWN, 'material']);
   const { uniforms, defines } = wallUniforms('wallMaterial', wall);
-  const material = new MeshStandardMaterial({ roughness: 1, metalness: 0, ...materialParameters(params) });
+  const material = new MeshStandardMaterial({ roughness: 1, metalness: 0, ...materialParameters<MeshStandardMaterialParameters>(params, 'MeshStandardMaterial') });
   material.defines = { ...material.defines, ...defines };
   material.userData.wall = uniforms;
+  sayWhenOnWebGPU(material, 'wallMaterial');
   material.onBeforeCompile = (shader) => {
     Object.assign(shader.uniforms, uniforms);
     shader.vertexShader = after(after(shader.vertexShader, '#include <common>', 'varying vec2 vWallUv;'), '#include <uv_vertex>', 'vWallUv = uv;');
@@ -173,7 +135,7 @@ export function wallShaderMaterial(options?: WallMaterialOptions & { view?: Wall
   const { view = 'shaded', ...wall } = checkOptions('wallShaderMaterial', options, [...KNOWN, 'view']);
   if (!VIEWS.includes(view)) throw new RangeError(`view must be one of ${VIEWS.join(', ')}, got ${formatValue(view)}`);
   const { uniforms, defines } = wallUniforms('wallShaderMaterial', wall);
-  return new ShaderMaterial({
+  const material = new ShaderMaterial({
     uniforms: { ...uniforms },
     defines: { ...defines, WALL_VIEW: VIEWS.indexOf(view) },
     vertexShader: 'varying vec2 vWallUv;\nvoid main() {\n  vWallUv = uv;\n  gl_Position = projectionMatrix * modelViewMatrix * vec4(position, 1.0);\n}',
@@ -185,6 +147,8 @@ void main() {
   gl_FragColor = vec4(wallViewOver(WALL_VIEW, wallOrigin, local, dx, dy, WALL_SAMPLES, WallParams(wallParams.x, wallParams.y, wallParams.z), s), 1.0);
 }`,
   });
+  sayWhenOnWebGPU(material, 'wallShaderMaterial');
+  return material;
 }
 
 /**

@@ -12,13 +12,20 @@ import solverText from '../shaders/solver.wgsl?raw';
 import surfaceText from '../shaders/surface.wgsl?raw';
 import tilingText from '../shaders/tiling.wgsl?raw';
 import { constantsWgsl, withGeneratedWgsl } from './render/constants.js';
-import { buildWgslLibrary } from './render/include.js';
+import { buildWgslLibrary, fixOverrides } from './render/include.js';
 
 /** Every WGSL chunk by name (`#include <name>` in the raw files), the generated <constants> included. */
 export const chunks: Readonly<Record<string, string>> = /* @__PURE__ */ withGeneratedWgsl({ brick: brickText, colour: colourText, dapping: dappingText, hash: hashText, params: paramsText, shading: shadingText, solver: solverText, surface: surfaceText, tiling: tilingText });
 
 /** The whole WGSL library, self-contained (no includes, no entry point, no bindings): WallParams, wallTile, wallBrick, wallBrickAt, WallShading and the presets, the surface, wallLit, the views, wallPixel and wallSurfaceOver; paste it in front of your own module. */
 export const library: string = /* @__PURE__ */ buildWgslLibrary(chunks);
+
+/**
+ * WGSL text (the library) with some of its overrides (WALL_DAPPING_KIND, WALL_FEATURES,
+ * WALL_ANTIALIAS, WALL_ANISOTROPY, WALL_STAMPS, WALL_SCRATCHES) fixed as constants, for a
+ * host that sets no pipeline constants; throws naming an unknown override or a bad value.
+ */
+export const withConstants: (wgsl: string, values: Readonly<Record<string, number | boolean>>) => string = fixOverrides;
 
 /** The generated chunk <constants>: view ids, dapping kinds, WALL_NO_LIMIT, WallShading, its layout and the presets. */
 export const constants: string = constantsWgsl();

@@ -41,3 +41,24 @@ export function buildWgslLibrary(chunks: Readonly<Record<string, string>>): stri
   const all = Object.keys(chunks).map((name) => `#include <${name}>`).join('\n');
   return `// stochastic-wall: WGSL library of procedural Wang-tile walls (Derouet-Jourdan, Salvati, Jonchier 2017)\n${resolveIncludes(all, chunks, new Set(), 'library')}`;
 }
+
+/**
+ * WGSL text with the overrides named in `values` declared as constants of those values
+ * (`override WALL_FEATURES: u32 = ...;` becomes `const WALL_FEATURES: u32 = 5u;`), for a
+ * host that sets no pipeline constants (three's node materials). Throws naming an
+ * override the text lacks or a value its type cannot hold.
+ */
+export function fixOverrides(wgsl: string, values: Readonly<Record<string, number | boolean>>): string {
+  let text = wgsl;
+  for (const [name, value] of Object.entries(values)) {
+    const re = new RegExp(`^override ${name}: (bool|u32|i32|f32) = [^;]*;`, 'm');
+    const m = re.exec(text);
+    if (!m) throw new Error(`the WGSL has no override ${name}`);
+    const type = m[1]!;
+    const ok = type === 'bool' ? typeof value === 'boolean' : typeof value === 'number' && Number.isFinite(value) && (type === 'f32' || (Number.isInteger(value) && (type === 'i32' || value >= 0)));
+    if (!ok) throw new RangeError(`override ${name} is ${type}, got ${String(value)}`);
+    const literal = type === 'u32' ? `${value}u` : type === 'f32' ? `${Number.isInteger(value) ? `${value}.0` : String(value)}` : String(value);
+    text = text.replace(re, `const ${name}: ${type} = ${literal};`);
+  }
+  return text;
+}

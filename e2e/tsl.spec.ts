@@ -1,0 +1,56 @@
+// stochastic-wall/tsl on three's WebGPURenderer, both backends, against wallMaterial on
+// WebGLRenderer: the same scene, the same picture; uniforms change it without compiling.
+import { test, expect, type Page } from '@playwright/test';
+
+type Comparison = { meanA: number; meanB: number; meanDifference: number; pixelDifference: number };
+declare global {
+  interface Window {
+    tslTest: {
+      ready: boolean;
+      against(backend: string, options: object): Promise<Comparison>;
+      programs(backend: string): Promise<{ firstDraw: number; afterUniforms: number; newFeatures: number; pictureChanged: number }>;
+      mismatch(): Promise<string[]>;
+    };
+  }
+}
+
+async function open(page: Page): Promise<void> {
+  const errors: string[] = [];
+  page.on('pageerror', (e) => errors.push(e.message));
+  await page.goto('/e2e/pages/tsl.html');
+  await page.waitForFunction(() => window.tslTest?.ready, undefined, { timeout: 60_000 }).catch(() => {
+    throw new Error(`TSL page did not start: ${errors.join('; ')}`);
+  });
+}
+
+for (const backend of ['webgpu', 'webgl2']) {
+  test(`wallNodeMaterial on WebGPURenderer (${backend}) draws wallMaterial's picture: within 2/255 mean luminance, castle and magma`, async ({ page }) => {
+    test.setTimeout(180_000);
+    await open(page);
+    for (const options of [{ seed: 3, scale: 6 }, { seed: 4, scale: 5, shading: 'magma', maxLine: 2 }]) {
+      const r = await page.evaluate(({ backend, options }) => window.tslTest.against(backend, options), { backend, options });
+      console.log(`${backend} ${JSON.stringify(options)}: WebGL ${r.meanA.toFixed(2)}, TSL ${r.meanB.toFixed(2)}, mean difference ${r.meanDifference.toFixed(3)}, per pixel ${r.pixelDifference.toFixed(3)}`);
+      expect(r.meanA).toBeGreaterThan(20);
+      expect(r.meanDifference).toBeLessThanOrEqual(2);
+    }
+  });
+
+  test(`wallNodeMaterial (${backend}): seed, colours, scale, origin and shading change by uniform, compiling nothing`, async ({ page }) => {
+    test.setTimeout(180_000);
+    await open(page);
+    const r = await page.evaluate((b) => window.tslTest.programs(b), backend);
+    console.log(`${backend}: ${JSON.stringify(r)}`);
+    expect(r.firstDraw).toBeGreaterThan(0);
+    expect(r.afterUniforms).toBe(0);
+    expect(r.pictureChanged).toBeGreaterThan(5);
+    expect(r.newFeatures).toBeGreaterThan(0);
+  });
+}
+
+test('wallMaterial and wallShaderMaterial under WebGPURenderer say once that stochastic-wall/tsl is the one to use', async ({ page }) => {
+  await open(page);
+  const said = await page.evaluate(() => window.tslTest.mismatch());
+  expect(said).toHaveLength(2);
+  expect(said[0]).toMatch(/wallMaterial is for WebGLRenderer.*Use wallNodeMaterial from stochastic-wall\/tsl/);
+  expect(said[1]).toMatch(/wallShaderMaterial is for WebGLRenderer/);
+});
