@@ -1,6 +1,7 @@
 // stochastic-wall/tsl on three's WebGPURenderer, both backends, against wallMaterial on
 // WebGLRenderer: the same scene, the same picture; uniforms change it without compiling.
 import { test, expect, type Page } from '@playwright/test';
+import { readFileSync } from 'node:fs';
 
 type Comparison = { meanA: number; meanB: number; meanDifference: number; pixelDifference: number };
 declare global {
@@ -8,8 +9,9 @@ declare global {
     tslTest: {
       ready: boolean;
       against(backend: string, options: object): Promise<Comparison>;
-      programs(backend: string): Promise<{ firstDraw: number; afterUniforms: number; newFeatures: number; pictureChanged: number }>;
+      programs(backend: string): Promise<{ firstDraw: number; afterUniforms: number; newFeatures: number; pictureChanged: number; fromScratch: number }>;
       mismatch(): Promise<string[]>;
+      readme(code: string): Promise<{ backend: string; distinct: number; mean: number; frames: number }>;
     };
   }
 }
@@ -43,6 +45,8 @@ for (const backend of ['webgpu', 'webgl2']) {
     expect(r.firstDraw).toBeGreaterThan(0);
     expect(r.afterUniforms).toBe(0);
     expect(r.pictureChanged).toBeGreaterThan(5);
+    // Every changed uniform took effect: a material made with the new options draws the same.
+    expect(r.fromScratch).toBe(0);
     expect(r.newFeatures).toBeGreaterThan(0);
   });
 }
@@ -54,3 +58,21 @@ test('wallMaterial and wallShaderMaterial under WebGPURenderer say once that sto
   expect(said[0]).toMatch(/wallMaterial is for WebGLRenderer.*Use wallNodeMaterial from stochastic-wall\/tsl/);
   expect(said[1]).toMatch(/wallShaderMaterial is for WebGLRenderer/);
 });
+
+for (const gpu of [true, false]) {
+  test(`README's WebGPU example runs ${gpu ? 'on WebGPU' : 'on WebGL2 where WebGPU is missing'} and draws a lit wall`, async ({ page }) => {
+    test.setTimeout(120_000);
+    // Without WebGPU: navigator.gpu hidden before the page's scripts run.
+    if (!gpu) await page.addInitScript(() => Object.defineProperty(Navigator.prototype, 'gpu', { get: () => undefined }));
+    await open(page);
+    const readme = readFileSync(new URL('../README.md', import.meta.url), 'utf8');
+    const code = /```ts webgpu\n([\s\S]*?)```/.exec(readme)![1]!;
+    const r = await page.evaluate((c) => window.tslTest.readme(c), code);
+    console.log(`README WebGPU example: ${JSON.stringify(r)}`);
+    expect(r.backend).toBe(gpu ? 'webgpu' : 'webgl2');
+    expect(r.distinct).toBeGreaterThan(1000);
+    expect(r.mean).toBeGreaterThan(40);
+    expect(r.mean).toBeLessThan(200);
+    if (!gpu) expect(r.frames).toBeGreaterThan(0);
+  });
+}

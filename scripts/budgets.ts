@@ -18,8 +18,10 @@
 /* Anisotropic filtering (issue 16, the ground at eye height): wallSurfaceOver and
  * wallViewOver, the probes along a footprint's longer side, add about 0.2 KB gz to the
  * library and to everything that carries it. */
-/* WebGPU (issue 17): stochastic-wall/wgsl, the library's WGSL twin as one string. */
-export const BUDGETS: Record<string, number> = { index: 8704, render: 21504, glsl: 12288, wgsl: 12288, three: 17920, element: 23552, internals: 8192 };
+/* WebGPU (issue 17): stochastic-wall/wgsl, the library's WGSL twin as one string, and
+ * stochastic-wall/tsl, which carries both libraries (WGSL for WebGPU, GLSL for the WebGL2
+ * fallback) and the material options' checks. */
+export const BUDGETS: Record<string, number> = { index: 8704, render: 21504, glsl: 12288, wgsl: 12288, tsl: 27648, three: 17920, element: 23552, internals: 8192 };
 
 /* The region scan of bricksIn, forEachBrickIn and brickArraysIn (issue 21) added about
  * 1.1 KB to the wall: its row solver, the edge rows, the column values, the three forms. */

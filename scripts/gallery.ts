@@ -83,6 +83,16 @@ try {
     }
     console.log(`${GROUNDS.map((p) => `ground-${p}.png`).join(', ')} (${((performance.now() - t0) / 1000).toFixed(1)} s)`);
   }
+  if (!only || only.includes('webgpu')) {
+    // three.js on both renderers (e2e/pages/tsl.ts): wallMaterial on WebGLRenderer, then
+    // wallNodeMaterial on WebGPURenderer's WebGPU backend and on its WebGL2 fallback.
+    const t0 = performance.now();
+    await page.goto(server.origin + '/e2e/pages/tsl.html');
+    await page.waitForFunction(() => (window as unknown as { tslTest?: { ready: boolean } }).tslTest?.ready);
+    const url: string = await page.evaluate(([w, h]) => (window as any).tslTest.picture({ seed: 3, scale: 6 }, w, h), [Math.round(SIZE * 0.625), Math.round(SIZE * 0.4167)] as const);
+    writeFileSync(join(out, 'webgpu-three.png'), Buffer.from(url.slice(url.indexOf(',') + 1), 'base64'));
+    console.log(`webgpu-three.png (${((performance.now() - t0) / 1000).toFixed(1)} s)`);
+  }
   if (!only || only.includes('playground')) {
     // The playground itself, as README shows it: 4 samples, a brick inspected, the line histogram.
     const t0 = performance.now();
@@ -183,6 +193,12 @@ try {
       '',
       ...GROUNDS.flatMap((p) => [`![A three.js ground of ${p} from eye height: point-sampled, filtered, the truth](${basename(out)}/ground-${p}.png)`, '']),
       `wallMaterial on a three.js ground, 4 cells per metre, seen from 1.7 m up, ${GROUND[0]} x ${GROUND[1]}, top to bottom: point samples (\`antialias: false\`; before), one filtered sample (the default; after), the truth (the same frame at 4 x 4 the resolution, box-filtered). e2e/pages/ground.ts; docs/SHADING.md, "A ground at eye height".`,
+      '',
+      '## three.js on WebGL and on WebGPU',
+      '',
+      `![wallMaterial on WebGLRenderer, wallNodeMaterial on WebGPURenderer's WebGPU and WebGL2 backends](${basename(out)}/webgpu-three.png)`,
+      '',
+      "Left to right: `wallMaterial` on three's WebGLRenderer (GLSL), then `wallNodeMaterial` (stochastic-wall/tsl) on WebGPURenderer's WebGPU backend (WGSL) and on its WebGL2 fallback (GLSL); the same scene and options, `{ seed: 3, scale: 6 }`. e2e/pages/tsl.ts; docs/WGSL.md.",
       '',
       '## The playground',
       '',

@@ -12,7 +12,7 @@ const run = (script: string, env: Record<string, string> = {}) =>
 
 describe('README commands', () => {
   it('npm run bench prints the brick table and the frame table', () => {
-    const out = run('bench', { BENCH_QUERIES: '20000', BENCH_RUNS: '1', BENCH_WALLS: '300', BENCH_FRAMES: '1', BENCH_SIZES: '64x48', BENCH_SAMPLES: '1,2', BENCH_PART_RUNS: '1', BENCH_ROW_RUNS: '1', BENCH_FILTER_RUNS: '1', BENCH_FILTER_SCALES: '1.5,16', BENCH_EXPORT: '300', BENCH_REGIONS: '30,64', BENCH_GROUND_PRESETS: 'castle', BENCH_GROUND_SIZE: '96x54', BENCH_GROUND_FRAME: '96x54', BENCH_GROUND_RUNS: '1' });
+    const out = run('bench', { BENCH_QUERIES: '20000', BENCH_RUNS: '1', BENCH_WALLS: '300', BENCH_FRAMES: '1', BENCH_SIZES: '64x48', BENCH_SAMPLES: '1,2', BENCH_PART_RUNS: '1', BENCH_ROW_RUNS: '1', BENCH_FILTER_RUNS: '1', BENCH_FILTER_SCALES: '1.5,16', BENCH_EXPORT: '300', BENCH_REGIONS: '30,64', BENCH_GROUND_PRESETS: 'castle', BENCH_GROUND_SIZE: '96x54', BENCH_GROUND_FRAME: '96x54', BENCH_GROUND_RUNS: '1', BENCH_TSL_SIZE: '64x48', BENCH_TSL_FRAMES: '1', BENCH_TSL_PRESETS: 'castle' });
     expect(out).toMatch(/\| PD \(maxLine 2\), brickAt \| 100² \| \d+ \| 373 \|/);
     expect(out).toMatch(/\| PD \(maxLine 2\), brickInto, full table \| 128² \| \d+ \| 373 \|/);
     expect(out).toMatch(/\| queried 2000 times in 10 x 10 cells \| \d+ \| \d+ \|/);
@@ -35,11 +35,16 @@ describe('README commands', () => {
     for (const filter of ['antialias, 1 sample', 'antialias, anisotropy 1', 'point, 1 sample', 'point, 8 samples', 'antialias, 4 samples']) {
       expect(out).toMatch(new RegExp(`^\\| castle \\| ${filter} \\|( -?[\\d.]+ \\|){7}$`, 'm'));
     }
+    // three.js on WebGL against WebGPU: the same scene, each renderer's frame time and its ratio to WebGLRenderer's.
+    for (const r of ['three.js WebGLRenderer, wallMaterial (GLSL)', 'WebGPURenderer, WebGPU backend, wallNodeMaterial (WGSL)', 'WebGPURenderer, WebGL2 backend, wallNodeMaterial (GLSL)']) {
+      expect(out).toMatch(new RegExp(`^\\| castle \\| ${r.replace(/[()]/g, '\\$&')} \\| [\\d.]+ \\| [\\d.]+ \\|$`, 'm'));
+    }
+    expect(out).toMatch(/WebGPU adapter: google swiftshader/);
     // The playground's PNG export, timed through its button.
     expect(out).toMatch(/^\| 300 x 300 \| [\d.]+ \| [\d.]+ \| [\d.]+ \|$/m);
     // The browser tests run on SwiftShader: the bench reports the device it timed.
     expect(out).toMatch(/^device: .*SwiftShader/m);
-  }, 200_000);
+  }, 240_000);
 
   it('npm run bench:paper writes every table and figure of docs/BENCHMARKS.md', () => {
     const dir = mkdtempSync(join(tmpdir(), 'wall-paper-'));
@@ -70,8 +75,8 @@ describe('README commands', () => {
     const dir = join(mkdtempSync(join(tmpdir(), 'wall-gallery-')), 'gallery');
     run('gallery', { GALLERY_SIZE: '48', GALLERY_OUT: dir });
     const pictures = readdirSync(dir).sort();
-    for (const p of ['preset-castle.png', 'preset-stainedGlass.png', 'fig14-n2.png', 'fig17-n5.png', 'map-normal.png', 'playground.png', 'tileable-16x16.png', 'tileable-14x14-mosaic.png', 'elements.png', 'playground-period.png', 'playground-phone.png', 'playground-phone-panel.png', 'playground-export.png', 'close-castle.png', 'far-magma.png', 'far-castle-point.png', 'filter-castle-4.png', 'ground-castle.png', 'ground-cobblestone.png']) expect(pictures).toContain(p);
-    expect(pictures.length).toBe(43);
+    for (const p of ['preset-castle.png', 'preset-stainedGlass.png', 'fig14-n2.png', 'fig17-n5.png', 'map-normal.png', 'playground.png', 'tileable-16x16.png', 'tileable-14x14-mosaic.png', 'elements.png', 'playground-period.png', 'playground-phone.png', 'playground-phone-panel.png', 'playground-export.png', 'close-castle.png', 'far-magma.png', 'far-castle-point.png', 'filter-castle-4.png', 'ground-castle.png', 'ground-cobblestone.png', 'webgpu-three.png']) expect(pictures).toContain(p);
+    expect(pictures.length).toBe(44);
     const md = readFileSync(join(dir, '..', 'gallery.md'), 'utf8');
     for (const p of pictures) expect(md).toContain(`(gallery/${p})`);
     expect(readFileSync(join(dir, 'preset-castle.png')).subarray(1, 4).toString()).toBe('PNG');

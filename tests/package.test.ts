@@ -25,7 +25,7 @@ function sh(cmd: string, args: string[], cwd: string): string {
     throw new Error(`${cmd} ${args.join(' ')} failed in ${cwd}:\n${stdout ?? ''}${stderr ?? ''}`);
   }
 }
-const SUBPATHS = ['stochastic-wall', 'stochastic-wall/internals', 'stochastic-wall/glsl', 'stochastic-wall/wgsl', 'stochastic-wall/render', 'stochastic-wall/three', 'stochastic-wall/element'];
+const SUBPATHS = ['stochastic-wall', 'stochastic-wall/internals', 'stochastic-wall/glsl', 'stochastic-wall/wgsl', 'stochastic-wall/render', 'stochastic-wall/three', 'stochastic-wall/tsl', 'stochastic-wall/element'];
 
 describe('npm package', () => {
   it('packs, installs into a fresh project, and every subpath works as documented', async () => {
@@ -38,7 +38,7 @@ describe('npm package', () => {
       sh('npm', ['pack', '--silent', '--pack-destination', dir], copy);
       const tarball = readdirSync(dir).find((f) => f.endsWith('.tgz'))!;
       const files = sh('tar', ['-tzf', join(dir, tarball)], dir).split('\n').filter(Boolean);
-      for (const f of ['index', 'internals', 'glsl', 'wgsl', 'render', 'three', 'element']) for (const ext of ['js', 'd.ts']) expect(files).toContain(`package/dist/${f}.${ext}`);
+      for (const f of ['index', 'internals', 'glsl', 'wgsl', 'render', 'three', 'tsl', 'element']) for (const ext of ['js', 'd.ts']) expect(files).toContain(`package/dist/${f}.${ext}`);
       for (const f of ['dist/shaders/tiling.glsl', 'dist/shaders/constants.glsl', 'dist/stochastic-wall.glsl', 'dist/shaders/tiling.wgsl', 'dist/shaders/constants.wgsl', 'dist/stochastic-wall.wgsl', 'dist/three.js.map', 'README.md', 'LICENSE']) expect(files).toContain(`package/${f}`);
       expect(files.filter((f) => /^package\/(src|tests|e2e|bench|node_modules|shaders)\//.test(f))).toEqual([]);
 
@@ -71,6 +71,8 @@ console.log(JSON.stringify(out));`);
       expect(got['stochastic-wall/internals']).toEqual(expect.arrayContaining(['hash', 'hashNext', 'P', 'Q', 'ALTERNATIVES', 'solveBlock']));
       expect(got['stochastic-wall/render']).toEqual(expect.arrayContaining(['createWallRenderer', 'WallRenderer', 'VIEWS']));
       expect(got['stochastic-wall/three']).toEqual(['wallMaterial', 'wallPoint', 'wallShaderMaterial']);
+      expect(got['stochastic-wall/wgsl']).toEqual(expect.arrayContaining(['library', 'chunks', 'constants', 'withConstants', 'hash', 'brick', 'surface', 'shading']));
+      expect(got['stochastic-wall/tsl']).toEqual(['wallBrick', 'wallNodeMaterial', 'wallSurface', 'wallTiltNormal']);
       // The element module imports on a server (no DOM) without throwing.
       expect(got['stochastic-wall/element']).toEqual(['StochasticWallElement']);
       const shaders = readdirSync(join(root, 'shaders')).filter((f) => f.endsWith('.glsl')).map((f) => f.slice(0, -5));
@@ -99,9 +101,12 @@ import { library, chunks, tiling } from 'stochastic-wall/glsl';
 import { library as wgslLibrary } from 'stochastic-wall/wgsl';
 import { createWallRenderer, type Camera, type WallView } from 'stochastic-wall/render';
 import { wallMaterial, wallPoint } from 'stochastic-wall/three';
+import { wallNodeMaterial, type WallNodeUniforms } from 'stochastic-wall/tsl';
 import { StochasticWallElement } from 'stochastic-wall/element';
 export const material = wallMaterial({ seed: 2, scale: 4, material: { roughness: 0.7 } });
 export const point: [number, number] = wallPoint({ x: 0.5, y: 0.5 }, { scale: 4 });
+export const nodeMaterial = wallNodeMaterial({ seed: 2, scale: 4, material: { roughness: 0.7 } });
+export const seedOf = (u: WallNodeUniforms): number => u.params.value.x;
 export const element: StochasticWallElement = document.createElement('stochastic-wall');
 const b: Brick = createWall({ seed: 1 }).brickAt(0.5, 0.5);
 const n: number = hash(1, 2, hashKey(3, 0)) + b.x0;
@@ -134,6 +139,10 @@ export { n, s };
       // README's GLSL example, type-checked against the package (the browser test runs it).
       writeFileSync(join(app, 'glsl-example.ts'), `${readmeBlock('glsl')}\nexport { fragment };\n`);
       sh(join(root, 'node_modules/.bin/tsc'), ['--noEmit', '--strict', '--module', 'nodenext', '--moduleResolution', 'nodenext', '--target', 'es2022', 'glsl-example.ts'], app);
+
+      // README's WebGPU example, type-checked against the package and three's types (the browser test runs it).
+      writeFileSync(join(app, 'webgpu-example.ts'), `${readmeBlock('webgpu')}\nexport {};\n`);
+      sh(join(root, 'node_modules/.bin/tsc'), ['--noEmit', '--strict', '--module', 'nodenext', '--moduleResolution', 'nodenext', '--target', 'es2022', '--lib', 'es2022,dom', 'webgpu-example.ts'], app);
 
       // README's three.js example, type-checked against the package and three's types.
       writeFileSync(join(app, 'three-example.ts'), `${readmeBlock('three')}\nexport { plane, brickUnder };\n`);

@@ -82,3 +82,15 @@ describe('stochastic-wall/wgsl', () => {
     expect(wgsl.library.match(/^struct WallShading \{/gm)).toHaveLength(1);
   });
 });
+
+describe("README's WGSL API block", () => {
+  it('declares what the WGSL library defines, signature by signature', () => {
+    const readme = readFileSync(join(__dirname, '..', 'README.md'), 'utf8');
+    const block = /```wgsl\n([\s\S]*?)```/.exec(readme)![1]!;
+    const library = wgsl.library.replace(/\s+/g, ' ');
+    const declarations = block.split('\n').map((l) => l.replace(/\/\/.*$/, '').trim()).filter(Boolean);
+    expect(declarations.length).toBe(6);
+    for (const d of declarations) expect(library).toContain(d.replace(/;$/, '').replace(/\s+/g, ' '));
+    for (const field of ['rect: vec4f,', 'cell: vec2f,', 'corner: vec2f,', 'random: f32,', 'uv: vec2f,', 'distance: f32,']) expect(chunks.brick).toContain(field);
+  });
+});

@@ -9,7 +9,8 @@ import { wallMaterial, type WallMaterialOptions } from 'stochastic-wall/three';
 import { wallNodeMaterial, type WallNodeUniforms } from 'stochastic-wall/tsl';
 import { packShading, shadingOption } from '../../src/core/shading.js';
 
-const W = 96, H = 64;
+// The pictures' size (frameMs and picture change it while they run).
+let W = 96, H = 64;
 
 // Compiled shaders, counted where each API makes one.
 const compiled = { wgsl: 0, glsl: 0 };
@@ -26,6 +27,7 @@ WebGL2RenderingContext.prototype.compileShader = function (this: WebGL2Rendering
 
 function scene(material: THREE.Material): { scene: THREE.Scene; camera: THREE.PerspectiveCamera } {
   const s = new THREE.Scene();
+  s.background = new THREE.Color(0x1b1a19);
   const plane = new THREE.Mesh(new THREE.PlaneGeometry(4, 4), material);
   plane.rotation.x = -1.0;
   s.add(plane);
@@ -48,10 +50,16 @@ function webgl(options: WallMaterialOptions): Picture {
   renderer.setSize(W, H);
   const { scene: s, camera } = scene(wallMaterial(options));
   renderer.render(s, camera);
-  const gl = renderer.getContext();
-  const px = new Uint8Array(W * H * 4);
-  gl.readPixels(0, 0, W, H, gl.RGBA, gl.UNSIGNED_BYTE, px);
+  const px = readCanvas(renderer, W, H);
   renderer.dispose();
+  return px;
+}
+
+/** w x h pixels (from the bottom-left) of a WebGLRenderer's canvas. */
+function readCanvas(renderer: THREE.WebGLRenderer, w: number, h: number): Picture {
+  const gl = renderer.getContext();
+  const px = new Uint8Array(w * h * 4);
+  gl.readPixels(0, 0, w, h, gl.RGBA, gl.UNSIGNED_BYTE, px);
   return px;
 }
 
@@ -67,13 +75,19 @@ async function gpuRenderer(backend: 'webgpu' | 'webgl2'): Promise<GPU.WebGPURend
     await r.init();
     renderers[backend] = r;
   }
+  r.setSize(W, H);
   return r;
 }
 
 /** Draws material's scene with r into an sRGB render target and reads it back, rows from the bottom. */
 async function drawInto(r: GPU.WebGPURenderer, material: THREE.Material): Promise<Picture> {
-  const target = new GPU.RenderTarget(W, H, { colorSpace: THREE.SRGBColorSpace });
   const { scene: s, camera } = scene(material);
+  return drawScene(r, s, camera);
+}
+
+/** Draws s with r into a W x H sRGB render target and reads it back, rows from the bottom. */
+async function drawScene(r: GPU.WebGPURenderer, s: THREE.Scene, camera: THREE.Camera): Promise<Picture> {
+  const target = new GPU.RenderTarget(W, H, { colorSpace: THREE.SRGBColorSpace });
   r.setRenderTarget(target);
   r.render(s, camera);
   r.setRenderTarget(null);
@@ -133,14 +147,17 @@ async function programs(backend: 'webgpu' | 'webgl2') {
   u.params.value.set(99, 7, 8);
   u.scale.value = 9;
   u.origin.value.set(1000, -2000);
-  const shading = packShading(shadingOption({ mortarWidth: 0.12, palette: [{ color: [0.7, 0.3, 0.2], weight: 1 }, { color: [0.3, 0.4, 0.6], weight: 1 }] }));
+  const look = { mortarWidth: 0.12, palette: [{ color: [0.7, 0.3, 0.2], weight: 1 }, { color: [0.3, 0.4, 0.6], weight: 1 }] } as const;
+  const shading = packShading(shadingOption(look));
   u.shading.forEach((s, k) => s.value.fromArray(shading, 4 * k));
   const changed = await drawInto(r, material);
   const afterUniforms = count() - before;
+  // A material made with those options from the start draws what the changed one draws.
+  const fresh = await drawInto(r, wallNodeMaterial({ seed: 99, colors: 7, maxLine: 8, scale: 9, origin: [1000, -2000], shading: look }));
   before = count();
   await drawInto(r, wallNodeMaterial({ seed: 1, shading: 'magma' }));
   const newFeatures = count() - before;
-  return { firstDraw, afterUniforms, newFeatures, pictureChanged: compare(first, changed).pixelDifference };
+  return { firstDraw, afterUniforms, newFeatures, pictureChanged: compare(first, changed).pixelDifference, fromScratch: compare(fresh, changed).pixelDifference };
 }
 
 /** Messages the console shows for wallMaterial and wallShaderMaterial under WebGPURenderer. */
@@ -161,4 +178,92 @@ async function mismatch(): Promise<string[]> {
   return said.filter((s) => s.includes('stochastic-wall'));
 }
 
-Object.assign(window, { tslTest: { against, programs, mismatch, ready: true } });
+/**
+ * Frame times (ms, each from the draw to a 1-pixel read-back that waits for it) of the
+ * scene at width x height: wallMaterial on WebGLRenderer and wallNodeMaterial on both
+ * backends of WebGPURenderer, `frames` frames each, interleaved, after one to compile.
+ */
+async function frameMs(options: WallMaterialOptions, width: number, height: number, frames: number): Promise<Record<string, number[]>> {
+  [W, H] = [width, height];
+  const gl = new THREE.WebGLRenderer({ antialias: false });
+  gl.setPixelRatio(1);
+  gl.setSize(W, H);
+  const reference = scene(wallMaterial(options));
+  const gpus = await Promise.all((['webgpu', 'webgl2'] as const).map(async (b) => {
+    const r = await gpuRenderer(b);
+    return { name: b, r, target: new GPU.RenderTarget(W, H, { colorSpace: THREE.SRGBColorSpace }), ...scene(wallNodeMaterial(options)) };
+  }));
+  const out: Record<string, number[]> = { 'three.js WebGLRenderer, wallMaterial (GLSL)': [], 'WebGPURenderer, WebGPU backend, wallNodeMaterial (WGSL)': [], 'WebGPURenderer, WebGL2 backend, wallNodeMaterial (GLSL)': [] };
+  const [a, b, c] = Object.values(out) as [number[], number[], number[]];
+  for (let f = -1; f < frames; f++) {
+    let t = performance.now();
+    gl.render(reference.scene, reference.camera);
+    readCanvas(gl, 1, 1);
+    if (f >= 0) a.push(performance.now() - t);
+    for (const [k, g] of gpus.entries()) {
+      t = performance.now();
+      g.r.setRenderTarget(g.target);
+      g.r.render(g.scene, g.camera);
+      g.r.setRenderTarget(null);
+      await g.r.readRenderTargetPixelsAsync(g.target, 0, 0, 1, 1);
+      if (f >= 0) (k === 0 ? b : c).push(performance.now() - t);
+    }
+  }
+  gl.dispose();
+  for (const g of gpus) g.target.dispose();
+  [W, H] = [96, 64];
+  return out;
+}
+
+/** The scene on the three renderers side by side (WebGLRenderer's wallMaterial, then wallNodeMaterial on WebGPU and on WebGL2), a PNG data URL. */
+async function picture(options: WallMaterialOptions, width: number, height: number): Promise<string> {
+  [W, H] = [width, height];
+  const pictures = [webgl(options), ...(await Promise.all((['webgpu', 'webgl2'] as const).map(async (b) => drawInto(await gpuRenderer(b), wallNodeMaterial(options)))))];
+  [W, H] = [96, 64];
+  const canvas = document.createElement('canvas');
+  canvas.width = 3 * width + 2 * 4;
+  canvas.height = height;
+  const g = canvas.getContext('2d')!;
+  g.fillStyle = '#1b1a19';
+  g.fillRect(0, 0, canvas.width, canvas.height);
+  pictures.forEach((px, i) => {
+    const image = new ImageData(width, height);
+    for (let y = 0; y < height; y++) image.data.set(px.subarray((height - 1 - y) * width * 4, (height - y) * width * 4), y * width * 4);
+    g.putImageData(image, i * (width + 4), 0);
+  });
+  return canvas.toDataURL('image/png');
+}
+
+/**
+ * README's WebGPU example, run as written (its imports given here), then its scene drawn
+ * into a render target at its canvas's size: the backend it chose, the picture's distinct
+ * colours and mean luminance. On a page without navigator.gpu it falls back to WebGL2 and
+ * shows its canvas; with WebGPU its animation loop is not started, since presenting a
+ * WebGPU canvas loses headless SwiftShader's WebGPU instance (docs/WGSL.md).
+ */
+async function readme(code: string): Promise<{ backend: string; distinct: number; mean: number; frames: number }> {
+  let frames = 0;
+  class Renderer extends GPU.WebGPURenderer {
+    override async setAnimationLoop(loop: ((time: DOMHighResTimeStamp, frame?: XRFrame) => void) | null): Promise<void> {
+      if (!navigator.gpu) return super.setAnimationLoop(loop && ((t, f) => (frames++, loop(t, f))));
+    }
+  }
+  const body = `${code.replace(/^import .*$/gm, '')}\nreturn { renderer, scene, camera };`;
+  const AsyncFunction = (async () => {}).constructor as new (...args: string[]) => (...a: unknown[]) => Promise<{ renderer: GPU.WebGPURenderer; scene: THREE.Scene; camera: THREE.Camera }>;
+  const { renderer, scene: s, camera } = await new AsyncFunction('THREE', 'wallNodeMaterial', body)({ ...GPU, WebGPURenderer: Renderer }, wallNodeMaterial);
+  await renderer.init();
+  if (!navigator.gpu) await new Promise((done) => requestAnimationFrame(() => requestAnimationFrame(done)));
+  const size = renderer.getSize(new THREE.Vector2());
+  [W, H] = [size.x, size.y];
+  const px = await drawScene(renderer, s, camera);
+  [W, H] = [96, 64];
+  const seen = new Set<number>();
+  let sum = 0;
+  for (let k = 0; k < px.length; k += 4) {
+    seen.add((px[k]! << 16) | (px[k + 1]! << 8) | px[k + 2]!);
+    sum += luminance(px, k);
+  }
+  return { backend: (renderer.backend as { isWebGPUBackend?: boolean }).isWebGPUBackend ? 'webgpu' : 'webgl2', distinct: seen.size, mean: sum / (px.length / 4), frames };
+}
+
+Object.assign(window, { tslTest: { against, programs, mismatch, frameMs, picture, readme, ready: true } });

@@ -1,0 +1,34 @@
+// npm run bench (part): the same three.js scene (e2e/pages/tsl.ts: a wall plane seen at
+// an angle, lit) drawn by wallMaterial on WebGLRenderer (GLSL) and by wallNodeMaterial
+// on WebGPURenderer's two backends (WGSL on WebGPU, GLSL on its WebGL2 fallback), frames
+// interleaved in one run: medians and ratios to the GLSL path.
+import { launchChromium } from '../scripts/browser.js';
+import { serve } from '../scripts/serve.js';
+
+const [W, H] = (process.env.BENCH_TSL_SIZE ?? '640x360').split('x').map(Number) as [number, number];
+const FRAMES = Number(process.env.BENCH_TSL_FRAMES ?? 7);
+const PRESETS = (process.env.BENCH_TSL_PRESETS ?? 'castle,magma').split(',');
+
+const server = await serve('WALL_BENCH_PORT');
+const browser = await launchChromium(process.env.BENCH_ANGLE ?? 'swiftshader');
+try {
+  const page = await browser.newPage();
+  await page.goto(server.origin + '/e2e/pages/tsl.html');
+  await page.waitForFunction(() => (window as unknown as { tslTest?: { ready: boolean } }).tslTest?.ready);
+  const adapter = await page.evaluate(async () => {
+    const a = await navigator.gpu?.requestAdapter();
+    return a ? `${a.info.vendor} ${a.info.architecture}` : 'none';
+  });
+  const median = (t: number[]) => [...t].sort((a, b) => a - b)[Math.floor(t.length / 2)]!;
+  console.log(`\nthree.js, WebGL (GLSL) against WebGPU (WGSL, TSL), the same scene at ${W}x${H}: frame ms, each from the draw to a 1-pixel read-back (median of ${FRAMES} interleaved frames; WebGPU adapter: ${adapter})`);
+  console.log('| preset | renderer, material | frame ms | x WebGLRenderer |');
+  console.log('| --- | --- | --- | --- |');
+  for (const shading of PRESETS) {
+    const r = await page.evaluate(([o, w, h, n]) => (window as any).tslTest.frameMs(o, w, h, n) as Record<string, number[]>, [{ seed: 3, scale: 6, shading }, W, H, FRAMES] as const);
+    const base = median(Object.values(r)[0]!);
+    for (const [name, t] of Object.entries(r)) console.log(`| ${shading} | ${name} | ${median(t).toFixed(1)} | ${(median(t) / base).toFixed(2)} |`);
+  }
+} finally {
+  await browser.close();
+  await server.close();
+}
