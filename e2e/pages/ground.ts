@@ -2,19 +2,27 @@
 // metre, the camera 1.7 m up. Each frame is compared with the truth, the same frame drawn
 // at 4 x 4 the resolution and box-filtered, in bands of distance along the pixel's ray,
 // and the camera moved 1/7 cell forward: how much the far band changes, against how
-// much the truth changes.
+// much the truth changes. ?renderer=webgpu draws the same with wallNodeMaterial on
+// three's WebGPURenderer (its WebGPU backend, WGSL): the look's filter tests, held to the
+// WGSL too.
 import * as THREE from 'three';
+import * as GPU from 'three/webgpu';
 import { wallMaterial, type WallMaterialOptions } from '../../src/three.js';
+import { wallNodeMaterial } from '../../src/tsl.js';
 
 /** Cell heights per metre, the eye's height (m), the plane's side (m), the truth's supersampling per axis. */
 const CELLS = 4, EYE = 1.7, SIDE = 1000, TRUTH = 4;
 /** The bands of distance (m) the error is measured in. */
 const BANDS: [number, number][] = [[8, 30], [30, 150]];
 
+const onWebGPU = new URLSearchParams(location.search).get('renderer') === 'webgpu';
 const canvas = document.createElement('canvas');
 document.body.append(canvas);
-const renderer = new THREE.WebGLRenderer({ canvas, antialias: false, preserveDrawingBuffer: true });
-renderer.setPixelRatio(1);
+const renderer = onWebGPU ? null : new THREE.WebGLRenderer({ canvas, antialias: false, preserveDrawingBuffer: true });
+renderer?.setPixelRatio(1);
+const gpu = onWebGPU ? new GPU.WebGPURenderer({ antialias: false }) : null;
+await gpu?.init();
+if (gpu && !(gpu.backend as { isWebGPUBackend?: boolean }).isWebGPUBackend) throw new Error('WebGPURenderer fell back to WebGL2: no WebGPU here');
 
 /** The camera at eye height, yawed 25 degrees from the wall's rows and pitched 8 degrees down, `forward` metres along its heading. */
 function eye(w: number, h: number, forward: number): THREE.PerspectiveCamera {
@@ -34,7 +42,7 @@ function scene(options: WallMaterialOptions): { scene: THREE.Scene; dispose(): v
   // error of about half a pixel near the camera (measured), which would read as filter error.
   const geometry = new THREE.PlaneGeometry(SIDE, SIDE, 200, 200);
   geometry.rotateX(-Math.PI / 2);
-  const material = wallMaterial({ scale: CELLS * SIDE, seed: 11, ...options });
+  const material = (onWebGPU ? wallNodeMaterial : wallMaterial)({ scale: CELLS * SIDE, seed: 11, ...options });
   s.add(new THREE.Mesh(geometry, material));
   const sun = new THREE.DirectionalLight(0xffffff, 2.2);
   sun.position.set(-3, 4, 2);
@@ -43,13 +51,24 @@ function scene(options: WallMaterialOptions): { scene: THREE.Scene; dispose(): v
 }
 
 /** The frame of `options` at w x h, the camera `forward` metres on: RGBA8, bottom row first. */
-function draw(options: WallMaterialOptions, w: number, h: number, forward: number): Uint8Array {
+async function draw(options: WallMaterialOptions, w: number, h: number, forward: number): Promise<Uint8Array> {
   const { scene: s, dispose } = scene(options);
-  renderer.setSize(w, h, false);
-  renderer.render(s, eye(w, h, forward));
-  const gl = renderer.getContext();
   const out = new Uint8Array(w * h * 4);
-  gl.readPixels(0, 0, w, h, gl.RGBA, gl.UNSIGNED_BYTE, out);
+  if (gpu) {
+    // Into a render target (a WebGPU canvas cannot be shown headless: docs/WGSL.md), rows from the top.
+    const target = new GPU.RenderTarget(w, h, { colorSpace: THREE.SRGBColorSpace });
+    gpu.setRenderTarget(target);
+    gpu.render(s, eye(w, h, forward));
+    gpu.setRenderTarget(null);
+    const top = (await gpu.readRenderTargetPixelsAsync(target, 0, 0, w, h)) as Uint8Array;
+    for (let y = 0; y < h; y++) out.set(top.subarray(4 * (h - 1 - y) * w, 4 * (h - y) * w), 4 * y * w);
+    target.dispose();
+  } else {
+    renderer!.setSize(w, h, false);
+    renderer!.render(s, eye(w, h, forward));
+    const gl = renderer!.getContext();
+    gl.readPixels(0, 0, w, h, gl.RGBA, gl.UNSIGNED_BYTE, out);
+  }
   dispose();
   return out;
 }
@@ -103,27 +122,33 @@ export interface GroundErrors {
  * truth (the default options, antialiased, at TRUTH x TRUTH the resolution, box-filtered),
  * at w x h.
  */
-function errors(base: WallMaterialOptions, cases: WallMaterialOptions[], w = 320, h = 180, bands = BANDS): GroundErrors[] {
+async function errors(base: WallMaterialOptions, cases: WallMaterialOptions[], w = 320, h = 180, bands = BANDS): Promise<GroundErrors[]> {
   const step = 1 / (7 * CELLS);
   const d = distances(w, h);
-  const truth = [0, step].map((f) => luminance(draw({ ...base, antialias: true }, w * TRUTH, h * TRUTH, f), w, h, TRUTH));
+  const truth: Float64Array[] = [];
+  for (const f of [0, step]) truth.push(luminance(await draw({ ...base, antialias: true }, w * TRUTH, h * TRUTH, f), w, h, TRUTH));
   const change = (a: Float64Array, b: Float64Array) => bandMean(d, BANDS[1]!, (k) => Math.abs(a[k]! - b[k]!));
   const truthMotion = change(truth[0]!, truth[1]!);
-  return cases.map((c) => {
-    const frames = [0, step].map((f) => luminance(draw({ ...base, ...c }, w, h, f), w, h));
-    return {
+  const out: GroundErrors[] = [];
+  for (const c of cases) {
+    const frames: Float64Array[] = [];
+    for (const f of [0, step]) frames.push(luminance(await draw({ ...base, ...c }, w, h, f), w, h));
+    out.push({
       error: bands.map((band) => bandMean(d, band, (k) => Math.abs(frames[0]![k]! - truth[0]![k]!))),
       bias: bands.map((band) => bandMean(d, band, (k) => frames[0]![k]! - truth[0]![k]!)),
       motion: change(frames[0]!, frames[1]!) / truthMotion,
       pixels: bands.map(([lo, hi]) => d.filter((v) => v >= lo && v < hi).length),
-    };
-  });
+    });
+  }
+  return out;
 }
 
 /** The frame of each of `cases` and the truth of `base`, at w x h, stacked top to bottom, as a PNG data URL (for looking, not for testing). */
-function picture(base: WallMaterialOptions, cases: WallMaterialOptions[], w = 640, h = 360): string {
-  const truth = box(draw({ ...base, antialias: true }, w * TRUTH, h * TRUTH, 0), w, h, TRUTH);
-  const frames = [...cases.map((c) => draw({ ...base, ...c }, w, h, 0)), new Uint8Array(Uint8ClampedArray.from(truth).buffer)];
+async function picture(base: WallMaterialOptions, cases: WallMaterialOptions[], w = 640, h = 360): Promise<string> {
+  const truth = box(await draw({ ...base, antialias: true }, w * TRUTH, h * TRUTH, 0), w, h, TRUTH);
+  const frames: Uint8Array[] = [];
+  for (const c of cases) frames.push(await draw({ ...base, ...c }, w, h, 0));
+  frames.push(new Uint8Array(Uint8ClampedArray.from(truth).buffer));
   const c = document.createElement('canvas');
   c.width = w;
   c.height = frames.length * h;
@@ -136,8 +161,9 @@ function picture(base: WallMaterialOptions, cases: WallMaterialOptions[], w = 64
   return c.toDataURL('image/png');
 }
 
-/** The median time (ms) of `frames` frames of `options` at w x h, each waited for by a one-pixel read (after two untimed). */
+/** The median time (ms) of `frames` frames of `options` at w x h, each waited for by a one-pixel read (after two untimed); WebGLRenderer only (bench/tsl.ts times WebGPU). */
 function frameMs(options: WallMaterialOptions, w: number, h: number, frames = 5): number {
+  if (!renderer) throw new Error('frameMs times WebGLRenderer: load the page without ?renderer=webgpu');
   const { scene: s, dispose } = scene(options);
   renderer.setSize(w, h, false);
   const camera = eye(w, h, 0), gl = renderer.getContext(), px = new Uint8Array(4), times: number[] = [];
