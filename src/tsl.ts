@@ -23,7 +23,7 @@ import { packShading, presets } from './core/shading.js';
 export type { WallMaterialOptions };
 
 /** The vec4 slots of a packed shading (packShading): WALL_SHADING_SLOTS. */
-const SLOTS = packShading(presets.castle).length / 4;
+const SLOTS = /* @__PURE__ */ packShading(presets.castle).length / 4;
 const slotNames = Array.from({ length: SLOTS }, (_, k) => `s${k}`);
 
 /** What shapes the native code: WALL_DAPPING_KIND, WALL_FEATURES, WALL_ANTIALIAS, WALL_SAMPLES, WALL_ANISOTROPY (MaterialSettings.defines). */
@@ -92,7 +92,7 @@ function onBackend(defines: Defines, pick: (f: NativeFunctions) => Node): Node {
 }
 
 /** The defines of a material with default options: every feature compiled in, filtered, 1 sample, anisotropy 8, the dapping kind read from maxLine. */
-const DEFAULT_DEFINES: Defines = (() => {
+const DEFAULT_DEFINES: Defines = /* @__PURE__ */ (() => {
   const { WALL_DAPPING_KIND: _, ...d } = materialSettings('wallSurface', { shading: { mortarNoise: 1, cornerRadius: 0.1, chips: 1, highlight: 1, scratches: 1, stamps: 1, grain: 1, gradient: 1, mortarGlow: 1, glass: 1, tilt: 1 } }).defines;
   return d;
 })();

@@ -94,7 +94,7 @@ describe('what both languages share has one definition', () => {
 describe('comments cite this repository', () => {
   const files = (d: string): string[] => readdirSync(d, { withFileTypes: true }).flatMap((e) => (e.isDirectory() ? files(join(d, e.name)) : [join(d, e.name)]));
   const root = join(__dirname, '..');
-  const sources = ['src', 'shaders', 'scripts', 'bench'].flatMap((d) => files(join(root, d))).filter((f) => /\.(ts|glsl|mjs)$/.test(f));
+  const sources = ['src', 'shaders', 'scripts', 'bench'].flatMap((d) => files(join(root, d))).filter((f) => /\.(ts|glsl|wgsl|mjs)$/.test(f));
 
   it('no source cites ../shared/, and every docs/ file cited exists', () => {
     for (const f of sources) {
