@@ -96,12 +96,18 @@ const tilePipeline = await pipeline(TILE_MAIN);
 // The same, specialised per dapping kind by the override WALL_DAPPING_KIND.
 const tilePipelinesByKind = await Promise.all(DAPPING_KINDS.map((_, kind) => pipeline(TILE_MAIN, { WALL_DAPPING_KIND: kind })));
 const brickPipeline = await pipeline(BRICK_MAIN);
-const overPipeline = await pipeline(OVER_WGSL);
+// Made on first use: compiling the whole look (WGSL and GLSL) takes SwiftShader tens of
+// seconds, which the tile and brick tests need not wait for.
+const once = <T>(make: () => T): (() => T) => {
+  let made: T | undefined;
+  return () => (made ??= make());
+};
+const overPipeline = once(() => pipeline(OVER_WGSL));
 const gl = document.createElement('canvas').getContext('webgl2')!;
 gl.getExtension('EXT_color_buffer_float');
-const overProgram = compileProgram(gl, fragmentSource(OVER_GLSL));
+const overProgram = once(() => compileProgram(gl, fragmentSource(OVER_GLSL)));
 const vao = gl.createVertexArray();
-const viewPipelines = { true: await pipeline(VIEW_MAIN), false: await pipeline(VIEW_MAIN, { WALL_ANTIALIAS: 0 }) };
+const viewPipelines = { true: once(() => pipeline(VIEW_MAIN)), false: once(() => pipeline(VIEW_MAIN, { WALL_ANTIALIAS: 0 })) };
 
 /** The uniform block of TILE_MAIN and BRICK_MAIN for case c. */
 function caseUniforms(c: { origin: [number, number]; offset?: [number, number]; scale?: number; size: number; seed: number; colors: number; maxLine: number }): ArrayBuffer {
@@ -175,7 +181,7 @@ async function views(c: ViewCase): Promise<{ max: number; mean: number; distinct
   new Uint32Array(u).set([c.width, c.height], 12);
   i[14] = c.samples;
   f.set(shading, 16);
-  return difference(glsl, await run(viewPipelines[`${c.antialias}`], u, c.width, c.height, c.width * c.height));
+  return difference(glsl, await run(await viewPipelines[`${c.antialias}`](), u, c.width, c.height, c.width * c.height));
 }
 
 /** The largest and the mean difference of two RGBA float pictures' colour channels (in 1/255), and the WGSL one's distinct colours. */
@@ -198,7 +204,7 @@ interface OverCase { preset: PresetName; view: WallView; samples: number; size: 
 async function over(c: OverCase): Promise<{ max: number; mean: number; distinct: number }> {
   const shading = packShading(presets[c.preset]);
   const params = [3, 5, 4];
-  const glsl = drawFloat(gl, vao, overProgram, { u_origin: c.origin, u_offset: c.offset, u_scale: [c.scale, c.scale], u_dx: c.dx, u_dy: c.dy, u_params: params, u_mode: VIEWS.indexOf(c.view), u_samples: c.samples, u_shading: shading }, c.size, c.size);
+  const glsl = drawFloat(gl, vao, overProgram(), { u_origin: c.origin, u_offset: c.offset, u_scale: [c.scale, c.scale], u_dx: c.dx, u_dy: c.dy, u_params: params, u_mode: VIEWS.indexOf(c.view), u_samples: c.samples, u_shading: shading }, c.size, c.size);
   // Over's layout: the scalars to byte 68, the shading from byte 80 (16-aligned).
   const u = new ArrayBuffer(80 + shading.byteLength);
   const f = new Float32Array(u);
@@ -207,7 +213,7 @@ async function over(c: OverCase): Promise<{ max: number; mean: number; distinct:
   f.set(params, 12);
   new Int32Array(u).set([VIEWS.indexOf(c.view), c.samples], 15);
   f.set(shading, 20);
-  return difference(glsl, await run(overPipeline, u, c.size, c.size, c.size * c.size));
+  return difference(glsl, await run(await overPipeline(), u, c.size, c.size, c.size * c.size));
 }
 
 Object.assign(window, { wallGpu: { adapter: { vendor: adapter.info.vendor, architecture: adapter.info.architecture }, tiles, bricks, views, over, ready: true } });
