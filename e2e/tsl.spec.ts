@@ -11,6 +11,7 @@ declare global {
       against(backend: string, options: object): Promise<Comparison>;
       programs(backend: string): Promise<{ firstDraw: number; afterUniforms: number; newFeatures: number; pictureChanged: number; fromScratch: number }>;
       mismatch(): Promise<string[]>;
+      brickNode(backend: string, c: object): Promise<{ checked: number; bad: number; first: string }>;
       readme(code: string): Promise<{ backend: string; distinct: number; mean: number; frames: number }>;
     };
   }
@@ -34,6 +35,16 @@ for (const backend of ['webgpu', 'webgl2']) {
       console.log(`${backend} ${JSON.stringify(options)}: WebGL ${r.meanA.toFixed(2)}, TSL ${r.meanB.toFixed(2)}, mean difference ${r.meanDifference.toFixed(3)}, per pixel ${r.pixelDifference.toFixed(3)}`);
       expect(r.meanA).toBeGreaterThan(20);
       expect(r.meanDifference).toBeLessThanOrEqual(2);
+    }
+  });
+
+  test(`wallBrick, the TSL node function, in a node material of our own (${backend}): the core's bricks at every pixel centre, near 0 and near 2^23`, async ({ page }) => {
+    test.setTimeout(120_000);
+    await open(page);
+    for (const c of [{ seed: 7, colors: 5, maxLine: 3, scale: 8, origin: [0, 0] }, { seed: 2 ** 20, colors: 4, maxLine: Infinity, scale: 16, origin: [2 ** 23 - 64, -(2 ** 23) + 8] }]) {
+      const r = await page.evaluate(({ backend, c }) => window.tslTest.brickNode(backend, { ...c, maxLine: c.maxLine ?? Infinity }), { backend, c: { ...c, maxLine: c.maxLine === Infinity ? null : c.maxLine } });
+      expect(r.first, JSON.stringify(c)).toBe('');
+      expect(r.checked).toBeGreaterThan(3900);
     }
   });
 

@@ -6,7 +6,9 @@
 import * as THREE from 'three';
 import * as GPU from 'three/webgpu';
 import { wallMaterial, type WallMaterialOptions } from 'stochastic-wall/three';
-import { wallNodeMaterial, type WallNodeUniforms } from 'stochastic-wall/tsl';
+import { wallBrick, wallNodeMaterial, type WallNodeUniforms } from 'stochastic-wall/tsl';
+import { uniform, uv, vec3 } from 'three/tsl';
+import { createWall } from 'stochastic-wall';
 import { packShading, shadingOption } from '../../src/core/shading.js';
 
 // The pictures' size (frameMs and picture change it while they run).
@@ -94,14 +96,18 @@ async function drawScene(r: GPU.WebGPURenderer, s: THREE.Scene, camera: THREE.Ca
   const px = new Uint8Array((await r.readRenderTargetPixelsAsync(target, 0, 0, W, H)) as Uint8Array);
   target.dispose();
   // WebGPU textures count rows from the top, GL's from the bottom.
-  if ((r.backend as { isWebGPUBackend?: boolean }).isWebGPUBackend) flipRows(px);
+  if (isWebGPU(r)) flipRows(px, W, H);
   return px;
 }
 
-function flipRows(px: Uint8Array): void {
-  const row = W * 4, tmp = new Uint8Array(row);
-  for (let y = 0; y < H / 2; y++) {
-    const a = y * row, b = (H - 1 - y) * row;
+/** Whether r draws with its WebGPU backend (not the WebGL2 fallback). */
+const isWebGPU = (r: GPU.WebGPURenderer) => (r.backend as { isWebGPUBackend?: boolean }).isWebGPUBackend === true;
+
+/** Reverses the rows of a w x h RGBA picture in place. */
+function flipRows(px: Uint8Array, w: number, h: number): void {
+  const row = w * 4, tmp = new Uint8Array(row);
+  for (let y = 0; y < h / 2; y++) {
+    const a = y * row, b = (h - 1 - y) * row;
     tmp.set(px.subarray(a, a + row));
     px.copyWithin(a, b, b + row);
     px.set(tmp, b);
@@ -263,7 +269,46 @@ async function readme(code: string): Promise<{ backend: string; distinct: number
     seen.add((px[k]! << 16) | (px[k + 1]! << 8) | px[k + 2]!);
     sum += luminance(px, k);
   }
-  return { backend: (renderer.backend as { isWebGPUBackend?: boolean }).isWebGPUBackend ? 'webgpu' : 'webgl2', distinct: seen.size, mean: sum / (px.length / 4), frames };
+  return { backend: isWebGPU(renderer) ? 'webgpu' : 'webgl2', distinct: seen.size, mean: sum / (px.length / 4), frames };
 }
 
-Object.assign(window, { tslTest: { against, programs, mismatch, frameMs, picture, readme, ready: true } });
+/**
+ * wallBrick (the TSL node function) in a node material of our own: a plane filling an
+ * orthographic view, each pixel the brick's random value at uv * scale, drawn into a
+ * linear render target and compared with the core's brickAt at the pixel's centre
+ * (8 bits: within one level). Pixels within 1e-4 cells of a side are not counted: the
+ * rasteriser's uv there is not the exact centre.
+ */
+async function brickNode(backend: 'webgpu' | 'webgl2', c: { seed: number; colors: number; maxLine: number; scale: number; origin: [number, number] }) {
+  const r = await gpuRenderer(backend);
+  const S = 64;
+  const material = new GPU.MeshBasicNodeMaterial();
+  const k = wallBrick({ origin: uniform(new THREE.Vector2(...c.origin)), local: uv().mul(c.scale), params: uniform(new THREE.Vector3(c.seed, c.colors, c.maxLine === Infinity ? 0 : c.maxLine)) });
+  material.colorNode = vec3((k as unknown as { element(i: number): { z: never } }).element(1).z);
+  const s = new THREE.Scene();
+  s.add(new THREE.Mesh(new THREE.PlaneGeometry(2, 2), material));
+  const camera = new THREE.OrthographicCamera(-1, 1, 1, -1, 0.1, 10);
+  camera.position.z = 2;
+  const target = new GPU.RenderTarget(S, S);
+  r.setRenderTarget(target);
+  r.render(s, camera);
+  r.setRenderTarget(null);
+  const px = new Uint8Array((await r.readRenderTargetPixelsAsync(target, 0, 0, S, S)) as Uint8Array);
+  target.dispose();
+  if (isWebGPU(r)) flipRows(px, S, S);
+  const wall = createWall({ seed: c.seed, colors: c.colors, maxLine: c.maxLine });
+  let checked = 0, bad = 0, first = '';
+  for (let y = 0; y < S; y++) for (let x = 0; x < S; x++) {
+    const b = wall.brickAt(c.origin[0] + ((x + 0.5) / S) * c.scale, c.origin[1] + ((y + 0.5) / S) * c.scale);
+    if (b.distance < 1e-4) continue;
+    checked++;
+    const got = px[4 * (y * S + x)]!, want = Math.round(b.random * 255);
+    if (Math.abs(got - want) > 1) {
+      if (!bad) first = `pixel (${x}, ${y}): got ${got}, want ${want}`;
+      bad++;
+    }
+  }
+  return { checked, bad, first };
+}
+
+Object.assign(window, { tslTest: { against, programs, mismatch, frameMs, picture, readme, brickNode, ready: true } });
