@@ -4,9 +4,10 @@
 // - dist/shaders/*.glsl, *.wgsl: the raw chunks of shaders/ with the generated <constants>;
 // - dist/stochastic-wall.glsl, dist/stochastic-wall.shadertoy.glsl, dist/stochastic-wall.wgsl (scripts/shadertoy.ts).
 import { execFileSync } from 'node:child_process';
-import { mkdirSync, readdirSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
+import { mkdirSync, readdirSync, rmSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { withGenerated, withGeneratedWgsl } from '../src/render/constants.js';
+import { shaderFiles } from './shader-files.js';
 
 const root = join(import.meta.dirname, '..');
 const bin = (name: string) => join(root, 'node_modules', '.bin', name);
@@ -15,10 +16,8 @@ const run = (cmd: string, args: string[]) => execFileSync(cmd, args, { cwd: root
 rmSync(join(root, 'dist'), { recursive: true, force: true });
 run(bin('vite'), ['build', '--config', 'vite.lib.config.ts', '--logLevel', 'warn']);
 run(bin('tsc'), ['-p', 'tsconfig.build.json']);
-const dir = join(root, 'shaders');
-const files = (ext: string) => Object.fromEntries(readdirSync(dir).filter((f) => f.endsWith(ext)).map((f) => [f.slice(0, -ext.length), readFileSync(join(dir, f), 'utf8')]));
 mkdirSync(join(root, 'dist', 'shaders'), { recursive: true });
-for (const [name, text] of Object.entries(withGenerated(files('.glsl')))) writeFileSync(join(root, 'dist', 'shaders', `${name}.glsl`), text);
-for (const [name, text] of Object.entries(withGeneratedWgsl(files('.wgsl')))) writeFileSync(join(root, 'dist', 'shaders', `${name}.wgsl`), text);
+for (const [name, text] of Object.entries(withGenerated(shaderFiles('.glsl')))) writeFileSync(join(root, 'dist', 'shaders', `${name}.glsl`), text);
+for (const [name, text] of Object.entries(withGeneratedWgsl(shaderFiles('.wgsl')))) writeFileSync(join(root, 'dist', 'shaders', `${name}.wgsl`), text);
 run(process.execPath, ['--import', 'tsx', join(root, 'scripts', 'shadertoy.ts')]);
 console.log(`built dist/: ${readdirSync(join(root, 'dist')).length} entries`);

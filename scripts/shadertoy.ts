@@ -1,16 +1,15 @@
 // npm run shadertoy: writes dist/stochastic-wall.shadertoy.glsl, ready to paste into
 // ShaderToy, dist/stochastic-wall.glsl, the library to paste in front of a main, and
 // dist/stochastic-wall.wgsl, its WGSL twin.
-import { readdirSync, readFileSync, writeFileSync, mkdirSync } from 'node:fs';
+import { writeFileSync, mkdirSync } from 'node:fs';
 import { join } from 'node:path';
 import { buildLibrary, buildShaderToy } from '../src/render/shadertoy.js';
 import { withGenerated, withGeneratedWgsl } from '../src/render/constants.js';
 import { buildWgslLibrary } from '../src/render/include.js';
+import { shaderFiles } from './shader-files.js';
 
-const dir = join(import.meta.dirname, '..', 'shaders');
-const files = (ext: string) => Object.fromEntries(readdirSync(dir).filter((f) => f.endsWith(ext)).map((f) => [f.slice(0, -ext.length), readFileSync(join(dir, f), 'utf8')]));
-const chunks = withGenerated(files('.glsl'));
-const wgsl = withGeneratedWgsl(files('.wgsl'));
+const chunks = withGenerated(shaderFiles('.glsl'));
+const wgsl = withGeneratedWgsl(shaderFiles('.wgsl'));
 mkdirSync(join(import.meta.dirname, '..', 'dist'), { recursive: true });
 for (const [name, text] of [['stochastic-wall.shadertoy.glsl', buildShaderToy(chunks)], ['stochastic-wall.glsl', buildLibrary(chunks)], ['stochastic-wall.wgsl', buildWgslLibrary(wgsl)]] as const) {
   const out = join(import.meta.dirname, '..', 'dist', name);

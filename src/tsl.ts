@@ -18,7 +18,7 @@ import { library as wgslLibrary } from './wgsl.js';
 import { fixOverrides } from './render/include.js';
 import { checkOptions } from './core/check.js';
 import { MATERIAL_KNOWN, materialParameters, materialSettings, type MaterialSettings, type WallMaterialOptions } from './render/material.js';
-import { packShading, presets } from './core/shading.js';
+import { packShading, presets, SHADING_FEATURES } from './core/shading.js';
 
 export type { WallMaterialOptions };
 
@@ -91,10 +91,10 @@ function onBackend(defines: Defines, pick: (f: NativeFunctions) => Node): Node {
   return choose();
 }
 
-/** The defines of a material with default options: every feature compiled in, filtered, 1 sample, anisotropy 8, the dapping kind read from maxLine. */
+/** The defines of the node functions' default: every feature compiled in, filtered, 1 sample, anisotropy 8, the dapping kind read from maxLine (none fixed). */
 const DEFAULT_DEFINES: Defines = /* @__PURE__ */ (() => {
-  const { WALL_DAPPING_KIND: _, ...d } = materialSettings('wallSurface', { shading: { mortarNoise: 1, cornerRadius: 0.1, chips: 1, highlight: 1, scratches: 1, stamps: 1, grain: 1, gradient: 1, mortarGlow: 1, glass: 1, tilt: 1 } }).defines;
-  return d;
+  const { WALL_DAPPING_KIND: _, ...defaults } = materialSettings('wallSurface', undefined).defines;
+  return { ...defaults, WALL_FEATURES: (1 << SHADING_FEATURES.length) - 1 };
 })();
 
 /**

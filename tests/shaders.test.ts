@@ -7,10 +7,11 @@ import { resolveIncludes } from '../src/render/include.js';
 import { buildShaderToy } from '../src/render/shadertoy.js';
 import { constantsChunk, withGenerated } from '../src/render/constants.js';
 import { VIEWS } from '../src/render/views.js';
+import { shaderFiles } from '../scripts/shader-files.js';
 import { DAPPING_KINDS, PAIRS_MAX_LINE, dappingFor, dappingKind } from '../src/core/dapping.js';
 
 const dir = join(__dirname, '..', 'shaders');
-const chunks = withGenerated(Object.fromEntries(readdirSync(dir).filter((f) => f.endsWith('.glsl')).map((f) => [f.slice(0, -5), readFileSync(join(dir, f), 'utf8')])));
+const chunks = withGenerated(shaderFiles('.glsl'));
 const ints = (name: string) => {
   const m = new RegExp(`${name}\\[\\d+\\] = int\\[\\d+\\]\\(([^;]*)\\);`).exec(chunks.solver!);
   return m![1]!.split(',').map((v) => Number(v.trim()));

@@ -2,7 +2,7 @@
 // the tables and constants come from the TypeScript, the hash stays float-only, and the
 // package's strings are the files without comments.
 import { describe, expect, it } from 'vitest';
-import { readdirSync, readFileSync } from 'node:fs';
+import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { ALTERNATIVES, CHECKERBOARD_VERTICAL } from '../src/core/solver.js';
 import { constantsWgsl, withGeneratedWgsl } from '../src/render/constants.js';
@@ -11,9 +11,10 @@ import { VIEWS } from '../src/render/views.js';
 import { DAPPING_KINDS, PAIRS_MAX_LINE } from '../src/core/dapping.js';
 import { PALETTE_MAX, SHADING_FEATURES, SHADING_FIELDS, packShading, presets } from '../src/core/shading.js';
 import * as wgsl from '../src/wgsl.js';
+import { SHADERS_DIR, shaderFiles } from '../scripts/shader-files.js';
 
-const dir = join(__dirname, '..', 'shaders');
-const read = (ext: string) => Object.fromEntries(readdirSync(dir).filter((f) => f.endsWith(ext)).map((f) => [f.slice(0, -ext.length), readFileSync(join(dir, f), 'utf8')]));
+const dir = SHADERS_DIR;
+const read = shaderFiles;
 const glsl = read('.glsl');
 const chunks = withGeneratedWgsl(read('.wgsl'));
 const code = (text: string) => text.replace(/\/\/.*$/gm, '');

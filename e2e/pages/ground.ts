@@ -9,6 +9,7 @@ import * as THREE from 'three';
 import * as GPU from 'three/webgpu';
 import { wallMaterial, type WallMaterialOptions } from '../../src/three.js';
 import { wallNodeMaterial } from '../../src/tsl.js';
+import { flipRows } from './rows.js';
 
 /** Cell heights per metre, the eye's height (m), the plane's side (m), the truth's supersampling per axis. */
 const CELLS = 4, EYE = 1.7, SIDE = 1000, TRUTH = 4;
@@ -60,8 +61,7 @@ async function draw(options: WallMaterialOptions, w: number, h: number, forward:
     gpu.setRenderTarget(target);
     gpu.render(s, eye(w, h, forward));
     gpu.setRenderTarget(null);
-    const top = (await gpu.readRenderTargetPixelsAsync(target, 0, 0, w, h)) as Uint8Array;
-    for (let y = 0; y < h; y++) out.set(top.subarray(4 * (h - 1 - y) * w, 4 * (h - y) * w), 4 * y * w);
+    out.set(flipRows((await gpu.readRenderTargetPixelsAsync(target, 0, 0, w, h)) as Uint8Array, w, h));
     target.dispose();
   } else {
     renderer!.setSize(w, h, false);
@@ -154,9 +154,7 @@ async function picture(base: WallMaterialOptions, cases: WallMaterialOptions[], 
   c.height = frames.length * h;
   const g = c.getContext('2d')!;
   frames.forEach((p, n) => {
-    const image = g.createImageData(w, h);
-    for (let y = 0; y < h; y++) image.data.set(p.subarray(4 * (h - 1 - y) * w, 4 * (h - y) * w), 4 * y * w);
-    g.putImageData(image, 0, n * h);
+    g.putImageData(new ImageData(new Uint8ClampedArray(flipRows(p, w, h)), w, h), 0, n * h);
   });
   return c.toDataURL('image/png');
 }

@@ -10,9 +10,12 @@ import { wallBrick, wallNodeMaterial, type WallNodeUniforms } from 'stochastic-w
 import { uniform, uv, vec3 } from 'three/tsl';
 import { createWall } from 'stochastic-wall';
 import { packShading, shadingOption } from '../../src/core/shading.js';
+import { flipRows } from './rows.js';
 
-// The pictures' size (frameMs and picture change it while they run).
-let W = 96, H = 64;
+/** A picture's size in pixels. */
+type Size = { w: number; h: number };
+/** The compared pictures' size. */
+const SIZE: Size = { w: 96, h: 64 };
 
 // Compiled shaders, counted where each API makes one.
 const compiled = { wgsl: 0, glsl: 0 };
@@ -27,7 +30,7 @@ WebGL2RenderingContext.prototype.compileShader = function (this: WebGL2Rendering
   return compileShader.call(this, s);
 };
 
-function scene(material: THREE.Material): { scene: THREE.Scene; camera: THREE.PerspectiveCamera } {
+function scene(material: THREE.Material, size: Size): { scene: THREE.Scene; camera: THREE.PerspectiveCamera } {
   const s = new THREE.Scene();
   s.background = new THREE.Color(0x1b1a19);
   const plane = new THREE.Mesh(new THREE.PlaneGeometry(4, 4), material);
@@ -36,7 +39,7 @@ function scene(material: THREE.Material): { scene: THREE.Scene; camera: THREE.Pe
   const light = new THREE.DirectionalLight(0xffffff, 2);
   light.position.set(-1, 1, 2);
   s.add(light, new THREE.AmbientLight(0xffffff, 0.5));
-  const camera = new THREE.PerspectiveCamera(50, W / H, 0.1, 20);
+  const camera = new THREE.PerspectiveCamera(50, size.w / size.h, 0.1, 20);
   camera.position.set(0, 0.4, 2.2);
   camera.lookAt(0, 0, 0);
   return { scene: s, camera };
@@ -46,13 +49,13 @@ function scene(material: THREE.Material): { scene: THREE.Scene; camera: THREE.Pe
 type Picture = Uint8Array;
 
 /** wallMaterial on WebGLRenderer: the canvas read back (rows from the bottom). */
-function webgl(options: WallMaterialOptions): Picture {
+function webgl(options: WallMaterialOptions, size: Size): Picture {
   const renderer = new THREE.WebGLRenderer({ antialias: false, preserveDrawingBuffer: true });
   renderer.setPixelRatio(1);
-  renderer.setSize(W, H);
-  const { scene: s, camera } = scene(wallMaterial(options));
+  renderer.setSize(size.w, size.h);
+  const { scene: s, camera } = scene(wallMaterial(options), size);
   renderer.render(s, camera);
-  const px = readCanvas(renderer, W, H);
+  const px = readCanvas(renderer, size.w, size.h);
   renderer.dispose();
   return px;
 }
@@ -67,52 +70,39 @@ function readCanvas(renderer: THREE.WebGLRenderer, w: number, h: number): Pictur
 
 const renderers: Partial<Record<'webgpu' | 'webgl2', GPU.WebGPURenderer>> = {};
 
-/** A WebGPURenderer of one backend, made once. */
+/** A WebGPURenderer of one backend, made once (it draws into render targets of their own size). */
 async function gpuRenderer(backend: 'webgpu' | 'webgl2'): Promise<GPU.WebGPURenderer> {
   let r = renderers[backend];
   if (!r) {
     r = new GPU.WebGPURenderer({ antialias: false, forceWebGL: backend === 'webgl2' });
     r.setPixelRatio(1);
-    r.setSize(W, H);
+    r.setSize(SIZE.w, SIZE.h);
     await r.init();
     renderers[backend] = r;
   }
-  r.setSize(W, H);
   return r;
 }
 
-/** Draws material's scene with r into an sRGB render target and reads it back, rows from the bottom. */
-async function drawInto(r: GPU.WebGPURenderer, material: THREE.Material): Promise<Picture> {
-  const { scene: s, camera } = scene(material);
-  return drawScene(r, s, camera);
+/** Draws material's scene with r into an sRGB render target of `size` and reads it back, rows from the bottom. */
+async function drawInto(r: GPU.WebGPURenderer, material: THREE.Material, size: Size): Promise<Picture> {
+  const { scene: s, camera } = scene(material, size);
+  return drawScene(r, s, camera, size);
 }
 
-/** Draws s with r into a W x H sRGB render target and reads it back, rows from the bottom. */
-async function drawScene(r: GPU.WebGPURenderer, s: THREE.Scene, camera: THREE.Camera): Promise<Picture> {
-  const target = new GPU.RenderTarget(W, H, { colorSpace: THREE.SRGBColorSpace });
+/** Draws s with r into an sRGB render target of `size` and reads it back, rows from the bottom. */
+async function drawScene(r: GPU.WebGPURenderer, s: THREE.Scene, camera: THREE.Camera, { w, h }: Size): Promise<Picture> {
+  const target = new GPU.RenderTarget(w, h, { colorSpace: THREE.SRGBColorSpace });
   r.setRenderTarget(target);
   r.render(s, camera);
   r.setRenderTarget(null);
-  const px = new Uint8Array((await r.readRenderTargetPixelsAsync(target, 0, 0, W, H)) as Uint8Array);
+  const px = new Uint8Array((await r.readRenderTargetPixelsAsync(target, 0, 0, w, h)) as Uint8Array);
   target.dispose();
   // WebGPU textures count rows from the top, GL's from the bottom.
-  if (isWebGPU(r)) flipRows(px, W, H);
-  return px;
+  return isWebGPU(r) ? flipRows(px, w, h) : px;
 }
 
 /** Whether r draws with its WebGPU backend (not the WebGL2 fallback). */
 const isWebGPU = (r: GPU.WebGPURenderer) => (r.backend as { isWebGPUBackend?: boolean }).isWebGPUBackend === true;
-
-/** Reverses the rows of a w x h RGBA picture in place. */
-function flipRows(px: Uint8Array, w: number, h: number): void {
-  const row = w * 4, tmp = new Uint8Array(row);
-  for (let y = 0; y < h / 2; y++) {
-    const a = y * row, b = (h - 1 - y) * row;
-    tmp.set(px.subarray(a, a + row));
-    px.copyWithin(a, b, b + row);
-    px.set(tmp, b);
-  }
-}
 
 const luminance = (px: Picture, k: number) => 0.2126 * px[k]! + 0.7152 * px[k + 1]! + 0.0722 * px[k + 2]!;
 
@@ -131,9 +121,9 @@ function compare(a: Picture, b: Picture): { meanA: number; meanB: number; meanDi
 
 /** wallNodeMaterial on `backend` against wallMaterial on WebGLRenderer, the same options and scene. */
 async function against(backend: 'webgpu' | 'webgl2', options: WallMaterialOptions) {
-  const reference = webgl(options);
+  const reference = webgl(options, SIZE);
   const r = await gpuRenderer(backend);
-  return compare(reference, await drawInto(r, wallNodeMaterial(options)));
+  return compare(reference, await drawInto(r, wallNodeMaterial(options), SIZE));
 }
 
 /**
@@ -146,7 +136,7 @@ async function programs(backend: 'webgpu' | 'webgl2') {
   const count = () => (backend === 'webgpu' ? compiled.wgsl : compiled.glsl);
   const material = wallNodeMaterial({ seed: 1, colors: 4, maxLine: 5, scale: 6 });
   let before = count();
-  const first = await drawInto(r, material);
+  const first = await drawInto(r, material, SIZE);
   const firstDraw = count() - before;
   const u = material.userData.wall as WallNodeUniforms;
   before = count();
@@ -156,12 +146,12 @@ async function programs(backend: 'webgpu' | 'webgl2') {
   const look = { mortarWidth: 0.12, palette: [{ color: [0.7, 0.3, 0.2], weight: 1 }, { color: [0.3, 0.4, 0.6], weight: 1 }] } as const;
   const shading = packShading(shadingOption(look));
   u.shading.forEach((s, k) => s.value.fromArray(shading, 4 * k));
-  const changed = await drawInto(r, material);
+  const changed = await drawInto(r, material, SIZE);
   const afterUniforms = count() - before;
   // A material made with those options from the start draws what the changed one draws.
-  const fresh = await drawInto(r, wallNodeMaterial({ seed: 99, colors: 7, maxLine: 8, scale: 9, origin: [1000, -2000], shading: look }));
+  const fresh = await drawInto(r, wallNodeMaterial({ seed: 99, colors: 7, maxLine: 8, scale: 9, origin: [1000, -2000], shading: look }), SIZE);
   before = count();
-  await drawInto(r, wallNodeMaterial({ seed: 1, shading: 'magma' }));
+  await drawInto(r, wallNodeMaterial({ seed: 1, shading: 'magma' }), SIZE);
   const newFeatures = count() - before;
   return { firstDraw, afterUniforms, newFeatures, pictureChanged: compare(first, changed).pixelDifference, fromScratch: compare(fresh, changed).pixelDifference };
 }
@@ -174,10 +164,10 @@ async function mismatch(): Promise<string[]> {
   try {
     const r = await gpuRenderer('webgpu');
     const m = wallMaterial({ seed: 2 });
-    await drawInto(r, m);
-    await drawInto(r, m);
+    await drawInto(r, m, SIZE);
+    await drawInto(r, m, SIZE);
     const { wallShaderMaterial } = await import('stochastic-wall/three');
-    await drawInto(r, wallShaderMaterial({ seed: 2 }));
+    await drawInto(r, wallShaderMaterial({ seed: 2 }), SIZE);
   } finally {
     console.error = error;
   }
@@ -190,14 +180,14 @@ async function mismatch(): Promise<string[]> {
  * backends of WebGPURenderer, `frames` frames each, interleaved, after one to compile.
  */
 async function frameMs(options: WallMaterialOptions, width: number, height: number, frames: number): Promise<Record<string, number[]>> {
-  [W, H] = [width, height];
+  const size = { w: width, h: height };
   const gl = new THREE.WebGLRenderer({ antialias: false });
   gl.setPixelRatio(1);
-  gl.setSize(W, H);
-  const reference = scene(wallMaterial(options));
+  gl.setSize(width, height);
+  const reference = scene(wallMaterial(options), size);
   const gpus = await Promise.all((['webgpu', 'webgl2'] as const).map(async (b) => {
     const r = await gpuRenderer(b);
-    return { name: b, r, target: new GPU.RenderTarget(W, H, { colorSpace: THREE.SRGBColorSpace }), ...scene(wallNodeMaterial(options)) };
+    return { name: b, r, target: new GPU.RenderTarget(width, height, { colorSpace: THREE.SRGBColorSpace }), ...scene(wallNodeMaterial(options), size) };
   }));
   const out: Record<string, number[]> = { 'three.js WebGLRenderer, wallMaterial (GLSL)': [], 'WebGPURenderer, WebGPU backend, wallNodeMaterial (WGSL)': [], 'WebGPURenderer, WebGL2 backend, wallNodeMaterial (GLSL)': [] };
   const [a, b, c] = Object.values(out) as [number[], number[], number[]];
@@ -217,15 +207,13 @@ async function frameMs(options: WallMaterialOptions, width: number, height: numb
   }
   gl.dispose();
   for (const g of gpus) g.target.dispose();
-  [W, H] = [96, 64];
   return out;
 }
 
 /** The scene on the three renderers side by side (WebGLRenderer's wallMaterial, then wallNodeMaterial on WebGPU and on WebGL2), a PNG data URL. */
 async function picture(options: WallMaterialOptions, width: number, height: number): Promise<string> {
-  [W, H] = [width, height];
-  const pictures = [webgl(options), ...(await Promise.all((['webgpu', 'webgl2'] as const).map(async (b) => drawInto(await gpuRenderer(b), wallNodeMaterial(options)))))];
-  [W, H] = [96, 64];
+  const size = { w: width, h: height };
+  const pictures = [webgl(options, size), ...(await Promise.all((['webgpu', 'webgl2'] as const).map(async (b) => drawInto(await gpuRenderer(b), wallNodeMaterial(options), size))))];
   const canvas = document.createElement('canvas');
   canvas.width = 3 * width + 2 * 4;
   canvas.height = height;
@@ -233,9 +221,7 @@ async function picture(options: WallMaterialOptions, width: number, height: numb
   g.fillStyle = '#1b1a19';
   g.fillRect(0, 0, canvas.width, canvas.height);
   pictures.forEach((px, i) => {
-    const image = new ImageData(width, height);
-    for (let y = 0; y < height; y++) image.data.set(px.subarray((height - 1 - y) * width * 4, (height - y) * width * 4), y * width * 4);
-    g.putImageData(image, i * (width + 4), 0);
+    g.putImageData(new ImageData(new Uint8ClampedArray(flipRows(px, width, height)), width, height), i * (width + 4), 0);
   });
   return canvas.toDataURL('image/png');
 }
@@ -260,9 +246,7 @@ async function readme(code: string): Promise<{ backend: string; distinct: number
   await renderer.init();
   if (!navigator.gpu) await new Promise((done) => requestAnimationFrame(() => requestAnimationFrame(done)));
   const size = renderer.getSize(new THREE.Vector2());
-  [W, H] = [size.x, size.y];
-  const px = await drawScene(renderer, s, camera);
-  [W, H] = [96, 64];
+  const px = await drawScene(renderer, s, camera, { w: size.x, h: size.y });
   const seen = new Set<number>();
   let sum = 0;
   for (let k = 0; k < px.length; k += 4) {
@@ -293,9 +277,9 @@ async function brickNode(backend: 'webgpu' | 'webgl2', c: { seed: number; colors
   r.setRenderTarget(target);
   r.render(s, camera);
   r.setRenderTarget(null);
-  const px = new Uint8Array((await r.readRenderTargetPixelsAsync(target, 0, 0, S, S)) as Uint8Array);
+  const read = new Uint8Array((await r.readRenderTargetPixelsAsync(target, 0, 0, S, S)) as Uint8Array);
+  const px = isWebGPU(r) ? flipRows(read, S, S) : read;
   target.dispose();
-  if (isWebGPU(r)) flipRows(px, S, S);
   const wall = createWall({ seed: c.seed, colors: c.colors, maxLine: c.maxLine });
   let checked = 0, bad = 0, first = '';
   for (let y = 0; y < S; y++) for (let x = 0; x < S; x++) {
