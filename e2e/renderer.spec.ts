@@ -106,7 +106,7 @@ test('bad options, cameras and sizes are RangeErrors naming the field; nothing c
     'RangeError: scale x shading.aspect (pixels per cell width) must be in [1/256, 65536], got 0.0009765625 (scale 0.00390625, aspect 0.25)',
     'TypeError: createWallRenderer takes a canvas (an HTMLCanvasElement or an OffscreenCanvas), got null',
     'TypeError: createWallRenderer takes a canvas (an HTMLCanvasElement or an OffscreenCanvas), got an object',
-    "RangeError: tileable was built for seed 2, but the renderer draws seed 1: build it with the renderer's options, or pass { width, height }",
+    "RangeError: tileable was built for seed 2, but the renderer draws seed 1: build it with the same options, or pass { width, height }",
     'RangeError: tileable.blocks must be the Int8Array of 192 colours a 8 x 8 period has, got an object',
     'no error',
     '8x8',

@@ -1,6 +1,9 @@
 // The three.js integration in headless Chromium: the wall's views equal the core at
 // pixel centres, the lit material shades mortar and stone, bad options are refused.
-import { test, expect, type Page } from '@playwright/test';
+import { test, expect } from '@playwright/test';
+import { readFileSync } from 'node:fs';
+import { transform } from 'esbuild';
+import { open } from './open.js';
 
 declare global {
   interface Window {
@@ -10,19 +13,9 @@ declare global {
       lit(o: object): { mortar: number; stone: number; errors: string };
       badOptions(): string[];
       antialiasing(): { differ: number; roughFiltered: number; roughPoint: number };
+      readme(code: string): { distinct: number; hitWall: boolean; inside: boolean };
     };
   }
-}
-
-async function open(page: Page, path: string, ready: string): Promise<string[]> {
-  const errors: string[] = [];
-  page.on('pageerror', (e) => errors.push(e.message));
-  page.on('console', (m) => m.type() === 'error' && errors.push(m.text()));
-  await page.goto(path);
-  await page.waitForFunction(ready, undefined, { timeout: 30_000 }).catch(() => {
-    throw new Error(`${path} did not start: ${errors.join('; ')}`);
-  });
-  return errors;
 }
 
 test('wallShaderMaterial on a three.js plane: its bricks equal the core at pixel centres', async ({ page }) => {
@@ -49,7 +42,7 @@ test('wallMaterial lights a MeshStandardMaterial with the surface: mortar darker
     'RangeError: shading.mortarWidth must be a number in [0, 0.5], got 1',
     'RangeError: shading must be one of castle, ashlar, cobblestone, flagstone, magma, mosaic, stainedGlass or an object of Shading fields, got the string "marble"',
     'RangeError: origin[0] must be an integer in [-8388607, 8388607], got 0.5',
-    'RangeError: unknown option "colours": wallMaterial takes seed, colors, maxLine, scale, origin, shading, antialias, samples, anisotropy, material',
+    'RangeError: unknown option "colours": wallMaterial takes seed, colors, maxLine, mapping, scale, origin, sharpness, shading, antialias, samples, anisotropy, tileable, material, baseMaterial',
     'RangeError: seed must be an integer in [0, 1048576], got null',
     'RangeError: antialias must be true or false, got the string "no"',
     'RangeError: samples must be an integer in [1, 32], got 0',
@@ -64,19 +57,37 @@ test('wallMaterial lights a MeshStandardMaterial with the surface: mortar darker
   expect(errors).toEqual([]);
 });
 
-test('the three.js example draws a lit wall and names the brick under the pointer from the core', async ({ page }) => {
+test('the three.js example: a game scene, the brick under the pointer from the core, one collider per brick of the wall', async ({ page }) => {
   const errors = await open(page, '/examples/three/', 'window.example?.ready');
-  await page.mouse.move(320, 200);
+  await page.mouse.move(320, 160);
   await expect(page.locator('#info')).toContainText('brick (');
-  const r = await page.evaluate(() => {
-    const gl = (window as any).example.renderer.getContext() as WebGL2RenderingContext;
-    (window as any).example.renderer.render((window as any).example.scene, (window as any).example.camera);
+  const r = await page.evaluate(async () => {
+    const ex = (window as any).example;
+    const { wallPoint } = await import('/src/three.ts' as string);
+    const gl = ex.renderer.getContext() as WebGL2RenderingContext;
+    ex.renderer.render(ex.scene, ex.camera);
     const px = new Uint8Array(4 * 64 * 64);
     gl.readPixels(gl.drawingBufferWidth / 2 - 32, gl.drawingBufferHeight / 2 - 32, 64, 64, gl.RGBA, gl.UNSIGNED_BYTE, px);
     const seen = new Set<number>();
     for (let k = 0; k < px.length; k += 4) seen.add((px[k]! << 16) | (px[k + 1]! << 8) | px[k + 2]!);
-    return { distinct: seen.size };
+    // The wall's region (world x, y on the face looking +z) in cells, as the materials map it.
+    const o = { scale: 4 }, [x0, y0] = wallPoint({ x: -2.5, y: 0 }, o), [x1, y1] = wallPoint({ x: 0.5, y: 2.4 }, o);
+    const cells = ex.wall.bricksIn(x0, y0, x1, y1);
+    return { distinct: seen.size, colliders: ex.colliders.length, bricks: cells.length };
   });
   expect(r.distinct).toBeGreaterThan(50);
+  expect(r.colliders).toBe(r.bricks);
   expect(errors.filter((e) => !/favicon|404/.test(e))).toEqual([]);
+});
+
+test("README's first example runs: a lit wall and floor, and the brick under a ray from the core", async ({ page }) => {
+  const errors = await open(page, '/e2e/pages/three.html', 'window.threeTest?.ready');
+  const readme = readFileSync(new URL('../README.md', import.meta.url), 'utf8');
+  // As written, its TypeScript types stripped (esbuild) and its imports given by the page.
+  const { code } = await transform(/```ts three\n([\s\S]*?)```/.exec(readme)![1]!, { loader: 'ts' });
+  const r = await page.evaluate((c) => window.threeTest.readme(c), code);
+  expect(r.distinct).toBeGreaterThan(200);
+  expect(r.hitWall).toBe(true);
+  expect(r.inside).toBe(true);
+  expect(errors).toEqual([]);
 });

@@ -9,6 +9,7 @@ declare global {
     tslTest: {
       ready: boolean;
       against(backend: string, options: object): Promise<Comparison>;
+      againstGame(backend: string, kind: string, options: object, base?: string): Promise<Comparison & { type: string; clone: number; cloneChanged: number; originalAfter: number; ownUniforms: boolean }>;
       programs(backend: string): Promise<{ firstDraw: number; afterUniforms: number; newFeatures: number; pictureChanged: number; fromScratch: number }>;
       mismatch(): Promise<string[]>;
       brickNode(backend: string, c: object): Promise<{ checked: number; bad: number; first: string }>;
@@ -35,6 +36,34 @@ for (const backend of ['webgpu', 'webgl2']) {
       console.log(`${backend} ${JSON.stringify(options)}: WebGL ${r.meanA.toFixed(2)}, TSL ${r.meanB.toFixed(2)}, mean difference ${r.meanDifference.toFixed(3)}, per pixel ${r.pixelDifference.toFixed(3)}`);
       expect(r.meanA).toBeGreaterThan(20);
       expect(r.meanDifference).toBeLessThanOrEqual(2);
+    }
+  });
+
+  test(`wallNodeMaterial (${backend}) takes wallMaterial's game options: world and triplanar boxes, instances, scale [x, y], other bases; its clone draws the same with its own uniforms`, async ({ page }) => {
+    test.setTimeout(240_000);
+    await open(page);
+    const cases: [string, object, string?][] = [
+      ['box', { seed: 8, scale: 5, mapping: 'world' }],
+      ['box', { seed: 8, scale: 5, mapping: 'triplanar', sharpness: 2 }],
+      ['sphere', { seed: 5, scale: 6, mapping: 'triplanar', sharpness: 3 }],
+      ['instances', { seed: 3, scale: 6 }],
+      ['instances', { seed: 3, scale: 6, mapping: 'world', shading: 'cobblestone' }],
+      ['long', { seed: 12, scale: [24, 6] }, 'lambert'],
+      ['long', { seed: 12, scale: [24, 6], shading: 'magma' }, 'physical'],
+      ['long', { seed: 2, scale: [12, 3] }, 'phong'],
+    ];
+    for (const [kind, options, base] of cases) {
+      const r = await page.evaluate(({ backend, kind, options, base }) => window.tslTest.againstGame(backend, kind, options, base), { backend, kind, options, base });
+      const what = `${backend} ${kind} ${JSON.stringify(options)} ${base ?? ''}`;
+      console.log(`${what}: WebGL ${r.meanA.toFixed(2)}, TSL ${r.meanB.toFixed(2)}, mean difference ${r.meanDifference.toFixed(3)}, per pixel ${r.pixelDifference.toFixed(3)}`);
+      expect(r.meanA, what).toBeGreaterThan(10);
+      // The same code on both sides (the libraries are twins): measured at most 0.002.
+      expect(r.pixelDifference, what).toBeLessThanOrEqual(0.1);
+      if (base) expect(r.type, what).toBe(`Mesh${base[0]!.toUpperCase()}${base.slice(1)}NodeMaterial`);
+      expect(r.clone, what).toBe(0);
+      expect(r.cloneChanged, what).toBeGreaterThan(3);
+      expect(r.originalAfter, what).toBe(0);
+      expect(r.ownUniforms, what).toBe(true);
     }
   });
 

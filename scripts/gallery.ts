@@ -93,6 +93,20 @@ try {
     writeFileSync(join(out, 'webgpu-three.png'), Buffer.from(url.slice(url.indexOf(',') + 1), 'base64'));
     console.log(`webgpu-three.png (${((performance.now() - t0) / 1000).toFixed(1)} s)`);
   }
+  if (!only || only.includes('three-scene')) {
+    // examples/three: the game scene (world-mapped floor and walls, a triplanar box,
+    // instanced pillars, a panel of baked maps, one wall's colliders as wireframes).
+    const t0 = performance.now();
+    const ui = await browser.newPage({ viewport: { width: 960, height: 540 } });
+    ui.on('pageerror', (e) => console.error(e));
+    await ui.goto(server.origin + '/examples/three/');
+    await ui.waitForFunction(() => (window as unknown as { example?: { ready: boolean } }).example?.ready, undefined, { timeout: 60_000 });
+    await ui.mouse.move(420, 250);
+    await ui.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+    await ui.screenshot({ path: join(out, 'three-scene.png') });
+    await ui.close();
+    console.log(`three-scene.png (${((performance.now() - t0) / 1000).toFixed(1)} s)`);
+  }
   if (!only || only.includes('playground')) {
     // The playground itself, as README shows it: 4 samples, a brick inspected, the line histogram.
     const t0 = performance.now();
@@ -199,6 +213,12 @@ try {
       `![wallMaterial on WebGLRenderer, wallNodeMaterial on WebGPURenderer's WebGPU and WebGL2 backends](${basename(out)}/webgpu-three.png)`,
       '',
       "Left to right: `wallMaterial` on three's WebGLRenderer (GLSL), then `wallNodeMaterial` (stochastic-wall/tsl) on WebGPURenderer's WebGPU backend (WGSL) and on its WebGL2 fallback (GLSL); the same scene and options, `{ seed: 3, scale: 6 }`. e2e/pages/tsl.ts; docs/WGSL.md.",
+      '',
+      '## A game scene in three.js',
+      '',
+      `![examples/three: world-mapped floor and walls, a triplanar box, instanced pillars, baked maps, colliders](${basename(out)}/three-scene.png)`,
+      '',
+      "examples/three at 960 x 540: a cobblestone floor and two castle walls in `mapping: 'world'` (the back wall is two meshes meeting with no seam), a flagstone box in `'triplanar'`, three ashlar pillars of one `InstancedMesh` (world mapping: each differs), a panel dressed with `bakeWallTextures` of a tileable mosaic wall (one period repeated twice), and `wallColliders` of the left back wall drawn as green wireframes. docs/THREE.md.",
       '',
       '## The playground',
       '',

@@ -122,11 +122,13 @@ describe('the core refuses every attack value, naming the argument', () => {
   });
 });
 
+const scaleOk = (v: unknown) => typeof v === 'number' && v > 0 && v <= 2 ** 20;
+
 describe('stochastic-wall/three refuses every attack value, naming the argument', () => {
   it('wallMaterial, wallShaderMaterial and wallPoint: each option', () => {
     for (const [name, make] of [['wallMaterial', wallMaterial], ['wallShaderMaterial', wallShaderMaterial]] as const) {
       attack(name, (v) => make(v as never), () => false, NOT_OBJECTS.filter((v) => v !== undefined));
-      attack('scale', (v) => make({ scale: v as number }), or(is(undefined), (v) => typeof v === 'number' && v > 0 && v <= 2 ** 20));
+      attack('scale', (v) => make({ scale: v as number }), or(is(undefined), scaleOk, (v) => v !== arrayProxy && v !== revoked && Array.isArray(v) && v.length === 2 && v.every(scaleOk)));
       attack('origin', (v) => make({ origin: v as never }), (v) => v === undefined || (v !== revoked && v !== arrayProxy && Array.isArray(v) && v.length === 2));
       attack('origin[0]', (v) => make({ origin: [v as number, 0] }), isInt(-L + 1, L - 1));
       attack('seed', (v) => make({ seed: v as number }), or(is(undefined), isInt(0, 2 ** 20)));
@@ -140,14 +142,14 @@ describe('stochastic-wall/three refuses every attack value, naming the argument'
     attack('uv.x', (v) => wallPoint(v as never), () => false, [{}, [], trapProxy, revoked]);
     attack('uv.x', (v) => wallPoint({ x: v as number, y: 0 }), (v) => typeof v === 'number' && Number.isFinite(v));
     attack('uv.y', (v) => wallPoint({ x: 0, y: v as number }), (v) => typeof v === 'number' && Number.isFinite(v));
-    attack('scale', (v) => wallPoint({ x: 0.5, y: 0.5 }, { scale: v as number }), or(is(undefined), (v) => typeof v === 'number' && v > 0 && v <= 2 ** 20));
+    attack('scale', (v) => wallPoint({ x: 0.5, y: 0.5 }, { scale: v as number }), or(is(undefined), scaleOk, (v) => v !== arrayProxy && v !== revoked && Array.isArray(v) && v.length === 2 && v.every(scaleOk)));
     attack('origin', (v) => wallPoint({ x: 0.5, y: 0.5 }, { origin: v as never }), (v) => v === undefined || (v !== revoked && v !== arrayProxy && Array.isArray(v) && v.length === 2));
     expect(wallPoint({ x: 0.5, y: 0.25 }, { scale: 8, origin: [3, -2], seed: 4, maxLine: 3 })).toEqual([7, 0]);
   });
 });
 
 describe('a polluted Object.prototype changes no default', () => {
-  const polluted = { seed: 7, colors: 9, maxLine: Infinity, mortarWidth: 0.49, width: 6, height: 6, scale: 3, origin: [5, 5], shading: 'magma', view: 'uv', toneMap: 1, tileable: { width: 4, height: 4 } };
+  const polluted = { seed: 7, colors: 9, maxLine: Infinity, mortarWidth: 0.49, width: 6, height: 6, scale: 3, origin: [5, 5], shading: 'magma', view: 'uv', toneMap: 1, tileable: { width: 4, height: 4 }, mapping: 'world', sharpness: 9, baseMaterial: 1, depth: 3, gap: 1, mergeRows: true };
   afterEach(() => {
     for (const k of Object.keys(polluted)) delete (Object.prototype as Record<string, unknown>)[k];
   });

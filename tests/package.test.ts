@@ -70,9 +70,9 @@ console.log(JSON.stringify(out));`);
       expect(got['stochastic-wall']).toEqual(['CELL_LIMIT', 'COORD_LIMIT', 'MAX_LINE_LIMIT', 'PALETTE_MAX', 'PERIOD_MAX', 'SHADING_FEATURES', 'SHADING_FIELDS', 'colourOffset', 'createShading', 'createTileableWall', 'createWall', 'presets']);
       expect(got['stochastic-wall/internals']).toEqual(expect.arrayContaining(['hash', 'hashNext', 'P', 'Q', 'ALTERNATIVES', 'solveBlock']));
       expect(got['stochastic-wall/render']).toEqual(expect.arrayContaining(['createWallRenderer', 'WallRenderer', 'VIEWS']));
-      expect(got['stochastic-wall/three']).toEqual(['wallMaterial', 'wallPoint', 'wallShaderMaterial']);
+      expect(got['stochastic-wall/three']).toEqual(['WallMaterial', 'bakeWallTextures', 'packShading', 'wallColliders', 'wallMaterial', 'wallMaterialClass', 'wallPoint', 'wallShaderMaterial', 'wallWorldPoint']);
       expect(got['stochastic-wall/wgsl']).toEqual(expect.arrayContaining(['library', 'chunks', 'constants', 'withConstants', 'hash', 'brick', 'surface', 'shading']));
-      expect(got['stochastic-wall/tsl']).toEqual(['wallBrick', 'wallNodeMaterial', 'wallSurface', 'wallTiltNormal']);
+      expect(got['stochastic-wall/tsl']).toEqual(['WallNodeMaterial', 'packShading', 'wallBrick', 'wallColliders', 'wallNodeMaterial', 'wallNodeMaterialClass', 'wallSurface', 'wallTiltNormal']);
       // The element module imports on a server (no DOM) without throwing.
       expect(got['stochastic-wall/element']).toEqual(['StochasticWallElement']);
       const shaders = readdirSync(join(root, 'shaders')).filter((f) => f.endsWith('.glsl')).map((f) => f.slice(0, -5));
@@ -100,11 +100,16 @@ import { hash, hashKey } from 'stochastic-wall/internals';
 import { library, chunks, tiling } from 'stochastic-wall/glsl';
 import { library as wgslLibrary } from 'stochastic-wall/wgsl';
 import { createWallRenderer, type Camera, type WallView } from 'stochastic-wall/render';
-import { wallMaterial, wallPoint } from 'stochastic-wall/three';
+import { bakeWallTextures, wallColliders, WallMaterial, wallMaterial, wallPoint, type BakedWallTextures } from 'stochastic-wall/three';
 import { wallNodeMaterial, type WallNodeUniforms } from 'stochastic-wall/tsl';
+import { MeshLambertMaterial, type WebGLRenderer } from 'three';
 import { StochasticWallElement } from 'stochastic-wall/element';
 export const material = wallMaterial({ seed: 2, scale: 4, material: { roughness: 0.7 } });
 export const point: [number, number] = wallPoint({ x: 0.5, y: 0.5 }, { scale: 4 });
+export const lambert: MeshLambertMaterial = wallMaterial({ baseMaterial: MeshLambertMaterial, mapping: 'world', scale: [4, 2] }).setWall({ seed: 3 });
+export const cloned: WallMaterial = new WallMaterial({ seed: 1 }).clone();
+export const baked = (r: WebGLRenderer): BakedWallTextures => bakeWallTextures(r, { tileable: { width: 8, height: 8 }, size: 256 });
+export const boxes: number = wallColliders(createWall(), { x0: 0, y0: 0, x1: 1, y1: 1 }, { mergeRows: true })[0]!.halfExtents[0];
 export const nodeMaterial = wallNodeMaterial({ seed: 2, scale: 4, material: { roughness: 0.7 } });
 export const seedOf = (u: WallNodeUniforms): number => u.params.value.x;
 export const element: StochasticWallElement = document.createElement('stochastic-wall');
@@ -145,7 +150,7 @@ export { n, s };
       sh(join(root, 'node_modules/.bin/tsc'), ['--noEmit', '--strict', '--module', 'nodenext', '--moduleResolution', 'nodenext', '--target', 'es2022', '--lib', 'es2022,dom', 'webgpu-example.ts'], app);
 
       // README's three.js example, type-checked against the package and three's types.
-      writeFileSync(join(app, 'three-example.ts'), `${readmeBlock('three')}\nexport { plane, brickUnder };\n`);
+      writeFileSync(join(app, 'three-example.ts'), `${readmeBlock('three')}\nexport { wall, floor, brickUnder };\n`);
       sh(join(root, 'node_modules/.bin/tsc'), ['--noEmit', '--strict', '--module', 'nodenext', '--moduleResolution', 'nodenext', '--target', 'es2022', '--lib', 'es2022,dom', 'three-example.ts'], app);
 
       // The README example, type-checked against the package and run.

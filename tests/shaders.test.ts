@@ -50,14 +50,20 @@ describe('derivatives outside branches (WGSL makes it a compile error)', () => {
   it('no chunk of the library takes a derivative: the caller passes the footprint', () => {
     for (const [name, text] of Object.entries(chunks)) expect(text.replace(/\/\/.*$/gm, ''), name).not.toMatch(derivative);
   });
-  it("three.js's shaders take them only in straight-line code: wallFragment, the ShaderMaterial's main and wallPerturb", () => {
-    const source = readFileSync(join(__dirname, '..', 'src', 'three.ts'), 'utf8');
-    const functions = [...source.matchAll(/^(?:vec[234]|float|void|WallFragment) (\w+)\([^)]*\) \{\n([\s\S]*?)^\}/gm)];
+  it("three.js's shaders take them only in straight-line code, before any loop or branch: wallProjections and wallPerturb", () => {
+    const source = ['chunks.ts', 'material.ts', 'bake.ts'].map((f) => readFileSync(join(__dirname, '..', 'src', 'three', f), 'utf8')).join('\n');
+    const functions = [...source.matchAll(/^(?:vec[234]|float|void|WallFragment|WallProjections) (\w+)\([^)]*\) \{\n([\s\S]*?)^\}/gm)];
     const taking = functions.filter((m) => derivative.test(m[2]!)).map((m) => m[1]);
-    expect(taking).toEqual(['wallFragment', 'wallPerturb', 'main']);
-    for (const m of functions.filter((f) => taking.includes(f[1]))) expect(m[2], m[1]).not.toMatch(/\b(if|for|while)\b/);
-    // Both derivatives of the wall point first, before the filter's loops (wallSurfaceOver, wallViewOver).
-    expect(source.match(/^  vec2 dx = dFdx\(local\), dy = dFdy\(local\);$/gm)).toHaveLength(2);
+    expect(taking).toEqual(['wallProjections', 'wallPerturb']);
+    for (const m of functions.filter((f) => taking.includes(f[1]))) {
+      // The preprocessor's #if picks code at compile time: not control flow.
+      const code = m[2]!.replace(/^\s*#.*$/gm, '');
+      const lastDerivative = Math.max(...[...code.matchAll(new RegExp(derivative, 'g'))].map((d) => d.index!));
+      const firstFlow = code.search(/\b(if|for|while)\b|\?/);
+      expect(firstFlow < 0 || lastDerivative < firstFlow, `${m[1]}: a derivative after control flow`).toBe(true);
+    }
+    // The surface and the views are filtered over wallProjections' derivatives, taken before their loops.
+    expect(source.match(/wallProjections\(\);/g)).toHaveLength(2);
     expect(source).toMatch(/'#include <normal_fragment_maps>', 'normal = wallPerturb\(/);
   });
 });

@@ -30,10 +30,10 @@ describe('wallNodeMaterial', () => {
 
   it('starts its uniforms at the options: params, origin, scale and the packed shading', () => {
     const m = wallNodeMaterial({ seed: 9, colors: 6, maxLine: Infinity, scale: 3, origin: [5, -7], shading: 'magma', material: { roughness: 0.5 } });
-    const u = m.userData.wall as WallNodeUniforms;
+    const u = m.wall;
     expect(u.params.value.toArray()).toEqual([9, 6, 0]);
     expect(u.origin.value.toArray()).toEqual([5, -7]);
-    expect(u.scale.value).toBe(3);
+    expect(u.scale.value.toArray()).toEqual([3, 3]);
     expect(u.shading.flatMap((s) => s.value.toArray())).toEqual([...packShading(presets.magma)]);
     expect(m.roughness).toBe(0.5);
     expect(m.isMeshStandardNodeMaterial).toBe(true);

@@ -43,7 +43,8 @@ function scene(options: WallMaterialOptions): { scene: THREE.Scene; dispose(): v
   // error of about half a pixel near the camera (measured), which would read as filter error.
   const geometry = new THREE.PlaneGeometry(SIDE, SIDE, 200, 200);
   geometry.rotateX(-Math.PI / 2);
-  const material = (onWebGPU ? wallNodeMaterial : wallMaterial)({ scale: CELLS * SIDE, seed: 11, ...options });
+  const o = { scale: CELLS * SIDE, seed: 11, ...options };
+  const material = onWebGPU ? wallNodeMaterial(o) : wallMaterial(o);
   s.add(new THREE.Mesh(geometry, material));
   const sun = new THREE.DirectionalLight(0xffffff, 2.2);
   sun.position.set(-3, 4, 2);

@@ -126,6 +126,73 @@ async function against(backend: 'webgpu' | 'webgl2', options: WallMaterialOption
   return compare(reference, await drawInto(r, wallNodeMaterial(options), SIZE));
 }
 
+/** The game scenes: a mesh (and its camera) for each of the mappings and instances the three.js tests use. */
+const GAME_SCENES = {
+  // A box from (1, 1, 1): three faces of a world or triplanar mapping.
+  box: () => new THREE.BoxGeometry(1.4, 1.4, 1.4),
+  // Two instances side by side, with wallInstanceOrigin for the 'uv' mapping.
+  instances: () => {
+    const g = new THREE.PlaneGeometry(1, 2);
+    g.setAttribute('wallInstanceOrigin', new THREE.InstancedBufferAttribute(new Float32Array([0, 0, 1000, -77]), 2));
+    return g;
+  },
+  // A sphere: every blend of triplanar's three projections.
+  sphere: () => new THREE.SphereGeometry(0.95, 32, 16),
+  // A 6 x 1.5 plane (scale [24, 6]: square cells).
+  long: () => new THREE.PlaneGeometry(6, 1.5),
+} as const;
+
+/** The base classes by name: three's for WebGLRenderer, the node material twin for WebGPURenderer. */
+const BASES = { lambert: [THREE.MeshLambertMaterial, GPU.MeshLambertNodeMaterial], physical: [THREE.MeshPhysicalMaterial, GPU.MeshPhysicalNodeMaterial], phong: [THREE.MeshPhongMaterial, GPU.MeshPhongNodeMaterial] } as const;
+
+function gameScene(kind: keyof typeof GAME_SCENES, material: THREE.Material): { scene: THREE.Scene; camera: THREE.Camera } {
+  const s = new THREE.Scene();
+  s.background = new THREE.Color(0x1b1a19);
+  const geometry = GAME_SCENES[kind]();
+  let mesh: THREE.Mesh;
+  if (kind === 'instances') {
+    const m = new THREE.InstancedMesh(geometry, material, 2);
+    m.setMatrixAt(0, new THREE.Matrix4().makeTranslation(-0.5, 0, 0));
+    m.setMatrixAt(1, new THREE.Matrix4().makeTranslation(0.5, 0, 0));
+    mesh = m;
+  } else mesh = new THREE.Mesh(geometry, material);
+  s.add(mesh);
+  const light = new THREE.DirectionalLight(0xffffff, 2);
+  light.position.set(-1, 1.5, 2);
+  s.add(light, new THREE.AmbientLight(0xffffff, 0.5));
+  const half = kind === 'long' ? [3, 0.75] : kind === 'box' ? [1.2, 0.8] : [1.5, 1];
+  const camera = new THREE.OrthographicCamera(-half[0]!, half[0]!, half[1]!, -half[1]!, 0.1, 20);
+  camera.position.set(...((kind === 'box' ? [5, 5, 5] : [0, 0, 5]) as [number, number, number]));
+  camera.lookAt(0, 0, 0);
+  return { scene: s, camera };
+}
+
+/** wallNodeMaterial on `backend` against wallMaterial on WebGLRenderer in a game scene, with `base` (a name of BASES) as both's baseMaterial; and the node material's clone. */
+async function againstGame(backend: 'webgpu' | 'webgl2', kind: keyof typeof GAME_SCENES, options: WallMaterialOptions, base?: keyof typeof BASES) {
+  const [glBase, nodeBase] = base ? BASES[base] : [undefined, undefined];
+  const gl = new THREE.WebGLRenderer({ antialias: false, preserveDrawingBuffer: true });
+  gl.setPixelRatio(1);
+  gl.setSize(SIZE.w, SIZE.h);
+  const g = gameScene(kind, wallMaterial({ ...options, ...(glBase ? { baseMaterial: glBase as typeof THREE.MeshStandardMaterial } : {}) }));
+  gl.render(g.scene, g.camera);
+  const reference = readCanvas(gl, SIZE.w, SIZE.h);
+  gl.dispose();
+  const r = await gpuRenderer(backend);
+  const material = wallNodeMaterial({ ...options, ...(nodeBase ? { baseMaterial: nodeBase as typeof GPU.MeshStandardNodeMaterial } : {}) });
+  const n = gameScene(kind, material);
+  const node = await drawScene(r, n.scene, n.camera, SIZE);
+  const clone = material.clone();
+  const c = gameScene(kind, clone);
+  const cloned = await drawScene(r, c.scene, c.camera, SIZE);
+  clone.setWall({ seed: (options.seed ?? 0) + 1 });
+  const changed = await drawScene(r, c.scene, c.camera, SIZE);
+  const original = await drawScene(r, n.scene, n.camera, SIZE);
+  return {
+    ...compare(reference, node), type: material.type, clone: compare(node, cloned).pixelDifference, cloneChanged: compare(node, changed).pixelDifference,
+    originalAfter: compare(node, original).pixelDifference, ownUniforms: clone.wall.params !== material.wall.params && clone.colorNode !== material.colorNode,
+  };
+}
+
 /**
  * Shaders compiled by a first draw, then by draws after uniform changes (seed, colours,
  * maxLine of the same kind, scale, origin, a shading field of the same features), then
@@ -138,10 +205,10 @@ async function programs(backend: 'webgpu' | 'webgl2') {
   let before = count();
   const first = await drawInto(r, material, SIZE);
   const firstDraw = count() - before;
-  const u = material.userData.wall as WallNodeUniforms;
+  const u = material.wall;
   before = count();
   u.params.value.set(99, 7, 8);
-  u.scale.value = 9;
+  u.scale.value.set(9, 9);
   u.origin.value.set(1000, -2000);
   const look = { mortarWidth: 0.12, palette: [{ color: [0.7, 0.3, 0.2], weight: 1 }, { color: [0.3, 0.4, 0.6], weight: 1 }] } as const;
   const shading = packShading(shadingOption(look));
@@ -295,4 +362,4 @@ async function brickNode(backend: 'webgpu' | 'webgl2', c: { seed: number; colors
   return { checked, bad, first };
 }
 
-Object.assign(window, { tslTest: { against, programs, mismatch, frameMs, picture, readme, brickNode, ready: true } });
+Object.assign(window, { tslTest: { againstGame, against, programs, mismatch, frameMs, picture, readme, brickNode, ready: true } });

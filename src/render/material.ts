@@ -8,14 +8,26 @@ import { COORD_LIMIT, wallOptions, type WallOptions } from '../core/wall.js';
 import { dappingKind } from '../core/dapping.js';
 import { checkInteger, checkOptions, formatValue, isArray, ownElements } from '../core/check.js';
 import { glslMaxLine } from './constants.js';
+import type { Period } from '../baselines/period.js';
 import { packShading, shadingFeatures, shadingOption, type PresetName, type Shading, type ShadingChanges } from '../core/shading.js';
 
 /** Options of the wall materials (wallMaterial, wallShaderMaterial, wallNodeMaterial); every field optional. */
 export interface WallMaterialOptions extends WallOptions {
-  /** Cell heights per UV unit, finite in (0, 2^20]; default 8 (a cell is shading.aspect heights wide). */
-  scale?: number | undefined;
-  /** The integer cell at uv (0, 0), |x|, |y| < 2^23; default [0, 0]. */
+  /**
+   * How the mesh carries the wall: 'uv' (its texture coordinates; default), 'world' (its
+   * world position, projected along the axis nearest its normal: meshes side by side
+   * meet with no seam, instances differ) or 'triplanar' (the three projections blended
+   * by the normal).
+   */
+  mapping?: WallMapping | undefined;
+  /** Cell heights per unit (UV units for 'uv', world units otherwise), finite in (0, 2^20], or [along u, along v]; default 8 (a cell is shading.aspect heights wide). */
+  scale?: number | readonly [number, number] | undefined;
+  /** The integer cell at the mapping's (0, 0), |x|, |y| < 2^23; default [0, 0]. */
   origin?: readonly [number, number] | undefined;
+  /** How sharply 'triplanar' turns from one projection to the next: the normal's components to this power, a number in [1, 64]; default 4. */
+  sharpness?: number | undefined;
+  /** Draw this tileable wall (createTileableWall's, or a { width, height } period built here) with the seed, colors and maxLine in force; default null: the procedural wall. */
+  tileable?: { width: number; height: number } | Period | null | undefined;
   /** The look: a preset's name or Shading fields over presets.castle; default 'castle'. */
   shading?: PresetName | ShadingChanges | undefined;
   /** Filter the look over each pixel's footprint (both screen derivatives, anisotropically); default true; false point-samples it. */
@@ -26,17 +38,28 @@ export interface WallMaterialOptions extends WallOptions {
   anisotropy?: number | undefined;
 }
 
+/** How a material lays the wall on a mesh (WallMaterialOptions.mapping). */
+export type WallMapping = 'uv' | 'world' | 'triplanar';
+/** The mappings, in the order of their WALL_MAPPING values. */
+export const MAPPINGS: readonly WallMapping[] = ['uv', 'world', 'triplanar'];
+
 /** The option names of WallMaterialOptions. */
-export const MATERIAL_KNOWN = ['seed', 'colors', 'maxLine', 'scale', 'origin', 'shading', 'antialias', 'samples', 'anisotropy'] as const;
+export const MATERIAL_KNOWN = ['seed', 'colors', 'maxLine', 'mapping', 'scale', 'origin', 'sharpness', 'shading', 'antialias', 'samples', 'anisotropy', 'tileable'] as const;
 
 /** A material's settings: what uniforms carry (params, origin, scale, shading) and what its shader is compiled for (defines). */
 export interface MaterialSettings {
   /** seed, colors, maxLine as WallParams holds them (0: no limit). */
   params: [number, number, number];
   origin: [number, number];
-  scale: number;
+  /** Cell heights per unit along u and v. */
+  scale: [number, number];
+  /** WALL_MAPPING: the index of the mapping in MAPPINGS. */
+  mapping: number;
+  sharpness: number;
   /** packShading of the look. */
   shading: Float32Array;
+  /** The tileable wall drawn, or null. */
+  period: Period | null;
   /** WALL_DAPPING_KIND, WALL_FEATURES, WALL_ANTIALIAS (0 or 1), WALL_SAMPLES, WALL_ANISOTROPY. */
   defines: Record<string, number>;
 }
@@ -47,30 +70,72 @@ function checkRange(name: string, value: unknown, lo: number, hi: number, fallba
   return v;
 }
 
-/** Where the wall lies on the mesh: scale, origin and look, checked (RangeError naming the field). */
-export function placement(o: Partial<WallMaterialOptions>): { scale: number; ox: number; oy: number; look: Shading } {
+/** The scale option as cell heights per unit along u and v. */
+function scaleOption(scale: unknown): [number, number] {
+  if (typeof scale !== 'object' || scale === null) {
+    const s = checkRange('scale', scale, 0, 2 ** 20, 8);
+    return [s, s];
+  }
+  const xy = ownElements('scale', scale);
+  if (!xy || xy.length !== 2) throw new RangeError(`scale must be a number or [x, y], two numbers, got ${formatValue(scale)}`);
+  return [checkRange('scale[0]', xy[0], 0, 2 ** 20, NaN), checkRange('scale[1]', xy[1], 0, 2 ** 20, NaN)];
+}
+
+/** The mapping option's index in MAPPINGS. */
+function mappingOption(mapping: unknown): number {
+  const k = MAPPINGS.indexOf((mapping ?? 'uv') as WallMapping);
+  if (k < 0) throw new RangeError(`mapping must be one of ${MAPPINGS.join(', ')}, got ${formatValue(mapping)}`);
+  return k;
+}
+
+/** Where the wall lies on the mesh: mapping, scale, origin and look, checked (RangeError naming the field). */
+export function placement(o: Partial<WallMaterialOptions>): { mapping: number; scale: [number, number]; ox: number; oy: number; look: Shading } {
   const origin = o.origin === undefined ? [0, 0] : ownElements('origin', o.origin);
   if (!origin || origin.length !== 2) throw new RangeError(`origin must be [x, y], two integers, got ${formatValue(o.origin)}`);
   const ox = checkInteger('origin[0]', origin[0], -COORD_LIMIT + 1, COORD_LIMIT - 1);
   const oy = checkInteger('origin[1]', origin[1], -COORD_LIMIT + 1, COORD_LIMIT - 1);
-  return { scale: checkRange('scale', o.scale, 0, 2 ** 20, 8), ox, oy, look: shadingOption(o.shading) };
+  return { mapping: mappingOption(o.mapping), scale: scaleOption(o.scale), ox, oy, look: shadingOption(o.shading) };
 }
 
-/** The checked settings of `options` for the material `what`; RangeError naming the field on bad input. */
-export function materialSettings(what: string, options: WallMaterialOptions | undefined): MaterialSettings {
+/** The wall point (cells) at a point (u, v) of the mapping (UV or world units), as the materials place it. */
+export function mappedPoint(u: number, v: number, p: { scale: [number, number]; ox: number; oy: number; look: Shading }): [number, number] {
+  return [p.ox + (u * p.scale[0]) / p.look.aspect, p.oy + v * p.scale[1]];
+}
+
+/**
+ * How a subpath reads the tileable option: the period for `input` (a { width, height }
+ * or a built wall) of the wall in force, or null. Passed in, so that a subpath that
+ * cannot draw a tileable wall does not carry the period's solver.
+ */
+export type TileableOf = (input: unknown, wall: { seed: number; colors: number; maxLine: number }, what: string) => Period | null;
+
+/** The checked settings of `options` for the material `what`, its tileable option read by `tileable`; RangeError naming the field on bad input. */
+export function materialSettings(what: string, options: WallMaterialOptions | undefined, tileable: TileableOf): MaterialSettings {
   const o = checkOptions(what, options, MATERIAL_KNOWN);
   if (o.antialias !== undefined && typeof o.antialias !== 'boolean') throw new RangeError(`antialias must be true or false, got ${formatValue(o.antialias)}`);
   const samples = checkInteger('samples', o.samples ?? 1, 1, 32);
   const anisotropy = checkInteger('anisotropy', o.anisotropy ?? 8, 1, 16);
   const w = wallOptions({ seed: o.seed, colors: o.colors, maxLine: o.maxLine });
-  const { scale, ox, oy, look } = placement(o);
+  const { mapping, scale, ox, oy, look } = placement(o);
+  const sharpness = o.sharpness === undefined ? 4 : o.sharpness;
+  if (!(typeof sharpness === 'number' && sharpness >= 1 && sharpness <= 64)) throw new RangeError(`sharpness must be a number in [1, 64], got ${formatValue(sharpness)}`);
   return {
     params: [w.seed, w.colors, glslMaxLine(w.maxLine)],
     origin: [ox, oy],
     scale,
+    mapping,
+    sharpness,
     shading: packShading(look),
+    period: tileable(o.tileable, w, what),
     defines: { WALL_DAPPING_KIND: dappingKind(w.maxLine), WALL_FEATURES: shadingFeatures(look), WALL_ANTIALIAS: o.antialias === false ? 0 : 1, WALL_SAMPLES: samples, WALL_ANISOTROPY: anisotropy },
   };
+}
+
+/** The options `changes` (setWall's, checked for unknown names) over `current`; a field set to undefined goes back to its default. */
+export function mergedOptions(current: WallMaterialOptions, changes: WallMaterialOptions | undefined): WallMaterialOptions {
+  const next: Record<string, unknown> = { ...current, ...checkOptions('setWall', changes, MATERIAL_KNOWN) };
+  for (const k of Object.keys(next)) if (next[k] === undefined) delete next[k];
+  return next as WallMaterialOptions;
 }
 
 /** A copy of the `material` option (three's own parameters, checked by three): undefined or an object whose own fields can be read. */

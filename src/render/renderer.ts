@@ -8,11 +8,11 @@
 import * as twgl from 'twgl.js';
 import { COORD_LIMIT, wallOptions } from '../core/wall.js';
 import { dappingKind } from '../core/dapping.js';
-import { checkBelow, checkInteger, checkOptions, formatValue, readField } from '../core/check.js';
-import { BLOCK_SLOTS } from '../core/slots.js';
+import { checkBelow, checkInteger, checkOptions, formatValue } from '../core/check.js';
 import { packShading, presets, shadingFeatures, shadingOption, type PresetName, type Shading, type ShadingChanges } from '../core/shading.js';
 import { compileProgram, viewFragment } from './programs.js';
-import { checkSide, createPeriod, periodIs, type Period } from '../baselines/period.js';
+import type { Period } from '../baselines/period.js';
+import { tileableOption } from './tileable.js';
 import { glslMaxLine } from './constants.js';
 import { VIEWS, type WallView } from './views.js';
 
@@ -144,35 +144,7 @@ function settle(what: string, base: Settings, options: WallRendererOptions | und
   const stampMap = o.stampMap === undefined ? base.stampMap : o.stampMap === null ? null : checkImage('stampMap', o.stampMap);
   const resolution = pick('resolution');
   if (!(typeof resolution === 'number' && resolution >= RESOLUTION_MIN && resolution <= 1)) throw new RangeError(`resolution must be a number in [${RESOLUTION_MIN}, 1], got ${formatValue(resolution)}`);
-  return [{ ...wall, view, samples, antialias, shading: shadingOption(o.shading, base.shading), toneMap, stampMap, tileable: tileableOption(o.tileable, base.tileable, wall), resolution }, o];
-}
-
-/**
- * The tileable wall the options ask for: a period { width, height } (built here, or kept
- * when nothing it depends on changed), or a period already built (createTileableWall's
- * wall, or a worker's createPeriod) for the seed, colors and maxLine in force.
- */
-function tileableOption(input: unknown, base: Period | null, wall: { seed: number; colors: number; maxLine: number }): Period | null {
-  if (input === null || (input === undefined && base === null)) return null;
-  if (typeof input === 'object' && readField('tileable', input, 'blocks') !== undefined) return builtPeriod(input as Period, wall);
-  const period = input === undefined ? base! : checkOptions('tileable', input as { width: number; height: number }, ['width', 'height'], 'a { width, height } object, a TileableWall, or null');
-  const width = checkSide('tileable.width', period.width), height = checkSide('tileable.height', period.height);
-  if (base && periodIs(base, { width, height, ...wall })) return base;
-  return createPeriod({ width, height, ...wall });
-}
-
-/** `p` when it is a whole built period of the wall in force; else a RangeError saying what differs. */
-function builtPeriod(p: Period, wall: { seed: number; colors: number; maxLine: number }): Period {
-  const [width, height, blocks] = (['width', 'height', 'blocks'] as const).map((k) => readField(`tileable.${k}`, p, k)) as [unknown, unknown, unknown];
-  const w = checkSide('tileable.width', width), h = checkSide('tileable.height', height);
-  if (!(blocks instanceof Int8Array) || blocks.length !== (w / 2) * (h / 2) * BLOCK_SLOTS) {
-    throw new RangeError(`tileable.blocks must be the Int8Array of ${(w / 2) * (h / 2) * BLOCK_SLOTS} colours a ${w} x ${h} period has, got ${formatValue(blocks)}`);
-  }
-  for (const k of ['seed', 'colors', 'maxLine'] as const) {
-    const v = readField(`tileable.${k}`, p, k);
-    if (v !== wall[k]) throw new RangeError(`tileable was built for ${k} ${formatValue(v)}, but the renderer draws ${k} ${wall[k]}: build it with the renderer's options, or pass { width, height }`);
-  }
-  return p;
+  return [{ ...wall, view, samples, antialias, shading: shadingOption(o.shading, base.shading), toneMap, stampMap, tileable: tileableOption(o.tileable, base.tileable, wall, 'the renderer'), resolution }, o];
 }
 
 /** `image` when it is something WebGL can upload (an image, a canvas, a bitmap, image data or a video frame). */

@@ -1,0 +1,113 @@
+// three.js as games use it (stochastic-wall/three on WebGLRenderer): clone-safe
+// materials, world and triplanar mappings, instances, scale per axis, other base
+// materials, a chained onBeforeCompile, live changes, baked maps.
+import { test, expect, type Page } from '@playwright/test';
+import { open } from './open.js';
+
+type Compare = { mean: number; share: number };
+declare global {
+  interface Window {
+    gamesTest: Record<string, (...args: any[]) => any> & { ready: boolean };
+  }
+}
+
+const call = <T = any>(page: Page, name: string, ...args: unknown[]): Promise<T> =>
+  page.evaluate(([name, args]) => (window.gamesTest[name as string] as (...a: unknown[]) => unknown)(...(args as unknown[])), [name, args] as const) as Promise<T>;
+
+test.describe('three.js for games', () => {
+  let errors: string[];
+  test.beforeEach(async ({ page }) => {
+    errors = await open(page, '/e2e/pages/games.html', 'window.gamesTest?.ready');
+  });
+  test.afterEach(() => expect(errors).toEqual([]));
+
+  test('clone() and copy() draw what the original draws, with uniforms of their own; toJSON keeps the options', async ({ page }) => {
+    const r = await call(page, 'clones');
+    expect(r.clone.mean).toBe(0);
+    expect(r.copy.mean).toBe(0);
+    expect(r.againstFresh.mean).toBe(0);
+    expect(r.againstWhite.mean).toBeGreaterThan(20);
+    expect(r.cloneChanged.mean).toBeGreaterThan(5);
+    expect(r.originalAfter.mean).toBe(0);
+    expect(r.ownUniforms).toBe(true);
+    expect(r.instance).toBe(true);
+    expect(r.json).toEqual({ type: 'MeshStandardMaterial', seed: 9, origin: [12, -3] });
+  });
+
+  test("world mapping: the core's bricks on planes facing each axis, both ways", async ({ page }) => {
+    for (const axis of [[0, 0, 1], [1, 0, 0], [0, 1, 0], [0, 0, -1], [-1, 0, 0], [0, -1, 0]]) {
+      for (const o of [{ seed: 3, scale: 6 }, { seed: 9, colors: 5, maxLine: 4, scale: [7, 3], origin: [-4000, 2 ** 21], shading: 'mosaic' }]) {
+        const r = await call(page, 'worldView', axis, o);
+        expect(`${r.bad} ${r.first}`, `${axis} ${JSON.stringify(o)}`).toBe("0 ");
+      }
+    }
+  });
+
+  test('world mapping ignores the UVs, and the instances of an InstancedMesh differ (uv: with wallInstanceOrigin)', async ({ page }) => {
+    const r = await call(page, 'worldIgnoresUvs');
+    expect(r.world.mean).toBe(0);
+    expect(r.uv.mean).toBeGreaterThan(5);
+    const i = await call(page, 'instances');
+    expect(i.uv.mean).toBe(0); // the same UVs, the same origin: identical instances
+    expect(i.world.mean).toBeGreaterThan(5);
+    expect(i.uvWithOrigins.mean).toBeGreaterThan(5);
+  });
+
+  test('triplanar: a box shows three different faces; at sharpness 64 each flat face is the world projection', async ({ page }) => {
+    const r = await call(page, 'triplanarBox');
+    console.log(`triplanar box: ${JSON.stringify({ pixels: r.pixels, differ: r.differ, sharp: r.sharpAgainstWorld, blended: r.blendedAgainstWorld })}`);
+    for (const n of r.pixels) expect(n).toBeGreaterThan(1000);
+    for (const d of r.differ) expect(d).toBeGreaterThan(10);
+    expect(r.sharpAgainstWorld.share).toBeLessThan(0.002);
+    // At sharpness 4 a flat face still weighs one projection only (the others are 0).
+    expect(r.blendedAgainstWorld.share).toBeLessThan(0.002);
+  });
+
+  test('a 6 x 1.5 plane with scale [24, 6] has square cells: every pixel is the core brick of its square point', async ({ page }) => {
+    expect((await call(page, 'squareCells')).first).toBe('');
+  });
+
+  test('Lambert, Physical, Phong (an instance, its colour kept) and Toon bases draw the wall', async ({ page }) => {
+    const r = await call(page, 'bases');
+    console.log(`bases: ${JSON.stringify(r)}`);
+    expect(r.errors).toBe(0);
+    for (const k of ['standard', 'lambert', 'physical', 'phong', 'toon']) expect(r[k].stone, k).toBeGreaterThan(r[k].mortar * 1.8);
+    expect([r.lambert.type, r.physical.type, r.phong.type, r.toon.type]).toEqual(['MeshLambertMaterial', 'MeshPhysicalMaterial', 'MeshPhongMaterial', 'MeshToonMaterial']);
+    expect(r.phong.red).toBeGreaterThan(r.phong.green * 1.5);
+  });
+
+  test("a user's onBeforeCompile runs after the wall's, and its clone keeps both", async ({ page }) => {
+    const r = await call(page, 'chained');
+    expect(r.ran).toBeGreaterThan(0);
+    expect(r.green).toBe(0);
+    expect(r.redRange).toBeGreaterThan(60);
+    expect(r.clone.mean).toBe(0);
+  });
+
+  test('setWall: seed, colours, origin, scale and look change with no new program; other features recompile; bad values are refused', async ({ page }) => {
+    const r = await call(page, 'live');
+    expect(r.afterUniforms).toBe(0);
+    expect(r.changed.mean).toBe(0);
+    expect(r.afterFeatures).toBeGreaterThan(0);
+    expect(r.magma.mean).toBe(0);
+    expect(r.refused).toBe('RangeError: scale must be a number in (0, 1048576], got -1');
+  });
+
+  test('bakeWallTextures: a tileable period wraps with no seam; the baked maps on a plane match wallMaterial', async ({ page }) => {
+    const s = await call(page, 'bakedSeam');
+    console.log(`baked seam: ${JSON.stringify(s)}`);
+    expect(s.wrap && s.mipmapped).toBe(true);
+    expect(s.rolled.share).toBeLessThan(0.002);
+    expect(s.wrapStep).toBeLessThan(s.insideStep * 1.5 + 2);
+    for (const shading of ['castle', 'magma']) {
+      for (const ambientOnly of [false, true]) {
+        const r = await call<Compare>(page, 'bakedAgainstMaterial', shading, ambientOnly);
+        console.log(`baked maps against wallMaterial, ${shading}, ${ambientOnly ? 'ambient light' : 'directional and ambient light'}: mean ${r.mean.toFixed(2)} / 255, ${(100 * r.share).toFixed(1)}% of pixels over 8 / 255`);
+        // Under the ambient light alone they agree to 8-bit rounding; direct light shows
+        // the one difference: three's aoMap dims only ambient light, wallMaterial's occlusion all.
+        expect(r.mean).toBeLessThan(ambientOnly ? 0.5 : 2.5);
+        expect(r.share).toBeLessThan(ambientOnly ? 0.005 : 0.25);
+      }
+    }
+  });
+});

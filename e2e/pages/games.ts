@@ -1,0 +1,300 @@
+// three.js as games use it: clones, world and triplanar mappings, instances, other base
+// materials, a chained onBeforeCompile, live changes and baked maps, each drawn on
+// WebGLRenderer and read back for e2e/games.spec.ts.
+import * as THREE from 'three';
+import { createWall, presets } from 'stochastic-wall';
+import { bakeWallTextures, wallMaterial, WallMaterial, wallShaderMaterial, wallWorldPoint, type WallMaterialOptions } from 'stochastic-wall/three';
+
+const renderer = new THREE.WebGLRenderer({ antialias: false, preserveDrawingBuffer: true });
+renderer.setPixelRatio(1);
+document.body.append(renderer.domElement);
+
+/** A scene around `objects` lit by a directional and an ambient light (or the ambient alone), drawn at w x h by `camera` and read back (rows bottom up). */
+function draw(objects: THREE.Object3D[], camera: THREE.Camera, w: number, h: number, ambientOnly = false): Uint8Array {
+  renderer.setSize(w, h);
+  const scene = new THREE.Scene();
+  const light = new THREE.DirectionalLight(0xffffff, 2);
+  light.position.set(-1, 1.5, 2);
+  scene.add(...objects, new THREE.AmbientLight(0xffffff, ambientOnly ? 2 : 0.5));
+  if (!ambientOnly) scene.add(light);
+  renderer.render(scene, camera);
+  const gl = renderer.getContext();
+  const px = new Uint8Array(w * h * 4);
+  gl.readPixels(0, 0, w, h, gl.RGBA, gl.UNSIGNED_BYTE, px);
+  return px;
+}
+
+/** An orthographic camera looking along -dir at the origin, showing half-extents hw x hh. */
+function ortho(hw: number, hh: number, dir: [number, number, number] = [0, 0, 1], up: [number, number, number] = [0, 1, 0]): THREE.OrthographicCamera {
+  const c = new THREE.OrthographicCamera(-hw, hw, hh, -hh, 0.1, 20);
+  c.position.set(...dir).multiplyScalar(5);
+  c.up.set(...up);
+  c.lookAt(0, 0, 0);
+  return c;
+}
+
+/** A 2 x 2 plane filling the 64 x 64 view. */
+const plane = (m: THREE.Material, geometry = new THREE.PlaneGeometry(2, 2), ambientOnly = false) => draw([new THREE.Mesh(geometry, m)], ortho(1, 1), 64, 64, ambientOnly);
+
+/** Mean absolute channel difference (rgb, 0..255) and the share of pixels differing by more than `over`. */
+function compare(a: Uint8Array, b: Uint8Array, over = 0): { mean: number; share: number } {
+  let sum = 0, n = 0;
+  for (let k = 0; k < a.length; k += 4) {
+    let most = 0;
+    for (let c = 0; c < 3; c++) (sum += Math.abs(a[k + c]! - b[k + c]!)), (most = Math.max(most, Math.abs(a[k + c]! - b[k + c]!)));
+    if (most > over) n++;
+  }
+  return { mean: sum / ((a.length / 4) * 3), share: n / (a.length / 4) };
+}
+
+const byte = (v: number) => Math.round(Math.min(1, Math.max(0, v)) * 255);
+
+/** Pixels whose 'uv' view differs from the core's brick u, v at `cell(px, py)` by more than 1/255. */
+function uvAgainstCore(px: Uint8Array, w: number, h: number, options: WallMaterialOptions, cell: (x: number, y: number) => [number, number], slack = 0): { bad: number; first: string } {
+  const wall = createWall({ seed: options.seed, colors: options.colors, maxLine: options.maxLine });
+  let bad = 0, first = '';
+  for (let y = 0; y < h; y++) for (let x = 0; x < w; x++) {
+    const k = 4 * (y * w + x);
+    const near = (b: { u: number; v: number }) => Math.abs(px[k]! - byte(b.u)) <= 1 && Math.abs(px[k + 1]! - byte(b.v)) <= 1;
+    const [cx, cy] = cell(x + 0.5, y + 0.5);
+    const b = wall.brickAt(cx, cy);
+    // Within `slack` cells of the point, for positions interpolated in float (world mappings).
+    if (!near(b) && !(slack > 0 && [[slack, 0], [-slack, 0], [0, slack], [0, -slack]].some(([dx, dy]) => near(wall.brickAt(cx + dx!, cy + dy!))))) {
+      if (!bad) first = `pixel (${x}, ${y}): got ${px[k]}, ${px[k + 1]} want ${byte(b.u)}, ${byte(b.v)}`;
+      bad++;
+    }
+  }
+  return { bad, first };
+}
+
+/** clone() and copy() draw what the original draws, with uniforms of their own; toJSON keeps the options. */
+function clones() {
+  const original = wallMaterial({ seed: 4, scale: 3, shading: 'flagstone' }).setWall({ seed: 9, origin: [12, -3] });
+  original.wall.wallShading.value[0]! += 0; // touched by hand: clone copies live values
+  const a = plane(original);
+  const clone = original.clone();
+  const b = plane(clone);
+  const copied = new WallMaterial().copy(original);
+  const c = plane(copied);
+  const white = plane(new THREE.MeshStandardMaterial({ roughness: 1, metalness: 0 }));
+  const fresh = plane(wallMaterial({ seed: 9, scale: 3, origin: [12, -3], shading: 'flagstone' }));
+  clone.setWall({ seed: 1 });
+  const cloneChanged = plane(clone), originalAfter = plane(original);
+  const json = original.toJSON() as unknown as { type: string; userData: { stochasticWall: WallMaterialOptions } };
+  return {
+    clone: compare(a, b), copy: compare(a, c), againstWhite: compare(a, white), againstFresh: compare(a, fresh),
+    cloneChanged: compare(a, cloneChanged), originalAfter: compare(a, originalAfter),
+    ownUniforms: clone.wall !== original.wall && clone.wall.wallParams.value !== original.wall.wallParams.value,
+    instance: clone instanceof WallMaterial && clone instanceof THREE.MeshStandardMaterial && clone.isWallMaterial === true,
+    json: { type: json.type, seed: json.userData.stochasticWall.seed, origin: json.userData.stochasticWall.origin },
+  };
+}
+
+/** The 'uv' view of a world-mapped plane facing `axis` (+x, +y, +z, or their negatives), point-sampled (the filter probes along a stretched footprint), against the core through wallWorldPoint. */
+function worldView(axis: [number, number, number], options: WallMaterialOptions) {
+  const size = 64, half = 1.5;
+  const mesh = new THREE.Mesh(new THREE.PlaneGeometry(2 * half, 2 * half), wallShaderMaterial({ ...options, mapping: 'world', view: 'uv', antialias: false }));
+  const normal = new THREE.Vector3(...axis);
+  mesh.quaternion.setFromUnitVectors(new THREE.Vector3(0, 0, 1), normal);
+  mesh.position.copy(normal).multiplyScalar(0.25);
+  mesh.updateMatrixWorld();
+  const camera = ortho(half, half, axis, Math.abs(axis[1]) > 0.5 ? [0, 0, -1] : [0, 1, 0]);
+  const px = draw([mesh], camera, size, size);
+  // A pixel's world point: the camera's right and up through the plane.
+  camera.updateMatrixWorld();
+  const right = new THREE.Vector3().setFromMatrixColumn(camera.matrixWorld, 0), up = new THREE.Vector3().setFromMatrixColumn(camera.matrixWorld, 1);
+  return uvAgainstCore(px, size, size, options, (x, y) => {
+    const p = mesh.position.clone().addScaledVector(right, (x / size) * 2 * half - half).addScaledVector(up, (y / size) * 2 * half - half);
+    return wallWorldPoint(p, normal, options);
+  }, 2e-3);
+}
+
+/** World mapping ignores the UVs (two meshes at one place, different UVs, the same picture); uv mapping does not. */
+function worldIgnoresUvs() {
+  const scrambled = () => {
+    const g = new THREE.PlaneGeometry(2, 2);
+    const uv = g.getAttribute('uv');
+    for (let k = 0; k < uv.count; k++) uv.setXY(k, uv.getX(k) * 3 + 0.4, 1 - uv.getY(k));
+    return g;
+  };
+  const o = { seed: 6, scale: 5, shading: 'castle' } as const;
+  const world = compare(plane(wallMaterial({ ...o, mapping: 'world' })), plane(wallMaterial({ ...o, mapping: 'world' }), scrambled()));
+  const uv = compare(plane(wallMaterial(o)), plane(wallMaterial(o), scrambled()));
+  return { world, uv };
+}
+
+/** Two instances of an InstancedMesh side by side: left half against right half of the picture. */
+function instances() {
+  const halves = (material: THREE.Material, origins?: number[]) => {
+    const geometry = new THREE.PlaneGeometry(1, 2);
+    if (origins) geometry.setAttribute('wallInstanceOrigin', new THREE.InstancedBufferAttribute(new Float32Array(origins), 2));
+    const mesh = new THREE.InstancedMesh(geometry, material, 2);
+    mesh.setMatrixAt(0, new THREE.Matrix4().makeTranslation(-0.5, 0, 0));
+    mesh.setMatrixAt(1, new THREE.Matrix4().makeTranslation(0.5, 0, 0));
+    const px = draw([mesh], ortho(1, 1), 64, 64);
+    const left = new Uint8Array(32 * 64 * 4), right = new Uint8Array(32 * 64 * 4);
+    for (let y = 0; y < 64; y++) for (let x = 0; x < 32; x++) for (let c = 0; c < 4; c++) {
+      left[4 * (y * 32 + x) + c] = px[4 * (y * 64 + x) + c]!;
+      right[4 * (y * 32 + x) + c] = px[4 * (y * 64 + x + 32) + c]!;
+    }
+    return compare(left, right);
+  };
+  const o = { seed: 3, scale: 6 } as const;
+  return { world: halves(wallMaterial({ ...o, mapping: 'world' })), uv: halves(wallMaterial(o)), uvWithOrigins: halves(wallMaterial(o), [0, 0, 1000, -77]) };
+}
+
+/** A box seen from (1, 1, 1): its three faces' pixels, with triplanar (and at sharpness 64, against world mapping). */
+function triplanarBox() {
+  const camera = ortho(1.2, 1.2, [1, 1, 1]);
+  const box = (m: THREE.Material) => draw([new THREE.Mesh(new THREE.BoxGeometry(1.4, 1.4, 1.4), m)], camera, 96, 96);
+  const o = { seed: 8, scale: 5 } as const;
+  const tri = box(wallMaterial({ ...o, mapping: 'triplanar' }));
+  // The three faces as the normals view tells them apart (a flat-shaded box: one normal per face).
+  const normals = box(new THREE.MeshNormalMaterial());
+  const faces: number[][] = [[], [], []];
+  for (let k = 0; k < normals.length; k += 4) {
+    const n = [normals[k]!, normals[k + 1]!, normals[k + 2]!];
+    if (n[0] === 0 && n[1] === 0 && n[2] === 0) continue;
+    const axis = n.indexOf(Math.max(...n));
+    faces[axis]!.push(k);
+  }
+  // Each face's pattern: its pixels' luminance histogram over 16 bins, and the faces' distances apart.
+  const histogram = (ks: number[]) => {
+    const h = new Array(16).fill(0);
+    for (const k of ks) h[Math.min(15, Math.floor((tri[k]! + tri[k + 1]! + tri[k + 2]!) / 48))]++;
+    return h.map((v) => v / ks.length);
+  };
+  const sameFaces = (a: Uint8Array) => {
+    let d = 0;
+    for (let k = 0; k < tri.length; k += 4) if (faces.some((f) => f.includes(k))) d = Math.max(d, Math.abs(a[k]! - tri[k]!));
+    return d;
+  };
+  // Faces differ when their pixels, face by face in screen order, differ (not one patch repeated).
+  const differ = (i: number, j: number) => {
+    const n = Math.min(faces[i]!.length, faces[j]!.length);
+    let sum = 0;
+    for (let k = 0; k < n; k++) sum += Math.abs(tri[faces[i]![k]!]! - tri[faces[j]![k]!]!);
+    return sum / n;
+  };
+  const sharp = box(wallMaterial({ ...o, mapping: 'triplanar', sharpness: 64 })), world = box(wallMaterial({ ...o, mapping: 'world' }));
+  return {
+    pixels: faces.map((f) => f.length), histograms: faces.map(histogram),
+    differ: [differ(0, 1), differ(1, 2), differ(0, 2)],
+    sharpAgainstWorld: compare(sharp, world), blendedAgainstWorld: compare(tri, world),
+    triplanarFacesMax: sameFaces(tri),
+  };
+}
+
+/** A 6 x 1.5 plane with scale [24, 6] (4 cell heights per unit both ways): the 'uv' view against the core, pixels 1/64 unit square. */
+function squareCells() {
+  const o = { seed: 12, scale: [24, 6] as [number, number], shading: { aspect: 1 } };
+  const px = draw([new THREE.Mesh(new THREE.PlaneGeometry(6, 1.5), wallShaderMaterial({ ...o, view: 'uv' }))], ortho(3, 0.75), 384, 96);
+  return uvAgainstCore(px, 384, 96, o, (x, y) => [(x / 64) * 4, (y / 64) * 4]);
+}
+
+/** Mortar and stone luminance of a base class's wall on the plane (the core tells which pixel is which). */
+function bases() {
+  const o = { seed: 5, scale: 2, shading: { mortarWidth: 0.12 } };
+  const wall = createWall({ seed: 5 });
+  const contrast = (m: THREE.Material) => {
+    const px = plane(m);
+    let mo = 0, mn = 0, st = 0, sn = 0, red = 0, green = 0;
+    for (let y = 0; y < 64; y++) for (let x = 0; x < 64; x++) {
+      const b = wall.brickAt(((x + 0.5) / 64) * 2 / presets.castle.aspect, ((y + 0.5) / 64) * 2);
+      const k = 4 * (y * 64 + x), l = px[k]! + px[k + 1]! + px[k + 2]!;
+      red += px[k]!, green += px[k + 1]!;
+      if (b.distance < 0.01) (mo += l), mn++;
+      else if (b.distance > 0.25) (st += l), sn++;
+    }
+    return { mortar: mo / mn, stone: st / sn, red: red / 4096, green: green / 4096, type: m.type };
+  };
+  return {
+    standard: contrast(wallMaterial(o)),
+    lambert: contrast(wallMaterial({ ...o, baseMaterial: THREE.MeshLambertMaterial })),
+    physical: contrast(wallMaterial({ ...o, baseMaterial: THREE.MeshPhysicalMaterial, material: { clearcoat: 0.5 } })),
+    phong: contrast(wallMaterial({ ...o, baseMaterial: new THREE.MeshPhongMaterial({ color: 0xff6060 }) })),
+    toon: contrast(wallMaterial({ ...o, baseMaterial: THREE.MeshToonMaterial })),
+    errors: renderer.getContext().getError(),
+  };
+}
+
+/** A user's onBeforeCompile, set after the material is made: it runs (green zeroed) and the wall still draws (red varies). */
+function chained() {
+  const m = wallMaterial({ seed: 5, scale: 2 });
+  let ran = 0;
+  m.onBeforeCompile = (shader) => {
+    ran++;
+    shader.fragmentShader = shader.fragmentShader.replace('#include <dithering_fragment>', '#include <dithering_fragment>\ngl_FragColor.g = 0.0;');
+  };
+  const px = plane(m);
+  let green = 0, lo = 255, hi = 0;
+  for (let k = 0; k < px.length; k += 4) (green = Math.max(green, px[k + 1]!)), (lo = Math.min(lo, px[k]!)), (hi = Math.max(hi, px[k]!));
+  const clone = plane(m.clone());
+  return { ran, green, redRange: hi - lo, clone: compare(px, clone) };
+}
+
+/** setWall: uniforms change with no new program and draw what a new material draws; a change of features recompiles. */
+function live() {
+  const m = wallMaterial({ seed: 2, scale: 4 });
+  plane(m);
+  const programs = () => renderer.info.programs!.length;
+  const before = programs();
+  m.setWall({ seed: 40, colors: 6, origin: [300, 5], scale: [5, 3], shading: { mortarWidth: 0.1 } });
+  const changed = plane(m);
+  const afterUniforms = programs() - before;
+  const fresh = plane(wallMaterial({ seed: 40, colors: 6, origin: [300, 5], scale: [5, 3], shading: { mortarWidth: 0.1 } }));
+  const p1 = programs();
+  m.setWall({ shading: 'magma' });
+  const magma = plane(m);
+  const afterFeatures = programs() - p1;
+  const freshMagma = plane(wallMaterial({ seed: 40, colors: 6, origin: [300, 5], scale: [5, 3], shading: 'magma' }));
+  let refused = '';
+  try {
+    m.setWall({ scale: -1 });
+  } catch (e) {
+    refused = `${(e as Error).name}: ${(e as Error).message}`;
+  }
+  return { afterUniforms, changed: compare(changed, fresh), afterFeatures, magma: compare(magma, freshMagma), refused };
+}
+
+/** Pixels of a render target's texture. */
+function readTarget(texture: THREE.Texture, w: number, h: number): Uint8Array {
+  const target = (texture as THREE.Texture & { renderTarget?: THREE.WebGLRenderTarget }).renderTarget ?? null;
+  const px = new Uint8Array(w * h * 4);
+  renderer.readRenderTargetPixels(target!, 0, 0, w, h, px);
+  return px;
+}
+
+/** A tileable wall's period baked with origin 0 and with origin half a period on: the second is the first rolled (no seam where it wraps). */
+function bakedSeam() {
+  const o = { seed: 7, colors: 4, maxLine: 3, tileable: { width: 8, height: 8 }, size: 64 } as const;
+  const a = bakeWallTextures(renderer, o), b = bakeWallTextures(renderer, { ...o, origin: [4, 0] });
+  const pa = readTarget(a.albedo, 64, 64), pb = readTarget(b.albedo, 64, 64);
+  const rolled = new Uint8Array(pa.length);
+  for (let y = 0; y < 64; y++) for (let x = 0; x < 64; x++) for (let c = 0; c < 4; c++) rolled[4 * (y * 64 + x) + c] = pa[4 * (y * 64 + ((x + 32) % 64)) + c]!;
+  // Across the wrap (last column to first) against inside (column 31 to 32): mean steps.
+  const step = (x0: number, x1: number) => {
+    let s = 0;
+    for (let y = 0; y < 64; y++) for (let c = 0; c < 3; c++) s += Math.abs(pa[4 * (y * 64 + x0) + c]! - pa[4 * (y * 64 + x1) + c]!);
+    return s / 192;
+  };
+  const wrap = [a.albedo.wrapS, a.albedo.wrapT].every((w) => w === THREE.RepeatWrapping), mipmapped = a.albedo.generateMipmaps && a.albedo.minFilter === THREE.LinearMipmapLinearFilter;
+  a.dispose(), b.dispose();
+  return { rolled: compare(rolled, pb, 1), wrapStep: step(63, 0), insideStep: step(31, 32), wrap, mipmapped };
+}
+
+/**
+ * A plane dressed with the baked maps against wallMaterial on the same plane, one texel
+ * per pixel, lit by both lights or by the ambient alone (three's aoMap dims only the
+ * ambient light, wallMaterial's occlusion all of it).
+ */
+function bakedAgainstMaterial(shading: 'castle' | 'magma', ambientOnly: boolean) {
+  const o = { seed: 11, colors: 5, maxLine: 4, shading, origin: [20, -6] as [number, number] };
+  const baked = bakeWallTextures(renderer, { ...o, cells: [8 / presets[shading].aspect, 8], size: 64 });
+  const a = plane(new THREE.MeshStandardMaterial(baked.parameters), undefined, ambientOnly);
+  const b = plane(wallMaterial({ ...o, scale: 8 }), undefined, ambientOnly);
+  baked.dispose();
+  return compare(a, b, 8);
+}
+
+Object.assign(window, { gamesTest: { clones, worldView, worldIgnoresUvs, instances, triplanarBox, squareCells, bases, chained, live, bakedSeam, bakedAgainstMaterial, ready: true } });

@@ -1,0 +1,147 @@
+// bakeWallTextures: the wall's maps drawn into textures on the renderer a game already
+// has (no second context), for a MeshStandardMaterial or any engine's material: albedo,
+// normal, occlusion-roughness, height and emission of a region of cells, or of exactly
+// one period of a tileable wall (seamless under RepeatWrapping). docs/THREE.md.
+import {
+  ClampToEdgeWrapping, FloatType, HalfFloatType, LinearFilter, LinearMipmapLinearFilter, Mesh, OrthographicCamera, PlaneGeometry, RedFormat,
+  RepeatWrapping, Scene, SRGBColorSpace, Vector2, WebGLRenderTarget, type Texture, type WebGLRenderer,
+} from 'three';
+import { checkInteger, checkOptions, formatValue, ownElements } from '../core/check.js';
+import { MATERIAL_KNOWN, materialSettings, placement, type WallMaterialOptions } from '../render/material.js';
+import { unlitWallMaterial } from './material.js';
+import { materialTileable } from '../render/tileable.js';
+
+/** Options of bakeWallTextures: the wall's (no mapping, scale or sharpness: the textures map the region onto UV [0, 1]^2) and the textures'. */
+export interface BakeOptions extends Omit<WallMaterialOptions, 'mapping' | 'scale' | 'sharpness'> {
+  /** Texels across and up, integers in [1, the renderer's largest texture], or one number for both; default 512. */
+  size?: number | readonly [number, number] | undefined;
+  /** Cells across and up from origin, numbers in (0, 2^20]; default 16 x 16, and one period (its only value) for a tileable wall. */
+  cells?: readonly [number, number] | undefined;
+  /** The normal map's green axis: 'opengl' (+y up the texture, three's; default) or 'directx' (flipped). */
+  normalConvention?: 'opengl' | 'directx' | undefined;
+  /** The height texture's texels: 'half' (16-bit float, mipmapped; default) or 'float' (32-bit, not mipmapped). */
+  height?: 'half' | 'float' | undefined;
+}
+
+/** The textures of bakeWallTextures, each the texture of a render target on the renderer that baked it. */
+export interface BakedWallTextures {
+  /** The albedo, no light baked in (sRGB texels of three's linear albedo: what wallMaterial's diffuse colour is before occlusion). */
+  albedo: Texture;
+  /** The tangent-space normal, in normalConvention. */
+  normal: Texture;
+  /** Occlusion (red, linear: as wallMaterial dims the light), roughness (green), metalness 0 (blue): three's aoMap and roughnessMap, glTF's occlusion-roughness-metallic. */
+  roughness: Texture;
+  /** The height in [0, 1] (red): 0 deep in the mortar. */
+  height: Texture;
+  /** The light emitted (magma's gap, stained glass), linear half floats: it passes 1. */
+  emission: Texture;
+  /** What three's normal map needs to tilt as much as wallMaterial's relief where the region is not square: Sx, Sy over their minimum (negative y for 'directx'). */
+  normalScale: Vector2;
+  /** MeshStandardMaterial parameters that draw the textures: map, normalMap, normalScale, roughnessMap, aoMap, emissiveMap, emissive white. */
+  parameters: { map: Texture; normalMap: Texture; normalScale: Vector2; roughnessMap: Texture; aoMap: Texture; emissiveMap: Texture; emissive: number; roughness: number; metalness: number };
+  /** Frees the render targets behind the textures. */
+  dispose(): void;
+}
+
+/**
+ * What each map writes, from the fragment's blended surface o. The albedo is written
+ * linear (pow 2.2, as wallMaterial converts it) into an sRGB target, which encodes it;
+ * the occlusion as wallMaterial dims the light (its display value to linear, and the
+ * shortened mean normal), for three's aoMap.
+ */
+const MAPS = {
+  albedo: 'vec4(pow(o.albedo, vec3(2.2)), 1.0)',
+  normal: 'vec4(normalize(o.normal) * vec3(0.5, 0.5 * float(WALL_NORMAL_Y), 0.5) + 0.5, 1.0)',
+  roughness: 'vec4(pow(o.occlusion, 2.2) * o.normalLength, o.roughness, 0.0, 1.0)',
+  height: 'vec4(o.height, 0.0, 0.0, 1.0)',
+  emission: 'vec4(pow(o.emission, vec3(2.2)), 1.0)',
+} as const;
+
+function sizeOption(size: unknown, max: number): [number, number] {
+  if (size === undefined || typeof size === 'number') {
+    const s = checkInteger('size', size ?? 512, 1, max);
+    return [s, s];
+  }
+  const wh = ownElements('size', size);
+  if (!wh || wh.length !== 2) throw new RangeError(`size must be an integer or [width, height], got ${formatValue(size)}`);
+  return [checkInteger('size[0]', wh[0], 1, max), checkInteger('size[1]', wh[1], 1, max)];
+}
+
+function cellsOption(cells: unknown, period: { width: number; height: number } | null): [number, number] {
+  if (cells === undefined) return period ? [period.width, period.height] : [16, 16];
+  const wh = ownElements('cells', cells);
+  if (!wh || wh.length !== 2) throw new RangeError(`cells must be [width, height], two numbers, got ${formatValue(cells)}`);
+  const c = wh.map((v, k) => {
+    if (typeof v !== 'number' || !(v > 0 && v <= 2 ** 20)) throw new RangeError(`cells[${k}] must be a number in (0, 1048576], got ${formatValue(v)}`);
+    return v;
+  }) as [number, number];
+  if (period && (c[0] !== period.width || c[1] !== period.height)) throw new RangeError(`cells must be the tileable wall's period [${period.width}, ${period.height}] (one period tiles seamlessly), got ${formatValue(cells)}`);
+  return c;
+}
+
+/**
+ * Bakes the wall's maps of `cells` cells from `origin` (or one period of `tileable`)
+ * into textures of `size` texels on `renderer` (a WebGLRenderer): mipmapped, anisotropic,
+ * RepeatWrapping for a tileable wall. `parameters` dresses a MeshStandardMaterial on a
+ * mesh whose UVs span [0, 1]^2 over the region. RangeError naming a bad option.
+ */
+export function bakeWallTextures(renderer: WebGLRenderer, options?: BakeOptions): BakedWallTextures {
+  if (typeof renderer !== 'object' || renderer === null || (renderer as { isWebGLRenderer?: boolean }).isWebGLRenderer !== true) {
+    throw new TypeError(`bakeWallTextures takes renderer, a three.js WebGLRenderer (WebGPURenderer draws stochastic-wall/tsl), got ${formatValue(renderer)}`);
+  }
+  const known = MATERIAL_KNOWN.filter((k) => k !== 'mapping' && k !== 'scale' && k !== 'sharpness');
+  const { size, cells, normalConvention = 'opengl', height = 'half', ...wall } = checkOptions('bakeWallTextures', options, [...known, 'size', 'cells', 'normalConvention', 'height']);
+  if (normalConvention !== 'opengl' && normalConvention !== 'directx') throw new RangeError(`normalConvention must be 'opengl' or 'directx', got ${formatValue(normalConvention)}`);
+  if (height !== 'half' && height !== 'float') throw new RangeError(`height must be 'half' or 'float', got ${formatValue(height)}`);
+  const [w, h] = sizeOption(size, renderer.capabilities.maxTextureSize);
+  const m0 = materialSettings('bakeWallTextures', wall, materialTileable);
+  const [cw, ch] = cellsOption(cells, m0.period);
+  // The quad's UVs [0, 1]^2 span the region: cell heights per UV unit.
+  const aspect = placement(wall).look.aspect;
+  const m = { ...m0, scale: [cw * aspect, ch] as [number, number] };
+  const wrap = m.period ? RepeatWrapping : ClampToEdgeWrapping;
+  const anisotropy = renderer.capabilities.getMaxAnisotropy();
+  const camera = new OrthographicCamera(-1, 1, 1, -1, 0, 1);
+  const geometry = new PlaneGeometry(2, 2);
+  const scene = new Scene();
+  const quad = new Mesh(geometry);
+  scene.add(quad);
+  const previous = renderer.getRenderTarget();
+  const targets: WebGLRenderTarget[] = [];
+  const bake = (map: keyof typeof MAPS): Texture => {
+    // Height in one float channel; emission in half floats, linear: magma's glow passes 1.
+    const float = map === 'height', mipmaps = !(float && height === 'float');
+    const target = new WebGLRenderTarget(w, h, {
+      depthBuffer: false,
+      generateMipmaps: mipmaps,
+      minFilter: mipmaps ? LinearMipmapLinearFilter : LinearFilter,
+      magFilter: LinearFilter,
+      wrapS: wrap,
+      wrapT: wrap,
+      anisotropy,
+      ...(float ? { format: RedFormat, type: height === 'float' ? FloatType : HalfFloatType } : {}),
+      ...(map === 'emission' ? { type: HalfFloatType } : {}),
+      ...(map === 'albedo' ? { colorSpace: SRGBColorSpace } : {}),
+    });
+    const material = unlitWallMaterial(m, { WALL_NORMAL_Y: normalConvention === 'opengl' ? 1 : -1 }, `  WallFragment f = wallFragment();\n  WallSurface o = f.surface;\n  gl_FragColor = ${MAPS[map]};`);
+    quad.material = material;
+    renderer.setRenderTarget(target);
+    renderer.render(scene, camera);
+    material.dispose();
+    targets.push(target);
+    return target.texture;
+  };
+  try {
+    const albedo = bake('albedo'), normal = bake('normal'), roughness = bake('roughness'), heightMap = bake('height'), emission = bake('emission');
+    const least = Math.min(cw * aspect, ch);
+    const normalScale = new Vector2((cw * aspect) / least, ((normalConvention === 'opengl' ? 1 : -1) * ch) / least);
+    return {
+      albedo, normal, roughness, height: heightMap, emission, normalScale,
+      parameters: { map: albedo, normalMap: normal, normalScale, roughnessMap: roughness, aoMap: roughness, emissiveMap: emission, emissive: 0xffffff, roughness: 1, metalness: 0 },
+      dispose: () => targets.forEach((t) => t.dispose()),
+    };
+  } finally {
+    renderer.setRenderTarget(previous);
+    geometry.dispose();
+  }
+}

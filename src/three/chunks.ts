@@ -1,0 +1,137 @@
+// The GLSL the three.js materials add to three's shaders: where the wall lies on the mesh
+// (WALL_MAPPING: 0 uv, 1 world, 2 triplanar; docs/THREE.md) and its surface there.
+import { library } from '../glsl.js';
+
+/** The varyings and the instanced origin, for the top of a vertex shader (after three's <common>). */
+export const VERTEX_HEAD = `
+varying vec2 vWallUv;
+varying vec3 vWallWorld;
+varying vec3 vWallNormal;
+flat varying vec2 vWallInstance;
+#ifdef USE_INSTANCING
+attribute vec2 wallInstanceOrigin;
+#endif
+`;
+
+/**
+ * The vertex's wall inputs, after three's project_vertex (transformed: the object-space
+ * position, transformedNormal: the view-space normal). The world position and normal
+ * carry instancing and batching, so that each instance lies elsewhere on a world-mapped
+ * wall; with 'uv', an instance's wallInstanceOrigin (cells, integers) offsets its origin.
+ * The instance origin is flat: interpolating a constant need not give it back exactly.
+ */
+export const VERTEX_BODY = `
+vWallUv = uv;
+vec4 wallWorld = vec4(transformed, 1.0);
+#ifdef USE_BATCHING
+wallWorld = batchingMatrix * wallWorld;
+#endif
+#ifdef USE_INSTANCING
+wallWorld = instanceMatrix * wallWorld;
+vWallInstance = wallInstanceOrigin;
+#else
+vWallInstance = vec2(0.0);
+#endif
+vWallWorld = (modelMatrix * wallWorld).xyz;
+vWallNormal = (vec4(transformedNormal, 0.0) * viewMatrix).xyz;
+`;
+
+/** The uniforms, the varyings and the library, and the wall at this fragment, for the top of a fragment shader. */
+export const FRAGMENT_HEAD = `
+uniform vec3 wallParams;
+uniform vec2 wallOrigin;
+uniform vec2 wallScale;
+uniform float wallSharpness;
+varying vec2 vWallUv;
+varying vec3 vWallWorld;
+varying vec3 vWallNormal;
+flat varying vec2 vWallInstance;
+#ifdef WALL_EDGE_MAP
+uniform highp usampler2D wallEdgeMap;
+uniform vec2 wallEdgeBlocks;
+#endif
+${library}
+uniform vec4 wallShading[WALL_SHADING_SLOTS];
+// Projection k (along x, y, z) of a world point p, in world units, its sign taken from
+// the normal n so that every face reads the wall unmirrored from outside.
+vec2 wallProject(int k, vec3 p, vec3 n) {
+  if (k == 0) return vec2(n.x < 0.0 ? p.z : -p.z, p.y);
+  if (k == 1) return vec2(p.x, n.y < 0.0 ? p.z : -p.z);
+  return vec2(n.z < 0.0 ? -p.x : p.x, p.y);
+}
+// Where this fragment lies on the wall: for each projection drawn (one for 'uv' and
+// 'world', up to three for 'triplanar'), the wall point in cell heights, its screen
+// derivatives and its weight.
+struct WallProjections {
+  int count;
+  vec2 st[3], dx[3], dy[3];
+  float weight[3];
+};
+// The derivatives are taken first, outside any branch: they are undefined in non-uniform
+// control flow (an error in WGSL). World mappings project the world position's
+// derivatives rather than differentiate the projection: no seam where it changes.
+WallProjections wallProjections() {
+  WallProjections r;
+#if WALL_MAPPING == 0
+  r.count = 1;
+  r.st[0] = vWallUv * wallScale; r.dx[0] = dFdx(r.st[0]); r.dy[0] = dFdy(r.st[0]); r.weight[0] = 1.0;
+#else
+  vec3 n = normalize(vWallNormal), q = vWallWorld, qx = dFdx(q), qy = dFdy(q);
+#if WALL_MAPPING == 1
+  vec3 a = abs(n);
+  vec3 w = a.x >= a.y && a.x >= a.z ? vec3(1.0, 0.0, 0.0) : a.y >= a.z ? vec3(0.0, 1.0, 0.0) : vec3(0.0, 0.0, 1.0);
+#else
+  // The normal's components to the power sharpness, those under 2% of the sum dropped,
+  // so that the loops below run over the projections that weigh, not over branches (a
+  // rasteriser that runs both sides of every branch then pays only for those).
+  vec3 w = pow(abs(n), vec3(wallSharpness));
+  w *= step(0.02 * (w.x + w.y + w.z), w);
+  w /= w.x + w.y + w.z;
+#endif
+  r.count = 0;
+  for (int k = 0; k < 3; k++) {
+    if (w[k] > 0.0) {
+      r.st[r.count] = wallProject(k, q, n) * wallScale; r.dx[r.count] = wallProject(k, qx, n) * wallScale; r.dy[r.count] = wallProject(k, qy, n) * wallScale;
+      r.weight[r.count] = w[k];
+      r.count++;
+    }
+  }
+#endif
+  return r;
+}
+// The wall's origin at this fragment (an instance's offset added: integers, exact) and the
+// scale from cell heights to cells (a cell is aspect heights wide).
+vec2 wallFragmentOrigin() { return wallOrigin + vWallInstance; }
+vec2 wallCells(WallShading s) { return vec2(1.0 / s.aspect, 1.0); }
+// What a fragment draws: the surface (the projections' surfaces blended by weight) and,
+// for each projection, the relief's slope (d height / d wall coordinates, as the normal sees it).
+struct WallFragment {
+  WallSurface surface;
+  WallProjections at;
+  vec2 slope[3];
+};
+WallFragment wallFragment() {
+  WallShading s = wallShadingFromSlots(wallShading);
+  WallParams p = WallParams(wallParams.x, wallParams.y, wallParams.z);
+  vec2 origin = wallFragmentOrigin(), cells = wallCells(s);
+  WallFragment f;
+  f.at = wallProjections();
+  f.surface = WallSurface(vec3(0.0), 0.0, vec3(0.0), 0.0, vec3(0.0), 0.0, 0.0, 0.0);
+  for (int i = 0; i < f.at.count; i++) {
+    WallSurface o = wallSurfaceOver(origin, f.at.st[i] * cells, f.at.dx[i] * cells, f.at.dy[i] * cells, WALL_SAMPLES, p, s);
+    float t = f.at.weight[i];
+    f.surface.albedo += t * o.albedo; f.surface.height += t * o.height; f.surface.normal += t * o.normal;
+    f.surface.roughness += t * o.roughness; f.surface.emission += t * o.emission; f.surface.stone += t * o.stone;
+    f.surface.occlusion += t * o.occlusion; f.surface.normalLength += t * o.normalLength;
+    f.slope[i] = -o.normal.xy / o.normal.z;
+  }
+  return f;
+}
+// The mesh's normal (view space) tilted by each projection's relief (wallTiltNormal),
+// blended by weight; the view position's derivatives taken in uniform control flow.
+vec3 wallPerturb(vec3 normal, vec3 viewPosition, WallFragment f) {
+  vec3 q0 = dFdx(viewPosition), q1 = dFdy(viewPosition), sum = vec3(0.0);
+  for (int i = 0; i < f.at.count; i++) sum += f.at.weight[i] * wallTiltNormal(normal, q0, q1, f.at.dx[i], f.at.dy[i], f.slope[i]);
+  return normalize(sum);
+}
+`;

@@ -1,0 +1,84 @@
+// Physics colliders for a wall: one box per brick of a region, in the units the wall
+// materials lay the wall in (UV or world units), shaped for Rapier (ColliderDesc.cuboid
+// of the half extents, at the centre) and cannon-es (a Box of the half extents, added at
+// the centre). No three.js import: a game's physics runs without a renderer.
+import type { Brick } from '../core/brick.js';
+import type { Wall } from '../core/wall.js';
+import { checkOptions, formatValue, readField } from '../core/check.js';
+import { MATERIAL_KNOWN, placement, type WallMaterialOptions } from '../render/material.js';
+
+/** One box: its centre and half extents in the mapping's units (x along u, y along v, z out of the wall, the face at z = 0), and the bricks it covers. */
+export interface WallCollider {
+  center: [number, number, number];
+  halfExtents: [number, number, number];
+  /** The brick, or the row of bricks a merged box covers, left to right. */
+  bricks: Brick[];
+}
+
+/** Options of wallColliders: the material's placement (scale, origin, shading's aspect; a material's options object will do) and the boxes' shape. */
+export interface WallColliderOptions extends WallMaterialOptions {
+  /** How deep the boxes reach behind the face (z from -depth to 0), a number in (0, 1e6]; default one cell height. */
+  depth?: number | undefined;
+  /** Mortar left between neighbouring boxes (each box shrunk by gap / 2 on every side in x and y), a number in [0, 1e6); default 0. */
+  gap?: number | undefined;
+  /** Merge the bricks of a row (side by side, the same bottom and top) into one box; default false. */
+  mergeRows?: boolean | undefined;
+}
+
+/** A region of the mapping's plane, in its units: x0 < x1, y0 < y1. */
+export interface WallRegion {
+  x0: number;
+  y0: number;
+  x1: number;
+  y1: number;
+}
+
+function checkNumber(name: string, value: unknown, fallback: number, ok: (v: number) => boolean, range: string): number {
+  const v = value === undefined ? fallback : value;
+  if (typeof v !== 'number' || !ok(v)) throw new RangeError(`${name} must be a number in ${range}, got ${formatValue(v)}`);
+  return v;
+}
+
+/**
+ * The colliders of `region` (mapping units) of `wall` (createWall's, with the material's
+ * seed, colors and maxLine) as a material with `options` draws it: one box per brick,
+ * clipped to the region, so that their union is the region (less the gaps). Place them
+ * with the mesh's world matrix. RangeError naming a bad argument.
+ */
+export function wallColliders(wall: Wall, region: WallRegion, options?: WallColliderOptions): WallCollider[] {
+  if (typeof wall !== 'object' || wall === null || typeof (wall as Partial<Wall>).bricksIn !== 'function') throw new TypeError(`wallColliders takes wall, a Wall (createWall's), got ${formatValue(wall)}`);
+  if (typeof region !== 'object' || region === null) throw new TypeError(`wallColliders takes region, an { x0, y0, x1, y1 } object, got ${formatValue(region)}`);
+  const [x0, y0, x1, y1] = (['x0', 'y0', 'x1', 'y1'] as const).map((k) => {
+    const v = readField(`region.${k}`, region, k);
+    if (typeof v !== 'number' || !Number.isFinite(v)) throw new RangeError(`region.${k} must be a finite number, got ${formatValue(v)}`);
+    return v;
+  }) as [number, number, number, number];
+  if (!(x0 < x1 && y0 < y1)) throw new RangeError(`region must have x0 < x1 and y0 < y1, got ${formatValue(region)}`);
+  const o = checkOptions('wallColliders', options, [...MATERIAL_KNOWN, 'depth', 'gap', 'mergeRows', 'material', 'baseMaterial', 'view']);
+  const { scale, ox, oy, look } = placement(o);
+  const depth = checkNumber('depth', o.depth, 1 / scale[1], (v) => v > 0 && v <= 1e6, '(0, 1e6]');
+  const gap = checkNumber('gap', o.gap, 0, (v) => v >= 0 && v < 1e6, '[0, 1e6)');
+  if (o.mergeRows !== undefined && typeof o.mergeRows !== 'boolean') throw new RangeError(`mergeRows must be true or false, got ${formatValue(o.mergeRows)}`);
+  // Units to cells and back, as the materials map them (mappedPoint).
+  const kx = scale[0] / look.aspect, ky = scale[1];
+  const toU = (cx: number) => (cx - ox) / kx, toV = (cy: number) => (cy - oy) / ky;
+  const boxes: { u0: number; v0: number; u1: number; v1: number; bricks: Brick[] }[] = [];
+  for (const b of wall.bricksIn(ox + x0 * kx, oy + y0 * ky, ox + x1 * kx, oy + y1 * ky)) {
+    const u0 = Math.max(x0, toU(b.x0)), u1 = Math.min(x1, toU(b.x1)), v0 = Math.max(y0, toV(b.y0)), v1 = Math.min(y1, toV(b.y1));
+    if (u0 < u1 && v0 < v1) boxes.push({ u0, v0, u1, v1, bricks: [b] });
+  }
+  let out = boxes;
+  if (o.mergeRows) {
+    boxes.sort((a, b) => a.v0 - b.v0 || a.v1 - b.v1 || a.u0 - b.u0);
+    out = [];
+    for (const b of boxes) {
+      const last = out[out.length - 1];
+      if (last && last.v0 === b.v0 && last.v1 === b.v1 && last.u1 === b.u0) (last.u1 = b.u1), last.bricks.push(...b.bricks);
+      else out.push(b);
+    }
+  }
+  const half = gap / 2;
+  return out
+    .filter((b) => b.u1 - b.u0 > gap && b.v1 - b.v0 > gap)
+    .map((b) => ({ center: [(b.u0 + b.u1) / 2, (b.v0 + b.v1) / 2, -depth / 2], halfExtents: [(b.u1 - b.u0) / 2 - half, (b.v1 - b.v0) / 2 - half, depth / 2], bricks: b.bricks }));
+}

@@ -1,0 +1,254 @@
+// wallNodeMaterial: the wall materials of stochastic-wall/three for WebGPURenderer, with
+// the same options (mapping, scale per axis, base material, live changes), built from
+// the node functions. A wall node material is a class extending a three.js node
+// material that owns its uniforms: clone() and copy() give a material with uniforms and
+// nodes of its own (three's copy would share the source's nodes, and so its uniforms).
+import {
+  Material, MeshLambertNodeMaterial, MeshPhongNodeMaterial, MeshPhysicalNodeMaterial, MeshStandardNodeMaterial, MeshToonNodeMaterial,
+  NodeMaterial, Vector2, Vector3, Vector4, type Node, type UniformNode,
+} from 'three/webgpu';
+import { abs, attribute, dFdx, dFdy, float, Fn, materialColor, materialEmissive, materialRoughness, normalView, normalWorld, positionWorld, pow, select, step, uniform, uv, vec2, vec3 } from 'three/tsl';
+import { checkOptions, formatValue } from '../core/check.js';
+import { MATERIAL_KNOWN, materialParameters, materialSettings, mergedOptions, type MaterialSettings, type WallMaterialOptions } from '../render/material.js';
+import { column, NO_TILEABLE, SLOTS, tiltAlong, wallSurface, type Defines } from './nodes.js';
+
+/** The uniforms of a wall node material (`material.wall`): set `.value` to change the wall live, with no new program, or call `setWall`. */
+export interface WallNodeUniforms {
+  /** (seed, colors, maxLine; 0: no limit); a maxLine of another dapping kind needs setWall (a rebuild). */
+  params: UniformNode<'vec3', Vector3>;
+  /** The integer cell at the mapping's (0, 0). */
+  origin: UniformNode<'vec2', Vector2>;
+  /** Cell heights per unit along u and v. */
+  scale: UniformNode<'vec2', Vector2>;
+  /** The triplanar blend's power. */
+  sharpness: UniformNode<'float', number>;
+  /** packShading's slots; a shading that turns a feature on or off needs setWall (a rebuild). */
+  shading: UniformNode<'vec4', Vector4>[];
+}
+
+/** What every wall node material adds to its three.js class. */
+export interface WallNodeMaterialFields {
+  /** True on every wall material. */
+  readonly isWallMaterial: true;
+  /** The uniforms, its own (clone and copy make new ones). */
+  readonly wall: WallNodeUniforms;
+  /** The wall options in force. */
+  readonly wallOptions: Readonly<WallMaterialOptions>;
+  /** Changes the wall: `changes` over the options in force (undefined: the default); uniforms when they carry it, new nodes when the dapping kind, the features or the mapping change. RangeError naming a bad field. */
+  setWall(changes: WallMaterialOptions): this;
+}
+
+const BASES = [MeshStandardNodeMaterial, MeshPhysicalNodeMaterial, MeshLambertNodeMaterial, MeshPhongNodeMaterial, MeshToonNodeMaterial] as const;
+type BaseClass = new () => NodeMaterial;
+
+interface WallState {
+  options: WallMaterialOptions;
+  /** What the nodes were built for: the compile settings and the mapping. */
+  built: string;
+}
+const states = new WeakMap<Material, WallState>();
+const stateOf = (m: Material): WallState => states.get(m)!;
+
+function newUniforms(m: MaterialSettings): WallNodeUniforms {
+  const u: WallNodeUniforms = {
+    params: uniform(new Vector3()), origin: uniform(new Vector2()), scale: uniform(new Vector2()), sharpness: uniform(0),
+    shading: Array.from({ length: SLOTS }, () => uniform(new Vector4())),
+  };
+  writeUniforms(u, m);
+  return u;
+}
+
+function writeUniforms(u: WallNodeUniforms, m: MaterialSettings): void {
+  u.params.value.set(...m.params);
+  u.origin.value.set(...m.origin);
+  u.scale.value.set(...m.scale);
+  u.sharpness.value = m.sharpness;
+  u.shading.forEach((s, k) => s.value.fromArray(m.shading, 4 * k));
+}
+
+/** Projection k (along x, y, z) of a world vector p, signed by the normal n as stochastic-wall/three's wallProject. */
+function project(k: number, p: Node<'vec3'>, n: Node<'vec3'>): Node<'vec2'> {
+  if (k === 0) return vec2(select(n.x.lessThan(0), p.z, p.z.negate()), p.y);
+  if (k === 1) return vec2(p.x, select(n.y.lessThan(0), p.z, p.z.negate()));
+  return vec2(select(n.z.lessThan(0), p.x.negate(), p.x), p.y);
+}
+
+/** Where the wall lies at a fragment: each projection's wall point (cell heights), its screen derivatives and its weight. */
+interface Projection {
+  st: Node<'vec2'>;
+  dx: Node<'vec2'>;
+  dy: Node<'vec2'>;
+  weight: Node<'float'> | null;
+}
+
+/**
+ * The projections of `mapping` (MAPPINGS' index): the UVs; the world position along the
+ * axis nearest the normal (0/1 masks, so the sum is exact); or all three, weighted by
+ * the normal's components to the power sharpness. World derivatives are projected, not
+ * taken of the projection: no seam where it changes.
+ */
+function projections(mapping: number, u: WallNodeUniforms): Projection[] {
+  if (mapping === 0) {
+    const st = uv().mul(u.scale);
+    return [{ st, dx: dFdx(st), dy: dFdy(st), weight: null }];
+  }
+  const n = normalWorld.normalize(), q = positionWorld, qx = dFdx(positionWorld), qy = dFdy(positionWorld);
+  const along = (k: number, weight: Node<'float'> | null): Projection => ({ st: project(k, q, n).mul(u.scale), dx: project(k, qx, n).mul(u.scale), dy: project(k, qy, n).mul(u.scale), weight });
+  if (mapping === 1) {
+    const a = abs(n);
+    const wx = step(a.y, a.x).mul(step(a.z, a.x)), wy = float(1).sub(wx).mul(step(a.z, a.y)), wz = float(1).sub(wx).sub(wy);
+    const [x, y, z] = [along(0, null), along(1, null), along(2, null)];
+    const pick = (f: (p: Projection) => Node<'vec2'>) => f(x).mul(wx).add(f(y).mul(wy)).add(f(z).mul(wz));
+    return [{ st: pick((p) => p.st), dx: pick((p) => p.dx), dy: pick((p) => p.dy), weight: null }];
+  }
+  const w0 = pow(abs(n), vec3(u.sharpness));
+  const w1 = w0.mul(step(w0.x.add(w0.y).add(w0.z).mul(0.02), w0));
+  const w = w1.div(w1.x.add(w1.y).add(w1.z)).toVar();
+  return [along(0, w.x), along(1, w.y), along(2, w.z)];
+}
+
+/** An instance's wallInstanceOrigin (cells, rounded: interpolated), where the geometry has one; else 0. */
+const instanceOrigin = () => (Fn((builder: { geometry: { hasAttribute(name: string): boolean } | null }) =>
+  builder.geometry?.hasAttribute('wallInstanceOrigin') ? attribute('wallInstanceOrigin', 'vec2').add(0.5).floor() : vec2(0, 0)) as unknown as () => Node<'vec2'>)();
+
+/** Sum of `terms` weighted (a single unweighted term as is). */
+function blend<T extends 'vec3' | 'vec4'>(terms: { value: Node<T>; weight: Node<'float'> | null }[]): Node<T> {
+  if (terms.length === 1 && terms[0]!.weight === null) return terms[0]!.value;
+  const weighted = terms.map((t) => (t.value as unknown as Node<'vec4'>).mul(t.weight!));
+  return weighted.reduce((a, b) => a.add(b)) as unknown as Node<T>;
+}
+
+/**
+ * The material's nodes from the wall (as stochastic-wall/three's wallMaterial): the
+ * albedo, a display (sRGB) colour, to linear for three's lighting, dimmed by the
+ * occlusion and the shortened mean normal; the roughness scales the material's (where
+ * the base has one); the relief tilts the mesh's normal; the emission adds to the
+ * material's.
+ */
+function build(material: NodeMaterial & WallNodeMaterialFields, m: MaterialSettings): void {
+  const u = material.wall, defines: Defines = m.defines;
+  const cells = vec2(u.shading[4]!.w.reciprocal(), 1);
+  const origin = u.origin.add(instanceOrigin());
+  const at = projections(m.mapping, u);
+  const surfaces = at.map((p) => ({ p, s: wallSurface({ origin, local: p.st.mul(cells), dx: p.dx.mul(cells), dy: p.dy.mul(cells), params: u.params, shading: u.shading, defines }).toVar() }));
+  const part = (k: number) => blend(surfaces.map(({ p, s }) => ({ value: column(s, k), weight: p.weight })));
+  const [c0, c1, c2, c3] = [part(0), part(1), part(2), part(3)];
+  const target = material as unknown as Record<string, Node | null>;
+  target.colorNode = materialColor.mul(pow(c0.xyz.mul(c3.x), vec3(2.2)).mul(c3.y));
+  if ('roughnessNode' in material) target.roughnessNode = materialRoughness.mul(c1.w);
+  target.normalNode = blend(surfaces.map(({ p, s }) => {
+    const n = column(s, 1).xyz;
+    return { value: tiltAlong(normalView, p.dx, p.dy, n.xy.negate().div(n.z), defines), weight: p.weight };
+  })).normalize();
+  target.emissiveNode = materialEmissive.add(pow(c2.xyz, vec3(2.2)));
+}
+
+/** Writes settings `m` of options `o` into `material`: uniforms always, new nodes when what they were built for changed. */
+function apply(material: NodeMaterial & WallNodeMaterialFields, o: WallMaterialOptions, m: MaterialSettings, rebuild = false): void {
+  const s = stateOf(material);
+  writeUniforms(material.wall, m);
+  const built = JSON.stringify([m.defines, m.mapping]);
+  if (rebuild || built !== s.built) {
+    build(material, m);
+    material.needsUpdate = true;
+  }
+  s.options = o;
+  s.built = built;
+  material.userData.stochasticWall = { ...o };
+}
+
+const classes = new WeakMap<BaseClass, BaseClass>();
+
+function baseClass(base: unknown): BaseClass {
+  const cls = typeof base === 'function' ? base : base instanceof NodeMaterial ? base.constructor : null;
+  if (typeof cls !== 'function' || !BASES.some((b) => cls === b || cls.prototype instanceof b)) {
+    throw new TypeError(`baseMaterial must be MeshStandardNodeMaterial, MeshPhysicalNodeMaterial, MeshLambertNodeMaterial, MeshPhongNodeMaterial or MeshToonNodeMaterial (a class or an instance), got ${formatValue(base)}`);
+  }
+  return cls as BaseClass;
+}
+
+type WallNodeClass<B extends BaseClass> = new (options?: WallMaterialOptions & { material?: object | undefined }) => InstanceType<B> & WallNodeMaterialFields;
+
+/** The wall node material class extending `Base` (a three.js node material), made once per base. */
+export function wallNodeMaterialClass<B extends BaseClass>(Base: B): WallNodeClass<B> {
+  baseClass(Base);
+  let cls = classes.get(Base);
+  if (!cls) {
+    const Wall = class extends (Base as BaseClass) {
+      declare readonly isWallMaterial: true;
+      declare readonly wall: WallNodeUniforms;
+      constructor(options?: WallMaterialOptions & { material?: object | undefined }) {
+        super();
+        const { material: params, ...wall } = checkOptions('wallNodeMaterial', options, [...MATERIAL_KNOWN, 'material']);
+        const m = materialSettings('wallNodeMaterial', wall, NO_TILEABLE);
+        // Not enumerable: NodeMaterial.copy copies every enumerable field, and would share these.
+        Object.defineProperty(this, 'wall', { value: newUniforms(m) });
+        states.set(this, { options: {}, built: '' });
+        apply(this as unknown as NodeMaterial & WallNodeMaterialFields, wall, m);
+        const defaults = 'roughness' in this ? { roughness: 1, metalness: 0 } : {};
+        this.setValues({ ...defaults, ...materialParameters<object>(params, Base.name) } as Record<string, unknown>);
+      }
+      get wallOptions(): Readonly<WallMaterialOptions> {
+        return stateOf(this).options;
+      }
+      setWall(changes: WallMaterialOptions): this {
+        const next = mergedOptions(stateOf(this).options, changes);
+        apply(this as unknown as NodeMaterial & WallNodeMaterialFields, next, materialSettings('setWall', next, NO_TILEABLE));
+        return this;
+      }
+      override copy(source: NodeMaterial): this {
+        super.copy(source);
+        const me = this as unknown as NodeMaterial & WallNodeMaterialFields;
+        const from = states.get(source);
+        const options = from ? from.options : stateOf(this).options;
+        apply(me, options, materialSettings('wallNodeMaterial', options, NO_TILEABLE), true);
+        if (from) {
+          // The live values, whether setWall or a hand on `.value` put them there.
+          const u = (source as unknown as WallNodeMaterialFields).wall, w = me.wall;
+          w.params.value.copy(u.params.value);
+          w.origin.value.copy(u.origin.value);
+          w.scale.value.copy(u.scale.value);
+          w.sharpness.value = u.sharpness.value;
+          w.shading.forEach((s, k) => s.value.copy(u.shading[k]!.value));
+        }
+        return this;
+      }
+    };
+    Object.defineProperty(Wall, 'name', { value: (Base as BaseClass) === MeshStandardNodeMaterial ? 'WallNodeMaterial' : `WallNodeMaterial(${Base.name})` });
+    Object.defineProperty(Wall.prototype, 'isWallMaterial', { value: true });
+    cls = Wall as unknown as BaseClass;
+    classes.set(Base, cls);
+  }
+  return cls as unknown as WallNodeClass<B>;
+}
+
+/** A MeshStandardNodeMaterial whose colour, roughness, normal and emission come from the wall; `clone()` and `copy()` keep the wall (uniforms and nodes of their own). */
+export const WallNodeMaterial = /* @__PURE__ */ wallNodeMaterialClass(MeshStandardNodeMaterial);
+/** A WallNodeMaterial (an instance of the class). */
+export type WallNodeMaterial = InstanceType<typeof WallNodeMaterial>;
+
+/** Options of wallNodeMaterial: stochastic-wall/three's wallMaterial options, with node material classes for `baseMaterial`. */
+export interface WallNodeMaterialParameters<M extends NodeMaterial = MeshStandardNodeMaterial> extends WallMaterialOptions {
+  /** Any other parameters of the base material (three checks them). */
+  material?: Record<string, unknown> | undefined;
+  /** The node material the wall fills: MeshStandardNodeMaterial (default), MeshPhysicalNodeMaterial, MeshLambertNodeMaterial, MeshPhongNodeMaterial, MeshToonNodeMaterial, a subclass, or an instance whose parameters are copied. */
+  baseMaterial?: (new () => M) | M | undefined;
+}
+
+/**
+ * A wall node material for WebGPURenderer (both backends): `baseMaterial`'s class
+ * (default MeshStandardNodeMaterial) with the wall's colour, normal, emission and, where
+ * the base has it, roughness: the options of stochastic-wall/three's wallMaterial, the
+ * same picture. The uniforms are in `material.wall`. Throws RangeError naming the field
+ * on bad options, TypeError on a base it cannot fill.
+ */
+export function wallNodeMaterial<M extends NodeMaterial = MeshStandardNodeMaterial>(options?: WallNodeMaterialParameters<M>): M & WallNodeMaterialFields {
+  const { baseMaterial, material: params, ...wall } = checkOptions('wallNodeMaterial', options, [...MATERIAL_KNOWN, 'material', 'baseMaterial']);
+  const Cls = wallNodeMaterialClass(baseMaterial === undefined ? MeshStandardNodeMaterial : baseClass(baseMaterial));
+  const material = new Cls({ ...wall, material: params }) as unknown as M & WallNodeMaterialFields;
+  if (baseMaterial instanceof NodeMaterial) {
+    material.copy(baseMaterial);
+    material.setValues(materialParameters<object>(params, Cls.name) as Record<string, unknown>);
+  }
+  return material;
+}

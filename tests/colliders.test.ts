@@ -1,0 +1,91 @@
+// wallColliders: one box per brick of a region, their union the region (less the gaps),
+// rows merged on request, in the units the materials map the wall in; and the cannon-es
+// example (examples/physics/cannon.ts), run as it is.
+import { describe, expect, it } from 'vitest';
+import fc from 'fast-check';
+import { createWall } from '../src/index.js';
+import { wallColliders, wallPoint, type WallCollider } from '../src/three.js';
+import { presets } from '../src/core/shading.js';
+import { dropBall } from '../examples/physics/cannon.js';
+
+/** The boxes whose faces hold point (x, y), grown by `e` on each side (centre and half extents round: e > 0 finds every box touching it, e < 0 only boxes it is well inside). */
+const within = (boxes: WallCollider[], x: number, y: number, e: number) =>
+  boxes.filter((b) => Math.abs(x - b.center[0]) <= b.halfExtents[0] + e && Math.abs(y - b.center[1]) <= b.halfExtents[1] + e);
+/** The box holding (x, y), checking that every point lies in one box (covered) and in no two (no overlap). */
+function containing(boxes: WallCollider[], x: number, y: number): WallCollider[] {
+  expect(within(boxes, x, y, 1e-12).length).toBeGreaterThanOrEqual(1);
+  expect(within(boxes, x, y, -1e-12).length).toBeLessThanOrEqual(1);
+  return within(boxes, x, y, 1e-12);
+}
+
+describe('wallColliders', () => {
+  const wall = createWall({ seed: 5, colors: 4, maxLine: 3 });
+  const options = { seed: 5, maxLine: 3, scale: [6, 4] as [number, number], origin: [30, -12] as [number, number] };
+  const region = { x0: -0.7, y0: 0.3, x1: 2.1, y1: 1.9 };
+
+  it('gives one box per brick of the region, each the brick (clipped) in mapping units, their union the region', () => {
+    const boxes = wallColliders(wall, region, options);
+    const [cx0, cy0] = wallPoint({ x: region.x0, y: region.y0 }, options), [cx1, cy1] = wallPoint({ x: region.x1, y: region.y1 }, options);
+    const bricks = wall.bricksIn(cx0, cy0, cx1, cy1);
+    expect(boxes.length).toBe(bricks.length);
+    expect(new Set(boxes.map((b) => b.bricks[0]!.id)).size).toBe(boxes.length);
+    const area = boxes.reduce((a, b) => a + 4 * b.halfExtents[0] * b.halfExtents[1], 0);
+    expect(area).toBeCloseTo((region.x1 - region.x0) * (region.y1 - region.y0), 9);
+    fc.assert(fc.property(fc.double({ min: region.x0, max: region.x1, noNaN: true }), fc.double({ min: region.y0, max: region.y1, noNaN: true }), (x, y) => {
+      fc.pre(x < region.x1 && y < region.y1);
+      // One box holds each point, and it is the brick the core names there.
+      expect(containing(boxes, x, y).map((b) => b.bricks[0]!.id)).toContain(wall.brickAt(...wallPoint({ x, y }, options)).id);
+    }), { numRuns: 2000 });
+    for (const b of boxes) expect(b.center[2]).toBeCloseTo(-b.halfExtents[2]);
+    expect(boxes[0]!.halfExtents[2]).toBeCloseTo(1 / 8); // depth: one cell height, 1 / scale[1]
+  });
+
+  it('merges the bricks of a row into one box, with the same union; a gap shrinks every box', () => {
+    const boxes = wallColliders(wall, region, options), merged = wallColliders(wall, region, { ...options, mergeRows: true });
+    expect(merged.length).toBeLessThan(boxes.length);
+    expect(merged.reduce((n, b) => n + b.bricks.length, 0)).toBe(boxes.length);
+    const area = (bs: WallCollider[]) => bs.reduce((a, b) => a + 4 * b.halfExtents[0] * b.halfExtents[1], 0);
+    expect(area(merged)).toBeCloseTo(area(boxes), 9);
+    fc.assert(fc.property(fc.double({ min: region.x0, max: region.x1, noNaN: true }), fc.double({ min: region.y0, max: region.y1, noNaN: true }), (x, y) => {
+      fc.pre(x < region.x1 && y < region.y1);
+      expect(containing(merged, x, y).flatMap((b) => b.bricks.map((k) => k.id))).toContain(wall.brickAt(...wallPoint({ x, y }, options)).id);
+    }), { numRuns: 1000 });
+    const gapped = wallColliders(wall, region, { ...options, gap: 0.01, depth: 0.3 });
+    for (const [k, b] of gapped.entries()) {
+      expect(b.halfExtents[0]).toBeCloseTo(boxes[k]!.halfExtents[0] - 0.005, 12);
+      expect(b.halfExtents[2]).toBe(0.15);
+    }
+  });
+
+  it('maps as the materials do: the aspect of the shading, the origin, a number scale', () => {
+    const b = wallColliders(wall, { x0: 0, y0: 0, x1: 1, y1: 1 }, { seed: 5, maxLine: 3, scale: 3, shading: 'magma' });
+    const cells = b.map((c) => c.bricks[0]!).map((k) => (Math.min(k.x1, 3 / presets.magma.aspect) - Math.max(k.x0, 0)) * (Math.min(k.y1, 3) - Math.max(k.y0, 0)));
+    expect(cells.reduce((a, c) => a + c, 0)).toBeCloseTo((3 / presets.magma.aspect) * 3, 9);
+  });
+
+  it('refuses bad arguments, naming them', () => {
+    const bad: [unknown, unknown, unknown, string][] = [
+      [null, region, {}, 'wallColliders takes wall, a Wall'],
+      [wall, { x0: 0, y0: 0, x1: 0, y1: 1 }, {}, 'region must have x0 < x1 and y0 < y1'],
+      [wall, { x0: 0, y0: NaN, x1: 1, y1: 1 }, {}, 'region.y0 must be a finite number, got NaN'],
+      [wall, region, { depth: 0 }, 'depth must be a number in (0, 1e6], got 0'],
+      [wall, region, { gap: -1 }, 'gap must be a number in [0, 1e6), got -1'],
+      [wall, region, { mergeRows: 'yes' }, 'mergeRows must be true or false'],
+      [wall, region, { scale: [1, 0] }, 'scale[1] must be a number in (0, 1048576], got 0'],
+      [wall, region, { deep: 1 }, 'unknown option "deep"'],
+    ];
+    for (const [w, r, o, message] of bad) expect(() => wallColliders(w as never, r as never, o as never)).toThrow(message);
+  });
+});
+
+describe('the cannon-es example', () => {
+  it('rests a dropped ball on the floor of brick boxes, on the brick the core names under it', () => {
+    for (const [x, y] of [[1.3, 0.7], [3.1, 1.55], [2.2, 0.9]] as const) {
+      const r = dropBall(x, y);
+      expect(r.boxes).toBeGreaterThan(100);
+      expect(r.rest[2]).toBeCloseTo(0.05, 2); // on the face (z = 0), its radius above
+      expect(r.fall).toBeLessThan(0.01); // at rest on it (it may roll off a gap's edge)
+      expect(r.under).toBe(r.core);
+    }
+  });
+});

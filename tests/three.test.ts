@@ -1,0 +1,157 @@
+// stochastic-wall/three and /tsl as games use them, in Node (no GL): classes that clone
+// with uniforms of their own, a user's onBeforeCompile chained after the wall's, base
+// materials, live changes, the world point of picking. (The pictures: e2e/games.spec.ts.)
+import { describe, expect, it } from 'vitest';
+import * as THREE from 'three';
+import { MeshLambertNodeMaterial, MeshStandardNodeMaterial } from 'three/webgpu';
+import { createWall } from '../src/index.js';
+import { packShading, WallMaterial, wallMaterial, wallPoint, wallShaderMaterial, wallWorldPoint } from '../src/three.js';
+import { WallNodeMaterial, wallNodeMaterial } from '../src/tsl.js';
+import { presets } from '../src/core/shading.js';
+
+/** three's own standard shader, as WebGLRenderer hands it to onBeforeCompile. */
+const standardShader = () => ({ vertexShader: THREE.ShaderLib.standard.vertexShader, fragmentShader: THREE.ShaderLib.standard.fragmentShader, uniforms: {} as Record<string, { value: unknown }> });
+
+describe('WallMaterial (stochastic-wall/three)', () => {
+  it('clones and copies with uniforms of its own, the live values, the defines and the options', () => {
+    const m = wallMaterial({ seed: 4, scale: [3, 2], mapping: 'world', shading: 'magma', material: { roughness: 0.7 } });
+    m.wall.wallOrigin.value.set(5, 6); // by hand: the clone takes the live value
+    const c = m.clone();
+    expect(c).toBeInstanceOf(WallMaterial);
+    expect(c).toBeInstanceOf(THREE.MeshStandardMaterial);
+    expect(c.isWallMaterial).toBe(true);
+    expect(c.wall).not.toBe(m.wall);
+    expect(c.wall.wallParams.value).not.toBe(m.wall.wallParams.value);
+    expect(c.wall.wallShading.value).not.toBe(m.wall.wallShading.value);
+    expect(c.wall.wallOrigin.value.toArray()).toEqual([5, 6]);
+    expect(c.wall.wallScale.value.toArray()).toEqual([3, 2]);
+    expect([...c.wall.wallShading.value]).toEqual([...packShading(presets.magma)]);
+    expect(c.defines).toEqual(m.defines);
+    expect(c.defines).toMatchObject({ STANDARD: '', WALL_MAPPING: 1 });
+    expect(c.roughness).toBe(0.7);
+    expect(c.wallOptions).toEqual(m.wallOptions);
+    c.setWall({ seed: 8 });
+    expect(m.wall.wallParams.value.x).toBe(4);
+    const copied = new WallMaterial().copy(m);
+    expect(copied.wall.wallOrigin.value.toArray()).toEqual([5, 6]);
+    // toJSON writes the options, plain.
+    const json = JSON.parse(JSON.stringify(m.toJSON())) as { type: string; userData: { stochasticWall: object } };
+    expect(json.type).toBe('MeshStandardMaterial');
+    expect(json.userData.stochasticWall).toEqual({ seed: 4, scale: [3, 2], mapping: 'world', shading: 'magma' });
+  });
+
+  it("runs the wall's patch, then the user's onBeforeCompile, and keys programs by both", () => {
+    const m = wallMaterial({ seed: 2 });
+    const key = m.customProgramCacheKey();
+    const shader = standardShader();
+    m.onBeforeCompile(shader as never, null as never);
+    expect(shader.fragmentShader).toContain('WallFragment wall = wallFragment();');
+    expect(shader.uniforms.wallParams).toBe(m.wall.wallParams);
+    const seen: unknown[] = [];
+    m.onBeforeCompile = function (this: unknown, s) {
+      seen.push(this, s.fragmentShader.includes('wallFragment()'));
+      s.fragmentShader += '\n// the user';
+    };
+    const second = standardShader();
+    m.onBeforeCompile(second as never, null as never);
+    expect(seen).toEqual([m, true]);
+    expect(second.fragmentShader.endsWith('// the user')).toBe(true);
+    expect(m.customProgramCacheKey()).not.toBe(key);
+    // Its clone keeps the user's function.
+    const c = m.clone(), third = standardShader();
+    c.onBeforeCompile(third as never, null as never);
+    expect(third.fragmentShader.endsWith('// the user')).toBe(true);
+    expect(() => (m.onBeforeCompile = 3 as never)).toThrow('onBeforeCompile must be a function, got 3');
+  });
+
+  it('extends other bases: class or instance (its parameters kept), roughness only where the base has it', () => {
+    const lambert = wallMaterial({ baseMaterial: THREE.MeshLambertMaterial, seed: 3 });
+    expect(lambert).toBeInstanceOf(THREE.MeshLambertMaterial);
+    expect(lambert.clone()).toBeInstanceOf(THREE.MeshLambertMaterial);
+    const lambertShader = { vertexShader: THREE.ShaderLib.lambert.vertexShader, fragmentShader: THREE.ShaderLib.lambert.fragmentShader, uniforms: {} };
+    lambert.onBeforeCompile(lambertShader as never, null as never);
+    expect(lambertShader.fragmentShader).toContain('normal = wallPerturb(normal, -vViewPosition, wall);');
+    expect(lambertShader.fragmentShader).not.toContain('wall.surface.roughness');
+    const phong = wallMaterial({ baseMaterial: new THREE.MeshPhongMaterial({ color: 0xff0000, shininess: 12 }), material: { shininess: 40 } });
+    expect([phong.color.getHex(), phong.shininess, phong.type]).toEqual([0xff0000, 40, 'MeshPhongMaterial']);
+    expect(wallMaterial({ baseMaterial: THREE.MeshPhysicalMaterial }).defines).toMatchObject({ STANDARD: '', PHYSICAL: '' });
+    for (const bad of [THREE.MeshBasicMaterial, new THREE.ShaderMaterial(), 3, 'MeshStandardMaterial']) {
+      expect(() => wallMaterial({ baseMaterial: bad as never })).toThrow(/^baseMaterial must be MeshStandardMaterial, MeshPhysicalMaterial, MeshLambertMaterial, MeshPhongMaterial or MeshToonMaterial \(a class or an instance\), got /);
+    }
+  });
+
+  it('setWall changes uniforms, and recompiles only when the defines change', () => {
+    const m = wallMaterial({ seed: 1, maxLine: 3 });
+    const v = m.version;
+    m.setWall({ seed: 9, colors: 6, origin: [7, 7], scale: [4, 5], sharpness: 8, shading: { mortarWidth: 0.1 } });
+    expect(m.version).toBe(v);
+    expect(m.wall.wallParams.value.toArray()).toEqual([9, 6, 3]);
+    m.setWall({ shading: 'magma' });
+    expect(m.version).toBe(v + 1);
+    m.setWall({ mapping: 'triplanar' });
+    expect(m.defines!.WALL_MAPPING).toBe(2);
+    m.setWall({ mapping: undefined });
+    expect(m.defines!.WALL_MAPPING).toBe(0);
+    expect(m.wallOptions).toEqual({ seed: 9, colors: 6, maxLine: 3, origin: [7, 7], scale: [4, 5], sharpness: 8, shading: 'magma' });
+    expect(() => m.setWall({ mapping: 'cube' as never })).toThrow("mapping must be one of uv, world, triplanar, got the string \"cube\"");
+    expect(() => m.setWall({ sharpness: 0 })).toThrow('sharpness must be a number in [1, 64], got 0');
+    expect(() => m.setWall({ material: {} } as never)).toThrow('unknown option "material": setWall takes');
+    // A refused change leaves the material as it was.
+    expect(m.wall.wallParams.value.x).toBe(9);
+  });
+
+  it('takes a tileable wall: its edge map and period, and the WALL_EDGE_MAP define', () => {
+    const m = wallShaderMaterial({ seed: 3, tileable: { width: 8, height: 6 } });
+    expect(m.defines).toMatchObject({ WALL_EDGE_MAP: 1 });
+    expect(m.uniforms.wallEdgeBlocks!.value.toArray()).toEqual([4, 3]);
+    expect((m.uniforms.wallEdgeMap!.value as THREE.DataTexture).image).toMatchObject({ width: 12, height: 3 });
+    expect(() => wallMaterial({ tileable: { width: 7, height: 6 } })).toThrow('tileable.width must be an even integer');
+  });
+});
+
+describe('the wall point of picking', () => {
+  it('wallWorldPoint projects along the axis nearest the normal, as the world mapping does', () => {
+    const o = { scale: [4, 2] as [number, number], origin: [10, -3] as [number, number], shading: 'castle' as const };
+    const a = presets.castle.aspect;
+    expect(wallWorldPoint({ x: 1, y: 2, z: 3 }, { x: 0, y: 0, z: 1 }, o)).toEqual([10 + (1 * 4) / a, -3 + 2 * 2]);
+    expect(wallWorldPoint({ x: 1, y: 2, z: 3 }, { x: 0.9, y: 0.1, z: 0.2 }, o)).toEqual([10 + (-3 * 4) / a, -3 + 2 * 2]);
+    expect(wallWorldPoint({ x: 1, y: 2, z: 3 }, { x: 0.1, y: -0.9, z: 0.2 }, o)).toEqual([10 + (1 * 4) / a, -3 + 3 * 2]);
+    expect(() => wallPoint({ x: 0, y: 0 }, { mapping: 'world' })).toThrow('wallPoint maps uv, but mapping is the string "world": use wallWorldPoint(point, normal, options)');
+    expect(() => wallWorldPoint({ x: 0, y: 0, z: NaN }, { x: 0, y: 0, z: 1 })).toThrow('point.z must be a finite number, got NaN');
+    // The core's brick there is the one picking names.
+    const wall = createWall({ seed: 5 });
+    expect(wall.brickAt(...wallWorldPoint({ x: 0.3, y: 0.6, z: 0 }, { x: 0, y: 0, z: 1 }, { seed: 5 })).id).toBe(wall.brickAt(...wallPoint({ x: 0.3, y: 0.6 }, { seed: 5 })).id);
+  });
+});
+
+describe('WallNodeMaterial (stochastic-wall/tsl)', () => {
+  it('clones with uniforms and nodes of its own, the live values kept', () => {
+    const m = wallNodeMaterial({ seed: 4, scale: [3, 2], mapping: 'triplanar', material: { roughness: 0.6 } });
+    m.wall.origin.value.set(5, 6);
+    const c = m.clone();
+    expect(c).toBeInstanceOf(WallNodeMaterial);
+    expect(c).toBeInstanceOf(MeshStandardNodeMaterial);
+    expect(c.wall).not.toBe(m.wall);
+    expect(c.wall.params).not.toBe(m.wall.params);
+    expect(c.colorNode).not.toBe(m.colorNode);
+    expect(c.wall.origin.value.toArray()).toEqual([5, 6]);
+    expect(c.wall.scale.value.toArray()).toEqual([3, 2]);
+    expect(c.roughness).toBe(0.6);
+    c.setWall({ seed: 8 });
+    expect(m.wall.params.value.x).toBe(4);
+  });
+
+  it('rebuilds its nodes when the features or the mapping change, not for uniforms; other bases; no tileable wall', () => {
+    const m = wallNodeMaterial({ seed: 1 });
+    const node = m.colorNode;
+    m.setWall({ seed: 5, scale: 3 });
+    expect(m.colorNode).toBe(node);
+    m.setWall({ mapping: 'world' });
+    expect(m.colorNode).not.toBe(node);
+    const lambert = wallNodeMaterial({ baseMaterial: MeshLambertNodeMaterial });
+    expect(lambert).toBeInstanceOf(MeshLambertNodeMaterial);
+    expect(lambert.clone()).toBeInstanceOf(MeshLambertNodeMaterial);
+    expect(() => wallNodeMaterial({ baseMaterial: THREE.MeshStandardMaterial as never })).toThrow(/^baseMaterial must be MeshStandardNodeMaterial/);
+    expect(() => wallNodeMaterial({ tileable: { width: 8, height: 8 } })).toThrow('tileable is not available in stochastic-wall/tsl');
+  });
+});
