@@ -99,6 +99,10 @@ test.describe('three.js for games', () => {
     expect(s.wrap && s.mipmapped).toBe(true);
     expect(s.rolled.share).toBeLessThan(0.002);
     expect(s.wrapStep).toBeLessThan(s.insideStep * 1.5 + 2);
+    // Mipmapped: minified 8 times, each pixel is its block's mean, not one texel of it.
+    const mip = await call(page, 'bakedMipmaps');
+    console.log(`baked mipmaps: ${JSON.stringify(mip)}`);
+    expect(mip.againstMeans).toBeLessThan(mip.againstTexels / 2);
     for (const shading of ['castle', 'magma']) {
       for (const ambientOnly of [false, true]) {
         const r = await call<Compare>(page, 'bakedAgainstMaterial', shading, ambientOnly);

@@ -9,6 +9,7 @@ declare global {
     tslTest: {
       ready: boolean;
       against(backend: string, options: object): Promise<Comparison>;
+      bakedNode(backend: string, shading: string, ambientOnly: boolean): Promise<{ mean: number; share: number; mipAgainstMeans: number; mipAgainstTexels: number }>;
       againstGame(backend: string, kind: string, options: object, base?: string): Promise<Comparison & { type: string; clone: number; cloneChanged: number; originalAfter: number; ownUniforms: boolean }>;
       programs(backend: string): Promise<{ firstDraw: number; afterUniforms: number; newFeatures: number; pictureChanged: number; fromScratch: number }>;
       mismatch(): Promise<string[]>;
@@ -64,6 +65,21 @@ for (const backend of ['webgpu', 'webgl2']) {
       expect(r.cloneChanged, what).toBeGreaterThan(3);
       expect(r.originalAfter, what).toBe(0);
       expect(r.ownUniforms, what).toBe(true);
+    }
+  });
+
+  test(`bakeWallTextures (${backend}): the baked maps on a plane match wallNodeMaterial, and are mipmapped`, async ({ page }) => {
+    test.setTimeout(180_000);
+    await open(page);
+    for (const shading of ['castle', 'magma']) {
+      for (const ambientOnly of [false, true]) {
+        const r = await page.evaluate(({ backend, shading, ambientOnly }) => window.tslTest.bakedNode(backend, shading, ambientOnly), { backend, shading, ambientOnly });
+        console.log(`${backend} baked maps against wallNodeMaterial, ${shading}, ${ambientOnly ? 'ambient light' : 'directional and ambient light'}: mean ${r.mean.toFixed(2)} / 255, ${(100 * r.share).toFixed(1)}% of pixels over 8 / 255; minified ${r.mipAgainstMeans.toFixed(1)} from the block means, ${r.mipAgainstTexels.toFixed(1)} for single texels`);
+        // As on WebGLRenderer (e2e/games.spec.ts): to 8-bit rounding under ambient light; three's aoMap dims only that.
+        expect(r.mean).toBeLessThan(ambientOnly ? 0.5 : 2.5);
+        expect(r.share).toBeLessThan(ambientOnly ? 0.005 : 0.25);
+        expect(r.mipAgainstMeans).toBeLessThan(r.mipAgainstTexels / 2);
+      }
     }
   });
 

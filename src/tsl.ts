@@ -13,6 +13,8 @@ export { wallBrick, wallSurface, wallTiltNormal } from './tsl/nodes.js';
 export type { WallBrickInputs, WallCompile, WallSurfaceInputs, WallTiltInputs } from './tsl/nodes.js';
 // A look as the materials' uniforms hold it
 export { packShading } from './core/shading.js';
-// Colliders
+// Maps and colliders
+export { bakeWallTextures } from './tsl/bake.js';
+export type { BakedWallTextures, BakeOptions } from './tsl/bake.js';
 export { wallColliders } from './three/colliders.js';
 export type { WallCollider, WallColliderOptions, WallRegion } from './three/colliders.js';

@@ -72,7 +72,7 @@ console.log(JSON.stringify(out));`);
       expect(got['stochastic-wall/render']).toEqual(expect.arrayContaining(['createWallRenderer', 'WallRenderer', 'VIEWS']));
       expect(got['stochastic-wall/three']).toEqual(['WallMaterial', 'bakeWallTextures', 'packShading', 'wallColliders', 'wallMaterial', 'wallMaterialClass', 'wallPoint', 'wallShaderMaterial', 'wallWorldPoint']);
       expect(got['stochastic-wall/wgsl']).toEqual(expect.arrayContaining(['library', 'chunks', 'constants', 'withConstants', 'hash', 'brick', 'surface', 'shading']));
-      expect(got['stochastic-wall/tsl']).toEqual(['WallNodeMaterial', 'packShading', 'wallBrick', 'wallColliders', 'wallNodeMaterial', 'wallNodeMaterialClass', 'wallSurface', 'wallTiltNormal']);
+      expect(got['stochastic-wall/tsl']).toEqual(['WallNodeMaterial', 'bakeWallTextures', 'packShading', 'wallBrick', 'wallColliders', 'wallNodeMaterial', 'wallNodeMaterialClass', 'wallSurface', 'wallTiltNormal']);
       // The element module imports on a server (no DOM) without throwing.
       expect(got['stochastic-wall/element']).toEqual(['StochasticWallElement']);
       const shaders = readdirSync(join(root, 'shaders')).filter((f) => f.endsWith('.glsl')).map((f) => f.slice(0, -5));

@@ -297,4 +297,31 @@ function bakedAgainstMaterial(shading: 'castle' | 'magma', ambientOnly: boolean)
   return compare(a, b, 8);
 }
 
-Object.assign(window, { gamesTest: { clones, worldView, worldIgnoresUvs, instances, triplanarBox, squareCells, bases, chained, live, bakedSeam, bakedAgainstMaterial, ready: true } });
+/** Block means (`k` x `k` texels) of an RGBA picture w x h, rows bottom up. */
+function blockMeans(px: Uint8Array, w: number, h: number, k: number): Uint8Array {
+  const out = new Uint8Array((w / k) * (h / k) * 4);
+  for (let y = 0; y < h / k; y++) for (let x = 0; x < w / k; x++) for (let c = 0; c < 4; c++) {
+    let sum = 0;
+    for (let j = 0; j < k; j++) for (let i = 0; i < k; i++) sum += px[4 * ((y * k + j) * w + x * k + i) + c]!;
+    out[4 * (y * (w / k) + x) + c] = Math.round(sum / (k * k));
+  }
+  return out;
+}
+
+/**
+ * The baked albedo (64 x 64 texels, castle at 8 texels per cell) drawn unlit onto 8 x 8
+ * pixels: with mipmaps each pixel is about its 8 x 8 block's mean (in sRGB bytes: the
+ * mean is taken of the stored bytes, the GPU's of linear values, near enough for this
+ * check); point-sampling the base level would show single texels.
+ */
+function bakedMipmaps() {
+  const baked = bakeWallTextures(renderer, { seed: 4, cells: [8, 8], size: 64 });
+  const texels = readTarget(baked.albedo, 64, 64);
+  const small = draw([new THREE.Mesh(new THREE.PlaneGeometry(2, 2), new THREE.MeshBasicMaterial({ map: baked.albedo }))], ortho(1, 1), 8, 8);
+  const base = new Uint8Array(8 * 8 * 4);
+  for (let y = 0; y < 8; y++) for (let x = 0; x < 8; x++) for (let c = 0; c < 4; c++) base[4 * (y * 8 + x) + c] = texels[4 * ((y * 8 + 4) * 64 + x * 8 + 4) + c]!;
+  baked.dispose();
+  return { againstMeans: compare(small, blockMeans(texels, 64, 64, 8)).mean, againstTexels: compare(base, blockMeans(texels, 64, 64, 8)).mean };
+}
+
+Object.assign(window, { gamesTest: { bakedMipmaps, clones, worldView, worldIgnoresUvs, instances, triplanarBox, squareCells, bases, chained, live, bakedSeam, bakedAgainstMaterial, ready: true } });

@@ -6,9 +6,9 @@
 import * as THREE from 'three';
 import * as GPU from 'three/webgpu';
 import { wallMaterial, type WallMaterialOptions } from 'stochastic-wall/three';
-import { wallBrick, wallNodeMaterial, type WallNodeUniforms } from 'stochastic-wall/tsl';
+import { bakeWallTextures, wallBrick, wallNodeMaterial } from 'stochastic-wall/tsl';
 import { uniform, uv, vec3 } from 'three/tsl';
-import { createWall } from 'stochastic-wall';
+import { createWall, presets } from 'stochastic-wall';
 import { packShading, shadingOption } from '../../src/core/shading.js';
 import { flipRows } from './rows.js';
 
@@ -193,6 +193,55 @@ async function againstGame(backend: 'webgpu' | 'webgl2', kind: keyof typeof GAME
   };
 }
 
+/** A 2 x 2 plane filling an orthographic view of `size`, lit by a directional and an ambient light (or the ambient alone). */
+function squareScene(material: THREE.Material, ambientOnly: boolean): { scene: THREE.Scene; camera: THREE.Camera } {
+  const s = new THREE.Scene();
+  s.add(new THREE.Mesh(new THREE.PlaneGeometry(2, 2), material));
+  const light = new THREE.DirectionalLight(0xffffff, 2);
+  light.position.set(-1, 1.5, 2);
+  s.add(new THREE.AmbientLight(0xffffff, ambientOnly ? 2 : 0.5));
+  if (!ambientOnly) s.add(light);
+  const camera = new THREE.OrthographicCamera(-1, 1, 1, -1, 0.1, 10);
+  camera.position.z = 5;
+  return { scene: s, camera };
+}
+
+/** Mean absolute channel difference (0-255) and the share of pixels differing by more than 8 in a channel. */
+function channels(a: Picture, b: Picture): { mean: number; share: number } {
+  let sum = 0, n = 0;
+  for (let k = 0; k < a.length; k += 4) {
+    let most = 0;
+    for (let c = 0; c < 3; c++) (sum += Math.abs(a[k + c]! - b[k + c]!)), (most = Math.max(most, Math.abs(a[k + c]! - b[k + c]!)));
+    if (most > 8) n++;
+  }
+  return { mean: sum / ((a.length / 4) * 3), share: n / (a.length / 4) };
+}
+
+/** stochastic-wall/tsl's bakeWallTextures on `backend`: a plane dressed with its maps against wallNodeMaterial, one texel per pixel; and the albedo minified 8 times against its block means. */
+async function bakedNode(backend: 'webgpu' | 'webgl2', shading: 'castle' | 'magma', ambientOnly: boolean) {
+  const r = await gpuRenderer(backend);
+  const size = { w: 64, h: 64 };
+  const o = { seed: 11, colors: 5, maxLine: 4, shading, origin: [20, -6] as [number, number] };
+  const baked = bakeWallTextures(r, { ...o, cells: [8 / presets[shading].aspect, 8], size: 64 });
+  const dressed = squareScene(new GPU.MeshStandardNodeMaterial(baked.parameters), ambientOnly), wall = squareScene(wallNodeMaterial({ ...o, scale: 8 }), ambientOnly);
+  const result = channels(await drawScene(r, dressed.scene, dressed.camera, size), await drawScene(r, wall.scene, wall.camera, size));
+  // Mipmaps: the albedo unlit on 8 x 8 pixels, against the means of its 8 x 8 blocks (as
+  // it draws unlit at one texel per pixel: upright, whatever the texture's row order).
+  const unlit = squareScene(new GPU.MeshBasicNodeMaterial({ map: baked.albedo }), true);
+  const flat = await drawScene(r, unlit.scene, unlit.camera, size);
+  const means = new Uint8Array(8 * 8 * 4), centres = new Uint8Array(8 * 8 * 4);
+  for (let y = 0; y < 8; y++) for (let x = 0; x < 8; x++) for (let c = 0; c < 4; c++) {
+    let sum = 0;
+    for (let j = 0; j < 8; j++) for (let i = 0; i < 8; i++) sum += flat[4 * ((y * 8 + j) * 64 + x * 8 + i) + c]!;
+    means[4 * (y * 8 + x) + c] = Math.round(sum / 64);
+    centres[4 * (y * 8 + x) + c] = flat[4 * ((y * 8 + 4) * 64 + x * 8 + 4) + c]!;
+  }
+  const small = squareScene(new GPU.MeshBasicNodeMaterial({ map: baked.albedo }), true);
+  const minified = await drawScene(r, small.scene, small.camera, { w: 8, h: 8 });
+  baked.dispose();
+  return { ...result, mipAgainstMeans: channels(minified, means).mean, mipAgainstTexels: channels(centres, means).mean };
+}
+
 /**
  * Shaders compiled by a first draw, then by draws after uniform changes (seed, colours,
  * maxLine of the same kind, scale, origin, a shading field of the same features), then
@@ -362,4 +411,4 @@ async function brickNode(backend: 'webgpu' | 'webgl2', c: { seed: number; colors
   return { checked, bad, first };
 }
 
-Object.assign(window, { tslTest: { againstGame, against, programs, mismatch, frameMs, picture, readme, brickNode, ready: true } });
+Object.assign(window, { tslTest: { bakedNode, againstGame, against, programs, mismatch, frameMs, picture, readme, brickNode, ready: true } });

@@ -6,22 +6,12 @@ import {
   ClampToEdgeWrapping, FloatType, HalfFloatType, LinearFilter, LinearMipmapLinearFilter, Mesh, OrthographicCamera, PlaneGeometry, RedFormat,
   RepeatWrapping, Scene, SRGBColorSpace, Vector2, WebGLRenderTarget, type Texture, type WebGLRenderer,
 } from 'three';
-import { checkInteger, checkOptions, formatValue, ownElements } from '../core/check.js';
-import { MATERIAL_KNOWN, materialSettings, placement, type WallMaterialOptions } from '../render/material.js';
+import { formatValue } from '../core/check.js';
+import { bakeSettings, type BakeOptions } from '../render/bake.js';
 import { unlitWallMaterial } from './material.js';
 import { materialTileable } from '../render/tileable.js';
 
-/** Options of bakeWallTextures: the wall's (no mapping, scale or sharpness: the textures map the region onto UV [0, 1]^2) and the textures'. */
-export interface BakeOptions extends Omit<WallMaterialOptions, 'mapping' | 'scale' | 'sharpness'> {
-  /** Texels across and up, integers in [1, the renderer's largest texture], or one number for both; default 512. */
-  size?: number | readonly [number, number] | undefined;
-  /** Cells across and up from origin, numbers in (0, 2^20]; default 16 x 16, and one period (its only value) for a tileable wall. */
-  cells?: readonly [number, number] | undefined;
-  /** The normal map's green axis: 'opengl' (+y up the texture, three's; default) or 'directx' (flipped). */
-  normalConvention?: 'opengl' | 'directx' | undefined;
-  /** The height texture's texels: 'half' (16-bit float, mipmapped; default) or 'float' (32-bit, not mipmapped). */
-  height?: 'half' | 'float' | undefined;
-}
+export type { BakeOptions };
 
 /** The textures of bakeWallTextures, each the texture of a render target on the renderer that baked it. */
 export interface BakedWallTextures {
@@ -57,28 +47,6 @@ const MAPS = {
   emission: 'vec4(pow(o.emission, vec3(2.2)), 1.0)',
 } as const;
 
-function sizeOption(size: unknown, max: number): [number, number] {
-  if (size === undefined || typeof size === 'number') {
-    const s = checkInteger('size', size ?? 512, 1, max);
-    return [s, s];
-  }
-  const wh = ownElements('size', size);
-  if (!wh || wh.length !== 2) throw new RangeError(`size must be an integer or [width, height], got ${formatValue(size)}`);
-  return [checkInteger('size[0]', wh[0], 1, max), checkInteger('size[1]', wh[1], 1, max)];
-}
-
-function cellsOption(cells: unknown, period: { width: number; height: number } | null): [number, number] {
-  if (cells === undefined) return period ? [period.width, period.height] : [16, 16];
-  const wh = ownElements('cells', cells);
-  if (!wh || wh.length !== 2) throw new RangeError(`cells must be [width, height], two numbers, got ${formatValue(cells)}`);
-  const c = wh.map((v, k) => {
-    if (typeof v !== 'number' || !(v > 0 && v <= 2 ** 20)) throw new RangeError(`cells[${k}] must be a number in (0, 1048576], got ${formatValue(v)}`);
-    return v;
-  }) as [number, number];
-  if (period && (c[0] !== period.width || c[1] !== period.height)) throw new RangeError(`cells must be the tileable wall's period [${period.width}, ${period.height}] (one period tiles seamlessly), got ${formatValue(cells)}`);
-  return c;
-}
-
 /**
  * Bakes the wall's maps of `cells` cells from `origin` (or one period of `tileable`)
  * into textures of `size` texels on `renderer` (a WebGLRenderer): mipmapped, anisotropic,
@@ -89,16 +57,7 @@ export function bakeWallTextures(renderer: WebGLRenderer, options?: BakeOptions)
   if (typeof renderer !== 'object' || renderer === null || (renderer as { isWebGLRenderer?: boolean }).isWebGLRenderer !== true) {
     throw new TypeError(`bakeWallTextures takes renderer, a three.js WebGLRenderer (WebGPURenderer draws stochastic-wall/tsl), got ${formatValue(renderer)}`);
   }
-  const known = MATERIAL_KNOWN.filter((k) => k !== 'mapping' && k !== 'scale' && k !== 'sharpness');
-  const { size, cells, normalConvention = 'opengl', height = 'half', ...wall } = checkOptions('bakeWallTextures', options, [...known, 'size', 'cells', 'normalConvention', 'height']);
-  if (normalConvention !== 'opengl' && normalConvention !== 'directx') throw new RangeError(`normalConvention must be 'opengl' or 'directx', got ${formatValue(normalConvention)}`);
-  if (height !== 'half' && height !== 'float') throw new RangeError(`height must be 'half' or 'float', got ${formatValue(height)}`);
-  const [w, h] = sizeOption(size, renderer.capabilities.maxTextureSize);
-  const m0 = materialSettings('bakeWallTextures', wall, materialTileable);
-  const [cw, ch] = cellsOption(cells, m0.period);
-  // The quad's UVs [0, 1]^2 span the region: cell heights per UV unit.
-  const aspect = placement(wall).look.aspect;
-  const m = { ...m0, scale: [cw * aspect, ch] as [number, number] };
+  const { width: w, height: h, material: m, normalY, heightTexels: height, normalScale: [nx, ny] } = bakeSettings(options, renderer.capabilities.maxTextureSize, materialTileable);
   const wrap = m.period ? RepeatWrapping : ClampToEdgeWrapping;
   const anisotropy = renderer.capabilities.getMaxAnisotropy();
   const camera = new OrthographicCamera(-1, 1, 1, -1, 0, 1);
@@ -123,7 +82,7 @@ export function bakeWallTextures(renderer: WebGLRenderer, options?: BakeOptions)
       ...(map === 'emission' ? { type: HalfFloatType } : {}),
       ...(map === 'albedo' ? { colorSpace: SRGBColorSpace } : {}),
     });
-    const material = unlitWallMaterial(m, { WALL_NORMAL_Y: normalConvention === 'opengl' ? 1 : -1 }, `  WallFragment f = wallFragment();\n  WallSurface o = f.surface;\n  gl_FragColor = ${MAPS[map]};`);
+    const material = unlitWallMaterial(m, { WALL_NORMAL_Y: normalY }, `  WallFragment f = wallFragment();\n  WallSurface o = f.surface;\n  gl_FragColor = ${MAPS[map]};`);
     quad.material = material;
     renderer.setRenderTarget(target);
     renderer.render(scene, camera);
@@ -133,8 +92,7 @@ export function bakeWallTextures(renderer: WebGLRenderer, options?: BakeOptions)
   };
   try {
     const albedo = bake('albedo'), normal = bake('normal'), roughness = bake('roughness'), heightMap = bake('height'), emission = bake('emission');
-    const least = Math.min(cw * aspect, ch);
-    const normalScale = new Vector2((cw * aspect) / least, ((normalConvention === 'opengl' ? 1 : -1) * ch) / least);
+    const normalScale = new Vector2(nx, ny);
     return {
       albedo, normal, roughness, height: heightMap, emission, normalScale,
       parameters: { map: albedo, normalMap: normal, normalScale, roughnessMap: roughness, aoMap: roughness, emissiveMap: emission, emissive: 0xffffff, roughness: 1, metalness: 0 },

@@ -49,7 +49,8 @@ interface WallState {
 const states = new WeakMap<Material, WallState>();
 const stateOf = (m: Material): WallState => states.get(m)!;
 
-function newUniforms(m: MaterialSettings): WallNodeUniforms {
+/** New uniforms holding `m`. */
+export function newUniforms(m: MaterialSettings): WallNodeUniforms {
   const u: WallNodeUniforms = {
     params: uniform(new Vector3()), origin: uniform(new Vector2()), scale: uniform(new Vector2()), sharpness: uniform(0),
     shading: Array.from({ length: SLOTS }, () => uniform(new Vector4())),
@@ -118,6 +119,26 @@ function blend<T extends 'vec3' | 'vec4'>(terms: { value: Node<T>; weight: Node<
   return weighted.reduce((a, b) => a.add(b)) as unknown as Node<T>;
 }
 
+/** The wall's surface at a fragment as nodes: its packed columns blended over the projections (wallSurface's mat4, column by column), and each projection's tilt of the view normal. */
+export interface WallSurfaceNodes {
+  columns: [Node<'vec4'>, Node<'vec4'>, Node<'vec4'>, Node<'vec4'>];
+  normal: Node<'vec3'>;
+}
+
+/** The surface of the wall with uniforms `u` and settings `m` (its mapping, its compile settings), as nodes. */
+export function wallSurfaceNodes(u: WallNodeUniforms, m: MaterialSettings): WallSurfaceNodes {
+  const defines: Defines = m.defines;
+  const cells = vec2(u.shading[4]!.w.reciprocal(), 1);
+  const origin = u.origin.add(instanceOrigin());
+  const surfaces = projections(m.mapping, u).map((p) => ({ p, s: wallSurface({ origin, local: p.st.mul(cells), dx: p.dx.mul(cells), dy: p.dy.mul(cells), params: u.params, shading: u.shading, defines }).toVar() }));
+  const part = (k: number) => blend(surfaces.map(({ p, s }) => ({ value: column(s, k), weight: p.weight })));
+  const normal = blend(surfaces.map(({ p, s }) => {
+    const n = column(s, 1).xyz;
+    return { value: tiltAlong(normalView, p.dx, p.dy, n.xy.negate().div(n.z), defines), weight: p.weight };
+  })).normalize();
+  return { columns: [part(0), part(1), part(2), part(3)], normal };
+}
+
 /**
  * The material's nodes from the wall (as stochastic-wall/three's wallMaterial): the
  * albedo, a display (sRGB) colour, to linear for three's lighting, dimmed by the
@@ -126,20 +147,11 @@ function blend<T extends 'vec3' | 'vec4'>(terms: { value: Node<T>; weight: Node<
  * material's.
  */
 function build(material: NodeMaterial & WallNodeMaterialFields, m: MaterialSettings): void {
-  const u = material.wall, defines: Defines = m.defines;
-  const cells = vec2(u.shading[4]!.w.reciprocal(), 1);
-  const origin = u.origin.add(instanceOrigin());
-  const at = projections(m.mapping, u);
-  const surfaces = at.map((p) => ({ p, s: wallSurface({ origin, local: p.st.mul(cells), dx: p.dx.mul(cells), dy: p.dy.mul(cells), params: u.params, shading: u.shading, defines }).toVar() }));
-  const part = (k: number) => blend(surfaces.map(({ p, s }) => ({ value: column(s, k), weight: p.weight })));
-  const [c0, c1, c2, c3] = [part(0), part(1), part(2), part(3)];
+  const { columns: [c0, c1, c2, c3], normal } = wallSurfaceNodes(material.wall, m);
   const target = material as unknown as Record<string, Node | null>;
   target.colorNode = materialColor.mul(pow(c0.xyz.mul(c3.x), vec3(2.2)).mul(c3.y));
   if ('roughnessNode' in material) target.roughnessNode = materialRoughness.mul(c1.w);
-  target.normalNode = blend(surfaces.map(({ p, s }) => {
-    const n = column(s, 1).xyz;
-    return { value: tiltAlong(normalView, p.dx, p.dy, n.xy.negate().div(n.z), defines), weight: p.weight };
-  })).normalize();
+  target.normalNode = normal;
   target.emissiveNode = materialEmissive.add(pow(c2.xyz, vec3(2.2)));
 }
 

@@ -1,0 +1,92 @@
+// bakeWallTextures for WebGPURenderer (both backends): the maps of stochastic-wall/three's
+// bakeWallTextures, with the same options and textures, drawn by the node functions into
+// render targets of the renderer passed in. No tileable wall: the WGSL library has no
+// edge map (docs/THREE.md).
+import {
+  ClampToEdgeWrapping, FloatType, HalfFloatType, LinearFilter, LinearMipmapLinearFilter, Mesh, MeshBasicNodeMaterial, NoColorSpace, OrthographicCamera, PlaneGeometry,
+  RedFormat, RenderTarget, Scene, SRGBColorSpace, Vector2, type Node, type Texture, type WebGPURenderer,
+} from 'three/webgpu';
+import { float, normalize, pow, vec3 } from 'three/tsl';
+import { formatValue } from '../core/check.js';
+import { bakeSettings, type BakeOptions } from '../render/bake.js';
+import type { BakedWallTextures } from '../three/bake.js';
+import { newUniforms, wallSurfaceNodes, type WallSurfaceNodes } from './material.js';
+import { NO_TILEABLE } from './nodes.js';
+
+export type { BakeOptions, BakedWallTextures };
+
+/** What each map writes (as stochastic-wall/three's bake: docs/THREE.md, "Baked maps"); the renderer encodes the sRGB target's output. */
+const MAPS = {
+  albedo: ({ columns: [c0] }: WallSurfaceNodes) => pow(c0.xyz, vec3(2.2)),
+  normal: ({ columns: [, c1] }: WallSurfaceNodes, y: number) => normalize(c1.xyz).mul(vec3(0.5, 0.5 * y, 0.5)).add(0.5),
+  roughness: ({ columns: [, c1, , c3] }: WallSurfaceNodes) => vec3(pow(c3.x, float(2.2)).mul(c3.y), c1.w, 0),
+  height: ({ columns: [c0] }: WallSurfaceNodes) => vec3(c0.w, 0, 0),
+  emission: ({ columns: [, , c2] }: WallSurfaceNodes) => pow(c2.xyz, vec3(2.2)),
+} as const;
+
+/** The largest texture side WebGPU guarantees (maxTextureDimension2D), which WebGL2 devices also reach. */
+const MAX_TEXTURE = 8192;
+
+/**
+ * Bakes the wall's maps of `cells` cells from `origin` into textures of `size` texels on
+ * `renderer` (a WebGPURenderer, initialised: await renderer.init() first), mipmapped:
+ * the textures and `parameters` of stochastic-wall/three's bakeWallTextures, for a
+ * MeshStandardNodeMaterial or any node material. RangeError naming a bad option.
+ */
+export function bakeWallTextures(renderer: WebGPURenderer, options?: BakeOptions): BakedWallTextures {
+  const r = renderer as { isWebGPURenderer?: boolean; initialized?: boolean } | null;
+  if (typeof r !== 'object' || r === null || r.isWebGPURenderer !== true) throw new TypeError(`bakeWallTextures takes renderer, a three.js WebGPURenderer (WebGLRenderer bakes with stochastic-wall/three), got ${formatValue(renderer)}`);
+  if (r.initialized !== true) throw new Error('bakeWallTextures: the WebGPURenderer is not initialised yet: await renderer.init() first');
+  const { width: w, height: h, material: m, normalY, heightTexels, normalScale: [nx, ny] } = bakeSettings(options, MAX_TEXTURE, NO_TILEABLE);
+  const surface = wallSurfaceNodes(newUniforms(m), m);
+  const camera = new OrthographicCamera(-1, 1, 1, -1, 0, 1);
+  // WebGPURenderer samples a render target's texture with its rows from the top (as
+  // WebGPU counts them), on both backends: drawn from the top, the region then reads
+  // upright at the UVs that sample it. Measured: upright, the baked plane was the
+  // material's picture upside down.
+  const geometry = new PlaneGeometry(2, 2);
+  const uvs = geometry.getAttribute('uv');
+  for (let k = 0; k < uvs.count; k++) uvs.setY(k, 1 - uvs.getY(k));
+  const scene = new Scene();
+  const quad = new Mesh(geometry);
+  scene.add(quad);
+  const previous = renderer.getRenderTarget();
+  const targets: RenderTarget[] = [];
+  const bake = (map: keyof typeof MAPS): Texture => {
+    // Height in one float channel; emission in half floats, linear: magma's glow passes 1.
+    const float = map === 'height', mipmaps = !(float && heightTexels === 'float');
+    const target = new RenderTarget(w, h, {
+      depthBuffer: false,
+      generateMipmaps: mipmaps,
+      minFilter: mipmaps ? LinearMipmapLinearFilter : LinearFilter,
+      magFilter: LinearFilter,
+      wrapS: ClampToEdgeWrapping,
+      wrapT: ClampToEdgeWrapping,
+      ...(float ? { format: RedFormat, type: heightTexels === 'float' ? FloatType : HalfFloatType } : {}),
+      ...(map === 'emission' ? { type: HalfFloatType } : {}),
+      colorSpace: map === 'albedo' ? SRGBColorSpace : NoColorSpace,
+    });
+    const material = new MeshBasicNodeMaterial();
+    material.colorNode = MAPS[map](surface, normalY) as Node<'vec3'>;
+    material.toneMapped = false;
+    material.fog = false;
+    quad.material = material;
+    renderer.setRenderTarget(target);
+    renderer.render(scene, camera);
+    material.dispose();
+    targets.push(target);
+    return target.texture;
+  };
+  try {
+    const albedo = bake('albedo'), normal = bake('normal'), roughness = bake('roughness'), height = bake('height'), emission = bake('emission');
+    const normalScale = new Vector2(nx, ny);
+    return {
+      albedo, normal, roughness, height, emission, normalScale,
+      parameters: { map: albedo, normalMap: normal, normalScale, roughnessMap: roughness, aoMap: roughness, emissiveMap: emission, emissive: 0xffffff, roughness: 1, metalness: 0 },
+      dispose: () => targets.forEach((t) => t.dispose()),
+    };
+  } finally {
+    renderer.setRenderTarget(previous);
+    geometry.dispose();
+  }
+}
