@@ -1,7 +1,9 @@
 // npm run bench (part): the same three.js scene (e2e/pages/tsl.ts: a wall plane seen at
 // an angle, lit) drawn by wallMaterial on WebGLRenderer (GLSL) and by wallNodeMaterial
 // on WebGPURenderer's two backends (WGSL on WebGPU, GLSL on its WebGL2 fallback), frames
-// interleaved in one run: medians and ratios to the GLSL path.
+// interleaved in one run: medians and ratios to the GLSL path. Then what each mapping of
+// the three.js materials costs (e2e/pages/games.ts: a box and a sphere): uv, world,
+// triplanar, medians and ratios to uv.
 import { launchChromium } from '../scripts/browser.js';
 import { serve } from '../scripts/serve.js';
 
@@ -28,6 +30,13 @@ try {
     const base = median(Object.values(r)[0]!);
     for (const [name, t] of Object.entries(r)) console.log(`| ${shading} | ${name} | ${median(t).toFixed(1)} | ${(median(t) / base).toFixed(2)} |`);
   }
+  await page.goto(server.origin + '/e2e/pages/games.html');
+  await page.waitForFunction(() => (window as unknown as { gamesTest?: { ready: boolean } }).gamesTest?.ready);
+  const m = await page.evaluate(([w, h, n]) => (window as any).gamesTest.mappingMs(w, h, n) as Record<string, number[]>, [W, H, FRAMES] as const);
+  console.log(`\nthree.js mappings (wallMaterial on WebGLRenderer, castle): a box and a sphere filling ${W}x${H}, frame ms (median of ${FRAMES} interleaved frames)`);
+  console.log('| mapping | frame ms | x uv |');
+  console.log('| --- | --- | --- |');
+  for (const [mapping, t] of Object.entries(m)) console.log(`| ${mapping} | ${median(t).toFixed(1)} | ${(median(t) / median(m.uv!)).toFixed(2)} |`);
 } finally {
   await browser.close();
   await server.close();

@@ -40,6 +40,8 @@ describe('README commands', () => {
       expect(out).toMatch(new RegExp(`^\\| castle \\| ${r.replace(/[()]/g, '\\$&')} \\| [\\d.]+ \\| [\\d.]+ \\|$`, 'm'));
     }
     expect(out).toMatch(/WebGPU adapter: google swiftshader/);
+    // What each three.js mapping costs, against uv.
+    for (const mapping of ['uv', 'world', 'triplanar']) expect(out).toMatch(new RegExp(`^\\| ${mapping} \\| [\\d.]+ \\| [\\d.]+ \\|$`, 'm'));
     // The playground's PNG export, timed through its button.
     expect(out).toMatch(/^\| 300 x 300 \| [\d.]+ \| [\d.]+ \| [\d.]+ \|$/m);
     // The browser tests run on SwiftShader: the bench reports the device it timed.

@@ -324,4 +324,40 @@ function bakedMipmaps() {
   return { againstMeans: compare(small, blockMeans(texels, 64, 64, 8)).mean, againstTexels: compare(base, blockMeans(texels, 64, 64, 8)).mean };
 }
 
-Object.assign(window, { gamesTest: { bakedMipmaps, clones, worldView, worldIgnoresUvs, instances, triplanarBox, squareCells, bases, chained, live, bakedSeam, bakedAgainstMaterial, ready: true } });
+/**
+ * Frame times (ms, each from the draw to a 1-pixel read-back) of one scene, a box and a
+ * sphere filling a w x h view, in each mapping: `frames` frames each, interleaved, after
+ * one to compile. The sphere weighs every projection mix of 'triplanar'; the box's faces
+ * draw one.
+ */
+function mappingMs(w: number, h: number, frames: number): Record<string, number[]> {
+  renderer.setSize(w, h);
+  const gl = renderer.getContext();
+  const one = new Uint8Array(4);
+  const scenes = (['uv', 'world', 'triplanar'] as const).map((mapping) => {
+    const scene = new THREE.Scene();
+    const material = wallMaterial({ seed: 3, scale: 6, mapping });
+    const box = new THREE.Mesh(new THREE.BoxGeometry(1.2, 1.2, 1.2), material);
+    box.position.set(-0.8, 0, 0);
+    box.rotation.set(0.5, 0.7, 0);
+    const sphere = new THREE.Mesh(new THREE.SphereGeometry(0.75, 48, 24), material);
+    sphere.position.set(0.8, 0, 0);
+    const light = new THREE.DirectionalLight(0xffffff, 2);
+    light.position.set(-1, 1.5, 2);
+    scene.add(box, sphere, light, new THREE.AmbientLight(0xffffff, 0.5));
+    return { mapping, scene };
+  });
+  const camera = ortho((1.6 * w) / h, 1.6);
+  const out: Record<string, number[]> = Object.fromEntries(scenes.map((s) => [s.mapping, []]));
+  for (let f = -1; f < frames; f++) {
+    for (const s of scenes) {
+      const t = performance.now();
+      renderer.render(s.scene, camera);
+      gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, one);
+      if (f >= 0) out[s.mapping]!.push(performance.now() - t);
+    }
+  }
+  return out;
+}
+
+Object.assign(window, { gamesTest: { mappingMs, bakedMipmaps, clones, worldView, worldIgnoresUvs, instances, triplanarBox, squareCells, bases, chained, live, bakedSeam, bakedAgainstMaterial, ready: true } });

@@ -2,12 +2,19 @@
 // (WALL_MAPPING: 0 uv, 1 world, 2 triplanar; docs/THREE.md) and its surface there.
 import { library } from '../glsl.js';
 
-/** The varyings and the instanced origin, for the top of a vertex shader (after three's <common>). */
-export const VERTEX_HEAD = `
+/** The varyings, each only where its mapping reads it (interpolating the others costs every fragment). */
+const VARYINGS = `
+#if WALL_MAPPING == 0
 varying vec2 vWallUv;
+#else
 varying vec3 vWallWorld;
 varying vec3 vWallNormal;
-flat varying vec2 vWallInstance;
+#endif
+flat varying vec2 vWallInstance;`;
+
+/** The varyings and the instanced origin, for the top of a vertex shader (after three's <common>). */
+export const VERTEX_HEAD = `
+${VARYINGS}
 #ifdef USE_INSTANCING
 attribute vec2 wallInstanceOrigin;
 #endif
@@ -21,19 +28,25 @@ attribute vec2 wallInstanceOrigin;
  * The instance origin is flat: interpolating a constant need not give it back exactly.
  */
 export const VERTEX_BODY = `
+#if WALL_MAPPING == 0
 vWallUv = uv;
+#else
 vec4 wallWorld = vec4(transformed, 1.0);
 #ifdef USE_BATCHING
 wallWorld = batchingMatrix * wallWorld;
 #endif
 #ifdef USE_INSTANCING
 wallWorld = instanceMatrix * wallWorld;
+#endif
+vWallWorld = (modelMatrix * wallWorld).xyz;
+vWallNormal = (vec4(transformedNormal, 0.0) * viewMatrix).xyz;
+#endif
+// USE_INSTANCING is a vertex-shader define only: the fragment reads the varying always.
+#ifdef USE_INSTANCING
 vWallInstance = wallInstanceOrigin;
 #else
 vWallInstance = vec2(0.0);
 #endif
-vWallWorld = (modelMatrix * wallWorld).xyz;
-vWallNormal = (vec4(transformedNormal, 0.0) * viewMatrix).xyz;
 `;
 
 /** The uniforms, the varyings and the library, and the wall at this fragment, for the top of a fragment shader. */
@@ -42,10 +55,7 @@ uniform vec3 wallParams;
 uniform vec2 wallOrigin;
 uniform vec2 wallScale;
 uniform float wallSharpness;
-varying vec2 vWallUv;
-varying vec3 vWallWorld;
-varying vec3 vWallNormal;
-flat varying vec2 vWallInstance;
+${VARYINGS}
 #ifdef WALL_EDGE_MAP
 uniform highp usampler2D wallEdgeMap;
 uniform vec2 wallEdgeBlocks;
@@ -61,25 +71,36 @@ vec2 wallProject(int k, vec3 p, vec3 n) {
 }
 // Where this fragment lies on the wall: for each projection drawn (one for 'uv' and
 // 'world', up to three for 'triplanar'), the wall point in cell heights, its screen
-// derivatives and its weight.
+// derivatives and its weight. WALL_PROJECTIONS, the most drawn, is 1 unless triplanar,
+// and then the callers draw that one projection as straight code, not as a weighted sum
+// over a loop: measured on SwiftShader, the loop of one made the uv mapping's frame about
+// 25% slower (three.js bench, wallMaterial against the same scene before the mappings).
+#if WALL_MAPPING == 2
+#define WALL_PROJECTIONS 3
+#else
+#define WALL_PROJECTIONS 1
+#endif
 struct WallProjections {
   int count;
-  vec2 st[3], dx[3], dy[3];
-  float weight[3];
+  vec2 st[WALL_PROJECTIONS], dx[WALL_PROJECTIONS], dy[WALL_PROJECTIONS];
+  float weight[WALL_PROJECTIONS];
 };
 // The derivatives are taken first, outside any branch: they are undefined in non-uniform
 // control flow (an error in WGSL). World mappings project the world position's
 // derivatives rather than differentiate the projection: no seam where it changes.
 WallProjections wallProjections() {
   WallProjections r;
-#if WALL_MAPPING == 0
   r.count = 1;
-  r.st[0] = vWallUv * wallScale; r.dx[0] = dFdx(r.st[0]); r.dy[0] = dFdy(r.st[0]); r.weight[0] = 1.0;
+  r.weight[0] = 1.0;
+#if WALL_MAPPING == 0
+  r.st[0] = vWallUv * wallScale; r.dx[0] = dFdx(r.st[0]); r.dy[0] = dFdy(r.st[0]);
 #else
   vec3 n = normalize(vWallNormal), q = vWallWorld, qx = dFdx(q), qy = dFdy(q);
 #if WALL_MAPPING == 1
+  // The axis nearest the normal.
   vec3 a = abs(n);
-  vec3 w = a.x >= a.y && a.x >= a.z ? vec3(1.0, 0.0, 0.0) : a.y >= a.z ? vec3(0.0, 1.0, 0.0) : vec3(0.0, 0.0, 1.0);
+  int k = a.x >= a.y && a.x >= a.z ? 0 : a.y >= a.z ? 1 : 2;
+  r.st[0] = wallProject(k, q, n) * wallScale; r.dx[0] = wallProject(k, qx, n) * wallScale; r.dy[0] = wallProject(k, qy, n) * wallScale;
 #else
   // The normal's components to the power sharpness, those under 2% of the sum dropped,
   // so that the loops below run over the projections that weigh, not over branches (a
@@ -87,7 +108,6 @@ WallProjections wallProjections() {
   vec3 w = pow(abs(n), vec3(wallSharpness));
   w *= step(0.02 * (w.x + w.y + w.z), w);
   w /= w.x + w.y + w.z;
-#endif
   r.count = 0;
   for (int k = 0; k < 3; k++) {
     if (w[k] > 0.0) {
@@ -96,6 +116,7 @@ WallProjections wallProjections() {
       r.count++;
     }
   }
+#endif
 #endif
   return r;
 }
@@ -108,7 +129,7 @@ vec2 wallCells(WallShading s) { return vec2(1.0 / s.aspect, 1.0); }
 struct WallFragment {
   WallSurface surface;
   WallProjections at;
-  vec2 slope[3];
+  vec2 slope[WALL_PROJECTIONS];
 };
 WallFragment wallFragment() {
   WallShading s = wallShadingFromSlots(wallShading);
@@ -116,6 +137,10 @@ WallFragment wallFragment() {
   vec2 origin = wallFragmentOrigin(), cells = wallCells(s);
   WallFragment f;
   f.at = wallProjections();
+#if WALL_PROJECTIONS == 1
+  f.surface = wallSurfaceOver(origin, f.at.st[0] * cells, f.at.dx[0] * cells, f.at.dy[0] * cells, WALL_SAMPLES, p, s);
+  f.slope[0] = -f.surface.normal.xy / f.surface.normal.z;
+#else
   f.surface = WallSurface(vec3(0.0), 0.0, vec3(0.0), 0.0, vec3(0.0), 0.0, 0.0, 0.0);
   for (int i = 0; i < f.at.count; i++) {
     WallSurface o = wallSurfaceOver(origin, f.at.st[i] * cells, f.at.dx[i] * cells, f.at.dy[i] * cells, WALL_SAMPLES, p, s);
@@ -125,13 +150,19 @@ WallFragment wallFragment() {
     f.surface.occlusion += t * o.occlusion; f.surface.normalLength += t * o.normalLength;
     f.slope[i] = -o.normal.xy / o.normal.z;
   }
+#endif
   return f;
 }
 // The mesh's normal (view space) tilted by each projection's relief (wallTiltNormal),
 // blended by weight; the view position's derivatives taken in uniform control flow.
 vec3 wallPerturb(vec3 normal, vec3 viewPosition, WallFragment f) {
-  vec3 q0 = dFdx(viewPosition), q1 = dFdy(viewPosition), sum = vec3(0.0);
+  vec3 q0 = dFdx(viewPosition), q1 = dFdy(viewPosition);
+#if WALL_PROJECTIONS == 1
+  return wallTiltNormal(normal, q0, q1, f.at.dx[0], f.at.dy[0], f.slope[0]);
+#else
+  vec3 sum = vec3(0.0);
   for (int i = 0; i < f.at.count; i++) sum += f.at.weight[i] * wallTiltNormal(normal, q0, q1, f.at.dx[i], f.at.dy[i], f.slope[i]);
   return normalize(sum);
+#endif
 }
 `;

@@ -323,8 +323,12 @@ export function wallShaderMaterial(options?: WallMaterialOptions & { view?: Wall
   WallParams p = WallParams(wallParams.x, wallParams.y, wallParams.z);
   vec2 origin = wallFragmentOrigin(), cells = wallCells(s);
   WallProjections at = wallProjections();
+#if WALL_PROJECTIONS == 1
+  vec3 colour = wallViewOver(WALL_VIEW, origin, at.st[0] * cells, at.dx[0] * cells, at.dy[0] * cells, WALL_SAMPLES, p, s);
+#else
   vec3 colour = vec3(0.0);
   for (int i = 0; i < at.count; i++) colour += at.weight[i] * wallViewOver(WALL_VIEW, origin, at.st[i] * cells, at.dx[i] * cells, at.dy[i] * cells, WALL_SAMPLES, p, s);
+#endif
   gl_FragColor = vec4(colour, 1.0);`);
   sayWhenOnWebGPU(material, 'wallShaderMaterial', 'black');
   return material;
