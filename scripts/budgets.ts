@@ -23,11 +23,11 @@
  * fallback) and the material options' checks. */
 /* three.js for games (issue 18): the material classes (clone, copy, a chained
  * onBeforeCompile, setWall), the world and triplanar mappings, bakeWallTextures,
- * wallColliders and wallWorldPoint add about 4 KB to stochastic-wall/three, and its
+ * wallColliders and wallWorldPoint add about 4.5 KB to stochastic-wall/three, and its
  * tileable option the period's solver (about 2.5 KB, as the renderer carries it); the
- * same materials and mappings in TSL add about 2 KB to stochastic-wall/tsl, which refuses
- * tileable walls and so leaves the solver out. */
-export const BUDGETS: Record<string, number> = { index: 8704, render: 21504, glsl: 12288, wgsl: 12288, tsl: 30208, three: 24576, element: 23552, internals: 8192 };
+ * same materials, mappings and bake in TSL add about 3.9 KB to stochastic-wall/tsl, which
+ * refuses tileable walls and so leaves the solver out. */
+export const BUDGETS: Record<string, number> = { index: 8704, render: 21504, glsl: 12288, wgsl: 12288, tsl: 31744, three: 25088, element: 23552, internals: 8192 };
 
 /* The region scan of bricksIn, forEachBrickIn and brickArraysIn (issue 21) added about
  * 1.1 KB to the wall: its row solver, the edge rows, the column values, the three forms. */

@@ -3,7 +3,7 @@
 // and the shader counts are in e2e/tsl.spec.ts.)
 import { describe, expect, it } from 'vitest';
 import { wallMaterial } from '../src/three.js';
-import { wallNodeMaterial, wallSurface, type WallNodeUniforms } from '../src/tsl.js';
+import { wallNodeMaterial, wallSurface } from '../src/tsl.js';
 import { library, withConstants } from '../src/wgsl.js';
 import { packShading, presets } from '../src/core/shading.js';
 import { uniform } from 'three/tsl';

@@ -66,3 +66,47 @@ export function bakeSettings(options: BakeOptions | undefined, maxTexture: numbe
   const sx = cw * placement(wall).look.aspect, sy = ch, least = Math.min(sx, sy), normalY = normalConvention === 'opengl' ? 1 : -1;
   return { width: w, height: h, material: { ...m, scale: [sx, sy] }, normalY, heightTexels: height, normalScale: [sx / least, (normalY * sy) / least] };
 }
+
+/** The maps a bake draws, in order. */
+export const BAKED_MAPS = ['albedo', 'normal', 'roughness', 'height', 'emission'] as const;
+/** One of BAKED_MAPS. */
+export type BakedMap = (typeof BAKED_MAPS)[number];
+
+/** three's texture constants a bake's targets take: both 'three' and 'three/webgpu' export these, each for its renderer. */
+export interface TargetConstants {
+  LinearFilter: number;
+  LinearMipmapLinearFilter: number;
+  RedFormat: number;
+  FloatType: number;
+  HalfFloatType: number;
+  SRGBColorSpace: string;
+  NoColorSpace: string;
+}
+
+/**
+ * The render target options of `map`: mipmapped (but a 32-bit float height, which
+ * WebGL2 cannot filter); the height in one float channel; the emission in half floats,
+ * linear (magma's glow passes 1); the albedo in an sRGB target, the rest linear.
+ */
+export function targetOptions(map: BakedMap, heightTexels: 'half' | 'float', c: TargetConstants) {
+  const float = map === 'height', mipmaps = !(float && heightTexels === 'float');
+  return {
+    depthBuffer: false,
+    generateMipmaps: mipmaps,
+    minFilter: mipmaps ? c.LinearMipmapLinearFilter : c.LinearFilter,
+    magFilter: c.LinearFilter,
+    ...(float ? { format: c.RedFormat, type: heightTexels === 'float' ? c.FloatType : c.HalfFloatType } : {}),
+    ...(map === 'emission' ? { type: c.HalfFloatType } : {}),
+    colorSpace: map === 'albedo' ? c.SRGBColorSpace : c.NoColorSpace,
+  };
+}
+
+/** The textures of a bake, its normalScale, the MeshStandardMaterial parameters that draw them and a dispose of the targets behind them. */
+export function bakedResult<T, V>(textures: Record<BakedMap, T>, normalScale: V, targets: { dispose(): void }[]) {
+  const { albedo, normal, roughness, emission } = textures;
+  return {
+    ...textures, normalScale,
+    parameters: { map: albedo, normalMap: normal, normalScale, roughnessMap: roughness, aoMap: roughness, emissiveMap: emission, emissive: 0xffffff, roughness: 1, metalness: 0 },
+    dispose: () => targets.forEach((t) => t.dispose()),
+  };
+}

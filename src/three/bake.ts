@@ -3,15 +3,17 @@
 // normal, occlusion-roughness, height and emission of a region of cells, or of exactly
 // one period of a tileable wall (seamless under RepeatWrapping). docs/THREE.md.
 import {
-  ClampToEdgeWrapping, FloatType, HalfFloatType, LinearFilter, LinearMipmapLinearFilter, Mesh, OrthographicCamera, PlaneGeometry, RedFormat,
-  RepeatWrapping, Scene, SRGBColorSpace, Vector2, WebGLRenderTarget, type Texture, type WebGLRenderer,
+  ClampToEdgeWrapping, FloatType, HalfFloatType, LinearFilter, LinearMipmapLinearFilter, Mesh, NoColorSpace, OrthographicCamera, PlaneGeometry, RedFormat,
+  RepeatWrapping, Scene, SRGBColorSpace, Vector2, WebGLRenderTarget, type RenderTargetOptions, type Texture, type WebGLRenderer,
 } from 'three';
 import { formatValue } from '../core/check.js';
-import { bakeSettings, type BakeOptions } from '../render/bake.js';
+import { BAKED_MAPS, bakedResult, bakeSettings, targetOptions, type BakedMap, type BakeOptions } from '../render/bake.js';
 import { unlitWallMaterial } from './material.js';
 import { materialTileable } from '../render/tileable.js';
 
 export type { BakeOptions };
+
+const THREE_CONSTANTS = { LinearFilter, LinearMipmapLinearFilter, RedFormat, FloatType, HalfFloatType, SRGBColorSpace, NoColorSpace };
 
 /** The textures of bakeWallTextures, each the texture of a render target on the renderer that baked it. */
 export interface BakedWallTextures {
@@ -39,13 +41,13 @@ export interface BakedWallTextures {
  * the occlusion as wallMaterial dims the light (its display value to linear, and the
  * shortened mean normal), for three's aoMap.
  */
-const MAPS = {
+const MAPS: Record<BakedMap, string> = {
   albedo: 'vec4(pow(o.albedo, vec3(2.2)), 1.0)',
   normal: 'vec4(normalize(o.normal) * vec3(0.5, 0.5 * float(WALL_NORMAL_Y), 0.5) + 0.5, 1.0)',
   roughness: 'vec4(pow(o.occlusion, 2.2) * o.normalLength, o.roughness, 0.0, 1.0)',
   height: 'vec4(o.height, 0.0, 0.0, 1.0)',
   emission: 'vec4(pow(o.emission, vec3(2.2)), 1.0)',
-} as const;
+};
 
 /**
  * Bakes the wall's maps of `cells` cells from `origin` (or one period of `tileable`)
@@ -67,21 +69,8 @@ export function bakeWallTextures(renderer: WebGLRenderer, options?: BakeOptions)
   scene.add(quad);
   const previous = renderer.getRenderTarget();
   const targets: WebGLRenderTarget[] = [];
-  const bake = (map: keyof typeof MAPS): Texture => {
-    // Height in one float channel; emission in half floats, linear: magma's glow passes 1.
-    const float = map === 'height', mipmaps = !(float && height === 'float');
-    const target = new WebGLRenderTarget(w, h, {
-      depthBuffer: false,
-      generateMipmaps: mipmaps,
-      minFilter: mipmaps ? LinearMipmapLinearFilter : LinearFilter,
-      magFilter: LinearFilter,
-      wrapS: wrap,
-      wrapT: wrap,
-      anisotropy,
-      ...(float ? { format: RedFormat, type: height === 'float' ? FloatType : HalfFloatType } : {}),
-      ...(map === 'emission' ? { type: HalfFloatType } : {}),
-      ...(map === 'albedo' ? { colorSpace: SRGBColorSpace } : {}),
-    });
+  const bake = (map: BakedMap): Texture => {
+    const target = new WebGLRenderTarget(w, h, { ...(targetOptions(map, height, THREE_CONSTANTS) as RenderTargetOptions), wrapS: wrap, wrapT: wrap, anisotropy });
     const material = unlitWallMaterial(m, { WALL_NORMAL_Y: normalY }, `  WallFragment f = wallFragment();\n  WallSurface o = f.surface;\n  gl_FragColor = ${MAPS[map]};`);
     quad.material = material;
     renderer.setRenderTarget(target);
@@ -91,13 +80,7 @@ export function bakeWallTextures(renderer: WebGLRenderer, options?: BakeOptions)
     return target.texture;
   };
   try {
-    const albedo = bake('albedo'), normal = bake('normal'), roughness = bake('roughness'), heightMap = bake('height'), emission = bake('emission');
-    const normalScale = new Vector2(nx, ny);
-    return {
-      albedo, normal, roughness, height: heightMap, emission, normalScale,
-      parameters: { map: albedo, normalMap: normal, normalScale, roughnessMap: roughness, aoMap: roughness, emissiveMap: emission, emissive: 0xffffff, roughness: 1, metalness: 0 },
-      dispose: () => targets.forEach((t) => t.dispose()),
-    };
+    return bakedResult(Object.fromEntries(BAKED_MAPS.map((k) => [k, bake(k)])) as Record<BakedMap, Texture>, new Vector2(nx, ny), targets);
   } finally {
     renderer.setRenderTarget(previous);
     geometry.dispose();

@@ -4,25 +4,27 @@
 // edge map (docs/THREE.md).
 import {
   ClampToEdgeWrapping, FloatType, HalfFloatType, LinearFilter, LinearMipmapLinearFilter, Mesh, MeshBasicNodeMaterial, NoColorSpace, OrthographicCamera, PlaneGeometry,
-  RedFormat, RenderTarget, Scene, SRGBColorSpace, Vector2, type Node, type Texture, type WebGPURenderer,
+  RedFormat, RenderTarget, Scene, SRGBColorSpace, Vector2, type Node, type RenderTargetOptions, type Texture, type WebGPURenderer,
 } from 'three/webgpu';
 import { float, normalize, pow, vec3 } from 'three/tsl';
 import { formatValue } from '../core/check.js';
-import { bakeSettings, type BakeOptions } from '../render/bake.js';
+import { BAKED_MAPS, bakedResult, bakeSettings, targetOptions, type BakedMap, type BakeOptions } from '../render/bake.js';
 import type { BakedWallTextures } from '../three/bake.js';
 import { newUniforms, wallSurfaceNodes, type WallSurfaceNodes } from './material.js';
 import { NO_TILEABLE } from './nodes.js';
 
 export type { BakeOptions, BakedWallTextures };
 
+const TSL_CONSTANTS = { LinearFilter, LinearMipmapLinearFilter, RedFormat, FloatType, HalfFloatType, SRGBColorSpace, NoColorSpace };
+
 /** What each map writes (as stochastic-wall/three's bake: docs/THREE.md, "Baked maps"); the renderer encodes the sRGB target's output. */
-const MAPS = {
+const MAPS: Record<BakedMap, (s: WallSurfaceNodes, y: number) => Node> = {
   albedo: ({ columns: [c0] }: WallSurfaceNodes) => pow(c0.xyz, vec3(2.2)),
   normal: ({ columns: [, c1] }: WallSurfaceNodes, y: number) => normalize(c1.xyz).mul(vec3(0.5, 0.5 * y, 0.5)).add(0.5),
   roughness: ({ columns: [, c1, , c3] }: WallSurfaceNodes) => vec3(pow(c3.x, float(2.2)).mul(c3.y), c1.w, 0),
   height: ({ columns: [c0] }: WallSurfaceNodes) => vec3(c0.w, 0, 0),
   emission: ({ columns: [, , c2] }: WallSurfaceNodes) => pow(c2.xyz, vec3(2.2)),
-} as const;
+};
 
 /** The largest texture side WebGPU guarantees (maxTextureDimension2D), which WebGL2 devices also reach. */
 const MAX_TEXTURE = 8192;
@@ -52,20 +54,8 @@ export function bakeWallTextures(renderer: WebGPURenderer, options?: BakeOptions
   scene.add(quad);
   const previous = renderer.getRenderTarget();
   const targets: RenderTarget[] = [];
-  const bake = (map: keyof typeof MAPS): Texture => {
-    // Height in one float channel; emission in half floats, linear: magma's glow passes 1.
-    const float = map === 'height', mipmaps = !(float && heightTexels === 'float');
-    const target = new RenderTarget(w, h, {
-      depthBuffer: false,
-      generateMipmaps: mipmaps,
-      minFilter: mipmaps ? LinearMipmapLinearFilter : LinearFilter,
-      magFilter: LinearFilter,
-      wrapS: ClampToEdgeWrapping,
-      wrapT: ClampToEdgeWrapping,
-      ...(float ? { format: RedFormat, type: heightTexels === 'float' ? FloatType : HalfFloatType } : {}),
-      ...(map === 'emission' ? { type: HalfFloatType } : {}),
-      colorSpace: map === 'albedo' ? SRGBColorSpace : NoColorSpace,
-    });
+  const bake = (map: BakedMap): Texture => {
+    const target = new RenderTarget(w, h, { ...(targetOptions(map, heightTexels, TSL_CONSTANTS) as RenderTargetOptions), wrapS: ClampToEdgeWrapping, wrapT: ClampToEdgeWrapping });
     const material = new MeshBasicNodeMaterial();
     material.colorNode = MAPS[map](surface, normalY) as Node<'vec3'>;
     material.toneMapped = false;
@@ -78,13 +68,7 @@ export function bakeWallTextures(renderer: WebGPURenderer, options?: BakeOptions
     return target.texture;
   };
   try {
-    const albedo = bake('albedo'), normal = bake('normal'), roughness = bake('roughness'), height = bake('height'), emission = bake('emission');
-    const normalScale = new Vector2(nx, ny);
-    return {
-      albedo, normal, roughness, height, emission, normalScale,
-      parameters: { map: albedo, normalMap: normal, normalScale, roughnessMap: roughness, aoMap: roughness, emissiveMap: emission, emissive: 0xffffff, roughness: 1, metalness: 0 },
-      dispose: () => targets.forEach((t) => t.dispose()),
-    };
+    return bakedResult(Object.fromEntries(BAKED_MAPS.map((k) => [k, bake(k)])) as Record<BakedMap, Texture>, new Vector2(nx, ny), targets);
   } finally {
     renderer.setRenderTarget(previous);
     geometry.dispose();
