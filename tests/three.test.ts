@@ -106,6 +106,16 @@ describe('WallMaterial (stochastic-wall/three)', () => {
     expect(m.uniforms.wallEdgeBlocks!.value.toArray()).toEqual([4, 3]);
     expect((m.uniforms.wallEdgeMap!.value as THREE.DataTexture).image).toMatchObject({ width: 12, height: 3 });
     expect(() => wallMaterial({ tileable: { width: 7, height: 6 } })).toThrow('tileable.width must be an even integer');
+    // setWall keeps the period (and its edge map) while nothing it depends on changes.
+    const w = wallMaterial({ seed: 3, tileable: { width: 8, height: 6 } });
+    const map = w.wall.wallEdgeMap.value;
+    w.setWall({ shading: 'magma', scale: 3 });
+    expect(w.wall.wallEdgeMap.value).toBe(map);
+    w.setWall({ seed: 4 });
+    expect(w.wall.wallEdgeMap.value).not.toBe(map);
+    expect(w.clone().wall.wallEdgeMap.value).toBe(w.wall.wallEdgeMap.value);
+    w.setWall({ tileable: undefined });
+    expect([w.wall.wallEdgeMap.value, w.defines!.WALL_EDGE_MAP]).toEqual([null, undefined]);
   });
 });
 

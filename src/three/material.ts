@@ -9,10 +9,10 @@ import {
   type MeshStandardMaterialParameters, type WebGLProgramParametersWithUniforms, type WebGLRenderer,
 } from 'three';
 import { checkOptions, formatValue } from '../core/check.js';
-import { MATERIAL_KNOWN as KNOWN, materialParameters, materialSettings, mergedOptions, type MaterialSettings, type WallMaterialOptions } from '../render/material.js';
+import { MATERIAL_KNOWN as KNOWN, materialParameters, materialSettings, mergedOptions, type MaterialSettings, type TileableOf, type WallMaterialOptions } from '../render/material.js';
 import { VIEWS, type WallView } from '../render/views.js';
 import type { Period } from '../baselines/period.js';
-import { materialTileable } from '../render/tileable.js';
+import { materialTileable, tileableOption } from '../render/tileable.js';
 import { FRAGMENT_HEAD, VERTEX_BODY, VERTEX_HEAD } from './chunks.js';
 
 /**
@@ -48,7 +48,7 @@ export interface WallMaterialFields {
   setWall(changes: WallMaterialOptions): this;
 }
 
-/** The three.js classes a wall material may extend, and the chunks they lack. */
+/** The three.js classes a wall material may extend. */
 const BASES = [MeshStandardMaterial, MeshPhysicalMaterial, MeshLambertMaterial, MeshPhongMaterial, MeshToonMaterial] as const;
 type BaseClass = new () => Material;
 
@@ -56,6 +56,8 @@ type BaseClass = new () => Material;
 interface WallState {
   options: WallMaterialOptions;
   defines: Record<string, number>;
+  /** The tileable wall drawn: setWall keeps it while its period, seed, colors and maxLine stay. */
+  period: Period | null;
   user: Material['onBeforeCompile'] | null;
 }
 const states = new WeakMap<Material, WallState>();
@@ -183,7 +185,7 @@ export function wallMaterialClass<B extends BaseClass>(Base: B): new (options?: 
         const { material: params, ...wall } = checkOptions('wallMaterial', options, [...KNOWN, 'material']);
         const m = materialSettings('wallMaterial', wall, materialTileable);
         Object.defineProperty(this, 'wall', { value: newUniforms(m), enumerable: true });
-        states.set(this, { options: {}, defines: {}, user: null });
+        states.set(this, { options: {}, defines: {}, period: null, user: null });
         applySettings(this as unknown as Material & WallMaterialFields, wall, m);
         const defaults = 'roughness' in this ? { roughness: 1, metalness: 0 } : {};
         this.setValues({ ...defaults, ...materialParameters<object>(params, Base.name) } as Record<string, unknown>);
@@ -193,8 +195,11 @@ export function wallMaterialClass<B extends BaseClass>(Base: B): new (options?: 
         return stateOf(this).options;
       }
       setWall(changes: WallMaterialOptions): this {
-        const next = mergedOptions(stateOf(this).options, changes);
-        applySettings(this as unknown as Material & WallMaterialFields, next, materialSettings('setWall', next, materialTileable));
+        const { options, period } = stateOf(this);
+        const next = mergedOptions(options, changes);
+        // A period built again only when something it depends on changed.
+        const keep: TileableOf = (input, wall, what) => (input === undefined ? null : tileableOption(input, period, wall, what));
+        applySettings(this as unknown as Material & WallMaterialFields, next, materialSettings('setWall', next, keep));
         return this;
       }
       override copy(source: Material): this {
@@ -213,6 +218,7 @@ export function wallMaterialClass<B extends BaseClass>(Base: B): new (options?: 
           w.wallEdgeBlocks.value.copy(u.wallEdgeBlocks.value);
           me.options = { ...from.options };
           me.defines = { ...from.defines };
+          me.period = from.period;
           me.user = from.user;
         }
         // Three's copy resets defines (Standard, Physical): the wall's go back on top.
@@ -253,6 +259,7 @@ function applySettings(material: Material & WallMaterialFields, o: WallMaterialO
   }
   s.options = o;
   s.defines = defines;
+  s.period = m.period;
   material.userData.stochasticWall = plainOptions(o);
 }
 
