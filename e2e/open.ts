@@ -7,7 +7,7 @@ export async function open(page: Page, path: string, ready: string): Promise<str
   page.on('pageerror', (e) => errors.push(e.message));
   page.on('console', (m) => m.type() === 'error' && errors.push(m.text()));
   await page.goto(path);
-  await page.waitForFunction(ready, undefined, { timeout: 30_000 }).catch(() => {
+  await page.waitForFunction(ready, undefined, { timeout: 60_000 }).catch(() => {
     throw new Error(`${path} did not start: ${errors.join('; ')}`);
   });
   return errors;

@@ -2,6 +2,7 @@
 // WebGLRenderer: the same scene, the same picture; uniforms change it without compiling.
 import { test, expect, type Page } from '@playwright/test';
 import { readFileSync } from 'node:fs';
+import { open } from './open.js';
 
 type Comparison = { meanA: number; meanB: number; meanDifference: number; pixelDifference: number };
 declare global {
@@ -19,19 +20,13 @@ declare global {
   }
 }
 
-async function open(page: Page): Promise<void> {
-  const errors: string[] = [];
-  page.on('pageerror', (e) => errors.push(e.message));
-  await page.goto('/e2e/pages/tsl.html');
-  await page.waitForFunction(() => window.tslTest?.ready, undefined, { timeout: 60_000 }).catch(() => {
-    throw new Error(`TSL page did not start: ${errors.join('; ')}`);
-  });
-}
+/** The TSL page, started (its console errors are not checked here: the tests check what they draw). */
+const openPage = (page: Page) => open(page, '/e2e/pages/tsl.html', 'window.tslTest?.ready');
 
 for (const backend of ['webgpu', 'webgl2']) {
   test(`wallNodeMaterial on WebGPURenderer (${backend}) draws wallMaterial's picture: within 2/255 mean luminance, castle and magma`, async ({ page }) => {
     test.setTimeout(180_000);
-    await open(page);
+    await openPage(page);
     for (const options of [{ seed: 3, scale: 6 }, { seed: 4, scale: 5, shading: 'magma', maxLine: 2 }]) {
       const r = await page.evaluate(({ backend, options }) => window.tslTest.against(backend, options), { backend, options });
       console.log(`${backend} ${JSON.stringify(options)}: WebGL ${r.meanA.toFixed(2)}, TSL ${r.meanB.toFixed(2)}, mean difference ${r.meanDifference.toFixed(3)}, per pixel ${r.pixelDifference.toFixed(3)}`);
@@ -42,7 +37,7 @@ for (const backend of ['webgpu', 'webgl2']) {
 
   test(`wallNodeMaterial (${backend}) takes wallMaterial's game options: world and triplanar boxes, instances, scale [x, y], other bases; its clone draws the same with its own uniforms`, async ({ page }) => {
     test.setTimeout(240_000);
-    await open(page);
+    await openPage(page);
     const cases: [string, object, string?][] = [
       ['box', { seed: 8, scale: 5, mapping: 'world' }],
       ['box', { seed: 8, scale: 5, mapping: 'triplanar', sharpness: 2 }],
@@ -70,7 +65,7 @@ for (const backend of ['webgpu', 'webgl2']) {
 
   test(`bakeWallTextures (${backend}): the baked maps on a plane match wallNodeMaterial, and are mipmapped`, async ({ page }) => {
     test.setTimeout(180_000);
-    await open(page);
+    await openPage(page);
     for (const shading of ['castle', 'magma']) {
       for (const ambientOnly of [false, true]) {
         const r = await page.evaluate(({ backend, shading, ambientOnly }) => window.tslTest.bakedNode(backend, shading, ambientOnly), { backend, shading, ambientOnly });
@@ -85,7 +80,7 @@ for (const backend of ['webgpu', 'webgl2']) {
 
   test(`wallBrick, the TSL node function, in a node material of our own (${backend}): the core's bricks at every pixel centre, near 0 and near 2^23`, async ({ page }) => {
     test.setTimeout(120_000);
-    await open(page);
+    await openPage(page);
     for (const c of [{ seed: 7, colors: 5, maxLine: 3, scale: 8, origin: [0, 0] }, { seed: 2 ** 20, colors: 4, maxLine: Infinity, scale: 16, origin: [2 ** 23 - 64, -(2 ** 23) + 8] }]) {
       const r = await page.evaluate(({ backend, c }) => window.tslTest.brickNode(backend, { ...c, maxLine: c.maxLine ?? Infinity }), { backend, c: { ...c, maxLine: c.maxLine === Infinity ? null : c.maxLine } });
       expect(r.first, JSON.stringify(c)).toBe('');
@@ -95,7 +90,7 @@ for (const backend of ['webgpu', 'webgl2']) {
 
   test(`wallNodeMaterial (${backend}): seed, colours, scale, origin and shading change by uniform, compiling nothing`, async ({ page }) => {
     test.setTimeout(180_000);
-    await open(page);
+    await openPage(page);
     const r = await page.evaluate((b) => window.tslTest.programs(b), backend);
     console.log(`${backend}: ${JSON.stringify(r)}`);
     expect(r.firstDraw).toBeGreaterThan(0);
@@ -108,7 +103,7 @@ for (const backend of ['webgpu', 'webgl2']) {
 }
 
 test('wallMaterial and wallShaderMaterial under WebGPURenderer say once that stochastic-wall/tsl is the one to use', async ({ page }) => {
-  await open(page);
+  await openPage(page);
   const said = await page.evaluate(() => window.tslTest.mismatch());
   expect(said).toHaveLength(2);
   expect(said[0]).toMatch(/wallMaterial is for WebGLRenderer.*Use wallNodeMaterial from stochastic-wall\/tsl/);
@@ -120,7 +115,7 @@ for (const gpu of [true, false]) {
     test.setTimeout(120_000);
     // Without WebGPU: navigator.gpu hidden before the page's scripts run.
     if (!gpu) await page.addInitScript(() => Object.defineProperty(Navigator.prototype, 'gpu', { get: () => undefined }));
-    await open(page);
+    await openPage(page);
     const readme = readFileSync(new URL('../README.md', import.meta.url), 'utf8');
     const code = /```ts webgpu\n([\s\S]*?)```/.exec(readme)![1]!;
     const r = await page.evaluate((c) => window.tslTest.readme(c), code);

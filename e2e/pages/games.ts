@@ -3,6 +3,7 @@
 // WebGLRenderer and read back for e2e/games.spec.ts.
 import * as THREE from 'three';
 import { createWall, presets } from 'stochastic-wall';
+import { blocks, channelDifference } from './pictures.js';
 import { bakeWallTextures, wallMaterial, WallMaterial, wallShaderMaterial, wallWorldPoint, type WallMaterialOptions } from 'stochastic-wall/three';
 
 const renderer = new THREE.WebGLRenderer({ antialias: false, preserveDrawingBuffer: true });
@@ -36,16 +37,8 @@ function ortho(hw: number, hh: number, dir: [number, number, number] = [0, 0, 1]
 /** A 2 x 2 plane filling the 64 x 64 view. */
 const plane = (m: THREE.Material, geometry = new THREE.PlaneGeometry(2, 2), ambientOnly = false) => draw([new THREE.Mesh(geometry, m)], ortho(1, 1), 64, 64, ambientOnly);
 
-/** Mean absolute channel difference (rgb, 0..255) and the share of pixels differing by more than `over`. */
-function compare(a: Uint8Array, b: Uint8Array, over = 0): { mean: number; share: number } {
-  let sum = 0, n = 0;
-  for (let k = 0; k < a.length; k += 4) {
-    let most = 0;
-    for (let c = 0; c < 3; c++) (sum += Math.abs(a[k + c]! - b[k + c]!)), (most = Math.max(most, Math.abs(a[k + c]! - b[k + c]!)));
-    if (most > over) n++;
-  }
-  return { mean: sum / ((a.length / 4) * 3), share: n / (a.length / 4) };
-}
+/** Mean absolute channel difference (rgb, 0-255) and the share of pixels differing by more than `over` (0: any). */
+const compare = (a: Uint8Array, b: Uint8Array, over = 0) => channelDifference(a, b, over);
 
 const byte = (v: number) => Math.round(Math.min(1, Math.max(0, v)) * 255);
 
@@ -297,17 +290,6 @@ function bakedAgainstMaterial(shading: 'castle' | 'magma', ambientOnly: boolean)
   return compare(a, b, 8);
 }
 
-/** Block means (`k` x `k` texels) of an RGBA picture w x h, rows bottom up. */
-function blockMeans(px: Uint8Array, w: number, h: number, k: number): Uint8Array {
-  const out = new Uint8Array((w / k) * (h / k) * 4);
-  for (let y = 0; y < h / k; y++) for (let x = 0; x < w / k; x++) for (let c = 0; c < 4; c++) {
-    let sum = 0;
-    for (let j = 0; j < k; j++) for (let i = 0; i < k; i++) sum += px[4 * ((y * k + j) * w + x * k + i) + c]!;
-    out[4 * (y * (w / k) + x) + c] = Math.round(sum / (k * k));
-  }
-  return out;
-}
-
 /**
  * The baked albedo (64 x 64 texels, castle at 8 texels per cell) drawn unlit onto 8 x 8
  * pixels: with mipmaps each pixel is about its 8 x 8 block's mean (in sRGB bytes: the
@@ -318,10 +300,9 @@ function bakedMipmaps() {
   const baked = bakeWallTextures(renderer, { seed: 4, cells: [8, 8], size: 64 });
   const texels = readTarget(baked.albedo, 64, 64);
   const small = draw([new THREE.Mesh(new THREE.PlaneGeometry(2, 2), new THREE.MeshBasicMaterial({ map: baked.albedo }))], ortho(1, 1), 8, 8);
-  const base = new Uint8Array(8 * 8 * 4);
-  for (let y = 0; y < 8; y++) for (let x = 0; x < 8; x++) for (let c = 0; c < 4; c++) base[4 * (y * 8 + x) + c] = texels[4 * ((y * 8 + 4) * 64 + x * 8 + 4) + c]!;
+  const { means, centres } = blocks(texels, 64, 64, 8);
   baked.dispose();
-  return { againstMeans: compare(small, blockMeans(texels, 64, 64, 8)).mean, againstTexels: compare(base, blockMeans(texels, 64, 64, 8)).mean };
+  return { againstMeans: compare(small, means).mean, againstTexels: compare(centres, means).mean };
 }
 
 /**

@@ -11,6 +11,7 @@ import { uniform, uv, vec3 } from 'three/tsl';
 import { createWall, presets } from 'stochastic-wall';
 import { packShading, shadingOption } from '../../src/core/shading.js';
 import { flipRows } from './rows.js';
+import { blocks, channelDifference } from './pictures.js';
 
 /** A picture's size in pixels. */
 type Size = { w: number; h: number };
@@ -206,17 +207,6 @@ function squareScene(material: THREE.Material, ambientOnly: boolean): { scene: T
   return { scene: s, camera };
 }
 
-/** Mean absolute channel difference (0-255) and the share of pixels differing by more than 8 in a channel. */
-function channels(a: Picture, b: Picture): { mean: number; share: number } {
-  let sum = 0, n = 0;
-  for (let k = 0; k < a.length; k += 4) {
-    let most = 0;
-    for (let c = 0; c < 3; c++) (sum += Math.abs(a[k + c]! - b[k + c]!)), (most = Math.max(most, Math.abs(a[k + c]! - b[k + c]!)));
-    if (most > 8) n++;
-  }
-  return { mean: sum / ((a.length / 4) * 3), share: n / (a.length / 4) };
-}
-
 /** stochastic-wall/tsl's bakeWallTextures on `backend`: a plane dressed with its maps against wallNodeMaterial, one texel per pixel; and the albedo minified 8 times against its block means. */
 async function bakedNode(backend: 'webgpu' | 'webgl2', shading: 'castle' | 'magma', ambientOnly: boolean) {
   const r = await gpuRenderer(backend);
@@ -224,22 +214,14 @@ async function bakedNode(backend: 'webgpu' | 'webgl2', shading: 'castle' | 'magm
   const o = { seed: 11, colors: 5, maxLine: 4, shading, origin: [20, -6] as [number, number] };
   const baked = bakeWallTextures(r, { ...o, cells: [8 / presets[shading].aspect, 8], size: 64 });
   const dressed = squareScene(new GPU.MeshStandardNodeMaterial(baked.parameters), ambientOnly), wall = squareScene(wallNodeMaterial({ ...o, scale: 8 }), ambientOnly);
-  const result = channels(await drawScene(r, dressed.scene, dressed.camera, size), await drawScene(r, wall.scene, wall.camera, size));
+  const result = channelDifference(await drawScene(r, dressed.scene, dressed.camera, size), await drawScene(r, wall.scene, wall.camera, size), 8);
   // Mipmaps: the albedo unlit on 8 x 8 pixels, against the means of its 8 x 8 blocks (as
   // it draws unlit at one texel per pixel: upright, whatever the texture's row order).
   const unlit = squareScene(new GPU.MeshBasicNodeMaterial({ map: baked.albedo }), true);
-  const flat = await drawScene(r, unlit.scene, unlit.camera, size);
-  const means = new Uint8Array(8 * 8 * 4), centres = new Uint8Array(8 * 8 * 4);
-  for (let y = 0; y < 8; y++) for (let x = 0; x < 8; x++) for (let c = 0; c < 4; c++) {
-    let sum = 0;
-    for (let j = 0; j < 8; j++) for (let i = 0; i < 8; i++) sum += flat[4 * ((y * 8 + j) * 64 + x * 8 + i) + c]!;
-    means[4 * (y * 8 + x) + c] = Math.round(sum / 64);
-    centres[4 * (y * 8 + x) + c] = flat[4 * ((y * 8 + 4) * 64 + x * 8 + 4) + c]!;
-  }
-  const small = squareScene(new GPU.MeshBasicNodeMaterial({ map: baked.albedo }), true);
-  const minified = await drawScene(r, small.scene, small.camera, { w: 8, h: 8 });
+  const { means, centres } = blocks(await drawScene(r, unlit.scene, unlit.camera, size), 64, 64, 8);
+  const minified = await drawScene(r, unlit.scene, unlit.camera, { w: 8, h: 8 });
   baked.dispose();
-  return { ...result, mipAgainstMeans: channels(minified, means).mean, mipAgainstTexels: channels(centres, means).mean };
+  return { ...result, mipAgainstMeans: channelDifference(minified, means, 8).mean, mipAgainstTexels: channelDifference(centres, means, 8).mean };
 }
 
 /**

@@ -99,6 +99,20 @@ export function readField(name: string, object: object, key: string | number): u
 }
 
 /**
+ * The finite numbers `keys` of `value`, an object (`what` takes it as `name`; `hint`
+ * after its shape in the TypeError, e.g. ' (a three.js vector)'); RangeError naming
+ * `name.key` for a field that is not a finite number.
+ */
+export function finiteFields(what: string, name: string, value: unknown, keys: readonly string[], hint: string): number[] {
+  if (typeof value !== 'object' || value === null) throw new TypeError(`${what} takes ${name}, an { ${keys.join(', ')} } object${hint}, got ${formatValue(value)}`);
+  return keys.map((k) => {
+    const v = readField(`${name}.${k}`, value, k);
+    if (typeof v !== 'number' || !Number.isFinite(v)) throw new RangeError(`${name}.${k} must be a finite number, got ${formatValue(v)}`);
+    return v;
+  });
+}
+
+/**
  * The elements of an array argument `name` as a plain array (own elements only, each
  * read once: a hole or a Proxy trap cannot slip a prototype's value in), or null when
  * `value` is not an array; a trap that throws is a TypeError naming it.

@@ -68,7 +68,7 @@ export function bakeSettings(options: BakeOptions | undefined, maxTexture: numbe
 }
 
 /** The maps a bake draws, in order. */
-export const BAKED_MAPS = ['albedo', 'normal', 'roughness', 'height', 'emission'] as const;
+const BAKED_MAPS = ['albedo', 'normal', 'roughness', 'height', 'emission'] as const;
 /** One of BAKED_MAPS. */
 export type BakedMap = (typeof BAKED_MAPS)[number];
 
@@ -101,12 +101,49 @@ export function targetOptions(map: BakedMap, heightTexels: 'half' | 'float', c: 
   };
 }
 
-/** The textures of a bake, its normalScale, the MeshStandardMaterial parameters that draw them and a dispose of the targets behind them. */
-export function bakedResult<T, V>(textures: Record<BakedMap, T>, normalScale: V, targets: { dispose(): void }[]) {
-  const { albedo, normal, roughness, emission } = textures;
-  return {
-    ...textures, normalScale,
-    parameters: { map: albedo, normalMap: normal, normalScale, roughnessMap: roughness, aoMap: roughness, emissiveMap: emission, emissive: 0xffffff, roughness: 1, metalness: 0 },
-    dispose: () => targets.forEach((t) => t.dispose()),
-  };
+/** A three.js renderer of either kind, as a bake uses it (this module imports no three.js). */
+export interface BakeRenderer<T> {
+  getRenderTarget(): T | null;
+  setRenderTarget(target: T | null): void;
+  render(scene: never, camera: never): void;
+}
+
+/**
+ * Draws each of BAKED_MAPS with `material(map)` on `quad` into `target(map)`, the
+ * renderer's own target restored after (and the quad's geometry freed); the maps'
+ * textures, their normalScale, the MeshStandardMaterial parameters that draw them, and
+ * a dispose of the targets. A failed bake frees the targets it made.
+ */
+export function drawMaps<T extends { texture: X; dispose(): void }, X, V>(
+  renderer: BakeRenderer<T>,
+  view: { scene: object; camera: object; quad: { material: unknown; geometry: { dispose(): void } } },
+  target: (map: BakedMap) => T,
+  material: (map: BakedMap) => { dispose(): void },
+  normalScale: V,
+) {
+  const previous = renderer.getRenderTarget();
+  const targets: T[] = [];
+  try {
+    const textures = Object.fromEntries(BAKED_MAPS.map((map) => {
+      const t = target(map), m = material(map);
+      targets.push(t);
+      view.quad.material = m;
+      renderer.setRenderTarget(t);
+      renderer.render(view.scene as never, view.camera as never);
+      m.dispose();
+      return [map, t.texture];
+    })) as Record<BakedMap, X>;
+    const { albedo, normal, roughness, emission } = textures;
+    return {
+      ...textures, normalScale,
+      parameters: { map: albedo, normalMap: normal, normalScale, roughnessMap: roughness, aoMap: roughness, emissiveMap: emission, emissive: 0xffffff, roughness: 1, metalness: 0 },
+      dispose: () => targets.forEach((t) => t.dispose()),
+    };
+  } catch (e) {
+    targets.forEach((t) => t.dispose());
+    throw e;
+  } finally {
+    renderer.setRenderTarget(previous);
+    view.quad.geometry.dispose();
+  }
 }

@@ -7,7 +7,7 @@ import {
   RepeatWrapping, Scene, SRGBColorSpace, Vector2, WebGLRenderTarget, type RenderTargetOptions, type Texture, type WebGLRenderer,
 } from 'three';
 import { formatValue } from '../core/check.js';
-import { BAKED_MAPS, bakedResult, bakeSettings, targetOptions, type BakedMap, type BakeOptions } from '../render/bake.js';
+import { bakeSettings, drawMaps, targetOptions, type BakedMap, type BakeOptions } from '../render/bake.js';
 import { unlitWallMaterial } from './material.js';
 import { materialTileable } from '../render/tileable.js';
 
@@ -62,27 +62,13 @@ export function bakeWallTextures(renderer: WebGLRenderer, options?: BakeOptions)
   const { width: w, height: h, material: m, normalY, heightTexels: height, normalScale: [nx, ny] } = bakeSettings(options, renderer.capabilities.maxTextureSize, materialTileable);
   const wrap = m.period ? RepeatWrapping : ClampToEdgeWrapping;
   const anisotropy = renderer.capabilities.getMaxAnisotropy();
-  const camera = new OrthographicCamera(-1, 1, 1, -1, 0, 1);
-  const geometry = new PlaneGeometry(2, 2);
-  const scene = new Scene();
-  const quad = new Mesh(geometry);
-  scene.add(quad);
-  const previous = renderer.getRenderTarget();
-  const targets: WebGLRenderTarget[] = [];
-  const bake = (map: BakedMap): Texture => {
-    const target = new WebGLRenderTarget(w, h, { ...(targetOptions(map, height, THREE_CONSTANTS) as RenderTargetOptions), wrapS: wrap, wrapT: wrap, anisotropy });
-    const material = unlitWallMaterial(m, { WALL_NORMAL_Y: normalY }, `  WallFragment f = wallFragment();\n  WallSurface o = f.surface;\n  gl_FragColor = ${MAPS[map]};`);
-    quad.material = material;
-    renderer.setRenderTarget(target);
-    renderer.render(scene, camera);
-    material.dispose();
-    targets.push(target);
-    return target.texture;
-  };
-  try {
-    return bakedResult(Object.fromEntries(BAKED_MAPS.map((k) => [k, bake(k)])) as Record<BakedMap, Texture>, new Vector2(nx, ny), targets);
-  } finally {
-    renderer.setRenderTarget(previous);
-    geometry.dispose();
-  }
+  const quad = new Mesh(new PlaneGeometry(2, 2));
+  const view = { scene: new Scene().add(quad), camera: new OrthographicCamera(-1, 1, 1, -1, 0, 1), quad };
+  return drawMaps<WebGLRenderTarget, Texture, Vector2>(
+    renderer,
+    view,
+    (map) => new WebGLRenderTarget(w, h, { ...(targetOptions(map, height, THREE_CONSTANTS) as RenderTargetOptions), wrapS: wrap, wrapT: wrap, anisotropy }),
+    (map) => unlitWallMaterial(m, { WALL_NORMAL_Y: normalY }, `  WallFragment f = wallFragment();\n  WallSurface o = f.surface;\n  gl_FragColor = ${MAPS[map]};`),
+    new Vector2(nx, ny),
+  );
 }

@@ -4,7 +4,7 @@
 // the centre). No three.js import: a game's physics runs without a renderer.
 import type { Brick } from '../core/brick.js';
 import type { Wall } from '../core/wall.js';
-import { checkOptions, formatValue, readField } from '../core/check.js';
+import { checkOptions, finiteFields, formatValue } from '../core/check.js';
 import { MATERIAL_KNOWN, placement, type WallMaterialOptions } from '../render/material.js';
 
 /** One box: its centre and half extents in the mapping's units (x along u, y along v, z out of the wall, the face at z = 0), and the bricks it covers. */
@@ -47,12 +47,7 @@ function checkNumber(name: string, value: unknown, fallback: number, ok: (v: num
  */
 export function wallColliders(wall: Wall, region: WallRegion, options?: WallColliderOptions): WallCollider[] {
   if (typeof wall !== 'object' || wall === null || typeof (wall as Partial<Wall>).bricksIn !== 'function') throw new TypeError(`wallColliders takes wall, a Wall (createWall's), got ${formatValue(wall)}`);
-  if (typeof region !== 'object' || region === null) throw new TypeError(`wallColliders takes region, an { x0, y0, x1, y1 } object, got ${formatValue(region)}`);
-  const [x0, y0, x1, y1] = (['x0', 'y0', 'x1', 'y1'] as const).map((k) => {
-    const v = readField(`region.${k}`, region, k);
-    if (typeof v !== 'number' || !Number.isFinite(v)) throw new RangeError(`region.${k} must be a finite number, got ${formatValue(v)}`);
-    return v;
-  }) as [number, number, number, number];
+  const [x0, y0, x1, y1] = finiteFields('wallColliders', 'region', region, ['x0', 'y0', 'x1', 'y1'], '') as [number, number, number, number];
   if (!(x0 < x1 && y0 < y1)) throw new RangeError(`region must have x0 < x1 and y0 < y1, got ${formatValue(region)}`);
   const o = checkOptions('wallColliders', options, [...MATERIAL_KNOWN, 'depth', 'gap', 'mergeRows', 'material', 'baseMaterial', 'view']);
   const { scale, ox, oy, look } = placement(o);

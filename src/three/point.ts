@@ -1,20 +1,10 @@
 // From a point on a mesh to the wall point (cells) a wall material draws there, for
 // picking with the core: wall.brickAt(...wallPoint(hit.uv, options)).
-import { checkOptions, formatValue, readField } from '../core/check.js';
+import { checkOptions, finiteFields, formatValue } from '../core/check.js';
 import { MATERIAL_KNOWN as KNOWN, mappedPoint, placement, type WallMaterialOptions } from '../render/material.js';
 
 /** A material's or wallColliders' options: what places the wall is read, the rest allowed. */
 type PointOptions = WallMaterialOptions & { view?: unknown; material?: unknown; baseMaterial?: unknown; depth?: unknown; gap?: unknown; mergeRows?: unknown };
-
-/** The finite numbers `keys` of `value` (an object such as a three.js vector), named `name.key` in errors. */
-function finiteFields(what: string, name: string, value: unknown, keys: readonly string[]): number[] {
-  if (typeof value !== 'object' || value === null) throw new TypeError(`${what} takes ${name}, an { ${keys.join(', ')} } object (a three.js vector), got ${formatValue(value)}`);
-  return keys.map((k) => {
-    const v = readField(`${name}.${k}`, value, k);
-    if (typeof v !== 'number' || !Number.isFinite(v)) throw new RangeError(`${name}.${k} must be a finite number, got ${formatValue(v)}`);
-    return v;
-  });
-}
 
 /** Options for the wall point: a material's or wallColliders' options object will do. */
 const POINT_KNOWN = [...KNOWN, 'view', 'material', 'baseMaterial', 'depth', 'gap', 'mergeRows'];
@@ -25,7 +15,7 @@ const POINT_KNOWN = [...KNOWN, 'view', 'material', 'baseMaterial', 'depth', 'gap
  * for picking, `wall.brickAt(...wallPoint(hit.uv, options))`. RangeError naming a bad argument.
  */
 export function wallPoint(uv: { x: number; y: number }, options?: PointOptions): [number, number] {
-  const [u, v] = finiteFields('wallPoint', 'uv', uv, ['x', 'y']) as [number, number];
+  const [u, v] = finiteFields('wallPoint', 'uv', uv, ['x', 'y'], ' (a three.js vector)') as [number, number];
   const p = placement(checkOptions('wallPoint', options, POINT_KNOWN));
   if (p.mapping !== 0) throw new RangeError(`wallPoint maps uv, but mapping is ${formatValue(options!.mapping)}: use wallWorldPoint(point, normal, options)`);
   return mappedPoint(u, v, p);
@@ -37,8 +27,8 @@ export function wallPoint(uv: { x: number; y: number }, options?: PointOptions):
  * picking, `wall.brickAt(...wallWorldPoint(hit.point, hit.face.normal (in world space), options))`.
  */
 export function wallWorldPoint(point: { x: number; y: number; z: number }, normal: { x: number; y: number; z: number }, options?: PointOptions): [number, number] {
-  const [x, y, z] = finiteFields('wallWorldPoint', 'point', point, ['x', 'y', 'z']) as [number, number, number];
-  const [nx, ny, nz] = finiteFields('wallWorldPoint', 'normal', normal, ['x', 'y', 'z']) as [number, number, number];
+  const [x, y, z] = finiteFields('wallWorldPoint', 'point', point, ['x', 'y', 'z'], ' (a three.js vector)') as [number, number, number];
+  const [nx, ny, nz] = finiteFields('wallWorldPoint', 'normal', normal, ['x', 'y', 'z'], ' (a three.js vector)') as [number, number, number];
   const p = placement(checkOptions('wallWorldPoint', options, POINT_KNOWN));
   // The projection of the shader's wallProject (src/three/chunks.ts): the axis nearest the normal.
   const [ax, ay, az] = [Math.abs(nx), Math.abs(ny), Math.abs(nz)];

@@ -8,7 +8,7 @@ import {
 } from 'three/webgpu';
 import { float, normalize, pow, vec3 } from 'three/tsl';
 import { formatValue } from '../core/check.js';
-import { BAKED_MAPS, bakedResult, bakeSettings, targetOptions, type BakedMap, type BakeOptions } from '../render/bake.js';
+import { bakeSettings, drawMaps, targetOptions, type BakedMap, type BakeOptions } from '../render/bake.js';
 import type { BakedWallTextures } from '../three/bake.js';
 import { newUniforms, wallSurfaceNodes, type WallSurfaceNodes } from './material.js';
 import { NO_TILEABLE } from './nodes.js';
@@ -41,7 +41,6 @@ export function bakeWallTextures(renderer: WebGPURenderer, options?: BakeOptions
   if (r.initialized !== true) throw new Error('bakeWallTextures: the WebGPURenderer is not initialised yet: await renderer.init() first');
   const { width: w, height: h, material: m, normalY, heightTexels, normalScale: [nx, ny] } = bakeSettings(options, MAX_TEXTURE, NO_TILEABLE);
   const surface = wallSurfaceNodes(newUniforms(m), m);
-  const camera = new OrthographicCamera(-1, 1, 1, -1, 0, 1);
   // WebGPURenderer samples a render target's texture with its rows from the top (as
   // WebGPU counts them), on both backends: drawn from the top, the region then reads
   // upright at the UVs that sample it. Measured: upright, the baked plane was the
@@ -49,28 +48,19 @@ export function bakeWallTextures(renderer: WebGPURenderer, options?: BakeOptions
   const geometry = new PlaneGeometry(2, 2);
   const uvs = geometry.getAttribute('uv');
   for (let k = 0; k < uvs.count; k++) uvs.setY(k, 1 - uvs.getY(k));
-  const scene = new Scene();
   const quad = new Mesh(geometry);
-  scene.add(quad);
-  const previous = renderer.getRenderTarget();
-  const targets: RenderTarget[] = [];
-  const bake = (map: BakedMap): Texture => {
-    const target = new RenderTarget(w, h, { ...(targetOptions(map, heightTexels, TSL_CONSTANTS) as RenderTargetOptions), wrapS: ClampToEdgeWrapping, wrapT: ClampToEdgeWrapping });
-    const material = new MeshBasicNodeMaterial();
-    material.colorNode = MAPS[map](surface, normalY) as Node<'vec3'>;
-    material.toneMapped = false;
-    material.fog = false;
-    quad.material = material;
-    renderer.setRenderTarget(target);
-    renderer.render(scene, camera);
-    material.dispose();
-    targets.push(target);
-    return target.texture;
-  };
-  try {
-    return bakedResult(Object.fromEntries(BAKED_MAPS.map((k) => [k, bake(k)])) as Record<BakedMap, Texture>, new Vector2(nx, ny), targets);
-  } finally {
-    renderer.setRenderTarget(previous);
-    geometry.dispose();
-  }
+  const view = { scene: new Scene().add(quad), camera: new OrthographicCamera(-1, 1, 1, -1, 0, 1), quad };
+  return drawMaps<RenderTarget, Texture, Vector2>(
+    renderer,
+    view,
+    (map) => new RenderTarget(w, h, { ...(targetOptions(map, heightTexels, TSL_CONSTANTS) as RenderTargetOptions), wrapS: ClampToEdgeWrapping, wrapT: ClampToEdgeWrapping }),
+    (map) => {
+      const material = new MeshBasicNodeMaterial();
+      material.colorNode = MAPS[map](surface, normalY) as Node<'vec3'>;
+      material.toneMapped = false;
+      material.fog = false;
+      return material;
+    },
+    new Vector2(nx, ny),
+  );
 }
