@@ -55,12 +55,14 @@ test.describe('three.js for games', () => {
 
   test('triplanar: a box shows three different faces; at sharpness 64 each flat face is the world projection', async ({ page }) => {
     const r = await call(page, 'triplanarBox');
-    console.log(`triplanar box: ${JSON.stringify({ pixels: r.pixels, differ: r.differ, sharp: r.sharpAgainstWorld, blended: r.blendedAgainstWorld })}`);
+    console.log(`triplanar box: ${JSON.stringify({ pixels: r.pixels, differ: r.differ, sharp: r.sharpAgainstWorld, blended: r.blendedAgainstWorld, turned: r.turnedAgainstWorld })}`);
     for (const n of r.pixels) expect(n).toBeGreaterThan(1000);
     for (const d of r.differ) expect(d).toBeGreaterThan(10);
     expect(r.sharpAgainstWorld.share).toBeLessThan(0.002);
     // At sharpness 4 a flat face still weighs one projection only (the others are 0).
     expect(r.blendedAgainstWorld.share).toBeLessThan(0.002);
+    // Turned 20 degrees, a weight under 2% of the sum is dropped: still the world projection.
+    expect(r.turnedAgainstWorld.mean).toBe(0);
   });
 
   test('a 6 x 1.5 plane with scale [24, 6] has square cells: every pixel is the core brick of its square point', async ({ page }) => {

@@ -16,6 +16,7 @@ describe('WallMaterial (stochastic-wall/three)', () => {
   it('clones and copies with uniforms of its own, the live values, the defines and the options', () => {
     const m = wallMaterial({ seed: 4, scale: [3, 2], mapping: 'world', shading: 'magma', material: { roughness: 0.7 } });
     m.wall.wallOrigin.value.set(5, 6); // by hand: the clone takes the live value
+    m.wall.wallSharpness.value = 7;
     const c = m.clone();
     expect(c).toBeInstanceOf(WallMaterial);
     expect(c).toBeInstanceOf(THREE.MeshStandardMaterial);
@@ -30,7 +31,11 @@ describe('WallMaterial (stochastic-wall/three)', () => {
     expect(c.defines).toMatchObject({ STANDARD: '', WALL_MAPPING: 1 });
     expect(c.roughness).toBe(0.7);
     expect(c.wallOptions).toEqual(m.wallOptions);
+    // Every uniform holds the source's value in an object of its own.
+    const values = (w: typeof m.wall) => Object.entries(w).map(([k, u]) => [k, u.value && typeof u.value === 'object' && 'toArray' in u.value ? u.value.toArray() : u.value instanceof Float32Array ? [...u.value] : u.value]);
+    expect(values(c.wall)).toEqual(values(m.wall));
     c.setWall({ seed: 8 });
+    expect(c.wall.wallParams.value.x).toBe(8);
     expect(m.wall.wallParams.value.x).toBe(4);
     const copied = new WallMaterial().copy(m);
     expect(copied.wall.wallOrigin.value.toArray()).toEqual([5, 6]);
@@ -113,7 +118,8 @@ describe('WallMaterial (stochastic-wall/three)', () => {
     expect(w.wall.wallEdgeMap.value).toBe(map);
     w.setWall({ seed: 4 });
     expect(w.wall.wallEdgeMap.value).not.toBe(map);
-    expect(w.clone().wall.wallEdgeMap.value).toBe(w.wall.wallEdgeMap.value);
+    const c = w.clone();
+    expect([c.wall.wallEdgeMap.value, c.wall.wallEdgeBlocks.value.toArray(), c.defines!.WALL_EDGE_MAP]).toEqual([w.wall.wallEdgeMap.value, [4, 3], 1]);
     w.setWall({ tileable: undefined });
     expect([w.wall.wallEdgeMap.value, w.defines!.WALL_EDGE_MAP]).toEqual([null, undefined]);
   });
@@ -123,9 +129,16 @@ describe('the wall point of picking', () => {
   it('wallWorldPoint projects along the axis nearest the normal, as the world mapping does', () => {
     const o = { scale: [4, 2] as [number, number], origin: [10, -3] as [number, number], shading: 'castle' as const };
     const a = presets.castle.aspect;
-    expect(wallWorldPoint({ x: 1, y: 2, z: 3 }, { x: 0, y: 0, z: 1 }, o)).toEqual([10 + (1 * 4) / a, -3 + 2 * 2]);
-    expect(wallWorldPoint({ x: 1, y: 2, z: 3 }, { x: 0.9, y: 0.1, z: 0.2 }, o)).toEqual([10 + (-3 * 4) / a, -3 + 2 * 2]);
-    expect(wallWorldPoint({ x: 1, y: 2, z: 3 }, { x: 0.1, y: -0.9, z: 0.2 }, o)).toEqual([10 + (1 * 4) / a, -3 + 3 * 2]);
+    // Each face of a box, both ways: the plane's point (u, v), its u signed by the normal.
+    const faces: [{ x: number; y: number; z: number }, [number, number]][] = [
+      [{ x: 0, y: 0, z: 1 }, [1, 2]],
+      [{ x: 0.2, y: 0.1, z: -0.9 }, [-1, 2]],
+      [{ x: 0.9, y: 0.1, z: 0.2 }, [-3, 2]],
+      [{ x: -0.9, y: 0.1, z: 0.2 }, [3, 2]],
+      [{ x: 0.1, y: 0.9, z: 0.2 }, [1, -3]],
+      [{ x: 0.1, y: -0.9, z: 0.2 }, [1, 3]],
+    ];
+    for (const [n, [u, v]] of faces) expect(wallWorldPoint({ x: 1, y: 2, z: 3 }, n, o)).toEqual([10 + (u * 4) / a, -3 + v * 2]);
     expect(() => wallPoint({ x: 0, y: 0 }, { mapping: 'world' })).toThrow('wallPoint maps uv, but mapping is the string "world": use wallWorldPoint(point, normal, options)');
     expect(() => wallWorldPoint({ x: 0, y: 0, z: NaN }, { x: 0, y: 0, z: 1 })).toThrow('point.z must be a finite number, got NaN');
     // The core's brick there is the one picking names.
@@ -138,6 +151,8 @@ describe('WallNodeMaterial (stochastic-wall/tsl)', () => {
   it('clones with uniforms and nodes of its own, the live values kept', () => {
     const m = wallNodeMaterial({ seed: 4, scale: [3, 2], mapping: 'triplanar', material: { roughness: 0.6 } });
     m.wall.origin.value.set(5, 6);
+    m.wall.sharpness.value = 7;
+    m.wall.shading[3]!.value.set(1, 2, 3, 4);
     const c = m.clone();
     expect(c).toBeInstanceOf(WallNodeMaterial);
     expect(c).toBeInstanceOf(MeshStandardNodeMaterial);
@@ -147,7 +162,12 @@ describe('WallNodeMaterial (stochastic-wall/tsl)', () => {
     expect(c.wall.origin.value.toArray()).toEqual([5, 6]);
     expect(c.wall.scale.value.toArray()).toEqual([3, 2]);
     expect(c.roughness).toBe(0.6);
+    // Every uniform holds the source's live value.
+    const value = (v: unknown): unknown => (typeof v === 'object' && v !== null && 'toArray' in v ? (v as { toArray(): number[] }).toArray() : v);
+    const values = (w: typeof m.wall) => Object.entries(w).map(([k, u]) => [k, Array.isArray(u) ? u.map((s: { value: unknown }) => value(s.value)) : value((u as { value: unknown }).value)]);
+    expect(values(c.wall)).toEqual(values(m.wall));
     c.setWall({ seed: 8 });
+    expect(c.wall.params.value.x).toBe(8);
     expect(m.wall.params.value.x).toBe(4);
   });
 

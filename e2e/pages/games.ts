@@ -139,7 +139,11 @@ function instances() {
 /** A box seen from (1, 1, 1): its three faces' pixels, with triplanar (and at sharpness 64, against world mapping). */
 function triplanarBox() {
   const camera = ortho(1.2, 1.2, [1, 1, 1]);
-  const box = (m: THREE.Material) => draw([new THREE.Mesh(new THREE.BoxGeometry(1.4, 1.4, 1.4), m)], camera, 96, 96);
+  const box = (m: THREE.Material, yaw = 0) => {
+    const mesh = new THREE.Mesh(new THREE.BoxGeometry(1.4, 1.4, 1.4), m);
+    mesh.rotation.y = yaw;
+    return draw([mesh], camera, 96, 96);
+  };
   const o = { seed: 8, scale: 5 } as const;
   const tri = box(wallMaterial({ ...o, mapping: 'triplanar' }));
   // The three faces as the normals view tells them apart (a flat-shaded box: one normal per face).
@@ -170,10 +174,14 @@ function triplanarBox() {
     return sum / n;
   };
   const sharp = box(wallMaterial({ ...o, mapping: 'triplanar', sharpness: 64 })), world = box(wallMaterial({ ...o, mapping: 'world' }));
+  // Turned 20 degrees, the side faces' second projection weighs tan(20)^4 = 1.7% of the sum at
+  // sharpness 4: under the 2% cut, so each face still draws one projection.
+  const yaw = (20 * Math.PI) / 180;
+  const turned = compare(box(wallMaterial({ ...o, mapping: 'triplanar' }), yaw), box(wallMaterial({ ...o, mapping: 'world' }), yaw));
   return {
     pixels: faces.map((f) => f.length), histograms: faces.map(histogram),
     differ: [differ(0, 1), differ(1, 2), differ(0, 2)],
-    sharpAgainstWorld: compare(sharp, world), blendedAgainstWorld: compare(tri, world),
+    sharpAgainstWorld: compare(sharp, world), blendedAgainstWorld: compare(tri, world), turnedAgainstWorld: turned,
     triplanarFacesMax: sameFaces(tri),
   };
 }
