@@ -43,7 +43,7 @@ test.describe('three.js for games', () => {
     }
   });
 
-  test('world mapping ignores the UVs, and the instances of an InstancedMesh differ (uv: with wallInstanceOrigin)', async ({ page }) => {
+  test('world mapping ignores the UVs, the instances of an InstancedMesh differ (uv: with wallInstanceOrigin), a BatchedMesh draws as its meshes', async ({ page }) => {
     const r = await call(page, 'worldIgnoresUvs');
     expect(r.world.mean).toBe(0);
     expect(r.uv.mean).toBeGreaterThan(5);
@@ -51,6 +51,10 @@ test.describe('three.js for games', () => {
     expect(i.uv.mean).toBe(0); // the same UVs, the same origin: identical instances
     expect(i.world.mean).toBeGreaterThan(5);
     expect(i.uvWithOrigins.mean).toBeGreaterThan(5);
+    // A BatchedMesh draws what the same meshes draw one by one.
+    console.log(`batched against meshes: ${JSON.stringify({ world: i.batchedWorld, triplanar: i.batchedTriplanar })}`);
+    expect(i.batchedWorld.share).toBeLessThan(0.002);
+    expect(i.batchedTriplanar.share).toBeLessThan(0.002);
   });
 
   test('triplanar: a box shows three different faces; at sharpness 64 each flat face is the world projection', async ({ page }) => {

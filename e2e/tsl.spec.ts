@@ -35,7 +35,7 @@ for (const backend of ['webgpu', 'webgl2']) {
     }
   });
 
-  test(`wallNodeMaterial (${backend}) takes wallMaterial's game options: world and triplanar boxes, instances, scale [x, y], other bases; its clone draws the same with its own uniforms`, async ({ page }) => {
+  test(`wallNodeMaterial (${backend}) takes wallMaterial's game options: world and triplanar boxes, instances, a BatchedMesh, scale [x, y], other bases; its clone draws the same with its own uniforms`, async ({ page }) => {
     test.setTimeout(240_000);
     await openPage(page);
     const cases: [string, object, string?][] = [
@@ -44,6 +44,8 @@ for (const backend of ['webgpu', 'webgl2']) {
       ['sphere', { seed: 5, scale: 6, mapping: 'triplanar', sharpness: 3 }],
       ['instances', { seed: 3, scale: 6 }],
       ['instances', { seed: 3, scale: 6, mapping: 'world', shading: 'cobblestone' }],
+      ['batched', { seed: 6, scale: 6, mapping: 'world' }],
+      ['batched', { seed: 6, scale: 6, mapping: 'triplanar' }],
       ['long', { seed: 12, scale: [24, 6] }, 'lambert'],
       ['long', { seed: 12, scale: [24, 6], shading: 'magma' }, 'physical'],
       ['long', { seed: 2, scale: [12, 3] }, 'phong'],

@@ -133,7 +133,24 @@ function instances() {
     return compare(left, right);
   };
   const o = { seed: 3, scale: 6 } as const;
-  return { world: halves(wallMaterial({ ...o, mapping: 'world' })), uv: halves(wallMaterial(o)), uvWithOrigins: halves(wallMaterial(o), [0, 0, 1000, -77]) };
+  // A BatchedMesh (batchingMatrix) of a plane and a box, turned, against the same two as meshes.
+  const places = [new THREE.Matrix4().makeTranslation(-0.5, 0.2, 0), new THREE.Matrix4().makeRotationY(0.6).setPosition(0.45, -0.3, -0.5)];
+  const shapes = [new THREE.PlaneGeometry(0.9, 1.2), new THREE.BoxGeometry(0.6, 0.6, 0.6)];
+  const camera = ortho(1, 1, [0.3, 0.4, 1]);
+  const batchedAgainstMeshes = (material: THREE.Material) => {
+    const batched = new THREE.BatchedMesh(2, 1000, 1000, material);
+    shapes.forEach((g, k) => batched.setMatrixAt(batched.addInstance(batched.addGeometry(g)), places[k]!));
+    const meshes = shapes.map((g, k) => {
+      const mesh = new THREE.Mesh(g, material);
+      mesh.applyMatrix4(places[k]!);
+      return mesh;
+    });
+    return compare(draw([batched], camera, 64, 64), draw(meshes, camera, 64, 64));
+  };
+  return {
+    world: halves(wallMaterial({ ...o, mapping: 'world' })), uv: halves(wallMaterial(o)), uvWithOrigins: halves(wallMaterial(o), [0, 0, 1000, -77]),
+    batchedWorld: batchedAgainstMeshes(wallMaterial({ ...o, mapping: 'world' })), batchedTriplanar: batchedAgainstMeshes(wallMaterial({ ...o, mapping: 'triplanar' })),
+  };
 }
 
 /** A box seen from (1, 1, 1): its three faces' pixels, with triplanar (and at sharpness 64, against world mapping). */

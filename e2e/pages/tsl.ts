@@ -137,6 +137,8 @@ const GAME_SCENES = {
     g.setAttribute('wallInstanceOrigin', new THREE.InstancedBufferAttribute(new Float32Array([0, 0, 1000, -77]), 2));
     return g;
   },
+  // A plane and a box in one BatchedMesh, each placed and turned (batchingMatrix).
+  batched: () => new THREE.BoxGeometry(0.7, 0.7, 0.7),
   // A sphere: every blend of triplanar's three projections.
   sphere: () => new THREE.SphereGeometry(0.95, 32, 16),
   // A 6 x 1.5 plane (scale [24, 6]: square cells).
@@ -156,6 +158,11 @@ function gameScene(kind: keyof typeof GAME_SCENES, material: THREE.Material): { 
     m.setMatrixAt(0, new THREE.Matrix4().makeTranslation(-0.5, 0, 0));
     m.setMatrixAt(1, new THREE.Matrix4().makeTranslation(0.5, 0, 0));
     mesh = m;
+  } else if (kind === 'batched') {
+    const b = new THREE.BatchedMesh(2, 1000, 1000, material);
+    b.setMatrixAt(b.addInstance(b.addGeometry(new THREE.PlaneGeometry(0.9, 1.2))), new THREE.Matrix4().makeTranslation(-0.6, 0.1, 0));
+    b.setMatrixAt(b.addInstance(b.addGeometry(geometry)), new THREE.Matrix4().makeRotationFromEuler(new THREE.Euler(0.5, 0.6, 0)).setPosition(0.6, -0.1, 0));
+    mesh = b as unknown as THREE.Mesh;
   } else mesh = new THREE.Mesh(geometry, material);
   s.add(mesh);
   const light = new THREE.DirectionalLight(0xffffff, 2);
