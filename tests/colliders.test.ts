@@ -1,12 +1,13 @@
 // wallColliders: one box per brick of a region, their union the region (less the gaps),
 // rows merged on request, in the units the materials map the wall in; and the cannon-es
-// example (examples/physics/cannon.ts), run as it is.
+// and Rapier examples (examples/physics/), run as they are.
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { createWall } from '../src/index.js';
 import { wallColliders, wallPoint, type WallCollider } from '../src/three.js';
 import { presets } from '../src/core/shading.js';
 import { dropBall } from '../examples/physics/cannon.js';
+import { dropBallRapier } from '../examples/physics/rapier.js';
 
 /** The boxes whose faces hold point (x, y), grown by `e` on each side (centre and half extents round: e > 0 finds every box touching it, e < 0 only boxes it is well inside). */
 const within = (boxes: WallCollider[], x: number, y: number, e: number) =>
@@ -78,10 +79,13 @@ describe('wallColliders', () => {
   });
 });
 
-describe('the cannon-es example', () => {
-  it('rests a dropped ball on the floor of brick boxes, on the brick the core names under it', () => {
+describe('the physics examples: cannon-es and Rapier', () => {
+  it.each([
+    ['cannon-es', async (x: number, y: number) => dropBall(x, y)],
+    ['Rapier', dropBallRapier],
+  ])('%s rests a dropped ball on the floor of brick boxes, on the brick the core names under it', async (_, drop) => {
     for (const [x, y] of [[1.3, 0.7], [3.1, 1.55], [2.2, 0.9]] as const) {
-      const r = dropBall(x, y);
+      const r = await drop(x, y);
       expect(r.boxes).toBeGreaterThan(100);
       expect(r.rest[2]).toBeCloseTo(0.05, 2); // on the face (z = 0), its radius above
       expect(r.fall).toBeLessThan(0.01); // at rest on it (it may roll off a gap's edge)
