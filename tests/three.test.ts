@@ -12,6 +12,10 @@ import { presets } from '../src/core/shading.js';
 /** three's own standard shader, as WebGLRenderer hands it to onBeforeCompile. */
 const standardShader = () => ({ vertexShader: THREE.ShaderLib.standard.vertexShader, fragmentShader: THREE.ShaderLib.standard.fragmentShader, uniforms: {} as Record<string, { value: unknown }> });
 
+/** A material's uniforms by name, each value as plain numbers (vectors and slot arrays as arrays). */
+const uniformValues = (w: object) =>
+  Object.entries(w as Record<string, { value: unknown }>).map(([k, { value: v }]) => [k, v instanceof Float32Array ? [...v] : typeof v === 'object' && v !== null && 'toArray' in v ? (v as { toArray(): number[] }).toArray() : v]);
+
 describe('WallMaterial (stochastic-wall/three)', () => {
   it('clones and copies with uniforms of its own, the live values, the defines and the options', () => {
     const m = wallMaterial({ seed: 4, scale: [3, 2], mapping: 'world', shading: 'magma', material: { roughness: 0.7 } });
@@ -32,8 +36,7 @@ describe('WallMaterial (stochastic-wall/three)', () => {
     expect(c.roughness).toBe(0.7);
     expect(c.wallOptions).toEqual(m.wallOptions);
     // Every uniform holds the source's value in an object of its own.
-    const values = (w: typeof m.wall) => Object.entries(w).map(([k, u]) => [k, u.value && typeof u.value === 'object' && 'toArray' in u.value ? u.value.toArray() : u.value instanceof Float32Array ? [...u.value] : u.value]);
-    expect(values(c.wall)).toEqual(values(m.wall));
+    expect(uniformValues(c.wall)).toEqual(uniformValues(m.wall));
     c.setWall({ seed: 8 });
     expect(c.wall.wallParams.value.x).toBe(8);
     expect(m.wall.wallParams.value.x).toBe(4);
@@ -43,6 +46,20 @@ describe('WallMaterial (stochastic-wall/three)', () => {
     const json = JSON.parse(JSON.stringify(m.toJSON())) as { type: string; userData: { stochasticWall: object } };
     expect(json.type).toBe('MeshStandardMaterial');
     expect(json.userData.stochasticWall).toEqual({ seed: 4, scale: [3, 2], mapping: 'world', shading: 'magma' });
+  });
+
+  it("comes back from three's MaterialLoader: the loaded base as baseMaterial, its userData.stochasticWall as the options", () => {
+    const m = wallMaterial({ baseMaterial: THREE.MeshLambertMaterial, seed: 4, colors: 5, maxLine: 3, scale: [3, 2], mapping: 'triplanar', sharpness: 6, shading: 'magma', tileable: { width: 8, height: 6 }, material: { color: 0xff8800 } });
+    const loaded = new THREE.MaterialLoader().parse(JSON.parse(JSON.stringify(m.toJSON())));
+    expect(loaded).toBeInstanceOf(THREE.MeshLambertMaterial);
+    const back = wallMaterial({ baseMaterial: loaded, ...(loaded.userData.stochasticWall as object) });
+    expect(back).toBeInstanceOf(THREE.MeshLambertMaterial);
+    expect((back as unknown as THREE.MeshLambertMaterial).color.getHex()).toBe(0xff8800);
+    expect(back.wallOptions).toEqual(m.wallOptions);
+    expect(back.defines).toEqual(m.defines);
+    const edges = (w: typeof m.wall) => (w.wallEdgeMap.value as THREE.DataTexture).image.data;
+    expect(uniformValues(back.wall).filter(([k]) => k !== 'wallEdgeMap')).toEqual(uniformValues(m.wall).filter(([k]) => k !== 'wallEdgeMap'));
+    expect(edges(back.wall)).toEqual(edges(m.wall));
   });
 
   it("runs the wall's patch, then the user's onBeforeCompile, and keys programs by both", () => {
@@ -163,8 +180,7 @@ describe('WallNodeMaterial (stochastic-wall/tsl)', () => {
     expect(c.wall.scale.value.toArray()).toEqual([3, 2]);
     expect(c.roughness).toBe(0.6);
     // Every uniform holds the source's live value.
-    const value = (v: unknown): unknown => (typeof v === 'object' && v !== null && 'toArray' in v ? (v as { toArray(): number[] }).toArray() : v);
-    const values = (w: typeof m.wall) => Object.entries(w).map(([k, u]) => [k, Array.isArray(u) ? u.map((s: { value: unknown }) => value(s.value)) : value((u as { value: unknown }).value)]);
+    const values = ({ shading, ...rest }: typeof m.wall) => uniformValues(rest).concat(shading.map((u, k) => [`shading ${k}`, u.value.toArray()]));
     expect(values(c.wall)).toEqual(values(m.wall));
     c.setWall({ seed: 8 });
     expect(c.wall.params.value.x).toBe(8);
