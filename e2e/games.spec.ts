@@ -3,6 +3,7 @@
 // materials, a chained onBeforeCompile, live changes, baked maps.
 import { test, expect, type Page } from '@playwright/test';
 import { open } from './open.js';
+import { bundleWith, routePage } from './bundle.js';
 
 type Compare = { mean: number; share: number };
 declare global {
@@ -14,10 +15,20 @@ declare global {
 const call = <T = any>(page: Page, name: string, ...args: unknown[]): Promise<T> =>
   page.evaluate(([name, args]) => (window.gamesTest[name as string] as (...a: unknown[]) => unknown)(...(args as unknown[])), [name, args] as const) as Promise<T>;
 
-test.describe('three.js for games', () => {
+// The same page and checks on the three installed (0.187) and on the oldest release the
+// peer range names (0.160, as three-r160), the page bundled against it (e2e/bundle.ts).
+const RELEASES = [
+  { revision: '187', page: '/e2e/pages/games.html', three: null },
+  { revision: '160', page: '/compat/r160/games.html', three: 'node_modules/three-r160/build/three.module.js' },
+] as const;
+
+for (const release of RELEASES) test.describe(`three.js for games (three r${release.revision})`, () => {
   let errors: string[];
+  let bundle: Promise<string> | undefined;
   test.beforeEach(async ({ page }) => {
-    errors = await open(page, '/e2e/pages/games.html', 'window.gamesTest?.ready');
+    if (release.three) await routePage(page, release.page, await (bundle ??= bundleWith('e2e/pages/games.ts', release.three)));
+    errors = await open(page, release.page, 'window.gamesTest?.ready');
+    expect(await page.evaluate(() => window.gamesTest.revision)).toBe(release.revision);
   });
   test.afterEach(() => expect(errors).toEqual([]));
 
@@ -102,7 +113,8 @@ test.describe('three.js for games', () => {
   test('bakeWallTextures: a tileable period wraps with no seam; the baked maps on a plane match wallMaterial', async ({ page }) => {
     const s = await call(page, 'bakedSeam');
     console.log(`baked seam: ${JSON.stringify(s)}`);
-    expect(s.wrap && s.mipmapped).toBe(true);
+    expect(s.wrap && s.mipmapped && s.targets).toBe(true);
+    expect(s.insideStep).toBeGreaterThan(1); // a picture, not a blank read back
     expect(s.rolled.share).toBeLessThan(0.002);
     expect(s.wrapStep).toBeLessThan(s.insideStep * 1.5 + 2);
     // Mipmapped: minified 8 times, each pixel is its block's mean, not one texel of it.

@@ -139,7 +139,9 @@ function instances() {
   const camera = ortho(1, 1, [0.3, 0.4, 1]);
   const batchedAgainstMeshes = (material: THREE.Material) => {
     const batched = new THREE.BatchedMesh(2, 1000, 1000, material);
-    shapes.forEach((g, k) => batched.setMatrixAt(batched.addInstance(batched.addGeometry(g)), places[k]!));
+    // Before r166 (e2e/games.spec.ts also runs r160) a geometry added was its one instance.
+    const add = (g: THREE.BufferGeometry) => (typeof batched.addInstance === 'function' ? batched.addInstance(batched.addGeometry(g)) : batched.addGeometry(g));
+    shapes.forEach((g, k) => batched.setMatrixAt(add(g), places[k]!));
     const meshes = shapes.map((g, k) => {
       const mesh = new THREE.Mesh(g, material);
       mesh.applyMatrix4(places[k]!);
@@ -275,11 +277,10 @@ function live() {
   return { afterUniforms, changed: compare(changed, fresh), afterFeatures, magma: compare(magma, freshMagma), refused };
 }
 
-/** Pixels of a render target's texture. */
-function readTarget(texture: THREE.Texture, w: number, h: number): Uint8Array {
-  const target = (texture as THREE.Texture & { renderTarget?: THREE.WebGLRenderTarget }).renderTarget ?? null;
+/** Pixels of a render target. */
+function readTarget(target: THREE.RenderTarget, w: number, h: number): Uint8Array {
   const px = new Uint8Array(w * h * 4);
-  renderer.readRenderTargetPixels(target!, 0, 0, w, h, px);
+  renderer.readRenderTargetPixels(target as THREE.WebGLRenderTarget, 0, 0, w, h, px);
   return px;
 }
 
@@ -287,7 +288,7 @@ function readTarget(texture: THREE.Texture, w: number, h: number): Uint8Array {
 function bakedSeam() {
   const o = { seed: 7, colors: 4, maxLine: 3, tileable: { width: 8, height: 8 }, size: 64 } as const;
   const a = bakeWallTextures(renderer, o), b = bakeWallTextures(renderer, { ...o, origin: [4, 0] });
-  const pa = readTarget(a.albedo, 64, 64), pb = readTarget(b.albedo, 64, 64);
+  const pa = readTarget(a.targets.albedo, 64, 64), pb = readTarget(b.targets.albedo, 64, 64);
   const rolled = new Uint8Array(pa.length);
   for (let y = 0; y < 64; y++) for (let x = 0; x < 64; x++) for (let c = 0; c < 4; c++) rolled[4 * (y * 64 + x) + c] = pa[4 * (y * 64 + ((x + 32) % 64)) + c]!;
   // Across the wrap (last column to first) against inside (column 31 to 32): mean steps.
@@ -297,8 +298,9 @@ function bakedSeam() {
     return s / 192;
   };
   const wrap = [a.albedo.wrapS, a.albedo.wrapT].every((w) => w === THREE.RepeatWrapping), mipmapped = a.albedo.generateMipmaps && a.albedo.minFilter === THREE.LinearMipmapLinearFilter;
+  const targets = (Object.keys(a.targets) as (keyof typeof a.targets)[]).every((k) => a.targets[k].texture === a[k]);
   a.dispose(), b.dispose();
-  return { rolled: compare(rolled, pb, 1), wrapStep: step(63, 0), insideStep: step(31, 32), wrap, mipmapped };
+  return { rolled: compare(rolled, pb, 1), wrapStep: step(63, 0), insideStep: step(31, 32), wrap, mipmapped, targets };
 }
 
 /**
@@ -323,7 +325,7 @@ function bakedAgainstMaterial(shading: 'castle' | 'magma', ambientOnly: boolean)
  */
 function bakedMipmaps() {
   const baked = bakeWallTextures(renderer, { seed: 4, cells: [8, 8], size: 64 });
-  const texels = readTarget(baked.albedo, 64, 64);
+  const texels = readTarget(baked.targets.albedo, 64, 64);
   const small = draw([new THREE.Mesh(new THREE.PlaneGeometry(2, 2), new THREE.MeshBasicMaterial({ map: baked.albedo }))], ortho(1, 1), 8, 8);
   const { means, centres } = blocks(texels, 64, 64, 8);
   baked.dispose();
@@ -366,4 +368,4 @@ function mappingMs(w: number, h: number, frames: number): Record<string, number[
   return out;
 }
 
-Object.assign(window, { gamesTest: { mappingMs, bakedMipmaps, clones, worldView, worldIgnoresUvs, instances, triplanarBox, squareCells, bases, chained, live, bakedSeam, bakedAgainstMaterial, ready: true } });
+Object.assign(window, { gamesTest: { revision: THREE.REVISION, mappingMs, bakedMipmaps, clones, worldView, worldIgnoresUvs, instances, triplanarBox, squareCells, bases, chained, live, bakedSeam, bakedAgainstMaterial, ready: true } });

@@ -111,8 +111,8 @@ export interface BakeRenderer<T> {
 /**
  * Draws each of BAKED_MAPS with `material(map)` on `quad` into `target(map)`, the
  * renderer's own target restored after (and the quad's geometry freed); the maps'
- * textures, their normalScale, the MeshStandardMaterial parameters that draw them, and
- * a dispose of the targets. A failed bake frees the targets it made.
+ * textures, their normalScale, the MeshStandardMaterial parameters that draw them, the
+ * targets by map, and a dispose of them. A failed bake frees the targets it made.
  */
 export function drawMaps<T extends { texture: X; dispose(): void }, X, V>(
   renderer: BakeRenderer<T>,
@@ -122,11 +122,11 @@ export function drawMaps<T extends { texture: X; dispose(): void }, X, V>(
   normalScale: V,
 ) {
   const previous = renderer.getRenderTarget();
-  const targets: T[] = [];
+  const targets: Partial<Record<BakedMap, T>> = {};
+  const made = () => Object.values(targets) as T[];
   try {
     const textures = Object.fromEntries(BAKED_MAPS.map((map) => {
-      const t = target(map), m = material(map);
-      targets.push(t);
+      const t = (targets[map] = target(map)), m = material(map);
       view.quad.material = m;
       renderer.setRenderTarget(t);
       renderer.render(view.scene as never, view.camera as never);
@@ -137,10 +137,11 @@ export function drawMaps<T extends { texture: X; dispose(): void }, X, V>(
     return {
       ...textures, normalScale,
       parameters: { map: albedo, normalMap: normal, normalScale, roughnessMap: roughness, aoMap: roughness, emissiveMap: emission, emissive: 0xffffff, roughness: 1, metalness: 0 },
-      dispose: () => targets.forEach((t) => t.dispose()),
+      targets: targets as Record<BakedMap, T>,
+      dispose: () => made().forEach((t) => t.dispose()),
     };
   } catch (e) {
-    targets.forEach((t) => t.dispose());
+    made().forEach((t) => t.dispose());
     throw e;
   } finally {
     renderer.setRenderTarget(previous);

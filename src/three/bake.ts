@@ -4,7 +4,7 @@
 // one period of a tileable wall (seamless under RepeatWrapping). docs/THREE.md.
 import {
   ClampToEdgeWrapping, FloatType, HalfFloatType, LinearFilter, LinearMipmapLinearFilter, Mesh, NoColorSpace, OrthographicCamera, PlaneGeometry, RedFormat,
-  RepeatWrapping, Scene, SRGBColorSpace, Vector2, WebGLRenderTarget, type RenderTargetOptions, type Texture, type WebGLRenderer,
+  RepeatWrapping, Scene, SRGBColorSpace, Vector2, WebGLRenderTarget, type RenderTarget, type RenderTargetOptions, type Texture, type WebGLRenderer,
 } from 'three';
 import { formatValue } from '../core/check.js';
 import { bakeSettings, drawMaps, targetOptions, type BakedMap, type BakeOptions } from '../render/bake.js';
@@ -31,6 +31,8 @@ export interface BakedWallTextures {
   normalScale: Vector2;
   /** MeshStandardMaterial parameters that draw the textures: map, normalMap, normalScale, roughnessMap, aoMap, emissiveMap, emissive white. */
   parameters: { map: Texture; normalMap: Texture; normalScale: Vector2; roughnessMap: Texture; aoMap: Texture; emissiveMap: Texture; emissive: number; roughness: number; metalness: number };
+  /** The render targets the maps were drawn into, by map: read one back (readRenderTargetPixels) to save its map as a file. */
+  targets: Record<BakedMap, RenderTarget>;
   /** Frees the render targets behind the textures. */
   dispose(): void;
 }
