@@ -65,6 +65,13 @@ function messageOf(e: unknown): string {
   }
 }
 
+/** `value` (`fallback` when undefined) when it is a number `ok` accepts; else a RangeError naming `name` and the `range` allowed. */
+export function checkNumber(name: string, value: unknown, fallback: number | undefined, ok: (v: number) => boolean, range: string): number {
+  const v = value === undefined ? fallback : value;
+  if (typeof v !== 'number' || !ok(v)) throw new RangeError(`${name} must be a number in ${range}, got ${formatValue(v)}`);
+  return v;
+}
+
 /**
  * Checks that `options` is undefined or a plain object whose own enumerable keys are all
  * in `known`, and returns a snapshot of them (null prototype, each read once): a field

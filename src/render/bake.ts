@@ -1,7 +1,7 @@
 // What both bakeWallTextures take (stochastic-wall/three on WebGLRenderer,
 // stochastic-wall/tsl on WebGPURenderer): the options, checked once for both, and what a
 // bake of them draws. No three.js import (docs/THREE.md, "Baked maps").
-import { checkInteger, checkOptions, formatValue, ownElements } from '../core/check.js';
+import { checkInteger, checkNumber, checkOptions, formatValue, ownElements } from '../core/check.js';
 import { MATERIAL_KNOWN, materialSettings, placement, type MaterialSettings, type TileableOf, type WallMaterialOptions } from './material.js';
 
 /** Options of bakeWallTextures: the wall's (no mapping, scale or sharpness: the textures map the region onto UV [0, 1]^2) and the textures'. */
@@ -30,10 +30,7 @@ function cellsOption(cells: unknown, period: { width: number; height: number } |
   if (cells === undefined) return period ? [period.width, period.height] : [16, 16];
   const wh = ownElements('cells', cells);
   if (!wh || wh.length !== 2) throw new RangeError(`cells must be [width, height], two numbers, got ${formatValue(cells)}`);
-  const c = wh.map((v, k) => {
-    if (typeof v !== 'number' || !(v > 0 && v <= 2 ** 20)) throw new RangeError(`cells[${k}] must be a number in (0, 1048576], got ${formatValue(v)}`);
-    return v;
-  }) as [number, number];
+  const c = wh.map((v, k) => checkNumber(`cells[${k}]`, v, undefined, (x) => x > 0 && x <= 2 ** 20, '(0, 1048576]')) as [number, number];
   if (period && (c[0] !== period.width || c[1] !== period.height)) throw new RangeError(`cells must be the tileable wall's period [${period.width}, ${period.height}] (one period tiles seamlessly), got ${formatValue(cells)}`);
   return c;
 }

@@ -6,7 +6,7 @@
  */
 import { COORD_LIMIT, wallOptions, type WallOptions } from '../core/wall.js';
 import { dappingKind } from '../core/dapping.js';
-import { checkInteger, checkOptions, formatValue, isArray, ownElements } from '../core/check.js';
+import { checkInteger, checkNumber, checkOptions, formatValue, isArray, ownElements } from '../core/check.js';
 import { glslMaxLine } from './constants.js';
 import type { Period } from '../baselines/period.js';
 import { packShading, shadingFeatures, shadingOption, type PresetName, type Shading, type ShadingChanges } from '../core/shading.js';
@@ -64,21 +64,18 @@ export interface MaterialSettings {
   defines: Record<string, number>;
 }
 
-function checkRange(name: string, value: unknown, lo: number, hi: number, fallback: number): number {
-  const v = value === undefined ? fallback : value;
-  if (typeof v !== 'number' || !(v > lo) || !(v <= hi)) throw new RangeError(`${name} must be a number in (${lo}, ${hi}], got ${formatValue(v)}`);
-  return v;
-}
+/** A scale: a number in (0, 2^20]. */
+const checkScale = (name: string, value: unknown, fallback: number) => checkNumber(name, value, fallback, (v) => v > 0 && v <= 2 ** 20, `(0, ${2 ** 20}]`);
 
 /** The scale option as cell heights per unit along u and v. */
 function scaleOption(scale: unknown): [number, number] {
   if (typeof scale !== 'object' || scale === null) {
-    const s = checkRange('scale', scale, 0, 2 ** 20, 8);
+    const s = checkScale('scale', scale, 8);
     return [s, s];
   }
   const xy = ownElements('scale', scale);
   if (!xy || xy.length !== 2) throw new RangeError(`scale must be a number or [x, y], two numbers, got ${formatValue(scale)}`);
-  return [checkRange('scale[0]', xy[0], 0, 2 ** 20, NaN), checkRange('scale[1]', xy[1], 0, 2 ** 20, NaN)];
+  return [checkScale('scale[0]', xy[0], NaN), checkScale('scale[1]', xy[1], NaN)];
 }
 
 /** The mapping option's index in MAPPINGS. */
@@ -117,8 +114,7 @@ export function materialSettings(what: string, options: WallMaterialOptions | un
   const anisotropy = checkInteger('anisotropy', o.anisotropy ?? 8, 1, 16);
   const w = wallOptions({ seed: o.seed, colors: o.colors, maxLine: o.maxLine });
   const { mapping, scale, ox, oy, look } = placement(o);
-  const sharpness = o.sharpness === undefined ? 4 : o.sharpness;
-  if (!(typeof sharpness === 'number' && sharpness >= 1 && sharpness <= 64)) throw new RangeError(`sharpness must be a number in [1, 64], got ${formatValue(sharpness)}`);
+  const sharpness = checkNumber('sharpness', o.sharpness, 4, (v) => v >= 1 && v <= 64, '[1, 64]');
   return {
     params: [w.seed, w.colors, glslMaxLine(w.maxLine)],
     origin: [ox, oy],

@@ -4,7 +4,7 @@
 // the centre). No three.js import: a game's physics runs without a renderer.
 import type { Brick } from '../core/brick.js';
 import type { Wall } from '../core/wall.js';
-import { checkOptions, finiteFields, formatValue } from '../core/check.js';
+import { checkNumber, checkOptions, finiteFields, formatValue } from '../core/check.js';
 import { MATERIAL_KNOWN, placement, type WallMaterialOptions } from '../render/material.js';
 
 /** One box: its centre and half extents in the mapping's units (x along u, y along v, z out of the wall, the face at z = 0), and the bricks it covers. */
@@ -31,12 +31,6 @@ export interface WallRegion {
   y0: number;
   x1: number;
   y1: number;
-}
-
-function checkNumber(name: string, value: unknown, fallback: number, ok: (v: number) => boolean, range: string): number {
-  const v = value === undefined ? fallback : value;
-  if (typeof v !== 'number' || !ok(v)) throw new RangeError(`${name} must be a number in ${range}, got ${formatValue(v)}`);
-  return v;
 }
 
 /**
