@@ -7,7 +7,7 @@ import { build, type Plugin } from 'esbuild';
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import type { Page } from '@playwright/test';
-import { stripComments } from '../src/render/include.js';
+import { stripComments } from '../src/library/include.js';
 
 const root = join(import.meta.dirname, '..');
 

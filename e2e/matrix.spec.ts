@@ -3,7 +3,7 @@
 // and a tone map with every preset at 1 and 4 samples.
 import { test, expect, type Page } from '@playwright/test';
 import { AXES, extremes, pairwise, type Row } from './matrix.js';
-import { PROGRAM_MAPS } from '../src/render/maps.js';
+import { PROGRAM_MAPS } from '../src/library/maps.js';
 import { presets } from '../src/index.js';
 
 declare global {

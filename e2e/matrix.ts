@@ -6,8 +6,8 @@
 // declaring the same name (a tone map and scratches) only fail when both are compiled in.
 import { SHADING_FEATURES } from '../src/core/shading.js';
 import { DAPPING_KINDS, dappingKind } from '../src/core/dapping.js';
-import { VIEWS } from '../src/render/views.js';
-import { PROGRAM_MAPS } from '../src/render/maps.js';
+import { VIEWS } from '../src/library/views.js';
+import { PROGRAM_MAPS } from '../src/library/maps.js';
 
 export type Value = string | number | boolean;
 /** One input: its name and the values the matrix takes. */

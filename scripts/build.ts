@@ -6,7 +6,7 @@
 import { execFileSync } from 'node:child_process';
 import { mkdirSync, readdirSync, rmSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
-import { withGenerated, withGeneratedWgsl } from '../src/render/constants.js';
+import { withGenerated, withGeneratedWgsl } from '../src/library/constants.js';
 import { shaderFiles } from './shader-files.js';
 
 const root = join(import.meta.dirname, '..');

@@ -3,9 +3,9 @@
 // dist/stochastic-wall.wgsl, its WGSL twin.
 import { writeFileSync, mkdirSync } from 'node:fs';
 import { join } from 'node:path';
-import { buildLibrary, buildShaderToy } from '../src/render/shadertoy.js';
-import { withGenerated, withGeneratedWgsl } from '../src/render/constants.js';
-import { buildWgslLibrary } from '../src/render/include.js';
+import { buildLibrary, buildShaderToy } from '../src/library/shadertoy.js';
+import { withGenerated, withGeneratedWgsl } from '../src/library/constants.js';
+import { buildWgslLibrary } from '../src/library/include.js';
 import { shaderFiles } from './shader-files.js';
 
 const chunks = withGenerated(shaderFiles('.glsl'));

@@ -1,10 +1,10 @@
 // A Vite plugin for the GLSL and WGSL of shaders/: a `?raw` import of a .glsl or .wgsl file gives its text
-// without comments or blank lines (src/render/include.ts, stripComments), in the dev
+// without comments or blank lines (src/library/include.ts, stripComments), in the dev
 // server, the tests and the package alike. The files themselves, and the raw chunks the
 // package ships under stochastic-wall/shaders/, keep their comments.
 import { readFileSync } from 'node:fs';
 import type { Plugin } from 'vite';
-import { stripComments } from '../src/render/include.js';
+import { stripComments } from '../src/library/include.js';
 
 export function glslWithoutComments(): Plugin {
   return {

@@ -1,6 +1,6 @@
 // The views of the wall (the lit surface of <surface>, its maps, and the diagnostics of
 // the paper's figures) and supersampling that shares the structure between samples.
-// View ids (WALL_VIEW_*) come from <constants>, generated from src/render/views.ts.
+// View ids (WALL_VIEW_*) come from <constants>, generated from src/library/views.ts.
 #ifndef WALL_SHADING_GLSL
 #define WALL_SHADING_GLSL
 #include <brick>

@@ -1,7 +1,7 @@
 // The views of the wall (the lit surface of <surface>, its maps, and the diagnostics of
 // the paper's figures), supersampling that shares the structure between samples, and
 // anisotropic filtering: shaders/shading.glsl, step for step. View ids (WALL_VIEW_*)
-// come from <constants>, generated from src/render/views.ts.
+// come from <constants>, generated from src/library/views.ts.
 #include <brick>
 #include <surface>
 #include <constants>

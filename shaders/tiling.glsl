@@ -40,7 +40,7 @@ vec4 wallSolveAxis(WallTiling t, float wLo, float wHi, bool own, bool dapped, fl
 }
 
 #ifdef WALL_EDGE_MAP
-// A tileable wall (src/baselines/tileable.ts): block b's 12 colours read from the
+// A tileable wall (src/tileable/wall.ts): block b's 12 colours read from the
 // edge map, 3 texels per block in the slot order of src/core/slots.ts (hB, hM | hT,
 // vL | vM, vR), the map repeating every wallEdgeBlocks blocks. The declarations of
 // wallEdgeMap (a usampler2D) and wallEdgeBlocks come before the library (view.glsl).

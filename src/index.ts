@@ -5,9 +5,9 @@ export { createWall, CELL_LIMIT, COORD_LIMIT, MAX_LINE_LIMIT } from './core/wall
 export type { Wall, WallOptions, Tile, BrickArrays } from './core/wall.js';
 export type { Brick } from './core/brick.js';
 
-// A wall that repeats: Appendix A's non-procedural tiling (NPD), for seamless textures.
-export { createTileableWall, PERIOD_MAX } from './baselines/tileable.js';
-export type { TileableWall, TileableWallOptions } from './baselines/tileable.js';
+// A wall that repeats (the paper's construction closed onto a torus), for seamless textures.
+export { createTileableWall, PERIOD_MAX } from './tileable/wall.js';
+export type { TileableWall, TileableWallOptions } from './tileable/wall.js';
 
 // Geometry: where the line of an edge colour lies along its edge.
 export { colourOffset } from './core/colour.js';

@@ -10,13 +10,13 @@
 export { WallMaterial, wallMaterial, wallMaterialClass, wallShaderMaterial } from './three/material.js';
 export type { WallMaterialFields, WallMaterialParameters, WallUniforms } from './three/material.js';
 /** Options of the wall materials (and of stochastic-wall/tsl's wallNodeMaterial); every field optional. */
-export type { WallMaterialOptions, WallMapping } from './render/material.js';
+export type { WallMaterialOptions, WallMapping } from './materials/options.js';
 // A look as the materials' uniforms hold it
 export { packShading } from './core/shading.js';
 // Maps and colliders
 export { bakeWallTextures } from './three/bake.js';
 export type { BakedWallTextures, BakeOptions } from './three/bake.js';
-export { wallColliders } from './three/colliders.js';
-export type { WallCollider, WallColliderOptions, WallRegion } from './three/colliders.js';
+export { wallColliders } from './materials/colliders.js';
+export type { WallCollider, WallColliderOptions, WallRegion } from './materials/colliders.js';
 // Picking
-export { wallPoint, wallWorldPoint } from './three/point.js';
+export { wallPoint, wallWorldPoint } from './materials/point.js';

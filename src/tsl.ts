@@ -7,7 +7,7 @@
 export { WallNodeMaterial, wallNodeMaterial, wallNodeMaterialClass } from './tsl/material.js';
 export type { WallNodeMaterialFields, WallNodeMaterialParameters, WallNodeUniforms } from './tsl/material.js';
 /** Options of the wall materials (as stochastic-wall/three's); every field optional. */
-export type { WallMaterialOptions, WallMapping } from './render/material.js';
+export type { WallMaterialOptions, WallMapping } from './materials/options.js';
 // Node functions
 export { wallBrick, wallSurface, wallTiltNormal } from './tsl/nodes.js';
 export type { WallBrickInputs, WallCompile, WallSurfaceInputs, WallTiltInputs } from './tsl/nodes.js';
@@ -16,5 +16,5 @@ export { packShading } from './core/shading.js';
 // Maps and colliders
 export { bakeWallTextures } from './tsl/bake.js';
 export type { BakedWallTextures, BakeOptions } from './tsl/bake.js';
-export { wallColliders } from './three/colliders.js';
-export type { WallCollider, WallColliderOptions, WallRegion } from './three/colliders.js';
+export { wallColliders } from './materials/colliders.js';
+export type { WallCollider, WallColliderOptions, WallRegion } from './materials/colliders.js';

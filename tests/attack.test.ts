@@ -11,7 +11,7 @@ import { afterEach, describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { colourOffset, createShading, createTileableWall, createWall, presets, SHADING_FEATURES, SHADING_FIELDS, type Wall } from '../src/index.js';
 import { wallMaterial, wallPoint, wallShaderMaterial } from '../src/three.js';
-import { VIEWS } from '../src/render/views.js';
+import { VIEWS } from '../src/library/views.js';
 import { DAPPING_KINDS, ALTERNATIVES } from '../src/internals.js';
 import { chunks, libraryChunks } from '../src/glsl.js';
 import { ATTACKS, NOT_OBJECTS, arrayProxy, is, isBelow, isInt, or, probe, protoKey, revoked, throwing, trapProxy } from './attacks.js';

@@ -4,14 +4,14 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { createTileableWall, PERIOD_MAX } from '../src/index.js';
-import { wallOfGrid } from '../src/baselines/tileable.js';
-import { torusBlocks } from '../src/baselines/torus.js';
+import { wallOfGrid } from '../src/tileable/wall.js';
+import { torusBlocks } from '../src/tileable/torus.js';
 import { BLOCK_SLOTS, hSlot, vSlot } from '../src/core/slots.js';
 import { countViolations, dapple } from '../src/baselines/dappled.js';
 import { sequentialTiling, randomBorder } from '../src/baselines/sequential.js';
 import { colourLine, nonProcedural, randomOrientations } from '../src/baselines/appendixA.js';
-import { H, V, lineRuns, orientations } from '../src/baselines/grid.js';
-import { createRandom } from '../src/baselines/random.js';
+import { H, V, lineRuns, orientations } from '../src/tileable/grid.js';
+import { createRandom } from '../src/tileable/random.js';
 import { checkPartition } from './helpers.js';
 
 describe('the dappled tiling of [7]', () => {

@@ -4,8 +4,8 @@ import { describe, expect, it } from 'vitest';
 import { AXES, extremes, pairwise } from '../e2e/matrix.js';
 import { SHADING_FEATURES } from '../src/core/shading.js';
 import { DAPPING_KINDS, dappingKind } from '../src/core/dapping.js';
-import { VIEWS } from '../src/render/views.js';
-import { PROGRAM_MAPS } from '../src/render/maps.js';
+import { VIEWS } from '../src/library/views.js';
+import { PROGRAM_MAPS } from '../src/library/maps.js';
 
 describe('the compile matrix', () => {
   it('has an axis for every shading feature, every view, every dapping kind, samples 1 and > 1, and every map', () => {

@@ -8,9 +8,9 @@ import { cpSync, mkdirSync, mkdtempSync, readdirSync, readFileSync, rmSync, syml
 import { tmpdir } from 'node:os';
 import { join, resolve } from 'node:path';
 import { readmeBlock, readmeExample } from './helpers.js';
-import { withGenerated, withGeneratedWgsl } from '../src/render/constants.js';
-import { buildLibrary } from '../src/render/shadertoy.js';
-import { buildWgslLibrary, stripComments } from '../src/render/include.js';
+import { withGenerated, withGeneratedWgsl } from '../src/library/constants.js';
+import { buildLibrary } from '../src/library/shadertoy.js';
+import { buildWgslLibrary, stripComments } from '../src/library/include.js';
 import { WALL_ALONE } from '../scripts/budgets.js';
 import { build } from 'esbuild';
 import { gzipSync } from 'node:zlib';

@@ -11,8 +11,8 @@ import { snippet } from '../src/playground/snippets.js';
 import { createUndo } from '../src/playground/undo.js';
 import { zip } from '../src/playground/zip.js';
 import { decodePng, unzip } from './files.js';
-import { shaderToySnippet } from '../src/render/shadertoy.js';
-import { VIEWS } from '../src/render/views.js';
+import { shaderToySnippet } from '../src/library/shadertoy.js';
+import { VIEWS } from '../src/library/views.js';
 import { histogram, params, runs, solveWindow } from './helpers.js';
 
 const state = fc.record({

@@ -3,10 +3,10 @@ import { describe, expect, it } from 'vitest';
 import { readdirSync, readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { ALTERNATIVES, CHECKERBOARD_VERTICAL } from '../src/core/solver.js';
-import { resolveIncludes } from '../src/render/include.js';
-import { buildShaderToy } from '../src/render/shadertoy.js';
-import { constantsChunk, withGenerated } from '../src/render/constants.js';
-import { VIEWS } from '../src/render/views.js';
+import { resolveIncludes } from '../src/library/include.js';
+import { buildShaderToy } from '../src/library/shadertoy.js';
+import { constantsChunk, withGenerated } from '../src/library/constants.js';
+import { VIEWS } from '../src/library/views.js';
 import { shaderFiles } from '../scripts/shader-files.js';
 import { DAPPING_KINDS, PAIRS_MAX_LINE, dappingFor, dappingKind } from '../src/core/dapping.js';
 

@@ -4,7 +4,7 @@
 import { describe, expect, it } from 'vitest';
 import { createShading, presets, PALETTE_MAX, SHADING_FEATURES, SHADING_FIELDS, type Shading } from '../src/index.js';
 import { packShading, SHADING_DERIVED, shadingFeatures } from '../src/core/shading.js';
-import { constantsChunk } from '../src/render/constants.js';
+import { constantsChunk } from '../src/library/constants.js';
 
 const thrown = (f: () => unknown): Error => {
   try {

@@ -4,7 +4,7 @@ import * as twgl from 'twgl.js';
 import { FULLSCREEN_VERTEX, fragmentSource, viewFragment } from '../../src/render/programs.js';
 import { createShading, packShading, presets, shadingFeatures, type Shading } from '../../src/core/shading.js';
 import { dappingKind } from '../../src/core/dapping.js';
-import { VIEWS, type WallView } from '../../src/render/views.js';
+import { VIEWS, type WallView } from '../../src/library/views.js';
 
 // Worley F1 with a 3 x 3 search, `samples` per pixel like the wall; `exact` picks the
 // wall's own float hash (wallHash), otherwise a cheap uint hash (PCG 2D).

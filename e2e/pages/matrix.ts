@@ -2,7 +2,7 @@
 // row of the matrix once (e2e/matrix.ts) and says whether it compiled and drew.
 import { presets, SHADING_FEATURES, SHADING_FIELDS, type PresetName, type ShadingChanges } from '../../src/index.js';
 import { createWallRenderer, type WallRendererOptions, type WallView } from '../../src/render/renderer.js';
-import type { ProgramMap } from '../../src/render/maps.js';
+import type { ProgramMap } from '../../src/library/maps.js';
 import type { Row } from '../matrix.js';
 
 const canvas = document.createElement('canvas');

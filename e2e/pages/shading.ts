@@ -7,8 +7,8 @@ import { createWallRenderer, type Camera, type WallRendererOptions } from '../..
 import { compileProgram, fragmentSource, viewFragment } from '../../src/render/programs.js';
 import { packShading, shadingFeatures } from '../../src/core/shading.js';
 import { dappingKind } from '../../src/core/dapping.js';
-import { glslMaxLine } from '../../src/render/constants.js';
-import { VIEWS, type WallView } from '../../src/render/views.js';
+import { glslMaxLine } from '../../src/library/constants.js';
+import { VIEWS, type WallView } from '../../src/library/views.js';
 import { drawFloat as drawFloatIn } from './float.js';
 
 const W = 96, H = 64;

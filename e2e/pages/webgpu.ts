@@ -3,7 +3,7 @@
 // (reference.ts), as conformance.ts does for the GLSL.
 import { library } from '../../src/wgsl.js';
 import { DAPPING_KINDS, dappingKind } from '../../src/core/dapping.js';
-import { glslMaxLine } from '../../src/render/constants.js';
+import { glslMaxLine } from '../../src/library/constants.js';
 import { compareBricks, compareTiles, type BrickCase, type TileCase } from './reference.js';
 import { packShading, presets, type PresetName } from '../../src/core/shading.js';
 import { createWallRenderer, VIEWS, type WallRenderer, type WallView } from '../../src/render/renderer.js';

@@ -9,8 +9,8 @@
  * colours.
  */
 import { dapple } from './dappled.js';
-import { createGrid, type EdgeGrid } from './grid.js';
-import { below, createRandom, otherColour, type Random } from './random.js';
+import { createGrid, type EdgeGrid } from '../tileable/grid.js';
+import { below, createRandom, otherColour, type Random } from '../tileable/random.js';
 
 /**
  * Algorithm 1: the len + 1 edge colours of a periodic line (first = last = c) whose

@@ -8,8 +8,8 @@
  * solved by enumeration. Nothing bounds a run, and the forced cells make long lines
  * along the right and bottom sides (the paper's Fig. 11 and 12).
  */
-import { createGrid, H, V, type EdgeGrid } from './grid.js';
-import { below, otherColour, type Random } from './random.js';
+import { createGrid, H, V, type EdgeGrid } from '../tileable/grid.js';
+import { below, otherColour, type Random } from '../tileable/random.js';
 
 /** Border colours: top and bottom (width each, H edges), left and right (height each, V edges). */
 export interface Border {

@@ -17,7 +17,7 @@
 /**
  * The dapping kinds: 'none', the §4.2 general solution (maxLine Infinity); 'pairs', for
  * maxLine up to PAIRS_MAX_LINE; 'diagonal' beyond. A kind's index is its id in GLSL
- * (WALL_KIND_* and WALL_DAPPING_KIND, generated from this list by src/render/constants.ts).
+ * (WALL_KIND_* and WALL_DAPPING_KIND, generated from this list by src/library/constants.ts).
  */
 export const DAPPING_KINDS = /* @__PURE__ */ Object.freeze(['none', 'pairs', 'diagonal'] as const);
 /** The largest maxLine dapped by pairs (P = 1: every block a checkerboard). */

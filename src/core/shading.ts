@@ -3,7 +3,7 @@
  * fields with their ranges and groups, the presets, and the check that turns any input
  * into a valid, frozen Shading. The GLSL struct WallShading, its uniform layout and the
  * presets' GLSL constructors are generated from SHADING_FIELDS and PRESETS
- * (src/render/constants.ts), so the two languages cannot drift apart.
+ * (src/library/constants.ts), so the two languages cannot drift apart.
  */
 import { checkOptions, deepFreeze, formatValue, isArray, ownElements, readField } from './check.js';
 

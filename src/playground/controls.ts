@@ -4,8 +4,8 @@
  * groups of SHADING_FIELDS. Text is read strictly; a bad value is reported at its field
  * and changes nothing.
  */
-import { PALETTE_MAX, presets, SHADING_FIELDS, createShading, type PaletteEntry, type Rgb, type Shading, type ShadingField, type ShadingGroup } from '../index.js';
-import { VIEWS } from '../render/views.js';
+import { PALETTE_MAX, presets, SHADING_FIELDS, createShading, type PaletteEntry, type Rgb, type Shading, type ShadingField, type ShadingGroup } from '../core/shading.js';
+import { VIEWS } from '../library/views.js';
 import { MAX_LINE_SHOWN, readers, readPeriod, SCALE_HI, SCALE_LO, type PlaygroundState } from './params.js';
 import { hexOf } from './view.js';
 import { paletteWords, WORDS, type Words } from './words.js';

@@ -3,7 +3,8 @@
  * per brick in view (`wall.brick(i, j)`, one brick per cell) in the bricks' tones, or
  * the tiles' orientations (Fig. 14).
  */
-import { CELL_LIMIT, type Shading, type Wall } from '../index.js';
+import { CELL_LIMIT, type Wall } from '../core/wall.js';
+import { type Shading } from '../core/shading.js';
 import { brickTone, toScreen, visibleRect, type Camera2, type Frame } from './view.js';
 
 const css = (c: readonly number[]) => `rgb(${c.map((v) => Math.round(Math.min(1, v) * 255)).join(' ')})`;

@@ -4,7 +4,8 @@
  * big would show), and an SVG of the bricks in view from the core (`bricksIn`). Both
  * report progress and stop when their signal aborts.
  */
-import { type Shading, type Wall } from '../index.js';
+import { type Shading } from '../core/shading.js';
+import { type Wall } from '../core/wall.js';
 import { checkInteger } from '../core/check.js';
 import { createWallRenderer, type Camera, type WallRendererOptions } from '../render/renderer.js';
 import { createPng, type PngFormat } from './png.js';

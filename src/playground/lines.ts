@@ -5,7 +5,7 @@
  * tiles up a column is a vertical line k cells long; horizontal lines are runs of
  * horizontal tiles along a row. Dapping (§4.3) bounds both by maxLine.
  */
-import { CELL_LIMIT, type Wall } from '../index.js';
+import { CELL_LIMIT, type Wall } from '../core/wall.js';
 
 /** A region of cells: [i0, i0 + width) x [j0, j0 + height). */
 export interface CellRegion {

@@ -1,5 +1,6 @@
 // The line counts of the view, off the main thread: the view never waits for them.
-import { createTileableWall, createWall, type Wall } from '../index.js';
+import { createTileableWall } from '../tileable/wall.js';
+import { createWall, type Wall } from '../core/wall.js';
 import { countLines, type CellRegion, type LineCounts } from './lines.js';
 
 /** A request: the wall's options and the region in view. */

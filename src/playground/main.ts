@@ -1,9 +1,11 @@
 // The playground (docs/PLAYGROUND.md): an unbounded wall to explore, tune, check and
 // export. The WebGL2 renderer draws it; where WebGL2 is missing, the core draws the
 // bricks and orientation views on a 2D canvas. Every parameter lives in the URL.
-import { COORD_LIMIT, createWall, presets, type Brick, type PresetName, type Wall } from '../index.js';
-import { wallOfPeriod } from '../baselines/tileable.js';
-import { periodIs, type Period } from '../baselines/period.js';
+import { COORD_LIMIT, createWall, type Wall } from '../core/wall.js';
+import { presets, type PresetName } from '../core/shading.js';
+import { type Brick } from '../core/brick.js';
+import { wallOfPeriod } from '../tileable/wall.js';
+import { periodIs, type Period } from '../tileable/period.js';
 import { createWallRenderer, MAX_CANVAS, type WallRenderer, type WallRendererOptions } from '../render/renderer.js';
 import { parseField } from '../core/parse.js';
 import { buildControls } from './controls.js';

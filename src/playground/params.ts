@@ -4,12 +4,13 @@
  * value is replaced by its default and reported, never trusted and never inserted as
  * markup.
  */
-import { COORD_LIMIT, createShading, presets, SHADING_FIELDS, type PaletteEntry, type PresetName, type Rgb, type Shading } from '../index.js';
+import { COORD_LIMIT } from '../core/wall.js';
+import { createShading, presets, SHADING_FIELDS, type PaletteEntry, type PresetName, type Rgb, type Shading } from '../core/shading.js';
 import { checkBelow, checkInteger, formatValue } from '../core/check.js';
 import { MAX_SEED } from '../core/hash.js';
 import { parseField } from '../core/parse.js';
-import { VIEWS, type WallView } from '../render/views.js';
-import { checkSide } from '../baselines/period.js';
+import { VIEWS, type WallView } from '../library/views.js';
+import { checkSide } from '../tileable/period.js';
 
 /** Everything the playground shows: the wall, the look and the camera. */
 export interface PlaygroundState {

@@ -1,7 +1,7 @@
 // A tileable wall's period, built off the main thread (4096 x 4096 takes about a second):
 // the page shows its progress, may cancel it by ending the worker, and gets the blocks
 // moved, not copied.
-import { createPeriod, type Period } from '../baselines/period.js';
+import { createPeriod, type Period } from '../tileable/period.js';
 
 /** A request: the period and the wall's options. */
 export interface PeriodRequest {

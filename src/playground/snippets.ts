@@ -2,9 +2,9 @@
  * Code that draws what the playground shows, to copy: the npm package's renderer, the
  * custom element, and the ShaderToy snippet, each with the current parameters.
  */
-import { presets } from '../index.js';
-import { chunks } from '../glsl.js';
-import { shaderToySnippet } from '../render/shadertoy.js';
+import { presets } from '../core/shading.js';
+import { chunks } from '../library/glsl.js';
+import { shaderToySnippet } from '../library/shadertoy.js';
 import { changedFields, decimal, shadingFieldText, type PlaygroundState } from './params.js';
 
 /** The kinds of snippet. */

@@ -1,7 +1,7 @@
 // The presets' thumbnails, drawn by the renderer on an OffscreenCanvas off the page's
 // thread: each preset is its own shader program, and compiling seven of them would hold
 // the page for seconds on a slow GPU (docs/PLAYGROUND.md, "Preset thumbnails").
-import { presets, type PresetName } from '../index.js';
+import { presets, type PresetName } from '../core/shading.js';
 import { createWallRenderer } from '../render/renderer.js';
 import { THUMB_CAMERA } from './view.js';
 

@@ -4,7 +4,7 @@
  * the bottom-left, a cell is `aspect` heights wide), so that a point under the pointer
  * is the point the GPU drew there.
  */
-import type { Rgb, Shading } from '../index.js';
+import type { Rgb, Shading } from '../core/shading.js';
 
 /** The camera: the cell coordinates at the centre, CSS pixels per cell height, and the cell aspect. */
 export interface Camera2 {

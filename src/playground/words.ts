@@ -3,7 +3,7 @@
  * tooltip saying what the control does and in what unit. The API name stays beside each
  * label, so the URL, the snippets and the docs can be read against the panel.
  */
-import type { ShadingField } from '../index.js';
+import type { ShadingField } from '../core/shading.js';
 
 /** What a control is called and what it does. */
 export interface Words {

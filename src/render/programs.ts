@@ -1,8 +1,8 @@
 /** Complete GLSL ES 3.00 sources for the renderer and the tests, built from shaders/. */
 import * as twgl from 'twgl.js';
-import { libraryChunks as CHUNKS } from '../glsl.js';
-import { resolveIncludes } from './include.js';
-import { PROGRAM_MAPS, type ProgramMap } from './maps.js';
+import { libraryChunks as CHUNKS } from '../library/glsl.js';
+import { resolveIncludes } from '../library/include.js';
+import { PROGRAM_MAPS, type ProgramMap } from '../library/maps.js';
 
 /** A full-screen triangle from gl_VertexID: no vertex buffer needed. */
 export const FULLSCREEN_VERTEX = `#version 300 es

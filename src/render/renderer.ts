@@ -11,10 +11,10 @@ import { dappingKind } from '../core/dapping.js';
 import { checkBelow, checkInteger, checkOptions, formatValue } from '../core/check.js';
 import { packShading, presets, shadingFeatures, shadingOption, type PresetName, type Shading, type ShadingChanges } from '../core/shading.js';
 import { compileProgram, viewFragment } from './programs.js';
-import type { Period } from '../baselines/period.js';
-import { tileableOption } from './tileable.js';
-import { glslMaxLine } from './constants.js';
-import { VIEWS, type WallView } from './views.js';
+import type { Period } from '../tileable/period.js';
+import { tileableOption } from '../tileable/option.js';
+import { glslMaxLine } from '../library/constants.js';
+import { VIEWS, type WallView } from '../library/views.js';
 
 export { VIEWS, type WallView };
 

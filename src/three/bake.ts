@@ -7,9 +7,9 @@ import {
   RepeatWrapping, Scene, SRGBColorSpace, Vector2, WebGLRenderTarget, type RenderTarget, type RenderTargetOptions, type Texture, type WebGLRenderer,
 } from 'three';
 import { formatValue } from '../core/check.js';
-import { bakeSettings, drawMaps, targetOptions, type BakedMap, type BakeOptions } from '../render/bake.js';
+import { bakeSettings, drawMaps, targetOptions, type BakedMap, type BakeOptions } from '../materials/bake.js';
 import { unlitWallMaterial } from './material.js';
-import { materialTileable } from '../render/tileable.js';
+import { materialTileable } from '../tileable/option.js';
 
 export type { BakeOptions };
 

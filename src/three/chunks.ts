@@ -1,6 +1,6 @@
 // The GLSL the three.js materials add to three's shaders: where the wall lies on the mesh
 // (WALL_MAPPING: 0 uv, 1 world, 2 triplanar; docs/THREE.md) and its surface there.
-import { library } from '../glsl.js';
+import { library } from '../library/glsl.js';
 
 /** The varyings, each only where its mapping reads it (interpolating the others costs every fragment). */
 const VARYINGS = `

@@ -9,10 +9,10 @@ import {
   type MeshStandardMaterialParameters, type WebGLProgramParametersWithUniforms, type WebGLRenderer,
 } from 'three';
 import { checkOptions, formatValue } from '../core/check.js';
-import { MATERIAL_KNOWN as KNOWN, materialParameters, materialSettings, mergedOptions, type MaterialSettings, type TileableOf, type WallMaterialOptions } from '../render/material.js';
-import { VIEWS, type WallView } from '../render/views.js';
-import type { Period } from '../baselines/period.js';
-import { materialTileable, tileableOption } from '../render/tileable.js';
+import { MATERIAL_KNOWN as KNOWN, materialParameters, materialSettings, mergedOptions, type MaterialSettings, type TileableOf, type WallMaterialOptions } from '../materials/options.js';
+import { VIEWS, type WallView } from '../library/views.js';
+import type { Period } from '../tileable/period.js';
+import { materialTileable, tileableOption } from '../tileable/option.js';
 import { FRAGMENT_HEAD, VERTEX_BODY, VERTEX_HEAD } from './chunks.js';
 
 /**

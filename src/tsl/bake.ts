@@ -8,7 +8,7 @@ import {
 } from 'three/webgpu';
 import { float, normalize, pow, vec3 } from 'three/tsl';
 import { formatValue } from '../core/check.js';
-import { bakeSettings, drawMaps, targetOptions, type BakedMap, type BakeOptions } from '../render/bake.js';
+import { bakeSettings, drawMaps, targetOptions, type BakedMap, type BakeOptions } from '../materials/bake.js';
 import type { BakedWallTextures } from '../three/bake.js';
 import { newUniforms, wallSurfaceNodes, type WallSurfaceNodes } from './material.js';
 import { NO_TILEABLE } from './nodes.js';

@@ -9,7 +9,7 @@ import {
 } from 'three/webgpu';
 import { abs, attribute, dFdx, dFdy, float, Fn, materialColor, materialEmissive, materialRoughness, normalView, normalWorld, positionWorld, pow, select, step, uniform, uv, vec2, vec3 } from 'three/tsl';
 import { checkOptions, formatValue } from '../core/check.js';
-import { MATERIAL_KNOWN, materialParameters, materialSettings, mergedOptions, type MaterialSettings, type WallMaterialOptions } from '../render/material.js';
+import { MATERIAL_KNOWN, materialParameters, materialSettings, mergedOptions, type MaterialSettings, type WallMaterialOptions } from '../materials/options.js';
 import { column, NO_TILEABLE, SLOTS, tiltAlong, wallSurface, type Defines } from './nodes.js';
 
 /** The uniforms of a wall node material (`material.wall`): set `.value` to change the wall live, with no new program, or call `setWall`. */

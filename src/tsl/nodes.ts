@@ -11,10 +11,10 @@
 // when the material is made, as wallMaterial's #defines are.
 import type { Node } from 'three/webgpu';
 import { code, dFdx, dFdy, Fn, glslFn, positionView, wgslFn } from 'three/tsl';
-import { library as glslLibrary } from '../glsl.js';
-import { library as wgslLibrary } from '../wgsl.js';
-import { fixOverrides } from '../render/include.js';
-import { materialSettings, type TileableOf } from '../render/material.js';
+import { library as glslLibrary } from '../library/glsl.js';
+import { library as wgslLibrary } from '../library/wgsl.js';
+import { fixOverrides } from '../library/include.js';
+import { materialSettings, type TileableOf } from '../materials/options.js';
 import { packShading, presets, SHADING_FEATURES } from '../core/shading.js';
 
 /** The vec4 slots of a packed shading (packShading): WALL_SHADING_SLOTS. */

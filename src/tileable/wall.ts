@@ -1,5 +1,5 @@
 /**
- * A tileable wall (docs/BASELINES.md): Appendix A's NPD (NP without a limit) for a
+ * A tileable wall (docs/BASELINES.md, "The tileable wall"): the period of torus.ts for a
  * width x height period (period.ts), with the procedural wall's queries on the whole
  * plane. Its blocks feed the same brick code through the wall's table (2 x 2 cells, as
  * the procedural solve gives them), each taken at its position modulo the period, so

@@ -2,8 +2,7 @@
 // wall createTileableWall already built, checked against the seed, colors and maxLine in force.
 import { checkOptions, formatValue, readField } from '../core/check.js';
 import { BLOCK_SLOTS } from '../core/slots.js';
-import { checkSide, createPeriod, periodIs, type Period } from '../baselines/period.js';
-import type { TileableOf } from './material.js';
+import { checkSide, createPeriod, periodIs, type Period, type TileableOf } from './period.js';
 
 /**
  * The tileable wall the options ask for: a period { width, height } (built here, or kept

@@ -1,7 +1,7 @@
 // From a point on a mesh to the wall point (cells) a wall material draws there, for
 // picking with the core: wall.brickAt(...wallPoint(hit.uv, options)).
 import { checkOptions, finiteFields, formatValue } from '../core/check.js';
-import { MATERIAL_KNOWN as KNOWN, mappedPoint, placement, type WallMaterialOptions } from '../render/material.js';
+import { MATERIAL_KNOWN as KNOWN, mappedPoint, placement, type WallMaterialOptions } from './options.js';
 
 /** A material's or wallColliders' options: what places the wall is read, the rest allowed. */
 type PointOptions = WallMaterialOptions & { view?: unknown; material?: unknown; baseMaterial?: unknown; depth?: unknown; gap?: unknown; mergeRows?: unknown };

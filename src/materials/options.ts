@@ -7,8 +7,10 @@
 import { COORD_LIMIT, wallOptions, type WallOptions } from '../core/wall.js';
 import { dappingKind } from '../core/dapping.js';
 import { checkInteger, checkNumber, checkOptions, formatValue, isArray, ownElements } from '../core/check.js';
-import { glslMaxLine } from './constants.js';
-import type { Period } from '../baselines/period.js';
+import { glslMaxLine } from '../library/constants.js';
+import type { Period, TileableOf } from '../tileable/period.js';
+
+export type { TileableOf };
 import { packShading, shadingFeatures, shadingOption, type PresetName, type Shading, type ShadingChanges } from '../core/shading.js';
 
 /** Options of the wall materials (wallMaterial, wallShaderMaterial, wallNodeMaterial); every field optional. */
@@ -99,12 +101,6 @@ export function mappedPoint(u: number, v: number, p: { scale: [number, number]; 
   return [p.ox + (u * p.scale[0]) / p.look.aspect, p.oy + v * p.scale[1]];
 }
 
-/**
- * How a subpath reads the tileable option: the period for `input` (a { width, height }
- * or a built wall) of the wall in force, or null. Passed in, so that a subpath that
- * cannot draw a tileable wall does not carry the period's solver.
- */
-export type TileableOf = (input: unknown, wall: { seed: number; colors: number; maxLine: number }, what: string) => Period | null;
 
 /** The checked settings of `options` for the material `what`, its tileable option read by `tileable`; RangeError naming the field on bad input. */
 export function materialSettings(what: string, options: WallMaterialOptions | undefined, tileable: TileableOf): MaterialSettings {

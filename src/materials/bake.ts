@@ -2,7 +2,7 @@
 // stochastic-wall/tsl on WebGPURenderer): the options, checked once for both, and what a
 // bake of them draws. No three.js import (docs/THREE.md, "Baked maps").
 import { checkInteger, checkNumber, checkOptions, formatValue, ownElements } from '../core/check.js';
-import { MATERIAL_KNOWN, materialSettings, placement, type MaterialSettings, type TileableOf, type WallMaterialOptions } from './material.js';
+import { MATERIAL_KNOWN, materialSettings, placement, type MaterialSettings, type TileableOf, type WallMaterialOptions } from './options.js';
 
 /** Options of bakeWallTextures: the wall's (no mapping, scale or sharpness: the textures map the region onto UV [0, 1]^2) and the textures'. */
 export interface BakeOptions extends Omit<WallMaterialOptions, 'mapping' | 'scale' | 'sharpness'> {

@@ -28,6 +28,13 @@ export interface Period {
   readonly blocks: Int8Array;
 }
 
+/**
+ * How a subpath reads the tileable option: the period for `input` (a { width, height }
+ * or a built wall) of the wall in force, or null. Passed in, so that a subpath that
+ * cannot draw a tileable wall does not carry the period's solver.
+ */
+export type TileableOf = (input: unknown, wall: { seed: number; colors: number; maxLine: number }, what: string) => Period | null;
+
 /** Largest period side. */
 export const PERIOD_MAX = 4096;
 /** Smallest period side: two blocks, so that a block's neighbours on the torus are other blocks. */

@@ -5,7 +5,7 @@
 import type { Brick } from '../core/brick.js';
 import type { Wall } from '../core/wall.js';
 import { checkNumber, checkOptions, finiteFields, formatValue } from '../core/check.js';
-import { MATERIAL_KNOWN, placement, type WallMaterialOptions } from '../render/material.js';
+import { MATERIAL_KNOWN, placement, type WallMaterialOptions } from './options.js';
 
 /** One box: its centre and half extents in the mapping's units (x along u, y along v, z out of the wall, the face at z = 0), and the bricks it covers. */
 export interface WallCollider {

@@ -17,7 +17,7 @@ export function glslMaxLine(maxLine: number): number {
 export function constantsChunk(): string {
   const name = (s: string) => s.replace(/[A-Z]/g, (c) => `_${c}`).toUpperCase();
   return [
-    '// Generated from the TypeScript (src/render/constants.ts): the one definition of what both languages share.',
+    '// Generated from the TypeScript (src/library/constants.ts): the one definition of what both languages share.',
     '#ifndef WALL_CONSTANTS_GLSL',
     '#define WALL_CONSTANTS_GLSL',
     '// Dapping kinds (core/dapping.ts): WallTiling.kind and WALL_DAPPING_KIND take these ids.',
@@ -139,7 +139,7 @@ export function constantsWgsl(): string {
     }
   }
   return [
-    '// Generated from the TypeScript (src/render/constants.ts): the one definition of what both languages share.',
+    '// Generated from the TypeScript (src/library/constants.ts): the one definition of what both languages share.',
     '// Dapping kinds (core/dapping.ts): WallTiling.kind and the override WALL_DAPPING_KIND take these ids.',
     ...DAPPING_KINDS.map((k, id) => `const WALL_KIND_${name(k)}: f32 = ${id}.0;`),
     `// The largest maxLine dapped by pairs; WallParams.maxLine ${glslMaxLine(Infinity).toFixed(1)} means no limit.`,
