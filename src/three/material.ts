@@ -9,7 +9,8 @@ import {
   type MeshStandardMaterialParameters, type WebGLProgramParametersWithUniforms, type WebGLRenderer,
 } from 'three';
 import { checkOptions, formatValue } from '../core/check.js';
-import { MATERIAL_KNOWN as KNOWN, materialParameters, materialSettings, mergedOptions, type MaterialSettings, type TileableOf, type WallMaterialOptions } from '../materials/options.js';
+import { MATERIAL_KNOWN as KNOWN, materialSettings, type MaterialSettings, type WallMaterialOptions } from '../materials/options.js';
+import { wallClasses, type BaseClass, type WallFields } from '../materials/class.js';
 import { VIEWS, type WallView } from '../library/views.js';
 import type { Period } from '../tileable/period.js';
 import { materialTileable, tileableOption } from '../tileable/option.js';
@@ -36,32 +37,8 @@ export interface WallUniforms {
   wallEdgeBlocks: { value: Vector2 };
 }
 
-/** What every wall material adds to its three.js class. */
-export interface WallMaterialFields {
-  /** True on every wall material. */
-  readonly isWallMaterial: true;
-  /** The uniforms, its own (clone and copy make new ones). */
-  readonly wall: WallUniforms;
-  /** The wall options in force (setWall's merged changes). */
-  readonly wallOptions: Readonly<WallMaterialOptions>;
-  /** Changes the wall: `changes` over the options in force (undefined: the default); uniforms when they carry it, a recompile when the dapping kind, the features, the mapping or the tileable wall change. RangeError naming a bad field. */
-  setWall(changes: WallMaterialOptions): this;
-}
-
-/** The three.js classes a wall material may extend. */
-const BASES = [MeshStandardMaterial, MeshPhysicalMaterial, MeshLambertMaterial, MeshPhongMaterial, MeshToonMaterial] as const;
-type BaseClass = new () => Material;
-
-/** What a wall material owns beyond three's fields. */
-interface WallState {
-  options: WallMaterialOptions;
-  defines: Record<string, number>;
-  /** The tileable wall drawn: setWall keeps it while its period, seed, colors and maxLine stay. */
-  period: Period | null;
-  user: Material['onBeforeCompile'] | null;
-}
-const states = new WeakMap<Material, WallState>();
-const stateOf = (m: Material): WallState => states.get(m)!;
+/** What every wall material adds to its three.js class: `setWall` changes uniforms when they carry the change, and recompiles when the dapping kind, the features, the mapping or the tileable wall change. */
+export type WallMaterialFields = WallFields<WallUniforms>;
 
 /** The edge map of each tileable wall, shared by every material drawing it. */
 const edgeMaps = new WeakMap<Period, DataTexture>();
@@ -102,12 +79,6 @@ function writeUniforms(u: WallUniforms, m: MaterialSettings): void {
 /** The defines a material compiles: the settings' and its mapping and tileable wall. */
 function wallDefines(m: MaterialSettings): Record<string, number> {
   return { ...m.defines, WALL_MAPPING: m.mapping, ...(m.period ? { WALL_EDGE_MAP: 1 } : {}) };
-}
-
-/** The options as JSON can keep them (toJSON writes them to userData.stochasticWall): a tileable wall as its period. */
-function plainOptions(o: WallMaterialOptions): WallMaterialOptions {
-  const t = o.tileable;
-  return t ? { ...o, tileable: { width: t.width, height: t.height } } : { ...o };
 }
 
 /**
@@ -153,114 +124,71 @@ function patchShader(material: Material & WallMaterialFields, shader: WebGLProgr
   shader.fragmentShader = after(f, '#include <emissivemap_fragment>', 'totalEmissiveRadiance += pow(wall.surface.emission, vec3(2.2));');
 }
 
+/** The user's onBeforeCompile of each wall material, run after the wall's. */
+const userHooks = new WeakMap<object, Material['onBeforeCompile']>();
+
 /** onBeforeCompile of every wall material: the wall's patch, then the user's own. */
 function compileWall(this: Material & WallMaterialFields, shader: WebGLProgramParametersWithUniforms, renderer: WebGLRenderer): void {
   patchShader(this, shader);
-  stateOf(this).user?.call(this, shader, renderer);
+  userHooks.get(this)?.call(this, shader, renderer);
 }
 
-/** The wall classes made so far, one per base class. */
-const classes = new WeakMap<BaseClass, BaseClass>();
-
-/** The class of `base` or an instance's class, checked to be one the wall can patch. */
-function baseClass(base: unknown): BaseClass {
-  const cls = typeof base === 'function' ? base : base instanceof Material ? base.constructor : null;
-  if (typeof cls !== 'function' || !BASES.some((b) => cls === b || cls.prototype instanceof b)) {
-    throw new TypeError(`baseMaterial must be MeshStandardMaterial, MeshPhysicalMaterial, MeshLambertMaterial, MeshPhongMaterial or MeshToonMaterial (a class or an instance), got ${formatValue(base)}`);
-  }
-  return cls as BaseClass;
-}
-
-/** The wall material class extending `Base`, made once per base. */
-export function wallMaterialClass<B extends BaseClass>(Base: B): new (options?: WallMaterialOptions & { material?: object | undefined }) => InstanceType<B> & WallMaterialFields {
-  baseClass(Base);
-  let cls = classes.get(Base);
-  if (!cls) {
-    const name = (Base as BaseClass) === MeshStandardMaterial ? 'WallMaterial' : `WallMaterial(${Base.name})`;
-    const Wall = class extends (Base as BaseClass) {
-      declare readonly isWallMaterial: true;
-      declare readonly wall: WallUniforms;
-      constructor(options?: WallMaterialOptions & { material?: object | undefined }) {
-        super();
-        const { material: params, ...wall } = checkOptions('wallMaterial', options, [...KNOWN, 'material']);
-        const m = materialSettings('wallMaterial', wall, materialTileable);
-        Object.defineProperty(this, 'wall', { value: newUniforms(m), enumerable: true });
-        states.set(this, { options: {}, defines: {}, period: null, user: null });
-        applySettings(this as unknown as Material & WallMaterialFields, wall, m);
-        const defaults = 'roughness' in this ? { roughness: 1, metalness: 0 } : {};
-        this.setValues({ ...defaults, ...materialParameters<object>(params, Base.name) } as Record<string, unknown>);
-        sayWhenOnWebGPU(this, 'wallMaterial', 'as a plain white material');
-      }
-      get wallOptions(): Readonly<WallMaterialOptions> {
-        return stateOf(this).options;
-      }
-      setWall(changes: WallMaterialOptions): this {
-        const { options, period } = stateOf(this);
-        const next = mergedOptions(options, changes);
-        // A period built again only when something it depends on changed.
-        const keep: TileableOf = (input, wall, what) => (input === undefined ? null : tileableOption(input, period, wall, what));
-        applySettings(this as unknown as Material & WallMaterialFields, next, materialSettings('setWall', next, keep));
-        return this;
-      }
-      override copy(source: Material): this {
-        super.copy(source);
-        const from = states.get(source);
-        const me = stateOf(this);
-        if (from) {
-          const u = (source as Material & WallMaterialFields).wall, w = this.wall;
-          // The live values, whether setWall or a hand on `.value` put them there.
-          w.wallParams.value.copy(u.wallParams.value);
-          w.wallOrigin.value.copy(u.wallOrigin.value);
-          w.wallScale.value.copy(u.wallScale.value);
-          w.wallSharpness.value = u.wallSharpness.value;
-          w.wallShading.value.set(u.wallShading.value);
-          w.wallEdgeMap.value = u.wallEdgeMap.value;
-          w.wallEdgeBlocks.value.copy(u.wallEdgeBlocks.value);
-          me.options = { ...from.options };
-          me.defines = { ...from.defines };
-          me.period = from.period;
-          me.user = from.user;
-        }
-        // Three's copy resets defines (Standard, Physical): the wall's go back on top.
-        this.defines = { ...this.defines, ...me.defines };
-        this.userData.stochasticWall = plainOptions(me.options);
-        return this;
-      }
-      override customProgramCacheKey(): string {
-        const user = stateOf(this).user;
-        return `stochastic-wall ${user ? user.toString() : ''}`;
-      }
-    };
-    Object.defineProperty(Wall, 'name', { value: name });
-    Object.defineProperty(Wall.prototype, 'isWallMaterial', { value: true });
-    Object.defineProperty(Wall.prototype, 'onBeforeCompile', {
+/** The wall classes over three's materials: defines patched into three's own shaders (materials/class.ts). */
+const walls = /* @__PURE__ */ wallClasses<WallUniforms>({
+  what: 'wallMaterial',
+  className: 'WallMaterial',
+  bases: [MeshStandardMaterial, MeshPhysicalMaterial, MeshLambertMaterial, MeshPhongMaterial, MeshToonMaterial],
+  root: Material,
+  enumerable: true,
+  tileable: (input, kept, wall, what) => (input === undefined ? null : tileableOption(input, kept, wall, what)),
+  newUniforms,
+  writeUniforms,
+  copyUniforms(w, u) {
+    w.wallParams.value.copy(u.wallParams.value);
+    w.wallOrigin.value.copy(u.wallOrigin.value);
+    w.wallScale.value.copy(u.wallScale.value);
+    w.wallSharpness.value = u.wallSharpness.value;
+    w.wallShading.value.set(u.wallShading.value);
+    w.wallEdgeMap.value = u.wallEdgeMap.value;
+    w.wallEdgeBlocks.value.copy(u.wallEdgeBlocks.value);
+  },
+  compileKey: (m) => JSON.stringify(wallDefines(m)),
+  compile(material, m, previous) {
+    // The base's own defines (and a user's) kept, the wall's replaced.
+    const mine = previous ? wallDefines(previous) : {};
+    const three = material as unknown as Material;
+    const kept = Object.fromEntries(Object.entries(three.defines ?? {}).filter(([k]) => !(k in mine)));
+    three.defines = { ...kept, ...wallDefines(m) };
+  },
+  made(cls) {
+    Object.defineProperty(cls.prototype, 'onBeforeCompile', {
       configurable: true,
       get: () => compileWall,
       set(this: Material, f: unknown) {
         if (f !== null && typeof f !== 'function') throw new TypeError(`onBeforeCompile must be a function, got ${formatValue(f)}`);
-        stateOf(this).user = (f as Material['onBeforeCompile'] | null) ?? null;
+        if (f) userHooks.set(this, f as Material['onBeforeCompile']);
+        else userHooks.delete(this);
       },
     });
-    cls = Wall as unknown as BaseClass;
-    classes.set(Base, cls);
-  }
-  return cls as unknown as new (options?: WallMaterialOptions & { material?: object | undefined }) => InstanceType<B> & WallMaterialFields;
-}
+    Object.defineProperty(cls.prototype, 'customProgramCacheKey', {
+      configurable: true,
+      value(this: Material) {
+        const user = userHooks.get(this);
+        return `stochastic-wall ${user ? user.toString() : ''}`;
+      },
+    });
+  },
+  created: (material) => sayWhenOnWebGPU(material as unknown as Material, 'wallMaterial', 'as a plain white material'),
+  copied(material, source) {
+    const user = userHooks.get(source);
+    if (user) userHooks.set(material, user);
+    else if ((source as Partial<WallMaterialFields>).isWallMaterial) userHooks.delete(material);
+  },
+});
 
-/** Writes checked settings `m` of options `o` into `material`; a recompile when its defines change. */
-function applySettings(material: Material & WallMaterialFields, o: WallMaterialOptions, m: MaterialSettings): void {
-  const s = stateOf(material);
-  writeUniforms(material.wall, m);
-  const defines = wallDefines(m);
-  if (JSON.stringify(defines) !== JSON.stringify(s.defines)) {
-    const kept = Object.fromEntries(Object.entries(material.defines ?? {}).filter(([k]) => !(k in s.defines)));
-    material.defines = { ...kept, ...defines };
-    material.needsUpdate = true;
-  }
-  s.options = o;
-  s.defines = defines;
-  s.period = m.period;
-  material.userData.stochasticWall = plainOptions(o);
+/** The wall material class extending `Base` (a three.js material class), made once per base. */
+export function wallMaterialClass<B extends new () => Material>(Base: B): new (options?: WallMaterialOptions & { material?: object | undefined }) => InstanceType<B> & WallMaterialFields {
+  return walls.classOf(Base as unknown as BaseClass) as unknown as new (options?: WallMaterialOptions & { material?: object | undefined }) => InstanceType<B> & WallMaterialFields;
 }
 
 /** A MeshStandardMaterial lit by three.js with the wall's albedo, roughness, normal and emission; `clone()` and `copy()` keep the wall (its own uniforms). */
@@ -283,15 +211,7 @@ export interface WallMaterialParameters<M extends Material = MeshStandardMateria
  * naming the field on bad options, TypeError on a base it cannot patch.
  */
 export function wallMaterial<M extends Material = MeshStandardMaterial>(options?: WallMaterialParameters<M>): M & WallMaterialFields {
-  const { baseMaterial, material: params, ...wall } = checkOptions('wallMaterial', options, [...KNOWN, 'material', 'baseMaterial']);
-  const Cls = wallMaterialClass(baseMaterial === undefined ? MeshStandardMaterial : baseClass(baseMaterial));
-  const material = new Cls({ ...wall, material: params }) as unknown as M & WallMaterialFields;
-  if (baseMaterial instanceof Material) {
-    // The instance's parameters, then the `material` option's over them.
-    material.copy(baseMaterial);
-    material.setValues(materialParameters<object>(params, Cls.name));
-  }
-  return material;
+  return walls.create(options) as unknown as M & WallMaterialFields;
 }
 
 /** The vertex shader of the unlit wall materials: three's chunks for instancing, batching and the normal, then the wall's. */

@@ -4,12 +4,12 @@
 // material that owns its uniforms: clone() and copy() give a material with uniforms and
 // nodes of its own (three's copy would share the source's nodes, and so its uniforms).
 import {
-  Material, MeshLambertNodeMaterial, MeshPhongNodeMaterial, MeshPhysicalNodeMaterial, MeshStandardNodeMaterial, MeshToonNodeMaterial,
+  MeshLambertNodeMaterial, MeshPhongNodeMaterial, MeshPhysicalNodeMaterial, MeshStandardNodeMaterial, MeshToonNodeMaterial,
   NodeMaterial, Vector2, Vector3, Vector4, type Node, type UniformNode,
 } from 'three/webgpu';
 import { abs, attribute, dFdx, dFdy, float, Fn, materialColor, materialEmissive, materialRoughness, normalView, normalWorld, positionWorld, pow, select, step, uniform, uv, vec2, vec3 } from 'three/tsl';
-import { checkOptions, formatValue } from '../core/check.js';
-import { MATERIAL_KNOWN, materialParameters, materialSettings, mergedOptions, type MaterialSettings, type WallMaterialOptions } from '../materials/options.js';
+import type { MaterialSettings, WallMaterialOptions } from '../materials/options.js';
+import { wallClasses, type BaseClass, type WallFields } from '../materials/class.js';
 import { column, NO_TILEABLE, SLOTS, tiltAlong, wallSurface, type Defines } from './nodes.js';
 
 /** The uniforms of a wall node material (`material.wall`): set `.value` to change the wall live, with no new program, or call `setWall`. */
@@ -26,28 +26,8 @@ export interface WallNodeUniforms {
   shading: UniformNode<'vec4', Vector4>[];
 }
 
-/** What every wall node material adds to its three.js class. */
-export interface WallNodeMaterialFields {
-  /** True on every wall material. */
-  readonly isWallMaterial: true;
-  /** The uniforms, its own (clone and copy make new ones). */
-  readonly wall: WallNodeUniforms;
-  /** The wall options in force. */
-  readonly wallOptions: Readonly<WallMaterialOptions>;
-  /** Changes the wall: `changes` over the options in force (undefined: the default); uniforms when they carry it, new nodes when the dapping kind, the features or the mapping change. RangeError naming a bad field. */
-  setWall(changes: WallMaterialOptions): this;
-}
-
-const BASES = [MeshStandardNodeMaterial, MeshPhysicalNodeMaterial, MeshLambertNodeMaterial, MeshPhongNodeMaterial, MeshToonNodeMaterial] as const;
-type BaseClass = new () => NodeMaterial;
-
-interface WallState {
-  options: WallMaterialOptions;
-  /** What the nodes were built for: the compile settings and the mapping. */
-  built: string;
-}
-const states = new WeakMap<Material, WallState>();
-const stateOf = (m: Material): WallState => states.get(m)!;
+/** What every wall node material adds to its three.js class: `setWall` changes uniforms when they carry the change, and builds new nodes when the dapping kind, the features or the mapping change. */
+export type WallNodeMaterialFields = WallFields<WallNodeUniforms>;
 
 /** New uniforms holding `m`. */
 export function newUniforms(m: MaterialSettings): WallNodeUniforms {
@@ -155,83 +135,33 @@ function build(material: NodeMaterial & WallNodeMaterialFields, m: MaterialSetti
   target.emissiveNode = materialEmissive.add(pow(c2.xyz, vec3(2.2)));
 }
 
-/** Writes settings `m` of options `o` into `material`: uniforms always, new nodes when what they were built for changed. */
-function apply(material: NodeMaterial & WallNodeMaterialFields, o: WallMaterialOptions, m: MaterialSettings, rebuild = false): void {
-  const s = stateOf(material);
-  writeUniforms(material.wall, m);
-  const built = JSON.stringify([m.defines, m.mapping]);
-  if (rebuild || built !== s.built) {
-    build(material, m);
-    material.needsUpdate = true;
-  }
-  s.options = o;
-  s.built = built;
-  material.userData.stochasticWall = { ...o };
-}
+/** The wall classes over three's node materials: nodes built from the node functions (materials/class.ts). */
+const walls = /* @__PURE__ */ wallClasses<WallNodeUniforms>({
+  what: 'wallNodeMaterial',
+  className: 'WallNodeMaterial',
+  bases: [MeshStandardNodeMaterial, MeshPhysicalNodeMaterial, MeshLambertNodeMaterial, MeshPhongNodeMaterial, MeshToonNodeMaterial],
+  root: NodeMaterial,
+  // Not enumerable: NodeMaterial.copy copies every enumerable field, and would share the uniforms.
+  enumerable: false,
+  tileable: (input, _kept, wall, what) => NO_TILEABLE(input, wall, what),
+  newUniforms,
+  writeUniforms,
+  copyUniforms(w, u) {
+    w.params.value.copy(u.params.value);
+    w.origin.value.copy(u.origin.value);
+    w.scale.value.copy(u.scale.value);
+    w.sharpness.value = u.sharpness.value;
+    w.shading.forEach((s, k) => s.value.copy(u.shading[k]!.value));
+  },
+  compileKey: (m) => JSON.stringify([m.defines, m.mapping]),
+  compile: (material, m) => build(material as unknown as NodeMaterial & WallNodeMaterialFields, m),
+});
 
-const classes = new WeakMap<BaseClass, BaseClass>();
-
-function baseClass(base: unknown): BaseClass {
-  const cls = typeof base === 'function' ? base : base instanceof NodeMaterial ? base.constructor : null;
-  if (typeof cls !== 'function' || !BASES.some((b) => cls === b || cls.prototype instanceof b)) {
-    throw new TypeError(`baseMaterial must be MeshStandardNodeMaterial, MeshPhysicalNodeMaterial, MeshLambertNodeMaterial, MeshPhongNodeMaterial or MeshToonNodeMaterial (a class or an instance), got ${formatValue(base)}`);
-  }
-  return cls as BaseClass;
-}
-
-type WallNodeClass<B extends BaseClass> = new (options?: WallMaterialOptions & { material?: object | undefined }) => InstanceType<B> & WallNodeMaterialFields;
+type WallNodeClass<B extends new () => NodeMaterial> = new (options?: WallMaterialOptions & { material?: object | undefined }) => InstanceType<B> & WallNodeMaterialFields;
 
 /** The wall node material class extending `Base` (a three.js node material), made once per base. */
-export function wallNodeMaterialClass<B extends BaseClass>(Base: B): WallNodeClass<B> {
-  baseClass(Base);
-  let cls = classes.get(Base);
-  if (!cls) {
-    const Wall = class extends (Base as BaseClass) {
-      declare readonly isWallMaterial: true;
-      declare readonly wall: WallNodeUniforms;
-      constructor(options?: WallMaterialOptions & { material?: object | undefined }) {
-        super();
-        const { material: params, ...wall } = checkOptions('wallNodeMaterial', options, [...MATERIAL_KNOWN, 'material']);
-        const m = materialSettings('wallNodeMaterial', wall, NO_TILEABLE);
-        // Not enumerable: NodeMaterial.copy copies every enumerable field, and would share these.
-        Object.defineProperty(this, 'wall', { value: newUniforms(m) });
-        states.set(this, { options: {}, built: '' });
-        apply(this as unknown as NodeMaterial & WallNodeMaterialFields, wall, m);
-        const defaults = 'roughness' in this ? { roughness: 1, metalness: 0 } : {};
-        this.setValues({ ...defaults, ...materialParameters<object>(params, Base.name) } as Record<string, unknown>);
-      }
-      get wallOptions(): Readonly<WallMaterialOptions> {
-        return stateOf(this).options;
-      }
-      setWall(changes: WallMaterialOptions): this {
-        const next = mergedOptions(stateOf(this).options, changes);
-        apply(this as unknown as NodeMaterial & WallNodeMaterialFields, next, materialSettings('setWall', next, NO_TILEABLE));
-        return this;
-      }
-      override copy(source: NodeMaterial): this {
-        super.copy(source);
-        const me = this as unknown as NodeMaterial & WallNodeMaterialFields;
-        const from = states.get(source);
-        const options = from ? from.options : stateOf(this).options;
-        apply(me, options, materialSettings('wallNodeMaterial', options, NO_TILEABLE), true);
-        if (from) {
-          // The live values, whether setWall or a hand on `.value` put them there.
-          const u = (source as unknown as WallNodeMaterialFields).wall, w = me.wall;
-          w.params.value.copy(u.params.value);
-          w.origin.value.copy(u.origin.value);
-          w.scale.value.copy(u.scale.value);
-          w.sharpness.value = u.sharpness.value;
-          w.shading.forEach((s, k) => s.value.copy(u.shading[k]!.value));
-        }
-        return this;
-      }
-    };
-    Object.defineProperty(Wall, 'name', { value: (Base as BaseClass) === MeshStandardNodeMaterial ? 'WallNodeMaterial' : `WallNodeMaterial(${Base.name})` });
-    Object.defineProperty(Wall.prototype, 'isWallMaterial', { value: true });
-    cls = Wall as unknown as BaseClass;
-    classes.set(Base, cls);
-  }
-  return cls as unknown as WallNodeClass<B>;
+export function wallNodeMaterialClass<B extends new () => NodeMaterial>(Base: B): WallNodeClass<B> {
+  return walls.classOf(Base as unknown as BaseClass) as unknown as WallNodeClass<B>;
 }
 
 /** A MeshStandardNodeMaterial whose colour, roughness, normal and emission come from the wall; `clone()` and `copy()` keep the wall (uniforms and nodes of their own). */
@@ -255,12 +185,5 @@ export interface WallNodeMaterialParameters<M extends NodeMaterial = MeshStandar
  * on bad options, TypeError on a base it cannot fill.
  */
 export function wallNodeMaterial<M extends NodeMaterial = MeshStandardNodeMaterial>(options?: WallNodeMaterialParameters<M>): M & WallNodeMaterialFields {
-  const { baseMaterial, material: params, ...wall } = checkOptions('wallNodeMaterial', options, [...MATERIAL_KNOWN, 'material', 'baseMaterial']);
-  const Cls = wallNodeMaterialClass(baseMaterial === undefined ? MeshStandardNodeMaterial : baseClass(baseMaterial));
-  const material = new Cls({ ...wall, material: params }) as unknown as M & WallNodeMaterialFields;
-  if (baseMaterial instanceof NodeMaterial) {
-    material.copy(baseMaterial);
-    material.setValues(materialParameters<object>(params, Cls.name) as Record<string, unknown>);
-  }
-  return material;
+  return walls.create(options) as unknown as M & WallNodeMaterialFields;
 }
