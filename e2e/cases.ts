@@ -3,6 +3,7 @@
 // (conformance.ts for GLSL, webgpu.ts for WGSL) exposes `tiles` and `bricks` under a
 // window name; the spec files call these with that name.
 import { expect, type Page } from '@playwright/test';
+import { P, Q } from '../src/core/hash.js';
 
 type Result = { total: number; mismatches: number; worstDistance?: number; first: string };
 /** What a harness page exposes: tiles and bricks, answered at once (GLSL) or asynchronously (WGSL). */
@@ -13,7 +14,6 @@ export interface Harness {
 }
 export type HarnessName = 'wallTest' | 'wallGpu';
 
-const P = 4093, Q = 4091;
 // Origins in cells: 0, negative, +-2^22, and multiples of each hash modulus (blocks are
 // 2 cells, so a block multiple of P is a cell multiple of 2P).
 const ORIGINS: [number, number][] = [

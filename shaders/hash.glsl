@@ -5,8 +5,7 @@
 // division is a few ULP off. No int or uint operation is used.
 #ifndef WALL_HASH_GLSL
 #define WALL_HASH_GLSL
-const float WALL_P = 4093.0;
-const float WALL_Q = 4091.0;
+#include <constants>
 
 // floor(t / m) for integer-valued t in [0, 2^24), m in [1, 4096], given inv ~ 1/m
 // (any rounding of it: the correction absorbs an estimate one off).

@@ -4,8 +4,7 @@
 // flushed (none occurs); every reduction is an estimate of the quotient followed by one
 // correction, exact for |t| + m < 2^24 when the division is a few ULP off
 // (docs/PRECISION.md, "WGSL"). No integer operation is used.
-const WALL_P = 4093.0;
-const WALL_Q = 4091.0;
+#include <constants>
 
 // floor(t / m) for integer-valued t in [0, 2^24), m in [1, 4096], given inv ~ 1/m
 // (any rounding of it: the correction absorbs an estimate one off).

@@ -1,19 +1,12 @@
 // The 2 x 2 base-case solver of Appendix B, as src/core/solver.ts. A pattern has bit k
 // set when cell k is vertical (0 BL, 1 BR, 2 TL, 3 TR); the case holds the paper's four
-// equality bits. The table is ALTERNATIVES of solver.ts (tests/shaders.test.ts checks).
+// equality bits. Its tables (WALL_ALT_COUNT, WALL_ALT, WALL_CHECKERBOARD_VERTICAL) are generated
+// into <constants> from ALTERNATIVES of solver.ts (src/library/constants.ts).
 #ifndef WALL_SOLVER_GLSL
 #define WALL_SOLVER_GLSL
 #include <hash>
 #include <colour>
 #include <params>
-
-const int WALL_ALT_COUNT[16] = int[16](2, 3, 3, 3, 3, 2, 2, 1, 3, 2, 2, 1, 3, 1, 1, 2);
-const int WALL_ALT[48] = int[48](
-  6, 9, 0,   4, 8, 12,   1, 2, 3,   0, 3, 12,
-  10, 11, 14,   4, 11, 0,   1, 14, 0,   0, 0, 0,
-  5, 7, 13,   7, 8, 0,   2, 13, 0,   0, 0, 0,
-  5, 10, 15,   15, 0, 0,   15, 0, 0,   0, 15, 0);
-const int WALL_CHECKERBOARD_VERTICAL = 9;
 
 // A solved block, without arrays (dynamic indexing is slow on many GPUs and on
 // SwiftShader): H edges by row (bottom, middle, top), .x for the left column, .y the

@@ -1,18 +1,11 @@
 // The 2 x 2 base-case solver of Appendix B, as src/core/solver.ts and
 // shaders/solver.glsl. A pattern has bit k set when cell k is vertical (0 BL, 1 BR,
-// 2 TL, 3 TR); the case holds the paper's four equality bits. The tables are
-// ALTERNATIVES of solver.ts (tests/wgsl.test.ts checks).
+// 2 TL, 3 TR); the case holds the paper's four equality bits. Its tables
+// (WALL_ALT_COUNT, WALL_ALT, WALL_CHECKERBOARD_VERTICAL) are generated into <constants>
+// from ALTERNATIVES of solver.ts (src/library/constants.ts).
 #include <hash>
 #include <colour>
 #include <params>
-
-const WALL_ALT_COUNT = array<i32, 16>(2, 3, 3, 3, 3, 2, 2, 1, 3, 2, 2, 1, 3, 1, 1, 2);
-const WALL_ALT = array<i32, 48>(
-  6, 9, 0,   4, 8, 12,   1, 2, 3,   0, 3, 12,
-  10, 11, 14,   4, 11, 0,   1, 14, 0,   0, 0, 0,
-  5, 7, 13,   7, 8, 0,   2, 13, 0,   0, 0, 0,
-  5, 10, 15,   15, 0, 0,   15, 0, 0,   0, 15, 0);
-const WALL_CHECKERBOARD_VERTICAL = 9;
 
 // A solved block, without arrays: H edges by row (bottom, middle, top), .x for the left
 // column, .y the right; V edges by column (left, middle, right), .x for the bottom row,
@@ -39,17 +32,17 @@ fn wallBetween(t: WallTiling, r: f32, c1: f32, c2: f32) -> f32 {
 // The four inner edges: a vertical tile copies the H edge across it, a horizontal one
 // the V edge, an edge between two tiles that copy nothing avoids both outer edges.
 // (GLSL's inout block is the block returned.)
-fn wallSolveInner(t: WallTiling, block: WallBlock, pattern: i32, w3: f32) -> WallBlock {
-  var k = block;
+fn wallSolveInner(t: WallTiling, k: WallBlock, pattern: i32, w3: f32) -> WallBlock {
+  var solved = k;
   let rA = wallQuotient(w3, 6.0);
   let rB = floor(rA * (1.0 / 64.0));
   let bl = (pattern & 1) != 0;
   let br = (pattern & 2) != 0;
   let tl = (pattern & 4) != 0;
   let tr = (pattern & 8) != 0;
-  k.hM.x = select(select(wallBetween(t, rA, k.hB.x, k.hT.x), k.hT.x, tl), k.hB.x, bl);
-  k.hM.y = select(select(wallBetween(t, rB, k.hB.y, k.hT.y), k.hT.y, tr), k.hB.y, br);
-  k.vM.x = select(select(wallBetween(t, rA, k.vL.x, k.vR.x), k.vR.x, !br), k.vL.x, !bl);
-  k.vM.y = select(select(wallBetween(t, rB, k.vL.y, k.vR.y), k.vR.y, !tr), k.vL.y, !tl);
-  return k;
+  solved.hM.x = select(select(wallBetween(t, rA, k.hB.x, k.hT.x), k.hT.x, tl), k.hB.x, bl);
+  solved.hM.y = select(select(wallBetween(t, rB, k.hB.y, k.hT.y), k.hT.y, tr), k.hB.y, br);
+  solved.vM.x = select(select(wallBetween(t, rA, k.vL.x, k.vR.x), k.vR.x, !br), k.vL.x, !bl);
+  solved.vM.y = select(select(wallBetween(t, rB, k.vL.y, k.vR.y), k.vR.y, !tr), k.vL.y, !tl);
+  return solved;
 }

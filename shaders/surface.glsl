@@ -123,8 +123,8 @@ vec3 wallGradientNoise(vec2 p, vec2 o) {
 }
 
 // smoothstep(0, 1, t) of a clamped t and its derivative in t.
-vec2 wallSmooth(float t) {
-  t = clamp(t, 0.0, 1.0);
+vec2 wallSmooth(float x) {
+  float t = clamp(x, 0.0, 1.0);
   return vec2(t * t * (3.0 - 2.0 * t), 6.0 * t * (1.0 - t));
 }
 
@@ -226,10 +226,12 @@ const float WALL_CHIP_WALL = 0.015;
 const float WALL_GRAIN_OCTAVES = 5.0;
 
 // The pixel-rate terms of brick k seen from a pixel centred at c (cells, the origin's
-// frame); pixel: the pixel's footprint on the wall's axes (cells), vec2(0) for a point.
-WallFacet wallFacet(WallBrick k, vec2 c, WallShading s, vec2 pixel) {
+// frame); footprint: the pixel's footprint on the wall's axes (cells), vec2(0) for a point.
+WallFacet wallFacet(WallBrick k, vec2 c, WallShading s, vec2 footprint) {
 #if WALL_ANTIALIAS == 0
-  pixel = vec2(0.0);
+  vec2 pixel = vec2(0.0);
+#else
+  vec2 pixel = footprint;
 #endif
   WallFacet f;
   f.rect = k.rect;
@@ -395,10 +397,12 @@ WallFacet wallFacet(WallBrick k, vec2 c, WallShading s, vec2 pixel) {
 }
 
 // The surface at p (cells, the origin's frame) of a sample whose pixel met brick f;
-// pixel: the sample's footprint on the wall's axes (cells), vec2(0) for a point.
-WallSurface wallSurface(WallFacet f, vec2 p, WallShading s, vec2 pixel) {
+// footprint: the sample's footprint on the wall's axes (cells), vec2(0) for a point.
+WallSurface wallSurface(WallFacet f, vec2 p, WallShading s, vec2 footprint) {
 #if WALL_ANTIALIAS == 0
-  pixel = vec2(0.0);
+  vec2 pixel = vec2(0.0);
+#else
+  vec2 pixel = footprint;
 #endif
   vec2 asp = vec2(s.aspect, 1.0);
   vec2 d0 = (p - f.rect.xy) * asp, d1 = (f.rect.zw - p) * asp;
@@ -526,10 +530,10 @@ WallSurface wallSurface(WallFacet f, vec2 p, WallShading s, vec2 pixel) {
 }
 
 // The surface of brick k at p, everything evaluated at p (one sample per pixel);
-// pixel: the footprint on the wall's axes (cells), abs(dFdx(p)) + abs(dFdy(p)) taken
+// footprint: its extent on the wall's axes (cells), abs(dFdx(p)) + abs(dFdy(p)) taken
 // before any branch, or vec2(0) for a point.
-WallSurface wallSurfaceAt(WallBrick k, vec2 p, WallShading s, vec2 pixel) {
-  return wallSurface(wallFacet(k, p, s, pixel), p, s, pixel);
+WallSurface wallSurfaceAt(WallBrick k, vec2 p, WallShading s, vec2 footprint) {
+  return wallSurface(wallFacet(k, p, s, footprint), p, s, footprint);
 }
 
 // A mesh's normal tilted by the relief's slope (d height / d wall coordinates, in cell

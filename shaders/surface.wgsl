@@ -443,8 +443,8 @@ fn wallSurface(f: WallFacet, p: vec2f, s: WallShading, footprint: vec2f) -> Wall
 }
 
 // The surface of brick k at p, everything evaluated at p (one sample per pixel).
-fn wallSurfaceAt(k: WallBrick, p: vec2f, s: WallShading, pixel: vec2f) -> WallSurface {
-  return wallSurface(wallFacet(k, p, s, pixel), p, s, pixel);
+fn wallSurfaceAt(k: WallBrick, p: vec2f, s: WallShading, footprint: vec2f) -> WallSurface {
+  return wallSurface(wallFacet(k, p, s, footprint), p, s, footprint);
 }
 
 // A mesh's normal tilted by the relief's slope through the cotangent frame of the wall

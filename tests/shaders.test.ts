@@ -3,6 +3,7 @@ import { describe, expect, it } from 'vitest';
 import { readdirSync, readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { ALTERNATIVES, CHECKERBOARD_VERTICAL } from '../src/core/solver.js';
+import { P, Q } from '../src/core/hash.js';
 import { resolveIncludes } from '../src/library/include.js';
 import { buildShaderToy } from '../src/library/shadertoy.js';
 import { constantsChunk, withGenerated } from '../src/library/constants.js';
@@ -13,16 +14,19 @@ import { DAPPING_KINDS, PAIRS_MAX_LINE, dappingFor, dappingKind } from '../src/c
 const dir = join(__dirname, '..', 'shaders');
 const chunks = withGenerated(shaderFiles('.glsl'));
 const ints = (name: string) => {
-  const m = new RegExp(`${name}\\[\\d+\\] = int\\[\\d+\\]\\(([^;]*)\\);`).exec(chunks.solver!);
+  const m = new RegExp(`${name}\\[\\d+\\] = int\\[\\d+\\]\\(([^;]*)\\);`).exec(chunks.constants!);
   return m![1]!.split(',').map((v) => Number(v.trim()));
 };
 
 describe('shaders/', () => {
-  it('solver.glsl holds the alternatives of solver.ts', () => {
+  it('the generated <constants> hold the alternatives of solver.ts and the hash moduli, which solver.glsl and hash.glsl read', () => {
     expect(ints('WALL_ALT_COUNT')).toEqual(ALTERNATIVES.map((a) => a.length));
     const table = ints('WALL_ALT');
     ALTERNATIVES.forEach((alts, k) => expect(table.slice(3 * k, 3 * k + alts.length)).toEqual([...alts]));
-    expect(chunks.solver).toContain(`WALL_CHECKERBOARD_VERTICAL = ${CHECKERBOARD_VERTICAL};`);
+    expect(chunks.constants).toContain(`const int WALL_CHECKERBOARD_VERTICAL = ${CHECKERBOARD_VERTICAL};`);
+    expect(chunks.constants).toContain(`const float WALL_P = ${P}.0;\nconst float WALL_Q = ${Q}.0;`);
+    expect(chunks.solver).toMatch(/WALL_ALT\[/);
+    expect(chunks.hash).toMatch(/#include <constants>/);
   });
 
   it('hashes with floats only: no int, uint, bit operations, sin or mod() in hash.glsl', () => {
@@ -81,10 +85,10 @@ describe('include guards', () => {
 });
 
 describe('what both languages share has one definition', () => {
-  it('no file of shaders/ defines a view id, a dapping kind or the no-limit value by hand', () => {
+  it('no file of shaders/ defines a view id, a dapping kind, the no-limit value, a hash modulus or a solver table by hand', () => {
     for (const f of readdirSync(dir).filter((n) => n.endsWith('.glsl'))) {
       const code = readFileSync(join(dir, f), 'utf8').replace(/\/\/.*$/gm, '');
-      expect(code, f).not.toMatch(/(const\s+int\s+|#define\s+)WALL_(VIEW_|KIND_|NO_LIMIT|PAIRS_MAX_LINE)/);
+      expect(code, f).not.toMatch(/(const\s+(int|float)\s+|#define\s+)WALL_(VIEW_|KIND_|NO_LIMIT|PAIRS_MAX_LINE|P\b|Q\b|ALT|CHECKERBOARD)/);
     }
   });
 

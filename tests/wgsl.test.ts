@@ -4,6 +4,7 @@
 import { describe, expect, it } from 'vitest';
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
+import { P, Q } from '../src/core/hash.js';
 import { ALTERNATIVES, CHECKERBOARD_VERTICAL } from '../src/core/solver.js';
 import { constantsWgsl, withGeneratedWgsl } from '../src/library/constants.js';
 import { stripComments } from '../src/library/include.js';
@@ -31,12 +32,49 @@ describe('shaders/*.wgsl, the twins of shaders/*.glsl', () => {
     }
   });
 
-  it('solver.wgsl holds the alternatives of solver.ts', () => {
-    const ints = (name: string) => new RegExp(`const ${name} = array<i32, \\d+>\\(([^;]*)\\);`).exec(chunks.solver!)![1]!.split(',').map((v) => Number(v.trim()));
+  it('every function has the same parameters in both languages: names, order and types', () => {
+    const params = (list: string) => {
+      const out: string[] = [];
+      let depth = 0, part = '';
+      for (const ch of list) {
+        if (ch === '<') depth++;
+        if (ch === '>') depth--;
+        if (ch === ',' && depth === 0) (out.push(part), (part = ''));
+        else part += ch;
+      }
+      return [...out, part].map((p) => p.trim()).filter(Boolean);
+    };
+    // A GLSL type as its WGSL twin spells it; an out or inout parameter is a pointer there, or the value the WGSL returns.
+    const twin = (t: string) => ({ float: 'f32', int: 'i32', uint: 'u32', bool: 'bool', vec2: 'vec2f', vec3: 'vec3f', vec4: 'vec4f', ivec2: 'vec2i', mat4: 'mat4x4f' })[t] ?? t;
+    const signatures = (text: string, re: RegExp, parse: (p: string) => [string, string]) =>
+      new Map([...code(text).matchAll(re)].map((m) => [m[1]!, params(m[2]!).map(parse)] as const));
+    let compared = 0;
+    for (const name of Object.keys(chunks).filter((n) => n !== 'constants')) {
+      const g = signatures(glsl[name]!, /^\w+ (wall\w+)\(([^)]*)\)\s*\{/gm, (p) => {
+        const words = p.split(/\s+/).filter((w) => !['in', 'out', 'inout', 'const', 'highp', 'mediump'].includes(w));
+        const arr = /\[(\w+)\]$/.exec(words[1]!);
+        return [words[1]!.replace(/\[\w+\]$/, ''), arr ? `array<${twin(words[0]!)}, ${arr[1]}>` : twin(words[0]!)];
+      });
+      const w = signatures(chunks[name]!, /^fn (wall\w+)\(([^)]*)\)/gm, (p) => {
+        const [n, t] = p.split(/:\s*/) as [string, string];
+        return [n, t.replace(/^ptr<function, (.*)>$/, '$1')];
+      });
+      for (const [fn, gp] of g) {
+        expect(w.get(fn), `${name}: ${fn}`).toEqual(gp);
+        compared++;
+      }
+    }
+    expect(compared).toBeGreaterThan(60);
+  });
+
+  it('the generated <constants> hold the alternatives of solver.ts and the hash moduli, which solver.wgsl and hash.wgsl read', () => {
+    const ints = (name: string) => new RegExp(`const ${name} = array<i32, \\d+>\\(([^;]*)\\);`).exec(chunks.constants!)![1]!.split(',').map((v) => Number(v.trim()));
     expect(ints('WALL_ALT_COUNT')).toEqual(ALTERNATIVES.map((a) => a.length));
     const table = ints('WALL_ALT');
     ALTERNATIVES.forEach((alts, k) => expect(table.slice(3 * k, 3 * k + alts.length)).toEqual([...alts]));
-    expect(chunks.solver).toContain(`WALL_CHECKERBOARD_VERTICAL = ${CHECKERBOARD_VERTICAL};`);
+    expect(chunks.constants).toContain(`const WALL_CHECKERBOARD_VERTICAL = ${CHECKERBOARD_VERTICAL};`);
+    expect(chunks.constants).toContain(`const WALL_P = ${P}.0;\nconst WALL_Q = ${Q}.0;`);
+    expect(code(chunks.solver!)).toMatch(/= WALL_ALT;/);
   });
 
   it('hashes with floats only: no integer type, bit operation, sin, fract or % in hash.wgsl', () => {
@@ -48,7 +86,7 @@ describe('shaders/*.wgsl, the twins of shaders/*.glsl', () => {
   });
 
   it('no file defines a view id, a dapping kind, a feature bit or the no-limit value by hand: they come from <constants>', () => {
-    for (const [name, text] of Object.entries(read('.wgsl'))) expect(code(text), name).not.toMatch(/const\s+WALL_(VIEW_|KIND_|FEATURE_|NO_LIMIT|PAIRS_MAX_LINE|SHADING_SLOTS)/);
+    for (const [name, text] of Object.entries(read('.wgsl'))) expect(code(text), name).not.toMatch(/const\s+WALL_(VIEW_|KIND_|FEATURE_|NO_LIMIT|PAIRS_MAX_LINE|SHADING_SLOTS|P\b|Q\b|ALT|CHECKERBOARD)/);
     expect(() => withGeneratedWgsl({ constants: '' })).toThrow(/shaders\/constants.wgsl would shadow the generated chunk <constants>/);
   });
 });

@@ -5,12 +5,34 @@
  * step by hand; every GLSL chunk that needs one of them includes <constants>.
  */
 import { DAPPING_KINDS, PAIRS_MAX_LINE } from '../core/dapping.js';
+import { P, Q } from '../core/hash.js';
+import { ALTERNATIVES, CHECKERBOARD_VERTICAL } from '../core/solver.js';
 import { PALETTE_MAX, presets, SHADING_DERIVED, SHADING_FEATURES, SHADING_FIELDS, packShading, type Shading } from '../core/shading.js';
 import { VIEWS } from './views.js';
 
 /** maxLine as WallParams.maxLine holds it: 0.0 stands for Infinity (no limit). */
 export function glslMaxLine(maxLine: number): number {
   return maxLine === Infinity ? 0 : maxLine;
+}
+
+/** Most alternatives of one case in Appendix B's table: WALL_ALT holds this many per case. */
+const ALT_WIDTH = 3;
+
+/**
+ * The hash's moduli (core/hash.ts) and the tables of Appendix B (core/solver.ts), in
+ * either language: `array(type, n, values)` spells a constant array.
+ */
+function hashAndSolverLines(constant: (type: 'float' | 'int', name: string, value: string) => string, array: (name: string, values: number[]) => string): string[] {
+  const alternatives = ALTERNATIVES.flatMap((a) => Array.from({ length: ALT_WIDTH }, (_, k) => a[k] ?? 0));
+  return [
+    '// The hash\'s moduli (core/hash.ts P, Q): its period, in blocks, along each axis.',
+    constant('float', 'WALL_P', P.toFixed(1)),
+    constant('float', 'WALL_Q', Q.toFixed(1)),
+    `// Appendix B (core/solver.ts ALTERNATIVES): each case's count of alternatives, then its patterns, ${ALT_WIDTH} a case, 0 past the count.`,
+    array('WALL_ALT_COUNT', ALTERNATIVES.map((a) => a.length)),
+    array('WALL_ALT', alternatives),
+    constant('int', 'WALL_CHECKERBOARD_VERTICAL', String(CHECKERBOARD_VERTICAL)),
+  ];
 }
 
 /** The text of the generated chunk `constants`. */
@@ -25,8 +47,9 @@ export function constantsChunk(): string {
     `// The largest maxLine dapped by pairs; WallParams.maxLine ${glslMaxLine(Infinity).toFixed(1)} means no limit.`,
     `#define WALL_PAIRS_MAX_LINE ${PAIRS_MAX_LINE.toFixed(1)}`,
     `#define WALL_NO_LIMIT ${glslMaxLine(Infinity).toFixed(1)}`,
-    '// Views (render/views.ts): the mode argument of wallView.',
+    '// Views (library/views.ts): the mode argument of wallView.',
     ...VIEWS.map((v, id) => `const int WALL_VIEW_${name(v)} = ${id};`),
+    ...hashAndSolverLines((type, n, v) => `const ${type} ${n} = ${v};`, (n, v) => `const int ${n}[${v.length}] = int[${v.length}](${v.join(', ')});`),
     ...shadingGlsl(name),
     '#endif',
     '',
@@ -145,8 +168,9 @@ export function constantsWgsl(): string {
     `// The largest maxLine dapped by pairs; WallParams.maxLine ${glslMaxLine(Infinity).toFixed(1)} means no limit.`,
     `const WALL_PAIRS_MAX_LINE: f32 = ${PAIRS_MAX_LINE.toFixed(1)};`,
     `const WALL_NO_LIMIT: f32 = ${glslMaxLine(Infinity).toFixed(1)};`,
-    '// Views (render/views.ts): the mode argument of wallView.',
+    '// Views (library/views.ts): the mode argument of wallView.',
     ...VIEWS.map((v, id) => `const WALL_VIEW_${name(v)}: i32 = ${id};`),
+    ...hashAndSolverLines((_type, n, v) => `const ${n} = ${v};`, (n, v) => `const ${n} = array<i32, ${v.length}>(${v.join(', ')});`),
     '// Shading features (core/shading.ts SHADING_FEATURES): bits of the override WALL_FEATURES; a 0 bit folds the feature away.',
     ...SHADING_FEATURES.map((f, bit) => `const WALL_FEATURE_${name(f)}: u32 = ${1 << bit}u;`),
     `const WALL_FEATURES_ALL: u32 = ${(1 << SHADING_FEATURES.length) - 1}u;`,
