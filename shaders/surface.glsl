@@ -72,9 +72,9 @@ struct WallFacet {
   vec2 invSize;   // 1 / size
 };
 
-// The permutation polynomial (34 x + 1) x mod 289 (Gustavson's value-noise lattice):
-// for x < 578 every product stays below 2^24, so it is exact in float32 (docs/PRECISION.md).
-const float WALL_PERM = 289.0;
+// The permutation polynomial (34 x + 1) x mod WALL_PERM, 289 (Gustavson's value-noise
+// lattice): for x < 578 every product stays below 2^24, so it is exact in float32
+// (docs/PRECISION.md).
 float wallPermute(float x) {
   return wallMod((34.0 * x + 1.0) * x, WALL_PERM);
 }
@@ -212,21 +212,157 @@ vec3 wallShoulder(vec3 c) {
   return c * (t / m);
 }
 
-// A chip widens the gap by up to WALL_CHIP_GAP and breaks the stone's top off as far as
-// WALL_CHIP_REACH in from its edge, WALL_CHIP_DEPTH deep, behind a wall WALL_CHIP_WALL
-// wide (cell heights, height units): a scar with a sharp broken edge, not a melted one.
-const float WALL_CHIP_GAP = 0.04;
-const float WALL_CHIP_REACH = 0.12;
-const float WALL_CHIP_DEPTH = 0.22;
-const float WALL_CHIP_WALL = 0.015;
+// The chips' gap, reach, depth and flank (WALL_CHIP_*), the grain's octaves and every
+// other number of the features below are named in <constants> (library/surface-constants.ts).
 
-// The fine grain's octaves: lattices of 1/16 to 1/256 cell heights (about 1/200 of a
-// cell at the finest), each half as strong in height as the one before (so each adds
-// the same slope).
-const float WALL_GRAIN_OCTAVES = 5.0;
+// The brick's tone as a pixel with footprint fp (the brick's frame, cell heights) sees
+// it, invSize its inverse size.
+vec3 wallFacetTone(WallBrick k, vec2 fp, vec2 invSize, WallShading s) {
+#ifdef WALL_TONE_MAP
+  // The map under the brick's centre: from its exact cell (wallMod keeps it exact at
+  // any distance) plus the centre's offset from that cell.
+  vec2 mid = 0.5 * (k.rect.xy + k.rect.zw) - floor(k.rect.xy);
+  vec2 toneAt = vec2(wallMod(k.cell.x, wallToneMapCells), wallMod(k.cell.y, wallToneMapCells)) + mid;
+  return textureLod(wallToneMap, toneAt / wallToneMapCells, 0.0).rgb * wallJitter(k.random, s);
+#else
+  // The brick's share of what a pixel averages: the rest of a footprint r times the
+  // brick's size (per axis) lies on bricks this query does not see, whose expected tone
+  // is the palette's mean. The share is 1 / (1 + r min(r / 2, 1) / 2) per axis: about
+  // 2 / r once the footprint spans bricks, and 1 - r^2 / 4 while it is small (a pixel
+  // near the middle of a brick sees only it; the linear start 1 - r / 2 of a uniformly
+  // placed footprint was measured to do worse, near and far). So the tone goes to the
+  // mean smoothly as the bricks shrink, with no threshold.
+  vec2 r = fp * invSize;
+  vec2 bricks = 1.0 + 0.5 * r * min(0.5 * r, 1.0);
+  return mix(s.meanTone, wallTone(k.random, s), 1.0 / (bricks.x * bricks.y));
+#endif
+}
+
+// Each stone sits at its own height and leans its own way (bits of its random value,
+// exact), so that the relief is not one extruded plateau: the height at q and its
+// gradient, for a brick of this size.
+vec3 wallFacetTilt(float random, vec2 q, vec2 size, vec2 invSize, WallShading s) {
+  vec3 tilt = s.tilt * (vec3(fract(random * 64.0), fract(random * 512.0), fract(random * 32768.0)) - 0.5);
+  vec3 relief = vec3(WALL_TILT_RISE * tilt.x, WALL_TILT_LEAN * tilt.yz * min(invSize.x, invSize.y));
+  relief.x += dot(relief.yz, q - 0.5 * size);
+  return relief;
+}
+
+// Irregular gaps (Fig. 9 c): how much the half gap widens at q (and its gradient), and
+// the mortar's glow factor (.w), by noise seeded by the brick's hash lanes.
+vec4 wallFacetMortarNoise(vec2 q, vec2 lanes, float fpMax, WallShading s) {
+  float bandN = wallBand(fpMax, 1.0 / WALL_MORTAR_NOISE_FREQ);
+  vec3 n = wallNoise(q * WALL_MORTAR_NOISE_FREQ, lanes);
+  return vec4(bandN * 0.5 * s.mortarWidth * s.mortarNoise * vec3(2.0 * n.x - 1.0, (2.0 * WALL_MORTAR_NOISE_FREQ) * n.yz), 1.0 + bandN * s.mortarNoise * (n.x - 0.5));
+}
+
+// Chips: where a two-octave noise is high the stone's edge is bitten back, with a steep
+// flank (broken edges, not melted ones): how much of the edge is broken off at q, in
+// [0, chips], and its gradient. Band-limited towards the mean: the finer octave fades to
+// its mean, then the bite to its own mean over the noise, WALL_CHIP_MEAN (by simulation
+// of this noise; docs/SHADING.md), so a far wall keeps the mortar's share the chips give
+// it. The bite is a smoothstep of the noise, box-filtered over the range the noise
+// sweeps on the footprint: the footprint times the noise's mean slope per lattice step,
+// a constant over the brick, so that the bite's derivative stays the derivative of its
+// value (the normal agrees with the height).
+vec3 wallFacetChips(vec2 q, vec2 lanes, float fpMax, WallShading s) {
+  float bandFine = wallBand(fpMax, 1.0 / WALL_CHIP_FINE_FREQ);
+  vec3 m = wallNoise(q * WALL_CHIP_FREQ, lanes.yx) * vec3(1.0, WALL_CHIP_FREQ, WALL_CHIP_FREQ);
+  m += (wallNoise(q * WALL_CHIP_FINE_FREQ, vec2(lanes.x, lanes.x + lanes.y)) - vec3(0.5, 0.0, 0.0)) * vec3(WALL_CHIP_FINE, WALL_CHIP_FINE_SLOPE, WALL_CHIP_FINE_SLOPE) * bandFine;
+  vec2 bite = wallSmoothBox((m.x - WALL_CHIP_LEVEL) * (1.0 / WALL_CHIP_SOFTNESS), 0.5 * fpMax * WALL_NOISE_SLOPE * (WALL_CHIP_FREQ + WALL_CHIP_FINE_SLOPE * bandFine) * (1.0 / WALL_CHIP_SOFTNESS));
+  float bandCoarse = wallBand(fpMax, 1.0 / WALL_CHIP_FREQ);
+  return s.chips * vec3(mix(WALL_CHIP_MEAN, bite.x, bandCoarse), bandCoarse * bite.y * (1.0 / WALL_CHIP_SOFTNESS) * m.yz);
+}
+
+// Texture bombing [6]: WALL_STAMPS soft, elongated dabs per brick, each from one word of
+// the brick's hash stream (wallHashNext, the exact hash): its lanes (a, b) place it;
+// their low 6 bits give its direction (a point of the square around 0, never 0: the
+// offsets are odd halves; no trigonometry), and a * b its size and sign (every step
+// exact: integers below 2^24, power-of-two scalings). The dabs' height at q and its
+// gradient, summed.
+vec3 wallFacetStamps(vec2 q, vec2 size, vec2 lanes, float fpMax, WallShading s) {
+  vec2 st = lanes;
+  vec3 dabs = vec3(0.0);
+  for (int i = 0; i < WALL_STAMPS; i++) {
+    st = wallHashNext(st);
+    vec2 d = q - st * vec2(1.0 / WALL_P, 1.0 / WALL_Q) * size;
+    vec2 u = fract(st * (1.0 / 64.0)) - (31.5 / 64.0);
+    vec2 axis = u * inversesqrt(dot(u, u));
+    float mixed = fract(st.x * st.y * (1.0 / 4096.0));
+    vec2 inv = vec2(1.0, WALL_STAMP_ELONGATION) * (s.invStampSize / (WALL_STAMP_SIZE_MIN + WALL_STAMP_SIZE_RANGE * fract(mixed * 2.0))); // 1 / the dab's radii
+    vec2 e = vec2(dot(d, axis), dot(d, vec2(-axis.y, axis.x))) * inv;
+    float lobe = (mixed < 0.5 ? 1.0 : -1.0) * wallBand(fpMax, 2.0 / inv.y);
+#ifdef WALL_STAMP_MAP
+    // The map over the dab's square (e in [-1, 1]^2), its slope by central differences
+    // of one texel, carried to the brick's frame as the procedural dab's is.
+    vec2 uvs = e * 0.5 + 0.5;
+    vec2 texel = 1.0 / vec2(textureSize(wallStampMap, 0));
+    float in_ = abs(e.x) < 1.0 && abs(e.y) < 1.0 ? 1.0 : 0.0;
+    vec2 slope = vec2(textureLod(wallStampMap, uvs + vec2(texel.x, 0.0), 0.0).r - textureLod(wallStampMap, uvs - vec2(texel.x, 0.0), 0.0).r,
+                      textureLod(wallStampMap, uvs + vec2(0.0, texel.y), 0.0).r - textureLod(wallStampMap, uvs - vec2(0.0, texel.y), 0.0).r) * (0.25 / texel);
+    dabs += lobe * in_ * vec3(textureLod(wallStampMap, uvs, 0.0).r, slope.x * inv.x * axis + slope.y * inv.y * vec2(-axis.y, axis.x));
+#else
+    float v = max(0.0, 1.0 - dot(e, e));
+    dabs += lobe * vec3(v * v, -4.0 * v * (e.x * inv.x * axis + e.y * inv.y * vec2(-axis.y, axis.x)));
+#endif
+  }
+  return dabs;
+}
+
+// Fine grain in WALL_GRAIN_OCTAVES octaves, each faded out as its lattice passes the
+// pixel (towards its mean: the height's 0, the albedo's 1), added to the facet's relief,
+// shade and mortar. The octaves a pixel would fade entirely are not computed: a loop
+// whose trip count varies, not a branch. What they would have added to the normal's
+// slope widens the roughness instead: the variance returned.
+float wallFacetGrain(vec2 q, vec2 lanes, float fpMax, WallShading s, inout vec3 relief, inout float shade, inout float mortar) {
+  int octaves = int(clamp(floor(log2(1.0 / (WALL_GRAIN_FREQ * max(fpMax, 1e-6)))) + 1.0, 0.0, WALL_GRAIN_OCTAVES));
+  float freq = WALL_GRAIN_FREQ, amp = 1.0;
+  for (int i = 0; i < octaves; i++) {
+    float band = wallBand(fpMax, 1.0 / freq);
+    vec3 g = 0.5 * wallGradientNoise(q * freq, vec2(lanes.x + lanes.y + float(i) * WALL_GRAIN_SEED_STEP, lanes.y));
+    relief += s.grain * WALL_GRAIN_RELIEF * amp * band * vec3(g.x, freq * g.yz);
+    shade *= 1.0 + s.grain * WALL_GRAIN_SHADE * amp * band * g.x;
+    mortar *= 1.0 + s.grain * (i == 1 ? WALL_GRAIN_MORTAR_SECOND : WALL_GRAIN_MORTAR) * band * g.x;
+    freq *= 2.0;
+    amp *= 0.5;
+  }
+  float lost = 0.0;
+  for (float i = 0.0; i < WALL_GRAIN_OCTAVES; i++) lost += 1.0 - wallBand(fpMax, exp2(-WALL_GRAIN_FREQ_LOG2 - i));
+  return lost * (WALL_RELIEF_SLOPE * WALL_GRAIN_RELIEF * WALL_GRAIN_FREQ * 0.5) * (WALL_RELIEF_SLOPE * WALL_GRAIN_RELIEF * WALL_GRAIN_FREQ * 0.5) * s.grain * s.grain * s.relief * s.relief;
+}
+
+// Scratches (the highlights and scratches of Fig. 9 c): WALL_SCRATCHES thin strokes per
+// brick from its hash stream, each of its own direction, length and bend (a parabola
+// along it), present with probability `scratches`. A stroke is drawn as its coverage of
+// the footprint: a triangle across it of the larger of its half width and the
+// footprint's, its height scaled so that its area stays the stroke's (so a stroke
+// thinner than a pixel fades, never widens). The share of the footprint they cover, in
+// [0, 1].
+float wallFacetScratches(vec2 q, vec2 size, vec2 lanes, vec2 fp, WallShading s) {
+  vec2 sc = lanes.yx;
+  float scratch = 0.0;
+  for (int i = 0; i < WALL_SCRATCHES; i++) {
+    sc = wallHashNext(sc);
+    vec2 d = q - sc * vec2(1.0 / WALL_P, 1.0 / WALL_Q) * size;
+    vec2 u = fract(sc * (1.0 / 64.0)) - (31.5 / 64.0);
+    vec2 axis = u * inversesqrt(dot(u, u));
+    vec2 across_ = vec2(-axis.y, axis.x);
+    float mixed = fract(sc.x * sc.y * (1.0 / 4096.0));
+    float half_ = (WALL_SCRATCH_LENGTH_MIN + WALL_SCRATCH_LENGTH_RANGE * fract(mixed * 4.0)) * min(size.x, size.y);
+    float along = dot(d, axis) / half_;
+    float bend = (fract(mixed * 16.0) - 0.5) * WALL_SCRATCH_BEND * half_;
+    float off = abs(dot(d, across_) - bend * along * along);
+    float thin = WALL_SCRATCH_WIDTH_MIN + WALL_SCRATCH_WIDTH_RANGE * fract(mixed * 64.0);
+    float reach = max(thin, 0.5 * dot(abs(across_), fp));
+    float on = fract(mixed * 256.0) < s.scratches ? 1.0 : 0.0;
+    scratch += on * (thin / reach) * max(0.0, 1.0 - off / reach) * max(0.0, 1.0 - along * along);
+  }
+  return min(scratch, 1.0);
+}
 
 // The pixel-rate terms of brick k seen from a pixel centred at c (cells, the origin's
-// frame); footprint: the pixel's footprint on the wall's axes (cells), vec2(0) for a point.
+// frame); footprint: the pixel's footprint on the wall's axes (cells), vec2(0) for a
+// point. Each feature compiled in adds its terms (the functions above).
 WallFacet wallFacet(WallBrick k, vec2 c, WallShading s, vec2 footprint) {
 #if WALL_ANTIALIAS == 0
   vec2 pixel = vec2(0.0);
@@ -250,25 +386,8 @@ WallFacet wallFacet(WallBrick k, vec2 c, WallShading s, vec2 footprint) {
   // The two lanes of the brick's hash (random = (a * 4096 + b) / 2^24, exactly): the
   // seeds of its noise and the streams of its stamps and scratches.
   float la = floor(k.random * 4096.0);
-  float lb = k.random * 16777216.0 - la * 4096.0;
-#ifdef WALL_TONE_MAP
-  // The map under the brick's centre: from its exact cell (wallMod keeps it exact at
-  // any distance) plus the centre's offset from that cell.
-  vec2 mid = 0.5 * (k.rect.xy + k.rect.zw) - floor(k.rect.xy);
-  vec2 toneAt = vec2(wallMod(k.cell.x, wallToneMapCells), wallMod(k.cell.y, wallToneMapCells)) + mid;
-  f.tone = textureLod(wallToneMap, toneAt / wallToneMapCells, 0.0).rgb * wallJitter(k.random, s);
-#else
-  // The brick's share of what a pixel averages: the rest of a footprint r times the
-  // brick's size (per axis) lies on bricks this query does not see, whose expected tone
-  // is the palette's mean. The share is 1 / (1 + r min(r / 2, 1) / 2) per axis: about
-  // 2 / r once the footprint spans bricks, and 1 - r^2 / 4 while it is small (a pixel
-  // near the middle of a brick sees only it; the linear start 1 - r / 2 of a uniformly
-  // placed footprint was measured to do worse, near and far). So the tone goes to the
-  // mean smoothly as the bricks shrink, with no threshold.
-  vec2 r = fp * f.invSize;
-  vec2 bricks = 1.0 + 0.5 * r * min(0.5 * r, 1.0);
-  f.tone = mix(s.meanTone, wallTone(k.random, s), 1.0 / (bricks.x * bricks.y));
-#endif
+  vec2 lanes = vec2(la, k.random * 16777216.0 - la * 4096.0);
+  f.tone = wallFacetTone(k, fp, f.invSize, s);
   f.width = vec3(0.5 * s.mortarWidth, 0.0, 0.0);
   f.glow = 1.0;
   f.mortar = 1.0;
@@ -278,120 +397,31 @@ WallFacet wallFacet(WallBrick k, vec2 c, WallShading s, vec2 footprint) {
   f.spread = 0.0;
   f.relief = vec3(0.0);
 #if (WALL_FEATURES & WALL_FEATURE_TILT) != 0
-  // Each stone sits at its own height and leans its own way (bits of its random value,
-  // exact), so that the relief is not one extruded plateau.
-  vec3 tilt = s.tilt * (vec3(fract(k.random * 64.0), fract(k.random * 512.0), fract(k.random * 32768.0)) - 0.5);
-  f.relief = vec3(0.08 * tilt.x, 0.2 * tilt.yz * min(f.invSize.x, f.invSize.y));
-  f.relief.x += dot(f.relief.yz, q - 0.5 * size);
+  f.relief = wallFacetTilt(k.random, q, size, f.invSize, s);
 #endif
 #if (WALL_FEATURES & WALL_FEATURE_MORTAR_NOISE) != 0
-  // Irregular gaps (Fig. 9 c): the width varies along the edges by noise.
-  float bandN = wallBand(fpMax, 1.0 / 3.0);
-  vec3 n = wallNoise(q * 3.0, vec2(la, lb));
-  f.width += bandN * 0.5 * s.mortarWidth * s.mortarNoise * vec3(2.0 * n.x - 1.0, 6.0 * n.yz);
-  f.glow = 1.0 + bandN * s.mortarNoise * (n.x - 0.5);
+  vec4 noise = wallFacetMortarNoise(q, lanes, fpMax, s);
+  f.width += noise.xyz;
+  f.glow = noise.w;
 #endif
   // The other stone of a joint is not seen from here: its edge is expected at the
   // plain half gap plus its chips' mean bite.
   f.joint = 0.5 * s.mortarWidth;
 #if (WALL_FEATURES & WALL_FEATURE_CHIPS) != 0
-  f.joint += s.chips * WALL_CHIP_GAP * 0.25;
-  // Chips: where a two-octave noise is high the stone's edge is bitten back, with a
-  // steep flank (broken edges, not melted ones). Band-limited towards the mean: the
-  // finer octave fades to its mean, then the bite to its own mean over the noise, 0.25
-  // (by simulation of this noise; docs/SHADING.md), so a far wall keeps the mortar's
-  // share the chips give it.
-  // The bite is a smoothstep of the noise, box-filtered over the range the noise sweeps
-  // on the footprint: the footprint times the noise's mean slope (about 0.6 per lattice
-  // step for this noise), a constant over the brick, so that the bite's derivative stays
-  // the derivative of its value (the normal agrees with the height).
-  float band19 = wallBand(fpMax, 1.0 / 19.0);
-  vec3 m = wallNoise(q * 7.0, vec2(lb, la)) * vec3(1.0, 7.0, 7.0);
-  m += (wallNoise(q * 19.0, vec2(la, la + lb)) - vec3(0.5, 0.0, 0.0)) * vec3(0.35, 6.65, 6.65) * band19;
-  vec2 bite = wallSmoothBox((m.x - 0.62) * (1.0 / 0.12), 0.5 * fpMax * 0.6 * (7.0 + 6.65 * band19) * (1.0 / 0.12));
-  float band7 = wallBand(fpMax, 1.0 / 7.0);
-  f.chip = s.chips * vec3(mix(0.25, bite.x, band7), band7 * bite.y * (1.0 / 0.12) * m.yz);
+  f.joint += s.chips * WALL_CHIP_GAP * WALL_CHIP_MEAN;
+  f.chip = wallFacetChips(q, lanes, fpMax, s);
   f.width += WALL_CHIP_GAP * f.chip;
 #endif
 #if (WALL_FEATURES & WALL_FEATURE_STAMPS) != 0
-  // Texture bombing [6]: WALL_STAMPS soft, elongated dabs per brick, each from one
-  // word of the brick's hash stream (wallHashNext, the exact hash): its lanes (a, b)
-  // place it; their low 6 bits give its direction (a point of the square around 0,
-  // never 0: the offsets are odd halves; no trigonometry), and a * b its size and sign
-  // (every step exact: integers below 2^24, power-of-two scalings).
-  vec2 st = vec2(la, lb);
-  vec3 dabs = vec3(0.0);
-  for (int i = 0; i < WALL_STAMPS; i++) {
-    st = wallHashNext(st);
-    vec2 d = q - st * vec2(1.0 / WALL_P, 1.0 / WALL_Q) * size;
-    vec2 u = fract(st * (1.0 / 64.0)) - (31.5 / 64.0);
-    vec2 axis = u * inversesqrt(dot(u, u));
-    float mixed = fract(st.x * st.y * (1.0 / 4096.0));
-    vec2 inv = vec2(1.0, 2.0) * (s.invStampSize / (0.6 + 0.8 * fract(mixed * 2.0))); // 1 / the dab's radii
-    vec2 e = vec2(dot(d, axis), dot(d, vec2(-axis.y, axis.x))) * inv;
-    float sign = (mixed < 0.5 ? 1.0 : -1.0) * wallBand(fpMax, 2.0 / inv.y);
-#ifdef WALL_STAMP_MAP
-    // The map over the dab's square (e in [-1, 1]^2), its slope by central differences
-    // of one texel, carried to the brick's frame as the procedural dab's is.
-    vec2 uvs = e * 0.5 + 0.5;
-    vec2 texel = 1.0 / vec2(textureSize(wallStampMap, 0));
-    float in_ = abs(e.x) < 1.0 && abs(e.y) < 1.0 ? 1.0 : 0.0;
-    vec2 slope = vec2(textureLod(wallStampMap, uvs + vec2(texel.x, 0.0), 0.0).r - textureLod(wallStampMap, uvs - vec2(texel.x, 0.0), 0.0).r,
-                      textureLod(wallStampMap, uvs + vec2(0.0, texel.y), 0.0).r - textureLod(wallStampMap, uvs - vec2(0.0, texel.y), 0.0).r) * (0.25 / texel);
-    dabs += sign * in_ * vec3(textureLod(wallStampMap, uvs, 0.0).r, slope.x * inv.x * axis + slope.y * inv.y * vec2(-axis.y, axis.x));
-#else
-    float v = max(0.0, 1.0 - dot(e, e));
-    dabs += sign * vec3(v * v, -4.0 * v * (e.x * inv.x * axis + e.y * inv.y * vec2(-axis.y, axis.x)));
-#endif
-  }
-  f.relief += s.stamps * 0.12 * dabs;
-  f.shade += s.stamps * 0.22 * dabs.x;
+  vec3 dabs = wallFacetStamps(q, size, lanes, fpMax, s);
+  f.relief += s.stamps * WALL_STAMP_RELIEF * dabs;
+  f.shade += s.stamps * WALL_STAMP_SHADE * dabs.x;
 #endif
 #if (WALL_FEATURES & WALL_FEATURE_GRAIN) != 0
-  // Fine grain in WALL_GRAIN_OCTAVES octaves, each faded out as its lattice passes the
-  // pixel (towards its mean: the height's 0, the albedo's 1). The octaves a pixel would
-  // fade entirely are not computed: a loop whose trip count varies, not a branch. What
-  // they would have added to the normal's slope widens the roughness instead.
-  int octaves = int(clamp(floor(log2(1.0 / (16.0 * max(fpMax, 1e-6)))) + 1.0, 0.0, WALL_GRAIN_OCTAVES));
-  float freq = 16.0, amp = 1.0;
-  for (int i = 0; i < octaves; i++) {
-    float band = wallBand(fpMax, 1.0 / freq);
-    vec3 g = 0.5 * wallGradientNoise(q * freq, vec2(la + lb + float(i) * 61.0, lb));
-    f.relief += s.grain * 0.05 * amp * band * vec3(g.x, freq * g.yz);
-    f.shade *= 1.0 + s.grain * 0.3 * amp * band * g.x;
-    f.mortar *= 1.0 + s.grain * (i == 1 ? 1.2 : 0.4) * band * g.x;
-    freq *= 2.0;
-    amp *= 0.5;
-  }
-  float lost = 0.0;
-  for (float i = 0.0; i < WALL_GRAIN_OCTAVES; i++) lost += 1.0 - wallBand(fpMax, exp2(-4.0 - i));
-  f.spread += lost * (0.1 * 0.05 * 16.0 * 0.5) * (0.1 * 0.05 * 16.0 * 0.5) * s.grain * s.grain * s.relief * s.relief;
+  f.spread += wallFacetGrain(q, lanes, fpMax, s, f.relief, f.shade, f.mortar);
 #endif
 #if (WALL_FEATURES & WALL_FEATURE_SCRATCHES) != 0
-  // Scratches (the highlights and scratches of Fig. 9 c): WALL_SCRATCHES thin strokes per
-  // brick from its hash stream, each of its own direction, length and bend (a parabola
-  // along it), present with probability `scratches`. A stroke is drawn as its coverage
-  // of the footprint: a triangle across it of the larger of its half width and the
-  // footprint's, its height scaled so that its area stays the stroke's (so a stroke
-  // thinner than a pixel fades, never widens).
-  vec2 sc = vec2(lb, la);
-  for (int i = 0; i < WALL_SCRATCHES; i++) {
-    sc = wallHashNext(sc);
-    vec2 d = q - sc * vec2(1.0 / WALL_P, 1.0 / WALL_Q) * size;
-    vec2 u = fract(sc * (1.0 / 64.0)) - (31.5 / 64.0);
-    vec2 axis = u * inversesqrt(dot(u, u));
-    vec2 across_ = vec2(-axis.y, axis.x);
-    float mixed = fract(sc.x * sc.y * (1.0 / 4096.0));
-    float half_ = (0.12 + 0.3 * fract(mixed * 4.0)) * min(size.x, size.y);
-    float along = dot(d, axis) / half_;
-    float bend = (fract(mixed * 16.0) - 0.5) * 0.3 * half_;
-    float off = abs(dot(d, across_) - bend * along * along);
-    float thin = 0.004 + 0.005 * fract(mixed * 64.0);
-    float reach = max(thin, 0.5 * dot(abs(across_), fp));
-    float on = fract(mixed * 256.0) < s.scratches ? 1.0 : 0.0;
-    f.scratch += on * (thin / reach) * max(0.0, 1.0 - off / reach) * max(0.0, 1.0 - along * along);
-  }
-  f.scratch = min(f.scratch, 1.0);
+  f.scratch = wallFacetScratches(q, size, lanes, fp, s);
 #endif
   return f;
 }
@@ -460,7 +490,7 @@ WallSurface wallSurface(WallFacet f, vec2 p, WallShading s, vec2 footprint) {
 #endif
   o.height = o.stone * top;
   vec2 slope = o.stone * flat_ * rise;
-  o.normal = normalize(vec3(-0.1 * s.relief * slope, 1.0));
+  o.normal = normalize(vec3(-WALL_RELIEF_SLOPE * s.relief * slope, 1.0));
   // A fresh break is lighter than the weathered face.
   vec3 albedo = f.tone * f.shade * (1.0 + 0.25 * scar);
 #if (WALL_FEATURES & WALL_FEATURE_GRADIENT) != 0
@@ -492,7 +522,7 @@ WallSurface wallSurface(WallFacet f, vec2 p, WallShading s, vec2 footprint) {
   // out (f.spread) and, as the brick shrinks, the bevel's. It widens the roughness so
   // that the highlight does not sparkle, and shortens the mean of the unit normals the
   // footprint spans (normalLength), which is what a mean Lambert term sees.
-  float kn = 0.1 * s.relief;
+  float kn = WALL_RELIEF_SLOPE * s.relief;
   float rimSlope = 0.45 * s.invBevel * length(grad - width.yz) * o.stone * flat_;
   float bevelSlope = kn * 0.45 * 1.5 * s.invBevel;
   float spread = kn * kn * rimSlope * rimSlope * max(wallSmoothSquareBox(edge * s.invBevel, across * s.invBevel) - rim.y * rim.y, 0.0)

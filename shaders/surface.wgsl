@@ -57,9 +57,8 @@ struct WallFacet {
   invSize: vec2f,   // 1 / size
 }
 
-// The permutation polynomial (34 x + 1) x mod 289: for x < 578 every product stays
-// below 2^24, so it is exact in f32 (docs/PRECISION.md).
-const WALL_PERM = 289.0;
+// The permutation polynomial (34 x + 1) x mod WALL_PERM, 289: for x < 578 every
+// product stays below 2^24, so it is exact in f32 (docs/PRECISION.md).
 fn wallPermute(x: f32) -> f32 {
   return wallMod((34.0 * x + 1.0) * x, WALL_PERM);
 }
@@ -197,18 +196,118 @@ fn wallShoulder(c: vec3f) -> vec3f {
   return c * (t / m);
 }
 
-// Chips (as surface.glsl): the gap widens by up to WALL_CHIP_GAP, the stone's top breaks
-// off as far as WALL_CHIP_REACH in, WALL_CHIP_DEPTH deep, behind a wall WALL_CHIP_WALL wide.
-const WALL_CHIP_GAP = 0.04;
-const WALL_CHIP_REACH = 0.12;
-const WALL_CHIP_DEPTH = 0.22;
-const WALL_CHIP_WALL = 0.015;
+// The chips' gap, reach, depth and flank (WALL_CHIP_*), the grain's octaves and every
+// other number of the features below are named in <constants> (library/surface-constants.ts).
 
-// The fine grain's octaves: lattices of 1/16 to 1/256 cell heights.
-const WALL_GRAIN_OCTAVES = 5.0;
+// The brick's tone as a pixel with footprint fp (the brick's frame, cell heights) sees
+// it, invSize its inverse size: its share of what the pixel averages, the rest the
+// palette's mean (surface.glsl: 1 / (1 + r min(r / 2, 1) / 2) per axis).
+fn wallFacetTone(k: WallBrick, fp: vec2f, invSize: vec2f, s: WallShading) -> vec3f {
+  let r = fp * invSize;
+  let bricks = 1.0 + 0.5 * r * min(0.5 * r, vec2f(1.0));
+  return mix(s.meanTone, wallTone(k.random, s), 1.0 / (bricks.x * bricks.y));
+}
+
+// Each stone sits at its own height and leans its own way (bits of its random value):
+// the height at q and its gradient, for a brick of this size.
+fn wallFacetTilt(random: f32, q: vec2f, size: vec2f, invSize: vec2f, s: WallShading) -> vec3f {
+  let tilt = s.tilt * (vec3f(fract(random * 64.0), fract(random * 512.0), fract(random * 32768.0)) - 0.5);
+  var relief = vec3f(WALL_TILT_RISE * tilt.x, WALL_TILT_LEAN * tilt.yz * min(invSize.x, invSize.y));
+  relief.x += dot(relief.yz, q - 0.5 * size);
+  return relief;
+}
+
+// Irregular gaps (Fig. 9 c): how much the half gap widens at q (and its gradient), and
+// the mortar's glow factor (.w).
+fn wallFacetMortarNoise(q: vec2f, lanes: vec2f, fpMax: f32, s: WallShading) -> vec4f {
+  let bandN = wallBand(fpMax, 1.0 / WALL_MORTAR_NOISE_FREQ);
+  let n = wallNoise(q * WALL_MORTAR_NOISE_FREQ, lanes);
+  return vec4f(bandN * 0.5 * s.mortarWidth * s.mortarNoise * vec3f(2.0 * n.x - 1.0, (2.0 * WALL_MORTAR_NOISE_FREQ) * n.yz), 1.0 + bandN * s.mortarNoise * (n.x - 0.5));
+}
+
+// Chips: a two-octave noise bites the stone's edge back, band-limited towards its mean
+// bite WALL_CHIP_MEAN (surface.glsl): how much of the edge is broken off at q, in
+// [0, chips], and its gradient.
+fn wallFacetChips(q: vec2f, lanes: vec2f, fpMax: f32, s: WallShading) -> vec3f {
+  let bandFine = wallBand(fpMax, 1.0 / WALL_CHIP_FINE_FREQ);
+  var m = wallNoise(q * WALL_CHIP_FREQ, lanes.yx) * vec3f(1.0, WALL_CHIP_FREQ, WALL_CHIP_FREQ);
+  m += (wallNoise(q * WALL_CHIP_FINE_FREQ, vec2f(lanes.x, lanes.x + lanes.y)) - vec3f(0.5, 0.0, 0.0)) * vec3f(WALL_CHIP_FINE, WALL_CHIP_FINE_SLOPE, WALL_CHIP_FINE_SLOPE) * bandFine;
+  let bite = wallSmoothBox((m.x - WALL_CHIP_LEVEL) * (1.0 / WALL_CHIP_SOFTNESS), 0.5 * fpMax * WALL_NOISE_SLOPE * (WALL_CHIP_FREQ + WALL_CHIP_FINE_SLOPE * bandFine) * (1.0 / WALL_CHIP_SOFTNESS));
+  let bandCoarse = wallBand(fpMax, 1.0 / WALL_CHIP_FREQ);
+  return s.chips * vec3f(mix(WALL_CHIP_MEAN, bite.x, bandCoarse), bandCoarse * bite.y * (1.0 / WALL_CHIP_SOFTNESS) * m.yz);
+}
+
+// Texture bombing [6]: WALL_STAMPS soft, elongated dabs per brick, each from one word of
+// the brick's hash stream (every step exact, as surface.glsl): their height at q and its
+// gradient, summed.
+fn wallFacetStamps(q: vec2f, size: vec2f, lanes: vec2f, fpMax: f32, s: WallShading) -> vec3f {
+  var st = lanes;
+  var dabs = vec3f(0.0);
+  for (var i = 0; i < WALL_STAMPS; i++) {
+    st = wallHashNext(st);
+    let d = q - st * vec2f(1.0 / WALL_P, 1.0 / WALL_Q) * size;
+    let u = fract(st * (1.0 / 64.0)) - (31.5 / 64.0);
+    let axis = u * inverseSqrt(dot(u, u));
+    let mixed = fract(st.x * st.y * (1.0 / 4096.0));
+    let inv = vec2f(1.0, WALL_STAMP_ELONGATION) * (s.invStampSize / (WALL_STAMP_SIZE_MIN + WALL_STAMP_SIZE_RANGE * fract(mixed * 2.0)));
+    let e = vec2f(dot(d, axis), dot(d, vec2f(-axis.y, axis.x))) * inv;
+    let lobe = select(-1.0, 1.0, mixed < 0.5) * wallBand(fpMax, 2.0 / inv.y);
+    let v = max(0.0, 1.0 - dot(e, e));
+    dabs += lobe * vec3f(v * v, -4.0 * v * (e.x * inv.x * axis + e.y * inv.y * vec2f(-axis.y, axis.x)));
+  }
+  return dabs;
+}
+
+// Fine grain in WALL_GRAIN_OCTAVES octaves, each faded out as its lattice passes the
+// pixel, added to the facet's relief, shade and mortar; the octaves a pixel would fade
+// entirely are not computed (a loop whose trip count varies, not a branch). The variance
+// they would have added to the normal's slope is returned.
+fn wallFacetGrain(q: vec2f, lanes: vec2f, fpMax: f32, s: WallShading, relief: ptr<function, vec3f>, shade: ptr<function, f32>, mortar: ptr<function, f32>) -> f32 {
+  let octaves = i32(clamp(floor(log2(1.0 / (WALL_GRAIN_FREQ * max(fpMax, 1e-6)))) + 1.0, 0.0, WALL_GRAIN_OCTAVES));
+  var freq = WALL_GRAIN_FREQ;
+  var amp = 1.0;
+  for (var i = 0; i < octaves; i++) {
+    let band = wallBand(fpMax, 1.0 / freq);
+    let g = 0.5 * wallGradientNoise(q * freq, vec2f(lanes.x + lanes.y + f32(i) * WALL_GRAIN_SEED_STEP, lanes.y));
+    *relief += s.grain * WALL_GRAIN_RELIEF * amp * band * vec3f(g.x, freq * g.yz);
+    *shade *= 1.0 + s.grain * WALL_GRAIN_SHADE * amp * band * g.x;
+    *mortar *= 1.0 + s.grain * select(WALL_GRAIN_MORTAR, WALL_GRAIN_MORTAR_SECOND, i == 1) * band * g.x;
+    freq *= 2.0;
+    amp *= 0.5;
+  }
+  var lost = 0.0;
+  for (var i = 0.0; i < WALL_GRAIN_OCTAVES; i += 1.0) { lost += 1.0 - wallBand(fpMax, exp2(-WALL_GRAIN_FREQ_LOG2 - i)); }
+  return lost * (WALL_RELIEF_SLOPE * WALL_GRAIN_RELIEF * WALL_GRAIN_FREQ * 0.5) * (WALL_RELIEF_SLOPE * WALL_GRAIN_RELIEF * WALL_GRAIN_FREQ * 0.5) * s.grain * s.grain * s.relief * s.relief;
+}
+
+// Scratches: WALL_SCRATCHES thin strokes per brick from its hash stream, each drawn as
+// its coverage of the footprint (surface.glsl): the share of the footprint they cover,
+// in [0, 1].
+fn wallFacetScratches(q: vec2f, size: vec2f, lanes: vec2f, fp: vec2f, s: WallShading) -> f32 {
+  var sc = lanes.yx;
+  var scratch = 0.0;
+  for (var i = 0; i < WALL_SCRATCHES; i++) {
+    sc = wallHashNext(sc);
+    let d = q - sc * vec2f(1.0 / WALL_P, 1.0 / WALL_Q) * size;
+    let u = fract(sc * (1.0 / 64.0)) - (31.5 / 64.0);
+    let axis = u * inverseSqrt(dot(u, u));
+    let across_ = vec2f(-axis.y, axis.x);
+    let mixed = fract(sc.x * sc.y * (1.0 / 4096.0));
+    let half_ = (WALL_SCRATCH_LENGTH_MIN + WALL_SCRATCH_LENGTH_RANGE * fract(mixed * 4.0)) * min(size.x, size.y);
+    let along = dot(d, axis) / half_;
+    let bend = (fract(mixed * 16.0) - 0.5) * WALL_SCRATCH_BEND * half_;
+    let off = abs(dot(d, across_) - bend * along * along);
+    let thin = WALL_SCRATCH_WIDTH_MIN + WALL_SCRATCH_WIDTH_RANGE * fract(mixed * 64.0);
+    let reach = max(thin, 0.5 * dot(abs(across_), fp));
+    let on = select(0.0, 1.0, fract(mixed * 256.0) < s.scratches);
+    scratch += on * (thin / reach) * max(0.0, 1.0 - off / reach) * max(0.0, 1.0 - along * along);
+  }
+  return min(scratch, 1.0);
+}
 
 // The pixel-rate terms of brick k seen from a pixel centred at c (cells, the origin's
-// frame); footprint: the pixel's extent on the wall's axes (cells), vec2f(0) for a point.
+// frame); footprint: the pixel's extent on the wall's axes (cells), vec2f(0) for a
+// point. Each feature compiled in adds its terms (the functions above).
 fn wallFacet(k: WallBrick, c: vec2f, s: WallShading, footprint: vec2f) -> WallFacet {
   let pixel = select(vec2f(0.0), footprint, WALL_ANTIALIAS);
   var f: WallFacet;
@@ -227,12 +326,8 @@ fn wallFacet(k: WallBrick, c: vec2f, s: WallShading, footprint: vec2f) -> WallFa
   f.lod = smoothstep(0.3, 1.2, fpMax * max(f.invSize.x, f.invSize.y));
   // The two lanes of the brick's hash (random = (a * 4096 + b) / 2^24, exactly).
   let la = floor(k.random * 4096.0);
-  let lb = k.random * 16777216.0 - la * 4096.0;
-  // The brick's share of what a pixel averages; the rest goes to the palette's mean
-  // (surface.glsl: 1 / (1 + r min(r / 2, 1) / 2) per axis).
-  let r = fp * f.invSize;
-  let bricks = 1.0 + 0.5 * r * min(0.5 * r, vec2f(1.0));
-  f.tone = mix(s.meanTone, wallTone(k.random, s), 1.0 / (bricks.x * bricks.y));
+  let lanes = vec2f(la, k.random * 16777216.0 - la * 4096.0);
+  f.tone = wallFacetTone(k, fp, f.invSize, s);
   f.width = vec3f(0.5 * s.mortarWidth, 0.0, 0.0);
   f.glow = 1.0;
   f.mortar = 1.0;
@@ -242,94 +337,31 @@ fn wallFacet(k: WallBrick, c: vec2f, s: WallShading, footprint: vec2f) -> WallFa
   f.spread = 0.0;
   f.relief = vec3f(0.0);
   if (wallHas(WALL_FEATURE_TILT)) {
-    // Each stone sits at its own height and leans its own way (bits of its random value).
-    let tilt = s.tilt * (vec3f(fract(k.random * 64.0), fract(k.random * 512.0), fract(k.random * 32768.0)) - 0.5);
-    f.relief = vec3f(0.08 * tilt.x, 0.2 * tilt.yz * min(f.invSize.x, f.invSize.y));
-    f.relief.x += dot(f.relief.yz, q - 0.5 * size);
+    f.relief = wallFacetTilt(k.random, q, size, f.invSize, s);
   }
   if (wallHas(WALL_FEATURE_MORTAR_NOISE)) {
-    // Irregular gaps (Fig. 9 c): the width varies along the edges by noise.
-    let bandN = wallBand(fpMax, 1.0 / 3.0);
-    let n = wallNoise(q * 3.0, vec2f(la, lb));
-    f.width += bandN * 0.5 * s.mortarWidth * s.mortarNoise * vec3f(2.0 * n.x - 1.0, 6.0 * n.yz);
-    f.glow = 1.0 + bandN * s.mortarNoise * (n.x - 0.5);
+    let noise = wallFacetMortarNoise(q, lanes, fpMax, s);
+    f.width += noise.xyz;
+    f.glow = noise.w;
   }
   // The other stone of a joint is not seen from here: its edge is expected at the
   // plain half gap plus its chips' mean bite.
   f.joint = 0.5 * s.mortarWidth;
   if (wallHas(WALL_FEATURE_CHIPS)) {
-    f.joint += s.chips * WALL_CHIP_GAP * 0.25;
-    // Chips: a two-octave noise bites the stone's edge back, band-limited towards its
-    // mean bite 0.25 (surface.glsl).
-    let band19 = wallBand(fpMax, 1.0 / 19.0);
-    var m = wallNoise(q * 7.0, vec2f(lb, la)) * vec3f(1.0, 7.0, 7.0);
-    m += (wallNoise(q * 19.0, vec2f(la, la + lb)) - vec3f(0.5, 0.0, 0.0)) * vec3f(0.35, 6.65, 6.65) * band19;
-    let bite = wallSmoothBox((m.x - 0.62) * (1.0 / 0.12), 0.5 * fpMax * 0.6 * (7.0 + 6.65 * band19) * (1.0 / 0.12));
-    let band7 = wallBand(fpMax, 1.0 / 7.0);
-    f.chip = s.chips * vec3f(mix(0.25, bite.x, band7), band7 * bite.y * (1.0 / 0.12) * m.yz);
+    f.joint += s.chips * WALL_CHIP_GAP * WALL_CHIP_MEAN;
+    f.chip = wallFacetChips(q, lanes, fpMax, s);
     f.width += WALL_CHIP_GAP * f.chip;
   }
   if (wallHas(WALL_FEATURE_STAMPS)) {
-    // Texture bombing [6]: WALL_STAMPS soft, elongated dabs per brick, each from one
-    // word of the brick's hash stream (every step exact, as surface.glsl).
-    var st = vec2f(la, lb);
-    var dabs = vec3f(0.0);
-    for (var i = 0; i < WALL_STAMPS; i++) {
-      st = wallHashNext(st);
-      let d = q - st * vec2f(1.0 / WALL_P, 1.0 / WALL_Q) * size;
-      let u = fract(st * (1.0 / 64.0)) - (31.5 / 64.0);
-      let axis = u * inverseSqrt(dot(u, u));
-      let mixed = fract(st.x * st.y * (1.0 / 4096.0));
-      let inv = vec2f(1.0, 2.0) * (s.invStampSize / (0.6 + 0.8 * fract(mixed * 2.0)));
-      let e = vec2f(dot(d, axis), dot(d, vec2f(-axis.y, axis.x))) * inv;
-      let lobe = select(-1.0, 1.0, mixed < 0.5) * wallBand(fpMax, 2.0 / inv.y);
-      let v = max(0.0, 1.0 - dot(e, e));
-      dabs += lobe * vec3f(v * v, -4.0 * v * (e.x * inv.x * axis + e.y * inv.y * vec2f(-axis.y, axis.x)));
-    }
-    f.relief += s.stamps * 0.12 * dabs;
-    f.shade += s.stamps * 0.22 * dabs.x;
+    let dabs = wallFacetStamps(q, size, lanes, fpMax, s);
+    f.relief += s.stamps * WALL_STAMP_RELIEF * dabs;
+    f.shade += s.stamps * WALL_STAMP_SHADE * dabs.x;
   }
   if (wallHas(WALL_FEATURE_GRAIN)) {
-    // Fine grain in WALL_GRAIN_OCTAVES octaves, each faded out as its lattice passes the
-    // pixel; the octaves a pixel would fade entirely are not computed (a loop whose
-    // trip count varies, not a branch).
-    let octaves = i32(clamp(floor(log2(1.0 / (16.0 * max(fpMax, 1e-6)))) + 1.0, 0.0, WALL_GRAIN_OCTAVES));
-    var freq = 16.0;
-    var amp = 1.0;
-    for (var i = 0; i < octaves; i++) {
-      let band = wallBand(fpMax, 1.0 / freq);
-      let g = 0.5 * wallGradientNoise(q * freq, vec2f(la + lb + f32(i) * 61.0, lb));
-      f.relief += s.grain * 0.05 * amp * band * vec3f(g.x, freq * g.yz);
-      f.shade *= 1.0 + s.grain * 0.3 * amp * band * g.x;
-      f.mortar *= 1.0 + s.grain * select(0.4, 1.2, i == 1) * band * g.x;
-      freq *= 2.0;
-      amp *= 0.5;
-    }
-    var lost = 0.0;
-    for (var i = 0.0; i < WALL_GRAIN_OCTAVES; i += 1.0) { lost += 1.0 - wallBand(fpMax, exp2(-4.0 - i)); }
-    f.spread += lost * (0.1 * 0.05 * 16.0 * 0.5) * (0.1 * 0.05 * 16.0 * 0.5) * s.grain * s.grain * s.relief * s.relief;
+    f.spread += wallFacetGrain(q, lanes, fpMax, s, &f.relief, &f.shade, &f.mortar);
   }
   if (wallHas(WALL_FEATURE_SCRATCHES)) {
-    // Scratches: WALL_SCRATCHES thin strokes per brick from its hash stream, each drawn
-    // as its coverage of the footprint (surface.glsl).
-    var sc = vec2f(lb, la);
-    for (var i = 0; i < WALL_SCRATCHES; i++) {
-      sc = wallHashNext(sc);
-      let d = q - sc * vec2f(1.0 / WALL_P, 1.0 / WALL_Q) * size;
-      let u = fract(sc * (1.0 / 64.0)) - (31.5 / 64.0);
-      let axis = u * inverseSqrt(dot(u, u));
-      let across_ = vec2f(-axis.y, axis.x);
-      let mixed = fract(sc.x * sc.y * (1.0 / 4096.0));
-      let half_ = (0.12 + 0.3 * fract(mixed * 4.0)) * min(size.x, size.y);
-      let along = dot(d, axis) / half_;
-      let bend = (fract(mixed * 16.0) - 0.5) * 0.3 * half_;
-      let off = abs(dot(d, across_) - bend * along * along);
-      let thin = 0.004 + 0.005 * fract(mixed * 64.0);
-      let reach = max(thin, 0.5 * dot(abs(across_), fp));
-      let on = select(0.0, 1.0, fract(mixed * 256.0) < s.scratches);
-      f.scratch += on * (thin / reach) * max(0.0, 1.0 - off / reach) * max(0.0, 1.0 - along * along);
-    }
-    f.scratch = min(f.scratch, 1.0);
+    f.scratch = wallFacetScratches(q, size, lanes, fp, s);
   }
   return f;
 }
@@ -388,7 +420,7 @@ fn wallSurface(f: WallFacet, p: vec2f, s: WallShading, footprint: vec2f) -> Wall
   }
   o.height = o.stone * top;
   let slope = o.stone * flat_ * rise;
-  o.normal = normalize(vec3f(-0.1 * s.relief * slope, 1.0));
+  o.normal = normalize(vec3f(-WALL_RELIEF_SLOPE * s.relief * slope, 1.0));
   // A fresh break is lighter than the weathered face.
   var albedo = f.tone * f.shade * (1.0 + 0.25 * scar);
   if (wallHas(WALL_FEATURE_GRADIENT)) {
@@ -412,7 +444,7 @@ fn wallSurface(f: WallFacet, p: vec2f, s: WallShading, footprint: vec2f) -> Wall
   var rough = s.roughness;
   // The spread of the normal's slope over the footprint (Toksvig) widens the roughness
   // and shortens the mean normal (normalLength).
-  let kn = 0.1 * s.relief;
+  let kn = WALL_RELIEF_SLOPE * s.relief;
   let rimSlope = 0.45 * s.invBevel * length(grad - width.yz) * o.stone * flat_;
   let bevelSlope = kn * 0.45 * 1.5 * s.invBevel;
   let spread = kn * kn * rimSlope * rimSlope * max(wallSmoothSquareBox(edge * s.invBevel, across * s.invBevel) - rim.y * rim.y, 0.0)

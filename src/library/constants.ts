@@ -9,6 +9,7 @@ import { P, Q } from '../core/hash.js';
 import { ALTERNATIVES, CHECKERBOARD_VERTICAL } from '../core/solver.js';
 import { PALETTE_MAX, presets, SHADING_DERIVED, SHADING_FEATURES, SHADING_FIELDS, packShading, type Shading } from '../core/shading.js';
 import { VIEWS } from './views.js';
+import { SURFACE_CONSTANTS } from './surface-constants.js';
 
 /** maxLine as WallParams.maxLine holds it: 0.0 stands for Infinity (no limit). */
 export function glslMaxLine(maxLine: number): number {
@@ -35,6 +36,11 @@ function hashAndSolverLines(constant: (type: 'float' | 'int', name: string, valu
   ];
 }
 
+/** The surface's named numbers (surface-constants.ts), each after its comment, as `declare` spells a float constant. */
+function surfaceLines(declare: (name: string, value: string) => string): string[] {
+  return ['// The surface\'s numbers (library/surface-constants.ts), in cell heights and height units.', ...SURFACE_CONSTANTS.flatMap((c) => [`// ${c.doc[0]!.toUpperCase()}${c.doc.slice(1)}.`, declare(c.name, literal(c.value))])];
+}
+
 /** The text of the generated chunk `constants`. */
 export function constantsChunk(): string {
   const name = (s: string) => s.replace(/[A-Z]/g, (c) => `_${c}`).toUpperCase();
@@ -50,6 +56,7 @@ export function constantsChunk(): string {
     '// Views (library/views.ts): the mode argument of wallView.',
     ...VIEWS.map((v, id) => `const int WALL_VIEW_${name(v)} = ${id};`),
     ...hashAndSolverLines((type, n, v) => `const ${type} ${n} = ${v};`, (n, v) => `const int ${n}[${v.length}] = int[${v.length}](${v.join(', ')});`),
+    ...surfaceLines((n, v) => `const float ${n} = ${v};`),
     ...shadingGlsl(name),
     '#endif',
     '',
@@ -171,6 +178,8 @@ export function constantsWgsl(): string {
     '// Views (library/views.ts): the mode argument of wallView.',
     ...VIEWS.map((v, id) => `const WALL_VIEW_${name(v)}: i32 = ${id};`),
     ...hashAndSolverLines((_type, n, v) => `const ${n} = ${v};`, (n, v) => `const ${n} = array<i32, ${v.length}>(${v.join(', ')});`),
+    // Abstract floats, as the hand-written constants were: WGSL folds them with the literals they meet.
+    ...surfaceLines((n, v) => `const ${n} = ${v};`),
     '// Shading features (core/shading.ts SHADING_FEATURES): bits of the override WALL_FEATURES; a 0 bit folds the feature away.',
     ...SHADING_FEATURES.map((f, bit) => `const WALL_FEATURE_${name(f)}: u32 = ${1 << bit}u;`),
     `const WALL_FEATURES_ALL: u32 = ${(1 << SHADING_FEATURES.length) - 1}u;`,
