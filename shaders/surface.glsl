@@ -309,26 +309,32 @@ vec3 wallFacetStamps(vec2 q, vec2 size, vec2 lanes, float fpMax, WallShading s) 
   return dabs;
 }
 
+// What the fine grain leaves of a facet's relief, shade and mortar, and the variance of
+// the normal's slope it filters away.
+struct WallGrain { vec3 relief; float shade; float mortar; float spread; };
+
 // Fine grain in WALL_GRAIN_OCTAVES octaves, each faded out as its lattice passes the
-// pixel (towards its mean: the height's 0, the albedo's 1), added to the facet's relief,
-// shade and mortar. The octaves a pixel would fade entirely are not computed: a loop
-// whose trip count varies, not a branch. What they would have added to the normal's
-// slope widens the roughness instead: the variance returned.
-float wallFacetGrain(vec2 q, vec2 lanes, float fpMax, WallShading s, inout vec3 relief, inout float shade, inout float mortar) {
+// pixel (towards its mean: the height's 0, the albedo's 1), over a facet's relief, shade
+// and mortar. The octaves a pixel would fade entirely are not computed: a loop whose
+// trip count varies, not a branch. What they would have added to the normal's slope
+// widens the roughness instead (.spread).
+WallGrain wallFacetGrain(vec2 q, vec2 lanes, float fpMax, WallShading s, vec3 relief, float shade, float mortar) {
+  WallGrain g = WallGrain(relief, shade, mortar, 0.0);
   int octaves = int(clamp(floor(log2(1.0 / (WALL_GRAIN_FREQ * max(fpMax, 1e-6)))) + 1.0, 0.0, WALL_GRAIN_OCTAVES));
   float freq = WALL_GRAIN_FREQ, amp = 1.0;
   for (int i = 0; i < octaves; i++) {
     float band = wallBand(fpMax, 1.0 / freq);
-    vec3 g = 0.5 * wallGradientNoise(q * freq, vec2(lanes.x + lanes.y + float(i) * WALL_GRAIN_SEED_STEP, lanes.y));
-    relief += s.grain * WALL_GRAIN_RELIEF * amp * band * vec3(g.x, freq * g.yz);
-    shade *= 1.0 + s.grain * WALL_GRAIN_SHADE * amp * band * g.x;
-    mortar *= 1.0 + s.grain * (i == 1 ? WALL_GRAIN_MORTAR_SECOND : WALL_GRAIN_MORTAR) * band * g.x;
+    vec3 n = 0.5 * wallGradientNoise(q * freq, vec2(lanes.x + lanes.y + float(i) * WALL_GRAIN_SEED_STEP, lanes.y));
+    g.relief += s.grain * WALL_GRAIN_RELIEF * amp * band * vec3(n.x, freq * n.yz);
+    g.shade *= 1.0 + s.grain * WALL_GRAIN_SHADE * amp * band * n.x;
+    g.mortar *= 1.0 + s.grain * (i == 1 ? WALL_GRAIN_MORTAR_SECOND : WALL_GRAIN_MORTAR) * band * n.x;
     freq *= 2.0;
     amp *= 0.5;
   }
   float lost = 0.0;
   for (float i = 0.0; i < WALL_GRAIN_OCTAVES; i++) lost += 1.0 - wallBand(fpMax, exp2(-WALL_GRAIN_FREQ_LOG2 - i));
-  return lost * (WALL_RELIEF_SLOPE * WALL_GRAIN_RELIEF * WALL_GRAIN_FREQ * 0.5) * (WALL_RELIEF_SLOPE * WALL_GRAIN_RELIEF * WALL_GRAIN_FREQ * 0.5) * s.grain * s.grain * s.relief * s.relief;
+  g.spread = lost * (WALL_RELIEF_SLOPE * WALL_GRAIN_RELIEF * WALL_GRAIN_FREQ * 0.5) * (WALL_RELIEF_SLOPE * WALL_GRAIN_RELIEF * WALL_GRAIN_FREQ * 0.5) * s.grain * s.grain * s.relief * s.relief;
+  return g;
 }
 
 // Scratches (the highlights and scratches of Fig. 9 c): WALL_SCRATCHES thin strokes per
@@ -418,7 +424,11 @@ WallFacet wallFacet(WallBrick k, vec2 c, WallShading s, vec2 footprint) {
   f.shade += s.stamps * WALL_STAMP_SHADE * dabs.x;
 #endif
 #if (WALL_FEATURES & WALL_FEATURE_GRAIN) != 0
-  f.spread += wallFacetGrain(q, lanes, fpMax, s, f.relief, f.shade, f.mortar);
+  WallGrain grain = wallFacetGrain(q, lanes, fpMax, s, f.relief, f.shade, f.mortar);
+  f.relief = grain.relief;
+  f.shade = grain.shade;
+  f.mortar = grain.mortar;
+  f.spread += grain.spread;
 #endif
 #if (WALL_FEATURES & WALL_FEATURE_SCRATCHES) != 0
   f.scratch = wallFacetScratches(q, size, lanes, fp, s);

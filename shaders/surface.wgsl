@@ -258,26 +258,32 @@ fn wallFacetStamps(q: vec2f, size: vec2f, lanes: vec2f, fpMax: f32, s: WallShadi
   return dabs;
 }
 
+// What the fine grain leaves of a facet's relief, shade and mortar, and the variance of
+// the normal's slope it filters away.
+struct WallGrain { relief: vec3f, shade: f32, mortar: f32, spread: f32 }
+
 // Fine grain in WALL_GRAIN_OCTAVES octaves, each faded out as its lattice passes the
-// pixel, added to the facet's relief, shade and mortar; the octaves a pixel would fade
-// entirely are not computed (a loop whose trip count varies, not a branch). The variance
-// they would have added to the normal's slope is returned.
-fn wallFacetGrain(q: vec2f, lanes: vec2f, fpMax: f32, s: WallShading, relief: ptr<function, vec3f>, shade: ptr<function, f32>, mortar: ptr<function, f32>) -> f32 {
+// pixel, over a facet's relief, shade and mortar; the octaves a pixel would fade
+// entirely are not computed (a loop whose trip count varies, not a branch), their share
+// of the normal's slope widens the roughness (.spread).
+fn wallFacetGrain(q: vec2f, lanes: vec2f, fpMax: f32, s: WallShading, relief: vec3f, shade: f32, mortar: f32) -> WallGrain {
+  var g = WallGrain(relief, shade, mortar, 0.0);
   let octaves = i32(clamp(floor(log2(1.0 / (WALL_GRAIN_FREQ * max(fpMax, 1e-6)))) + 1.0, 0.0, WALL_GRAIN_OCTAVES));
   var freq = WALL_GRAIN_FREQ;
   var amp = 1.0;
   for (var i = 0; i < octaves; i++) {
     let band = wallBand(fpMax, 1.0 / freq);
-    let g = 0.5 * wallGradientNoise(q * freq, vec2f(lanes.x + lanes.y + f32(i) * WALL_GRAIN_SEED_STEP, lanes.y));
-    *relief += s.grain * WALL_GRAIN_RELIEF * amp * band * vec3f(g.x, freq * g.yz);
-    *shade *= 1.0 + s.grain * WALL_GRAIN_SHADE * amp * band * g.x;
-    *mortar *= 1.0 + s.grain * select(WALL_GRAIN_MORTAR, WALL_GRAIN_MORTAR_SECOND, i == 1) * band * g.x;
+    let n = 0.5 * wallGradientNoise(q * freq, vec2f(lanes.x + lanes.y + f32(i) * WALL_GRAIN_SEED_STEP, lanes.y));
+    g.relief += s.grain * WALL_GRAIN_RELIEF * amp * band * vec3f(n.x, freq * n.yz);
+    g.shade *= 1.0 + s.grain * WALL_GRAIN_SHADE * amp * band * n.x;
+    g.mortar *= 1.0 + s.grain * select(WALL_GRAIN_MORTAR, WALL_GRAIN_MORTAR_SECOND, i == 1) * band * n.x;
     freq *= 2.0;
     amp *= 0.5;
   }
   var lost = 0.0;
   for (var i = 0.0; i < WALL_GRAIN_OCTAVES; i += 1.0) { lost += 1.0 - wallBand(fpMax, exp2(-WALL_GRAIN_FREQ_LOG2 - i)); }
-  return lost * (WALL_RELIEF_SLOPE * WALL_GRAIN_RELIEF * WALL_GRAIN_FREQ * 0.5) * (WALL_RELIEF_SLOPE * WALL_GRAIN_RELIEF * WALL_GRAIN_FREQ * 0.5) * s.grain * s.grain * s.relief * s.relief;
+  g.spread = lost * (WALL_RELIEF_SLOPE * WALL_GRAIN_RELIEF * WALL_GRAIN_FREQ * 0.5) * (WALL_RELIEF_SLOPE * WALL_GRAIN_RELIEF * WALL_GRAIN_FREQ * 0.5) * s.grain * s.grain * s.relief * s.relief;
+  return g;
 }
 
 // Scratches: WALL_SCRATCHES thin strokes per brick from its hash stream, each drawn as
@@ -358,7 +364,11 @@ fn wallFacet(k: WallBrick, c: vec2f, s: WallShading, footprint: vec2f) -> WallFa
     f.shade += s.stamps * WALL_STAMP_SHADE * dabs.x;
   }
   if (wallHas(WALL_FEATURE_GRAIN)) {
-    f.spread += wallFacetGrain(q, lanes, fpMax, s, &f.relief, &f.shade, &f.mortar);
+    let grain = wallFacetGrain(q, lanes, fpMax, s, f.relief, f.shade, f.mortar);
+    f.relief = grain.relief;
+    f.shade = grain.shade;
+    f.mortar = grain.mortar;
+    f.spread += grain.spread;
   }
   if (wallHas(WALL_FEATURE_SCRATCHES)) {
     f.scratch = wallFacetScratches(q, size, lanes, fp, s);
