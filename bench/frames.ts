@@ -36,7 +36,7 @@ const FILTER_RUNS = Number(process.env.BENCH_FILTER_RUNS ?? 5);
 const FILTER_SCALES = (process.env.BENCH_FILTER_SCALES ?? '1.5,2,4,8,16').split(',').map(Number);
 try {
   const page = await browser.newPage();
-  await page.goto(server.origin + '/bench/pages/frames.html');
+  await page.goto(server.origin + '/pages/frames.html');
   await page.waitForFunction(() => (window as unknown as { frameBench?: { ready: boolean } }).frameBench?.ready);
   const wall = (w: number, h: number, c: ViewCase) => page.evaluate((o) => (window as any).frameBench.timeView(o) as number, { width: w, height: h, frames: FRAMES, ...c });
   const worley = (w: number, h: number, s: number) => page.evaluate(([w, h, s, f]) => (window as any).frameBench.worleyMs(w, h, s, f) as { exact: number; uint: number }, [w, h, s, FRAMES]);
@@ -101,7 +101,7 @@ try {
 
   // Filtering (docs/SHADING.md, "Every distance"): what antialias costs, frames with and
   // without it interleaved (BENCH_FILTER_RUNS each, medians), and how near each comes
-  // to the truth (e2e/pages/filter.ts: 48 x 32 pixels against the same look drawn at 8x
+  // to the truth (pages/filter.ts: 48 x 32 pixels against the same look drawn at 8x
   // and box-filtered; mean absolute luminance error, 0 to 255).
   if (FILTER_RUNS > 0) {
     const [w, h] = SIZES[0]!;
@@ -117,7 +117,7 @@ Filtering, ${w}x${h}, 1 sample, medians of ${FILTER_RUNS} interleaved runs`);
       }
       console.log(`| ${preset} | ${median(on).toFixed(1)} | ${median(off).toFixed(1)} | ${(median(on) / median(off)).toFixed(2)} |`);
     }
-    await page.goto(server.origin + '/e2e/pages/filter.html');
+    await page.goto(server.origin + '/pages/filter.html');
     await page.waitForFunction(() => (window as unknown as { filterTest?: { ready: boolean } }).filterTest?.ready);
     console.log('\nError from the 8x box-filtered truth (mean absolute luminance, 0-255): 1 sample antialiased, 1 and 8 shared samples point-sampled');
     console.log('| preset | px per cell | antialias | point | 8 point samples | antialias / point | antialias / 8 point samples |');

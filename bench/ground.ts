@@ -1,4 +1,4 @@
-// npm run bench (part): a three.js ground seen from eye height (e2e/pages/ground.ts;
+// npm run bench (part): a three.js ground seen from eye height (pages/ground.ts;
 // docs/SHADING.md, "A ground at eye height"): each filter's mean luminance error from
 // the 4 x 4 box-filtered truth in two bands of distance, how much its far band changes
 // when the camera moves 1/7 cell (over the truth's own change), and the frame time.
@@ -23,7 +23,7 @@ const browser = await launchChromium(process.env.BENCH_ANGLE ?? 'swiftshader');
 type Errors = { error: number[]; bias: number[]; motion: number };
 try {
   const page = await browser.newPage();
-  await page.goto(server.origin + '/e2e/pages/ground.html');
+  await page.goto(server.origin + '/pages/ground.html');
   await page.waitForFunction(() => (window as unknown as { groundTest?: { ready: boolean } }).groundTest?.ready);
   const median = (t: number[]) => [...t].sort((a, b) => a - b)[Math.floor(t.length / 2)]!;
   console.log(`\nA three.js ground at eye height (wallMaterial, 4 cells per metre, the camera 1.7 m up), ${W}x${H}: mean absolute luminance error (0-255) from the same frame at 4x4 the resolution, box-filtered, in bands of distance; the far band's change when the camera moves 1/7 cell over the truth's; frame time at ${FW}x${FH} (median of ${RUNS} interleaved runs of 3 frames)`);

@@ -1,8 +1,8 @@
-// npm run bench (part): the same three.js scene (e2e/pages/tsl.ts: a wall plane seen at
+// npm run bench (part): the same three.js scene (pages/tsl.ts: a wall plane seen at
 // an angle, lit) drawn by wallMaterial on WebGLRenderer (GLSL) and by wallNodeMaterial
 // on WebGPURenderer's two backends (WGSL on WebGPU, GLSL on its WebGL2 fallback), frames
 // interleaved in one run: medians and ratios to the GLSL path. Then what each mapping of
-// the three.js materials costs (e2e/pages/games.ts: a box and a sphere): uv, world,
+// the three.js materials costs (pages/games.ts: a box and a sphere): uv, world,
 // triplanar, medians and ratios to uv.
 import { launchChromium } from '../scripts/browser.js';
 import { serve } from '../scripts/serve.js';
@@ -15,7 +15,7 @@ const server = await serve('WALL_BENCH_PORT');
 const browser = await launchChromium(process.env.BENCH_ANGLE ?? 'swiftshader');
 try {
   const page = await browser.newPage();
-  await page.goto(server.origin + '/e2e/pages/tsl.html');
+  await page.goto(server.origin + '/pages/tsl.html');
   await page.waitForFunction(() => (window as unknown as { tslTest?: { ready: boolean } }).tslTest?.ready);
   const adapter = await page.evaluate(async () => {
     const a = await navigator.gpu?.requestAdapter();
@@ -30,7 +30,7 @@ try {
     const base = median(Object.values(r)[0]!);
     for (const [name, t] of Object.entries(r)) console.log(`| ${shading} | ${name} | ${median(t).toFixed(1)} | ${(median(t) / base).toFixed(2)} |`);
   }
-  await page.goto(server.origin + '/e2e/pages/games.html');
+  await page.goto(server.origin + '/pages/games.html');
   await page.waitForFunction(() => (window as unknown as { gamesTest?: { ready: boolean } }).gamesTest?.ready);
   const m = await page.evaluate(([w, h, n]) => (window as any).gamesTest.mappingMs(w, h, n) as Record<string, number[]>, [W, H, FRAMES] as const);
   console.log(`\nthree.js mappings (wallMaterial on WebGLRenderer, castle): a box and a sphere filling ${W}x${H}, frame ms (median of ${FRAMES} interleaved frames)`);

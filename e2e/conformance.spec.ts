@@ -1,5 +1,6 @@
 // The GLSL library against the TypeScript core in headless Chromium (SwiftShader).
 import { test, expect, type Page } from '@playwright/test';
+import { open } from './open.js';
 import { readFileSync } from 'node:fs';
 import { type Harness, expectArbitraryScale, expectBricks, expectTiles, TILE_CASES, tileTitle } from './cases.js';
 
@@ -21,37 +22,31 @@ declare global {
   }
 }
 
-async function open(page: Page): Promise<void> {
-  const errors: string[] = [];
-  page.on('pageerror', (e) => errors.push(e.message));
-  await page.goto('/e2e/pages/conformance.html');
-  await page.waitForFunction(() => window.wallTest?.ready, undefined, { timeout: 30_000 }).catch(() => {
-    throw new Error(`conformance page did not start: ${errors.join('; ')}`);
-  });
-}
+/** The conformance page, ready; the errors it shows. */
+const openConformancePage = (page: Page) => open(page, '/pages/conformance.html', () => window.wallTest?.ready);
 
 for (const c of TILE_CASES) {
   test(tileTitle(c), async ({ page }) => {
     test.setTimeout(240_000);
-    await open(page);
+    await openConformancePage(page);
     await expectTiles(page, 'wallTest', c);
   });
 }
 
 test('wallBrick equals brickAt at pixel centres, power-of-two scales and integer offsets: 100 %', async ({ page }) => {
   test.setTimeout(240_000);
-  await open(page);
+  await openConformancePage(page);
   await expectBricks(page, 'wallTest');
 });
 
 test('wallBrick at an arbitrary scale: >= 99.9 % of pixels equal, mismatches only on mortar lines', async ({ page }) => {
   test.setTimeout(120_000);
-  await open(page);
+  await openConformancePage(page);
   await expectArbitraryScale(page, 'wallTest');
 });
 
 test('every view renders without GL errors, is not constant, and renders the same twice', async ({ page }) => {
-  await open(page);
+  await openConformancePage(page);
   for (const samples of [1, 4]) {
     const v = await page.evaluate((s) => window.wallTest.views(s), samples);
     expect(Object.keys(v)).toEqual(['shaded', 'orientation', 'structure', 'bricks', 'uv', 'distance', 'albedo', 'height', 'normal', 'roughness']);
@@ -64,7 +59,7 @@ test('every view renders without GL errors, is not constant, and renders the sam
 });
 
 test('the ShaderToy snippet compiles in a ShaderToy-style harness and draws what the renderer draws: the same bricks, the preset its #define picks, filtered or not (WALL_ANTIALIAS)', async ({ page }) => {
-  await open(page);
+  await openConformancePage(page);
   const r = await page.evaluate(() => window.wallTest.shadertoy());
   expect(r.linked).toBe(true);
   expect(r.distinct).toBeGreaterThan(10);
@@ -73,7 +68,7 @@ test('the ShaderToy snippet compiles in a ShaderToy-style harness and draws what
 });
 
 test('the pasteable library compiles in front of a user main and gives the core bricks; so does the README GLSL example', async ({ page }) => {
-  await open(page);
+  await openConformancePage(page);
   const r = await page.evaluate(() => window.wallTest.library());
   expect(r.total).toBe(4096);
   expect(r.mismatches).toBe(0);
@@ -85,19 +80,19 @@ test('the pasteable library compiles in front of a user main and gives the core 
 });
 
 test('the raw chunks compile in an include table that pastes every repeat (three.js style), and give the core bricks', async ({ page }) => {
-  await open(page);
+  await openConformancePage(page);
   const r = await page.evaluate(() => window.wallTest.pastingIncludes());
   expect(r.pasted).toBeGreaterThan(20);
   expect(r.mismatches).toBe(0);
 });
 
 test('the include resolver fails loudly on a missing chunk', async ({ page }) => {
-  await open(page);
+  await openConformancePage(page);
   expect(await page.evaluate(() => window.wallTest.missingChunk())).toMatch(/#include <nope> in source: no such chunk \(have: brick, colour, /);
 });
 
 test('the README renderer example runs, and bad renderer options are RangeErrors', async ({ page }) => {
-  await open(page);
+  await openConformancePage(page);
   const readme = readFileSync(new URL('../README.md', import.meta.url), 'utf8');
   const code = /```ts renderer\n([\s\S]*?)```/.exec(readme)![1]!;
   const r = await page.evaluate((c) => window.wallTest.readmeExample(c), code);
@@ -116,7 +111,7 @@ test('the README renderer example runs, and bad renderer options are RangeErrors
 });
 
 test('shader errors are line-numbered with the bad line marked; a missing WebGL2 is a clear error', async ({ page }) => {
-  await open(page);
+  await openConformancePage(page);
   const message = await page.evaluate(() => window.wallTest.compileError());
   expect(message).toContain('wall shader failed to compile or link');
   // Line 5 of the full source (after #version): numbered, marked, with its message.
@@ -125,7 +120,7 @@ test('shader errors are line-numbered with the bad line marked; a missing WebGL2
 });
 
 test('the renderer survives a lost WebGL context and draws the same image once it is restored', async ({ page }) => {
-  await open(page);
+  await openConformancePage(page);
   const r = await page.evaluate(() => window.wallTest.contextLoss());
   expect(r.lostFlag).toBe(true);
   expect(r.renderWhileLost).toBe('ok');

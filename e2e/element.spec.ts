@@ -25,7 +25,7 @@ async function state(page: Page, id: string): Promise<{ frames: number; error: s
 
 /** A page of `n` small elements (seeds 0 .. n - 1), the module loaded from the sources. */
 async function gallery(page: Page, n: number): Promise<void> {
-  await page.goto('/e2e/pages/renderer.html');
+  await page.goto('/pages/renderer.html');
   await page.evaluate(async (n) => {
     document.body.innerHTML = Array.from({ length: n }, (_, k) => `<stochastic-wall id="w${k}" seed="${k}" view="bricks" scale="6" style="width: 40px; height: 30px; display: inline-block"></stochastic-wall>`).join('');
     const module = '/src/element.ts';
@@ -117,7 +117,7 @@ test("README's element snippet draws a wall", async ({ page }) => {
   const html = /```html element\n([\s\S]*?)```/.exec(readme)![1]!;
   const [script, markup] = [/<script type="module">import '([^']+)';<\/script>/.exec(html)![1]!, html.replace(/<script[\s\S]*?<\/script>\n?/, '')];
   expect(script).toBe('stochastic-wall/element');
-  await page.goto('/e2e/pages/renderer.html');
+  await page.goto('/pages/renderer.html');
   await page.evaluate(async (markup) => {
     document.body.innerHTML = markup.replace('<stochastic-wall ', '<stochastic-wall id="readme" ');
     const module = '/src/element.ts'; // served by Vite: the page's own copy of the sources
@@ -167,7 +167,7 @@ test('an element at devicePixelRatio 0.5 and a tiny scale draws, and says nothin
   const page = await browser.newPage({ deviceScaleFactor: 0.5 });
   const errors: string[] = [];
   page.on('pageerror', (e) => errors.push(e.message));
-  await page.goto('/e2e/pages/renderer.html');
+  await page.goto('/pages/renderer.html');
   await page.evaluate(async () => {
     document.body.innerHTML = '<stochastic-wall id="tiny" scale="0.004" view="bricks" style="width: 200px; height: 100px"></stochastic-wall><stochastic-wall id="half" scale="20" style="width: 200px; height: 100px"></stochastic-wall>';
     const module = '/src/element.ts';

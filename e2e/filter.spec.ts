@@ -3,6 +3,7 @@
 // box-filtered), each feature's resolution independence, point samples with
 // `antialias: false`, colours kept, and no preset clipping.
 import { test, expect, type Page } from '@playwright/test';
+import { open } from './open.js';
 
 type Errors = { aa: number; point: number; point8: number };
 declare global {
@@ -18,20 +19,12 @@ declare global {
   }
 }
 
-async function open(page: Page): Promise<string[]> {
-  const errors: string[] = [];
-  page.on('pageerror', (e) => errors.push(e.message));
-  page.on('console', (m) => (m.type() === 'error' || m.type() === 'warning') && errors.push(m.text()));
-  await page.goto('/e2e/pages/filter.html');
-  await page.waitForFunction(() => window.filterTest?.ready, undefined, { timeout: 30_000 }).catch(() => {
-    throw new Error(`filter page did not start: ${errors.join('; ')}`);
-  });
-  return errors;
-}
+/** The filter page, ready; the errors it shows. */
+const openFilterPage = (page: Page) => open(page, '/pages/filter.html', () => window.filterTest?.ready, { console: ['error', 'warning'] });
 
 test('one antialiased sample is nearer the 8x box-filtered truth than one point sample, and than 8 point samples', async ({ page }) => {
   test.setTimeout(300_000);
-  const errors = await open(page);
+  const errors = await openFilterPage(page);
   for (const preset of ['castle', 'cobblestone', 'magma']) {
     for (const scale of [1.5, 4, 16]) {
       const e = await page.evaluate(([p, s]) => window.filterTest.errors(p, s), [preset, scale] as const);
@@ -45,7 +38,7 @@ test('one antialiased sample is nearer the 8x box-filtered truth than one point 
 
 test('each feature alone: antialiased nearer the truth than point-sampled, at 4 and 16 px per cell (the look does not change with resolution)', async ({ page }) => {
   test.setTimeout(300_000);
-  const errors = await open(page);
+  const errors = await openFilterPage(page);
   for (const scale of [4, 16]) {
     const r = await page.evaluate((s) => window.filterTest.features(s), scale);
     console.log(`features at ${scale} px/cell: ${JSON.stringify(r)}`);
@@ -58,7 +51,7 @@ test('each feature alone: antialiased nearer the truth than point-sampled, at 4 
 });
 
 test('antialias: false point-samples: every pixel of a plain albedo is the mortar or a stone colour; antialiased edges blend', async ({ page }) => {
-  const errors = await open(page);
+  const errors = await openFilterPage(page);
   const r = await page.evaluate(() => window.filterTest.edges());
   console.log(`edge pixels: ${JSON.stringify(r)}`);
   expect(r.point).toBe(0);
@@ -67,7 +60,7 @@ test('antialias: false point-samples: every pixel of a plain albedo is the morta
 });
 
 test('colours kept: a flat lit stone shows its palette colour, the middle of a gap its mortar colour; no preset clips over 3 % at 4 samples', async ({ page }) => {
-  const errors = await open(page);
+  const errors = await openFilterPage(page);
   const c = await page.evaluate(() => window.filterTest.colours());
   console.log(`colours: ${JSON.stringify(c)}`);
   expect(c.checked[0]).toBeGreaterThan(200);

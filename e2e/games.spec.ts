@@ -18,7 +18,7 @@ const call = <T = any>(page: Page, name: string, ...args: unknown[]): Promise<T>
 // The same page and checks on the three installed (0.187) and on the oldest release the
 // peer range names (0.160, as three-r160), the page bundled against it (e2e/bundle.ts).
 const RELEASES = [
-  { revision: '187', page: '/e2e/pages/games.html', three: null },
+  { revision: '187', page: '/pages/games.html', three: null },
   { revision: '160', page: '/compat/r160/games.html', three: 'node_modules/three-r160/build/three.module.js' },
 ] as const;
 
@@ -26,7 +26,7 @@ for (const release of RELEASES) test.describe(`three.js for games (three r${rele
   let errors: string[];
   let bundle: Promise<string> | undefined;
   test.beforeEach(async ({ page }) => {
-    if (release.three) await routePage(page, release.page, await (bundle ??= bundleWith('e2e/pages/games.ts', release.three)));
+    if (release.three) await routePage(page, release.page, await (bundle ??= bundleWith('pages/games.ts', release.three)));
     errors = await open(page, release.page, 'window.gamesTest?.ready');
     expect(await page.evaluate(() => window.gamesTest.revision)).toBe(release.revision);
   });

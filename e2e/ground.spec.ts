@@ -1,7 +1,8 @@
-// A three.js ground seen from eye height (issue 16; e2e/pages/ground.ts): wallMaterial at
+// A three.js ground seen from eye height (issue 16; pages/ground.ts): wallMaterial at
 // 1 sample against the same frame at 4 x 4 the resolution, box-filtered, in bands of
 // distance, and the far band's change as the camera moves 1/7 cell against the truth's.
 import { test, expect } from '@playwright/test';
+import { open } from './open.js';
 
 type Errors = { error: number[]; bias: number[]; motion: number; pixels: number[] };
 declare global {
@@ -14,11 +15,7 @@ declare global {
 for (const [renderer, query] of [['WebGLRenderer, wallMaterial', ''], ['WebGPURenderer (WebGPU, WGSL), wallNodeMaterial', '?renderer=webgpu']] as const) {
   test(`a ground at eye height (${renderer}): 1 filtered sample within 2.5 (8-30 m) and 3.0 (30-150 m) of the 4x4 truth, its far band as steady as the truth when the camera moves`, async ({ page }) => {
     test.setTimeout(240_000);
-    const errors: string[] = [];
-    page.on('pageerror', (e) => errors.push(e.message));
-    page.on('console', (m) => (m.type() === 'error' || m.type() === 'warning') && errors.push(m.text()));
-    await page.goto(`/e2e/pages/ground.html${query}`);
-    await page.waitForFunction(() => window.groundTest?.ready, undefined, { timeout: 60_000 });
+    const errors = await open(page, `/pages/ground.html${query}`, () => window.groundTest?.ready, { console: ['error', 'warning'] });
     const [aa, box, point, four] = await page.evaluate(() => window.groundTest.errors({ shading: 'castle' }, [{}, { anisotropy: 1 }, { antialias: false }, { samples: 4 }]));
     console.log(`ground, castle, 320x180, ${renderer}: antialias ${JSON.stringify(aa)}; anisotropy 1 ${JSON.stringify(box)}; point ${JSON.stringify(point)}; 4 samples ${JSON.stringify(four)}`);
     // Both bands hold thousands of pixels.

@@ -3,6 +3,7 @@
 // limit, the exports equal the screen, the inspector names the core's brick, and touch
 // works at phone width.
 import { test, expect, type Page } from '@playwright/test';
+import { open as openPage } from './open.js';
 import { readFileSync } from 'node:fs';
 import { createTileableWall, createWall, SHADING_FIELDS, presets } from '../src/index.js';
 import { decodePng, unzip } from '../tests/files.js';
@@ -52,13 +53,8 @@ async function settled(page: Page): Promise<string> {
 }
 
 async function open(page: Page, query = ''): Promise<string[]> {
-  const errors: string[] = [];
-  page.on('pageerror', (e) => errors.push(e.message));
-  page.on('console', (m) => m.type() === 'error' && errors.push(m.text()));
-  await page.addInitScript(helpers);
-  await page.goto(`/${query}`);
+  const errors = await openPage(page, `/${query}`, () => Number(document.querySelector<HTMLCanvasElement>('#wall')?.dataset.frames ?? 0) > 0, { init: helpers });
   await expect(page.locator('#backend')).toHaveText('WebGL2 shader');
-  await expect.poll(() => page.evaluate(() => Number(document.querySelector<HTMLCanvasElement>('#wall')!.dataset.frames ?? 0)), { timeout: 30_000 }).toBeGreaterThan(0);
   return errors;
 }
 

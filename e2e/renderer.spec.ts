@@ -2,6 +2,7 @@
 // every bad input is refused, dispose frees its context, a loss is survived at any
 // moment, and a drawing buffer smaller than the canvas keeps the pointer mapping.
 import { test, expect, type Page } from '@playwright/test';
+import { open } from './open.js';
 
 type Check = { checked: number; bad: number; first: string };
 declare global {
@@ -22,19 +23,11 @@ declare global {
   }
 }
 
-async function open(page: Page): Promise<string[]> {
-  const errors: string[] = [];
-  page.on('pageerror', (e) => errors.push(e.message));
-  page.on('console', (m) => (m.type() === 'error' || m.type() === 'warning') && errors.push(m.text()));
-  await page.goto('/e2e/pages/renderer.html');
-  await page.waitForFunction(() => window.rendererTest?.ready, undefined, { timeout: 30_000 }).catch(() => {
-    throw new Error(`renderer page did not start: ${errors.join('; ')}`);
-  });
-  return errors;
-}
+/** The renderer page, ready; the errors it shows. */
+const openRendererPage = (page: Page) => open(page, '/pages/renderer.html', () => window.rendererTest?.ready, { console: ['error', 'warning'] });
 
 test('every view draws what its name says, pixel for pixel against the core, near the origin and 2^23 away', async ({ page }) => {
-  await open(page);
+  await openRendererPage(page);
   for (const [x, y] of [[10.25, -4.5], [8386000.25, -8388000.5]]) {
     const r = await page.evaluate(([x, y]) => window.rendererTest.views(x, y), [x, y]);
     expect(Object.keys(r)).toEqual(['shaded', 'orientation', 'structure', 'bricks', 'uv', 'distance', 'albedo', 'height', 'normal', 'roughness']);
@@ -48,7 +41,7 @@ test('every view draws what its name says, pixel for pixel against the core, nea
 });
 
 test("a tileable wall draws, in every view, what the core's createTileableWall says, near the origin and 2^23 away; two periods side by side are the same picture", async ({ page }) => {
-  await open(page);
+  await openRendererPage(page);
   for (const [x, y] of [[10.25, -4.5], [8386000.25, -8388000.5]]) {
     const r = await page.evaluate(([x, y]) => window.rendererTest.views(x, y, { width: 16, height: 12 }), [x, y]);
     for (const [view, c] of Object.entries(r)) {
@@ -67,7 +60,7 @@ test("a tileable wall draws, in every view, what the core's createTileableWall s
 });
 
 test('bad options, cameras and sizes are RangeErrors naming the field; nothing changes', async ({ page }) => {
-  await open(page);
+  await openRendererPage(page);
   expect(await page.evaluate(() => window.rendererTest.badInput())).toEqual([
     'RangeError: unknown option "colours": set takes seed, colors, maxLine, view, samples, antialias, shading, toneMap, stampMap, tileable, resolution',
     'RangeError: seed must be an integer in [0, 1048576], got null',
@@ -115,12 +108,12 @@ test('bad options, cameras and sizes are RangeErrors naming the field; nothing c
 });
 
 test('createWallRenderer and every method and option refuse the attack values of tests/attacks.ts, naming the argument', async ({ page }) => {
-  await open(page);
+  await openRendererPage(page);
   expect(await page.evaluate(() => window.rendererTest.attacks())).toEqual([]);
 });
 
 test('renderers made and disposed in a loop never evict a live one; after dispose every method throws', async ({ page }) => {
-  const errors = await open(page);
+  const errors = await openRendererPage(page);
   const r = await page.evaluate(() => window.rendererTest.disposeLoop(40));
   expect(r.keptLost).toBe(false);
   expect(r.same).toBe(true);
@@ -131,7 +124,7 @@ test('renderers made and disposed in a loop never evict a live one; after dispos
 });
 
 test('set() and render() right after a loss, before its event, wait for the restore and then draw the new settings', async ({ page }) => {
-  await open(page);
+  await openRendererPage(page);
   const r = await page.evaluate(() => window.rendererTest.lostBeforeEvent());
   expect(r.errors).toEqual([]);
   expect(r.restored).toBe(true);
@@ -139,7 +132,7 @@ test('set() and render() right after a loss, before its event, wait for the rest
 });
 
 test('a drawing buffer smaller than the canvas shows the same view, neither shifted nor stretched', async ({ page }) => {
-  await open(page);
+  await openRendererPage(page);
   const r = await page.evaluate(() => window.rendererTest.smallBuffer());
   expect(r.buffer[0]).toBeLessThan(r.canvas[0]!);
   expect(r.first).toBe('');
@@ -148,18 +141,18 @@ test('a drawing buffer smaller than the canvas shows the same view, neither shif
 });
 
 test('a reduced resolution draws each pixel as a canvas that small would, stretched nearest; back at 1 it draws every pixel', async ({ page }) => {
-  const errors = await open(page);
+  const errors = await openRendererPage(page);
   const r = await page.evaluate(() => window.rendererTest.reducedResolution());
   expect(r).toEqual({ bad: { '1/2': 0, '1/4': 0 }, back: true, low: 0 });
   expect(errors).toEqual([]);
 });
 
 test('compiled() says whether set() would compile a program first, and checks its options as set does', async ({ page }) => {
-  await open(page);
+  await openRendererPage(page);
   expect(await page.evaluate(() => window.rendererTest.compiledCheck())).toEqual([true, false, true, true, false, 'RangeError: samples must be an integer in [1, 32], got 0']);
 });
 
 test('an OffscreenCanvas takes a renderer too (a worker can draw), and draws the same pixels', async ({ page }) => {
-  await open(page);
+  await openRendererPage(page);
   expect(await page.evaluate(() => window.rendererTest.offscreen())).toBe(true);
 });

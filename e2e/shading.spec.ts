@@ -3,6 +3,7 @@
 // change only what they should, normals against finite differences of the height,
 // and supersampling that shares the structure yet equals per-sample evaluation.
 import { test, expect, type Page } from '@playwright/test';
+import { open } from './open.js';
 
 type Locality = { changed: number; maxDistance: number; nearChanged: number; nearCount: number; farChanged: number; farCount: number };
 type Normals = { compared: number; steep: number; worst: number; p99: number; unit: number };
@@ -25,19 +26,11 @@ declare global {
   }
 }
 
-async function open(page: Page): Promise<string[]> {
-  const errors: string[] = [];
-  page.on('pageerror', (e) => errors.push(e.message));
-  page.on('console', (m) => (m.type() === 'error' || m.type() === 'warning') && errors.push(m.text()));
-  await page.goto('/e2e/pages/shading.html');
-  await page.waitForFunction(() => window.shadingTest?.ready, undefined, { timeout: 30_000 }).catch(() => {
-    throw new Error(`shading page did not start: ${errors.join('; ')}`);
-  });
-  return errors;
-}
+/** The shading page, ready; the errors it shows. */
+const openShadingPage = (page: Page) => open(page, '/pages/shading.html', () => window.shadingTest?.ready, { console: ['error', 'warning'] });
 
 test('every preset renders, is not constant, differs from every other, and matches its snapshot', async ({ page }) => {
-  const errors = await open(page);
+  const errors = await openShadingPage(page);
   const r = await page.evaluate(() => window.shadingTest.presetPictures());
   expect(Object.keys(r)).toEqual(['castle', 'ashlar', 'cobblestone', 'flagstone', 'magma', 'mosaic', 'stainedGlass']);
   for (const [name, p] of Object.entries(r)) {
@@ -54,7 +47,7 @@ test('every preset renders, is not constant, differs from every other, and match
 const BASE = { mortarWidth: 0.15, mortarNoise: 0.3, chips: 0, scratches: 0, bevel: 0.1 };
 
 test('the mortar width changes pixels near the edges only; the palette changes the stones, not the mortar', async ({ page }) => {
-  await open(page);
+  await openShadingPage(page);
   const reach = 0.5 * 0.25 * 1.3 + 1.5 * 0.1 + 1 / 64;
   const m = await page.evaluate(([a, b, r]) => window.shadingTest.locality(a, b, 'shaded', 0, r), [BASE, { ...BASE, mortarWidth: 0.25 }, reach] as const);
   console.log(`mortar width: ${JSON.stringify(m)}`);
@@ -74,7 +67,7 @@ test('the mortar width changes pixels near the edges only; the palette changes t
 });
 
 test('the normal is unit length and agrees with finite differences of the height, near the origin and far from it', async ({ page }) => {
-  await open(page);
+  await openShadingPage(page);
   for (const preset of ['castle', 'cobblestone', 'flagstone']) {
     expect(await page.evaluate((p) => window.shadingTest.normalView(p), preset), preset).toBeLessThan(0.02);
     for (const origin of [[0, 0], [4194304, -4194304]] as [number, number][]) {
@@ -91,7 +84,7 @@ test('the normal is unit length and agrees with finite differences of the height
 });
 
 test('supersampling that shares the structure equals the per-sample program, and lowers aliasing', async ({ page }) => {
-  await open(page);
+  await openShadingPage(page);
   const eq = await page.evaluate(() => window.shadingTest.sharedEqualsPerSample());
   expect(Object.keys(eq).length).toBe(24);
   // Float pictures: the same samples, summed in another order (the shared loop adds a
@@ -106,14 +99,14 @@ test('supersampling that shares the structure equals the per-sample program, and
 });
 
 test('a feature whose field is 0 draws the same compiled out (as the renderer does) as compiled in', async ({ page }) => {
-  await open(page);
+  await openShadingPage(page);
   const r = await page.evaluate(() => window.shadingTest.featuresCompileOut());
   expect(Object.keys(r).length).toBe(33);
   for (const [feature, worst] of Object.entries(r)) expect(worst, feature).toBe(0);
 });
 
 test('a tone map colours each brick from the map under its centre, near 0 and 2^23 away; a stamp map shapes the dabs', async ({ page }) => {
-  const errors = await open(page);
+  const errors = await openShadingPage(page);
   for (const [x, y] of [[10.25, -4.5], [8386000.25, -8388000.5]] as [number, number][]) {
     const t = await page.evaluate(([x, y]) => window.shadingTest.toneMap(x, y), [x, y] as [number, number]);
     expect(t.checked, `${x}, ${y}`).toBeGreaterThan(1500);

@@ -19,7 +19,7 @@ declare global {
 }
 
 test('wallShaderMaterial on a three.js plane: its bricks equal the core at pixel centres', async ({ page }) => {
-  const errors = await open(page, '/e2e/pages/three.html', 'window.threeTest?.ready');
+  const errors = await open(page, '/pages/three.html', 'window.threeTest?.ready');
   for (const o of [{ seed: 3, scale: 8 }, { seed: 11, colors: 6, maxLine: 5, scale: 4, origin: [2 ** 22, -(2 ** 22)] }, { seed: 2, colors: 3, maxLine: Infinity, scale: 16, origin: [-40, 7] }]) {
     const r = await page.evaluate((o) => window.threeTest.uvView(o), o);
     expect(r.first, JSON.stringify(o)).toBe('');
@@ -29,7 +29,7 @@ test('wallShaderMaterial on a three.js plane: its bricks equal the core at pixel
 });
 
 test('wallMaterial lights a MeshStandardMaterial with the surface: mortar darker than stone, a glowing gap for magma; bad options are RangeErrors', async ({ page }) => {
-  const errors = await open(page, '/e2e/pages/three.html', 'window.threeTest?.ready');
+  const errors = await open(page, '/pages/three.html', 'window.threeTest?.ready');
   const r = await page.evaluate(() => window.threeTest.lit({ seed: 5, scale: 2, shading: { mortarWidth: 0.12 } }));
   expect(r.errors).toBe('0');
   // Castle: dark mortar (0x2e2822) against stones about three times lighter.
@@ -81,7 +81,7 @@ test('the three.js example: a game scene, the brick under the pointer from the c
 });
 
 test("README's first example runs: a lit wall and floor, and the brick under a ray from the core", async ({ page }) => {
-  const errors = await open(page, '/e2e/pages/three.html', 'window.threeTest?.ready');
+  const errors = await open(page, '/pages/three.html', 'window.threeTest?.ready');
   const readme = readFileSync(new URL('../README.md', import.meta.url), 'utf8');
   // As written, its TypeScript types stripped (esbuild) and its imports given by the page.
   const { code } = await transform(/```ts three\n([\s\S]*?)```/.exec(readme)![1]!, { loader: 'ts' });

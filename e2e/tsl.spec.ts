@@ -21,7 +21,7 @@ declare global {
 }
 
 /** The TSL page, started (its console errors are not checked here: the tests check what they draw). */
-const openPage = (page: Page) => open(page, '/e2e/pages/tsl.html', 'window.tslTest?.ready');
+const openPage = (page: Page) => open(page, '/pages/tsl.html', 'window.tslTest?.ready');
 
 for (const backend of ['webgpu', 'webgl2']) {
   test(`wallNodeMaterial on WebGPURenderer (${backend}) draws wallMaterial's picture: within 2/255 mean luminance, castle and magma`, async ({ page }) => {

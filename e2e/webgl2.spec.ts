@@ -1,13 +1,11 @@
 // examples/webgl2: the library string in front of a user main, plain WebGL2. Its bricks
 // equal the core's at every pixel centre (grey from the brick's random value).
 import { test, expect } from '@playwright/test';
+import { open } from './open.js';
 import { coreBricks } from './examples.js';
 
 test('the no-engine WebGL2 example draws the core bricks at every pixel centre', async ({ page }) => {
-  const errors: string[] = [];
-  page.on('pageerror', (e) => errors.push(e.message));
-  await page.goto('/examples/webgl2/');
-  await page.waitForFunction(() => (window as any).example?.ready);
+  const errors = await open(page, '/examples/webgl2/', () => (window as any).example?.ready);
   const { view, width, height, px } = await page.evaluate(() => {
     const canvas = document.querySelector<HTMLCanvasElement>('#wall')!;
     const gl = canvas.getContext('webgl2')!;

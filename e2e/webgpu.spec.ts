@@ -2,6 +2,7 @@
 // Chromium's WebGPU (SwiftShader): compute shaders write tiles and bricks to a storage
 // buffer, compared bit for bit with the core, as conformance.spec.ts does for the GLSL.
 import { test, expect, type Page } from '@playwright/test';
+import { open } from './open.js';
 type Difference = { max: number; mean: number; distinct: number };
 import { type Harness, expectArbitraryScale, expectBricks, expectTiles, TILE_CASES, tileTitle } from './cases.js';
 
@@ -15,17 +16,11 @@ declare global {
   }
 }
 
-async function open(page: Page): Promise<void> {
-  const errors: string[] = [];
-  page.on('pageerror', (e) => errors.push(e.message));
-  await page.goto('/e2e/pages/webgpu.html');
-  await page.waitForFunction(() => window.wallGpu?.ready, undefined, { timeout: 60_000 }).catch(() => {
-    throw new Error(`WebGPU page did not start (Chromium needs --enable-unsafe-webgpu and an http page): ${errors.join('; ')}`);
-  });
-}
+/** The webgpu page, ready; the errors it shows. */
+const openWebgpuPage = (page: Page) => open(page, '/pages/webgpu.html', () => window.wallGpu?.ready, { hint: 'Chromium needs --enable-unsafe-webgpu and an http page' });
 
 test('WebGPU runs here, on SwiftShader', async ({ page }) => {
-  await open(page);
+  await openWebgpuPage(page);
   const a = await page.evaluate(() => window.wallGpu.adapter);
   console.log(`WebGPU adapter: ${a.vendor} ${a.architecture}`);
   expect(a.vendor).not.toBe('');
@@ -34,20 +29,20 @@ test('WebGPU runs here, on SwiftShader', async ({ page }) => {
 for (const c of TILE_CASES) {
   test(`WGSL ${tileTitle(c)}`, async ({ page }) => {
     test.setTimeout(240_000);
-    await open(page);
+    await openWebgpuPage(page);
     await expectTiles(page, 'wallGpu', c);
   });
 }
 
 test('WGSL wallBrickAt equals brickAt at pixel centres, power-of-two scales and integer offsets: 100 %', async ({ page }) => {
   test.setTimeout(240_000);
-  await open(page);
+  await openWebgpuPage(page);
   await expectBricks(page, 'wallGpu');
 });
 
 test('WGSL wallBrickAt at an arbitrary scale: >= 99.9 % of pixels equal, mismatches only on mortar lines', async ({ page }) => {
   test.setTimeout(120_000);
-  await open(page);
+  await openWebgpuPage(page);
   await expectArbitraryScale(page, 'wallGpu');
 });
 
@@ -59,7 +54,7 @@ const PRESETS = ['castle', 'ashlar', 'cobblestone', 'flagstone', 'magma', 'mosai
 
 test('WGSL wallPixel draws what the GLSL renderer draws: every preset, filtered and point-sampled, at 1.5, 4 and 16 px per cell, every view', async ({ page }) => {
   test.setTimeout(240_000);
-  await open(page);
+  await openWebgpuPage(page);
   const cases: object[] = [];
   for (const preset of PRESETS) {
     for (const [samples, antialias] of [[1, true], [4, true], [1, false]] as const) for (const scale of [1.5, 4, 16]) cases.push({ preset, view: 'shaded', samples, antialias, scale });
@@ -77,7 +72,7 @@ test('WGSL wallPixel draws what the GLSL renderer draws: every preset, filtered 
 });
 
 test('WGSL wallViewOver filters anisotropically as the GLSL does: probes along a footprint 8 times longer than wide, 1 and 4 samples', async ({ page }) => {
-  await open(page);
+  await openWebgpuPage(page);
   const out: string[] = [];
   for (const preset of ['castle', 'cobblestone', 'magma']) for (const samples of [1, 4]) for (const view of ['shaded', 'albedo', 'normal']) {
     const c = { preset, view, samples, size: 48, origin: [1000, -2000], offset: [0.25, 0.5], scale: 0.11, dx: [0.6, 0.05], dy: [0.02, 0.07] };

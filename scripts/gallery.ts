@@ -6,7 +6,7 @@ import { serve } from './serve.js';
 import { mkdirSync, writeFileSync } from 'node:fs';
 import { basename, dirname, join } from 'node:path';
 import { presets } from '../src/index.js';
-import type { Shot } from './gallery/page.js';
+import type { Shot } from '../pages/gallery.js';
 
 const root = join(import.meta.dirname, '..');
 // GALLERY_OUT: another folder for the pictures (gallery.md then goes beside it).
@@ -52,7 +52,7 @@ try {
   mkdirSync(out, { recursive: true });
   const page = await browser.newPage();
   page.on('pageerror', (e) => console.error(e));
-  await page.goto(server.origin + '/scripts/gallery/page.html');
+  await page.goto(server.origin + '/pages/gallery.html');
   await page.waitForFunction(() => (window as unknown as { gallery?: { ready: boolean } }).gallery?.ready);
   for (const e of entries.filter((e) => !only || only.includes(e.name))) {
     const shot: Shot = { options: e.options, camera: e.camera, size: e.size };
@@ -62,9 +62,9 @@ try {
     console.log(`${e.name}.png (${((performance.now() - t0) / 1000).toFixed(1)} s)`);
   }
   if (!only || only.includes('filter')) {
-    // The filter against its truth (e2e/pages/filter.ts): castle and magma at 4 px per cell.
+    // The filter against its truth (pages/filter.ts): castle and magma at 4 px per cell.
     const t0 = performance.now();
-    await page.goto(server.origin + '/e2e/pages/filter.html');
+    await page.goto(server.origin + '/pages/filter.html');
     await page.waitForFunction(() => (window as unknown as { filterTest?: { ready: boolean } }).filterTest?.ready);
     for (const preset of FILTERED) {
       const url: string = await page.evaluate((p) => (window as any).filterTest.sideBySide(p, 4, 4), preset);
@@ -73,9 +73,9 @@ try {
     console.log(`${FILTERED.map((p) => `filter-${p}-4.png`).join(', ')} (${((performance.now() - t0) / 1000).toFixed(1)} s)`);
   }
   if (!only || only.includes('ground')) {
-    // A three.js ground at eye height (e2e/pages/ground.ts): point-sampled, filtered, the truth.
+    // A three.js ground at eye height (pages/ground.ts): point-sampled, filtered, the truth.
     const t0 = performance.now();
-    await page.goto(server.origin + '/e2e/pages/ground.html');
+    await page.goto(server.origin + '/pages/ground.html');
     await page.waitForFunction(() => (window as unknown as { groundTest?: { ready: boolean } }).groundTest?.ready);
     for (const preset of GROUNDS) {
       const url: string = await page.evaluate(([p, s]) => (window as any).groundTest.picture({ shading: p }, [{ antialias: false }, {}], s[0], s[1]), [preset, GROUND] as const);
@@ -84,10 +84,10 @@ try {
     console.log(`${GROUNDS.map((p) => `ground-${p}.png`).join(', ')} (${((performance.now() - t0) / 1000).toFixed(1)} s)`);
   }
   if (!only || only.includes('webgpu')) {
-    // three.js on both renderers (e2e/pages/tsl.ts): wallMaterial on WebGLRenderer, then
+    // three.js on both renderers (pages/tsl.ts): wallMaterial on WebGLRenderer, then
     // wallNodeMaterial on WebGPURenderer's WebGPU backend and on its WebGL2 fallback.
     const t0 = performance.now();
-    await page.goto(server.origin + '/e2e/pages/tsl.html');
+    await page.goto(server.origin + '/pages/tsl.html');
     await page.waitForFunction(() => (window as unknown as { tslTest?: { ready: boolean } }).tslTest?.ready);
     const url: string = await page.evaluate(([w, h]) => (window as any).tslTest.picture({ seed: 3, scale: 6 }, w, h), [Math.round(SIZE * 0.625), Math.round(SIZE * 0.4167)] as const);
     writeFileSync(join(out, 'webgpu-three.png'), Buffer.from(url.slice(url.indexOf(',') + 1), 'base64'));
@@ -177,7 +177,7 @@ try {
     const t0 = performance.now();
     const ui = await browser.newPage({ viewport: { width: 1000, height: 690 } });
     ui.on('pageerror', (e) => console.error(e));
-    await ui.goto(server.origin + '/e2e/pages/renderer.html');
+    await ui.goto(server.origin + '/pages/renderer.html');
     await ui.evaluate(async () => {
       const looks = ['castle', 'ashlar', 'cobblestone', 'flagstone', 'magma', 'mosaic', 'stainedGlass'];
       document.body.style.margin = '0';
@@ -201,18 +201,18 @@ try {
       '## Filtered against its truth',
       '',
       ...FILTERED.flatMap((p) => [`![${p} at 4 px per cell: the truth, antialiased, point-sampled](${basename(out)}/filter-${p}-4.png)`, '']),
-      `Each picture, left to right: the truth (the look drawn at 8 x 8 the resolution and box-filtered), one antialiased sample, one point sample (\`antialias: false\`); 48 x 32 pixels at 4 pixels per cell, each shown 4 x 4 (e2e/pages/filter.ts, docs/SHADING.md, "Every distance").`,
+      `Each picture, left to right: the truth (the look drawn at 8 x 8 the resolution and box-filtered), one antialiased sample, one point sample (\`antialias: false\`); 48 x 32 pixels at 4 pixels per cell, each shown 4 x 4 (pages/filter.ts, docs/SHADING.md, "Every distance").`,
       '',
       '## A ground at eye height',
       '',
       ...GROUNDS.flatMap((p) => [`![A three.js ground of ${p} from eye height: point-sampled, filtered, the truth](${basename(out)}/ground-${p}.png)`, '']),
-      `wallMaterial on a three.js ground, 4 cells per metre, seen from 1.7 m up, ${GROUND[0]} x ${GROUND[1]}, top to bottom: point samples (\`antialias: false\`; before), one filtered sample (the default; after), the truth (the same frame at 4 x 4 the resolution, box-filtered). e2e/pages/ground.ts; docs/SHADING.md, "A ground at eye height".`,
+      `wallMaterial on a three.js ground, 4 cells per metre, seen from 1.7 m up, ${GROUND[0]} x ${GROUND[1]}, top to bottom: point samples (\`antialias: false\`; before), one filtered sample (the default; after), the truth (the same frame at 4 x 4 the resolution, box-filtered). pages/ground.ts; docs/SHADING.md, "A ground at eye height".`,
       '',
       '## three.js on WebGL and on WebGPU',
       '',
       `![wallMaterial on WebGLRenderer, wallNodeMaterial on WebGPURenderer's WebGPU and WebGL2 backends](${basename(out)}/webgpu-three.png)`,
       '',
-      "Left to right: `wallMaterial` on three's WebGLRenderer (GLSL), then `wallNodeMaterial` (stochastic-wall/tsl) on WebGPURenderer's WebGPU backend (WGSL) and on its WebGL2 fallback (GLSL); the same scene and options, `{ seed: 3, scale: 6 }`. e2e/pages/tsl.ts; docs/WGSL.md.",
+      "Left to right: `wallMaterial` on three's WebGLRenderer (GLSL), then `wallNodeMaterial` (stochastic-wall/tsl) on WebGPURenderer's WebGPU backend (WGSL) and on its WebGL2 fallback (GLSL); the same scene and options, `{ seed: 3, scale: 6 }`. pages/tsl.ts; docs/WGSL.md.",
       '',
       '## A game scene in three.js',
       '',

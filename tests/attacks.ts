@@ -1,5 +1,5 @@
 // The attack values every exported function is held to (tests/attack.test.ts in Node,
-// e2e/pages/renderer.ts in the browser), and a probe that says, without a test
+// pages/renderer.ts in the browser), and a probe that says, without a test
 // framework, where a function took a value it should refuse or refused one it should
 // take, or threw anything but a TypeError or RangeError naming the argument.
 

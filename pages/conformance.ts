@@ -1,16 +1,16 @@
 // Conformance harness: renders the GLSL library into float targets and compares it,
 // in the page, with the TypeScript core (the same modules the npm package ships).
 import * as twgl from 'twgl.js';
-import { createWall } from '../../src/index.js';
-import { DAPPING_KINDS, dappingKind } from '../../src/core/dapping.js';
-import { glslMaxLine } from '../../src/library/constants.js';
-import { chunks as CHUNKS } from '../../src/glsl.js';
+import { createWall } from '../src/index.js';
+import { DAPPING_KINDS, dappingKind } from '../src/core/dapping.js';
+import { glslMaxLine } from '../src/library/constants.js';
+import { chunks as CHUNKS } from '../src/glsl.js';
 import { drawFloat as drawFloatIn } from './float.js';
 import { compareBricks, compareTiles, type BrickCase, type TileCase } from './reference.js';
-import { resolveIncludes } from '../../src/library/include.js';
-import { FULLSCREEN_VERTEX, fragmentSource, compileProgram } from '../../src/render/programs.js';
-import { buildLibrary, buildShaderToy } from '../../src/library/shadertoy.js';
-import { createWallRenderer, VIEWS, type WallRenderer } from '../../src/render/renderer.js';
+import { resolveIncludes } from '../src/library/include.js';
+import { FULLSCREEN_VERTEX, fragmentSource, compileProgram } from '../src/render/programs.js';
+import { buildLibrary, buildShaderToy } from '../src/library/shadertoy.js';
+import { createWallRenderer, VIEWS, type WallRenderer } from '../src/render/renderer.js';
 
 const canvas = document.querySelector<HTMLCanvasElement>('#gl')!;
 const gl = canvas.getContext('webgl2', { antialias: false, preserveDrawingBuffer: true })!;

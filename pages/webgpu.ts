@@ -1,13 +1,13 @@
 // WGSL conformance harness: compute shaders around stochastic-wall/wgsl's library write
 // tiles and bricks to a storage buffer, read back as f32 and compared with the core
 // (reference.ts), as conformance.ts does for the GLSL.
-import { library } from '../../src/wgsl.js';
-import { DAPPING_KINDS, dappingKind } from '../../src/core/dapping.js';
-import { glslMaxLine } from '../../src/library/constants.js';
+import { library } from '../src/wgsl.js';
+import { DAPPING_KINDS, dappingKind } from '../src/core/dapping.js';
+import { glslMaxLine } from '../src/library/constants.js';
 import { compareBricks, compareTiles, type BrickCase, type TileCase } from './reference.js';
-import { packShading, presets, type PresetName } from '../../src/core/shading.js';
-import { createWallRenderer, VIEWS, type WallRenderer, type WallView } from '../../src/render/renderer.js';
-import { compileProgram, fragmentSource } from '../../src/render/programs.js';
+import { packShading, presets, type PresetName } from '../src/core/shading.js';
+import { createWallRenderer, VIEWS, type WallRenderer, type WallView } from '../src/render/renderer.js';
+import { compileProgram, fragmentSource } from '../src/render/programs.js';
 import { drawFloat } from './float.js';
 
 // One uniform block for every kernel: origin, offset, scale and size, the params.

@@ -1,8 +1,8 @@
 // Renderer harness: every view against the core, pixel for pixel; bad input; dispose;
 // context loss before its event; a drawing buffer smaller than the canvas.
-import { createShading, createTileableWall, createWall, type Shading } from '../../src/index.js';
-import { createWallRenderer, VIEWS, type Camera, type WallRenderer, type WallView } from '../../src/render/renderer.js';
-import { NOT_OBJECTS, is, isBelow, isInt, or, probe, revoked, trapProxy } from '../../tests/attacks.js';
+import { createShading, createTileableWall, createWall, type Shading } from '../src/index.js';
+import { createWallRenderer, VIEWS, type Camera, type WallRenderer, type WallView } from '../src/render/renderer.js';
+import { NOT_OBJECTS, is, isBelow, isInt, or, probe, revoked, trapProxy } from '../tests/attacks.js';
 
 /**
  * A shading whose every pixel follows from the core's brick: no noise, no corners, no

@@ -2,13 +2,13 @@
 // finite differences of the height, and supersampling (the shared-structure loop
 // against the per-sample reference, and aliasing against 64 samples).
 import * as twgl from 'twgl.js';
-import { createShading, createWall, presets, SHADING_FEATURES, type PresetName, type Shading } from '../../src/index.js';
-import { createWallRenderer, type Camera, type WallRendererOptions } from '../../src/render/renderer.js';
-import { compileProgram, fragmentSource, viewFragment } from '../../src/render/programs.js';
-import { packShading, shadingFeatures } from '../../src/core/shading.js';
-import { dappingKind } from '../../src/core/dapping.js';
-import { glslMaxLine } from '../../src/library/constants.js';
-import { VIEWS, type WallView } from '../../src/library/views.js';
+import { createShading, createWall, presets, SHADING_FEATURES, type PresetName, type Shading } from '../src/index.js';
+import { createWallRenderer, type Camera, type WallRendererOptions } from '../src/render/renderer.js';
+import { compileProgram, fragmentSource, viewFragment } from '../src/render/programs.js';
+import { packShading, shadingFeatures } from '../src/core/shading.js';
+import { dappingKind } from '../src/core/dapping.js';
+import { glslMaxLine } from '../src/library/constants.js';
+import { VIEWS, type WallView } from '../src/library/views.js';
 import { drawFloat as drawFloatIn } from './float.js';
 
 const W = 96, H = 64;

@@ -1,6 +1,6 @@
 // The gallery's page: renders one picture with the renderer and returns it as a PNG
 // data URL (scripts/gallery.ts drives it from headless Chromium).
-import { createWallRenderer, type WallRendererOptions, type Camera } from '../../src/render.js';
+import { createWallRenderer, type WallRendererOptions, type Camera } from '../src/render.js';
 
 /** One picture of the gallery: renderer options, a camera and a size in pixels. */
 export interface Shot {

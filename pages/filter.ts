@@ -1,8 +1,8 @@
 // Filtering harness (issue 16): the look at one sample against the same look drawn at
 // 8x the resolution and box-filtered (the truth), with and without `antialias`; each
 // feature's resolution independence; point samples; colours kept; clipping.
-import { createShading, presets, SHADING_FEATURES, type PresetName, type Shading } from '../../src/index.js';
-import { createWallRenderer, type Camera, type WallRendererOptions } from '../../src/render/renderer.js';
+import { createShading, presets, SHADING_FEATURES, type PresetName, type Shading } from '../src/index.js';
+import { createWallRenderer, type Camera, type WallRendererOptions } from '../src/render/renderer.js';
 
 /** The test canvas; the truth is drawn at TRUTH times each side. */
 const W = 48, H = 32, TRUTH = 8;

@@ -1,10 +1,10 @@
 // Frame-time bench page: the renderer's programs against 2D Worley F1 noise (3 x 3 search),
 // drawn on the same canvas, timed to completion (finish + 1-pixel read back).
 import * as twgl from 'twgl.js';
-import { FULLSCREEN_VERTEX, fragmentSource, viewFragment } from '../../src/render/programs.js';
-import { createShading, packShading, presets, shadingFeatures, type Shading } from '../../src/core/shading.js';
-import { dappingKind } from '../../src/core/dapping.js';
-import { VIEWS, type WallView } from '../../src/library/views.js';
+import { FULLSCREEN_VERTEX, fragmentSource, viewFragment } from '../src/render/programs.js';
+import { createShading, packShading, presets, shadingFeatures, type Shading } from '../src/core/shading.js';
+import { dappingKind } from '../src/core/dapping.js';
+import { VIEWS, type WallView } from '../src/library/views.js';
 
 // Worley F1 with a 3 x 3 search, `samples` per pixel like the wall; `exact` picks the
 // wall's own float hash (wallHash), otherwise a cheap uint hash (PCG 2D).

@@ -7,8 +7,8 @@
 // WGSL too.
 import * as THREE from 'three';
 import * as GPU from 'three/webgpu';
-import { wallMaterial, type WallMaterialOptions } from '../../src/three.js';
-import { wallNodeMaterial } from '../../src/tsl.js';
+import { wallMaterial, type WallMaterialOptions } from '../src/three.js';
+import { wallNodeMaterial } from '../src/tsl.js';
 import { flipRows } from './rows.js';
 
 /** Cell heights per metre, the eye's height (m), the plane's side (m), the truth's supersampling per axis. */

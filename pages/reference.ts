@@ -1,11 +1,11 @@
 // The core's answers for the conformance pages: a shader's float read-back (GLSL drawn
 // into a float target, WGSL written to a storage buffer) compared with the TypeScript
 // core, cell by cell and pixel by pixel, the same way for both languages.
-import { createWall } from '../../src/index.js';
-import { hashKey } from '../../src/core/hash.js';
-import { dappingFor } from '../../src/core/dapping.js';
-import { solveBlock } from '../../src/core/tiling.js';
-import { BLOCK_SLOTS, hSlot, vSlot } from '../../src/core/slots.js';
+import { createWall } from '../src/index.js';
+import { hashKey } from '../src/core/hash.js';
+import { dappingFor } from '../src/core/dapping.js';
+import { solveBlock } from '../src/core/tiling.js';
+import { BLOCK_SLOTS, hSlot, vSlot } from '../src/core/slots.js';
 
 /** size x size cells from `origin`; `specialised`: the program compiled for maxLine's dapping kind. */
 export interface TileCase { origin: [number, number]; size: number; seed: number; colors: number; maxLine: number; specialised?: boolean }

@@ -9,7 +9,7 @@ import { wallMaterial, type WallMaterialOptions } from 'stochastic-wall/three';
 import { bakeWallTextures, wallBrick, wallNodeMaterial } from 'stochastic-wall/tsl';
 import { uniform, uv, vec3 } from 'three/tsl';
 import { createWall, presets } from 'stochastic-wall';
-import { packShading, shadingOption } from '../../src/core/shading.js';
+import { packShading, shadingOption } from '../src/core/shading.js';
 import { flipRows } from './rows.js';
 import { blocks, channelDifference } from './pictures.js';
 

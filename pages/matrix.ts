@@ -1,9 +1,9 @@
 // Compile-matrix harness (e2e/matrix.spec.ts): one renderer on a 4 x 4 canvas draws each
 // row of the matrix once (e2e/matrix.ts) and says whether it compiled and drew.
-import { presets, SHADING_FEATURES, SHADING_FIELDS, type PresetName, type ShadingChanges } from '../../src/index.js';
-import { createWallRenderer, type WallRendererOptions, type WallView } from '../../src/render/renderer.js';
-import type { ProgramMap } from '../../src/library/maps.js';
-import type { Row } from '../matrix.js';
+import { presets, SHADING_FEATURES, SHADING_FIELDS, type PresetName, type ShadingChanges } from '../src/index.js';
+import { createWallRenderer, type WallRendererOptions, type WallView } from '../src/render/renderer.js';
+import type { ProgramMap } from '../src/library/maps.js';
+import type { Row } from '../e2e/matrix.js';
 
 const canvas = document.createElement('canvas');
 const renderer = createWallRenderer(canvas);
