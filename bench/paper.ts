@@ -1,5 +1,5 @@
 // npm run bench:paper: the paper's comparisons (§5), reproduced and written to
-// docs/BENCHMARKS.md with its figures as SVG: Table 2 (NP, NPD, P, PD), Fig. 22 (line
+// docs/PAPER.md with its figures as SVG: Table 2 (NP, NPD, P, PD), Fig. 22 (line
 // lengths, NPD against PD), Fig. 12 (the sequential tiling's long lines along its
 // sides), the cyclic dapping's failures, and Table 1 (frames in headless Chromium, from
 // bench/frames.ts). Every number is measured in this run; the paper's are beside them.
@@ -206,5 +206,5 @@ if (FRAMES) {
   say('## Table 1: frames in headless Chromium', '', `Device: ${device}. The shaded view (preset castle), maxLine 2, by samples per pixel; \`npm run bench\` prints the same table with the cost of each part. On a CPU rasteriser, compare the ratios, not the frame rates.`, '', ...table, '');
 }
 say('## Rerun', '', '```sh', 'npm run bench:paper   # every table and figure above, into docs/', '```', '', 'Knobs: `PAPER_QUERIES`, `PAPER_RUNS`, `PAPER_AREA` (Fig. 22\'s side), `PAPER_SEEDS`, `PAPER_FRAMES=0` (skip Table 1), `PAPER_OUT` (another folder); `BENCH_ANGLE=vulkan` (or `gl`) runs Table 1 on a real GPU instead of SwiftShader, and the table names the device.');
-writeFileSync(join(OUT, 'BENCHMARKS.md'), md.join('\n') + '\n');
+writeFileSync(join(OUT, 'PAPER.md'), md.join('\n') + '\n');
 if (sink === 42) console.log('');

@@ -30,6 +30,12 @@ export async function bundleWith(entry: string, threeModule: string): Promise<st
   return out.outputFiles[0]!.text;
 }
 
+/** TypeScript source `code` (a module, as pasted into an app's main.ts) bundled as a bundler would: its imports resolved as in `bundleWith`. */
+export async function bundleCode(code: string, threeModule: string): Promise<string> {
+  const out = await build({ stdin: { contents: code, loader: 'ts', resolveDir: root, sourcefile: 'main.ts' }, bundle: true, format: 'esm', write: false, logLevel: 'silent', plugins: [sources(join(root, threeModule))] });
+  return out.outputFiles[0]!.text;
+}
+
 /** Serves `script` as a page of its own at `path` (.html; the script beside it as .js) on the test server's origin. */
 export async function routePage(page: Page, path: string, script: string): Promise<void> {
   const js = path.replace(/\.html$/, '.js');

@@ -2,8 +2,11 @@
 // pixel centres, the lit material shades mortar and stone, bad options are refused.
 import { test, expect } from '@playwright/test';
 import { readFileSync } from 'node:fs';
-import { transform } from 'esbuild';
+import * as THREE from 'three';
 import { open } from './open.js';
+import { bundleCode, routePage } from './bundle.js';
+import { createWall } from '../src/index.js';
+import { wallWorldPoint } from '../src/materials/point.js';
 
 declare global {
   interface Window {
@@ -13,7 +16,6 @@ declare global {
       lit(o: object): { mortar: number; stone: number; errors: string };
       badOptions(): string[];
       antialiasing(): { differ: number; roughFiltered: number; roughPoint: number };
-      readme(code: string): { distinct: number; hitWall: boolean; inside: boolean };
     };
   }
 }
@@ -80,14 +82,54 @@ test('the three.js example: a game scene, the brick under the pointer from the c
   expect(errors.filter((e) => !/favicon|404/.test(e))).toEqual([]);
 });
 
-test("README's first example runs: a lit wall and floor, and the brick under a ray from the core", async ({ page }) => {
-  const errors = await open(page, '/pages/three.html', 'window.threeTest?.ready');
+test("README's first example, pasted as the main.ts of a new app, draws a lit wall and floor and names the brick under the pointer as the core does", async ({ page }) => {
   const readme = readFileSync(new URL('../README.md', import.meta.url), 'utf8');
-  // As written, its TypeScript types stripped (esbuild) and its imports given by the page.
-  const { code } = await transform(/```ts three\n([\s\S]*?)```/.exec(readme)![1]!, { loader: 'ts' });
-  const r = await page.evaluate((c) => window.threeTest.readme(c), code);
-  expect(r.distinct).toBeGreaterThan(200);
-  expect(r.hitWall).toBe(true);
-  expect(r.inside).toBe(true);
+  // The block as it is, bundled as a bundler would bundle an app's main.ts, on a blank page.
+  const script = await bundleCode(/```ts three\n([\s\S]*?)```/.exec(readme)![1]!, 'node_modules/three/build/three.module.js');
+  await routePage(page, '/readme/index.html', script);
+  const errors = await open(page, '/readme/index.html', () => document.querySelector('canvas') !== null);
+  await page.evaluate(() => new Promise((done) => requestAnimationFrame(() => requestAnimationFrame(done))));
+  // What the page shows (a screenshot: the canvas keeps no drawing buffer), its distinct colours counted in the page.
+  const shot = (await page.screenshot()).toString('base64');
+  const distinct = await page.evaluate(async (png) => {
+    const image = new Image();
+    image.src = `data:image/png;base64,${png}`;
+    await image.decode();
+    const g = new OffscreenCanvas(image.width, image.height).getContext('2d')!;
+    g.drawImage(image, 0, 0);
+    const d = g.getImageData(0, 0, image.width, image.height).data;
+    const seen = new Set<number>();
+    for (let k = 0; k < d.length; k += 4) seen.add((d[k]! << 16) | (d[k + 1]! << 8) | d[k + 2]!);
+    return seen.size;
+  }, shot);
+  expect(distinct).toBeGreaterThan(1000);
+  // The same scene in Node: the brick under each pointer position, by the core.
+  const { width, height, left, top } = await page.evaluate(() => {
+    const r = document.querySelector('canvas')!.getBoundingClientRect();
+    return { width: innerWidth, height: innerHeight, left: r.left, top: r.top };
+  });
+  const camera = new THREE.PerspectiveCamera(50, width / height, 0.1, 100);
+  camera.position.set(2, 2, 5);
+  camera.lookAt(0, 1, 0);
+  const wall = new THREE.Mesh(new THREE.BoxGeometry(6, 2.5, 0.3));
+  wall.position.set(0, 1.25, -1);
+  const floor = new THREE.Mesh(new THREE.PlaneGeometry(10, 10).rotateX(-Math.PI / 2));
+  for (const m of [camera, wall, floor]) m.updateMatrixWorld();
+  const options = { seed: 7, maxLine: 3, mapping: 'world', scale: 4 } as const;
+  const bricks = createWall({ seed: 7, maxLine: 3 });
+  const named = new Set<string>();
+  for (const [x, y] of [[320, 120], [200, 180], [420, 230], [320, 360], [120, 380]] as const) {
+    const ray = new THREE.Raycaster();
+    ray.setFromCamera(new THREE.Vector2(((x - left) / width) * 2 - 1, 1 - ((y - top) / height) * 2), camera);
+    const hit = ray.intersectObjects([wall, floor])[0]!;
+    const brick = bricks.brickAt(...wallWorldPoint(hit.point, hit.face!.normal.clone().transformDirection(hit.object.matrixWorld), options));
+    const expected = `brick (${brick.i}, ${brick.j}), ${(brick.x1 - brick.x0).toFixed(2)} x ${(brick.y1 - brick.y0).toFixed(2)} cells`;
+    await page.mouse.move(x, y);
+    await expect.poll(() => page.title()).toBe(expected);
+    named.add(`${hit.object === wall ? 'wall' : 'floor'} ${expected}`);
+  }
+  // Both meshes were pointed at, and different bricks named.
+  expect([...named].filter((n) => n.startsWith('wall')).length).toBeGreaterThan(1);
+  expect([...named].filter((n) => n.startsWith('floor')).length).toBeGreaterThan(0);
   expect(errors).toEqual([]);
 });

@@ -2,7 +2,7 @@
 // pixel (px, py) shows uv ((px + 0.5) / size, (py + 0.5) / size), compared with the core.
 import * as THREE from 'three';
 import { createWall } from 'stochastic-wall';
-import { wallMaterial, wallShaderMaterial, wallPoint, wallWorldPoint, type WallMaterialOptions } from 'stochastic-wall/three';
+import { wallMaterial, wallShaderMaterial, wallPoint, type WallMaterialOptions } from 'stochastic-wall/three';
 
 const SIZE = 64;
 const renderer = new THREE.WebGLRenderer({ antialias: false, preserveDrawingBuffer: true });
@@ -85,39 +85,4 @@ function antialiasing(): { differ: number; roughFiltered: number; roughPoint: nu
   return { differ: differ / (a.length / 4), roughFiltered: ra / (a.length / 4), roughPoint: rb / (a.length / 4) };
 }
 
-/**
- * README's first example, run as written (its imports given here): its wall and floor
- * drawn lit at 160 x 100, the picture's distinct colours, and the brick its brickUnder
- * names for a ray through the middle, against the point that ray hit.
- */
-function readme(code: string) {
-  const body = `${code.replace(/^import .*$/gm, '')}\nreturn { wall, floor, brickUnder };`;
-  const { wall, floor, brickUnder } = new Function('THREE', 'createWall', 'wallMaterial', 'wallWorldPoint', body)(THREE, createWall, wallMaterial, wallWorldPoint) as {
-    wall: THREE.Mesh; floor: THREE.Mesh; brickUnder: (hit: THREE.Intersection) => { x0: number; x1: number; y0: number; y1: number };
-  };
-  const scene = new THREE.Scene();
-  const light = new THREE.DirectionalLight(0xffffff, 2);
-  light.position.set(2, 4, 3);
-  wall.position.set(0, 1.25, -1);
-  scene.add(wall, floor, light, new THREE.AmbientLight(0xffffff, 0.5));
-  const camera = new THREE.PerspectiveCamera(50, 1.6, 0.1, 50);
-  camera.position.set(2, 2, 5);
-  camera.lookAt(0, 1, 0);
-  scene.updateMatrixWorld();
-  renderer.setSize(160, 100);
-  renderer.render(scene, camera);
-  const gl = renderer.getContext();
-  const px = new Uint8Array(160 * 100 * 4);
-  gl.readPixels(0, 0, 160, 100, gl.RGBA, gl.UNSIGNED_BYTE, px);
-  renderer.setSize(SIZE, SIZE);
-  const seen = new Set<number>();
-  for (let k = 0; k < px.length; k += 4) seen.add((px[k]! << 16) | (px[k + 1]! << 8) | px[k + 2]!);
-  const ray = new THREE.Raycaster();
-  ray.setFromCamera(new THREE.Vector2(0, 0.1), camera);
-  const hit = ray.intersectObjects([wall, floor])[0]!;
-  const b = brickUnder(hit);
-  const [x, y] = wallWorldPoint(hit.point, new THREE.Vector3(0, 0, 1), { seed: 7, maxLine: 3, mapping: 'world', scale: 4 });
-  return { distinct: seen.size, hitWall: hit.object === wall, inside: b.x0 <= x && x < b.x1 && b.y0 <= y && y < b.y1 };
-}
-
-Object.assign(window, { threeTest: { uvView, lit, badOptions, antialiasing, readme, ready: true } });
+Object.assign(window, { threeTest: { uvView, lit, badOptions, antialiasing, ready: true } });

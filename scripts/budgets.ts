@@ -27,7 +27,12 @@
  * tileable option the period's solver (about 2.5 KB, as the renderer carries it); the
  * same materials, mappings and bake in TSL add about 3.9 KB to stochastic-wall/tsl, which
  * refuses tileable walls and so leaves the solver out. */
-export const BUDGETS: Record<string, number> = { index: 8704, render: 21504, glsl: 12288, wgsl: 12288, tsl: 31744, three: 25088, element: 23552, internals: 8192 };
+/* The house (issue 28): the surface's numbers named and generated into <constants> for both
+ * languages, wallFacet's features as functions of their own, and the hash moduli and
+ * Appendix B tables generated too, add about 0.2 KB gz to the GLSL library string and
+ * about 0.8 KB gz (the chunks' longer text and the code that generates <constants>) to
+ * the renderer, the element and the three.js subpaths that carry the chunks. */
+export const BUDGETS: Record<string, number> = { index: 8704, render: 22528, glsl: 12544, wgsl: 12288, tsl: 33024, three: 26368, element: 24320, internals: 8192 };
 
 /* The region scan of bricksIn, forEachBrickIn and brickArraysIn (issue 21) added about
  * 1.1 KB to the wall: its row solver, the edge rows, the column values, the three forms. */

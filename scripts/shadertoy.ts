@@ -8,8 +8,8 @@ import { withGenerated, withGeneratedWgsl } from '../src/library/constants.js';
 import { buildWgslLibrary } from '../src/library/include.js';
 import { shaderFiles } from './shader-files.js';
 
-const chunks = withGenerated(shaderFiles('.glsl'));
-const wgsl = withGeneratedWgsl(shaderFiles('.wgsl'));
+const chunks = withGenerated(shaderFiles('.glsl'), { comments: true });
+const wgsl = withGeneratedWgsl(shaderFiles('.wgsl'), { comments: true });
 mkdirSync(join(import.meta.dirname, '..', 'dist'), { recursive: true });
 for (const [name, text] of [['stochastic-wall.shadertoy.glsl', buildShaderToy(chunks)], ['stochastic-wall.glsl', buildLibrary(chunks)], ['stochastic-wall.wgsl', buildWgslLibrary(wgsl)]] as const) {
   const out = join(import.meta.dirname, '..', 'dist', name);

@@ -48,10 +48,10 @@ describe('README commands', () => {
     expect(out).toMatch(/^device: .*SwiftShader/m);
   }, 240_000);
 
-  it('npm run bench:paper writes every table and figure of docs/BENCHMARKS.md', () => {
+  it('npm run bench:paper writes every table and figure of docs/PAPER.md', () => {
     const dir = mkdtempSync(join(tmpdir(), 'wall-paper-'));
     const out = run('bench:paper', { PAPER_QUERIES: '20000', PAPER_RUNS: '1', PAPER_AREA: '64', PAPER_SEEDS: '2', PAPER_FRAMES: '0', PAPER_OUT: dir });
-    const md = readFileSync(join(dir, 'BENCHMARKS.md'), 'utf8');
+    const md = readFileSync(join(dir, 'PAPER.md'), 'utf8');
     expect(out).toContain('## Table 2');
     for (const row of ['NP', 'NPD \\(n = 2\\)', 'P', 'PD \\(n = 2\\)', 'PD \\(n = 2\\) cold \\(2\\^22 x 2\\^22 cells\\)']) {
       expect(md).toMatch(new RegExp(`^\\| ${row} \\| [\\d.]+ \\| \\d+ \\| [\\d.]+ \\|`, 'm'));

@@ -80,14 +80,14 @@ console.log(JSON.stringify(out));`);
       // The strings are the files without comments; the raw chunks keep them.
       expect(got.hash).toBe(stripComments(readFileSync(join(root, 'shaders/hash.glsl'), 'utf8')));
       expect(got.raw).toBe(readFileSync(join(root, 'shaders/tiling.glsl'), 'utf8'));
-      const fromDisk = withGenerated(Object.fromEntries(shaders.filter((n) => n !== 'shadertoy').map((n) => [n, stripComments(readFileSync(join(root, 'shaders', `${n}.glsl`), 'utf8'))])));
+      const fromDisk = withGenerated(Object.fromEntries(shaders.filter((n) => n !== 'shadertoy').map((n) => [n, stripComments(readFileSync(join(root, 'shaders', `${n}.glsl`), 'utf8'))])), { comments: false });
       expect(got.library).toBe(buildLibrary(fromDisk));
       expect(got.constants).toBe(true);
       // The WGSL likewise: its chunks are the .wgsl files, its library every chunk once.
       const wgslShaders = readdirSync(join(root, 'shaders')).filter((f) => f.endsWith('.wgsl')).map((f) => f.slice(0, -5));
       expect(got.wgslChunks).toEqual([...wgslShaders, 'constants'].sort());
       expect(got.wgslRaw).toBe(readFileSync(join(root, 'shaders/tiling.wgsl'), 'utf8'));
-      expect(got.wgslLibrary).toBe(buildWgslLibrary(withGeneratedWgsl(Object.fromEntries(wgslShaders.map((n) => [n, stripComments(readFileSync(join(root, 'shaders', `${n}.wgsl`), 'utf8'))])))));
+      expect(got.wgslLibrary).toBe(buildWgslLibrary(withGeneratedWgsl(Object.fromEntries(wgslShaders.map((n) => [n, stripComments(readFileSync(join(root, 'shaders', `${n}.wgsl`), 'utf8'))])), { comments: false })));
 
       // CommonJS: require() of the ES module (Node >= 20.19).
       writeFileSync(join(app, 'require.cjs'), "const { createWall } = require('stochastic-wall');\nconsole.log(createWall({ seed: 7 }).brickAt(1.2, 0.5).x1);\n");
@@ -150,7 +150,7 @@ export { n, s };
       sh(join(root, 'node_modules/.bin/tsc'), ['--noEmit', '--strict', '--module', 'nodenext', '--moduleResolution', 'nodenext', '--target', 'es2022', '--lib', 'es2022,dom', 'webgpu-example.ts'], app);
 
       // README's three.js example, type-checked against the package and three's types.
-      writeFileSync(join(app, 'three-example.ts'), `${readmeBlock('three')}\nexport { wall, floor, brickUnder };\n`);
+      writeFileSync(join(app, 'three-example.ts'), `${readmeBlock('three')}\nexport { wall, floor };\n`);
       sh(join(root, 'node_modules/.bin/tsc'), ['--noEmit', '--strict', '--module', 'nodenext', '--moduleResolution', 'nodenext', '--target', 'es2022', '--lib', 'es2022,dom', 'three-example.ts'], app);
 
       // The README example, type-checked against the package and run.

@@ -1,6 +1,7 @@
-// README.md as npm shows it: install and a first wall on the opening screen; every link
-// absolute (the package's repository) or to a heading of the page, and pointing at a
-// file this repository has; package.json's repository, homepage and bugs set.
+// README.md as npm shows it: a package page of at most 450 lines, its contents first, the
+// install and a first wall, then the two commands; every link absolute (the package's
+// repository) or to a heading of the page, and pointing at a file this repository has;
+// package.json's repository, homepage and bugs set.
 import { describe, expect, it } from 'vitest';
 import { existsSync, readFileSync } from 'node:fs';
 import { join } from 'node:path';
@@ -19,13 +20,29 @@ describe('README.md for npm', () => {
     expect(pkg.bugs.url).toBe(`${repo}/issues`);
   });
 
-  it('opens with the install and a first wall, then what runs where', () => {
-    const opening = readme.split('\n').slice(0, 40).join('\n');
-    expect(opening).toContain('npm install stochastic-wall three');
-    expect(opening).toContain('```ts three');
-    expect(readme.indexOf('## What runs where')).toBeLessThan(readme.indexOf('## Use'));
-    // The contributor material comes after the user's.
-    expect(readme.indexOf('## Developing: the two commands')).toBeGreaterThan(readme.indexOf('## Examples'));
+  it('is a package page: at most 450 lines, a table of contents, the install and a first wall, then the two commands', () => {
+    const lines = readme.split('\n');
+    expect(lines.length).toBeLessThanOrEqual(450);
+    const headings = [...readme.matchAll(/^## (.*)$/gm)].map((m) => m[1]!);
+    // The table of contents names every section, in order.
+    const contents = [...readme.slice(0, readme.indexOf('\n## ')).matchAll(/^- \[(.*)\]\(#([^)]*)\)$/gm)];
+    expect(contents.map((m) => m[1]!.replace(/`/g, ''))).toEqual(headings.map((h) => h.replace(/`/g, '')));
+    expect(contents.map((m) => m[2])).toEqual(headings.map(anchor));
+    expect(headings[0]).toBe('Install and a first wall');
+    expect(headings[1]).toBe('Developing: the two commands');
+    const opening = readme.slice(readme.indexOf('## Install and a first wall'));
+    expect(opening.slice(0, 200)).toContain('npm install stochastic-wall three');
+    expect(opening.indexOf('```ts three')).toBeLessThan(400);
+    // The two commands, and how long the test takes, within the first 120 lines.
+    const top = lines.slice(0, 120).join('\n');
+    expect(top).toMatch(/^npm start +#/m);
+    expect(top).toMatch(/^npm test +#/m);
+    expect(top).toMatch(/`npm test`\s+takes about \d+ minutes/);
+  });
+
+  it('its first three.js example is a whole page: a renderer, a scene, a camera, a light, and a frame loop', () => {
+    const code = /```ts three\n([\s\S]*?)```/.exec(readme)![1]!;
+    for (const part of ['new THREE.WebGLRenderer(', 'document.body.append(renderer.domElement)', 'new THREE.Scene()', 'new THREE.PerspectiveCamera(', 'Light(', 'scene.add(', 'renderer.setAnimationLoop(']) expect(code).toContain(part);
   });
 
   it('links absolutely into the repository, to files it has, or to a heading of the page', () => {

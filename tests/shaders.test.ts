@@ -12,7 +12,7 @@ import { shaderFiles } from '../scripts/shader-files.js';
 import { DAPPING_KINDS, PAIRS_MAX_LINE, dappingFor, dappingKind } from '../src/core/dapping.js';
 
 const dir = join(__dirname, '..', 'shaders');
-const chunks = withGenerated(shaderFiles('.glsl'));
+const chunks = withGenerated(shaderFiles('.glsl'), { comments: true });
 const ints = (name: string) => {
   const m = new RegExp(`${name}\\[\\d+\\] = int\\[\\d+\\]\\(([^;]*)\\);`).exec(chunks.constants!);
   return m![1]!.split(',').map((v) => Number(v.trim()));
@@ -98,7 +98,7 @@ describe('what both languages share has one definition', () => {
     DAPPING_KINDS.forEach((k, id) => expect(text).toContain(`#define WALL_KIND_${k.toUpperCase()} ${id}`));
     for (const n of [1, 2, 3, 10, Infinity]) expect(DAPPING_KINDS[dappingKind(n)]).toBe(dappingFor(n).kind);
     expect(text).toContain(`#define WALL_PAIRS_MAX_LINE ${PAIRS_MAX_LINE}.0`);
-    expect(() => withGenerated({ constants: '' })).toThrow(/shadow the generated chunk <constants>/);
+    expect(() => withGenerated({ constants: '' }, { comments: true })).toThrow(/shadow the generated chunk <constants>/);
   });
 });
 
@@ -116,7 +116,7 @@ describe('comments cite this repository', () => {
     expect(readdirSync(join(root, 'docs'))).toEqual(expect.arrayContaining(['ALGORITHM.md', 'PRECISION.md']));
   });
 
-  it('no comment of src/ or shaders/ holds a machine-specific timing (those live in README, Performance)', () => {
+  it('no comment of src/ or shaders/ holds a machine-specific timing (those live in docs/BENCHMARKS.md)', () => {
     for (const f of sources.filter((p) => !p.includes(`${join(root, 'bench')}`))) {
       const comments = [...readFileSync(f, 'utf8').matchAll(/\/\/.*$|\/\*[\s\S]*?\*\//gm)].map((m) => m[0]).join('\n');
       expect(comments, f).not.toMatch(/\d\s*(ns|ms)\b|this machine|\d+% faster/);
@@ -124,10 +124,10 @@ describe('comments cite this repository', () => {
   });
 });
 
-describe("README's GLSL API block", () => {
+describe("docs/GLSL.md's API block", () => {
   it('declares what the library defines, signature by signature', () => {
-    const readme = readFileSync(join(__dirname, '..', 'README.md'), 'utf8');
-    const block = /```glsl\n([\s\S]*?)```/.exec(readme)![1]!;
+    const doc = readFileSync(join(__dirname, '..', 'docs', 'GLSL.md'), 'utf8');
+    const block = /```glsl\n([\s\S]*?)```/.exec(doc)![1]!;
     const library = resolveIncludes('#include <shading>', chunks).replace(/\s+/g, ' ');
     const declarations = block.split('\n').map((l) => l.replace(/\/\/.*$/, '').trim()).filter(Boolean);
     expect(declarations.length).toBe(10);

@@ -17,7 +17,7 @@ import { SHADERS_DIR, shaderFiles } from '../scripts/shader-files.js';
 const dir = SHADERS_DIR;
 const read = shaderFiles;
 const glsl = read('.glsl');
-const chunks = withGeneratedWgsl(read('.wgsl'));
+const chunks = withGeneratedWgsl(read('.wgsl'), { comments: true });
 const code = (text: string) => text.replace(/\/\/.*$/gm, '');
 
 describe('shaders/*.wgsl, the twins of shaders/*.glsl', () => {
@@ -87,7 +87,7 @@ describe('shaders/*.wgsl, the twins of shaders/*.glsl', () => {
 
   it('no file defines a view id, a dapping kind, a feature bit or the no-limit value by hand: they come from <constants>', () => {
     for (const [name, text] of Object.entries(read('.wgsl'))) expect(code(text), name).not.toMatch(/const\s+WALL_(VIEW_|KIND_|FEATURE_|NO_LIMIT|PAIRS_MAX_LINE|SHADING_SLOTS|P\b|Q\b|ALT|CHECKERBOARD)/);
-    expect(() => withGeneratedWgsl({ constants: '' })).toThrow(/shaders\/constants.wgsl would shadow the generated chunk <constants>/);
+    expect(() => withGeneratedWgsl({ constants: '' }, { comments: true })).toThrow(/shaders\/constants.wgsl would shadow the generated chunk <constants>/);
   });
 });
 
@@ -122,10 +122,10 @@ describe('stochastic-wall/wgsl', () => {
   });
 });
 
-describe("README's WGSL API block", () => {
+describe("docs/WGSL.md's API block", () => {
   it('declares what the WGSL library defines, signature by signature', () => {
-    const readme = readFileSync(join(__dirname, '..', 'README.md'), 'utf8');
-    const block = /```wgsl\n([\s\S]*?)```/.exec(readme)![1]!;
+    const doc = readFileSync(join(__dirname, '..', 'docs', 'WGSL.md'), 'utf8');
+    const block = /```wgsl\n([\s\S]*?)```/.exec(doc)![1]!;
     const library = wgsl.library.replace(/\s+/g, ' ');
     const declarations = block.split('\n').map((l) => l.replace(/\/\/.*$/, '').trim()).filter(Boolean);
     expect(declarations.length).toBe(6);

@@ -2,7 +2,7 @@
  * Branch-free integer steps for the query path. A brick query meets a dozen data-
  * dependent conditions (equal colours, which side of a line a point lies on) that are
  * true or false at random: as branches, each costs a misprediction about half the time,
- * more than the hashing does (README, Performance, has the measurement).
+ * more than the hashing does (docs/BENCHMARKS.md has the measurement).
  * V8 compiles these bit operations on int32 without a branch. Domain: integers with
  * |a|, |b| < 2^30, so no difference overflows; `same` wants them non-negative (colours).
  */

@@ -21,7 +21,7 @@ export const Q = 4091;
 /**
  * P * Q. Adding it keeps both residues and makes every |x| < 2^23 positive: then
  * `>>> 0` tells V8 the dividend is unsigned, and `%` by a literal becomes a multiply
- * with no sign fix-up (faster than signed `%`: README, Performance).
+ * with no sign fix-up (faster than signed `%`: docs/BENCHMARKS.md).
  */
 const LIFT = 16744463;
 

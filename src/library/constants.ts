@@ -10,6 +10,7 @@ import { ALTERNATIVES, CHECKERBOARD_VERTICAL } from '../core/solver.js';
 import { PALETTE_MAX, presets, SHADING_DERIVED, SHADING_FEATURES, SHADING_FIELDS, packShading, type Shading } from '../core/shading.js';
 import { VIEWS } from './views.js';
 import { SURFACE_CONSTANTS } from './surface-constants.js';
+import { stripComments } from './include.js';
 
 /** maxLine as WallParams.maxLine holds it: 0.0 stands for Infinity (no limit). */
 export function glslMaxLine(maxLine: number): number {
@@ -36,9 +37,9 @@ function hashAndSolverLines(constant: (type: 'float' | 'int', name: string, valu
   ];
 }
 
-/** The surface's named numbers (surface-constants.ts), each after its comment, as `declare` spells a float constant. */
+/** The surface's named numbers (surface-constants.ts), as `declare` spells a float constant. */
 function surfaceLines(declare: (name: string, value: string) => string): string[] {
-  return ['// The surface\'s numbers (library/surface-constants.ts), in cell heights and height units.', ...SURFACE_CONSTANTS.flatMap((c) => [`// ${c.doc[0]!.toUpperCase()}${c.doc.slice(1)}.`, declare(c.name, literal(c.value))])];
+  return ['// The surface\'s numbers, in cell heights and height units: what each is, library/surface-constants.ts says.', ...Object.entries(SURFACE_CONSTANTS).map(([name, value]) => declare(name, literal(value)))];
 }
 
 /** The text of the generated chunk `constants`. */
@@ -216,13 +217,18 @@ export function shadingConstructor(name: string, s: Shading): string {
 }
 
 /** GLSL chunks by name from shaders/, with the generated ones added; throws if a file would shadow one. */
-export function withGenerated(files: Readonly<Record<string, string>>): Readonly<Record<string, string>> {
-  return addConstants(files, 'glsl', constantsChunk());
+export function withGenerated(files: Readonly<Record<string, string>>, how: GeneratedText): Readonly<Record<string, string>> {
+  return addConstants(files, 'glsl', how.comments ? constantsChunk() : stripComments(constantsChunk()));
 }
 
 /** WGSL chunks by name from shaders/, with the generated <constants> added; throws if a file would shadow it. */
-export function withGeneratedWgsl(files: Readonly<Record<string, string>>): Readonly<Record<string, string>> {
-  return addConstants(files, 'wgsl', constantsWgsl());
+export function withGeneratedWgsl(files: Readonly<Record<string, string>>, how: GeneratedText): Readonly<Record<string, string>> {
+  return addConstants(files, 'wgsl', how.comments ? constantsWgsl() : stripComments(constantsWgsl()));
+}
+
+/** How the generated <constants> joins the files: with its comments (the commented files of dist/shaders/), or without (the package's strings, as the bundler strips the other chunks'). */
+export interface GeneratedText {
+  comments: boolean;
 }
 
 function addConstants(files: Readonly<Record<string, string>>, language: string, constants: string): Readonly<Record<string, string>> {

@@ -19,10 +19,10 @@ import { buildLibrary } from './shadertoy.js';
 const LIBRARY = { brick: brickText, colour: colourText, dapping: dappingText, hash: hashText, params: paramsText, shading: shadingText, solver: solverText, surface: surfaceText, tiling: tilingText, view: viewText };
 
 /** The chunks a program of the library includes (all but the ShaderToy main), by name, the generated <constants> included. */
-export const libraryChunks: Readonly<Record<string, string>> = /* @__PURE__ */ withGenerated(LIBRARY);
+export const libraryChunks: Readonly<Record<string, string>> = /* @__PURE__ */ withGenerated(LIBRARY, { comments: false });
 
 /** Every chunk by name (`#include <name>`), the generated <constants> and the ShaderToy main included. */
-export const chunks: Readonly<Record<string, string>> = /* @__PURE__ */ withGenerated({ ...LIBRARY, shadertoy: shadertoyText });
+export const chunks: Readonly<Record<string, string>> = /* @__PURE__ */ withGenerated({ ...LIBRARY, shadertoy: shadertoyText }, { comments: false });
 
 /** The whole library, includes resolved: WallParams, wallTile, wallBrick, wallBrickAt, WallShading and the presets, the surface, the views and wallPixel, to paste in front of a `main`. */
 export const library: string = /* @__PURE__ */ buildLibrary(libraryChunks);

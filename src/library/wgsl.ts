@@ -15,7 +15,7 @@ import { constantsWgsl, withGeneratedWgsl } from './constants.js';
 import { buildWgslLibrary, fixOverrides } from './include.js';
 
 /** Every WGSL chunk by name (`#include <name>` in the raw files), the generated <constants> included. */
-export const chunks: Readonly<Record<string, string>> = /* @__PURE__ */ withGeneratedWgsl({ brick: brickText, colour: colourText, dapping: dappingText, hash: hashText, params: paramsText, shading: shadingText, solver: solverText, surface: surfaceText, tiling: tilingText });
+export const chunks: Readonly<Record<string, string>> = /* @__PURE__ */ withGeneratedWgsl({ brick: brickText, colour: colourText, dapping: dappingText, hash: hashText, params: paramsText, shading: shadingText, solver: solverText, surface: surfaceText, tiling: tilingText }, { comments: false });
 
 /** The whole WGSL library, self-contained (no includes, no entry point, no bindings): WallParams, wallTile, wallBrick, wallBrickAt, WallShading and the presets, the surface, wallLit, the views, wallPixel and wallSurfaceOver; paste it in front of your own module. */
 export const library: string = /* @__PURE__ */ buildWgslLibrary(chunks);
