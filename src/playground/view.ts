@@ -5,6 +5,8 @@
  * is the point the GPU drew there.
  */
 import type { Rgb, Shading } from '../core/shading.js';
+import { COORD_LIMIT } from '../core/wall.js';
+import type { PlaygroundState } from './params.js';
 
 /** The camera: the cell coordinates at the centre, CSS pixels per cell height, and the cell aspect. */
 export interface Camera2 {
@@ -75,3 +77,10 @@ export function brickTone(random: number, s: Shading): Rgb {
 
 /** The camera of every preset thumbnail (thumbs.worker.ts): a few bricks near the origin, 14 pixels per cell. */
 export const THUMB_CAMERA = Object.freeze({ x: 0.5, y: 0.25, scale: 14 });
+
+/** `s` with its centre kept where the whole view of frame `f` lies inside the domain, |x|, |y| < 2^23. */
+export function clampCentre(s: PlaygroundState, f: Frame): PlaygroundState {
+  const hx = f.width / f.ratio / 2 / (s.scale * s.shading.aspect) + 1, hy = f.height / f.ratio / 2 / s.scale + 1;
+  const lx = COORD_LIMIT - hx, ly = COORD_LIMIT - hy;
+  return { ...s, x: Math.max(-lx, Math.min(lx, s.x)), y: Math.max(-ly, Math.min(ly, s.y)) };
+}
