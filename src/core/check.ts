@@ -72,6 +72,13 @@ export function checkNumber(name: string, value: unknown, fallback: number | und
   return v;
 }
 
+/** `value` (`fallback` when undefined) when it is true or false; else a RangeError naming `name`. */
+export function checkBoolean(name: string, value: unknown, fallback: boolean | undefined): boolean {
+  const v = value === undefined ? fallback : value;
+  if (typeof v !== 'boolean') throw new RangeError(`${name} must be true or false, got ${formatValue(v)}`);
+  return v;
+}
+
 /**
  * Checks that `options` is undefined or a plain object whose own enumerable keys are all
  * in `known`, and returns a snapshot of them (null prototype, each read once): a field

@@ -3,6 +3,7 @@
  * self-contained text, with a `mainImage` using iResolution, iTime and iMouse.
  */
 import { resolveIncludes } from './include.js';
+import { compiledDefines, compiledFor } from './settings.js';
 import { literal, shadingConstructor } from './constants.js';
 import { presets, type PresetName, type Shading } from '../core/shading.js';
 import type { WallView } from './views.js';
@@ -63,8 +64,11 @@ export function shaderToySnippet(chunks: Readonly<Record<string, string>>, o: Sh
   text = set(text, 'WALL_PIXELS_PER_CELL', literal(o.scale));
   text = set(text, 'WALL_CELL', `vec2(${literal(cx)}, ${literal(cy)})`);
   text = set(text, 'WALL_IN_CELL', `vec2(${literal(o.x - cx)}, ${literal(o.y - cy)})`);
-  text = set(text, 'WALL_SAMPLES', String(o.samples));
-  text = set(text, 'WALL_ANTIALIAS', o.antialias === false ? '0' : '1');
+  // The library's own reading of samples and antialias (settings.ts); the dapping kind and
+  // the features are left to the snippet's defaults, so that its #defines can change them.
+  const defines = compiledDefines(compiledFor({ maxLine: o.maxLine, shading: o.shading, antialias: o.antialias !== false, samples: o.samples }));
+  text = set(text, 'WALL_SAMPLES', String(defines.WALL_SAMPLES));
+  text = set(text, 'WALL_ANTIALIAS', String(defines.WALL_ANTIALIAS));
   if (!preset) {
     const at = text.indexOf('\nvoid mainImage');
     if (at < 0) throw new Error('the ShaderToy snippet has no mainImage');

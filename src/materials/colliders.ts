@@ -4,7 +4,7 @@
 // the centre). No three.js import: a game's physics runs without a renderer.
 import type { Brick } from '../core/brick.js';
 import type { Wall } from '../core/wall.js';
-import { checkNumber, checkOptions, finiteFields, formatValue } from '../core/check.js';
+import { checkBoolean, checkNumber, checkOptions, finiteFields, formatValue } from '../core/check.js';
 import { MATERIAL_KNOWN, placement, type WallMaterialOptions } from './options.js';
 
 /** One box: its centre and half extents in the mapping's units (x along u, y along v, z out of the wall, the face at z = 0), and the bricks it covers. */
@@ -47,7 +47,7 @@ export function wallColliders(wall: Wall, region: WallRegion, options?: WallColl
   const { scale, ox, oy, look } = placement(o);
   const depth = checkNumber('depth', o.depth, 1 / scale[1], (v) => v > 0 && v <= 1e6, '(0, 1e6]');
   const gap = checkNumber('gap', o.gap, 0, (v) => v >= 0 && v < 1e6, '[0, 1e6)');
-  if (o.mergeRows !== undefined && typeof o.mergeRows !== 'boolean') throw new RangeError(`mergeRows must be true or false, got ${formatValue(o.mergeRows)}`);
+  const mergeRows = checkBoolean('mergeRows', o.mergeRows, false);
   // Units to cells and back, as the materials map them (mappedPoint).
   const kx = scale[0] / look.aspect, ky = scale[1];
   const toU = (cx: number) => (cx - ox) / kx, toV = (cy: number) => (cy - oy) / ky;
@@ -57,7 +57,7 @@ export function wallColliders(wall: Wall, region: WallRegion, options?: WallColl
     if (u0 < u1 && v0 < v1) boxes.push({ u0, v0, u1, v1, bricks: [b] });
   }
   let out = boxes;
-  if (o.mergeRows) {
+  if (mergeRows) {
     boxes.sort((a, b) => a.v0 - b.v0 || a.v1 - b.v1 || a.u0 - b.u0);
     out = [];
     for (const b of boxes) {

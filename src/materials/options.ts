@@ -5,13 +5,12 @@
  * No three.js import: each integration wraps these plain values in its own uniforms.
  */
 import { COORD_LIMIT, wallOptions, type WallOptions } from '../core/wall.js';
-import { dappingKind } from '../core/dapping.js';
-import { checkInteger, checkNumber, checkOptions, formatValue, isArray, ownElements } from '../core/check.js';
-import { glslMaxLine } from '../library/constants.js';
+import { checkBoolean, checkInteger, checkNumber, checkOptions, formatValue, isArray, ownElements } from '../core/check.js';
+import { compiledDefines, compiledFor, wallParams } from '../library/settings.js';
 import type { Period, TileableOf } from '../tileable/period.js';
 
 export type { TileableOf };
-import { packShading, shadingFeatures, shadingOption, type PresetName, type Shading, type ShadingChanges } from '../core/shading.js';
+import { packShading, shadingOption, type PresetName, type Shading, type ShadingChanges } from '../core/shading.js';
 
 /** Options of the wall materials (wallMaterial, wallShaderMaterial, wallNodeMaterial); every field optional. */
 export interface WallMaterialOptions extends WallOptions {
@@ -105,21 +104,21 @@ export function mappedPoint(u: number, v: number, p: { scale: [number, number]; 
 /** The checked settings of `options` for the material `what`, its tileable option read by `tileable`; RangeError naming the field on bad input. */
 export function materialSettings(what: string, options: WallMaterialOptions | undefined, tileable: TileableOf): MaterialSettings {
   const o = checkOptions(what, options, MATERIAL_KNOWN);
-  if (o.antialias !== undefined && typeof o.antialias !== 'boolean') throw new RangeError(`antialias must be true or false, got ${formatValue(o.antialias)}`);
+  const antialias = checkBoolean('antialias', o.antialias, true);
   const samples = checkInteger('samples', o.samples ?? 1, 1, 32);
   const anisotropy = checkInteger('anisotropy', o.anisotropy ?? 8, 1, 16);
   const w = wallOptions({ seed: o.seed, colors: o.colors, maxLine: o.maxLine });
   const { mapping, scale, ox, oy, look } = placement(o);
   const sharpness = checkNumber('sharpness', o.sharpness, 4, (v) => v >= 1 && v <= 64, '[1, 64]');
   return {
-    params: [w.seed, w.colors, glslMaxLine(w.maxLine)],
+    params: wallParams(w),
     origin: [ox, oy],
     scale,
     mapping,
     sharpness,
     shading: packShading(look),
     period: tileable(o.tileable, w, what),
-    defines: { WALL_DAPPING_KIND: dappingKind(w.maxLine), WALL_FEATURES: shadingFeatures(look), WALL_ANTIALIAS: o.antialias === false ? 0 : 1, WALL_SAMPLES: samples, WALL_ANISOTROPY: anisotropy },
+    defines: { ...compiledDefines(compiledFor({ maxLine: w.maxLine, shading: look, antialias, samples })), WALL_ANISOTROPY: anisotropy },
   };
 }
 

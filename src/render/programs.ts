@@ -3,6 +3,7 @@ import * as twgl from 'twgl.js';
 import { libraryChunks as CHUNKS } from '../library/glsl.js';
 import { resolveIncludes } from '../library/include.js';
 import { PROGRAM_MAPS, type ProgramMap } from '../library/maps.js';
+import { compiledDefines, type Compiled } from '../library/settings.js';
 
 /** A full-screen triangle from gl_VertexID: no vertex buffer needed. */
 export const FULLSCREEN_VERTEX = `#version 300 es
@@ -18,15 +19,9 @@ export function fragmentSource(main: string, defines: Readonly<Record<string, nu
   return `#version 300 es\n${head}${resolveIncludes(main, CHUNKS)}`;
 }
 
-/** What a renderer program is specialised for (the defines of shaders/view.glsl). */
-export interface ProgramKey extends Partial<Record<ProgramMap, boolean>> {
+/** What a renderer program is specialised for (the defines of shaders/view.glsl): what the library compiles (library/settings.ts), the view and the maps it reads. */
+export interface ProgramKey extends Compiled, Partial<Record<ProgramMap, boolean>> {
   view: number;
-  dappingKind: number;
-  samples: number;
-  /** The look filtered over the pixel (WALL_ANTIALIAS); default true. */
-  antialias?: boolean;
-  /** Bits of SHADING_FEATURES compiled in. */
-  features: number;
   /** The reference loop: a brick query for every sample (tests and bench). */
   perSample?: boolean;
 }
@@ -36,10 +31,7 @@ export function viewFragment(k: ProgramKey): string {
   const maps = Object.entries(PROGRAM_MAPS).filter(([name]) => k[name as ProgramMap]);
   return fragmentSource(CHUNKS.view!, {
     WALL_VIEW: k.view,
-    WALL_DAPPING_KIND: k.dappingKind,
-    WALL_SAMPLES: k.samples,
-    WALL_ANTIALIAS: k.antialias === false ? 0 : 1,
-    WALL_FEATURES: k.features,
+    ...compiledDefines(k),
     WALL_PER_SAMPLE: k.perSample ? 1 : 0,
     ...Object.fromEntries(maps.map(([, define]) => [define, 1])),
   });

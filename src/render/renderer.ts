@@ -7,13 +7,12 @@
  */
 import * as twgl from 'twgl.js';
 import { COORD_LIMIT, wallOptions } from '../core/wall.js';
-import { dappingKind } from '../core/dapping.js';
-import { checkBelow, checkInteger, checkOptions, formatValue } from '../core/check.js';
-import { packShading, presets, shadingFeatures, shadingOption, type PresetName, type Shading, type ShadingChanges } from '../core/shading.js';
-import { compileProgram, viewFragment } from './programs.js';
+import { checkBelow, checkBoolean, checkInteger, checkOptions, formatValue } from '../core/check.js';
+import { packShading, presets, shadingOption, type PresetName, type Shading, type ShadingChanges } from '../core/shading.js';
+import { compileProgram, viewFragment, type ProgramKey } from './programs.js';
 import type { Period } from '../tileable/period.js';
 import { tileableOption } from '../tileable/option.js';
-import { glslMaxLine } from '../library/constants.js';
+import { compiledFor, wallParams } from '../library/settings.js';
 import { VIEWS, type WallView } from '../library/views.js';
 
 export { VIEWS, type WallView };
@@ -122,12 +121,12 @@ interface Target {
 }
 
 /** What a program is specialised on: the view, dapping kind, samples, shading features and maps. */
-function programOf(s: Settings) {
-  return { view: VIEWS.indexOf(s.view), dappingKind: dappingKind(s.maxLine), samples: s.samples, antialias: s.antialias, features: shadingFeatures(s.shading), toneMap: s.toneMap !== null, stampMap: s.stampMap !== null, edgeMap: s.tileable !== null };
+function programOf(s: Settings): ProgramKey {
+  return { view: VIEWS.indexOf(s.view), ...compiledFor(s), toneMap: s.toneMap !== null, stampMap: s.stampMap !== null, edgeMap: s.tileable !== null };
 }
 function programKey(s: Settings): string {
   const k = programOf(s);
-  return `${k.view}/${k.dappingKind}/${k.samples}/${+k.antialias}/${k.features}/${+k.toneMap}${+k.stampMap}${+k.edgeMap}`;
+  return `${k.view}/${k.dappingKind}/${k.samples}/${k.antialias === false ? 0 : 1}/${k.features}/${+!!k.toneMap}${+!!k.stampMap}${+!!k.edgeMap}`;
 }
 
 /** `base` changed by the fields of `options` that are not undefined, and the fields given; throws RangeError (naming the option) on bad input. */
@@ -138,8 +137,7 @@ function settle(what: string, base: Settings, options: WallRendererOptions | und
   const view = pick('view');
   if (!VIEWS.includes(view)) throw new RangeError(`view must be one of ${VIEWS.join(', ')}, got ${formatValue(view)}`);
   const samples = checkInteger('samples', pick('samples'), 1, 32);
-  const antialias = pick('antialias');
-  if (typeof antialias !== 'boolean') throw new RangeError(`antialias must be true or false, got ${formatValue(antialias)}`);
+  const antialias = checkBoolean('antialias', pick('antialias'), undefined);
   const toneMap = o.toneMap === undefined ? base.toneMap : o.toneMap === null ? null : checkToneMap(o.toneMap);
   const stampMap = o.stampMap === undefined ? base.stampMap : o.stampMap === null ? null : checkImage('stampMap', o.stampMap);
   const resolution = pick('resolution');
@@ -475,7 +473,7 @@ export class WallRenderer {
         u_offset: [x - ox, y - oy],
         u_pixel: [left - Math.floor(width / 2), bottom - Math.floor(height / 2)],
         u_scale: [px, py],
-        u_params: [s.seed, s.colors, glslMaxLine(s.maxLine)],
+        u_params: wallParams(s),
         u_shading: packShading(s.shading),
         ...(s.toneMap ? { wallToneMap: this.map(s.toneMap.image, gl.REPEAT), wallToneMapCells: s.toneMap.cells } : {}),
         ...(s.stampMap ? { wallStampMap: this.map(s.stampMap, gl.CLAMP_TO_EDGE) } : {}),
