@@ -274,21 +274,28 @@ vec3 wallFacetChips(vec2 q, vec2 lanes, float fpMax, WallShading s) {
   return s.chips * vec3(mix(WALL_CHIP_MEAN, bite.x, bandCoarse), bandCoarse * bite.y * (1.0 / WALL_CHIP_SOFTNESS) * m.yz);
 }
 
-// Texture bombing [6]: WALL_STAMPS soft, elongated dabs per brick, each from one word of
-// the brick's hash stream (wallHashNext, the exact hash): its lanes (a, b) place it;
-// their low 6 bits give its direction (a point of the square around 0, never 0: the
-// offsets are odd halves; no trigonometry), and a * b its size and sign (every step
-// exact: integers below 2^24, power-of-two scalings). The dabs' height at q and its
-// gradient, summed.
+// A mark of the rock material (a dab, a scratch) placed by one word of the brick's hash
+// stream (wallHashNext, the exact hash): its lanes (a, b) place it in the brick; their
+// low 6 bits give its direction (a point of the square around 0, never 0: the offsets
+// are odd halves; no trigonometry), and a * b a fraction the mark's size, sign and
+// presence are read from (every step exact: integers below 2^24, power-of-two scalings).
+struct WallMark { vec2 d; vec2 axis; float mixed; };
+WallMark wallMark(vec2 word, vec2 q, vec2 size) {
+  vec2 u = fract(word * (1.0 / 64.0)) - (31.5 / 64.0);
+  return WallMark(q - word * vec2(1.0 / WALL_P, 1.0 / WALL_Q) * size, u * inversesqrt(dot(u, u)), fract(word.x * word.y * (1.0 / 4096.0)));
+}
+
+// Texture bombing [6]: WALL_STAMPS soft, elongated dabs per brick, each a mark of the
+// brick's hash stream (wallMark), its size and sign from the mark's fraction. The dabs'
+// height at q and its gradient, summed.
 vec3 wallFacetStamps(vec2 q, vec2 size, vec2 lanes, float fpMax, WallShading s) {
   vec2 st = lanes;
   vec3 dabs = vec3(0.0);
   for (int i = 0; i < WALL_STAMPS; i++) {
     st = wallHashNext(st);
-    vec2 d = q - st * vec2(1.0 / WALL_P, 1.0 / WALL_Q) * size;
-    vec2 u = fract(st * (1.0 / 64.0)) - (31.5 / 64.0);
-    vec2 axis = u * inversesqrt(dot(u, u));
-    float mixed = fract(st.x * st.y * (1.0 / 4096.0));
+    WallMark m = wallMark(st, q, size);
+    vec2 d = m.d, axis = m.axis;
+    float mixed = m.mixed;
     vec2 inv = vec2(1.0, WALL_STAMP_ELONGATION) * (s.invStampSize / (WALL_STAMP_SIZE_MIN + WALL_STAMP_SIZE_RANGE * fract(mixed * 2.0))); // 1 / the dab's radii
     vec2 e = vec2(dot(d, axis), dot(d, vec2(-axis.y, axis.x))) * inv;
     float lobe = (mixed < 0.5 ? 1.0 : -1.0) * wallBand(fpMax, 2.0 / inv.y);
@@ -349,11 +356,10 @@ float wallFacetScratches(vec2 q, vec2 size, vec2 lanes, vec2 fp, WallShading s) 
   float scratch = 0.0;
   for (int i = 0; i < WALL_SCRATCHES; i++) {
     sc = wallHashNext(sc);
-    vec2 d = q - sc * vec2(1.0 / WALL_P, 1.0 / WALL_Q) * size;
-    vec2 u = fract(sc * (1.0 / 64.0)) - (31.5 / 64.0);
-    vec2 axis = u * inversesqrt(dot(u, u));
+    WallMark m = wallMark(sc, q, size);
+    vec2 d = m.d, axis = m.axis;
     vec2 across_ = vec2(-axis.y, axis.x);
-    float mixed = fract(sc.x * sc.y * (1.0 / 4096.0));
+    float mixed = m.mixed;
     float half_ = (WALL_SCRATCH_LENGTH_MIN + WALL_SCRATCH_LENGTH_RANGE * fract(mixed * 4.0)) * min(size.x, size.y);
     float along = dot(d, axis) / half_;
     float bend = (fract(mixed * 16.0) - 0.5) * WALL_SCRATCH_BEND * half_;

@@ -237,18 +237,26 @@ fn wallFacetChips(q: vec2f, lanes: vec2f, fpMax: f32, s: WallShading) -> vec3f {
   return s.chips * vec3f(mix(WALL_CHIP_MEAN, bite.x, bandCoarse), bandCoarse * bite.y * (1.0 / WALL_CHIP_SOFTNESS) * m.yz);
 }
 
-// Texture bombing [6]: WALL_STAMPS soft, elongated dabs per brick, each from one word of
-// the brick's hash stream (every step exact, as surface.glsl): their height at q and its
-// gradient, summed.
+// A mark of the rock material (a dab, a scratch) placed by one word of the brick's hash
+// stream: its place in the brick, its direction and the fraction its size, sign and
+// presence are read from (surface.glsl).
+struct WallMark { d: vec2f, axis: vec2f, mixed: f32 }
+fn wallMark(word: vec2f, q: vec2f, size: vec2f) -> WallMark {
+  let u = fract(word * (1.0 / 64.0)) - (31.5 / 64.0);
+  return WallMark(q - word * vec2f(1.0 / WALL_P, 1.0 / WALL_Q) * size, u * inverseSqrt(dot(u, u)), fract(word.x * word.y * (1.0 / 4096.0)));
+}
+
+// Texture bombing [6]: WALL_STAMPS soft, elongated dabs per brick, each a mark of the
+// brick's hash stream (wallMark): their height at q and its gradient, summed.
 fn wallFacetStamps(q: vec2f, size: vec2f, lanes: vec2f, fpMax: f32, s: WallShading) -> vec3f {
   var st = lanes;
   var dabs = vec3f(0.0);
   for (var i = 0; i < WALL_STAMPS; i++) {
     st = wallHashNext(st);
-    let d = q - st * vec2f(1.0 / WALL_P, 1.0 / WALL_Q) * size;
-    let u = fract(st * (1.0 / 64.0)) - (31.5 / 64.0);
-    let axis = u * inverseSqrt(dot(u, u));
-    let mixed = fract(st.x * st.y * (1.0 / 4096.0));
+    let m = wallMark(st, q, size);
+    let d = m.d;
+    let axis = m.axis;
+    let mixed = m.mixed;
     let inv = vec2f(1.0, WALL_STAMP_ELONGATION) * (s.invStampSize / (WALL_STAMP_SIZE_MIN + WALL_STAMP_SIZE_RANGE * fract(mixed * 2.0)));
     let e = vec2f(dot(d, axis), dot(d, vec2f(-axis.y, axis.x))) * inv;
     let lobe = select(-1.0, 1.0, mixed < 0.5) * wallBand(fpMax, 2.0 / inv.y);
@@ -294,11 +302,11 @@ fn wallFacetScratches(q: vec2f, size: vec2f, lanes: vec2f, fp: vec2f, s: WallSha
   var scratch = 0.0;
   for (var i = 0; i < WALL_SCRATCHES; i++) {
     sc = wallHashNext(sc);
-    let d = q - sc * vec2f(1.0 / WALL_P, 1.0 / WALL_Q) * size;
-    let u = fract(sc * (1.0 / 64.0)) - (31.5 / 64.0);
-    let axis = u * inverseSqrt(dot(u, u));
+    let m = wallMark(sc, q, size);
+    let d = m.d;
+    let axis = m.axis;
     let across_ = vec2f(-axis.y, axis.x);
-    let mixed = fract(sc.x * sc.y * (1.0 / 4096.0));
+    let mixed = m.mixed;
     let half_ = (WALL_SCRATCH_LENGTH_MIN + WALL_SCRATCH_LENGTH_RANGE * fract(mixed * 4.0)) * min(size.x, size.y);
     let along = dot(d, axis) / half_;
     let bend = (fract(mixed * 16.0) - 0.5) * WALL_SCRATCH_BEND * half_;
