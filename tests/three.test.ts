@@ -5,8 +5,8 @@ import { describe, expect, it } from 'vitest';
 import * as THREE from 'three';
 import { MeshLambertNodeMaterial, MeshStandardNodeMaterial } from 'three/webgpu';
 import { createWall } from '../src/index.js';
-import { packShading, WallMaterial, wallMaterial, wallPoint, wallShaderMaterial, wallWorldPoint } from '../src/three.js';
-import { WallNodeMaterial, wallNodeMaterial } from '../src/tsl.js';
+import { packShading, WallMaterial, wallMaterial, wallMaterialClass, wallPoint, wallShaderMaterial, wallWorldPoint } from '../src/three.js';
+import { WallNodeMaterial, wallNodeMaterial, wallNodeMaterialClass } from '../src/tsl.js';
 import { presets } from '../src/core/shading.js';
 
 /** three's own standard shader, as WebGLRenderer hands it to onBeforeCompile. */
@@ -102,6 +102,26 @@ describe('WallMaterial (stochastic-wall/three)', () => {
     }
   });
 
+  it('takes a wall material as its base: a wall class is its own, a wall instance gives its parameters and takes the wall asked for', () => {
+    expect(wallMaterialClass(WallMaterial)).toBe(WallMaterial);
+    const Sub = class extends WallMaterial {};
+    expect(wallMaterialClass(Sub)).toBe(Sub);
+    expect(wallMaterial({ baseMaterial: WallMaterial, seed: 3 }).wall.wallParams.value.x).toBe(3);
+    const base = wallMaterial({ seed: 3, mapping: 'world', shading: 'magma', material: { color: 0xff0000, roughness: 0.4 } });
+    const m = wallMaterial({ baseMaterial: base, seed: 5, mapping: 'triplanar' });
+    expect(m).toBeInstanceOf(WallMaterial);
+    expect((m as unknown as THREE.MeshStandardMaterial).color.getHex()).toBe(0xff0000);
+    expect((m as unknown as THREE.MeshStandardMaterial).roughness).toBe(0.4);
+    expect(m.wall.wallParams.value.x).toBe(5);
+    expect(m.wallOptions).toEqual({ seed: 5, mapping: 'triplanar' });
+    expect([...m.wall.wallShading.value]).toEqual([...packShading(presets.castle)]);
+    expect(m.defines).toMatchObject({ STANDARD: '', WALL_MAPPING: 2 });
+    expect(base.wall.wallParams.value.x).toBe(3);
+    const lambert = wallMaterialClass(THREE.MeshLambertMaterial);
+    expect(wallMaterialClass(lambert)).toBe(lambert);
+    expect(wallMaterial({ baseMaterial: new lambert({ seed: 2 }), seed: 6 }).wall.wallParams.value.x).toBe(6);
+  });
+
   it('setWall changes uniforms, and recompiles only when the defines change', () => {
     const m = wallMaterial({ seed: 1, maxLine: 3 });
     const v = m.version;
@@ -185,6 +205,18 @@ describe('WallNodeMaterial (stochastic-wall/tsl)', () => {
     c.setWall({ seed: 8 });
     expect(c.wall.params.value.x).toBe(8);
     expect(m.wall.params.value.x).toBe(4);
+  });
+
+  it('takes a wall node material as its base, as /three does', () => {
+    expect(wallNodeMaterialClass(WallNodeMaterial)).toBe(WallNodeMaterial);
+    expect(wallNodeMaterial({ baseMaterial: WallNodeMaterial, seed: 3 }).wall.params.value.x).toBe(3);
+    const base = wallNodeMaterial({ seed: 3, shading: 'magma', material: { roughness: 0.4 } });
+    const m = wallNodeMaterial({ baseMaterial: base, seed: 5 });
+    expect(m).toBeInstanceOf(WallNodeMaterial);
+    expect((m as unknown as MeshStandardNodeMaterial).roughness).toBe(0.4);
+    expect(m.wall.params.value.x).toBe(5);
+    expect(m.wall).not.toBe(base.wall);
+    expect(m.wallOptions).toEqual({ seed: 5 });
   });
 
   it('rebuilds its nodes when the features or the mapping change, not for uniforms; other bases; no tileable wall', () => {

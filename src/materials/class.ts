@@ -73,12 +73,10 @@ export interface WallClassHooks<U> {
 
 /** The wall classes of one backend and its factory function. */
 export interface WallClasses<U> {
-  /** The wall class extending `Base`, made once per base; a wall class is its own. */
+  /** The wall class extending `Base`, made once per base; a wall class (or a subclass of one) is its own. */
   classOf(Base: BaseClass): new (options?: WallMaterialOptions & { material?: object | undefined }) => BaseMaterial & WallFields<U>;
   /** A material of `options.baseMaterial`'s class (a class or an instance, whose parameters are copied), default the first base. */
   create(options: (WallMaterialOptions & { material?: unknown; baseMaterial?: unknown }) | undefined): BaseMaterial & WallFields<U>;
-  /** The settings a material compiled last (its bake of the same wall, say). */
-  settingsOf(material: BaseMaterial): MaterialSettings;
 }
 
 /** The options as JSON can keep them (toJSON writes them to userData.stochasticWall): a tileable wall as its period. */
@@ -92,6 +90,8 @@ export function wallClasses<U>(hooks: WallClassHooks<U>): WallClasses<U> {
   const states = new WeakMap<BaseMaterial, WallState>();
   const settings = new WeakMap<BaseMaterial, MaterialSettings>();
   const classes = new WeakMap<BaseClass, BaseClass>();
+  /** The wall classes made: a base that is one of them (or extends one) needs no other. */
+  const made = new Set<BaseClass>();
   const KNOWN = [...MATERIAL_KNOWN, 'material'] as const;
   type Wall = BaseMaterial & WallFields<U>;
 
@@ -126,6 +126,8 @@ export function wallClasses<U>(hooks: WallClassHooks<U>): WallClasses<U> {
 
   function classOf(Base: BaseClass) {
     baseClass(Base);
+    // A wall class (or a subclass of one) draws the wall already: it is its own.
+    if (made.has(Base) || [...made].some((w) => Base.prototype instanceof w)) return Base as unknown as new (options?: WallMaterialOptions & { material?: object | undefined }) => Wall;
     let cls = classes.get(Base);
     if (!cls) {
       const Wall = class extends Base {
@@ -169,6 +171,7 @@ export function wallClasses<U>(hooks: WallClassHooks<U>): WallClasses<U> {
       cls = Wall as unknown as BaseClass;
       hooks.made?.(cls);
       classes.set(Base, cls);
+      made.add(cls);
     }
     return cls as unknown as new (options?: WallMaterialOptions & { material?: object | undefined }) => Wall;
   }
@@ -178,12 +181,14 @@ export function wallClasses<U>(hooks: WallClassHooks<U>): WallClasses<U> {
     const Cls = classOf(baseMaterial === undefined ? hooks.bases[0]! : baseClass(baseMaterial));
     const material = new Cls({ ...wall, material: params as object | undefined });
     if (baseMaterial instanceof hooks.root) {
-      // The instance's parameters, then the `material` option's over them.
+      // The instance's parameters, then the `material` option's over them; a wall
+      // material's own wall gives way to the one asked for.
       material.copy(baseMaterial);
       material.setValues(materialParameters<object>(params, Cls.name) as Record<string, unknown>);
+      if (states.has(baseMaterial)) apply(material, wall, materialSettings(hooks.what, wall, keeping(null)), false);
     }
     return material;
   }
 
-  return { classOf, create, settingsOf: (m) => settings.get(m)! };
+  return { classOf, create };
 }
