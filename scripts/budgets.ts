@@ -30,9 +30,9 @@
 /* The house (issue 28): the surface's numbers named and generated into <constants> for both
  * languages, wallFacet's features as functions of their own, and the hash moduli and
  * Appendix B tables generated too, add about 0.2 KB gz to the GLSL library string and
- * about 0.8 KB gz (the chunks' longer text and the code that generates <constants>) to
+ * about 1 KB gz (the chunks' longer text and the code that generates <constants>) to
  * the renderer, the element and the three.js subpaths that carry the chunks. */
-export const BUDGETS: Record<string, number> = { index: 8704, render: 22528, glsl: 12544, wgsl: 12288, tsl: 33024, three: 26368, element: 24320, internals: 8192 };
+export const BUDGETS: Record<string, number> = { index: 8704, render: 22784, glsl: 12544, wgsl: 12288, tsl: 33280, three: 26624, element: 24576, internals: 8192 };
 
 /* The region scan of bricksIn, forEachBrickIn and brickArraysIn (issue 21) added about
  * 1.1 KB to the wall: its row solver, the edge rows, the column values, the three forms. */
