@@ -163,9 +163,6 @@ function missingChunk(): string {
  * each render (the example ends by disposing), and what a render after that throws.
  */
 function readmeExample(code: string): { frames: { distinct: number; sum: number }[]; afterDispose: string } {
-  const c = document.createElement('canvas');
-  c.width = 64;
-  c.height = 48;
   const frames: { distinct: number; sum: number }[] = [];
   let last: WallRenderer | null = null;
   const create = (canvas: HTMLCanvasElement, options: object) => {
@@ -177,13 +174,15 @@ function readmeExample(code: string): { frames: { distinct: number; sum: number 
     };
     return (last = r);
   };
-  new Function('createWallRenderer', 'canvas', code)(create, c);
+  // As written, its import given here: its own canvas, appended to the page.
+  new Function('createWallRenderer', code.replace(/^import .*$/gm, ''))(create);
   let afterDispose = 'no error';
   try {
     last!.render({ x: 0, y: 0, scale: 32 });
   } catch (e) {
     afterDispose = (e as Error).message;
   }
+  for (const c of Array.from(document.body.querySelectorAll('canvas'))) if (c !== gl.canvas) c.remove();
   return { frames, afterDispose };
 }
 

@@ -149,9 +149,10 @@ export { n, s };
       writeFileSync(join(app, 'webgpu-example.ts'), `${readmeBlock('webgpu')}\nexport {};\n`);
       sh(join(root, 'node_modules/.bin/tsc'), ['--noEmit', '--strict', '--module', 'nodenext', '--moduleResolution', 'nodenext', '--target', 'es2022', '--lib', 'es2022,dom', 'webgpu-example.ts'], app);
 
-      // README's three.js example, type-checked against the package and three's types.
+      // README's three.js and renderer examples, type-checked as pasted against the package and three's types (the browser tests run them).
       writeFileSync(join(app, 'three-example.ts'), `${readmeBlock('three')}\nexport { wall, floor };\n`);
-      sh(join(root, 'node_modules/.bin/tsc'), ['--noEmit', '--strict', '--module', 'nodenext', '--moduleResolution', 'nodenext', '--target', 'es2022', '--lib', 'es2022,dom', 'three-example.ts'], app);
+      writeFileSync(join(app, 'renderer-example.ts'), `${readmeBlock('renderer')}\nexport {};\n`);
+      sh(join(root, 'node_modules/.bin/tsc'), ['--noEmit', '--strict', '--module', 'nodenext', '--moduleResolution', 'nodenext', '--target', 'es2022', '--lib', 'es2022,dom', 'three-example.ts', 'renderer-example.ts'], app);
 
       // The README example, type-checked against the package and run.
       const { code, expected } = readmeExample();

@@ -115,7 +115,7 @@ describe('the generated WGSL <constants>', () => {
 describe('stochastic-wall/wgsl', () => {
   it('ships each chunk without its comments, and a library with every chunk once, no include and no entry point', () => {
     for (const name of Object.keys(read('.wgsl'))) expect(stripComments((wgsl as unknown as Record<string, string>)[name]!), name).toBe(stripComments(readFileSync(join(dir, `${name}.wgsl`), 'utf8')));
-    expect(wgsl.constants).toBe(constantsWgsl());
+    expect(wgsl.constants).toBe(stripComments(constantsWgsl()));
     expect(wgsl.library).not.toMatch(/#include|@(compute|vertex|fragment)|@group|@binding/);
     expect(wgsl.library.match(/^fn wallQuotientInv\(/gm)).toHaveLength(1);
     expect(wgsl.library.match(/^struct WallShading \{/gm)).toHaveLength(1);

@@ -13,7 +13,7 @@ import solverText from '../../shaders/solver.glsl?raw';
 import surfaceText from '../../shaders/surface.glsl?raw';
 import tilingText from '../../shaders/tiling.glsl?raw';
 import viewText from '../../shaders/view.glsl?raw';
-import { withGenerated, constantsChunk } from './constants.js';
+import { withGenerated } from './constants.js';
 import { buildLibrary } from './shadertoy.js';
 
 const LIBRARY = { brick: brickText, colour: colourText, dapping: dappingText, hash: hashText, params: paramsText, shading: shadingText, solver: solverText, surface: surfaceText, tiling: tilingText, view: viewText };
@@ -28,7 +28,7 @@ export const chunks: Readonly<Record<string, string>> = /* @__PURE__ */ withGene
 export const library: string = /* @__PURE__ */ buildLibrary(libraryChunks);
 
 /** The generated chunk <constants>: view ids, dapping kinds, WALL_NO_LIMIT, WallShading, its layout and the presets. */
-export const constants: string = constantsChunk();
+export const constants: string = libraryChunks.constants!;
 /** The chunk <brick> (shaders/brick.glsl). */
 export const brick: string = brickText;
 /** The chunk <colour> (shaders/colour.glsl). */

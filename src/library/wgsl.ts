@@ -11,7 +11,7 @@ import shadingText from '../../shaders/shading.wgsl?raw';
 import solverText from '../../shaders/solver.wgsl?raw';
 import surfaceText from '../../shaders/surface.wgsl?raw';
 import tilingText from '../../shaders/tiling.wgsl?raw';
-import { constantsWgsl, withGeneratedWgsl } from './constants.js';
+import { withGeneratedWgsl } from './constants.js';
 import { buildWgslLibrary, fixOverrides } from './include.js';
 
 /** Every WGSL chunk by name (`#include <name>` in the raw files), the generated <constants> included. */
@@ -28,7 +28,7 @@ export const library: string = /* @__PURE__ */ buildWgslLibrary(chunks);
 export const withConstants: (wgsl: string, values: Readonly<Record<string, number | boolean>>) => string = fixOverrides;
 
 /** The generated chunk <constants>: view ids, dapping kinds, WALL_NO_LIMIT, WallShading, its layout and the presets. */
-export const constants: string = constantsWgsl();
+export const constants: string = chunks.constants!;
 /** The chunk <brick> (shaders/brick.wgsl). */
 export const brick: string = brickText;
 /** The chunk <colour> (shaders/colour.wgsl). */
