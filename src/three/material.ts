@@ -172,6 +172,7 @@ const walls = /* @__PURE__ */ wallClasses<WallUniforms>({
     });
     Object.defineProperty(cls.prototype, 'customProgramCacheKey', {
       configurable: true,
+      writable: true,
       value(this: Material) {
         const user = userHooks.get(this);
         return `stochastic-wall ${user ? user.toString() : ''}`;
