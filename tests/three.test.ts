@@ -233,3 +233,50 @@ describe('WallNodeMaterial (stochastic-wall/tsl)', () => {
     expect(() => wallNodeMaterial({ tileable: { width: 8, height: 8 } })).toThrow('tileable is not available in stochastic-wall/tsl');
   });
 });
+
+describe("what a game's code does to a wall material (three and TSL)", () => {
+  const factories = [['wallMaterial', wallMaterial], ['wallNodeMaterial', wallNodeMaterial]] as const;
+
+  it("keeps the wall's defines when three's own parameters bring defines, and setWall puts them back", () => {
+    const m = wallMaterial({ mapping: 'world', material: { defines: { FOO: 1 } } });
+    expect(m.defines).toMatchObject({ FOO: 1, WALL_MAPPING: 1, WALL_ANTIALIAS: 1 });
+    m.defines = { BAR: 2 };
+    m.setWall({ seed: 3 });
+    expect(m.defines).toMatchObject({ BAR: 2, WALL_MAPPING: 1, WALL_SAMPLES: 1 });
+    const lambert = wallMaterial({ baseMaterial: THREE.MeshLambertMaterial, mapping: 'triplanar', material: { defines: { BAZ: 3 } } });
+    expect(lambert.defines).toMatchObject({ BAZ: 3, WALL_MAPPING: 2 });
+  });
+
+  it('refuses null for samples, anisotropy and mapping, as for every option, in both factories and both setWalls', () => {
+    for (const [name, make] of factories) {
+      for (const field of ['samples', 'anisotropy', 'mapping'] as const) {
+        const message = field === 'mapping' ? /mapping must be one of uv, world, triplanar, got null/ : new RegExp(`${field} must be an integer in \\[1, ${field === 'samples' ? 32 : 16}\\], got null`);
+        expect(() => make({ [field]: null } as never), `${name} ${field}`).toThrow(message);
+        expect(() => make().setWall({ [field]: null } as never), `${name}.setWall ${field}`).toThrow(message);
+      }
+    }
+  });
+
+  it('writes no field of a polluted Object.prototype into its options, its JSON, its clone or its setWall', () => {
+    const proto = Object.prototype as Record<string, unknown>;
+    proto.tileable = { width: 8, height: 8 };
+    try {
+      for (const [, make] of factories) {
+        const m = make({ seed: 2 });
+        expect(m.userData.stochasticWall).toEqual({ seed: 2 });
+        expect(Object.hasOwn(m.userData.stochasticWall as object, 'tileable')).toBe(false);
+        expect(Object.hasOwn(m.clone().userData.stochasticWall as object, 'tileable')).toBe(false);
+        expect(Object.hasOwn(m.setWall({ seed: 4 }).userData.stochasticWall as object, 'tileable')).toBe(false);
+      }
+      expect((wallMaterial({ seed: 2 }).wall.wallEdgeMap.value)).toBeNull();
+    } finally {
+      delete proto.tileable;
+    }
+  });
+
+  it('copy() of what is not a material is a TypeError that says so', () => {
+    expect(() => wallMaterial().copy(null as never)).toThrow(new TypeError('WallMaterial.copy takes a Material, got null'));
+    expect(() => wallMaterial().copy({} as never)).toThrow(/WallMaterial\.copy takes a Material, got an object/);
+    expect(() => wallNodeMaterial().copy(null as never)).toThrow(new TypeError('WallNodeMaterial.copy takes a NodeMaterial, got null'));
+  });
+});

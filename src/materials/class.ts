@@ -61,6 +61,8 @@ export interface WallClassHooks<U> {
   copyUniforms(to: U, from: U): void;
   /** The key of what `m` compiles: a change of key recompiles. */
   compileKey(m: MaterialSettings): string;
+  /** False when what `m` compiled is no longer in `material` (its defines replaced by three's parameters, say): it is compiled again. */
+  compiledIn?(material: BaseMaterial & WallFields<U>, m: MaterialSettings): boolean;
   /** Makes `material` draw `m` where the key changed (defines, or nodes); `previous` the settings compiled before, null at first. */
   compile(material: BaseMaterial & WallFields<U>, m: MaterialSettings, previous: MaterialSettings | null): void;
   /** Called once on each class made (a backend's accessors on its prototype, say). */
@@ -79,9 +81,9 @@ export interface WallClasses<U> {
   create(options: (WallMaterialOptions & { material?: unknown; baseMaterial?: unknown }) | undefined): BaseMaterial & WallFields<U>;
 }
 
-/** The options as JSON can keep them (toJSON writes them to userData.stochasticWall): a tileable wall as its period. */
+/** The options as JSON can keep them (toJSON writes them to userData.stochasticWall), own fields only: a tileable wall as its period. */
 function plainOptions(o: WallMaterialOptions): WallMaterialOptions {
-  const t = o.tileable;
+  const t = Object.hasOwn(o, 'tileable') ? o.tileable : undefined;
   return t ? { ...o, tileable: { width: t.width, height: t.height } } : { ...o };
 }
 
@@ -100,7 +102,7 @@ export function wallClasses<U>(hooks: WallClassHooks<U>): WallClasses<U> {
     const s = states.get(material)!;
     hooks.writeUniforms(material.wall, m);
     const key = hooks.compileKey(m);
-    if (force || key !== s.compiled) {
+    if (force || key !== s.compiled || hooks.compiledIn?.(material, m) === false) {
       hooks.compile(material, m, settings.get(material) ?? null);
       material.needsUpdate = true;
     }
@@ -142,6 +144,8 @@ export function wallClasses<U>(hooks: WallClassHooks<U>): WallClasses<U> {
           apply(this as unknown as Wall, wall, m, false);
           const defaults = 'roughness' in this ? { roughness: 1, metalness: 0 } : {};
           this.setValues({ ...defaults, ...materialParameters<object>(params, Base.name) } as Record<string, unknown>);
+          // Three's parameters may have replaced what the wall compiled (`defines`): put back.
+          apply(this as unknown as Wall, wall, m, false);
           hooks.created?.(this as unknown as Wall);
         }
         get wallOptions(): Readonly<WallMaterialOptions> {
@@ -154,6 +158,7 @@ export function wallClasses<U>(hooks: WallClassHooks<U>): WallClasses<U> {
           return this;
         }
         override copy(source: BaseMaterial): this {
+          if (!(source instanceof hooks.root)) throw new TypeError(`${this.constructor.name}.copy takes a ${hooks.root.name}, got ${formatValue(source)}`);
           super.copy(source);
           const me = this as unknown as Wall;
           const from = states.get(source);
@@ -181,11 +186,11 @@ export function wallClasses<U>(hooks: WallClassHooks<U>): WallClasses<U> {
     const Cls = classOf(baseMaterial === undefined ? hooks.bases[0]! : baseClass(baseMaterial));
     const material = new Cls({ ...wall, material: params as object | undefined });
     if (baseMaterial instanceof hooks.root) {
-      // The instance's parameters, then the `material` option's over them; a wall
-      // material's own wall gives way to the one asked for.
+      // The instance's parameters, then the `material` option's over them, then the wall
+      // asked for (over a wall material's own, and over defines the parameters replaced).
       material.copy(baseMaterial);
       material.setValues(materialParameters<object>(params, Cls.name) as Record<string, unknown>);
-      if (states.has(baseMaterial)) apply(material, wall, materialSettings(hooks.what, wall, keeping(null)), false);
+      apply(material, wall, materialSettings(hooks.what, wall, keeping(states.get(material)!.period)), false);
     }
     return material;
   }

@@ -81,7 +81,8 @@ function scaleOption(scale: unknown): [number, number] {
 
 /** The mapping option's index in MAPPINGS. */
 function mappingOption(mapping: unknown): number {
-  const k = MAPPINGS.indexOf((mapping ?? 'uv') as WallMapping);
+  // Left out (undefined) is the default; null is refused, as for every option.
+  const k = MAPPINGS.indexOf((mapping === undefined ? 'uv' : mapping) as WallMapping);
   if (k < 0) throw new RangeError(`mapping must be one of ${MAPPINGS.join(', ')}, got ${formatValue(mapping)}`);
   return k;
 }
@@ -105,8 +106,8 @@ export function mappedPoint(u: number, v: number, p: { scale: [number, number]; 
 export function materialSettings(what: string, options: WallMaterialOptions | undefined, tileable: TileableOf): MaterialSettings {
   const o = checkOptions(what, options, MATERIAL_KNOWN);
   const antialias = checkBoolean('antialias', o.antialias, true);
-  const samples = checkInteger('samples', o.samples ?? 1, 1, 32);
-  const anisotropy = checkInteger('anisotropy', o.anisotropy ?? 8, 1, 16);
+  const samples = checkInteger('samples', o.samples === undefined ? 1 : o.samples, 1, 32);
+  const anisotropy = checkInteger('anisotropy', o.anisotropy === undefined ? 8 : o.anisotropy, 1, 16);
   const w = wallOptions({ seed: o.seed, colors: o.colors, maxLine: o.maxLine });
   const { mapping, scale, ox, oy, look } = placement(o);
   const sharpness = checkNumber('sharpness', o.sharpness, 4, (v) => v >= 1 && v <= 64, '[1, 64]');

@@ -153,6 +153,7 @@ const walls = /* @__PURE__ */ wallClasses<WallUniforms>({
     w.wallEdgeBlocks.value.copy(u.wallEdgeBlocks.value);
   },
   compileKey: (m) => JSON.stringify(wallDefines(m)),
+  compiledIn: (material, m) => Object.entries(wallDefines(m)).every(([k, v]) => (material as unknown as Material).defines?.[k] === v),
   compile(material, m, previous) {
     // The base's own defines (and a user's) kept, the wall's replaced.
     const mine = previous ? wallDefines(previous) : {};
