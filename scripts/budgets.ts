@@ -32,7 +32,10 @@
  * Appendix B tables generated too, add about 0.2 KB gz to the GLSL library string and
  * about 1 KB gz (the chunks' longer text and the code that generates <constants>) to
  * the renderer, the element and the three.js subpaths that carry the chunks. */
-export const BUDGETS: Record<string, number> = { index: 8704, render: 22784, glsl: 12544, wgsl: 12288, tsl: 33280, three: 26624, element: 24576, internals: 8192 };
+/* Reliability (issue 29, first items): wallColliders checks every material option, the
+ * wall against them and its region in the user's units; wall materials keep their
+ * defines, refuse null and a copy of what is not a material: about 0.4 KB on /three and /tsl. */
+export const BUDGETS: Record<string, number> = { index: 8704, render: 22784, glsl: 12544, wgsl: 12288, tsl: 33792, three: 26880, element: 24576, internals: 8192 };
 
 /* The region scan of bricksIn, forEachBrickIn and brickArraysIn (issue 21) added about
  * 1.1 KB to the wall: its row solver, the edge rows, the column values, the three forms. */

@@ -74,8 +74,22 @@ describe('wallColliders', () => {
       [wall, region, { mergeRows: 'yes' }, 'mergeRows must be true or false'],
       [wall, region, { scale: [1, 0] }, 'scale[1] must be a number in (0, 1048576], got 0'],
       [wall, region, { deep: 1 }, 'unknown option "deep"'],
+      // In the user's terms: the region's field, its value as given, the cells it meets.
+      [wall, { x0: 0, y0: 0, x1: 0, y1: 1 }, {}, 'region must have x0 < x1 and y0 < y1, got [0, 0) x [0, 1)'],
+      [wall, { x0: 0, y0: 0, x1: 1e300, y1: 1 }, {}, "region.x1 must lie on the wall's domain, |origin + x1 x scale| < 2^23 cells, got 1e+300"],
+      [wall, { x0: 0, y0: 0, x1: 2000, y1: 2000 }, { scale: 1 }, 'wallColliders takes a region of at most 2^20 cells, got 4000000 (2000 x 2000 cells for region [0, 2000) x [0, 2000)): split it'],
+      // Every option of the material checked, and the wall made with its seed, colors and maxLine.
+      [wall, region, { samples: 99 }, 'samples must be an integer in [1, 32], got 99'],
+      [wall, region, { antialias: 'no' }, 'antialias must be true or false'],
+      [wall, region, { seed: wall.seed + 1 }, `wallColliders was given a wall of seed ${wall.seed} with options of seed ${wall.seed + 1}`],
+      [wall, region, { maxLine: wall.maxLine + 1 }, 'wallColliders was given a wall of maxLine'],
     ];
     for (const [w, r, o, message] of bad) expect(() => wallColliders(w as never, r as never, o as never)).toThrow(message);
+  });
+
+  it('gives no box of zero size: a region narrower than a float step has none', () => {
+    expect(wallColliders(wall, { x0: 0, y0: 0, x1: 5e-324, y1: 1 })).toEqual([]);
+    for (const c of wallColliders(wall, { x0: 0, y0: 0, x1: 1e-300, y1: 1 })) for (const h of c.halfExtents) expect(h).toBeGreaterThan(0);
   });
 });
 

@@ -99,6 +99,18 @@ describe('bricksIn', () => {
     expect(wall.brickArraysIn(3, 3, 9, 3).count).toBe(0);
   });
 
+  it("forEachBrickIn says so when a visit freezes the record it is lent; a visit's own error passes through", () => {
+    const wall = walls[0]!;
+    expect(() => wall.forEachBrickIn(0, 0, 8, 8, (b) => void Object.freeze(b))).toThrow(new TypeError('forEachBrickIn: visit froze the brick record it is lent, which is reused for the next brick: keep a copy instead ({ ...brick })'));
+    const mine = new Error('mine');
+    expect(() => wall.forEachBrickIn(0, 0, 8, 8, () => {
+      throw mine;
+    })).toThrow(mine);
+    // A copy kept is the way: every brick, each its own.
+    const kept: object[] = [];
+    expect(wall.forEachBrickIn(0, 0, 8, 8, (b) => void kept.push(Object.freeze({ ...b })))).toBe(kept.length);
+  });
+
   it('covers a region with its bricks: their areas add up to at least the region', () => {
     const wall = walls[1]!;
     const bricks = wall.bricksIn(-50.5, 20.25, 49.5, 120.25);

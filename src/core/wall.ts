@@ -189,9 +189,15 @@ export function wallFrom(seed: number, colors: number, maxLine: number, p: Brick
       checkRegion('forEachBrickIn', x0, y0, x1, y1);
       if (typeof visit !== 'function') throw new TypeError(`visit must be a function, got ${formatValue(visit)}`);
       const b = emptyBrick();
-      return scanBricks(p, x0, y0, x1, y1, (c, n) => {
-        for (let k = 0; k < n; k++) visit(brickOf(c, k, b));
-      });
+      try {
+        return scanBricks(p, x0, y0, x1, y1, (c, n) => {
+          for (let k = 0; k < n; k++) visit(brickOf(c, k, b));
+        });
+      } catch (e) {
+        // The record is lent and written again for the next brick: a visitor that froze it broke that.
+        if (Object.isFrozen(b)) throw new TypeError('forEachBrickIn: visit froze the brick record it is lent, which is reused for the next brick: keep a copy instead ({ ...brick })', { cause: e });
+        throw e;
+      }
     },
     brickArraysIn(x0, y0, x1, y1) {
       return brickArrays(p, x0, y0, x1, y1, checkRegion('brickArraysIn', x0, y0, x1, y1));

@@ -3,9 +3,9 @@
 // of the half extents, at the centre) and cannon-es (a Box of the half extents, added at
 // the centre). No three.js import: a game's physics runs without a renderer.
 import type { Brick } from '../core/brick.js';
-import type { Wall } from '../core/wall.js';
+import { COORD_LIMIT, type Wall } from '../core/wall.js';
 import { checkBoolean, checkNumber, checkOptions, finiteFields, formatValue } from '../core/check.js';
-import { MATERIAL_KNOWN, placement, type WallMaterialOptions } from './options.js';
+import { MATERIAL_KNOWN, materialSettings, placement, type WallMaterialOptions } from './options.js';
 
 /** One box: its centre and half extents in the mapping's units (x along u, y along v, z out of the wall, the face at z = 0), and the bricks it covers. */
 export interface WallCollider {
@@ -42,17 +42,29 @@ export interface WallRegion {
 export function wallColliders(wall: Wall, region: WallRegion, options?: WallColliderOptions): WallCollider[] {
   if (typeof wall !== 'object' || wall === null || typeof (wall as Partial<Wall>).bricksIn !== 'function') throw new TypeError(`wallColliders takes wall, a Wall (createWall's), got ${formatValue(wall)}`);
   const [x0, y0, x1, y1] = finiteFields('wallColliders', 'region', region, ['x0', 'y0', 'x1', 'y1'], '') as [number, number, number, number];
-  if (!(x0 < x1 && y0 < y1)) throw new RangeError(`region must have x0 < x1 and y0 < y1, got ${formatValue(region)}`);
+  if (!(x0 < x1 && y0 < y1)) throw new RangeError(`region must have x0 < x1 and y0 < y1, got [${x0}, ${x1}) x [${y0}, ${y1})`);
   const o = checkOptions('wallColliders', options, [...MATERIAL_KNOWN, 'depth', 'gap', 'mergeRows', 'material', 'baseMaterial', 'view']);
+  // Every option of the material checked as the material checks it, though only its placement shapes the boxes.
+  materialSettings('wallColliders', Object.fromEntries(MATERIAL_KNOWN.filter((k) => o[k] !== undefined).map((k) => [k, o[k]])), () => null);
+  for (const k of ['seed', 'colors', 'maxLine'] as const) {
+    if (o[k] !== undefined && o[k] !== wall[k]) throw new RangeError(`wallColliders was given a wall of ${k} ${wall[k]} with options of ${k} ${formatValue(o[k])}: make the wall with the material's seed, colors and maxLine`);
+  }
   const { scale, ox, oy, look } = placement(o);
   const depth = checkNumber('depth', o.depth, 1 / scale[1], (v) => v > 0 && v <= 1e6, '(0, 1e6]');
   const gap = checkNumber('gap', o.gap, 0, (v) => v >= 0 && v < 1e6, '[0, 1e6)');
   const mergeRows = checkBoolean('mergeRows', o.mergeRows, false);
-  // Units to cells and back, as the materials map them (mappedPoint).
+  // Units to cells and back, as the materials map them (mappedPoint); the region checked in the units it was given in.
   const kx = scale[0] / look.aspect, ky = scale[1];
   const toU = (cx: number) => (cx - ox) / kx, toV = (cy: number) => (cy - oy) / ky;
+  const cells = ([['x0', x0, ox, kx], ['y0', y0, oy, ky], ['x1', x1, ox, kx], ['y1', y1, oy, ky]] as const).map(([name, v, origin, k]) => {
+    const c = origin + v * k;
+    if (!(Math.abs(c) < COORD_LIMIT)) throw new RangeError(`region.${name} must lie on the wall's domain, |origin + ${name} x scale| < 2^23 cells, got ${formatValue(v)} (${c} cells)`);
+    return c;
+  }) as [number, number, number, number];
+  const across = Math.ceil(cells[2]) - Math.floor(cells[0]), up = Math.ceil(cells[3]) - Math.floor(cells[1]);
+  if (across * up > 2 ** 20) throw new RangeError(`wallColliders takes a region of at most 2^20 cells, got ${across * up} (${across} x ${up} cells for region [${x0}, ${x1}) x [${y0}, ${y1})): split it`);
   const boxes: { u0: number; v0: number; u1: number; v1: number; bricks: Brick[] }[] = [];
-  for (const b of wall.bricksIn(ox + x0 * kx, oy + y0 * ky, ox + x1 * kx, oy + y1 * ky)) {
+  for (const b of wall.bricksIn(...cells)) {
     const u0 = Math.max(x0, toU(b.x0)), u1 = Math.min(x1, toU(b.x1)), v0 = Math.max(y0, toV(b.y0)), v1 = Math.min(y1, toV(b.y1));
     if (u0 < u1 && v0 < v1) boxes.push({ u0, v0, u1, v1, bricks: [b] });
   }
@@ -67,7 +79,8 @@ export function wallColliders(wall: Wall, region: WallRegion, options?: WallColl
     }
   }
   const half = gap / 2;
+  // A box too thin to have a size (a region narrower than a float's step, say) is no collider.
   return out
-    .filter((b) => b.u1 - b.u0 > gap && b.v1 - b.v0 > gap)
-    .map((b) => ({ center: [(b.u0 + b.u1) / 2, (b.v0 + b.v1) / 2, -depth / 2], halfExtents: [(b.u1 - b.u0) / 2 - half, (b.v1 - b.v0) / 2 - half, depth / 2], bricks: b.bricks }));
+    .map((b): WallCollider => ({ center: [(b.u0 + b.u1) / 2, (b.v0 + b.v1) / 2, -depth / 2], halfExtents: [(b.u1 - b.u0) / 2 - half, (b.v1 - b.v0) / 2 - half, depth / 2], bricks: b.bricks }))
+    .filter((c) => c.halfExtents[0] > 0 && c.halfExtents[1] > 0 && c.halfExtents[2] > 0);
 }
