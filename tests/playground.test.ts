@@ -75,6 +75,12 @@ describe('the playground URL', () => {
     expect(notices.join('\n')).toContain("mortarWidth=\"2\" was ignored (shading.mortarWidth must be a number in [0, 0.5], got 2); it is the preset's value");
     expect(notices.join('\n')).toContain('palette="1,0,0" was ignored (palette[0] must be 4 numbers separated by commas');
     expect(notices.join('\n')).toContain('unknown parameter "bogus" was ignored');
+    // Thousands of unknown parameters make one notice, and a huge value a short one.
+    const many = readQuery(`?${Array.from({ length: 20_000 }, (_, k) => `p${k}=1`).join('&')}&x=${'9'.repeat(300_000)}`).notices;
+    expect(many).toHaveLength(2);
+    expect(many.join('\n').length).toBeLessThan(2000);
+    expect(many.join('\n')).toContain('and 19990 more were ignored');
+    expect(many.join('\n')).toContain('(300000 characters)');
   });
 
   it('says so when a parameter is given twice, and uses the first', () => {

@@ -6,6 +6,14 @@
  */
 
 /** A short description of any value for an error message: never throws. */
+/** Longest text a message quotes whole; a longer one is cut, its length said. */
+const QUOTED_MAX = 60;
+
+/** `text` quoted for a message (JSON), cut to its first QUOTED_MAX characters when longer, with its length. */
+export function quoted(text: string): string {
+  return text.length > QUOTED_MAX ? `${JSON.stringify(text.slice(0, QUOTED_MAX))}… (${text.length} characters)` : JSON.stringify(text);
+}
+
 export function formatValue(value: unknown): string {
   switch (typeof value) {
     case 'number':
@@ -13,7 +21,7 @@ export function formatValue(value: unknown): string {
     case 'undefined':
       return String(value);
     case 'string':
-      return `the string ${JSON.stringify(value)}`;
+      return `the string ${quoted(value)}`;
     case 'bigint':
       return `the bigint ${value}n`;
     case 'symbol':

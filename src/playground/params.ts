@@ -6,7 +6,7 @@
  */
 import { COORD_LIMIT } from '../core/wall.js';
 import { createShading, presets, SHADING_FIELDS, type PaletteEntry, type PresetName, type Rgb, type Shading } from '../core/shading.js';
-import { checkBelow, checkInteger, formatValue } from '../core/check.js';
+import { checkBelow, checkInteger, formatValue, quoted } from '../core/check.js';
 import { MAX_SEED } from '../core/hash.js';
 import { parseField } from '../core/parse.js';
 import { VIEWS, type WallView } from '../library/views.js';
@@ -135,9 +135,12 @@ export function changedFields(s: PlaygroundState): (keyof Shading)[] {
   return SHADING_FIELDS.map((f) => f.name).filter((n) => !same(s.shading[n], p[n]));
 }
 
+/** Most unknown parameter names a notice lists (a URL may carry thousands). */
+const NOTICES_MAX = 10;
+
 /**
- * The state a query string asks for, and one notice per parameter ignored (unknown,
- * or refused: it keeps its default) saying why.
+ * The state a query string asks for, and a notice per parameter refused (it keeps its
+ * default) and one for the unknown ones, saying why; every value quoted cut short.
  */
 export function readQuery(query: string): { state: PlaygroundState; notices: string[] } {
   const q = new URLSearchParams(query);
@@ -149,7 +152,7 @@ export function readQuery(query: string): { state: PlaygroundState; notices: str
     try {
       read();
     } catch (e) {
-      notices.push(`${name}=${JSON.stringify(raw)} was ignored (${(e as Error).message}); it is ${name in DEFAULTS ? defaultText(name) : 'the preset\'s value'}`);
+      notices.push(`${name}=${quoted(raw)} was ignored (${(e as Error).message}); it is ${name in DEFAULTS ? defaultText(name) : 'the preset\'s value'}`);
     }
   };
   for (const name of MAIN) attempt(name, () => (out[name] = readers[name](q.get(name)!)));
@@ -159,10 +162,9 @@ export function readQuery(query: string): { state: PlaygroundState; notices: str
   for (const f of SHADING_FIELDS) attempt(f.name, () => (shading = readShadingField(f.name, q.get(f.name)!, shading)));
   out.shading = shading;
   const known = new Set<string>([...MAIN, 'antialias', 'tileable', ...SHADING_FIELDS.map((f) => f.name)]);
-  for (const name of new Set(q.keys())) {
-    if (!known.has(name)) notices.push(`unknown parameter ${JSON.stringify(name)} was ignored: the playground takes ${[...known].join(', ')}`);
-    else if (q.getAll(name).length > 1) notices.push(`${name} was given ${q.getAll(name).length} times: the first, ${JSON.stringify(q.get(name))}, is used and the others were ignored`);
-  }
+  const unknown = [...new Set(q.keys())].filter((name) => !known.has(name));
+  if (unknown.length) notices.push(`unknown parameter${unknown.length > 1 ? 's' : ''} ${unknown.slice(0, NOTICES_MAX).map(quoted).join(', ')}${unknown.length > NOTICES_MAX ? ` and ${unknown.length - NOTICES_MAX} more` : ''} ${unknown.length > 1 ? 'were' : 'was'} ignored: the playground takes ${[...known].join(', ')}`);
+  for (const name of known) if (q.getAll(name).length > 1) notices.push(`${name} was given ${q.getAll(name).length} times: the first, ${quoted(q.get(name)!)}, is used and the others were ignored`);
   return { state: Object.freeze(out as unknown as PlaygroundState), notices };
 }
 
