@@ -235,7 +235,9 @@ describe('WallNodeMaterial (stochastic-wall/tsl)', () => {
 });
 
 describe("what a game's code does to a wall material (three and TSL)", () => {
-  const factories = [['wallMaterial', wallMaterial], ['wallNodeMaterial', wallNodeMaterial]] as const;
+  /** What the tests below use of a wall material, either backend's. */
+  type Made = { userData: Record<string, unknown>; clone(): { userData: Record<string, unknown> }; setWall(changes: object): { userData: Record<string, unknown> } };
+  const factories: [string, (options?: object) => Made][] = [['wallMaterial', wallMaterial as (options?: object) => Made], ['wallNodeMaterial', wallNodeMaterial as (options?: object) => Made]];
 
   it("keeps the wall's defines when three's own parameters bring defines, and setWall puts them back", () => {
     const m = wallMaterial({ mapping: 'world', material: { defines: { FOO: 1 } } });
