@@ -181,6 +181,58 @@ test('an element at devicePixelRatio 0.5 and a tiny scale draws, and says nothin
   await page.close();
 });
 
+test('a change of devicePixelRatio (a window moved to another screen) redraws the element at the new ratio, attributes unchanged', async ({ page }) => {
+  // Chromium's emulated ratio (CDP) changes devicePixelRatio but fires no media query
+  // change, which a real move to another screen does: the page's resolution queries are
+  // recorded, and their change listeners called, as the browser would call them.
+  await page.addInitScript(() => {
+    const listeners = new Set<EventListenerOrEventListenerObject>();
+    const real = window.matchMedia.bind(window);
+    window.matchMedia = (query: string) => {
+      const m = real(query);
+      if (/resolution/.test(query)) {
+        const add = m.addEventListener.bind(m), remove = m.removeEventListener.bind(m);
+        m.addEventListener = (type: string, f: EventListenerOrEventListenerObject) => (listeners.add(f), add(type, f));
+        m.removeEventListener = (type: string, f: EventListenerOrEventListenerObject) => (listeners.delete(f), remove(type, f));
+      }
+      return m;
+    };
+    (window as unknown as { resolutionListeners: typeof listeners }).resolutionListeners = listeners;
+  });
+  await page.goto('/pages/renderer.html');
+  await page.evaluate(async () => {
+    document.body.innerHTML = '<stochastic-wall id="moved" view="bricks" style="width: 200px; height: 100px"></stochastic-wall>';
+    const module = '/src/element.ts';
+    await import(module);
+  });
+  const canvas = () => page.evaluate(() => {
+    const c = document.getElementById('moved')!.shadowRoot!.querySelector('canvas')!;
+    return { width: c.width, height: c.height, frames: (document.getElementById('moved') as HTMLElement & { frames: number }).frames };
+  });
+  await expect.poll(async () => (await canvas()).frames, { timeout: 20_000 }).toBeGreaterThan(0);
+  expect(await canvas()).toMatchObject({ width: 200, height: 100 });
+  const cdp = await page.context().newCDPSession(page);
+  for (const ratio of [2.5, 0.5, 1]) {
+    const before = (await canvas()).frames;
+    await cdp.send('Emulation.setDeviceMetricsOverride', { width: 640, height: 400, deviceScaleFactor: ratio, mobile: false });
+    expect(await page.evaluate(() => devicePixelRatio)).toBe(ratio);
+    // One query watched at a time, set again for the new ratio after each change.
+    const watched = await page.evaluate(() => {
+      const listeners = (window as unknown as { resolutionListeners: Set<EventListener> }).resolutionListeners;
+      const count = listeners.size;
+      for (const f of [...listeners]) f(new Event('change'));
+      return count;
+    });
+    expect(watched).toBe(1);
+    await expect.poll(canvas, { timeout: 20_000 }).toMatchObject({ width: Math.round(200 * ratio), height: Math.round(100 * ratio) });
+    expect((await canvas()).frames).toBeGreaterThan(before);
+    expect((await state(page, 'moved')).distinct).toBeGreaterThan(10);
+  }
+  // The last element gone, nothing is watched.
+  await page.evaluate(() => document.getElementById('moved')!.remove());
+  expect(await page.evaluate(() => (window as unknown as { resolutionListeners: Set<unknown> }).resolutionListeners.size)).toBe(0);
+});
+
 test('a lost context is said in every box, and the walls come back when it is restored', async ({ page }) => {
   await page.addInitScript(() => {
     const get = HTMLCanvasElement.prototype.getContext;

@@ -62,6 +62,22 @@ function sharedRenderer(fresh = false): WallRenderer {
   return shared;
 }
 
+/**
+ * The page's resolution in force (devicePixelRatio: a window moved to another screen, a
+ * zoom), watched while an element is on the page: a change redraws every element at the
+ * new ratio, and the watch is set again for it.
+ */
+let resolution: MediaQueryList | null = null;
+function watchResolution(on: boolean): void {
+  resolution?.removeEventListener('change', resolutionChanged);
+  resolution = on && typeof matchMedia === 'function' ? matchMedia(`(resolution: ${devicePixelRatio || 1}dppx)`) : null;
+  resolution?.addEventListener('change', resolutionChanged);
+}
+function resolutionChanged(): void {
+  watchResolution(true);
+  live.forEach((e) => e.contextChanged());
+}
+
 /** The <stochastic-wall> element. */
 export class StochasticWallElement extends Base {
   static readonly observedAttributes = ['seed', 'colors', 'max-line', 'view', 'samples', 'antialias', 'shading', 'scale', 'x', 'y', 'interactive'];
@@ -112,6 +128,7 @@ export class StochasticWallElement extends Base {
     this.context = canvas.getContext('2d');
     this.connected = true;
     live.add(this);
+    if (live.size === 1) watchResolution(true);
     try {
       sharedRenderer();
     } catch (e) {
@@ -133,6 +150,7 @@ export class StochasticWallElement extends Base {
     this.resizes?.disconnect();
     this.sightings?.disconnect();
     live.delete(this);
+    if (live.size === 0) watchResolution(false);
     if (live.size === 0 && shared) {
       shared.dispose();
       shared = null;
@@ -146,7 +164,7 @@ export class StochasticWallElement extends Base {
     if (this.connected && shared) this.apply();
   }
 
-  /** The shared context was lost or restored: say so, or draw again. */
+  /** The shared context was lost or restored, or the page's resolution changed: say so, or draw again. */
   contextChanged(): void {
     this.show(this.refused || (shared?.contextLost ? LOST : ''));
     this.redraw();
