@@ -18,6 +18,7 @@ declare global {
       smallBuffer(): Check & { canvas: number[]; buffer: number[] };
       reducedResolution(): { bad: Record<string, number>; back: boolean; low: number };
       compiledCheck(): (boolean | string)[];
+      polluted(): { same: boolean[]; errors: string[] };
       offscreen(): boolean;
     };
   }
@@ -155,4 +156,9 @@ test('compiled() says whether set() would compile a program first, and checks it
 test('an OffscreenCanvas takes a renderer too (a worker can draw), and draws the same pixels', async ({ page }) => {
   await openRendererPage(page);
   expect(await page.evaluate(() => window.rendererTest.offscreen())).toBe(true);
+});
+
+test('ten fields set on Object.prototype change no picture: the plain wall, a tileable one, a tone map', async ({ page }) => {
+  await openRendererPage(page);
+  expect(await page.evaluate(() => window.rendererTest.polluted())).toEqual({ same: [true, true, true], errors: [] });
 });

@@ -443,4 +443,43 @@ function compiledCheck(): (boolean | string)[] {
   return out;
 }
 
-Object.assign(window, { rendererTest: { views, seams, badInput, attacks, disposeLoop, lostBeforeEvent, smallBuffer, reducedResolution, compiledCheck, offscreen, ready: true } });
+/**
+ * The same pictures with ten fields set on Object.prototype (as a page's other code may
+ * set them): a plain wall, a tileable one, a tone map, drawn with and without the fields,
+ * and whether each pair is the same, pixel for pixel.
+ */
+function polluted(): { same: boolean[]; errors: string[] } {
+  const tone = Object.assign(document.createElement('canvas'), { width: 4, height: 4 });
+  const g = tone.getContext('2d')!;
+  g.fillStyle = '#c84';
+  g.fillRect(0, 0, 2, 4);
+  const pictures = () => [
+    draw('shaded', { x: 3.5, y: -2, scale: 12 }, 48, 32).px,
+    draw('bricks', { x: 3.5, y: -2, scale: 12 }, 48, 32, { width: 8, height: 6 }).px,
+    (() => {
+      const canvas = document.createElement('canvas');
+      const r = createWallRenderer(canvas, { seed: 5, toneMap: { image: tone, cells: 8 }, samples: 2 });
+      r.resize(48, 32);
+      r.render({ x: 0, y: 0, scale: 12 });
+      const px = pixelsOf(canvas);
+      r.dispose();
+      return px;
+    })(),
+  ];
+  const clean = pictures().map(sum);
+  const keys = ['scale', 'color', 'length', 'src', 'width', 'height', 'min', 'mag', 'wrap', 'type'];
+  const proto = Object.prototype as Record<string, unknown>;
+  const errors: string[] = [];
+  let dirty: number[] = [];
+  keys.forEach((k, n) => (proto[k] = n + 1));
+  try {
+    dirty = pictures().map(sum);
+  } catch (e) {
+    errors.push(String(e));
+  } finally {
+    for (const k of keys) delete proto[k];
+  }
+  return { same: clean.map((c, k) => c === dirty[k]), errors };
+}
+
+Object.assign(window, { rendererTest: { polluted, views, seams, badInput, attacks, disposeLoop, lostBeforeEvent, smallBuffer, reducedResolution, compiledCheck, offscreen, ready: true } });

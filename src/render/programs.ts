@@ -5,6 +5,13 @@ import { resolveIncludes } from '../library/include.js';
 import { PROGRAM_MAPS, type ProgramMap } from '../library/maps.js';
 import { compiledDefines, type Compiled } from '../library/settings.js';
 
+/**
+ * `fields` as an object without a prototype, for twgl.js, which reads its options and
+ * uniforms with `for...in` and by name: a field set on Object.prototype (by a page's other
+ * code) never reaches it.
+ */
+export const bare = <T extends object>(fields: T): T => Object.assign(Object.create(null) as T, fields);
+
 /** A full-screen triangle from gl_VertexID: no vertex buffer needed. */
 export const FULLSCREEN_VERTEX = `#version 300 es
 void main() {
@@ -43,7 +50,7 @@ export function viewFragment(k: ProgramKey): string {
  */
 export function compileProgram(gl: WebGL2RenderingContext, fragment: string): twgl.ProgramInfo {
   let log = '';
-  const program = twgl.createProgramInfo(gl, [FULLSCREEN_VERTEX, fragment], { errorCallback: (m: string) => (log += m + '\n') });
+  const program = twgl.createProgramInfo(gl, [FULLSCREEN_VERTEX, fragment], bare({ errorCallback: (m: string) => (log += m + '\n') }));
   if (program) return program;
   // Compile the fragment shader alone for its info log, and show where it points.
   const shader = gl.createShader(gl.FRAGMENT_SHADER)!;

@@ -9,7 +9,7 @@ import * as twgl from 'twgl.js';
 import { COORD_LIMIT, wallOptions } from '../core/wall.js';
 import { checkBelow, checkBoolean, checkInteger, checkOptions, formatValue } from '../core/check.js';
 import { packShading, presets, shadingOption, type PresetName, type Shading, type ShadingChanges } from '../core/shading.js';
-import { compileProgram, viewFragment, type ProgramKey } from './programs.js';
+import { bare, compileProgram, viewFragment, type ProgramKey } from './programs.js';
 import type { Period } from '../tileable/period.js';
 import { tileableOption } from '../tileable/option.js';
 import { compiledFor, wallParams } from '../library/settings.js';
@@ -324,10 +324,10 @@ export class WallRenderer {
     if (this.edges?.wall !== wall) {
       const gl = this.gl;
       if (this.edges) gl.deleteTexture(this.edges.texture);
-      const texture = twgl.createTexture(gl, {
+      const texture = twgl.createTexture(gl, bare({
         src: Uint8Array.from(wall.blocks), width: 3 * (wall.width / 2), height: wall.height / 2,
         internalFormat: gl.RGBA8UI, format: gl.RGBA_INTEGER, type: gl.UNSIGNED_BYTE, min: gl.NEAREST, mag: gl.NEAREST, wrap: gl.CLAMP_TO_EDGE, auto: false, flipY: 0,
-      });
+      }));
       this.edges = { wall, texture };
     }
     return this.edges.texture;
@@ -338,7 +338,7 @@ export class WallRenderer {
     let t = this.maps.get(source);
     if (!t) {
       const gl = this.gl;
-      t = twgl.createTexture(gl, { src: source as TexImageSource & HTMLImageElement, wrap, min: gl.LINEAR, mag: gl.LINEAR, auto: false, flipY: 1 });
+      t = twgl.createTexture(gl, bare({ src: source as TexImageSource & HTMLImageElement, wrap, min: gl.LINEAR, mag: gl.LINEAR, auto: false, flipY: 1 }));
       this.maps.set(source, t);
     }
     return t;
@@ -382,7 +382,7 @@ export class WallRenderer {
     let t = this.targets.get(kind);
     if (t?.width !== w || t.height !== h) {
       this.free(kind);
-      const texture = twgl.createTexture(gl, { width: w, height: h, internalFormat: kind === 'float' ? gl.RGBA32F : gl.RGBA8, min: gl.NEAREST, mag: gl.NEAREST, wrap: gl.CLAMP_TO_EDGE, auto: false });
+      const texture = twgl.createTexture(gl, bare({ width: w, height: h, internalFormat: kind === 'float' ? gl.RGBA32F : gl.RGBA8, min: gl.NEAREST, mag: gl.NEAREST, wrap: gl.CLAMP_TO_EDGE, auto: false }));
       const framebuffer = gl.createFramebuffer()!;
       gl.bindFramebuffer(gl.FRAMEBUFFER, framebuffer);
       gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_2D, texture, 0);
@@ -468,7 +468,7 @@ export class WallRenderer {
       gl.viewport(0, 0, vw, vh);
       gl.useProgram(this.program.program);
       gl.bindVertexArray(this.vao);
-      twgl.setUniforms(this.program, {
+      twgl.setUniforms(this.program, bare({
         u_origin: [ox, oy],
         u_offset: [x - ox, y - oy],
         u_pixel: [left - Math.floor(width / 2), bottom - Math.floor(height / 2)],
@@ -478,7 +478,7 @@ export class WallRenderer {
         ...(s.toneMap ? { wallToneMap: this.map(s.toneMap.image, gl.REPEAT), wallToneMapCells: s.toneMap.cells } : {}),
         ...(s.stampMap ? { wallStampMap: this.map(s.stampMap, gl.CLAMP_TO_EDGE) } : {}),
         ...(s.tileable ? { wallEdgeMap: this.edgeMap(s.tileable), wallEdgeBlocks: [s.tileable.width / 2, s.tileable.height / 2] } : {}),
-      });
+      }));
       gl.drawArrays(gl.TRIANGLES, 0, 3);
     } catch (e) {
       if (this.contextLost) return;
