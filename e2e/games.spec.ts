@@ -110,6 +110,15 @@ for (const release of RELEASES) test.describe(`three.js for games (three r${rele
     expect(r.refused).toBe('RangeError: scale must be a number in (0, 1048576], got -1');
   });
 
+  test("every tileable wall's edge map is freed on the GPU by the dispose() of what made it: bakes, 100 changes of period, the material", async ({ page }) => {
+    const r = await call(page, 'textureCounts');
+    console.log(`textures: ${JSON.stringify(r)}`);
+    expect(r.afterBakes).toBe(r.start);
+    // While drawn: the material's one edge map (and the draw's own targets), never one per change.
+    expect(r.during).toBeLessThanOrEqual(r.start + 3);
+    expect(r.afterChanges).toBe(r.start);
+  });
+
   test('bakeWallTextures: a tileable period wraps with no seam; the baked maps on a plane match wallMaterial', async ({ page }) => {
     const s = await call(page, 'bakedSeam');
     console.log(`baked seam: ${JSON.stringify(s)}`);

@@ -368,4 +368,32 @@ function mappingMs(w: number, h: number, frames: number): Record<string, number[
   return out;
 }
 
-Object.assign(window, { gamesTest: { revision: THREE.REVISION, mappingMs, bakedMipmaps, clones, worldView, worldIgnoresUvs, instances, triplanarBox, squareCells, bases, chained, live, bakedSeam, bakedAgainstMaterial, ready: true } });
+/**
+ * The textures renderer.info counts while a game changes and bakes tileable walls: at
+ * the start, after three bakes of a tileable period each disposed, and after 100
+ * setWall changes of the period (each drawn), the material disposed.
+ */
+function textureCounts(): { start: number; afterBakes: number; during: number; afterChanges: number } {
+  const textures = () => renderer.info.memory.textures;
+  const camera = ortho(1, 1);
+  // What the renderer makes once for itself (three's own lookup tables) is counted first.
+  const warm = wallMaterial({ seed: 3 });
+  draw([new THREE.Mesh(new THREE.PlaneGeometry(2, 2), warm)], camera, 8, 8);
+  warm.dispose();
+  const start = textures();
+  for (let k = 0; k < 3; k++) bakeWallTextures(renderer, { seed: 3, tileable: { width: 8, height: 6 }, size: 16 }).dispose();
+  const afterBakes = textures();
+  const m = wallMaterial({ seed: 3, tileable: { width: 8, height: 8 } });
+  const plane = new THREE.Mesh(new THREE.PlaneGeometry(2, 2), m);
+  let during = 0;
+  for (let k = 0; k < 100; k++) {
+    m.setWall({ tileable: k % 3 === 2 ? null : { width: 8 + 2 * (k % 5), height: 8 } });
+    draw([plane], camera, 8, 8);
+    during = Math.max(during, textures());
+  }
+  m.dispose();
+  plane.geometry.dispose();
+  return { start, afterBakes, during, afterChanges: textures() };
+}
+
+Object.assign(window, { gamesTest: { textureCounts, revision: THREE.REVISION, mappingMs, bakedMipmaps, clones, worldView, worldIgnoresUvs, instances, triplanarBox, squareCells, bases, chained, live, bakedSeam, bakedAgainstMaterial, ready: true } });

@@ -40,20 +40,45 @@ export interface WallUniforms {
 /** What every wall material adds to its three.js class: `setWall` changes uniforms when they carry the change, and recompiles when the dapping kind, the features, the mapping or the tileable wall change. */
 export type WallMaterialFields = WallFields<WallUniforms>;
 
-/** The edge map of each tileable wall, shared by every material drawing it. */
-const edgeMaps = new WeakMap<Period, DataTexture>();
-function edgeMap(period: Period): DataTexture {
-  let t = edgeMaps.get(period);
-  if (!t) {
+/**
+ * The edge map of each tileable wall, shared by the uniforms of every material drawing
+ * it, and freed on the GPU when the last of them lets it go (another wall, or its
+ * material's dispose()): a 4096^2 period's map is about 48 MiB.
+ */
+const edgeMaps = new Map<Period, { texture: DataTexture; users: Set<WallUniforms> }>();
+/** The period whose edge map each material's uniforms hold. */
+const held = new WeakMap<WallUniforms, Period>();
+
+/** The edge map of `period` held by `u` (null: none), the one it held before let go. */
+function holdEdgeMap(u: WallUniforms, period: Period | null): DataTexture | null {
+  if (held.get(u) !== period) releaseEdgeMap(u);
+  if (!period) return null;
+  let e = edgeMaps.get(period);
+  if (!e) {
     const b = period.blocks;
-    t = new DataTexture(new Uint8Array(b.buffer, b.byteOffset, b.length), (3 * period.width) / 2, period.height / 2, RGBAIntegerFormat, UnsignedByteType);
-    t.internalFormat = 'RGBA8UI';
-    t.magFilter = t.minFilter = NearestFilter;
-    t.generateMipmaps = false;
-    t.needsUpdate = true;
-    edgeMaps.set(period, t);
+    const texture = new DataTexture(new Uint8Array(b.buffer, b.byteOffset, b.length), (3 * period.width) / 2, period.height / 2, RGBAIntegerFormat, UnsignedByteType);
+    texture.internalFormat = 'RGBA8UI';
+    texture.magFilter = texture.minFilter = NearestFilter;
+    texture.generateMipmaps = false;
+    texture.needsUpdate = true;
+    edgeMaps.set(period, (e = { texture, users: new Set() }));
   }
-  return t;
+  e.users.add(u);
+  held.set(u, period);
+  return e.texture;
+}
+
+/** Lets go of the edge map `u` holds; the last to let go frees it. */
+function releaseEdgeMap(u: WallUniforms): void {
+  const period = held.get(u);
+  if (!period) return;
+  held.delete(u);
+  const e = edgeMaps.get(period)!;
+  e.users.delete(u);
+  if (e.users.size === 0) {
+    e.texture.dispose();
+    edgeMaps.delete(period);
+  }
 }
 
 /** New uniforms holding `m`. */
@@ -72,7 +97,7 @@ function writeUniforms(u: WallUniforms, m: MaterialSettings): void {
   u.wallScale.value.set(...m.scale);
   u.wallSharpness.value = m.sharpness;
   u.wallShading.value.set(m.shading);
-  u.wallEdgeMap.value = m.period && edgeMap(m.period);
+  u.wallEdgeMap.value = holdEdgeMap(u, m.period);
   u.wallEdgeBlocks.value.set(m.period ? m.period.width / 2 : 1, m.period ? m.period.height / 2 : 1);
 }
 
@@ -149,7 +174,7 @@ const walls = /* @__PURE__ */ wallClasses<WallUniforms>({
     w.wallScale.value.copy(u.wallScale.value);
     w.wallSharpness.value = u.wallSharpness.value;
     w.wallShading.value.set(u.wallShading.value);
-    w.wallEdgeMap.value = u.wallEdgeMap.value;
+    // The edge map follows the period, which the copy's options already gave (holdEdgeMap).
     w.wallEdgeBlocks.value.copy(u.wallEdgeBlocks.value);
   },
   compileKey: (m) => JSON.stringify(wallDefines(m)),
@@ -180,7 +205,10 @@ const walls = /* @__PURE__ */ wallClasses<WallUniforms>({
       },
     });
   },
-  created: (material) => sayWhenOnWebGPU(material as unknown as Material, 'wallMaterial', 'as a plain white material'),
+  created(material) {
+    sayWhenOnWebGPU(material as unknown as Material, 'wallMaterial', 'as a plain white material');
+    (material as unknown as Material).addEventListener('dispose', () => releaseEdgeMap(material.wall));
+  },
   copied(material, source) {
     const user = userHooks.get(source);
     if (user) userHooks.set(material, user);
@@ -231,12 +259,15 @@ void main() {
 
 /** An unlit ShaderMaterial of the wall with settings `m`, its fragment's main body `main` (after FRAGMENT_HEAD), and `defines` added. */
 export function unlitWallMaterial(m: MaterialSettings, defines: Record<string, number>, main: string): ShaderMaterial {
-  return new ShaderMaterial({
-    uniforms: { ...newUniforms(m) },
+  const u = newUniforms(m);
+  const material = new ShaderMaterial({
+    uniforms: { ...u },
     defines: { ...wallDefines(m), ...defines },
     vertexShader: UNLIT_VERTEX,
     fragmentShader: `${FRAGMENT_HEAD}\nvoid main() {\n${main}\n}`,
   });
+  material.addEventListener('dispose', () => releaseEdgeMap(u));
+  return material;
 }
 
 /**
