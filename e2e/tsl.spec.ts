@@ -14,6 +14,7 @@ declare global {
       againstGame(backend: string, kind: string, options: object, base?: string): Promise<Comparison & { type: string; clone: number; cloneChanged: number; originalAfter: number; ownUniforms: boolean }>;
       programs(backend: string): Promise<{ firstDraw: number; afterUniforms: number; newFeatures: number; pictureChanged: number; fromScratch: number }>;
       mismatch(): Promise<string[]>;
+      nodeOnWebGL(): string;
       brickNode(backend: string, c: object): Promise<{ checked: number; bad: number; first: string }>;
       readme(code: string): Promise<{ backend: string; distinct: number; mean: number; frames: number }>;
     };
@@ -104,12 +105,14 @@ for (const backend of ['webgpu', 'webgl2']) {
   });
 }
 
-test('wallMaterial and wallShaderMaterial under WebGPURenderer say once that stochastic-wall/tsl is the one to use', async ({ page }) => {
+test('wallMaterial and wallShaderMaterial under WebGPURenderer say once that stochastic-wall/tsl is the one to use; wallNodeMaterial under WebGLRenderer says the converse', async ({ page }) => {
   await openPage(page);
   const said = await page.evaluate(() => window.tslTest.mismatch());
   expect(said).toHaveLength(2);
   expect(said[0]).toMatch(/wallMaterial is for WebGLRenderer.*Use wallNodeMaterial from stochastic-wall\/tsl/);
   expect(said[1]).toMatch(/wallShaderMaterial is for WebGLRenderer/);
+  // And the converse: a node material on WebGLRenderer says what to use, not three's unnamed TypeError.
+  expect(await page.evaluate(() => window.tslTest.nodeOnWebGL())).toBe("TypeError: stochastic-wall/tsl: WallNodeMaterial is for three's WebGPURenderer (both of its backends); on WebGLRenderer draw the wall with wallMaterial from stochastic-wall/three (the same options)");
 });
 
 for (const gpu of [true, false]) {

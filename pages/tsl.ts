@@ -400,4 +400,18 @@ async function brickNode(backend: 'webgpu' | 'webgl2', c: { seed: number; colors
   return { checked, bad, first };
 }
 
-Object.assign(window, { tslTest: { bakedNode, againstGame, against, programs, mismatch, frameMs, picture, readme, brickNode, ready: true } });
+/** wallNodeMaterial drawn by three's WebGLRenderer: what the render throws. */
+function nodeOnWebGL(): string {
+  const renderer = new THREE.WebGLRenderer();
+  try {
+    const scene = new THREE.Scene().add(new THREE.Mesh(new THREE.PlaneGeometry(2, 2), wallNodeMaterial({ seed: 2 })));
+    renderer.render(scene, new THREE.OrthographicCamera(-1, 1, 1, -1, 0.1, 10).translateZ(2));
+    return 'drew';
+  } catch (e) {
+    return String(e);
+  } finally {
+    renderer.dispose();
+  }
+}
+
+Object.assign(window, { tslTest: { nodeOnWebGL, bakedNode, againstGame, against, programs, mismatch, frameMs, picture, readme, brickNode, ready: true } });

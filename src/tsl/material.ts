@@ -155,6 +155,17 @@ const walls = /* @__PURE__ */ wallClasses<WallNodeUniforms>({
   },
   compileKey: (m) => JSON.stringify([m.defines, m.mapping]),
   compile: (material, m) => build(material as unknown as NodeMaterial & WallNodeMaterialFields, m),
+  made(cls) {
+    // WebGLRenderer (not WebGPURenderer) calls a material's onBeforeRender before it builds
+    // the program, which for a node material fails deep in three with an unnamed TypeError.
+    Object.defineProperty(cls.prototype, 'onBeforeRender', {
+      configurable: true,
+      writable: true,
+      value(this: NodeMaterial, renderer: { isWebGLRenderer?: boolean } | undefined) {
+        if (renderer?.isWebGLRenderer) throw new TypeError(`stochastic-wall/tsl: ${this.constructor.name} is for three's WebGPURenderer (both of its backends); on WebGLRenderer draw the wall with wallMaterial from stochastic-wall/three (the same options)`);
+      },
+    });
+  },
 });
 
 type WallNodeClass<B extends new () => NodeMaterial> = new (options?: WallMaterialOptions & { material?: object | undefined }) => InstanceType<B> & WallNodeMaterialFields;
