@@ -233,6 +233,37 @@ test('a change of devicePixelRatio (a window moved to another screen) redraws th
   expect(await page.evaluate(() => (window as unknown as { resolutionListeners: Set<unknown> }).resolutionListeners.size)).toBe(0);
 });
 
+test('the only element moved to another parent keeps the shared context; removed, it lets it go', async ({ page }) => {
+  await page.addInitScript(() => {
+    const get = HTMLCanvasElement.prototype.getContext;
+    (window as unknown as { contexts: number }).contexts = 0;
+    HTMLCanvasElement.prototype.getContext = function (this: HTMLCanvasElement, type: string, ...rest: unknown[]) {
+      if (type === 'webgl2') (window as unknown as { contexts: number }).contexts++;
+      return (get as (...a: unknown[]) => unknown).call(this, type, ...rest);
+    } as typeof get;
+  });
+  await page.goto('/pages/renderer.html');
+  await page.evaluate(async () => {
+    document.body.innerHTML = '<div id="a"><stochastic-wall id="moving" view="bricks" style="width: 80px; height: 60px"></stochastic-wall></div><div id="b"></div>';
+    const module = '/src/element.ts';
+    await import(module);
+  });
+  await expect.poll(async () => (await state(page, 'moving')).frames, { timeout: 20_000 }).toBeGreaterThan(0);
+  for (let k = 0; k < 5; k++) {
+    const frames = (await state(page, 'moving')).frames;
+    await page.evaluate((k) => document.getElementById(k % 2 ? 'a' : 'b')!.append(document.getElementById('moving')!), k);
+    await expect.poll(async () => (await state(page, 'moving')).frames, { timeout: 20_000 }).toBeGreaterThan(frames);
+    expect((await state(page, 'moving')).error).toBe('');
+  }
+  const contexts = () => page.evaluate(() => (window as unknown as { contexts: number }).contexts);
+  expect(await contexts()).toBe(1);
+  // Removed for good, the context goes; an element added later makes a new one.
+  await page.evaluate(() => document.getElementById('moving')!.remove());
+  await page.evaluate(() => document.body.insertAdjacentHTML('beforeend', '<stochastic-wall id="later" view="bricks" style="width: 80px; height: 60px"></stochastic-wall>'));
+  await expect.poll(async () => (await state(page, 'later')).frames, { timeout: 20_000 }).toBeGreaterThan(0);
+  expect(await contexts()).toBe(2);
+});
+
 test('a lost context is said in every box, and the walls come back when it is restored', async ({ page }) => {
   await page.addInitScript(() => {
     const get = HTMLCanvasElement.prototype.getContext;

@@ -150,10 +150,16 @@ export class StochasticWallElement extends Base {
     this.resizes?.disconnect();
     this.sightings?.disconnect();
     live.delete(this);
-    if (live.size === 0) watchResolution(false);
-    if (live.size === 0 && shared) {
-      shared.dispose();
-      shared = null;
+    if (live.size === 0) {
+      watchResolution(false);
+      // Not at once: an element moved to another parent is disconnected, then connected in
+      // the same task, and keeps the shared context (no new context, no programs compiled again).
+      queueMicrotask(() => {
+        if (live.size === 0 && shared) {
+          shared.dispose();
+          shared = null;
+        }
+      });
     }
     this.canvas?.remove();
     this.canvas = null;
