@@ -264,6 +264,45 @@ test('the only element moved to another parent keeps the shared context; removed
   expect(await contexts()).toBe(2);
 });
 
+test('the tileable attribute draws a period that repeats, refuses a bad one by name, and "none" goes back to the unbounded wall', async ({ page }) => {
+  await page.goto('/pages/renderer.html');
+  await page.evaluate(async () => {
+    document.body.innerHTML = '<stochastic-wall id="tiles" tileable="8x6" view="bricks" scale="4" style="width: 96px; height: 24px"></stochastic-wall><stochastic-wall id="plain" view="bricks" scale="4" style="width: 96px; height: 24px"></stochastic-wall>';
+    const module = '/src/element.ts';
+    await import(module);
+  });
+  // One period is 8 cells, 32 pixels: the picture's columns repeat every 32 pixels.
+  const repeats = (id: string) => page.evaluate((id) => {
+    const c = document.getElementById(id)!.shadowRoot!.querySelector('canvas')!;
+    const d = c.getContext('2d')!.getImageData(0, 0, c.width, c.height).data;
+    let same = 0, all = 0;
+    for (let y = 0; y < c.height; y++) for (let x = 0; x + 32 < c.width; x++) {
+      const a = 4 * (y * c.width + x), b = a + 4 * 32;
+      all++;
+      if (d[a] === d[b] && d[a + 1] === d[b + 1] && d[a + 2] === d[b + 2]) same++;
+    }
+    return same / all;
+  }, id);
+  await expect.poll(async () => (await state(page, 'tiles')).frames, { timeout: 20_000 }).toBeGreaterThan(0);
+  await expect.poll(async () => (await state(page, 'plain')).frames, { timeout: 20_000 }).toBeGreaterThan(0);
+  expect(await repeats('tiles')).toBe(1);
+  expect(await repeats('plain')).toBeLessThan(0.9);
+  expect((await state(page, 'tiles')).error).toBe('');
+  for (const [value, message] of [
+    ['8x5', 'tileable.height must be an even integer in [4, 4096]'],
+    ['big', 'tileable: "big" is not a period "WIDTHxHEIGHT" in cells (e.g. 16x16) or none'],
+    ['0x10x4', 'tileable: "0x10x4" is not a period'],
+  ] as const) {
+    await page.evaluate((v) => document.getElementById('tiles')!.setAttribute('tileable', v), value);
+    await expect.poll(async () => (await state(page, 'tiles')).error).toContain(message);
+  }
+  const frames = (await state(page, 'tiles')).frames;
+  await page.evaluate(() => document.getElementById('tiles')!.setAttribute('tileable', 'none'));
+  await expect.poll(async () => (await state(page, 'tiles')).frames).toBeGreaterThan(frames);
+  expect((await state(page, 'tiles')).error).toBe('');
+  expect(await repeats('tiles')).toBeLessThan(0.9);
+});
+
 test('a lost context is said in every box, and the walls come back when it is restored', async ({ page }) => {
   await page.addInitScript(() => {
     const get = HTMLCanvasElement.prototype.getContext;

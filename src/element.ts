@@ -16,6 +16,7 @@ import { checkCamera, createWallRenderer, SCALE_MAX, SCALE_MIN, MAX_CANVAS, type
 import { COORD_LIMIT } from './core/wall.js';
 import { shadingOption, type PresetName } from './core/shading.js';
 import { parseField } from './core/parse.js';
+import { quoted } from './core/check.js';
 
 const STYLE = `
 :host { display: block; position: relative; width: 300px; height: 150px; overflow: hidden; contain: content; }
@@ -27,9 +28,18 @@ p[hidden] { display: none; }
 /** Attribute name to renderer option, for the wall's own options. */
 const OPTIONS: Readonly<Record<string, keyof WallRendererOptions>> = { seed: 'seed', colors: 'colors', 'max-line': 'maxLine', view: 'view', samples: 'samples', antialias: 'antialias', shading: 'shading' };
 /** The options an element draws with where its attributes say nothing. */
-const DEFAULTS: WallRendererOptions = { seed: 0, colors: 4, maxLine: 2, view: 'shaded', samples: 1, antialias: true, shading: 'castle' };
+const DEFAULTS: WallRendererOptions = { seed: 0, colors: 4, maxLine: 2, view: 'shaded', samples: 1, antialias: true, shading: 'castle', tileable: null };
 
 const LOST = 'The WebGL context was lost (the GPU was reset or reclaimed): the wall comes back as soon as the browser restores it.';
+
+/** The tileable attribute's text: a period "WxH" in cells (the renderer checks the sides), or "none" (or empty) for the unbounded wall; RangeError naming it otherwise. */
+function parsePeriod(raw: string): { width: number; height: number } | null {
+  const text = raw.trim();
+  if (text === '' || /^none$/i.test(text)) return null;
+  const sides = /^([^x]+)x([^x]+)$/i.exec(text);
+  if (!sides) throw new RangeError(`tileable: ${quoted(raw)} is not a period "WIDTHxHEIGHT" in cells (e.g. 16x16) or none`);
+  return { width: parseField('tileable width', sides[1]!), height: parseField('tileable height', sides[2]!) };
+}
 
 /** A boolean attribute's text: "true" or "false" (any case, spaces around); RangeError naming it otherwise. */
 function parseSwitch(name: string, raw: string): boolean {
@@ -80,7 +90,7 @@ function resolutionChanged(): void {
 
 /** The <stochastic-wall> element. */
 export class StochasticWallElement extends Base {
-  static readonly observedAttributes = ['seed', 'colors', 'max-line', 'view', 'samples', 'antialias', 'shading', 'scale', 'x', 'y', 'interactive'];
+  static readonly observedAttributes = ['seed', 'colors', 'max-line', 'view', 'samples', 'antialias', 'shading', 'tileable', 'scale', 'x', 'y', 'interactive'];
   private readonly root: ShadowRoot;
   private canvas: HTMLCanvasElement | null = null;
   private context: CanvasRenderingContext2D | null = null;
@@ -190,6 +200,8 @@ export class StochasticWallElement extends Base {
         if (raw === null) continue;
         options[option] = option === 'view' || option === 'shading' ? raw.trim() : option === 'antialias' ? parseSwitch(attr, raw) : parseField(attr, raw, attr === 'max-line');
       }
+      const period = this.getAttribute('tileable');
+      if (period !== null) options.tileable = parsePeriod(period);
       const read = (attr: string, fallback: number) => {
         const raw = this.getAttribute(attr);
         return raw === null ? fallback : parseField(attr, raw);
