@@ -3,7 +3,7 @@
 // on WebGPURenderer's two backends (WGSL on WebGPU, GLSL on its WebGL2 fallback), frames
 // interleaved in one run: medians and ratios to the GLSL path. Then what each mapping of
 // the three.js materials costs (pages/games.ts: a box and a sphere): uv, world,
-// triplanar, medians and ratios to uv.
+// triplanar, medians and ratios to uv. Then a bake's first time against the next.
 import { launchChromium } from '../scripts/browser.js';
 import { serve } from '../scripts/serve.js';
 
@@ -37,6 +37,13 @@ try {
   console.log('| mapping | frame ms | x uv |');
   console.log('| --- | --- | --- |');
   for (const [mapping, t] of Object.entries(m)) console.log(`| ${mapping} | ${median(t).toFixed(1)} | ${(median(t) / median(m.uv!)).toFixed(2)} |`);
+  // A bake compiles its five programs once per renderer: the bakes after the first draw only.
+  const b = await page.evaluate((n) => (window as any).gamesTest.bakeMs(n) as number[], Math.max(3, FRAMES));
+  console.log('\nbakeWallTextures on WebGLRenderer, 64 x 64 texels, bakes of the same kind in a row (other seeds): ms');
+  console.log('| bake | ms | x the first |');
+  console.log('| --- | --- | --- |');
+  console.log(`| first (compiles) | ${b[0]!.toFixed(1)} | 1.00 |`);
+  console.log(`| the others, median | ${median(b.slice(1)).toFixed(1)} | ${(median(b.slice(1)) / b[0]!).toFixed(3)} |`);
 } finally {
   await browser.close();
   await server.close();

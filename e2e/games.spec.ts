@@ -110,6 +110,13 @@ for (const release of RELEASES) test.describe(`three.js for games (three r${rele
     expect(r.refused).toBe('RangeError: scale must be a number in (0, 1048576], got -1');
   });
 
+  test('a bake compiles its programs once per renderer: a second of the same kind compiles nothing; a lost context is refused', async ({ page }) => {
+    const r = await call(page, 'bakePrograms');
+    expect(r.first).not.toBe(r.before);
+    expect(r.second).toBe(r.first);
+    expect(r.lost).toBe("Error: bakeWallTextures: the renderer's WebGL context is lost, so nothing can be drawn: bake again once the browser restores it (webglcontextrestored)");
+  });
+
   test("every tileable wall's edge map is freed on the GPU by the dispose() of what made it: bakes, 100 changes of period, the material", async ({ page }) => {
     const r = await call(page, 'textureCounts');
     console.log(`textures: ${JSON.stringify(r)}`);

@@ -396,4 +396,37 @@ function textureCounts(): { start: number; afterBakes: number; during: number; a
   return { start, afterBakes, during, afterChanges: textures() };
 }
 
-Object.assign(window, { gamesTest: { textureCounts, revision: THREE.REVISION, mappingMs, bakedMipmaps, clones, worldView, worldIgnoresUvs, instances, triplanarBox, squareCells, bases, chained, live, bakedSeam, bakedAgainstMaterial, ready: true } });
+/**
+ * The programs a bake leaves compiled (their ids), after a first bake and after a second
+ * of the same kind with another seed; then what a bake on a lost context says.
+ */
+function bakePrograms(): { before: string; first: string; second: string; lost: string } {
+  const ids = () => renderer.info.programs!.map((p) => p.id).join(',');
+  const before = ids();
+  bakeWallTextures(renderer, { seed: 3, size: 16 }).dispose();
+  const first = ids();
+  bakeWallTextures(renderer, { seed: 4, size: 16, origin: [8, 2] }).dispose();
+  const second = ids();
+  const lose = renderer.getContext().getExtension('WEBGL_lose_context')!;
+  lose.loseContext();
+  let lost = 'baked';
+  try {
+    bakeWallTextures(renderer, { seed: 3, size: 16 });
+  } catch (e) {
+    lost = String(e);
+  }
+  return { before, first, second, lost };
+}
+
+/** How long each of `n` bakes of the same kind (other seeds) takes, ms, from the call to a finished GPU: the first compiles, the others should not. */
+function bakeMs(n: number): number[] {
+  const gl = renderer.getContext();
+  return Array.from({ length: n }, (_, k) => {
+    const t0 = performance.now();
+    bakeWallTextures(renderer, { seed: 10 + k, size: 64 }).dispose();
+    gl.finish();
+    return performance.now() - t0;
+  });
+}
+
+Object.assign(window, { gamesTest: { bakeMs, bakePrograms, textureCounts, revision: THREE.REVISION, mappingMs, bakedMipmaps, clones, worldView, worldIgnoresUvs, instances, triplanarBox, squareCells, bases, chained, live, bakedSeam, bakedAgainstMaterial, ready: true } });

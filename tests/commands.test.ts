@@ -42,6 +42,9 @@ describe('README commands', () => {
     expect(out).toMatch(/WebGPU adapter: google swiftshader/);
     // What each three.js mapping costs, against uv.
     for (const mapping of ['uv', 'world', 'triplanar']) expect(out).toMatch(new RegExp(`^\\| ${mapping} \\| [\\d.]+ \\| [\\d.]+ \\|$`, 'm'));
+    // A bake's first time against the next ones of the same kind (its programs kept).
+    expect(out).toMatch(/^\| first \(compiles\) \| [\d.]+ \| 1\.00 \|$/m);
+    expect(out).toMatch(/^\| the others, median \| [\d.]+ \| [\d.]+ \|$/m);
     // The playground's PNG export, timed through its button.
     expect(out).toMatch(/^\| 300 x 300 \| [\d.]+ \| [\d.]+ \| [\d.]+ \|$/m);
     // The browser tests run on SwiftShader: the bench reports the device it timed.

@@ -8,7 +8,7 @@ import {
 } from 'three';
 import { formatValue } from '../core/check.js';
 import { bakeSettings, drawMaps, targetOptions, type BakedMap, type BakeOptions } from '../materials/bake.js';
-import { unlitWallMaterial } from './material.js';
+import { bakeMaterial } from './material.js';
 import { materialTileable } from '../tileable/option.js';
 
 export type { BakeOptions };
@@ -62,6 +62,7 @@ export function bakeWallTextures(renderer: WebGLRenderer, options?: BakeOptions)
     throw new TypeError(`bakeWallTextures takes renderer, a three.js WebGLRenderer (WebGPURenderer draws stochastic-wall/tsl), got ${formatValue(renderer)}`);
   }
   const { width: w, height: h, material: m, normalY, heightTexels: height, normalScale: [nx, ny] } = bakeSettings(options, renderer.capabilities.maxTextureSize, materialTileable);
+  if (renderer.getContext().isContextLost()) throw new Error('bakeWallTextures: the renderer\'s WebGL context is lost, so nothing can be drawn: bake again once the browser restores it (webglcontextrestored)');
   const wrap = m.period ? RepeatWrapping : ClampToEdgeWrapping;
   const anisotropy = renderer.capabilities.getMaxAnisotropy();
   const quad = new Mesh(new PlaneGeometry(2, 2));
@@ -70,7 +71,7 @@ export function bakeWallTextures(renderer: WebGLRenderer, options?: BakeOptions)
     renderer,
     view,
     (map) => new WebGLRenderTarget(w, h, { ...(targetOptions(map, height, THREE_CONSTANTS) as RenderTargetOptions), wrapS: wrap, wrapT: wrap, anisotropy }),
-    (map) => unlitWallMaterial(m, { WALL_NORMAL_Y: normalY }, `  WallFragment f = wallFragment();\n  WallSurface o = f.surface;\n  gl_FragColor = ${MAPS[map]};`),
+    (map) => bakeMaterial(renderer, m, { WALL_NORMAL_Y: normalY }, `  WallFragment f = wallFragment();\n  WallSurface o = f.surface;\n  gl_FragColor = ${MAPS[map]};`),
     new Vector2(nx, ny),
   );
 }

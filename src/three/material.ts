@@ -267,6 +267,30 @@ export function unlitWallMaterial(m: MaterialSettings, defines: Record<string, n
     fragmentShader: `${FRAGMENT_HEAD}\nvoid main() {\n${main}\n}`,
   });
   material.addEventListener('dispose', () => releaseEdgeMap(u));
+  uniformsOf.set(material, u);
+  return material;
+}
+const uniformsOf = new WeakMap<ShaderMaterial, WallUniforms>();
+
+/** The bake materials kept for each renderer, by what they compile: a bake of the same kind again compiles nothing. */
+const bakers = new WeakMap<object, Map<string, ShaderMaterial>>();
+
+/**
+ * The unlit material a bake on `renderer` draws one map with (as unlitWallMaterial), kept
+ * with its compiled program for the next bake of the same kind: its uniforms written
+ * with `m`. Its `dispose()` lets go of its tileable edge map only, and keeps the program.
+ */
+export function bakeMaterial(renderer: object, m: MaterialSettings, defines: Record<string, number>, main: string): ShaderMaterial {
+  let kept = bakers.get(renderer);
+  if (!kept) bakers.set(renderer, (kept = new Map()));
+  const key = JSON.stringify([wallDefines(m), defines, main]);
+  let material = kept.get(key);
+  if (!material) {
+    material = unlitWallMaterial(m, defines, main);
+    const u = uniformsOf.get(material)!;
+    material.dispose = () => void (u.wallEdgeMap.value = holdEdgeMap(u, null));
+    kept.set(key, material);
+  } else writeUniforms(uniformsOf.get(material)!, m);
   return material;
 }
 
