@@ -23,6 +23,18 @@ async function state(page: Page, id: string): Promise<{ frames: number; error: s
   }, id);
 }
 
+/** Counts the WebGL2 contexts the page makes, in `window.contexts`. */
+async function countContexts(page: Page): Promise<void> {
+  await page.addInitScript(() => {
+    const get = HTMLCanvasElement.prototype.getContext;
+    (window as unknown as { contexts: number }).contexts = 0;
+    HTMLCanvasElement.prototype.getContext = function (this: HTMLCanvasElement, type: string, ...rest: unknown[]) {
+      if (type === 'webgl2') (window as unknown as { contexts: number }).contexts++;
+      return (get as (...a: unknown[]) => unknown).call(this, type, ...rest);
+    } as typeof get;
+  });
+}
+
 /** A page of `n` small elements (seeds 0 .. n - 1), the module loaded from the sources. */
 async function gallery(page: Page, n: number): Promise<void> {
   await page.goto('/pages/renderer.html');
@@ -143,14 +155,7 @@ for (const n of [40, 100]) {
     const errors: string[] = [];
     page.on('pageerror', (e) => errors.push(e.message));
     page.on('console', (m) => m.type() === 'warning' && /WebGL/i.test(m.text()) && errors.push(m.text()));
-    await page.addInitScript(() => {
-      const get = HTMLCanvasElement.prototype.getContext;
-      (window as unknown as { contexts: number }).contexts = 0;
-      HTMLCanvasElement.prototype.getContext = function (this: HTMLCanvasElement, type: string, ...rest: unknown[]) {
-        if (type === 'webgl2') (window as unknown as { contexts: number }).contexts++;
-        return (get as (...a: unknown[]) => unknown).call(this, type, ...rest);
-      } as typeof get;
-    });
+    await countContexts(page);
     await gallery(page, n);
     await expect.poll(async () => {
       const all = await Promise.all(Array.from({ length: n }, (_, k) => state(page, `w${k}`)));
@@ -234,14 +239,7 @@ test('a change of devicePixelRatio (a window moved to another screen) redraws th
 });
 
 test('the only element moved to another parent keeps the shared context; removed, it lets it go', async ({ page }) => {
-  await page.addInitScript(() => {
-    const get = HTMLCanvasElement.prototype.getContext;
-    (window as unknown as { contexts: number }).contexts = 0;
-    HTMLCanvasElement.prototype.getContext = function (this: HTMLCanvasElement, type: string, ...rest: unknown[]) {
-      if (type === 'webgl2') (window as unknown as { contexts: number }).contexts++;
-      return (get as (...a: unknown[]) => unknown).call(this, type, ...rest);
-    } as typeof get;
-  });
+  await countContexts(page);
   await page.goto('/pages/renderer.html');
   await page.evaluate(async () => {
     document.body.innerHTML = '<div id="a"><stochastic-wall id="moving" view="bricks" style="width: 80px; height: 60px"></stochastic-wall></div><div id="b"></div>';
