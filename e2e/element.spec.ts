@@ -279,12 +279,11 @@ test('the tileable attribute draws a period that repeats, refuses a bad one by n
       all++;
       if (d[a] === d[b] && d[a + 1] === d[b + 1] && d[a + 2] === d[b + 2]) same++;
     }
-    return same / all;
+    return all ? same / all : NaN;
   }, id);
-  await expect.poll(async () => (await state(page, 'tiles')).frames, { timeout: 20_000 }).toBeGreaterThan(0);
-  await expect.poll(async () => (await state(page, 'plain')).frames, { timeout: 20_000 }).toBeGreaterThan(0);
-  expect(await repeats('tiles')).toBe(1);
-  expect(await repeats('plain')).toBeLessThan(0.9);
+  // Polled: a first frame may come before the box has its size.
+  await expect.poll(() => repeats('tiles'), { timeout: 20_000 }).toBe(1);
+  await expect.poll(() => repeats('plain'), { timeout: 20_000 }).toBeLessThan(0.9);
   expect((await state(page, 'tiles')).error).toBe('');
   for (const [value, message] of [
     ['8x5', 'tileable.height must be an even integer in [4, 4096]'],
@@ -294,11 +293,11 @@ test('the tileable attribute draws a period that repeats, refuses a bad one by n
     await page.evaluate((v) => document.getElementById('tiles')!.setAttribute('tileable', v), value);
     await expect.poll(async () => (await state(page, 'tiles')).error).toContain(message);
   }
-  const frames = (await state(page, 'tiles')).frames;
+  // A refused attribute still redraws the last good picture (a frame that may come after
+  // the next change): the unbounded wall is waited for, not a frame count.
   await page.evaluate(() => document.getElementById('tiles')!.setAttribute('tileable', 'none'));
-  await expect.poll(async () => (await state(page, 'tiles')).frames).toBeGreaterThan(frames);
+  await expect.poll(() => repeats('tiles'), { timeout: 20_000 }).toBeLessThan(0.9);
   expect((await state(page, 'tiles')).error).toBe('');
-  expect(await repeats('tiles')).toBeLessThan(0.9);
 });
 
 test('a lost context is said in every box, and the walls come back when it is restored', async ({ page }) => {
