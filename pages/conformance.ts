@@ -8,7 +8,7 @@ import { chunks as CHUNKS } from '../src/glsl.js';
 import { drawFloat as drawFloatIn } from './float.js';
 import { compareBricks, compareTiles, type BrickCase, type TileCase } from './reference.js';
 import { resolveIncludes } from '../src/library/include.js';
-import { FULLSCREEN_VERTEX, fragmentSource, compileProgram } from '../src/render/programs.js';
+import { fragmentSource, compileProgram } from '../src/render/programs.js';
 import { buildLibrary, buildShaderToy } from '../src/library/shadertoy.js';
 import { createWallRenderer, VIEWS, type WallRenderer } from '../src/render/renderer.js';
 

@@ -212,6 +212,16 @@ vec3 wallShoulder(vec3 c) {
   return c * (t / m);
 }
 
+// The footprint a term is filtered over: the one given, or none (a point) when
+// WALL_ANTIALIAS is 0.
+vec2 wallFiltered(vec2 footprint) {
+#if WALL_ANTIALIAS == 0
+  return vec2(0.0);
+#else
+  return footprint;
+#endif
+}
+
 // The chips' gap, reach, depth and flank (WALL_CHIP_*), the grain's octaves and every
 // other number of the features below are named in <constants> (library/surface-constants.ts).
 
@@ -376,11 +386,7 @@ float wallFacetScratches(vec2 q, vec2 size, vec2 lanes, vec2 fp, WallShading s) 
 // frame); footprint: the pixel's footprint on the wall's axes (cells), vec2(0) for a
 // point. Each feature compiled in adds its terms (the functions above).
 WallFacet wallFacet(WallBrick k, vec2 c, WallShading s, vec2 footprint) {
-#if WALL_ANTIALIAS == 0
-  vec2 pixel = vec2(0.0);
-#else
-  vec2 pixel = footprint;
-#endif
+  vec2 pixel = wallFiltered(footprint);
   WallFacet f;
   f.rect = k.rect;
   f.cell = k.cell;
@@ -445,11 +451,7 @@ WallFacet wallFacet(WallBrick k, vec2 c, WallShading s, vec2 footprint) {
 // The surface at p (cells, the origin's frame) of a sample whose pixel met brick f;
 // footprint: the sample's footprint on the wall's axes (cells), vec2(0) for a point.
 WallSurface wallSurface(WallFacet f, vec2 p, WallShading s, vec2 footprint) {
-#if WALL_ANTIALIAS == 0
-  vec2 pixel = vec2(0.0);
-#else
-  vec2 pixel = footprint;
-#endif
+  vec2 pixel = wallFiltered(footprint);
   vec2 asp = vec2(s.aspect, 1.0);
   vec2 d0 = (p - f.rect.xy) * asp, d1 = (f.rect.zw - p) * asp;
   vec2 v = min(d0, d1);

@@ -196,6 +196,12 @@ fn wallShoulder(c: vec3f) -> vec3f {
   return c * (t / m);
 }
 
+// The footprint a term is filtered over: the one given, or none (a point) when the
+// override WALL_ANTIALIAS is false.
+fn wallFiltered(footprint: vec2f) -> vec2f {
+  return select(vec2f(0.0), footprint, WALL_ANTIALIAS);
+}
+
 // The chips' gap, reach, depth and flank (WALL_CHIP_*), the grain's octaves and every
 // other number of the features below are named in <constants> (library/surface-constants.ts).
 
@@ -323,7 +329,7 @@ fn wallFacetScratches(q: vec2f, size: vec2f, lanes: vec2f, fp: vec2f, s: WallSha
 // frame); footprint: the pixel's extent on the wall's axes (cells), vec2f(0) for a
 // point. Each feature compiled in adds its terms (the functions above).
 fn wallFacet(k: WallBrick, c: vec2f, s: WallShading, footprint: vec2f) -> WallFacet {
-  let pixel = select(vec2f(0.0), footprint, WALL_ANTIALIAS);
+  let pixel = wallFiltered(footprint);
   var f: WallFacet;
   f.rect = k.rect;
   f.cell = k.cell;
@@ -387,7 +393,7 @@ fn wallFacet(k: WallBrick, c: vec2f, s: WallShading, footprint: vec2f) -> WallFa
 // The surface at p (cells, the origin's frame) of a sample whose pixel met brick f;
 // footprint: the sample's extent on the wall's axes (cells), vec2f(0) for a point.
 fn wallSurface(f: WallFacet, p: vec2f, s: WallShading, footprint: vec2f) -> WallSurface {
-  let pixel = select(vec2f(0.0), footprint, WALL_ANTIALIAS);
+  let pixel = wallFiltered(footprint);
   let asp = vec2f(s.aspect, 1.0);
   let d0 = (p - f.rect.xy) * asp;
   let d1 = (f.rect.zw - p) * asp;
