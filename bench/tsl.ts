@@ -3,13 +3,15 @@
 // on WebGPURenderer's two backends (WGSL on WebGPU, GLSL on its WebGL2 fallback), frames
 // interleaved in one run: medians and ratios to the GLSL path. Then what each mapping of
 // the three.js materials costs (pages/games.ts: a box and a sphere): uv, world,
-// triplanar, medians and ratios to uv. Then a bake's first time against the next.
+// triplanar, medians and ratios to uv. Then a bake's first time against the next, and a
+// game's frames while a large bake draws at once or in slices.
 import { launchChromium } from '../scripts/browser.js';
 import { serve } from '../scripts/serve.js';
 
 const [W, H] = (process.env.BENCH_TSL_SIZE ?? '640x360').split('x').map(Number) as [number, number];
 const FRAMES = Number(process.env.BENCH_TSL_FRAMES ?? 7);
 const PRESETS = (process.env.BENCH_TSL_PRESETS ?? 'castle,magma').split(',');
+const BAKE = Number(process.env.BENCH_TSL_BAKE ?? 1024);
 
 const server = await serve('WALL_BENCH_PORT');
 const browser = await launchChromium(process.env.BENCH_ANGLE ?? 'swiftshader');
@@ -44,6 +46,14 @@ try {
   console.log('| --- | --- | --- |');
   console.log(`| first (compiles) | ${b[0]!.toFixed(1)} | 1.00 |`);
   console.log(`| the others, median | ${median(b.slice(1)).toFixed(1)} | ${(median(b.slice(1)) / b[0]!).toFixed(3)} |`);
+  // A game's frames while a large bake draws: at once, or in slices (bakeWallTexturesAsync).
+  console.log(`\nA game's frames on WebGLRenderer while a bake of ${BAKE} x ${BAKE} texels draws (a frame: a small scene drawn, one pixel read back), at once and in slices: ms`);
+  console.log('| bake | longest frame | median frame | frames | bake ms | x at once |');
+  console.log('| --- | --- | --- | --- | --- | --- |');
+  const f: Record<string, { longest: number; median: number; frames: number; total: number }> = {};
+  for (const [k, sliced] of [[0, false], [1, true]] as const) f[sliced ? 'bakeWallTexturesAsync' : 'bakeWallTextures'] = await page.evaluate(([size, s, seed]) => (window as any).gamesTest.bakeFrames(size, s, seed), [BAKE, sliced, 40 + k] as const);
+  const once = f.bakeWallTextures!.total;
+  for (const [name, r] of Object.entries(f)) console.log(`| ${name} | ${r.longest.toFixed(1)} | ${r.median.toFixed(1)} | ${r.frames} | ${r.total.toFixed(0)} | ${(r.total / once).toFixed(2)} |`);
 } finally {
   await browser.close();
   await server.close();

@@ -115,6 +115,22 @@ for (const release of RELEASES) test.describe(`three.js for games (three r${rele
     expect(r.first).not.toBe(r.before);
     expect(r.second).toBe(r.first);
     expect(r.lost).toBe("Error: bakeWallTextures: the renderer's WebGL context is lost, so nothing can be drawn: bake again once the browser restores it (webglcontextrestored)");
+    expect(r.lostAsync).toBe("Error: bakeWallTexturesAsync: the renderer's WebGL context is lost, so nothing can be drawn: bake again once the browser restores it (webglcontextrestored)");
+  });
+
+  test('bakeWallTexturesAsync draws in slices the texels bakeWallTextures draws at once, the game drawing between them; abort frees what it made', async ({ page }) => {
+    const r = await call(page, 'slicedBake');
+    console.log(`sliced bake: ${JSON.stringify(r)}`);
+    expect(r.texels).toEqual([0, 0, 0]);
+    expect(r.mipmaps).toBe(0);
+    // 80 x 60 texels, five maps: a first slice of 4096 texels (51 rows), then runs of 64 in a row once sliceMs is passed.
+    expect(r.slices).toBeGreaterThan(5 * 10);
+    expect(r.increasing).toBe(true);
+    expect(r.last).toBe(1);
+    expect(r.restored).toBe(true);
+    expect(r.aborted).toBe('Error: the player left');
+    expect(r.left).toBe(0);
+    expect(r.bad).toBe('RangeError: sliceMs must be a number in (0, 1000], got 0');
   });
 
   test("every tileable wall's edge map is freed on the GPU by the dispose() of what made it: bakes, 100 changes of period, the material", async ({ page }) => {

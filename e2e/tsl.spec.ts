@@ -12,6 +12,7 @@ declare global {
       against(backend: string, options: object): Promise<Comparison>;
       bakedNode(backend: string, shading: string, ambientOnly: boolean): Promise<{ mean: number; share: number; mipAgainstMeans: number; mipAgainstTexels: number }>;
       againstGame(backend: string, kind: string, options: object, base?: string): Promise<Comparison & { type: string; clone: number; cloneChanged: number; originalAfter: number; ownUniforms: boolean }>;
+      bakesKept(backend: string): Promise<{ first: number; second: number; slices: number; differ: Record<string, number>; lost: string; lostAsync: string }>;
       programs(backend: string): Promise<{ firstDraw: number; afterUniforms: number; newFeatures: number; pictureChanged: number; fromScratch: number }>;
       mismatch(): Promise<string[]>;
       nodeOnWebGL(): string;
@@ -79,6 +80,18 @@ for (const backend of ['webgpu', 'webgl2']) {
         expect(r.mipAgainstMeans).toBeLessThan(r.mipAgainstTexels / 2);
       }
     }
+  });
+
+  test(`bakes as a game calls them (${backend}): a second of the same kind compiles nothing; in slices, the same texels; a lost device refused`, async ({ page }) => {
+    await openPage(page);
+    const r = await page.evaluate((b) => window.tslTest.bakesKept(b), backend);
+    console.log(`${backend} bakes: ${JSON.stringify(r)}`);
+    expect(r.first).toBeGreaterThan(0);
+    expect(r.second).toBe(0);
+    expect(r.slices).toBeGreaterThan(5 * 10);
+    expect(r.differ).toEqual({ albedo: 0, normal: 0, roughness: 0, emission: 0, minified: 0 });
+    expect(r.lost).toBe("Error: bakeWallTextures: the renderer's GPU device is lost, so nothing can be drawn: bake again on a new WebGPURenderer");
+    expect(r.lostAsync).toBe("Error: bakeWallTexturesAsync: the renderer's GPU device is lost, so nothing can be drawn: bake again on a new WebGPURenderer");
   });
 
   test(`wallBrick, the TSL node function, in a node material of our own (${backend}): the core's bricks at every pixel centre, near 0 and near 2^23`, async ({ page }) => {

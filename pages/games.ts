@@ -4,7 +4,7 @@
 import * as THREE from 'three';
 import { createWall, presets } from 'stochastic-wall';
 import { blocks, channelDifference } from './pictures.js';
-import { bakeWallTextures, wallMaterial, WallMaterial, wallShaderMaterial, wallWorldPoint, type WallMaterialOptions } from 'stochastic-wall/three';
+import { bakeWallTextures, bakeWallTexturesAsync, wallMaterial, WallMaterial, wallShaderMaterial, wallWorldPoint, type WallMaterialOptions } from 'stochastic-wall/three';
 
 const renderer = new THREE.WebGLRenderer({ antialias: false, preserveDrawingBuffer: true });
 renderer.setPixelRatio(1);
@@ -400,7 +400,7 @@ function textureCounts(): { start: number; afterBakes: number; during: number; a
  * The programs a bake leaves compiled (their ids), after a first bake and after a second
  * of the same kind with another seed; then what a bake on a lost context says.
  */
-function bakePrograms(): { before: string; first: string; second: string; lost: string } {
+async function bakePrograms(): Promise<{ before: string; first: string; second: string; lost: string; lostAsync: string }> {
   const ids = () => renderer.info.programs!.map((p) => p.id).join(',');
   const before = ids();
   bakeWallTextures(renderer, { seed: 3, size: 16 }).dispose();
@@ -415,7 +415,95 @@ function bakePrograms(): { before: string; first: string; second: string; lost: 
   } catch (e) {
     lost = String(e);
   }
-  return { before, first, second, lost };
+  const lostAsync = await bakeWallTexturesAsync(renderer, { seed: 3, size: 16 }).then(() => 'baked', (e) => String(e));
+  return { before, first, second, lost, lostAsync };
+}
+
+/** Bytes that differ between two read-backs. */
+const differing = (a: Uint8Array, b: Uint8Array) => a.reduce((n, v, k) => n + (v !== b[k] ? 1 : 0), 0);
+
+/**
+ * bakeWallTexturesAsync against bakeWallTextures of the same options: the bytes of the
+ * 8-bit maps that differ, and of the albedo minified (its mipmaps); the slices it took
+ * (sliceMs so small every slice shrinks to the least), whether the game's own target was
+ * back at each, and a game baking another seed of the same kind between slices (the
+ * kept programs' uniforms written again). Then a bake aborted part way (what it rejects
+ * with, the textures left), and a bad sliceMs.
+ */
+async function slicedBake() {
+  const o = { seed: 5, colors: 5, maxLine: 3, cells: [9, 7], size: [80, 60] } as const;
+  const maps = ['albedo', 'normal', 'roughness'] as const;
+  const read = (b: { targets: Record<(typeof maps)[number], THREE.RenderTarget> }) => maps.map((m) => readTarget(b.targets[m], 80, 60));
+  const minified = (t: THREE.Texture) => draw([new THREE.Mesh(new THREE.PlaneGeometry(2, 2), new THREE.MeshBasicMaterial({ map: t }))], ortho(1, 1), 12, 10);
+  const now = bakeWallTextures(renderer, o);
+  const game = new THREE.WebGLRenderTarget(4, 4);
+  renderer.setRenderTarget(game);
+  const progress: number[] = [];
+  let restored = true;
+  const sliced = await bakeWallTexturesAsync(renderer, {
+    ...o, sliceMs: 0.001,
+    onProgress: (done) => {
+      progress.push(done);
+      restored &&= renderer.getRenderTarget() === game;
+      if (progress.length % 7 === 0) bakeWallTextures(renderer, { ...o, seed: 100 + progress.length }).dispose();
+    },
+  });
+  renderer.setRenderTarget(null);
+  const texels = read(now).map((a, k) => differing(a, read(sliced)[k]!));
+  const mipmaps = differing(minified(now.albedo), minified(sliced.albedo));
+  now.dispose();
+  sliced.dispose();
+  const start = renderer.info.memory.textures;
+  const stop = new AbortController();
+  let aborted = 'finished';
+  try {
+    await bakeWallTexturesAsync(renderer, { ...o, sliceMs: 0.001, signal: stop.signal, onProgress: (done) => void (done > 0.3 && stop.abort(new Error('the player left'))) });
+  } catch (e) {
+    aborted = String(e);
+  }
+  const left = renderer.info.memory.textures - start;
+  const bad = await bakeWallTexturesAsync(renderer, { ...o, sliceMs: 0 }).then(() => 'baked', (e) => String(e));
+  game.dispose();
+  return { texels, mipmaps, slices: progress.length, increasing: progress.every((d, k) => k === 0 || d > progress[k - 1]!), last: progress.at(-1), restored, aborted, left, bad };
+}
+
+/**
+ * A game's frames while a bake of `size` x `size` texels draws: a small scene rendered
+ * to the canvas and one pixel read back (so a frame waits for the GPU as a game's does)
+ * at each animation frame. The longest frame (ms, from one frame's start to the next's),
+ * the median, the frames, and the bake's whole time, for the bake drawn at once
+ * (bakeWallTextures) or in slices (bakeWallTexturesAsync); a new seed each call, so its
+ * programs are compiled before (a first bake of the kind).
+ */
+async function bakeFrames(size: number, sliced: boolean, seed: number) {
+  const gl = renderer.getContext();
+  const scene = new THREE.Scene().add(new THREE.Mesh(new THREE.PlaneGeometry(2, 2), new THREE.MeshBasicMaterial({ color: 0x808080 })));
+  const camera = ortho(1, 1), px = new Uint8Array(4);
+  renderer.setSize(64, 64);
+  bakeWallTextures(renderer, { seed, size: 8 }).dispose();
+  const starts: number[] = [];
+  let running = true;
+  const frame = () => {
+    starts.push(performance.now());
+    renderer.render(scene, camera);
+    gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, px);
+    if (running) requestAnimationFrame(frame);
+  };
+  const nextFrame = () => new Promise((resolve) => requestAnimationFrame(resolve));
+  requestAnimationFrame(frame);
+  await nextFrame();
+  await nextFrame();
+  const t0 = performance.now(), first = starts.length;
+  const baked = sliced ? await bakeWallTexturesAsync(renderer, { seed, size }) : bakeWallTextures(renderer, { seed, size });
+  gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, px);
+  const total = performance.now() - t0;
+  await nextFrame();
+  await nextFrame();
+  running = false;
+  baked.dispose();
+  const frames = starts.slice(first - 1).map((t, k, a) => (k + 1 < a.length ? a[k + 1]! - t : 0)).slice(0, -1);
+  const sorted = [...frames].sort((a, b) => a - b);
+  return { longest: sorted.at(-1)!, median: sorted[Math.floor(sorted.length / 2)]!, frames: frames.length, total };
 }
 
 /** How long each of `n` bakes of the same kind (other seeds) takes, ms, from the call to a finished GPU: the first compiles, the others should not. */
@@ -429,4 +517,4 @@ function bakeMs(n: number): number[] {
   });
 }
 
-Object.assign(window, { gamesTest: { bakeMs, bakePrograms, textureCounts, revision: THREE.REVISION, mappingMs, bakedMipmaps, clones, worldView, worldIgnoresUvs, instances, triplanarBox, squareCells, bases, chained, live, bakedSeam, bakedAgainstMaterial, ready: true } });
+Object.assign(window, { gamesTest: { bakeMs, bakeFrames, bakePrograms, slicedBake, textureCounts, revision: THREE.REVISION, mappingMs, bakedMipmaps, clones, worldView, worldIgnoresUvs, instances, triplanarBox, squareCells, bases, chained, live, bakedSeam, bakedAgainstMaterial, ready: true } });

@@ -6,7 +6,7 @@
 import * as THREE from 'three';
 import * as GPU from 'three/webgpu';
 import { wallMaterial, type WallMaterialOptions } from 'stochastic-wall/three';
-import { bakeWallTextures, wallBrick, wallNodeMaterial } from 'stochastic-wall/tsl';
+import { bakeWallTextures, bakeWallTexturesAsync, wallBrick, wallNodeMaterial } from 'stochastic-wall/tsl';
 import { uniform, uv, vec3 } from 'three/tsl';
 import { createWall, presets } from 'stochastic-wall';
 import { packShading, shadingOption } from '../src/core/shading.js';
@@ -232,6 +232,51 @@ async function bakedNode(backend: 'webgpu' | 'webgl2', shading: 'castle' | 'magm
 }
 
 /**
+ * Bakes on `backend` as a game calls them: the shaders a first bake compiles and a second
+ * of the same kind (another seed) compiles; bakeWallTexturesAsync in slices (sliceMs so
+ * small every slice shrinks to the least) against bakeWallTextures of the same options,
+ * pixels that differ where each map is drawn unlit one texel a pixel and minified 8
+ * times (the mipmaps); then what both say once the device (or the context) is lost.
+ */
+async function bakesKept(backend: 'webgpu' | 'webgl2') {
+  const r = await gpuRenderer(backend);
+  const count = () => (backend === 'webgpu' ? compiled.wgsl : compiled.glsl);
+  const o = { seed: 3, colors: 5, maxLine: 4, cells: [10, 6], size: [80, 48] } as const;
+  let before = count();
+  const now = bakeWallTextures(r, o);
+  const first = count() - before;
+  before = count();
+  bakeWallTextures(r, { ...o, seed: 4 }).dispose();
+  const second = count() - before;
+  let slices = 0;
+  const sliced = await bakeWallTexturesAsync(r, { ...o, sliceMs: 0.001, onProgress: () => void slices++ });
+  const unlit = async (t: THREE.Texture, size: Size) => {
+    const { scene, camera } = squareScene(new GPU.MeshBasicNodeMaterial({ map: t }), true);
+    return drawScene(r, scene, camera, size);
+  };
+  const differ: Record<string, number> = {};
+  for (const map of ['albedo', 'normal', 'roughness', 'emission'] as const) {
+    differ[map] = compare(await unlit(now[map], { w: 80, h: 48 }), await unlit(sliced[map], { w: 80, h: 48 })).pixelDifference;
+  }
+  differ.minified = compare(await unlit(now.albedo, { w: 10, h: 6 }), await unlit(sliced.albedo, { w: 10, h: 6 })).pixelDifference;
+  now.dispose();
+  sliced.dispose();
+  const backendOf = r.backend as unknown as { device?: GPUDevice; gl?: WebGL2RenderingContext };
+  if (backend === 'webgpu') {
+    backendOf.device!.destroy();
+    await backendOf.device!.lost;
+  } else backendOf.gl!.getExtension('WEBGL_lose_context')!.loseContext();
+  let lost = 'baked';
+  try {
+    bakeWallTextures(r, o);
+  } catch (e) {
+    lost = String(e);
+  }
+  const lostAsync = await bakeWallTexturesAsync(r, o).then(() => 'baked', (e) => String(e));
+  return { first, second, slices, differ, lost, lostAsync };
+}
+
+/**
  * Shaders compiled by a first draw, then by draws after uniform changes (seed, colours,
  * maxLine of the same kind, scale, origin, a shading field of the same features), then
  * by a material whose features differ (which must compile: the count is live).
@@ -414,4 +459,4 @@ function nodeOnWebGL(): string {
   }
 }
 
-Object.assign(window, { tslTest: { nodeOnWebGL, bakedNode, againstGame, against, programs, mismatch, frameMs, picture, readme, brickNode, ready: true } });
+Object.assign(window, { tslTest: { nodeOnWebGL, bakedNode, bakesKept, againstGame, against, programs, mismatch, frameMs, picture, readme, brickNode, ready: true } });

@@ -37,8 +37,10 @@
  * defines, refuse null and a copy of what is not a material: about 0.4 KB on /three and /tsl;
  * long texts quoted cut short: about 0.15 KB on the core; tileable edge maps freed by the
  * last material to let them go: 0.1 KB on /three; a node material on WebGLRenderer named:
- * 0.1 KB on /tsl; bakes that keep their programs per renderer: 0.2 KB on /three. */
-export const BUDGETS: Record<string, number> = { index: 8960, render: 22784, glsl: 12544, wgsl: 12288, tsl: 34048, three: 27392, element: 24832, internals: 8192 };
+ * 0.1 KB on /tsl; bakes that keep their programs per renderer: 0.2 KB on /three.
+ * Bakes in slices (bakeWallTexturesAsync: the slicer, its options, the GPU waits) and
+ * node bakes kept per renderer with a lost device refused: 0.7 KB on /three, 1.1 KB on /tsl. */
+export const BUDGETS: Record<string, number> = { index: 8960, render: 22784, glsl: 12544, wgsl: 12288, tsl: 35328, three: 28160, element: 24832, internals: 8192 };
 
 /* The region scan of bricksIn, forEachBrickIn and brickArraysIn (issue 21) added about
  * 1.1 KB to the wall: its row solver, the edge rows, the column values, the three forms. */

@@ -14,8 +14,8 @@ export type { WallMaterialOptions, WallMapping } from './materials/options.js';
 // A look as the materials' uniforms hold it
 export { packShading } from './core/shading.js';
 // Maps and colliders
-export { bakeWallTextures } from './three/bake.js';
-export type { BakedWallTextures, BakeOptions } from './three/bake.js';
+export { bakeWallTextures, bakeWallTexturesAsync } from './three/bake.js';
+export type { BakeAsyncOptions, BakedWallTextures, BakeOptions } from './three/bake.js';
 export { wallColliders } from './materials/colliders.js';
 export type { WallCollider, WallColliderOptions, WallRegion } from './materials/colliders.js';
 // Picking

@@ -14,7 +14,7 @@ export type { WallBrickInputs, WallCompile, WallSurfaceInputs, WallTiltInputs } 
 // A look as the materials' uniforms hold it
 export { packShading } from './core/shading.js';
 // Maps and colliders
-export { bakeWallTextures } from './tsl/bake.js';
-export type { BakedWallTextures, BakeOptions } from './tsl/bake.js';
+export { bakeWallTextures, bakeWallTexturesAsync } from './tsl/bake.js';
+export type { BakeAsyncOptions, BakedWallTextures, BakeOptions } from './tsl/bake.js';
 export { wallColliders } from './materials/colliders.js';
 export type { WallCollider, WallColliderOptions, WallRegion } from './materials/colliders.js';

@@ -12,7 +12,7 @@ const run = (script: string, env: Record<string, string> = {}) =>
 
 describe('README commands', () => {
   it('npm run bench prints the brick table and the frame table', () => {
-    const out = run('bench', { BENCH_QUERIES: '20000', BENCH_RUNS: '1', BENCH_WALLS: '300', BENCH_FRAMES: '1', BENCH_SIZES: '64x48', BENCH_SAMPLES: '1,2', BENCH_PART_RUNS: '1', BENCH_ROW_RUNS: '1', BENCH_FILTER_RUNS: '1', BENCH_FILTER_SCALES: '1.5,16', BENCH_EXPORT: '300', BENCH_REGIONS: '30,64', BENCH_GROUND_PRESETS: 'castle', BENCH_GROUND_SIZE: '96x54', BENCH_GROUND_FRAME: '96x54', BENCH_GROUND_RUNS: '1', BENCH_TSL_SIZE: '64x48', BENCH_TSL_FRAMES: '1', BENCH_TSL_PRESETS: 'castle' });
+    const out = run('bench', { BENCH_QUERIES: '20000', BENCH_RUNS: '1', BENCH_WALLS: '300', BENCH_FRAMES: '1', BENCH_SIZES: '64x48', BENCH_SAMPLES: '1,2', BENCH_PART_RUNS: '1', BENCH_ROW_RUNS: '1', BENCH_FILTER_RUNS: '1', BENCH_FILTER_SCALES: '1.5,16', BENCH_EXPORT: '300', BENCH_REGIONS: '30,64', BENCH_GROUND_PRESETS: 'castle', BENCH_GROUND_SIZE: '96x54', BENCH_GROUND_FRAME: '96x54', BENCH_GROUND_RUNS: '1', BENCH_TSL_SIZE: '64x48', BENCH_TSL_FRAMES: '1', BENCH_TSL_PRESETS: 'castle', BENCH_TSL_BAKE: '128' });
     expect(out).toMatch(/\| PD \(maxLine 2\), brickAt \| 100² \| \d+ \| 373 \|/);
     expect(out).toMatch(/\| PD \(maxLine 2\), brickInto, full table \| 128² \| \d+ \| 373 \|/);
     expect(out).toMatch(/\| queried 2000 times in 10 x 10 cells \| \d+ \| \d+ \|/);
@@ -45,6 +45,8 @@ describe('README commands', () => {
     // A bake's first time against the next ones of the same kind (its programs kept).
     expect(out).toMatch(/^\| first \(compiles\) \| [\d.]+ \| 1\.00 \|$/m);
     expect(out).toMatch(/^\| the others, median \| [\d.]+ \| [\d.]+ \|$/m);
+    // A game's frames while a bake draws at once and in slices.
+    for (const bake of ['bakeWallTextures', 'bakeWallTexturesAsync']) expect(out).toMatch(new RegExp(`^\\| ${bake} \\| [\\d.]+ \\| [\\d.]+ \\| \\d+ \\| \\d+ \\| [\\d.]+ \\|$`, 'm'));
     // The playground's PNG export, timed through its button.
     expect(out).toMatch(/^\| 300 x 300 \| [\d.]+ \| [\d.]+ \| [\d.]+ \|$/m);
     // The browser tests run on SwiftShader: the bench reports the device it timed.

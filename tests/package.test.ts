@@ -70,9 +70,9 @@ console.log(JSON.stringify(out));`);
       expect(got['stochastic-wall']).toEqual(['CELL_LIMIT', 'COORD_LIMIT', 'MAX_LINE_LIMIT', 'PALETTE_MAX', 'PERIOD_MAX', 'SHADING_FEATURES', 'SHADING_FIELDS', 'colourOffset', 'createShading', 'createTileableWall', 'createWall', 'presets']);
       expect(got['stochastic-wall/internals']).toEqual(expect.arrayContaining(['hash', 'hashNext', 'P', 'Q', 'ALTERNATIVES', 'solveBlock']));
       expect(got['stochastic-wall/render']).toEqual(expect.arrayContaining(['createWallRenderer', 'WallRenderer', 'VIEWS']));
-      expect(got['stochastic-wall/three']).toEqual(['WallMaterial', 'bakeWallTextures', 'packShading', 'wallColliders', 'wallMaterial', 'wallMaterialClass', 'wallPoint', 'wallShaderMaterial', 'wallWorldPoint']);
+      expect(got['stochastic-wall/three']).toEqual(['WallMaterial', 'bakeWallTextures', 'bakeWallTexturesAsync', 'packShading', 'wallColliders', 'wallMaterial', 'wallMaterialClass', 'wallPoint', 'wallShaderMaterial', 'wallWorldPoint']);
       expect(got['stochastic-wall/wgsl']).toEqual(expect.arrayContaining(['library', 'chunks', 'constants', 'withConstants', 'hash', 'brick', 'surface', 'shading']));
-      expect(got['stochastic-wall/tsl']).toEqual(['WallNodeMaterial', 'bakeWallTextures', 'packShading', 'wallBrick', 'wallColliders', 'wallNodeMaterial', 'wallNodeMaterialClass', 'wallSurface', 'wallTiltNormal']);
+      expect(got['stochastic-wall/tsl']).toEqual(['WallNodeMaterial', 'bakeWallTextures', 'bakeWallTexturesAsync', 'packShading', 'wallBrick', 'wallColliders', 'wallNodeMaterial', 'wallNodeMaterialClass', 'wallSurface', 'wallTiltNormal']);
       // The element module imports on a server (no DOM) without throwing.
       expect(got['stochastic-wall/element']).toEqual(['StochasticWallElement']);
       const shaders = readdirSync(join(root, 'shaders')).filter((f) => f.endsWith('.glsl')).map((f) => f.slice(0, -5));

@@ -5,7 +5,6 @@
  * whatever its prototype.
  */
 
-/** A short description of any value for an error message: never throws. */
 /** Longest text a message quotes whole; a longer one is cut, its length said. */
 const QUOTED_MAX = 60;
 
@@ -14,6 +13,7 @@ export function quoted(text: string): string {
   return text.length > QUOTED_MAX ? `${JSON.stringify(text.slice(0, QUOTED_MAX))}… (${text.length} characters)` : JSON.stringify(text);
 }
 
+/** A short description of any value for an error message: never throws. */
 export function formatValue(value: unknown): string {
   switch (typeof value) {
     case 'number':

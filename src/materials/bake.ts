@@ -50,14 +50,16 @@ export interface BakeSettings {
   normalScale: [number, number];
 }
 
+/** The options a bake takes: the material's but the mapping's, and the textures'. */
+const BAKE_KNOWN = [...MATERIAL_KNOWN.filter((k) => k !== 'mapping' && k !== 'scale' && k !== 'sharpness'), 'size', 'cells', 'normalConvention', 'height'];
+
 /** The checked settings of a bake of `options`, textures at most `maxTexture` texels a side; RangeError naming a bad option. */
-export function bakeSettings(options: BakeOptions | undefined, maxTexture: number, tileable: TileableOf): BakeSettings {
-  const known = MATERIAL_KNOWN.filter((k) => k !== 'mapping' && k !== 'scale' && k !== 'sharpness');
-  const { size, cells, normalConvention = 'opengl', height = 'half', ...wall } = checkOptions('bakeWallTextures', options, [...known, 'size', 'cells', 'normalConvention', 'height']);
+export function bakeSettings(what: string, options: BakeOptions | undefined, maxTexture: number, tileable: TileableOf): BakeSettings {
+  const { size, cells, normalConvention = 'opengl', height = 'half', ...wall } = checkOptions(what, options, BAKE_KNOWN);
   if (normalConvention !== 'opengl' && normalConvention !== 'directx') throw new RangeError(`normalConvention must be 'opengl' or 'directx', got ${formatValue(normalConvention)}`);
   if (height !== 'half' && height !== 'float') throw new RangeError(`height must be 'half' or 'float', got ${formatValue(height)}`);
   const [w, h] = sizeOption(size, maxTexture);
-  const m = materialSettings('bakeWallTextures', wall, tileable);
+  const m = materialSettings(what, wall, tileable);
   const [cw, ch] = cellsOption(cells, m.period);
   // The quad's UVs [0, 1]^2 span the region: cell heights per UV unit.
   const sx = cw * placement(wall).look.aspect, sy = ch, least = Math.min(sx, sy), normalY = normalConvention === 'opengl' ? 1 : -1;
@@ -103,45 +105,198 @@ export interface BakeRenderer<T> {
   getRenderTarget(): T | null;
   setRenderTarget(target: T | null): void;
   render(scene: never, camera: never): void;
+  autoClear: boolean;
+  compileAsync(scene: never, camera: never): Promise<unknown>;
+}
+
+/** A render target as a bake draws into it: its texture, its scissor rectangle, and a dispose. */
+export interface BakeTarget<X> {
+  texture: X;
+  scissor: { set(x: number, y: number, width: number, height: number): unknown };
+  scissorTest: boolean;
+  dispose(): void;
+}
+
+/** What a bake draws with on one renderer: each map's target and material (its uniforms written), and the renderer's way to hold a target's mipmaps until its last slice. */
+export interface BakeParts<T, V> {
+  view: { scene: object; camera: object; quad: { material: unknown; geometry: { dispose(): void } } };
+  target(map: BakedMap): T;
+  /** The material of `map`, uniforms written for this bake (called before each slice: a bake of the same kind may have drawn between two). */
+  material(map: BakedMap): { dispose(): void };
+  /** Whether the texture's mipmaps are made after the next draw (only the last slice of a map makes them). */
+  mipmaps(target: T, last: boolean): void;
+  /** A refusal when the renderer can draw nothing (a lost context or device); null when it can. */
+  lost(): string | null;
+  normalScale: V;
+}
+
+/** What a bake yields between slices: the share of its texels drawn, and, where it has just set a map's material, a compileAsync of its programs for that map's target (the next slice would compile them, blocking). */
+export interface BakeStep {
+  done: number;
+  compile: (() => Promise<unknown>) | null;
+}
+
+/** Throws the renderer's refusal where it can draw nothing. */
+function refuseLost(parts: { lost(): string | null }): void {
+  const lost = parts.lost();
+  if (lost) throw new Error(lost);
+}
+
+/** What a bake returns (BakedWallTextures in stochastic-wall/three's words). */
+export type Baked<T, X, V> = Record<BakedMap, X> & {
+  normalScale: V;
+  parameters: { map: X; normalMap: X; normalScale: V; roughnessMap: X; aoMap: X; emissiveMap: X; emissive: number; roughness: number; metalness: number };
+  targets: Record<BakedMap, T>;
+  dispose(): void;
+};
+
+/**
+ * The slices of a bake: each map drawn into its target in bands of rows (a row in runs of
+ * texels when `texels()` is under a row), `texels()` asked before each slice (Infinity:
+ * a whole map, with no scissor). The quad covers the whole target in every slice, so a
+ * texel's UV and derivatives, and so its value, do not depend on the slices. The
+ * renderer's own target is put back after each slice (a game renders between them); a
+ * lost renderer is refused before each. A bake that fails or is abandoned (return())
+ * frees the targets it made; the quad's geometry is freed at the end either way.
+ */
+export function* bakeSlices<T extends BakeTarget<X>, X, V>(renderer: BakeRenderer<T>, size: [number, number], parts: BakeParts<T, V>, texels: () => number): Generator<BakeStep, Baked<T, X, V>, void> {
+  const [w, h] = size, all = w * h * BAKED_MAPS.length;
+  const targets: Partial<Record<BakedMap, T>> = {};
+  let finished = false;
+  try {
+    for (const [k, map] of BAKED_MAPS.entries()) {
+      const t = (targets[map] = parts.target(map));
+      refuseLost(parts);
+      parts.view.quad.material = parts.material(map);
+      const compile = () => {
+        const previous = renderer.getRenderTarget();
+        // Compiled for the target it draws into (its colour space and format are in the program).
+        renderer.setRenderTarget(t);
+        try {
+          return renderer.compileAsync(parts.view.scene as never, parts.view.camera as never);
+        } finally {
+          renderer.setRenderTarget(previous);
+        }
+      };
+      yield { done: (k * w * h) / all, compile };
+      for (let x = 0, y = 0; y < h; ) {
+        refuseLost(parts);
+        const n = Math.max(1, Math.floor(texels()));
+        const rows = x === 0 && n >= w ? Math.min(h - y, Math.floor(n / w)) : 0;
+        const [sx, sy, sw, sh] = rows > 0 ? [0, y, w, rows] : [x, y, Math.min(w - x, n), 1];
+        t.scissor.set(sx, sy, sw, sh);
+        t.scissorTest = sw < w || sh < h;
+        [x, y] = sx + sw < w ? [sx + sw, sy] : [0, sy + sh];
+        const m = parts.material(map);
+        parts.view.quad.material = m;
+        const previous = renderer.getRenderTarget(), clear = renderer.autoClear;
+        try {
+          renderer.setRenderTarget(t);
+          parts.mipmaps(t, y >= h);
+          // WebGPU clears a whole target at a pass's start, scissor or not: the slices drawn before would go.
+          renderer.autoClear = false;
+          renderer.render(parts.view.scene as never, parts.view.camera as never);
+        } finally {
+          renderer.autoClear = clear;
+          renderer.setRenderTarget(previous);
+        }
+        if (y >= h) {
+          t.scissorTest = false;
+          m.dispose();
+        }
+        yield { done: ((k * h + y) * w + x) / all, compile: null };
+      }
+    }
+    const textures = Object.fromEntries(BAKED_MAPS.map((map) => [map, targets[map]!.texture])) as Record<BakedMap, X>;
+    const { albedo, normal, roughness, emission } = textures;
+    const made = targets as Record<BakedMap, T>;
+    finished = true;
+    return {
+      ...textures, normalScale: parts.normalScale,
+      parameters: { map: albedo, normalMap: normal, normalScale: parts.normalScale, roughnessMap: roughness, aoMap: roughness, emissiveMap: emission, emissive: 0xffffff, roughness: 1, metalness: 0 },
+      targets: made,
+      dispose: () => Object.values(made).forEach((t) => t.dispose()),
+    };
+  } finally {
+    if (!finished) (Object.values(targets) as T[]).forEach((t) => t.dispose());
+    parts.view.quad.geometry.dispose();
+  }
+}
+
+/** A bake drawn now, one slice a map: bakeWallTextures. */
+export function bakeNow<T extends BakeTarget<X>, X, V>(renderer: BakeRenderer<T>, size: [number, number], parts: BakeParts<T, V>): Baked<T, X, V> {
+  const slices = bakeSlices<T, X, V>(renderer, size, parts, () => Infinity);
+  for (;;) {
+    const s = slices.next();
+    if (s.done) return s.value;
+  }
+}
+
+/** What bakeWallTexturesAsync takes besides bakeWallTextures' options. */
+export interface BakeAsyncOptions {
+  /** Milliseconds of GPU work a slice aims at, in (0, 1000]; default 8: a frame drawn between two slices waits at most about that long for the bake. */
+  sliceMs?: number | undefined;
+  /** Aborting it stops the bake after the slice in flight: the promise rejects with the signal's reason and the targets made so far are freed. */
+  signal?: AbortSignal | undefined;
+  /** Called after each slice with the share of the texels drawn, in (0, 1]. */
+  onProgress?: ((done: number) => void) | undefined;
+}
+
+/** The first slice's texels: small enough for any GPU, so the bake learns the GPU's pace before it draws much. */
+const FIRST_SLICE = 64 * 64;
+
+/** `options` split into bakeWallTexturesAsync's own fields, checked, and the bake's options. */
+export function bakeAsyncOptions(what: string, options: (BakeOptions & BakeAsyncOptions) | undefined): { slicing: BakeAsyncOptions & { sliceMs: number }; rest: BakeOptions } {
+  const { sliceMs, signal, onProgress, ...rest } = checkOptions(what, options, [...BAKE_KNOWN, 'sliceMs', 'signal', 'onProgress']);
+  const ms = checkNumber('sliceMs', sliceMs, 8, (v) => v > 0 && v <= 1000, '(0, 1000]');
+  if (signal !== undefined && (typeof signal !== 'object' || signal === null || typeof (signal as { aborted?: unknown }).aborted !== 'boolean')) throw new TypeError(`signal must be an AbortSignal, got ${formatValue(signal)}`);
+  if (onProgress !== undefined && typeof onProgress !== 'function') throw new TypeError(`onProgress must be a function, got ${formatValue(onProgress)}`);
+  return { slicing: { sliceMs: ms, signal, onProgress }, rest };
 }
 
 /**
- * Draws each of BAKED_MAPS with `material(map)` on `quad` into `target(map)`, the
- * renderer's own target restored after (and the quad's geometry freed); the maps'
- * textures, their normalScale, the MeshStandardMaterial parameters that draw them, the
- * targets by map, and a dispose of them. A failed bake frees the targets it made.
+ * A bake drawn in slices, each waited for on the GPU (`settled`) before the next, so a
+ * frame the game draws meanwhile waits for one slice at most: each slice's texels are the
+ * last one's scaled by sliceMs over the time it took (at most doubled), from FIRST_SLICE.
+ * A map's programs compile with compileAsync, which blocks no frame where the browser
+ * compiles in parallel. bakeWallTexturesAsync.
  */
-export function drawMaps<T extends { texture: X; dispose(): void }, X, V>(
-  renderer: BakeRenderer<T>,
-  view: { scene: object; camera: object; quad: { material: unknown; geometry: { dispose(): void } } },
-  target: (map: BakedMap) => T,
-  material: (map: BakedMap) => { dispose(): void },
-  normalScale: V,
-) {
-  const previous = renderer.getRenderTarget();
-  const targets: Partial<Record<BakedMap, T>> = {};
-  const made = () => Object.values(targets) as T[];
+export async function bakeInSlices<T extends BakeTarget<X>, X, V>(
+  renderer: BakeRenderer<T>, size: [number, number], parts: BakeParts<T, V>, settled: () => Promise<void>, slicing: BakeAsyncOptions & { sliceMs: number },
+): Promise<Baked<T, X, V>> {
+  let texels = FIRST_SLICE;
+  const slices = bakeSlices<T, X, V>(renderer, size, parts, () => texels);
   try {
-    const textures = Object.fromEntries(BAKED_MAPS.map((map) => {
-      const t = (targets[map] = target(map)), m = material(map);
-      view.quad.material = m;
-      renderer.setRenderTarget(t);
-      renderer.render(view.scene as never, view.camera as never);
-      m.dispose();
-      return [map, t.texture];
-    })) as Record<BakedMap, X>;
-    const { albedo, normal, roughness, emission } = textures;
-    return {
-      ...textures, normalScale,
-      parameters: { map: albedo, normalMap: normal, normalScale, roughnessMap: roughness, aoMap: roughness, emissiveMap: emission, emissive: 0xffffff, roughness: 1, metalness: 0 },
-      targets: targets as Record<BakedMap, T>,
-      dispose: () => made().forEach((t) => t.dispose()),
-    };
-  } catch (e) {
-    made().forEach((t) => t.dispose());
-    throw e;
+    for (;;) {
+      if (slicing.signal?.aborted) throw slicing.signal.reason;
+      const start = performance.now();
+      const s = slices.next();
+      if (s.done) return s.value;
+      if (s.value.compile) {
+        await s.value.compile();
+        continue;
+      }
+      await settled();
+      const ms = Math.max(performance.now() - start, 0.05);
+      texels = Math.max(64, Math.min(2 * texels, Math.round((texels * slicing.sliceMs) / ms)));
+      slicing.onProgress?.(s.value.done);
+    }
   } finally {
-    renderer.setRenderTarget(previous);
-    view.quad.geometry.dispose();
+    slices.return(undefined as never);
   }
+}
+
+/** A promise of the GPU having done every command `gl` was given so far (a fence, polled): at once on a lost context. */
+export function glSettled(gl: WebGL2RenderingContext): Promise<void> {
+  const fence = gl.fenceSync(gl.SYNC_GPU_COMMANDS_COMPLETE, 0);
+  if (!fence) return Promise.resolve();
+  gl.flush();
+  return new Promise((resolve) => {
+    const poll = () => {
+      if (gl.clientWaitSync(fence, 0, 0) === gl.TIMEOUT_EXPIRED && !gl.isContextLost()) return void setTimeout(poll, 1);
+      gl.deleteSync(fence);
+      resolve();
+    };
+    poll();
+  });
 }

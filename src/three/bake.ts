@@ -7,11 +7,11 @@ import {
   RepeatWrapping, Scene, SRGBColorSpace, Vector2, WebGLRenderTarget, type RenderTarget, type RenderTargetOptions, type Texture, type WebGLRenderer,
 } from 'three';
 import { formatValue } from '../core/check.js';
-import { bakeSettings, drawMaps, targetOptions, type BakedMap, type BakeOptions } from '../materials/bake.js';
+import { bakeAsyncOptions, bakeInSlices, bakeNow, bakeSettings, glSettled, targetOptions, type BakeAsyncOptions, type BakedMap, type BakeOptions, type BakeParts } from '../materials/bake.js';
 import { bakeMaterial } from './material.js';
 import { materialTileable } from '../tileable/option.js';
 
-export type { BakeOptions };
+export type { BakeAsyncOptions, BakeOptions };
 
 const THREE_CONSTANTS = { LinearFilter, LinearMipmapLinearFilter, RedFormat, FloatType, HalfFloatType, SRGBColorSpace, NoColorSpace };
 
@@ -51,27 +51,47 @@ const MAPS: Record<BakedMap, string> = {
   emission: 'vec4(pow(o.emission, vec3(2.2)), 1.0)',
 };
 
-/**
- * Bakes the wall's maps of `cells` cells from `origin` (or one period of `tileable`)
- * into textures of `size` texels on `renderer` (a WebGLRenderer): mipmapped, anisotropic,
- * RepeatWrapping for a tileable wall. `parameters` dresses a MeshStandardMaterial on a
- * mesh whose UVs span [0, 1]^2 over the region. RangeError naming a bad option.
- */
-export function bakeWallTextures(renderer: WebGLRenderer, options?: BakeOptions): BakedWallTextures {
+/** The parts of a bake of `options` on `renderer` (a WebGLRenderer, checked), and its texture size. */
+function bakeParts(what: string, renderer: WebGLRenderer, options: BakeOptions | undefined) {
   if (typeof renderer !== 'object' || renderer === null || (renderer as { isWebGLRenderer?: boolean }).isWebGLRenderer !== true) {
-    throw new TypeError(`bakeWallTextures takes renderer, a three.js WebGLRenderer (WebGPURenderer draws stochastic-wall/tsl), got ${formatValue(renderer)}`);
+    throw new TypeError(`${what} takes renderer, a three.js WebGLRenderer (WebGPURenderer draws stochastic-wall/tsl), got ${formatValue(renderer)}`);
   }
-  const { width: w, height: h, material: m, normalY, heightTexels: height, normalScale: [nx, ny] } = bakeSettings(options, renderer.capabilities.maxTextureSize, materialTileable);
-  if (renderer.getContext().isContextLost()) throw new Error('bakeWallTextures: the renderer\'s WebGL context is lost, so nothing can be drawn: bake again once the browser restores it (webglcontextrestored)');
+  const { width: w, height: h, material: m, normalY, heightTexels: height, normalScale: [nx, ny] } = bakeSettings(what, options, renderer.capabilities.maxTextureSize, materialTileable);
   const wrap = m.period ? RepeatWrapping : ClampToEdgeWrapping;
   const anisotropy = renderer.capabilities.getMaxAnisotropy();
   const quad = new Mesh(new PlaneGeometry(2, 2));
-  const view = { scene: new Scene().add(quad), camera: new OrthographicCamera(-1, 1, 1, -1, 0, 1), quad };
-  return drawMaps<WebGLRenderTarget, Texture, Vector2>(
-    renderer,
-    view,
-    (map) => new WebGLRenderTarget(w, h, { ...(targetOptions(map, height, THREE_CONSTANTS) as RenderTargetOptions), wrapS: wrap, wrapT: wrap, anisotropy }),
-    (map) => bakeMaterial(renderer, m, { WALL_NORMAL_Y: normalY }, `  WallFragment f = wallFragment();\n  WallSurface o = f.surface;\n  gl_FragColor = ${MAPS[map]};`),
-    new Vector2(nx, ny),
-  );
+  const parts: BakeParts<WebGLRenderTarget, Vector2> = {
+    view: { scene: new Scene().add(quad), camera: new OrthographicCamera(-1, 1, 1, -1, 0, 1), quad },
+    target: (map) => new WebGLRenderTarget(w, h, { ...(targetOptions(map, height, THREE_CONSTANTS) as RenderTargetOptions), wrapS: wrap, wrapT: wrap, anisotropy }),
+    material: (map) => bakeMaterial(renderer, m, { WALL_NORMAL_Y: normalY }, `  WallFragment f = wallFragment();\n  WallSurface o = f.surface;\n  gl_FragColor = ${MAPS[map]};`),
+    // Set once the target is allocated (with its levels), so only the last slice makes them: three r160 has no mipmapsAutoUpdate.
+    mipmaps: (t, last) => void (t.texture.generateMipmaps = last && t.texture.minFilter === LinearMipmapLinearFilter),
+    lost: () => (renderer.getContext().isContextLost() ? `${what}: the renderer's WebGL context is lost, so nothing can be drawn: bake again once the browser restores it (webglcontextrestored)` : null),
+    normalScale: new Vector2(nx, ny),
+  };
+  return { parts, size: [w, h] as [number, number] };
+}
+
+/**
+ * Bakes the wall's maps of `cells` cells from `origin` (or one period of `tileable`)
+ * into textures of `size` texels on `renderer` (a WebGLRenderer), now, in one draw a map:
+ * mipmapped, anisotropic, RepeatWrapping for a tileable wall. `parameters` dresses a
+ * MeshStandardMaterial on a mesh whose UVs span [0, 1]^2 over the region. RangeError
+ * naming a bad option; an Error on a lost context.
+ */
+export function bakeWallTextures(renderer: WebGLRenderer, options?: BakeOptions): BakedWallTextures {
+  const { parts, size } = bakeParts('bakeWallTextures', renderer, options);
+  return bakeNow<WebGLRenderTarget, Texture, Vector2>(renderer, size, parts);
+}
+
+/**
+ * bakeWallTextures' textures, the same texel for texel, drawn in slices of about
+ * `sliceMs` of GPU work each, waited for between slices: the game's frames go on while
+ * a large bake draws (docs/THREE.md, "Baking without a pause"). Rejects with a
+ * RangeError naming a bad option, or an Error on a lost context.
+ */
+export async function bakeWallTexturesAsync(renderer: WebGLRenderer, options?: BakeOptions & BakeAsyncOptions): Promise<BakedWallTextures> {
+  const { slicing, rest } = bakeAsyncOptions('bakeWallTexturesAsync', options);
+  const { parts, size } = bakeParts('bakeWallTexturesAsync', renderer, rest);
+  return bakeInSlices<WebGLRenderTarget, Texture, Vector2>(renderer, size, parts, () => glSettled(renderer.getContext() as WebGL2RenderingContext), slicing);
 }

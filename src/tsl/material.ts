@@ -39,7 +39,8 @@ export function newUniforms(m: MaterialSettings): WallNodeUniforms {
   return u;
 }
 
-function writeUniforms(u: WallNodeUniforms, m: MaterialSettings): void {
+/** Writes `m` into the uniforms `u`. */
+export function writeUniforms(u: WallNodeUniforms, m: MaterialSettings): void {
   u.params.value.set(...m.params);
   u.origin.value.set(...m.origin);
   u.scale.value.set(...m.scale);
