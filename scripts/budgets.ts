@@ -40,11 +40,15 @@
  * 0.1 KB on /tsl; bakes that keep their programs per renderer: 0.2 KB on /three.
  * Bakes in slices (bakeWallTexturesAsync: the slicer, its options, the GPU waits) and
  * node bakes kept per renderer with a lost device refused: 0.7 KB on /three, 1.1 KB on /tsl. */
-export const BUDGETS: Record<string, number> = { index: 8960, render: 22784, glsl: 12544, wgsl: 12288, tsl: 35328, three: 28160, element: 24832, internals: 8192 };
+/* Openings (issue 30): the checks, the layering and its hash grid, the cut of a stone by
+ * joints drawn from the openings' corners with its neighbours asked, the slivers, the
+ * region forms as laid, door and windowOpening: about 5.7 KB on the core, 5.3 KB on
+ * createWall alone (the openings are one of its options, so they never shake away). */
+export const BUDGETS: Record<string, number> = { index: 14848, render: 22784, glsl: 12544, wgsl: 12288, tsl: 35328, three: 28160, element: 24832, internals: 8192 };
 
 /* The region scan of bricksIn, forEachBrickIn and brickArraysIn (issue 21) added about
  * 1.1 KB to the wall: its row solver, the edge rows, the column values, the three forms. */
 /* Reliability (issue 29): a long text quoted cut short in every message, and forEachBrickIn's
  * word when a visit freezes its record, add about 0.15 KB to the wall alone. */
 /** createWall imported alone and tree-shaken (esbuild), min+gz: the wall's queries and checks, no presets. */
-export const WALL_ALONE = 6016;
+export const WALL_ALONE = 11264;

@@ -2,8 +2,14 @@
 
 // The wall: the paper's procedural Wang-tile tiling and brick queries.
 export { createWall, CELL_LIMIT, COORD_LIMIT, MAX_LINE_LIMIT } from './core/wall.js';
-export type { Wall, WallOptions, Tile, BrickArrays } from './core/wall.js';
-export type { Brick } from './core/brick.js';
+export type { Wall, WallOptions, CreateWallOptions, Tile, BrickArrays } from './core/wall.js';
+export type { Brick, BrickKind } from './core/brick.js';
+
+// Openings: doors, windows and set stones the wall is laid around, and their frames.
+export { MIN_PIECE, MAX_OPENINGS } from './core/opening.js';
+export type { Opening, OpeningOptions } from './core/opening.js';
+export { door, windowOpening } from './core/frame.js';
+export type { DoorOptions, WindowOptions, LintelOptions, JambOptions, SillOptions } from './core/frame.js';
 
 // A wall that repeats (the paper's construction closed onto a torus), for seamless textures.
 export { createTileableWall, PERIOD_MAX } from './tileable/wall.js';

@@ -9,7 +9,7 @@
 // the browser tests; stochastic-wall/internals is not API and checks nothing.)
 import { afterEach, describe, expect, it } from 'vitest';
 import fc from 'fast-check';
-import { colourOffset, createShading, createTileableWall, createWall, presets, SHADING_FEATURES, SHADING_FIELDS, type Wall } from '../src/index.js';
+import { colourOffset, createShading, createTileableWall, createWall, door, presets, SHADING_FEATURES, SHADING_FIELDS, type Wall } from '../src/index.js';
 import { wallMaterial, wallPoint, wallShaderMaterial } from '../src/three.js';
 import { VIEWS } from '../src/library/views.js';
 import { DAPPING_KINDS, ALTERNATIVES } from '../src/internals.js';
@@ -67,7 +67,19 @@ describe('the core refuses every attack value, naming the argument', () => {
   it('createWall and createTileableWall: the options object and each option', () => {
     attack('createWall', (v) => createWall(v as never), is(undefined), NOT_OBJECTS);
     for (const v of [{}, Object.create(null), Object.create({ maxLine: 9, seed: 7 })]) expect(createWall(v)).toMatchObject({ seed: 0, colors: 4, maxLine: 2 });
-    expect(() => createWall(protoKey)).toThrow('unknown option "__proto__": createWall takes seed, colors, maxLine');
+    expect(() => createWall(protoKey)).toThrow('unknown option "__proto__": createWall takes seed, colors, maxLine, openings, minPiece');
+    attack('minPiece', (v) => createWall({ minPiece: v as number }), (v) => v === undefined || (typeof v === 'number' && v >= 0 && v <= 1));
+    attack('openings', (v) => createWall({ openings: v as never }), (v) => v === undefined || (v !== trapProxy && v !== revoked && v !== arrayProxy && Array.isArray(v) && v.length === 0), NOT_OBJECTS.filter((v) => v !== undefined));
+    for (const field of ['x0', 'y0', 'x1', 'y1'] as const) {
+      const at = { x0: -5, y0: -5, x1: 5, y1: 5 };
+      const inOrder = (v: unknown) => isBelow(2 ** 23)(v) && (field.endsWith('0') ? (v as number) < 5 : (v as number) > -5);
+      attack(`openings[0].${field}`, (v) => createWall({ openings: [{ ...at, [field]: v }] }), inOrder);
+    }
+    attack('openings[0].kind', (v) => createWall({ openings: [{ x0: 0, y0: 0, x1: 1, y1: 1, kind: v as never }] }), is(undefined, 'hole', 'stone'));
+    for (const field of ['x', 'y', 'width', 'height'] as const) {
+      const ok = field === 'x' || field === 'y' ? isBelow(2 ** 23 - 4) : (v: unknown) => typeof v === 'number' && v > 0 && v <= 2 ** 20;
+      attack(field, (v) => door({ x: 0, y: 0, width: 1, height: 2, [field]: v }), ok, ATTACKS.filter((v) => !(typeof v === 'number' && Math.abs(v) > 2 ** 22 && Math.abs(v) < 2 ** 23)));
+    }
     expect(() => createWall(throwing as never)).toThrow('createWall: seed could not be read: boom');
     expect(() => createWall(trapProxy as never)).toThrow('createWall takes an options object; its keys could not be read: trap');
     expect(() => createWall(revoked as never)).toThrow(/createWall takes an options object; its keys could not be read/);

@@ -3,7 +3,7 @@
 // and Rapier examples (examples/physics/), run as they are.
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
-import { createWall } from '../src/index.js';
+import { createWall, door, windowOpening } from '../src/index.js';
 import { wallColliders, wallPoint, type WallCollider } from '../src/three.js';
 import { presets } from '../src/core/shading.js';
 import { dropBall } from '../examples/physics/cannon.js';
@@ -39,6 +39,25 @@ describe('wallColliders', () => {
     }), { numRuns: 2000 });
     for (const b of boxes) expect(b.center[2]).toBeCloseTo(-b.halfExtents[2]);
     expect(boxes[0]!.halfExtents[2]).toBeCloseTo(1 / 8); // depth: one cell height, 1 / scale[1]
+  });
+
+  it('gives no box in a hole: a wall laid around a door and a window, boxes for its stones and fills only', () => {
+    const laid = createWall({ seed: 5, colors: 4, maxLine: 3, openings: [...door({ x: 0.4, y: 0, width: 1.5, height: 3 }), ...windowOpening({ x: 3.2, y: 1, width: 1.2, height: 1.4 })] });
+    const o = { seed: 5, maxLine: 3 }, r = { x0: -2, y0: -1, x1: 6, y1: 5 };
+    const boxes = wallColliders(laid, r, o);
+    const holes = laid.openings.filter((h) => h.kind === 'hole');
+    const inHole = (x: number, y: number) => holes.some((h) => h.x0 <= x && x < h.x1 && h.y0 <= y && y < h.y1);
+    // Boxes are in mapping units; the wall's openings in cells (wallPoint maps one to the other).
+    const [ox, oy] = wallPoint({ x: 0, y: 0 }, o), [ux, uy] = wallPoint({ x: 1, y: 1 }, o), kx = ux - ox, ky = uy - oy;
+    for (const b of boxes) {
+      expect(b.bricks.every((k) => k.kind !== 'hole')).toBe(true);
+      expect(inHole(...wallPoint({ x: b.center[0], y: b.center[1] }, o))).toBe(false);
+    }
+    const area = boxes.reduce((a, b) => a + 4 * b.halfExtents[0] * b.halfExtents[1], 0) * kx * ky;
+    const [cx0, cy0] = wallPoint({ x: r.x0, y: r.y0 }, o), [cx1, cy1] = wallPoint({ x: r.x1, y: r.y1 }, o);
+    const clip = (h: (typeof holes)[number]) => Math.max(0, Math.min(h.x1, cx1) - Math.max(h.x0, cx0)) * Math.max(0, Math.min(h.y1, cy1) - Math.max(h.y0, cy0));
+    expect(area).toBeCloseTo((cx1 - cx0) * (cy1 - cy0) - holes.reduce((a, h) => a + clip(h), 0), 6);
+    expect(boxes.some((b) => b.bricks[0]!.kind === 'stone' && b.bricks[0]!.opening >= 0)).toBe(true); // the lintels and the sill stand
   });
 
   it('merges the bricks of a row into one box, with the same union; a gap shrinks every box', () => {

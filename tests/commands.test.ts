@@ -12,7 +12,7 @@ const run = (script: string, env: Record<string, string> = {}) =>
 
 describe('README commands', () => {
   it('npm run bench prints the brick table and the frame table', () => {
-    const out = run('bench', { BENCH_QUERIES: '20000', BENCH_RUNS: '1', BENCH_WALLS: '300', BENCH_FRAMES: '1', BENCH_SIZES: '64x48', BENCH_SAMPLES: '1,2', BENCH_PART_RUNS: '1', BENCH_ROW_RUNS: '1', BENCH_FILTER_RUNS: '1', BENCH_FILTER_SCALES: '1.5,16', BENCH_EXPORT: '300', BENCH_REGIONS: '30,64', BENCH_GROUND_PRESETS: 'castle', BENCH_GROUND_SIZE: '96x54', BENCH_GROUND_FRAME: '96x54', BENCH_GROUND_RUNS: '1', BENCH_TSL_SIZE: '64x48', BENCH_TSL_FRAMES: '1', BENCH_TSL_PRESETS: 'castle', BENCH_TSL_BAKE: '128' });
+    const out = run('bench', { BENCH_QUERIES: '20000', BENCH_RUNS: '1', BENCH_WALLS: '300', BENCH_FRAMES: '1', BENCH_SIZES: '64x48', BENCH_SAMPLES: '1,2', BENCH_PART_RUNS: '1', BENCH_ROW_RUNS: '1', BENCH_FILTER_RUNS: '1', BENCH_FILTER_SCALES: '1.5,16', BENCH_EXPORT: '300', BENCH_REGIONS: '30,64', BENCH_GROUND_PRESETS: 'castle', BENCH_GROUND_SIZE: '96x54', BENCH_GROUND_FRAME: '96x54', BENCH_GROUND_RUNS: '1', BENCH_TSL_SIZE: '64x48', BENCH_TSL_FRAMES: '1', BENCH_TSL_PRESETS: 'castle', BENCH_TSL_BAKE: '128', BENCH_OPENINGS_QUERIES: '20000', BENCH_OPENINGS_RUNS: '1', BENCH_OPENINGS_FACADES: '3' });
     expect(out).toMatch(/\| PD \(maxLine 2\), brickAt \| 100² \| \d+ \| 373 \|/);
     expect(out).toMatch(/\| PD \(maxLine 2\), brickInto, full table \| 128² \| \d+ \| 373 \|/);
     expect(out).toMatch(/\| queried 2000 times in 10 x 10 cells \| \d+ \| \d+ \|/);
@@ -47,6 +47,9 @@ describe('README commands', () => {
     expect(out).toMatch(/^\| the others, median \| [\d.]+ \| [\d.]+ \|$/m);
     // A game's frames while a bake draws at once and in slices.
     for (const bake of ['bakeWallTextures', 'bakeWallTexturesAsync']) expect(out).toMatch(new RegExp(`^\\| ${bake} \\| [\\d.]+ \\| [\\d.]+ \\| \\d+ \\| \\d+ \\| [\\d.]+ \\|$`, 'm'));
+    // Openings: brickInto near and far from them against no openings; the facade sweep's pieces, fills and crosses.
+    for (const row of ['10,000 openings, no opening near', '10,000 openings, in the facades \\(y -0.5 to 4.5\\)']) expect(out).toMatch(new RegExp(`^\\| ${row} \\| [\\d.]+ \\| [\\d.]+ \\|$`, 'm'));
+    expect(out).toMatch(/^\| \d+ \| \d+ \| \d+ \([\d.]+%\) \| \d+ \| \d+ \| \d+ \|$/m);
     // The playground's PNG export, timed through its button.
     expect(out).toMatch(/^\| 300 x 300 \| [\d.]+ \| [\d.]+ \| [\d.]+ \|$/m);
     // The browser tests run on SwiftShader: the bench reports the device it timed.
@@ -88,6 +91,14 @@ describe('README commands', () => {
     for (const p of pictures) expect(md).toContain(`(gallery/${p})`);
     expect(readFileSync(join(dir, 'preset-castle.png')).subarray(1, 4).toString()).toBe('PNG');
   });
+
+  it('npm run picture:openings draws the core\'s pieces around a door, two windows and a plaque', () => {
+    const dir = mkdtempSync(join(tmpdir(), 'wall-openings-'));
+    const out = run('picture:openings', { OPENINGS_OUT: dir });
+    expect(out).toMatch(/wrote .*openings\.svg and openings\.png: \d+ bricks in 17 x 9 cells, 31 openings, \d+ pieces cut after a first, \d+ fills/);
+    expect(readFileSync(join(dir, 'openings.svg'), 'utf8')).toMatch(/^<svg [^>]*>[\s\S]*fill="#1d2226"[\s\S]*<\/svg>\n$/);
+    expect(readFileSync(join(dir, 'openings.png')).subarray(1, 4).toString()).toBe('PNG');
+  }, 120_000);
 
   it('npm run shadertoy writes the snippet', () => {
     const out = run('shadertoy');

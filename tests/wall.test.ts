@@ -59,7 +59,7 @@ describe('queries check their input', () => {
 });
 
 describe('README', () => {
-  it.each(['example', 'tileable', 'regions'])('runs the %s code block and prints what it says', async (tag) => {
+  it.each(['example', 'tileable', 'regions', 'openings'])('runs the %s code block and prints what it says', async (tag) => {
     const { code, expected } = readmeExample(tag);
     const dir = mkdtempSync(join(tmpdir(), 'readme-'));
     const file = join(dir, 'example.ts');

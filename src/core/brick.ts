@@ -37,7 +37,16 @@ export interface Brick {
   v: number;
   /** Distance from the point to the nearest side of the brick, in cell units, >= 0. */
   distance: number;
+  /** -1 for a stone of the wall (whole, or a piece cut from one); k for a part of opening k: its hole, its set stone, or a sliver given to it (kind 'fill'). docs/OPENINGS.md. */
+  opening: number;
+  /** Which piece of the stone named by (i, j) or of opening k this is, from 0: 0 where nothing is cut. */
+  piece: number;
+  /** 'stone' (the wall's, or a set stone), 'hole' (no stone: an opening's hole), or 'fill' (mortar: a sliver too thin to be a stone, given to the opening that cut it). */
+  kind: BrickKind;
 }
+
+/** What a brick is: a stone, a hole, or a fill of mortar (docs/OPENINGS.md). */
+export type BrickKind = 'stone' | 'hole' | 'fill';
 
 /** What a brick query depends on: the solved blocks, the keys of brick values, colour offsets. */
 export interface BrickParams {
@@ -224,6 +233,9 @@ export function brickOf(c: BrickColumns, k: number, out: Brick): Brick {
   out.u = 0;
   out.v = 0;
   out.distance = 0;
+  out.opening = -1;
+  out.piece = 0;
+  out.kind = 'stone';
   return out;
 }
 
@@ -311,7 +323,7 @@ export function scanBricks(t: BrickParams, x0: number, y0: number, x1: number, y
 
 /** A brick record with every field set, for `brickAt` to fill. */
 export function emptyBrick(): Brick {
-  return { x0: 0.5, y0: 0.5, x1: 0.5, y1: 0.5, i: 0, j: 0, id: 0.5, random: 0.5, u: 0.5, v: 0.5, distance: 0.5 };
+  return { x0: 0.5, y0: 0.5, x1: 0.5, y1: 0.5, i: 0, j: 0, id: 0.5, random: 0.5, u: 0.5, v: 0.5, distance: 0.5, opening: -1, piece: 0, kind: 'stone' };
 }
 
 /**
@@ -365,5 +377,8 @@ export function brickAt(t: BrickParams, x: number, y: number, out: Brick): Brick
   out.u = dx0 / (x1 - x0);
   out.v = dy0 / (y1 - y0);
   out.distance = distance;
+  out.opening = -1;
+  out.piece = 0;
+  out.kind = 'stone';
   return out;
 }

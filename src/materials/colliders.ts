@@ -65,6 +65,8 @@ export function wallColliders(wall: Wall, region: WallRegion, options?: WallColl
   if (across * up > 2 ** 20) throw new RangeError(`wallColliders takes a region of at most 2^20 cells, got ${across * up} (${across} x ${up} cells for region [${x0}, ${x1}) x [${y0}, ${y1})): split it`);
   const boxes: { u0: number; v0: number; u1: number; v1: number; bricks: Brick[] }[] = [];
   for (const b of wall.bricksIn(...cells)) {
+    // An opening's hole has no stone to stand on or bump into (docs/OPENINGS.md); a fill is mortar, solid.
+    if (b.kind === 'hole') continue;
     const u0 = Math.max(x0, toU(b.x0)), u1 = Math.min(x1, toU(b.x1)), v0 = Math.max(y0, toV(b.y0)), v1 = Math.min(y1, toV(b.y1));
     if (u0 < u1 && v0 < v1) boxes.push({ u0, v0, u1, v1, bricks: [b] });
   }
