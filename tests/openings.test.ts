@@ -6,17 +6,12 @@
 import { describe, expect, it } from 'vitest';
 import { createWall, door, windowOpening, type Brick, type OpeningOptions, type Wall } from '../src/index.js';
 import { cutPieces } from '../src/core/cut.js';
+import { createRandom } from '../src/tileable/random.js';
 
-/** A seeded generator of numbers in [0, 1) (mulberry32). */
+/** A seeded generator of numbers in [0, 1): the baselines' mulberry32. */
 function random(seed: number): () => number {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = a;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
+  const next = createRandom(seed);
+  return () => next() / 4294967296;
 }
 
 /** `n` openings in [ox, ox + w) x [oy, oy + h): random sizes from a tenth of a cell to six cells, some touching or nested in the one before, a third of them stones. */

@@ -48,9 +48,9 @@ export interface Surroundings {
   /** Whether a joint of what lies outside `r` ends at (x, y) on r's side: a corner of the wall's brick there or of an opening part. */
   cornerAt(x: number, y: number): boolean;
   /** Whether the neighbour across r's west or south side draws a first-round joint (north or east) that ends at (x, y), on that side. */
-  neighbourEnds(side: 'west' | 'south', x: number, y: number): boolean;
+  neighbourEnds(x: number, y: number): boolean;
   /** Whether the neighbour across r's east or north side is stuck at a corner with one of its ways ending at (x, y), r's naive first round drawn. */
-  stuckAt(side: 'east' | 'north', x: number, y: number): boolean;
+  stuckAt(x: number, y: number): boolean;
 }
 
 const NOTHING: Surroundings = { cornerAt: () => false, neighbourEnds: () => false, stuckAt: () => false };
@@ -140,10 +140,10 @@ export function joints(r: Rect, cutters: readonly Rect[], around: Surroundings =
   // A joint may not end where it would part the fourth way around its end (four things
   // meeting there: a cross), nor on r's side where a joint ends outside.
   const clear = (j: Joint & { side: boolean }, d: Direction) =>
-    !crossAt(r, cutters, [...drawn, j], j.x1, j.y1) && (!j.side || (!around.cornerAt(j.x1, j.y1) && !((d === 'west' || d === 'south') && around.neighbourEnds(d, j.x1, j.y1))));
+    !crossAt(r, cutters, [...drawn, j], j.x1, j.y1) && (!j.side || (!around.cornerAt(j.x1, j.y1) && !((d === 'west' || d === 'south') && around.neighbourEnds(j.x1, j.y1))));
   const reached = (x: number, y: number) => drawn.some((j) => (j.x === x && j.y === y) || (j.x1 === x && j.y1 === y));
   const leavesStuck = (j: Joint & { side: boolean }) =>
-    round !== 'naive' && round !== 'stuck' && j.side && (j.x1 === r.x1 || j.y1 === r.y1) && around.stuckAt(j.x1 === r.x1 && j.y === j.y1 ? 'east' : 'north', j.x1, j.y1);
+    round !== 'naive' && round !== 'stuck' && j.side && (j.x1 === r.x1 || j.y1 === r.y1) && around.stuckAt(j.x1, j.y1);
   const thin = (j: Joint) => thinBeside(r, cutters, drawn, j, least);
   const later: { x: number; y: number; ways: Direction[] }[] = [];
   for (const c of reflexCorners(r, cutters)) {

@@ -4,7 +4,7 @@
  * parts; a spatial index (a hash grid of 8 x 8 cell squares) finds the parts near a
  * brick; a brick that meets some is cut into pieces (cut.ts). docs/OPENINGS.md.
  */
-import { hash, hashKey, hashNext, unitFloat, type HashKey } from './hash.js';
+import { hash, hashKey, hashNext, unitFloat } from './hash.js';
 import { checkBelow, checkNumber, checkOptions, formatValue, isArray, ownElements } from './check.js';
 import { cutPieces, joints, type Cutter, type Piece, type Rect, type Surroundings } from './cut.js';
 import type { Brick, BrickKind } from './brick.js';
@@ -49,7 +49,6 @@ export interface Laid {
   readonly openings: readonly Opening[];
   readonly parts: readonly Part[];
   readonly least: number;
-  readonly key: HashKey;
   readonly index: Index;
   /** Pieces of the bricks cut lately, by brick id (cleared when full). */
   readonly cuts: Map<number, LaidPiece[]>;
@@ -119,7 +118,7 @@ function buildIndex(parts: readonly Rect[]): Index {
  * each once; returns how many. No part near: one probe per square (a brick meets one to
  * four), none found, and the list of wide parts, usually empty.
  */
-export function partsNear(l: Laid, x0: number, y0: number, x1: number, y1: number, out: number[]): number {
+export function partsNear(l: { readonly index: Index; readonly parts: readonly Rect[] }, x0: number, y0: number, x1: number, y1: number, out: number[]): number {
   const ix = l.index, parts = l.parts, mask = ix.mask, keys = ix.gx;
   const q = (ix.query = (ix.query + 1) >>> 0 || 1);
   let n = 0;
@@ -175,13 +174,18 @@ export function checkMinPiece(value: unknown): number {
 /** Coordinates closer than this, relative (four doubles' spacing), are one: what arithmetic leaves of numbers meant equal (1.1 + 0.6 against 1.7). */
 const SAME = 2 ** -50;
 
+/** How far past a mortar line a side on it moves: far below a pixel, far above a double's spacing below 2^23 (2^-29). */
+const NUDGE = 2 ** -12;
+
 /**
- * `openings` as laid on a wall whose mortar lines sit at offsets `offsets` in each cell:
- * every side within a few doubles of a mortar line (i + (c + 1) / (colors + 1), the very
- * sums brick.ts makes) put on it, and sides within a few doubles of each other made one
- * (the least), along each axis. Arithmetic leaves such near misses (a window's head at
- * y + height, a lintel's foot computed another way); left apart they would be hairline
- * slivers of stone. docs/OPENINGS.md.
+ * `openings` as laid on a wall whose mortar lines sit at offsets `offsets` in each cell,
+ * along each axis: sides within a few doubles of each other made one (the least), and
+ * a side on a mortar line (i + (c + 1) / (colors + 1), the very sums brick.ts makes, or
+ * within a few doubles of one) moved NUDGE past it. Arithmetic leaves near misses (a
+ * window's head at y + height, a lintel's foot computed another way): left apart they
+ * would be hairline slivers of stone. A side on a line could put an opening's corner on
+ * a corner of the wall's bricks, four stones at a point. The same number moves the same
+ * way wherever it is, so openings that touch still touch. docs/OPENINGS.md.
  */
 export function settle(openings: readonly Opening[], offsets: Float64Array): readonly Opening[] {
   const n = offsets.length + 1;
@@ -189,8 +193,7 @@ export function settle(openings: readonly Opening[], offsets: Float64Array): rea
   const snap = (values: number[]) => {
     const onLine = (v: number) => {
       const i = Math.floor(v), k = Math.round((v - i) * n) - 1;
-      for (const c of [k - 1, k, k + 1]) if (c >= 0 && c < offsets.length && near(v, i + offsets[c]!)) return i + offsets[c]! + 2 ** -12;
-      // Just below an integer: the line of the cell below's last colour, or the next cell's first.
+      for (const c of [k - 1, k, k + 1]) if (c >= 0 && c < offsets.length && near(v, i + offsets[c]!)) return i + offsets[c]! + NUDGE;
       return v;
     };
     const sorted = [...new Set(values)].sort((a, b) => a - b), to = new Map<number, number>();
@@ -220,7 +223,7 @@ export function layOpenings(openings: readonly Opening[], least: number, seed: n
     const o = openings[k]!;
     // Rebuilt as it grows (doubling), so laying n openings costs n log n.
     if (laid.length > 0 && (laid.length & (laid.length - 1)) === 0) index = buildIndex(laid);
-    const over = partsNear({ parts: laid, index } as unknown as Laid, o.x0, o.y0, o.x1, o.y1, near);
+    const over = partsNear({ parts: laid, index }, o.x0, o.y0, o.x1, o.y1, near);
     const fresh = laid.slice(index.seen.length).filter((c) => c.x0 < o.x1 && o.x0 < c.x1 && c.y0 < o.y1 && o.y0 < c.y1);
     const cutters = [...near.slice(0, over).map((m) => laid[m]!), ...fresh];
     const pieces = cutters.length ? cutPieces(o, cutters, 0) : [{ x0: o.x0, y0: o.y0, x1: o.x1, y1: o.y1 }];
@@ -229,7 +232,7 @@ export function layOpenings(openings: readonly Opening[], least: number, seed: n
   }
   const key = hashKey(seed, 5);
   for (const p of parts) p.random = unitFloat(hash(p.opening, p.piece, key));
-  return { openings, parts, least, key, index: buildIndex(parts), cuts: new Map() };
+  return { openings, parts, least, index: buildIndex(parts), cuts: new Map() };
 }
 
 /** A piece's value: the stone's own for piece 0, else two more hash rounds on the stone's word moved by the piece (an exact inverse of unitFloat gives the word). */
@@ -302,11 +305,11 @@ function surroundings(l: Laid, b: Rect, wallAt: WallAt, naive: boolean): Surroun
     if (vertical ? q.y0 === y : q.x0 === x) return true;
     return cuttersOf(l, q).some((p) => (vertical ? (p.y0 === y || p.y1 === y) && p.x0 <= x && x <= p.x1 : (p.x0 === x || p.x1 === x) && p.y0 <= y && y <= p.y1));
   };
-  const neighbourEnds = (_side: 'west' | 'south', x: number, y: number) => {
+  const neighbourEnds = (x: number, y: number) => {
     const { q, cutters } = neighbour(x, y);
     return cutters.length > 0 && joints(q, cutters, surroundings(l, q, wallAt, naive), naive ? 'naive' : 'first', l.least).some((j) => j.x1 === x && j.y1 === y);
   };
-  const stuckAt = (_side: 'east' | 'north', x: number, y: number) => {
+  const stuckAt = (x: number, y: number) => {
     if (naive) return false;
     const { q, cutters } = neighbour(x, y);
     return cutters.length > 0 && joints(q, cutters, surroundings(l, q, wallAt, true), 'stuck', l.least).some((j) => j.x1 === x && j.y1 === y);
