@@ -30,7 +30,7 @@ export interface Piece extends Rect {
 type Direction = 'north' | 'east' | 'south' | 'west';
 
 /** A joint: a segment from a cutter's corner (x, y) to (x1, y1), axis-aligned. */
-interface Joint {
+export interface Joint {
   x: number;
   y: number;
   x1: number;
@@ -250,16 +250,33 @@ function piecesFrom(r: Rect, cutters: readonly Rect[], drawn: readonly Joint[]):
     for (const y of [j.y, j.y1]) if (inside(y, r.y0, r.y1)) ys.push(y);
   }
   const gx = distinct(xs), gy = distinct(ys), nx = gx.length - 1, ny = gy.length - 1;
-  const free = (a: number, b: number) => !cutters.some((c) => c.x0 <= gx[a]! && gx[a + 1]! <= c.x1 && c.y0 <= gy[b]! && gy[b + 1]! <= c.y1);
+  const ax = new Map(gx.map((v, k) => [v, k])), by = new Map(gy.map((v, k) => [v, k]));
+  // Index ranges of the grid a span covers (its ends are grid lines, or beyond r).
+  const cols = (lo: number, hi: number) => [lo <= r.x0 ? 0 : ax.get(lo)!, hi >= r.x1 ? nx : ax.get(hi)!] as const;
+  const rows = (lo: number, hi: number) => [lo <= r.y0 ? 0 : by.get(lo)!, hi >= r.y1 ? ny : by.get(hi)!] as const;
+  // Covered cells, and the grid edges a joint lies on: each marked once, so the cost is the cells, not cells x cutters.
+  const covered = new Uint8Array(nx * ny), walls = new Uint8Array((nx + 1) * ny), floors = new Uint8Array(nx * (ny + 1));
+  for (const c of cutters) {
+    const [a0, a1] = cols(c.x0, c.x1), [b0, b1] = rows(c.y0, c.y1);
+    for (let b = b0; b < b1; b++) covered.fill(1, b * nx + a0, b * nx + a1);
+  }
+  for (const j of drawn) {
+    if (j.x === j.x1) {
+      const a = ax.get(j.x)!, [b0, b1] = rows(Math.min(j.y, j.y1), Math.max(j.y, j.y1));
+      for (let b = b0; b < b1; b++) walls[b * (nx + 1) + a] = 1;
+    } else {
+      const b = by.get(j.y)!, [a0, a1] = cols(Math.min(j.x, j.x1), Math.max(j.x, j.x1));
+      floors.fill(1, b * nx + a0, b * nx + a1);
+    }
+  }
+  const free = (a: number, b: number) => covered[b * nx + a] === 0;
   const parent = Array.from({ length: nx * ny }, (_, k) => k);
   const find = (k: number): number => (parent[k] === k ? k : (parent[k] = find(parent[k]!)));
-  const walls = (x: number, y0: number, y1: number) => drawn.some((j) => j.x === j.x1 && j.x === x && Math.min(j.y, j.y1) <= y0 && y1 <= Math.max(j.y, j.y1));
-  const floors = (y: number, x0: number, x1: number) => drawn.some((j) => j.y === j.y1 && j.y === y && Math.min(j.x, j.x1) <= x0 && x1 <= Math.max(j.x, j.x1));
   for (let b = 0; b < ny; b++) {
     for (let a = 0; a < nx; a++) {
       if (!free(a, b)) continue;
-      if (a + 1 < nx && free(a + 1, b) && !walls(gx[a + 1]!, gy[b]!, gy[b + 1]!)) parent[find(b * nx + a)] = find(b * nx + a + 1);
-      if (b + 1 < ny && free(a, b + 1) && !floors(gy[b + 1]!, gx[a]!, gx[a + 1]!)) parent[find(b * nx + a)] = find((b + 1) * nx + a);
+      if (a + 1 < nx && free(a + 1, b) && !walls[b * (nx + 1) + a + 1]) parent[find(b * nx + a)] = find(b * nx + a + 1);
+      if (b + 1 < ny && free(a, b + 1) && !floors[(b + 1) * nx + a]) parent[find(b * nx + a)] = find((b + 1) * nx + a);
     }
   }
   const groups = new Map<number, { a0: number; b0: number; a1: number; b1: number; cells: number }>();

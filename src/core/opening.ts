@@ -6,7 +6,7 @@
  */
 import { hash, hashKey, hashNext, unitFloat } from './hash.js';
 import { checkBelow, checkNumber, checkOptions, formatValue, isArray, ownElements } from './check.js';
-import { cutPieces, joints, type Cutter, type Piece, type Rect, type Surroundings } from './cut.js';
+import { cutPieces, joints, type Cutter, type Joint, type Piece, type Rect, type Round, type Surroundings } from './cut.js';
 import type { Brick, BrickKind } from './brick.js';
 
 /** An opening as createWall takes it: a rectangle in cell units, x0 < x1 and y0 < y1, |.| < 2^23. */
@@ -52,6 +52,8 @@ export interface Laid {
   readonly index: Index;
   /** Pieces of the bricks cut lately, by brick id (cleared when full). */
   readonly cuts: Map<number, LaidPiece[]>;
+  /** The joints of the neighbours asked lately, by brick corner and round (cleared when full): a cut asks each several times. */
+  readonly asked: Map<string, readonly Joint[]>;
 }
 
 /** Side of an index square, in cells: a brick (at most 2 x 2 cells) meets at most 2 x 2 squares. */
@@ -232,7 +234,7 @@ export function layOpenings(openings: readonly Opening[], least: number, seed: n
   }
   const key = hashKey(seed, 5);
   for (const p of parts) p.random = unitFloat(hash(p.opening, p.piece, key));
-  return { openings, parts, least, index: buildIndex(parts), cuts: new Map() };
+  return { openings, parts, least, index: buildIndex(parts), cuts: new Map(), asked: new Map() };
 }
 
 /** A piece's value: the stone's own for piece 0, else two more hash rounds on the stone's word moved by the piece (an exact inverse of unitFloat gives the word). */
@@ -305,15 +307,21 @@ function surroundings(l: Laid, b: Rect, wallAt: WallAt, naive: boolean): Surroun
     if (vertical ? q.y0 === y : q.x0 === x) return true;
     return cuttersOf(l, q).some((p) => (vertical ? (p.y0 === y || p.y1 === y) && p.x0 <= x && x <= p.x1 : (p.x0 === x || p.x1 === x) && p.y0 <= y && y <= p.y1));
   };
-  const neighbourEnds = (x: number, y: number) => {
+  // The neighbour's joints in `round`, as it draws them (`alone`: its surroundings naive), kept.
+  const jointsOf = (x: number, y: number, round: Round, alone: boolean) => {
     const { q, cutters } = neighbour(x, y);
-    return cutters.length > 0 && joints(q, cutters, surroundings(l, q, wallAt, naive), naive ? 'naive' : 'first', l.least).some((j) => j.x1 === x && j.y1 === y);
+    if (cutters.length === 0) return [];
+    const key = `${q.x0},${q.y0},${round},${alone}`;
+    let js = l.asked.get(key);
+    if (!js) {
+      if (l.asked.size >= KEPT_CUTS) l.asked.clear();
+      js = joints(q, cutters, surroundings(l, q, wallAt, alone), round, l.least);
+      l.asked.set(key, js);
+    }
+    return js;
   };
-  const stuckAt = (x: number, y: number) => {
-    if (naive) return false;
-    const { q, cutters } = neighbour(x, y);
-    return cutters.length > 0 && joints(q, cutters, surroundings(l, q, wallAt, true), 'stuck', l.least).some((j) => j.x1 === x && j.y1 === y);
-  };
+  const neighbourEnds = (x: number, y: number) => jointsOf(x, y, naive ? 'naive' : 'first', naive).some((j) => j.x1 === x && j.y1 === y);
+  const stuckAt = (x: number, y: number) => !naive && jointsOf(x, y, 'stuck', true).some((j) => j.x1 === x && j.y1 === y);
   return { cornerAt, neighbourEnds, stuckAt };
 }
 
