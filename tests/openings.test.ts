@@ -123,6 +123,37 @@ function check(wall: Wall, plain: Wall, region: [number, number, number, number]
     }
   }
   expect(crosses).toBe(0);
+  // maxLine: a joint off the openings' own lines (their sides, and the joints that carry
+  // them on) is part of a joint of the wall without them, so no line is longer.
+  const onOpening = { x: new Set(openings.flatMap((o) => [o.x0, o.x1])), y: new Set(openings.flatMap((o) => [o.y0, o.y1])) };
+  const longest = (bricks: readonly Brick[], skip: { x: Set<number>; y: Set<number> }) => {
+    let most = 0;
+    for (const horizontal of [true, false]) {
+      const byLine = new Map<number, [number, number][]>();
+      for (const b of bricks) {
+        for (const at of horizontal ? [b.y0, b.y1] : [b.x0, b.x1]) {
+          if ((horizontal ? skip.y : skip.x).has(at)) continue;
+          const list = byLine.get(at) ?? [];
+          list.push(horizontal ? [b.x0, b.x1] : [b.y0, b.y1]);
+          byLine.set(at, list);
+        }
+      }
+      for (const list of byLine.values()) {
+        list.sort((a, b) => a[0] - b[0]);
+        let [s0, s1] = list[0]!;
+        for (const [a, b] of list) {
+          if (a <= s1) s1 = Math.max(s1, b);
+          else {
+            most = Math.max(most, s1 - s0);
+            [s0, s1] = [a, b];
+          }
+        }
+        most = Math.max(most, s1 - s0);
+      }
+    }
+    return most;
+  };
+  expect(longest(listed, onOpening)).toBeLessThanOrEqual(longest(plain.bricksIn(x0, y0, x1, y1), { x: new Set(), y: new Set() }) + 1e-9);
   return { pieces: listed.length, inOpenings, fills, cut };
 }
 
@@ -160,6 +191,16 @@ describe('a wall laid around openings', () => {
     const bricks = a.bricksIn(-10, -10, 10, 10);
     expect(b.bricksIn(-10, -10, 10, 10)).toEqual(bricks);
     expect(bricks.every((x) => x.opening === -1 && x.piece === 0 && x.kind === 'stone')).toBe(true);
+  });
+
+  it('an opening thinner than the 2^-16 grid it is laid on lays nothing; sides are laid on the grid', () => {
+    const wall = createWall({ seed: 3, openings: [{ x0: 1, y0: 1, x1: 1 + 2 ** -18, y1: 3 }, { x0: 2.3, y0: 1.1 + 0.6, x1: 3.2, y1: 2 }] });
+    expect(wall.openings[0]!.x1).toBe(1);
+    expect(wall.openings[1]!.y0).toBe(Math.round(1.7 * 2 ** 16) / 2 ** 16);
+    const bricks = wall.bricksIn(0, 0, 5, 5);
+    expect(bricks.every((b) => b.x0 < b.x1 && b.y0 < b.y1)).toBe(true);
+    expect(bricks.filter((b) => b.opening === 0)).toEqual([]);
+    expect(wall.brickAt(1, 2).opening).toBe(-1);
   });
 
   it('far from its openings a wall is the wall without them', () => {

@@ -173,41 +173,35 @@ export function checkMinPiece(value: unknown): number {
   return checkNumber('minPiece', value, MIN_PIECE, (v) => v >= 0 && v <= MAX_MIN_PIECE, `[0, ${MAX_MIN_PIECE}]`);
 }
 
-/** Coordinates closer than this, relative (four doubles' spacing), are one: what arithmetic leaves of numbers meant equal (1.1 + 0.6 against 1.7). */
-const SAME = 2 ** -50;
-
-/** How far past a mortar line a side on it moves: far below a pixel, far above a double's spacing below 2^23 (2^-29). */
+/**
+ * The grid openings are laid on, in cells. It makes numbers meant to be equal one (what
+ * arithmetic leaves of 1.1 + 0.6 and 1.7), and a side's distance to any cell corner
+ * exact in float32 (18 bits below 4 cells), which a shader comparing a point with it in
+ * the cell's own coordinates needs to agree with the core.
+ */
+const GRID = 2 ** 16;
+/** How far past a mortar line a side on it moves: 16 grid steps, far below a pixel. */
 const NUDGE = 2 ** -12;
 
 /**
- * `openings` as laid on a wall whose mortar lines sit at offsets `offsets` in each cell,
- * along each axis: sides within a few doubles of each other made one (the least), and
- * a side on a mortar line (i + (c + 1) / (colors + 1), the very sums brick.ts makes, or
- * within a few doubles of one) moved NUDGE past it. Arithmetic leaves near misses (a
- * window's head at y + height, a lintel's foot computed another way): left apart they
- * would be hairline slivers of stone. A side on a line could put an opening's corner on
- * a corner of the wall's bricks, four stones at a point. The same number moves the same
- * way wherever it is, so openings that touch still touch. docs/OPENINGS.md.
+ * `openings` as laid on a wall whose mortar lines sit at offsets `offsets` in each cell:
+ * every side on the 2^-16 grid (GRID), and one on a mortar line (i + (c + 1) / (colors
+ * + 1), the very sums brick.ts makes), or within a grid step of one, moved NUDGE past
+ * it. Left a hair apart, near misses would be hairline slivers of stone. A side on a
+ * line could put an opening's corner on a corner of the wall's bricks, four stones at a
+ * point. The same number moves the same way wherever it is, so openings that touch
+ * still touch. docs/OPENINGS.md.
  */
 export function settle(openings: readonly Opening[], offsets: Float64Array): readonly Opening[] {
-  const n = offsets.length + 1;
-  const near = (a: number, b: number) => Math.abs(a - b) <= SAME * Math.max(1, Math.abs(a));
-  const snap = (values: number[]) => {
-    const onLine = (v: number) => {
-      const i = Math.floor(v), k = Math.round((v - i) * n) - 1;
-      for (const c of [k - 1, k, k + 1]) if (c >= 0 && c < offsets.length && near(v, i + offsets[c]!)) return i + offsets[c]! + NUDGE;
-      return v;
-    };
-    const sorted = [...new Set(values)].sort((a, b) => a - b), to = new Map<number, number>();
-    let head = NaN;
-    for (const v of sorted) {
-      if (!(near(head, v))) head = onLine(v);
-      to.set(v, head);
+  const n = offsets.length + 1, onGrid = (v: number) => Math.round(v * GRID) / GRID;
+  const laid = (given: number) => {
+    const v = onGrid(given), i = Math.floor(v), k = Math.round((v - i) * n) - 1;
+    for (const c of [k - 1, k, k + 1]) {
+      if (c >= 0 && c < offsets.length && Math.abs(v - (i + offsets[c]!)) <= 1 / GRID) return onGrid(i + offsets[c]! + NUDGE);
     }
-    return to;
+    return v;
   };
-  const xs = snap(openings.flatMap((o) => [o.x0, o.x1])), ys = snap(openings.flatMap((o) => [o.y0, o.y1]));
-  return Object.freeze(openings.map((o) => Object.freeze({ x0: xs.get(o.x0)!, y0: ys.get(o.y0)!, x1: xs.get(o.x1)!, y1: ys.get(o.y1)!, kind: o.kind })));
+  return Object.freeze(openings.map((o) => Object.freeze({ x0: laid(o.x0), y0: laid(o.y0), x1: laid(o.x1), y1: laid(o.y1), kind: o.kind })));
 }
 
 /**
@@ -223,6 +217,8 @@ export function layOpenings(openings: readonly Opening[], least: number, seed: n
   const near: number[] = [];
   for (let k = openings.length - 1; k >= 0; k--) {
     const o = openings[k]!;
+    // Thinner than the grid (GRID): nothing to lay.
+    if (!(o.x0 < o.x1 && o.y0 < o.y1)) continue;
     // Rebuilt as it grows (doubling), so laying n openings costs n log n.
     if (laid.length > 0 && (laid.length & (laid.length - 1)) === 0) index = buildIndex(laid);
     const over = partsNear({ parts: laid, index }, o.x0, o.y0, o.x1, o.y1, near);
