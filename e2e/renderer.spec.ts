@@ -9,7 +9,8 @@ declare global {
   interface Window {
     rendererTest: {
       ready: boolean;
-      views(x?: number, y?: number, tileable?: { width: number; height: number } | null): Record<string, Check>;
+      views(x?: number, y?: number, tileable?: { width: number; height: number } | null, openings?: object[] | null): Record<string, Check>;
+      facade(x: number, y: number): object[];
       seams(): Record<string, { worst: number; share: number }>;
       badInput(): string[];
       attacks(): string[];
@@ -41,6 +42,19 @@ test('every view draws what its name says, pixel for pixel against the core, nea
   }
 });
 
+test('a wall laid around openings draws, in every view, the core\'s pieces, holes and set stones, pixel for pixel, near the origin and 2^23 away', async ({ page }) => {
+  await openRendererPage(page);
+  for (const [x, y] of [[10.25, -4.5], [8386000.25, -8388000.5]]) {
+    const r = await page.evaluate(([x, y]) => window.rendererTest.views(x, y, null, window.rendererTest.facade(x!, y!)), [x, y]);
+    for (const [view, c] of Object.entries(r)) {
+      const what = `laid ${view} at (${x}, ${y})`;
+      expect(c.first, what).toBe('');
+      expect(c.bad, what).toBe(0);
+      expect(c.checked, what).toBeGreaterThan(4000);
+    }
+  }
+});
+
 test("a tileable wall draws, in every view, what the core's createTileableWall says, near the origin and 2^23 away; two periods side by side are the same picture", async ({ page }) => {
   await openRendererPage(page);
   for (const [x, y] of [[10.25, -4.5], [8386000.25, -8388000.5]]) {
@@ -63,7 +77,7 @@ test("a tileable wall draws, in every view, what the core's createTileableWall s
 test('bad options, cameras and sizes are RangeErrors naming the field; nothing changes', async ({ page }) => {
   await openRendererPage(page);
   expect(await page.evaluate(() => window.rendererTest.badInput())).toEqual([
-    'RangeError: unknown option "colours": set takes seed, colors, maxLine, view, samples, antialias, shading, toneMap, stampMap, tileable, resolution',
+    'RangeError: unknown option "colours": set takes seed, colors, maxLine, view, samples, antialias, shading, toneMap, stampMap, tileable, resolution, openings, holeColor',
     'RangeError: seed must be an integer in [0, 1048576], got null',
     'RangeError: samples must be an integer in [1, 32], got the string "4"',
     'RangeError: antialias must be true or false, got the string "no"',
@@ -82,7 +96,7 @@ test('bad options, cameras and sizes are RangeErrors naming the field; nothing c
     'RangeError: width must be an integer in [1, 16384], got 10.5',
     'RangeError: height must be an integer in [1, 16384], got 16385',
     'RangeError: height must be an integer in [1, 16384], got the string "20"',
-    'RangeError: unknown option "colours": createWallRenderer takes seed, colors, maxLine, view, samples, antialias, shading, toneMap, stampMap, tileable, resolution',
+    'RangeError: unknown option "colours": createWallRenderer takes seed, colors, maxLine, view, samples, antialias, shading, toneMap, stampMap, tileable, resolution, openings, holeColor',
     'RangeError: shading must be one of castle, ashlar, cobblestone, flagstone, magma, mosaic, stainedGlass or an object of Shading fields, got the string "marble"',
     'RangeError: shading must be one of castle, ashlar, cobblestone, flagstone, magma, mosaic, stainedGlass or an object of Shading fields, got null',
     'RangeError: shading.relief must be a number in [0, 4], got 9',
@@ -102,6 +116,12 @@ test('bad options, cameras and sizes are RangeErrors naming the field; nothing c
     'TypeError: createWallRenderer takes a canvas (an HTMLCanvasElement or an OffscreenCanvas), got an object',
     "RangeError: tileable was built for seed 2, but the renderer draws seed 1: build it with the same options, or pass { width, height }",
     'RangeError: tileable.blocks must be the Int8Array of 192 colours a 8 x 8 period has, got an object',
+    'TypeError: openings takes a wall createWall laid around openings (createWall({ seed, colors, maxLine, openings })), or null, got an array',
+    'TypeError: openings takes a wall createWall laid around openings (createWall({ seed, colors, maxLine, openings })), or null, got an object',
+    'RangeError: openings was laid on a wall of seed 2, colors 4, maxLine 30, but the renderer draws seed 1, colors 4, maxLine 30: lay it with the same options',
+    'RangeError: holeColor[2] must be a number in [0, 1], got 2',
+    'RangeError: holeColor must be [r, g, b, a], four numbers in [0, 1], got the string "red"',
+    'RangeError: openings are not drawn on a tileable wall yet: set tileable or openings to null',
     'no error',
     '8x8',
     'no error',

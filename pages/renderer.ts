@@ -1,6 +1,6 @@
 // Renderer harness: every view against the core, pixel for pixel; bad input; dispose;
 // context loss before its event; a drawing buffer smaller than the canvas.
-import { createShading, createTileableWall, createWall, type Shading } from '../src/index.js';
+import { createShading, createTileableWall, createWall, door, windowOpening, type OpeningOptions, type Shading, type Wall } from '../src/index.js';
 import { createWallRenderer, VIEWS, type Camera, type WallRenderer, type WallView } from '../src/render/renderer.js';
 import { NOT_OBJECTS, is, isBelow, isInt, or, probe, revoked, trapProxy } from '../tests/attacks.js';
 
@@ -37,9 +37,9 @@ function sum(p: Uint8Array): number {
 
 type Period = { width: number; height: number } | null;
 
-function draw(view: WallView, camera: Camera, width: number, height: number, tileable: Period = null, shading: Shading = PLAIN): { px: Uint8Array; canvas: HTMLCanvasElement } {
+function draw(view: WallView, camera: Camera, width: number, height: number, tileable: Period = null, shading: Shading = PLAIN, openings: Wall | null = null): { px: Uint8Array; canvas: HTMLCanvasElement } {
   const canvas = document.createElement('canvas');
-  const r = createWallRenderer(canvas, { seed: 5, colors: 5, maxLine: 3, view, shading, tileable });
+  const r = createWallRenderer(canvas, { seed: 5, colors: 5, maxLine: 3, view, shading, tileable, openings });
   r.resize(width, height);
   r.render(camera);
   const px = pixelsOf(canvas);
@@ -53,20 +53,21 @@ const byte = (v: number) => Math.round(Math.min(1, Math.max(0, v)) * 255);
  * Each view against what its name says, computed from the core at every pixel centre:
  * the number of pixels that differ by more than `tol` in a channel, and the first.
  */
-function views(x = 10.25, y = -4.5, tileable: Period = null): Record<string, { checked: number; bad: number; first: string }> {
-  const wall = tileable ? createTileableWall({ ...tileable, seed: 5, colors: 5, maxLine: 3 }) : createWall({ seed: 5, colors: 5, maxLine: 3 });
+function views(x = 10.25, y = -4.5, tileable: Period = null, openings: readonly OpeningOptions[] | null = null): Record<string, { checked: number; bad: number; first: string }> {
+  const wall = tileable ? createTileableWall({ ...tileable, seed: 5, colors: 5, maxLine: 3 }) : createWall({ seed: 5, colors: 5, maxLine: 3, ...(openings ? { openings } : {}) });
+  const laid = openings ? wall : null;
   const W = 128, H = 96;
   const camera = { x, y, scale: 16 };
   const close = { x, y, scale: 128 };
   /** The wall point at the centre of pixel (px, py), for a camera on a W x H canvas. */
   const at = (c: Camera, px: number, py: number) => [c.x + (px + 0.5 - W / 2) / c.scale, c.y + (py + 0.5 - H / 2) / c.scale] as const;
   const out: Record<string, { checked: number; bad: number; first: string }> = {};
-  const bricks = draw('bricks', camera, W, H, tileable).px;
+  const bricks = draw('bricks', camera, W, H, tileable, PLAIN, laid).px;
   const surface = ['shaded', 'albedo', 'height', 'normal', 'roughness'];
   for (const view of VIEWS) {
     const c = surface.includes(view) ? close : camera;
-    const px = draw(view, c, W, H, tileable).px;
-    const colourOf = new Map<number, number>();
+    const px = draw(view, c, W, H, tileable, PLAIN, laid).px;
+    const colourOf = new Map<string, number>();
     let checked = 0, bad = 0, first = '';
     for (let py = 0; py < H; py++) for (let qx = 0; qx < W; qx++) {
       const [x, y] = at(c, qx, py);
@@ -74,6 +75,19 @@ function views(x = 10.25, y = -4.5, tileable: Period = null): Record<string, { c
       const got = [px[k]!, px[k + 1]!, px[k + 2]!];
       const b = wall.brickAt(x, y);
       let want: number[] | null = null, tol = 1;
+      if (b.kind === 'hole') {
+        // A hole shows the page behind: transparent, (0, 0, 0, 0) premultiplied.
+        checked++;
+        if (got.some((c) => c !== 0) || px[k + 3] !== 0) {
+          if (!bad) first = `pixel (${qx}, ${py}) at (${x}, ${y}) in a hole: got ${got},${px[k + 3]}`;
+          bad++;
+        }
+        continue;
+      }
+      if (px[k + 3] !== 255) {
+        if (!bad) first = `pixel (${qx}, ${py}) at (${x}, ${y}) not in a hole: alpha ${px[k + 3]}`;
+        bad++;
+      }
       if (view === 'orientation') {
         want = wall.tile(Math.floor(x), Math.floor(y)).orientation === 'vertical' ? [217, 51, 51] : [237, 204, 51];
       } else if (view === 'uv') {
@@ -93,8 +107,8 @@ function views(x = 10.25, y = -4.5, tileable: Period = null): Record<string, { c
       } else if (view === 'bricks') {
         // One colour per brick, the same wherever the brick is hit.
         const rgb = (got[0]! << 16) | (got[1]! << 8) | got[2]!;
-        const seen = colourOf.get(b.id);
-        if (seen === undefined) colourOf.set(b.id, rgb);
+        const seen = colourOf.get(`${b.id}/${b.piece}`);
+        if (seen === undefined) colourOf.set(`${b.id}/${b.piece}`, rgb);
         want = seen === undefined ? got : [seen >> 16, (seen >> 8) & 255, seen & 255];
         tol = 0;
       } else {
@@ -217,6 +231,13 @@ function badInput(): string[] {
     // A built period: it must be the wall in force.
     () => r.set({ tileable: createTileableWall({ width: 8, height: 8, seed: 2 }) }),
     () => r.set({ tileable: { ...createTileableWall({ width: 8, height: 8, seed: 1 }), blocks: new Int8Array(3) } }),
+    // Openings: each field of each one named, as createWall names them; not with a tileable wall.
+    () => r.set({ tileable: null, openings: [{ x0: 1, y0: 0, x1: 0, y1: 1 }] as never }),
+    () => r.set({ tileable: null, openings: createWall({ seed: 1 }) }),
+    () => r.set({ tileable: null, openings: createWall({ seed: 2, maxLine: 30, openings: [{ x0: 0, y0: 0, x1: 1, y1: 1 }] }) }),
+    () => r.set({ holeColor: [0, 0, 2, 1] }),
+    () => r.set({ holeColor: 'red' as never }),
+    () => r.set({ tileable: { width: 8, height: 8 }, openings: createWall({ seed: 1, maxLine: 30, openings: [{ x0: 0, y0: 0, x1: 1, y1: 1 }] }) }),
     // Options on Object.prototype are no options: the renderer draws its defaults.
     () => {
       const proto = Object.prototype as Record<string, unknown>;
@@ -482,4 +503,16 @@ function polluted(): { same: boolean[]; errors: string[] } {
   return { same: clean.map((c, k) => c === dirty[k]), errors };
 }
 
-Object.assign(window, { rendererTest: { polluted, views, seams, badInput, attacks, disposeLoop, lostBeforeEvent, smallBuffer, reducedResolution, compiledCheck, offscreen, ready: true } });
+/** A facade around (x, y): a door with quoins, a window with its sill, a set plaque and a few small openings, some overlapping, in the 8 x 6 cells a 128 x 96 view at 16 px a cell shows. */
+function facade(x: number, y: number): OpeningOptions[] {
+  return [
+    ...door({ x: x - 3.3, y: y - 2.9, width: 1.3, height: 2.7, jambs: true }),
+    ...windowOpening({ x: x + 0.6, y: y - 1.2, width: 1.1, height: 1.3 }),
+    { x0: x - 1.1, y0: y + 1.2, x1: x + 0.2, y1: y + 1.9, kind: 'stone' },
+    { x0: x + 2.2, y0: y - 2.7, x1: x + 3.05, y1: y - 1.6 },
+    { x0: x + 2.7, y0: y - 2.2, x1: x + 3.6, y1: y - 0.9, kind: 'stone' },
+    { x0: x + 2.4, y0: y + 0.7, x1: x + 2.55, y1: y + 0.83 },
+  ];
+}
+
+Object.assign(window, { rendererTest: { facade, polluted, views, seams, badInput, attacks, disposeLoop, lostBeforeEvent, smallBuffer, reducedResolution, compiledCheck, offscreen, ready: true } });

@@ -43,12 +43,15 @@
 /* Openings (issue 30): the checks, the layering and its hash grid, the cut of a stone by
  * joints drawn from the openings' corners with its neighbours asked, the slivers, the
  * region forms as laid, door and windowOpening: about 5.7 KB on the core, 5.3 KB on
- * createWall alone (the openings are one of its options, so they never shake away). */
-export const BUDGETS: Record<string, number> = { index: 14848, render: 22784, glsl: 12544, wgsl: 12288, tsl: 35328, three: 28160, element: 24832, internals: 8192 };
+ * createWall alone (the openings are one of its options, so they never shake away).
+ * Openings on the GPU: the table a shader reads (core/table.ts, 0.6 KB on the core), the
+ * lookup in wallBrickAt and WallBrick.kind (0.4 KB on the GLSL library string, so on
+ * /three and /tsl), the renderer's openings and holeColor (1.1 KB on /render, /element). */
+export const BUDGETS: Record<string, number> = { index: 15616, render: 24064, glsl: 12928, wgsl: 12288, tsl: 35840, three: 28672, element: 26112, internals: 8192 };
 
 /* The region scan of bricksIn, forEachBrickIn and brickArraysIn (issue 21) added about
  * 1.1 KB to the wall: its row solver, the edge rows, the column values, the three forms. */
 /* Reliability (issue 29): a long text quoted cut short in every message, and forEachBrickIn's
  * word when a visit freezes its record, add about 0.15 KB to the wall alone. */
 /** createWall imported alone and tree-shaken (esbuild), min+gz: the wall's queries and checks, no presets. */
-export const WALL_ALONE = 11264;
+export const WALL_ALONE = 12032;

@@ -5,7 +5,7 @@ import { launchChromium } from './browser.js';
 import { serve } from './serve.js';
 import { mkdirSync, writeFileSync } from 'node:fs';
 import { basename, dirname, join } from 'node:path';
-import { presets } from '../src/index.js';
+import { door, presets, windowOpening } from '../src/index.js';
 import type { Shot } from '../pages/gallery.js';
 
 const root = join(import.meta.dirname, '..');
@@ -43,6 +43,21 @@ const entries: Entry[] = [
   { name: 'tileable-16x16', title: 'A tileable wall, 16 x 16 cells, 2 x 2 periods (castle, maxLine 3)', options: { tileable: { width: 16, height: 16 }, maxLine: 3, seed: 2, samples: 8 }, camera: { x: 16, y: 16, scale: SIZE / 32 }, size: SIZE },
   // 7 x 7 blocks: the checkerboard diagonals (P = 2 for maxLine 4) cannot close onto the torus, so some gaps get one more (docs/BASELINES.md).
   { name: 'tileable-14x14-mosaic', title: 'A tileable wall, 14 x 14 cells (7 x 7 blocks), 2 x 2 periods, maxLine 4 (mosaic)', options: { tileable: { width: 14, height: 14 }, maxLine: 4, seed: 6, shading: 'mosaic', samples: 4 }, camera: { x: 14, y: 14, scale: SIZE / 28 }, size: SIZE },
+  {
+    name: 'openings-castle',
+    title: 'A wall laid around a door with quoins and lintel, two windows with sills and lintels, and a set plaque (castle, 8 samples; holes transparent, shown over the page). docs/OPENINGS.md',
+    options: {
+      seed: 11, samples: 8,
+      openings: [
+        ...door({ x: 7.2, y: 0, width: 2.1, height: 4.2, jambs: true }),
+        ...windowOpening({ x: 2, y: 2.1, width: 2.2, height: 2.3 }),
+        ...windowOpening({ x: 12.6, y: 2.1, width: 2.2, height: 2.3, jambs: { course: 0.575 } }),
+        { x0: 7.1, y0: 6.4, x1: 9.4, y1: 7.3, kind: 'stone' as const },
+      ],
+    },
+    camera: { x: 8.5, y: 5.5, scale: SIZE / 17 },
+    size: SIZE,
+  },
   ...(['albedo', 'height', 'normal', 'roughness'] as const).map((view): Entry => ({ name: `map-${view}`, title: `Castle, ${view} map`, options: { view, samples: 8 }, camera, size: SIZE })),
 ];
 

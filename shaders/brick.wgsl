@@ -12,6 +12,7 @@ struct WallBrick {
   random: f32,      // in [0, 1), the same value as Brick.random on the CPU
   uv: vec2f,        // the point in the brick, in [0, 1]^2
   distance: f32,    // to the nearest side, in cell units
+  kind: f32,        // 0 a stone, 1 an opening's hole, 2 a fill of mortar (Brick.kind; 0 without openings)
 }
 
 // Where the lines crossing the edges of a cell lie, relative to the origin, for edge
@@ -81,6 +82,7 @@ fn wallBrickAt(origin: vec2f, local: vec2f, w: WallParams) -> WallBrick {
   let kb = floor(named * 0.5);
   let parity = named - 2.0 * kb;
   k.random = wallUnitFloat(wallHash(kb, wallHashKey(t.seed, 1.0 + parity.x + 2.0 * parity.y)));
+  k.kind = 0.0;
   let size = k.rect.zw - k.rect.xy;
   let d0 = local - k.rect.xy;
   let d1 = k.rect.zw - local;

@@ -17,6 +17,12 @@ uniform sampler2D wallStampMap;
 uniform highp usampler2D wallEdgeMap;
 uniform vec2 wallEdgeBlocks;
 #endif
+// The openings' table (src/library/openings.ts), which brick.glsl reads.
+#ifdef WALL_OPENINGS
+uniform highp sampler2D wallOpenings;
+uniform int wallOpeningMask;
+uniform vec4 u_holeColor; // what a hole shows, premultiplied: (0, 0, 0, 0) lets the page through
+#endif
 #include <shading>
 
 uniform vec2 u_origin;  // integer cell origin of the view
@@ -40,5 +46,10 @@ void main() {
   outColor = vec4(wallPixelPerSample(WALL_VIEW, u_origin, u_offset, fragment, u_scale, WALL_SAMPLES, w, s), 1.0);
 #else
   outColor = vec4(wallPixel(WALL_VIEW, u_origin, u_offset, fragment, u_scale, WALL_SAMPLES, w, s), 1.0);
+#endif
+#ifdef WALL_OPENINGS
+  // A hole shows what lies behind the wall: decided at the pixel's centre, as the core's
+  // brickAt there says (docs/OPENINGS.md).
+  if (wallBrickAt(u_origin, u_offset + (fragment + 0.5) * u_scale, w).kind == 1.0) outColor = u_holeColor;
 #endif
 }

@@ -7,6 +7,8 @@ import { describe, expect, it } from 'vitest';
 import { createWall, door, windowOpening, type Brick, type OpeningOptions, type Wall } from '../src/index.js';
 import { cutPieces } from '../src/core/cut.js';
 import { createRandom } from '../src/tileable/random.js';
+import { tableLookup } from '../src/core/table.js';
+import { openingsTableOf } from '../src/core/wall.js';
 
 /** A seeded generator of numbers in [0, 1): the baselines' mulberry32. */
 function random(seed: number): () => number {
@@ -234,6 +236,31 @@ describe('a wall laid around openings', () => {
     const two = cutPieces(r, [{ x0: -1, y0: 0.5, x1: 0.8, y1: 2, opening: 0 }, { x0: 1, y0: 0.5, x1: 3, y1: 2, opening: 1 }], 0.3);
     expect(two.every((p) => !p.fill || p.x1 - p.x0 < 0.3)).toBe(true);
     expect(two.reduce((a, p) => a + (p.x1 - p.x0) * (p.y1 - p.y0), 0)).toBeCloseTo(2 - 0.8 * 0.5 - 1 * 0.5, 12);
+  });
+});
+
+describe('the openings table a shader reads (src/library/openings.ts)', () => {
+  it('read as the shader reads it, gives the core\'s brick at every point: the same rectangle, value, kind, opening and piece', () => {
+    const rnd = random(404);
+    const openings = [...openingSet(rnd, 40, 2, 2, 36, 26), ...door({ x: 50.3, y: 0.1, width: 1.5, height: 3, jambs: true }), ...windowOpening({ x: 44, y: 2, width: 1.2, height: 1.4 })];
+    for (const colors of [3, 4, 7]) {
+      const options = { seed: colors, colors, maxLine: 2 };
+      const wall = createWall({ ...options, openings }), plain = createWall(options), table = openingsTableOf(wall)!;
+      expect(openingsTableOf(wall)).toBe(table); // made once
+      expect(openingsTableOf(plain)).toBe(null);
+      expect(table.probes).toBeLessThan(16);
+      let inOpenings = 0, cut = 0;
+      for (let n = 0; n < 30_000; n++) {
+        const x = rnd() * 56, y = rnd() * 32;
+        const b = wall.brickAt(x, y), t = tableLookup(table, plain.brickAt(x, y), x, y);
+        expect({ rect: t.rect, random: t.random, opening: t.opening, piece: t.piece }).toEqual({ rect: [b.x0, b.y0, b.x1, b.y1], random: b.random, opening: b.opening, piece: b.piece });
+        expect(t.kind).toBe(['stone', 'hole', 'fill'].indexOf(b.kind));
+        if (b.opening >= 0) inOpenings++;
+        if (b.piece > 0) cut++;
+      }
+      expect(inOpenings).toBeGreaterThan(1000);
+      expect(cut).toBeGreaterThan(100);
+    }
   });
 });
 

@@ -7,6 +7,7 @@ import { dappingFor } from './dapping.js';
 import { createBlocks, edgeH, edgeV } from './blocks.js';
 import { brickAt, brickColumns, brickOf, brickOfCell, brickParams, emptyBrick, scanBricks, type Brick, type BrickColumns, type BrickParams } from './brick.js';
 import { checkBelow, checkInteger, checkOptions, formatValue } from './check.js';
+import { buildTable, type OpeningsTable } from './table.js';
 import { checkMinPiece, checkOpenings, laidAt, layOpenings, settle, partBrick, partsNear, pieceBrick, piecesOf, type Laid, type Opening, type OpeningOptions } from './opening.js';
 
 /** Options of `createWall`; every field is optional, and undefined means its default. */
@@ -195,6 +196,14 @@ export function wallWithTable(options: CreateWallOptions | undefined, tableBits?
   return wallFrom(seed, colors, maxLine, p, layOpenings(settle(openings, p.offsets), minPiece, seed), minPiece);
 }
 
+/** The openings' table of each wall laid around openings, made when first asked for (openingsTableOf). */
+const tables = /* @__PURE__ */ new WeakMap<object, () => OpeningsTable>();
+
+/** The table a shader reads the openings of `wall` from (core/table.ts), made once; null for a wall without openings or not createWall's. */
+export function openingsTableOf(wall: unknown): OpeningsTable | null {
+  return (typeof wall === 'object' && wall !== null && tables.get(wall)?.()) || null;
+}
+
 /** Scratch of the region forms: the parts near one brick. */
 const nearby: number[] = [];
 
@@ -240,7 +249,7 @@ function scanLaid(p: BrickParams, l: Laid | null, x0: number, y0: number, x1: nu
 export function wallFrom(seed: number, colors: number, maxLine: number, p: BrickParams, laid: Laid | null = null, minPiece = 0.3): Wall {
   const blocks = p.blocks;
   const scratch = emptyBrick(), wallAt = (x: number, y: number) => brickAt(p, x, y, scratch);
-  return {
+  const wall: Wall = {
     seed,
     colors,
     maxLine,
@@ -309,4 +318,9 @@ export function wallFrom(seed: number, colors: number, maxLine: number, p: Brick
       return laid ? laidArrays(p, laid, x0, y0, x1, y1) : brickArrays(p, x0, y0, x1, y1, cells);
     },
   };
+  if (laid) {
+    let table: OpeningsTable | null = null;
+    tables.set(wall, () => (table ??= buildTable({ laid: wall, plain: wallFrom(seed, colors, maxLine, p) })));
+  }
+  return wall;
 }

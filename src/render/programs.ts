@@ -31,6 +31,8 @@ export interface ProgramKey extends Compiled, Partial<Record<ProgramMap, boolean
   view: number;
   /** The reference loop: a brick query for every sample (tests and bench). */
   perSample?: boolean;
+  /** Openings drawn (their table's longest probe; 0 or undefined: none): WALL_OPENINGS. */
+  openingProbes?: number;
 }
 
 /** The renderer's fragment shader (shaders/view.glsl) for a program key. */
@@ -41,6 +43,7 @@ export function viewFragment(k: ProgramKey): string {
     ...compiledDefines(k),
     WALL_PER_SAMPLE: k.perSample ? 1 : 0,
     ...Object.fromEntries(maps.map(([, define]) => [define, 1])),
+    ...(k.openingProbes ? { WALL_OPENINGS: 1, WALL_OPENING_PROBES: k.openingProbes } : {}),
   });
 }
 

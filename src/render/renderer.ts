@@ -6,8 +6,9 @@
  * defers the work until the context is restored.
  */
 import * as twgl from 'twgl.js';
-import { COORD_LIMIT, wallOptions } from '../core/wall.js';
-import { checkBelow, checkBoolean, checkInteger, checkOptions, formatValue } from '../core/check.js';
+import { COORD_LIMIT, openingsTableOf, wallOptions, type Wall } from '../core/wall.js';
+import type { OpeningsTable } from '../core/table.js';
+import { checkBelow, checkBoolean, checkInteger, checkNumber, checkOptions, formatValue, ownElements } from '../core/check.js';
 import { packShading, presets, shadingOption, type PresetName, type Shading, type ShadingChanges } from '../core/shading.js';
 import { bare, compileProgram, viewFragment, type ProgramKey } from './programs.js';
 import type { Period } from '../tileable/period.js';
@@ -59,6 +60,14 @@ export interface WallRendererOptions {
    * `renderTile` always draws every pixel.
    */
   resolution?: number | undefined;
+  /**
+   * Draw a wall laid around openings (docs/OPENINGS.md): `createWall({ seed, colors,
+   * maxLine, openings })` with the options in force, every brick the core's piece
+   * there, the holes in `holeColor`; null: none (the default). Not with `tileable`.
+   */
+  openings?: Wall | null | undefined;
+  /** What an opening's hole shows, [r, g, b, a] in [0, 1]; default [0, 0, 0, 0]: transparent, the page behind shows through. */
+  holeColor?: readonly [number, number, number, number] | undefined;
 }
 
 /**
@@ -82,7 +91,7 @@ export const SCALE_MAX = 65536;
 /** Largest canvas side `resize` takes, in pixels. */
 export const MAX_CANVAS = 16384;
 
-const OPTIONS = ['seed', 'colors', 'maxLine', 'view', 'samples', 'antialias', 'shading', 'toneMap', 'stampMap', 'tileable', 'resolution'] as const;
+const OPTIONS = ['seed', 'colors', 'maxLine', 'view', 'samples', 'antialias', 'shading', 'toneMap', 'stampMap', 'tileable', 'resolution', 'openings', 'holeColor'] as const;
 /** Smallest `resolution`: one pixel drawn per 16 x 16. */
 export const RESOLUTION_MIN = 1 / 16;
 const CAMERA = ['x', 'y', 'scale'] as const;
@@ -110,6 +119,9 @@ interface Settings {
   stampMap: TexImageSource | null;
   tileable: Period | null;
   resolution: number;
+  /** The wall laid around the openings (seed, colors and maxLine those in force), and its table; null: none. */
+  openings: { wall: Wall; table: OpeningsTable } | null;
+  holeColor: readonly [number, number, number, number];
 }
 
 /** A framebuffer of the renderer's own and its colour texture. */
@@ -122,11 +134,28 @@ interface Target {
 
 /** What a program is specialised on: the view, dapping kind, samples, shading features and maps. */
 function programOf(s: Settings): ProgramKey {
-  return { view: VIEWS.indexOf(s.view), ...compiledFor(s), toneMap: s.toneMap !== null, stampMap: s.stampMap !== null, edgeMap: s.tileable !== null };
+  return { view: VIEWS.indexOf(s.view), ...compiledFor(s), toneMap: s.toneMap !== null, stampMap: s.stampMap !== null, edgeMap: s.tileable !== null, openingProbes: s.openings?.table.probes ?? 0 };
 }
 function programKey(s: Settings): string {
   const k = programOf(s);
-  return `${k.view}/${k.dappingKind}/${k.samples}/${k.antialias === false ? 0 : 1}/${k.features}/${+!!k.toneMap}${+!!k.stampMap}${+!!k.edgeMap}`;
+  return `${k.view}/${k.dappingKind}/${k.samples}/${k.antialias === false ? 0 : 1}/${k.features}/${+!!k.toneMap}${+!!k.stampMap}${+!!k.edgeMap}/${k.openingProbes}`;
+}
+
+/**
+ * The wall laid around openings to draw and its table: `o.openings` (a wall createWall
+ * laid, with the options in force), else `base`'s; RangeError or TypeError naming it.
+ */
+function laidOption(o: { openings?: unknown }, base: Settings, wall: { seed: number; colors: number; maxLine: number }, tileable: Period | null): Settings['openings'] {
+  const given = o.openings === undefined ? (base.openings?.wall ?? null) : o.openings;
+  if (given === null) return null;
+  const table = openingsTableOf(given);
+  if (!table) throw new TypeError(`openings takes a wall createWall laid around openings (createWall({ seed, colors, maxLine, openings })), or null, got ${formatValue(given)}`);
+  const w = given as Wall;
+  if (w.seed !== wall.seed || w.colors !== wall.colors || w.maxLine !== wall.maxLine) {
+    throw new RangeError(`openings was laid on a wall of seed ${w.seed}, colors ${w.colors}, maxLine ${w.maxLine}, but the renderer draws seed ${wall.seed}, colors ${wall.colors}, maxLine ${wall.maxLine}: lay it with the same options`);
+  }
+  if (tileable) throw new RangeError('openings are not drawn on a tileable wall yet: set tileable or openings to null');
+  return given === base.openings?.wall ? base.openings : { wall: w, table };
 }
 
 /** `base` changed by the fields of `options` that are not undefined, and the fields given; throws RangeError (naming the option) on bad input. */
@@ -142,7 +171,16 @@ function settle(what: string, base: Settings, options: WallRendererOptions | und
   const stampMap = o.stampMap === undefined ? base.stampMap : o.stampMap === null ? null : checkImage('stampMap', o.stampMap);
   const resolution = pick('resolution');
   if (!(typeof resolution === 'number' && resolution >= RESOLUTION_MIN && resolution <= 1)) throw new RangeError(`resolution must be a number in [${RESOLUTION_MIN}, 1], got ${formatValue(resolution)}`);
-  return [{ ...wall, view, samples, antialias, shading: shadingOption(o.shading, base.shading), toneMap, stampMap, tileable: tileableOption(o.tileable, base.tileable, wall, 'the renderer'), resolution }, o];
+  const tileable = tileableOption(o.tileable, base.tileable, wall, 'the renderer');
+  const holeColor = o.holeColor === undefined ? base.holeColor : checkColor('holeColor', o.holeColor);
+  return [{ ...wall, view, samples, antialias, shading: shadingOption(o.shading, base.shading), toneMap, stampMap, tileable, resolution, openings: laidOption(o, base, wall, tileable), holeColor }, o];
+}
+
+/** `value` when it is [r, g, b, a], four numbers in [0, 1] (frozen copy); RangeError naming `name`. */
+function checkColor(name: string, value: unknown): readonly [number, number, number, number] {
+  const v = ownElements(name, value);
+  if (!v || v.length !== 4) throw new RangeError(`${name} must be [r, g, b, a], four numbers in [0, 1], got ${formatValue(value)}`);
+  return Object.freeze(v.map((c, k) => checkNumber(`${name}[${k}]`, c, undefined, (x) => x >= 0 && x <= 1, '[0, 1]'))) as unknown as readonly [number, number, number, number];
 }
 
 /** `image` when it is something WebGL can upload (an image, a canvas, a bitmap, image data or a video frame). */
@@ -194,13 +232,15 @@ export class WallRenderer {
   private programs = new Map<string, twgl.ProgramInfo>();
   private program: twgl.ProgramInfo | null = null;
   private vao: WebGLVertexArrayObject | null = null;
-  private settings: Settings = { seed: 0, colors: 4, maxLine: 2, view: 'shaded', samples: 1, antialias: true, shading: presets.castle, toneMap: null, stampMap: null, tileable: null, resolution: 1 };
+  private settings: Settings = { seed: 0, colors: 4, maxLine: 2, view: 'shaded', samples: 1, antialias: true, shading: presets.castle, toneMap: null, stampMap: null, tileable: null, resolution: 1, openings: null, holeColor: [0, 0, 0, 0] };
   /** Buffers of its own: 'rgba8' for a reduced `resolution`, 'float' for renderTileFloat; made on first use at the size drawn. */
   private targets = new Map<'rgba8' | 'float', Target>();
   /** The uploaded maps, by the source they were made from. */
   private maps = new Map<TexImageSource, WebGLTexture>();
   /** The edge map of the tileable wall drawn, and the wall it was made from. */
   private edges: { wall: Period; texture: WebGLTexture } | null = null;
+  /** The openings' table uploaded, and the table it was made from. */
+  private laid: { table: OpeningsTable; texture: WebGLTexture } | null = null;
   private camera: Camera = { x: 0, y: 0, scale: 32 };
   private lost = false;
   private disposed = false;
@@ -210,6 +250,7 @@ export class WallRenderer {
     this.programs.clear();
     this.maps.clear();
     this.edges = null;
+    this.laid = null;
     this.targets.clear();
     this.program = null;
     this.vao = null;
@@ -310,6 +351,10 @@ export class WallRenderer {
       if (!this.contextLost) this.gl.deleteTexture(this.edges.texture);
       this.edges = null;
     }
+    if (this.laid && next.openings?.table !== this.laid.table) {
+      if (!this.contextLost) this.gl.deleteTexture(this.laid.texture);
+      this.laid = null;
+    }
     const fresh = [given.toneMap ? next.toneMap?.image : undefined, given.stampMap ? next.stampMap : undefined];
     for (const [source, texture] of this.maps) {
       if ((source !== next.toneMap?.image && source !== next.stampMap) || fresh.includes(source)) {
@@ -324,6 +369,7 @@ export class WallRenderer {
     if (this.edges?.wall !== wall) {
       const gl = this.gl;
       if (this.edges) gl.deleteTexture(this.edges.texture);
+      if (this.laid) gl.deleteTexture(this.laid.texture);
       const texture = twgl.createTexture(gl, bare({
         src: Uint8Array.from(wall.blocks), width: 3 * (wall.width / 2), height: wall.height / 2,
         internalFormat: gl.RGBA8UI, format: gl.RGBA_INTEGER, type: gl.UNSIGNED_BYTE, min: gl.NEAREST, mag: gl.NEAREST, wrap: gl.CLAMP_TO_EDGE, auto: false, flipY: 0,
@@ -331,6 +377,20 @@ export class WallRenderer {
       this.edges = { wall, texture };
     }
     return this.edges.texture;
+  }
+
+  /** The openings' table: RGBA32F texels read by texelFetch, uploaded on first use. */
+  private openingsMap(table: OpeningsTable): WebGLTexture {
+    if (this.laid?.table !== table) {
+      const gl = this.gl;
+      if (this.laid) gl.deleteTexture(this.laid.texture);
+      const texture = twgl.createTexture(gl, bare({
+        src: table.data, width: table.width, height: table.height,
+        internalFormat: gl.RGBA32F, format: gl.RGBA, type: gl.FLOAT, min: gl.NEAREST, mag: gl.NEAREST, wrap: gl.CLAMP_TO_EDGE, auto: false, flipY: 0,
+      }));
+      this.laid = { table, texture };
+    }
+    return this.laid.texture;
   }
 
   /** The texture of a map, uploaded on first use (again after a context loss). */
@@ -478,6 +538,7 @@ export class WallRenderer {
         ...(s.toneMap ? { wallToneMap: this.map(s.toneMap.image, gl.REPEAT), wallToneMapCells: s.toneMap.cells } : {}),
         ...(s.stampMap ? { wallStampMap: this.map(s.stampMap, gl.CLAMP_TO_EDGE) } : {}),
         ...(s.tileable ? { wallEdgeMap: this.edgeMap(s.tileable), wallEdgeBlocks: [s.tileable.width / 2, s.tileable.height / 2] } : {}),
+        ...(s.openings ? { wallOpenings: this.openingsMap(s.openings.table), wallOpeningMask: s.openings.table.slots - 1, u_holeColor: [...s.holeColor.slice(0, 3).map((c) => c * s.holeColor[3]), s.holeColor[3]] } : {}),
       }));
       gl.drawArrays(gl.TRIANGLES, 0, 3);
     } catch (e) {
@@ -509,6 +570,7 @@ export class WallRenderer {
     this.programs.clear();
     this.maps.clear();
     this.edges = null;
+    this.laid = null;
     this.program = null;
     this.vao = null;
   }
