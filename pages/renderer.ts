@@ -115,14 +115,16 @@ function views(x = 10.25, y = -4.5, tileable: Period = null, openings: readonly 
         // The surface: mortar within half the gap of a side, the stone's top beyond the
         // bevel, its tone the palette entry the brick's random value picks by weight
         // (1 : 3). Pixels within a pixel of either line are left out.
-        const gap = PLAIN.mortarWidth / 2, pixel = 1 / c.scale;
-        const mortar = b.distance < gap - pixel, top = b.distance > gap + PLAIN.bevel + pixel;
+        // A fill (openings) is mortar all over; its shading is left out (the occlusion
+        // below is that of a gap between two stones).
+        const gap = PLAIN.mortarWidth / 2, pixel = 1 / c.scale, fill = b.kind === 'fill';
+        const mortar = fill || b.distance < gap - pixel, top = !fill && b.distance > gap + PLAIN.bevel + pixel;
         const tone = PLAIN.palette[Math.fround(b.random * 4) >= 1 ? 1 : 0]!.color;
         if (view === 'albedo') want = mortar ? PLAIN.mortarColor.map(byte) : top ? tone.map(byte) : null;
         else if (view === 'height') want = mortar ? [0, 0, 0] : top ? [0, 1, 2].map(() => byte(0.85)) : null;
         else if (view === 'roughness') want = mortar ? [0, 1, 2].map(() => byte(0.95)) : top ? [0, 1, 2].map(() => byte(PLAIN.roughness)) : null;
         else if (view === 'normal') want = mortar || top ? [128, 128, 255] : null;
-        else if (view === 'shaded') {
+        else if (view === 'shaded' && !fill) {
           // A flat face lit shows its albedo (through the shoulder); the gap's walls shade
           // the mortar, 1 - 0.45 (d / half gap)^2 at distance d from the brick's side.
           // The specular term of a flat face is below 1/1000 for these roughnesses.

@@ -406,7 +406,9 @@ WallFacet wallFacet(WallBrick k, vec2 c, WallShading s, vec2 footprint) {
   float la = floor(k.random * 4096.0);
   vec2 lanes = vec2(la, k.random * 16777216.0 - la * 4096.0);
   f.tone = wallFacetTone(k, fp, f.invSize, s);
-  f.width = vec3(0.5 * s.mortarWidth, 0.0, 0.0);
+  // A fill (openings: a sliver given as mortar, docs/OPENINGS.md) is mortar all over: its
+  // half gap wider than any brick. Every other brick keeps the look's.
+  f.width = vec3(k.kind == 2.0 ? 1024.0 : 0.5 * s.mortarWidth, 0.0, 0.0);
   f.glow = 1.0;
   f.mortar = 1.0;
   f.chip = vec3(0.0);

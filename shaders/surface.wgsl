@@ -348,7 +348,9 @@ fn wallFacet(k: WallBrick, c: vec2f, s: WallShading, footprint: vec2f) -> WallFa
   let la = floor(k.random * 4096.0);
   let lanes = vec2f(la, k.random * 16777216.0 - la * 4096.0);
   f.tone = wallFacetTone(k, fp, f.invSize, s);
-  f.width = vec3f(0.5 * s.mortarWidth, 0.0, 0.0);
+  // A fill (openings: a sliver given as mortar, docs/OPENINGS.md) is mortar all over: its
+  // half gap wider than any brick. Every other brick keeps the look's.
+  f.width = vec3f(select(0.5 * s.mortarWidth, 1024.0, k.kind == 2.0), 0.0, 0.0);
   f.glow = 1.0;
   f.mortar = 1.0;
   f.chip = vec3f(0.0);
