@@ -300,6 +300,37 @@ test('the tileable attribute draws a period that repeats, refuses a bad one by n
   expect((await state(page, 'tiles')).error).toBe('');
 });
 
+test('the openings property draws a wall laid around openings with its holes transparent, says in the box a wall that does not fit, and null goes back', async ({ page }) => {
+  await page.goto('/pages/renderer.html');
+  await page.evaluate(async () => {
+    document.body.innerHTML = '<stochastic-wall id="laid" seed="3" view="bricks" scale="8" style="width: 96px; height: 64px"></stochastic-wall>';
+    const element = '/src/element.ts', core = '/src/index.ts';
+    await import(element);
+    const { createWall } = await import(core);
+    const el = document.getElementById('laid') as HTMLElement & { openings: unknown };
+    // A hole of 4 x 2 cells round the view's centre (0, 0).
+    el.openings = createWall({ seed: 3, openings: [{ x0: -2, y0: -1, x1: 2, y1: 1 }] });
+    Object.assign(window, { createWall });
+  });
+  // Alpha at the centre (in the hole) and at a corner (a stone), read from the element's canvas.
+  const alpha = () => page.evaluate(() => {
+    const c = document.getElementById('laid')!.shadowRoot!.querySelector('canvas')!;
+    const d = c.getContext('2d')!.getImageData(0, 0, c.width, c.height).data;
+    const at = (x: number, y: number) => d[4 * (y * c.width + x) + 3];
+    return `${at(c.width >> 1, c.height >> 1)}/${at(1, 1)}`;
+  });
+  await expect.poll(alpha, { timeout: 20_000 }).toBe('0/255');
+  expect((await state(page, 'laid')).error).toBe('');
+  await page.evaluate(() => {
+    const el = document.getElementById('laid') as HTMLElement & { openings: unknown };
+    el.openings = (window as unknown as { createWall: (o: object) => unknown }).createWall({ seed: 4, openings: [{ x0: -2, y0: -1, x1: 2, y1: 1 }] });
+  });
+  await expect.poll(async () => (await state(page, 'laid')).error).toContain('openings was laid on a wall of seed 4, colors 4, maxLine 2, but the renderer draws seed 3');
+  await page.evaluate(() => void ((document.getElementById('laid') as HTMLElement & { openings: unknown }).openings = null));
+  await expect.poll(alpha, { timeout: 20_000 }).toBe('255/255');
+  expect((await state(page, 'laid')).error).toBe('');
+});
+
 test('a lost context is said in every box, and the walls come back when it is restored', async ({ page }) => {
   await page.addInitScript(() => {
     const get = HTMLCanvasElement.prototype.getContext;

@@ -13,7 +13,7 @@
 // on a canvas of its own, copied into the element's 2D canvas (as pages with many
 // three.js views do).
 import { checkCamera, createWallRenderer, SCALE_MAX, SCALE_MIN, MAX_CANVAS, type WallRenderer, type WallRendererOptions } from './render/renderer.js';
-import { COORD_LIMIT } from './core/wall.js';
+import { COORD_LIMIT, type Wall } from './core/wall.js';
 import { shadingOption, type PresetName } from './core/shading.js';
 import { parseField } from './core/parse.js';
 import { quoted } from './core/check.js';
@@ -28,7 +28,7 @@ p[hidden] { display: none; }
 /** Attribute name to renderer option, for the wall's own options. */
 const OPTIONS: Readonly<Record<string, keyof WallRendererOptions>> = { seed: 'seed', colors: 'colors', 'max-line': 'maxLine', view: 'view', samples: 'samples', antialias: 'antialias', shading: 'shading' };
 /** The options an element draws with where its attributes say nothing. */
-const DEFAULTS: WallRendererOptions = { seed: 0, colors: 4, maxLine: 2, view: 'shaded', samples: 1, antialias: true, shading: 'castle', tileable: null };
+const DEFAULTS: WallRendererOptions = { seed: 0, colors: 4, maxLine: 2, view: 'shaded', samples: 1, antialias: true, shading: 'castle', tileable: null, openings: null };
 
 const LOST = 'The WebGL context was lost (the GPU was reset or reclaimed): the wall comes back as soon as the browser restores it.';
 
@@ -122,6 +122,21 @@ export class StochasticWallElement extends Base {
     this.root.append(style, this.message);
   }
 
+  /**
+   * A wall createWall laid around openings, with the seed, colors and maxLine the
+   * attributes give, drawn with its holes transparent (docs/OPENINGS.md); null (the
+   * default): the plain wall. A property, not an attribute: openings are data, and the
+   * element then needs no wall code of its own. A wall that does not fit is said in the box.
+   */
+  get openings(): Wall | null {
+    return this.laid;
+  }
+  set openings(wall: Wall | null) {
+    this.laid = wall;
+    if (this.connected && shared) this.apply();
+  }
+  private laid: Wall | null = null;
+
   /** The message shown in the box, or '' when it draws. */
   get error(): string {
     return this.message.hidden ? '' : (this.message.textContent ?? '');
@@ -208,7 +223,7 @@ export class StochasticWallElement extends Base {
       };
       const { aspect } = shadingOption(options.shading as PresetName | undefined);
       const camera = checkCamera({ x: read('x', 0), y: read('y', 0), scale: read('scale', 32) }, aspect);
-      const next = { ...DEFAULTS, ...options };
+      const next = { ...DEFAULTS, ...options, openings: this.laid };
       // Checked (and compiled) by the renderer itself, so a refusal is its own message. A
       // context still lost when the page asks for a change gets a fresh one (the browser
       // does not restore a context it evicted).
@@ -254,6 +269,8 @@ export class StochasticWallElement extends Base {
     const canvas = context.canvas;
     if (canvas.width !== width || canvas.height !== height) Object.assign(canvas, { width, height });
     context.imageSmoothingEnabled = false;
+    // Holes are transparent: the last picture must not show through them.
+    context.clearRect(0, 0, width, height);
     context.drawImage(renderer.canvas, 0, 0);
     this.frames++;
   }
