@@ -55,6 +55,9 @@ export interface Surroundings {
 
 const NOTHING: Surroundings = { cornerAt: () => false, neighbourEnds: () => false, stuckAt: () => false };
 
+/** The quadrants around a point, counter-clockwise from north-east, as [east, north] sides; arm k runs between quadrants k and k + 1. */
+const QUADRANTS = [[true, true], [false, true], [false, false], [true, false]] as const;
+
 /** Whether the quadrant `q` of point (x, y) (its cell on that side, half-open) lies in rectangle c. */
 function inQuadrant(c: Rect, x: number, y: number, east: boolean, north: boolean): boolean {
   const inX = east ? c.x0 <= x && x < c.x1 : c.x0 < x && x <= c.x1;
@@ -75,12 +78,12 @@ function reflexCorners(r: Rect, cutters: readonly Rect[]) {
     for (const [x, y] of [[c.x0, c.y0], [c.x1, c.y0], [c.x0, c.y1], [c.x1, c.y1]] as const) {
       if (x < r.x0 || x > r.x1 || y < r.y0 || y > r.y1 || seen.has(`${x},${y}`)) continue;
       seen.add(`${x},${y}`);
-      const covered = ([[true, true], [false, true], [false, false], [true, false]] as const).map(
+      const covered = QUADRANTS.map(
         ([east, north]) => !inQuadrant(r, x, y, east, north) || cutters.some((d) => inQuadrant(d, x, y, east, north)),
       );
       if (covered.filter(Boolean).length !== 1) continue;
-      const outside = covered.findIndex(Boolean);
-      const [east, north] = ([[true, true], [false, true], [false, false], [true, false]] as const)[outside]!;
+      const which = covered.findIndex(Boolean);
+      const [east, north] = QUADRANTS[which]!;
       if (!inQuadrant(r, x, y, east, north)) continue; // the covered quadrant is outside r: r's own side
       // The joint runs away from the covered quadrant: covered north-east runs south or west, and so on.
       const v: Direction = north ? 'south' : 'north', h: Direction = east ? 'west' : 'east';
@@ -180,9 +183,6 @@ export function joints(r: Rect, cutters: readonly Rect[], around: Surroundings =
   }
   return round === 'stuck' ? stuck : drawn;
 }
-
-/** The quadrants around a point, counter-clockwise from north-east, as [east, north] sides; arm k runs between quadrants k and k + 1. */
-const QUADRANTS = [[true, true], [false, true], [false, false], [true, false]] as const;
 
 /**
  * Whether the four ways out of point (x, y) of r all part what lies either side: a
