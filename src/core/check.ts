@@ -150,6 +150,16 @@ export function ownElements(name: string, value: unknown): unknown[] | null {
   }
 }
 
+/**
+ * `value` when it is an array of `n` numbers in [0, 1] (a colour), as a new array;
+ * RangeError naming `name` (`shape` says what it must be) or the element `name[k]`.
+ */
+export function checkUnitArray(name: string, value: unknown, n: number, shape: string): number[] {
+  const v = ownElements(name, value);
+  if (!v || v.length !== n) throw new RangeError(`${name} must be ${shape}, got ${formatValue(value)}`);
+  return v.map((c, k) => checkNumber(`${name}[${k}]`, c, undefined, (x) => x >= 0 && x <= 1, '[0, 1]'));
+}
+
 /** `value` frozen, and everything it holds (every exported table and preset is). */
 export function deepFreeze<T>(value: T): T {
   if (typeof value === 'object' && value !== null) {

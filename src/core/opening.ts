@@ -269,7 +269,7 @@ export function partBrick(l: Laid, k: number, x: number, y: number, out: Brick):
 const ACROSS = 2 ** -10;
 
 /** The wall's brick at a point, before openings. */
-type WallAt = (x: number, y: number) => Rect;
+export type WallAt = (x: number, y: number) => Rect;
 
 /** The point just across the side of b that (x, y) lies on. */
 function acrossFrom(b: Rect, x: number, y: number): [number, number] {

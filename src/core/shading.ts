@@ -5,7 +5,7 @@
  * presets' GLSL constructors are generated from SHADING_FIELDS and PRESETS
  * (src/library/constants.ts), so the two languages cannot drift apart.
  */
-import { checkOptions, deepFreeze, formatValue, isArray, ownElements, readField } from './check.js';
+import { checkOptions, checkUnitArray, deepFreeze, formatValue, isArray, ownElements, readField } from './check.js';
 
 /** A linear RGB colour, each channel in [0, 1]. */
 export type Rgb = readonly [number, number, number];
@@ -212,9 +212,7 @@ function checkNumber(name: string, value: unknown, min: number, max: number, ope
 }
 
 function checkRgb(name: string, value: unknown): Rgb {
-  const v = ownElements(name, value);
-  if (!v || v.length !== 3) throw new RangeError(`${name} must be an [r, g, b] array of numbers in [0, 1], got ${formatValue(value)}`);
-  return [0, 1, 2].map((k) => checkNumber(`${name}[${k}]`, v[k], 0, 1)) as unknown as Rgb;
+  return checkUnitArray(name, value, 3, 'an [r, g, b] array of numbers in [0, 1]') as unknown as Rgb;
 }
 
 function checkPalette(name: string, value: unknown): PaletteEntry[] {

@@ -8,7 +8,7 @@ import { createBlocks, edgeH, edgeV } from './blocks.js';
 import { brickAt, brickColumns, brickOf, brickOfCell, brickParams, emptyBrick, scanBricks, type Brick, type BrickColumns, type BrickParams } from './brick.js';
 import { checkBelow, checkInteger, checkOptions, formatValue } from './check.js';
 import { buildTable, type OpeningsTable } from './table.js';
-import { checkMinPiece, checkOpenings, laidAt, layOpenings, settle, partBrick, partsNear, pieceBrick, piecesOf, type Laid, type Opening, type OpeningOptions } from './opening.js';
+import { checkMinPiece, checkOpenings, laidAt, layOpenings, MIN_PIECE, settle, type WallAt, partBrick, partsNear, pieceBrick, piecesOf, type Laid, type Opening, type OpeningOptions } from './opening.js';
 
 /** Options of `createWall`; every field is optional, and undefined means its default. */
 export interface WallOptions {
@@ -121,9 +121,9 @@ function brickArrays(p: BrickParams, x0: number, y0: number, x1: number, y1: num
 }
 
 /** The bricks of scanLaid as columns. */
-function laidArrays(p: BrickParams, l: Laid, x0: number, y0: number, x1: number, y1: number): BrickArrays {
+function laidArrays(p: BrickParams, l: Laid, wallAt: WallAt, x0: number, y0: number, x1: number, y1: number): BrickArrays {
   const all: Brick[] = [];
-  scanLaid(p, l, x0, y0, x1, y1, (b) => all.push({ ...b }));
+  scanLaid(p, l, wallAt, x0, y0, x1, y1, (b) => all.push({ ...b }));
   const a = brickColumns(all.length), opening = new Int32Array(all.length), piece = new Int32Array(all.length), kind = new Uint8Array(all.length);
   all.forEach((b, k) => {
     a.x0[k] = b.x0;
@@ -212,19 +212,19 @@ const nearby: number[] = [];
  * cut one as its pieces that meet the region; then each opening part that meets the
  * region, once. `emit(b)` gets each in one reused record.
  */
-function scanLaid(p: BrickParams, l: Laid | null, x0: number, y0: number, x1: number, y1: number, emit: (b: Brick) => void): number {
-  const b = emptyBrick(), out = emptyBrick(), scratch = emptyBrick(), wallAt = (x: number, y: number) => brickAt(p, x, y, scratch);
+function scanLaid(p: BrickParams, l: Laid, wallAt: WallAt, x0: number, y0: number, x1: number, y1: number, emit: (b: Brick) => void): number {
+  const b = emptyBrick(), out = emptyBrick();
   let count = 0;
   scanBricks(p, x0, y0, x1, y1, (c, n) => {
     for (let k = 0; k < n; k++) {
       brickOf(c, k, b);
-      const m = l ? partsNear(l, b.x0, b.y0, b.x1, b.y1, nearby) : 0;
+      const m = partsNear(l, b.x0, b.y0, b.x1, b.y1, nearby);
       if (m === 0) {
         emit(b);
         count++;
         continue;
       }
-      const pieces = piecesOf(l!, b, nearby, m, wallAt);
+      const pieces = piecesOf(l, b, nearby, m, wallAt);
       for (let q = 0; q < pieces.length; q++) {
         const r = pieces[q]!;
         if (!(r.x0 < x1 && x0 < r.x1 && r.y0 < y1 && y0 < r.y1)) continue;
@@ -233,20 +233,17 @@ function scanLaid(p: BrickParams, l: Laid | null, x0: number, y0: number, x1: nu
       }
     }
   });
-  if (l) {
-    const m = partsNear(l, x0, y0, x1, y1, nearby);
-    const parts = nearby.slice(0, m).sort((a, c) => a - c);
-    for (const k of parts) {
-      const r = l.parts[k]!;
-      emit(partBrick(l, k, r.x0, r.y0, out));
-      count++;
-    }
+  const m = partsNear(l, x0, y0, x1, y1, nearby);
+  for (const k of nearby.slice(0, m).sort((a, c) => a - c)) {
+    const r = l.parts[k]!;
+    emit(partBrick(l, k, r.x0, r.y0, out));
+    count++;
   }
   return count;
 }
 
 /** The queries of a wall, checked, over brick parameters `p` (the procedural wall's, or a tileable wall's), laid around `laid` (null: no openings). */
-export function wallFrom(seed: number, colors: number, maxLine: number, p: BrickParams, laid: Laid | null = null, minPiece = 0.3): Wall {
+export function wallFrom(seed: number, colors: number, maxLine: number, p: BrickParams, laid: Laid | null = null, minPiece = MIN_PIECE): Wall {
   const blocks = p.blocks;
   const scratch = emptyBrick(), wallAt = (x: number, y: number) => brickAt(p, x, y, scratch);
   const wall: Wall = {
@@ -290,7 +287,7 @@ export function wallFrom(seed: number, colors: number, maxLine: number, p: Brick
       checkRegion('bricksIn', x0, y0, x1, y1);
       const out: Brick[] = [];
       if (laid) {
-        scanLaid(p, laid, x0, y0, x1, y1, (b) => out.push({ ...b }));
+        scanLaid(p, laid, wallAt, x0, y0, x1, y1, (b) => out.push({ ...b }));
         return out;
       }
       scanBricks(p, x0, y0, x1, y1, (c, n) => {
@@ -303,7 +300,7 @@ export function wallFrom(seed: number, colors: number, maxLine: number, p: Brick
       if (typeof visit !== 'function') throw new TypeError(`visit must be a function, got ${formatValue(visit)}`);
       const b = emptyBrick();
       try {
-        if (laid) return scanLaid(p, laid, x0, y0, x1, y1, (r) => visit(Object.assign(b, r)));
+        if (laid) return scanLaid(p, laid, wallAt, x0, y0, x1, y1, (r) => visit(Object.assign(b, r)));
         return scanBricks(p, x0, y0, x1, y1, (c, n) => {
           for (let k = 0; k < n; k++) visit(brickOf(c, k, b));
         });
@@ -315,7 +312,7 @@ export function wallFrom(seed: number, colors: number, maxLine: number, p: Brick
     },
     brickArraysIn(x0, y0, x1, y1) {
       const cells = checkRegion('brickArraysIn', x0, y0, x1, y1);
-      return laid ? laidArrays(p, laid, x0, y0, x1, y1) : brickArrays(p, x0, y0, x1, y1, cells);
+      return laid ? laidArrays(p, laid, wallAt, x0, y0, x1, y1) : brickArrays(p, x0, y0, x1, y1, cells);
     },
   };
   if (laid) {

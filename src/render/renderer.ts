@@ -8,7 +8,7 @@
 import * as twgl from 'twgl.js';
 import { COORD_LIMIT, openingsTableOf, wallOptions, type Wall } from '../core/wall.js';
 import type { OpeningsTable } from '../core/table.js';
-import { checkBelow, checkBoolean, checkInteger, checkNumber, checkOptions, formatValue, ownElements } from '../core/check.js';
+import { checkBelow, checkBoolean, checkInteger, checkOptions, checkUnitArray, formatValue } from '../core/check.js';
 import { packShading, presets, shadingOption, type PresetName, type Shading, type ShadingChanges } from '../core/shading.js';
 import { bare, compileProgram, viewFragment, type ProgramKey } from './programs.js';
 import type { Period } from '../tileable/period.js';
@@ -172,15 +172,8 @@ function settle(what: string, base: Settings, options: WallRendererOptions | und
   const resolution = pick('resolution');
   if (!(typeof resolution === 'number' && resolution >= RESOLUTION_MIN && resolution <= 1)) throw new RangeError(`resolution must be a number in [${RESOLUTION_MIN}, 1], got ${formatValue(resolution)}`);
   const tileable = tileableOption(o.tileable, base.tileable, wall, 'the renderer');
-  const holeColor = o.holeColor === undefined ? base.holeColor : checkColor('holeColor', o.holeColor);
+  const holeColor = o.holeColor === undefined ? base.holeColor : (Object.freeze(checkUnitArray('holeColor', o.holeColor, 4, '[r, g, b, a], four numbers in [0, 1]')) as unknown as Settings['holeColor']);
   return [{ ...wall, view, samples, antialias, shading: shadingOption(o.shading, base.shading), toneMap, stampMap, tileable, resolution, openings: laidOption(o, base, wall, tileable), holeColor }, o];
-}
-
-/** `value` when it is [r, g, b, a], four numbers in [0, 1] (frozen copy); RangeError naming `name`. */
-function checkColor(name: string, value: unknown): readonly [number, number, number, number] {
-  const v = ownElements(name, value);
-  if (!v || v.length !== 4) throw new RangeError(`${name} must be [r, g, b, a], four numbers in [0, 1], got ${formatValue(value)}`);
-  return Object.freeze(v.map((c, k) => checkNumber(`${name}[${k}]`, c, undefined, (x) => x >= 0 && x <= 1, '[0, 1]'))) as unknown as readonly [number, number, number, number];
 }
 
 /** `image` when it is something WebGL can upload (an image, a canvas, a bitmap, image data or a video frame). */
