@@ -8,7 +8,7 @@ declare global {
   interface Window {
     wallTest: Harness & {
       views(samples: number): Record<string, { distinct: number; sum: number; again: number; error: number }>;
-      shadertoy(): { linked: boolean; equal: Record<string, number>; distinct: number };
+      shadertoy(): { linked: boolean; equal: Record<string, number>; distinct: number; holes: number };
       library(): { total: number; mismatches: number };
       missingChunk(): string;
       readmeExample(code: string): { frames: { distinct: number; sum: number }[]; afterDispose: string };
@@ -58,13 +58,15 @@ test('every view renders without GL errors, is not constant, and renders the sam
   }
 });
 
-test('the ShaderToy snippet compiles in a ShaderToy-style harness and draws what the renderer draws: the same bricks, the preset its #define picks, filtered or not (WALL_ANTIALIAS)', async ({ page }) => {
+test('the ShaderToy snippet compiles in a ShaderToy-style harness and draws what the renderer draws: the same bricks, the preset its #define picks, filtered or not (WALL_ANTIALIAS), laid around openings (a constant array)', async ({ page }) => {
   await openConformancePage(page);
   const r = await page.evaluate(() => window.wallTest.shadertoy());
   expect(r.linked).toBe(true);
   expect(r.distinct).toBeGreaterThan(10);
   // The largest channel difference: none.
-  expect(r.equal).toEqual({ bricks: 0, shaded: 0, 'shaded, point-sampled': 0 });
+  expect(r.equal).toEqual({ bricks: 0, shaded: 0, 'shaded, point-sampled': 0, 'bricks, openings': 0, 'shaded, openings': 0 });
+  // Laid around openings (the table a constant array): the holes in the colour asked for, both views.
+  expect(r.holes).toBeGreaterThan(2 * 0.1 * 128 * 128);
 });
 
 test('the pasteable library compiles in front of a user main and gives the core bricks; so does the README GLSL example', async ({ page }) => {

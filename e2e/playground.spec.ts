@@ -458,7 +458,7 @@ test('the SVG export parses, opens at its real size in mm, its bricks are the co
   // The joints at the look's width and colour: the mortar behind, each stone inset by half
   // the joint on its own sides and not where the view cuts it.
   const ashlar = presets.ashlar, hex = `#${ashlar.mortarColor.map((v) => Math.round(v * 255).toString(16).padStart(2, '0')).join('')}`;
-  expect(text).toContain(`<rect id="mortar" x="${vx}" y="${vy}" width="${vw}" height="${vh}" fill="${hex}"/>`);
+  expect(text).toContain(`<path id="mortar" fill-rule="evenodd" d="M${vx} ${vy}h${vw}v${vh}h${-vw}z" fill="${hex}"/>`);
   const half = ashlar.mortarWidth / 2;
   stones.forEach(([x, y, w, h], k) => {
     const [X, Y, W, H] = rects[k]!;
@@ -515,7 +515,7 @@ test("the hover inspector's brick is the core's brickAt at that point, said in w
     await page.mouse.move(px + 0.5, py + 0.5);
     await expect(page.locator('#inspector')).toContainText(`its corner cell (${b.i}, ${b.j})`);
     const d = await page.locator('#inspector').evaluate((e) => ({ ...(e as HTMLElement).dataset }));
-    expect(d).toEqual({ i: String(b.i), j: String(b.j), x0: String(b.x0), y0: String(b.y0), x1: String(b.x1), y1: String(b.y1), random: String(b.random) });
+    expect(d).toEqual({ i: String(b.i), j: String(b.j), x0: String(b.x0), y0: String(b.y0), x1: String(b.x1), y1: String(b.y1), random: String(b.random), opening: '-1', kind: 'stone' });
     // In words: its size, its colour of the palette (castle: 4 by weights 3, 2, 2, 1), its neighbours.
     const size = (v: number) => String(Number(v.toFixed(4)));
     const u = b.random * 8, tone = u >= 7 ? 4 : u >= 5 ? 3 : u >= 3 ? 2 : 1;
@@ -835,18 +835,9 @@ test('a lost WebGL context is shown, and the same wall comes back when it is res
   await expect.poll(() => settled(page), { timeout: 20_000 }).toBe(before);
 });
 
-test('the code snippets draw what the playground shows: the npm renderer, the element and the ShaderToy snippet', async ({ page }) => {
-  test.setTimeout(120_000);
-  await open(page, '?seed=7&view=bricks&preset=mosaic&mortarWidth=0.2&samples=2&x=5.5&y=-3&scale=32');
-  const screen = await settled(page);
-  const kind = page.getByLabel('snippet', { exact: true });
-  const code = page.getByLabel('snippet code', { exact: true });
-
-  await kind.selectOption('npm');
-  const npm = await code.inputValue();
-  expect(npm).toContain("seed: 7, colors: 4, maxLine: 2, view: 'bricks', samples: 2, shading: { ...presets.mosaic, mortarWidth: 0.2 }");
-  // Run it as written, on a canvas the playground's size, with the imports pointed at the sources.
-  const drawn = await page.evaluate(async (source) => {
+/** The worst channel difference between the playground's canvas and the npm snippet `source` run as written (its imports pointed at the sources) on a canvas the playground's size. */
+function runNpm(page: Page, source: string): Promise<number> {
+  return page.evaluate(async (source) => {
     const canvas = Object.assign(document.createElement('canvas'), { id: 'copy' });
     canvas.style.cssText = 'position: fixed; left: 0; top: 0; width: 640px; height: 400px; visibility: hidden';
     document.body.append(canvas);
@@ -854,27 +845,22 @@ test('the code snippets draw what the playground shows: the npm renderer, the el
       .replace(/^import .*$/gm, '')
       .replace("document.querySelector('canvas')", "document.getElementById('copy')");
     const { createWallRenderer } = await import('/src/render.ts' as string);
-    const { presets } = await import('/src/index.ts' as string);
-    new Function('createWallRenderer', 'presets', body)(createWallRenderer, presets);
+    const { presets, createWall, door, windowOpening } = await import('/src/index.ts' as string);
+    new Function('createWallRenderer', 'presets', 'createWall', 'door', 'windowOpening', body)(createWallRenderer, presets, createWall, door, windowOpening);
     const main = window.grab();
     const gl = canvas.getContext('webgl2')!;
     const d = new Uint8Array(640 * 400 * 4);
     gl.readPixels(0, 0, 640, 400, gl.RGBA, gl.UNSIGNED_BYTE, d);
     let worst = 0;
     for (let y = 0; y < 400; y++) for (let k = 0; k < 640 * 4; k++) worst = Math.max(worst, Math.abs(d[(399 - y) * 640 * 4 + k]! - main.d[y * 640 * 4 + k]!));
+    canvas.remove();
     return worst;
-  }, npm);
-  expect(drawn).toBe(0);
+  }, source);
+}
 
-  await kind.selectOption('element');
-  const element = await code.inputValue();
-  expect(element).toContain('seed="7" colors="4" max-line="2" view="bricks" samples="2" shading="mosaic" x="5.5" y="-3" scale="32"');
-  expect(element).toContain('the changed fields (mortarWidth)');
-
-  await kind.selectOption('shadertoy');
-  const toy = await code.inputValue();
-  expect(toy).toContain('#define WALL_PRESET wallShadingCustom');
-  const worst = await page.evaluate(async (snippet) => {
+/** The worst colour difference between the playground's canvas and the ShaderToy `snippet` in a ShaderToy-style harness (its holes black and opaque, the playground's transparent: colour only). */
+function runToy(page: Page, snippet: string): Promise<number> {
+  return page.evaluate(async (snippet) => {
     const { compileProgram } = await import('/src/render/programs.ts' as string);
     const c = document.createElement('canvas');
     c.width = 640;
@@ -890,11 +876,47 @@ test('the code snippets draw what the playground shows: the npm renderer, the el
     g.readPixels(0, 0, 640, 400, g.RGBA, g.UNSIGNED_BYTE, d);
     const main = window.grab();
     let worst = 0;
-    for (let y = 0; y < 400; y++) for (let k = 0; k < 640 * 4; k++) worst = Math.max(worst, Math.abs(d[(399 - y) * 640 * 4 + k]! - main.d[y * 640 * 4 + k]!));
+    for (let y = 0; y < 400; y++) for (let k = 0; k < 640 * 4; k++) if (k % 4 !== 3) worst = Math.max(worst, Math.abs(d[(399 - y) * 640 * 4 + k]! - main.d[y * 640 * 4 + k]!));
     return worst;
-  }, toy);
-  expect(worst).toBe(0);
+  }, snippet);
+}
+
+test('the code snippets draw what the playground shows: the npm renderer, the element and the ShaderToy snippet', async ({ page }) => {
+  test.setTimeout(120_000);
+  await open(page, '?seed=7&view=bricks&preset=mosaic&mortarWidth=0.2&samples=2&x=5.5&y=-3&scale=32');
+  const screen = await settled(page);
+  const kind = page.getByLabel('snippet', { exact: true });
+  const code = page.getByLabel('snippet code', { exact: true });
+
+  await kind.selectOption('npm');
+  const npm = await code.inputValue();
+  expect(npm).toContain("seed: 7, colors: 4, maxLine: 2, view: 'bricks', samples: 2, shading: { ...presets.mosaic, mortarWidth: 0.2 }");
+  expect(await runNpm(page, npm)).toBe(0);
+
+  await kind.selectOption('element');
+  const element = await code.inputValue();
+  expect(element).toContain('seed="7" colors="4" max-line="2" view="bricks" samples="2" shading="mosaic" x="5.5" y="-3" scale="32"');
+  expect(element).toContain('the changed fields (mortarWidth)');
+
+  await kind.selectOption('shadertoy');
+  const toy = await code.inputValue();
+  expect(toy).toContain('#define WALL_PRESET wallShadingCustom');
+  expect(await runToy(page, toy)).toBe(0);
   expect(await settled(page)).toBe(screen);
+});
+
+test('the snippets of a wall laid around openings draw it as the playground does: the npm renderer to the byte, ShaderToy\'s table to the colour', async ({ page }) => {
+  test.setTimeout(120_000);
+  await open(page, '?seed=2&view=bricks&x=1&y=0.5&scale=48&openings=door:-2,-3,1.25,2.5;window:1.5,0,1,1.25;stone:-1,1.5,1.5,0.5;hole:3,-2,0.25,0.25');
+  await settled(page);
+  const kind = page.getByLabel('snippet', { exact: true });
+  const code = page.getByLabel('snippet code', { exact: true });
+  await kind.selectOption('npm');
+  const npm = await code.inputValue();
+  expect(npm).toContain('...door({ x: -2, y: -3, width: 1.25, height: 2.5, jambs: true })');
+  expect(await runNpm(page, npm)).toBe(0);
+  await kind.selectOption('shadertoy');
+  expect(await runToy(page, await code.inputValue())).toBe(0);
 });
 
 test('without WebGL2 the core draws the wall on a 2D canvas and the page says so', async ({ page }) => {
@@ -1027,4 +1049,122 @@ test('a 4096 x 4096 period with maxLine 2 builds in a worker with progress, neve
   await expect(field(page, 'tileable')).toHaveValue('4096x4096');
   await expect(page.locator('#wall')).toHaveAttribute('data-tileable', '4096x4096');
   expect(errors).toEqual([]);
+});
+
+test('openings: a drag draws a door, a click places a window; the holes are the core\'s, in the URL, undo, the inspector, the SVG and the snippets; the edit tool moves, resizes and removes', async ({ browser }) => {
+  test.setTimeout(120_000);
+  // A desktop window, so that the wall left of centre is clear of the panel.
+  const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
+  const errors = await open(page, '?view=bricks&seed=3&scale=40');
+  /** The wall point at the centre of CSS pixel (px, py) of the 1280 x 800 canvas at 40 pixels per cell (castle cells are square). */
+  const at = (px: number, py: number): [number, number] => [(px + 0.5 - 640) / 40, (800 - py - 0.5 - 400) / 40];
+  const screen = (x: number, y: number): [number, number] => [640 + x * 40, 400 - y * 40];
+  const openings = () => param(page, 'openings');
+  const drag = async (from: [number, number], to: [number, number]) => {
+    await page.mouse.move(...from);
+    await page.mouse.down();
+    await page.mouse.move((from[0] + to[0]) / 2, (from[1] + to[1]) / 2);
+    await page.mouse.move(...to);
+    await page.mouse.up();
+    await settled(page);
+  };
+  await page.getByLabel('a drag on the wall').selectOption('door');
+  await drag([420, 600], [470, 490]);
+  await expect(page).toHaveURL(/[?&]openings=door:/);
+  // The door's hole: from the drag's corners, snapped to 1/64 cell.
+  const snap = (v: number) => Math.round(v * 64) / 64;
+  /** The wall point under the pointer at CSS pixel (px, py), as the page maps it. */
+  const pointer = (px: number, py: number) => [(px - 640) / 40, (400 - py) / 40] as const;
+  const [x0, y0] = pointer(420, 600), [x1, y1] = pointer(470, 490);
+  const [hx, hy, hw, hh] = [snap(x0), snap(y0), snap(x1) - snap(x0), snap(y1) - snap(y0)];
+  expect(openings()).toBe(`door:${hx},${hy},${hw},${hh}`);
+  await expect(page.locator('#opening-status')).toHaveText(/^door 1 of 1: /);
+  // Every pixel centre: transparent exactly where the core laid a hole, one colour per piece.
+  const { door } = await import('../src/index.js');
+  const check = async (list: Parameters<typeof createWall>[0]) => {
+    const wall = createWall(list);
+    const shot = await page.evaluate(() => {
+      const g = window.grab();
+      return { w: g.w, h: g.h, d: Array.from(g.d) };
+    });
+    let bad = 0, holes = 0;
+    const colours = new Map<string, number>();
+    for (let py = 0; py < shot.h; py += 2) for (let px = 0; px < shot.w; px += 2) {
+      const b = wall.brickAt(...at(px, py)), k = 4 * (py * shot.w + px);
+      if (b.kind === 'hole') {
+        holes++;
+        bad += +(shot.d[k + 3] !== 0);
+        continue;
+      }
+      const rgb = (shot.d[k]! << 16) | (shot.d[k + 1]! << 8) | shot.d[k + 2]!, key = `${b.id}/${b.piece}/${b.opening}`;
+      if (!colours.has(key)) colours.set(key, rgb);
+      bad += +(shot.d[k + 3] !== 255 || colours.get(key) !== rgb);
+    }
+    return { bad, holes };
+  };
+  const laid = door({ x: hx, y: hy, width: hw, height: hh, jambs: true });
+  const first = await check({ seed: 3, openings: laid });
+  expect(first.bad).toBe(0);
+  expect(first.holes).toBeGreaterThan(500);
+  // The inspector names the part: over the hole's head, the door's lintel.
+  await page.getByLabel('a drag on the wall').selectOption('pan');
+  const wall = createWall({ seed: 3, openings: laid });
+  const lintel = wall.openings.findIndex((o, k) => k > 0 && o.y0 >= hy + hh);
+  const l = wall.openings[lintel]!;
+  await page.mouse.move(...screen((l.x0 + l.x1) / 2, (l.y0 + l.y1) / 2));
+  await expect(page.locator('#inspector')).toContainText("door 1's lintel: a set stone");
+  await page.mouse.move(...screen(hx + hw / 2, hy + hh / 2));
+  await expect(page.locator('#inspector')).toContainText("door 1's hole: a hole");
+  // Undo takes the door away, redo brings it back.
+  await page.getByRole('button', { name: 'undo' }).click();
+  await expect.poll(openings).toBe(null);
+  await page.getByRole('button', { name: 'redo' }).click();
+  await expect.poll(openings).toBe(`door:${hx},${hy},${hw},${hh}`);
+  // A click with the window tool places one of the usual size (1 x 1.3 cells) centred on it.
+  await page.getByLabel('a drag on the wall').selectOption('window');
+  await page.mouse.click(720, 450);
+  await settled(page);
+  const [cx, cy] = pointer(720, 450);
+  await expect.poll(openings).toBe(`door:${hx},${hy},${hw},${hh};window:${snap(cx - 0.5)},${snap(cy - 0.65)},${snap(cx + 0.5) - snap(cx - 0.5)},${snap(cy + 0.65) - snap(cy - 0.65)}`);
+  // The edit tool: a drag from inside the door moves it by whole pixels' worth of cells.
+  await page.getByLabel('a drag on the wall').selectOption('edit');
+  await drag(screen(hx + hw / 2, hy + hh / 2), screen(hx + hw / 2 + 1, hy + hh / 2 + 1));
+  await expect.poll(() => openings()?.split(';')[0]).toBe(`door:${hx + 1},${hy + 1},${hw},${hh}`);
+  await expect(page.locator('#opening-status')).toHaveText(/^door 1 of 2: /);
+  // From its top-right corner, it resizes; the bottom-left corner stays.
+  const [tx, ty] = screen(hx + 1 + hw, hy + 1 + hh);
+  await drag([tx, ty], [tx + 40, ty - 20]);
+  await expect.poll(() => openings()?.split(';')[0]).toBe(`door:${hx + 1},${hy + 1},${hw + 1},${hh + 0.5}`);
+  const moved = { x: hx + 1, y: hy + 1, width: hw + 1, height: hh + 0.5 };
+  const windowHole = openings()!.split(';')[1]!.slice('window:'.length).split(',').map(Number) as [number, number, number, number];
+  const { windowOpening } = await import('../src/index.js');
+  const both = [...door({ ...moved, jambs: true }), ...windowOpening({ x: windowHole[0], y: windowHole[1], width: windowHole[2], height: windowHole[3] })];
+  expect((await check({ seed: 3, openings: both })).bad).toBe(0);
+  // The SVG: the holes cut out of the mortar, the pieces' rectangles and the holes tiling the view.
+  const download = page.waitForEvent('download');
+  await page.getByRole('button', { name: 'export SVG' }).click();
+  const svg = readFileSync((await (await download).path())!, 'utf8');
+  const holes = Number(/data-holes="(\d+)"/.exec(svg)![1]);
+  expect(holes).toBe(createWall({ seed: 3, openings: both }).bricksIn(-16, -10, 16, 10).filter((b) => b.kind === 'hole').length);
+  // (the view: 1280 x 800 pixels at 40 a cell, 32 x 20 cells about the origin)
+  // The snippets lay the same wall: the npm one with door and windowOpening, ShaderToy's as a table.
+  await page.locator('#snippet-kind').selectOption('npm');
+  await expect(page.locator('#snippet-code')).toHaveValue(/import \{ createWall, door, windowOpening \} from 'stochastic-wall';[\s\S]*\.\.\.door\(\{ x: [^}]*jambs: true \}\)[\s\S]*openings \}\);/);
+  await page.locator('#snippet-kind').selectOption('shadertoy');
+  await expect(page.locator('#snippet-code')).toHaveValue(/const vec4 wallOpeningsData\[\d+\]/);
+  // Delete removes the one selected; "remove all" the rest, undone as one step.
+  await page.locator('#wall').focus();
+  await page.keyboard.press('Delete');
+  await expect.poll(openings).toMatch(/^window:[^;]*$/);
+  await page.getByRole('button', { name: 'remove all' }).click();
+  await expect.poll(openings).toBe(null);
+  await expect(page.getByRole('button', { name: 'remove all' })).toBeDisabled();
+  expect(errors).toEqual([]);
+});
+
+test('openings in the URL are read strictly: a bad entry is a notice naming it, and the wall is drawn without it', async ({ page }) => {
+  await open(page, '?openings=door:1,2,3');
+  await expect(page.locator('#notices')).toContainText('openings="door:1,2,3" was ignored (openings[0] must be kind:x,y,width,height with kind one of door, window, stone, hole, got the string "door:1,2,3"); it is none (the default)');
+  await open(page, '?openings=stone:0,0,2,0.01');
+  await expect(page.locator('#notices')).toContainText('openings[0].height must be a number of cells in [0.05, 65536], got 0.01');
 });

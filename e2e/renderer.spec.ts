@@ -118,6 +118,8 @@ test('bad options, cameras and sizes are RangeErrors naming the field; nothing c
     'RangeError: tileable.blocks must be the Int8Array of 192 colours a 8 x 8 period has, got an object',
     'TypeError: openings takes a wall createWall laid around openings (createWall({ seed, colors, maxLine, openings })), or null, got an array',
     'TypeError: openings takes a wall createWall laid around openings (createWall({ seed, colors, maxLine, openings })), or null, got an object',
+    'no error',
+    'RangeError: openings was laid on a wall of seed 1, colors 4, maxLine 2, but the renderer draws seed 1, colors 4, maxLine 30: lay it with the same options',
     'RangeError: openings was laid on a wall of seed 2, colors 4, maxLine 30, but the renderer draws seed 1, colors 4, maxLine 30: lay it with the same options',
     'RangeError: holeColor[2] must be a number in [0, 1], got 2',
     'RangeError: holeColor must be [r, g, b, a], four numbers in [0, 1], got the string "red"',

@@ -16,6 +16,7 @@ declare global {
       lit(o: object): { mortar: number; stone: number; errors: string };
       badOptions(): string[];
       antialiasing(): { differ: number; roughFiltered: number; roughPoint: number };
+      laid(o: object): Record<string, { checked: number; bad: number; first: string; holes: number }>;
     };
   }
 }
@@ -26,6 +27,21 @@ test('wallShaderMaterial on a three.js plane: its bricks equal the core at pixel
     const r = await page.evaluate((o) => window.threeTest.uvView(o), o);
     expect(r.first, JSON.stringify(o)).toBe('');
     expect(r.bad).toBe(0);
+  }
+  expect(errors).toEqual([]);
+});
+
+test('a wall laid around openings in wallShaderMaterial, wallMaterial and bakeWallTextures: holes discarded (alpha 0 when baked), the core\'s pieces at every pixel centre', async ({ page }) => {
+  const errors = await open(page, '/pages/three.html', 'window.threeTest?.ready');
+  for (const o of [{ seed: 5, colors: 5, maxLine: 3, origin: [3, -2] }, { seed: 9, colors: 4, maxLine: 2, origin: [2 ** 22 + 17, -(2 ** 22) - 5], shading: 'ashlar' }]) {
+    const r = await page.evaluate((o) => window.threeTest.laid(o), o);
+    for (const [name, v] of Object.entries(r)) {
+      expect(v.first, `${name} ${JSON.stringify(o)} ${JSON.stringify(r)}`).toBe("");
+      expect(v.bad).toBe(0);
+      // The facade's holes cover a good share of the plane.
+      expect(v.holes).toBeGreaterThan(0.1 * v.checked);
+    }
+    expect(Object.keys(r)).toEqual(['uv', 'bricks', 'lit', 'baked']);
   }
   expect(errors).toEqual([]);
 });
@@ -44,7 +60,7 @@ test('wallMaterial lights a MeshStandardMaterial with the surface: mortar darker
     'RangeError: shading.mortarWidth must be a number in [0, 0.5], got 1',
     'RangeError: shading must be one of castle, ashlar, cobblestone, flagstone, magma, mosaic, stainedGlass or an object of Shading fields, got the string "marble"',
     'RangeError: origin[0] must be an integer in [-8388607, 8388607], got 0.5',
-    'RangeError: unknown option "colours": wallMaterial takes seed, colors, maxLine, mapping, scale, origin, sharpness, shading, antialias, samples, anisotropy, tileable, material, baseMaterial',
+    'RangeError: unknown option "colours": wallMaterial takes seed, colors, maxLine, mapping, scale, origin, sharpness, shading, antialias, samples, anisotropy, tileable, openings, material, baseMaterial',
     'RangeError: seed must be an integer in [0, 1048576], got null',
     'RangeError: antialias must be true or false, got the string "no"',
     'RangeError: samples must be an integer in [1, 32], got 0',

@@ -12,6 +12,7 @@ declare global {
       adapter: { vendor: string; architecture: string };
       views(c: object): Promise<Difference>;
       over(c: object): Promise<Difference>;
+      laid(c: object): Promise<{ total: number; mismatches: number; holes: number; first: string }>;
     };
   }
 }
@@ -80,4 +81,22 @@ test('WGSL wallViewOver filters anisotropically as the GLSL does: probes along a
     if (!(r.max < 0.5 && r.mean < 0.01 && r.distinct > 100)) out.push(`${preset} ${view} ${samples}: max ${r.max} mean ${r.mean} distinct ${r.distinct}`);
   }
   expect(out).toEqual([]);
+});
+
+test('WGSL withOpenings: a wall laid around openings, its table bound as a texture or written in as a constant array, gives the core\'s piece at every pixel centre, near 0 and near 2^23', async ({ page }) => {
+  test.setTimeout(120_000);
+  await openWebgpuPage(page);
+  // Power-of-two scales and dyadic offsets: the pixel centres exact in f32, as the core's points (an arbitrary scale rounds them, and a point on a mortar line may fall either side).
+  for (const c of [
+    { origin: [3.25, -2.5], seed: 5, colors: 5, maxLine: 3, size: 96, scale: 1 / 16, form: 'pipeline constants' },
+    { origin: [2 ** 23 - 40.75, -(2 ** 23) + 33.5], seed: 9, colors: 4, maxLine: 2, size: 96, scale: 1 / 16, form: 'withConstants' },
+    { origin: [-120.5, 44.25], seed: 2, colors: 7, maxLine: Infinity, size: 64, scale: 1 / 4, form: 'constant array' },
+    { origin: [77.125, -3.375], seed: 5, colors: 5, maxLine: 3, size: 96, scale: 1 / 16, form: 'pipeline constants' },
+    { origin: [77.125, -3.375], seed: 5, colors: 5, maxLine: 3, size: 96, scale: 1 / 16, form: 'constant array' },
+  ]) {
+    const r = await page.evaluate((c) => window.wallGpu.laid(c), c);
+    expect(r.first, JSON.stringify(c)).toBe('');
+    expect(r.mismatches).toBe(0);
+    expect(r.holes).toBeGreaterThan(0.05 * r.total);
+  }
 });

@@ -1,7 +1,7 @@
 // Conformance harness: renders the GLSL library into float targets and compares it,
 // in the page, with the TypeScript core (the same modules the npm package ships).
 import * as twgl from 'twgl.js';
-import { createWall } from '../src/index.js';
+import { createWall, door, presets, windowOpening } from '../src/index.js';
 import { DAPPING_KINDS, dappingKind } from '../src/core/dapping.js';
 import { glslMaxLine } from '../src/library/constants.js';
 import { chunks as CHUNKS } from '../src/glsl.js';
@@ -9,7 +9,7 @@ import { drawFloat as drawFloatIn } from './float.js';
 import { compareBricks, compareTiles, type BrickCase, type TileCase } from './reference.js';
 import { resolveIncludes } from '../src/library/include.js';
 import { fragmentSource, compileProgram } from '../src/render/programs.js';
-import { buildLibrary, buildShaderToy } from '../src/library/shadertoy.js';
+import { buildLibrary, buildShaderToy, shaderToySnippet } from '../src/library/shadertoy.js';
 import { createWallRenderer, VIEWS, type WallRenderer } from '../src/render/renderer.js';
 
 const canvas = document.querySelector<HTMLCanvasElement>('#gl')!;
@@ -105,15 +105,19 @@ function views(samples: number): Record<string, { distinct: number; sum: number;
  * #define (the generated wallPresetMagma(), all features compiled in) against the
  * renderer's uniforms (packShading, only magma's features compiled in).
  */
-function shadertoy(): { linked: boolean; equal: Record<string, number>; distinct: number } {
+function shadertoy(): { linked: boolean; equal: Record<string, number>; distinct: number; holes: number } {
   const size = 128;
   const equal: Record<string, number> = {};
-  let linked = true, distinct = 0;
-  for (const [view, preset, antialias] of [['BRICKS', 'Castle', 1], ['SHADED', 'Magma', 1], ['SHADED', 'Magma', 0]] as const) {
-    const snippet = buildShaderToy(CHUNKS)
-      .replace(/^#define WALL_VIEW WALL_VIEW_SHADED\b/m, `#define WALL_VIEW WALL_VIEW_${view}`)
-      .replace(/^#define WALL_PRESET wallPresetCastle\b/m, `#define WALL_PRESET wallPreset${preset}`)
-      .replace(/^#define WALL_ANTIALIAS 1\b/m, `#define WALL_ANTIALIAS ${antialias}`);
+  let linked = true, distinct = 0, holes = 0;
+  // A door, a window and a plaque in the 2 x 4 cells the view shows, one hole smaller than a pixel's reach.
+  const laid = createWall({ seed: 0, colors: 4, maxLine: 2, openings: [...door({ x: -0.9, y: -1.9, width: 0.55, height: 2.3, jambs: true }), ...windowOpening({ x: 0.2, y: 0.3, width: 0.6, height: 0.9 }), { x0: -0.6, y0: 1.2, x1: 0.4, y1: 1.7, kind: 'stone' }, { x0: 0.5, y0: -1.2, x1: 0.56, y1: -1.1 }] });
+  for (const [view, preset, antialias, openings] of [['BRICKS', 'Castle', 1, null], ['SHADED', 'Magma', 1, null], ['SHADED', 'Magma', 0, null], ['BRICKS', 'Castle', 1, laid], ['SHADED', 'Castle', 1, laid]] as const) {
+    const snippet = openings
+      ? shaderToySnippet(CHUNKS, { seed: 0, colors: 4, maxLine: 2, view: view === 'BRICKS' ? 'bricks' : 'shaded', samples: 4, shading: presets.castle, preset: 'castle', x: 0, y: 0, scale: 32, openings, holeColor: [0.2, 0.4, 0.6] })
+      : buildShaderToy(CHUNKS)
+        .replace(/^#define WALL_VIEW WALL_VIEW_SHADED\b/m, `#define WALL_VIEW WALL_VIEW_${view}`)
+        .replace(/^#define WALL_PRESET wallPresetCastle\b/m, `#define WALL_PRESET wallPreset${preset}`)
+        .replace(/^#define WALL_ANTIALIAS 1\b/m, `#define WALL_ANTIALIAS ${antialias}`);
     const harness = `#version 300 es
 precision highp float;
 precision highp int;
@@ -136,16 +140,17 @@ void main() { mainImage(shadertoyColor, gl_FragCoord.xy); }`;
     linked &&= g.getProgramParameter(p.program, g.LINK_STATUS) === true;
     const b = document.createElement('canvas');
     b.width = b.height = size;
-    const r = createWallRenderer(b, { seed: 0, colors: 4, maxLine: 2, view: view === 'BRICKS' ? 'bricks' : 'shaded', shading: preset === 'Castle' ? 'castle' : 'magma', samples: 4, antialias: antialias === 1 });
+    const r = createWallRenderer(b, { seed: 0, colors: 4, maxLine: 2, view: view === 'BRICKS' ? 'bricks' : 'shaded', shading: preset === 'Castle' ? 'castle' : 'magma', samples: 4, antialias: antialias === 1, openings, holeColor: [0.2, 0.4, 0.6, 1] });
     r.render({ x: 0, y: 0, scale: 32 });
     const lib = pixelsOf(b);
     let worst = 0;
     for (let k = 0; k < lib.length; k++) worst = Math.max(worst, Math.abs(lib[k]! - toy[k]!));
-    equal[`${view.toLowerCase()}${antialias ? '' : ', point-sampled'}`] = worst;
+    if (openings) for (let k = 0; k < toy.length; k += 4) holes += +(toy[k] === 51 && toy[k + 1] === 102 && toy[k + 2] === 153);
+    equal[`${view.toLowerCase()}${antialias ? '' : ', point-sampled'}${openings ? ', openings' : ''}`] = worst;
     distinct = Math.max(distinct, digest(toy).distinct);
     r.dispose();
   }
-  return { linked, equal, distinct };
+  return { linked, equal, distinct, holes };
 }
 
 /** The include resolver fails loudly on a missing chunk. */

@@ -235,6 +235,9 @@ function badInput(): string[] {
     () => r.set({ tileable: { ...createTileableWall({ width: 8, height: 8, seed: 1 }), blocks: new Int8Array(3) } }),
     // Openings: each field of each one named, as createWall names them; not with a tileable wall.
     () => r.set({ tileable: null, openings: [{ x0: 1, y0: 0, x1: 0, y1: 1 }] as never }),
+    () => r.set({ tileable: null, openings: { seed: 1, openings: [] } as never }),
+    // A wall laid around no openings draws as none; one of other options is refused still.
+    () => r.set({ tileable: null, openings: createWall({ seed: 1, maxLine: 30 }) }),
     () => r.set({ tileable: null, openings: createWall({ seed: 1 }) }),
     () => r.set({ tileable: null, openings: createWall({ seed: 2, maxLine: 30, openings: [{ x0: 0, y0: 0, x1: 1, y1: 1 }] }) }),
     () => r.set({ holeColor: [0, 0, 2, 1] }),

@@ -1,8 +1,8 @@
 // three.js harness: the wall materials on a plane that fills an orthographic view, so
 // pixel (px, py) shows uv ((px + 0.5) / size, (py + 0.5) / size), compared with the core.
 import * as THREE from 'three';
-import { createWall } from 'stochastic-wall';
-import { wallMaterial, wallShaderMaterial, wallPoint, type WallMaterialOptions } from 'stochastic-wall/three';
+import { createWall, door, windowOpening, type OpeningOptions } from 'stochastic-wall';
+import { bakeWallTextures, wallMaterial, wallShaderMaterial, wallPoint, type WallMaterialOptions } from 'stochastic-wall/three';
 
 const SIZE = 64;
 const renderer = new THREE.WebGLRenderer({ antialias: false, preserveDrawingBuffer: true });
@@ -85,4 +85,63 @@ function antialiasing(): { differ: number; roughFiltered: number; roughPoint: nu
   return { differ: differ / (a.length / 4), roughFiltered: ra / (a.length / 4), roughPoint: rb / (a.length / 4) };
 }
 
-Object.assign(window, { threeTest: { uvView, lit, badOptions, antialiasing, ready: true } });
+/** A facade in the w x 8 cells the plane shows from (x, y): a door with quoins, a window with its sill, a set plaque, small openings overlapping. */
+function facade(x: number, y: number, w: number): OpeningOptions[] {
+  return [
+    ...door({ x: x + 0.15 * w, y: y + 0.1, width: 0.25 * w, height: 4.3, jambs: true }),
+    ...windowOpening({ x: x + 0.6 * w, y: y + 3.1, width: 0.25 * w, height: 1.6 }),
+    { x0: x + 0.2 * w, y0: y + 5.6, x1: x + 0.7 * w, y1: y + 6.5, kind: 'stone' },
+    { x0: x + 0.55 * w, y0: y + 0.6, x1: x + 0.8 * w, y1: y + 1.9 },
+    { x0: x + 0.7 * w, y0: y + 1.2, x1: x + 0.95 * w, y1: y + 2.4, kind: 'stone' },
+    { x0: x + 0.08 * w, y0: y + 6.9, x1: x + 0.12 * w, y1: y + 7.05 },
+  ];
+}
+
+/**
+ * A wall laid around a facade drawn by each consumer, against the core at every pixel
+ * (texel) centre: wallShaderMaterial's 'uv' and 'bricks' views and the lit wallMaterial
+ * discard the holes (the clear colour, alpha 0, shows) and draw the pieces elsewhere;
+ * the baked albedo's alpha is 0 in the holes, 1 elsewhere.
+ */
+function laid(options: WallMaterialOptions & { origin: [number, number] }): Record<string, { checked: number; bad: number; first: string; holes: number }> {
+  const aspect = wallPoint({ x: 1, y: 0 }, { ...options, origin: [0, 0] })[0] / 8;
+  const [ox, oy] = options.origin, w = 8 * aspect;
+  const wall = createWall({ seed: options.seed, colors: options.colors, maxLine: options.maxLine, openings: facade(ox, oy, w) });
+  const o = { ...options, scale: 8, openings: wall };
+  // Cleared transparent: a discarded fragment shows alpha 0.
+  renderer.setClearAlpha(0);
+  const out: Record<string, { checked: number; bad: number; first: string; holes: number }> = {};
+  const check = (name: string, px: Uint8Array, want: (b: ReturnType<typeof wall.brickAt>, k: number) => string | null) => {
+    let bad = 0, first = '', holes = 0;
+    for (let y = 0; y < SIZE; y++) for (let x = 0; x < SIZE; x++) {
+      const b = wall.brickAt(...wallPoint({ x: (x + 0.5) / SIZE, y: (y + 0.5) / SIZE }, o));
+      const k = 4 * (y * SIZE + x);
+      if (b.kind === 'hole') holes++;
+      const wrong = b.kind === 'hole' ? (px[k + 3] === 0 ? null : `alpha ${px[k + 3]} in a hole`) : px[k + 3] !== 255 ? `alpha ${px[k + 3]} on stone` : want(b, k);
+      if (wrong && !bad++) first = `pixel (${x}, ${y}): ${wrong}`;
+    }
+    out[name] = { checked: SIZE * SIZE, bad, first, holes };
+  };
+  const uv = draw(wallShaderMaterial({ ...o, view: 'uv' }));
+  check('uv', uv, (b, k) => (Math.abs(uv[k]! - byte(b.u)) > 1 || Math.abs(uv[k + 1]! - byte(b.v)) > 1 ? `got ${uv[k]}, ${uv[k + 1]} want ${byte(b.u)}, ${byte(b.v)}` : null));
+  const bricks = draw(wallShaderMaterial({ ...o, view: 'bricks' }));
+  const colourOf = new Map<string, number>();
+  check('bricks', bricks, (b, k) => {
+    const rgb = (bricks[k]! << 16) | (bricks[k + 1]! << 8) | bricks[k + 2]!, key = `${b.id}/${b.piece}`;
+    if (!colourOf.has(key)) colourOf.set(key, rgb);
+    return colourOf.get(key) === rgb ? null : `piece ${key} in two colours`;
+  });
+  // Pieces of one stone get colours of their own (their own random values).
+  if (new Set(colourOf.values()).size < 0.8 * colourOf.size) out.bricks!.bad++;
+  check('lit', draw(wallMaterial(o)), () => null);
+  const baked = bakeWallTextures(renderer, { seed: options.seed, colors: options.colors, maxLine: options.maxLine, origin: options.origin, cells: [w, 8], size: SIZE, openings: wall });
+  const albedo = new Uint8Array(4 * SIZE * SIZE);
+  renderer.readRenderTargetPixels(baked.targets.albedo as THREE.WebGLRenderTarget, 0, 0, SIZE, SIZE, albedo);
+  check('baked', albedo, () => null);
+  out.baked!.bad += baked.parameters.alphaTest === 0.5 ? 0 : 1;
+  baked.dispose();
+  renderer.setClearAlpha(1);
+  return out;
+}
+
+Object.assign(window, { threeTest: { uvView, lit, badOptions, antialiasing, laid, ready: true } });

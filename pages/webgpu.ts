@@ -1,7 +1,8 @@
 // WGSL conformance harness: compute shaders around stochastic-wall/wgsl's library write
 // tiles and bricks to a storage buffer, read back as f32 and compared with the core
 // (reference.ts), as conformance.ts does for the GLSL.
-import { library } from '../src/wgsl.js';
+import { library, withConstants, withOpenings } from '../src/wgsl.js';
+import { createWall, door, openingsTable, windowOpening, type OpeningOptions } from '../src/index.js';
 import { DAPPING_KINDS, dappingKind } from '../src/core/dapping.js';
 import { glslMaxLine } from '../src/library/constants.js';
 import { compareBricks, compareTiles, type BrickCase, type TileCase } from './reference.js';
@@ -117,14 +118,14 @@ function caseUniforms(c: { origin: [number, number]; offset?: [number, number]; 
   return u;
 }
 
-/** Runs `p` with uniforms `u` over w x h invocations and reads back `vec4s` vec4f. */
-async function run(p: GPUComputePipeline, u: ArrayBuffer, w: number, h: number, vec4s: number): Promise<Float32Array> {
+/** Runs `p` with uniforms `u` (and `more` bindings of group 0) over w x h invocations and reads back `vec4s` vec4f. */
+async function run(p: GPUComputePipeline, u: ArrayBuffer, w: number, h: number, vec4s: number, more: GPUBindGroupEntry[] = []): Promise<Float32Array> {
   const uniform = device.createBuffer({ size: u.byteLength, usage: GPUBufferUsage.UNIFORM | GPUBufferUsage.COPY_DST });
   device.queue.writeBuffer(uniform, 0, u);
   const bytes = vec4s * 16;
   const storage = device.createBuffer({ size: bytes, usage: GPUBufferUsage.STORAGE | GPUBufferUsage.COPY_SRC });
   const read = device.createBuffer({ size: bytes, usage: GPUBufferUsage.MAP_READ | GPUBufferUsage.COPY_DST });
-  const group = device.createBindGroup({ layout: p.getBindGroupLayout(0), entries: [{ binding: 0, resource: { buffer: uniform } }, { binding: 1, resource: { buffer: storage } }] });
+  const group = device.createBindGroup({ layout: p.getBindGroupLayout(0), entries: [{ binding: 0, resource: { buffer: uniform } }, { binding: 1, resource: { buffer: storage } }, ...more] });
   const encoder = device.createCommandEncoder();
   const pass = encoder.beginComputePass();
   pass.setPipeline(p);
@@ -216,4 +217,62 @@ async function over(c: OverCase): Promise<{ max: number; mean: number; distinct:
   return difference(glsl, await run(await overPipeline(), u, c.size, c.size, c.size * c.size));
 }
 
-Object.assign(window, { wallGpu: { adapter: { vendor: adapter.info.vendor, architecture: adapter.info.architecture }, tiles, bricks, views, over, ready: true } });
+// wallBrickAt of a library made withOpenings: rect, (random, kind) per pixel centre.
+const LAID_MAIN = `${UNIFORMS}
+@compute @workgroup_size(8, 8)
+fn main(@builtin(global_invocation_id) id: vec3u) {
+  if (id.x >= c.size || id.y >= c.size) { return; }
+  let local = c.offset + (vec2f(id.xy) + 0.5) * c.scale;
+  let k = wallBrickAt(c.origin, local, WallParams(c.params.x, c.params.y, c.params.z));
+  let i = id.y * c.size + id.x;
+  out[i] = k.rect;
+  out[c.size * c.size + i] = vec4f(k.random, k.kind, 0.0, 0.0);
+}`;
+
+/**
+ * A wall laid around a facade of openings (a door with quoins, a window, a plaque and
+ * small overlapping holes and stones) near `origin`, drawn by the WGSL library made
+ * withOpenings (its table bound as a texture, its overrides set as pipeline constants or
+ * by withConstants; or written in as a constant array): the core's piece at every pixel
+ * centre of size x size pixels at `scale` cells each (rect, random and kind).
+ */
+async function laid(c: { origin: [number, number]; seed: number; colors: number; maxLine: number; size: number; scale: number; form: 'pipeline constants' | 'withConstants' | 'constant array' }): Promise<{ total: number; mismatches: number; holes: number; first: string }> {
+  const [x, y] = c.origin, span = c.size * c.scale;
+  const openings: OpeningOptions[] = [
+    ...door({ x: x + 0.1 * span, y: y + 0.05 * span, width: 0.2 * span, height: 0.55 * span, jambs: true }),
+    ...windowOpening({ x: x + 0.55 * span, y: y + 0.4 * span, width: 0.2 * span, height: 0.2 * span }),
+    { x0: x + 0.3 * span, y0: y + 0.75 * span, x1: x + 0.7 * span, y1: y + 0.85 * span, kind: 'stone' },
+    { x0: x + 0.62 * span, y0: y + 0.1 * span, x1: x + 0.8 * span, y1: y + 0.3 * span },
+    { x0: x + 0.7 * span, y0: y + 0.2 * span, x1: x + 0.9 * span, y1: y + 0.33 * span, kind: 'stone' },
+    { x0: x + 0.85 * span, y0: y + 0.8 * span, x1: x + 0.87 * span, y1: y + 0.81 * span },
+  ];
+  const wall = createWall({ seed: c.seed, colors: c.colors, maxLine: c.maxLine, openings });
+  const table = openingsTable(wall)!;
+  const overrides = { WALL_OPENING_MASK: table.slots - 1, WALL_OPENING_PROBES: table.probes };
+  const bound = c.form !== 'constant array';
+  const text = withOpenings(library, bound ? { group: 0, binding: 2 } : { table });
+  const code = `${c.form === 'withConstants' ? withConstants(text, overrides) : text}\n${LAID_MAIN}`;
+  const module = device.createShaderModule({ code });
+  const errors = (await module.getCompilationInfo()).messages.filter((m) => m.type === 'error');
+  if (errors.length) throw new Error(errors.map((m) => `${m.lineNum}: ${code.split('\n')[m.lineNum - 1]}\n^^^ ${m.message}`).join('\n'));
+  const p = await device.createComputePipelineAsync({ layout: 'auto', compute: { module, entryPoint: 'main', constants: c.form === 'pipeline constants' ? overrides : {} } });
+  const texture = device.createTexture({ size: [table.width, table.height], format: 'rgba32float', usage: GPUTextureUsage.TEXTURE_BINDING | GPUTextureUsage.COPY_DST });
+  device.queue.writeTexture({ texture }, table.data as Float32Array<ArrayBuffer>, { bytesPerRow: table.width * 16 }, [table.width, table.height]);
+  const n = c.size * c.size;
+  const u = caseUniforms({ ...c, origin: [Math.floor(x), Math.floor(y)], offset: [x - Math.floor(x), y - Math.floor(y)] });
+  const px = await run(p, u, c.size, c.size, 2 * n, bound ? [{ binding: 2, resource: texture.createView() }] : []);
+  texture.destroy();
+  let mismatches = 0, holes = 0, first = '';
+  const ox = Math.floor(x), oy = Math.floor(y);
+  for (let j = 0; j < c.size; j++) for (let i = 0; i < c.size; i++) {
+    const lx = x - ox + (i + 0.5) * c.scale, ly = y - oy + (j + 0.5) * c.scale;
+    const b = wall.brickAt(ox + lx, oy + ly), k = 4 * (j * c.size + i);
+    holes += +(b.kind === 'hole');
+    const kind = { stone: 0, hole: 1, fill: 2 }[b.kind];
+    const same = px[4 * n + k] === b.random && px[4 * n + k + 1] === kind && [b.x0 - ox, b.y0 - oy, b.x1 - ox, b.y1 - oy].every((v, m) => Math.abs(px[k + m]! - v) < 1e-3);
+    if (!same && !mismatches++) first = `pixel (${i}, ${j}): gpu ${[...px.subarray(k, k + 4)]} ${px[4 * n + k]} ${px[4 * n + k + 1]} cpu ${[b.x0 - ox, b.y0 - oy, b.x1 - ox, b.y1 - oy]} ${b.random} ${b.kind}`;
+  }
+  return { total: n, mismatches, holes, first };
+}
+
+Object.assign(window, { wallGpu: { adapter: { vendor: adapter.info.vendor, architecture: adapter.info.architecture }, tiles, bricks, views, over, laid, ready: true } });

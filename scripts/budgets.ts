@@ -46,8 +46,11 @@
  * createWall alone (the openings are one of its options, so they never shake away).
  * Openings on the GPU: the table a shader reads (core/table.ts, 0.6 KB on the core), the
  * lookup in wallBrickAt and WallBrick.kind (0.4 KB on the GLSL library string, so on
- * /three and /tsl), the renderer's openings and holeColor (1.1 KB on /render, /element). */
-export const BUDGETS: Record<string, number> = { index: 15616, render: 24064, glsl: 12928, wgsl: 12288, tsl: 35840, three: 28672, element: 26112, internals: 8192 };
+ * /three and /tsl), the renderer's openings and holeColor (1.1 KB on /render, /element).
+ * The materials' openings option (one reading with the renderer's), their table textures
+ * shared and freed with the edge maps, holes discarded and baked as alpha: 0.8 KB on
+ * /three; its refusal on /tsl and the shared option code: 0.4 KB. */
+export const BUDGETS: Record<string, number> = { index: 15616, render: 24064, glsl: 12928, wgsl: 12288, tsl: 36352, three: 29696, element: 26112, internals: 8192 };
 
 /* The region scan of bricksIn, forEachBrickIn and brickArraysIn (issue 21) added about
  * 1.1 KB to the wall: its row solver, the edge rows, the column values, the three forms. */

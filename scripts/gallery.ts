@@ -137,6 +137,24 @@ try {
     await ui.close();
     console.log(`playground.png (${((performance.now() - t0) / 1000).toFixed(1)} s)`);
   }
+  if (!only || only.includes('playground-openings')) {
+    // Openings drawn in the playground: a door, a window, a set stone and a hole, the window selected for editing, the lintel inspected.
+    const t0 = performance.now();
+    const ui = await browser.newPage({ viewport: { width: 1280, height: 800 } });
+    ui.on('pageerror', (e) => console.error(e));
+    await ui.goto(server.origin + '/?seed=7&samples=4&x=2&y=1.5&scale=56&openings=door:-1.5,-5,1.5,3.25;window:3,-1.5,1.25,1.5;stone:-2,1,2.5,0.625;hole:5.5,2,0.5,0.5');
+    await ui.waitForFunction(() => document.querySelector('#lines table') !== null && Number(document.querySelector<HTMLCanvasElement>('#wall')!.dataset.frames ?? 0) > 0 && document.querySelector<HTMLCanvasElement>('#wall')!.dataset.owed === undefined, undefined, { timeout: 60_000 });
+    await ui.waitForFunction(() => document.querySelectorAll('#thumbs button[data-drawn]').length === document.querySelectorAll('#thumbs button').length, undefined, { timeout: 60_000 });
+    await ui.locator('#opening-tool').selectOption('edit');
+    // The window's middle, on screen: centre (640, 400) at (2, 1.5), 56 pixels a cell.
+    await ui.mouse.click(640 + (3.625 - 2) * 56, 400 - (-0.75 - 1.5) * 56);
+    await ui.mouse.move(640 + (-0.75 - 2) * 56, 400 - (-1.4 - 1.5) * 56);
+    await ui.locator('#outline').waitFor();
+    await ui.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+    await ui.screenshot({ path: join(out, 'playground-openings.png') });
+    await ui.close();
+    console.log(`playground-openings.png (${((performance.now() - t0) / 1000).toFixed(1)} s)`);
+  }
   if (!only || only.includes('playground-phone')) {
     // Phone width with touch: a URL notice above the readouts, a tapped brick; then the panel open over the histogram.
     const t0 = performance.now();
@@ -240,6 +258,12 @@ try {
       `![The playground](${basename(out)}/playground.png)`,
       '',
       '`npm start`, 1280 x 800, `?seed=7&samples=4&x=4.5&y=2&scale=44`, a brick under the pointer (docs/PLAYGROUND.md).',
+      '',
+      '## Openings in the playground',
+      '',
+      `![The playground with a door, a window, a set stone and a hole](${basename(out)}/playground-openings.png)`,
+      '',
+      '`?seed=7&samples=4&scale=56&openings=door:...;window:...;stone:...;hole:...`: the wall laid around them (holes show the page), the window selected with the edit tool, the door\'s lintel inspected (docs/PLAYGROUND.md, "Openings").',
       '',
       '## The material set',
       '',

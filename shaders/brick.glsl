@@ -39,6 +39,58 @@ float wallLineY(vec4 t, vec4 l, float x, float stub) {
   return t.z == t.w || x < stub ? l.z : l.w;
 }
 
+// Texel k of the openings' table (src/core/table.ts): from the host's texture
+// wallOpenings, or, for a host with no texture to bind (ShaderToy, three's node
+// materials), from the constant array it names WALL_OPENINGS_DATA.
+vec4 wallOpeningTexel(int k) {
+#if defined(WALL_OPENINGS_DATA)
+  return WALL_OPENINGS_DATA[k];
+#elif defined(WALL_OPENINGS)
+  return texelFetch(wallOpenings, ivec2(k & 1023, k >> 10), 0);
+#else
+  return vec4(0.0);
+#endif
+}
+
+// A wall laid around openings (docs/OPENINGS.md): brick k of the query at origin + local
+// as the core laid it, the first entry of its cell in the openings' table that holds the
+// point, as tableLookup in src/core/table.ts; k itself without WALL_OPENINGS. The point
+// in the cell's own coordinates moves by an integer, and the entries lie on a 2^-16
+// grid: both exact, as the core's are.
+WallBrick wallLaid(WallBrick k, vec2 origin, vec2 local) {
+#ifdef WALL_OPENINGS
+  vec2 at = local - (k.cell - origin);
+  uvec2 c = uvec2(ivec2(k.cell));
+  int slot = int((c.x * 0x9E3779B1u ^ c.y * 0x85EBCA77u) & uint(wallOpeningMask));
+  vec4 entry = vec4(0.0);
+  for (int n = 0; n < WALL_OPENING_PROBES; n++) {
+    vec4 e = wallOpeningTexel(slot);
+    if (e.w == 0.0) break;
+    if (e.xy == k.cell) {
+      entry = e;
+      break;
+    }
+    slot = (slot + 1) & wallOpeningMask;
+  }
+  int first = int(entry.z), count = int(entry.w);
+  for (int n = 0; n < count; n++) {
+    int e = first + 2 * n;
+    vec4 r = wallOpeningTexel(e);
+    if (at.x >= r.x && at.x < r.z && at.y >= r.y && at.y < r.w) {
+      // A side written 1e9 is the stone's own: its value here, as this query made it.
+      vec2 base = k.cell - origin;
+      k.rect = vec4(abs(r.x) >= 1e8 ? k.rect.x : base.x + r.x, abs(r.y) >= 1e8 ? k.rect.y : base.y + r.y, abs(r.z) >= 1e8 ? k.rect.z : base.x + r.z, abs(r.w) >= 1e8 ? k.rect.w : base.y + r.w);
+      k.corner = k.rect.xy;
+      vec4 v = wallOpeningTexel(e + 1);
+      k.random = v.x;
+      k.kind = v.y;
+      break;
+    }
+  }
+#endif
+  return k;
+}
+
 // The brick containing origin + local, for an integer-valued origin (|origin| <= 2^23)
 // and a small local offset: the tiling stays exact and the shading smooth far out.
 WallBrick wallBrickAt(vec2 origin, vec2 local, WallParams w) {
@@ -92,42 +144,7 @@ WallBrick wallBrickAt(vec2 origin, vec2 local, WallParams w) {
   vec2 parity = named - 2.0 * kb;
   k.random = wallUnitFloat(wallHash(kb, wallHashKey(t.seed, 1.0 + parity.x + 2.0 * parity.y)));
   k.kind = 0.0;
-#ifdef WALL_OPENINGS
-  {
-    // A wall laid around openings (docs/OPENINGS.md): the first entry of this brick's
-    // cell in the openings' table that holds the point, as tableLookup in
-    // src/library/openings.ts. The point in the cell's own coordinates moves by an
-    // integer, and the entries lie on a 2^-16 grid: both exact, as the core's are.
-    vec2 at = local - (k.cell - origin);
-    uvec2 c = uvec2(ivec2(k.cell));
-    int slot = int((c.x * 0x9E3779B1u ^ c.y * 0x85EBCA77u) & uint(wallOpeningMask));
-    vec4 entry = vec4(0.0);
-    for (int n = 0; n < WALL_OPENING_PROBES; n++) {
-      vec4 e = texelFetch(wallOpenings, ivec2(slot & 1023, slot >> 10), 0);
-      if (e.w == 0.0) break;
-      if (e.xy == k.cell) {
-        entry = e;
-        break;
-      }
-      slot = (slot + 1) & wallOpeningMask;
-    }
-    int first = int(entry.z), count = int(entry.w);
-    for (int n = 0; n < count; n++) {
-      int e = first + 2 * n;
-      vec4 r = texelFetch(wallOpenings, ivec2(e & 1023, e >> 10), 0);
-      if (at.x >= r.x && at.x < r.z && at.y >= r.y && at.y < r.w) {
-        // A side written 1e9 is the stone's own: its value here, as this query made it.
-        vec2 base = k.cell - origin;
-        k.rect = vec4(abs(r.x) >= 1e8 ? k.rect.x : base.x + r.x, abs(r.y) >= 1e8 ? k.rect.y : base.y + r.y, abs(r.z) >= 1e8 ? k.rect.z : base.x + r.z, abs(r.w) >= 1e8 ? k.rect.w : base.y + r.w);
-        k.corner = k.rect.xy;
-        vec4 v = texelFetch(wallOpenings, ivec2((e + 1) & 1023, (e + 1) >> 10), 0);
-        k.random = v.x;
-        k.kind = v.y;
-        break;
-      }
-    }
-  }
-#endif
+  k = wallLaid(k, origin, local);
   vec2 size = k.rect.zw - k.rect.xy;
   vec2 d0 = local - k.rect.xy, d1 = k.rect.zw - local;
   k.uv = clamp(d0 / size, 0.0, 1.0);

@@ -34,6 +34,59 @@ fn wallLineY(t: vec4f, l: vec4f, x: f32, stub: f32) -> f32 {
   return select(l.w, l.z, t.z == t.w || x < stub);
 }
 
+// Texel k of the openings' table (src/core/table.ts), as brick.glsl's: this library's
+// own has none, and withOpenings (src/library/wgsl.ts) makes it read the host's texture
+// or a constant array (WGSL has no preprocessor to choose).
+fn wallOpeningTexel(k: i32) -> vec4f {
+  return vec4f(0.0);
+}
+
+// A wall laid around openings (docs/OPENINGS.md), as brick.glsl's wallLaid: this
+// library's own keeps brick k, and withOpenings makes it look k up through
+// wallOpeningLookup.
+fn wallLaid(k: WallBrick, origin: vec2f, local: vec2f) -> WallBrick {
+  return k;
+}
+
+// Brick k of the query at origin + local as the core laid it: the first entry of its
+// cell in the openings' table that holds the point (brick.glsl's wallLaid, the same
+// steps, the texels read by wallOpeningTexel; mask the table's hash slots less one,
+// probes its longest probe). The point in the cell's own coordinates moves by an
+// integer, and the entries lie on a 2^-16 grid: both exact, as the core's are.
+fn wallOpeningLookup(k: WallBrick, origin: vec2f, local: vec2f, mask: i32, probes: i32) -> WallBrick {
+  var b = k;
+  let at = local - (k.cell - origin);
+  let c = vec2u(vec2i(k.cell));
+  var slot = i32(((c.x * 0x9E3779B1u) ^ (c.y * 0x85EBCA77u)) & u32(mask));
+  var entry = vec4f(0.0);
+  for (var n = 0; n < probes; n++) {
+    let e = wallOpeningTexel(slot);
+    if (e.w == 0.0) { break; }
+    if (all(e.xy == k.cell)) {
+      entry = e;
+      break;
+    }
+    slot = (slot + 1) & mask;
+  }
+  let first = i32(entry.z);
+  let count = i32(entry.w);
+  for (var n = 0; n < count; n++) {
+    let e = first + 2 * n;
+    let r = wallOpeningTexel(e);
+    if (at.x >= r.x && at.x < r.z && at.y >= r.y && at.y < r.w) {
+      // A side written 1e9 is the stone's own: its value here, as this query made it.
+      let base = k.cell - origin;
+      b.rect = vec4f(select(base.x + r.x, k.rect.x, abs(r.x) >= 1e8), select(base.y + r.y, k.rect.y, abs(r.y) >= 1e8), select(base.x + r.z, k.rect.z, abs(r.z) >= 1e8), select(base.y + r.w, k.rect.w, abs(r.w) >= 1e8));
+      b.corner = b.rect.xy;
+      let v = wallOpeningTexel(e + 1);
+      b.random = v.x;
+      b.kind = v.y;
+      break;
+    }
+  }
+  return b;
+}
+
 // The brick containing origin + local, for an integer-valued origin (|origin| <= 2^23)
 // and a small local offset: the tiling stays exact and the shading smooth far out.
 fn wallBrickAt(origin: vec2f, local: vec2f, w: WallParams) -> WallBrick {
@@ -83,6 +136,7 @@ fn wallBrickAt(origin: vec2f, local: vec2f, w: WallParams) -> WallBrick {
   let parity = named - 2.0 * kb;
   k.random = wallUnitFloat(wallHash(kb, wallHashKey(t.seed, 1.0 + parity.x + 2.0 * parity.y)));
   k.kind = 0.0;
+  k = wallLaid(k, origin, local);
   let size = k.rect.zw - k.rect.xy;
   let d0 = local - k.rect.xy;
   let d1 = k.rect.zw - local;

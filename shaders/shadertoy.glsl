@@ -10,6 +10,8 @@
 #define WALL_IN_CELL vec2(0.0, 0.0) // where in that cell, in [0, 1)
 #define WALL_SAMPLES 4 // per pixel; those in the pixel's brick share its query
 #define WALL_ANTIALIAS 1 // 1: each sample filtered over its share of the pixel; 0: point samples
+#define WALL_HOLE_COLOR vec3(0.0) // what an opening's hole shows, where the wall is laid around openings
+// The playground writes a wall's openings table here, where it is laid around openings.
 #include <shading>
 
 void mainImage(out vec4 fragColor, in vec2 fragCoord) {
@@ -22,4 +24,8 @@ void mainImage(out vec4 fragColor, in vec2 fragCoord) {
   vec2 origin = WALL_CELL + floor(moved);
   vec2 fragment = floor(fragCoord) - floor(0.5 * iResolution.xy);
   fragColor = vec4(wallPixel(WALL_VIEW, origin, moved - floor(moved), fragment, toCells, WALL_SAMPLES, w, s), 1.0);
+#ifdef WALL_OPENINGS
+  // A hole shows WALL_HOLE_COLOR: decided at the pixel's centre, as the core's brickAt there says.
+  if (wallBrickAt(origin, moved - floor(moved) + (fragment + 0.5) * toCells, w).kind == 1.0) fragColor = vec4(WALL_HOLE_COLOR, 1.0);
+#endif
 }

@@ -1,7 +1,7 @@
 // stochastic-wall: the core. No DOM, no WebGL: it runs in Node, workers and browsers.
 
 // The wall: the paper's procedural Wang-tile tiling and brick queries.
-export { createWall, CELL_LIMIT, COORD_LIMIT, MAX_LINE_LIMIT } from './core/wall.js';
+export { createWall, CELL_LIMIT, COORD_LIMIT, MAX_LINE_LIMIT, openingsTableOf as openingsTable } from './core/wall.js';
 export type { Wall, WallOptions, CreateWallOptions, Tile, BrickArrays } from './core/wall.js';
 export type { Brick, BrickKind } from './core/brick.js';
 
@@ -9,6 +9,7 @@ export type { Brick, BrickKind } from './core/brick.js';
 export { MIN_PIECE, MAX_OPENINGS } from './core/opening.js';
 export type { Opening, OpeningOptions } from './core/opening.js';
 export { door, windowOpening } from './core/frame.js';
+export type { OpeningsTable } from './core/table.js';
 export type { DoorOptions, WindowOptions, LintelOptions, JambOptions, SillOptions } from './core/frame.js';
 
 // A wall that repeats (the paper's construction closed onto a torus), for seamless textures.

@@ -58,6 +58,9 @@ describe('wallColliders', () => {
     const clip = (h: (typeof holes)[number]) => Math.max(0, Math.min(h.x1, cx1) - Math.max(h.x0, cx0)) * Math.max(0, Math.min(h.y1, cy1) - Math.max(h.y0, cy0));
     expect(area).toBeCloseTo((cx1 - cx0) * (cy1 - cy0) - holes.reduce((a, h) => a + clip(h), 0), 6);
     expect(boxes.some((b) => b.bricks[0]!.kind === 'stone' && b.bricks[0]!.opening >= 0)).toBe(true); // the lintels and the sill stand
+    // The material's own options will do, openings and all; those of another laid wall are refused.
+    expect(wallColliders(laid, r, { ...o, colors: 4, openings: laid })).toEqual(boxes);
+    expect(() => wallColliders(laid, r, { ...o, colors: 4, openings: createWall({ seed: 5, maxLine: 3, openings: [{ x0: 0, y0: 0, x1: 1, y1: 1 }] }) })).toThrow('wallColliders was given options whose openings are another wall than its wall');
   });
 
   it('merges the bricks of a row into one box, with the same union; a gap shrinks every box', () => {

@@ -10,6 +10,8 @@ import { createPng, crc32 } from '../src/playground/png.js';
 import { snippet } from '../src/playground/snippets.js';
 import { createUndo } from '../src/playground/undo.js';
 import { zip } from '../src/playground/zip.js';
+import { laidOpenings, laidWall, OPENING_KINDS, openingNames, openingsCode, readOpenings } from '../src/playground/openings.js';
+import { door, windowOpening } from '../src/core/frame.js';
 import { decodePng, unzip } from './files.js';
 import { shaderToySnippet } from '../src/library/shadertoy.js';
 import { VIEWS } from '../src/library/views.js';
@@ -30,6 +32,13 @@ const state = fc.record({
   weights: fc.array(fc.double({ min: 0.001, max: 1000, noNaN: true }), { minLength: 1, maxLength: 4 }),
   antialias: fc.boolean(),
   tileable: fc.option(fc.record({ width: fc.integer({ min: 9, max: 2048 }).map((k) => 2 * k), height: fc.integer({ min: 9, max: 2048 }).map((k) => 2 * k) }), { nil: null }),
+  openings: fc.array(fc.record({
+    kind: fc.constantFrom(...OPENING_KINDS),
+    x: fc.double({ min: -(2 ** 22), max: 2 ** 22, noNaN: true }),
+    y: fc.double({ min: -(2 ** 22), max: 2 ** 22, noNaN: true }),
+    width: fc.double({ min: 0.05, max: 2 ** 16, noNaN: true }),
+    height: fc.double({ min: 0.05, max: 2 ** 16, noNaN: true }),
+  }), { maxLength: 4 }),
 }).map(({ mortarWidth, color, weights, ...s }): PlaygroundState => ({
   ...s,
   shading: { ...presets[s.preset], mortarWidth, mortarColor: color, palette: weights.map((weight, k) => ({ color: presets.castle.palette[k]!.color, weight })) },
@@ -223,7 +232,7 @@ describe('the snippets', () => {
     expect(snippet('npm', c)).toContain("shading: { ...presets.magma, mortarColor: [0.1,0.2,0.3], mortarWidth: 0.1 } }");
     expect(snippet('npm', c)).toContain("import { presets } from 'stochastic-wall';");
     expect(snippet('element', c)).toContain('the changed fields (mortarColor, mortarWidth)');
-    const toy = shaderToySnippet(chunks, { ...c, preset: undefined });
+    const toy = shaderToySnippet(chunks, { ...c, preset: undefined, openings: null });
     expect(toy).toContain('#define WALL_PRESET wallShadingCustom');
     const body = /WallShading wallShadingCustom\(\) \{([\s\S]*?)\}/.exec(toy)![1]!;
     const floats = [...body.matchAll(/(?<![\w.])-?\d+(\.\d+)?(e-?\d+)?/g)].map((m) => Math.fround(Number(m[0])));
@@ -232,7 +241,7 @@ describe('the snippets', () => {
   });
 
   it('fail loudly if the ShaderToy text loses a #define it sets', () => {
-    expect(() => shaderToySnippet({ ...chunks, shadertoy: chunks.shadertoy!.replace('#define WALL_SEED', '#define WALL_SEEDS') }, { ...s })).toThrow('the ShaderToy snippet has no #define WALL_SEED');
+    expect(() => shaderToySnippet({ ...chunks, shadertoy: chunks.shadertoy!.replace('#define WALL_SEED', '#define WALL_SEEDS') }, { ...s, openings: null })).toThrow('the ShaderToy snippet has no #define WALL_SEED');
   });
 });
 
@@ -322,5 +331,51 @@ describe('the zip of a material set', () => {
     });
     // The CRC of a known string, as every zip tool computes it.
     expect((crc32(new TextEncoder().encode('123456789')) ^ 0xffffffff) >>> 0).toBe(0xcbf43926);
+  });
+});
+
+describe('the playground openings', () => {
+  it('read strictly from the URL, each entry named in its error, and laid as the frame helpers dress them', () => {
+    const list = readOpenings('door:1,0,1.25,2.5;window:4,1,1,1.25;stone:-2,3,2,0.5;hole:6,0,0.5,0.5');
+    expect(list.map((o) => o.kind)).toEqual(['door', 'window', 'stone', 'hole']);
+    expect(laidOpenings(list)).toEqual([
+      ...door({ x: 1, y: 0, width: 1.25, height: 2.5, jambs: true }),
+      ...windowOpening({ x: 4, y: 1, width: 1, height: 1.25 }),
+      { x0: -2, y0: 3, x1: 0, y1: 3.5, kind: 'stone' },
+      { x0: 6, y0: 0, x1: 6.5, y1: 0.5, kind: 'hole' },
+    ]);
+    expect(readOpenings('')).toEqual([]);
+    expect(() => readOpenings('arch:0,0,1,1')).toThrow('openings[0] must be kind:x,y,width,height with kind one of door, window, stone, hole, got the string "arch:0,0,1,1"');
+    expect(() => readOpenings('hole:0,0,1,1;hole:0,0,1e3,1')).toThrow('openings[1].width');
+    expect(() => readOpenings('hole:0,0,1,0.01')).toThrow('openings[0].height must be a number of cells in [0.05, 65536], got 0.01');
+    expect(() => readOpenings('hole:8388000,0,1,1')).toThrow('openings[0] must lie on the wall');
+    expect(() => readOpenings(Array(257).fill('hole:0,0,1,1').join(';'))).toThrow('openings takes at most 256 entries, got 257');
+    // The parts named as the inspector says them, by their index in the wall's openings.
+    const names = openingNames(list);
+    expect(names.length).toBe(laidOpenings(list).length);
+    expect(names[0]).toBe("door 1's hole");
+    expect(names.filter((n) => n.startsWith('door 1'))).toEqual(expect.arrayContaining(["door 1's lintel", "door 1's quoin"]));
+    expect(names.filter((n) => n.startsWith('window 2'))).toEqual(["window 2's hole", "window 2's lintel", "window 2's sill"]);
+    expect(names.slice(-2)).toEqual(['stone 3', 'hole 4']);
+  });
+
+  it('lay one wall per list, and the snippets lay the same wall: the npm code run gives the same openings', () => {
+    const s = { ...DEFAULTS, seed: 5, openings: readOpenings('door:1,0,1.25,2.5;stone:-2,3,2,0.5') };
+    const wall = laidWall(s)!;
+    expect(laidWall(s)).toBe(wall);
+    expect(laidWall({ ...s, seed: 6 })).not.toBe(wall);
+    expect(laidWall({ ...s, openings: [] })).toBeNull();
+    const { code, imports } = openingsCode(s);
+    expect(imports).toEqual(['createWall', 'door']);
+    const run = new Function('createWall', 'door', `return ${code};`) as (c: typeof createWall, d: typeof door) => ReturnType<typeof createWall>;
+    expect(run(createWall, door).openings).toEqual(wall.openings);
+    const npm = snippet('npm', s);
+    expect(npm).toContain("import { createWall, door } from 'stochastic-wall';");
+    expect(npm).toContain(`const openings = ${code};`);
+    expect(npm).toMatch(/createWallRenderer\(canvas, \{ seed: 5, [^\n]*shading: 'castle', openings \}\);/);
+    expect(snippet('element', s)).toContain(`document.querySelector('stochastic-wall').openings = ${code};`);
+    expect(snippet('shadertoy', s)).toContain('#define WALL_OPENINGS 1');
+    // A tileable wall draws none: no openings in its snippets.
+    expect(snippet('npm', { ...s, tileable: { width: 8, height: 8 } })).not.toContain('openings');
   });
 });

@@ -160,6 +160,36 @@ describe('WallMaterial (stochastic-wall/three)', () => {
     w.setWall({ tileable: undefined });
     expect([w.wall.wallEdgeMap.value, w.defines!.WALL_EDGE_MAP]).toEqual([null, undefined]);
   });
+
+  it('takes a wall laid around openings: its table shared and freed with the last material, the defines, JSON as its rectangles; a wall of other options refused', () => {
+    const laid = createWall({ seed: 3, colors: 5, maxLine: 3, openings: [{ x0: 1.5, y0: 0.5, x1: 2.75, y1: 3 }, { x0: 4, y0: 1, x1: 6, y1: 1.5, kind: 'stone' }] });
+    const m = wallMaterial({ seed: 3, colors: 5, maxLine: 3, openings: laid });
+    const table = m.wall.wallOpenings.value as THREE.DataTexture;
+    expect(table.image).toMatchObject({ width: 1024 });
+    expect([table.internalFormat, table.type, table.minFilter, table.generateMipmaps]).toEqual(['RGBA32F', THREE.FloatType, THREE.NearestFilter, false]);
+    expect(m.defines).toMatchObject({ WALL_OPENINGS: 1 });
+    expect(m.defines!.WALL_OPENING_PROBES).toBeGreaterThanOrEqual(1);
+    expect(m.wall.wallOpeningMask.value + 1).toBeGreaterThanOrEqual(2);
+    // One texture for every material drawing the wall; freed when the last lets it go.
+    const c = m.clone(), s = wallShaderMaterial({ seed: 3, colors: 5, maxLine: 3, openings: laid });
+    expect([c.wall.wallOpenings.value, s.uniforms.wallOpenings!.value, c.wall.wallOpeningMask.value, c.defines!.WALL_OPENINGS]).toEqual([table, table, m.wall.wallOpeningMask.value, 1]);
+    let freed = 0;
+    table.addEventListener('dispose', () => freed++);
+    m.dispose();
+    s.dispose();
+    expect(freed).toBe(0);
+    c.setWall({ openings: null });
+    expect([freed, c.wall.wallOpenings.value, c.defines!.WALL_OPENINGS]).toEqual([1, null, undefined]);
+    // JSON keeps the rectangles as laid; createWall lays them again.
+    const json = JSON.parse(JSON.stringify(wallMaterial({ seed: 3, colors: 5, maxLine: 3, openings: laid }).toJSON())) as { userData: { stochasticWall: { openings: object[] } } };
+    expect(json.userData.stochasticWall.openings).toEqual(JSON.parse(JSON.stringify(laid.openings)));
+    // A wall laid around none draws as none.
+    expect(wallMaterial({ openings: createWall({ openings: [] }) }).defines!.WALL_OPENINGS).toBeUndefined();
+    expect(() => wallMaterial({ seed: 4, colors: 5, maxLine: 3, openings: laid })).toThrow('openings was laid on a wall of seed 3, colors 5, maxLine 3, but wallMaterial draws seed 4, colors 5, maxLine 3: lay it with the same options');
+    expect(() => wallMaterial({ openings: { openings: [] } as never })).toThrow(/^openings takes a wall createWall laid around openings .*, got an object$/);
+    expect(() => wallShaderMaterial({ seed: 3, colors: 5, maxLine: 3, openings: laid, tileable: { width: 8, height: 6 } })).toThrow('openings are not drawn on a tileable wall yet');
+    expect(() => wallNodeMaterial({ seed: 3, colors: 5, maxLine: 3, openings: laid })).toThrow('openings are not drawn by stochastic-wall/tsl yet');
+  });
 });
 
 describe('the wall point of picking', () => {

@@ -28,7 +28,8 @@ describe('shaders/*.wgsl, the twins of shaders/*.glsl', () => {
     for (const name of library) {
       const functions = (text: string, re: RegExp) => [...new Set([...code(text).matchAll(re)].map((m) => m[1]))].sort();
       const g = functions(glsl[name]!, /^(?:\w+) (wall\w+)\(/gm);
-      expect(functions(chunks[name]!, /^fn (wall\w+)\(/gm).filter((f) => f !== 'wallHas'), name).toEqual(g);
+      // WGSL-only: wallHas, and wallOpeningLookup (the table a parameter, WGSL having no #ifdef: brick.glsl's wallLaid holds its steps).
+      expect(functions(chunks[name]!, /^fn (wall\w+)\(/gm).filter((f) => f !== 'wallHas' && f !== 'wallOpeningLookup'), name).toEqual(g);
     }
   });
 

@@ -27,6 +27,8 @@ export interface OpeningsTable {
   readonly width: number;
   readonly height: number;
   readonly slots: number;
+  /** The texels in use, from the first: the slots, then the entries (the rest of the last row is 0). */
+  readonly texels: number;
   /** The longest probe a lookup needs: the shader loops that many times at most. */
   readonly probes: number;
 }
@@ -86,7 +88,7 @@ export function buildTable({ laid: wall, plain }: Walls): OpeningsTable {
       next += 2;
     }
   }
-  return { data, width: TABLE_WIDTH, height, slots, probes };
+  return { data, width: TABLE_WIDTH, height, slots, texels, probes };
 }
 
 /**

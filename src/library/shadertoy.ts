@@ -7,6 +7,8 @@ import { compiledDefines, compiledFor } from './settings.js';
 import { literal, shadingConstructor } from './constants.js';
 import { presets, type PresetName, type Shading } from '../core/shading.js';
 import type { WallView } from './views.js';
+import type { Wall } from '../core/wall.js';
+import { openingsGlsl, openingsOption } from './openings.js';
 
 /** The snippet built from `chunks` (name to GLSL text, as in shaders/). */
 export function buildShaderToy(chunks: Readonly<Record<string, string>>): string {
@@ -39,6 +41,19 @@ export interface ShaderToySettings {
   x: number;
   y: number;
   scale: number;
+  /** The wall laid around openings (createWall's, of this seed, colors and maxLine), written in as a constant array; null or left out: none. */
+  openings?: Wall | null | undefined;
+  /** What a hole shows, [r, g, b] in [0, 1]; default black. */
+  holeColor?: readonly [number, number, number] | undefined;
+}
+
+/** The line of shaders/shadertoy.glsl the openings' table goes before. */
+const LIBRARY_LINE = '#include <shading>';
+
+/** The openings' table of `o.openings` as GLSL constants (openingsGlsl), for a snippet that binds no texture; empty without openings. */
+function tableConstants(o: ShaderToySettings): string {
+  const laid = openingsOption(o.openings, null, o, false, 'the ShaderToy snippet');
+  return laid ? `// The openings this wall is laid around (docs/OPENINGS.md), as stochastic-wall's table: ${laid.table.texels} texels.\n${openingsGlsl(laid.table)}` : '';
 }
 
 /**
@@ -55,7 +70,9 @@ export function shaderToySnippet(chunks: Readonly<Record<string, string>>, o: Sh
   const preset = o.preset !== undefined && presets[o.preset] === o.shading ? o.preset : undefined;
   const ctor = preset ? `wallPreset${preset[0]!.toUpperCase()}${preset.slice(1)}` : 'wallShadingCustom';
   const cx = Math.floor(o.x), cy = Math.floor(o.y);
-  let text = buildShaderToy(chunks);
+  const main = chunks.shadertoy;
+  if (main !== undefined && !main.includes(LIBRARY_LINE)) throw new Error(`the ShaderToy snippet has no ${LIBRARY_LINE}`);
+  let text = buildShaderToy({ ...chunks, ...(main === undefined ? {} : { shadertoy: main.replace(LIBRARY_LINE, `${tableConstants(o)}\n${LIBRARY_LINE}`) }) });
   text = set(text, 'WALL_VIEW', `WALL_VIEW_${o.view.toUpperCase()}`);
   text = set(text, 'WALL_PRESET', ctor);
   text = set(text, 'WALL_SEED', literal(o.seed));
@@ -69,6 +86,7 @@ export function shaderToySnippet(chunks: Readonly<Record<string, string>>, o: Sh
   const defines = compiledDefines(compiledFor({ maxLine: o.maxLine, shading: o.shading, antialias: o.antialias !== false, samples: o.samples }));
   text = set(text, 'WALL_SAMPLES', String(defines.WALL_SAMPLES));
   text = set(text, 'WALL_ANTIALIAS', String(defines.WALL_ANTIALIAS));
+  if (o.holeColor) text = set(text, 'WALL_HOLE_COLOR', `vec3(${o.holeColor.map(literal).join(', ')})`);
   if (!preset) {
     const at = text.indexOf('\nvoid mainImage');
     if (at < 0) throw new Error('the ShaderToy snippet has no mainImage');

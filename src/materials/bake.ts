@@ -128,6 +128,8 @@ export interface BakeParts<T, V> {
   /** A refusal when the renderer can draw nothing (a lost context or device); null when it can. */
   lost(): string | null;
   normalScale: V;
+  /** The wall has holes (openings): the albedo's alpha is 0 there, and `parameters` alpha-tests it. */
+  holes: boolean;
 }
 
 /** What a bake yields between slices: the share of its texels drawn, and, where it has just set a map's material, a compileAsync of its programs for that map's target (the next slice would compile them, blocking). */
@@ -145,7 +147,7 @@ function refuseLost(parts: { lost(): string | null }): void {
 /** What a bake returns (BakedWallTextures in stochastic-wall/three's words). */
 export type Baked<T, X, V> = Record<BakedMap, X> & {
   normalScale: V;
-  parameters: { map: X; normalMap: X; normalScale: V; roughnessMap: X; aoMap: X; emissiveMap: X; emissive: number; roughness: number; metalness: number };
+  parameters: { map: X; normalMap: X; normalScale: V; roughnessMap: X; aoMap: X; emissiveMap: X; emissive: number; roughness: number; metalness: number; alphaTest: number };
   targets: Record<BakedMap, T>;
   dispose(): void;
 };
@@ -213,7 +215,7 @@ export function* bakeSlices<T extends BakeTarget<X>, X, V>(renderer: BakeRendere
     finished = true;
     return {
       ...textures, normalScale: parts.normalScale,
-      parameters: { map: albedo, normalMap: normal, normalScale: parts.normalScale, roughnessMap: roughness, aoMap: roughness, emissiveMap: emission, emissive: 0xffffff, roughness: 1, metalness: 0 },
+      parameters: { map: albedo, normalMap: normal, normalScale: parts.normalScale, roughnessMap: roughness, aoMap: roughness, emissiveMap: emission, emissive: 0xffffff, roughness: 1, metalness: 0, alphaTest: parts.holes ? 0.5 : 0 },
       targets: made,
       dispose: () => Object.values(made).forEach((t) => t.dispose()),
     };

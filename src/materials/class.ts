@@ -81,10 +81,11 @@ export interface WallClasses<U> {
   create(options: (WallMaterialOptions & { material?: unknown; baseMaterial?: unknown }) | undefined): BaseMaterial & WallFields<U>;
 }
 
-/** The options as JSON can keep them (toJSON writes them to userData.stochasticWall), own fields only: a tileable wall as its period. */
-function plainOptions(o: WallMaterialOptions): WallMaterialOptions {
+/** The options as JSON can keep them (toJSON writes them to userData.stochasticWall), own fields only: a tileable wall as its period, a laid wall as its openings. */
+function plainOptions(o: WallMaterialOptions): Record<string, unknown> {
   const t = Object.hasOwn(o, 'tileable') ? o.tileable : undefined;
-  return t ? { ...o, tileable: { width: t.width, height: t.height } } : { ...o };
+  const laid = Object.hasOwn(o, 'openings') ? o.openings : undefined;
+  return { ...o, ...(t ? { tileable: { width: t.width, height: t.height } } : {}), ...(laid ? { openings: laid.openings } : {}) };
 }
 
 /** The wall classes of a backend, from its hooks. */

@@ -46,6 +46,7 @@ export function wallColliders(wall: Wall, region: WallRegion, options?: WallColl
   const o = checkOptions('wallColliders', options, [...MATERIAL_KNOWN, 'depth', 'gap', 'mergeRows', 'material', 'baseMaterial', 'view']);
   // Every option of the material checked as the material checks it, though only its placement shapes the boxes.
   materialSettings('wallColliders', Object.fromEntries(MATERIAL_KNOWN.filter((k) => o[k] !== undefined).map((k) => [k, o[k]])), () => null);
+  if (o.openings && o.openings !== wall) throw new RangeError('wallColliders was given options whose openings are another wall than its wall: pass the laid wall the material draws (options.openings) as wall');
   for (const k of ['seed', 'colors', 'maxLine'] as const) {
     if (o[k] !== undefined && o[k] !== wall[k]) throw new RangeError(`wallColliders was given a wall of ${k} ${wall[k]} with options of ${k} ${formatValue(o[k])}: make the wall with the material's seed, colors and maxLine`);
   }

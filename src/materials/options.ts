@@ -4,7 +4,8 @@
  * definition, so that the two take exactly the same options and give the same errors.
  * No three.js import: each integration wraps these plain values in its own uniforms.
  */
-import { COORD_LIMIT, wallOptions, type WallOptions } from '../core/wall.js';
+import { COORD_LIMIT, wallOptions, type Wall, type WallOptions } from '../core/wall.js';
+import { openingsOption, type Laid } from '../library/openings.js';
 import { checkBoolean, checkInteger, checkNumber, checkOptions, formatValue, isArray, ownElements } from '../core/check.js';
 import { compiledDefines, compiledFor, wallParams } from '../library/settings.js';
 import type { Period, TileableOf } from '../tileable/period.js';
@@ -37,6 +38,8 @@ export interface WallMaterialOptions extends WallOptions {
   samples?: number | undefined;
   /** Most probes along a footprint seen at an angle, an integer in [1, 16] (1: its bounding box); default 8. */
   anisotropy?: number | undefined;
+  /** Draw this wall laid around openings (createWall's with `openings`, of the seed, colors and maxLine in force: its holes discarded, its pieces drawn as the core cuts them; default null. Not with `tileable`. */
+  openings?: Wall | null | undefined;
 }
 
 /** How a material lays the wall on a mesh (WallMaterialOptions.mapping). */
@@ -45,7 +48,7 @@ export type WallMapping = 'uv' | 'world' | 'triplanar';
 export const MAPPINGS: readonly WallMapping[] = ['uv', 'world', 'triplanar'];
 
 /** The option names of WallMaterialOptions. */
-export const MATERIAL_KNOWN = ['seed', 'colors', 'maxLine', 'mapping', 'scale', 'origin', 'sharpness', 'shading', 'antialias', 'samples', 'anisotropy', 'tileable'] as const;
+export const MATERIAL_KNOWN = ['seed', 'colors', 'maxLine', 'mapping', 'scale', 'origin', 'sharpness', 'shading', 'antialias', 'samples', 'anisotropy', 'tileable', 'openings'] as const;
 
 /** A material's settings: what uniforms carry (params, origin, scale, shading) and what its shader is compiled for (defines). */
 export interface MaterialSettings {
@@ -61,6 +64,8 @@ export interface MaterialSettings {
   shading: Float32Array;
   /** The tileable wall drawn, or null. */
   period: Period | null;
+  /** The wall laid around openings drawn and its table, or null. */
+  openings: Laid | null;
   /** WALL_DAPPING_KIND, WALL_FEATURES, WALL_ANTIALIAS (0 or 1), WALL_SAMPLES, WALL_ANISOTROPY. */
   defines: Record<string, number>;
 }
@@ -111,6 +116,7 @@ export function materialSettings(what: string, options: WallMaterialOptions | un
   const w = wallOptions({ seed: o.seed, colors: o.colors, maxLine: o.maxLine });
   const { mapping, scale, ox, oy, look } = placement(o);
   const sharpness = checkNumber('sharpness', o.sharpness, 4, (v) => v >= 1 && v <= 64, '[1, 64]');
+  const period = tileable(o.tileable, w, what);
   return {
     params: wallParams(w),
     origin: [ox, oy],
@@ -118,7 +124,8 @@ export function materialSettings(what: string, options: WallMaterialOptions | un
     mapping,
     sharpness,
     shading: packShading(look),
-    period: tileable(o.tileable, w, what),
+    period,
+    openings: openingsOption(o.openings, null, w, period !== null, what),
     defines: { ...compiledDefines(compiledFor({ maxLine: w.maxLine, shading: look, antialias, samples })), WALL_ANISOTROPY: anisotropy },
   };
 }

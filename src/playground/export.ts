@@ -130,6 +130,8 @@ export const CELL_MM_MAX = 10000;
  * colour, and each stone is drawn in its tone inset by half the look's joint width on its
  * own sides (not where the view cuts it), so the joints show at the look's width and
  * colour; `data-brick` holds the brick's clipped rectangle, which tile the view exactly.
+ * A wall laid around openings: each hole is cut out of the mortar (even-odd), so the
+ * page shows through, and listed in `data-hole`; a fill is mortar, drawn as such.
  */
 export async function exportSvg(wall: Wall, shading: Shading, rect: Rect, text: string, cellMm: number, progress: Progress, signal: AbortSignal): Promise<Blob> {
   const cells = Math.ceil(rect.x1 - rect.x0) * Math.ceil(rect.y1 - rect.y0);
@@ -140,27 +142,39 @@ export async function exportSvg(wall: Wall, shading: Shading, rect: Rect, text: 
   const parts: string[] = [
     `<svg xmlns="http://www.w3.org/2000/svg" width="${num(vw * cellMm)}mm" height="${num(vh * cellMm)}mm" viewBox="${num(vx)} ${num(vy)} ${num(vw)} ${num(vh)}">\n`,
     `<desc>${text.replace(/[<>&]/g, (c) => `&#${c.charCodeAt(0)};`)}; ${num(cellMm)} mm per cell</desc>\n`,
-    `<rect id="mortar" x="${num(vx)}" y="${num(vy)}" width="${num(vw)}" height="${num(vh)}" fill="${hexOf(shading.mortarColor)}"/>\n<g id="stones">\n`,
   ];
+  const stones: string[] = [], holes: string[] = [];
   // Bands of rows, so that progress shows and cancel works on big views.
   const band = Math.max(1, Math.floor(SVG_CELLS / 16 / Math.max(1, Math.ceil(rect.x1 - rect.x0))));
-  const seen = new Set<number>();
+  // A brick is its id, a piece of a cut stone its piece too, an opening's part its opening.
+  const seen = new Set<string>();
   for (let y = rect.y0; y < rect.y1; y += band) {
     aborted(signal);
     const y1 = Math.min(rect.y1, y + band);
     for (const b of wall.bricksIn(rect.x0, y, rect.x1, y1)) {
-      if (seen.has(b.id)) continue;
-      seen.add(b.id);
+      const key = `${b.id}/${b.piece}/${b.opening}`;
+      if (seen.has(key)) continue;
+      seen.add(key);
       const x0 = Math.max(b.x0, rect.x0), x1 = Math.min(b.x1, rect.x1), y0 = Math.max(b.y0, rect.y0), top = Math.min(b.y1, rect.y1);
+      const clipped = `${num(x0 * a)} ${num(-top)} ${num((x1 - x0) * a)} ${num(top - y0)}`;
+      if (b.kind === 'hole') {
+        holes.push(`M${num(x0 * a)} ${num(-top)}h${num((x1 - x0) * a)}v${num(top - y0)}h${num(-(x1 - x0) * a)}z`);
+        continue;
+      }
+      if (b.kind === 'fill') {
+        stones.push(`<rect x="${num(x0 * a)}" y="${num(-top)}" width="${num((x1 - x0) * a)}" height="${num(top - y0)}" fill="${hexOf(shading.mortarColor)}" data-fill="${b.opening}" data-brick="${clipped}"/>\n`);
+        continue;
+      }
       // Half the joint off each side that is the brick's own (a cut side has no joint).
       const l = x0 * a + (b.x0 >= rect.x0 ? half : 0), r = x1 * a - (b.x1 <= rect.x1 ? half : 0);
       const t = -top + (b.y1 <= rect.y1 ? half : 0), u = -y0 - (b.y0 >= rect.y0 ? half : 0);
       if (r <= l || u <= t) continue;
-      parts.push(`<rect x="${num(l)}" y="${num(t)}" width="${num(r - l)}" height="${num(u - t)}" fill="${hexOf(brickTone(b.random, shading))}" data-i="${b.i}" data-j="${b.j}" data-brick="${num(x0 * a)} ${num(-top)} ${num((x1 - x0) * a)} ${num(top - y0)}"/>\n`);
+      stones.push(`<rect x="${num(l)}" y="${num(t)}" width="${num(r - l)}" height="${num(u - t)}" fill="${hexOf(brickTone(b.random, shading))}" data-i="${b.i}" data-j="${b.j}"${b.opening >= 0 ? ` data-opening="${b.opening}"` : ''} data-brick="${clipped}"/>\n`);
     }
     progress((y1 - rect.y0) / (rect.y1 - rect.y0));
     await breathe();
   }
-  parts.push('</g>\n</svg>\n');
+  const view = `M${num(vx)} ${num(vy)}h${num(vw)}v${num(vh)}h${num(-vw)}z`;
+  parts.push(`<path id="mortar" fill-rule="evenodd" d="${view}${holes.join('')}" fill="${hexOf(shading.mortarColor)}"${holes.length ? ` data-holes="${holes.length}"` : ''}/>\n<g id="stones">\n`, ...stones, '</g>\n</svg>\n');
   return new Blob(parts, { type: 'image/svg+xml' });
 }

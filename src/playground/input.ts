@@ -5,9 +5,10 @@ import { toWall } from './view.js';
 import { cameraOf, type Frames } from './frames.js';
 import type { Inspector } from './inspector.js';
 import type { Store } from './state.js';
+import type { OpeningEditor } from './editor.js';
 
-/** Listens to the canvas and the keyboard, changing `store`'s state. */
-export function listen(canvas: HTMLCanvasElement, store: Store, frames: Frames, inspector: Inspector, shortcuts: HTMLDialogElement): void {
+/** Listens to the canvas and the keyboard, changing `store`'s state; `editor` takes a drag when a tool draws openings. */
+export function listen(canvas: HTMLCanvasElement, store: Store, frames: Frames, inspector: Inspector, shortcuts: HTMLDialogElement, editor: OpeningEditor): void {
   function pan(dx: number, dy: number): void {
     const s = store.state;
     store.update({ ...s, x: s.x - dx / (s.scale * s.shading.aspect), y: s.y + dy / s.scale });
@@ -22,16 +23,21 @@ export function listen(canvas: HTMLCanvasElement, store: Store, frames: Frames, 
   }
   const pointers = new Map<number, { x: number; y: number }>();
   let moved = 0;
+  /** The pointer the editor took (a drag that draws or edits an opening), or null. */
+  let editing: number | null = null;
   const local = (e: PointerEvent | WheelEvent): [number, number] => {
     const r = canvas.getBoundingClientRect();
     return [e.clientX - r.left, e.clientY - r.top];
   };
   canvas.addEventListener('pointerdown', (e) => {
     canvas.setPointerCapture(e.pointerId);
+    if (editing !== null) return;
+    if (pointers.size === 0 && editor.down(...local(e))) return void (editing = e.pointerId);
     pointers.set(e.pointerId, { x: e.clientX, y: e.clientY });
     moved = 0;
   });
   canvas.addEventListener('pointermove', (e) => {
+    if (editing === e.pointerId) return editor.move(...local(e));
     const last = pointers.get(e.pointerId);
     if (!last) {
       if (e.pointerType === 'mouse') inspector.at(...local(e));
@@ -51,9 +57,16 @@ export function listen(canvas: HTMLCanvasElement, store: Store, frames: Frames, 
     pointers.set(e.pointerId, now);
   });
   canvas.addEventListener('pointerup', (e) => {
+    if (editing === e.pointerId) {
+      editing = null;
+      return editor.up(...local(e));
+    }
     if (pointers.delete(e.pointerId) && pointers.size === 0 && moved < 4) inspector.at(...local(e));
   });
-  canvas.addEventListener('pointercancel', (e) => pointers.delete(e.pointerId));
+  canvas.addEventListener('pointercancel', (e) => {
+    if (editing === e.pointerId) (editing = null), editor.up(...local(e));
+    pointers.delete(e.pointerId);
+  });
   canvas.addEventListener('wheel', (e) => {
     e.preventDefault();
     zoomAt(Math.exp(-e.deltaY * 0.002), ...local(e));
@@ -67,6 +80,8 @@ export function listen(canvas: HTMLCanvasElement, store: Store, frames: Frames, 
       return e.key.toLowerCase() === 'y' || e.shiftKey ? store.redo() : store.undo();
     }
     if (t.closest('input, select, textarea') || e.ctrlKey || e.metaKey || e.altKey) return;
+    if (e.key === 'Delete' || e.key === 'Backspace') return editor.remove();
+    if (e.key === 'Escape' && editor.tool !== 'pan') return editor.use('pan');
     if (e.key === '?') {
       e.preventDefault();
       return shortcuts.open ? shortcuts.close() : shortcuts.showModal();

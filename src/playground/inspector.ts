@@ -4,6 +4,7 @@ import { COORD_LIMIT, type Wall } from '../core/wall.js';
 import type { Brick } from '../core/brick.js';
 import type { PlaygroundState } from './params.js';
 import { brickTone, hexOf, paletteEntry, toScreen, toWall, type Camera2, type Frame } from './view.js';
+import { openingNames } from './openings.js';
 
 /** The inspector's box and the brick's outline. */
 export interface Inspector {
@@ -31,14 +32,18 @@ export function createInspector(box: HTMLElement, outline: HTMLElement, ids: HTM
     const b = (shown = wall.brickAt(x, y));
     const f = (v: number) => String(Number(v.toFixed(4)));
     const tone = paletteEntry(b.random, state.shading);
+    const size = `${f(b.x1 - b.x0)} x ${f(b.y1 - b.y0)} cells`;
+    // A wall laid around openings: which one a part is, in the words the panel draws them with.
+    const name = b.opening >= 0 ? (openingNames(state.openings)[b.opening] ?? `opening ${b.opening + 1}`) : '';
+    const what = b.kind === 'hole' ? `${name}: a hole ${size}` : b.kind === 'fill' ? `mortar ${size}, filling a sliver ${name} cut` : b.opening >= 0 ? `${name}: a set stone ${size}` : `a stone ${size}`;
     box.textContent = [
-      `a stone ${f(b.x1 - b.x0)} x ${f(b.y1 - b.y0)} cells`,
-      `colour ${tone + 1} of ${state.shading.palette.length}, here ${hexOf(brickTone(b.random, state.shading))}`,
+      what,
+      ...(b.kind === 'hole' ? [] : [`colour ${tone + 1} of ${state.shading.palette.length}, here ${hexOf(brickTone(b.random, state.shading))}`]),
       `${neighbours(wall, b)} stones share a side with it`,
       `its corner cell (${b.i}, ${b.j})`,
-      ...(ids.checked ? [`point (${f(x)}, ${f(y)})`, `rectangle [${f(b.x0)}, ${f(b.x1)}) x [${f(b.y0)}, ${f(b.y1)})`, `random ${b.random}`, `id ${b.id}`] : []),
+      ...(ids.checked ? [`point (${f(x)}, ${f(y)})`, `rectangle [${f(b.x0)}, ${f(b.x1)}) x [${f(b.y0)}, ${f(b.y1)})`, `random ${b.random}`, `id ${b.id}`, ...(b.opening >= 0 || b.piece > 0 ? [`opening ${b.opening}, piece ${b.piece}`] : [])] : []),
     ].join('\n');
-    Object.assign(box.dataset, { i: String(b.i), j: String(b.j), x0: String(b.x0), y0: String(b.y0), x1: String(b.x1), y1: String(b.y1), random: String(b.random) });
+    Object.assign(box.dataset, { i: String(b.i), j: String(b.j), x0: String(b.x0), y0: String(b.y0), x1: String(b.x1), y1: String(b.y1), random: String(b.random), opening: String(b.opening), kind: b.kind });
     place();
   }
   function place(): void {

@@ -10,6 +10,7 @@ import { $, say, showNotices } from './dom.js';
 import { cameraOf, createFrames } from './frames.js';
 import { createInspector } from './inspector.js';
 import { listen } from './input.js';
+import { createEditor } from './editor.js';
 import { exportPanel, snippetPanel } from './panel.js';
 import { DEFAULTS, readQuery } from './params.js';
 import { createStore, rendererOptions, type Store } from './state.js';
@@ -34,7 +35,7 @@ try {
 
 // The parts read the state in force through the store, made once they all exist.
 let store: Store;
-const frames = createFrames({ canvas, gpu, ctx, frameBox: $('frame'), now: () => store, drawn: () => inspector.place() });
+const frames = createFrames({ canvas, gpu, ctx, frameBox: $('frame'), now: () => store, drawn: () => (inspector.place(), editor.place()) });
 const view = () => ({ state: store.state, wall: store.wall, camera: cameraOf(store.state), frame: frames.frame() });
 const inspector = createInspector($('inspector'), $('outline'), $<HTMLInputElement>('inspector-ids'), view);
 const countLines = createLineCounter($('lines'), view);
@@ -82,7 +83,8 @@ $('copy-link').addEventListener('click', () => {
 const shortcuts = $<HTMLDialogElement>('shortcuts');
 $('help').addEventListener('click', () => shortcuts.showModal());
 
-listen(canvas, store, frames, inspector, shortcuts);
+const editor = createEditor(canvas, store, frames, { draft: $('draft'), select: $<HTMLSelectElement>('opening-tool'), status: $('opening-status'), remove: $<HTMLButtonElement>('opening-remove'), clear: $<HTMLButtonElement>('openings-clear') });
+listen(canvas, store, frames, inspector, shortcuts, editor);
 
 // The panel folds away (phones).
 const toggle = $<HTMLButtonElement>('toggle');
@@ -115,6 +117,7 @@ store.onChange((s) => {
   countLines();
   refreshSnippet();
   inspector.refresh();
+  editor.show();
 });
 
 // The state of the URL is where the page starts, not a change to undo.

@@ -11,6 +11,7 @@ import { MAX_SEED } from '../core/hash.js';
 import { parseField } from '../core/parse.js';
 import { VIEWS, type WallView } from '../library/views.js';
 import { checkSide } from '../tileable/period.js';
+import { openingsText, readOpenings, type PlaygroundOpening } from './openings.js';
 
 /** Everything the playground shows: the wall, the look and the camera. */
 export interface PlaygroundState {
@@ -32,6 +33,8 @@ export interface PlaygroundState {
   readonly scale: number;
   /** A tileable wall's period in cells (createTileableWall), or null: the unbounded wall. */
   readonly tileable: { readonly width: number; readonly height: number } | null;
+  /** The doors, windows, set stones and holes the wall is laid around (openings.ts), in the order drawn. */
+  readonly openings: readonly PlaygroundOpening[];
 }
 
 /** Longest line the controls offer (and the URL takes), besides off. */
@@ -41,7 +44,7 @@ export const SCALE_LO = 1;
 export const SCALE_HI = 1024;
 
 export const DEFAULTS: PlaygroundState = Object.freeze({
-  seed: 0, colors: 4, maxLine: 2, view: 'shaded', samples: 1, antialias: true, preset: 'castle', shading: presets.castle, x: 0, y: 0, scale: 36, tileable: null,
+  seed: 0, colors: 4, maxLine: 2, view: 'shaded', samples: 1, antialias: true, preset: 'castle', shading: presets.castle, x: 0, y: 0, scale: 36, tileable: null, openings: Object.freeze([]),
 });
 
 const PRESETS = Object.keys(presets) as PresetName[];
@@ -158,10 +161,11 @@ export function readQuery(query: string): { state: PlaygroundState; notices: str
   for (const name of MAIN) attempt(name, () => (out[name] = readers[name](q.get(name)!)));
   attempt('tileable', () => (out.tileable = readPeriod(q.get('tileable')!)));
   attempt('antialias', () => (out.antialias = readSwitch('antialias', q.get('antialias')!)));
+  attempt('openings', () => (out.openings = readOpenings(q.get('openings')!)));
   let shading = presets[out.preset as PresetName];
   for (const f of SHADING_FIELDS) attempt(f.name, () => (shading = readShadingField(f.name, q.get(f.name)!, shading)));
   out.shading = shading;
-  const known = new Set<string>([...MAIN, 'antialias', 'tileable', ...SHADING_FIELDS.map((f) => f.name)]);
+  const known = new Set<string>([...MAIN, 'antialias', 'tileable', 'openings', ...SHADING_FIELDS.map((f) => f.name)]);
   const unknown = [...new Set(q.keys())].filter((name) => !known.has(name));
   if (unknown.length) notices.push(`unknown parameter${unknown.length > 1 ? 's' : ''} ${unknown.slice(0, NOTICES_MAX).map(quoted).join(', ')}${unknown.length > NOTICES_MAX ? ` and ${unknown.length - NOTICES_MAX} more` : ''} ${unknown.length > 1 ? 'were' : 'was'} ignored: the playground takes ${[...known].join(', ')}`);
   for (const name of known) if (q.getAll(name).length > 1) notices.push(`${name} was given ${q.getAll(name).length} times: the first, ${quoted(q.get(name)!)}, is used and the others were ignored`);
@@ -170,15 +174,16 @@ export function readQuery(query: string): { state: PlaygroundState; notices: str
 
 function defaultText(name: string): string {
   const v = (DEFAULTS as unknown as Record<string, unknown>)[name];
-  return `${v === Infinity || v === null ? 'off' : v === true ? 'on' : String(v)} (the default)`;
+  return `${v === Infinity || v === null ? 'off' : v === true ? 'on' : Array.isArray(v) ? 'none' : String(v)} (the default)`;
 }
 
-/** The query string of `s`: every main parameter, antialias when off, the period when set, and the shading fields that differ from the preset. */
+/** The query string of `s`: every main parameter, antialias when off, the period and the openings when set, and the shading fields that differ from the preset. */
 export function writeQuery(s: PlaygroundState): string {
   const pairs: [string, string][] = MAIN.map((n) => [n, n === 'maxLine' && s.maxLine === Infinity ? 'off' : typeof s[n] === 'number' ? decimal(s[n]) : s[n]]);
   if (!s.antialias) pairs.push(['antialias', 'off']);
   if (s.tileable) pairs.push(['tileable', `${s.tileable.width}x${s.tileable.height}`]);
+  if (s.openings.length) pairs.push(['openings', openingsText(s.openings, decimal)]);
   for (const n of changedFields(s)) pairs.push([n, shadingFieldText(n, s.shading)]);
-  // Commas and semicolons stay readable: URLSearchParams decodes them either way.
-  return pairs.map(([k, v]) => `${k}=${encodeURIComponent(v).replace(/%2C/g, ',').replace(/%3B/g, ';')}`).join('&');
+  // Commas, semicolons and colons stay readable: URLSearchParams decodes them either way.
+  return pairs.map(([k, v]) => `${k}=${encodeURIComponent(v).replace(/%2C/g, ',').replace(/%3B/g, ';').replace(/%3A/g, ':')}`).join('&');
 }

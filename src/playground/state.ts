@@ -10,6 +10,7 @@ import type { WallRenderer, WallRendererOptions } from '../render/renderer.js';
 import { say } from './dom.js';
 import { writeQuery, type PlaygroundState } from './params.js';
 import { createUndo } from './undo.js';
+import { laidWall } from './openings.js';
 import type { PeriodBuilder } from './workers.js';
 
 /** The state in force, the wall it draws, and the way to change them. */
@@ -62,9 +63,10 @@ export function createStore(initial: PlaygroundState, parts: StoreParts): Store 
   let period: Period | null = null;
   /** True when `s` asks for no period, or for the one built. */
   const periodFits = (s: PlaygroundState): boolean => s.tileable === null || (period !== null && periodIs(period, { ...s.tileable, seed: s.seed, colors: s.colors, maxLine: s.maxLine }));
-  const wallOf = (s: PlaygroundState): Wall => (s.tileable && period ? wallOfPeriod(period) : createWall({ seed: s.seed, colors: s.colors, maxLine: s.maxLine }));
+  const wallOf = (s: PlaygroundState): Wall => (s.tileable && period ? wallOfPeriod(period) : laidWall(s) ?? createWall({ seed: s.seed, colors: s.colors, maxLine: s.maxLine }));
   let wall = wallOf(state);
-  const options = (s: PlaygroundState) => rendererOptions(s, period);
+  // The wall laid around the openings (laid once per list): the renderer's table is made from it.
+  const options = (s: PlaygroundState): WallRendererOptions => ({ ...rendererOptions(s, period), openings: laidWall(s) });
   const shows: ((s: PlaygroundState) => void)[] = [];
 
   // Undo and redo (undo.ts): a step per change of the wall or the look, a gesture's burst
@@ -133,7 +135,7 @@ export function createStore(initial: PlaygroundState, parts: StoreParts): Store 
     }
     try {
       gpu?.set(options(next));
-      if (next.seed !== state.seed || next.colors !== state.colors || next.maxLine !== state.maxLine || JSON.stringify(next.tileable) !== JSON.stringify(state.tileable)) wall = wallOf(next);
+      if (next.seed !== state.seed || next.colors !== state.colors || next.maxLine !== state.maxLine || JSON.stringify(next.tileable) !== JSON.stringify(state.tileable) || next.openings !== state.openings) wall = wallOf(next);
     } catch (e) {
       say(errorBox, (e as Error).message);
       refused = true;

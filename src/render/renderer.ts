@@ -6,7 +6,8 @@
  * defers the work until the context is restored.
  */
 import * as twgl from 'twgl.js';
-import { COORD_LIMIT, openingsTableOf, wallOptions, type Wall } from '../core/wall.js';
+import { COORD_LIMIT, wallOptions, type Wall } from '../core/wall.js';
+import { openingsOption, type Laid } from '../library/openings.js';
 import type { OpeningsTable } from '../core/table.js';
 import { checkBelow, checkBoolean, checkInteger, checkOptions, checkUnitArray, formatValue } from '../core/check.js';
 import { packShading, presets, shadingOption, type PresetName, type Shading, type ShadingChanges } from '../core/shading.js';
@@ -120,7 +121,7 @@ interface Settings {
   tileable: Period | null;
   resolution: number;
   /** The wall laid around the openings (seed, colors and maxLine those in force), and its table; null: none. */
-  openings: { wall: Wall; table: OpeningsTable } | null;
+  openings: Laid | null;
   holeColor: readonly [number, number, number, number];
 }
 
@@ -141,23 +142,6 @@ function programKey(s: Settings): string {
   return `${k.view}/${k.dappingKind}/${k.samples}/${k.antialias === false ? 0 : 1}/${k.features}/${+!!k.toneMap}${+!!k.stampMap}${+!!k.edgeMap}/${k.openingProbes}`;
 }
 
-/**
- * The wall laid around openings to draw and its table: `o.openings` (a wall createWall
- * laid, with the options in force), else `base`'s; RangeError or TypeError naming it.
- */
-function laidOption(o: { openings?: unknown }, base: Settings, wall: { seed: number; colors: number; maxLine: number }, tileable: Period | null): Settings['openings'] {
-  const given = o.openings === undefined ? (base.openings?.wall ?? null) : o.openings;
-  if (given === null) return null;
-  const table = openingsTableOf(given);
-  if (!table) throw new TypeError(`openings takes a wall createWall laid around openings (createWall({ seed, colors, maxLine, openings })), or null, got ${formatValue(given)}`);
-  const w = given as Wall;
-  if (w.seed !== wall.seed || w.colors !== wall.colors || w.maxLine !== wall.maxLine) {
-    throw new RangeError(`openings was laid on a wall of seed ${w.seed}, colors ${w.colors}, maxLine ${w.maxLine}, but the renderer draws seed ${wall.seed}, colors ${wall.colors}, maxLine ${wall.maxLine}: lay it with the same options`);
-  }
-  if (tileable) throw new RangeError('openings are not drawn on a tileable wall yet: set tileable or openings to null');
-  return given === base.openings?.wall ? base.openings : { wall: w, table };
-}
-
 /** `base` changed by the fields of `options` that are not undefined, and the fields given; throws RangeError (naming the option) on bad input. */
 function settle(what: string, base: Settings, options: WallRendererOptions | undefined): [Settings, Partial<WallRendererOptions>] {
   const o = checkOptions(what, options, OPTIONS);
@@ -173,7 +157,7 @@ function settle(what: string, base: Settings, options: WallRendererOptions | und
   if (!(typeof resolution === 'number' && resolution >= RESOLUTION_MIN && resolution <= 1)) throw new RangeError(`resolution must be a number in [${RESOLUTION_MIN}, 1], got ${formatValue(resolution)}`);
   const tileable = tileableOption(o.tileable, base.tileable, wall, 'the renderer');
   const holeColor = o.holeColor === undefined ? base.holeColor : (Object.freeze(checkUnitArray('holeColor', o.holeColor, 4, '[r, g, b, a], four numbers in [0, 1]')) as unknown as Settings['holeColor']);
-  return [{ ...wall, view, samples, antialias, shading: shadingOption(o.shading, base.shading), toneMap, stampMap, tileable, resolution, openings: laidOption(o, base, wall, tileable), holeColor }, o];
+  return [{ ...wall, view, samples, antialias, shading: shadingOption(o.shading, base.shading), toneMap, stampMap, tileable, resolution, openings: openingsOption(o.openings === undefined ? (base.openings?.wall ?? null) : o.openings, base.openings, wall, tileable !== null, 'the renderer'), holeColor }, o];
 }
 
 /** `image` when it is something WebGL can upload (an image, a canvas, a bitmap, image data or a video frame). */

@@ -17,7 +17,7 @@ const THREE_CONSTANTS = { LinearFilter, LinearMipmapLinearFilter, RedFormat, Flo
 
 /** The textures of bakeWallTextures, each the texture of a render target on the renderer that baked it. */
 export interface BakedWallTextures {
-  /** The albedo, no light baked in (sRGB texels of three's linear albedo: what wallMaterial's diffuse colour is before occlusion). */
+  /** The albedo, no light baked in (sRGB texels of three's linear albedo: what wallMaterial's diffuse colour is before occlusion); alpha 0 in the openings' holes, 1 elsewhere. */
   albedo: Texture;
   /** The tangent-space normal, in normalConvention. */
   normal: Texture;
@@ -29,8 +29,8 @@ export interface BakedWallTextures {
   emission: Texture;
   /** What three's normal map needs to tilt as much as wallMaterial's relief where the region is not square: Sx, Sy over their minimum (negative y for 'directx'). */
   normalScale: Vector2;
-  /** MeshStandardMaterial parameters that draw the textures: map, normalMap, normalScale, roughnessMap, aoMap, emissiveMap, emissive white. */
-  parameters: { map: Texture; normalMap: Texture; normalScale: Vector2; roughnessMap: Texture; aoMap: Texture; emissiveMap: Texture; emissive: number; roughness: number; metalness: number };
+  /** MeshStandardMaterial parameters that draw the textures: map, normalMap, normalScale, roughnessMap, aoMap, emissiveMap, emissive white; alphaTest 0.5 where the wall has holes (0 where not). */
+  parameters: { map: Texture; normalMap: Texture; normalScale: Vector2; roughnessMap: Texture; aoMap: Texture; emissiveMap: Texture; emissive: number; roughness: number; metalness: number; alphaTest: number };
   /** The render targets the maps were drawn into, by map: read one back (readRenderTargetPixels) to save its map as a file. */
   targets: Record<BakedMap, RenderTarget>;
   /** Frees the render targets behind the textures. */
@@ -44,7 +44,7 @@ export interface BakedWallTextures {
  * shortened mean normal), for three's aoMap.
  */
 const MAPS: Record<BakedMap, string> = {
-  albedo: 'vec4(pow(o.albedo, vec3(2.2)), 1.0)',
+  albedo: 'vec4(pow(o.albedo, vec3(2.2)), wallInHole(f.at) ? 0.0 : 1.0)',
   normal: 'vec4(normalize(o.normal) * vec3(0.5, 0.5 * float(WALL_NORMAL_Y), 0.5) + 0.5, 1.0)',
   roughness: 'vec4(pow(o.occlusion, 2.2) * o.normalLength, o.roughness, 0.0, 1.0)',
   height: 'vec4(o.height, 0.0, 0.0, 1.0)',
@@ -68,6 +68,7 @@ function bakeParts(what: string, renderer: WebGLRenderer, options: BakeOptions |
     mipmaps: (t, last) => void (t.texture.generateMipmaps = last && t.texture.minFilter === LinearMipmapLinearFilter),
     lost: () => (renderer.getContext().isContextLost() ? `${what}: the renderer's WebGL context is lost, so nothing can be drawn: bake again once the browser restores it (webglcontextrestored)` : null),
     normalScale: new Vector2(nx, ny),
+    holes: m.openings !== null,
   };
   return { parts, size: [w, h] as [number, number] };
 }

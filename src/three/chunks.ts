@@ -60,6 +60,10 @@ ${VARYINGS}
 uniform highp usampler2D wallEdgeMap;
 uniform vec2 wallEdgeBlocks;
 #endif
+#ifdef WALL_OPENINGS
+uniform highp sampler2D wallOpenings;
+uniform int wallOpeningMask;
+#endif
 ${library}
 uniform vec4 wallShading[WALL_SHADING_SLOTS];
 // Projection k (along x, y, z) of a world point p, in world units, its sign taken from
@@ -152,6 +156,19 @@ WallFragment wallFragment() {
   }
 #endif
   return f;
+}
+// Whether this fragment lies in a hole of the openings (docs/OPENINGS.md): decided at the
+// fragment's centre, where the projection that weighs most puts it, as the core's brickAt
+// there says. The material discards it last, after every derivative has been taken.
+bool wallInHole(WallProjections at) {
+#ifdef WALL_OPENINGS
+  int k = 0;
+  for (int i = 1; i < at.count; i++) k = at.weight[i] > at.weight[k] ? i : k;
+  WallShading s = wallShadingFromSlots(wallShading);
+  return wallBrickAt(wallFragmentOrigin(), at.st[k] * wallCells(s), WallParams(wallParams.x, wallParams.y, wallParams.z)).kind == 1.0;
+#else
+  return false;
+#endif
 }
 // The mesh's normal (view space) tilted by each projection's relief (wallTiltNormal),
 // blended by weight; the view position's derivatives taken in uniform control flow.

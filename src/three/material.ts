@@ -5,7 +5,7 @@
 // runs after the wall's instead of replacing it (docs/THREE.md).
 import {
   DataTexture, Material, MeshLambertMaterial, MeshPhongMaterial, MeshPhysicalMaterial, MeshStandardMaterial, MeshToonMaterial,
-  NearestFilter, RGBAIntegerFormat, ShaderMaterial, UnsignedByteType, Vector2, Vector3,
+  FloatType, NearestFilter, RGBAFormat, RGBAIntegerFormat, ShaderMaterial, UnsignedByteType, Vector2, Vector3,
   type MeshStandardMaterialParameters, type WebGLProgramParametersWithUniforms, type WebGLRenderer,
 } from 'three';
 import { checkOptions, formatValue } from '../core/check.js';
@@ -14,6 +14,8 @@ import { wallClasses, type BaseClass, type WallFields } from '../materials/class
 import { VIEWS, type WallView } from '../library/views.js';
 import type { Period } from '../tileable/period.js';
 import { materialTileable, tileableOption } from '../tileable/option.js';
+import { openingsDefines } from '../library/openings.js';
+import type { OpeningsTable } from '../core/table.js';
 import { FRAGMENT_HEAD, VERTEX_BODY, VERTEX_HEAD } from './chunks.js';
 
 /**
@@ -35,50 +37,71 @@ export interface WallUniforms {
   wallEdgeMap: { value: DataTexture | null };
   /** The tileable wall's period in blocks. */
   wallEdgeBlocks: { value: Vector2 };
+  /** A laid wall's openings table (RGBA32F texels, core/table.ts), or null. */
+  wallOpenings: { value: DataTexture | null };
+  /** The table's hash slots less one. */
+  wallOpeningMask: { value: number };
 }
 
 /** What every wall material adds to its three.js class: `setWall` changes uniforms when they carry the change, and recompiles when the dapping kind, the features, the mapping or the tileable wall change. */
 export type WallMaterialFields = WallFields<WallUniforms>;
 
 /**
- * The edge map of each tileable wall, shared by the uniforms of every material drawing
- * it, and freed on the GPU when the last of them lets it go (another wall, or its
- * material's dispose()): a 4096^2 period's map is about 48 MiB.
+ * Data textures shared by the uniforms of every material drawing the same thing (a
+ * tileable wall's edge map, a laid wall's openings table), each freed on the GPU when the
+ * last of them lets it go (another wall, or its material's dispose()): a 4096^2 period's
+ * edge map is about 48 MiB.
  */
-const edgeMaps = new Map<Period, { texture: DataTexture; users: Set<WallUniforms> }>();
-/** The period whose edge map each material's uniforms hold. */
-const held = new WeakMap<WallUniforms, Period>();
-
-/** The edge map of `period` held by `u` (null: none), the one it held before let go. */
-function holdEdgeMap(u: WallUniforms, period: Period | null): DataTexture | null {
-  if (held.get(u) !== period) releaseEdgeMap(u);
-  if (!period) return null;
-  let e = edgeMaps.get(period);
-  if (!e) {
-    const b = period.blocks;
-    const texture = new DataTexture(new Uint8Array(b.buffer, b.byteOffset, b.length), (3 * period.width) / 2, period.height / 2, RGBAIntegerFormat, UnsignedByteType);
-    texture.internalFormat = 'RGBA8UI';
-    texture.magFilter = texture.minFilter = NearestFilter;
-    texture.generateMipmaps = false;
-    texture.needsUpdate = true;
-    edgeMaps.set(period, (e = { texture, users: new Set() }));
+function sharedTextures<K extends object>(make: (key: K) => DataTexture) {
+  const textures = new Map<K, { texture: DataTexture; users: Set<WallUniforms> }>();
+  const held = new WeakMap<WallUniforms, K>();
+  /** Lets go of the texture `u` holds; the last to let go frees it. */
+  function release(u: WallUniforms): void {
+    const key = held.get(u);
+    if (!key) return;
+    held.delete(u);
+    const e = textures.get(key)!;
+    e.users.delete(u);
+    if (e.users.size === 0) {
+      e.texture.dispose();
+      textures.delete(key);
+    }
   }
-  e.users.add(u);
-  held.set(u, period);
-  return e.texture;
+  /** The texture of `key` held by `u` (null: none), the one it held before let go. */
+  function hold(u: WallUniforms, key: K | null): DataTexture | null {
+    if (held.get(u) !== key) release(u);
+    if (!key) return null;
+    let e = textures.get(key);
+    if (!e) textures.set(key, (e = { texture: make(key), users: new Set() }));
+    e.users.add(u);
+    held.set(u, key);
+    return e.texture;
+  }
+  return { hold, release };
 }
 
-/** Lets go of the edge map `u` holds; the last to let go frees it. */
-function releaseEdgeMap(u: WallUniforms): void {
-  const period = held.get(u);
-  if (!period) return;
-  held.delete(u);
-  const e = edgeMaps.get(period)!;
-  e.users.delete(u);
-  if (e.users.size === 0) {
-    e.texture.dispose();
-    edgeMaps.delete(period);
-  }
+/** A data texture read by texelFetch only: nearest, no mipmaps, uploaded once. */
+function fetchedTexture(texture: DataTexture, internalFormat: 'RGBA8UI' | 'RGBA32F'): DataTexture {
+  texture.internalFormat = internalFormat;
+  texture.magFilter = texture.minFilter = NearestFilter;
+  texture.generateMipmaps = false;
+  texture.needsUpdate = true;
+  return texture;
+}
+
+/** Each tileable wall's edge map: 3 RGBA8UI texels per 2 x 2 block. */
+const edgeMaps = sharedTextures((period: Period) => {
+  const b = period.blocks;
+  return fetchedTexture(new DataTexture(new Uint8Array(b.buffer, b.byteOffset, b.length), (3 * period.width) / 2, period.height / 2, RGBAIntegerFormat, UnsignedByteType), 'RGBA8UI');
+});
+
+/** Each laid wall's openings table (core/table.ts): RGBA32F texels. */
+const openingsMaps = sharedTextures((table: OpeningsTable) => fetchedTexture(new DataTexture(table.data, table.width, table.height, RGBAFormat, FloatType), 'RGBA32F'));
+
+/** Lets go of the shared textures `u` holds. */
+function releaseTextures(u: WallUniforms): void {
+  edgeMaps.release(u);
+  openingsMaps.release(u);
 }
 
 /** New uniforms holding `m`. */
@@ -86,6 +109,7 @@ function newUniforms(m: MaterialSettings): WallUniforms {
   const u: WallUniforms = {
     wallParams: { value: new Vector3() }, wallOrigin: { value: new Vector2() }, wallScale: { value: new Vector2() },
     wallSharpness: { value: 0 }, wallShading: { value: new Float32Array(m.shading.length) }, wallEdgeMap: { value: null }, wallEdgeBlocks: { value: new Vector2() },
+    wallOpenings: { value: null }, wallOpeningMask: { value: 0 },
   };
   writeUniforms(u, m);
   return u;
@@ -97,13 +121,15 @@ function writeUniforms(u: WallUniforms, m: MaterialSettings): void {
   u.wallScale.value.set(...m.scale);
   u.wallSharpness.value = m.sharpness;
   u.wallShading.value.set(m.shading);
-  u.wallEdgeMap.value = holdEdgeMap(u, m.period);
+  u.wallEdgeMap.value = edgeMaps.hold(u, m.period);
   u.wallEdgeBlocks.value.set(m.period ? m.period.width / 2 : 1, m.period ? m.period.height / 2 : 1);
+  u.wallOpenings.value = openingsMaps.hold(u, m.openings?.table ?? null);
+  u.wallOpeningMask.value = m.openings ? m.openings.table.slots - 1 : 0;
 }
 
-/** The defines a material compiles: the settings' and its mapping and tileable wall. */
+/** The defines a material compiles: the settings' and its mapping, tileable wall and openings. */
 function wallDefines(m: MaterialSettings): Record<string, number> {
-  return { ...m.defines, WALL_MAPPING: m.mapping, ...(m.period ? { WALL_EDGE_MAP: 1 } : {}) };
+  return { ...m.defines, WALL_MAPPING: m.mapping, ...(m.period ? { WALL_EDGE_MAP: 1 } : {}), ...openingsDefines(m.openings) };
 }
 
 /**
@@ -146,7 +172,8 @@ function patchShader(material: Material & WallMaterialFields, shader: WebGLProgr
   f = after(f, '#include <map_fragment>', 'WallFragment wall = wallFragment();\ndiffuseColor.rgb *= pow(wall.surface.albedo * wall.surface.occlusion, vec3(2.2)) * wall.surface.normalLength;');
   if (f.includes('#include <roughnessmap_fragment>')) f = after(f, '#include <roughnessmap_fragment>', 'roughnessFactor *= wall.surface.roughness;');
   f = after(f, '#include <normal_fragment_maps>', 'normal = wallPerturb(normal, -vViewPosition, wall);');
-  shader.fragmentShader = after(f, '#include <emissivemap_fragment>', 'totalEmissiveRadiance += pow(wall.surface.emission, vec3(2.2));');
+  f = after(f, '#include <emissivemap_fragment>', 'totalEmissiveRadiance += pow(wall.surface.emission, vec3(2.2));');
+  shader.fragmentShader = after(f, '#include <dithering_fragment>', 'if (wallInHole(wall.at)) discard;');
 }
 
 /** The user's onBeforeCompile of each wall material, run after the wall's. */
@@ -174,8 +201,9 @@ const walls = /* @__PURE__ */ wallClasses<WallUniforms>({
     w.wallScale.value.copy(u.wallScale.value);
     w.wallSharpness.value = u.wallSharpness.value;
     w.wallShading.value.set(u.wallShading.value);
-    // The edge map follows the period, which the copy's options already gave (holdEdgeMap).
+    // The edge map and the openings follow the options, which the copy already has (sharedTextures).
     w.wallEdgeBlocks.value.copy(u.wallEdgeBlocks.value);
+    w.wallOpeningMask.value = u.wallOpeningMask.value;
   },
   compileKey: (m) => JSON.stringify(wallDefines(m)),
   compiledIn: (material, m) => Object.entries(wallDefines(m)).every(([k, v]) => (material as unknown as Material).defines?.[k] === v),
@@ -207,7 +235,7 @@ const walls = /* @__PURE__ */ wallClasses<WallUniforms>({
   },
   created(material) {
     sayWhenOnWebGPU(material as unknown as Material, 'wallMaterial', 'as a plain white material');
-    (material as unknown as Material).addEventListener('dispose', () => releaseEdgeMap(material.wall));
+    (material as unknown as Material).addEventListener('dispose', () => releaseTextures(material.wall));
   },
   copied(material, source) {
     const user = userHooks.get(source);
@@ -266,7 +294,7 @@ export function unlitWallMaterial(m: MaterialSettings, defines: Record<string, n
     vertexShader: UNLIT_VERTEX,
     fragmentShader: `${FRAGMENT_HEAD}\nvoid main() {\n${main}\n}`,
   });
-  material.addEventListener('dispose', () => releaseEdgeMap(u));
+  material.addEventListener('dispose', () => releaseTextures(u));
   uniformsOf.set(material, u);
   return material;
 }
@@ -278,7 +306,7 @@ const bakers = new WeakMap<object, Map<string, ShaderMaterial>>();
 /**
  * The unlit material a bake on `renderer` draws one map with (as unlitWallMaterial), kept
  * with its compiled program for the next bake of the same kind: its uniforms written
- * with `m`. Its `dispose()` lets go of its tileable edge map only, and keeps the program.
+ * with `m`. Its `dispose()` lets go of its shared textures only (edge map, openings), and keeps the program.
  */
 export function bakeMaterial(renderer: object, m: MaterialSettings, defines: Record<string, number>, main: string): ShaderMaterial {
   let kept = bakers.get(renderer);
@@ -288,7 +316,7 @@ export function bakeMaterial(renderer: object, m: MaterialSettings, defines: Rec
   if (!material) {
     material = unlitWallMaterial(m, defines, main);
     const u = uniformsOf.get(material)!;
-    material.dispose = () => void (u.wallEdgeMap.value = holdEdgeMap(u, null));
+    material.dispose = () => void ((u.wallEdgeMap.value = edgeMaps.hold(u, null)), (u.wallOpenings.value = openingsMaps.hold(u, null)));
     kept.set(key, material);
   } else writeUniforms(uniformsOf.get(material)!, m);
   return material;
@@ -313,7 +341,8 @@ export function wallShaderMaterial(options?: WallMaterialOptions & { view?: Wall
   vec3 colour = vec3(0.0);
   for (int i = 0; i < at.count; i++) colour += at.weight[i] * wallViewOver(WALL_VIEW, origin, at.st[i] * cells, at.dx[i] * cells, at.dy[i] * cells, WALL_SAMPLES, p, s);
 #endif
-  gl_FragColor = vec4(colour, 1.0);`);
+  gl_FragColor = vec4(colour, 1.0);
+  if (wallInHole(at)) discard;`);
   sayWhenOnWebGPU(material, 'wallShaderMaterial', 'black');
   return material;
 }

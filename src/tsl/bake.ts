@@ -12,7 +12,7 @@ import { bakeAsyncOptions, bakeInSlices, bakeNow, bakeSettings, glSettled, targe
 import type { MaterialSettings } from '../materials/options.js';
 import type { BakedWallTextures } from '../three/bake.js';
 import { newUniforms, wallSurfaceNodes, writeUniforms, type WallNodeUniforms, type WallSurfaceNodes } from './material.js';
-import { NO_TILEABLE } from './nodes.js';
+import { NO_TILEABLE, refuseOpenings } from './nodes.js';
 
 export type { BakeAsyncOptions, BakeOptions, BakedWallTextures };
 
@@ -78,6 +78,7 @@ function bakeParts(what: string, renderer: WebGPURenderer, options: BakeOptions 
   if (typeof r !== 'object' || r === null || r.isWebGPURenderer !== true) throw new TypeError(`${what} takes renderer, a three.js WebGPURenderer (WebGLRenderer bakes with stochastic-wall/three), got ${formatValue(renderer)}`);
   if (r.initialized !== true) throw new Error(`${what}: the WebGPURenderer is not initialised yet: await renderer.init() first`);
   const { width: w, height: h, material: m, normalY, heightTexels, normalScale: [nx, ny] } = bakeSettings(what, options, MAX_TEXTURE, NO_TILEABLE);
+  refuseOpenings(m);
   // WebGPURenderer samples a render target's texture with its rows from the top (as
   // WebGPU counts them), on both backends: drawn from the top, the region then reads
   // upright at the UVs that sample it. Measured: upright, the baked plane was the
@@ -94,6 +95,7 @@ function bakeParts(what: string, renderer: WebGPURenderer, options: BakeOptions 
     mipmaps: (t, last) => void (t.texture.mipmapsAutoUpdate = last),
     lost: () => (isLost(backend, r._isDeviceLost) ? `${what}: the renderer's GPU device is lost, so nothing can be drawn: bake again on a new WebGPURenderer` : null),
     normalScale: new Vector2(nx, ny),
+    holes: false,
   };
   const settled = () => (backend.isWebGPUBackend && backend.device ? backend.device.queue.onSubmittedWorkDone() : backend.gl ? glSettled(backend.gl) : Promise.resolve());
   return { parts, size: [w, h] as [number, number], settled };

@@ -10,7 +10,7 @@ import {
 import { abs, attribute, dFdx, dFdy, float, Fn, materialColor, materialEmissive, materialRoughness, normalView, normalWorld, positionWorld, pow, select, step, uniform, uv, vec2, vec3 } from 'three/tsl';
 import type { MaterialSettings, WallMaterialOptions } from '../materials/options.js';
 import { wallClasses, type BaseClass, type WallFields } from '../materials/class.js';
-import { column, NO_TILEABLE, SLOTS, tiltAlong, wallSurface, type Defines } from './nodes.js';
+import { column, NO_TILEABLE, refuseOpenings, SLOTS, tiltAlong, wallSurface, type Defines } from './nodes.js';
 
 /** The uniforms of a wall node material (`material.wall`): set `.value` to change the wall live, with no new program, or call `setWall`. */
 export interface WallNodeUniforms {
@@ -41,6 +41,7 @@ export function newUniforms(m: MaterialSettings): WallNodeUniforms {
 
 /** Writes `m` into the uniforms `u`. */
 export function writeUniforms(u: WallNodeUniforms, m: MaterialSettings): void {
+  refuseOpenings(m);
   u.params.value.set(...m.params);
   u.origin.value.set(...m.origin);
   u.scale.value.set(...m.scale);

@@ -27,6 +27,11 @@ export const NO_TILEABLE: TileableOf = (input) => {
   throw new RangeError('tileable is not available in stochastic-wall/tsl: the WGSL library has no edge map (use stochastic-wall/three on WebGLRenderer, or bake one period with bakeWallTextures)');
 };
 
+/** stochastic-wall/tsl's reading of the openings option: none yet, said plainly (docs/OPENINGS.md). */
+export function refuseOpenings(m: { openings: unknown }): void {
+  if (m.openings) throw new RangeError('openings are not drawn by stochastic-wall/tsl yet: the WGSL library has no openings table (draw a laid wall with wallMaterial from stochastic-wall/three on WebGLRenderer, or createWallRenderer)');
+}
+
 /** What shapes the native code: WALL_DAPPING_KIND, WALL_FEATURES, WALL_ANTIALIAS, WALL_SAMPLES, WALL_ANISOTROPY (MaterialSettings.defines). */
 export type Defines = Readonly<Record<string, number>>;
 
