@@ -17,6 +17,7 @@ declare global {
       mismatch(): Promise<string[]>;
       nodeOnWebGL(): string;
       brickNode(backend: string, c: object): Promise<{ checked: number; bad: number; first: string }>;
+      laidNode(backend: string, c: object): Promise<Record<string, { checked: number; bad: number; holes: number; first: string }>>;
       readme(code: string): Promise<{ backend: string; distinct: number; mean: number; frames: number }>;
     };
   }
@@ -101,6 +102,20 @@ for (const backend of ['webgpu', 'webgl2']) {
       const r = await page.evaluate(({ backend, c }) => window.tslTest.brickNode(backend, { ...c, maxLine: c.maxLine ?? Infinity }), { backend, c: { ...c, maxLine: c.maxLine === Infinity ? null : c.maxLine } });
       expect(r.first, JSON.stringify(c)).toBe('');
       expect(r.checked).toBeGreaterThan(3900);
+    }
+  });
+
+  test(`a wall laid around openings in TSL (${backend}): wallBrick gives the core's pieces, wallNodeMaterial discards the holes, the baked albedo is alpha 0 there`, async ({ page }) => {
+    test.setTimeout(180_000);
+    await openPage(page);
+    for (const c of [{ seed: 5, colors: 5, maxLine: 3, origin: [3, -2] }, { seed: 9, colors: 4, maxLine: 2, origin: [2 ** 22 + 17, -(2 ** 22) - 5] }]) {
+      const r = await page.evaluate(({ backend, c }) => window.tslTest.laidNode(backend, c as never), { backend, c });
+      expect(Object.keys(r)).toEqual(['pieces', 'lit', 'baked']);
+      for (const [name, v] of Object.entries(r)) {
+        expect(v.first, `${name} ${JSON.stringify(c)}`).toBe('');
+        expect(v.bad).toBe(0);
+        expect(v.holes).toBeGreaterThan(0.1 * v.checked);
+      }
     }
   });
 

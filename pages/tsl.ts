@@ -8,7 +8,7 @@ import * as GPU from 'three/webgpu';
 import { wallMaterial, type WallMaterialOptions } from 'stochastic-wall/three';
 import { bakeWallTextures, bakeWallTexturesAsync, wallBrick, wallNodeMaterial } from 'stochastic-wall/tsl';
 import { uniform, uv, vec3 } from 'three/tsl';
-import { createWall, presets } from 'stochastic-wall';
+import { createWall, door, openingsTable, presets, windowOpening } from 'stochastic-wall';
 import { packShading, shadingOption } from '../src/core/shading.js';
 import { flipRows } from './rows.js';
 import { blocks, channelDifference } from './pictures.js';
@@ -445,6 +445,74 @@ async function brickNode(backend: 'webgpu' | 'webgl2', c: { seed: number; colors
   return { checked, bad, first };
 }
 
+/**
+ * A wall laid around a facade (a door with quoins, a window, a plaque, small overlapping
+ * holes) in the 8 x 8 cells a 64 x 64 plane shows from `origin`, against the core at
+ * every pixel centre: wallBrick's random value in a node material of our own (the core's
+ * pieces; kind 1 exactly in the holes), the lit wallNodeMaterial with its holes
+ * discarded (the target's clear alpha 0 shows), and the baked albedo's alpha.
+ */
+async function laidNode(backend: 'webgpu' | 'webgl2', c: { seed: number; colors: number; maxLine: number; origin: [number, number] }) {
+  const r = await gpuRenderer(backend);
+  const S = 64, cells = 8, [ox, oy] = c.origin;
+  const wall = createWall({ seed: c.seed, colors: c.colors, maxLine: c.maxLine, openings: [
+    ...door({ x: ox + 0.8, y: oy + 0.3, width: 1.6, height: 4, jambs: true }),
+    ...windowOpening({ x: ox + 4.6, y: oy + 3.1, width: 1.5, height: 1.6 }),
+    { x0: ox + 2.5, y0: oy + 6, x1: ox + 5.5, y1: oy + 6.8, kind: 'stone' },
+    { x0: ox + 5, y0: oy + 0.5, x1: ox + 6.4, y1: oy + 2 },
+    { x0: ox + 6, y0: oy + 1.2, x1: ox + 7.6, y1: oy + 2.6, kind: 'stone' },
+  ] });
+  const draw = async (material: THREE.Material) => {
+    const s = new THREE.Scene();
+    s.add(new THREE.Mesh(new THREE.PlaneGeometry(2, 2), material));
+    s.add(new THREE.AmbientLight(0xffffff, 1));
+    const camera = new THREE.OrthographicCamera(-1, 1, 1, -1, 0.1, 10);
+    camera.position.z = 2;
+    const target = new GPU.RenderTarget(S, S);
+    r.setRenderTarget(target);
+    r.setClearColor(0x000000, 0);
+    r.render(s, camera);
+    r.setRenderTarget(null);
+    const read = new Uint8Array((await r.readRenderTargetPixelsAsync(target, 0, 0, S, S)) as Uint8Array);
+    target.dispose();
+    return isWebGPU(r) ? flipRows(read, S, S) : read;
+  };
+  const out: Record<string, { checked: number; bad: number; holes: number; first: string }> = {};
+  const check = (name: string, px: Uint8Array, want: (b: ReturnType<typeof wall.brickAt>, k: number) => string | null) => {
+    let bad = 0, holes = 0, first = '';
+    for (let y = 0; y < S; y++) for (let x = 0; x < S; x++) {
+      // A castle cell is as wide as it is high: 8 cells over the plane's UVs either way.
+      const b = wall.brickAt(ox + ((x + 0.5) / S) * cells, oy + ((y + 0.5) / S) * cells), k = 4 * (y * S + x);
+      holes += +(b.kind === 'hole');
+      const wrong = want(b, k);
+      if (wrong && !bad++) first = `pixel (${x}, ${y}): ${wrong}`;
+    }
+    out[name] = { checked: S * S, bad, holes, first };
+  };
+  // The core's pieces: each pixel's random value, its kind in green (0 stone, 1 hole, 2 fill: 0, 127, 255).
+  const mine = new GPU.MeshBasicNodeMaterial();
+  const k = wallBrick({ origin: uniform(new THREE.Vector2(ox, oy)), local: uv().mul(cells), params: uniform(new THREE.Vector3(c.seed, c.colors, c.maxLine === Infinity ? 0 : c.maxLine)), openings: openingsTable(wall) });
+  const col = (i: number) => (k as unknown as { element(i: number): { x: never; z: never } }).element(i);
+  mine.colorNode = vec3(col(1).z, (col(3).x as unknown as { mul(v: number): never }).mul(0.5), 0);
+  const pieces = await draw(mine);
+  check('pieces', pieces, (b, k) => {
+    if (b.distance < 1e-4) return null;
+    const kind = { stone: 0, hole: 1, fill: 2 }[b.kind];
+    return Math.abs(pieces[k]! - Math.round(b.random * 255)) > 1 || Math.abs(pieces[k + 1]! - Math.round(kind * 127.5)) > 1 ? `got ${pieces[k]}, ${pieces[k + 1]}, want ${Math.round(b.random * 255)}, kind ${b.kind}` : null;
+  });
+  const options = { seed: c.seed, colors: c.colors, maxLine: c.maxLine, origin: c.origin, scale: cells, openings: wall };
+  const lit = await draw(wallNodeMaterial(options));
+  check('lit', lit, (b, k) => (b.kind === 'hole' ? (lit[k + 3] === 0 ? null : `alpha ${lit[k + 3]} in a hole`) : lit[k + 3] !== 255 ? `alpha ${lit[k + 3]} on stone` : null));
+  const baked = bakeWallTextures(r, { seed: c.seed, colors: c.colors, maxLine: c.maxLine, origin: c.origin, cells: [cells, cells], size: S, openings: wall });
+  const read = new Uint8Array((await r.readRenderTargetPixelsAsync(baked.targets.albedo, 0, 0, S, S)) as Uint8Array);
+  // The bake draws its region from the top (tsl/bake.ts): texel rows from the bottom in WebGPU's memory, from the top in GL's.
+  const albedo = isWebGPU(r) ? read : flipRows(read, S, S);
+  check('baked', albedo, (b, k) => ((b.kind === 'hole') === (albedo[k + 3] === 0) && (albedo[k + 3] === 0 || albedo[k + 3] === 255) ? null : `alpha ${albedo[k + 3]} for ${b.kind}`));
+  out.baked!.bad += baked.parameters.alphaTest === 0.5 ? 0 : 1;
+  baked.dispose();
+  return out;
+}
+
 /** wallNodeMaterial drawn by three's WebGLRenderer: what the render throws. */
 function nodeOnWebGL(): string {
   const renderer = new THREE.WebGLRenderer();
@@ -459,4 +527,4 @@ function nodeOnWebGL(): string {
   }
 }
 
-Object.assign(window, { tslTest: { nodeOnWebGL, bakedNode, bakesKept, againstGame, against, programs, mismatch, frameMs, picture, readme, brickNode, ready: true } });
+Object.assign(window, { tslTest: { nodeOnWebGL, laidNode, bakedNode, bakesKept, againstGame, against, programs, mismatch, frameMs, picture, readme, brickNode, ready: true } });

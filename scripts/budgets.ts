@@ -49,8 +49,10 @@
  * /three and /tsl), the renderer's openings and holeColor (1.1 KB on /render, /element).
  * The materials' openings option (one reading with the renderer's), their table textures
  * shared and freed with the edge maps, holes discarded and baked as alpha: 0.8 KB on
- * /three; its refusal on /tsl and the shared option code: 0.4 KB. */
-export const BUDGETS: Record<string, number> = { index: 15616, render: 24064, glsl: 12928, wgsl: 12288, tsl: 36352, three: 29696, element: 26112, internals: 8192 };
+ * /three. The table lookup in WGSL (wallOpeningLookup, wallOpeningTexel: 0.4 KB on the WGSL
+ * library string) and withOpenings; in TSL the table written into the shader as a constant
+ * array on both backends, holes as three's maskNode, baked as alpha: 1.9 KB on /tsl. */
+export const BUDGETS: Record<string, number> = { index: 15616, render: 24064, glsl: 12928, wgsl: 12544, tsl: 38400, three: 29696, element: 26112, internals: 8192 };
 
 /* The region scan of bricksIn, forEachBrickIn and brickArraysIn (issue 21) added about
  * 1.1 KB to the wall: its row solver, the edge rows, the column values, the three forms. */

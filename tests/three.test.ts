@@ -188,7 +188,10 @@ describe('WallMaterial (stochastic-wall/three)', () => {
     expect(() => wallMaterial({ seed: 4, colors: 5, maxLine: 3, openings: laid })).toThrow('openings was laid on a wall of seed 3, colors 5, maxLine 3, but wallMaterial draws seed 4, colors 5, maxLine 3: lay it with the same options');
     expect(() => wallMaterial({ openings: { openings: [] } as never })).toThrow(/^openings takes a wall createWall laid around openings .*, got an object$/);
     expect(() => wallShaderMaterial({ seed: 3, colors: 5, maxLine: 3, openings: laid, tileable: { width: 8, height: 6 } })).toThrow('openings are not drawn on a tileable wall yet');
-    expect(() => wallNodeMaterial({ seed: 3, colors: 5, maxLine: 3, openings: laid })).toThrow('openings are not drawn by stochastic-wall/tsl yet');
+    // In TSL the table goes into the shader (three binds no texture of ours); the holes are three's mask.
+    const node = wallNodeMaterial({ seed: 3, colors: 5, maxLine: 3, openings: laid });
+    expect(node.maskNode).not.toBeNull();
+    expect(node.setWall({ openings: null }).maskNode).toBeNull();
   });
 });
 

@@ -12,6 +12,7 @@ import { VIEWS } from '../src/library/views.js';
 import { DAPPING_KINDS, PAIRS_MAX_LINE } from '../src/core/dapping.js';
 import { PALETTE_MAX, SHADING_FEATURES, SHADING_FIELDS, packShading, presets } from '../src/core/shading.js';
 import * as wgsl from '../src/wgsl.js';
+import { createWall, door, openingsTable } from '../src/index.js';
 import { SHADERS_DIR, shaderFiles } from '../scripts/shader-files.js';
 
 const dir = SHADERS_DIR;
@@ -132,5 +133,35 @@ describe("docs/WGSL.md's API block", () => {
     expect(declarations.length).toBe(6);
     for (const d of declarations) expect(library).toContain(d.replace(/;$/, '').replace(/\s+/g, ' '));
     for (const field of ['rect: vec4f,', 'cell: vec2f,', 'corner: vec2f,', 'random: f32,', 'uv: vec2f,', 'distance: f32,']) expect(chunks.brick).toContain(field);
+  });
+});
+
+describe('withOpenings: the WGSL library reading a wall laid around openings', () => {
+  const laid = createWall({ seed: 4, openings: [...door({ x: 1, y: 0, width: 1.2, height: 2.4, jambs: true }), { x0: 4, y0: 1, x1: 5, y1: 1.5, kind: 'stone' }] });
+  const table = openingsTable(laid)!;
+  it('binds the table as a texture at the group and binding asked for, its mask and probes overrides; or writes it in as a constant array of the exact floats', () => {
+    const bound = wgsl.withOpenings(wgsl.library, { group: 2, binding: 7 });
+    expect(bound).toContain('@group(2) @binding(7) var wallOpenings: texture_2d<f32>;');
+    expect(bound).toMatch(/override WALL_OPENING_MASK: i32 = 1;\noverride WALL_OPENING_PROBES: i32 = 1;/);
+    expect(bound).toContain('return wallOpeningLookup(k, origin, local, WALL_OPENING_MASK, WALL_OPENING_PROBES);');
+    expect(wgsl.withConstants(bound, { WALL_OPENING_MASK: table.slots - 1, WALL_OPENING_PROBES: table.probes })).toContain(`const WALL_OPENING_MASK: i32 = ${table.slots - 1};`);
+    const constant = wgsl.withOpenings(wgsl.library, { table });
+    expect(constant).not.toContain('@binding');
+    const data = /const wallOpeningsData = array<vec4f, (\d+)>\(([^;]*)\);/.exec(constant)!;
+    expect(Number(data[1])).toBe(table.texels);
+    const floats = [...data[2]!.replace(/vec4f/g, "").matchAll(/-?\d+(\.\d+)?(e[+-]?\d+)?/g)].map((m) => Math.fround(Number(m[0])));
+    expect(floats).toEqual([...table.data.subarray(0, 4 * table.texels)]);
+    expect(constant).toContain(`return wallOpeningLookup(k, origin, local, ${table.slots - 1}, ${table.probes});`);
+    // The library without it reads no table: wallLaid keeps the brick.
+    expect(wgsl.library).not.toContain('wallOpenings');
+  });
+
+  it('refuses a bad binding, a text that is not the library (or has it twice), and a table too long to write into a shader', () => {
+    expect(() => wgsl.withOpenings(wgsl.library, { group: -1, binding: 0 })).toThrow('withOpenings group must be an integer in [0, 1023], got -1');
+    expect(() => wgsl.withOpenings(wgsl.library, { group: 0, binding: 1.5 })).toThrow('withOpenings binding must be an integer in [0, 1023], got 1.5');
+    expect(() => wgsl.withOpenings('fn main() {}', { group: 0, binding: 0 })).toThrow('withOpenings takes the WGSL library');
+    expect(() => wgsl.withOpenings(wgsl.withOpenings(wgsl.library, { table }), { table })).toThrow('withOpenings takes the WGSL library');
+    const street = createWall({ openings: Array.from({ length: 400 }, (_, k) => ({ x0: 3 * k + 0.3, y0: 0.2, x1: 3 * k + 1.4, y1: 2.1 })) });
+    expect(() => wgsl.withOpenings(wgsl.library, { table: openingsTable(street)! })).toThrow(/^openings: the table of this wall is \d+ texels, and withOpenings writes it into the shader, which takes at most 4096/);
   });
 });

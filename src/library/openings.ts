@@ -60,3 +60,12 @@ export function openingsGlsl(table: OpeningsTable): string {
 const vec4 wallOpeningsData[${table.texels}] = vec4[${table.texels}](
 ${tableTexels(table, (v) => `vec4(${v})`)});`;
 }
+
+/** Most texels a table written into a shader as a constant array may have (about 160 openings of a facade's kind): a longer array's shader takes too long to compile. */
+export const CONSTANT_TABLE_MAX = 4096;
+
+/** `table` when it fits in a shader as a constant array (for `who`, which binds no texture); RangeError saying what to use instead. */
+export function constantTable(table: OpeningsTable | null, who: string): OpeningsTable | null {
+  if (table && table.texels > CONSTANT_TABLE_MAX) throw new RangeError(`openings: the table of this wall is ${table.texels} texels, and ${who} writes it into the shader, which takes at most ${CONSTANT_TABLE_MAX}: draw fewer openings per wall, or use the renderer or stochastic-wall/three, which read it from a texture`);
+  return table;
+}

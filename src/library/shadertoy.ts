@@ -8,7 +8,7 @@ import { literal, shadingConstructor } from './constants.js';
 import { presets, type PresetName, type Shading } from '../core/shading.js';
 import type { WallView } from './views.js';
 import type { Wall } from '../core/wall.js';
-import { openingsGlsl, openingsOption } from './openings.js';
+import { constantTable, openingsGlsl, openingsOption } from './openings.js';
 
 /** The snippet built from `chunks` (name to GLSL text, as in shaders/). */
 export function buildShaderToy(chunks: Readonly<Record<string, string>>): string {
@@ -53,7 +53,8 @@ const LIBRARY_LINE = '#include <shading>';
 /** The openings' table of `o.openings` as GLSL constants (openingsGlsl), for a snippet that binds no texture; empty without openings. */
 function tableConstants(o: ShaderToySettings): string {
   const laid = openingsOption(o.openings, null, o, false, 'the ShaderToy snippet');
-  return laid ? `// The openings this wall is laid around (docs/OPENINGS.md), as stochastic-wall's table: ${laid.table.texels} texels.\n${openingsGlsl(laid.table)}` : '';
+  const table = constantTable(laid?.table ?? null, 'the ShaderToy snippet');
+  return table ? `// The openings this wall is laid around (docs/OPENINGS.md), as stochastic-wall's table: ${table.texels} texels.\n${openingsGlsl(table)}` : '';
 }
 
 /**

@@ -15,7 +15,7 @@ import { withGeneratedWgsl } from './constants.js';
 import { buildWgslLibrary, fixOverrides } from './include.js';
 import { checkInteger } from '../core/check.js';
 import type { OpeningsTable } from '../core/table.js';
-import { tableTexels } from './openings.js';
+import { constantTable, tableTexels } from './openings.js';
 
 /** Every WGSL chunk by name (`#include <name>` in the raw files), the generated <constants> included. */
 export const chunks: Readonly<Record<string, string>> = /* @__PURE__ */ withGeneratedWgsl({ brick: brickText, colour: colourText, dapping: dappingText, hash: hashText, params: paramsText, shading: shadingText, solver: solverText, surface: surfaceText, tiling: tilingText }, { comments: false });
@@ -47,7 +47,7 @@ export function withOpenings(wgsl: string, at: { group: number; binding: number 
   if (!wgsl.includes(NO_TEXEL) || !wgsl.includes(KEEP_BRICK)) throw new Error('withOpenings takes the WGSL library (stochastic-wall/wgsl library, once): this text has no wallLaid that keeps the brick');
   const lookup = (k: string) => `fn wallLaid(k: WallBrick, origin: vec2f, local: vec2f) -> WallBrick {\n  return wallOpeningLookup(k, origin, local, ${k});\n}`;
   if (typeof at === 'object' && at !== null && 'table' in at) {
-    const t = at.table;
+    const t = constantTable(at.table, 'withOpenings')!;
     return wgsl
       .replace(NO_TEXEL, `const wallOpeningsData = array<vec4f, ${t.texels}>(${tableTexels(t, (v) => `vec4f(${v})`)});\nfn wallOpeningTexel(k: i32) -> vec4f {\n  return wallOpeningsData[k];\n}`)
       .replace(KEEP_BRICK, lookup(`${t.slots - 1}, ${t.probes}`));

@@ -3,16 +3,16 @@
 // render targets of the renderer passed in. No tileable wall: the WGSL library has no
 // edge map (docs/THREE.md).
 import {
-  ClampToEdgeWrapping, FloatType, HalfFloatType, LinearFilter, LinearMipmapLinearFilter, Mesh, MeshBasicNodeMaterial, NoColorSpace, OrthographicCamera, PlaneGeometry,
+  ClampToEdgeWrapping, FloatType, HalfFloatType, LinearFilter, LinearMipmapLinearFilter, Mesh, MeshBasicNodeMaterial, NoBlending, NoColorSpace, OrthographicCamera, PlaneGeometry,
   RedFormat, RenderTarget, Scene, SRGBColorSpace, Vector2, type Node, type RenderTargetOptions, type Texture, type WebGPURenderer,
 } from 'three/webgpu';
-import { float, normalize, pow, vec3 } from 'three/tsl';
+import { float, normalize, pow, select, vec3, vec4 } from 'three/tsl';
 import { formatValue } from '../core/check.js';
 import { bakeAsyncOptions, bakeInSlices, bakeNow, bakeSettings, glSettled, targetOptions, type BakeAsyncOptions, type BakedMap, type BakeOptions, type BakeParts, type BakeRenderer } from '../materials/bake.js';
 import type { MaterialSettings } from '../materials/options.js';
 import type { BakedWallTextures } from '../three/bake.js';
-import { newUniforms, wallSurfaceNodes, writeUniforms, type WallNodeUniforms, type WallSurfaceNodes } from './material.js';
-import { NO_TILEABLE, refuseOpenings } from './nodes.js';
+import { compileKey, newUniforms, wallSurfaceNodes, writeUniforms, type WallNodeUniforms, type WallSurfaceNodes } from './material.js';
+import { NO_TILEABLE } from './nodes.js';
 
 export type { BakeAsyncOptions, BakeOptions, BakedWallTextures };
 
@@ -37,14 +37,21 @@ const bakers = new WeakMap<object, Map<string, { uniforms: WallNodeUniforms; mat
 function bakeMaterial(renderer: object, m: MaterialSettings, normalY: number, map: BakedMap): MeshBasicNodeMaterial {
   let kept = bakers.get(renderer);
   if (!kept) bakers.set(renderer, (kept = new Map()));
-  const key = JSON.stringify([m.defines, m.mapping, normalY]);
+  const key = `${compileKey(m)} ${normalY}`;
   let baker = kept.get(key);
   if (!baker) kept.set(key, (baker = { uniforms: newUniforms(m), materials: {} }));
   else writeUniforms(baker.uniforms, m);
   let material = baker.materials[map];
   if (!material) {
     material = baker.materials[map] = new MeshBasicNodeMaterial();
-    material.colorNode = MAPS[map](wallSurfaceNodes(baker.uniforms, m), normalY) as Node<'vec3'>;
+    const surface = wallSurfaceNodes(baker.uniforms, m);
+    const colour = MAPS[map](surface, normalY) as Node<'vec3'>;
+    // A wall's holes are alpha 0 in the albedo (as stochastic-wall/three's bake): written as is, not blended, not made opaque.
+    if (map === 'albedo' && surface.hole) {
+      material.colorNode = vec4(colour, select(surface.hole, float(0), float(1)));
+      material.transparent = true;
+      material.blending = NoBlending;
+    } else material.colorNode = colour;
     material.toneMapped = false;
     material.fog = false;
     material.dispose = () => {};
@@ -78,7 +85,6 @@ function bakeParts(what: string, renderer: WebGPURenderer, options: BakeOptions 
   if (typeof r !== 'object' || r === null || r.isWebGPURenderer !== true) throw new TypeError(`${what} takes renderer, a three.js WebGPURenderer (WebGLRenderer bakes with stochastic-wall/three), got ${formatValue(renderer)}`);
   if (r.initialized !== true) throw new Error(`${what}: the WebGPURenderer is not initialised yet: await renderer.init() first`);
   const { width: w, height: h, material: m, normalY, heightTexels, normalScale: [nx, ny] } = bakeSettings(what, options, MAX_TEXTURE, NO_TILEABLE);
-  refuseOpenings(m);
   // WebGPURenderer samples a render target's texture with its rows from the top (as
   // WebGPU counts them), on both backends: drawn from the top, the region then reads
   // upright at the UVs that sample it. Measured: upright, the baked plane was the
@@ -95,7 +101,7 @@ function bakeParts(what: string, renderer: WebGPURenderer, options: BakeOptions 
     mipmaps: (t, last) => void (t.texture.mipmapsAutoUpdate = last),
     lost: () => (isLost(backend, r._isDeviceLost) ? `${what}: the renderer's GPU device is lost, so nothing can be drawn: bake again on a new WebGPURenderer` : null),
     normalScale: new Vector2(nx, ny),
-    holes: false,
+    holes: m.openings !== null,
   };
   const settled = () => (backend.isWebGPUBackend && backend.device ? backend.device.queue.onSubmittedWorkDone() : backend.gl ? glSettled(backend.gl) : Promise.resolve());
   return { parts, size: [w, h] as [number, number], settled };

@@ -10,7 +10,8 @@ import {
 import { abs, attribute, dFdx, dFdy, float, Fn, materialColor, materialEmissive, materialRoughness, normalView, normalWorld, positionWorld, pow, select, step, uniform, uv, vec2, vec3 } from 'three/tsl';
 import type { MaterialSettings, WallMaterialOptions } from '../materials/options.js';
 import { wallClasses, type BaseClass, type WallFields } from '../materials/class.js';
-import { column, NO_TILEABLE, refuseOpenings, SLOTS, tiltAlong, wallSurface, type Defines } from './nodes.js';
+import { column, NO_TILEABLE, SLOTS, tiltAlong, wallBrick, wallSurface, type Compile } from './nodes.js';
+import type { OpeningsTable } from '../core/table.js';
 
 /** The uniforms of a wall node material (`material.wall`): set `.value` to change the wall live, with no new program, or call `setWall`. */
 export interface WallNodeUniforms {
@@ -41,7 +42,6 @@ export function newUniforms(m: MaterialSettings): WallNodeUniforms {
 
 /** Writes `m` into the uniforms `u`. */
 export function writeUniforms(u: WallNodeUniforms, m: MaterialSettings): void {
-  refuseOpenings(m);
   u.params.value.set(...m.params);
   u.origin.value.set(...m.origin);
   u.scale.value.set(...m.scale);
@@ -101,24 +101,39 @@ function blend<T extends 'vec3' | 'vec4'>(terms: { value: Node<T>; weight: Node<
   return weighted.reduce((a, b) => a.add(b)) as unknown as Node<T>;
 }
 
-/** The wall's surface at a fragment as nodes: its packed columns blended over the projections (wallSurface's mat4, column by column), and each projection's tilt of the view normal. */
+/** The wall's surface at a fragment as nodes: its packed columns blended over the projections (wallSurface's mat4, column by column), each projection's tilt of the view normal, and whether the fragment lies in a hole of the openings (null: the wall has none). */
 export interface WallSurfaceNodes {
   columns: [Node<'vec4'>, Node<'vec4'>, Node<'vec4'>, Node<'vec4'>];
   normal: Node<'vec3'>;
+  hole: Node<'bool'> | null;
 }
 
-/** The surface of the wall with uniforms `u` and settings `m` (its mapping, its compile settings), as nodes. */
+/** A number for each openings' table a material drew, for its compile key. */
+const tableIds = new WeakMap<OpeningsTable, number>();
+let tablesSeen = 0;
+/** The compile key of `m`: what its nodes are built for. */
+export function compileKey(m: MaterialSettings): string {
+  const t = m.openings?.table;
+  if (t && !tableIds.has(t)) tableIds.set(t, ++tablesSeen);
+  return JSON.stringify([m.defines, m.mapping, t ? tableIds.get(t) : 0]);
+}
+
+/** The surface of the wall with uniforms `u` and settings `m` (its mapping, its compile settings, its openings), as nodes. */
 export function wallSurfaceNodes(u: WallNodeUniforms, m: MaterialSettings): WallSurfaceNodes {
-  const defines: Defines = m.defines;
+  const compile: Compile = { defines: m.defines, openings: m.openings?.table ?? null };
   const cells = vec2(u.shading[4]!.w.reciprocal(), 1);
   const origin = u.origin.add(instanceOrigin());
-  const surfaces = projections(m.mapping, u).map((p) => ({ p, s: wallSurface({ origin, local: p.st.mul(cells), dx: p.dx.mul(cells), dy: p.dy.mul(cells), params: u.params, shading: u.shading, defines }).toVar() }));
+  const all = projections(m.mapping, u);
+  const surfaces = all.map((p) => ({ p, s: wallSurface({ origin, local: p.st.mul(cells), dx: p.dx.mul(cells), dy: p.dy.mul(cells), params: u.params, shading: u.shading, ...compile }).toVar() }));
   const part = (k: number) => blend(surfaces.map(({ p, s }) => ({ value: column(s, k), weight: p.weight })));
   const normal = blend(surfaces.map(({ p, s }) => {
     const n = column(s, 1).xyz;
-    return { value: tiltAlong(normalView, p.dx, p.dy, n.xy.negate().div(n.z), defines), weight: p.weight };
+    return { value: tiltAlong(normalView, p.dx, p.dy, n.xy.negate().div(n.z), compile), weight: p.weight };
   })).normalize();
-  return { columns: [part(0), part(1), part(2), part(3)], normal };
+  // In a hole where the projection that weighs most (the first of equals) puts the fragment's centre, as stochastic-wall/three's wallInHole.
+  const holes = compile.openings ? all.map((p) => column(wallBrick({ origin, local: p.st.mul(cells), params: u.params, ...compile }), 3).x.equal(1)) : null;
+  const hole = !holes ? null : holes.length === 1 ? holes[0]! : select(all[0]!.weight!.greaterThanEqual(all[1]!.weight!).and(all[0]!.weight!.greaterThanEqual(all[2]!.weight!)), holes[0]!, select(all[1]!.weight!.greaterThanEqual(all[2]!.weight!), holes[1]!, holes[2]!));
+  return { columns: [part(0), part(1), part(2), part(3)], normal, hole: hole as Node<'bool'> | null };
 }
 
 /**
@@ -129,12 +144,15 @@ export function wallSurfaceNodes(u: WallNodeUniforms, m: MaterialSettings): Wall
  * material's.
  */
 function build(material: NodeMaterial & WallNodeMaterialFields, m: MaterialSettings): void {
-  const { columns: [c0, c1, c2, c3], normal } = wallSurfaceNodes(material.wall, m);
+  const { columns: [c0, c1, c2, c3], normal, hole } = wallSurfaceNodes(material.wall, m);
   const target = material as unknown as Record<string, Node | null>;
   target.colorNode = materialColor.mul(pow(c0.xyz.mul(c3.x), vec3(2.2)).mul(c3.y));
   if ('roughnessNode' in material) target.roughnessNode = materialRoughness.mul(c1.w);
   target.normalNode = normal;
   target.emissiveNode = materialEmissive.add(pow(c2.xyz, vec3(2.2)));
+  // Holes discarded, by three's own mask (kept where true).
+  if (hole && !('maskNode' in material)) throw new TypeError('openings need NodeMaterial.maskNode (three r171 or later) to discard the holes');
+  if ('maskNode' in material) target.maskNode = hole ? hole.not() : null;
 }
 
 /** The wall classes over three's node materials: nodes built from the node functions (materials/class.ts). */
@@ -155,7 +173,7 @@ const walls = /* @__PURE__ */ wallClasses<WallNodeUniforms>({
     w.sharpness.value = u.sharpness.value;
     w.shading.forEach((s, k) => s.value.copy(u.shading[k]!.value));
   },
-  compileKey: (m) => JSON.stringify([m.defines, m.mapping]),
+  compileKey,
   compile: (material, m) => build(material as unknown as NodeMaterial & WallNodeMaterialFields, m),
   made(cls) {
     // WebGLRenderer (not WebGPURenderer) calls a material's onBeforeRender before it builds

@@ -14,6 +14,9 @@ import { code, dFdx, dFdy, Fn, glslFn, positionView, wgslFn } from 'three/tsl';
 import { library as glslLibrary } from '../library/glsl.js';
 import { library as wgslLibrary } from '../library/wgsl.js';
 import { fixOverrides } from '../library/include.js';
+import { withOpenings } from '../library/wgsl.js';
+import { constantTable, openingsGlsl } from '../library/openings.js';
+import type { OpeningsTable } from '../core/table.js';
 import { materialSettings, type TileableOf } from '../materials/options.js';
 import { packShading, presets, SHADING_FEATURES } from '../core/shading.js';
 
@@ -26,11 +29,6 @@ export const NO_TILEABLE: TileableOf = (input) => {
   if (input === undefined || input === null) return null;
   throw new RangeError('tileable is not available in stochastic-wall/tsl: the WGSL library has no edge map (use stochastic-wall/three on WebGLRenderer, or bake one period with bakeWallTextures)');
 };
-
-/** stochastic-wall/tsl's reading of the openings option: none yet, said plainly (docs/OPENINGS.md). */
-export function refuseOpenings(m: { openings: unknown }): void {
-  if (m.openings) throw new RangeError('openings are not drawn by stochastic-wall/tsl yet: the WGSL library has no openings table (draw a laid wall with wallMaterial from stochastic-wall/three on WebGLRenderer, or createWallRenderer)');
-}
 
 /** What shapes the native code: WALL_DAPPING_KIND, WALL_FEATURES, WALL_ANTIALIAS, WALL_SAMPLES, WALL_ANISOTROPY (MaterialSettings.defines). */
 export type Defines = Readonly<Record<string, number>>;
@@ -51,7 +49,7 @@ const WGSL_FUNCTIONS = (samples: number) => [
 }`,
   `fn wallNodeBrick(origin: vec2f, local: vec2f, params: vec3f) -> mat4x4f {
   let k = wallBrickAt(origin, local, WallParams(params.x, params.y, params.z));
-  return mat4x4f(k.rect, vec4f(k.cell, k.random, k.distance), vec4f(k.uv, k.corner), vec4f(0.0));
+  return mat4x4f(k.rect, vec4f(k.cell, k.random, k.distance), vec4f(k.uv, k.corner), vec4f(k.kind, 0.0, 0.0, 0.0));
 }`,
   `fn wallNodeTilt(normal: vec3f, q0: vec3f, q1: vec3f, st0: vec2f, st1: vec2f, slope: vec2f) -> vec3f {
   return wallTiltNormal(normal, q0, q1, st0, st1, slope);
@@ -65,37 +63,59 @@ const GLSL_FUNCTIONS = (samples: number) => [
 }`,
   `mat4 wallNodeBrick(vec2 origin, vec2 local, vec3 params) {
   WallBrick k = wallBrickAt(origin, local, WallParams(params.x, params.y, params.z));
-  return mat4(k.rect, vec4(k.cell, k.random, k.distance), vec4(k.uv, k.corner), vec4(0.0));
+  return mat4(k.rect, vec4(k.cell, k.random, k.distance), vec4(k.uv, k.corner), vec4(k.kind, 0.0, 0.0, 0.0));
 }`,
   `vec3 wallNodeTilt(vec3 normal, vec3 q0, vec3 q1, vec2 st0, vec2 st1, vec2 slope) {
   return wallTiltNormal(normal, q0, q1, st0, st1, slope);
 }`,
 ];
 
+/** The node functions made, by the openings' table they draw (none: null), then by language and defines. */
 const natives = new Map<string, NativeFunctions>();
+const laidNatives = new WeakMap<OpeningsTable, Map<string, NativeFunctions>>();
 
-/** The node functions of `language` for `defines`, made once per set (three then emits each once per shader). */
-function nativeFunctions(language: 'wgsl' | 'glsl', defines: Defines): NativeFunctions {
-  const key = `${language} ${JSON.stringify(defines)}`;
-  let f = natives.get(key);
+/** What a material's node functions are compiled for: its defines, and the table of the wall laid around openings it draws (null: none). */
+export interface Compile {
+  defines: Defines;
+  openings: OpeningsTable | null;
+}
+
+/**
+ * The node functions of `language` for `c`, made once per set (three then emits each
+ * once per shader). A wall laid around openings has its table written into the library
+ * as a constant array (withOpenings, openingsGlsl): three binds no texture of ours.
+ */
+function nativeFunctions(language: 'wgsl' | 'glsl', c: Compile): NativeFunctions {
+  const key = `${language} ${JSON.stringify(c.defines)}`;
+  let kept = natives;
+  if (c.openings) {
+    let m = laidNatives.get(c.openings);
+    if (!m) laidNatives.set(c.openings, (m = new Map()));
+    kept = m;
+  }
+  let f = kept.get(key);
   if (!f) {
-    const { WALL_SAMPLES: samples = 1, ...compile } = defines;
+    const { WALL_SAMPLES: samples = 1, ...compile } = c.defines;
+    const wgsl = fixOverrides(wgslLibrary, { ...compile, WALL_ANTIALIAS: compile.WALL_ANTIALIAS !== 0 });
     const library = language === 'wgsl'
-      ? code(fixOverrides(wgslLibrary, { ...compile, WALL_ANTIALIAS: compile.WALL_ANTIALIAS !== 0 }), [], 'wgsl')
-      : code(`${Object.entries(compile).map(([k, v]) => `#define ${k} ${v}`).join('\n')}\n${glslLibrary}`, [], 'glsl');
+      ? code(c.openings ? withOpenings(wgsl, { table: c.openings }) : wgsl, [], 'wgsl')
+      : code(`${Object.entries(compile).map(([k, v]) => `#define ${k} ${v}`).join('\n')}\n${c.openings ? `${openingsGlsl(c.openings)}\n` : ''}${glslLibrary}`, [], 'glsl');
     const make = language === 'wgsl' ? wgslFn : glslFn;
     const [surface, brick, tilt] = (language === 'wgsl' ? WGSL_FUNCTIONS : GLSL_FUNCTIONS)(samples).map((text) => make(text, [library]));
     f = { surface, brick, tilt } as unknown as NativeFunctions;
-    natives.set(key, f);
+    kept.set(key, f);
   }
   return f;
 }
 
 /** Calls `pick(functions)` for the backend three is building for: WGSL on WebGPU, GLSL on the WebGL2 fallback. */
-function onBackend(defines: Defines, pick: (f: NativeFunctions) => Node): Node {
-  const choose = Fn((builder: { renderer: { backend: { isWebGPUBackend?: boolean } } }) => pick(nativeFunctions(builder.renderer.backend.isWebGPUBackend ? 'wgsl' : 'glsl', defines))) as unknown as () => Node;
+function onBackend(c: Compile, pick: (f: NativeFunctions) => Node): Node {
+  const choose = Fn((builder: { renderer: { backend: { isWebGPUBackend?: boolean } } }) => pick(nativeFunctions(builder.renderer.backend.isWebGPUBackend ? 'wgsl' : 'glsl', c))) as unknown as () => Node;
   return choose();
 }
+
+/** The compile settings of node function inputs: their defines (default DEFAULT_DEFINES) and openings. */
+const compileOf = (i: WallCompile): Compile => ({ defines: i.defines ?? DEFAULT_DEFINES, openings: constantTable(i.openings ?? null, 'stochastic-wall/tsl') });
 
 /** The defines of the node functions' default: every feature compiled in, filtered, 1 sample, anisotropy 8, the dapping kind read from maxLine (none fixed). */
 const DEFAULT_DEFINES: Defines = /* @__PURE__ */ (() => {
@@ -111,6 +131,8 @@ const DEFAULT_DEFINES: Defines = /* @__PURE__ */ (() => {
  */
 export interface WallCompile {
   defines?: Defines | undefined;
+  /** The table of a wall laid around openings (openingsTable(wall)), written into the shader: its bricks are the core's pieces, WallBrick.kind says hole and fill; default none. */
+  openings?: OpeningsTable | null | undefined;
 }
 
 /** The query of wallBrick: origin an integer-valued vec2 (|origin| <= 2^23), local a small vec2 offset (cells), params vec3 (seed, colors, maxLine; 0: no limit). */
@@ -123,11 +145,12 @@ export interface WallBrickInputs extends WallCompile {
 /**
  * The brick containing origin + local (TSL node function). Returns a mat4 node, column
  * by column: [0] rect (x0, y0, x1, y1) relative to origin, [1] (cell.x, cell.y, random,
- * distance), [2] (uv.x, uv.y, corner.x, corner.y), as WallBrick; bit for bit the core's brickAt.
+ * distance), [2] (uv.x, uv.y, corner.x, corner.y), [3] (kind, 0, 0, 0), as WallBrick; bit
+ * for bit the core's brickAt (laid around `openings`, where given).
  */
 export function wallBrick(inputs: WallBrickInputs): Node<'mat4'> {
-  const { origin, local, params, defines = DEFAULT_DEFINES } = inputs;
-  return onBackend(defines, (f) => f.brick({ origin, local, params })) as Node<'mat4'>;
+  const { origin, local, params } = inputs;
+  return onBackend(compileOf(inputs), (f) => f.brick({ origin, local, params })) as Node<'mat4'>;
 }
 
 /** What wallSurface filters over. */
@@ -147,10 +170,10 @@ export interface WallSurfaceInputs extends WallBrickInputs {
  * palette gives them; the normal in wall coordinates, z out of the wall.
  */
 export function wallSurface(inputs: WallSurfaceInputs): Node<'mat4'> {
-  const { origin, local, dx, dy, params, shading, defines = DEFAULT_DEFINES } = inputs;
+  const { origin, local, dx, dy, params, shading } = inputs;
   if (shading.length !== SLOTS) throw new RangeError(`shading must be ${SLOTS} vec4 nodes (packShading's slots), got ${shading.length}`);
   const slots = Object.fromEntries(slotNames.map((n, k) => [n, shading[k]!]));
-  return onBackend(defines, (f) => f.surface({ origin, local, dx, dy, params, ...slots })) as Node<'mat4'>;
+  return onBackend(compileOf(inputs), (f) => f.surface({ origin, local, dx, dy, params, ...slots })) as Node<'mat4'>;
 }
 
 /** What wallTiltNormal tilts: a view-space normal (vec3), st the wall point in cell heights on both axes (vec2), slope d height / d st (vec2: -normal.xy / normal.z of the surface's). */
@@ -162,13 +185,13 @@ export interface WallTiltInputs extends WallCompile {
 
 /** The normal tilted by the relief's slope through the cotangent frame of st: no tangent attribute needed (TSL node function; vec3, view space). */
 export function wallTiltNormal(inputs: WallTiltInputs): Node<'vec3'> {
-  const { normal, st, slope, defines = DEFAULT_DEFINES } = inputs;
-  return tiltAlong(normal, dFdx(st), dFdy(st), slope, defines);
+  const { normal, st, slope } = inputs;
+  return tiltAlong(normal, dFdx(st), dFdy(st), slope, compileOf(inputs));
 }
 
 /** wallTiltNormal given st's screen derivatives (a world projection's, projected rather than differentiated). */
-export function tiltAlong(normal: Node<'vec3'>, st0: Node<'vec2'>, st1: Node<'vec2'>, slope: Node<'vec2'>, defines: Defines): Node<'vec3'> {
-  return onBackend(defines, (f) => f.tilt({ normal, q0: dFdx(positionView), q1: dFdy(positionView), st0, st1, slope })) as Node<'vec3'>;
+export function tiltAlong(normal: Node<'vec3'>, st0: Node<'vec2'>, st1: Node<'vec2'>, slope: Node<'vec2'>, c: Compile): Node<'vec3'> {
+  return onBackend(c, (f) => f.tilt({ normal, q0: dFdx(positionView), q1: dFdy(positionView), st0, st1, slope })) as Node<'vec3'>;
 }
 
 /** Column k (a vec4) of a mat4 node, as wallBrick and wallSurface pack their results. */
