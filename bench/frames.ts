@@ -33,6 +33,7 @@ const browser = await launchChromium(ANGLE);
 
 type ViewCase = { samples: number; view?: string; shading?: Record<string, number>; preset?: string; perSample?: boolean; antialias?: boolean };
 const FILTER_RUNS = Number(process.env.BENCH_FILTER_RUNS ?? 5);
+const LAID_RUNS = Number(process.env.BENCH_LAID_RUNS ?? 5);
 const FILTER_SCALES = (process.env.BENCH_FILTER_SCALES ?? '1.5,2,4,8,16').split(',').map(Number);
 try {
   const page = await browser.newPage();
@@ -103,6 +104,19 @@ try {
   // without it interleaved (BENCH_FILTER_RUNS each, medians), and how near each comes
   // to the truth (pages/filter.ts: 48 x 32 pixels against the same look drawn at 8x
   // and box-filtered; mean absolute luminance error, 0 to 255).
+  // Openings in view (docs/OPENINGS.md, "On the GPU"): the same view with and without
+  // about 100 of them (windows: hole, lintel, sill), timed in turn.
+  if (LAID_RUNS > 0) {
+    const [w, h] = SIZES[0]!;
+    console.log(`\nOpenings in view, ${w}x${h}, shaded castle, 32 px a cell, medians of ${LAID_RUNS} interleaved runs of ${FRAMES} frames`);
+    console.log('| samples | openings in view | none ms | laid ms | laid / none |');
+    console.log('| --- | --- | --- | --- | --- |');
+    for (const samples of [1, 4]) {
+      const t = await page.evaluate((o) => (window as any).frameBench.timeLaid(o) as { none: number[]; laid: number[]; openings: number }, { width: w, height: h, samples, frames: FRAMES, windows: 34, runs: LAID_RUNS });
+      console.log(`| ${samples} | ${t.openings} | ${median(t.none).toFixed(1)} | ${median(t.laid).toFixed(1)} | ${(median(t.laid) / median(t.none)).toFixed(2)} |`);
+    }
+  }
+
   if (FILTER_RUNS > 0) {
     const [w, h] = SIZES[0]!;
     console.log(`

@@ -5,6 +5,8 @@ import { FULLSCREEN_VERTEX, fragmentSource, viewFragment } from '../src/render/p
 import { createShading, packShading, presets, shadingFeatures, type Shading } from '../src/core/shading.js';
 import { dappingKind } from '../src/core/dapping.js';
 import { VIEWS, type WallView } from '../src/library/views.js';
+import { createWallRenderer } from '../src/render/renderer.js';
+import { createWall, windowOpening, type OpeningOptions } from '../src/index.js';
 
 // Worley F1 with a 3 x 3 search, `samples` per pixel like the wall; `exact` picks the
 // wall's own float hash (wallHash), otherwise a cheap uint hash (PCG 2D).
@@ -143,3 +145,36 @@ function rendererName(): string {
 }
 
 Object.assign((window as unknown as { frameBench: object }).frameBench, { rendererName });
+
+/**
+ * Median frame times (ms) of the renderer drawing the shaded castle wall at 32 px a cell
+ * with and without `windows` windows in view (a hole, its lintel and sill each: three
+ * openings), one renderer each, the two timed in turn `runs` times; and the openings in view.
+ */
+function timeLaid(o: { width: number; height: number; samples: number; frames: number; windows: number; runs: number }): { none: number[]; laid: number[]; openings: number } {
+  const across = Math.ceil(Math.sqrt(o.windows * 1.33)), cellsX = o.width / 32, cellsY = o.height / 32;
+  const openings: OpeningOptions[] = [];
+  for (let k = 0; k < o.windows; k++) {
+    const i = k % across, j = Math.floor(k / across), rows = Math.ceil(o.windows / across);
+    openings.push(...windowOpening({ x: -cellsX / 2 + (i + 0.3) * (cellsX / across), y: -cellsY / 2 + (j + 0.3) * (cellsY / rows), width: 0.35 * (cellsX / across), height: 0.35 * (cellsY / rows) }));
+  }
+  const make = (laid: boolean) => {
+    const c = document.createElement('canvas');
+    c.width = o.width;
+    c.height = o.height;
+    const r = createWallRenderer(c, { seed: 1, samples: o.samples, ...(laid ? { openings: createWall({ seed: 1, openings }) } : {}) });
+    return { r, gl: c.getContext('webgl2')! };
+  };
+  const none = make(false), laid = make(true);
+  const camera = { x: 0.25, y: 0.5, scale: 32 };
+  const times = { none: [] as number[], laid: [] as number[] };
+  for (let run = 0; run < o.runs; run++) {
+    times.none.push(timeFrames(() => none.r.render(camera), none.gl, o.frames));
+    times.laid.push(timeFrames(() => laid.r.render(camera), laid.gl, o.frames));
+  }
+  none.r.dispose();
+  laid.r.dispose();
+  return { ...times, openings: openings.length };
+}
+
+Object.assign((window as unknown as { frameBench: object }).frameBench, { timeLaid });

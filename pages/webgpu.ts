@@ -25,7 +25,8 @@ fn main(@builtin(global_invocation_id) id: vec3u) {
   out[id.y * c.size + id.x] = wallTile(c.origin + vec2f(id.xy), WallParams(c.params.x, c.params.y, c.params.z));
 }`;
 
-const BRICK_MAIN = `${UNIFORMS}
+/** A kernel writing wallBrickAt's rect per pixel centre, then `second` (a vec4f of k). */
+const brickMain = (second: string) => `${UNIFORMS}
 @compute @workgroup_size(8, 8)
 fn main(@builtin(global_invocation_id) id: vec3u) {
   if (id.x >= c.size || id.y >= c.size) { return; }
@@ -33,8 +34,9 @@ fn main(@builtin(global_invocation_id) id: vec3u) {
   let k = wallBrickAt(c.origin, local, WallParams(c.params.x, c.params.y, c.params.z));
   let i = id.y * c.size + id.x;
   out[i] = k.rect;
-  out[c.size * c.size + i] = vec4f(k.cell, k.random, k.distance);
+  out[c.size * c.size + i] = ${second};
 }`;
+const BRICK_MAIN = brickMain('vec4f(k.cell, k.random, k.distance)');
 
 // A flat view as the renderer draws it (view.glsl): pixel (x, y) counted from the bottom,
 // fragment = pixel + u_pixel, wallPixel over it; written as f32 RGBA, rows bottom first.
@@ -218,16 +220,7 @@ async function over(c: OverCase): Promise<{ max: number; mean: number; distinct:
 }
 
 // wallBrickAt of a library made withOpenings: rect, (random, kind) per pixel centre.
-const LAID_MAIN = `${UNIFORMS}
-@compute @workgroup_size(8, 8)
-fn main(@builtin(global_invocation_id) id: vec3u) {
-  if (id.x >= c.size || id.y >= c.size) { return; }
-  let local = c.offset + (vec2f(id.xy) + 0.5) * c.scale;
-  let k = wallBrickAt(c.origin, local, WallParams(c.params.x, c.params.y, c.params.z));
-  let i = id.y * c.size + id.x;
-  out[i] = k.rect;
-  out[c.size * c.size + i] = vec4f(k.random, k.kind, 0.0, 0.0);
-}`;
+const LAID_MAIN = brickMain('vec4f(k.random, k.kind, 0.0, 0.0)');
 
 /**
  * A wall laid around a facade of openings (a door with quoins, a window, a plaque and
