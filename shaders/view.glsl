@@ -39,7 +39,14 @@ void main() {
   // Integers all along: a pixel gets the same position whichever tile of a big picture
   // it is drawn in (docs/PLAYGROUND.md, tiled export).
   vec2 fragment = floor(gl_FragCoord.xy) + u_pixel;
-#if WALL_SAMPLES == 1
+#if WALL_SAMPLES == 1 && defined(WALL_OPENINGS)
+  // One sample, at the pixel's centre (wallSampleOffset(0) is 0.5): its brick says
+  // whether the pixel is a hole, so the hole costs no second query (wallView's steps).
+  vec2 p = u_offset + (fragment + wallSampleOffset(0)) * u_scale;
+  WallBrick k = wallBrickAt(u_origin, p, w);
+  outColor = WALL_VIEW == WALL_VIEW_ORIENTATION || WALL_VIEW == WALL_VIEW_STRUCTURE ? vec4(wallView(WALL_VIEW, u_origin, p, w, s, u_scale), 1.0) : vec4(wallFacetView(WALL_VIEW, wallFacet(k, p, s, u_scale), p, s, u_scale), 1.0);
+  if (k.kind == 1.0) outColor = u_holeColor;
+#elif WALL_SAMPLES == 1
   // No loop at all for one sample: a loop around this much code costs SwiftShader twice.
   outColor = vec4(wallView(WALL_VIEW, u_origin, u_offset + (fragment + wallSampleOffset(0)) * u_scale, w, s, u_scale), 1.0);
 #elif defined(WALL_PER_SAMPLE) && WALL_PER_SAMPLE == 1
@@ -47,7 +54,7 @@ void main() {
 #else
   outColor = vec4(wallPixel(WALL_VIEW, u_origin, u_offset, fragment, u_scale, WALL_SAMPLES, w, s), 1.0);
 #endif
-#ifdef WALL_OPENINGS
+#if WALL_SAMPLES > 1 && defined(WALL_OPENINGS)
   // A hole shows what lies behind the wall: decided at the pixel's centre, as the core's
   // brickAt there says (docs/OPENINGS.md).
   if (wallBrickAt(u_origin, u_offset + (fragment + 0.5) * u_scale, w).kind == 1.0) outColor = u_holeColor;
