@@ -110,7 +110,7 @@ for (const backend of ['webgpu', 'webgl2']) {
     await openPage(page);
     for (const c of [{ seed: 5, colors: 5, maxLine: 3, origin: [3, -2] }, { seed: 9, colors: 4, maxLine: 2, origin: [2 ** 22 + 17, -(2 ** 22) - 5] }]) {
       const r = await page.evaluate(({ backend, c }) => window.tslTest.laidNode(backend, c as never), { backend, c });
-      expect(Object.keys(r)).toEqual(['pieces', 'lit', 'baked']);
+      expect(Object.keys(r)).toEqual(['pieces', 'lit', 'world', 'baked']);
       for (const [name, v] of Object.entries(r)) {
         expect(v.first, `${name} ${JSON.stringify(c)}`).toBe('');
         expect(v.bad).toBe(0);

@@ -2,7 +2,7 @@
 // pixel (px, py) shows uv ((px + 0.5) / size, (py + 0.5) / size), compared with the core.
 import * as THREE from 'three';
 import { createWall, door, windowOpening, type OpeningOptions } from 'stochastic-wall';
-import { bakeWallTextures, wallMaterial, wallShaderMaterial, wallPoint, type WallMaterialOptions } from 'stochastic-wall/three';
+import { bakeWallTextures, wallMaterial, wallShaderMaterial, wallPoint, wallWorldPoint, type WallMaterialOptions } from 'stochastic-wall/three';
 
 const SIZE = 64;
 const renderer = new THREE.WebGLRenderer({ antialias: false, preserveDrawingBuffer: true });
@@ -111,10 +111,12 @@ function laid(options: WallMaterialOptions & { origin: [number, number] }): Reco
   // Cleared transparent: a discarded fragment shows alpha 0.
   renderer.setClearAlpha(0);
   const out: Record<string, { checked: number; bad: number; first: string; holes: number }> = {};
-  const check = (name: string, px: Uint8Array, want: (b: ReturnType<typeof wall.brickAt>, k: number) => string | null) => {
+  const check = (name: string, px: Uint8Array, want: (b: ReturnType<typeof wall.brickAt>, k: number) => string | null, place: WallMaterialOptions = o) => {
     let bad = 0, first = '', holes = 0;
     for (let y = 0; y < SIZE; y++) for (let x = 0; x < SIZE; x++) {
-      const b = wall.brickAt(...wallPoint({ x: (x + 0.5) / SIZE, y: (y + 0.5) / SIZE }, o));
+      // The plane spans world [-1, 1]^2 facing +z, its UVs [0, 1]^2.
+      const at = (place.mapping ?? 'uv') === 'uv' ? wallPoint({ x: (x + 0.5) / SIZE, y: (y + 0.5) / SIZE }, place) : wallWorldPoint({ x: -1 + (2 * (x + 0.5)) / SIZE, y: -1 + (2 * (y + 0.5)) / SIZE, z: 0 }, { x: 0, y: 0, z: 1 }, place);
+      const b = wall.brickAt(...at);
       const k = 4 * (y * SIZE + x);
       if (b.kind === 'hole') holes++;
       const wrong = b.kind === 'hole' ? (px[k + 3] === 0 ? null : `alpha ${px[k + 3]} in a hole`) : px[k + 3] !== 255 ? `alpha ${px[k + 3]} on stone` : want(b, k);
@@ -134,6 +136,12 @@ function laid(options: WallMaterialOptions & { origin: [number, number] }): Reco
   // Pieces of one stone get colours of their own (their own random values).
   if (new Set(colourOf.values()).size < 0.8 * colourOf.size) out.bricks!.bad++;
   check('lit', draw(wallMaterial(o)), () => null);
+  // The world and triplanar mappings (a plane facing +z: one projection weighs) at 4 cell heights a unit, the same 8 x 8 cells from the origin.
+  const worldOrigin: [number, number] = [ox + Math.round(w / 2), oy + 4];
+  for (const mapping of ['world', 'triplanar'] as const) {
+    const place = { ...o, mapping, scale: 4, origin: worldOrigin };
+    check(mapping, draw(wallMaterial(place)), () => null, place);
+  }
   const baked = bakeWallTextures(renderer, { seed: options.seed, colors: options.colors, maxLine: options.maxLine, origin: options.origin, cells: [w, 8], size: SIZE, openings: wall });
   const albedo = new Uint8Array(4 * SIZE * SIZE);
   renderer.readRenderTargetPixels(baked.targets.albedo as THREE.WebGLRenderTarget, 0, 0, SIZE, SIZE, albedo);

@@ -5,7 +5,7 @@
 // WebGPU instance once a WebGPU canvas is presented), and compiled shaders are counted.
 import * as THREE from 'three';
 import * as GPU from 'three/webgpu';
-import { wallMaterial, type WallMaterialOptions } from 'stochastic-wall/three';
+import { wallMaterial, wallWorldPoint, type WallMaterialOptions } from 'stochastic-wall/three';
 import { bakeWallTextures, bakeWallTexturesAsync, wallBrick, wallNodeMaterial } from 'stochastic-wall/tsl';
 import { uniform, uv, vec3 } from 'three/tsl';
 import { createWall, door, openingsTable, presets, windowOpening } from 'stochastic-wall';
@@ -478,11 +478,13 @@ async function laidNode(backend: 'webgpu' | 'webgl2', c: { seed: number; colors:
     return isWebGPU(r) ? flipRows(read, S, S) : read;
   };
   const out: Record<string, { checked: number; bad: number; holes: number; first: string }> = {};
-  const check = (name: string, px: Uint8Array, want: (b: ReturnType<typeof wall.brickAt>, k: number) => string | null) => {
+  const check = (name: string, px: Uint8Array, want: (b: ReturnType<typeof wall.brickAt>, k: number) => string | null, world = false) => {
     let bad = 0, holes = 0, first = '';
     for (let y = 0; y < S; y++) for (let x = 0; x < S; x++) {
-      // A castle cell is as wide as it is high: 8 cells over the plane's UVs either way.
-      const b = wall.brickAt(ox + ((x + 0.5) / S) * cells, oy + ((y + 0.5) / S) * cells), k = 4 * (y * S + x);
+      // A castle cell is as wide as it is high: 8 cells over the plane's UVs either way
+      // (the plane spans world [-1, 1]^2 facing +z: 'world' at 4 a unit from the centre).
+      const at: [number, number] = world ? wallWorldPoint({ x: -1 + (2 * (x + 0.5)) / S, y: -1 + (2 * (y + 0.5)) / S, z: 0 }, { x: 0, y: 0, z: 1 }, { mapping: 'world', scale: 4, origin: [ox + 4, oy + 4] }) : [ox + ((x + 0.5) / S) * cells, oy + ((y + 0.5) / S) * cells];
+      const b = wall.brickAt(...at), k = 4 * (y * S + x);
       holes += +(b.kind === 'hole');
       const wrong = want(b, k);
       if (wrong && !bad++) first = `pixel (${x}, ${y}): ${wrong}`;
@@ -502,7 +504,10 @@ async function laidNode(backend: 'webgpu' | 'webgl2', c: { seed: number; colors:
   });
   const options = { seed: c.seed, colors: c.colors, maxLine: c.maxLine, origin: c.origin, scale: cells, openings: wall };
   const lit = await draw(wallNodeMaterial(options));
-  check('lit', lit, (b, k) => (b.kind === 'hole' ? (lit[k + 3] === 0 ? null : `alpha ${lit[k + 3]} in a hole`) : lit[k + 3] !== 255 ? `alpha ${lit[k + 3]} on stone` : null));
+  const alpha = (px: Uint8Array) => (b: ReturnType<typeof wall.brickAt>, k: number) => (b.kind === 'hole' ? (px[k + 3] === 0 ? null : `alpha ${px[k + 3]} in a hole`) : px[k + 3] !== 255 ? `alpha ${px[k + 3]} on stone` : null);
+  check('lit', lit, alpha(lit));
+  const world = await draw(wallNodeMaterial({ ...options, mapping: 'world', scale: 4, origin: [ox + 4, oy + 4] }));
+  check('world', world, alpha(world), true);
   const baked = bakeWallTextures(r, { seed: c.seed, colors: c.colors, maxLine: c.maxLine, origin: c.origin, cells: [cells, cells], size: S, openings: wall });
   const read = new Uint8Array((await r.readRenderTargetPixelsAsync(baked.targets.albedo, 0, 0, S, S)) as Uint8Array);
   // The bake draws its region from the top (tsl/bake.ts): texel rows from the bottom in WebGPU's memory, from the top in GL's.
