@@ -51,8 +51,9 @@
  * shared and freed with the edge maps, holes discarded and baked as alpha: 0.8 KB on
  * /three. The table lookup in WGSL (wallOpeningLookup, wallOpeningTexel: 0.4 KB on the WGSL
  * library string) and withOpenings; in TSL the table written into the shader as a constant
- * array on both backends, holes as three's maskNode, baked as alpha: 1.9 KB on /tsl. */
-export const BUDGETS: Record<string, number> = { index: 15616, render: 24064, glsl: 12928, wgsl: 12544, tsl: 38400, three: 29696, element: 26112, internals: 8192 };
+ * array on both backends, holes as three's maskNode, baked as alpha: 1.9 KB on /tsl. The
+ * renderer's hole test from the one sample's own brick: 0.1 KB on /render and /element. */
+export const BUDGETS: Record<string, number> = { index: 15616, render: 24320, glsl: 12928, wgsl: 12544, tsl: 38400, three: 29952, element: 26368, internals: 8192 };
 
 /* The region scan of bricksIn, forEachBrickIn and brickArraysIn (issue 21) added about
  * 1.1 KB to the wall: its row solver, the edge rows, the column values, the three forms. */
