@@ -1166,5 +1166,5 @@ test('openings in the URL are read strictly: a bad entry is a notice naming it, 
   await open(page, '?openings=door:1,2,3');
   await expect(page.locator('#notices')).toContainText('openings="door:1,2,3" was ignored (openings[0] must be kind:x,y,width,height with kind one of door, window, stone, hole, got the string "door:1,2,3"); it is none (the default)');
   await open(page, '?openings=stone:0,0,2,0.01');
-  await expect(page.locator('#notices')).toContainText('openings[0].height must be a number of cells in [0.05, 65536], got 0.01');
+  await expect(page.locator('#notices')).toContainText('openings[0].height must be a number of cells in [0.05, 64], got 0.01');
 });

@@ -36,8 +36,8 @@ const state = fc.record({
     kind: fc.constantFrom(...OPENING_KINDS),
     x: fc.double({ min: -(2 ** 22), max: 2 ** 22, noNaN: true }),
     y: fc.double({ min: -(2 ** 22), max: 2 ** 22, noNaN: true }),
-    width: fc.double({ min: 0.05, max: 2 ** 16, noNaN: true }),
-    height: fc.double({ min: 0.05, max: 2 ** 16, noNaN: true }),
+    width: fc.double({ min: 0.05, max: 64, noNaN: true }),
+    height: fc.double({ min: 0.05, max: 64, noNaN: true }),
   }), { maxLength: 4 }),
 }).map(({ mortarWidth, color, weights, ...s }): PlaygroundState => ({
   ...s,
@@ -347,7 +347,8 @@ describe('the playground openings', () => {
     expect(readOpenings('')).toEqual([]);
     expect(() => readOpenings('arch:0,0,1,1')).toThrow('openings[0] must be kind:x,y,width,height with kind one of door, window, stone, hole, got the string "arch:0,0,1,1"');
     expect(() => readOpenings('hole:0,0,1,1;hole:0,0,1e3,1')).toThrow('openings[1].width');
-    expect(() => readOpenings('hole:0,0,1,0.01')).toThrow('openings[0].height must be a number of cells in [0.05, 65536], got 0.01');
+    expect(() => readOpenings('hole:0,0,65,1')).toThrow('openings[0].width must be a number of cells in [0.05, 64], got 65');
+    expect(() => readOpenings('hole:0,0,1,0.01')).toThrow('openings[0].height must be a number of cells in [0.05, 64], got 0.01');
     expect(() => readOpenings('hole:8388000,0,1,1')).toThrow('openings[0] must lie on the wall');
     expect(() => readOpenings(Array(257).fill('hole:0,0,1,1').join(';'))).toThrow('openings takes at most 256 entries, got 257');
     // The parts named as the inspector says them, by their index in the wall's openings.

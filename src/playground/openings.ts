@@ -27,6 +27,8 @@ export interface PlaygroundOpening {
 export const OPENINGS_MAX = 256;
 /** Smallest side a drawn opening gets, in cells (a drag shorter than that is a click). */
 export const OPENING_LEAST = 0.05;
+/** Largest side, in cells: the renderer's table holds an entry per brick an opening covers (a 64 x 64 hole: about 0.4 s to build). */
+export const OPENING_MOST = 64;
 
 /** The openings createWall lays the wall around, in order: each drawn one dressed by its kind. */
 export function laidOpenings(list: readonly PlaygroundOpening[]): OpeningOptions[] {
@@ -89,12 +91,12 @@ export function readOpenings(raw: string): readonly PlaygroundOpening[] {
   }));
 }
 
-/** `o` when its corner lies on the wall's domain and its sides in [OPENING_LEAST, 2^16]; RangeError naming it. */
+/** `o` when its corner lies on the wall's domain and its sides in [OPENING_LEAST, OPENING_MOST]; RangeError naming it. */
 export function checkOpening(o: PlaygroundOpening, name: string): PlaygroundOpening {
   const lim = COORD_LIMIT - 2 ** 17;
   if (!(Math.abs(o.x) < lim && Math.abs(o.y) < lim)) throw new RangeError(`${name} must lie on the wall, |x|, |y| < ${lim}, got (${o.x}, ${o.y})`);
   for (const side of ['width', 'height'] as const) {
-    if (!(o[side] >= OPENING_LEAST && o[side] <= 2 ** 16)) throw new RangeError(`${name}.${side} must be a number of cells in [${OPENING_LEAST}, 65536], got ${o[side]}`);
+    if (!(o[side] >= OPENING_LEAST && o[side] <= OPENING_MOST)) throw new RangeError(`${name}.${side} must be a number of cells in [${OPENING_LEAST}, ${OPENING_MOST}], got ${o[side]}`);
   }
   return Object.freeze({ ...o });
 }
@@ -116,8 +118,9 @@ export function openingAt(list: readonly PlaygroundOpening[], x: number, y: numb
 /** `v` on the grid of 1/64 cell a drawn opening snaps to: short in the URL, and as exact as a mason's rule. */
 export const snap = (v: number) => Math.round(v * 64) / 64;
 
-/** The rectangle a drag from (x0, y0) to (x1, y1) spans, snapped, as an opening of `kind`, its sides at least OPENING_LEAST. */
+/** The rectangle a drag from (x0, y0) to (x1, y1) spans, snapped, as an opening of `kind`, its sides in [OPENING_LEAST, OPENING_MOST]. */
 export function dragged(kind: OpeningKind, x0: number, y0: number, x1: number, y1: number): PlaygroundOpening {
   const [a, b, c, d] = [x0, y0, x1, y1].map(snap) as [number, number, number, number];
-  return { kind, x: Math.min(a, c), y: Math.min(b, d), width: Math.max(OPENING_LEAST, Math.abs(c - a)), height: Math.max(OPENING_LEAST, Math.abs(d - b)) };
+  const side = (v: number) => Math.min(OPENING_MOST, Math.max(OPENING_LEAST, v));
+  return { kind, x: Math.min(a, c), y: Math.min(b, d), width: side(Math.abs(c - a)), height: side(Math.abs(d - b)) };
 }
