@@ -1168,3 +1168,25 @@ test('openings in the URL are read strictly: a bad entry is a notice naming it, 
   await open(page, '?openings=stone:0,0,2,0.01');
   await expect(page.locator('#notices')).toContainText('openings[0].height must be a number of cells in [0.05, 64], got 0.01');
 });
+
+test('openings on a tileable wall repeat with its period: the door drawn in the first period is a hole a period on, each way', async ({ page }) => {
+  const errors = await open(page, '?view=bricks&scale=12&tileable=16x12&openings=door:2,0,1.25,2.5');
+  await page.waitForFunction(() => document.querySelector<HTMLCanvasElement>('#wall')!.dataset.tileable === '16x12', undefined, { timeout: 60_000 });
+  await settled(page);
+  await expect(page.locator('#error')).toBeHidden();
+  const alpha = await page.evaluate(() => {
+    const g = window.grab();
+    // The door's middle, (2.625, 1.25), and its copies a period left and right: at 12 px a cell about the centre (320, 200).
+    return [-16, 0, 16].map((dx) => g.d[4 * (Math.round(200 - 1.25 * 12) * g.w + Math.round(320 + (2.625 + dx) * 12)) + 3]);
+  });
+  expect(alpha).toEqual([0, 0, 0]);
+  // An opening of the URL outside the period is a notice, and the wall is drawn without it.
+  await open(page, '?view=bricks&scale=12&tileable=16x12&openings=hole:15,0,2,1');
+  await expect(page.locator('#notices')).toContainText('openings="hole:15,0,2,1" was ignored (openings[0] must lie inside one period of the tileable wall, [0, 16] x [0, 12] (the openings repeat with it))');
+  await page.waitForFunction(() => document.querySelector<HTMLCanvasElement>('#wall')!.dataset.tileable === '16x12', undefined, { timeout: 60_000 });
+  // One drawn there is refused with the same words.
+  await page.getByLabel('a drag on the wall').selectOption('hole');
+  await page.mouse.click(320 + 15.9 * 12, 200 - 0.5 * 12); // a hole of the usual 0.6 cells across x = 16
+  await expect(page.locator('#error')).toContainText('openings[0] must lie inside one period of the tileable wall');
+  expect(errors).toEqual([]);
+});

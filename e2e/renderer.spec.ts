@@ -42,6 +42,21 @@ test('every view draws what its name says, pixel for pixel against the core, nea
   }
 });
 
+test('a tileable wall laid around openings draws, in every view, the core\'s pieces, its openings repeating: three periods on, and across a corner of four periods', async ({ page }) => {
+  await openRendererPage(page);
+  // A facade inside the first 16 x 12 period, and two openings on its sides, whose copies lie across them.
+  const openings = await page.evaluate(() => [...window.rendererTest.facade(8, 6), { x0: 14.75, y0: 9.5, x1: 16, y1: 11 }, { x0: 0, y0: 10.25, x1: 1.25, y1: 12, kind: 'stone' }]);
+  for (const [x, y] of [[56.25, 6], [16, 11], [-16 * 9000 + 3.5, 12 * 500 + 9.25]]) {
+    const r = await page.evaluate(([x, y, o]) => window.rendererTest.views(x as number, y as number, { width: 16, height: 12 }, o as object[]), [x, y, openings] as const);
+    for (const [view, c] of Object.entries(r)) {
+      const what = `tileable laid ${view} at (${x}, ${y})`;
+      expect(c.first, what).toBe('');
+      expect(c.bad, what).toBe(0);
+      expect(c.checked, what).toBeGreaterThan(4000);
+    }
+  }
+});
+
 test('a wall laid around openings draws, in every view, the core\'s pieces, holes and set stones, pixel for pixel, near the origin and 2^23 away', async ({ page }) => {
   await openRendererPage(page);
   for (const [x, y] of [[10.25, -4.5], [8386000.25, -8388000.5]]) {
@@ -123,7 +138,7 @@ test('bad options, cameras and sizes are RangeErrors naming the field; nothing c
     'RangeError: openings was laid on a wall of seed 2, colors 4, maxLine 30, but the renderer draws seed 1, colors 4, maxLine 30: lay it with the same options',
     'RangeError: holeColor[2] must be a number in [0, 1], got 2',
     'RangeError: holeColor must be [r, g, b, a], four numbers in [0, 1], got the string "red"',
-    'RangeError: openings are not drawn on a tileable wall yet: set tileable or openings to null',
+    'RangeError: openings on a tileable wall of 8 x 8 cells repeat with it: lay them with createTileableWall({ width: 8, height: 8, seed, colors, maxLine, openings }) and pass that wall as openings (and as tileable)',
     'no error',
     '8x8',
     'no error',

@@ -41,7 +41,7 @@ test('a wall laid around openings in wallShaderMaterial, wallMaterial and bakeWa
       // The facade's holes cover a good share of the plane.
       expect(v.holes).toBeGreaterThan(0.1 * v.checked);
     }
-    expect(Object.keys(r)).toEqual(['uv', 'bricks', 'lit', 'world', 'triplanar', 'baked']);
+    expect(Object.keys(r)).toEqual(['uv', 'bricks', 'lit', 'world', 'triplanar', 'baked', 'tileable baked']);
   }
   expect(errors).toEqual([]);
 });

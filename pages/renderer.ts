@@ -54,7 +54,8 @@ const byte = (v: number) => Math.round(Math.min(1, Math.max(0, v)) * 255);
  * the number of pixels that differ by more than `tol` in a channel, and the first.
  */
 function views(x = 10.25, y = -4.5, tileable: Period = null, openings: readonly OpeningOptions[] | null = null): Record<string, { checked: number; bad: number; first: string }> {
-  const wall = tileable ? createTileableWall({ ...tileable, seed: 5, colors: 5, maxLine: 3 }) : createWall({ seed: 5, colors: 5, maxLine: 3, ...(openings ? { openings } : {}) });
+  const options = { seed: 5, colors: 5, maxLine: 3, ...(openings ? { openings } : {}) };
+  const wall = tileable ? createTileableWall({ ...tileable, ...options }) : createWall(options);
   const laid = openings ? wall : null;
   const W = 128, H = 96;
   const camera = { x, y, scale: 16 };

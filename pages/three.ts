@@ -1,7 +1,7 @@
 // three.js harness: the wall materials on a plane that fills an orthographic view, so
 // pixel (px, py) shows uv ((px + 0.5) / size, (py + 0.5) / size), compared with the core.
 import * as THREE from 'three';
-import { createWall, door, windowOpening, type OpeningOptions } from 'stochastic-wall';
+import { createTileableWall, createWall, door, windowOpening, type OpeningOptions } from 'stochastic-wall';
 import { bakeWallTextures, wallMaterial, wallShaderMaterial, wallPoint, wallWorldPoint, type WallMaterialOptions } from 'stochastic-wall/three';
 
 const SIZE = 64;
@@ -148,6 +148,19 @@ function laid(options: WallMaterialOptions & { origin: [number, number] }): Reco
   check('baked', albedo, () => null);
   out.baked!.bad += baked.parameters.alphaTest === 0.5 ? 0 : 1;
   baked.dispose();
+  // One period of a tileable wall laid around openings (two across its sides): seamless, its holes alpha 0.
+  const period = { width: 8, height: 8 };
+  const tile = createTileableWall({ ...period, seed: options.seed, colors: options.colors, maxLine: options.maxLine, openings: [...door({ x: 1, y: 0.5, width: 1.5, height: 3.5 }), { x0: 6.5, y0: 5, x1: 8, y1: 6.5 }, { x0: 0, y0: 5.25, x1: 0.75, y1: 6.25, kind: 'stone' }] });
+  const tiled = bakeWallTextures(renderer, { seed: options.seed, colors: options.colors, maxLine: options.maxLine, tileable: period, openings: tile, size: SIZE });
+  renderer.readRenderTargetPixels(tiled.targets.albedo as THREE.WebGLRenderTarget, 0, 0, SIZE, SIZE, albedo);
+  let bad = 0, holes = 0, first = '';
+  for (let y = 0; y < SIZE; y++) for (let x = 0; x < SIZE; x++) {
+    const b = tile.brickAt(((x + 0.5) / SIZE) * 8, ((y + 0.5) / SIZE) * 8), a = albedo[4 * (y * SIZE + x) + 3];
+    holes += +(b.kind === 'hole');
+    if ((b.kind === 'hole') !== (a === 0) && !bad++) first = `texel (${x}, ${y}): alpha ${a} for ${b.kind}`;
+  }
+  out['tileable baked'] = { checked: SIZE * SIZE, bad, first, holes };
+  tiled.dispose();
   renderer.setClearAlpha(1);
   return out;
 }

@@ -52,8 +52,11 @@
  * /three. The table lookup in WGSL (wallOpeningLookup, wallOpeningTexel: 0.4 KB on the WGSL
  * library string) and withOpenings; in TSL the table written into the shader as a constant
  * array on both backends, holes as three's maskNode, baked as alpha: 1.9 KB on /tsl. The
- * renderer's hole test from the one sample's own brick: 0.1 KB on /render and /element. */
-export const BUDGETS: Record<string, number> = { index: 15616, render: 24320, glsl: 12928, wgsl: 12544, tsl: 38400, three: 29952, element: 26368, internals: 8192 };
+ * renderer's hole test from the one sample's own brick: 0.1 KB on /render and /element.
+ * Openings on a tileable wall (tileable/laid.ts: laid over the nine periods around the
+ * first, asked there, moved back; the table keyed by the cell modulo the period): 1.1 KB
+ * on the core. */
+export const BUDGETS: Record<string, number> = { index: 16640, render: 24320, glsl: 12928, wgsl: 12544, tsl: 38400, three: 29952, element: 26368, internals: 8192 };
 
 /* The region scan of bricksIn, forEachBrickIn and brickArraysIn (issue 21) added about
  * 1.1 KB to the wall: its row solver, the edge rows, the column values, the three forms. */

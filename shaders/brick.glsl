@@ -60,13 +60,19 @@ vec4 wallOpeningTexel(int k) {
 WallBrick wallLaid(WallBrick k, vec2 origin, vec2 local) {
 #ifdef WALL_OPENINGS
   vec2 at = local - (k.cell - origin);
-  uvec2 c = uvec2(ivec2(k.cell));
+#ifdef WALL_EDGE_MAP
+  // A tileable wall's openings repeat with it: its table is keyed by the cell modulo the period.
+  vec2 key = vec2(wallMod(k.cell.x, 2.0 * wallEdgeBlocks.x), wallMod(k.cell.y, 2.0 * wallEdgeBlocks.y));
+#else
+  vec2 key = k.cell;
+#endif
+  uvec2 c = uvec2(ivec2(key));
   int slot = int((c.x * 0x9E3779B1u ^ c.y * 0x85EBCA77u) & uint(wallOpeningMask));
   vec4 entry = vec4(0.0);
   for (int n = 0; n < WALL_OPENING_PROBES; n++) {
     vec4 e = wallOpeningTexel(slot);
     if (e.w == 0.0) break;
-    if (e.xy == k.cell) {
+    if (e.xy == key) {
       entry = e;
       break;
     }

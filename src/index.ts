@@ -14,7 +14,7 @@ export type { DoorOptions, WindowOptions, LintelOptions, JambOptions, SillOption
 
 // A wall that repeats (the paper's construction closed onto a torus), for seamless textures.
 export { createTileableWall, PERIOD_MAX } from './tileable/wall.js';
-export type { TileableWall, TileableWallOptions } from './tileable/wall.js';
+export type { TileableWall, TileableWallOptions, CreateTileableWallOptions } from './tileable/wall.js';
 
 // Geometry: where the line of an edge colour lies along its edge.
 export { colourOffset } from './core/colour.js';

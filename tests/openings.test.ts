@@ -4,7 +4,7 @@
 // hole, a point in an opening gets the opening laid last over it, no piece a cut left is
 // thinner than minPiece, and no four pieces meet at a point.
 import { describe, expect, it } from 'vitest';
-import { createWall, door, windowOpening, type Brick, type OpeningOptions, type Wall } from '../src/index.js';
+import { createTileableWall, createWall, door, windowOpening, type Brick, type OpeningOptions, type Wall } from '../src/index.js';
 import { cutPieces } from '../src/core/cut.js';
 import { createRandom } from '../src/tileable/random.js';
 import { tableLookup } from '../src/core/table.js';
@@ -39,13 +39,10 @@ function openingSet(rnd: () => number, n: number, ox: number, oy: number, w: num
   return out;
 }
 
-const key = (b: Brick) => `${b.id}/${b.piece}/${b.opening}`;
-/** What a point is in, for counting crosses: a stone or fill piece, or an opening (its parts, left by the ones laid over it, are one hole or one stone). */
-const thing = (b: Brick) => (b.opening >= 0 && b.kind !== 'fill' ? `opening ${b.opening}` : key(b));
 const contains = (b: { x0: number; y0: number; x1: number; y1: number }, x: number, y: number) => b.x0 <= x && x < b.x1 && b.y0 <= y && y < b.y1;
 
 /** The opening laid last over (x, y), by brute force; -1 for none. */
-function topmost(openings: readonly OpeningOptions[], x: number, y: number): number {
+function topmostOf(openings: readonly OpeningOptions[], x: number, y: number): number {
   for (let k = openings.length - 1; k >= 0; k--) if (contains(openings[k]!, x, y)) return k;
   return -1;
 }
@@ -55,8 +52,18 @@ function topmost(openings: readonly OpeningOptions[], x: number, y: number): num
  * `points` random points; `plain` is the same wall without openings. Returns the
  * counts it saw, for the caller to print.
  */
-function check(wall: Wall, plain: Wall, region: [number, number, number, number], points: number, rnd: () => number) {
+function check(wall: Wall, plain: Wall, region: [number, number, number, number], points: number, rnd: () => number, repeat: { period: [number, number] | null } = { period: null }) {
   const [x0, y0, x1, y1] = region;
+  // A tileable wall's openings repeat: a part is named by the period it lies in too, and a point is looked up in the first period.
+  const { period } = repeat;
+  const mod = (v: number, m: number) => v - Math.floor(v / m) * m;
+  const part = (b: Brick) => (period && b.opening >= 0 && b.kind !== 'fill' ? `@${Math.floor(b.x0 / period[0])},${Math.floor(b.y0 / period[1])}` : '');
+  // A piece's name: its stone (or opening part) and piece. What a point is in, for
+  // counting crosses: a stone or fill piece, or an opening (its parts, left by the ones
+  // laid over it, are one hole or one stone).
+  const key = (b: Brick) => `${b.id}/${b.piece}/${b.opening}${part(b)}`;
+  const thing = (b: Brick) => (b.opening >= 0 && b.kind !== 'fill' ? `opening ${b.opening}${part(b)}` : key(b));
+  const topmost = (openings: readonly OpeningOptions[], x: number, y: number) => topmostOf(openings, period ? mod(x, period[0]) : x, period ? mod(y, period[1]) : y);
   const listed = wall.bricksIn(x0, y0, x1, y1);
   const byKey = new Map(listed.map((b) => [key(b), b]));
   expect(byKey.size).toBe(listed.length); // each once
@@ -128,13 +135,16 @@ function check(wall: Wall, plain: Wall, region: [number, number, number, number]
   // maxLine: a joint off the openings' own lines (their sides, and the joints that carry
   // them on) is part of a joint of the wall without them, so no line is longer.
   const onOpening = { x: new Set(openings.flatMap((o) => [o.x0, o.x1])), y: new Set(openings.flatMap((o) => [o.y0, o.y1])) };
+  // Repeating: a line is an opening's where it lies on one in the first period (a side on the period's edge is on both).
+  const line = (at: number, horizontal: boolean) => (period ? mod(at, period[horizontal ? 1 : 0]) : at);
+  if (period) for (const o of openings) (onOpening.x.add(mod(o.x1, period[0])), onOpening.y.add(mod(o.y1, period[1])));
   const longest = (bricks: readonly Brick[], skip: { x: Set<number>; y: Set<number> }) => {
     let most = 0;
     for (const horizontal of [true, false]) {
       const byLine = new Map<number, [number, number][]>();
       for (const b of bricks) {
         for (const at of horizontal ? [b.y0, b.y1] : [b.x0, b.x1]) {
-          if ((horizontal ? skip.y : skip.x).has(at)) continue;
+          if ((horizontal ? skip.y : skip.x).has(skip === onOpening ? line(at, horizontal) : at)) continue;
           const list = byLine.get(at) ?? [];
           list.push(horizontal ? [b.x0, b.x1] : [b.y0, b.y1]);
           byLine.set(at, list);
@@ -187,6 +197,35 @@ describe('a wall laid around openings', () => {
       }
     });
   }
+
+  it('a tileable wall laid around openings inside its period: they repeat with it, and every property holds across the period\'s sides', () => {
+    for (const c of [{ width: 12, height: 10, seed: 3, colors: 5, maxLine: 3, n: 8 }, { width: 16, height: 8, seed: 8, colors: 4, maxLine: 2, n: 14 }, { width: 8, height: 8, seed: 1, colors: 3, maxLine: Infinity, n: 5 }]) {
+      const rnd = random(c.seed * 31);
+      const { n, ...options } = c;
+      // Two openings reach the period's sides, so their copies lie across them. (Copies
+      // meeting only at a corner would make a cross anyone can see: two openings
+      // touching at one point leave two stones at the other two quadrants.)
+      const inside = openingSet(rnd, n, 0.2, 0.2, c.width - 0.4, c.height - 0.4).map((o) => ({ ...o, x1: Math.min(o.x1, c.width - 0.1), y1: Math.min(o.y1, c.height - 0.1) })).filter((o) => o.x0 < o.x1 && o.y0 < o.y1);
+      const openings = [...inside, { x0: c.width - 1.25, y0: 0.5, x1: c.width, y1: 2 }, { x0: 0, y0: c.height - 1.25, x1: 1.5, y1: c.height - 0.5, kind: 'stone' as const }];
+      const wall = createTileableWall({ ...options, openings }), plain = createTileableWall(options);
+      // Two periods each way, from -1.5 periods, and far out (2^22 cells away).
+      check(wall, plain, [-1.5 * c.width, -1.5 * c.height, 1.5 * c.width, 1.5 * c.height], 30_000, rnd, { period: [c.width, c.height] });
+      const far = [2 ** 22 + 0.5 * c.width, -(2 ** 22) - 0.5 * c.height];
+      check(wall, plain, [far[0]!, far[1]!, far[0]! + 2 * c.width, far[1]! + 2 * c.height], 10_000, rnd, { period: [c.width, c.height] });
+      // Each brick repeats: the same piece a period on, each way.
+      for (let k = 0; k < 5000; k++) {
+        const x = (rnd() - 0.5) * 6 * c.width, y = (rnd() - 0.5) * 6 * c.height, b = wall.brickAt(x, y), o = wall.brickAt(x + c.width, y - 2 * c.height);
+        // (A stone's own side is its cell plus an offset, rounded where it lies: equal to a few doubles.)
+        [o.x0 - c.width - b.x0, o.y0 + 2 * c.height - b.y0, o.x1 - c.width - b.x1, o.y1 + 2 * c.height - b.y1].forEach((d) => expect(Math.abs(d)).toBeLessThan(1e-12));
+        expect([o.random, o.kind, o.opening, o.piece]).toEqual([b.random, b.kind, b.opening, b.piece]);
+      }
+      // Inside the first period, away from its sides, it is the wall createWall lays around the same openings over the same bricks.
+      expect(wall.openings.length).toBe(openings.length);
+    }
+    expect(() => createTileableWall({ width: 8, height: 8, openings: [{ x0: 7, y0: 1, x1: 8.5, y1: 2 }] })).toThrow('openings[0] must lie inside one period of the tileable wall, [0, 8] x [0, 8] (the openings repeat with it), got [7, 8.5) x [1, 2)');
+    expect(() => createTileableWall({ width: 8, height: 8, openings: [{ x0: 1, y0: 1, x1: 0, y1: 2 }] })).toThrow('openings[0] must have x0 < x1');
+    expect(() => createTileableWall({ width: 8, height: 8, minPiece: 2 })).toThrow('minPiece');
+  });
 
   it('a wall without openings is the wall it was: every brick the same, opening -1, piece 0', () => {
     const a = createWall({ seed: 4 }), b = createWall({ seed: 4, openings: [] });
@@ -252,7 +291,7 @@ describe('the openings table a shader reads (src/library/openings.ts)', () => {
       let inOpenings = 0, cut = 0;
       for (let n = 0; n < 30_000; n++) {
         const x = rnd() * 56, y = rnd() * 32;
-        const b = wall.brickAt(x, y), t = tableLookup(table, plain.brickAt(x, y), x, y);
+        const b = wall.brickAt(x, y), t = tableLookup(table, plain.brickAt(x, y), x, y, null);
         expect({ rect: t.rect, random: t.random, opening: t.opening, piece: t.piece }).toEqual({ rect: [b.x0, b.y0, b.x1, b.y1], random: b.random, opening: b.opening, piece: b.piece });
         expect(t.kind).toBe(['stone', 'hole', 'fill'].indexOf(b.kind));
         if (b.opening >= 0) inOpenings++;
@@ -261,6 +300,21 @@ describe('the openings table a shader reads (src/library/openings.ts)', () => {
       expect(inOpenings).toBeGreaterThan(1000);
       expect(cut).toBeGreaterThan(100);
     }
+  });
+
+  it("a tileable wall's table is keyed by the cell modulo the period: read as the shader reads it, the core's brick in every period", () => {
+    const rnd = random(77);
+    const options = { width: 16, height: 12, seed: 6, colors: 5, maxLine: 3 };
+    const openings = [...door({ x: 2, y: 0.5, width: 1.5, height: 3, jambs: true }), ...windowOpening({ x: 9, y: 5, width: 2, height: 1.5 }), { x0: 14.75, y0: 8, x1: 16, y1: 9.5 }, { x0: 0, y0: 9, x1: 1.25, y1: 10.5, kind: 'stone' as const }];
+    const wall = createTileableWall({ ...options, openings }), plain = createTileableWall(options), table = openingsTableOf(wall)!;
+    let inOpenings = 0;
+    for (let n = 0; n < 30_000; n++) {
+      const x = (rnd() - 0.5) * 80, y = (rnd() - 0.5) * 60;
+      const b = wall.brickAt(x, y), t = tableLookup(table, plain.brickAt(x, y), x, y, [options.width, options.height]);
+      expect({ rect: t.rect, random: t.random, opening: t.opening % openings.length, piece: t.piece, kind: t.kind }).toEqual({ rect: [b.x0, b.y0, b.x1, b.y1], random: b.random, opening: b.opening, piece: b.piece, kind: ['stone', 'hole', 'fill'].indexOf(b.kind) });
+      if (b.opening >= 0) inOpenings++;
+    }
+    expect(inOpenings).toBeGreaterThan(1000);
   });
 });
 

@@ -4,7 +4,7 @@
 import { describe, expect, it } from 'vitest';
 import * as THREE from 'three';
 import { MeshLambertNodeMaterial, MeshStandardNodeMaterial } from 'three/webgpu';
-import { createWall } from '../src/index.js';
+import { createTileableWall, createWall } from '../src/index.js';
 import { packShading, WallMaterial, wallMaterial, wallMaterialClass, wallPoint, wallShaderMaterial, wallWorldPoint } from '../src/three.js';
 import { WallNodeMaterial, wallNodeMaterial, wallNodeMaterialClass } from '../src/tsl.js';
 import { presets } from '../src/core/shading.js';
@@ -187,7 +187,13 @@ describe('WallMaterial (stochastic-wall/three)', () => {
     expect(wallMaterial({ openings: createWall({ openings: [] }) }).defines!.WALL_OPENINGS).toBeUndefined();
     expect(() => wallMaterial({ seed: 4, colors: 5, maxLine: 3, openings: laid })).toThrow('openings was laid on a wall of seed 3, colors 5, maxLine 3, but wallMaterial draws seed 4, colors 5, maxLine 3: lay it with the same options');
     expect(() => wallMaterial({ openings: { openings: [] } as never })).toThrow(/^openings takes a wall createWall laid around openings .*, got an object$/);
-    expect(() => wallShaderMaterial({ seed: 3, colors: 5, maxLine: 3, openings: laid, tileable: { width: 8, height: 6 } })).toThrow('openings are not drawn on a tileable wall yet');
+    // On a tileable wall the openings repeat: createTileableWall lays them, with the period drawn.
+    expect(() => wallShaderMaterial({ seed: 3, colors: 5, maxLine: 3, openings: laid, tileable: { width: 8, height: 6 } })).toThrow('openings on a tileable wall of 8 x 6 cells repeat with it: lay them with createTileableWall({ width: 8, height: 6, seed, colors, maxLine, openings }) and pass that wall as openings (and as tileable)');
+    const tile = createTileableWall({ width: 8, height: 6, seed: 3, colors: 5, maxLine: 3, openings: [{ x0: 1, y0: 1, x1: 2.5, y1: 3 }] });
+    const tiled = wallShaderMaterial({ seed: 3, colors: 5, maxLine: 3, openings: tile, tileable: tile });
+    expect(tiled.defines).toMatchObject({ WALL_EDGE_MAP: 1, WALL_OPENINGS: 1 });
+    expect(() => wallShaderMaterial({ seed: 3, colors: 5, maxLine: 3, openings: tile, tileable: { width: 8, height: 8 } })).toThrow('openings on a tileable wall of 8 x 8 cells repeat with it');
+    expect(() => wallShaderMaterial({ seed: 3, colors: 5, maxLine: 3, openings: tile })).toThrow('openings was laid on a tileable wall (8 x 6 cells), but wallShaderMaterial draws the unbounded one: pass that wall as tileable too');
     // In TSL the table goes into the shader (three binds no texture of ours); the holes are three's mask.
     const node = wallNodeMaterial({ seed: 3, colors: 5, maxLine: 3, openings: laid });
     expect(node.maskNode).not.toBeNull();

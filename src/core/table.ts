@@ -8,10 +8,11 @@
  */
 import type { Brick } from './brick.js';
 
-/** What the table is made from: the wall laid around openings, and the same wall without them. */
+/** What the table is made from: the wall laid around openings, the same wall without them, and a tileable wall's period (cells; null: none). */
 interface Walls {
   readonly laid: { readonly openings: readonly { x0: number; y0: number; x1: number; y1: number }[]; bricksIn(x0: number, y0: number, x1: number, y1: number): Brick[] };
   readonly plain: { forEachBrickIn(x0: number, y0: number, x1: number, y1: number, visit: (b: Brick) => void): number };
+  readonly period: readonly [number, number] | null;
 }
 
 /** Texels a row of the table's texture holds (the shader's `k & 1023`, `k >> 10`). */
@@ -47,23 +48,31 @@ const KIND = { stone: 0, hole: 1, fill: 2 } as const;
  * texel, entries) and its entries, two texels each: the rectangle relative to the cell
  * (a side that is the stone's own as -OWN or +OWN), then (random, kind, opening, piece).
  */
-export function buildTable({ laid: wall, plain }: Walls): OpeningsTable {
+export function buildTable({ laid: wall, plain, period }: Walls): OpeningsTable {
+  // A tileable wall's openings repeat with it: its bricks are keyed by their cell modulo the
+  // period (the shader reduces its brick's cell as its edge map does), and a brick met
+  // across the period's side from both ends is one brick.
+  const mod = (v: number, m: number) => v - Math.floor(v / m) * m;
+  const keyOf = (b: Brick): [number, number] => (period ? [mod(b.i, period[0]), mod(b.j, period[1])] : [b.i, b.j]);
   const cells = new Map<string, Brick>();
   for (const o of wall.openings) {
     if (!(o.x0 < o.x1 && o.y0 < o.y1)) continue;
     // In pieces of at most 1024 x 1024 cells: what a region form takes.
     for (let x = o.x0; x < o.x1; x += 1024) {
       for (let y = o.y0; y < o.y1; y += 1024) {
-        plain.forEachBrickIn(x, y, Math.min(o.x1, x + 1024), Math.min(o.y1, y + 1024), (b) => void cells.set(`${b.i},${b.j}`, { ...b }));
+        plain.forEachBrickIn(x, y, Math.min(o.x1, x + 1024), Math.min(o.y1, y + 1024), (b) => {
+          const k = keyOf(b).join();
+          if (!cells.has(k)) cells.set(k, { ...b });
+        });
       }
     }
   }
-  const entries: { i: number; j: number; items: Brick[]; raw: Brick }[] = [];
+  const entries: { i: number; j: number; key: [number, number]; items: Brick[]; raw: Brick }[] = [];
   for (const raw of cells.values()) {
     const here = wall.bricksIn(raw.x0, raw.y0, raw.x1, raw.y1);
     const parts = here.filter((b) => b.opening >= 0 && b.kind !== 'fill').sort((a, b) => b.id - a.id);
     const pieces = here.filter((b) => (b.opening < 0 || b.kind === 'fill') && b.i === raw.i && b.j === raw.j).sort((a, b) => a.piece - b.piece);
-    entries.push({ i: raw.i, j: raw.j, items: [...parts, ...pieces], raw });
+    entries.push({ i: raw.i, j: raw.j, key: keyOf(raw), items: [...parts, ...pieces], raw });
   }
   let slots = 2;
   while (slots < 2 * entries.length) slots *= 2;
@@ -72,10 +81,10 @@ export function buildTable({ laid: wall, plain }: Walls): OpeningsTable {
   const data = new Float32Array(4 * TABLE_WIDTH * height);
   let next = slots, probes = 1;
   for (const e of entries) {
-    let s = tableSlot(e.i, e.j, slots), n = 1;
+    let s = tableSlot(e.key[0], e.key[1], slots), n = 1;
     while (data[4 * s + 3] !== 0) (s = (s + 1) & (slots - 1)), n++;
     probes = Math.max(probes, n);
-    data.set([e.i, e.j, next, e.items.length], 4 * s);
+    data.set([e.key[0], e.key[1], next, e.items.length], 4 * s);
     for (const b of e.items) {
       const clamp = (v: number) => Math.max(-FAR, Math.min(FAR, v));
       // A piece of this stone: a side that is the stone's own is written as OWN.
@@ -93,15 +102,16 @@ export function buildTable({ laid: wall, plain }: Walls): OpeningsTable {
 
 /**
  * The brick at (x, y) as a shader reads the table: the wall's brick before openings
- * (`raw`), then the first entry of its cell that holds the point; the brick itself
- * where its cell has none. For tests: the same steps as shaders/brick.glsl's wallLaid.
+ * (`raw`), then the first entry of its cell (modulo a tileable wall's `period`) that
+ * holds the point; the brick itself where its cell has none. For tests: the same steps as shaders/brick.glsl's wallLaid.
  */
-export function tableLookup(t: OpeningsTable, raw: Brick, x: number, y: number): { rect: [number, number, number, number]; random: number; kind: number; opening: number; piece: number } {
+export function tableLookup(t: OpeningsTable, raw: Brick, x: number, y: number, period: readonly [number, number] | null): { rect: [number, number, number, number]; random: number; kind: number; opening: number; piece: number } {
   const d = t.data;
-  let s = tableSlot(raw.i, raw.j, t.slots), entry = -1;
+  const [ki, kj] = period ? [raw.i - Math.floor(raw.i / period[0]) * period[0], raw.j - Math.floor(raw.j / period[1]) * period[1]] : [raw.i, raw.j];
+  let s = tableSlot(ki, kj, t.slots), entry = -1;
   for (let n = 0; n < t.probes; n++) {
     if (d[4 * s + 3] === 0) break;
-    if (d[4 * s] === raw.i && d[4 * s + 1] === raw.j) {
+    if (d[4 * s] === ki && d[4 * s + 1] === kj) {
       entry = s;
       break;
     }

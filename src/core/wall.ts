@@ -97,7 +97,7 @@ const checkCell = (name: string, value: unknown) => checkInteger(name, value, -C
 const checkPoint = (name: string, value: unknown) => checkBelow(name, value, COORD_LIMIT);
 
 /** How many cells [x0, x1) x [y0, y1) meets, each bound checked; RangeError when it is not a region or meets more than REGION_CELLS. */
-function checkRegion(what: string, x0: unknown, y0: unknown, x1: unknown, y1: unknown): number {
+export function checkRegion(what: string, x0: unknown, y0: unknown, x1: unknown, y1: unknown): number {
   const a = checkPoint('x0', x0), b = checkPoint('y0', y0), c = checkPoint('x1', x1), d = checkPoint('y1', y1);
   if (c < a || d < b) throw new RangeError(`${what} needs x0 <= x1 and y0 <= y1, got [${a}, ${c}) x [${b}, ${d})`);
   // An empty region (x0 == x1 or y0 == y1) meets no cell.
@@ -124,6 +124,11 @@ function brickArrays(p: BrickParams, x0: number, y0: number, x1: number, y1: num
 function laidArrays(p: BrickParams, l: Laid, wallAt: WallAt, x0: number, y0: number, x1: number, y1: number): BrickArrays {
   const all: Brick[] = [];
   scanLaid(p, l, wallAt, x0, y0, x1, y1, (b) => all.push({ ...b }));
+  return arraysOf(all);
+}
+
+/** Bricks of a wall laid around openings as columns, with their opening, piece and kind. */
+export function arraysOf(all: readonly Brick[]): BrickArrays {
   const a = brickColumns(all.length), opening = new Int32Array(all.length), piece = new Int32Array(all.length), kind = new Uint8Array(all.length);
   all.forEach((b, k) => {
     a.x0[k] = b.x0;
@@ -198,6 +203,12 @@ export function wallWithTable(options: CreateWallOptions | undefined, tableBits?
 
 /** The openings' table of each wall laid around openings, made when first asked for (openingsTableOf). */
 const tables = /* @__PURE__ */ new WeakMap<object, () => OpeningsTable>();
+
+/** Makes `make` the openings' table of `wall` (a tileable wall laid around openings, tileable/laid.ts), built when first asked for. */
+export function tableOf(wall: Wall, make: () => OpeningsTable): void {
+  let table: OpeningsTable | null = null;
+  tables.set(wall, () => (table ??= make()));
+}
 
 /** The table a shader reads the openings of `wall` from (core/table.ts), made once; null for a wall without openings or not createWall's. */
 export function openingsTableOf(wall: unknown): OpeningsTable | null {
@@ -317,7 +328,7 @@ export function wallFrom(seed: number, colors: number, maxLine: number, p: Brick
   };
   if (laid) {
     let table: OpeningsTable | null = null;
-    tables.set(wall, () => (table ??= buildTable({ laid: wall, plain: wallFrom(seed, colors, maxLine, p) })));
+    tables.set(wall, () => (table ??= buildTable({ laid: wall, plain: wallFrom(seed, colors, maxLine, p), period: null })));
   }
   return wall;
 }

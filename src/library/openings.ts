@@ -16,11 +16,12 @@ export interface Laid {
 }
 
 /**
- * The laid wall `given` (null, or a wall laid around no openings: none) for `who` drawing `wall`'s seed, colors and maxLine, with its table; `kept` when it is
+ * The laid wall `given` (null, or a wall laid around no openings: none; on a tileable
+ * wall, createTileableWall's with its period) for `who` drawing `wall`'s seed, colors and maxLine, with its table; `kept` when it is
  * that wall again. TypeError for what is not a laid wall, RangeError for one of other
- * options or on a tileable wall.
+ * options or of another period.
  */
-export function openingsOption(given: unknown, kept: Laid | null, wall: { seed: number; colors: number; maxLine: number }, tileable: boolean, who: string): Laid | null {
+export function openingsOption(given: unknown, kept: Laid | null, wall: { seed: number; colors: number; maxLine: number }, tileable: { width: number; height: number } | null, who: string): Laid | null {
   if (given === null || given === undefined) return null;
   const w = given as Wall;
   const table = openingsTableOf(w);
@@ -31,7 +32,13 @@ export function openingsOption(given: unknown, kept: Laid | null, wall: { seed: 
     throw new RangeError(`openings was laid on a wall of seed ${w.seed}, colors ${w.colors}, maxLine ${w.maxLine}, but ${who} draws seed ${wall.seed}, colors ${wall.colors}, maxLine ${wall.maxLine}: lay it with the same options`);
   }
   if (!table) return null;
-  if (tileable) throw new RangeError('openings are not drawn on a tileable wall yet: set tileable or openings to null');
+  // A tileable wall's openings repeat with it: they are laid by createTileableWall, with its period.
+  const period = w as unknown as { width?: unknown; height?: unknown; blocks?: unknown };
+  const repeats = period.blocks instanceof Int8Array;
+  if (tileable && !(repeats && period.width === tileable.width && period.height === tileable.height)) {
+    throw new RangeError(`openings on a tileable wall of ${tileable.width} x ${tileable.height} cells repeat with it: lay them with createTileableWall({ width: ${tileable.width}, height: ${tileable.height}, seed, colors, maxLine, openings }) and pass that wall as openings (and as tileable)`);
+  }
+  if (!tileable && repeats) throw new RangeError(`openings was laid on a tileable wall (${formatValue(period.width)} x ${formatValue(period.height)} cells), but ${who} draws the unbounded one: pass that wall as tileable too`);
   return kept?.wall === w ? kept : { wall: w, table };
 }
 

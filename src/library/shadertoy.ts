@@ -52,7 +52,7 @@ const LIBRARY_LINE = '#include <shading>';
 
 /** The openings' table of `o.openings` as GLSL constants (openingsGlsl), for a snippet that binds no texture; empty without openings. */
 function tableConstants(o: ShaderToySettings): string {
-  const laid = openingsOption(o.openings, null, o, false, 'the ShaderToy snippet');
+  const laid = openingsOption(o.openings, null, o, null, 'the ShaderToy snippet');
   const table = constantTable(laid?.table ?? null, 'the ShaderToy snippet');
   return table ? `// The openings this wall is laid around (docs/OPENINGS.md), as stochastic-wall's table: ${table.texels} texels.\n${openingsGlsl(table)}` : '';
 }

@@ -38,7 +38,7 @@ export interface WallMaterialOptions extends WallOptions {
   samples?: number | undefined;
   /** Most probes along a footprint seen at an angle, an integer in [1, 16] (1: its bounding box); default 8. */
   anisotropy?: number | undefined;
-  /** Draw this wall laid around openings (createWall's with `openings`, of the seed, colors and maxLine in force: its holes discarded, its pieces drawn as the core cuts them; default null. Not with `tileable`. */
+  /** Draw this wall laid around openings (createWall's with `openings`, of the seed, colors and maxLine in force: its holes discarded, its pieces drawn as the core cuts them; default null. With `tileable`, createTileableWall's wall of that period, laid around openings that repeat with it. */
   openings?: Wall | null | undefined;
 }
 
@@ -125,7 +125,7 @@ export function materialSettings(what: string, options: WallMaterialOptions | un
     sharpness,
     shading: packShading(look),
     period,
-    openings: openingsOption(o.openings, null, w, period !== null, what),
+    openings: openingsOption(o.openings, null, w, period, what),
     defines: { ...compiledDefines(compiledFor({ maxLine: w.maxLine, shading: look, antialias, samples })), WALL_ANISOTROPY: anisotropy },
   };
 }

@@ -161,7 +161,15 @@ export function readQuery(query: string): { state: PlaygroundState; notices: str
   for (const name of MAIN) attempt(name, () => (out[name] = readers[name](q.get(name)!)));
   attempt('tileable', () => (out.tileable = readPeriod(q.get('tileable')!)));
   attempt('antialias', () => (out.antialias = readSwitch('antialias', q.get('antialias')!)));
-  attempt('openings', () => (out.openings = readOpenings(q.get('openings')!)));
+  attempt('openings', () => {
+    const list = readOpenings(q.get('openings')!);
+    // On a tileable wall the openings repeat with its period: each must lie inside it.
+    const t = out.tileable as PlaygroundState['tileable'];
+    list.forEach((o, k) => {
+      if (t && !(o.x >= 0 && o.y >= 0 && o.x + o.width <= t.width && o.y + o.height <= t.height)) throw new RangeError(`openings[${k}] must lie inside one period of the tileable wall, [0, ${t.width}] x [0, ${t.height}] (the openings repeat with it)`);
+    });
+    out.openings = list;
+  });
   let shading = presets[out.preset as PresetName];
   for (const f of SHADING_FIELDS) attempt(f.name, () => (shading = readShadingField(f.name, q.get(f.name)!, shading)));
   out.shading = shading;

@@ -4,13 +4,13 @@
 // tileable period waits for the period's worker. Once in force it is recorded for undo
 // and redo, written to the URL, and every part of the page that shows it is told.
 import { createWall, type Wall } from '../core/wall.js';
-import { wallOfPeriod } from '../tileable/wall.js';
+import { laidWallOfPeriod, wallOfPeriod } from '../tileable/wall.js';
 import { periodIs, type Period } from '../tileable/period.js';
 import type { WallRenderer, WallRendererOptions } from '../render/renderer.js';
 import { say } from './dom.js';
 import { writeQuery, type PlaygroundState } from './params.js';
 import { createUndo } from './undo.js';
-import { laidWall } from './openings.js';
+import { laidOpenings, laidWall } from './openings.js';
 import type { PeriodBuilder } from './workers.js';
 
 /** The state in force, the wall it draws, and the way to change them. */
@@ -63,10 +63,19 @@ export function createStore(initial: PlaygroundState, parts: StoreParts): Store 
   let period: Period | null = null;
   /** True when `s` asks for no period, or for the one built. */
   const periodFits = (s: PlaygroundState): boolean => s.tileable === null || (period !== null && periodIs(period, { ...s.tileable, seed: s.seed, colors: s.colors, maxLine: s.maxLine }));
-  const wallOf = (s: PlaygroundState): Wall => (s.tileable && period ? wallOfPeriod(period) : laidWall(s) ?? createWall({ seed: s.seed, colors: s.colors, maxLine: s.maxLine }));
+  /** The tileable wall laid around the openings last, for its period and list: laid again only when either changes. */
+  let tiled: { period: Period; openings: PlaygroundState['openings']; wall: Wall } | null = null;
+  /** The wall laid around `s`'s openings (once per list; on a tileable wall, repeating with its period), or null for none. */
+  const laidOf = (s: PlaygroundState): Wall | null => {
+    if (!(s.tileable && period)) return laidWall(s);
+    if (s.openings.length === 0) return null;
+    if (tiled?.period !== period || tiled.openings !== s.openings) tiled = { period, openings: s.openings, wall: laidWallOfPeriod(period, laidOpenings(s.openings)) };
+    return tiled.wall;
+  };
+  const wallOf = (s: PlaygroundState): Wall => laidOf(s) ?? (s.tileable && period ? wallOfPeriod(period) : createWall({ seed: s.seed, colors: s.colors, maxLine: s.maxLine }));
   let wall = wallOf(state);
   // The wall laid around the openings (laid once per list): the renderer's table is made from it.
-  const options = (s: PlaygroundState): WallRendererOptions => ({ ...rendererOptions(s, period), openings: laidWall(s) });
+  const options = (s: PlaygroundState): WallRendererOptions => ({ ...rendererOptions(s, period), openings: laidOf(s) });
   const shows: ((s: PlaygroundState) => void)[] = [];
 
   // Undo and redo (undo.ts): a step per change of the wall or the look, a gesture's burst

@@ -64,7 +64,8 @@ export interface WallRendererOptions {
   /**
    * Draw a wall laid around openings (docs/OPENINGS.md): `createWall({ seed, colors,
    * maxLine, openings })` with the options in force, every brick the core's piece
-   * there, the holes in `holeColor`; null: none (the default). Not with `tileable`.
+   * there, the holes in `holeColor`; null: none (the default). With `tileable`, the wall
+   * createTileableWall laid around openings with that period, which repeat with it.
    */
   openings?: Wall | null | undefined;
   /** What an opening's hole shows, [r, g, b, a] in [0, 1]; default [0, 0, 0, 0]: transparent, the page behind shows through. */
@@ -157,7 +158,7 @@ function settle(what: string, base: Settings, options: WallRendererOptions | und
   if (!(typeof resolution === 'number' && resolution >= RESOLUTION_MIN && resolution <= 1)) throw new RangeError(`resolution must be a number in [${RESOLUTION_MIN}, 1], got ${formatValue(resolution)}`);
   const tileable = tileableOption(o.tileable, base.tileable, wall, 'the renderer');
   const holeColor = o.holeColor === undefined ? base.holeColor : (Object.freeze(checkUnitArray('holeColor', o.holeColor, 4, '[r, g, b, a], four numbers in [0, 1]')) as unknown as Settings['holeColor']);
-  return [{ ...wall, view, samples, antialias, shading: shadingOption(o.shading, base.shading), toneMap, stampMap, tileable, resolution, openings: openingsOption(o.openings === undefined ? (base.openings?.wall ?? null) : o.openings, base.openings, wall, tileable !== null, 'the renderer'), holeColor }, o];
+  return [{ ...wall, view, samples, antialias, shading: shadingOption(o.shading, base.shading), toneMap, stampMap, tileable, resolution, openings: openingsOption(o.openings === undefined ? (base.openings?.wall ?? null) : o.openings, base.openings, wall, tileable, 'the renderer'), holeColor }, o];
 }
 
 /** `image` when it is something WebGL can upload (an image, a canvas, a bitmap, image data or a video frame). */
