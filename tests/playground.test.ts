@@ -41,6 +41,8 @@ const state = fc.record({
   }), { maxLength: 4 }),
 }).map(({ mortarWidth, color, weights, ...s }): PlaygroundState => ({
   ...s,
+  // On a tileable wall the openings lie inside its period (the URL refuses others).
+  openings: s.tileable ? s.openings.map((o) => ({ ...o, x: Math.abs(o.x) % 8, y: Math.abs(o.y) % 8, width: Math.min(o.width, 8), height: Math.min(o.height, 8) })) : s.openings,
   shading: { ...presets[s.preset], mortarWidth, mortarColor: color, palette: weights.map((weight, k) => ({ color: presets.castle.palette[k]!.color, weight })) },
 }));
 
