@@ -92,7 +92,8 @@ describe('README commands', () => {
     const md = readFileSync(join(dir, '..', 'gallery.md'), 'utf8');
     for (const p of pictures) expect(md).toContain(`(gallery/${p})`);
     expect(readFileSync(join(dir, 'preset-castle.png')).subarray(1, 4).toString()).toBe('PNG');
-  });
+    // About 100 s alone on the 2-core machine: room for a loaded one.
+  }, 300_000);
 
   it('npm run picture:openings draws the core\'s pieces around a door, two windows and a plaque', () => {
     const dir = mkdtempSync(join(tmpdir(), 'wall-openings-'));

@@ -17,9 +17,9 @@ export interface Laid {
 
 /**
  * The laid wall `given` (null, or a wall laid around no openings: none; on a tileable
- * wall, createTileableWall's with its period) for `who` drawing `wall`'s seed, colors and maxLine, with its table; `kept` when it is
- * that wall again. TypeError for what is not a laid wall, RangeError for one of other
- * options or of another period.
+ * wall, createTileableWall's with its period) for `who` drawing `wall`'s seed, colors
+ * and maxLine, with its table; `kept` when it is that wall again. TypeError for what is
+ * not a laid wall, RangeError for one of other options or of another period.
  */
 export function openingsOption(given: unknown, kept: Laid | null, wall: { seed: number; colors: number; maxLine: number }, tileable: { width: number; height: number } | null, who: string): Laid | null {
   if (given === null || given === undefined) return null;
