@@ -68,7 +68,7 @@ const vec4 wallOpeningsData[${table.texels}] = vec4[${table.texels}](
 ${tableTexels(table, (v) => `vec4(${v})`)});`;
 }
 
-/** Most texels a table written into a shader as a constant array may have (about 100 to 200 openings of a facade's kind): a longer array's shader takes too long to compile. */
+/** Most texels a table written into a shader as a constant array may have (about 100 to 200 openings of a facade's kind): 64 KB, the largest private array ANGLE (Chromium's WebGL) compiles; measured, 3,636 texels compile, 4,138 are refused (docs/OPENINGS.md). */
 export const CONSTANT_TABLE_MAX = 4096;
 
 /** `table` when it fits in a shader as a constant array (for `who`, which binds no texture); RangeError saying what to use instead. */
