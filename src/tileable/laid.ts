@@ -120,9 +120,10 @@ export function laidPeriodic(seed: number, colors: number, maxLine: number, p: B
       return at(x, y, out);
     },
     brick(i, j) {
-      plain.brick(i, j);
+      // The plain wall checks i and j (a RangeError naming them) and gives the record's fields.
+      const own = plain.brick(i, j);
       const X = shiftOf(i, width), Y = shiftOf(j, height);
-      return moved(base.brick(i - X, j - Y), X, Y, { ...plain.brick(i, j) });
+      return moved(base.brick(i - X, j - Y), X, Y, own);
     },
     bricksIn(x0, y0, x1, y1) {
       const out: Brick[] = [];
