@@ -15,10 +15,10 @@ declare global {
 const call = <T = any>(page: Page, name: string, ...args: unknown[]): Promise<T> =>
   page.evaluate(([name, args]) => (window.gamesTest[name as string] as (...a: unknown[]) => unknown)(...(args as unknown[])), [name, args] as const) as Promise<T>;
 
-// The same page and checks on the three installed (0.187) and on the oldest release the
+// The same page and checks on the three installed (0.188) and on the oldest release the
 // peer range names (0.160, as three-r160), the page bundled against it (e2e/bundle.ts).
 const RELEASES = [
-  { revision: '187', page: '/pages/games.html', three: null },
+  { revision: '188', page: '/pages/games.html', three: null },
   { revision: '160', page: '/compat/r160/games.html', three: 'node_modules/three-r160/build/three.module.js' },
 ] as const;
 
@@ -158,9 +158,13 @@ for (const release of RELEASES) test.describe(`three.js for games (three r${rele
         const r = await call<Compare>(page, 'bakedAgainstMaterial', shading, ambientOnly);
         console.log(`baked maps against wallMaterial, ${shading}, ${ambientOnly ? 'ambient light' : 'directional and ambient light'}: mean ${r.mean.toFixed(2)} / 255, ${(100 * r.share).toFixed(1)}% of pixels over 8 / 255`);
         // Under the ambient light alone they agree to 8-bit rounding; direct light shows
-        // the one difference: three's aoMap dims only ambient light, wallMaterial's occlusion all.
-        expect(r.mean).toBeLessThan(ambientOnly ? 0.5 : 2.5);
-        expect(r.share).toBeLessThan(ambientOnly ? 0.005 : 0.25);
+        // the one difference: three's aoMap dims only ambient light, wallMaterial's occlusion
+        // all. From r188 three's AmbientLight also reflects (its radiance through the
+        // specular BRDF), so the normal and roughness maps' 8 bits weigh in under it too:
+        // 0.46 / 255 castle, 1.37 magma, where r160 gives 0.2 (docs/THREE.md).
+        const reflects = Number(release.revision) >= 188;
+        expect(r.mean).toBeLessThan(ambientOnly ? (reflects ? 2 : 0.5) : 2.5);
+        expect(r.share).toBeLessThan(ambientOnly ? (reflects ? 0.05 : 0.005) : 0.25);
       }
     }
   });

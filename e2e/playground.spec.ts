@@ -8,6 +8,7 @@ import { readFileSync } from 'node:fs';
 import { createTileableWall, createWall, SHADING_FIELDS, presets } from '../src/index.js';
 import { decodePng, unzip } from '../tests/files.js';
 import { THUMB_CAMERA, THUMB_HEIGHT, THUMB_WIDTH } from '../src/playground/view.js';
+import { paletteWords, WORDS } from '../src/playground/words.js';
 
 declare global {
   interface Window {
@@ -63,7 +64,7 @@ const distinct = (digest: string) => Number(digest.split('/')[1]);
 const field = (page: Page, api: string) => page.locator(`#control-${api.replace(/\W+/g, '-')}`);
 const param = (page: Page, name: string) => new URL(page.url()).searchParams.get(name);
 
-test('loads with no console errors and draws a non-blank wall; every control has a label in words with its API name, and a description', async ({ page }) => {
+test('loads with no console errors and draws a non-blank wall; every control has a label in words, and a description ending with its API name', async ({ page }) => {
   const errors = await open(page);
   expect(distinct(await settled(page))).toBeGreaterThan(200);
   for (const [name, href] of [['three.js', '/examples/three/'], ['<stochastic-wall>', '/examples/element/'], ['WebGL2, no engine', '/examples/webgl2/'], ['WebGPU, no engine', '/examples/webgpu/']]) {
@@ -71,19 +72,21 @@ test('loads with no console errors and draws a non-blank wall; every control has
   }
   for (const name of ['seed', 'colors', 'maxLine', 'view', 'samples', 'tileable', 'x', 'y', 'scale', 'preset', ...SHADING_FIELDS.filter((f) => f.name !== 'palette').map((f) => f.name), 'palette 1 color', 'palette 1 weight']) {
     await expect(field(page, name), name).toHaveCount(1);
-    // Words first, the API name after in brackets ("brick-size variety (colors)").
-    const api = name.replace(/ \d+ (color|weight)$/, '');
-    await expect(field(page, name), name).toHaveAccessibleName(new RegExp(`^[a-z].* \\(${api}\\)$`));
+    // Words only; the API name ends the tooltip, for reading the URL and the code.
+    const m = / (\d+) (color|weight)$/.exec(name);
+    const words = m ? paletteWords(Number(m[1]), m[2] as 'color' | 'weight') : WORDS[name as keyof typeof WORDS];
+    await expect(field(page, name), name).toHaveAccessibleName(words.label);
+    await expect(field(page, name), name).toHaveAttribute('title', `${words.tip} (in the URL and the code: ${m ? 'palette' : name})`);
   }
-  await expect(field(page, 'colors')).toHaveAccessibleName('brick-size variety (colors)');
-  await expect(field(page, 'maxLine')).toHaveAccessibleName('longest straight joint (maxLine)');
+  await expect(field(page, 'colors')).toHaveAccessibleName('brick-size variety');
+  await expect(field(page, 'maxLine')).toHaveAccessibleName('longest straight joint');
   // Every visible control says what it does (and its unit) in a tooltip.
   const silent = await page.evaluate(() => Array.from(document.querySelectorAll<HTMLElement>('input, select, textarea, button')).filter((e) => e.offsetParent !== null && !e.title && !e.closest('[title]')).map((e) => e.outerHTML.slice(0, 80)));
   expect(silent).toEqual([]);
   // The debug views sit in a group of their own.
   expect(await field(page, 'view').locator('optgroup').evaluateAll((gs) => gs.map((g) => `${(g as HTMLOptGroupElement).label}: ${Array.from(g.children).map((o) => (o as HTMLOptionElement).value).join(' ')}`))).toEqual([
     'the wall: shaded albedo height normal roughness',
-    'debug: the tiling: orientation structure bricks uv distance',
+    'how it is built: orientation structure bricks uv distance',
   ]);
   const unlabelled = await page.evaluate(() => Array.from(document.querySelectorAll('input, select, textarea')).filter((e) => !(e as HTMLInputElement).labels?.length).map((e) => e.outerHTML));
   expect(unlabelled).toEqual([]);
@@ -140,12 +143,12 @@ test('each control changes the picture; bad text is reported and changes nothing
   await page.getByRole('button', { name: 'random seed' }).click();
   await changed('dice');
 
-  // Text is read strictly and refused with the API's message; the picture stays.
+  // Text is read strictly and refused with the API's message, naming the field as the panel does; the picture stays.
   for (const [name, text, message] of [
-    ['colors', '2', 'colors must be an integer in [3, 64], got 2'],
-    ['samples', '40', 'samples must be an integer in [1, 32], got 40'],
-    ['seed', '0x10', 'seed: "0x10" is not a decimal number'],
-    ['x', '9000000', 'x must be a finite number in (-8388608, 8388608), got 9000000'],
+    ['colors', '2', 'brick-size variety must be an integer in [3, 64], got 2'],
+    ['samples', '40', 'smoothing must be an integer in [1, 32], got 40'],
+    ['seed', '0x10', 'pattern: "0x10" is not a decimal number'],
+    ['x', '9000000', 'centre x must be a finite number in (-8388608, 8388608), got 9000000'],
   ] as const) {
     // At its field: the field is marked invalid and described by the message.
     const input = field(page, name);
@@ -285,7 +288,7 @@ test('the histogram of line lengths: the longest is at most n for each n tried, 
     await expect(figure.locator('svg line.limit')).toHaveCount(1);
     await expect(figure.locator('tbody tr')).toHaveCount(longest);
     await expect(figure.locator('tbody tr.over')).toHaveCount(0);
-    await expect(figure).toContainText(`≤ n = ${n}`);
+    await expect(figure).toContainText(`longest straight joint: ${longest} cells, within the limit of ${n}`);
   }
   await field(page, 'maxLine').selectOption('off');
   await expect(figure).toHaveAttribute('data-limit', 'off');
@@ -492,6 +495,69 @@ test('the SVG export parses, opens at its real size in mm, its bricks are the co
   expect(rects.map(([, , , , i, j]) => `${i},${j}`).sort()).toEqual(core.map((b) => `${b.i},${b.j}`).sort());
 });
 
+test('every word the panel shows is an artist\'s: no API name, no symbol of the paper, in the labels, the lists, the thumbnails and the readouts', async ({ page }) => {
+  await open(page, '?view=bricks&seed=11&x=-100.5&y=30&scale=24');
+  await page.getByLabel('exact figures in the inspector').check();
+  await page.mouse.move(450.5, 150.5);
+  await expect(page.locator('#inspector')).toContainText('random value');
+  await expect(page.locator('#thumbs button[data-drawn]')).toHaveCount(Object.keys(presets).length);
+  await expect(page.locator('#frame')).toContainText('a frame');
+  await expect(page.locator('#lines .summary')).toContainText('longest straight joint');
+  // Every text a reader sees: the panel's labels, legends, list entries, buttons and
+  // headings, the thumbnails, and the readouts (frame, inspector, line counts).
+  const words = await page.evaluate(() => {
+    const out: string[] = [];
+    const seen = (e: Element) => (e as HTMLElement).checkVisibility?.() ?? true;
+    for (const e of Array.from(document.querySelectorAll('label, legend, button, h1, h2, a, #frame, #inspector, #lines .summary, #lines text, #lines th, .hint, #backend'))) if (seen(e)) out.push((e as HTMLElement).innerText ?? e.textContent ?? '');
+    for (const s of Array.from(document.querySelectorAll('select'))) if (seen(s)) for (const o of Array.from(s.querySelectorAll('option, optgroup'))) out.push(o instanceof HTMLOptGroupElement ? o.label : o.textContent!);
+    return out.flatMap((t) => t.split('\n')).map((t) => t.trim()).filter(Boolean);
+  });
+  console.log(`the panel's words: ${[...new Set(words)].join(' | ')}`);
+  // Names of products are spelt as their makers spell them.
+  const api = words.map((t) => t.replace(/ShaderToy|WebGL2|WebGPU|OpenGL|DirectX/g, '')).filter((t) => /[a-z][A-Z]/.test(t) || /(^|[^\w-])n( |$|[=<>≤])/.test(t) || /\bcolors\b/.test(t) || /\((seed|colors|maxLine|samples|antialias|tileable|scale|preset|aspect|jitter|gradient|stamps|tilt|relief|glass|palette)\)/.test(t));
+  expect(api).toEqual([]);
+  for (const w of ['brick-size variety', 'longest straight joint', 'stained glass', 'stone colour 1', 'each stone a colour', 'no limit']) expect(words, w).toContain(w);
+  expect(words.some((t) => /^\d+ x \d+ px · [\d.]+ ms a frame \(/.test(t)), 'the frame readout').toBe(true);
+});
+
+test('the inspector follows the pointer: a zoom or a pan that brings another stone under it says that one, and leaving the wall clears it', async ({ page }) => {
+  await open(page, '?view=bricks&seed=11&x=-100.5&y=30&scale=24');
+  const wall = createWall({ seed: 11 });
+  const brickUnder = async (cx: number, cy: number) => {
+    const [x, y, scale] = ['x', 'y', 'scale'].map((k) => Number(param(page, k)));
+    return wall.brickAt(x! + (cx - 320) / scale!, y! + (200 - cy) / scale!);
+  };
+  const says = async (cx: number, cy: number) => {
+    const b = await brickUnder(cx, cy);
+    await expect(page.locator('#inspector')).toHaveAttribute('data-x0', String(b.x0));
+    await expect(page.locator('#inspector')).toHaveAttribute('data-y0', String(b.y0));
+    await expect(page.locator('#inspector')).toContainText(`its corner cell (${b.i}, ${b.j})`);
+    return b.id;
+  };
+  await page.mouse.move(600.5, 60.5);
+  const first = await says(600.5, 60.5);
+  // Zoom out about the centre (the key), then pan (the keys): the pointer stays where it was.
+  await page.locator('#wall').focus();
+  const ids = [first];
+  for (const key of ['-', '-', 'ArrowLeft', 'ArrowUp']) {
+    const scale = param(page, 'scale'), x = param(page, 'x'), y = param(page, 'y');
+    await page.keyboard.press(key);
+    await expect.poll(() => [param(page, 'scale'), param(page, 'x'), param(page, 'y')].join()).not.toBe([scale, x, y].join());
+    ids.push(await says(600.5, 60.5));
+  }
+  // Another stone came under the pointer on the way (so the inspector did not just stay).
+  expect(new Set(ids).size).toBeGreaterThan(2);
+  // Over the panel the pointer has left the wall: nothing is inspected or outlined.
+  await page.mouse.move(100, 100);
+  await expect(page.locator('#inspector')).toHaveText('hover or tap a brick');
+  await expect(page.locator('#outline')).toBeHidden();
+  expect(await page.locator('#inspector').evaluate((e) => Object.keys((e as HTMLElement).dataset))).toEqual([]);
+  // A change of the wall while it is away says nothing of a stone.
+  await field(page, 'seed').fill('12');
+  await settled(page);
+  await expect(page.locator('#inspector')).toHaveText('hover or tap a brick');
+});
+
 test("the hover inspector's brick is the core's brickAt at that point, said in words, outlined where the GPU drew it", async ({ page }) => {
   await open(page, '?view=bricks&seed=11&x=-100.5&y=30&scale=24');
   const wall = createWall({ seed: 11 });
@@ -523,10 +589,13 @@ test("the hover inspector's brick is the core's brickAt at that point, said in w
     await expect(page.locator('#inspector')).toContainText(`${sideNeighbours(b)} stones share a side with it`);
     // The ids only on request.
     await expect(page.locator('#inspector')).not.toContainText('random');
-    await page.getByLabel('ids in the inspector').check();
-    await expect(page.locator('#inspector')).toContainText(`random ${b.random}`);
+    // (The box is on the panel: the pointer goes back to the wall after it.)
+    await page.getByLabel('exact figures in the inspector').check();
+    await page.mouse.move(px + 0.5, py + 0.5);
+    await expect(page.locator('#inspector')).toContainText(`random value ${b.random}`);
     await expect(page.locator('#inspector')).toContainText(`id ${b.id}`);
-    await page.getByLabel('ids in the inspector').uncheck();
+    await page.getByLabel('exact figures in the inspector').uncheck();
+    await page.mouse.move(px + 0.5, py + 0.5);
     // Inside the outline the GPU drew one flat colour: that of the pixel under the pointer.
     const box = (await page.locator('#outline').boundingBox())!;
     // (CSS layout rounds to 1/64 pixel.)
@@ -542,6 +611,47 @@ test("the hover inspector's brick is the core's brickAt at that point, said in w
     expect(new Set(colours.inside)).toEqual(new Set([colours.pointer]));
     expect(colours.outside).not.toBe(colours.pointer);
   }
+});
+
+test('no main-thread task over 200 ms on a first load, three times, nor during the exports (PNG, SVG, material set, height map) at 1280 x 800', async ({ browser }) => {
+  test.setTimeout(240_000);
+  const tasks: string[] = [];
+  for (let load = 1; load <= 3; load++) {
+    const context = await browser.newContext({ viewport: { width: 1280, height: 800 }, acceptDownloads: true });
+    const page = await context.newPage();
+    // Every task from the navigation on (buffered: those before the observer too).
+    await page.addInitScript(() => {
+      const w = window as unknown as { tasks: number[] };
+      w.tasks = [];
+      new PerformanceObserver((list) => {
+        for (const e of list.getEntries()) w.tasks.push(Math.round(e.duration));
+      }).observe({ type: 'longtask', buffered: true });
+    });
+    const errors = await openPage(page, '/', () => Number(document.querySelector<HTMLCanvasElement>('#wall')?.dataset.frames ?? 0) > 0, { init: helpers });
+    // Loaded: the full frame, the thumbnails, the line counts.
+    await settled(page);
+    await expect(page.locator('#thumbs button[data-drawn]')).toHaveCount(Object.keys(presets).length);
+    await expect(page.locator('#lines')).toHaveAttribute('data-longest', /\d/);
+    await page.waitForTimeout(500);
+    const take = async (what: string) => {
+      const t = await page.evaluate(() => (window as unknown as { tasks: number[] }).tasks.splice(0));
+      tasks.push(`${what}: ${t.length ? t.join(', ') : 'none'} ms`);
+      return t;
+    };
+    expect(Math.max(0, ...(await take(`load ${load}`)))).toBeLessThanOrEqual(200);
+    if (load === 3) {
+      for (const [button, picture] of [['#export-png', 'view'], ['#export-svg', 'view'], ['#export-set', 'view'], ['#export-png', 'height']] as const) {
+        await page.locator('#export-picture').selectOption(picture);
+        await page.locator('#export-status').evaluate((e) => (e.textContent = ''));
+        await page.locator(button).click();
+        await expect(page.locator('#export-status')).toHaveText(/ MB in [\d.]+ s$/, { timeout: 120_000 });
+        expect(Math.max(0, ...(await take(`${button.slice(8)} of the ${picture}`)))).toBeLessThanOrEqual(200);
+      }
+    }
+    expect(errors).toEqual([]);
+    await context.close();
+  }
+  console.log(`long tasks: ${tasks.join('; ')}`);
 });
 
 test('a 10-step slider drag answers at once: no main-thread task over 400 ms, a reduced-resolution preview, then the full frame', async ({ browser }) => {
@@ -959,10 +1069,10 @@ test('a tileable wall: from the URL, counted, inspected, exported as one seamles
   // The inspector names the core's tileable brick.
   const tiles = createTileableWall({ width: 16, height: 12, seed: 5, maxLine: 3 });
   const b = tiles.brickAt(3.5 + (450.5 - 320) / 24, -1 + (400 - 150.5 - 200) / 24);
-  await page.getByLabel('ids in the inspector').check();
+  await page.getByLabel('exact figures in the inspector').check();
   await page.mouse.move(450.5, 150.5);
   await expect(page.locator('#inspector')).toContainText(`its corner cell (${b.i}, ${b.j})`);
-  await expect(page.locator('#inspector')).toContainText(`random ${b.random}`);
+  await expect(page.locator('#inspector')).toContainText(`random value ${b.random}`);
   // One period, 256 pixels wide: 192 high, and the same picture one period further on.
   await page.getByLabel('keep', { exact: true }).selectOption('period');
   await page.getByLabel('width', { exact: true }).fill('256');

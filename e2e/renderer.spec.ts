@@ -21,6 +21,7 @@ declare global {
       compiledCheck(): (boolean | string)[];
       polluted(): { same: boolean[]; errors: string[] };
       offscreen(): boolean;
+      floatAsync(): Promise<{ differ: number[]; nonZero: boolean; rejected: string[] }>;
     };
   }
 }
@@ -182,6 +183,16 @@ test('a reduced resolution draws each pixel as a canvas that small would, stretc
   const errors = await openRendererPage(page);
   const r = await page.evaluate(() => window.rendererTest.reducedResolution());
   expect(r).toEqual({ bad: { '1/2': 0, '1/4': 0 }, back: true, low: 0 });
+  expect(errors).toEqual([]);
+});
+
+test('renderTileFloatAsync reads back the floats renderTileFloat gives, without waiting on the page\'s thread; bad tiles reject', async ({ page }) => {
+  const errors = await openRendererPage(page);
+  expect(await page.evaluate(() => window.rendererTest.floatAsync())).toEqual({
+    differ: [0, 0, 0, 0],
+    nonZero: true,
+    rejected: ['RangeError: width must be an integer in [1, 16777216], got 0', 'Error: WallRenderer.renderTileFloatAsync: the renderer was disposed; create a new one, on a new canvas'],
+  });
   expect(errors).toEqual([]);
 });
 

@@ -10,7 +10,7 @@ declare global {
     tslTest: {
       ready: boolean;
       against(backend: string, options: object): Promise<Comparison>;
-      bakedNode(backend: string, shading: string, ambientOnly: boolean): Promise<{ mean: number; share: number; mipAgainstMeans: number; mipAgainstTexels: number }>;
+      bakedNode(backend: string, shading: string, ambientOnly: boolean): Promise<{ mean: number; share: number; lit: number; mipAgainstMeans: number; mipAgainstTexels: number }>;
       againstGame(backend: string, kind: string, options: object, base?: string): Promise<Comparison & { type: string; clone: number; cloneChanged: number; originalAfter: number; ownUniforms: boolean }>;
       bakesKept(backend: string): Promise<{ first: number; second: number; slices: number; differ: Record<string, number>; lost: string; lostAsync: string }>;
       programs(backend: string): Promise<{ firstDraw: number; afterUniforms: number; newFeatures: number; pictureChanged: number; fromScratch: number }>;
@@ -74,10 +74,14 @@ for (const backend of ['webgpu', 'webgl2']) {
     for (const shading of ['castle', 'magma']) {
       for (const ambientOnly of [false, true]) {
         const r = await page.evaluate(({ backend, shading, ambientOnly }) => window.tslTest.bakedNode(backend, shading, ambientOnly), { backend, shading, ambientOnly });
-        console.log(`${backend} baked maps against wallNodeMaterial, ${shading}, ${ambientOnly ? 'ambient light' : 'directional and ambient light'}: mean ${r.mean.toFixed(2)} / 255, ${(100 * r.share).toFixed(1)}% of pixels over 8 / 255; minified ${r.mipAgainstMeans.toFixed(1)} from the block means, ${r.mipAgainstTexels.toFixed(1)} for single texels`);
-        // As on WebGLRenderer (e2e/games.spec.ts): to 8-bit rounding under ambient light; three's aoMap dims only that.
-        expect(r.mean).toBeLessThan(ambientOnly ? 0.5 : 2.5);
-        expect(r.share).toBeLessThan(ambientOnly ? 0.005 : 0.25);
+        console.log(`${backend} baked maps against wallNodeMaterial, ${shading}, ${ambientOnly ? 'ambient light' : 'directional and ambient light'}: mean ${r.mean.toFixed(2)} / 255 (lit ${r.lit.toFixed(0)} / 255), ${(100 * r.share).toFixed(1)}% of pixels over 8 / 255; minified ${r.mipAgainstMeans.toFixed(1)} from the block means, ${r.mipAgainstTexels.toFixed(1)} for single texels`);
+        // Under ambient light, near 8-bit rounding; three's aoMap dims only that. Since r188
+        // three's AmbientLight also reflects (its radiance / pi through the specular BRDF), so
+        // the normal and roughness maps' 8 bits weigh in: 0.46 / 255 castle, 1.37 magma (its
+        // smooth glowing stones), where r187 gave 0.2 (docs/THREE.md).
+        expect(r.lit).toBeGreaterThan(40);
+        expect(r.mean).toBeLessThan(ambientOnly ? 2 : 2.5);
+        expect(r.share).toBeLessThan(ambientOnly ? 0.05 : 0.25);
         expect(r.mipAgainstMeans).toBeLessThan(r.mipAgainstTexels / 2);
       }
     }

@@ -521,4 +521,29 @@ function facade(x: number, y: number): OpeningOptions[] {
   ];
 }
 
-Object.assign(window, { rendererTest: { facade, polluted, views, seams, badInput, attacks, disposeLoop, lostBeforeEvent, smallBuffer, reducedResolution, compiledCheck, offscreen, ready: true } });
+/**
+ * renderTileFloatAsync against renderTileFloat: the same floats for tiles of a height map
+ * and of the lit view (three reads in flight at once, each its own tile); a bad tile and a
+ * disposed renderer reject with the messages the others throw.
+ */
+async function floatAsync(): Promise<{ differ: number[]; nonZero: boolean; rejected: string[] }> {
+  const c = document.createElement('canvas');
+  const r = createWallRenderer(c, { seed: 6, maxLine: 3, view: 'height' });
+  r.resize(32, 24);
+  const camera = { x: -3.25, y: 7.5, scale: 16 };
+  const tiles = [{ width: 96, height: 48, x: 0, y: 0 }, { width: 96, height: 48, x: 64, y: 24 }, { width: 96, height: 48, x: 32, y: 0 }];
+  const pending = tiles.map((t) => r.renderTileFloatAsync(camera, t));
+  const late = await Promise.all(pending);
+  const now = tiles.map((t) => r.renderTileFloat(camera, t));
+  const differ = late.map((a, k) => a.reduce((n, v, i) => n + +(v !== now[k]![i]), 0));
+  r.set({ view: 'shaded' });
+  const lit = await r.renderTileFloatAsync(camera, tiles[1]!);
+  differ.push(lit.reduce((n, v, i) => n + +(v !== r.renderTileFloat(camera, tiles[1]!)[i]), 0));
+  const rejected: string[] = [];
+  for (const bad of [() => r.renderTileFloatAsync(camera, { width: 0, height: 8, x: 0, y: 0 }), () => (r.dispose(), r.renderTileFloatAsync(camera, tiles[0]!))]) {
+    await bad().then(() => rejected.push('resolved'), (e: Error) => rejected.push(`${e.name}: ${e.message}`));
+  }
+  return { differ, nonZero: late[0]!.some((v) => v > 0 && v < 1), rejected };
+}
+
+Object.assign(window, { rendererTest: { facade, polluted, views, seams, badInput, attacks, disposeLoop, lostBeforeEvent, smallBuffer, reducedResolution, compiledCheck, offscreen, floatAsync, ready: true } });

@@ -221,14 +221,17 @@ async function bakedNode(backend: 'webgpu' | 'webgl2', shading: 'castle' | 'magm
   const o = { seed: 11, colors: 5, maxLine: 4, shading, origin: [20, -6] as [number, number] };
   const baked = bakeWallTextures(r, { ...o, cells: [8 / presets[shading].aspect, 8], size: 64 });
   const dressed = squareScene(new GPU.MeshStandardNodeMaterial(baked.parameters), ambientOnly), wall = squareScene(wallNodeMaterial({ ...o, scale: 8 }), ambientOnly);
-  const result = channelDifference(await drawScene(r, dressed.scene, dressed.camera, size), await drawScene(r, wall.scene, wall.camera, size), 8);
+  const walled = await drawScene(r, wall.scene, wall.camera, size);
+  const result = channelDifference(await drawScene(r, dressed.scene, dressed.camera, size), walled, 8);
   // Mipmaps: the albedo unlit on 8 x 8 pixels, against the means of its 8 x 8 blocks (as
   // it draws unlit at one texel per pixel: upright, whatever the texture's row order).
   const unlit = squareScene(new GPU.MeshBasicNodeMaterial({ map: baked.albedo }), true);
   const { means, centres } = blocks(await drawScene(r, unlit.scene, unlit.camera, size), 64, 64, 8);
   const minified = await drawScene(r, unlit.scene, unlit.camera, { w: 8, h: 8 });
   baked.dispose();
-  return { ...result, mipAgainstMeans: channelDifference(minified, means, 8).mean, mipAgainstTexels: channelDifference(centres, means, 8).mean };
+  // How bright the wall is lit, so that a light that lit nothing cannot pass for a match.
+  const lit = walled.reduce((n, v, k) => (k % 4 === 3 ? n : n + v), 0) / (walled.length * 0.75);
+  return { ...result, lit, mipAgainstMeans: channelDifference(minified, means, 8).mean, mipAgainstTexels: channelDifference(centres, means, 8).mean };
 }
 
 /**

@@ -48,7 +48,10 @@ describe('npm package', () => {
       sh('npm', ['install', '--silent', '--prefer-offline', '--no-audit', '--no-fund', join(dir, tarball)], app);
       // three is an optional peer: only users of stochastic-wall/three install it.
       expect(readdirSync(join(app, 'node_modules'))).not.toContain('three');
-      sh('npm', ['install', '--silent', '--prefer-offline', '--no-audit', '--no-fund', 'three@0.187.0', '@types/three@0.187.0'], app);
+      // @types/three 0.188 names WebGPU's GPUCanvasContext, which TypeScript 5's DOM library
+      // lacks: a TypeScript user of three's WebGPU types adds @webgpu/types (README).
+      const webgpuTypes = (JSON.parse(readFileSync(join(root, 'package.json'), 'utf8')) as { devDependencies: Record<string, string> }).devDependencies['@webgpu/types'];
+      sh('npm', ['install', '--silent', '--prefer-offline', '--no-audit', '--no-fund', 'three@0.188.0', '@types/three@0.188.0', `@webgpu/types@${webgpuTypes}`], app);
 
       // ESM, every subpath; the GLSL strings equal shaders/ and the generated chunk.
       writeFileSync(join(app, 'subpaths.mjs'), `
@@ -122,7 +125,7 @@ export const use = (canvas: HTMLCanvasElement) => createWallRenderer(canvas, { v
 export { n, s };
 `);
       for (const [mod, res] of [['nodenext', 'nodenext'], ['esnext', 'bundler']]) {
-        sh(join(root, 'node_modules/.bin/tsc'), ['--noEmit', '--strict', '--module', mod!, '--moduleResolution', res!, '--target', 'es2022', '--lib', 'es2022,dom', 'consumer.ts'], app);
+        sh(join(root, 'node_modules/.bin/tsc'), ['--noEmit', '--strict', '--module', mod!, '--moduleResolution', res!, '--target', 'es2022', '--lib', 'es2022,dom', '--types', '@webgpu/types', 'consumer.ts'], app);
       }
 
       // A Vite build of a page that imports the GLSL strings and the renderer.
@@ -147,12 +150,12 @@ export { n, s };
 
       // README's WebGPU example, type-checked against the package and three's types (the browser test runs it).
       writeFileSync(join(app, 'webgpu-example.ts'), `${readmeBlock('webgpu')}\nexport {};\n`);
-      sh(join(root, 'node_modules/.bin/tsc'), ['--noEmit', '--strict', '--module', 'nodenext', '--moduleResolution', 'nodenext', '--target', 'es2022', '--lib', 'es2022,dom', 'webgpu-example.ts'], app);
+      sh(join(root, 'node_modules/.bin/tsc'), ['--noEmit', '--strict', '--module', 'nodenext', '--moduleResolution', 'nodenext', '--target', 'es2022', '--lib', 'es2022,dom', '--types', '@webgpu/types', 'webgpu-example.ts'], app);
 
       // README's three.js and renderer examples, type-checked as pasted against the package and three's types (the browser tests run them).
       writeFileSync(join(app, 'three-example.ts'), `${readmeBlock('three')}\nexport { wall, floor };\n`);
       writeFileSync(join(app, 'renderer-example.ts'), `${readmeBlock('renderer')}\nexport {};\n`);
-      sh(join(root, 'node_modules/.bin/tsc'), ['--noEmit', '--strict', '--module', 'nodenext', '--moduleResolution', 'nodenext', '--target', 'es2022', '--lib', 'es2022,dom', 'three-example.ts', 'renderer-example.ts'], app);
+      sh(join(root, 'node_modules/.bin/tsc'), ['--noEmit', '--strict', '--module', 'nodenext', '--moduleResolution', 'nodenext', '--target', 'es2022', '--lib', 'es2022,dom', '--types', '@webgpu/types', 'three-example.ts', 'renderer-example.ts'], app);
 
       // The README example, type-checked against the package and run.
       const { code, expected } = readmeExample();

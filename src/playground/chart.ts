@@ -38,11 +38,11 @@ export function showLines(figure: HTMLElement, c: LineCounts, maxLine: number): 
   }
   if (n) {
     const x = left + n * bw;
-    svg.append(el('line', { x1: x, x2: x, y1: 4, y2: H - bottom, class: 'limit' }), el('text', { x: x + 2, y: 22, class: 'limit-label' }, `n = ${n}`));
+    svg.append(el('line', { x1: x, x2: x, y1: 4, y2: H - bottom, class: 'limit' }), el('text', { x: x + 2, y: 22, class: 'limit-label' }, `limit ${n}`));
   }
   const summary = document.createElement('p');
   summary.className = 'summary';
-  summary.textContent = `longest line: ${longest} cells ${n ? (longest <= n ? `≤ n = ${n}` : `> n = ${n}!`) : '(no limit)'} · ${c.region.width} x ${c.region.height} cells${c.cut ? ` · ${c.cut} ran past the ${MARGIN}-cell margin (counted as seen)` : ''}`;
+  summary.textContent = `longest straight joint: ${longest} cells${n ? (longest <= n ? `, within the limit of ${n}` : `, over the limit of ${n}!`) : ' (no limit)'} · ${c.region.width} x ${c.region.height} cells in view${c.cut ? ` · ${c.cut} ran past the ${MARGIN}-cell margin (counted as seen)` : ''}`;
   const table = document.createElement('table');
   const head = table.createTHead().insertRow();
   for (const t of ['length', 'vertical', 'horizontal']) head.append(Object.assign(document.createElement('th'), { textContent: t, scope: 'col' }));

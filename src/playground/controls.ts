@@ -8,7 +8,7 @@ import { PALETTE_MAX, presets, SHADING_FIELDS, createShading, type PaletteEntry,
 import { VIEWS } from '../library/views.js';
 import { MAX_LINE_SHOWN, readers, readPeriod, SCALE_HI, SCALE_LO, type PlaygroundState } from './params.js';
 import { hexOf } from './view.js';
-import { paletteWords, WORDS, type Words } from './words.js';
+import { CHOICE_WORDS, fieldMessage, paletteWords, presetWords, WORDS, type Words } from './words.js';
 
 /** What the controls ask of the page: a new state. */
 export interface ControlEvents {
@@ -60,15 +60,15 @@ export function buildControls(form: HTMLElement, on: ControlEvents): Controls {
   };
 
   /**
-   * A row: a label in words with the API name beside it (its id is made from the name),
-   * the tooltip on both, and an optional <output> or button after the input.
+   * A row: a label in words (its id is made from the API name), the tooltip on both with
+   * the API name at its end, and an optional <output> or button after the input.
    */
   const row = (parent: HTMLElement, name: string, input: HTMLElement, words: Words, ...after: HTMLElement[]) => {
     const id = `control-${name.replace(/\W+/g, '-')}`;
+    const tip = `${words.tip} (in the URL and the code: ${name.replace(/ \d+ (color|weight)$/, '')})`;
     input.id = id;
-    input.title = words.tip;
-    const label = make('label', { htmlFor: id, title: words.tip });
-    label.append(words.label, ' ', make('span', { className: 'api', textContent: `(${name.replace(/ \d+ (color|weight)$/, '')})` }));
+    input.title = tip;
+    const label = make('label', { htmlFor: id, title: tip, textContent: words.label });
     const r = make('div', { className: 'row' });
     r.append(label, input, ...after);
     parent.append(r);
@@ -95,7 +95,7 @@ export function buildControls(form: HTMLElement, on: ControlEvents): Controls {
         refuse(input, null);
         on.change((s) => ({ ...s, [name]: v }));
       } catch (e) {
-        refuse(input, (e as Error).message);
+        refuse(input, fieldMessage(name, WORDS[name], (e as Error).message));
       }
     });
     const show = name === 'x' || name === 'y' ? (s: PlaygroundState) => centreText(s[name], s.scale) : (s: PlaygroundState) => String(s[name]);
@@ -106,7 +106,8 @@ export function buildControls(form: HTMLElement, on: ControlEvents): Controls {
   /** A list of values, or of groups of them (an <optgroup> each). */
   const select = (parent: HTMLElement, name: 'maxLine' | 'view' | 'antialias' | 'preset', values: readonly string[] | readonly (readonly [string, readonly string[]])[], apply: (v: string, s: PlaygroundState) => PlaygroundState, value: (s: PlaygroundState) => string) => {
     const input = make('select', { name });
-    const options = (parent: HTMLElement, list: readonly string[]) => list.forEach((v) => parent.append(make('option', { value: v, textContent: v })));
+    const words = name === 'preset' ? presetWords : (v: string) => CHOICE_WORDS[name]?.[v] ?? v;
+    const options = (parent: HTMLElement, list: readonly string[]) => list.forEach((v) => parent.append(make('option', { value: v, textContent: words(v) })));
     for (const v of values) {
       if (typeof v === 'string') options(input, [v]);
       else {
@@ -146,7 +147,7 @@ export function buildControls(form: HTMLElement, on: ControlEvents): Controls {
   text(wall, 'seed', dice);
   text(wall, 'colors');
   select(wall, 'maxLine', [...Array.from({ length: MAX_LINE_SHOWN }, (_, k) => String(k + 1)), 'off'], (v, s) => ({ ...s, maxLine: v === 'off' ? Infinity : Number(v) }), (s) => (s.maxLine === Infinity ? 'off' : String(s.maxLine)));
-  select(wall, 'view', [['the wall', VIEWS.filter((v) => !DEBUG_VIEWS.includes(v))], ['debug: the tiling', DEBUG_VIEWS]], (v, s) => ({ ...s, view: v as PlaygroundState['view'] }), (s) => s.view);
+  select(wall, 'view', [['the wall', VIEWS.filter((v) => !DEBUG_VIEWS.includes(v))], ['how it is built', DEBUG_VIEWS]], (v, s) => ({ ...s, view: v as PlaygroundState['view'] }), (s) => s.view);
   text(wall, 'samples');
   select(wall, 'antialias', ['on', 'off'], (v, s) => ({ ...s, antialias: v === 'on' }), (s) => (s.antialias ? 'on' : 'off'));
   // The tileable wall's period (built in a worker by main.ts).
@@ -157,7 +158,7 @@ export function buildControls(form: HTMLElement, on: ControlEvents): Controls {
       refuse(period, null);
       return { ...s, tileable };
     } catch (e) {
-      refuse(period, (e as Error).message);
+      refuse(period, fieldMessage('tileable', WORDS.tileable, (e as Error).message));
       return s;
     }
   }));

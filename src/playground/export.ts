@@ -7,13 +7,15 @@
 import { type Shading } from '../core/shading.js';
 import { type Wall } from '../core/wall.js';
 import { checkInteger } from '../core/check.js';
-import { createWallRenderer, type Camera, type WallRendererOptions } from '../render/renderer.js';
+import { createWallRenderer, programKeyOf, type Camera, type WallRendererOptions } from '../render/renderer.js';
+import type { ProgramKey } from '../render/programs.js';
+import { readPixelsAsync } from '../render/readback.js';
 import { createPng, type PngFormat } from './png.js';
 import { brickTone, hexOf, type Rect } from './view.js';
 
 /** Largest side of an exported PNG. */
 export const EXPORT_MAX = 8192;
-/** Side of the tiles a PNG is drawn in. */
+/** Side of the tiles a PNG is drawn in (each read back without holding the page's thread). */
 export const TILE = 512;
 /** Most cells an SVG export covers (bricksIn's limit): a brick per cell at most. */
 export const SVG_CELLS = 2 ** 20;
@@ -35,20 +37,26 @@ export interface PictureFormat {
 /** 8-bit RGB as drawn: the view, the albedo, the roughness, an OpenGL normal map. */
 export const RGB8: PictureFormat = { format: 'rgb8', invertGreen: false };
 
+/** Compiles a program off the page's thread first (workers.ts, createShaderWarmer). */
+export type Warm = (key: ProgramKey) => Promise<void>;
+
 /**
  * A width x height PNG of what `options` and `camera` show (camera.scale in pixels of
- * the picture per cell), drawn in TILE x TILE tiles and read back strip by strip.
+ * the picture per cell), drawn in tiles and read back strip by strip; its program is
+ * compiled by `warm` first.
  */
-export async function exportPng(options: WallRendererOptions, camera: Camera, width: number, height: number, text: string, progress: Progress, signal: AbortSignal, picture: PictureFormat): Promise<Blob> {
+export async function exportPng(options: WallRendererOptions, camera: Camera, width: number, height: number, text: string, progress: Progress, signal: AbortSignal, picture: PictureFormat, warm: Warm): Promise<Blob> {
   checkInteger('export width', width, 1, EXPORT_MAX);
   checkInteger('export height', height, 1, EXPORT_MAX);
+  const floats = picture.format === 'grey16';
+  await warm(programKeyOf(options));
+  aborted(signal);
   const canvas = document.createElement('canvas');
   canvas.width = Math.min(TILE, width);
   canvas.height = Math.min(TILE, height);
   const renderer = createWallRenderer(canvas, options);
   const gl = canvas.getContext('webgl2')!;
   const png = createPng(width, height, text, picture.format);
-  const floats = picture.format === 'grey16';
   try {
     let tile: Uint8Array | Float32Array = new Uint8Array(canvas.width * canvas.height * 4);
     const tiles = Math.ceil(width / canvas.width) * Math.ceil(height / canvas.height);
@@ -58,10 +66,12 @@ export async function exportPng(options: WallRendererOptions, camera: Camera, wi
       const strip = floats ? new Float32Array(rows * width * 4) : new Uint8Array(rows * width * 4);
       for (let x = 0; x < width; x += canvas.width) {
         aborted(signal);
-        if (floats) tile = renderer.renderTileFloat(camera, { width, height, x, y });
-        else renderer.renderTile(camera, { width, height, x, y });
+        if (floats) tile = await renderer.renderTileFloatAsync(camera, { width, height, x, y });
+        else {
+          renderer.renderTile(camera, { width, height, x, y });
+          await readPixelsAsync(gl, tile as Uint8Array<ArrayBuffer>, canvas.width, canvas.height);
+        }
         if (renderer.contextLost) throw new Error('the WebGL context was lost during the export: try again');
-        if (!floats) gl.readPixels(0, 0, canvas.width, canvas.height, gl.RGBA, gl.UNSIGNED_BYTE, tile as Uint8Array);
         // A DirectX normal map: +y down the picture, so its green is the OpenGL one inverted.
         if (picture.invertGreen) for (let k = 1; k < tile.length; k += 4) tile[k] = 255 - tile[k]!;
         // GL rows go bottom first; the tile's top row is the strip's first.
@@ -104,13 +114,13 @@ const MAPS = [
  * 16-bit grey. `stem` starts each file's name; `text` goes in each file's comment, with
  * what the map is.
  */
-export async function exportMaterialSet(options: WallRendererOptions, camera: Camera, width: number, height: number, stem: string, text: string, normal: 'opengl' | 'directx', progress: Progress, signal: AbortSignal): Promise<NamedBlob[]> {
+export async function exportMaterialSet(options: WallRendererOptions, camera: Camera, width: number, height: number, stem: string, text: string, normal: 'opengl' | 'directx', progress: Progress, signal: AbortSignal, warm: Warm): Promise<NamedBlob[]> {
   const files: NamedBlob[] = [];
   for (const [k, m] of MAPS.entries()) {
     const isNormal = m.view === 'normal';
     const picture = isNormal ? { ...m.picture, invertGreen: normal === 'directx' } : m.picture;
     const label = isNormal ? `${m.what}, ${normal === 'directx' ? 'DirectX (+y down)' : 'OpenGL (+y up)'}` : m.what;
-    const blob = await exportPng({ ...options, view: m.view }, camera, width, height, `${label}; ${text}`, (d) => progress((k + d) / MAPS.length), signal, picture);
+    const blob = await exportPng({ ...options, view: m.view }, camera, width, height, `${label}; ${text}`, (d) => progress((k + d) / MAPS.length), signal, picture, warm);
     const name = `${stem}-${m.view === 'height' ? 'height16' : isNormal ? `normal-${normal}` : m.view}-${width}x${height}.png`;
     files.push({ name, blob });
   }

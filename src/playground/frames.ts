@@ -10,6 +10,8 @@ import type { PlaygroundState } from './params.js';
 import type { Camera2, Frame } from './view.js';
 
 const PREVIEW_MS = 60, IDLE_MS = 250, TIMES = 15;
+/** How a frame was timed, in words (the readout's data-timing keeps the short name). */
+const TIMED_BY: Record<string, string> = { 'GPU timer': "by the GPU's clock", fence: 'until the GPU was done', 'page clock': "by the page's clock" };
 /** The least share of a side a preview draws (the renderer goes to 1/16; coarser than 1/8 shows too little to steer by). */
 const SHARE_MIN = 1 / 8;
 
@@ -161,7 +163,8 @@ export function createFrames(parts: FrameParts): Frames {
     times.push(ms);
     if (times.length > TIMES) times.shift();
     const median = [...times].sort((a, b) => a - b)[times.length >> 1]!;
-    frameBox.textContent = `${f.width} x ${f.height} px · frame ${median.toFixed(1)} ms (median of ${times.length}, ${how})`;
+    const last = times.length === 1 ? 'the first frame' : `typical of the last ${times.length}`;
+    frameBox.textContent = `${f.width} x ${f.height} px · ${median.toFixed(1)} ms a frame (${last}, ${TIMED_BY[how]})`;
     frameBox.dataset.timing = how;
   }
   return { frame, redraw };

@@ -39,10 +39,9 @@ export function listen(canvas: HTMLCanvasElement, store: Store, frames: Frames, 
   canvas.addEventListener('pointermove', (e) => {
     if (editing === e.pointerId) return editor.move(...local(e));
     const last = pointers.get(e.pointerId);
-    if (!last) {
-      if (e.pointerType === 'mouse') inspector.at(...local(e));
-      return;
-    }
+    // A mouse is followed as it moves, dragging or not (a drag moves the wall with it).
+    if (e.pointerType === 'mouse') queueMicrotask(() => inspector.at(...local(e)));
+    if (!last) return;
     const now = { x: e.clientX, y: e.clientY };
     moved += Math.hypot(now.x - last.x, now.y - last.y);
     if (pointers.size === 1) pan(now.x - last.x, now.y - last.y);
@@ -62,6 +61,11 @@ export function listen(canvas: HTMLCanvasElement, store: Store, frames: Frames, 
       return editor.up(...local(e));
     }
     if (pointers.delete(e.pointerId) && pointers.size === 0 && moved < 4) inspector.at(...local(e));
+  });
+  // A mouse off the wall (onto the panel, out of the page) leaves nothing inspected; a
+  // finger's tap stays inspected until the next.
+  canvas.addEventListener('pointerleave', (e) => {
+    if (e.pointerType === 'mouse' && !pointers.has(e.pointerId)) inspector.leave();
   });
   canvas.addEventListener('pointercancel', (e) => {
     if (editing === e.pointerId) (editing = null), editor.up(...local(e));

@@ -1,16 +1,22 @@
-// The inspector: the core's brick under the pointer, outlined where the GPU drew it; it
-// stays on that point of the wall as the view moves.
+// The inspector: the core's brick under the pointer, outlined where the GPU drew it. It
+// follows the pointer: when a pan, a zoom or a change of the wall brings another stone
+// under it, it says that one; when the pointer leaves the wall, it says so.
 import { COORD_LIMIT, type Wall } from '../core/wall.js';
 import type { Brick } from '../core/brick.js';
 import type { PlaygroundState } from './params.js';
 import { brickTone, hexOf, paletteEntry, toScreen, toWall, type Camera2, type Frame } from './view.js';
 import { openingNames } from './openings.js';
 
+/** What the inspector says with no pointer on the wall. */
+export const INSPECTOR_IDLE = 'hover or tap a brick';
+
 /** The inspector's box and the brick's outline. */
 export interface Inspector {
-  /** Inspects the wall point under CSS pixel (cx, cy) of the canvas. */
+  /** Inspects the wall point under CSS pixel (cx, cy) of the canvas, and follows that pixel. */
   at(cx: number, cy: number): void;
-  /** Says again what lies at the point inspected last (the wall or the look changed). */
+  /** The pointer left the wall: nothing is inspected. */
+  leave(): void;
+  /** Says what lies under the pixel followed now (the view, the wall or the look changed). */
   refresh(): void;
   /** Puts the outline where the brick inspected is drawn now. */
   place(): void;
@@ -19,9 +25,9 @@ export interface Inspector {
 /** An inspector writing to `box`, outlining with `outline`; `ids` adds the exact figures; `now()` gives the view in force. */
 export function createInspector(box: HTMLElement, outline: HTMLElement, ids: HTMLInputElement, now: () => { state: PlaygroundState; wall: Wall; camera: Camera2; frame: Frame }): Inspector {
   let shown: Brick | null = null;
-  let inspected: [number, number] | null = null;
+  /** The canvas pixel followed (CSS pixels), or null. */
+  let pointer: [number, number] | null = null;
   function inspectPoint(x: number, y: number): void {
-    inspected = [x, y];
     if (!(Math.abs(x) < COORD_LIMIT && Math.abs(y) < COORD_LIMIT)) {
       shown = null;
       box.textContent = `(${x.toFixed(0)}, ${y.toFixed(0)}) is outside the wall's domain, |x|, |y| < 2^23`;
@@ -41,7 +47,7 @@ export function createInspector(box: HTMLElement, outline: HTMLElement, ids: HTM
       ...(b.kind === 'hole' ? [] : [`colour ${tone + 1} of ${state.shading.palette.length}, here ${hexOf(brickTone(b.random, state.shading))}`]),
       `${neighbours(wall, b)} stones share a side with it`,
       `its corner cell (${b.i}, ${b.j})`,
-      ...(ids.checked ? [`point (${f(x)}, ${f(y)})`, `rectangle [${f(b.x0)}, ${f(b.x1)}) x [${f(b.y0)}, ${f(b.y1)})`, `random ${b.random}`, `id ${b.id}`, ...(b.opening >= 0 || b.piece > 0 ? [`opening ${b.opening}, piece ${b.piece}`] : [])] : []),
+      ...(ids.checked ? [`point (${f(x)}, ${f(y)})`, `rectangle [${f(b.x0)}, ${f(b.x1)}) x [${f(b.y0)}, ${f(b.y1)})`, `random value ${b.random}`, `id ${b.id}`, ...(b.opening >= 0 || b.piece > 0 ? [`opening ${b.opening}, piece ${b.piece}`] : [])] : []),
     ].join('\n');
     Object.assign(box.dataset, { i: String(b.i), j: String(b.j), x0: String(b.x0), y0: String(b.y0), x1: String(b.x1), y1: String(b.y1), random: String(b.random), opening: String(b.opening), kind: b.kind });
     place();
@@ -53,12 +59,22 @@ export function createInspector(box: HTMLElement, outline: HTMLElement, ids: HTM
     const [left, top] = toScreen(camera, frame, shown.x0, shown.y1), [right, bottom] = toScreen(camera, frame, shown.x1, shown.y0);
     Object.assign(outline.style, { left: `${left}px`, top: `${top}px`, width: `${right - left}px`, height: `${bottom - top}px` });
   }
-  const refresh = () => void (inspected && inspectPoint(...inspected));
+  function refresh(): void {
+    if (!pointer) return;
+    const { camera, frame } = now();
+    inspectPoint(...toWall(camera, frame, ...pointer));
+  }
   ids.addEventListener('input', refresh);
   return {
     at(cx, cy) {
-      const { camera, frame } = now();
-      inspectPoint(...toWall(camera, frame, cx, cy));
+      pointer = [cx, cy];
+      refresh();
+    },
+    leave() {
+      pointer = shown = null;
+      box.textContent = INSPECTOR_IDLE;
+      for (const k of Object.keys(box.dataset)) delete box.dataset[k];
+      place();
     },
     refresh,
     place,

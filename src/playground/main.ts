@@ -4,8 +4,9 @@
 // file wires the parts: the state (state.ts), the frames (frames.ts), the workers
 // (workers.ts), the inspector, the input, and the panel (controls.ts, panel.ts).
 import { presets, type PresetName } from '../core/shading.js';
-import { createWallRenderer, type WallRenderer } from '../render/renderer.js';
+import { createWallRenderer, programKeyOf, type WallRenderer } from '../render/renderer.js';
 import { buildControls } from './controls.js';
+import { presetWords } from './words.js';
 import { $, say, showNotices } from './dom.js';
 import { cameraOf, createFrames } from './frames.js';
 import { createInspector } from './inspector.js';
@@ -15,18 +16,27 @@ import { exportPanel, snippetPanel } from './panel.js';
 import { DEFAULTS, readQuery } from './params.js';
 import { createStore, rendererOptions, type Store } from './state.js';
 import { clampCentre, THUMB_HEIGHT, THUMB_WIDTH } from './view.js';
-import { createLineCounter, createPeriodBuilder, drawThumbs } from './workers.js';
+import { createLineCounter, createPeriodBuilder, createShaderWarmer, drawThumbs } from './workers.js';
 
 const canvas = $<HTMLCanvasElement>('wall');
 const statusBox = $<HTMLParagraphElement>('status');
 const loaded = readQuery(location.search);
 showNotices($('notices'), loaded.notices);
 
+// The first program is compiled in a worker before the page compiles it (workers.ts): on
+// SwiftShader the page's own link would hold its thread for hundreds of milliseconds.
+const warm = createShaderWarmer();
+const first = rendererOptions({ ...loaded.state, tileable: null }, null);
+try {
+  await warm(programKeyOf(first));
+} catch {
+  // Bad options: the renderer below says why.
+}
 let gpu: WallRenderer | null = null;
 let ctx: CanvasRenderingContext2D | null = null;
 try {
   // The page starts on the unbounded wall: a period asked for comes into force once built.
-  gpu = createWallRenderer(canvas, rendererOptions({ ...loaded.state, tileable: null }, null));
+  gpu = createWallRenderer(canvas, first);
   $('backend').textContent = 'WebGL2 shader';
 } catch (e) {
   ctx = canvas.getContext('2d');
@@ -47,6 +57,7 @@ store = createStore(loaded.state, {
   periods,
   errorBox: $('error'),
   compilingBox: $('compiling'),
+  warm,
   undoButton: $<HTMLButtonElement>('undo'),
   redoButton: $<HTMLButtonElement>('redo'),
 });
@@ -64,10 +75,10 @@ const controls = buildControls($('controls'), { change: (next) => store.update(n
 // first frame is up; a click picks the preset, as the list does.
 const thumbs = $<HTMLDivElement>('thumbs');
 for (const name of Object.keys(presets) as PresetName[]) {
-  const b = Object.assign(document.createElement('button'), { type: 'button', title: `the ${name} style` });
+  const b = Object.assign(document.createElement('button'), { type: 'button', title: `the ${presetWords(name)} style (in the URL and the code: ${name})` });
   b.dataset.preset = name;
-  b.setAttribute('aria-label', `style ${name}`);
-  b.append(Object.assign(document.createElement('img'), { alt: '', width: THUMB_WIDTH, height: THUMB_HEIGHT }), name);
+  b.setAttribute('aria-label', `style ${presetWords(name)}`);
+  b.append(Object.assign(document.createElement('img'), { alt: '', width: THUMB_WIDTH, height: THUMB_HEIGHT }), presetWords(name));
   b.addEventListener('click', () => store.update({ ...store.pending, preset: name, shading: presets[name] }));
   thumbs.append(b);
 }
@@ -104,7 +115,7 @@ for (const b of Array.from(document.querySelectorAll<HTMLButtonElement>('#jump b
   });
 }
 
-exportPanel(store, frames, gpu !== null);
+exportPanel(store, frames, gpu !== null, warm);
 const refreshSnippet = snippetPanel(store);
 
 // What shows the state, told of each one that comes into force.

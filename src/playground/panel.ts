@@ -2,7 +2,7 @@
 // progress and cancel) and its code to copy, both with the state in force.
 import { parseField } from '../core/parse.js';
 import { $ } from './dom.js';
-import { exportMaterialSet, exportPng, exportSvg, RGB8 } from './export.js';
+import { exportMaterialSet, exportPng, exportSvg, RGB8, type Warm } from './export.js';
 import { cameraOf, type Frames } from './frames.js';
 import { writeQuery } from './params.js';
 import { snippet, type SnippetKind } from './snippets.js';
@@ -10,8 +10,8 @@ import type { Store } from './state.js';
 import { visibleRect } from './view.js';
 import { zip } from './zip.js';
 
-/** Wires the export section to `store`; `drawn`: the renderer is there to draw the PNGs. */
-export function exportPanel(store: Store, frames: Frames, drawn: boolean): void {
+/** Wires the export section to `store`; `drawn`: the renderer is there to draw the PNGs, their programs compiled by `warm` first. */
+export function exportPanel(store: Store, frames: Frames, drawn: boolean, warm: Warm): void {
   const progressRow = $<HTMLDivElement>('export-progress');
   const progress = progressRow.querySelector('progress')!;
   const exportStatus = $<HTMLParagraphElement>('export-status');
@@ -75,12 +75,12 @@ export function exportPanel(store: Store, frames: Frames, drawn: boolean): void 
         if (kind === 'png') {
           const shown = what === 'view' ? state.view : what;
           exportStatus.textContent = `exporting ${width} x ${height} PNG…`;
-          blob = await exportPng({ ...store.options(state), view: shown }, view, width, height, text, onProgress, job.signal, RGB8);
+          blob = await exportPng({ ...store.options(state), view: shown }, view, width, height, text, onProgress, job.signal, RGB8, warm);
           name = `stochastic-wall-${state.seed}-${shown}-${width}x${height}.png`;
         } else {
           exportStatus.textContent = `exporting the ${width} x ${height} material set…`;
           const normal = ($('export-normal') as HTMLSelectElement).value as 'opengl' | 'directx';
-          const files = await exportMaterialSet(store.options(state), view, width, height, `stochastic-wall-${state.seed}`, text, normal, onProgress, job.signal);
+          const files = await exportMaterialSet(store.options(state), view, width, height, `stochastic-wall-${state.seed}`, text, normal, onProgress, job.signal, warm);
           if (($('export-pack') as HTMLSelectElement).value === 'files') {
             // One download per map, each from a link of its own (a link's URL lives until it is reused).
             files.forEach((f, k) => download(f.blob, f.name, setLinks[k]!));

@@ -34,6 +34,9 @@ function chunk(type: string, data: Uint8Array): Uint8Array<ArrayBuffer> {
   return out;
 }
 
+/** Pixels filtered between two breaths of the page's thread (docs/PLAYGROUND.md, "A first load that never stalls"). */
+const BAND_PIXELS = 2 ** 17;
+
 /** What a PNG holds: 8-bit RGB, or 16-bit grey. */
 export type PngFormat = 'rgb8' | 'grey16';
 
@@ -73,22 +76,28 @@ export function createPng(width: number, height: number, text: string, format: P
   return {
     async rows(rgba, count) {
       if (written + count > height) throw new RangeError(`the PNG is ${height} rows high: ${written + count} rows were given`);
-      const out = new Uint8Array(count * stride);
-      for (let r = 0; r < count; r++) {
-        const o = r * stride + 1, s = r * 4 * width;
-        out[o - 1] = 1; // Sub
-        // The row's bytes, then each less the one a pixel to its left (mod 256), right to left.
-        for (let x = 0; x < width; x++) {
-          if (grey) {
-            const v = Math.round(Math.min(1, Math.max(0, rgba[s + 4 * x]!)) * 65535);
-            out[o + 2 * x] = v >> 8;
-            out[o + 2 * x + 1] = v & 255;
-          } else for (let c = 0; c < 3; c++) out[o + 3 * x + c] = rgba[s + 4 * x + c]!;
+      // In bands of about BAND_PIXELS, the page's thread let go between them (an 8192-wide strip would hold it for a second).
+      const band = Math.max(1, Math.floor(BAND_PIXELS / width));
+      for (let r0 = 0; r0 < count; r0 += band) {
+        const n = Math.min(band, count - r0);
+        const out = new Uint8Array(n * stride);
+        for (let r = 0; r < n; r++) {
+          const o = r * stride + 1, s = (r0 + r) * 4 * width;
+          out[o - 1] = 1; // Sub
+          // The row's bytes, then each less the one a pixel to its left (mod 256), right to left.
+          for (let x = 0; x < width; x++) {
+            if (grey) {
+              const v = Math.round(Math.min(1, Math.max(0, rgba[s + 4 * x]!)) * 65535);
+              out[o + 2 * x] = v >> 8;
+              out[o + 2 * x + 1] = v & 255;
+            } else for (let c = 0; c < 3; c++) out[o + 3 * x + c] = rgba[s + 4 * x + c]!;
+          }
+          for (let k = bpp * width - 1; k >= bpp; k--) out[o + k] = out[o + k]! - out[o + k - bpp]!;
         }
-        for (let k = bpp * width - 1; k >= bpp; k--) out[o + k] = out[o + k]! - out[o + k - bpp]!;
+        written += n;
+        await writer.write(out);
+        await new Promise((r) => setTimeout(r, 0));
       }
-      written += count;
-      await writer.write(out);
     },
     async finish() {
       if (written !== height) throw new RangeError(`the PNG is ${height} rows high: only ${written} were given`);

@@ -6,7 +6,8 @@
 import { createWall, type Wall } from '../core/wall.js';
 import { laidWallOfPeriod, wallOfPeriod } from '../tileable/wall.js';
 import { periodIs, type Period } from '../tileable/period.js';
-import type { WallRenderer, WallRendererOptions } from '../render/renderer.js';
+import { programKeyOf, type WallRenderer, type WallRendererOptions } from '../render/renderer.js';
+import type { ProgramKey } from '../render/programs.js';
 import { say } from './dom.js';
 import { writeQuery, type PlaygroundState } from './params.js';
 import { createUndo } from './undo.js';
@@ -46,6 +47,8 @@ export interface StoreParts {
   periods: PeriodBuilder;
   errorBox: HTMLElement;
   compilingBox: HTMLElement;
+  /** Compiles a program off the page's thread first (workers.ts, createShaderWarmer). */
+  warm(key: ProgramKey): Promise<void>;
   undoButton: HTMLButtonElement;
   redoButton: HTMLButtonElement;
 }
@@ -101,9 +104,10 @@ export function createStore(initial: PlaygroundState, parts: StoreParts): Store 
     history.replaceState(null, '', `?${writeQuery(state)}`);
   };
 
-  // A program to compile holds the page's thread (seconds on SwiftShader): the page says so
-  // and paints first, and the state comes into force a frame later; changes made meanwhile
-  // replace the one waiting.
+  // A program to compile takes seconds on SwiftShader: a worker compiles it first (the
+  // page's own link then comes from the GPU process's cache), the page says so meanwhile,
+  // and the state comes into force once it is linked; changes made meanwhile replace the
+  // one waiting.
   let compiling: { next: PlaygroundState; quiet: boolean } | null = null;
   function needsCompile(next: PlaygroundState): boolean {
     try {
@@ -112,14 +116,22 @@ export function createStore(initial: PlaygroundState, parts: StoreParts): Store 
       return false; // bad options: set() below refuses them and says why
     }
   }
-  /** Brings in a state whose program is compiled now, as the change (or the undo) that asked for it. */
-  function compile(next: PlaygroundState, quiet: boolean): void {
-    try {
-      gpu?.set(options(next));
-    } catch {
-      // set() in update refuses it again, and says why
-    }
-    bringIn(next, quiet);
+  /** Compiles what the state waiting needs in the worker, then brings it in (compiled again here, from the cache) as the change (or the undo) that asked for it. */
+  function compile(): void {
+    const { next } = compiling!;
+    parts.warm(programKeyOf(options(next))).then(() => {
+      // A change made meanwhile that needs another program: that one first.
+      if (compiling!.next !== next && needsCompile(compiling!.next)) return compile();
+      const { next: n, quiet } = compiling!;
+      compiling = null;
+      try {
+        gpu?.set(options(n));
+      } catch {
+        // set() in update refuses it again, and says why
+      }
+      say(parts.compilingBox, null);
+      bringIn(n, quiet);
+    });
   }
 
   let refused = false;
@@ -134,12 +146,7 @@ export function createStore(initial: PlaygroundState, parts: StoreParts): Store 
       if (waiting) return;
       say(parts.compilingBox, 'compiling the shader…');
       canvas.dataset.owed = '1';
-      requestAnimationFrame(() => setTimeout(() => {
-        const { next: n, quiet } = compiling!;
-        compiling = null;
-        compile(n, quiet);
-        say(parts.compilingBox, null);
-      }, 0));
+      compile();
       return;
     }
     try {

@@ -1,7 +1,8 @@
 /**
  * The playground's controls in an artist's words (docs/PLAYGROUND.md): a label, and a
- * tooltip saying what the control does and in what unit. The API name stays beside each
- * label, so the URL, the snippets and the docs can be read against the panel.
+ * tooltip saying what the control does and in what unit, ending with the API name, so that
+ * the URL, the snippets and the docs can be read against the panel. No label shows an API
+ * name or one of the paper's symbols; one word keeps one meaning across the panel.
  */
 import type { ShadingField } from '../core/shading.js';
 
@@ -16,7 +17,7 @@ type Named = 'seed' | 'colors' | 'maxLine' | 'view' | 'samples' | 'antialias' | 
 /** Every control of the panel by its API name (palette rows are numbered: see paletteWords). */
 export const WORDS: Readonly<Record<Named | Exclude<ShadingField, 'palette'>, Words>> = {
   seed: { label: 'pattern', tip: 'which wall of the infinitely many: an integer in [0, 1048576]; the dice picks one at random' },
-  colors: { label: 'brick-size variety', tip: 'edge colours of the Wang tiles: more gives more sizes of brick; an integer in [3, 64]' },
+  colors: { label: 'brick-size variety', tip: 'how many kinds of edge the tiles the wall is built from have (the paper\'s edge "colours"): more gives more sizes of brick; a whole number from 3 to 64' },
   maxLine: { label: 'longest straight joint', tip: 'the longest a joint may run straight, in cells (1 to 16), or off for no limit' },
   view: { label: 'show', tip: 'the lit wall, one of its maps (albedo, height, normal, roughness), or a debug view of the tiling' },
   samples: { label: 'smoothing', tip: 'samples per pixel: more smooths the edges and costs time; an integer in [1, 32]' },
@@ -55,3 +56,29 @@ export function paletteWords(k: number, part: 'color' | 'weight'): Words {
     ? { label: `stone colour ${k}`, tip: `the colour of stone tone ${k}` }
     : { label: `share of colour ${k}`, tip: `how often tone ${k} is picked against the others' shares, 0.1 to 10` };
 }
+
+/** A style's name in words ("stained glass" for the preset stainedGlass). */
+export const presetWords = (name: string): string => name.replace(/[A-Z]/g, (c) => ` ${c.toLowerCase()}`);
+
+/** What each view of the list is called (its API name is the option's value). */
+export const VIEW_WORDS: Readonly<Record<string, string>> = {
+  shaded: 'shaded',
+  albedo: 'albedo (colour, no light)',
+  height: 'height',
+  normal: 'normal map',
+  roughness: 'roughness',
+  orientation: 'tiles standing or lying',
+  structure: 'tile edges',
+  bricks: 'each stone a colour',
+  uv: 'position in each stone',
+  distance: 'distance to the edge',
+};
+
+/** The words of each choice of a list, by its value (the API's), where they differ from it. */
+export const CHOICE_WORDS: Readonly<Record<string, Readonly<Record<string, string>>>> = {
+  maxLine: { off: 'no limit' },
+  view: VIEW_WORDS,
+};
+
+/** A message of the API about `name` (it starts with the name) in the panel's words. */
+export const fieldMessage = (name: string, words: Words, message: string): string => (new RegExp(`^${name}[ :]`).test(message) ? `${words.label}${message.slice(name.length)}` : message);

@@ -1,12 +1,15 @@
 // The work the playground does off its thread, each in a worker of its own: the line
-// lengths in view (lines.worker.ts), a tileable period (period.worker.ts) and the style
-// thumbnails (thumbs.worker.ts).
+// lengths in view (lines.worker.ts), a tileable period (period.worker.ts), the style
+// thumbnails (thumbs.worker.ts) and the shader programs about to be drawn with
+// (shaders.worker.ts).
 import type { Period } from '../tileable/period.js';
 import { showLines } from './chart.js';
 import { say } from './dom.js';
 import type { LinesReply, LinesRequest } from './lines.worker.js';
 import type { PeriodReply, PeriodRequest } from './period.worker.js';
 import type { ThumbsReply, ThumbsRequest } from './thumbs.worker.js';
+import type { ShadersReply, ShadersRequest } from './shaders.worker.js';
+import type { ProgramKey } from '../render/programs.js';
 import { DEFAULTS, type PlaygroundState } from './params.js';
 import { THUMB_HEIGHT, THUMB_WIDTH, visibleRect, type Camera2, type Frame } from './view.js';
 
@@ -119,4 +122,35 @@ export function drawThumbs(thumbs: HTMLElement, gpu: boolean): void {
     if (!thumbs.querySelector('button:not([data-drawn])')) worker.terminate();
   };
   worker.postMessage({ width: THUMB_WIDTH, height: THUMB_HEIGHT, seed: DEFAULTS.seed, colors: DEFAULTS.colors, maxLine: DEFAULTS.maxLine } satisfies ThumbsRequest);
+}
+
+/**
+ * Compiles programs in a worker (shaders.worker.ts) so that the page's own compile of the
+ * same program is quick: the promise resolves once the worker has linked it, or cannot
+ * (no WebGL2 in workers), and the page compiles it alone.
+ */
+export function createShaderWarmer(): (key: ProgramKey) => Promise<void> {
+  let worker: Worker | null = null;
+  const waiting = new Map<number, () => void>();
+  let asked = 0, broken = typeof OffscreenCanvas === 'undefined';
+  // A worker that failed (it would answer nothing more): what waits, and what is asked later, goes on.
+  const settle = () => {
+    broken = true;
+    for (const done of waiting.values()) done();
+    waiting.clear();
+  };
+  return (key) => {
+    if (broken) return Promise.resolve();
+    if (!worker) {
+      worker = new Worker(new URL('./shaders.worker.ts', import.meta.url), { type: 'module' });
+      worker.onmessage = (e: MessageEvent<ShadersReply>) => {
+        waiting.get(e.data.id)?.();
+        waiting.delete(e.data.id);
+      };
+      worker.onerror = settle;
+    }
+    const id = ++asked;
+    worker.postMessage({ id, key } satisfies ShadersRequest);
+    return new Promise((resolve) => waiting.set(id, resolve));
+  };
 }

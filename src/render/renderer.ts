@@ -12,6 +12,7 @@ import type { OpeningsTable } from '../core/table.js';
 import { checkBelow, checkBoolean, checkInteger, checkOptions, checkUnitArray, formatValue } from '../core/check.js';
 import { packShading, presets, shadingOption, type PresetName, type Shading, type ShadingChanges } from '../core/shading.js';
 import { bare, compileProgram, viewFragment, type ProgramKey } from './programs.js';
+import { readPixelsAsync } from './readback.js';
 import type { Period } from '../tileable/period.js';
 import { tileableOption } from '../tileable/option.js';
 import { compiledFor, wallParams } from '../library/settings.js';
@@ -143,6 +144,16 @@ function programKey(s: Settings): string {
   return `${k.view}/${k.dappingKind}/${k.samples}/${k.antialias === false ? 0 : 1}/${k.features}/${+!!k.toneMap}${+!!k.stampMap}${+!!k.edgeMap}/${k.openingProbes}`;
 }
 
+/** What a renderer draws before its options change it. */
+const DEFAULT_SETTINGS: Settings = { seed: 0, colors: 4, maxLine: 2, view: 'shaded', samples: 1, antialias: true, shading: presets.castle, toneMap: null, stampMap: null, tileable: null, resolution: 1, openings: null, holeColor: [0, 0, 0, 0] };
+
+/**
+ * The program a new renderer given `options` draws with, as plain data (viewFragment gives
+ * its source), for a worker to compile first: the page's own link then comes from the GPU
+ * process's program cache (docs/PLAYGROUND.md). Throws as createWallRenderer does.
+ */
+export const programKeyOf = (options: WallRendererOptions): ProgramKey => programOf(settle('createWallRenderer', DEFAULT_SETTINGS, options)[0]);
+
 /** `base` changed by the fields of `options` that are not undefined, and the fields given; throws RangeError (naming the option) on bad input. */
 function settle(what: string, base: Settings, options: WallRendererOptions | undefined): [Settings, Partial<WallRendererOptions>] {
   const o = checkOptions(what, options, OPTIONS);
@@ -210,7 +221,7 @@ export class WallRenderer {
   private programs = new Map<string, twgl.ProgramInfo>();
   private program: twgl.ProgramInfo | null = null;
   private vao: WebGLVertexArrayObject | null = null;
-  private settings: Settings = { seed: 0, colors: 4, maxLine: 2, view: 'shaded', samples: 1, antialias: true, shading: presets.castle, toneMap: null, stampMap: null, tileable: null, resolution: 1, openings: null, holeColor: [0, 0, 0, 0] };
+  private settings: Settings = DEFAULT_SETTINGS;
   /** Buffers of its own: 'rgba8' for a reduced `resolution`, 'float' for renderTileFloat; made on first use at the size drawn. */
   private targets = new Map<'rgba8' | 'float', Target>();
   /** The uploaded maps, by the source they were made from. */
@@ -467,15 +478,34 @@ export class WallRenderer {
    * returns zeros while the context is lost.
    */
   renderTileFloat(camera: Camera, tile: PictureTile): Float32Array {
-    this.alive('renderTileFloat');
+    return this.tileFloat('renderTileFloat', camera, tile, (gl, out, w, h) => gl.readPixels(0, 0, w, h, gl.RGBA, gl.FLOAT, out));
+  }
+
+  /**
+   * renderTileFloat, its pixels read back without holding the page's thread (a fence
+   * polled between tasks, src/render/readback.ts): the same pixels, once the GPU has them.
+   */
+  renderTileFloatAsync(camera: Camera, tile: PictureTile): Promise<Float32Array> {
+    try {
+      let read = Promise.resolve();
+      const out = this.tileFloat('renderTileFloatAsync', camera, tile, (gl, px, w, h) => void (read = readPixelsAsync(gl, px, w, h)));
+      return read.then(() => out);
+    } catch (e) {
+      return Promise.reject(e as Error);
+    }
+  }
+
+  /** Draws the tile into the float target and reads it with `read` while that is bound. */
+  private tileFloat(what: string, camera: Camera, tile: PictureTile, read: (gl: WebGL2RenderingContext, out: Float32Array<ArrayBuffer>, w: number, h: number) => void): Float32Array {
+    this.alive(what);
     const gl = this.gl, w = this.canvas.width, h = this.canvas.height;
     const out = new Float32Array(w * h * 4);
     if (this.contextLost) return out;
-    if (!gl.getExtension('EXT_color_buffer_float')) throw new Error('renderTileFloat needs float render targets (EXT_color_buffer_float), which this browser lacks');
+    if (!gl.getExtension('EXT_color_buffer_float')) throw new Error(`${what} needs float render targets (EXT_color_buffer_float), which this browser lacks`);
     gl.bindFramebuffer(gl.FRAMEBUFFER, this.target('float', w, h).framebuffer);
     try {
       this.renderTile(camera, tile);
-      gl.readPixels(0, 0, w, h, gl.RGBA, gl.FLOAT, out);
+      read(gl, out, w, h);
     } finally {
       gl.bindFramebuffer(gl.FRAMEBUFFER, null);
     }
