@@ -142,6 +142,18 @@ for (const release of RELEASES) test.describe(`three.js for games (three r${rele
     expect(r.afterChanges).toBe(r.start);
   });
 
+  test('wallShadowMaterials: a wall laid around a hole lets the light through it in the shadow map (directional and point lights, uv and world), and follows setWall', async ({ page }) => {
+    const r = await call<Record<string, { hole: number; wall: number; open: number }>>(page, 'holeShadows');
+    console.log(`hole shadows (red at the hole's patch / the wall's shadow / the open): ${Object.entries(r).map(([k, v]) => `${k} ${v.hole}/${v.wall}/${v.open}`).join('; ')}`);
+    for (const [name, v] of Object.entries(r)) {
+      // The wall casts its shadow in every case; the open ground is lit.
+      expect(v.open - v.wall, name).toBeGreaterThan(60);
+      // three's own depth material knows no hole; the wall's lets the light through, after a setWall that lays the hole too.
+      if (!name.endsWith('three')) expect(v.hole - v.wall, name).toBeGreaterThan(60);
+      else expect(Math.abs(v.hole - v.wall), name).toBeLessThan(8);
+    }
+  });
+
   test('bakeWallTextures: a tileable period wraps with no seam; the baked maps on a plane match wallMaterial', async ({ page }) => {
     const s = await call(page, 'bakedSeam');
     console.log(`baked seam: ${JSON.stringify(s)}`);

@@ -18,6 +18,7 @@ declare global {
       nodeOnWebGL(): string;
       brickNode(backend: string, c: object): Promise<{ checked: number; bad: number; first: string }>;
       laidNode(backend: string, c: object): Promise<Record<string, { checked: number; bad: number; holes: number; first: string }>>;
+      holeShadowsNode(backend: string): Promise<Record<string, { hole: number; wall: number; open: number }>>;
       readme(code: string): Promise<{ backend: string; distinct: number; mean: number; frames: number }>;
     };
   }
@@ -121,6 +122,16 @@ for (const backend of ['webgpu', 'webgl2']) {
         expect(v.holes).toBeGreaterThan(0.1 * v.checked);
       }
     }
+  });
+
+  test(`wallNodeMaterial (${backend}): a wall laid around a hole lets the light through it in the shadow map`, async ({ page }) => {
+    test.setTimeout(120_000);
+    await openPage(page);
+    const r = await page.evaluate((backend) => window.tslTest.holeShadowsNode(backend), backend);
+    console.log(`${backend} hole shadows (red at the hole's patch / the wall's shadow / the open): ${Object.entries(r).map(([k, v]) => `${k} ${v.hole}/${v.wall}/${v.open}`).join('; ')}`);
+    for (const v of Object.values(r)) expect(v.open - v.wall).toBeGreaterThan(60);
+    expect(Math.abs(r.plain!.hole - r.plain!.wall)).toBeLessThan(8);
+    expect(r.laid!.hole - r.laid!.wall).toBeGreaterThan(60);
   });
 
   test(`wallNodeMaterial (${backend}): seed, colours, scale, origin and shading change by uniform, compiling nothing`, async ({ page }) => {

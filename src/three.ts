@@ -11,6 +11,8 @@ export { WallMaterial, wallMaterial, wallMaterialClass, wallShaderMaterial } fro
 export type { WallMaterialFields, WallMaterialParameters, WallUniforms } from './three/material.js';
 /** Options of the wall materials (and of stochastic-wall/tsl's wallNodeMaterial); every field optional. */
 export type { WallMaterialOptions, WallMapping } from './materials/options.js';
+// Shadows with the holes of a laid wall open
+export { wallShadowMaterials } from './three/shadows.js';
 // A look as the materials' uniforms hold it
 export { packShading } from './core/shading.js';
 // Maps and colliders

@@ -5,7 +5,7 @@ import { describe, expect, it } from 'vitest';
 import * as THREE from 'three';
 import { MeshLambertNodeMaterial, MeshStandardNodeMaterial } from 'three/webgpu';
 import { createTileableWall, createWall } from '../src/index.js';
-import { packShading, WallMaterial, wallMaterial, wallMaterialClass, wallPoint, wallShaderMaterial, wallWorldPoint } from '../src/three.js';
+import { packShading, WallMaterial, wallMaterial, wallMaterialClass, wallPoint, wallShaderMaterial, wallShadowMaterials, wallWorldPoint } from '../src/three.js';
 import { WallNodeMaterial, wallNodeMaterial, wallNodeMaterialClass } from '../src/tsl.js';
 import { presets } from '../src/core/shading.js';
 
@@ -17,6 +17,38 @@ const uniformValues = (w: object) =>
   Object.entries(w as Record<string, { value: unknown }>).map(([k, { value: v }]) => [k, v instanceof Float32Array ? [...v] : typeof v === 'object' && v !== null && 'toArray' in v ? (v as { toArray(): number[] }).toArray() : v]);
 
 describe('WallMaterial (stochastic-wall/three)', () => {
+  it('wallShadowMaterials: depth materials that read the wall\'s uniforms and defines, compile again on a change of defines, and refuse what is not a wall material', () => {
+    const laid = createWall({ seed: 5, openings: [{ x0: 1, y0: 0, x1: 2, y1: 2, kind: 'hole' }] });
+    const m = wallMaterial({ seed: 5, mapping: 'world' });
+    const { customDepthMaterial: depth, customDistanceMaterial: distance } = wallShadowMaterials(m);
+    expect(depth).toBeInstanceOf(THREE.MeshDepthMaterial);
+    expect(distance).toBeInstanceOf(THREE.MeshDistanceMaterial);
+    // Depth packed as three's own shadow pass packs it (RGBA before r182).
+    expect(depth.depthPacking).toBe(Number(THREE.REVISION) >= 182 ? THREE.BasicDepthPacking : THREE.RGBADepthPacking);
+    const walls = (d: Record<string, unknown>) => Object.fromEntries(Object.entries(d).filter(([k]) => k.startsWith('WALL_')));
+    expect(depth.defines).toEqual(walls(m.defines!));
+    expect(depth.defines!.WALL_MAPPING).toBe(1);
+    expect(depth.defines!.WALL_OPENINGS).toBeUndefined();
+    // The depth shader, patched: the wall's uniforms (the material's own objects) and the hole discarded.
+    for (const [target, lib] of [[depth, THREE.ShaderLib.depth], [distance, THREE.ShaderLib.distance ?? (THREE.ShaderLib as unknown as Record<string, { vertexShader: string; fragmentShader: string }>).distanceRGBA]] as const) {
+      const shader = { vertexShader: lib!.vertexShader, fragmentShader: lib!.fragmentShader, uniforms: {} as Record<string, { value: unknown }> };
+      target.onBeforeCompile(shader as never, undefined as never);
+      expect(shader.uniforms.wallParams).toBe(m.wall.wallParams);
+      expect(shader.fragmentShader).toContain('if (wallInHole(wallProjections())) discard;');
+      expect(shader.vertexShader).toContain('#include <defaultnormal_vertex>');
+    }
+    const [v0, v1] = [depth.version, distance.version];
+    m.setWall({ openings: laid });
+    expect(depth.defines!.WALL_OPENINGS).toBe(1);
+    expect(depth.customProgramCacheKey()).toContain('WALL_OPENINGS');
+    expect([depth.version, distance.version]).toEqual([v0 + 1, v1 + 1]);
+    // A change of uniforms only compiles nothing.
+    m.setWall({ origin: [3, 4] });
+    expect([depth.version, distance.version]).toEqual([v0 + 1, v1 + 1]);
+    expect(() => wallShadowMaterials(new THREE.MeshStandardMaterial())).toThrow(new TypeError('wallShadowMaterials takes a wall material (wallMaterial, or a class of wallMaterialClass), got an object'));
+    expect(() => wallShadowMaterials(null as never)).toThrow(TypeError);
+  });
+
   it('clones and copies with uniforms of its own, the live values, the defines and the options', () => {
     const m = wallMaterial({ seed: 4, scale: [3, 2], mapping: 'world', shading: 'magma', material: { roughness: 0.7 } });
     m.wall.wallOrigin.value.set(5, 6); // by hand: the clone takes the live value

@@ -2,6 +2,12 @@
 // (WALL_MAPPING: 0 uv, 1 world, 2 triplanar; docs/THREE.md) and its surface there.
 import { library } from '../library/glsl.js';
 
+/** Splices `add` after `anchor` in `source`; throws when three's shader lacks it. */
+export function after(source: string, anchor: string, add: string): string {
+  if (!source.includes(anchor)) throw new Error(`stochastic-wall/three: this three.js shader has no ${anchor}; the wall material needs it`);
+  return source.replace(anchor, `${anchor}\n${add}`);
+}
+
 /** The varyings, each only where its mapping reads it (interpolating the others costs every fragment). */
 const VARYINGS = `
 #if WALL_MAPPING == 0

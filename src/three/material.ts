@@ -16,7 +16,8 @@ import type { Period } from '../tileable/period.js';
 import { materialTileable, tileableOption } from '../tileable/option.js';
 import { openingsDefines } from '../library/openings.js';
 import type { OpeningsTable } from '../core/table.js';
-import { FRAGMENT_HEAD, VERTEX_BODY, VERTEX_HEAD } from './chunks.js';
+import { after, FRAGMENT_HEAD, VERTEX_BODY, VERTEX_HEAD } from './chunks.js';
+import { shadowsFollow } from './shadows.js';
 
 /**
  * The uniforms a wall material reads (`material.wall`): set `.value` to change the wall
@@ -152,12 +153,6 @@ function sayWhenOnWebGPU(material: Material, what: string, draws: string): void 
   });
 }
 
-/** Splices `add` after `anchor` in `source`; throws when three's shader lacks it. */
-function after(source: string, anchor: string, add: string): string {
-  if (!source.includes(anchor)) throw new Error(`stochastic-wall/three: this three.js shader has no ${anchor}; the wall material needs it`);
-  return source.replace(anchor, `${anchor}\n${add}`);
-}
-
 /**
  * The wall's part of onBeforeCompile: its uniforms, and its code in three's chunks. The
  * albedo is a display (sRGB) colour, as the palette gives it: to linear for three's
@@ -213,6 +208,7 @@ const walls = /* @__PURE__ */ wallClasses<WallUniforms>({
     const three = material as unknown as Material;
     const kept = Object.fromEntries(Object.entries(three.defines ?? {}).filter(([k]) => !(k in mine)));
     three.defines = { ...kept, ...wallDefines(m) };
+    shadowsFollow(material);
   },
   made(cls) {
     Object.defineProperty(cls.prototype, 'onBeforeCompile', {
