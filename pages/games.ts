@@ -4,6 +4,7 @@
 import * as THREE from 'three';
 import { createWall, presets } from 'stochastic-wall';
 import { blocks, channelDifference } from './pictures.js';
+import { HOLED, holeScene, SIDE, type HoleShadow } from './shadows.js';
 import { bakeWallTextures, bakeWallTexturesAsync, wallMaterial, WallMaterial, wallShaderMaterial, wallShadowMaterials, wallWorldPoint, type WallMaterialOptions } from 'stochastic-wall/three';
 
 const renderer = new THREE.WebGLRenderer({ antialias: false, preserveDrawingBuffer: true });
@@ -518,63 +519,32 @@ function bakeMs(n: number): number[] {
 }
 
 /**
- * A 4 x 4 m wall (x in [-2, 2], on the ground at z = 0, facing +z) laid around a 1 x 2.5 m
- * hole at its middle casts its shadow on a white ground, seen from above: the ground's red
- * at the hole's patch of light, in the wall's shadow and in the open. Under a directional
- * light from (0, 6, 6) (the patch at z = -h for a point h up the hole) and a point light
- * at (0, 6, 4); with three's own depth materials, with wallShadowMaterials, and with them
- * on a wall first drawn with no openings that setWall then lays around the hole (other
- * defines: the shadow materials compile again); uv and world mappings.
+ * The hole-shadow scene (pages/shadows.ts) on WebGLRenderer: the ground's red under a
+ * directional and a point light, with three's own depth materials, with
+ * wallShadowMaterials, and with them on a wall first drawn with no openings that setWall
+ * then lays around the hole (other defines: the shadow materials compile again); uv and
+ * world mappings.
  */
 function holeShadows() {
-  const laid = createWall({ seed: 5, openings: [{ x0: -0.5, y0: 0, x1: 0.5, y1: 2.5, kind: 'hole' }] });
-  const w = 96, h = 96;
-  renderer.setSize(w, h);
+  renderer.setSize(SIDE, SIDE);
   renderer.shadowMap.enabled = true;
   renderer.shadowMap.type = THREE.BasicShadowMap;
-  const camera = new THREE.OrthographicCamera(-4, 4, 4, -4, 1, 20);
-  camera.position.set(0, 10, -2);
-  camera.up.set(0, 0, -1);
-  camera.lookAt(0, 0, -2);
-  camera.updateMatrixWorld();
-  const out: Record<string, { hole: number; wall: number; open: number }> = {};
-  const at = (px: Uint8Array, x: number, z: number) => {
-    const p = new THREE.Vector3(x, 0, z).project(camera);
-    const i = Math.floor(((p.x + 1) / 2) * w), j = Math.floor(((p.y + 1) / 2) * h);
-    return px[4 * (j * w + i)]!;
-  };
+  const out: Record<string, HoleShadow> = {};
   for (const mapping of ['uv', 'world'] as const) {
     for (const kind of ['directional', 'point'] as const) {
       for (const how of ['three', 'wall', 'opened'] as const) {
-        const scene = new THREE.Scene();
-        const ground = new THREE.Mesh(new THREE.PlaneGeometry(12, 12), new THREE.MeshLambertMaterial({ color: 0xffffff }));
-        ground.rotation.x = -Math.PI / 2;
-        ground.receiveShadow = true;
-        const openings = how === 'opened' ? null : laid;
+        const openings = how === 'opened' ? null : HOLED;
         const material = wallMaterial(mapping === 'uv' ? { openings, seed: 5, scale: 4, origin: [-2, 0] } : { openings, seed: 5, mapping, scale: 1 });
-        // A plane facing the light casts a shadow from both sides only (three draws a single-sided one's back).
-        material.shadowSide = THREE.DoubleSide;
-        const wall = new THREE.Mesh(new THREE.PlaneGeometry(4, 4), material);
-        wall.position.set(0, 2, 0);
-        wall.castShadow = true;
+        const { scene, wall, light, camera, read } = holeScene(material, new THREE.MeshLambertMaterial({ color: 0xffffff }), kind);
         if (how !== 'three') Object.assign(wall, wallShadowMaterials(material));
-        const light = kind === 'directional' ? new THREE.DirectionalLight(0xffffff, 2) : new THREE.PointLight(0xffffff, 60, 0, 2);
-        light.position.set(0, 6, kind === 'directional' ? 6 : 4);
-        light.castShadow = true;
-        light.shadow.mapSize.set(512, 512);
-        const cam = light.shadow.camera as THREE.OrthographicCamera;
-        Object.assign(cam, kind === 'directional' ? { left: -6, right: 6, top: 6, bottom: -6, near: 0.5, far: 20 } : { near: 0.5, far: 20 });
-        cam.updateProjectionMatrix();
-        scene.add(ground, wall, light, new THREE.AmbientLight(0xffffff, 0.2));
         renderer.render(scene, camera);
         if (how === 'opened') {
-          material.setWall({ openings: laid });
+          material.setWall({ openings: HOLED });
           renderer.render(scene, camera);
         }
-        const gl = renderer.getContext(), px = new Uint8Array(w * h * 4);
-        gl.readPixels(0, 0, w, h, gl.RGBA, gl.UNSIGNED_BYTE, px);
-        const z = kind === 'directional' ? -1.25 : -1.05;
-        out[`${mapping} ${kind} ${how}`] = { hole: at(px, 0, z), wall: at(px, kind === 'directional' ? 1.25 : 1.58, z), open: at(px, 3.5, z) };
+        const gl = renderer.getContext(), px = new Uint8Array(SIDE * SIDE * 4);
+        gl.readPixels(0, 0, SIDE, SIDE, gl.RGBA, gl.UNSIGNED_BYTE, px);
+        out[`${mapping} ${kind} ${how}`] = read(px);
         material.dispose();
         light.shadow.map?.dispose();
       }
@@ -584,4 +554,35 @@ function holeShadows() {
   return out;
 }
 
-Object.assign(window, { gamesTest: { bakeMs, bakeFrames, bakePrograms, slicedBake, textureCounts, revision: THREE.REVISION, mappingMs, bakedMipmaps, clones, worldView, worldIgnoresUvs, instances, triplanarBox, squareCells, bases, chained, live, bakedSeam, bakedAgainstMaterial, holeShadows, ready: true } });
+/**
+ * The hole-shadow scene seen from in front, at w x h, as a PNG data URL: the wall's shadow
+ * with three's own depth materials (left) and with wallShadowMaterials (right), castle,
+ * the sun behind the wall, so that its shadow falls towards the viewer.
+ */
+function holeShadowPicture(w: number, h: number): string {
+  const canvas = document.createElement('canvas');
+  Object.assign(canvas, { width: 2 * w, height: h });
+  const out = canvas.getContext('2d')!;
+  renderer.setSize(w, h);
+  renderer.shadowMap.enabled = true;
+  renderer.shadowMap.type = THREE.PCFSoftShadowMap;
+  for (const [k, open] of [false, true].entries()) {
+    const material = wallMaterial({ openings: HOLED, seed: 5, scale: 4, origin: [-2, 0] });
+    const { scene, wall, light } = holeScene(material, new THREE.MeshStandardMaterial({ color: 0xd8d2c4, roughness: 0.9 }), 'directional');
+    if (open) Object.assign(wall, wallShadowMaterials(material));
+    light.position.set(2.5, 4, -5);
+    scene.add(new THREE.HemisphereLight(0xdde6f0, 0x807060, 1.5));
+    scene.background = new THREE.Color(0x9fb4c8);
+    const camera = new THREE.PerspectiveCamera(45, w / h, 0.1, 50);
+    camera.position.set(1.5, 3.2, 7.5);
+    camera.lookAt(-0.4, 0.9, -1.5);
+    renderer.render(scene, camera);
+    out.drawImage(renderer.domElement, k * w, 0, w, h);
+    material.dispose();
+    light.shadow.map?.dispose();
+  }
+  renderer.shadowMap.enabled = false;
+  return canvas.toDataURL('image/png');
+}
+
+Object.assign(window, { gamesTest: { bakeMs, bakeFrames, bakePrograms, slicedBake, textureCounts, revision: THREE.REVISION, mappingMs, bakedMipmaps, clones, worldView, worldIgnoresUvs, instances, triplanarBox, squareCells, bases, chained, live, bakedSeam, bakedAgainstMaterial, holeShadows, holeShadowPicture, ready: true } });

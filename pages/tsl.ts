@@ -11,6 +11,7 @@ import { uniform, uv, vec3 } from 'three/tsl';
 import { createWall, door, openingsTable, presets, windowOpening } from 'stochastic-wall';
 import { packShading, shadingOption } from '../src/core/shading.js';
 import { flipRows } from './rows.js';
+import { HOLED, holeScene, SIDE, type HoleShadow } from './shadows.js';
 import { blocks, channelDifference } from './pictures.js';
 
 /** A picture's size in pixels. */
@@ -536,46 +537,19 @@ function nodeOnWebGL(): string {
 }
 
 /**
- * holeShadows of e2e/games.spec.ts on WebGPURenderer: a 4 x 4 m wall laid around a 1 x 2.5
- * m hole casts its shadow on a white ground under a directional light from (0, 6, 6); the
- * ground's red, seen from above, at the hole's patch (z = -1.25), in the wall's shadow and
- * in the open. The node material's holes are its maskNode, which three's shadow pass uses too.
+ * The hole-shadow scene (pages/shadows.ts) on WebGPURenderer under the directional light:
+ * the ground's red on a plain wall and on the wall laid around the hole. The node
+ * material's holes are its maskNode, which three's shadow pass applies too.
  */
 async function holeShadowsNode(backend: 'webgpu' | 'webgl2') {
   const r = await gpuRenderer(backend);
-  const laid = createWall({ seed: 5, openings: [{ x0: -0.5, y0: 0, x1: 0.5, y1: 2.5, kind: 'hole' }] });
-  const size = { w: 96, h: 96 };
   r.shadowMap.enabled = true;
   r.shadowMap.type = THREE.BasicShadowMap;
-  const camera = new THREE.OrthographicCamera(-4, 4, 4, -4, 1, 20);
-  camera.position.set(0, 10, -2);
-  camera.up.set(0, 0, -1);
-  camera.lookAt(0, 0, -2);
-  camera.updateMatrixWorld();
-  const at = (px: Picture, x: number, z: number) => {
-    const p = new THREE.Vector3(x, 0, z).project(camera);
-    return px[4 * (Math.floor(((p.y + 1) / 2) * size.h) * size.w + Math.floor(((p.x + 1) / 2) * size.w))]!;
-  };
-  const out: Record<string, { hole: number; wall: number; open: number }> = {};
-  for (const holes of [false, true]) {
-    const scene = new THREE.Scene();
-    const ground = new THREE.Mesh(new THREE.PlaneGeometry(12, 12), new GPU.MeshLambertNodeMaterial({ color: 0xffffff }));
-    ground.rotation.x = -Math.PI / 2;
-    ground.receiveShadow = true;
-    const material = wallNodeMaterial({ openings: holes ? laid : null, seed: 5, scale: 4, origin: [-2, 0] });
-    material.shadowSide = THREE.DoubleSide;
-    const wall = new THREE.Mesh(new THREE.PlaneGeometry(4, 4), material);
-    wall.position.set(0, 2, 0);
-    wall.castShadow = true;
-    const light = new THREE.DirectionalLight(0xffffff, 2);
-    light.position.set(0, 6, 6);
-    light.castShadow = true;
-    light.shadow.mapSize.set(512, 512);
-    Object.assign(light.shadow.camera, { left: -6, right: 6, top: 6, bottom: -6, near: 0.5, far: 20 });
-    light.shadow.camera.updateProjectionMatrix();
-    scene.add(ground, wall, light, new THREE.AmbientLight(0xffffff, 0.2));
-    const px = await drawScene(r, scene, camera, size);
-    out[holes ? 'laid' : 'plain'] = { hole: at(px, 0, -1.25), wall: at(px, 1.25, -1.25), open: at(px, 3.5, -1.25) };
+  const out: Record<string, HoleShadow> = {};
+  for (const openings of [null, HOLED]) {
+    const material = wallNodeMaterial({ openings, seed: 5, scale: 4, origin: [-2, 0] });
+    const { scene, light, camera, read } = holeScene(material, new GPU.MeshLambertNodeMaterial({ color: 0xffffff }), 'directional');
+    out[openings ? 'laid' : 'plain'] = read(await drawScene(r, scene, camera, { w: SIDE, h: SIDE }));
     material.dispose();
     light.shadow.map?.dispose();
   }

@@ -108,6 +108,16 @@ try {
     writeFileSync(join(out, 'webgpu-three.png'), Buffer.from(url.slice(url.indexOf(',') + 1), 'base64'));
     console.log(`webgpu-three.png (${((performance.now() - t0) / 1000).toFixed(1)} s)`);
   }
+  if (!only || only.includes('hole-shadow')) {
+    // A wall laid around a hole in its shadow (pages/games.ts): three's own depth
+    // materials, then wallShadowMaterials.
+    const t0 = performance.now();
+    await page.goto(server.origin + '/pages/games.html');
+    await page.waitForFunction(() => (window as unknown as { gamesTest?: { ready: boolean } }).gamesTest?.ready);
+    const url: string = await page.evaluate(([w, h]) => (window as any).gamesTest.holeShadowPicture(w, h), [Math.round(SIZE * 0.625), Math.round(SIZE * 0.46875)] as const);
+    writeFileSync(join(out, 'hole-shadow.png'), Buffer.from(url.slice(url.indexOf(',') + 1), 'base64'));
+    console.log(`hole-shadow.png (${((performance.now() - t0) / 1000).toFixed(1)} s)`);
+  }
   if (!only || only.includes('three-scene')) {
     // examples/three: the game scene (world-mapped floor and walls, a triplanar box,
     // instanced pillars, a panel of baked maps, one wall's colliders as wireframes).
@@ -246,6 +256,12 @@ try {
       `![wallMaterial on WebGLRenderer, wallNodeMaterial on WebGPURenderer's WebGPU and WebGL2 backends](${basename(out)}/webgpu-three.png)`,
       '',
       "Left to right: `wallMaterial` on three's WebGLRenderer (GLSL), then `wallNodeMaterial` (stochastic-wall/tsl) on WebGPURenderer's WebGPU backend (WGSL) and on its WebGL2 fallback (GLSL); the same scene and options, `{ seed: 3, scale: 6 }`. pages/tsl.ts; docs/WGSL.md.",
+      '',
+      '## A laid wall\'s shadow, its hole open',
+      '',
+      `![A wall laid around a hole: its shadow with three's depth materials, then with wallShadowMaterials](${basename(out)}/hole-shadow.png)`,
+      '',
+      "A 4 x 4 m castle wall laid around a 1 x 2.5 m hole (`openings`), on WebGLRenderer with a directional light's shadow map: left, three's own depth material casts the shadow of a wall with no hole; right, `Object.assign(mesh, wallShadowMaterials(material))` lets the light through it. pages/games.ts, pages/shadows.ts; docs/OPENINGS.md, \"Shadows\".",
       '',
       '## A game scene in three.js',
       '',
