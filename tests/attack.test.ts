@@ -10,7 +10,7 @@
 import { afterEach, describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { colourOffset, createShading, createTileableWall, createWall, door, presets, SHADING_FEATURES, SHADING_FIELDS, type Wall } from '../src/index.js';
-import { wallMaterial, wallPoint, wallShaderMaterial } from '../src/three.js';
+import { wallMaterial, wallPoint, wallShaderMaterial, wallShadowMaterials } from '../src/three.js';
 import { VIEWS } from '../src/library/views.js';
 import { DAPPING_KINDS, ALTERNATIVES } from '../src/internals.js';
 import { chunks, libraryChunks } from '../src/glsl.js';
@@ -150,6 +150,7 @@ describe('stochastic-wall/three refuses every attack value, naming the argument'
     // three's own parameters: any object whose fields can be read (three checks them).
     attack('material', (v) => wallMaterial({ material: v as never }), (v) => v === undefined || (typeof v === 'object' && v !== null && v !== trapProxy && v !== revoked && v !== throwing && !Array.isArray(v)), ATTACKS.filter((v) => v !== protoKey));
     attack('view', (v) => wallShaderMaterial({ view: v as never }), is(undefined));
+    attack('wall material', (v) => wallShadowMaterials(v as never), () => false);
     attack('uv', (v) => wallPoint(v as never), () => false, ATTACKS.filter((v) => typeof v !== 'object' || v === null));
     attack('uv.x', (v) => wallPoint(v as never), () => false, [{}, [], trapProxy, revoked]);
     attack('uv.x', (v) => wallPoint({ x: v as number, y: 0 }), (v) => typeof v === 'number' && Number.isFinite(v));

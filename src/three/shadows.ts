@@ -48,7 +48,13 @@ function follow<T extends Material>(shadow: T, wall: Material & { wall: object }
  */
 export function wallShadowMaterials(material: Material): { customDepthMaterial: MeshDepthMaterial; customDistanceMaterial: MeshDistanceMaterial } {
   const wall = material as Material & { wall?: object; isWallMaterial?: boolean };
-  if (!(wall && wall.isWallMaterial === true && wall.wall)) throw new TypeError(`wallShadowMaterials takes a wall material (wallMaterial, or a class of wallMaterialClass), got ${formatValue(material)}`);
+  let isWall = false;
+  try {
+    isWall = wall?.isWallMaterial === true && typeof wall.wall === 'object';
+  } catch {
+    // A proxy that throws, or a revoked one: not a wall material.
+  }
+  if (!isWall) throw new TypeError(`wallShadowMaterials takes a wall material (wallMaterial, or a class of wallMaterialClass), got ${formatValue(material)}`);
   // three's own shadow depth material packs depth into RGBA before r182 and writes it plain since.
   const depthPacking = Number.parseInt(REVISION, 10) >= 182 ? BasicDepthPacking : RGBADepthPacking;
   return {
