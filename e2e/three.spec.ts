@@ -91,10 +91,14 @@ test('the three.js example: a game scene, the brick under the pointer from the c
     // The wall's region (world x, y on the face looking +z) in cells, as the materials map it.
     const o = { scale: 4 }, [x0, y0] = wallPoint({ x: -2.5, y: 0 }, o), [x1, y1] = wallPoint({ x: 0.5, y: 2.4 }, o);
     const cells = ex.wall.bricksIn(x0, y0, x1, y1);
-    return { distinct: seen.size, colliders: ex.colliders.length, bricks: cells.length };
+    // In world space: each box from the wall's face (z = -1.85, to the float32 of its geometry) 0.3 m back into it, within the wall.
+    type Box = { center: number[]; halfExtents: number[] };
+    const e = 1e-6, placed = (ex.colliders as Box[]).every((c) => Math.abs(c.center[2]! + c.halfExtents[2]! + 1.85) < e && Math.abs(c.halfExtents[2]! - 0.15) < 1e-9 && c.center[0]! - c.halfExtents[0]! >= -2.5 - e && c.center[0]! + c.halfExtents[0]! <= 0.5 + e && c.center[1]! - c.halfExtents[1]! >= -e && c.center[1]! + c.halfExtents[1]! <= 2.4 + e);
+    return { distinct: seen.size, colliders: ex.colliders.length, bricks: cells.length, placed };
   });
   expect(r.distinct).toBeGreaterThan(50);
   expect(r.colliders).toBe(r.bricks);
+  expect(r.placed).toBe(true);
   expect(errors.filter((e) => !/favicon|404/.test(e))).toEqual([]);
 });
 

@@ -59,8 +59,10 @@
 /* The playground's second pass (issue 35): renderTileFloatAsync and the read back through
  * a pixel buffer and a fence (render/readback.ts): 0.35 KB on /render and /element.
  * wallShadowMaterials (depth and distance materials that discard a laid wall's holes and
- * follow setWall): 0.45 KB on /three. */
-export const BUDGETS: Record<string, number> = { index: 16640, render: 24576, glsl: 12928, wgsl: 12544, tsl: 38400, three: 30464, element: 26624, internals: 8192 };
+ * follow setWall): 0.45 KB on /three. wallWorldColliders (a world box's faces, each in its
+ * projection): 0.6 KB on /three and /tsl, which also exports wallPoint and wallWorldPoint
+ * now (0.3 KB). */
+export const BUDGETS: Record<string, number> = { index: 16640, render: 24576, glsl: 12928, wgsl: 12544, tsl: 39168, three: 30976, element: 26624, internals: 8192 };
 
 /* The region scan of bricksIn, forEachBrickIn and brickArraysIn (issue 21) added about
  * 1.1 KB to the wall: its row solver, the edge rows, the column values, the three forms. */

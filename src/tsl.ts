@@ -16,5 +16,7 @@ export { packShading } from './core/shading.js';
 // Maps and colliders
 export { bakeWallTextures, bakeWallTexturesAsync } from './tsl/bake.js';
 export type { BakeAsyncOptions, BakedWallTextures, BakeOptions } from './tsl/bake.js';
-export { wallColliders } from './materials/colliders.js';
-export type { WallCollider, WallColliderOptions, WallRegion } from './materials/colliders.js';
+export { wallColliders, wallWorldColliders } from './materials/colliders.js';
+export type { WallCollider, WallColliderOptions, WallFace, WallRegion, WallWorldCollider, WallWorldColliderOptions } from './materials/colliders.js';
+// Picking
+export { wallPoint, wallWorldPoint } from './materials/point.js';

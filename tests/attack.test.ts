@@ -10,7 +10,7 @@
 import { afterEach, describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { colourOffset, createShading, createTileableWall, createWall, door, presets, SHADING_FEATURES, SHADING_FIELDS, type Wall } from '../src/index.js';
-import { wallMaterial, wallPoint, wallShaderMaterial, wallShadowMaterials } from '../src/three.js';
+import { wallMaterial, wallPoint, wallShaderMaterial, wallShadowMaterials, wallWorldColliders } from '../src/three.js';
 import { VIEWS } from '../src/library/views.js';
 import { DAPPING_KINDS, ALTERNATIVES } from '../src/internals.js';
 import { chunks, libraryChunks } from '../src/glsl.js';
@@ -151,6 +151,10 @@ describe('stochastic-wall/three refuses every attack value, naming the argument'
     attack('material', (v) => wallMaterial({ material: v as never }), (v) => v === undefined || (typeof v === 'object' && v !== null && v !== trapProxy && v !== revoked && v !== throwing && !Array.isArray(v)), ATTACKS.filter((v) => v !== protoKey));
     attack('view', (v) => wallShaderMaterial({ view: v as never }), is(undefined));
     attack('wall material', (v) => wallShadowMaterials(v as never), () => false);
+    const laid = createWall({ seed: 1 }), box = { min: { x: 0, y: 0, z: 0 }, max: { x: 1, y: 1, z: 1 } };
+    attack('box', (v) => wallWorldColliders(laid, v as never, { mapping: 'world' }), () => false);
+    attack('box.min', (v) => wallWorldColliders(laid, { min: v as never, max: box.max }, { mapping: 'world' }), () => false);
+    attack('faces', (v) => wallWorldColliders(laid, box, { mapping: 'world', faces: v as never }), is(undefined));
     attack('uv', (v) => wallPoint(v as never), () => false, ATTACKS.filter((v) => typeof v !== 'object' || v === null));
     attack('uv.x', (v) => wallPoint(v as never), () => false, [{}, [], trapProxy, revoked]);
     attack('uv.x', (v) => wallPoint({ x: v as number, y: 0 }), (v) => typeof v === 'number' && Number.isFinite(v));

@@ -4,7 +4,8 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { createWall, door, windowOpening } from '../src/index.js';
-import { wallColliders, wallPoint, type WallCollider } from '../src/three.js';
+import RAPIER from '@dimforge/rapier3d-compat';
+import { wallColliders, wallPoint, wallWorldColliders, wallWorldPoint, type WallCollider, type WallFace, type WallWorldCollider } from '../src/three.js';
 import { presets } from '../src/core/shading.js';
 import { dropBall } from '../examples/physics/cannon.js';
 import { dropBallRapier } from '../examples/physics/rapier.js';
@@ -127,5 +128,114 @@ describe('the physics examples: cannon-es and Rapier', () => {
       expect(r.fall).toBeLessThan(0.01); // at rest on it (it may roll off a gap's edge)
       expect(r.under).toBe(r.core);
     }
+  });
+});
+
+describe('wallWorldColliders: world boxes of a box drawn with a world or triplanar mapping', () => {
+  const NORMALS: Record<WallFace, [number, number, number]> = { '+x': [1, 0, 0], '-x': [-1, 0, 0], '+y': [0, 1, 0], '-y': [0, -1, 0], '+z': [0, 0, 1], '-z': [0, 0, -1] };
+  /** The box of `boxes` that holds point p (within 1e-9), or none. */
+  const holding = (boxes: WallWorldCollider[], p: [number, number, number]) => boxes.filter((b) => b.center.every((c, k) => Math.abs(p[k]! - c) <= b.halfExtents[k]! + 1e-9));
+
+  it('each face\'s boxes reach depth inward from it and tile it, each box the brick wallWorldPoint names at its face', () => {
+    const options = { seed: 8, colors: 5, maxLine: 3, mapping: 'world', scale: 2, origin: [3, -7], shading: 'ashlar', depth: 0.25 } as const;
+    const wall = createWall({ seed: 8, colors: 5, maxLine: 3 });
+    const box = { min: { x: -1.5, y: 0.25, z: 2 }, max: { x: 1, y: 2, z: 3.5 } };
+    const boxes = wallWorldColliders(wall, box, options);
+    const lo = [box.min.x, box.min.y, box.min.z], hi = [box.max.x, box.max.y, box.max.z];
+    for (const face of Object.keys(NORMALS) as WallFace[]) {
+      const n = NORMALS[face], k = n.findIndex((v) => v !== 0), at = n[k]! > 0 ? hi[k]! : lo[k]!;
+      const mine = boxes.filter((b) => b.face === face);
+      expect(mine.length, face).toBeGreaterThan(4);
+      let area = 0;
+      for (const b of mine) {
+        // From the face inward, depth deep.
+        expect(Math.abs(b.center[k]! - (at - n[k]! * 0.125)), face).toBeLessThan(1e-12);
+        expect(b.halfExtents[k]).toBeCloseTo(0.125, 12);
+        area += (4 * b.halfExtents.reduce((p, h) => p * h, 1)) / b.halfExtents[k]!;
+        // The brick under the box's middle, as the face draws it.
+        const p = [...b.center] as [number, number, number];
+        p[k] = at;
+        const brick = wall.brickAt(...wallWorldPoint({ x: p[0], y: p[1], z: p[2] }, { x: n[0], y: n[1], z: n[2] }, options));
+        expect(b.bricks.map((x) => x.id), face).toContain(brick.id);
+      }
+      const side = [0, 1, 2].filter((a) => a !== k).reduce((p, a) => p * (hi[a]! - lo[a]!), 1);
+      expect(area, face).toBeCloseTo(side, 9);
+    }
+    expect(wallWorldColliders(wall, box, { ...options, faces: ['+y'] }).every((b) => b.face === '+y')).toBe(true);
+    expect(wallWorldColliders(wall, box, { ...options, mapping: 'triplanar' })).toEqual(boxes);
+  });
+
+  it('Rapier: a ball falling onto any face rests on it, within 1 mm of the face, on the box of the brick the core names there', async () => {
+    await RAPIER.init();
+    const options = { seed: 3, colors: 4, maxLine: 2, mapping: 'world', scale: 4, shading: 'cobblestone', depth: 0.2 } as const;
+    const wall = createWall({ seed: 3, colors: 4, maxLine: 2 });
+    // A block 4 m a side standing on y = 0.
+    const box = { min: { x: -2, y: 0, z: -2 }, max: { x: 2, y: 4, z: 2 } };
+    const boxes = wallWorldColliders(wall, box, options);
+    const r = 0.03;
+    for (const face of Object.keys(NORMALS) as WallFace[]) {
+      const n = NORMALS[face], k = n.findIndex((v) => v !== 0);
+      const at = n[k]! > 0 ? [2, 4, 2][k]! : [-2, 0, -2][k]!;
+      // Gravity towards the face from outside it.
+      const world = new RAPIER.World({ x: -9.81 * n[0], y: -9.81 * n[1], z: -9.81 * n[2] });
+      const body = world.createRigidBody(RAPIER.RigidBodyDesc.fixed());
+      for (const c of boxes) world.createCollider(RAPIER.ColliderDesc.cuboid(...c.halfExtents).setTranslation(...c.center), body);
+      for (const [a, b] of [[0.31, -0.77], [-1.13, 0.42], [1.52, 1.21]] as const) {
+        // On the face at (a, b) halves of the way from its middle to its sides, 0.5 m out of it.
+        const middle = [0, 2, 0], half = [2, 2, 2], start = [...middle] as [number, number, number];
+        const others = [0, 1, 2].filter((x) => x !== k);
+        start[others[0]!] = middle[others[0]!]! + (a / 2) * half[others[0]!]!;
+        start[others[1]!] = middle[others[1]!]! + (b / 2) * half[others[1]!]!;
+        start[k] = at + n[k]! * 0.5;
+        const ball = world.createRigidBody(RAPIER.RigidBodyDesc.dynamic().setTranslation(...start).setLinearDamping(2).setAngularDamping(2));
+        world.createCollider(RAPIER.ColliderDesc.ball(r), ball);
+        for (let s = 0; s < 240; s++) world.step();
+        const t = ball.translation(), rest: [number, number, number] = [t.x, t.y, t.z];
+        world.removeRigidBody(ball);
+        // On the face, its radius out of it.
+        expect(Math.abs(rest[k]! - (at + n[k]! * r)), `${face} at ${a}, ${b}`).toBeLessThan(1e-3);
+        // On the box of the brick the core names under it.
+        const foot = [...rest] as [number, number, number];
+        foot[k] = at - n[k]! * 1e-4;
+        const under = holding(boxes.filter((c) => c.face === face), foot);
+        const core = wall.brickAt(...wallWorldPoint({ x: foot[0], y: foot[1], z: foot[2] }, { x: n[0], y: n[1], z: n[2] }, options));
+        expect(under.flatMap((c) => c.bricks.map((x) => x.id)), `${face} at ${a}, ${b}`).toContain(core.id);
+      }
+      world.free();
+    }
+  });
+
+  it('Rapier: a ball thrown at a thin wall laid around a door passes through the door and bounces off the stones', async () => {
+    await RAPIER.init();
+    const laid = createWall({ seed: 5, openings: [{ x0: -0.5, y0: 0, x1: 0.5, y1: 2.5, kind: 'hole' }] });
+    const options = { seed: 5, mapping: 'world', scale: 1, openings: laid, faces: ['+z'], depth: 0.2 } as const;
+    const boxes = wallWorldColliders(laid, { min: { x: -3, y: 0, z: -0.2 }, max: { x: 3, y: 3, z: 0 } }, options);
+    // No box in the hole.
+    expect(holding(boxes, [0, 1, -0.1])).toEqual([]);
+    const world = new RAPIER.World({ x: 0, y: 0, z: 0 });
+    const body = world.createRigidBody(RAPIER.RigidBodyDesc.fixed());
+    for (const c of boxes) world.createCollider(RAPIER.ColliderDesc.cuboid(...c.halfExtents).setTranslation(...c.center), body);
+    const thrown = (x: number) => {
+      const ball = world.createRigidBody(RAPIER.RigidBodyDesc.dynamic().setTranslation(x, 1.2, 1).setLinvel(0, 0, -3));
+      world.createCollider(RAPIER.ColliderDesc.ball(0.1).setRestitution(0.5), ball);
+      return ball;
+    };
+    const through = thrown(0), stopped = thrown(2);
+    for (let s = 0; s < 120; s++) world.step();
+    expect(through.translation().z).toBeLessThan(-0.5);
+    expect(stopped.translation().z).toBeGreaterThan(0);
+    world.free();
+  });
+
+  it('refuses what it cannot place, naming the argument', () => {
+    const wall = createWall({ seed: 1 });
+    const box = { min: { x: 0, y: 0, z: 0 }, max: { x: 1, y: 1, z: 1 } };
+    expect(() => wallWorldColliders(wall, box)).toThrow("wallWorldColliders needs mapping 'world' or 'triplanar' (the wall laid by world position), got undefined: for 'uv', wallColliders gives the boxes in UV units");
+    expect(() => wallWorldColliders(wall, box, { mapping: 'world', faces: ['+w' as never] })).toThrow('faces must be a list of distinct faces, each one of +x, -x, +y, -y, +z, -z, got');
+    expect(() => wallWorldColliders(wall, box, { mapping: 'world', faces: [] })).toThrow(RangeError);
+    expect(() => wallWorldColliders(wall, box, { mapping: 'world', faces: ['+x', '+x'] })).toThrow(RangeError);
+    expect(() => wallWorldColliders(wall, { min: { x: 0, y: 0, z: 0 }, max: { x: 1, y: 0, z: 1 } }, { mapping: 'world' })).toThrow('box must have min < max on every axis, got min (0, 0, 0) and max (1, 0, 1)');
+    expect(() => wallWorldColliders(wall, null as never, { mapping: 'world' })).toThrow(TypeError);
+    expect(() => wallWorldColliders(wall, { min: { x: 0, y: 0 }, max: { x: 1, y: 1, z: 1 } } as never, { mapping: 'world' })).toThrow('box.min.z must be a finite number, got undefined');
   });
 });

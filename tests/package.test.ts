@@ -73,9 +73,9 @@ console.log(JSON.stringify(out));`);
       expect(got['stochastic-wall']).toEqual(['CELL_LIMIT', 'COORD_LIMIT', 'MAX_LINE_LIMIT', 'MAX_OPENINGS', 'MIN_PIECE', 'PALETTE_MAX', 'PERIOD_MAX', 'SHADING_FEATURES', 'SHADING_FIELDS', 'colourOffset', 'createShading', 'createTileableWall', 'createWall', 'door', 'openingsTable', 'presets', 'windowOpening']);
       expect(got['stochastic-wall/internals']).toEqual(expect.arrayContaining(['hash', 'hashNext', 'P', 'Q', 'ALTERNATIVES', 'solveBlock']));
       expect(got['stochastic-wall/render']).toEqual(expect.arrayContaining(['createWallRenderer', 'WallRenderer', 'VIEWS']));
-      expect(got['stochastic-wall/three']).toEqual(['WallMaterial', 'bakeWallTextures', 'bakeWallTexturesAsync', 'packShading', 'wallColliders', 'wallMaterial', 'wallMaterialClass', 'wallPoint', 'wallShaderMaterial', 'wallShadowMaterials', 'wallWorldPoint']);
+      expect(got['stochastic-wall/three']).toEqual(['WallMaterial', 'bakeWallTextures', 'bakeWallTexturesAsync', 'packShading', 'wallColliders', 'wallMaterial', 'wallMaterialClass', 'wallPoint', 'wallShaderMaterial', 'wallShadowMaterials', 'wallWorldColliders', 'wallWorldPoint']);
       expect(got['stochastic-wall/wgsl']).toEqual(expect.arrayContaining(['library', 'chunks', 'constants', 'withConstants', 'withOpenings', 'hash', 'brick', 'surface', 'shading']));
-      expect(got['stochastic-wall/tsl']).toEqual(['WallNodeMaterial', 'bakeWallTextures', 'bakeWallTexturesAsync', 'packShading', 'wallBrick', 'wallColliders', 'wallNodeMaterial', 'wallNodeMaterialClass', 'wallSurface', 'wallTiltNormal']);
+      expect(got['stochastic-wall/tsl']).toEqual(['WallNodeMaterial', 'bakeWallTextures', 'bakeWallTexturesAsync', 'packShading', 'wallBrick', 'wallColliders', 'wallNodeMaterial', 'wallNodeMaterialClass', 'wallPoint', 'wallSurface', 'wallTiltNormal', 'wallWorldColliders', 'wallWorldPoint']);
       // The element module imports on a server (no DOM) without throwing.
       expect(got['stochastic-wall/element']).toEqual(['StochasticWallElement']);
       const shaders = readdirSync(join(root, 'shaders')).filter((f) => f.endsWith('.glsl')).map((f) => f.slice(0, -5));

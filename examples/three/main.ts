@@ -6,7 +6,7 @@
 import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { createWall } from 'stochastic-wall';
-import { bakeWallTextures, wallColliders, wallMaterial, wallWorldPoint, type WallMaterialOptions } from 'stochastic-wall/three';
+import { bakeWallTextures, wallMaterial, wallWorldColliders, wallWorldPoint, type WallMaterialOptions } from 'stochastic-wall/three';
 
 const renderer = new THREE.WebGLRenderer({ antialias: true });
 renderer.setPixelRatio(Math.min(devicePixelRatio, 2));
@@ -51,9 +51,9 @@ const panel = new THREE.Mesh(new THREE.PlaneGeometry(2, 1), new THREE.MeshStanda
 panel.position.set(2.6, 1.1, -1.84);
 scene.add(panel);
 
-// The colliders of the left back wall's face, as wireframes a little in front of it.
+// The colliders of the left back wall's front face, in world space, as wireframes a little in front of it.
 const wall = createWall({ seed: looks.walls.seed, maxLine: looks.walls.maxLine });
-const colliders = wallColliders(wall, { x0: -2.5, y0: 0, x1: 0.5, y1: 2.4 }, { ...looks.walls, depth: 0.3, gap: 0.01 });
+const colliders = wallWorldColliders(wall, new THREE.Box3().setFromObject(back[0]!), { ...looks.walls, depth: 0.3, gap: 0.01, faces: ['+z'] });
 const edges = new THREE.EdgesGeometry(new THREE.BoxGeometry(1, 1, 1));
 const wires = new THREE.Group();
 for (const c of colliders) {
@@ -62,8 +62,8 @@ for (const c of colliders) {
   line.position.set(c.center[0], c.center[1], c.center[2]);
   wires.add(line);
 }
-// The wall's face (world z = -1.85) is the colliders' z = 0: the boxes reach back into it.
-wires.position.set(0, 0, -1.85 + 0.01);
+// The boxes reach 0.3 m back into the wall from its face (z = -1.85).
+wires.position.set(0, 0, 0.01);
 scene.add(wires);
 addEventListener('keydown', (e) => e.key === 'c' && (wires.visible = !wires.visible));
 

@@ -4,8 +4,8 @@
 // the centre). No three.js import: a game's physics runs without a renderer.
 import type { Brick } from '../core/brick.js';
 import { COORD_LIMIT, type Wall } from '../core/wall.js';
-import { checkBoolean, checkNumber, checkOptions, finiteFields, formatValue } from '../core/check.js';
-import { MATERIAL_KNOWN, materialSettings, placement, type WallMaterialOptions } from './options.js';
+import { checkBoolean, checkNumber, checkOptions, finiteFields, formatValue, ownElements, readField } from '../core/check.js';
+import { MATERIAL_KNOWN, materialSettings, placement, projectWorld, unprojectWorld, type WallMaterialOptions } from './options.js';
 
 /** One box: its centre and half extents in the mapping's units (x along u, y along v, z out of the wall, the face at z = 0), and the bricks it covers. */
 export interface WallCollider {
@@ -36,8 +36,10 @@ export interface WallRegion {
 /**
  * The colliders of `region` (mapping units) of `wall` (createWall's, with the material's
  * seed, colors and maxLine) as a material with `options` draws it: one box per brick,
- * clipped to the region, so that their union is the region (less the gaps). Place them
- * with the mesh's world matrix. RangeError naming a bad argument.
+ * clipped to the region, so that their union is the region (less the gaps). The boxes
+ * lie in the mapping's plane (x along u, y along v, z out of the face): with 'uv', place
+ * them where the mesh's UVs put that plane; a world or triplanar mapping's world boxes
+ * come from wallWorldColliders. RangeError naming a bad argument.
  */
 export function wallColliders(wall: Wall, region: WallRegion, options?: WallColliderOptions): WallCollider[] {
   if (typeof wall !== 'object' || wall === null || typeof (wall as Partial<Wall>).bricksIn !== 'function') throw new TypeError(`wallColliders takes wall, a Wall (createWall's), got ${formatValue(wall)}`);
@@ -86,4 +88,56 @@ export function wallColliders(wall: Wall, region: WallRegion, options?: WallColl
   return out
     .map((b): WallCollider => ({ center: [(b.u0 + b.u1) / 2, (b.v0 + b.v1) / 2, -depth / 2], halfExtents: [(b.u1 - b.u0) / 2 - half, (b.v1 - b.v0) / 2 - half, depth / 2], bricks: b.bricks }))
     .filter((c) => c.halfExtents[0] > 0 && c.halfExtents[1] > 0 && c.halfExtents[2] > 0);
+}
+
+/** A face of an axis-aligned box: the axis its normal runs along, and which way. */
+export type WallFace = '+x' | '-x' | '+y' | '-y' | '+z' | '-z';
+const FACES: readonly WallFace[] = ['+x', '-x', '+y', '-y', '+z', '-z'];
+
+/** One box in world space: its centre and half extents along the world axes, the bricks it covers, and the face that draws them. */
+export interface WallWorldCollider extends WallCollider {
+  face: WallFace;
+}
+
+/** Options of wallWorldColliders: wallColliders' (the mapping 'world' or 'triplanar'), and the faces wanted. */
+export interface WallWorldColliderOptions extends WallColliderOptions {
+  /** The faces of the box to cover, a list of '+x', '-x', '+y', '-y', '+z', '-z'; default all six. */
+  faces?: readonly WallFace[] | undefined;
+}
+
+/**
+ * The colliders of an axis-aligned world-space box (`{ min, max }` of { x, y, z }: a
+ * three.js Box3 will do, say of a floor slab or of a wall) drawn with mapping 'world' or
+ * 'triplanar': for each face asked, one box per brick as that face draws it (the
+ * projection along its axis, as the shader's), reaching `depth` inward from the face, in
+ * world coordinates. Flat faces of a triplanar mesh draw their one projection, so the
+ * same boxes hold. RangeError naming a bad argument.
+ */
+export function wallWorldColliders(wall: Wall, box: { min: { x: number; y: number; z: number }; max: { x: number; y: number; z: number } }, options?: WallWorldColliderOptions): WallWorldCollider[] {
+  if (typeof box !== 'object' || box === null) throw new TypeError(`wallWorldColliders takes box, a { min, max } of { x, y, z } (a three.js Box3), got ${formatValue(box)}`);
+  const lo = finiteFields('wallWorldColliders', 'box.min', readField('box.min', box, 'min'), ['x', 'y', 'z'], ' (a three.js vector)');
+  const hi = finiteFields('wallWorldColliders', 'box.max', readField('box.max', box, 'max'), ['x', 'y', 'z'], ' (a three.js vector)');
+  if (!lo.every((v, k) => v < hi[k]!)) throw new RangeError(`box must have min < max on every axis, got min (${lo.join(', ')}) and max (${hi.join(', ')})`);
+  const o = checkOptions('wallWorldColliders', options, [...MATERIAL_KNOWN, 'depth', 'gap', 'mergeRows', 'material', 'baseMaterial', 'view', 'faces']);
+  const mapping = o.mapping === undefined ? 'uv' : o.mapping;
+  if (mapping !== 'world' && mapping !== 'triplanar') throw new RangeError(`wallWorldColliders needs mapping 'world' or 'triplanar' (the wall laid by world position), got ${formatValue(o.mapping)}: for 'uv', wallColliders gives the boxes in UV units`);
+  const asked = o.faces === undefined ? FACES : ownElements('faces', o.faces);
+  if (!asked || asked.length === 0 || !asked.every((f) => FACES.includes(f as WallFace)) || new Set(asked).size !== asked.length) {
+    throw new RangeError(`faces must be a list of distinct faces, each one of ${FACES.join(', ')}, got ${formatValue(o.faces)}`);
+  }
+  const { faces: _, ...rest } = o;
+  const out: WallWorldCollider[] = [];
+  for (const face of asked as WallFace[]) {
+    const k = face[1] === 'x' ? 0 : face[1] === 'y' ? 1 : 2, negative = face[0] === '-';
+    // The face's rectangle in its projection's (u, v), and the face's plane along the axis.
+    const [ua, va] = projectWorld(k, negative, lo[0]!, lo[1]!, lo[2]!), [ub, vb] = projectWorld(k, negative, hi[0]!, hi[1]!, hi[2]!);
+    const at = negative ? lo[k]! : hi[k]!, inward = negative ? 1 : -1;
+    for (const c of wallColliders(wall, { x0: Math.min(ua, ub), y0: Math.min(va, vb), x1: Math.max(ua, ub), y1: Math.max(va, vb) }, rest)) {
+      // z of the face's boxes runs out of the face: -depth to 0 is inward from `at`.
+      const center = unprojectWorld(k, negative, c.center[0], c.center[1], at - inward * c.center[2]);
+      const half = unprojectWorld(k, false, c.halfExtents[0], c.halfExtents[1], c.halfExtents[2]).map(Math.abs) as [number, number, number];
+      out.push({ center, halfExtents: half, bricks: c.bricks, face });
+    }
+  }
+  return out;
 }

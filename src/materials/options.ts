@@ -101,6 +101,21 @@ export function placement(o: Partial<WallMaterialOptions>): { mapping: number; s
   return { mapping: mappingOption(o.mapping), scale: scaleOption(o.scale), ox, oy, look: shadingOption(o.shading) };
 }
 
+/**
+ * Projection k (0: along x, 1: y, 2: z) of world point (x, y, z) as the shaders'
+ * wallProject takes it (src/three/chunks.ts): its sign from the normal along k
+ * (`negative`: the face looks down the axis), so that every face reads the wall
+ * unmirrored from outside. Returns (u, v) in world units.
+ */
+export function projectWorld(k: 0 | 1 | 2, negative: boolean, x: number, y: number, z: number): [number, number] {
+  return k === 0 ? [negative ? z : -z, y] : k === 1 ? [x, negative ? z : -z] : [negative ? -x : x, y];
+}
+
+/** The world point of projection k at (u, v) and coordinate `at` along axis k: projectWorld's inverse. */
+export function unprojectWorld(k: 0 | 1 | 2, negative: boolean, u: number, v: number, at: number): [number, number, number] {
+  return k === 0 ? [at, v, negative ? u : -u] : k === 1 ? [u, at, negative ? v : -v] : [negative ? -u : u, v, at];
+}
+
 /** The wall point (cells) at a point (u, v) of the mapping (UV or world units), as the materials place it. */
 export function mappedPoint(u: number, v: number, p: { scale: [number, number]; ox: number; oy: number; look: Shading }): [number, number] {
   return [p.ox + (u * p.scale[0]) / p.look.aspect, p.oy + v * p.scale[1]];

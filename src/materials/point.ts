@@ -1,7 +1,7 @@
 // From a point on a mesh to the wall point (cells) a wall material draws there, for
 // picking with the core: wall.brickAt(...wallPoint(hit.uv, options)).
 import { checkOptions, finiteFields, formatValue } from '../core/check.js';
-import { MATERIAL_KNOWN as KNOWN, mappedPoint, placement, type WallMaterialOptions } from './options.js';
+import { MATERIAL_KNOWN as KNOWN, mappedPoint, placement, projectWorld, type WallMaterialOptions } from './options.js';
 
 /** A material's or wallColliders' options: what places the wall is read, the rest allowed. */
 type PointOptions = WallMaterialOptions & { view?: unknown; material?: unknown; baseMaterial?: unknown; depth?: unknown; gap?: unknown; mergeRows?: unknown };
@@ -30,8 +30,8 @@ export function wallWorldPoint(point: { x: number; y: number; z: number }, norma
   const [x, y, z] = finiteFields('wallWorldPoint', 'point', point, ['x', 'y', 'z'], ' (a three.js vector)') as [number, number, number];
   const [nx, ny, nz] = finiteFields('wallWorldPoint', 'normal', normal, ['x', 'y', 'z'], ' (a three.js vector)') as [number, number, number];
   const p = placement(checkOptions('wallWorldPoint', options, POINT_KNOWN));
-  // The projection of the shader's wallProject (src/three/chunks.ts): the axis nearest the normal.
+  // The projection of the shader's wallProject: the axis nearest the normal.
   const [ax, ay, az] = [Math.abs(nx), Math.abs(ny), Math.abs(nz)];
-  const [u, v] = ax >= ay && ax >= az ? [nx < 0 ? z : -z, y] : ay >= az ? [x, ny < 0 ? z : -z] : [nz < 0 ? -x : x, y];
-  return mappedPoint(u, v, p);
+  const k = ax >= ay && ax >= az ? 0 : ay >= az ? 1 : 2;
+  return mappedPoint(...projectWorld(k, [nx, ny, nz][k]! < 0, x, y, z), p);
 }
