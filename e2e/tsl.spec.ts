@@ -19,6 +19,7 @@ declare global {
       brickNode(backend: string, c: object): Promise<{ checked: number; bad: number; first: string }>;
       laidNode(backend: string, c: object): Promise<Record<string, { checked: number; bad: number; holes: number; first: string }>>;
       holeShadowsNode(backend: string): Promise<Record<string, { hole: number; wall: number; open: number }>>;
+      bakeParity(backend: string): Promise<{ maps: Record<string, { worst: number; share: number }>; textures: Record<string, string>; halves: Record<string, number> }>;
       readme(code: string): Promise<{ backend: string; distinct: number; mean: number; frames: number }>;
     };
   }
@@ -122,6 +123,22 @@ for (const backend of ['webgpu', 'webgl2']) {
         expect(v.holes).toBeGreaterThan(0.1 * v.checked);
       }
     }
+  });
+
+  test(`bakeWallTextures (${backend}): stochastic-wall/three's texels, anisotropy and wrapping; the wrap option wraps as it says on both renderers`, async ({ page }) => {
+    test.setTimeout(180_000);
+    await openPage(page);
+    const r = await page.evaluate((backend) => window.tslTest.bakeParity(backend), backend);
+    console.log(`${backend} bake parity: ${JSON.stringify(r)}`);
+    // The same texels, to a level of rounding (GLSL and WGSL of the same look).
+    for (const [map, v] of Object.entries(r.maps)) expect(v.worst, map).toBeLessThanOrEqual(2);
+    // Anisotropic as /three's (SwiftShader's most, 16), wrapping as asked: three's RepeatWrapping 1000, ClampToEdgeWrapping 1001, MirroredRepeatWrapping 1002.
+    const code = { repeat: 1000, clamp: 1001, mirror: 1002 } as const;
+    for (const [name, v] of Object.entries(r.textures)) {
+      const c = code[name.split(' ')[0] as keyof typeof code];
+      expect(v, name).toBe(`16/${c}/${c} 16/${c}/${c}`);
+    }
+    for (const [name, v] of Object.entries(r.halves)) expect(v, name).toBeLessThanOrEqual(1);
   });
 
   test(`wallNodeMaterial (${backend}): a wall laid around a hole lets the light through it in the shadow map`, async ({ page }) => {

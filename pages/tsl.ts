@@ -5,7 +5,7 @@
 // WebGPU instance once a WebGPU canvas is presented), and compiled shaders are counted.
 import * as THREE from 'three';
 import * as GPU from 'three/webgpu';
-import { wallMaterial, wallWorldPoint, type WallMaterialOptions } from 'stochastic-wall/three';
+import { bakeWallTextures as bakeOnWebGL, wallMaterial, wallWorldPoint, type WallMaterialOptions } from 'stochastic-wall/three';
 import { bakeWallTextures, bakeWallTexturesAsync, wallBrick, wallNodeMaterial } from 'stochastic-wall/tsl';
 import { uniform, uv, vec3 } from 'three/tsl';
 import { createWall, door, openingsTable, presets, windowOpening } from 'stochastic-wall';
@@ -557,4 +557,65 @@ async function holeShadowsNode(backend: 'webgpu' | 'webgl2') {
   return out;
 }
 
-Object.assign(window, { tslTest: { nodeOnWebGL, laidNode, holeShadowsNode, bakedNode, bakesKept, againstGame, against, programs, mismatch, frameMs, picture, readme, brickNode, ready: true } });
+/**
+ * The two bakes of the same options, stochastic-wall/three's on a WebGLRenderer and
+ * stochastic-wall/tsl's on WebGPURenderer (`backend`), each texture drawn unlit at one
+ * texel a pixel (as it samples, rows from the bottom): how far apart their albedo, normal
+ * and occlusion-roughness bytes are, and each texture's anisotropy and wrapping, for
+ * every `wrap`. Then each bake's albedo on a plane that samples it twice across
+ * (repeat 2): its right half against its left half, as the wrap says (the same, mirrored,
+ * or the last column).
+ */
+async function bakeParity(backend: 'webgpu' | 'webgl2') {
+  const r = await gpuRenderer(backend);
+  const gl = new THREE.WebGLRenderer({ antialias: false, preserveDrawingBuffer: true });
+  gl.setPixelRatio(1);
+  const S = 32, o = { seed: 6, colors: 5, maxLine: 3, cells: [4, 4] as [number, number], size: S };
+  const camera = new THREE.OrthographicCamera(-1, 1, 1, -1, 0.1, 10);
+  camera.position.z = 5;
+  const onGL = (t: THREE.Texture, w: number) => {
+    gl.setSize(w, S);
+    const scene = new THREE.Scene().add(new THREE.Mesh(new THREE.PlaneGeometry(2, 2), new THREE.MeshBasicMaterial({ map: t })));
+    gl.render(scene, camera);
+    return readCanvas(gl, w, S);
+  };
+  const onGPU = (t: THREE.Texture, w: number) => drawScene(r, new THREE.Scene().add(new THREE.Mesh(new THREE.PlaneGeometry(2, 2), new GPU.MeshBasicNodeMaterial({ map: t }))), camera, { w, h: S });
+  const out: { maps: Record<string, { worst: number; share: number }>; textures: Record<string, string>; halves: Record<string, number> } = { maps: {}, textures: {}, halves: {} };
+  for (const wrap of ['clamp', 'repeat', 'mirror'] as const) {
+    const a = bakeOnWebGL(gl, { ...o, wrap }), b = bakeWallTextures(r, { ...o, wrap });
+    for (const map of ['albedo', 'normal', 'roughness'] as const) {
+      const [ta, tb] = [a[map], b[map]];
+      out.textures[`${wrap} ${map}`] = `${ta.anisotropy}/${ta.wrapS}/${ta.wrapT} ${tb.anisotropy}/${tb.wrapS}/${tb.wrapT}`;
+      if (wrap !== 'clamp') continue;
+      const pa = onGL(ta, S), pb = await onGPU(tb, S);
+      let worst = 0, differ = 0;
+      for (let k = 0; k < pa.length; k++) {
+        if (k % 4 === 3) continue;
+        const d = Math.abs(pa[k]! - pb[k]!);
+        worst = Math.max(worst, d);
+        differ += +(d > 0);
+      }
+      out.maps[map] = { worst, share: differ / ((pa.length * 3) / 4) };
+    }
+    // Twice across: 2S pixels, the texture's two copies side by side.
+    for (const [who, t, draw] of [['three', a.albedo, onGL], ['tsl', b.albedo, onGPU]] as const) {
+      t.repeat.set(2, 1);
+      const px = await draw(t as never, 2 * S);
+      t.repeat.set(1, 1);
+      let bad = 0;
+      for (let y = 0; y < S; y++) {
+        for (let x = 0; x < S; x++) {
+          const right = 4 * (y * 2 * S + S + x), left = 4 * (y * 2 * S + (wrap === 'repeat' ? x : wrap === 'mirror' ? S - 1 - x : S - 1));
+          for (let c = 0; c < 3; c++) bad = Math.max(bad, Math.abs(px[right + c]! - px[left + c]!));
+        }
+      }
+      out.halves[`${who} ${wrap}`] = bad;
+    }
+    a.dispose();
+    b.dispose();
+  }
+  gl.dispose();
+  return out;
+}
+
+Object.assign(window, { tslTest: { nodeOnWebGL, laidNode, holeShadowsNode, bakeParity, bakedNode, bakesKept, againstGame, against, programs, mismatch, frameMs, picture, readme, brickNode, ready: true } });

@@ -61,7 +61,7 @@
  * wallShadowMaterials (depth and distance materials that discard a laid wall's holes and
  * follow setWall): 0.45 KB on /three. wallWorldColliders (a world box's faces, each in its
  * projection): 0.6 KB on /three and /tsl, which also exports wallPoint and wallWorldPoint
- * now (0.3 KB). */
+ * now (0.3 KB). The bakes' wrap option and /tsl's anisotropic targets: 0.1 KB on each. */
 export const BUDGETS: Record<string, number> = { index: 16640, render: 24576, glsl: 12928, wgsl: 12544, tsl: 39168, three: 30976, element: 26624, internals: 8192 };
 
 /* The region scan of bricksIn, forEachBrickIn and brickArraysIn (issue 21) added about

@@ -8,6 +8,8 @@ import { createTileableWall, createWall } from '../src/index.js';
 import { packShading, WallMaterial, wallMaterial, wallMaterialClass, wallPoint, wallShaderMaterial, wallShadowMaterials, wallWorldPoint } from '../src/three.js';
 import { WallNodeMaterial, wallNodeMaterial, wallNodeMaterialClass } from '../src/tsl.js';
 import { presets } from '../src/core/shading.js';
+import { bakeSettings } from '../src/materials/bake.js';
+import { materialTileable } from '../src/tileable/option.js';
 
 /** three's own standard shader, as WebGLRenderer hands it to onBeforeCompile. */
 const standardShader = () => ({ vertexShader: THREE.ShaderLib.standard.vertexShader, fragmentShader: THREE.ShaderLib.standard.fragmentShader, uniforms: {} as Record<string, { value: unknown }> });
@@ -17,6 +19,13 @@ const uniformValues = (w: object) =>
   Object.entries(w as Record<string, { value: unknown }>).map(([k, { value: v }]) => [k, v instanceof Float32Array ? [...v] : typeof v === 'object' && v !== null && 'toArray' in v ? (v as { toArray(): number[] }).toArray() : v]);
 
 describe('WallMaterial (stochastic-wall/three)', () => {
+  it("a bake's wrap: 'clamp' by default, 'repeat' for a tileable wall, as asked otherwise; anything else a RangeError", () => {
+    expect(bakeSettings('bakeWallTextures', {}, 4096, materialTileable).wrap).toBe('clamp');
+    expect(bakeSettings('bakeWallTextures', { tileable: { width: 8, height: 8 } }, 4096, materialTileable).wrap).toBe('repeat');
+    for (const wrap of ['repeat', 'clamp', 'mirror'] as const) expect(bakeSettings('bakeWallTextures', { wrap, tileable: { width: 8, height: 8 } }, 4096, materialTileable).wrap).toBe(wrap);
+    expect(() => bakeSettings('bakeWallTextures', { wrap: 'tile' as never }, 4096, materialTileable)).toThrow(new RangeError(`wrap must be 'repeat', 'clamp' or 'mirror', got the string "tile"`));
+  });
+
   it('wallShadowMaterials: depth materials that read the wall\'s uniforms and defines, compile again on a change of defines, and refuse what is not a wall material', () => {
     const laid = createWall({ seed: 5, openings: [{ x0: 1, y0: 0, x1: 2, y1: 2, kind: 'hole' }] });
     const m = wallMaterial({ seed: 5, mapping: 'world' });

@@ -14,7 +14,16 @@ export interface BakeOptions extends Omit<WallMaterialOptions, 'mapping' | 'scal
   normalConvention?: 'opengl' | 'directx' | undefined;
   /** The height texture's texels: 'half' (16-bit float, mipmapped; default) or 'float' (32-bit, not mipmapped). */
   height?: 'half' | 'float' | undefined;
+  /**
+   * How the textures wrap past [0, 1]: 'repeat', 'clamp' or 'mirror'; default 'repeat' for
+   * a tileable wall, 'clamp' otherwise. Set it here: a baked texture is a render target's,
+   * whose wrapping three sets once (docs/THREE.md, "Wrapping").
+   */
+  wrap?: BakeWrap | undefined;
 }
+
+/** How a baked texture wraps. */
+export type BakeWrap = 'repeat' | 'clamp' | 'mirror';
 
 function sizeOption(size: unknown, max: number): [number, number] {
   if (size === undefined || typeof size === 'number') {
@@ -48,14 +57,16 @@ export interface BakeSettings {
    * is not square in cell heights: (Sx, Sy) over their minimum, y negated for 'directx'.
    */
   normalScale: [number, number];
+  wrap: BakeWrap;
 }
 
 /** The options a bake takes: the material's but the mapping's, and the textures'. */
-const BAKE_KNOWN = [...MATERIAL_KNOWN.filter((k) => k !== 'mapping' && k !== 'scale' && k !== 'sharpness'), 'size', 'cells', 'normalConvention', 'height'];
+const BAKE_KNOWN = [...MATERIAL_KNOWN.filter((k) => k !== 'mapping' && k !== 'scale' && k !== 'sharpness'), 'size', 'cells', 'normalConvention', 'height', 'wrap'];
 
 /** The checked settings of a bake of `options`, textures at most `maxTexture` texels a side; RangeError naming a bad option. */
 export function bakeSettings(what: string, options: BakeOptions | undefined, maxTexture: number, tileable: TileableOf): BakeSettings {
-  const { size, cells, normalConvention = 'opengl', height = 'half', ...wall } = checkOptions(what, options, BAKE_KNOWN);
+  const { size, cells, normalConvention = 'opengl', height = 'half', wrap, ...wall } = checkOptions(what, options, BAKE_KNOWN);
+  if (wrap !== undefined && wrap !== 'repeat' && wrap !== 'clamp' && wrap !== 'mirror') throw new RangeError(`wrap must be 'repeat', 'clamp' or 'mirror', got ${formatValue(wrap)}`);
   if (normalConvention !== 'opengl' && normalConvention !== 'directx') throw new RangeError(`normalConvention must be 'opengl' or 'directx', got ${formatValue(normalConvention)}`);
   if (height !== 'half' && height !== 'float') throw new RangeError(`height must be 'half' or 'float', got ${formatValue(height)}`);
   const [w, h] = sizeOption(size, maxTexture);
@@ -63,7 +74,7 @@ export function bakeSettings(what: string, options: BakeOptions | undefined, max
   const [cw, ch] = cellsOption(cells, m.period);
   // The quad's UVs [0, 1]^2 span the region: cell heights per UV unit.
   const sx = cw * placement(wall).look.aspect, sy = ch, least = Math.min(sx, sy), normalY = normalConvention === 'opengl' ? 1 : -1;
-  return { width: w, height: h, material: { ...m, scale: [sx, sy] }, normalY, heightTexels: height, normalScale: [sx / least, (normalY * sy) / least] };
+  return { width: w, height: h, material: { ...m, scale: [sx, sy] }, normalY, heightTexels: height, normalScale: [sx / least, (normalY * sy) / least], wrap: wrap ?? (m.period ? 'repeat' : 'clamp') };
 }
 
 /** The maps a bake draws, in order. */
@@ -80,21 +91,29 @@ export interface TargetConstants {
   HalfFloatType: number;
   SRGBColorSpace: string;
   NoColorSpace: string;
+  RepeatWrapping: number;
+  ClampToEdgeWrapping: number;
+  MirroredRepeatWrapping: number;
 }
 
 /**
  * The render target options of `map`: mipmapped (but a 32-bit float height, which
- * WebGL2 cannot filter); the height in one float channel; the emission in half floats,
- * linear (magma's glow passes 1); the albedo in an sRGB target, the rest linear.
+ * WebGL2 cannot filter) and anisotropic (`anisotropy`: the renderer's most); the height
+ * in one float channel; the emission in half floats, linear (magma's glow passes 1); the
+ * albedo in an sRGB target, the rest linear; wrapping as `wrap` says.
  */
-export function targetOptions(map: BakedMap, heightTexels: 'half' | 'float', c: TargetConstants) {
-  const float = map === 'height', mipmaps = !(float && heightTexels === 'float');
+export function targetOptions(map: BakedMap, s: Pick<BakeSettings, 'heightTexels' | 'wrap'>, anisotropy: number, c: TargetConstants) {
+  const float = map === 'height', mipmaps = !(float && s.heightTexels === 'float');
+  const wrap = s.wrap === 'repeat' ? c.RepeatWrapping : s.wrap === 'mirror' ? c.MirroredRepeatWrapping : c.ClampToEdgeWrapping;
   return {
     depthBuffer: false,
+    wrapS: wrap,
+    wrapT: wrap,
+    anisotropy,
     generateMipmaps: mipmaps,
     minFilter: mipmaps ? c.LinearMipmapLinearFilter : c.LinearFilter,
     magFilter: c.LinearFilter,
-    ...(float ? { format: c.RedFormat, type: heightTexels === 'float' ? c.FloatType : c.HalfFloatType } : {}),
+    ...(float ? { format: c.RedFormat, type: s.heightTexels === 'float' ? c.FloatType : c.HalfFloatType } : {}),
     ...(map === 'emission' ? { type: c.HalfFloatType } : {}),
     colorSpace: map === 'albedo' ? c.SRGBColorSpace : c.NoColorSpace,
   };

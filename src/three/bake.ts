@@ -3,7 +3,7 @@
 // normal, occlusion-roughness, height and emission of a region of cells, or of exactly
 // one period of a tileable wall (seamless under RepeatWrapping). docs/THREE.md.
 import {
-  ClampToEdgeWrapping, FloatType, HalfFloatType, LinearFilter, LinearMipmapLinearFilter, Mesh, NoColorSpace, OrthographicCamera, PlaneGeometry, RedFormat,
+  ClampToEdgeWrapping, FloatType, HalfFloatType, LinearFilter, LinearMipmapLinearFilter, Mesh, MirroredRepeatWrapping, NoColorSpace, OrthographicCamera, PlaneGeometry, RedFormat,
   RepeatWrapping, Scene, SRGBColorSpace, Vector2, WebGLRenderTarget, type RenderTarget, type RenderTargetOptions, type Texture, type WebGLRenderer,
 } from 'three';
 import { formatValue } from '../core/check.js';
@@ -13,7 +13,7 @@ import { materialTileable } from '../tileable/option.js';
 
 export type { BakeAsyncOptions, BakeOptions };
 
-const THREE_CONSTANTS = { LinearFilter, LinearMipmapLinearFilter, RedFormat, FloatType, HalfFloatType, SRGBColorSpace, NoColorSpace };
+const THREE_CONSTANTS = { LinearFilter, LinearMipmapLinearFilter, RedFormat, FloatType, HalfFloatType, SRGBColorSpace, NoColorSpace, RepeatWrapping, ClampToEdgeWrapping, MirroredRepeatWrapping };
 
 /** The textures of bakeWallTextures, each the texture of a render target on the renderer that baked it. */
 export interface BakedWallTextures {
@@ -56,13 +56,13 @@ function bakeParts(what: string, renderer: WebGLRenderer, options: BakeOptions |
   if (typeof renderer !== 'object' || renderer === null || (renderer as { isWebGLRenderer?: boolean }).isWebGLRenderer !== true) {
     throw new TypeError(`${what} takes renderer, a three.js WebGLRenderer (WebGPURenderer draws stochastic-wall/tsl), got ${formatValue(renderer)}`);
   }
-  const { width: w, height: h, material: m, normalY, heightTexels: height, normalScale: [nx, ny] } = bakeSettings(what, options, renderer.capabilities.maxTextureSize, materialTileable);
-  const wrap = m.period ? RepeatWrapping : ClampToEdgeWrapping;
+  const settings = bakeSettings(what, options, renderer.capabilities.maxTextureSize, materialTileable);
+  const { width: w, height: h, material: m, normalY, normalScale: [nx, ny] } = settings;
   const anisotropy = renderer.capabilities.getMaxAnisotropy();
   const quad = new Mesh(new PlaneGeometry(2, 2));
   const parts: BakeParts<WebGLRenderTarget, Vector2> = {
     view: { scene: new Scene().add(quad), camera: new OrthographicCamera(-1, 1, 1, -1, 0, 1), quad },
-    target: (map) => new WebGLRenderTarget(w, h, { ...(targetOptions(map, height, THREE_CONSTANTS) as RenderTargetOptions), wrapS: wrap, wrapT: wrap, anisotropy }),
+    target: (map) => new WebGLRenderTarget(w, h, targetOptions(map, settings, anisotropy, THREE_CONSTANTS) as RenderTargetOptions),
     material: (map) => bakeMaterial(renderer, m, { WALL_NORMAL_Y: normalY }, `  WallFragment f = wallFragment();\n  WallSurface o = f.surface;\n  gl_FragColor = ${MAPS[map]};`),
     // Set once the target is allocated (with its levels), so only the last slice makes them: three r160 has no mipmapsAutoUpdate.
     mipmaps: (t, last) => void (t.texture.generateMipmaps = last && t.texture.minFilter === LinearMipmapLinearFilter),
@@ -76,7 +76,8 @@ function bakeParts(what: string, renderer: WebGLRenderer, options: BakeOptions |
 /**
  * Bakes the wall's maps of `cells` cells from `origin` (or one period of `tileable`)
  * into textures of `size` texels on `renderer` (a WebGLRenderer), now, in one draw a map:
- * mipmapped, anisotropic, RepeatWrapping for a tileable wall. `parameters` dresses a
+ * mipmapped, anisotropic, wrapping as `wrap` says (RepeatWrapping for a tileable wall by
+ * default). `parameters` dresses a
  * MeshStandardMaterial on a mesh whose UVs span [0, 1]^2 over the region. RangeError
  * naming a bad option; an Error on a lost context.
  */

@@ -3,8 +3,8 @@
 // render targets of the renderer passed in. No tileable wall: the WGSL library has no
 // edge map (docs/THREE.md).
 import {
-  ClampToEdgeWrapping, FloatType, HalfFloatType, LinearFilter, LinearMipmapLinearFilter, Mesh, MeshBasicNodeMaterial, NoBlending, NoColorSpace, OrthographicCamera, PlaneGeometry,
-  RedFormat, RenderTarget, Scene, SRGBColorSpace, Vector2, type Node, type RenderTargetOptions, type Texture, type WebGPURenderer,
+  ClampToEdgeWrapping, FloatType, HalfFloatType, LinearFilter, LinearMipmapLinearFilter, Mesh, MeshBasicNodeMaterial, MirroredRepeatWrapping, NoBlending, NoColorSpace, OrthographicCamera, PlaneGeometry,
+  RedFormat, RenderTarget, RepeatWrapping, Scene, SRGBColorSpace, Vector2, type Node, type RenderTargetOptions, type Texture, type WebGPURenderer,
 } from 'three/webgpu';
 import { float, normalize, pow, select, vec3, vec4 } from 'three/tsl';
 import { formatValue } from '../core/check.js';
@@ -16,7 +16,7 @@ import { NO_TILEABLE } from './nodes.js';
 
 export type { BakeAsyncOptions, BakeOptions, BakedWallTextures };
 
-const TSL_CONSTANTS = { LinearFilter, LinearMipmapLinearFilter, RedFormat, FloatType, HalfFloatType, SRGBColorSpace, NoColorSpace };
+const TSL_CONSTANTS = { LinearFilter, LinearMipmapLinearFilter, RedFormat, FloatType, HalfFloatType, SRGBColorSpace, NoColorSpace, RepeatWrapping, ClampToEdgeWrapping, MirroredRepeatWrapping };
 
 /** What each map writes (as stochastic-wall/three's bake: docs/THREE.md, "Baked maps"); the renderer encodes the sRGB target's output. */
 const MAPS: Record<BakedMap, (s: WallSurfaceNodes, y: number) => Node> = {
@@ -84,7 +84,10 @@ function bakeParts(what: string, renderer: WebGPURenderer, options: BakeOptions 
   const r = renderer as { isWebGPURenderer?: boolean; initialized?: boolean; _isDeviceLost?: boolean; backend?: Backend } | null;
   if (typeof r !== 'object' || r === null || r.isWebGPURenderer !== true) throw new TypeError(`${what} takes renderer, a three.js WebGPURenderer (WebGLRenderer bakes with stochastic-wall/three), got ${formatValue(renderer)}`);
   if (r.initialized !== true) throw new Error(`${what}: the WebGPURenderer is not initialised yet: await renderer.init() first`);
-  const { width: w, height: h, material: m, normalY, heightTexels, normalScale: [nx, ny] } = bakeSettings(what, options, MAX_TEXTURE, NO_TILEABLE);
+  const settings = bakeSettings(what, options, MAX_TEXTURE, NO_TILEABLE);
+  const { width: w, height: h, material: m, normalY, normalScale: [nx, ny] } = settings;
+  // As stochastic-wall/three's: the renderer's most (16 on WebGPU).
+  const anisotropy = (renderer as { getMaxAnisotropy?: () => number }).getMaxAnisotropy?.() ?? 16;
   // WebGPURenderer samples a render target's texture with its rows from the top (as
   // WebGPU counts them), on both backends: drawn from the top, the region then reads
   // upright at the UVs that sample it. Measured: upright, the baked plane was the
@@ -96,7 +99,7 @@ function bakeParts(what: string, renderer: WebGPURenderer, options: BakeOptions 
   const backend = r.backend ?? {};
   const parts: BakeParts<RenderTarget, Vector2> = {
     view: { scene: new Scene().add(quad), camera: new OrthographicCamera(-1, 1, 1, -1, 0, 1), quad },
-    target: (map) => new RenderTarget(w, h, { ...(targetOptions(map, heightTexels, TSL_CONSTANTS) as RenderTargetOptions), wrapS: ClampToEdgeWrapping, wrapT: ClampToEdgeWrapping }),
+    target: (map) => new RenderTarget(w, h, targetOptions(map, settings, anisotropy, TSL_CONSTANTS) as RenderTargetOptions),
     material: (map) => bakeMaterial(renderer, m, normalY, map),
     mipmaps: (t, last) => void (t.texture.mipmapsAutoUpdate = last),
     lost: () => (isLost(backend, r._isDeviceLost) ? `${what}: the renderer's GPU device is lost, so nothing can be drawn: bake again on a new WebGPURenderer` : null),
