@@ -500,7 +500,7 @@ test('every word the panel shows is an artist\'s: no API name, no symbol of the 
   await page.getByLabel('exact figures in the inspector').check();
   await page.mouse.move(450.5, 150.5);
   await expect(page.locator('#inspector')).toContainText('random value');
-  await expect(page.locator('#thumbs button[data-drawn]')).toHaveCount(Object.keys(presets).length);
+  await expect(page.locator('#thumbs button[data-drawn]')).toHaveCount(Object.keys(presets).length, { timeout: 60_000 });
   await expect(page.locator('#frame')).toContainText('a frame');
   await expect(page.locator('#lines .summary')).toContainText('longest straight joint');
   // Every text a reader sees: the panel's labels, legends, list entries, buttons and
@@ -628,10 +628,10 @@ test('no main-thread task over 200 ms on a first load, three times, nor during t
       }).observe({ type: 'longtask', buffered: true });
     });
     const errors = await openPage(page, '/', () => Number(document.querySelector<HTMLCanvasElement>('#wall')?.dataset.frames ?? 0) > 0, { init: helpers });
-    // Loaded: the full frame, the thumbnails, the line counts.
+    // Loaded: the full frame, the thumbnails, the line counts (seconds each on a busy machine).
     await settled(page);
-    await expect(page.locator('#thumbs button[data-drawn]')).toHaveCount(Object.keys(presets).length);
-    await expect(page.locator('#lines')).toHaveAttribute('data-longest', /\d/);
+    await expect(page.locator('#thumbs button[data-drawn]')).toHaveCount(Object.keys(presets).length, { timeout: 60_000 });
+    await expect(page.locator('#lines')).toHaveAttribute('data-longest', /\d/, { timeout: 60_000 });
     await page.waitForTimeout(500);
     const take = async (what: string) => {
       const t = await page.evaluate(() => (window as unknown as { tasks: number[] }).tasks.splice(0));

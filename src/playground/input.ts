@@ -9,12 +9,14 @@ import type { OpeningEditor } from './editor.js';
 
 /** Listens to the canvas and the keyboard, changing `store`'s state; `editor` takes a drag when a tool draws openings. */
 export function listen(canvas: HTMLCanvasElement, store: Store, frames: Frames, inspector: Inspector, shortcuts: HTMLDialogElement, editor: OpeningEditor): void {
+  // The camera moves build on the state waiting for its shader (store.pending), as the
+  // controls do: a pan made meanwhile must not drop the change that waits.
   function pan(dx: number, dy: number): void {
-    const s = store.state;
+    const s = store.pending;
     store.update({ ...s, x: s.x - dx / (s.scale * s.shading.aspect), y: s.y + dy / s.scale });
   }
   function zoomAt(factor: number, cx: number, cy: number): void {
-    const s = store.state;
+    const s = store.pending;
     const scale = Math.max(SCALE_LO, Math.min(SCALE_HI, s.scale * factor));
     const f = frames.frame();
     const [x0, y0] = toWall(cameraOf(s), f, cx, cy);
@@ -99,7 +101,7 @@ export function listen(canvas: HTMLCanvasElement, store: Store, frames: Frames, 
       '+': () => zoomAt(1.25, w / 2, h / 2),
       '=': () => zoomAt(1.25, w / 2, h / 2),
       '-': () => zoomAt(1 / 1.25, w / 2, h / 2),
-      '0': () => store.update({ ...store.state, x: DEFAULTS.x, y: DEFAULTS.y, scale: DEFAULTS.scale }),
+      '0': () => store.update({ ...store.pending, x: DEFAULTS.x, y: DEFAULTS.y, scale: DEFAULTS.scale }),
     };
     const act = keys[e.key];
     if (act) {
@@ -107,5 +109,5 @@ export function listen(canvas: HTMLCanvasElement, store: Store, frames: Frames, 
       act();
     }
   });
-  addEventListener('resize', () => store.update(store.state));
+  addEventListener('resize', () => store.update(store.pending));
 }
