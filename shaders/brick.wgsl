@@ -52,7 +52,10 @@ fn wallLaid(k: WallBrick, origin: vec2f, local: vec2f) -> WallBrick {
 // cell in the openings' table that holds the point (brick.glsl's wallLaid, the same
 // steps, the texels read by wallOpeningTexel; mask the table's hash slots less one,
 // probes its longest probe). The point in the cell's own coordinates moves by an
-// integer, and the entries lie on a 2^-16 grid: both exact, as the core's are.
+// integer, and the entries lie on a 2^-16 grid: both exact, as the core's are. The key is
+// the cell itself: brick.glsl reduces it modulo a tileable wall's period under
+// WALL_EDGE_MAP, and the WGSL library has no edge map, so withOpenings refuses a tileable
+// wall's table.
 fn wallOpeningLookup(k: WallBrick, origin: vec2f, local: vec2f, mask: i32, probes: i32) -> WallBrick {
   var b = k;
   let at = local - (k.cell - origin);

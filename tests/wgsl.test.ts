@@ -12,7 +12,7 @@ import { VIEWS } from '../src/library/views.js';
 import { DAPPING_KINDS, PAIRS_MAX_LINE } from '../src/core/dapping.js';
 import { PALETTE_MAX, SHADING_FEATURES, SHADING_FIELDS, packShading, presets } from '../src/core/shading.js';
 import * as wgsl from '../src/wgsl.js';
-import { createWall, door, openingsTable } from '../src/index.js';
+import { createTileableWall, createWall, door, openingsTable } from '../src/index.js';
 import { SHADERS_DIR, shaderFiles } from '../scripts/shader-files.js';
 
 const dir = SHADERS_DIR;
@@ -161,6 +161,11 @@ describe('withOpenings: the WGSL library reading a wall laid around openings', (
     expect(() => wgsl.withOpenings(wgsl.library, { group: 0, binding: 1.5 })).toThrow('withOpenings binding must be an integer in [0, 1023], got 1.5');
     expect(() => wgsl.withOpenings('fn main() {}', { group: 0, binding: 0 })).toThrow('withOpenings takes the WGSL library');
     expect(() => wgsl.withOpenings(wgsl.withOpenings(wgsl.library, { table }), { table })).toThrow('withOpenings takes the WGSL library');
+    // A tileable wall's table is keyed by the cell modulo its period, which the WGSL library (no edge map) cannot reduce.
+    const tiled = createTileableWall({ width: 8, height: 8, seed: 4, openings: [{ x0: 1, y0: 1, x1: 2, y1: 3, kind: 'hole' }] });
+    expect(openingsTable(tiled)!.period).toEqual([8, 8]);
+    expect(table.period).toBe(null);
+    expect(() => wgsl.withOpenings(wgsl.library, { table: openingsTable(tiled)! })).toThrow(new RangeError("withOpenings: this table is a tileable wall's (8 x 8 cells, keyed by the cell modulo its period), which the WGSL library cannot draw: it has no tileable wall; lay the openings with createWall"));
     const street = createWall({ openings: Array.from({ length: 400 }, (_, k) => ({ x0: 3 * k + 0.3, y0: 0.2, x1: 3 * k + 1.4, y1: 2.1 })) });
     expect(() => wgsl.withOpenings(wgsl.library, { table: openingsTable(street)! })).toThrow(/^openings: the table of this wall is \d+ texels, and withOpenings writes it into the shader, which takes at most 4096/);
   });

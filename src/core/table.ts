@@ -32,6 +32,8 @@ export interface OpeningsTable {
   readonly texels: number;
   /** The longest probe a lookup needs: the shader loops that many times at most. */
   readonly probes: number;
+  /** A tileable wall's period [width, height] in cells: the table is keyed by the cell modulo it (brick.glsl reduces it under WALL_EDGE_MAP); null for the unbounded wall. */
+  readonly period: readonly [number, number] | null;
 }
 
 /** The slot of cell (i, j) in a table of `slots` slots (a power of two): a multiplicative hash in unsigned 32-bit arithmetic, as the shader's uint. */
@@ -97,7 +99,7 @@ export function buildTable({ laid: wall, plain, period }: Walls): OpeningsTable 
       next += 2;
     }
   }
-  return { data, width: TABLE_WIDTH, height, slots, texels, probes };
+  return { data, width: TABLE_WIDTH, height, slots, texels, probes, period: period ? [period[0], period[1]] : null };
 }
 
 /**

@@ -47,6 +47,9 @@ export function withOpenings(wgsl: string, at: { group: number; binding: number 
   if (!wgsl.includes(NO_TEXEL) || !wgsl.includes(KEEP_BRICK)) throw new Error('withOpenings takes the WGSL library (stochastic-wall/wgsl library, once): this text has no wallLaid that keeps the brick');
   const lookup = (k: string) => `fn wallLaid(k: WallBrick, origin: vec2f, local: vec2f) -> WallBrick {\n  return wallOpeningLookup(k, origin, local, ${k});\n}`;
   if (typeof at === 'object' && at !== null && 'table' in at) {
+    // The WGSL library has no edge map (no tileable wall), so it cannot reduce a cell modulo a period as brick.glsl does.
+    const period = (at.table as Partial<OpeningsTable> | null)?.period;
+    if (period) throw new RangeError(`withOpenings: this table is a tileable wall's (${period[0]} x ${period[1]} cells, keyed by the cell modulo its period), which the WGSL library cannot draw: it has no tileable wall; lay the openings with createWall`);
     const t = constantTable(at.table, 'withOpenings')!;
     return wgsl
       .replace(NO_TEXEL, `const wallOpeningsData = array<vec4f, ${t.texels}>(${tableTexels(t, (v) => `vec4f(${v})`)});\nfn wallOpeningTexel(k: i32) -> vec4f {\n  return wallOpeningsData[k];\n}`)
