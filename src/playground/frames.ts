@@ -6,6 +6,7 @@
 import { MAX_CANVAS, type WallRenderer } from '../render/renderer.js';
 import type { Wall } from '../core/wall.js';
 import { drawWall } from './draw.js';
+import { glSettled } from '../materials/settled.js';
 import type { PlaygroundState } from './params.js';
 import type { Camera2, Frame } from './view.js';
 
@@ -134,29 +135,23 @@ export function createFrames(parts: FrameParts): Frames {
     const gl = canvas.getContext('webgl2')!;
     const query = timer?.query;
     if (timer) gl.endQuery(timer.ext.TIME_ELAPSED_EXT);
-    const fence = gl.fenceSync(gl.SYNC_GPU_COMMANDS_COMPLETE, 0);
-    if (!fence) return;
-    gl.flush();
-    let passed = 0;
     const done = (ms: number, how: string) => {
       if (query) gl.deleteQuery(query);
       if (!full) return;
       msPerPixel = ms / pixels;
       showTime(ms, frame(), how);
     };
-    const poll = () => {
-      if (gl.isContextLost()) return;
-      if (!passed) {
-        if (gl.getSyncParameter(fence, gl.SYNC_STATUS) !== gl.SIGNALED) return void setTimeout(poll, 4);
-        gl.deleteSync(fence);
-        passed = performance.now();
-      }
-      if (query && !gl.getQueryParameter(query, gl.QUERY_RESULT_AVAILABLE) && performance.now() - passed < 100) return void setTimeout(poll, 4);
-      const ns = query && gl.getQueryParameter(query, gl.QUERY_RESULT_AVAILABLE) && !gl.getParameter(timer!.ext.GPU_DISJOINT_EXT) ? (gl.getQueryParameter(query, gl.QUERY_RESULT) as number) : 0;
-      if (ns > 0) done(ns / 1e6, 'GPU timer');
-      else done(passed - t0, 'fence');
-    };
-    setTimeout(poll, 0);
+    void glSettled(gl).then(() => {
+      const passed = performance.now();
+      const poll = () => {
+        if (gl.isContextLost()) return;
+        if (query && !gl.getQueryParameter(query, gl.QUERY_RESULT_AVAILABLE) && performance.now() - passed < 100) return void setTimeout(poll, 4);
+        const ns = query && gl.getQueryParameter(query, gl.QUERY_RESULT_AVAILABLE) && !gl.getParameter(timer!.ext.GPU_DISJOINT_EXT) ? (gl.getQueryParameter(query, gl.QUERY_RESULT) as number) : 0;
+        if (ns > 0) done(ns / 1e6, 'GPU timer');
+        else done(passed - t0, 'fence');
+      };
+      poll();
+    });
   }
   /** The median time of the last TIMES full frames, and how they were timed. */
   function showTime(ms: number, f: Frame, how: string): void {

@@ -7,7 +7,8 @@ import {
   RepeatWrapping, Scene, SRGBColorSpace, Vector2, WebGLRenderTarget, type RenderTarget, type RenderTargetOptions, type Texture, type WebGLRenderer,
 } from 'three';
 import { formatValue } from '../core/check.js';
-import { bakeAsyncOptions, bakeInSlices, bakeNow, bakeSettings, glSettled, targetOptions, type BakeAsyncOptions, type BakedMap, type BakeOptions, type BakeParts } from '../materials/bake.js';
+import { bakeAsyncOptions, bakeInSlices, bakeNow, bakeSettings, targetOptions, type BakeAsyncOptions, type BakedMap, type BakeOptions, type BakeParts } from '../materials/bake.js';
+import { glSettled } from '../materials/settled.js';
 import { bakeMaterial } from './material.js';
 import { materialTileable } from '../tileable/option.js';
 

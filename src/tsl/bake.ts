@@ -8,7 +8,8 @@ import {
 } from 'three/webgpu';
 import { float, normalize, pow, select, vec3, vec4 } from 'three/tsl';
 import { formatValue } from '../core/check.js';
-import { bakeAsyncOptions, bakeInSlices, bakeNow, bakeSettings, glSettled, targetOptions, type BakeAsyncOptions, type BakedMap, type BakeOptions, type BakeParts, type BakeRenderer } from '../materials/bake.js';
+import { bakeAsyncOptions, bakeInSlices, bakeNow, bakeSettings, targetOptions, type BakeAsyncOptions, type BakedMap, type BakeOptions, type BakeParts, type BakeRenderer } from '../materials/bake.js';
+import { glSettled } from '../materials/settled.js';
 import type { MaterialSettings } from '../materials/options.js';
 import type { BakedWallTextures } from '../three/bake.js';
 import { compileKey, newUniforms, wallSurfaceNodes, writeUniforms, type WallNodeUniforms, type WallSurfaceNodes } from './material.js';
