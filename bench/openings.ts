@@ -4,7 +4,8 @@
 // and ratios, in one run. Laying the 10,000 (createWall). Then a sweep of facades at
 // round coordinates (rows and columns of windows and doors, jambs or none, 3 to 12
 // colours): pieces, fills, cut stones, and the crosses left, counted by brute force.
-import { createWall, door, windowOpening, type Brick, type OpeningOptions, type Wall } from '../src/index.js';
+import { createWall, door, windowOpening, type OpeningOptions, type Wall } from '../src/index.js';
+import { facade, meeting } from './facades.js';
 
 const QUERIES = Number(process.env.BENCH_OPENINGS_QUERIES ?? 2e6);
 const RUNS = Number(process.env.BENCH_OPENINGS_RUNS ?? 5);
@@ -64,25 +65,11 @@ cases.forEach(([name], k) => {
   console.log(`| ${name} | ${median(times[k]!).toFixed(1)} | ${(median(times[k]!) / base).toFixed(2)} |`);
 });
 
-/** What a point is in, for crosses: a stone or fill piece, or an opening (its parts are one hole or stone). */
-const thing = (b: Brick) => (b.opening >= 0 && b.kind !== 'fill' ? `opening ${b.opening}` : `${b.id}/${b.piece}/${b.opening}`);
-
 let crosses = 0, theirs = 0, corners = 0, fills = 0, pieces = 0, cut = 0;
 const t1 = performance.now();
 for (let f = 0; f < FACADES; f++) {
-  s = f + 1;
-  const q = [0.1, 0.25, 0.5][f % 3]!, round = (v: number) => Math.round(v / q) * q;
-  const colors = 3 + Math.floor(rand() * 10), list: OpeningOptions[] = [];
-  const w = round(1 + rand() * 2), h = round(1 + rand() * 2), gap = round(2 + rand() * 3);
-  for (let floor = 0; floor < 3; floor++) {
-    for (let bay = 0; bay < 4; bay++) {
-      const jambs = rand() < 0.5 ? { long: round(0.6 + rand() * 0.6), short: round(0.3 + rand() * 0.3), course: round(0.4 + rand() * 0.4) || q } : false;
-      const o = { x: bay * (w + gap), y: round(floor * (h + 1.5) + 0.5), width: w, height: h, jambs };
-      list.push(...(floor === 0 && bay % 2 === 0 ? door({ ...o, y: 0 }) : windowOpening(o)));
-    }
-  }
-  const laid = createWall({ seed: f, colors, maxLine: 1 + (f % 4), openings: list });
-  const all = laid.bricksIn(-3, -3, 4 * (w + gap) + 3, 3 * (h + 1.5) + 3);
+  const { wall: laid, region } = facade(f);
+  const all = laid.bricksIn(...region);
   pieces += all.length;
   const seen = new Set<string>();
   for (const b of all) {
@@ -92,17 +79,14 @@ for (let f = 0; f < FACADES; f++) {
       if (seen.has(`${cx},${cy}`)) continue;
       seen.add(`${cx},${cy}`);
       corners++;
-      const e = 1e-7;
-      const around = [[-e, -e], [e, -e], [-e, e], [e, e]].map(([dx, dy]) => laid.brickAt(cx + dx!, cy + dy!));
-      if (new Set(around.map(thing)).size < 4) continue;
-      // Four openings meeting at a point are the layout's own cross, not the wall's.
-      if (around.every((a) => a.opening >= 0 && a.kind !== 'fill')) theirs++;
-      else crosses++;
+      const met = meeting(laid, cx, cy, 1e-7);
+      if (met === 'layout') theirs++;
+      else if (met === 'cross') crosses++;
     }
   }
 }
 console.log(`\nOpenings laid in ${FACADES} facades at round coordinates (12 doors and windows each, jambs or none, 3 to 12 colours), brute force over every piece corner, ${(performance.now() - t1).toFixed(0)} ms`);
-console.log('| pieces | cut stones (pieces after the first) | fills (mortar) | corners | crosses of the wall | crosses of the openings alone |');
+console.log('| pieces | cut stones (pieces after the first) | fills (mortar) | corners | crosses of the wall | crosses of the openings\' own lines |');
 console.log('| --- | --- | --- | --- | --- | --- |');
 console.log(`| ${pieces} | ${cut} | ${fills} (${((100 * fills) / pieces).toFixed(1)}%) | ${corners} | ${crosses} | ${theirs} |`);
 if (sink === 42) console.log('');

@@ -19,7 +19,9 @@ declare global {
       brickNode(backend: string, c: object): Promise<{ checked: number; bad: number; first: string }>;
       laidNode(backend: string, c: object): Promise<Record<string, { checked: number; bad: number; holes: number; first: string }>>;
       holeShadowsNode(backend: string): Promise<Record<string, { hole: number; wall: number; open: number }>>;
-      bakeParity(backend: string): Promise<{ maps: Record<string, { worst: number; share: number }>; textures: Record<string, string>; halves: Record<string, number> }>;
+      viewsNode(backend: string, views: readonly string[]): Promise<{ views: Record<string, { off: number; mean: number; distinct: number }>; bricks: { checked: number; bad: number; holes: number; first: string; pieces: number; colours: number } }>;
+      tileableNode(backend: string, c: object): Promise<Record<string, { checked: number; bad: number; holes: number; first: string }>>;
+      bakeParity(backend: string, tileable: boolean): Promise<{ maps: Record<string, { worst: number; share: number }>; textures: Record<string, string>; halves: Record<string, number> }>;
       readme(code: string): Promise<{ backend: string; distinct: number; mean: number; frames: number }>;
     };
   }
@@ -125,11 +127,43 @@ for (const backend of ['webgpu', 'webgl2']) {
     }
   });
 
-  test(`bakeWallTextures (${backend}): stochastic-wall/three's texels, anisotropy and wrapping; the wrap option wraps as it says on both renderers`, async ({ page }) => {
+  test(`wallNodeViewMaterial (${backend}): every view of wallShaderMaterial, as it draws them; the bricks of a laid wall the core's, its hole discarded`, async ({ page }) => {
+    test.setTimeout(240_000);
+    await openPage(page);
+    const views = ['shaded', 'orientation', 'structure', 'bricks', 'uv', 'distance', 'albedo', 'height', 'normal', 'roughness'];
+    const r = await page.evaluate(({ backend, views }) => window.tslTest.viewsNode(backend, views), { backend, views });
+    console.log(`${backend} views: ${JSON.stringify(r)}`);
+    expect(Object.keys(r.views)).toEqual(views);
+    for (const [view, v] of Object.entries(r.views)) {
+      expect(v.mean, view).toBeLessThan(0.5);
+      expect(v.off, view).toBeLessThan(0.01);
+      expect(v.distinct, view).toBeGreaterThan(3);
+    }
+    expect(r.bricks.first).toBe('');
+    expect(r.bricks.checked).toBeGreaterThan(3000);
+    expect(r.bricks.holes).toBeGreaterThan(300);
+    expect(r.bricks.colours).toBeGreaterThan(0.8 * r.bricks.pieces);
+  });
+
+  test(`a tileable wall in TSL (${backend}): wallBrick gives the core's bricks and pieces across its periods, wallNodeMaterial discards the holes that repeat with it`, async ({ page }) => {
     test.setTimeout(180_000);
     await openPage(page);
-    const r = await page.evaluate((backend) => window.tslTest.bakeParity(backend), backend);
-    console.log(`${backend} bake parity: ${JSON.stringify(r)}`);
+    for (const c of [{ origin: [-13, 21] }, { origin: [2 ** 22 + 5, -(2 ** 22) - 3] }]) {
+      const r = await page.evaluate(({ backend, c }) => window.tslTest.tileableNode(backend, c as never), { backend, c });
+      expect(Object.keys(r)).toEqual(['plain', 'laid', 'lit']);
+      for (const [name, v] of Object.entries(r)) {
+        expect(v.first, `${name} ${JSON.stringify(c)}`).toBe('');
+        expect(v.checked).toBeGreaterThan(8000);
+        if (name !== 'plain') expect(v.holes).toBeGreaterThan(0.05 * v.checked);
+      }
+    }
+  });
+
+  for (const tileable of [false, true]) test(`bakeWallTextures (${backend})${tileable ? ', a tileable wall\'s period' : ''}: stochastic-wall/three's texels, anisotropy and wrapping; the wrap option wraps as it says on both renderers`, async ({ page }) => {
+    test.setTimeout(180_000);
+    await openPage(page);
+    const r = await page.evaluate(({ backend, tileable }) => window.tslTest.bakeParity(backend, tileable), { backend, tileable });
+    console.log(`${backend} bake parity${tileable ? ' (tileable)' : ''}: ${JSON.stringify(r)}`);
     // The same texels, to a level of rounding (GLSL and WGSL of the same look).
     for (const [map, v] of Object.entries(r.maps)) expect(v.worst, map).toBeLessThanOrEqual(2);
     // Anisotropic as /three's (SwiftShader's most, 16), wrapping as asked: three's RepeatWrapping 1000, ClampToEdgeWrapping 1001, MirroredRepeatWrapping 1002.
@@ -170,7 +204,7 @@ test('wallMaterial and wallShaderMaterial under WebGPURenderer say once that sto
   const said = await page.evaluate(() => window.tslTest.mismatch());
   expect(said).toHaveLength(2);
   expect(said[0]).toMatch(/wallMaterial is for WebGLRenderer.*Use wallNodeMaterial from stochastic-wall\/tsl/);
-  expect(said[1]).toMatch(/wallShaderMaterial is for WebGLRenderer/);
+  expect(said[1]).toMatch(/wallShaderMaterial is for WebGLRenderer.*Use wallNodeViewMaterial from stochastic-wall\/tsl/);
   // And the converse: a node material on WebGLRenderer says what to use, not three's unnamed TypeError.
   expect(await page.evaluate(() => window.tslTest.nodeOnWebGL())).toBe("TypeError: stochastic-wall/tsl: WallNodeMaterial is for three's WebGPURenderer (both of its backends); on WebGLRenderer draw the wall with wallMaterial from stochastic-wall/three (the same options)");
 });

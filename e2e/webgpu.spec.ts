@@ -13,6 +13,7 @@ declare global {
       views(c: object): Promise<Difference>;
       over(c: object): Promise<Difference>;
       laid(c: object): Promise<{ total: number; mismatches: number; holes: number; first: string }>;
+      tileable(c: object): Promise<{ total: number; mismatches: number; holes: number; first: string }>;
     };
   }
 }
@@ -98,5 +99,21 @@ test('WGSL withOpenings: a wall laid around openings, its table bound as a textu
     expect(r.first, JSON.stringify(c)).toBe('');
     expect(r.mismatches).toBe(0);
     expect(r.holes).toBeGreaterThan(0.05 * r.total);
+  }
+});
+
+test('WGSL withTileable: a tileable wall, its edge map bound as a texture or written in as a constant array, plain or laid around openings that repeat with it, gives the core\'s brick at every pixel centre across its periods, near 0 and near 2^23', async ({ page }) => {
+  test.setTimeout(120_000);
+  await openWebgpuPage(page);
+  for (const c of [
+    { origin: [-9.5, 13.25], width: 12, height: 8, seed: 5, colors: 5, maxLine: 3, size: 96, scale: 1 / 4, bound: true, laid: false },
+    { origin: [2 ** 23 - 40.75, -(2 ** 23) + 33.5], width: 8, height: 10, seed: 9, colors: 4, maxLine: 2, size: 96, scale: 1 / 4, bound: false, laid: false },
+    { origin: [-20.125, 6.5], width: 10, height: 6, seed: 2, colors: 7, maxLine: Infinity, size: 96, scale: 1 / 4, bound: true, laid: true },
+    { origin: [44.25, -17.75], width: 10, height: 6, seed: 2, colors: 7, maxLine: Infinity, size: 96, scale: 1 / 4, bound: false, laid: true },
+  ]) {
+    const r = await page.evaluate((c) => window.wallGpu.tileable(c as never), c);
+    expect(r.first, JSON.stringify(c)).toBe('');
+    expect(r.mismatches).toBe(0);
+    if (c.laid) expect(r.holes).toBeGreaterThan(0.03 * r.total);
   }
 });

@@ -5,10 +5,10 @@
 // WebGPU instance once a WebGPU canvas is presented), and compiled shaders are counted.
 import * as THREE from 'three';
 import * as GPU from 'three/webgpu';
-import { bakeWallTextures as bakeOnWebGL, wallMaterial, wallWorldPoint, type WallMaterialOptions } from 'stochastic-wall/three';
-import { bakeWallTextures, bakeWallTexturesAsync, wallBrick, wallNodeMaterial } from 'stochastic-wall/tsl';
+import { bakeWallTextures as bakeOnWebGL, wallMaterial, wallShaderMaterial, wallWorldPoint, type WallMaterialOptions } from 'stochastic-wall/three';
+import { bakeWallTextures, bakeWallTexturesAsync, wallBrick, wallNodeMaterial, wallNodeViewMaterial, type WallView } from 'stochastic-wall/tsl';
 import { uniform, uv, vec3 } from 'three/tsl';
-import { createWall, door, openingsTable, presets, windowOpening } from 'stochastic-wall';
+import { createTileableWall, createWall, door, openingsTable, presets, windowOpening, type Wall } from 'stochastic-wall';
 import { packShading, shadingOption } from '../src/core/shading.js';
 import { flipRows } from './rows.js';
 import { HOLED, holeScene, SIDE, type HoleShadow } from './shadows.js';
@@ -522,6 +522,126 @@ async function laidNode(backend: 'webgpu' | 'webgl2', c: { seed: number; colors:
   return out;
 }
 
+/**
+ * A tileable wall (12 x 8 cells a period), plain and laid around a hole and a set stone
+ * that repeat with it, seen over 24 x 24 cells from `origin` (three periods across, two
+ * up, none of their sides on the plane's): wallBrick's value and kind at every pixel
+ * centre against the core's, and wallNodeMaterial's holes (alpha 0 exactly there).
+ */
+async function tileableNode(backend: 'webgpu' | 'webgl2', c: { origin: [number, number] }) {
+  const r = await gpuRenderer(backend);
+  const S = 96, cells = 24, [ox, oy] = c.origin, w = { seed: 5, colors: 5, maxLine: 3 };
+  const plain = createTileableWall({ ...w, width: 12, height: 8 });
+  const laid = createTileableWall({ ...w, width: 12, height: 8, openings: [{ x0: 2.25, y0: 1, x1: 4.5, y1: 4.5 }, { x0: 7, y0: 5, x1: 10.5, y1: 5.6, kind: 'stone' }] });
+  const draw = async (material: THREE.Material) => {
+    const target = new GPU.RenderTarget(S, S);
+    r.setRenderTarget(target);
+    r.setClearColor(0x000000, 0);
+    const camera = new THREE.OrthographicCamera(-1, 1, 1, -1, 0.1, 10);
+    camera.position.z = 2;
+    r.render(new THREE.Scene().add(new THREE.Mesh(new THREE.PlaneGeometry(2, 2), material), new THREE.AmbientLight(0xffffff, 1)), camera);
+    r.setRenderTarget(null);
+    const read = new Uint8Array((await r.readRenderTargetPixelsAsync(target, 0, 0, S, S)) as Uint8Array);
+    target.dispose();
+    return isWebGPU(r) ? flipRows(read, S, S) : read;
+  };
+  const out: Record<string, { checked: number; bad: number; holes: number; first: string }> = {};
+  const check = (name: string, wall: Wall, px: Uint8Array, want: (b: ReturnType<Wall['brickAt']>, k: number) => string | null) => {
+    let checked = 0, bad = 0, holes = 0, first = '';
+    for (let y = 0; y < S; y++) for (let x = 0; x < S; x++) {
+      const b = wall.brickAt(ox + ((x + 0.5) / S) * cells, oy + ((y + 0.5) / S) * cells);
+      if (b.distance < 1e-4) continue;
+      checked++;
+      holes += +(b.kind === 'hole');
+      const wrong = want(b, 4 * (y * S + x));
+      if (wrong && !bad++) first = `pixel (${x}, ${y}): ${wrong}`;
+    }
+    out[name] = { checked, bad, holes, first };
+  };
+  for (const [name, wall] of [['plain', plain], ['laid', laid]] as const) {
+    const mine = new GPU.MeshBasicNodeMaterial();
+    const k = wallBrick({ origin: uniform(new THREE.Vector2(ox, oy)), local: uv().mul(cells), params: uniform(new THREE.Vector3(w.seed, w.colors, w.maxLine)), tileable: wall, openings: openingsTable(wall) });
+    const col = (i: number) => (k as unknown as { element(i: number): { x: never; z: never } }).element(i);
+    mine.colorNode = vec3(col(1).z, (col(3).x as unknown as { mul(v: number): never }).mul(0.5), 0);
+    const px = await draw(mine);
+    check(name, wall, px, (b, k) => {
+      const kind = { stone: 0, hole: 1, fill: 2 }[b.kind];
+      return Math.abs(px[k]! - Math.round(b.random * 255)) > 1 || Math.abs(px[k + 1]! - Math.round(kind * 127.5)) > 1 ? `got ${px[k]}, ${px[k + 1]}, want ${Math.round(b.random * 255)}, kind ${b.kind}` : null;
+    });
+  }
+  const lit = await draw(wallNodeMaterial({ ...w, origin: c.origin, scale: cells, tileable: laid, openings: laid }));
+  check('lit', laid, lit, (b, k) => (b.kind === 'hole' ? (lit[k + 3] === 0 ? null : `alpha ${lit[k + 3]} in a hole`) : lit[k + 3] !== 255 ? `alpha ${lit[k + 3]} on stone` : null));
+  return out;
+}
+
+/**
+ * wallNodeViewMaterial on `backend` against wallShaderMaterial on WebGLRenderer, view by
+ * view: the tilted plane of `scene` (uv mapping, filtered), and a flat 8 x 8-cell square
+ * seen straight on (64 x 64 pixels) of a wall laid around a door, in the bricks view.
+ * There each pixel away from the joints is checked against the core: one colour a piece,
+ * the pieces' colours nearly all different, alpha 0 exactly in the hole.
+ */
+async function viewsNode(backend: 'webgpu' | 'webgl2', views: readonly WallView[]) {
+  const r = await gpuRenderer(backend);
+  const gl = new THREE.WebGLRenderer({ antialias: false, preserveDrawingBuffer: true });
+  gl.setPixelRatio(1);
+  // The mean channel difference, and the share of pixels off by more than 2 in a channel
+  // (on a joint, where the two backends' interpolated uv may put the centre either side).
+  const channels = (a: Picture, b: Picture) => {
+    let off = 0, sum = 0;
+    for (let k = 0; k < a.length; k += 4) {
+      const d = [0, 1, 2].map((c) => Math.abs(a[k + c]! - b[k + c]!));
+      sum += d[0]! + d[1]! + d[2]!;
+      off += +(Math.max(...d) > 2);
+    }
+    return { off: off / (a.length / 4), mean: sum / ((a.length * 3) / 4) };
+  };
+  const out: { views: Record<string, { off: number; mean: number; distinct: number }>; bricks: { checked: number; bad: number; holes: number; first: string; pieces: number; colours: number } } = { views: {}, bricks: { checked: 0, bad: 0, holes: 0, first: '', pieces: 0, colours: 0 } };
+  const o = { seed: 4, colors: 5, maxLine: 3, shading: 'castle' as const };
+  gl.setSize(SIZE.w, SIZE.h);
+  for (const view of views) {
+    const { scene: s, camera } = scene(wallShaderMaterial({ ...o, view }), SIZE);
+    gl.render(s, camera);
+    const a = readCanvas(gl, SIZE.w, SIZE.h), b = await drawInto(r, wallNodeViewMaterial({ ...o, view }), SIZE);
+    const distinct = new Set<number>();
+    for (let k = 0; k < b.length; k += 4) distinct.add((b[k]! << 16) | (b[k + 1]! << 8) | b[k + 2]!);
+    out.views[view] = { ...channels(a, b), distinct: distinct.size };
+  }
+  // The bricks of a laid wall, straight on, near 2^22.
+  const S = 64, cells = 8, ox = 2 ** 22 + 3, oy = -(2 ** 22) + 5;
+  const wall = createWall({ seed: o.seed, colors: o.colors, maxLine: o.maxLine, openings: door({ x: ox + 2.2, y: oy + 0.4, width: 1.8, height: 3.6, jambs: true }) });
+  const flat = (material: THREE.Material) => new THREE.Scene().add(new THREE.Mesh(new THREE.PlaneGeometry(2, 2), material));
+  const camera = new THREE.OrthographicCamera(-1, 1, 1, -1, 0.1, 10);
+  camera.position.z = 2;
+  const options = { ...o, origin: [ox, oy] as [number, number], scale: cells, openings: wall };
+  gl.setSize(S, S);
+  gl.setClearColor(0x000000, 0);
+  gl.render(flat(wallShaderMaterial({ ...options, view: 'bricks' })), camera);
+  const want = readCanvas(gl, S, S);
+  r.setClearColor(0x000000, 0);
+  const px = await drawScene(r, flat(wallNodeViewMaterial({ ...options, view: 'bricks' })), camera, { w: S, h: S });
+  const colourOf = new Map<string, number>();
+  const b = out.bricks;
+  for (let y = 0; y < S; y++) for (let x = 0; x < S; x++) {
+    const brick = wall.brickAt(ox + ((x + 0.5) / S) * cells, oy + ((y + 0.5) / S) * cells), k = 4 * (y * S + x);
+    const rgb = (px[k]! << 16) | (px[k + 1]! << 8) | px[k + 2]!, key = `${brick.id}/${brick.piece}`;
+    let wrong: string | null = null;
+    if (brick.kind === 'hole') (b.holes++, (wrong = px[k + 3] === 0 ? null : `alpha ${px[k + 3]} in the hole`));
+    else if (px[k + 3] !== 255) wrong = `alpha ${px[k + 3]} on ${brick.kind}`;
+    else if (brick.distance > 0.05) {
+      if (!colourOf.has(key)) colourOf.set(key, rgb);
+      if (colourOf.get(key) !== rgb) wrong = `piece ${key} in two colours`;
+      else if ([0, 1, 2].some((c) => Math.abs(px[k + c]! - want[k + c]!) > 1)) wrong = `${[...px.subarray(k, k + 3)]} where wallShaderMaterial draws ${[...want.subarray(k, k + 3)]}`;
+    } else continue;
+    b.checked++;
+    if (wrong && !b.bad++) b.first = `pixel (${x}, ${y}): ${wrong}`;
+  }
+  b.pieces = colourOf.size;
+  b.colours = new Set(colourOf.values()).size;
+  gl.dispose();
+  return out;
+}
+
 /** wallNodeMaterial drawn by three's WebGLRenderer: what the render throws. */
 function nodeOnWebGL(): string {
   const renderer = new THREE.WebGLRenderer();
@@ -566,11 +686,13 @@ async function holeShadowsNode(backend: 'webgpu' | 'webgl2') {
  * (repeat 2): its right half against its left half, as the wrap says (the same, mirrored,
  * or the last column).
  */
-async function bakeParity(backend: 'webgpu' | 'webgl2') {
+async function bakeParity(backend: 'webgpu' | 'webgl2', tileable: boolean) {
   const r = await gpuRenderer(backend);
   const gl = new THREE.WebGLRenderer({ antialias: false, preserveDrawingBuffer: true });
   gl.setPixelRatio(1);
-  const S = 32, o = { seed: 6, colors: 5, maxLine: 3, cells: [4, 4] as [number, number], size: S };
+  // A tileable wall's bake is its one period: the edge map drawn by each library.
+  const S = 32, wall = { seed: 6, colors: 5, maxLine: 3 };
+  const o = { ...wall, size: S, ...(tileable ? { tileable: createTileableWall({ ...wall, width: 4, height: 6 }) } : { cells: [4, 4] as [number, number] }) };
   const camera = new THREE.OrthographicCamera(-1, 1, 1, -1, 0.1, 10);
   camera.position.z = 5;
   const onGL = (t: THREE.Texture, w: number) => {
@@ -618,4 +740,4 @@ async function bakeParity(backend: 'webgpu' | 'webgl2') {
   return out;
 }
 
-Object.assign(window, { tslTest: { nodeOnWebGL, laidNode, holeShadowsNode, bakeParity, bakedNode, bakesKept, againstGame, against, programs, mismatch, frameMs, picture, readme, brickNode, ready: true } });
+Object.assign(window, { tslTest: { nodeOnWebGL, laidNode, tileableNode, viewsNode, holeShadowsNode, bakeParity, bakedNode, bakesKept, againstGame, against, programs, mismatch, frameMs, picture, readme, brickNode, ready: true } });

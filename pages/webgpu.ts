@@ -1,8 +1,8 @@
 // WGSL conformance harness: compute shaders around stochastic-wall/wgsl's library write
 // tiles and bricks to a storage buffer, read back as f32 and compared with the core
 // (reference.ts), as conformance.ts does for the GLSL.
-import { library, withConstants, withOpenings } from '../src/wgsl.js';
-import { createWall, door, openingsTable, windowOpening, type OpeningOptions } from '../src/index.js';
+import { library, withConstants, withOpenings, withTileable } from '../src/wgsl.js';
+import { createTileableWall, createWall, door, openingsTable, windowOpening, type OpeningOptions } from '../src/index.js';
 import { DAPPING_KINDS, dappingKind } from '../src/core/dapping.js';
 import { glslMaxLine } from '../src/library/constants.js';
 import { compareBricks, compareTiles, type BrickCase, type TileCase } from './reference.js';
@@ -268,4 +268,39 @@ async function laid(c: { origin: [number, number]; seed: number; colors: number;
   return { total: n, mismatches, holes, first };
 }
 
-Object.assign(window, { wallGpu: { adapter: { vendor: adapter.info.vendor, architecture: adapter.info.architecture }, tiles, bricks, views, over, laid, ready: true } });
+/**
+ * A tileable wall (period `width` x `height` cells), laid around a hole and a set stone
+ * inside its period or not, drawn by the WGSL library made withTileable (its edge map
+ * bound as an rgba8uint texture, or written in as a constant array) and, when laid,
+ * withOpenings: the core's brick at every pixel centre of size x size pixels at `scale`
+ * cells each from `origin`, several periods across (rect, random and kind).
+ */
+async function tileable(c: { origin: [number, number]; width: number; height: number; seed: number; colors: number; maxLine: number; size: number; scale: number; bound: boolean; laid: boolean }): Promise<{ total: number; mismatches: number; holes: number; first: string }> {
+  const [x, y] = c.origin;
+  const openings: OpeningOptions[] = c.laid ? [{ x0: 0.75, y0: 1.5, x1: 2.5, y1: 3.25 }, { x0: 3, y0: 0.5, x1: c.width - 1.5, y1: 1.1, kind: 'stone' }] : [];
+  const wall = createTileableWall({ width: c.width, height: c.height, seed: c.seed, colors: c.colors, maxLine: c.maxLine, openings });
+  const table = c.laid ? openingsTable(wall) : null;
+  const tiled = withTileable(library, c.bound ? { wall, group: 0, binding: 3 } : { wall });
+  const code = `${table ? withOpenings(tiled, { table }) : tiled}\n${LAID_MAIN}`;
+  const module = device.createShaderModule({ code });
+  const errors = (await module.getCompilationInfo()).messages.filter((m) => m.type === 'error');
+  if (errors.length) throw new Error(errors.map((m) => `${m.lineNum}: ${code.split('\n')[m.lineNum - 1]?.slice(0, 200)}\n^^^ ${m.message}`).join('\n'));
+  const p = await device.createComputePipelineAsync({ layout: 'auto', compute: { module, entryPoint: 'main' } });
+  const map = device.createTexture({ size: [3 * (c.width / 2), c.height / 2], format: 'rgba8uint', usage: GPUTextureUsage.TEXTURE_BINDING | GPUTextureUsage.COPY_DST });
+  device.queue.writeTexture({ texture: map }, Uint8Array.from(wall.blocks), { bytesPerRow: 4 * 3 * (c.width / 2) }, [3 * (c.width / 2), c.height / 2]);
+  const n = c.size * c.size, ox = Math.floor(x), oy = Math.floor(y);
+  const u = caseUniforms({ ...c, origin: [ox, oy], offset: [x - ox, y - oy] });
+  const px = await run(p, u, c.size, c.size, 2 * n, c.bound ? [{ binding: 3, resource: map.createView() }] : []);
+  map.destroy();
+  let mismatches = 0, holes = 0, first = '';
+  for (let j = 0; j < c.size; j++) for (let i = 0; i < c.size; i++) {
+    const b = wall.brickAt(x + (i + 0.5) * c.scale, y + (j + 0.5) * c.scale), k = 4 * (j * c.size + i);
+    holes += +(b.kind === 'hole');
+    const kind = { stone: 0, hole: 1, fill: 2 }[b.kind];
+    const same = px[4 * n + k] === b.random && px[4 * n + k + 1] === kind && [b.x0 - ox, b.y0 - oy, b.x1 - ox, b.y1 - oy].every((v, m) => Math.abs(px[k + m]! - v) < 1e-3);
+    if (!same && !mismatches++) first = `pixel (${i}, ${j}): gpu ${[...px.subarray(k, k + 4)]} ${px[4 * n + k]} ${px[4 * n + k + 1]} cpu ${[b.x0 - ox, b.y0 - oy, b.x1 - ox, b.y1 - oy]} ${b.random} ${b.kind}`;
+  }
+  return { total: n, mismatches, holes, first };
+}
+
+Object.assign(window, { wallGpu: { adapter: { vendor: adapter.info.vendor, architecture: adapter.info.architecture }, tiles, bricks, views, over, laid, tileable, ready: true } });

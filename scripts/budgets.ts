@@ -62,11 +62,20 @@
  * follow setWall): 0.45 KB on /three. wallWorldColliders (a world box's faces, each in its
  * projection): 0.6 KB on /three and /tsl, which also exports wallPoint and wallWorldPoint
  * now (0.3 KB). The bakes' wrap option and /tsl's anisotropic targets: 0.1 KB on each. */
-export const BUDGETS: Record<string, number> = { index: 16640, render: 24576, glsl: 12928, wgsl: 12544, tsl: 39168, three: 30976, element: 26624, internals: 8192 };
+/* No cross left by openings (issue 30): a corner stuck both ways has its cross undone in
+ * the stone (core/cut.ts: two pieces joined, or given to the mortar): 0.25 KB on the core
+ * and on the wall alone. */
+/* Tileable walls on WebGPU (issue 33): the edge map read through wallEdgeTexel (a texture
+ * or a constant array) and bricks named by wallNamed, in both libraries: 0.14 KB on /glsl
+ * and /wgsl, 0.2 KB on /render, /three and /element, which carry the GLSL. /tsl draws and
+ * bakes tileable walls: their period solver (tileable/torus.ts) and the edge maps written
+ * into the shader, 2.8 KB. wallNodeViewMaterial and the node function wallView (every
+ * view of wallShaderMaterial on WebGPURenderer): 0.4 KB on /tsl. */
+export const BUDGETS: Record<string, number> = { index: 16896, render: 24832, glsl: 13056, wgsl: 12672, tsl: 42496, three: 31232, element: 26880, internals: 8192 };
 
 /* The region scan of bricksIn, forEachBrickIn and brickArraysIn (issue 21) added about
  * 1.1 KB to the wall: its row solver, the edge rows, the column values, the three forms. */
 /* Reliability (issue 29): a long text quoted cut short in every message, and forEachBrickIn's
  * word when a visit freezes its record, add about 0.15 KB to the wall alone. */
 /** createWall imported alone and tree-shaken (esbuild), min+gz: the wall's queries and checks, no presets. */
-export const WALL_ALONE = 12032;
+export const WALL_ALONE = 12288;

@@ -39,6 +39,16 @@ float wallLineY(vec4 t, vec4 l, float x, float stub) {
   return t.z == t.w || x < stub ? l.z : l.w;
 }
 
+// The cell a brick is named by: its own, or on a tileable wall, whose bricks and openings
+// repeat with it, the cell modulo the period (2 wallEdgeBlocks cells).
+vec2 wallNamed(vec2 cell) {
+#ifdef WALL_EDGE_MAP
+  return vec2(wallMod(cell.x, 2.0 * wallEdgeBlocks.x), wallMod(cell.y, 2.0 * wallEdgeBlocks.y));
+#else
+  return cell;
+#endif
+}
+
 // Texel k of the openings' table (src/core/table.ts): from the host's texture
 // wallOpenings, or, for a host with no texture to bind (ShaderToy, three's node
 // materials), from the constant array it names WALL_OPENINGS_DATA.
@@ -60,12 +70,8 @@ vec4 wallOpeningTexel(int k) {
 WallBrick wallLaid(WallBrick k, vec2 origin, vec2 local) {
 #ifdef WALL_OPENINGS
   vec2 at = local - (k.cell - origin);
-#ifdef WALL_EDGE_MAP
-  // A tileable wall's openings repeat with it: its table is keyed by the cell modulo the period.
-  vec2 key = vec2(wallMod(k.cell.x, 2.0 * wallEdgeBlocks.x), wallMod(k.cell.y, 2.0 * wallEdgeBlocks.y));
-#else
-  vec2 key = k.cell;
-#endif
+  // A tileable wall's openings repeat with it: its table is keyed by the named cell.
+  vec2 key = wallNamed(k.cell);
   uvec2 c = uvec2(ivec2(key));
   int slot = int((c.x * 0x9E3779B1u ^ c.y * 0x85EBCA77u) & uint(wallOpeningMask));
   vec4 entry = vec4(0.0);
@@ -140,12 +146,7 @@ WallBrick wallBrickAt(vec2 origin, vec2 local, WallParams w) {
   k.corner = k.rect.xy;
   // The brick's value hashes its block with one key per parity of its cell, as
   // brickAt in src/core/brick.ts: values repeat only after 4093 x 4091 blocks.
-#ifdef WALL_EDGE_MAP
-  // A tileable wall's bricks repeat with it: the value of the cell modulo the period.
-  vec2 named = vec2(wallMod(k.cell.x, 2.0 * wallEdgeBlocks.x), wallMod(k.cell.y, 2.0 * wallEdgeBlocks.y));
-#else
-  vec2 named = k.cell;
-#endif
+  vec2 named = wallNamed(k.cell);
   vec2 kb = floor(named * 0.5);
   vec2 parity = named - 2.0 * kb;
   k.random = wallUnitFloat(wallHash(kb, wallHashKey(t.seed, 1.0 + parity.x + 2.0 * parity.y)));

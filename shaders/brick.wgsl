@@ -34,6 +34,13 @@ fn wallLineY(t: vec4f, l: vec4f, x: f32, stub: f32) -> f32 {
   return select(l.w, l.z, t.z == t.w || x < stub);
 }
 
+// The cell a brick is named by, as brick.glsl's: its own; withTileable makes it the cell
+// modulo a tileable wall's period (2 wallEdgeBlocks cells), whose bricks and openings
+// repeat with it.
+fn wallNamed(cell: vec2f) -> vec2f {
+  return cell;
+}
+
 // Texel k of the openings' table (src/core/table.ts), as brick.glsl's: this library's
 // own has none, and withOpenings (src/library/wgsl.ts) makes it read the host's texture
 // or a constant array (WGSL has no preprocessor to choose).
@@ -53,19 +60,18 @@ fn wallLaid(k: WallBrick, origin: vec2f, local: vec2f) -> WallBrick {
 // steps, the texels read by wallOpeningTexel; mask the table's hash slots less one,
 // probes its longest probe). The point in the cell's own coordinates moves by an
 // integer, and the entries lie on a 2^-16 grid: both exact, as the core's are. The key is
-// the cell itself: brick.glsl reduces it modulo a tileable wall's period under
-// WALL_EDGE_MAP, and the WGSL library has no edge map, so withOpenings refuses a tileable
-// wall's table.
+// the named cell: a tileable wall's table is keyed by the cell modulo its period.
 fn wallOpeningLookup(k: WallBrick, origin: vec2f, local: vec2f, mask: i32, probes: i32) -> WallBrick {
   var b = k;
   let at = local - (k.cell - origin);
-  let c = vec2u(vec2i(k.cell));
+  let key = wallNamed(k.cell);
+  let c = vec2u(vec2i(key));
   var slot = i32(((c.x * 0x9E3779B1u) ^ (c.y * 0x85EBCA77u)) & u32(mask));
   var entry = vec4f(0.0);
   for (var n = 0; n < probes; n++) {
     let e = wallOpeningTexel(slot);
     if (e.w == 0.0) { break; }
-    if (all(e.xy == k.cell)) {
+    if (all(e.xy == key)) {
       entry = e;
       break;
     }
@@ -134,7 +140,7 @@ fn wallBrickAt(origin: vec2f, local: vec2f, w: WallParams) -> WallBrick {
   k.corner = k.rect.xy;
   // The brick's value hashes its block with one key per parity of its cell, as
   // brickAt in src/core/brick.ts: values repeat only after 4093 x 4091 blocks.
-  let named = k.cell;
+  let named = wallNamed(k.cell);
   let kb = floor(named * 0.5);
   let parity = named - 2.0 * kb;
   k.random = wallUnitFloat(wallHash(kb, wallHashKey(t.seed, 1.0 + parity.x + 2.0 * parity.y)));

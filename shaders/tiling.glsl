@@ -39,15 +39,35 @@ vec4 wallSolveAxis(WallTiling t, float wLo, float wHi, bool own, bool dapped, fl
   return own ? vec4(c, free) : vec4(free, c);
 }
 
+// Texel `at` of a tileable wall's edge map (src/tileable/wall.ts): 3 RGBA8 texels per
+// block, read from the texture wallEdgeMap, or from the constant array that
+// WALL_EDGE_DATA names (one uint a texel, its bytes r, g, b, a from the lowest: three's
+// node materials, which bind no texture of ours). The declarations (wallEdgeMap,
+// wallEdgeBlocks) come before the library (view.glsl).
+uvec4 wallEdgeTexel(ivec2 at) {
+#if defined(WALL_EDGE_DATA)
+  uint w = WALL_EDGE_DATA[at.y * int(3.0 * wallEdgeBlocks.x) + at.x];
+  return (uvec4(w) >> uvec4(0u, 8u, 16u, 24u)) & 255u;
+#elif defined(WALL_EDGE_MAP)
+  return texelFetch(wallEdgeMap, at, 0);
+#else
+  return uvec4(0u);
+#endif
+}
+
 #ifdef WALL_EDGE_MAP
-// A tileable wall (src/tileable/wall.ts): block b's 12 colours read from the
-// edge map, 3 texels per block in the slot order of src/core/slots.ts (hB, hM | hT,
-// vL | vM, vR), the map repeating every wallEdgeBlocks blocks. The declarations of
-// wallEdgeMap (a usampler2D) and wallEdgeBlocks come before the library (view.glsl).
-WallBlock wallSolveBlock(vec2 b, WallTiling t) {
+// A tileable wall's block b: its 12 colours read from the edge map in the slot order of
+// src/core/slots.ts (hB, hM | hT, vL | vM, vR), the map repeating every wallEdgeBlocks
+// blocks.
+WallBlock wallEdgeBlock(vec2 b, WallTiling t) {
   ivec2 at = ivec2(3.0 * wallMod(b.x, wallEdgeBlocks.x), wallMod(b.y, wallEdgeBlocks.y));
-  vec4 s0 = vec4(texelFetch(wallEdgeMap, at, 0)), s1 = vec4(texelFetch(wallEdgeMap, at + ivec2(1, 0), 0)), s2 = vec4(texelFetch(wallEdgeMap, at + ivec2(2, 0), 0));
+  vec4 s0 = vec4(wallEdgeTexel(at)), s1 = vec4(wallEdgeTexel(at + ivec2(1, 0))), s2 = vec4(wallEdgeTexel(at + ivec2(2, 0)));
   return WallBlock(s0.xy, s0.zw, s1.xy, s1.zw, s2.xy, s2.zw);
+}
+
+// A tileable wall's colours are its edge map's.
+WallBlock wallSolveBlock(vec2 b, WallTiling t) {
+  return wallEdgeBlock(b, t);
 }
 #else
 // Solves block b: its 12 edge colours.

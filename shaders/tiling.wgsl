@@ -39,6 +39,27 @@ fn wallSolveAxis(t: WallTiling, wLo: f32, wHi: f32, own: bool, dapped: bool, far
   return select(vec4f(free, c), vec4f(c, free), own);
 }
 
+// A tileable wall's period in blocks, tiling.glsl's uniform wallEdgeBlocks: withTileable
+// (src/library/wgsl.ts) sets it; this library's own draws no tileable wall.
+const wallEdgeBlocks = vec2f(1.0, 1.0);
+
+// Texel `at` of a tileable wall's edge map, as tiling.glsl's: this library's own has
+// none, and withTileable makes it read the host's texture or a constant array (WGSL has
+// no preprocessor to choose).
+fn wallEdgeTexel(at: vec2i) -> vec4u {
+  return vec4u(0u);
+}
+
+// A tileable wall's block b: its 12 colours read from the edge map, as tiling.glsl's.
+// withTileable makes wallSolveBlock return it.
+fn wallEdgeBlock(b: vec2f, t: WallTiling) -> WallBlock {
+  let at = vec2i(i32(3.0 * wallMod(b.x, wallEdgeBlocks.x)), i32(wallMod(b.y, wallEdgeBlocks.y)));
+  let s0 = vec4f(wallEdgeTexel(at));
+  let s1 = vec4f(wallEdgeTexel(at + vec2i(1, 0)));
+  let s2 = vec4f(wallEdgeTexel(at + vec2i(2, 0)));
+  return WallBlock(s0.xy, s0.zw, s1.xy, s1.zw, s2.xy, s2.zw);
+}
+
 // Solves block b: its 12 edge colours.
 fn wallSolveBlock(b: vec2f, t: WallTiling) -> WallBlock {
   let key = t.key;

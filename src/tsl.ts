@@ -6,11 +6,15 @@
 // Materials
 export { WallNodeMaterial, wallNodeMaterial, wallNodeMaterialClass } from './tsl/material.js';
 export type { WallNodeMaterialFields, WallNodeMaterialParameters, WallNodeUniforms } from './tsl/material.js';
+export { wallNodeViewMaterial } from './tsl/view.js';
+export type { WallNodeViewMaterial } from './tsl/view.js';
+/** One of the views (the renderer's and wallShaderMaterial's): 'shaded', 'orientation', 'structure', 'bricks', 'uv', 'distance', 'albedo', 'height', 'normal', 'roughness'. */
+export type { WallView } from './library/views.js';
 /** Options of the wall materials (as stochastic-wall/three's); every field optional. */
 export type { WallMaterialOptions, WallMapping } from './materials/options.js';
 // Node functions
-export { wallBrick, wallSurface, wallTiltNormal } from './tsl/nodes.js';
-export type { WallBrickInputs, WallCompile, WallSurfaceInputs, WallTiltInputs } from './tsl/nodes.js';
+export { wallBrick, wallSurface, wallTiltNormal, wallView } from './tsl/nodes.js';
+export type { WallBrickInputs, WallCompile, WallSurfaceInputs, WallTiltInputs, WallViewInputs } from './tsl/nodes.js';
 // A look as the materials' uniforms hold it
 export { packShading } from './core/shading.js';
 // Maps and colliders

@@ -3,6 +3,6 @@
 // stochastic-wall/shaders/*.wgsl.
 
 // The whole library, its chunks by name, and its overrides fixed for a host without pipeline constants
-export { library, chunks, constants, withConstants, withOpenings } from './library/wgsl.js';
+export { library, chunks, constants, withConstants, withOpenings, withTileable } from './library/wgsl.js';
 // Each chunk by name
 export { brick, colour, dapping, hash, params, shading, solver, surface, tiling } from './library/wgsl.js';

@@ -193,3 +193,13 @@ describe('exported tables are frozen', () => {
     expect(() => createShading({ mortarWidth: 50 })).toThrow('shading.mortarWidth must be a number in [0, 0.5], got 50');
   });
 });
+
+describe('stochastic-wall/wgsl refuses every attack value, naming the argument', () => {
+  it('withTileable: its options, and the wall in them', async () => {
+    const { library, withTileable } = await import('../src/wgsl.js');
+    attack('withTileable', (v) => withTileable(library, v as never), () => false);
+    attack('wall', (v) => withTileable(library, { wall: v as never }), () => false);
+    const wall = createTileableWall({ width: 8, height: 8 });
+    attack('group', (v) => withTileable(library, { wall, group: v as number, binding: 0 }), isInt(0, 1023));
+  });
+});

@@ -9,6 +9,7 @@ import { cutPieces } from '../src/core/cut.js';
 import { createRandom } from '../src/tileable/random.js';
 import { tableLookup } from '../src/core/table.js';
 import { openingsTableOf } from '../src/core/wall.js';
+import { facade, meeting } from '../bench/facades.js';
 
 /** A seeded generator of numbers in [0, 1): the baselines' mulberry32. */
 function random(seed: number): () => number {
@@ -59,10 +60,11 @@ function check(wall: Wall, plain: Wall, region: [number, number, number, number]
   const mod = (v: number, m: number) => v - Math.floor(v / m) * m;
   const part = (b: Brick) => (period && b.opening >= 0 && b.kind !== 'fill' ? `@${Math.floor(b.x0 / period[0])},${Math.floor(b.y0 / period[1])}` : '');
   // A piece's name: its stone (or opening part) and piece. What a point is in, for
-  // counting crosses: a stone or fill piece, or an opening (its parts, left by the ones
-  // laid over it, are one hole or one stone).
+  // counting crosses: a stone piece, an opening (its parts, left by the ones laid over
+  // it, are one hole or one stone), or mortar (fills are mortar all over, so two side by
+  // side have no joint between them).
   const key = (b: Brick) => `${b.id}/${b.piece}/${b.opening}${part(b)}`;
-  const thing = (b: Brick) => (b.opening >= 0 && b.kind !== 'fill' ? `opening ${b.opening}${part(b)}` : key(b));
+  const thing = (b: Brick) => (b.kind === 'fill' ? 'mortar' : b.opening >= 0 ? `opening ${b.opening}${part(b)}` : key(b));
   const topmost = (openings: readonly OpeningOptions[], x: number, y: number) => topmostOf(openings, period ? mod(x, period[0]) : x, period ? mod(y, period[1]) : y);
   const listed = wall.bricksIn(x0, y0, x1, y1);
   const byKey = new Map(listed.map((b) => [key(b), b]));
@@ -121,17 +123,17 @@ function check(wall: Wall, plain: Wall, region: [number, number, number, number]
     expect(w >= minPiece || w === whole.x1 - whole.x0, `${key(b)} is ${w} wide`).toBe(true);
     expect(h >= minPiece || h === whole.y1 - whole.y0, `${key(b)} is ${h} high`).toBe(true);
   }
-  // No cross: at each corner of each piece inside the region, fewer than four things meet.
-  let crosses = 0;
+  // No cross: at no corner of a piece inside the region does a joint run along each of
+  // the four arms, unless each lies on an opening's side, the layout's own (bench/facades.ts).
+  const crosses: string[] = [];
   for (const b of listed) {
     for (const [cx, cy] of [[b.x0, b.y0], [b.x1, b.y0], [b.x0, b.y1], [b.x1, b.y1]] as const) {
       if (!(cx > x0 + 1 && cx < x1 - 1 && cy > y0 + 1 && cy < y1 - 1)) continue;
       const e = Math.max(1e-7, Math.abs(cx) * 2 ** -40, Math.abs(cy) * 2 ** -40);
-      const around = new Set([[-e, -e], [e, -e], [-e, e], [e, e]].map(([dx, dy]) => thing(wall.brickAt(cx + dx!, cy + dy!))));
-      if (around.size === 4) crosses++;
+      if (meeting(wall, cx, cy, e, thing) === 'cross') crosses.push(`(${cx}, ${cy})`);
     }
   }
-  expect(crosses).toBe(0);
+  expect(crosses).toEqual([]);
   // maxLine: a joint off the openings' own lines (their sides, and the joints that carry
   // them on) is part of a joint of the wall without them, so no line is longer.
   const onOpening = { x: new Set(openings.flatMap((o) => [o.x0, o.x1])), y: new Set(openings.flatMap((o) => [o.y0, o.y1])) };
@@ -354,6 +356,18 @@ describe('door and windowOpening', () => {
       expect(seen.inOpenings).toBeGreaterThan(1000);
     });
   }
+
+  // Facades of the bench's sweep where a corner's ways were all blocked: its joint drawn
+  // anyway once left a cross at its end (17 in the sweep); now the two pieces it parts
+  // there are joined or given to the mortar (src/core/cut.ts).
+  it('the sweep\'s facades where a corner was stuck: no cross, and every other property', () => {
+    for (const f of [5, 23, 50, 53, 65, 109, 124]) {
+      const { wall, region } = facade(f);
+      check(wall, createWall({ seed: wall.seed, colors: wall.colors, maxLine: wall.maxLine }), region, 5_000, random(f));
+    }
+    // In facade 23 the two pieces are one stone's and side by side: joined, not mortar.
+    expect(facade(23).wall.brickAt(2, 1.6)).toMatchObject({ kind: 'stone', x0: 1.5, x1: 2.5, y0: 1.5, y1: 1.8 });
+  });
 
   it('bad frames are refused, naming the field', () => {
     expect(() => door({ x: 0, y: 0, width: 0, height: 2 })).toThrow('width must be a number in (0, 1048576], got 0');

@@ -74,8 +74,8 @@ console.log(JSON.stringify(out));`);
       expect(got['stochastic-wall/internals']).toEqual(expect.arrayContaining(['hash', 'hashNext', 'P', 'Q', 'ALTERNATIVES', 'solveBlock']));
       expect(got['stochastic-wall/render']).toEqual(expect.arrayContaining(['createWallRenderer', 'WallRenderer', 'VIEWS']));
       expect(got['stochastic-wall/three']).toEqual(['WallMaterial', 'bakeWallTextures', 'bakeWallTexturesAsync', 'packShading', 'wallColliders', 'wallMaterial', 'wallMaterialClass', 'wallPoint', 'wallShaderMaterial', 'wallShadowMaterials', 'wallWorldColliders', 'wallWorldPoint']);
-      expect(got['stochastic-wall/wgsl']).toEqual(expect.arrayContaining(['library', 'chunks', 'constants', 'withConstants', 'withOpenings', 'hash', 'brick', 'surface', 'shading']));
-      expect(got['stochastic-wall/tsl']).toEqual(['WallNodeMaterial', 'bakeWallTextures', 'bakeWallTexturesAsync', 'packShading', 'wallBrick', 'wallColliders', 'wallNodeMaterial', 'wallNodeMaterialClass', 'wallPoint', 'wallSurface', 'wallTiltNormal', 'wallWorldColliders', 'wallWorldPoint']);
+      expect(got['stochastic-wall/wgsl']).toEqual(expect.arrayContaining(['library', 'chunks', 'constants', 'withConstants', 'withOpenings', 'withTileable', 'hash', 'brick', 'surface', 'shading']));
+      expect(got['stochastic-wall/tsl']).toEqual(['WallNodeMaterial', 'bakeWallTextures', 'bakeWallTexturesAsync', 'packShading', 'wallBrick', 'wallColliders', 'wallNodeMaterial', 'wallNodeMaterialClass', 'wallNodeViewMaterial', 'wallPoint', 'wallSurface', 'wallTiltNormal', 'wallView', 'wallWorldColliders', 'wallWorldPoint']);
       // The element module imports on a server (no DOM) without throwing.
       expect(got['stochastic-wall/element']).toEqual(['StochasticWallElement']);
       const shaders = readdirSync(join(root, 'shaders')).filter((f) => f.endsWith('.glsl')).map((f) => f.slice(0, -5));

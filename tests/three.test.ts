@@ -6,7 +6,7 @@ import * as THREE from 'three';
 import { MeshLambertNodeMaterial, MeshStandardNodeMaterial } from 'three/webgpu';
 import { createTileableWall, createWall } from '../src/index.js';
 import { packShading, WallMaterial, wallMaterial, wallMaterialClass, wallPoint, wallShaderMaterial, wallShadowMaterials, wallWorldPoint } from '../src/three.js';
-import { WallNodeMaterial, wallNodeMaterial, wallNodeMaterialClass } from '../src/tsl.js';
+import { WallNodeMaterial, wallNodeMaterial, wallNodeMaterialClass, wallNodeViewMaterial } from '../src/tsl.js';
 import { presets } from '../src/core/shading.js';
 import { bakeSettings } from '../src/materials/bake.js';
 import { materialTileable } from '../src/tileable/option.js';
@@ -299,7 +299,7 @@ describe('WallNodeMaterial (stochastic-wall/tsl)', () => {
     expect(m.wallOptions).toEqual({ seed: 5 });
   });
 
-  it('rebuilds its nodes when the features or the mapping change, not for uniforms; other bases; no tileable wall', () => {
+  it('rebuilds its nodes when the features, the mapping or the tileable wall change, not for uniforms; other bases; a period too large to write in refused', () => {
     const m = wallNodeMaterial({ seed: 1 });
     const node = m.colorNode;
     m.setWall({ seed: 5, scale: 3 });
@@ -310,7 +310,28 @@ describe('WallNodeMaterial (stochastic-wall/tsl)', () => {
     expect(lambert).toBeInstanceOf(MeshLambertNodeMaterial);
     expect(lambert.clone()).toBeInstanceOf(MeshLambertNodeMaterial);
     expect(() => wallNodeMaterial({ baseMaterial: THREE.MeshStandardMaterial as never })).toThrow(/^baseMaterial must be MeshStandardNodeMaterial/);
-    expect(() => wallNodeMaterial({ tileable: { width: 8, height: 8 } })).toThrow('tileable is not available in stochastic-wall/tsl');
+    // A tileable wall's edge map is written into the shader: a period of its own compiles nodes of its own, the same one none.
+    const tiled = wallNodeMaterial({ seed: 2, tileable: { width: 8, height: 8 } });
+    const tiledNode = tiled.colorNode;
+    expect(tiledNode).not.toBe(wallNodeMaterial({ seed: 2 }).colorNode);
+    tiled.setWall({ scale: 2 });
+    expect(tiled.colorNode).toBe(tiledNode);
+    tiled.setWall({ tileable: { width: 8, height: 12 } });
+    expect(tiled.colorNode).not.toBe(tiledNode);
+    expect(() => wallNodeMaterial({ tileable: { width: 130, height: 128 } })).toThrow('stochastic-wall/tsl: a 130 x 128 period has 4160 blocks, over the 4096 (a 128 x 128-cell period) an edge map written into the shader holds');
+  });
+});
+
+describe('wallNodeViewMaterial', () => {
+  it("draws a view with the wall's uniforms, and refuses a view it does not have and options it does not take, naming them", () => {
+    const m = wallNodeViewMaterial({ seed: 6, view: 'bricks', mapping: 'world' });
+    expect(m.wall.params.value.x).toBe(6);
+    expect(m.colorNode).not.toBe(null);
+    expect(m.maskNode ?? null).toBe(null);
+    expect(wallNodeViewMaterial({ openings: createWall({ openings: [{ x0: 0, y0: 0, x1: 1, y1: 1 }] }) }).maskNode).not.toBe(null);
+    expect(() => wallNodeViewMaterial({ view: 'lit' as never })).toThrow('view must be one of shaded, orientation, structure, bricks, uv, distance, albedo, height, normal, roughness, got the string "lit"');
+    expect(() => wallNodeViewMaterial({ material: {} } as never)).toThrow('unknown option "material": wallNodeViewMaterial takes');
+    expect(() => wallNodeViewMaterial({ seed: -1 })).toThrow(/^seed must be/);
   });
 });
 

@@ -14,6 +14,7 @@ import { PALETTE_MAX, SHADING_FEATURES, SHADING_FIELDS, packShading, presets } f
 import * as wgsl from '../src/wgsl.js';
 import { createTileableWall, createWall, door, openingsTable } from '../src/index.js';
 import { SHADERS_DIR, shaderFiles } from '../scripts/shader-files.js';
+import { edgeMapGlsl } from '../src/library/maps.js';
 
 const dir = SHADERS_DIR;
 const read = shaderFiles;
@@ -161,12 +162,55 @@ describe('withOpenings: the WGSL library reading a wall laid around openings', (
     expect(() => wgsl.withOpenings(wgsl.library, { group: 0, binding: 1.5 })).toThrow('withOpenings binding must be an integer in [0, 1023], got 1.5');
     expect(() => wgsl.withOpenings('fn main() {}', { group: 0, binding: 0 })).toThrow('withOpenings takes the WGSL library');
     expect(() => wgsl.withOpenings(wgsl.withOpenings(wgsl.library, { table }), { table })).toThrow('withOpenings takes the WGSL library');
-    // A tileable wall's table is keyed by the cell modulo its period, which the WGSL library (no edge map) cannot reduce.
+    // A tileable wall's table is keyed by the cell modulo its period: the text must name cells so, for that period (withTileable), and an unbounded wall's must not.
     const tiled = createTileableWall({ width: 8, height: 8, seed: 4, openings: [{ x0: 1, y0: 1, x1: 2, y1: 3, kind: 'hole' }] });
     expect(openingsTable(tiled)!.period).toEqual([8, 8]);
     expect(table.period).toBe(null);
-    expect(() => wgsl.withOpenings(wgsl.library, { table: openingsTable(tiled)! })).toThrow(new RangeError("withOpenings: this table is a tileable wall's (8 x 8 cells, keyed by the cell modulo its period), which the WGSL library cannot draw: it has no tileable wall; lay the openings with createWall"));
+    expect(() => wgsl.withOpenings(wgsl.library, { table: openingsTable(tiled)! })).toThrow(new RangeError("withOpenings: this table is a tileable wall's (8 x 8 cells), but the text draws the unbounded wall: make it withTileable of the wall the openings were laid on, first"));
+    const other = createTileableWall({ width: 8, height: 12, seed: 4 });
+    expect(() => wgsl.withOpenings(wgsl.withTileable(wgsl.library, { wall: other }), { table: openingsTable(tiled)! })).toThrow("this table is a tileable wall's (8 x 8 cells), but the text draws a tileable wall of 8 x 12 cells");
+    expect(() => wgsl.withOpenings(wgsl.withTileable(wgsl.library, { wall: other }), { table })).toThrow("this table is the unbounded wall's, but the text draws a tileable wall of 8 x 12 cells");
+    expect(wgsl.withOpenings(wgsl.withTileable(wgsl.library, { wall: tiled }), { table: openingsTable(tiled)! })).toContain('const wallOpeningsData');
     const street = createWall({ openings: Array.from({ length: 400 }, (_, k) => ({ x0: 3 * k + 0.3, y0: 0.2, x1: 3 * k + 1.4, y1: 2.1 })) });
     expect(() => wgsl.withOpenings(wgsl.library, { table: openingsTable(street)! })).toThrow(/^openings: the table of this wall is \d+ texels, and withOpenings writes it into the shader, which takes at most 4096/);
+  });
+});
+
+describe('withTileable: the WGSL library drawing a tileable wall from its edge map', () => {
+  const wall = createTileableWall({ width: 12, height: 8, seed: 3, colors: 5, maxLine: 3 });
+  it('reads the map from a bound texture or a constant array of its texels, names cells modulo the period, and leaves the solver unused', () => {
+    const bound = wgsl.withTileable(wgsl.library, { wall, group: 1, binding: 4 });
+    expect(bound).toContain('@group(1) @binding(4) var wallEdgeMap: texture_2d<u32>;');
+    expect(bound).toContain('return textureLoad(wallEdgeMap, at, 0);');
+    for (const text of [bound, wgsl.withTileable(wgsl.library, { wall })]) {
+      expect(text).toContain('const wallEdgeBlocks = vec2f(6.0, 4.0);');
+      expect(text).toContain('fn wallSolveBlock(b: vec2f, t: WallTiling) -> WallBlock {\n  return wallEdgeBlock(b, t);\n}');
+      expect(text).toContain('return vec2f(wallMod(cell.x, 2.0 * wallEdgeBlocks.x), wallMod(cell.y, 2.0 * wallEdgeBlocks.y));');
+    }
+    const constant = wgsl.withTileable(wgsl.library, { wall });
+    expect(constant).not.toContain('@binding');
+    const data = /const wallEdgeData = array<u32, (\d+)>\(([^;]*)\);/.exec(constant)!;
+    expect(Number(data[1])).toBe(3 * 6 * 4);
+    // Texel k holds slots 4k .. 4k + 3 of the blocks, its bytes r, g, b, a from the lowest: the texture's texels in order.
+    const words = data[2]!.split(',').map((v) => Number(v.trim().replace(/u$/, '')));
+    const bytes = words.flatMap((w) => [w & 255, (w >>> 8) & 255, (w >>> 16) & 255, w >>> 24]);
+    expect(bytes).toEqual([...wall.blocks]);
+    expect(constant).toContain('return (vec4u(wallEdgeData[at.y * 18 + at.x]) >> vec4u(0u, 8u, 16u, 24u)) & vec4u(255u);');
+    // The GLSL twin for a host that binds nothing: the same words.
+    const glsl = edgeMapGlsl(wall, 'test');
+    expect(glsl).toContain('#define wallEdgeBlocks vec2(6.0, 4.0)');
+    expect(glsl).toContain(`const uint wallEdgeData[72] = uint[72](${words.map((w) => `${w}u`).join(', ')});`);
+  });
+
+  it('refuses what is not a tileable wall, a bad binding, a text that is not the library (or has it twice), and a period too large to write in', () => {
+    expect(() => wgsl.withTileable(wgsl.library, { wall: createWall({ seed: 3 }) as never })).toThrow('withTileable wall.width must be an even integer');
+    expect(() => wgsl.withTileable(wgsl.library, { wall: null as never })).toThrow('withTileable wall must be a tileable wall (createTileableWall\'s), got null');
+    expect(() => wgsl.withTileable(wgsl.library, { wall, group: 0 })).toThrow('withTileable binding must be an integer in [0, 1023], got undefined');
+    expect(() => wgsl.withTileable(wgsl.library, { wall, seed: 1 } as never)).toThrow('unknown option "seed": withTileable takes wall, group, binding');
+    expect(() => wgsl.withTileable('fn main() {}', { wall })).toThrow('withTileable takes the WGSL library');
+    expect(() => wgsl.withTileable(wgsl.withTileable(wgsl.library, { wall }), { wall })).toThrow('withTileable takes the WGSL library');
+    const large = createTileableWall({ width: 130, height: 128, seed: 1 });
+    expect(() => wgsl.withTileable(wgsl.library, { wall: large })).toThrow('withTileable: a 130 x 128 period has 4160 blocks, over the 4096 (a 128 x 128-cell period) an edge map written into the shader holds; bind it as a texture, or take a smaller period');
+    expect(wgsl.withTileable(wgsl.library, { wall: large, group: 0, binding: 3 })).toContain('const wallEdgeBlocks = vec2f(65.0, 64.0);');
   });
 });

@@ -29,12 +29,13 @@ export interface Piece extends Rect {
 /** A direction a joint runs from a cutter's corner. */
 type Direction = 'north' | 'east' | 'south' | 'west';
 
-/** A joint: a segment from a cutter's corner (x, y) to (x1, y1), axis-aligned. */
+/** A joint: a segment from a cutter's corner (x, y) to (x1, y1), axis-aligned; `forced` where every way of its corner was blocked and it was drawn anyway. */
 export interface Joint {
   x: number;
   y: number;
   x1: number;
   y1: number;
+  forced?: boolean;
 }
 
 /**
@@ -135,7 +136,8 @@ export type Round = 'naive' | 'first' | 'stuck' | 'all';
  * - Then the corners left (ways west or south, or a first-round corner's second way),
  *   each the way whose end on r's side meets neither a corner outside nor a first-round
  *   joint of the neighbour there (`neighbourEnds`). Where both ways are blocked, the
- *   first is drawn: its ends are what 'stuck' lists.
+ *   first is drawn, `forced`: its ends are what 'stuck' lists, and cutPieces undoes
+ *   the cross at its end.
  * A corner a joint already reaches needs none.
  */
 export function joints(r: Rect, cutters: readonly Rect[], around: Surroundings = NOTHING, round: Round = 'all', least = 0): Joint[] {
@@ -171,7 +173,7 @@ export function joints(r: Rect, cutters: readonly Rect[], around: Surroundings =
     }
     const b = shoot(r, cutters, drawn, c.x, c.y, 'east');
     const ok = [a, b].filter((j, k) => clear(j, k ? 'east' : 'north') && !leavesStuck(j));
-    drawn.push(ok.find((j) => !thin(j)) ?? ok[0] ?? a);
+    drawn.push(ok.find((j) => !thin(j)) ?? ok[0] ?? (clear(a, 'north') ? a : { ...a, forced: true }));
   }
   if (round === 'naive' || round === 'first') return drawn;
   for (const c of later) {
@@ -179,7 +181,7 @@ export function joints(r: Rect, cutters: readonly Rect[], around: Surroundings =
     const tried = c.ways.map((d) => ({ d, j: shoot(r, cutters, drawn, c.x, c.y, d) }));
     const ok = tried.filter((t) => clear(t.j, t.d));
     if (ok.length === 0 && tried.length > 1) stuck.push(...tried.map((t) => t.j).filter((j) => j.side));
-    drawn.push((ok.find((t) => !thin(t.j)) ?? ok[0] ?? tried[0]!).j);
+    drawn.push((ok.find((t) => !thin(t.j)) ?? ok[0])?.j ?? { ...tried[0]!.j, forced: true });
   }
   return round === 'stuck' ? stuck : drawn;
 }
@@ -319,7 +321,15 @@ const reading = (a: Rect, b: Rect) => a.y0 - b.y0 || a.x0 - b.x0;
  * across its thin axis. With least 0 nothing is a sliver.
  */
 export function cutPieces(r: Rect, cutters: readonly Cutter[], least: number, around: Surroundings = NOTHING): Piece[] {
-  const pieces: Piece[] = piecesFrom(r, cutters, joints(r, cutters, around, 'all', least)).map((p) => ({ ...p, fill: false, opening: -1 }));
+  const drawn = joints(r, cutters, around, 'all', least);
+  const pieces: Piece[] = piecesFrom(r, cutters, drawn).map((p) => ({ ...p, fill: false, opening: -1 }));
+  const join = (q: Piece, s: Piece) => {
+    q.x0 = Math.min(q.x0, s.x0);
+    q.y0 = Math.min(q.y0, s.y0);
+    q.x1 = Math.max(q.x1, s.x1);
+    q.y1 = Math.max(q.y1, s.y1);
+    pieces.splice(pieces.indexOf(s), 1);
+  };
   for (let joined = true; joined; ) {
     joined = false;
     for (const s of pieces) {
@@ -329,11 +339,7 @@ export function cutPieces(r: Rect, cutters: readonly Cutter[], least: number, ar
         (t.x && q.y0 === s.y0 && q.y1 === s.y1 && (q.x1 === s.x0 || q.x0 === s.x1)) ||
         (t.y && q.x0 === s.x0 && q.x1 === s.x1 && (q.y1 === s.y0 || q.y0 === s.y1))));
       if (!q) continue;
-      q.x0 = Math.min(q.x0, s.x0);
-      q.y0 = Math.min(q.y0, s.y0);
-      q.x1 = Math.max(q.x1, s.x1);
-      q.y1 = Math.max(q.y1, s.y1);
-      pieces.splice(pieces.indexOf(s), 1);
+      join(q, s);
       joined = true;
       break;
     }
@@ -345,6 +351,24 @@ export function cutPieces(r: Rect, cutters: readonly Cutter[], least: number, ar
       (t.x && (c.x1 === s.x0 || c.x0 === s.x1) && c.y0 < s.y1 && s.y0 < c.y1) || (t.y && (c.y1 === s.y0 || c.y0 === s.y1) && c.x0 < s.x1 && s.x0 < c.x1);
     s.fill = true;
     s.opening = (cutters.find(across) ?? cutters[0]!).opening;
+  }
+  // A forced joint may end where four things meet. Then two stone pieces beside one arm
+  // there are joined where their union is a rectangle; else the two beside the joint's
+  // own arm become mortar, given to the first opening that cut the stone. Either way an
+  // arm there parts nothing, and neither adds a line (docs/OPENINGS.md).
+  for (const j of drawn) {
+    if (!j.forced) continue;
+    const at = QUADRANTS.map(([east, north]) => pieces.find((p) => inQuadrant(p, j.x1, j.y1, east, north)));
+    const pair = (k: number) => [at[k % 4], at[(k + 1) % 4]] as const;
+    const k = [0, 1, 2, 3].find((k) => {
+      const [a, b] = pair(k);
+      return a && b && a !== b && !a.fill && !b.fill && (k % 2 ? a.x0 === b.x0 && a.x1 === b.x1 : a.y0 === b.y0 && a.y1 === b.y1);
+    });
+    // The joint's own arm: it comes from the south (arm 2), north (0), west (1) or east (3).
+    const [a, b] = pair(k ?? (j.x === j.x1 ? (j.y1 > j.y ? 2 : 0) : j.x1 > j.x ? 1 : 3));
+    if (!a || !b || a === b) continue;
+    if (k !== undefined) join(a, b);
+    else for (const s of [a, b]) if (!s.fill) Object.assign(s, { fill: true, opening: cutters[0]!.opening });
   }
   return pieces.sort(reading);
 }

@@ -13,7 +13,9 @@ import surfaceText from '../../shaders/surface.wgsl?raw';
 import tilingText from '../../shaders/tiling.wgsl?raw';
 import { withGeneratedWgsl } from './constants.js';
 import { buildWgslLibrary, fixOverrides } from './include.js';
-import { checkInteger } from '../core/check.js';
+import { checkInteger, checkOptions } from '../core/check.js';
+import { checkPeriod, edgeConstants } from '../tileable/option.js';
+import type { Period } from '../tileable/period.js';
 import type { OpeningsTable } from '../core/table.js';
 import { constantTable, tableTexels } from './openings.js';
 
@@ -29,6 +31,43 @@ export const library: string = /* @__PURE__ */ buildWgslLibrary(chunks);
  * host that sets no pipeline constants; throws naming an unknown override or a bad value.
  */
 export const withConstants: (wgsl: string, values: Readonly<Record<string, number | boolean>>) => string = fixOverrides;
+
+/** What the library draws with no tileable wall (comments stripped): its period, its edge map's texel, the cell naming a brick, the solver's head. */
+const OWN_BLOCKS = 'const wallEdgeBlocks = vec2f(1.0, 1.0);';
+const NO_EDGE_TEXEL = 'fn wallEdgeTexel(at: vec2i) -> vec4u {\n  return vec4u(0u);\n}';
+const OWN_CELL = 'fn wallNamed(cell: vec2f) -> vec2f {\n  return cell;\n}';
+const SOLVER = 'fn wallSolveBlock(b: vec2f, t: WallTiling) -> WallBlock {\n';
+/** wallNamed on a tileable wall: the cell modulo the period, as brick.glsl's under WALL_EDGE_MAP. */
+const PERIOD_CELL = 'fn wallNamed(cell: vec2f) -> vec2f {\n  return vec2f(wallMod(cell.x, 2.0 * wallEdgeBlocks.x), wallMod(cell.y, 2.0 * wallEdgeBlocks.y));\n}';
+
+/**
+ * WGSL text (the library) that draws the tileable wall `wall` (createTileableWall's,
+ * docs/WGSL.md): every block's colours read from its edge map, the bricks and openings
+ * named by the cell modulo the period, as the GLSL library under WALL_EDGE_MAP. The map
+ * is a `texture_2d<u32>` (rgba8uint, edgeMapData's bytes) that the host binds at
+ * `{ group, binding }` (integers in [0, 1023]), or, without them, written into the text
+ * as a constant array (periods of at most EDGE_CONSTANT_MAX blocks). Apply it before
+ * withOpenings. The host draws the wall's own seed, colors and maxLine.
+ */
+export function withTileable(wgsl: string, at: { wall: Period; group?: number; binding?: number }): string {
+  if (![OWN_BLOCKS, NO_EDGE_TEXEL, OWN_CELL, SOLVER].every((t) => wgsl.includes(t))) throw new Error('withTileable takes the WGSL library (stochastic-wall/wgsl library, once, before withOpenings): this text has no edge map to fill in');
+  const o = checkOptions('withTileable', at, ['wall', 'group', 'binding'], 'a { wall, group?, binding? } object');
+  const wall = checkPeriod('withTileable wall', o.wall);
+  let texel: string;
+  if (o.group !== undefined || o.binding !== undefined) {
+    const [group, binding] = (['group', 'binding'] as const).map((k) => checkInteger(`withTileable ${k}`, o[k], 0, 1023));
+    texel = `@group(${group}) @binding(${binding}) var wallEdgeMap: texture_2d<u32>;\nfn wallEdgeTexel(at: vec2i) -> vec4u {\n  return textureLoad(wallEdgeMap, at, 0);\n}`;
+  } else {
+    const data = edgeConstants(wall, 'withTileable');
+    texel = `const wallEdgeData = array<u32, ${data.length}>(${[...data].map((v) => `${v}u`).join(', ')});\nfn wallEdgeTexel(at: vec2i) -> vec4u {\n  return (vec4u(wallEdgeData[at.y * ${3 * (wall.width / 2)} + at.x]) >> vec4u(0u, 8u, 16u, 24u)) & vec4u(255u);\n}`;
+  }
+  return wgsl
+    .replace(OWN_BLOCKS, `const wallEdgeBlocks = vec2f(${wall.width / 2}.0, ${wall.height / 2}.0);`)
+    .replace(NO_EDGE_TEXEL, texel)
+    .replace(OWN_CELL, PERIOD_CELL)
+    // The solver stays, under another name and unused: a tileable wall's colours are its map's.
+    .replace(SOLVER, `fn wallSolveBlock(b: vec2f, t: WallTiling) -> WallBlock {\n  return wallEdgeBlock(b, t);\n}\n\nfn wallSolvedBlock(b: vec2f, t: WallTiling) -> WallBlock {\n`);
+}
 
 /** wallOpeningTexel and wallLaid as the library has them (comments stripped): no table, the brick kept. */
 const NO_TEXEL = 'fn wallOpeningTexel(k: i32) -> vec4f {\n  return vec4f(0.0);\n}';
@@ -47,9 +86,12 @@ export function withOpenings(wgsl: string, at: { group: number; binding: number 
   if (!wgsl.includes(NO_TEXEL) || !wgsl.includes(KEEP_BRICK)) throw new Error('withOpenings takes the WGSL library (stochastic-wall/wgsl library, once): this text has no wallLaid that keeps the brick');
   const lookup = (k: string) => `fn wallLaid(k: WallBrick, origin: vec2f, local: vec2f) -> WallBrick {\n  return wallOpeningLookup(k, origin, local, ${k});\n}`;
   if (typeof at === 'object' && at !== null && 'table' in at) {
-    // The WGSL library has no edge map (no tileable wall), so it cannot reduce a cell modulo a period as brick.glsl does.
-    const period = (at.table as Partial<OpeningsTable> | null)?.period;
-    if (period) throw new RangeError(`withOpenings: this table is a tileable wall's (${period[0]} x ${period[1]} cells, keyed by the cell modulo its period), which the WGSL library cannot draw: it has no tileable wall; lay the openings with createWall`);
+    // A tileable wall's table is keyed by the cell modulo its period: the text must name cells so (withTileable), for that period.
+    const period = (at.table as Partial<OpeningsTable> | null)?.period ?? null, drawn = /const wallEdgeBlocks = vec2f\((\d+)\.0, (\d+)\.0\);/.exec(wgsl);
+    const periodOfText = wgsl.includes(PERIOD_CELL) && drawn ? [2 * Number(drawn[1]), 2 * Number(drawn[2])] : null;
+    if (String(period) !== String(periodOfText)) {
+      throw new RangeError(`withOpenings: this table is ${period ? `a tileable wall's (${period[0]} x ${period[1]} cells)` : "the unbounded wall's"}, but the text draws ${periodOfText ? `a tileable wall of ${periodOfText[0]} x ${periodOfText[1]} cells` : 'the unbounded wall'}: make it withTileable of the wall the openings were laid on, first`);
+    }
     const t = constantTable(at.table, 'withOpenings')!;
     return wgsl
       .replace(NO_TEXEL, `const wallOpeningsData = array<vec4f, ${t.texels}>(${tableTexels(t, (v) => `vec4f(${v})`)});\nfn wallOpeningTexel(k: i32) -> vec4f {\n  return wallOpeningsData[k];\n}`)

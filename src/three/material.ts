@@ -139,14 +139,14 @@ function wallDefines(m: MaterialSettings): Record<string, number> {
  * use. WebGPURenderer's node builder reads every material's `contextNode` before it
  * builds; WebGLRenderer never does, so a getter there tells the two apart.
  */
-function sayWhenOnWebGPU(material: Material, what: string, draws: string): void {
+function sayWhenOnWebGPU(material: Material, what: string, draws: string, instead: string): void {
   let said = false;
   Object.defineProperty(material, 'contextNode', {
     configurable: true,
     get() {
       if (!said) {
         said = true;
-        console.error(`stochastic-wall/three: ${what} is for WebGLRenderer; three's WebGPURenderer draws it ${draws}. Use wallNodeMaterial from stochastic-wall/tsl (the same options, both of WebGPURenderer's backends).`);
+        console.error(`stochastic-wall/three: ${what} is for WebGLRenderer; three's WebGPURenderer draws it ${draws}. Use ${instead} from stochastic-wall/tsl (the same options, both of WebGPURenderer's backends).`);
       }
       return null;
     },
@@ -230,7 +230,7 @@ const walls = /* @__PURE__ */ wallClasses<WallUniforms>({
     });
   },
   created(material) {
-    sayWhenOnWebGPU(material as unknown as Material, 'wallMaterial', 'as a plain white material');
+    sayWhenOnWebGPU(material as unknown as Material, 'wallMaterial', 'as a plain white material', 'wallNodeMaterial');
     (material as unknown as Material).addEventListener('dispose', () => releaseTextures(material.wall));
   },
   copied(material, source) {
@@ -339,6 +339,6 @@ export function wallShaderMaterial(options?: WallMaterialOptions & { view?: Wall
 #endif
   gl_FragColor = vec4(colour, 1.0);
   if (wallInHole(at)) discard;`);
-  sayWhenOnWebGPU(material, 'wallShaderMaterial', 'black');
+  sayWhenOnWebGPU(material, 'wallShaderMaterial', 'black', 'wallNodeViewMaterial');
   return material;
 }

@@ -18,13 +18,37 @@ export function tileableOption(input: unknown, base: Period | null, wall: { seed
   return createPeriod({ width, height, ...wall });
 }
 
+/** `p` when it is a whole built period (createTileableWall's wall); else an error naming `name`'s field. */
+export function checkPeriod(name: string, p: unknown): Period {
+  if (typeof p !== 'object' || p === null) throw new TypeError(`${name} must be a tileable wall (createTileableWall's), got ${formatValue(p)}`);
+  const [width, height, blocks] = (['width', 'height', 'blocks'] as const).map((k) => readField(`${name}.${k}`, p, k)) as [unknown, unknown, unknown];
+  const w = checkSide(`${name}.width`, width), h = checkSide(`${name}.height`, height);
+  if (!(blocks instanceof Int8Array) || blocks.length !== (w / 2) * (h / 2) * BLOCK_SLOTS) {
+    throw new RangeError(`${name}.blocks must be the Int8Array of ${(w / 2) * (h / 2) * BLOCK_SLOTS} colours a ${w} x ${h} period has, got ${formatValue(blocks)}`);
+  }
+  return p as Period;
+}
+
+/** `p` when its edge map fits in a shader as a constant array (EDGE_CONSTANT_MAX blocks); RangeError naming `who` otherwise. */
+export function constantPeriod(p: Period, who: string): Period {
+  const n = (p.width / 2) * (p.height / 2);
+  if (n > EDGE_CONSTANT_MAX) throw new RangeError(`${who}: a ${p.width} x ${p.height} period has ${n} blocks, over the ${EDGE_CONSTANT_MAX} (a 128 x 128-cell period) an edge map written into the shader holds; bind it as a texture, or take a smaller period`);
+  return p;
+}
+
+/** Most blocks of a period whose edge map is written into a shader as a constant array (a 128 x 128-cell period): 48 KB, under the 64 KB private array ANGLE compiles (docs/OPENINGS.md). */
+export const EDGE_CONSTANT_MAX = 4096;
+
+/** The edge map of `p` for a constant array: one uint a texel (3 a block, block row by block row), its bytes the texel's r, g, b, a from the lowest; RangeError naming `who` for a period over EDGE_CONSTANT_MAX blocks. */
+export function edgeConstants(p: Period, who: string): Uint32Array {
+  const out = new Uint32Array(3 * constantPeriod(p, who).blocks.length / 12), b = p.blocks;
+  for (let k = 0; k < out.length; k++) out[k] = (b[4 * k]! | (b[4 * k + 1]! << 8) | (b[4 * k + 2]! << 16) | (b[4 * k + 3]! << 24)) >>> 0;
+  return out;
+}
+
 /** `p` when it is a whole built period of the wall in force; else a RangeError saying what differs. */
 function builtPeriod(p: Period, wall: { seed: number; colors: number; maxLine: number }, who: string): Period {
-  const [width, height, blocks] = (['width', 'height', 'blocks'] as const).map((k) => readField(`tileable.${k}`, p, k)) as [unknown, unknown, unknown];
-  const w = checkSide('tileable.width', width), h = checkSide('tileable.height', height);
-  if (!(blocks instanceof Int8Array) || blocks.length !== (w / 2) * (h / 2) * BLOCK_SLOTS) {
-    throw new RangeError(`tileable.blocks must be the Int8Array of ${(w / 2) * (h / 2) * BLOCK_SLOTS} colours a ${w} x ${h} period has, got ${formatValue(blocks)}`);
-  }
+  checkPeriod('tileable', p);
   for (const k of ['seed', 'colors', 'maxLine'] as const) {
     const v = readField(`tileable.${k}`, p, k);
     if (v !== wall[k]) throw new RangeError(`tileable was built for ${k} ${formatValue(v)}, but ${who} draws ${k} ${wall[k]}: build it with the same options, or pass { width, height }`);

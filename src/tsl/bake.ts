@@ -1,7 +1,6 @@
 // bakeWallTextures for WebGPURenderer (both backends): the maps of stochastic-wall/three's
 // bakeWallTextures, with the same options and textures, drawn by the node functions into
-// render targets of the renderer passed in. No tileable wall: the WGSL library has no
-// edge map (docs/THREE.md).
+// render targets of the renderer passed in; a tileable wall's period too, seamless.
 import {
   ClampToEdgeWrapping, FloatType, HalfFloatType, LinearFilter, LinearMipmapLinearFilter, Mesh, MeshBasicNodeMaterial, MirroredRepeatWrapping, NoBlending, NoColorSpace, OrthographicCamera, PlaneGeometry,
   RedFormat, RenderTarget, RepeatWrapping, Scene, SRGBColorSpace, Vector2, type Node, type RenderTargetOptions, type Texture, type WebGPURenderer,
@@ -12,8 +11,7 @@ import { bakeAsyncOptions, bakeInSlices, bakeNow, bakeSettings, targetOptions, t
 import { glSettled } from '../materials/settled.js';
 import type { MaterialSettings } from '../materials/options.js';
 import type { BakedWallTextures } from '../three/bake.js';
-import { compileKey, newUniforms, wallSurfaceNodes, writeUniforms, type WallNodeUniforms, type WallSurfaceNodes } from './material.js';
-import { NO_TILEABLE } from './nodes.js';
+import { compileKey, newUniforms, tslTileable, wallSurfaceNodes, writeUniforms, type WallNodeUniforms, type WallSurfaceNodes } from './material.js';
 
 export type { BakeAsyncOptions, BakeOptions, BakedWallTextures };
 
@@ -85,7 +83,7 @@ function bakeParts(what: string, renderer: WebGPURenderer, options: BakeOptions 
   const r = renderer as { isWebGPURenderer?: boolean; initialized?: boolean; _isDeviceLost?: boolean; backend?: Backend } | null;
   if (typeof r !== 'object' || r === null || r.isWebGPURenderer !== true) throw new TypeError(`${what} takes renderer, a three.js WebGPURenderer (WebGLRenderer bakes with stochastic-wall/three), got ${formatValue(renderer)}`);
   if (r.initialized !== true) throw new Error(`${what}: the WebGPURenderer is not initialised yet: await renderer.init() first`);
-  const settings = bakeSettings(what, options, MAX_TEXTURE, NO_TILEABLE);
+  const settings = bakeSettings(what, options, MAX_TEXTURE, (input, wall, who) => tslTileable(input, null, wall, who));
   const { width: w, height: h, material: m, normalY, normalScale: [nx, ny] } = settings;
   // As stochastic-wall/three's: the renderer's most (16 on WebGPU).
   const anisotropy = (renderer as { getMaxAnisotropy?: () => number }).getMaxAnisotropy?.() ?? 16;

@@ -10,8 +10,11 @@ import {
 import { abs, attribute, dFdx, dFdy, float, Fn, materialColor, materialEmissive, materialRoughness, normalView, normalWorld, positionWorld, pow, select, step, uniform, uv, vec2, vec3 } from 'three/tsl';
 import type { MaterialSettings, WallMaterialOptions } from '../materials/options.js';
 import { wallClasses, type BaseClass, type WallFields } from '../materials/class.js';
-import { column, NO_TILEABLE, SLOTS, tiltAlong, wallBrick, wallSurface, type Compile } from './nodes.js';
+import { column, SLOTS, tiltAlong, wallBrick, wallSurface, wallView, type Compile } from './nodes.js';
+import type { WallView } from '../library/views.js';
+import { constantPeriod, tileableOption } from '../tileable/option.js';
 import type { OpeningsTable } from '../core/table.js';
+import type { Period } from '../tileable/period.js';
 
 /** The uniforms of a wall node material (`material.wall`): set `.value` to change the wall live, with no new program, or call `setWall`. */
 export interface WallNodeUniforms {
@@ -108,32 +111,47 @@ export interface WallSurfaceNodes {
   hole: Node<'bool'> | null;
 }
 
-/** A number for each openings' table a material drew, for its compile key. */
-const tableIds = new WeakMap<OpeningsTable, number>();
-let tablesSeen = 0;
+/** A number for each openings' table and tileable wall a material drew, for its compile key. */
+const drawnIds = new WeakMap<OpeningsTable | Period, number>();
+let drawnSeen = 0;
+const idOf = (d: OpeningsTable | Period | null | undefined) => {
+  if (d && !drawnIds.has(d)) drawnIds.set(d, ++drawnSeen);
+  return d ? drawnIds.get(d) : 0;
+};
 /** The compile key of `m`: what its nodes are built for. */
 export function compileKey(m: MaterialSettings): string {
-  const t = m.openings?.table;
-  if (t && !tableIds.has(t)) tableIds.set(t, ++tablesSeen);
-  return JSON.stringify([m.defines, m.mapping, t ? tableIds.get(t) : 0]);
+  return JSON.stringify([m.defines, m.mapping, idOf(m.openings?.table), idOf(m.period)]);
+}
+
+/** Where the wall lies at a fragment of a material with uniforms `u` and settings `m`: what it compiles, cells per cell height, the origin, the projections, and whether the fragment lies in a hole (null: no openings). */
+function wallAt(u: WallNodeUniforms, m: MaterialSettings) {
+  const compile: Compile = { defines: m.defines, openings: m.openings?.table ?? null, tileable: m.period };
+  const cells = vec2(u.shading[4]!.w.reciprocal(), 1);
+  const origin = u.origin.add(instanceOrigin());
+  const all = projections(m.mapping, u);
+  // In a hole where the projection that weighs most (the first of equals) puts the fragment's centre, as stochastic-wall/three's wallInHole.
+  const holes = compile.openings ? all.map((p) => column(wallBrick({ origin, local: p.st.mul(cells), params: u.params, ...compile }), 3).x.equal(1)) : null;
+  const hole = !holes ? null : holes.length === 1 ? holes[0]! : select(all[0]!.weight!.greaterThanEqual(all[1]!.weight!).and(all[0]!.weight!.greaterThanEqual(all[2]!.weight!)), holes[0]!, select(all[1]!.weight!.greaterThanEqual(all[2]!.weight!), holes[1]!, holes[2]!));
+  return { compile, cells, origin, all, hole: hole as Node<'bool'> | null };
 }
 
 /** The surface of the wall with uniforms `u` and settings `m` (its mapping, its compile settings, its openings), as nodes. */
 export function wallSurfaceNodes(u: WallNodeUniforms, m: MaterialSettings): WallSurfaceNodes {
-  const compile: Compile = { defines: m.defines, openings: m.openings?.table ?? null };
-  const cells = vec2(u.shading[4]!.w.reciprocal(), 1);
-  const origin = u.origin.add(instanceOrigin());
-  const all = projections(m.mapping, u);
+  const { compile, cells, origin, all, hole } = wallAt(u, m);
   const surfaces = all.map((p) => ({ p, s: wallSurface({ origin, local: p.st.mul(cells), dx: p.dx.mul(cells), dy: p.dy.mul(cells), params: u.params, shading: u.shading, ...compile }).toVar() }));
   const part = (k: number) => blend(surfaces.map(({ p, s }) => ({ value: column(s, k), weight: p.weight })));
   const normal = blend(surfaces.map(({ p, s }) => {
     const n = column(s, 1).xyz;
     return { value: tiltAlong(normalView, p.dx, p.dy, n.xy.negate().div(n.z), compile), weight: p.weight };
   })).normalize();
-  // In a hole where the projection that weighs most (the first of equals) puts the fragment's centre, as stochastic-wall/three's wallInHole.
-  const holes = compile.openings ? all.map((p) => column(wallBrick({ origin, local: p.st.mul(cells), params: u.params, ...compile }), 3).x.equal(1)) : null;
-  const hole = !holes ? null : holes.length === 1 ? holes[0]! : select(all[0]!.weight!.greaterThanEqual(all[1]!.weight!).and(all[0]!.weight!.greaterThanEqual(all[2]!.weight!)), holes[0]!, select(all[1]!.weight!.greaterThanEqual(all[2]!.weight!), holes[1]!, holes[2]!));
-  return { columns: [part(0), part(1), part(2), part(3)], normal, hole: hole as Node<'bool'> | null };
+  return { columns: [part(0), part(1), part(2), part(3)], normal, hole };
+}
+
+/** View `view` of the wall with uniforms `u` and settings `m`, blended over the projections as stochastic-wall/three's wallShaderMaterial, in display values; and the hole test (null: no openings). */
+export function wallViewNodes(u: WallNodeUniforms, m: MaterialSettings, view: WallView): { colour: Node<'vec3'>; hole: Node<'bool'> | null } {
+  const { compile, cells, origin, all, hole } = wallAt(u, m);
+  const colour = blend(all.map((p) => ({ value: wallView({ origin, local: p.st.mul(cells), dx: p.dx.mul(cells), dy: p.dy.mul(cells), params: u.params, shading: u.shading, view, ...compile }), weight: p.weight })));
+  return { colour, hole };
 }
 
 /**
@@ -155,6 +173,12 @@ function build(material: NodeMaterial & WallNodeMaterialFields, m: MaterialSetti
   if ('maskNode' in material) target.maskNode = hole ? hole.not() : null;
 }
 
+/** The tileable option as stochastic-wall/three reads it, of a period whose edge map fits in the shader (three binds no texture of ours). */
+export const tslTileable = (input: unknown, kept: Period | null, wall: { seed: number; colors: number; maxLine: number }, what: string): Period | null => {
+  const p = input === undefined ? null : tileableOption(input, kept, wall, what);
+  return p && constantPeriod(p, 'stochastic-wall/tsl');
+};
+
 /** The wall classes over three's node materials: nodes built from the node functions (materials/class.ts). */
 const walls = /* @__PURE__ */ wallClasses<WallNodeUniforms>({
   what: 'wallNodeMaterial',
@@ -163,7 +187,7 @@ const walls = /* @__PURE__ */ wallClasses<WallNodeUniforms>({
   root: NodeMaterial,
   // Not enumerable: NodeMaterial.copy copies every enumerable field, and would share the uniforms.
   enumerable: false,
-  tileable: (input, _kept, wall, what) => NO_TILEABLE(input, wall, what),
+  tileable: (input, kept, wall, what) => tslTileable(input, kept, wall, what),
   newUniforms,
   writeUniforms,
   copyUniforms(w, u) {

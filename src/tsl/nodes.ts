@@ -10,34 +10,35 @@
 // (the dapping kind, the shading's features, antialias, samples, anisotropy) is fixed
 // when the material is made, as wallMaterial's #defines are.
 import type { Node } from 'three/webgpu';
-import { code, dFdx, dFdy, Fn, glslFn, positionView, wgslFn } from 'three/tsl';
+import { code, dFdx, dFdy, Fn, glslFn, int, positionView, wgslFn } from 'three/tsl';
 import { library as glslLibrary } from '../library/glsl.js';
 import { library as wgslLibrary } from '../library/wgsl.js';
 import { fixOverrides } from '../library/include.js';
-import { withOpenings } from '../library/wgsl.js';
+import { withOpenings, withTileable } from '../library/wgsl.js';
+import { edgeMapGlsl } from '../library/maps.js';
+import { checkPeriod, constantPeriod } from '../tileable/option.js';
+import type { Period } from '../tileable/period.js';
 import { constantTable, openingsGlsl } from '../library/openings.js';
 import type { OpeningsTable } from '../core/table.js';
-import { materialSettings, type TileableOf } from '../materials/options.js';
+import { materialSettings } from '../materials/options.js';
+import { VIEWS, type WallView } from '../library/views.js';
+import { formatValue } from '../core/check.js';
 import { packShading, presets, SHADING_FEATURES } from '../core/shading.js';
 
 /** The vec4 slots of a packed shading (packShading): WALL_SHADING_SLOTS. */
 export const SLOTS = /* @__PURE__ */ packShading(presets.castle).length / 4;
 const slotNames = Array.from({ length: SLOTS }, (_, k) => `s${k}`);
 
-/** stochastic-wall/tsl's reading of the tileable option: none, said plainly (docs/THREE.md). */
-export const NO_TILEABLE: TileableOf = (input) => {
-  if (input === undefined || input === null) return null;
-  throw new RangeError('tileable is not available in stochastic-wall/tsl: the WGSL library has no edge map (use stochastic-wall/three on WebGLRenderer, or bake one period with bakeWallTextures)');
-};
 
 /** What shapes the native code: WALL_DAPPING_KIND, WALL_FEATURES, WALL_ANTIALIAS, WALL_SAMPLES, WALL_ANISOTROPY (MaterialSettings.defines). */
 export type Defines = Readonly<Record<string, number>>;
 
-/** The three node functions of one language, compiled for one set of defines. */
+/** The node functions of one language, compiled for one set of defines. */
 interface NativeFunctions {
   surface: (args: Record<string, Node>) => Node;
   brick: (args: Record<string, Node>) => Node;
   tilt: (args: Record<string, Node>) => Node;
+  view: (args: Record<string, Node>) => Node;
 }
 
 // WallSurface and WallBrick are packed into a mat4 (column by column), the one aggregate
@@ -54,6 +55,9 @@ const WGSL_FUNCTIONS = (samples: number) => [
   `fn wallNodeTilt(normal: vec3f, q0: vec3f, q1: vec3f, st0: vec2f, st1: vec2f, slope: vec2f) -> vec3f {
   return wallTiltNormal(normal, q0, q1, st0, st1, slope);
 }`,
+  `fn wallNodeView(mode: i32, origin: vec2f, local: vec2f, dx: vec2f, dy: vec2f, params: vec3f, ${slotNames.map((n) => `${n}: vec4f`).join(', ')}) -> vec3f {
+  return wallViewOver(mode, origin, local, dx, dy, ${samples}, WallParams(params.x, params.y, params.z), wallShadingFromSlots(array<vec4f, WALL_SHADING_SLOTS>(${slotNames.join(', ')})));
+}`,
 ];
 const GLSL_FUNCTIONS = (samples: number) => [
   `mat4 wallNodeSurface(vec2 origin, vec2 local, vec2 dx, vec2 dy, vec3 params, ${slotNames.map((n) => `vec4 ${n}`).join(', ')}) {
@@ -68,16 +72,21 @@ const GLSL_FUNCTIONS = (samples: number) => [
   `vec3 wallNodeTilt(vec3 normal, vec3 q0, vec3 q1, vec2 st0, vec2 st1, vec2 slope) {
   return wallTiltNormal(normal, q0, q1, st0, st1, slope);
 }`,
+  `vec3 wallNodeView(int mode, vec2 origin, vec2 local, vec2 dx, vec2 dy, vec3 params, ${slotNames.map((n) => `vec4 ${n}`).join(', ')}) {
+  vec4 s[WALL_SHADING_SLOTS] = vec4[WALL_SHADING_SLOTS](${slotNames.join(', ')});
+  return wallViewOver(mode, origin, local, dx, dy, ${samples}, WallParams(params.x, params.y, params.z), wallShadingFromSlots(s));
+}`,
 ];
 
-/** The node functions made, by the openings' table they draw (none: null), then by language and defines. */
+/** The node functions made, by the openings' table or else the tileable wall they draw (none: null), then by language and defines. */
 const natives = new Map<string, NativeFunctions>();
-const laidNatives = new WeakMap<OpeningsTable, Map<string, NativeFunctions>>();
+const drawnNatives = new WeakMap<OpeningsTable | Period, Map<string, NativeFunctions>>();
 
-/** What a material's node functions are compiled for: its defines, and the table of the wall laid around openings it draws (null: none). */
+/** What a material's node functions are compiled for: its defines, the table of the wall laid around openings it draws and the tileable wall (null: none). */
 export interface Compile {
   defines: Defines;
   openings: OpeningsTable | null;
+  tileable: Period | null;
 }
 
 /**
@@ -87,22 +96,25 @@ export interface Compile {
  */
 function nativeFunctions(language: 'wgsl' | 'glsl', c: Compile): NativeFunctions {
   const key = `${language} ${JSON.stringify(c.defines)}`;
+  // A laid tileable wall's table is its period's, so the table alone names what is drawn.
+  const drawn = c.openings ?? c.tileable;
   let kept = natives;
-  if (c.openings) {
-    let m = laidNatives.get(c.openings);
-    if (!m) laidNatives.set(c.openings, (m = new Map()));
+  if (drawn) {
+    let m = drawnNatives.get(drawn);
+    if (!m) drawnNatives.set(drawn, (m = new Map()));
     kept = m;
   }
   let f = kept.get(key);
   if (!f) {
     const { WALL_SAMPLES: samples = 1, ...compile } = c.defines;
-    const wgsl = fixOverrides(wgslLibrary, { ...compile, WALL_ANTIALIAS: compile.WALL_ANTIALIAS !== 0 });
+    let wgsl = fixOverrides(wgslLibrary, { ...compile, WALL_ANTIALIAS: compile.WALL_ANTIALIAS !== 0 });
+    if (c.tileable) wgsl = withTileable(wgsl, { wall: c.tileable });
     const library = language === 'wgsl'
       ? code(c.openings ? withOpenings(wgsl, { table: c.openings }) : wgsl, [], 'wgsl')
-      : code(`${Object.entries(compile).map(([k, v]) => `#define ${k} ${v}`).join('\n')}\n${c.openings ? `${openingsGlsl(c.openings)}\n` : ''}${glslLibrary}`, [], 'glsl');
+      : code(`${Object.entries(compile).map(([k, v]) => `#define ${k} ${v}`).join('\n')}\n${c.tileable ? `${edgeMapGlsl(c.tileable, 'stochastic-wall/tsl')}\n` : ''}${c.openings ? `${openingsGlsl(c.openings)}\n` : ''}${glslLibrary}`, [], 'glsl');
     const make = language === 'wgsl' ? wgslFn : glslFn;
-    const [surface, brick, tilt] = (language === 'wgsl' ? WGSL_FUNCTIONS : GLSL_FUNCTIONS)(samples).map((text) => make(text, [library]));
-    f = { surface, brick, tilt } as unknown as NativeFunctions;
+    const [surface, brick, tilt, view] = (language === 'wgsl' ? WGSL_FUNCTIONS : GLSL_FUNCTIONS)(samples).map((text) => make(text, [library]));
+    f = { surface, brick, tilt, view } as unknown as NativeFunctions;
     kept.set(key, f);
   }
   return f;
@@ -114,12 +126,16 @@ function onBackend(c: Compile, pick: (f: NativeFunctions) => Node): Node {
   return choose();
 }
 
-/** The compile settings of node function inputs: their defines (default DEFAULT_DEFINES) and openings. */
-const compileOf = (i: WallCompile): Compile => ({ defines: i.defines ?? DEFAULT_DEFINES, openings: constantTable(i.openings ?? null, 'stochastic-wall/tsl') });
+/** The compile settings of node function inputs: their defines (default DEFAULT_DEFINES), openings and tileable wall. */
+const compileOf = (i: WallCompile): Compile => ({
+  defines: i.defines ?? DEFAULT_DEFINES,
+  openings: constantTable(i.openings ?? null, 'stochastic-wall/tsl'),
+  tileable: i.tileable === undefined || i.tileable === null ? null : constantPeriod(checkPeriod('tileable', i.tileable), 'stochastic-wall/tsl'),
+});
 
 /** The defines of the node functions' default: every feature compiled in, filtered, 1 sample, anisotropy 8, the dapping kind read from maxLine (none fixed). */
 const DEFAULT_DEFINES: Defines = /* @__PURE__ */ (() => {
-  const { WALL_DAPPING_KIND: _, ...defaults } = materialSettings('wallSurface', undefined, NO_TILEABLE).defines;
+  const { WALL_DAPPING_KIND: _, ...defaults } = materialSettings('wallSurface', undefined, () => null).defines;
   return { ...defaults, WALL_FEATURES: (1 << SHADING_FEATURES.length) - 1 };
 })();
 
@@ -133,6 +149,8 @@ export interface WallCompile {
   defines?: Defines | undefined;
   /** The table of a wall laid around openings (openingsTable(wall)), written into the shader: its bricks are the core's pieces, WallBrick.kind says hole and fill; default none. */
   openings?: OpeningsTable | null | undefined;
+  /** A tileable wall (createTileableWall's, at most 128 x 128 cells a period), its edge map written into the shader: its bricks repeat with the period; the params must be its seed, colors and maxLine; default none. */
+  tileable?: Period | null | undefined;
 }
 
 /** The query of wallBrick: origin an integer-valued vec2 (|origin| <= 2^23), local a small vec2 offset (cells), params vec3 (seed, colors, maxLine; 0: no limit). */
@@ -174,6 +192,26 @@ export function wallSurface(inputs: WallSurfaceInputs): Node<'mat4'> {
   if (shading.length !== SLOTS) throw new RangeError(`shading must be ${SLOTS} vec4 nodes (packShading's slots), got ${shading.length}`);
   const slots = Object.fromEntries(slotNames.map((n, k) => [n, shading[k]!]));
   return onBackend(compileOf(inputs), (f) => f.surface({ origin, local, dx, dy, params, ...slots })) as Node<'mat4'>;
+}
+
+/** What wallView draws: wallSurface's inputs and one of VIEWS. */
+export interface WallViewInputs extends WallSurfaceInputs {
+  view: WallView;
+}
+
+/**
+ * One of the views of stochastic-wall/three's wallShaderMaterial over a pixel (TSL node
+ * function; wallViewOver of the libraries, filtered as wallSurface): a vec3 node in
+ * display (sRGB) values, as the renderer and wallShaderMaterial write them; 'bricks' gives
+ * each brick the colour of its random value, the core's.
+ */
+export function wallView(inputs: WallViewInputs): Node<'vec3'> {
+  const { origin, local, dx, dy, params, shading, view } = inputs;
+  const mode = VIEWS.indexOf(view);
+  if (mode < 0) throw new RangeError(`view must be one of ${VIEWS.join(', ')}, got ${formatValue(view)}`);
+  if (shading.length !== SLOTS) throw new RangeError(`shading must be ${SLOTS} vec4 nodes (packShading's slots), got ${shading.length}`);
+  const slots = Object.fromEntries(slotNames.map((n, k) => [n, shading[k]!]));
+  return onBackend(compileOf(inputs), (f) => f.view({ mode: int(mode), origin, local, dx, dy, params, ...slots })) as Node<'vec3'>;
 }
 
 /** What wallTiltNormal tilts: a view-space normal (vec3), st the wall point in cell heights on both axes (vec2), slope d height / d st (vec2: -normal.xy / normal.z of the surface's). */
