@@ -1,7 +1,9 @@
 // npm run bench (part): the same three.js scene (pages/tsl.ts: a wall plane seen at
 // an angle, lit) drawn by wallMaterial on WebGLRenderer (GLSL) and by wallNodeMaterial
 // on WebGPURenderer's two backends (WGSL on WebGPU, GLSL on its WebGL2 fallback), frames
-// interleaved in one run: medians and ratios to the GLSL path. Then what each mapping of
+// interleaved in one run: medians and ratios to the GLSL path. Then the wall's own cost
+// on each renderer and mapping (its frame less a textured plane's) and the first frames.
+// Then what each mapping of
 // the three.js materials costs (pages/games.ts: a box and a sphere): uv, world,
 // triplanar, medians and ratios to uv. Then a bake's first time against the next, and a
 // game's frames while a large bake draws at once or in slices.
@@ -31,6 +33,20 @@ try {
     const r = await page.evaluate(([o, w, h, n]) => (window as any).tslTest.frameMs(o, w, h, n) as Record<string, number[]>, [{ seed: 3, scale: 6, shading }, W, H, FRAMES] as const);
     const base = median(Object.values(r)[0]!);
     for (const [name, t] of Object.entries(r)) console.log(`| ${shading} | ${name} | ${median(t).toFixed(1)} | ${(median(t) / base).toFixed(2)} |`);
+  }
+  // What the wall itself costs (issue 33): each renderer's frame less its own frame of the same plane with a texture.
+  const c = await page.evaluate(([w, h, n]) => (window as any).tslTest.costTable(w, h, n) as Record<string, Record<string, { first: number; frames: number[] }>>, [W, H, FRAMES] as const);
+  const [gl, ...gpus] = Object.keys(c) as [string, ...string[]];
+  const own = (r: string, k: string) => median(c[r]![k]!.frames) - median(c[r]!.texture!.frames);
+  console.log(`\nWhat the wall costs: a tilted plane filling ${W}x${H} (castle), each renderer's frame ms and that frame less the same plane drawn by three's MeshStandardMaterial (or its node twin) with a mipmapped texture, the wall's own cost; its ratio to WebGLRenderer's own cost of the same mapping, and to uv on the same renderer; the first frame (compiling) and its ratio to WebGLRenderer's (median of ${FRAMES} interleaved frames)`);
+  console.log('| renderer | material | frame ms | own ms | own x WebGLRenderer | own x uv | first frame ms | first x WebGLRenderer |');
+  console.log('| --- | --- | --- | --- | --- | --- | --- | --- |');
+  for (const r of [gl, ...gpus]) {
+    for (const k of ['texture', 'uv', 'world', 'triplanar']) {
+      const t = c[r]![k]!, wall = k !== 'texture';
+      const cells = wall ? [own(r, k).toFixed(1), (own(r, k) / own(gl, k)).toFixed(2), (own(r, k) / own(r, 'uv')).toFixed(2)] : ['', '', ''];
+      console.log(`| ${r} | ${wall ? `wall, ${k}` : 'texture (baseline)'} | ${median(t.frames).toFixed(1)} | ${cells.join(' | ')} | ${t.first.toFixed(0)} | ${(t.first / c[gl]![k]!.first).toFixed(2)} |`);
+    }
   }
   await page.goto(server.origin + '/pages/games.html');
   await page.waitForFunction(() => (window as unknown as { gamesTest?: { ready: boolean } }).gamesTest?.ready);

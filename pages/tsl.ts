@@ -364,6 +364,71 @@ async function frameMs(options: WallMaterialOptions, width: number, height: numb
   return out;
 }
 
+/**
+ * What the wall itself costs on each renderer (issue 33's table): the tilted plane of
+ * `scene` drawn at width x height with each mapping ('uv' at 6 cells across the plane,
+ * 'world' and 'triplanar' at the same density), by wallMaterial on WebGLRenderer and by
+ * wallNodeMaterial on WebGPURenderer's two backends, and the same plane drawn with a
+ * 256 x 256 mipmapped texture by three's own MeshStandardMaterial (or its node twin): the
+ * baseline, whose frame is what three costs without the wall. Frames are interleaved; the
+ * first of each (compiling) is kept apart. Frame ms by renderer, then by material.
+ */
+async function costTable(width: number, height: number, frames: number): Promise<Record<string, Record<string, { first: number; frames: number[] }>>> {
+  const size = { w: width, h: height };
+  const texels = new Uint8Array(256 * 256 * 4).map((_, k) => (k % 4 === 3 ? 255 : (k * 2654435761) >>> 24));
+  const texture = () => {
+    const t = new THREE.DataTexture(texels, 256, 256);
+    t.colorSpace = THREE.SRGBColorSpace;
+    t.wrapS = t.wrapT = THREE.RepeatWrapping;
+    t.generateMipmaps = true;
+    t.minFilter = THREE.LinearMipmapLinearFilter;
+    t.needsUpdate = true;
+    return t;
+  };
+  const wall = (mapping: 'uv' | 'world' | 'triplanar') => ({ seed: 3, mapping, scale: mapping === 'uv' ? 6 : 1.5 });
+  const kinds = ['texture', 'uv', 'world', 'triplanar'] as const;
+  const gl = new THREE.WebGLRenderer({ antialias: false });
+  gl.setPixelRatio(1);
+  gl.setSize(width, height);
+  type Drawer = { name: string; draw(k: (typeof kinds)[number]): Promise<void>; scenes: Record<string, { scene: THREE.Scene; camera: THREE.Camera }> };
+  const drawers: Drawer[] = [{
+    name: 'WebGLRenderer',
+    scenes: Object.fromEntries(kinds.map((k) => [k, scene(k === 'texture' ? new THREE.MeshStandardMaterial({ map: texture() }) : wallMaterial(wall(k)), size)])),
+    async draw(k) {
+      gl.render(this.scenes[k]!.scene, this.scenes[k]!.camera);
+      readCanvas(gl, 1, 1);
+    },
+  }];
+  for (const b of ['webgpu', 'webgl2'] as const) {
+    const r = await gpuRenderer(b), target = new GPU.RenderTarget(width, height, { colorSpace: THREE.SRGBColorSpace });
+    drawers.push({
+      name: `WebGPURenderer, ${b === 'webgpu' ? 'WebGPU' : 'WebGL2'} backend`,
+      scenes: Object.fromEntries(kinds.map((k) => [k, scene(k === 'texture' ? new GPU.MeshStandardNodeMaterial({ map: texture() }) : wallNodeMaterial(wall(k)), size)])),
+      async draw(k) {
+        r.setRenderTarget(target);
+        r.render(this.scenes[k]!.scene, this.scenes[k]!.camera);
+        r.setRenderTarget(null);
+        await r.readRenderTargetPixelsAsync(target, 0, 0, 1, 1);
+      },
+    });
+  }
+  const out: Record<string, Record<string, { first: number; frames: number[] }>> = {};
+  for (const d of drawers) out[d.name] = Object.fromEntries(kinds.map((k) => [k, { first: 0, frames: [] as number[] }]));
+  for (let f = -1; f < frames; f++) {
+    for (const k of kinds) {
+      for (const d of drawers) {
+        const t = performance.now();
+        await d.draw(k);
+        const ms = performance.now() - t, o = out[d.name]![k]!;
+        if (f < 0) o.first = ms;
+        else o.frames.push(ms);
+      }
+    }
+  }
+  gl.dispose();
+  return out;
+}
+
 /** The scene on the three renderers side by side (WebGLRenderer's wallMaterial, then wallNodeMaterial on WebGPU and on WebGL2), a PNG data URL. */
 async function picture(options: WallMaterialOptions, width: number, height: number): Promise<string> {
   const size = { w: width, h: height };
@@ -740,4 +805,4 @@ async function bakeParity(backend: 'webgpu' | 'webgl2', tileable: boolean) {
   return out;
 }
 
-Object.assign(window, { tslTest: { nodeOnWebGL, laidNode, tileableNode, viewsNode, holeShadowsNode, bakeParity, bakedNode, bakesKept, againstGame, against, programs, mismatch, frameMs, picture, readme, brickNode, ready: true } });
+Object.assign(window, { tslTest: { costTable, nodeOnWebGL, laidNode, tileableNode, viewsNode, holeShadowsNode, bakeParity, bakedNode, bakesKept, againstGame, against, programs, mismatch, frameMs, picture, readme, brickNode, ready: true } });
