@@ -19,6 +19,7 @@ declare global {
       brickNode(backend: string, c: object): Promise<{ checked: number; bad: number; first: string }>;
       laidNode(backend: string, c: object): Promise<Record<string, { checked: number; bad: number; holes: number; first: string }>>;
       holeShadowsNode(backend: string): Promise<Record<string, { hole: number; wall: number; open: number }>>;
+      nodeShader(backend: string, options: object): Promise<string>;
       viewsNode(backend: string, views: readonly string[]): Promise<{ views: Record<string, { off: number; mean: number; distinct: number }>; bricks: { checked: number; bad: number; holes: number; first: string; pieces: number; colours: number } }>;
       tileableNode(backend: string, c: object): Promise<Record<string, { checked: number; bad: number; holes: number; first: string }>>;
       bakeParity(backend: string, tileable: boolean): Promise<{ maps: Record<string, { worst: number; share: number }>; textures: Record<string, string>; halves: Record<string, number> }>;
@@ -124,6 +125,15 @@ for (const backend of ['webgpu', 'webgl2']) {
         expect(v.bad).toBe(0);
         expect(v.holes).toBeGreaterThan(0.1 * v.checked);
       }
+    }
+  });
+
+  test(`wallNodeMaterial (${backend}) draws the surface once a projection: once for uv and world, three times for triplanar (the normal and the colour share it)`, async ({ page }) => {
+    await openPage(page);
+    for (const [mapping, calls] of [['uv', 1], ['world', 1], ['triplanar', 3]] as const) {
+      const code = await page.evaluate(({ backend, mapping }) => window.tslTest.nodeShader(backend, { seed: 3, mapping }), { backend, mapping });
+      // A call has no space before its bracket; the definition (fn / mat4 wallNodeSurface ( ...) has one.
+      expect(code.match(/wallNodeSurface\(/g)?.length, mapping).toBe(calls);
     }
   });
 

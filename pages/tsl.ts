@@ -429,6 +429,15 @@ async function costTable(width: number, height: number, frames: number): Promise
   return out;
 }
 
+/** The fragment shader three builds for wallNodeMaterial(options) on `backend` (for profiling). */
+async function nodeShader(backend: 'webgpu' | 'webgl2', options: WallMaterialOptions): Promise<string> {
+  const r = await gpuRenderer(backend);
+  const { scene: s, camera } = scene(wallNodeMaterial(options), SIZE);
+  const mesh = s.children.find((c) => (c as THREE.Mesh).isMesh)!;
+  const code = await (r as unknown as { debug: { getShaderAsync(s: THREE.Scene, c: THREE.Camera, o: THREE.Object3D): Promise<{ fragmentShader: string }> } }).debug.getShaderAsync(s, camera, mesh);
+  return code.fragmentShader;
+}
+
 /** The scene on the three renderers side by side (WebGLRenderer's wallMaterial, then wallNodeMaterial on WebGPU and on WebGL2), a PNG data URL. */
 async function picture(options: WallMaterialOptions, width: number, height: number): Promise<string> {
   const size = { w: width, h: height };
@@ -805,4 +814,4 @@ async function bakeParity(backend: 'webgpu' | 'webgl2', tileable: boolean) {
   return out;
 }
 
-Object.assign(window, { tslTest: { costTable, nodeOnWebGL, laidNode, tileableNode, viewsNode, holeShadowsNode, bakeParity, bakedNode, bakesKept, againstGame, against, programs, mismatch, frameMs, picture, readme, brickNode, ready: true } });
+Object.assign(window, { tslTest: { nodeShader, costTable, nodeOnWebGL, laidNode, tileableNode, viewsNode, holeShadowsNode, bakeParity, bakedNode, bakesKept, againstGame, against, programs, mismatch, frameMs, picture, readme, brickNode, ready: true } });

@@ -7,6 +7,7 @@ import {
   MeshLambertNodeMaterial, MeshPhongNodeMaterial, MeshPhysicalNodeMaterial, MeshStandardNodeMaterial, MeshToonNodeMaterial,
   NodeMaterial, Vector2, Vector3, Vector4, type Node, type UniformNode,
 } from 'three/webgpu';
+import * as TSL from 'three/tsl';
 import { abs, attribute, dFdx, dFdy, float, Fn, materialColor, materialEmissive, materialRoughness, normalView, normalWorld, positionWorld, pow, select, step, uniform, uv, vec2, vec3 } from 'three/tsl';
 import type { MaterialSettings, WallMaterialOptions } from '../materials/options.js';
 import { wallClasses, type BaseClass, type WallFields } from '../materials/class.js';
@@ -59,6 +60,9 @@ function project(k: number, p: Node<'vec3'>, n: Node<'vec3'>): Node<'vec2'> {
   return vec2(select(n.z.lessThan(0), p.x.negate(), p.x), p.y);
 }
 
+/** The world normal of the geometry, unperturbed by the material: three's normalWorldGeometry (r172 and later), else the shading normal. */
+const geometryNormal = (): Node<'vec3'> => ((TSL as unknown as { normalWorldGeometry?: Node<'vec3'> }).normalWorldGeometry ?? normalWorld).normalize();
+
 /** Where the wall lies at a fragment: each projection's wall point (cell heights), its screen derivatives and its weight. */
 interface Projection {
   st: Node<'vec2'>;
@@ -78,7 +82,10 @@ function projections(mapping: number, u: WallNodeUniforms): Projection[] {
     const st = uv().mul(u.scale);
     return [{ st, dx: dFdx(st), dy: dFdy(st), weight: null }];
   }
-  const n = normalWorld.normalize(), q = positionWorld, qx = dFdx(positionWorld), qy = dFdy(positionWorld);
+  // The geometry's normal, as stochastic-wall/three's vWallNormal: three's normalWorld is
+  // built from the material's own normal (ours, made from this surface), so the surface
+  // was built twice, once for the normal and once for the colour (docs/THREE.md, "Cost").
+  const n = geometryNormal(), q = positionWorld, qx = dFdx(positionWorld), qy = dFdy(positionWorld);
   const along = (k: number, weight: Node<'float'> | null): Projection => ({ st: project(k, q, n).mul(u.scale), dx: project(k, qx, n).mul(u.scale), dy: project(k, qy, n).mul(u.scale), weight });
   if (mapping === 1) {
     const a = abs(n);
