@@ -128,12 +128,13 @@ for (const backend of ['webgpu', 'webgl2']) {
     }
   });
 
-  test(`wallNodeMaterial (${backend}) draws the surface once a projection: once for uv and world, three times for triplanar (the normal and the colour share it)`, async ({ page }) => {
+  test(`wallNodeMaterial (${backend}) writes the surface's call once, for every mapping: the normal and the colour share it, and triplanar loops over the projections that weigh`, async ({ page }) => {
     await openPage(page);
-    for (const [mapping, calls] of [['uv', 1], ['world', 1], ['triplanar', 3]] as const) {
+    for (const mapping of ['uv', 'world', 'triplanar']) {
       const code = await page.evaluate(({ backend, mapping }) => window.tslTest.nodeShader(backend, { seed: 3, mapping }), { backend, mapping });
-      // A call has no space before its bracket; the definition (fn / mat4 wallNodeSurface ( ...) has one.
-      expect(code.match(/wallNodeSurface\(/g)?.length, mapping).toBe(calls);
+      // A call has no space before its bracket; the definitions (fn / mat4 wallNodeSurface ( ...) have one.
+      expect(code.match(/wallNodeSurface(Tilted)?\(/g)?.length, mapping).toBe(1);
+      if (mapping === 'triplanar') expect(code).toMatch(/for \(.*\{[\s\S]*wallNodeSurfaceTilted\(/);
     }
   });
 

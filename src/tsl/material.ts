@@ -8,10 +8,10 @@ import {
   NodeMaterial, Vector2, Vector3, Vector4, type Node, type UniformNode,
 } from 'three/webgpu';
 import * as TSL from 'three/tsl';
-import { abs, attribute, dFdx, dFdy, float, Fn, materialColor, materialEmissive, materialRoughness, normalView, normalWorld, positionWorld, pow, select, step, uniform, uv, vec2, vec3 } from 'three/tsl';
+import { abs, attribute, dFdx, dFdy, float, Fn, frontFacing, int, Loop, mat4, materialColor, materialEmissive, materialRoughness, normalView, normalWorld, positionView, positionWorld, pow, select, step, uniform, uv, vec2, vec3, vec4 } from 'three/tsl';
 import type { MaterialSettings, WallMaterialOptions } from '../materials/options.js';
 import { wallClasses, type BaseClass, type WallFields } from '../materials/class.js';
-import { column, SLOTS, tiltAlong, wallBrick, wallSurface, wallView, type Compile } from './nodes.js';
+import { column, SLOTS, tiltAlong, wallBrick, wallSurface, wallSurfaceTilted, wallView, type Compile } from './nodes.js';
 import type { WallView } from '../library/views.js';
 import { constantPeriod, tileableOption } from '../tileable/option.js';
 import type { OpeningsTable } from '../core/table.js';
@@ -60,8 +60,10 @@ function project(k: number, p: Node<'vec3'>, n: Node<'vec3'>): Node<'vec2'> {
   return vec2(select(n.z.lessThan(0), p.x.negate(), p.x), p.y);
 }
 
-/** The world normal of the geometry, unperturbed by the material: three's normalWorldGeometry (r172 and later), else the shading normal. */
-const geometryNormal = (): Node<'vec3'> => ((TSL as unknown as { normalWorldGeometry?: Node<'vec3'> }).normalWorldGeometry ?? normalWorld).normalize();
+/** Three's nodes of the geometry's normal, unperturbed by the material (in recent releases; before them, the shading normal, which costs a second surface). */
+const geometry = TSL as unknown as { normalWorldGeometry?: Node<'vec3'>; normalViewGeometry?: Node<'vec3'> };
+/** The world normal of the geometry. */
+const geometryNormal = (): Node<'vec3'> => (geometry.normalWorldGeometry ?? normalWorld).normalize();
 
 /** Where the wall lies at a fragment: each projection's wall point (cell heights), its screen derivatives and its weight. */
 interface Projection {
@@ -90,9 +92,13 @@ function projections(mapping: number, u: WallNodeUniforms): Projection[] {
   if (mapping === 1) {
     const a = abs(n);
     const wx = step(a.y, a.x).mul(step(a.z, a.x)), wy = float(1).sub(wx).mul(step(a.z, a.y)), wz = float(1).sub(wx).sub(wy);
-    const [x, y, z] = [along(0, null), along(1, null), along(2, null)];
-    const pick = (f: (p: Projection) => Node<'vec2'>) => f(x).mul(wx).add(f(y).mul(wy)).add(f(z).mul(wz));
-    return [{ st: pick((p) => p.st), dx: pick((p) => p.dx), dy: pick((p) => p.dy), weight: null }];
+    // The chosen projection's axes (project's, one of them each time): a point's wall
+    // coordinates are two dot products with them, each one component exactly (the others
+    // times 0), rather than all three projections computed and two of them dropped.
+    const u0 = vec3(wy.add(wz.mul(select(n.z.lessThan(0), -1, 1))), 0, wx.mul(select(n.x.lessThan(0), 1, -1))).toVar();
+    const u1 = vec3(0, wx.add(wz), wy.mul(select(n.y.lessThan(0), 1, -1))).toVar();
+    const on = (p: Node<'vec3'>) => vec2(p.dot(u0), p.dot(u1)).mul(u.scale);
+    return [{ st: on(q), dx: on(qx), dy: on(qy), weight: null }];
   }
   const w0 = pow(abs(n), vec3(u.sharpness));
   const w1 = w0.mul(step(w0.x.add(w0.y).add(w0.z).mul(0.02), w0));
@@ -142,9 +148,44 @@ function wallAt(u: WallNodeUniforms, m: MaterialSettings) {
   return { compile, cells, origin, all, hole: hole as Node<'bool'> | null };
 }
 
+/**
+ * The triplanar surface as one loop over the projections that weigh, as wallMaterial's
+ * GLSL loops (a trip count that varies: a projection of no weight costs nothing, and the
+ * surface's code is there once, not three times). Each turn adds its weighted surface
+ * with its normal already tilted (wallSurfaceTilted), from the geometry's view normal
+ * facing the viewer, which three's normal and colour passes both see the same: the loop
+ * is built once for both. Column 1 holds the tilted normal, not the wall's.
+ */
+function triplanarSurface(u: WallNodeUniforms, at: ReturnType<typeof wallAt>): WallSurfaceNodes {
+  const { compile, cells, origin, all, hole } = at;
+  const sum = Fn(() => {
+    // Derivatives first, in uniform control flow (an error in WGSL inside the loop).
+    const q0 = dFdx(positionView).toVar(), q1 = dFdy(positionView).toVar();
+    const p = all.map((a) => ({ st: a.st.toVar(), dx: a.dx.toVar(), dy: a.dy.toVar(), weight: a.weight! }));
+    const n = geometry.normalViewGeometry ?? normalView, facing = (geometry.normalViewGeometry ? select(frontFacing, n, n.negate()) : n).toVar();
+    const sums = [0, 1, 2, 3].map(() => vec4(0).toVar());
+    const weighs = p.map((a) => a.weight.greaterThan(0));
+    const first = select(weighs[0]!, int(0), select(weighs[1]!, int(1), int(2))).toVar();
+    const second = select(first.equal(0).and(weighs[1]!), int(1), int(2)).toVar();
+    const count = weighs.map((w) => select(w, int(1), int(0))).reduce((a, b) => a.add(b));
+    Loop(count, ({ i }: { i: Node<'int'> }) => {
+      const k = select(i.equal(0), first, select(i.equal(1), second, int(2)));
+      const pick = <T extends 'vec2' | 'float'>(f: (a: (typeof p)[number]) => Node<T>) => select(k.equal(0), f(p[0]!), select(k.equal(1), f(p[1]!), f(p[2]!))) as Node<T>;
+      const dx = pick((a) => a.dx), dy = pick((a) => a.dy), weight = pick((a) => a.weight);
+      const s = wallSurfaceTilted({ origin, local: pick((a) => a.st).mul(cells), dx: dx.mul(cells), dy: dy.mul(cells), params: u.params, shading: u.shading, normal: facing, q0, q1, st0: dx, st1: dy, ...compile }).toVar();
+      sums.forEach((v, j) => v.addAssign(column(s, j).mul(weight)));
+    });
+    return mat4(sums[0]!, sums[1]!, sums[2]!, sums[3]!);
+  }) as unknown as () => Node<'mat4'>;
+  const s = sum().toVar();
+  return { columns: [column(s, 0), column(s, 1), column(s, 2), column(s, 3)], normal: column(s, 1).xyz.normalize(), hole };
+}
+
 /** The surface of the wall with uniforms `u` and settings `m` (its mapping, its compile settings, its openings), as nodes. */
 export function wallSurfaceNodes(u: WallNodeUniforms, m: MaterialSettings): WallSurfaceNodes {
-  const { compile, cells, origin, all, hole } = wallAt(u, m);
+  const at = wallAt(u, m);
+  if (at.all.length > 1) return triplanarSurface(u, at);
+  const { compile, cells, origin, all, hole } = at;
   const surfaces = all.map((p) => ({ p, s: wallSurface({ origin, local: p.st.mul(cells), dx: p.dx.mul(cells), dy: p.dy.mul(cells), params: u.params, shading: u.shading, ...compile }).toVar() }));
   const part = (k: number) => blend(surfaces.map(({ p, s }) => ({ value: column(s, k), weight: p.weight })));
   const normal = blend(surfaces.map(({ p, s }) => {

@@ -39,6 +39,7 @@ interface NativeFunctions {
   brick: (args: Record<string, Node>) => Node;
   tilt: (args: Record<string, Node>) => Node;
   view: (args: Record<string, Node>) => Node;
+  tilted: (args: Record<string, Node>) => Node;
 }
 
 // WallSurface and WallBrick are packed into a mat4 (column by column), the one aggregate
@@ -54,6 +55,11 @@ const WGSL_FUNCTIONS = (samples: number) => [
 }`,
   `fn wallNodeTilt(normal: vec3f, q0: vec3f, q1: vec3f, st0: vec2f, st1: vec2f, slope: vec2f) -> vec3f {
   return wallTiltNormal(normal, q0, q1, st0, st1, slope);
+}`,
+  `fn wallNodeSurfaceTilted(origin: vec2f, local: vec2f, dx: vec2f, dy: vec2f, params: vec3f, ${slotNames.map((n) => `${n}: vec4f`).join(', ')}, normal: vec3f, q0: vec3f, q1: vec3f, st0: vec2f, st1: vec2f) -> mat4x4f {
+  let o = wallSurfaceOver(origin, local, dx, dy, ${samples}, WallParams(params.x, params.y, params.z), wallShadingFromSlots(array<vec4f, WALL_SHADING_SLOTS>(${slotNames.join(', ')})));
+  let n = wallTiltNormal(normal, q0, q1, st0, st1, -o.normal.xy / o.normal.z);
+  return mat4x4f(vec4f(o.albedo, o.height), vec4f(n, o.roughness), vec4f(o.emission, o.stone), vec4f(o.occlusion, o.normalLength, 0.0, 0.0));
 }`,
   `fn wallNodeView(mode: i32, origin: vec2f, local: vec2f, dx: vec2f, dy: vec2f, params: vec3f, ${slotNames.map((n) => `${n}: vec4f`).join(', ')}) -> vec3f {
   return wallViewOver(mode, origin, local, dx, dy, ${samples}, WallParams(params.x, params.y, params.z), wallShadingFromSlots(array<vec4f, WALL_SHADING_SLOTS>(${slotNames.join(', ')})));
@@ -71,6 +77,12 @@ const GLSL_FUNCTIONS = (samples: number) => [
 }`,
   `vec3 wallNodeTilt(vec3 normal, vec3 q0, vec3 q1, vec2 st0, vec2 st1, vec2 slope) {
   return wallTiltNormal(normal, q0, q1, st0, st1, slope);
+}`,
+  `mat4 wallNodeSurfaceTilted(vec2 origin, vec2 local, vec2 dx, vec2 dy, vec3 params, ${slotNames.map((n) => `vec4 ${n}`).join(', ')}, vec3 normal, vec3 q0, vec3 q1, vec2 st0, vec2 st1) {
+  vec4 s[WALL_SHADING_SLOTS] = vec4[WALL_SHADING_SLOTS](${slotNames.join(', ')});
+  WallSurface o = wallSurfaceOver(origin, local, dx, dy, ${samples}, WallParams(params.x, params.y, params.z), wallShadingFromSlots(s));
+  vec3 n = wallTiltNormal(normal, q0, q1, st0, st1, -o.normal.xy / o.normal.z);
+  return mat4(vec4(o.albedo, o.height), vec4(n, o.roughness), vec4(o.emission, o.stone), vec4(o.occlusion, o.normalLength, 0.0, 0.0));
 }`,
   `vec3 wallNodeView(int mode, vec2 origin, vec2 local, vec2 dx, vec2 dy, vec3 params, ${slotNames.map((n) => `vec4 ${n}`).join(', ')}) {
   vec4 s[WALL_SHADING_SLOTS] = vec4[WALL_SHADING_SLOTS](${slotNames.join(', ')});
@@ -113,8 +125,8 @@ function nativeFunctions(language: 'wgsl' | 'glsl', c: Compile): NativeFunctions
       ? code(c.openings ? withOpenings(wgsl, { table: c.openings }) : wgsl, [], 'wgsl')
       : code(`${Object.entries(compile).map(([k, v]) => `#define ${k} ${v}`).join('\n')}\n${c.tileable ? `${edgeMapGlsl(c.tileable, 'stochastic-wall/tsl')}\n` : ''}${c.openings ? `${openingsGlsl(c.openings)}\n` : ''}${glslLibrary}`, [], 'glsl');
     const make = language === 'wgsl' ? wgslFn : glslFn;
-    const [surface, brick, tilt, view] = (language === 'wgsl' ? WGSL_FUNCTIONS : GLSL_FUNCTIONS)(samples).map((text) => make(text, [library]));
-    f = { surface, brick, tilt, view } as unknown as NativeFunctions;
+    const [surface, brick, tilt, tilted, view] = (language === 'wgsl' ? WGSL_FUNCTIONS : GLSL_FUNCTIONS)(samples).map((text) => make(text, [library]));
+    f = { surface, brick, tilt, tilted, view } as unknown as NativeFunctions;
     kept.set(key, f);
   }
   return f;
@@ -230,6 +242,19 @@ export function wallTiltNormal(inputs: WallTiltInputs): Node<'vec3'> {
 /** wallTiltNormal given st's screen derivatives (a world projection's, projected rather than differentiated). */
 export function tiltAlong(normal: Node<'vec3'>, st0: Node<'vec2'>, st1: Node<'vec2'>, slope: Node<'vec2'>, c: Compile): Node<'vec3'> {
   return onBackend(c, (f) => f.tilt({ normal, q0: dFdx(positionView), q1: dFdy(positionView), st0, st1, slope })) as Node<'vec3'>;
+}
+
+/**
+ * wallSurface with its normal tilted as wallTiltNormal tilts `normal` (a view normal, by
+ * the screen derivatives q0, q1 of the view position and st0, st1 of the wall point in
+ * cell heights): the mat4 of wallSurface, its column 1 holding the tilted view normal
+ * (xyz) and the roughness, so that a weighted sum of them over projections is the
+ * material's normal and colour at once (the triplanar loop of tsl/material.ts).
+ */
+export function wallSurfaceTilted(inputs: WallSurfaceInputs & { normal: Node<'vec3'>; q0: Node<'vec3'>; q1: Node<'vec3'>; st0: Node<'vec2'>; st1: Node<'vec2'> }): Node<'mat4'> {
+  const { origin, local, dx, dy, params, shading, normal, q0, q1, st0, st1 } = inputs;
+  const slots = Object.fromEntries(slotNames.map((n, k) => [n, shading[k]!]));
+  return onBackend(compileOf(inputs), (f) => f.tilted({ origin, local, dx, dy, params, ...slots, normal, q0, q1, st0, st1 })) as Node<'mat4'>;
 }
 
 /** Column k (a vec4) of a mat4 node, as wallBrick and wallSurface pack their results. */
