@@ -86,7 +86,7 @@ function projections(mapping: number, u: WallNodeUniforms): Projection[] {
   }
   // The geometry's normal, as stochastic-wall/three's vWallNormal: three's normalWorld is
   // built from the material's own normal (ours, made from this surface), so the surface
-  // was built twice, once for the normal and once for the colour (docs/THREE.md, "Cost").
+  // was built twice, once for the normal and once for the colour (docs/THREE.md, "What the node material costs").
   const n = geometryNormal(), q = positionWorld, qx = dFdx(positionWorld), qy = dFdy(positionWorld);
   const along = (k: number, weight: Node<'float'> | null): Projection => ({ st: project(k, q, n).mul(u.scale), dx: project(k, qx, n).mul(u.scale), dy: project(k, qy, n).mul(u.scale), weight });
   if (mapping === 1) {
@@ -117,7 +117,7 @@ function blend<T extends 'vec3' | 'vec4'>(terms: { value: Node<T>; weight: Node<
   return weighted.reduce((a, b) => a.add(b)) as unknown as Node<T>;
 }
 
-/** The wall's surface at a fragment as nodes: its packed columns blended over the projections (wallSurface's mat4, column by column), each projection's tilt of the view normal, and whether the fragment lies in a hole of the openings (null: the wall has none). */
+/** The wall's surface at a fragment as nodes: its packed columns blended over the projections (wallSurface's mat4, column by column; for triplanar, column 1's xyz is the tilted view normal), each projection's tilt of the view normal, and whether the fragment lies in a hole of the openings (null: the wall has none). */
 export interface WallSurfaceNodes {
   columns: [Node<'vec4'>, Node<'vec4'>, Node<'vec4'>, Node<'vec4'>];
   normal: Node<'vec3'>;
