@@ -455,6 +455,33 @@ async function picture(options: WallMaterialOptions, width: number, height: numb
 }
 
 /**
+ * wallNodeViewMaterial on WebGPURenderer's WebGPU backend: six of its views side by side
+ * (shaded, bricks, uv, distance, normal, height), each of the same tileable wall (a 12 x
+ * 8-cell period) laid around a window, two periods across and up (the window repeats
+ * with the period), seen straight on; holes show the page's background. A PNG data URL.
+ */
+async function viewsPicture(side: number): Promise<string> {
+  const r = await gpuRenderer('webgpu');
+  const views = ['shaded', 'bricks', 'uv', 'distance', 'normal', 'height'] as const;
+  const wall = createTileableWall({ seed: 8, colors: 5, maxLine: 3, width: 12, height: 8, openings: windowOpening({ x: 4, y: 2, width: 2.5, height: 3.2 }) });
+  const camera = new THREE.OrthographicCamera(-1, 1, 1, -1, 0.1, 10);
+  camera.position.z = 2;
+  const canvas = document.createElement('canvas');
+  canvas.width = views.length * (side + 4) - 4;
+  canvas.height = side;
+  const g = canvas.getContext('2d')!;
+  g.fillStyle = '#1b1a19';
+  g.fillRect(0, 0, canvas.width, canvas.height);
+  for (const [i, view] of views.entries()) {
+    const material = wallNodeViewMaterial({ seed: 8, colors: 5, maxLine: 3, scale: [24, 16], origin: [0, 0], tileable: wall, openings: wall, view, shading: 'castle' });
+    r.setClearColor(0x1b1a19, 1);
+    const px = await drawScene(r, new THREE.Scene().add(new THREE.Mesh(new THREE.PlaneGeometry(2, 2 * (16 / 24)), material)), camera, { w: side, h: side });
+    g.putImageData(new ImageData(new Uint8ClampedArray(flipRows(px, side, side)), side, side), i * (side + 4), 0);
+  }
+  return canvas.toDataURL('image/png');
+}
+
+/**
  * README's WebGPU example, run as written (its imports given here), then its scene drawn
  * into a render target at its canvas's size: the backend it chose, the picture's distinct
  * colours and mean luminance. On a page without navigator.gpu it falls back to WebGL2 and
@@ -814,4 +841,4 @@ async function bakeParity(backend: 'webgpu' | 'webgl2', tileable: boolean) {
   return out;
 }
 
-Object.assign(window, { tslTest: { nodeShader, costTable, nodeOnWebGL, laidNode, tileableNode, viewsNode, holeShadowsNode, bakeParity, bakedNode, bakesKept, againstGame, against, programs, mismatch, frameMs, picture, readme, brickNode, ready: true } });
+Object.assign(window, { tslTest: { viewsPicture, nodeShader, costTable, nodeOnWebGL, laidNode, tileableNode, viewsNode, holeShadowsNode, bakeParity, bakedNode, bakesKept, againstGame, against, programs, mismatch, frameMs, picture, readme, brickNode, ready: true } });

@@ -70,8 +70,11 @@
  * and /wgsl, 0.2 KB on /render, /three and /element, which carry the GLSL. /tsl draws and
  * bakes tileable walls: their period solver (tileable/torus.ts) and the edge maps written
  * into the shader, 2.8 KB. wallNodeViewMaterial and the node function wallView (every
- * view of wallShaderMaterial on WebGPURenderer): 0.4 KB on /tsl. */
-export const BUDGETS: Record<string, number> = { index: 16896, render: 24832, glsl: 13056, wgsl: 12672, tsl: 42496, three: 31232, element: 26880, internals: 8192 };
+ * view of wallShaderMaterial on WebGPURenderer): 0.4 KB on /tsl. The node material's
+ * cost: triplanar as one loop over the projections that weigh, with the surface's normal
+ * tilted in the native code (a fourth native function, in WGSL and GLSL), and world's
+ * projection as two dot products: 0.6 KB on /tsl. */
+export const BUDGETS: Record<string, number> = { index: 16896, render: 24832, glsl: 13056, wgsl: 12672, tsl: 43008, three: 31232, element: 26880, internals: 8192 };
 
 /* The region scan of bricksIn, forEachBrickIn and brickArraysIn (issue 21) added about
  * 1.1 KB to the wall: its row solver, the edge rows, the column values, the three forms. */

@@ -106,7 +106,10 @@ try {
     await page.waitForFunction(() => (window as unknown as { tslTest?: { ready: boolean } }).tslTest?.ready);
     const url: string = await page.evaluate(([w, h]) => (window as any).tslTest.picture({ seed: 3, scale: 6 }, w, h), [Math.round(SIZE * 0.625), Math.round(SIZE * 0.4167)] as const);
     writeFileSync(join(out, 'webgpu-three.png'), Buffer.from(url.slice(url.indexOf(',') + 1), 'base64'));
-    console.log(`webgpu-three.png (${((performance.now() - t0) / 1000).toFixed(1)} s)`);
+    // wallNodeViewMaterial's views of a tileable wall laid around a window, on WebGPU.
+    const views: string = await page.evaluate((side) => (window as any).tslTest.viewsPicture(side), Math.round(SIZE * 0.3));
+    writeFileSync(join(out, 'webgpu-views.png'), Buffer.from(views.slice(views.indexOf(',') + 1), 'base64'));
+    console.log(`webgpu-three.png, webgpu-views.png (${((performance.now() - t0) / 1000).toFixed(1)} s)`);
   }
   if (!only || only.includes('hole-shadow')) {
     // A wall laid around a hole in its shadow (pages/games.ts): three's own depth
@@ -256,6 +259,10 @@ try {
       `![wallMaterial on WebGLRenderer, wallNodeMaterial on WebGPURenderer's WebGPU and WebGL2 backends](${basename(out)}/webgpu-three.png)`,
       '',
       "Left to right: `wallMaterial` on three's WebGLRenderer (GLSL), then `wallNodeMaterial` (stochastic-wall/tsl) on WebGPURenderer's WebGPU backend (WGSL) and on its WebGL2 fallback (GLSL); the same scene and options, `{ seed: 3, scale: 6 }`. pages/tsl.ts; docs/WGSL.md.",
+      '',
+      `![wallNodeViewMaterial's shaded, bricks, uv, distance, normal and height views of a tileable wall laid around a window, on WebGPU](${basename(out)}/webgpu-views.png)`,
+      '',
+      "`wallNodeViewMaterial` on WebGPURenderer's WebGPU backend, left to right: the shaded, bricks, uv, distance, normal and height views of one tileable wall (a 12 x 8-cell period, its edge map written into the WGSL by `withTileable`) laid around a window that repeats with the period; two periods across and up. pages/tsl.ts; docs/THREE.md.",
       '',
       '## A laid wall\'s shadow, its hole open',
       '',

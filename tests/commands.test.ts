@@ -40,6 +40,11 @@ describe('README commands', () => {
       expect(out).toMatch(new RegExp(`^\\| castle \\| ${r.replace(/[()]/g, '\\$&')} \\| [\\d.]+ \\| [\\d.]+ \\|$`, 'm'));
     }
     expect(out).toMatch(/WebGPU adapter: google swiftshader/);
+    // The wall's own cost by mapping on each renderer (its frame less a textured plane's), and its first frame.
+    for (const r of ['WebGLRenderer', 'WebGPURenderer, WebGPU backend', 'WebGPURenderer, WebGL2 backend']) {
+      expect(out).toMatch(new RegExp(`^\\| ${r} \\| texture \\(baseline\\) \\| [\\d.]+ \\|  \\|  \\|  \\| \\d+ \\| [\\d.]+ \\|$`, 'm'));
+      for (const m of ['uv', 'world', 'triplanar']) expect(out).toMatch(new RegExp(`^\\| ${r} \\| wall, ${m} \\| [\\d.]+( \\| \\S+){3} \\| \\d+ \\| [\\d.]+ \\|$`, 'm'));
+    }
     // What each three.js mapping costs, against uv.
     for (const mapping of ['uv', 'world', 'triplanar']) expect(out).toMatch(new RegExp(`^\\| ${mapping} \\| [\\d.]+ \\| [\\d.]+ \\|$`, 'm'));
     // A bake's first time against the next ones of the same kind (its programs kept).
@@ -87,8 +92,8 @@ describe('README commands', () => {
     const dir = join(mkdtempSync(join(tmpdir(), 'wall-gallery-')), 'gallery');
     run('gallery', { GALLERY_SIZE: '48', GALLERY_OUT: dir });
     const pictures = readdirSync(dir).sort();
-    for (const p of ['preset-castle.png', 'preset-stainedGlass.png', 'fig14-n2.png', 'fig17-n5.png', 'map-normal.png', 'playground.png', 'tileable-16x16.png', 'tileable-14x14-mosaic.png', 'elements.png', 'playground-period.png', 'playground-phone.png', 'playground-phone-panel.png', 'playground-export.png', 'close-castle.png', 'far-magma.png', 'far-castle-point.png', 'filter-castle-4.png', 'ground-castle.png', 'ground-cobblestone.png', 'webgpu-three.png', 'three-scene.png', 'openings-castle.png', 'playground-openings.png']) expect(pictures).toContain(p);
-    expect(pictures.length).toBe(48);
+    for (const p of ['preset-castle.png', 'preset-stainedGlass.png', 'fig14-n2.png', 'fig17-n5.png', 'map-normal.png', 'playground.png', 'tileable-16x16.png', 'tileable-14x14-mosaic.png', 'elements.png', 'playground-period.png', 'playground-phone.png', 'playground-phone-panel.png', 'playground-export.png', 'close-castle.png', 'far-magma.png', 'far-castle-point.png', 'filter-castle-4.png', 'ground-castle.png', 'ground-cobblestone.png', 'webgpu-three.png', 'webgpu-views.png', 'three-scene.png', 'openings-castle.png', 'playground-openings.png']) expect(pictures).toContain(p);
+    expect(pictures.length).toBe(49);
     const md = readFileSync(join(dir, '..', 'gallery.md'), 'utf8');
     for (const p of pictures) expect(md).toContain(`(gallery/${p})`);
     expect(readFileSync(join(dir, 'preset-castle.png')).subarray(1, 4).toString()).toBe('PNG');
