@@ -41,7 +41,8 @@ export const EDGE_CONSTANT_MAX = 4096;
 
 /** The edge map of `p` for a constant array: one uint a texel (3 a block, block row by block row), its bytes the texel's r, g, b, a from the lowest; RangeError naming `who` for a period over EDGE_CONSTANT_MAX blocks. */
 export function edgeConstants(p: Period, who: string): Uint32Array {
-  const out = new Uint32Array(3 * constantPeriod(p, who).blocks.length / 12), b = p.blocks;
+  // A texel is four of the blocks' slots, in order: one uint each.
+  const b = constantPeriod(p, who).blocks, out = new Uint32Array(b.length / 4);
   for (let k = 0; k < out.length; k++) out[k] = (b[4 * k]! | (b[4 * k + 1]! << 8) | (b[4 * k + 2]! << 16) | (b[4 * k + 3]! << 24)) >>> 0;
   return out;
 }
