@@ -74,7 +74,13 @@
  * cost: triplanar as one loop over the projections that weigh, with the surface's normal
  * tilted in the native code (a fourth native function, in WGSL and GLSL), and world's
  * projection as two dot products: 0.6 KB on /tsl. */
-export const BUDGETS: Record<string, number> = { index: 16896, render: 24832, glsl: 13056, wgsl: 12672, tsl: 43008, three: 31232, element: 26880, internals: 8192 };
+/* Walls along a path (issue 31): createWallPath in the core (its checks, the segments'
+ * mitres, the leaves' bands, the openings laid into both, the tileable wall of a closed
+ * path): 2.9 KB on stochastic-wall. The mesh (sides cut round the openings, the top, the
+ * ends, the reveals) and the colliders, with the geometry wrapper: 2.4 KB on /three and
+ * /tsl, which also threads the openings table through the WGSL library as a texture
+ * parameter (threadParameter, 0.6 KB), so that a path's large table draws on WebGPU. */
+export const BUDGETS: Record<string, number> = { index: 19968, render: 24832, glsl: 13056, wgsl: 12672, tsl: 46336, three: 33536, element: 26880, internals: 8192 };
 
 /* The region scan of bricksIn, forEachBrickIn and brickArraysIn (issue 21) added about
  * 1.1 KB to the wall: its row solver, the edge rows, the column values, the three forms. */

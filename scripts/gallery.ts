@@ -135,6 +135,28 @@ try {
     await ui.close();
     console.log(`three-scene.png (${((performance.now() - t0) / 1000).toFixed(1)} s)`);
   }
+  if (!only || only.includes('courtyard')) {
+    // examples/courtyard: walls built along paths (a closed courtyard with a gate and
+    // windows, a round tower), lit, a ball rolled through the gate; on WebGLRenderer and
+    // on WebGPURenderer, each drawn into a target and read back (?still: no frame loop).
+    const t0 = performance.now();
+    for (const [name, query] of [['courtyard', '?still'], ['courtyard-webgpu', '?still&webgpu']] as const) {
+      const ui = await browser.newPage({ viewport: { width: 480, height: 270 } });
+      ui.on('pageerror', (e) => console.error(e));
+      await ui.goto(server.origin + '/examples/courtyard/' + query);
+      await ui.waitForFunction(() => (window as unknown as { example?: { ready: boolean } }).example?.ready, undefined, { timeout: 120_000 });
+      const url: string = await ui.evaluate(() => {
+        const ex = (window as any).example;
+        for (let k = 0; k < 96; k++) ex.step();
+        ex.camera.position.set(-7.5, 5.2, -17);
+        ex.camera.lookAt(1, 1.2, -3);
+        return ex.picture(960, 540);
+      });
+      writeFileSync(join(out, `${name}.png`), Buffer.from(url.slice(url.indexOf(',') + 1), 'base64'));
+      await ui.close();
+    }
+    console.log(`courtyard.png, courtyard-webgpu.png (${((performance.now() - t0) / 1000).toFixed(1)} s)`);
+  }
   if (!only || only.includes('playground')) {
     // The playground itself, as README shows it: 4 samples, a brick inspected, the line histogram.
     const t0 = performance.now();
@@ -149,6 +171,21 @@ try {
     await ui.screenshot({ path: join(out, 'playground.png') });
     await ui.close();
     console.log(`playground.png (${((performance.now() - t0) / 1000).toFixed(1)} s)`);
+  }
+  if (!only || only.includes('playground-preview')) {
+    // The playground's 3D preview: the look in force (cobblestone) on a short wall built along a path.
+    const t0 = performance.now();
+    const ui = await browser.newPage({ viewport: { width: 1280, height: 800 } });
+    ui.on('pageerror', (e) => console.error(e));
+    await ui.goto(server.origin + '/?seed=7&preset=cobblestone&samples=2');
+    await ui.waitForFunction(() => Number(document.querySelector<HTMLCanvasElement>('#wall')!.dataset.frames ?? 0) > 0, undefined, { timeout: 60_000 });
+    await ui.click('#preview-toggle');
+    await ui.waitForFunction(() => Number(document.querySelector<HTMLCanvasElement>('#preview-canvas')!.dataset.frames ?? 0) > 0, undefined, { timeout: 120_000 });
+    await ui.locator('#preview').evaluate((e) => e.scrollIntoView({ block: 'center' }));
+    await ui.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+    await ui.screenshot({ path: join(out, 'playground-preview.png') });
+    await ui.close();
+    console.log(`playground-preview.png (${((performance.now() - t0) / 1000).toFixed(1)} s)`);
   }
   if (!only || only.includes('playground-openings')) {
     // Openings drawn in the playground: a door, a window, a set stone and a hole, the window selected for editing, the lintel inspected.
@@ -276,11 +313,25 @@ try {
       '',
       "examples/three at 960 x 540: a cobblestone floor and two castle walls in `mapping: 'world'` (the back wall is two meshes meeting with no seam), a flagstone box in `'triplanar'`, three ashlar pillars of one `InstancedMesh` (world mapping: each differs), a panel dressed with `bakeWallTextures` of a tileable mosaic wall (one period repeated twice), and `wallColliders` of the left back wall drawn as green wireframes. docs/THREE.md.",
       '',
+      '## A courtyard built along paths',
+      '',
+      `![examples/courtyard on WebGLRenderer: a closed courtyard wall with a gate and windows, a round tower, a ball through the gate](${basename(out)}/courtyard.png)`,
+      '',
+      `![The same on WebGPURenderer](${basename(out)}/courtyard-webgpu.png)`,
+      '',
+      "examples/courtyard at 960 x 540, on WebGLRenderer (`stochastic-wall/three`), then on WebGPURenderer (`stochastic-wall/tsl`): `createWallPath` of a closed 16 x 12 m path with a gate (quoins up its jambs, a lintel) and four windows (lintels, sills), its stones folding round every corner, its coping in cobblestone; a tower of 64 segments; a flagstone ground in `mapping: 'world'`; Rapier rolls a ball through the gate against `wallPathColliders`' boxes, 96 steps in. docs/PATHS.md.",
+      '',
       '## The playground',
       '',
       `![The playground](${basename(out)}/playground.png)`,
       '',
       '`npm start`, 1280 x 800, `?seed=7&samples=4&x=4.5&y=2&scale=44`, a brick under the pointer (docs/PLAYGROUND.md).',
+      '',
+      '## The playground\'s 3D preview',
+      '',
+      `![The playground with its 3D preview open: the look on a wall along a path, a door and a window](${basename(out)}/playground-preview.png)`,
+      '',
+      '`npm start`, `?seed=7&preset=cobblestone&samples=2`, the 3D preview shown: the look in force on an L of wall built with `createWallPath` (a door with quoins, a window), on a flagstone ground; it follows every control, orbits with a drag, and a right or Shift drag moves its light. docs/PLAYGROUND.md.',
       '',
       '## Openings in the playground',
       '',

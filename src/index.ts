@@ -12,6 +12,10 @@ export { door, windowOpening } from './core/frame.js';
 export type { OpeningsTable } from './core/table.js';
 export type { DoorOptions, WindowOptions, LintelOptions, JambOptions, SillOptions } from './core/frame.js';
 
+// A wall built along a path (a courtyard, a tower): laid once, drawn and collided by stochastic-wall/three and /tsl.
+export { createWallPath } from './path/layout.js';
+export type { WallPath, WallPathOptions, WallPathOpening, WallPathMaterialOptions, WallPathSide } from './path/layout.js';
+
 // A wall that repeats (the paper's construction closed onto a torus), for seamless textures.
 export { createTileableWall, PERIOD_MAX } from './tileable/wall.js';
 export type { TileableWall, TileableWallOptions, CreateTileableWallOptions } from './tileable/wall.js';

@@ -20,5 +20,12 @@ export { bakeWallTextures, bakeWallTexturesAsync } from './three/bake.js';
 export type { BakeAsyncOptions, BakedWallTextures, BakeOptions } from './three/bake.js';
 export { wallColliders, wallWorldColliders } from './materials/colliders.js';
 export type { WallCollider, WallColliderOptions, WallFace, WallRegion, WallWorldCollider, WallWorldColliderOptions } from './materials/colliders.js';
+// A wall built along a path (createWallPath, in stochastic-wall): its mesh (sides, top, ends, reveals), its world colliders
+export type { WallPath, WallPathMaterialOptions, WallPathSide } from './path/frame.js';
+export { wallPathGeometry } from './three/path.js';
+export { wallPathMesh, WALL_PATH_FACES } from './path/mesh.js';
+export type { WallPathMesh, WallPathFace } from './path/mesh.js';
+export { wallPathColliders } from './path/colliders.js';
+export type { WallPathCollider, WallPathColliderOptions } from './path/colliders.js';
 // Picking
 export { wallPoint, wallWorldPoint } from './materials/point.js';

@@ -14,6 +14,7 @@ const LAYERS: Readonly<Record<string, number>> = {
   baselines: 2, // the paper's comparison algorithms, nothing the package ships
   library: 2, // the shader library as strings: chunks, generated constants, includes, ShaderToy
   materials: 3, // engine-free material options, bake plan, colliders, points
+  path: 3, // a wall built along a path: its layout, mesh arrays and colliders, engine-free
   render: 4, // the twgl.js renderer
   three: 4, // three.js WebGLRenderer materials and bake
   tsl: 5, // three.js WebGPURenderer: node materials and bake

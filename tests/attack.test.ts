@@ -9,8 +9,8 @@
 // the browser tests; stochastic-wall/internals is not API and checks nothing.)
 import { afterEach, describe, expect, it } from 'vitest';
 import fc from 'fast-check';
-import { colourOffset, createShading, createTileableWall, createWall, door, presets, SHADING_FEATURES, SHADING_FIELDS, type Wall } from '../src/index.js';
-import { wallMaterial, wallPoint, wallShaderMaterial, wallShadowMaterials, wallWorldColliders } from '../src/three.js';
+import { colourOffset, createShading, createTileableWall, createWall, createWallPath, door, presets, SHADING_FEATURES, SHADING_FIELDS, type Wall } from '../src/index.js';
+import { wallMaterial, wallPathColliders, wallPathGeometry, wallPathMesh, wallPoint, wallShaderMaterial, wallShadowMaterials, wallWorldColliders } from '../src/three.js';
 import { VIEWS } from '../src/library/views.js';
 import { DAPPING_KINDS, ALTERNATIVES } from '../src/internals.js';
 import { chunks, libraryChunks } from '../src/glsl.js';
@@ -162,6 +162,28 @@ describe('stochastic-wall/three refuses every attack value, naming the argument'
     attack('scale', (v) => wallPoint({ x: 0.5, y: 0.5 }, { scale: v as number }), or(is(undefined), scaleOk, (v) => v !== arrayProxy && v !== revoked && Array.isArray(v) && v.length === 2 && v.every(scaleOk)));
     attack('origin', (v) => wallPoint({ x: 0.5, y: 0.5 }, { origin: v as never }), (v) => v === undefined || (v !== revoked && v !== arrayProxy && Array.isArray(v) && v.length === 2));
     expect(wallPoint({ x: 0.5, y: 0.25 }, { scale: 8, origin: [3, -2], seed: 4, maxLine: 3 })).toEqual([7, 0]);
+  });
+});
+
+describe('walls along a path refuse every attack value, naming the argument', () => {
+  const square = [[0, 0], [4, 0], [4, 4], [0, 4]] as [number, number][];
+  const size = { height: 2, thickness: 0.4 };
+  it('createWallPath: the path, each point, each option; the mesh and colliders of what is no wall path', () => {
+    attack('path', (v) => createWallPath(v as never, size), () => false);
+    attack('path[1]', (v) => createWallPath([[0, 0], v as never], size), (v) => v !== revoked && v !== arrayProxy && Array.isArray(v) && v.length === 2);
+    attack('path[1][0]', (v) => createWallPath([[0, 0], [v as number, 1]], size), (v) => typeof v === 'number' && Math.abs(v) < 1e5);
+    attack('createWallPath', (v) => createWallPath(square, v as never), () => false, NOT_OBJECTS);
+    attack('height', (v) => createWallPath(square, { ...size, height: v as number }), (v) => typeof v === 'number' && v > 0 && v <= 1000);
+    attack('thickness', (v) => createWallPath(square, { ...size, thickness: v as number }), (v) => typeof v === 'number' && v > 0 && v <= 1.5);
+    attack('scale', (v) => createWallPath(square, { ...size, scale: v as number }), (v) => v === undefined || (typeof v === 'number' && v >= 0.5 && v <= 64));
+    attack('closed', (v) => createWallPath(square, { ...size, closed: v as boolean }), is(undefined, true, false));
+    attack('top', (v) => createWallPath(square, { ...size, top: v as never }), is(undefined));
+    attack('openings', (v) => createWallPath(square, { ...size, openings: v as never }), (v) => v === undefined || (v !== revoked && v !== arrayProxy && Array.isArray(v) && v.length === 0));
+    attack('openings[0]', (v) => createWallPath(square, { ...size, openings: [{ at: v as number, width: 1, top: 1 }] }), (v) => typeof v === 'number' && ((v >= 0.5 && v <= 3.3) || (v >= 4.7 && v <= 7.3) || (v >= 8.7 && v <= 11.5)));
+    attack('wallPathMesh', (v) => wallPathMesh(v as never), () => false);
+    attack('wallPathGeometry', (v) => wallPathGeometry(v as never), () => false);
+    attack('wallPathColliders', (v) => wallPathColliders(v as never), () => false);
+    attack('depth', (v) => wallPathColliders(createWallPath(square, size), { depth: v as number }), (v) => v === undefined || (typeof v === 'number' && v > 0 && v <= 0.4));
   });
 });
 

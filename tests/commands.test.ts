@@ -12,7 +12,7 @@ const run = (script: string, env: Record<string, string> = {}) =>
 
 describe('README commands', () => {
   it('npm run bench prints the brick table and the frame table', () => {
-    const out = run('bench', { BENCH_QUERIES: '20000', BENCH_RUNS: '1', BENCH_WALLS: '300', BENCH_FRAMES: '1', BENCH_SIZES: '64x48', BENCH_SAMPLES: '1,2', BENCH_PART_RUNS: '1', BENCH_ROW_RUNS: '1', BENCH_FILTER_RUNS: '1', BENCH_LAID_RUNS: '1', BENCH_FILTER_SCALES: '1.5,16', BENCH_EXPORT: '300', BENCH_REGIONS: '30,64', BENCH_GROUND_PRESETS: 'castle', BENCH_GROUND_SIZE: '96x54', BENCH_GROUND_FRAME: '96x54', BENCH_GROUND_RUNS: '1', BENCH_TSL_SIZE: '64x48', BENCH_TSL_FRAMES: '1', BENCH_TSL_PRESETS: 'castle', BENCH_TSL_BAKE: '128', BENCH_OPENINGS_QUERIES: '20000', BENCH_OPENINGS_RUNS: '1', BENCH_OPENINGS_FACADES: '3' });
+    const out = run('bench', { BENCH_QUERIES: '20000', BENCH_RUNS: '1', BENCH_WALLS: '300', BENCH_FRAMES: '1', BENCH_SIZES: '64x48', BENCH_SAMPLES: '1,2', BENCH_PART_RUNS: '1', BENCH_ROW_RUNS: '1', BENCH_FILTER_RUNS: '1', BENCH_LAID_RUNS: '1', BENCH_FILTER_SCALES: '1.5,16', BENCH_EXPORT: '300', BENCH_REGIONS: '30,64', BENCH_GROUND_PRESETS: 'castle', BENCH_GROUND_SIZE: '96x54', BENCH_GROUND_FRAME: '96x54', BENCH_GROUND_RUNS: '1', BENCH_TSL_SIZE: '64x48', BENCH_TSL_FRAMES: '1', BENCH_TSL_PRESETS: 'castle', BENCH_TSL_BAKE: '128', BENCH_OPENINGS_QUERIES: '20000', BENCH_OPENINGS_RUNS: '1', BENCH_OPENINGS_FACADES: '3', BENCH_PATH_RUNS: '1' });
     expect(out).toMatch(/\| PD \(maxLine 2\), brickAt \| 100² \| \d+ \| 373 \|/);
     expect(out).toMatch(/\| PD \(maxLine 2\), brickInto, full table \| 128² \| \d+ \| 373 \|/);
     expect(out).toMatch(/\| queried 2000 times in 10 x 10 cells \| \d+ \| \d+ \|/);
@@ -55,6 +55,8 @@ describe('README commands', () => {
     // Openings: brickInto near and far from them against no openings; the facade sweep's pieces, fills and crosses.
     for (const row of ['10,000 openings, no opening near', '10,000 openings, in the facades \\(y -0.5 to 4.5\\)']) expect(out).toMatch(new RegExp(`^\\| ${row} \\| [\\d.]+ \\| [\\d.]+ \\|$`, 'm'));
     expect(out).toMatch(/^\| \d+ \| \d+ \| \d+ \([\d.]+%\) \| \d+ \| \d+ \| \d+ \|$/m);
+    // Walls along a path: each laid with its table against the plain wall, its table, triangles and colliders.
+    for (const row of ['courtyard 16 x 12 m, a gate \\| 224 x 30', 'tower, radius 5 m \\| 126 x 54', 'open wall 100 m, a door every 10 m \\| unbounded']) expect(out).toMatch(new RegExp(`^\\| ${row}( \\| [\\d.]+){7} \\|$`, 'm'));
     // The renderer's frame with about 100 openings in view against none, at 1 and 4 samples.
     for (const samples of [1, 4]) expect(out).toMatch(new RegExp(`^\\| ${samples} \\| 102 \\| [\\d.]+ \\| [\\d.]+ \\| [\\d.]+ \\|$`, 'm'));
     // The playground's PNG export, timed through its button.
@@ -92,8 +94,8 @@ describe('README commands', () => {
     const dir = join(mkdtempSync(join(tmpdir(), 'wall-gallery-')), 'gallery');
     run('gallery', { GALLERY_SIZE: '48', GALLERY_OUT: dir });
     const pictures = readdirSync(dir).sort();
-    for (const p of ['preset-castle.png', 'preset-stainedGlass.png', 'fig14-n2.png', 'fig17-n5.png', 'map-normal.png', 'playground.png', 'tileable-16x16.png', 'tileable-14x14-mosaic.png', 'elements.png', 'playground-period.png', 'playground-phone.png', 'playground-phone-panel.png', 'playground-export.png', 'close-castle.png', 'far-magma.png', 'far-castle-point.png', 'filter-castle-4.png', 'ground-castle.png', 'ground-cobblestone.png', 'webgpu-three.png', 'webgpu-views.png', 'three-scene.png', 'openings-castle.png', 'playground-openings.png']) expect(pictures).toContain(p);
-    expect(pictures.length).toBe(49);
+    for (const p of ['preset-castle.png', 'preset-stainedGlass.png', 'fig14-n2.png', 'fig17-n5.png', 'map-normal.png', 'playground.png', 'tileable-16x16.png', 'tileable-14x14-mosaic.png', 'elements.png', 'playground-period.png', 'playground-phone.png', 'playground-phone-panel.png', 'playground-export.png', 'close-castle.png', 'far-magma.png', 'far-castle-point.png', 'filter-castle-4.png', 'ground-castle.png', 'ground-cobblestone.png', 'webgpu-three.png', 'webgpu-views.png', 'three-scene.png', 'openings-castle.png', 'playground-openings.png', 'courtyard.png', 'courtyard-webgpu.png', 'playground-preview.png']) expect(pictures).toContain(p);
+    expect(pictures.length).toBe(52);
     const md = readFileSync(join(dir, '..', 'gallery.md'), 'utf8');
     for (const p of pictures) expect(md).toContain(`(gallery/${p})`);
     expect(readFileSync(join(dir, 'preset-castle.png')).subarray(1, 4).toString()).toBe('PNG');

@@ -70,12 +70,12 @@ out.wgslLibrary = wgsl.library;
 out.wgslRaw = readFileSync(new URL(import.meta.resolve('stochastic-wall/shaders/tiling.wgsl')), 'utf8');
 console.log(JSON.stringify(out));`);
       const got = JSON.parse(sh('node', ['subpaths.mjs'], app));
-      expect(got['stochastic-wall']).toEqual(['CELL_LIMIT', 'COORD_LIMIT', 'MAX_LINE_LIMIT', 'MAX_OPENINGS', 'MIN_PIECE', 'PALETTE_MAX', 'PERIOD_MAX', 'SHADING_FEATURES', 'SHADING_FIELDS', 'colourOffset', 'createShading', 'createTileableWall', 'createWall', 'door', 'openingsTable', 'presets', 'windowOpening']);
+      expect(got['stochastic-wall']).toEqual(['CELL_LIMIT', 'COORD_LIMIT', 'MAX_LINE_LIMIT', 'MAX_OPENINGS', 'MIN_PIECE', 'PALETTE_MAX', 'PERIOD_MAX', 'SHADING_FEATURES', 'SHADING_FIELDS', 'colourOffset', 'createShading', 'createTileableWall', 'createWall', 'createWallPath', 'door', 'openingsTable', 'presets', 'windowOpening']);
       expect(got['stochastic-wall/internals']).toEqual(expect.arrayContaining(['hash', 'hashNext', 'P', 'Q', 'ALTERNATIVES', 'solveBlock']));
       expect(got['stochastic-wall/render']).toEqual(expect.arrayContaining(['createWallRenderer', 'WallRenderer', 'VIEWS']));
-      expect(got['stochastic-wall/three']).toEqual(['WallMaterial', 'bakeWallTextures', 'bakeWallTexturesAsync', 'packShading', 'wallColliders', 'wallMaterial', 'wallMaterialClass', 'wallPoint', 'wallShaderMaterial', 'wallShadowMaterials', 'wallWorldColliders', 'wallWorldPoint']);
+      expect(got['stochastic-wall/three']).toEqual(['WALL_PATH_FACES', 'WallMaterial', 'bakeWallTextures', 'bakeWallTexturesAsync', 'packShading', 'wallColliders', 'wallMaterial', 'wallMaterialClass', 'wallPathColliders', 'wallPathGeometry', 'wallPathMesh', 'wallPoint', 'wallShaderMaterial', 'wallShadowMaterials', 'wallWorldColliders', 'wallWorldPoint']);
       expect(got['stochastic-wall/wgsl']).toEqual(expect.arrayContaining(['library', 'chunks', 'constants', 'withConstants', 'withOpenings', 'withTileable', 'hash', 'brick', 'surface', 'shading']));
-      expect(got['stochastic-wall/tsl']).toEqual(['WallNodeMaterial', 'bakeWallTextures', 'bakeWallTexturesAsync', 'packShading', 'wallBrick', 'wallColliders', 'wallNodeMaterial', 'wallNodeMaterialClass', 'wallNodeViewMaterial', 'wallPoint', 'wallSurface', 'wallTiltNormal', 'wallView', 'wallWorldColliders', 'wallWorldPoint']);
+      expect(got['stochastic-wall/tsl']).toEqual(['WALL_PATH_FACES', 'WallNodeMaterial', 'bakeWallTextures', 'bakeWallTexturesAsync', 'packShading', 'wallBrick', 'wallColliders', 'wallNodeMaterial', 'wallNodeMaterialClass', 'wallNodeViewMaterial', 'wallPathColliders', 'wallPathGeometry', 'wallPathMesh', 'wallPoint', 'wallSurface', 'wallTiltNormal', 'wallView', 'wallWorldColliders', 'wallWorldPoint']);
       // The element module imports on a server (no DOM) without throwing.
       expect(got['stochastic-wall/element']).toEqual(['StochasticWallElement']);
       const shaders = readdirSync(join(root, 'shaders')).filter((f) => f.endsWith('.glsl')).map((f) => f.slice(0, -5));
@@ -156,6 +156,13 @@ export { n, s };
       writeFileSync(join(app, 'three-example.ts'), `${readmeBlock('three')}\nexport { wall, floor };\n`);
       writeFileSync(join(app, 'renderer-example.ts'), `${readmeBlock('renderer')}\nexport {};\n`);
       sh(join(root, 'node_modules/.bin/tsc'), ['--noEmit', '--strict', '--module', 'nodenext', '--moduleResolution', 'nodenext', '--target', 'es2022', '--lib', 'es2022,dom', '--types', '@webgpu/types', 'three-example.ts', 'renderer-example.ts'], app);
+
+      // README's path example, type-checked against the package and three's types, and run in Node (no renderer needed).
+      const path = readmeExample('path');
+      writeFileSync(join(app, 'path-example.ts'), `${path.code}\nexport {};\n`);
+      writeFileSync(join(app, 'path-example.mjs'), path.code);
+      sh(join(root, 'node_modules/.bin/tsc'), ['--noEmit', '--strict', '--module', 'nodenext', '--moduleResolution', 'nodenext', '--target', 'es2022', '--lib', 'es2022,dom', '--types', '@webgpu/types', 'path-example.ts'], app);
+      expect(sh('node', ['path-example.mjs'], app).trim().split('\n')).toEqual(path.expected);
 
       // The README example, type-checked against the package and run.
       const { code, expected } = readmeExample();

@@ -9,6 +9,7 @@ import { ALTERNATIVES, CHECKERBOARD_VERTICAL } from '../src/core/solver.js';
 import { constantsWgsl, withGeneratedWgsl } from '../src/library/constants.js';
 import { stripComments } from '../src/library/include.js';
 import { VIEWS } from '../src/library/views.js';
+import { threadParameter } from '../src/library/wgsl.js';
 import { DAPPING_KINDS, PAIRS_MAX_LINE } from '../src/core/dapping.js';
 import { PALETTE_MAX, SHADING_FEATURES, SHADING_FIELDS, packShading, presets } from '../src/core/shading.js';
 import * as wgsl from '../src/wgsl.js';
@@ -212,5 +213,38 @@ describe('withTileable: the WGSL library drawing a tileable wall from its edge m
     const large = createTileableWall({ width: 130, height: 128, seed: 1 });
     expect(() => wgsl.withTileable(wgsl.library, { wall: large })).toThrow('withTileable: a 130 x 128 period has 4160 blocks, over the 4096 (a 128 x 128-cell period) an edge map written into the shader holds; bind it as a texture, or take a smaller period');
     expect(wgsl.withTileable(wgsl.library, { wall: large, group: 0, binding: 3 })).toContain('const wallEdgeBlocks = vec2f(65.0, 64.0);');
+  });
+});
+
+describe('threadParameter (how /tsl passes its openings table down the WGSL library)', () => {
+  const text = `@group(0) @binding(3) var tex: texture_2d<f32>;
+fn leaf(k: i32) -> vec4f {
+  return textureLoad(tex, vec2i(k, 0), 0);
+}
+fn middle(a: f32, b: vec2f) -> f32 {
+  return leaf(i32(a)).x + leaf(i32(b.x + f32(leaf(1).y))).y;
+}
+fn apart(a: f32) -> f32 {
+  return a * 2.0;
+}
+fn top() -> f32 {
+  return middle(apart(1.0), vec2f(0.0)) + apart(2.0);
+}`;
+  it('drops the binding and passes the texture to every function that reads it, through every caller, and to none else', () => {
+    const { text: out, takers } = threadParameter(text, 'tex', 'texture_2d<f32>');
+    expect([...takers].sort()).toEqual(['leaf', 'middle', 'top']);
+    expect(out).not.toContain('@group');
+    expect(out).toContain('fn leaf(k: i32, tex: texture_2d<f32>) -> vec4f');
+    expect(out).toContain('fn middle(a: f32, b: vec2f, tex: texture_2d<f32>) -> f32');
+    expect(out).toContain('fn top(tex: texture_2d<f32>) -> f32');
+    expect(out).toContain('fn apart(a: f32) -> f32');
+    // Nested calls too: each call of a taker gains the argument, inside another's arguments included.
+    expect(out).toContain('return leaf(i32(a), tex).x + leaf(i32(b.x + f32(leaf(1, tex).y)), tex).y;');
+    expect(out).toContain('return middle(apart(1.0), vec2f(0.0), tex) + apart(2.0);');
+  });
+  it('threads the callers written apart, given the library\'s takers', () => {
+    const lib = threadParameter(text, 'tex', 'texture_2d<f32>');
+    const caller = threadParameter('fn wrapper(x: f32) -> f32 {\n  return top() + x;\n}', 'tex', 'texture_2d<f32>', lib.takers);
+    expect(caller.text).toBe('fn wrapper(x: f32, tex: texture_2d<f32>) -> f32 {\n  return top(tex) + x;\n}');
   });
 });

@@ -103,6 +103,56 @@ export function withOpenings(wgsl: string, at: { group: number; binding: number 
     .replace(KEEP_BRICK, `override WALL_OPENING_MASK: i32 = 1;\noverride WALL_OPENING_PROBES: i32 = 1;\n${lookup('WALL_OPENING_MASK, WALL_OPENING_PROBES')}`);
 }
 
+/** Index of the bracket closing the one opened at `open` (`(` or `{`) in `text`. */
+function closing(text: string, open: number): number {
+  const [a, b] = text[open] === '(' ? ['(', ')'] : ['{', '}'];
+  let depth = 0;
+  for (let k = open; k < text.length; k++) {
+    if (text[k] === a) depth++;
+    else if (text[k] === b && --depth === 0) return k;
+  }
+  throw new Error(`unbalanced ${a} at ${open}`);
+}
+
+/**
+ * WGSL text with the module-scope binding `name` (a texture a host cannot bind at a group
+ * of its own: three's node materials) taken as a parameter instead: its declaration goes,
+ * and every function that reads it, or calls one that does (or one of `takers`), takes it
+ * as its last parameter, of `type`, and passes it on. Returns the text and every function
+ * that now takes it, for the callers written apart (three's wgslFn nodes).
+ */
+export function threadParameter(wgsl: string, name: string, type: string, takers: ReadonlySet<string> = new Set()): { text: string; takers: Set<string> } {
+  const text = wgsl.replace(new RegExp(`^@group\\(\\d+\\) @binding\\(\\d+\\) var ${name}: [^;]+;\\n`, 'm'), '');
+  const fns = [...text.matchAll(/\bfn (\w+)\(/g)].map((m) => {
+    const open = m.index + m[0].length - 1, shut = closing(text, open), body = text.indexOf('{', shut);
+    return { name: m[1]!, open, shut, body, end: closing(text, body) };
+  });
+  const uses = new RegExp(`\\b${name}\\b`), all = new Set(takers);
+  for (let grown = true; grown; ) {
+    grown = false;
+    for (const f of fns) {
+      const body = text.slice(f.body, f.end);
+      if (!all.has(f.name) && (uses.test(body) || [...all].some((g) => new RegExp(`\\b${g}\\(`).test(body)))) {
+        all.add(f.name);
+        grown = true;
+      }
+    }
+  }
+  // Insertions from the end, so that every index found stays right.
+  const at: [number, string][] = [];
+  for (const f of fns) {
+    if (all.has(f.name)) at.push([f.shut, `${text.slice(f.open + 1, f.shut).trim() ? ', ' : ''}${name}: ${type}`]);
+    for (const m of text.slice(f.body, f.end).matchAll(/\b(\w+)\(/g)) {
+      if (!all.has(m[1]!)) continue;
+      const open = f.body + m.index + m[0].length - 1, shut = closing(text, open);
+      at.push([shut, `${text.slice(open + 1, shut).trim() ? ', ' : ''}${name}`]);
+    }
+  }
+  let out = text;
+  for (const [k, insert] of at.sort((a, b) => b[0] - a[0])) out = out.slice(0, k) + insert + out.slice(k);
+  return { text: out, takers: all };
+}
+
 /** The generated chunk <constants>: view ids, dapping kinds, WALL_NO_LIMIT, WallShading, its layout and the presets. */
 export const constants: string = chunks.constants!;
 /** The chunk <brick> (shaders/brick.wgsl). */

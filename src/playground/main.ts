@@ -116,6 +116,22 @@ for (const b of Array.from(document.querySelectorAll<HTMLButtonElement>('#jump b
 }
 
 exportPanel(store, frames, gpu !== null, warm);
+
+// The 3D preview (preview.ts), three.js loaded when it is first shown.
+const previewButton = $<HTMLButtonElement>('preview-toggle'), previewCanvas = $<HTMLCanvasElement>('preview-canvas');
+let preview: import('./preview.js').Preview | null = null;
+previewButton.addEventListener('click', async () => {
+  const open = previewCanvas.hidden;
+  previewCanvas.hidden = !open;
+  previewButton.setAttribute('aria-expanded', String(open));
+  previewButton.textContent = open ? 'hide the 3D view' : 'show in 3D';
+  if (open && !preview) {
+    say($('preview-status'), 'loading three.js…');
+    preview = (await import('./preview.js')).createPreview(previewCanvas, $('preview-status'));
+    Object.assign(window, { playgroundPreview: preview });
+  }
+  if (open) preview!.show(store.state);
+});
 const refreshSnippet = snippetPanel(store);
 
 // What shows the state, told of each one that comes into force.
@@ -129,6 +145,7 @@ store.onChange((s) => {
   refreshSnippet();
   inspector.refresh();
   editor.show();
+  if (preview && !previewCanvas.hidden) preview.show(s);
 });
 
 // The state of the URL is where the page starts, not a change to undo.

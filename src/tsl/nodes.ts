@@ -9,12 +9,12 @@
 // dapping kind, scale, origin, every shading field) is a uniform; what shapes the code
 // (the dapping kind, the shading's features, antialias, samples, anisotropy) is fixed
 // when the material is made, as wallMaterial's #defines are.
-import type { Node } from 'three/webgpu';
-import { code, dFdx, dFdy, Fn, glslFn, int, positionView, wgslFn } from 'three/tsl';
+import { DataTexture, FloatType, NearestFilter, RGBAFormat, type Node } from 'three/webgpu';
+import { code, dFdx, dFdy, Fn, glslFn, int, positionView, texture, wgslFn } from 'three/tsl';
 import { library as glslLibrary } from '../library/glsl.js';
 import { library as wgslLibrary } from '../library/wgsl.js';
 import { fixOverrides } from '../library/include.js';
-import { withOpenings, withTileable } from '../library/wgsl.js';
+import { threadParameter, withOpenings, withTileable } from '../library/wgsl.js';
 import { edgeMapGlsl } from '../library/maps.js';
 import { checkPeriod, constantPeriod } from '../tileable/option.js';
 import type { Period } from '../tileable/period.js';
@@ -101,10 +101,40 @@ export interface Compile {
   tileable: Period | null;
 }
 
+/** Each laid wall's openings table as a texture (RGBA32F texels, read by textureLoad only). */
+const tableTextures = new WeakMap<OpeningsTable, DataTexture>();
+function tableTexture(table: OpeningsTable): DataTexture {
+  let t = tableTextures.get(table);
+  if (!t) {
+    t = new DataTexture(table.data, table.width, table.height, RGBAFormat, FloatType);
+    t.magFilter = t.minFilter = NearestFilter;
+    t.generateMipmaps = false;
+    t.needsUpdate = true;
+    tableTextures.set(table, t);
+  }
+  return t;
+}
+
+/**
+ * The WGSL library and its node functions drawing a wall laid around openings: the table
+ * is a texture three binds (a texture node), passed down to every function that reads it
+ * as a parameter (threadParameter), since three lays out the bind groups itself; so the
+ * table may be of any size, as stochastic-wall/three's. Its mask and probes are constants.
+ */
+function wgslOpenings(wgsl: string, table: OpeningsTable, functions: string[]): { library: string; functions: string[]; takers: Set<string> } {
+  const laid = withOpenings(wgsl, { group: 0, binding: 0 })
+    .replace('override WALL_OPENING_MASK: i32 = 1;', `const WALL_OPENING_MASK: i32 = ${table.slots - 1};`)
+    .replace('override WALL_OPENING_PROBES: i32 = 1;', `const WALL_OPENING_PROBES: i32 = ${table.probes};`);
+  const threaded = threadParameter(laid, 'wallOpenings', 'texture_2d<f32>');
+  const callers = functions.map((text) => threadParameter(text, 'wallOpenings', 'texture_2d<f32>', threaded.takers));
+  return { library: threaded.text, functions: callers.map((c) => c.text), takers: new Set(callers.flatMap((c) => [...c.takers])) };
+}
+
 /**
  * The node functions of `language` for `c`, made once per set (three then emits each
- * once per shader). A wall laid around openings has its table written into the library
- * as a constant array (withOpenings, openingsGlsl): three binds no texture of ours.
+ * once per shader). A wall laid around openings has its table bound as a texture on
+ * WebGPU (wgslOpenings) and written into the library as a constant array on WebGL2
+ * (openingsGlsl, at most CONSTANT_TABLE_MAX texels), where three binds no texture of ours.
  */
 function nativeFunctions(language: 'wgsl' | 'glsl', c: Compile): NativeFunctions {
   const key = `${language} ${JSON.stringify(c.defines)}`;
@@ -121,11 +151,24 @@ function nativeFunctions(language: 'wgsl' | 'glsl', c: Compile): NativeFunctions
     const { WALL_SAMPLES: samples = 1, ...compile } = c.defines;
     let wgsl = fixOverrides(wgslLibrary, { ...compile, WALL_ANTIALIAS: compile.WALL_ANTIALIAS !== 0 });
     if (c.tileable) wgsl = withTileable(wgsl, { wall: c.tileable });
-    const library = language === 'wgsl'
-      ? code(c.openings ? withOpenings(wgsl, { table: c.openings }) : wgsl, [], 'wgsl')
-      : code(`${Object.entries(compile).map(([k, v]) => `#define ${k} ${v}`).join('\n')}\n${c.tileable ? `${edgeMapGlsl(c.tileable, 'stochastic-wall/tsl')}\n` : ''}${c.openings ? `${openingsGlsl(c.openings)}\n` : ''}${glslLibrary}`, [], 'glsl');
+    let texts = (language === 'wgsl' ? WGSL_FUNCTIONS : GLSL_FUNCTIONS)(samples), takers = new Set<string>(), library: Node;
+    if (language === 'wgsl' && c.openings) {
+      const laid = wgslOpenings(wgsl, c.openings, texts);
+      texts = laid.functions;
+      takers = laid.takers;
+      library = code(laid.library, [], 'wgsl');
+    } else if (language === 'wgsl') library = code(wgsl, [], 'wgsl');
+    else {
+      const table = c.openings ? constantTable(c.openings, 'stochastic-wall/tsl on WebGL2')! : null;
+      library = code(`${Object.entries(compile).map(([k, v]) => `#define ${k} ${v}`).join('\n')}\n${c.tileable ? `${edgeMapGlsl(c.tileable, 'stochastic-wall/tsl')}\n` : ''}${table ? `${openingsGlsl(table)}\n` : ''}${glslLibrary}`, [], 'glsl');
+    }
     const make = language === 'wgsl' ? wgslFn : glslFn;
-    const [surface, brick, tilt, tilted, view] = (language === 'wgsl' ? WGSL_FUNCTIONS : GLSL_FUNCTIONS)(samples).map((text) => make(text, [library]));
+    const map = c.openings && takers.size ? texture(tableTexture(c.openings)) : null;
+    const [surface, brick, tilt, tilted, view] = texts.map((text) => {
+      const fn = make(text, [library]) as unknown as (args: Record<string, Node>) => Node;
+      const name = /\bfn (\w+)\(/.exec(text)?.[1];
+      return map && name && takers.has(name) ? (args: Record<string, Node>) => fn({ ...args, wallOpenings: map as unknown as Node }) : fn;
+    });
     f = { surface, brick, tilt, tilted, view } as unknown as NativeFunctions;
     kept.set(key, f);
   }
@@ -141,7 +184,7 @@ function onBackend(c: Compile, pick: (f: NativeFunctions) => Node): Node {
 /** The compile settings of node function inputs: their defines (default DEFAULT_DEFINES), openings and tileable wall. */
 const compileOf = (i: WallCompile): Compile => ({
   defines: i.defines ?? DEFAULT_DEFINES,
-  openings: constantTable(i.openings ?? null, 'stochastic-wall/tsl'),
+  openings: i.openings ?? null,
   tileable: i.tileable === undefined || i.tileable === null ? null : constantPeriod(checkPeriod('tileable', i.tileable), 'stochastic-wall/tsl'),
 });
 
@@ -159,7 +202,7 @@ const DEFAULT_DEFINES: Defines = /* @__PURE__ */ (() => {
  */
 export interface WallCompile {
   defines?: Defines | undefined;
-  /** The table of a wall laid around openings (openingsTable(wall)), written into the shader: its bricks are the core's pieces, WallBrick.kind says hole and fill; default none. */
+  /** The table of a wall laid around openings (openingsTable(wall)): a texture on WebGPU, written into the shader on WebGL2 (at most 4096 texels there): its bricks are the core's pieces, WallBrick.kind says hole and fill; default none. */
   openings?: OpeningsTable | null | undefined;
   /** A tileable wall (createTileableWall's, at most 128 x 128 cells a period), its edge map written into the shader: its bricks repeat with the period; the params must be its seed, colors and maxLine; default none. */
   tileable?: Period | null | undefined;
