@@ -7,7 +7,7 @@
  */
 import type { Brick } from '../core/brick.js';
 import { checkNumber, checkOptions } from '../core/check.js';
-import { frameOf, leafU, type PathFrame, type WallPath, type WallPathSide } from './frame.js';
+import { frameOf, leafU, type Leaf, type PathFrame, type WallPath, type WallPathSide } from './frame.js';
 
 /** One box: centre, half extents along its own axes (x along the face as u runs, y up, z out of the face), its rotation, the pieces it covers and the face that draws them. */
 export interface WallPathCollider {
@@ -50,7 +50,7 @@ export function wallPathColliders(path: WallPath, options?: WallPathColliderOpti
 }
 
 /** Leaf `l`'s boxes on segment i. */
-function sideBoxes(f: PathFrame, l: PathFrame['leaves'][number], i: number, depth: number, gap: number, out: WallPathCollider[]): void {
+function sideBoxes(f: PathFrame, l: Leaf, i: number, depth: number, gap: number, out: WallPathCollider[]): void {
   const length = l.lengths[i]!, H = f.height * f.up;
   const ua = leafU(l, i, 0), ub = leafU(l, i, length);
   // Along the face from a cell column (leafU's inverse).

@@ -91,6 +91,9 @@ export interface PathFrame {
   readonly wall: Wall;
 }
 
+/** A frame before its openings and wall are laid: what placing them reads. */
+export type PathGeometry = Omit<PathFrame, 'holes' | 'wall'>;
+
 /** The frame of each wall path made. */
 const frames = new WeakMap<WallPath, PathFrame>();
 
@@ -107,13 +110,13 @@ export function frameOf(path: WallPath, who: string): PathFrame {
 }
 
 /** The centre line's point at distance c along segment i. */
-export function centre(f: PathFrame, i: number, c: number): [number, number] {
+export function centre(f: PathGeometry, i: number, c: number): [number, number] {
   const p = f.points[i]!, d = f.dir[i]!, s = c - f.before[i]!;
   return [p[0] + s * d[0], p[1] + s * d[1]];
 }
 
 /** Where the foot of the centre line's point c (on segment i) lies along leaf `l`'s face of that segment, from its corner. */
-export function alongFace(f: PathFrame, l: Leaf, i: number, c: number): number {
+export function alongFace(f: PathGeometry, l: Leaf, i: number, c: number): number {
   const m = f.mitre[i]!, d = f.dir[i]!;
   return c - f.before[i]! - l.sign * (f.thickness / 2) * (m[0] * d[0] + m[1] * d[1]);
 }

@@ -14,7 +14,7 @@ import { door, windowOpening, type JambOptions, type LintelOptions, type SillOpt
 import { checkMinPiece, type OpeningOptions } from '../core/opening.js';
 import { shadingOption, type PresetName, type ShadingChanges } from '../core/shading.js';
 import { checkBoolean, checkNumber, checkOptions, formatValue, ownElements } from '../core/check.js';
-import { alongFace, keepFrame, leafU, type Leaf, type PathFrame, type PathHole, type WallPath, type WallPathSide } from './frame.js';
+import { alongFace, keepFrame, leafU, type Leaf, type PathFrame, type PathGeometry, type PathHole, type WallPath, type WallPathSide } from './frame.js';
 
 export type { WallPath, WallPathMaterialOptions, WallPathSide } from './frame.js';
 
@@ -96,17 +96,17 @@ export function createWallPath(points: readonly (readonly [number, number])[], o
   if (!closed && Math.max(...leaves.map((l) => l.total * l.cells), total * copingCells) > ALONG_MAX) {
     throw new RangeError(`an open path's faces must run at most 2^22 cells, got ${Math.round(Math.max(...leaves.map((l) => l.total)) * along)}: lower scale or shorten the path`);
   }
-  const frame0 = { points: pts, closed, height, thickness, top, up, ...g, leaves, copingCells, copingBand: bands[2] } as Omit<PathFrame, 'holes' | 'wall'>;
-  const holes = checkHoles(o.openings, frame0 as PathFrame, height);
+  const frame0: PathGeometry = { points: pts, closed, height, thickness, top, up, ...g, leaves, copingCells, copingBand: bands[2] };
+  const holes = checkHoles(o.openings, frame0, height);
   // Both faces' bands, the coping's, and a hole row over each.
   const rows = 2 * H + T + 3 * GAP;
   if (closed && rows > 4096) throw new RangeError(`a closed path's wall must be at most 4096 cells up in all (both faces, the coping and a row over each: 2 x height x scale + thickness x scale + 3), got ${rows}: lower scale or height`);
-  const list = bandHoles(frame0 as PathFrame, H, T, closed ? period : 0);
+  const list = bandHoles(frame0, H, T, closed ? period : 0);
   // Each opening's frame laid into both leaves, over the bands' holes.
   (o.openings ?? []).forEach((given, k) => {
     const h = holes[k]!;
     for (const l of leaves) {
-      const ua = leafU(l, h.segment, alongFace(frame0 as PathFrame, l, h.segment, h.c0)), ub = leafU(l, h.segment, alongFace(frame0 as PathFrame, l, h.segment, h.c1));
+      const ua = leafU(l, h.segment, alongFace(frame0, l, h.segment, h.c0)), ub = leafU(l, h.segment, alongFace(frame0, l, h.segment, h.c1));
       const at = { x: Math.min(ua, ub), y: l.band + h.bottom * up, width: Math.abs(ub - ua), height: (h.top - h.bottom) * up, lintel: given.lintel, jambs: given.jambs };
       const kind = given.kind === undefined ? (h.bottom === 0 ? 'door' : 'window') : given.kind;
       const framed = kind === 'window' ? windowOpening({ ...at, sill: given.sill }) : door(at);
@@ -195,7 +195,7 @@ function leaf(g: ReturnType<typeof segments>, pts: readonly (readonly [number, n
 }
 
 /** The openings along the path, checked: each on one straight run, clear of the corners' mitres and of each other, below the wall's top. */
-function checkHoles(value: unknown, f: PathFrame, height: number): PathHole[] {
+function checkHoles(value: unknown, f: PathGeometry, height: number): PathHole[] {
   if (value === undefined) return [];
   const list = ownElements('openings', value);
   if (!list || list.length > OPENINGS_MAX) throw new RangeError(`openings must be an array of at most ${OPENINGS_MAX} { at, width, bottom, top, kind } objects, got ${formatValue(value)}`);
@@ -225,7 +225,7 @@ function checkHoles(value: unknown, f: PathFrame, height: number): PathHole[] {
 }
 
 /** The holes that cut each band clean: a row over each (the wall's top, the coping's side), and an open path's ends. */
-function bandHoles(f: PathFrame, H: number, T: number, period: number): OpeningOptions[] {
+function bandHoles(f: PathGeometry, H: number, T: number, period: number): OpeningOptions[] {
   const lengths = [...f.leaves.map((l) => l.total * l.cells), f.before[f.length.length]! * f.copingCells];
   const spans = [[f.leaves[0].band, H], [f.leaves[1].band, H], [f.copingBand, T]] as const;
   const out: OpeningOptions[] = [];
