@@ -18,6 +18,15 @@ for (const backend of ['webgl', 'webgpu'] as const) {
       // Where the path closes too (its cells start again there): its two faces' three heights.
       expect(r[name].closing, name).toBeGreaterThanOrEqual(5);
     }
+    // No seam: the shaded picture across the closing corner steps no more than across the other corners.
+    const s = await page.evaluate((b) => (window as any).pathTest.seam(b), backend);
+    console.log(`${backend} seam: ${JSON.stringify(s)}`);
+    expect(s.others).toHaveLength(3);
+    expect(s.closing).toBeLessThanOrEqual(Math.max(...s.others));
+    // Nothing drawn in the door: its middle shows what is behind the wall (nothing: the clear colour), the wall beside it its stones.
+    const d = await page.evaluate((b) => (window as any).pathTest.door(b), backend);
+    expect(d.middle).toEqual([0, 0, 0]);
+    expect(d.beside).not.toEqual([0, 0, 0]);
     expect(errors).toEqual([]);
   });
 }

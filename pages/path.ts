@@ -27,6 +27,8 @@ interface Corner {
   at: [number, number];
   out: [number, number];
   index: number;
+  /** How far out the camera stands, default 0.4 m. */
+  distance?: number;
 }
 
 /** Each corner of both faces of `path`, its mitre point and the bisector out of the face there. */
@@ -53,13 +55,14 @@ function coreStone(path: WallPath, mesh: THREE.Mesh, camera: THREE.Camera, x: nu
 }
 
 /** The bricks view of `path` seen 0.4 m out from `c` along its bisector at height y, looking at the corner: SIZE x SIZE RGBA, rows from the top, and whether the core names one stone under the two pixels compared. */
-async function look(path: WallPath, backend: 'webgl' | 'webgpu', c: Corner, y: number): Promise<{ px: Uint8Array; core: boolean }> {
-  const material = backend === 'webgl' ? wallShaderMaterial({ ...path.material, view: 'bricks' }) : wallNodeViewMaterial({ ...path.material, view: 'bricks' });
+async function look(path: WallPath, backend: 'webgl' | 'webgpu', c: Corner, y: number, view: 'bricks' | 'shaded' = 'bricks'): Promise<{ px: Uint8Array; core: boolean }> {
+  const material = backend === 'webgl' ? wallShaderMaterial({ ...path.material, view }) : wallNodeViewMaterial({ ...path.material, view });
   const geometry = backend === 'webgl' ? wallPathGeometry(path) : gpuGeometry(path);
   const scene = new THREE.Scene(), mesh = new THREE.Mesh(geometry as THREE.BufferGeometry, material as THREE.Material);
   scene.add(mesh);
-  const camera = new THREE.PerspectiveCamera(20, 1, 0.01, 10);
-  camera.position.set(c.at[0] + 0.4 * c.out[0], y, c.at[1] + 0.4 * c.out[1]);
+  // Its far plane 2 m past what it looks at: the walls beyond are not drawn.
+  const camera = new THREE.PerspectiveCamera(20, 1, 0.01, (c.distance ?? 0.4) + 2);
+  camera.position.set(c.at[0] + (c.distance ?? 0.4) * c.out[0], y, c.at[1] + (c.distance ?? 0.4) * c.out[1]);
   camera.lookAt(c.at[0], y, c.at[1]);
   camera.updateMatrixWorld();
   const core = coreStone(path, mesh, camera, LEFT, SIZE / 2) === coreStone(path, mesh, camera, RIGHT, SIZE / 2);
@@ -119,4 +122,30 @@ async function corners(backend: 'webgl' | 'webgpu'): Promise<Record<string, Coun
   return out;
 }
 
-Object.assign(window, { pathTest: { corners, ready: true } });
+/**
+ * The seam test: the shaded picture at every outer corner of the square, 1.5 m out, each
+ * row's colour difference between the columns 3 px either side of the edge, as a mean.
+ * The corner where the path closes must differ no more than the others: a seam (cells
+ * that do not start again there) would show as the largest step.
+ */
+async function seam(backend: 'webgl' | 'webgpu'): Promise<{ closing: number; others: number[] }> {
+  const path = paths.square(), out: number[] = [];
+  for (const c of cornersOf(path).filter((c) => c.out[0] * (c.at[0] - 5) + c.out[1] * (c.at[1] - 4) > 0)) {
+    const { px } = await look(path, backend, { ...c, distance: 1.5 }, 1.5, 'shaded');
+    let sum = 0;
+    for (let y = 0; y < SIZE; y++) for (let k = 0; k < 3; k++) sum += Math.abs(px[4 * (y * SIZE + LEFT) + k]! - px[4 * (y * SIZE + RIGHT) + k]!);
+    out[c.index] = sum / (3 * SIZE);
+  }
+  return { closing: out[0]!, others: out.slice(1) };
+}
+
+/** The colour drawn at the middle of the square's door, seen square on from outside 6 m off (the door 27 px wide, the pixel beside it 20 px off its middle), and the background's: nothing of the wall is drawn in an opening. */
+async function door(backend: 'webgl' | 'webgpu'): Promise<{ middle: number[]; beside: number[] }> {
+  const path = paths.square();
+  // The door's middle is 5 m along the first run (z = 0), 1.1 m up; outside is -z, the left face at z = -0.25.
+  const { px } = await look(path, backend, { at: [5, -0.25], out: [0, -1], index: -1, distance: 6 }, 1.1, 'bricks');
+  const at = (x: number, y: number) => [...px.slice(4 * (y * SIZE + x), 4 * (y * SIZE + x) + 3)];
+  return { middle: at(SIZE / 2, SIZE / 2), beside: at(SIZE / 2 + 20, SIZE / 2) };
+}
+
+Object.assign(window, { pathTest: { corners, seam, door, ready: true } });
