@@ -9,6 +9,7 @@ import { createTileableWall, createWall, SHADING_FIELDS, presets } from '../src/
 import { decodePng, unzip } from '../tests/files.js';
 import { THUMB_CAMERA, THUMB_HEIGHT, THUMB_WIDTH } from '../src/playground/view.js';
 import { paletteWords, WORDS } from '../src/playground/words.js';
+import { takeGpu, watchGpu } from './waits.js';
 
 declare global {
   interface Window {
@@ -26,7 +27,10 @@ function helpers(): void {
     const c = document.querySelector<HTMLCanvasElement>('#wall')!;
     const gl = c.getContext('webgl2')!;
     const w = c.width, h = c.height, raw = new Uint8Array(w * h * 4), d = new Uint8Array(w * h * 4);
+    // The test's own read-back, not the page's (e2e/waits.ts).
+    if (window.gpuWatch) window.gpuWatch.own++;
     gl.readPixels(0, 0, w, h, gl.RGBA, gl.UNSIGNED_BYTE, raw);
+    if (window.gpuWatch) window.gpuWatch.own--;
     for (let y = 0; y < h; y++) d.set(raw.subarray((h - 1 - y) * w * 4, (h - y) * w * 4), y * w * 4);
     return { w, h, d };
   };
@@ -613,8 +617,9 @@ test("the hover inspector's brick is the core's brickAt at that point, said in w
   }
 });
 
-test('no main-thread task over 200 ms on a first load, three times, nor during the exports (PNG, SVG, material set, height map) at 1280 x 800', async ({ browser }) => {
+test('nothing on the page\'s thread waits for the GPU on a first load, three times, nor during the exports (PNG, SVG, material set, height map) at 1280 x 800: every program it links was linked in the worker first', async ({ browser }) => {
   test.setTimeout(240_000);
+  // The main-thread tasks' lengths are logged, never asserted (e2e/waits.ts says why).
   const tasks: string[] = [];
   for (let load = 1; load <= 3; load++) {
     const context = await browser.newContext({ viewport: { width: 1280, height: 800 }, acceptDownloads: true });
@@ -627,6 +632,7 @@ test('no main-thread task over 200 ms on a first load, three times, nor during t
         for (const e of list.getEntries()) w.tasks.push(Math.round(e.duration));
       }).observe({ type: 'longtask', buffered: true });
     });
+    await page.addInitScript(watchGpu);
     const errors = await openPage(page, '/', () => Number(document.querySelector<HTMLCanvasElement>('#wall')?.dataset.frames ?? 0) > 0, { init: helpers });
     // Loaded: the full frame, the thumbnails, the line counts (seconds each on a busy machine).
     await settled(page);
@@ -636,30 +642,41 @@ test('no main-thread task over 200 ms on a first load, three times, nor during t
     const take = async (what: string) => {
       const t = await page.evaluate(() => (window as unknown as { tasks: number[] }).tasks.splice(0));
       tasks.push(`${what}: ${t.length ? t.join(', ') : 'none'} ms`);
-      return t;
+      const gpu = await takeGpu(page);
+      expect(gpu.waits, `${what}: the page's waits for the GPU`).toEqual([]);
+      // The fragment sources of the keys sent to the worker, as the page's own module writes them.
+      const sources = await page.evaluate(async (keys) => {
+        const module = '/src/render/programs.ts';
+        const { viewFragment } = (await import(/* @vite-ignore */ module)) as typeof import('../src/render/programs.js');
+        return keys.map((k) => viewFragment(k as Parameters<typeof viewFragment>[0]));
+      }, gpu.warmed);
+      for (const link of gpu.links) {
+        expect(sources.slice(0, link.warmedBefore).includes(link.fragment), `${what}: a program linked on the page's thread that the worker had not linked first:\n${link.fragment.slice(0, 400)}`).toBe(true);
+      }
+      return gpu.links.length;
     };
-    expect(Math.max(0, ...(await take(`load ${load}`)))).toBeLessThanOrEqual(200);
+    expect(await take(`load ${load}`), 'programs linked on a first load').toBeGreaterThan(0);
     if (load === 3) {
       for (const [button, picture] of [['#export-png', 'view'], ['#export-svg', 'view'], ['#export-set', 'view'], ['#export-png', 'height']] as const) {
         await page.locator('#export-picture').selectOption(picture);
         await page.locator('#export-status').evaluate((e) => (e.textContent = ''));
         await page.locator(button).click();
         await expect(page.locator('#export-status')).toHaveText(/ MB in [\d.]+ s$/, { timeout: 120_000 });
-        expect(Math.max(0, ...(await take(`${button.slice(8)} of the ${picture}`)))).toBeLessThanOrEqual(200);
+        await take(`${button.slice(8)} of the ${picture}`);
       }
     }
     expect(errors).toEqual([]);
     await context.close();
   }
-  console.log(`long tasks: ${tasks.join('; ')}`);
+  console.log(`long tasks (logged, not asserted): ${tasks.join('; ')}`);
 });
 
-test('a 10-step slider drag answers at once: no main-thread task over 400 ms, a reduced-resolution preview, then the full frame', async ({ browser }) => {
+test('a 10-step slider drag answers at once: nothing on the page\'s thread waits for the GPU or links a program, a reduced-resolution preview, then the full frame', async ({ browser }) => {
   test.setTimeout(120_000);
   // A desktop window: a full frame takes about a second on SwiftShader here.
   const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
+  await page.addInitScript(watchGpu);
   const errors = await open(page, '?seed=4');
-  page.on('console', (m) => m.text().startsWith('DBG') && console.log(m.text()));
   await settled(page);
   await page.evaluate(() => {
     const w = window as unknown as { longest: number; details: string[] };
@@ -670,6 +687,7 @@ test('a 10-step slider drag answers at once: no main-thread task over 400 ms, a 
     }).observe({ type: 'longtask' });
     new MutationObserver(() => w.details.push(document.querySelector<HTMLCanvasElement>('#wall')!.dataset.detail ?? '')).observe(document.querySelector('#wall')!, { attributeFilter: ['data-detail'] });
   });
+  await takeGpu(page);
   const slider = field(page, 'jitter');
   await slider.scrollIntoViewIfNeeded();
   const box = (await slider.boundingBox())!;
@@ -680,13 +698,18 @@ test('a 10-step slider drag answers at once: no main-thread task over 400 ms, a 
     await page.waitForTimeout(50);
   }
   await page.mouse.up();
-  const done = await settled(page);
+  // The tasks are read before settled's own read-back, which waits for the full frame.
+  await page.waitForFunction(() => document.querySelector<HTMLCanvasElement>('#wall')!.dataset.owed === undefined, undefined, { timeout: 30_000 });
   const { longest, details } = await page.evaluate(() => {
     const w = window as unknown as { longest: number; details: string[] };
     return { longest: w.longest, details: w.details };
   });
+  const done = await settled(page);
+  const gpu = await takeGpu(page);
+  // Logged, not asserted (e2e/waits.ts says why).
   console.log(`longest main-thread task ${longest.toFixed(0)} ms; details ${details.join(' ')}; ${await page.locator('#frame').innerText()}`);
-  expect(longest, 'the longest main-thread task, ms').toBeLessThan(400);
+  expect(gpu.waits, "the page's waits for the GPU during the drag").toEqual([]);
+  expect(gpu.links.length, 'programs linked during the drag').toBe(0);
   expect(details).toContain('preview');
   await expect(page.locator('#wall')).toHaveAttribute('data-detail', 'full');
   // The frame it ends on is the full one: the same pixels as a page opened at that URL.
