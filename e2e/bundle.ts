@@ -30,9 +30,9 @@ export async function bundleWith(entry: string, threeModule: string): Promise<st
   return out.outputFiles[0]!.text;
 }
 
-/** TypeScript source `code` (a module, as pasted into an app's main.ts) bundled as a bundler would: its imports resolved as in `bundleWith`. */
-export async function bundleCode(code: string, threeModule: string): Promise<string> {
-  const out = await build({ stdin: { contents: code, loader: 'ts', resolveDir: root, sourcefile: 'main.ts' }, bundle: true, format: 'esm', write: false, logLevel: 'silent', plugins: [sources(join(root, threeModule))] });
+/** TypeScript source `code` (a module, as pasted into an app's main.ts, or main.tsx with React's automatic JSX) bundled as a bundler would: its imports resolved as in `bundleWith`. */
+export async function bundleCode(code: string, threeModule: string, loader: 'ts' | 'tsx'): Promise<string> {
+  const out = await build({ stdin: { contents: code, loader, resolveDir: root, sourcefile: `main.${loader}` }, jsx: 'automatic', define: { 'process.env.NODE_ENV': '"development"' }, bundle: true, format: 'esm', write: false, logLevel: 'silent', plugins: [sources(join(root, threeModule))] });
   return out.outputFiles[0]!.text;
 }
 

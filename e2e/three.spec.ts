@@ -5,6 +5,7 @@ import { readFileSync } from 'node:fs';
 import * as THREE from 'three';
 import { open } from './open.js';
 import { bundleCode, routePage } from './bundle.js';
+import { distinctColours, pngPixels } from './pixels.js';
 import { createWall } from '../src/index.js';
 import { wallWorldPoint } from '../src/materials/point.js';
 
@@ -105,23 +106,12 @@ test('the three.js example: a game scene, the brick under the pointer from the c
 test("README's first example, pasted as the main.ts of a new app, draws a lit wall and floor and names the brick under the pointer as the core does", async ({ page }) => {
   const readme = readFileSync(new URL('../README.md', import.meta.url), 'utf8');
   // The block as it is, bundled as a bundler would bundle an app's main.ts, on a blank page.
-  const script = await bundleCode(/```ts three\n([\s\S]*?)```/.exec(readme)![1]!, 'node_modules/three/build/three.module.js');
+  const script = await bundleCode(/```ts three\n([\s\S]*?)```/.exec(readme)![1]!, 'node_modules/three/build/three.module.js', 'ts');
   await routePage(page, '/readme/index.html', script);
   const errors = await open(page, '/readme/index.html', () => document.querySelector('canvas') !== null);
   await page.evaluate(() => new Promise((done) => requestAnimationFrame(() => requestAnimationFrame(done))));
-  // What the page shows (a screenshot: the canvas keeps no drawing buffer), its distinct colours counted in the page.
-  const shot = (await page.screenshot()).toString('base64');
-  const distinct = await page.evaluate(async (png) => {
-    const image = new Image();
-    image.src = `data:image/png;base64,${png}`;
-    await image.decode();
-    const g = new OffscreenCanvas(image.width, image.height).getContext('2d')!;
-    g.drawImage(image, 0, 0);
-    const d = g.getImageData(0, 0, image.width, image.height).data;
-    const seen = new Set<number>();
-    for (let k = 0; k < d.length; k += 4) seen.add((d[k]! << 16) | (d[k + 1]! << 8) | d[k + 2]!);
-    return seen.size;
-  }, shot);
+  // What the page shows (a screenshot: the canvas keeps no drawing buffer), its distinct colours.
+  const distinct = distinctColours((await pngPixels(page, (await page.screenshot()).toString('base64'))).data);
   expect(distinct).toBeGreaterThan(1000);
   // The same scene in Node: the brick under each pointer position, by the core.
   const { width, height, left, top } = await page.evaluate(() => {

@@ -80,7 +80,7 @@
  * ends, the reveals) and the colliders, with the geometry wrapper: 2.4 KB on /three and
  * /tsl, which also threads the openings table through the WGSL library as a texture
  * parameter (threadParameter, 0.6 KB), so that a path's large table draws on WebGPU. */
-export const BUDGETS: Record<string, number> = { index: 19968, render: 24832, glsl: 13056, wgsl: 12672, tsl: 46336, three: 33536, element: 26880, internals: 8192 };
+export const BUDGETS: Record<string, number> = { index: 19968, render: 24832, glsl: 13056, wgsl: 12672, tsl: 46336, three: 33536, element: 26880, internals: 8192, r3f: 768 };
 
 /* The region scan of bricksIn, forEachBrickIn and brickArraysIn (issue 21) added about
  * 1.1 KB to the wall: its row solver, the edge rows, the column values, the three forms. */

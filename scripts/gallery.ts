@@ -157,6 +157,21 @@ try {
     }
     console.log(`courtyard.png, courtyard-webgpu.png (${((performance.now() - t0) / 1000).toFixed(1)} s)`);
   }
+  if (!only || only.includes('r3f')) {
+    // examples/r3f: the wall in react-three-fiber's JSX, the brick under the pointer outlined,
+    // drawn into a target at twice the page's size and read back.
+    const t0 = performance.now();
+    const ui = await browser.newPage({ viewport: { width: 480, height: 300 } });
+    ui.on('pageerror', (e) => console.error(e));
+    await ui.goto(server.origin + '/examples/r3f/');
+    await ui.waitForFunction(() => (window as unknown as { example?: { ready: boolean } }).example?.ready, undefined, { timeout: 120_000 });
+    await ui.mouse.move(200, 120);
+    await ui.waitForFunction(() => (window as unknown as { example: { hovered: unknown } }).example.hovered, undefined, { timeout: 30_000 });
+    const url: string = await ui.evaluate(() => (window as any).example.picture(960, 600));
+    writeFileSync(join(out, 'r3f.png'), Buffer.from(url.slice(url.indexOf(',') + 1), 'base64'));
+    await ui.close();
+    console.log(`r3f.png (${((performance.now() - t0) / 1000).toFixed(1)} s)`);
+  }
   if (!only || only.includes('playground')) {
     // The playground itself, as README shows it: 4 samples, a brick inspected, the line histogram.
     const t0 = performance.now();
@@ -320,6 +335,12 @@ try {
       `![The same on WebGPURenderer](${basename(out)}/courtyard-webgpu.png)`,
       '',
       "examples/courtyard at 960 x 540, on WebGLRenderer (`stochastic-wall/three`), then on WebGPURenderer (`stochastic-wall/tsl`): `createWallPath` of a closed 16 x 12 m path with a gate (quoins up its jambs, a lintel) and four windows (lintels, sills), its stones folding round every corner, its coping in cobblestone; a tower of 64 segments; a flagstone ground in `mapping: 'world'`; Rapier rolls a ball through the gate against `wallPathColliders`' boxes, 96 steps in. docs/PATHS.md.",
+      '',
+      '## A wall in react-three-fiber',
+      '',
+      `![examples/r3f: a cobblestone ground and a castle wall in JSX, the brick under the pointer outlined](${basename(out)}/r3f.png)`,
+      '',
+      "examples/r3f at 960 x 600: `<wallMaterial {...look} />` on a ground and a wall in react-three-fiber's JSX (`extend({ WallMaterial })` from `stochastic-wall/r3f`), the brick under the pointer named by the core (`wallWorldPoint`, `brickAt`) and outlined. The browser test draws the same scene with `stochastic-wall/three` and finds no pixel different. docs/R3F.md.",
       '',
       '## The playground',
       '',

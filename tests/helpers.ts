@@ -111,10 +111,10 @@ export function homogeneityZ(table: number[][]): number {
   return (Math.cbrt(x / k) - m) / Math.sqrt(2 / (9 * k));
 }
 
-/** README.md's ```ts <tag> code block; throws when it has none. */
+/** README.md's ```ts <tag> (or ```tsx <tag>) code block; throws when it has none. */
 export function readmeBlock(tag: string): string {
   const readme = readFileSync(resolve(__dirname, '../README.md'), 'utf8');
-  const code = new RegExp('```ts ' + tag + '\\n([\\s\\S]*?)```').exec(readme)?.[1];
+  const code = new RegExp('```tsx? ' + tag + '\\n([\\s\\S]*?)```').exec(readme)?.[1];
   if (!code) throw new Error(`README.md has no \`\`\`ts ${tag} block`);
   return code;
 }

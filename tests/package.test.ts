@@ -25,7 +25,7 @@ function sh(cmd: string, args: string[], cwd: string): string {
     throw new Error(`${cmd} ${args.join(' ')} failed in ${cwd}:\n${stdout ?? ''}${stderr ?? ''}`);
   }
 }
-const SUBPATHS = ['stochastic-wall', 'stochastic-wall/internals', 'stochastic-wall/glsl', 'stochastic-wall/wgsl', 'stochastic-wall/render', 'stochastic-wall/three', 'stochastic-wall/tsl', 'stochastic-wall/element'];
+const SUBPATHS = ['stochastic-wall', 'stochastic-wall/internals', 'stochastic-wall/glsl', 'stochastic-wall/wgsl', 'stochastic-wall/render', 'stochastic-wall/three', 'stochastic-wall/tsl', 'stochastic-wall/element', 'stochastic-wall/r3f'];
 
 describe('npm package', () => {
   it('packs, installs into a fresh project, and every subpath works as documented', async () => {
@@ -38,7 +38,7 @@ describe('npm package', () => {
       sh('npm', ['pack', '--silent', '--pack-destination', dir], copy);
       const tarball = readdirSync(dir).find((f) => f.endsWith('.tgz'))!;
       const files = sh('tar', ['-tzf', join(dir, tarball)], dir).split('\n').filter(Boolean);
-      for (const f of ['index', 'internals', 'glsl', 'wgsl', 'render', 'three', 'tsl', 'element']) for (const ext of ['js', 'd.ts']) expect(files).toContain(`package/dist/${f}.${ext}`);
+      for (const f of ['index', 'internals', 'glsl', 'wgsl', 'render', 'three', 'tsl', 'element', 'r3f']) for (const ext of ['js', 'd.ts']) expect(files).toContain(`package/dist/${f}.${ext}`);
       for (const f of ['dist/shaders/tiling.glsl', 'dist/shaders/constants.glsl', 'dist/stochastic-wall.glsl', 'dist/shaders/tiling.wgsl', 'dist/shaders/constants.wgsl', 'dist/stochastic-wall.wgsl', 'dist/three.js.map', 'README.md', 'LICENSE']) expect(files).toContain(`package/${f}`);
       expect(files.filter((f) => /^package\/(src|tests|e2e|bench|node_modules|shaders)\//.test(f))).toEqual([]);
 
@@ -68,6 +68,8 @@ const wgsl = await import('stochastic-wall/wgsl');
 out.wgslChunks = Object.keys(wgsl.chunks).sort();
 out.wgslLibrary = wgsl.library;
 out.wgslRaw = readFileSync(new URL(import.meta.resolve('stochastic-wall/shaders/tiling.wgsl')), 'utf8');
+// /r3f imports /three by the package's name: one WallMaterial class for both.
+out.r3fShares = (await import('stochastic-wall/r3f')).WallMaterial.prototype instanceof (await import('stochastic-wall/three')).WallMaterial;
 console.log(JSON.stringify(out));`);
       const got = JSON.parse(sh('node', ['subpaths.mjs'], app));
       expect(got['stochastic-wall']).toEqual(['CELL_LIMIT', 'COORD_LIMIT', 'MAX_LINE_LIMIT', 'MAX_OPENINGS', 'MIN_PIECE', 'PALETTE_MAX', 'PERIOD_MAX', 'SHADING_FEATURES', 'SHADING_FIELDS', 'colourOffset', 'createShading', 'createTileableWall', 'createWall', 'createWallPath', 'door', 'openingsTable', 'presets', 'windowOpening']);
@@ -78,6 +80,9 @@ console.log(JSON.stringify(out));`);
       expect(got['stochastic-wall/tsl']).toEqual(['WALL_PATH_FACES', 'WallNodeMaterial', 'bakeWallTextures', 'bakeWallTexturesAsync', 'packShading', 'wallBrick', 'wallColliders', 'wallNodeMaterial', 'wallNodeMaterialClass', 'wallNodeViewMaterial', 'wallPathColliders', 'wallPathGeometry', 'wallPathMesh', 'wallPoint', 'wallSurface', 'wallTiltNormal', 'wallView', 'wallWorldColliders', 'wallWorldPoint']);
       // The element module imports on a server (no DOM) without throwing.
       expect(got['stochastic-wall/element']).toEqual(['StochasticWallElement']);
+      // React and react-three-fiber are imported by nothing but types there: it loads without them.
+      expect(got['stochastic-wall/r3f']).toEqual(['WallMaterial', 'wallElementClass']);
+      expect(got.r3fShares).toBe(true);
       const shaders = readdirSync(join(root, 'shaders')).filter((f) => f.endsWith('.glsl')).map((f) => f.slice(0, -5));
       expect(got.chunks).toEqual([...shaders, 'constants'].sort());
       // The strings are the files without comments; the raw chunks keep them.
@@ -164,6 +169,26 @@ export { n, s };
       sh(join(root, 'node_modules/.bin/tsc'), ['--noEmit', '--strict', '--module', 'nodenext', '--moduleResolution', 'nodenext', '--target', 'es2022', '--lib', 'es2022,dom', '--types', '@webgpu/types', 'path-example.ts'], app);
       expect(sh('node', ['path-example.mjs'], app).trim().split('\n')).toEqual(path.expected);
 
+      // README's react-three-fiber example, type-checked as pasted (React's JSX, the elements'
+      // augmentation) with react, react-dom and react-three-fiber installed beside (the browser test runs it).
+      const dev = (JSON.parse(readFileSync(join(root, 'package.json'), 'utf8')) as { devDependencies: Record<string, string> }).devDependencies;
+      sh('npm', ['install', '--silent', '--prefer-offline', '--no-audit', '--no-fund', ...['react', 'react-dom', '@react-three/fiber', '@types/react', '@types/react-dom'].map((p) => `${p}@${dev[p]}`)], app);
+      writeFileSync(join(app, 'r3f-example.tsx'), `${readmeBlock('r3f')}\nexport {};\n`);
+      // And what the types refuse: a prop out of its type, an option that is no prop.
+      writeFileSync(join(app, 'r3f-refused.tsx'), "import { WallMaterial } from 'stochastic-wall/r3f';\nimport { extend } from '@react-three/fiber';\nextend({ WallMaterial });\nexport const a = <wallMaterial seed=\"7\" />;\nexport const b = <wallMaterial colours={4} />;\n");
+      const tsx = ['--noEmit', '--strict', '--module', 'nodenext', '--moduleResolution', 'nodenext', '--target', 'es2022', '--lib', 'es2022,dom', '--types', '@webgpu/types', '--jsx', 'react-jsx'];
+      sh(join(root, 'node_modules/.bin/tsc'), [...tsx, 'r3f-example.tsx'], app);
+      const refused = (() => {
+        try {
+          sh(join(root, 'node_modules/.bin/tsc'), [...tsx, 'r3f-refused.tsx'], app);
+          return '';
+        } catch (e) {
+          return (e as Error).message;
+        }
+      })();
+      expect(refused).toMatch(/r3f-refused\.tsx\(4,\d+\): error TS2322: Type 'string' is not assignable to type '[^'\n]*number/);
+      expect(refused).toMatch(/r3f-refused\.tsx\(5,\d+\): error TS2322: Type '\{ colours: number; \}' is not assignable/);
+
       // The README example, type-checked against the package and run.
       const { code, expected } = readmeExample();
       writeFileSync(join(app, 'example.ts'), code);
@@ -175,5 +200,6 @@ export { n, s };
     } finally {
       rmSync(dir, { recursive: true, force: true });
     }
-  });
+    // A pack, four installs, seven type checks, a Vite build: about a minute alone, up to three on a busy machine.
+  }, 300_000);
 });

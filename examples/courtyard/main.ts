@@ -8,6 +8,7 @@ import type * as ThreeNS from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { createWallPath, type WallPath } from 'stochastic-wall';
 import type { WallMaterialOptions } from 'stochastic-wall/three';
+import { picture as drawn } from '../picture.js';
 
 const query = new URLSearchParams(location.search);
 const webgpu = query.has('webgpu');
@@ -117,28 +118,6 @@ if (!query.has('still')) {
     renderer.render(scene, camera);
   });
 }
-/** The scene as the camera sees it, drawn into a `width` x `height` target and read back: a PNG data URL (the tests' and the gallery's picture; a WebGPU canvas cannot be screenshot headless). */
-async function picture(width: number, height: number): Promise<string> {
-  const target = new THREE.WebGLRenderTarget(width, height, { colorSpace: THREE.SRGBColorSpace, samples: webgpu ? 1 : 4 });
-  const aspect = camera.aspect;
-  camera.aspect = width / height;
-  camera.updateProjectionMatrix();
-  renderer.setRenderTarget(target);
-  renderer.render(scene, camera);
-  renderer.setRenderTarget(null);
-  camera.aspect = aspect;
-  camera.updateProjectionMatrix();
-  const px = new Uint8Array(4 * width * height);
-  if (webgpu) px.set(new Uint8Array((await (renderer as unknown as { readRenderTargetPixelsAsync(t: unknown, x: number, y: number, w: number, h: number): Promise<ArrayLike<number>> }).readRenderTargetPixelsAsync(target, 0, 0, width, height)) as ArrayLike<number>));
-  else (renderer as ThreeNS.WebGLRenderer).readRenderTargetPixels(target, 0, 0, width, height, px);
-  target.dispose();
-  const canvas = document.createElement('canvas');
-  canvas.width = width;
-  canvas.height = height;
-  const image = new ImageData(width, height);
-  // GL counts rows from the bottom, WebGPU from the top.
-  for (let y = 0; y < height; y++) image.data.set(px.subarray(4 * width * (webgpu ? y : height - 1 - y), 4 * width * ((webgpu ? y : height - 1 - y) + 1)), 4 * width * y);
-  canvas.getContext('2d')!.putImageData(image, 0, 0);
-  return canvas.toDataURL('image/png');
-}
+/** The scene as the camera sees it at `width` x `height`, a PNG data URL (the tests' and the gallery's picture). */
+const picture = (width: number, height: number) => drawn(THREE, renderer as ThreeNS.WebGLRenderer, scene, camera, { width, height, samples: webgpu ? 1 : 4 });
 Object.assign(window, { example: { picture,  renderer, scene, camera, courtyard, tower, walls, ground, colliders, balls, world, roll, step, webgpu, ready: true } });
