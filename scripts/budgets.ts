@@ -80,6 +80,9 @@
  * ends, the reveals) and the colliders, with the geometry wrapper: 2.4 KB on /three and
  * /tsl, which also threads the openings table through the WGSL library as a texture
  * parameter (threadParameter, 0.6 KB), so that a path's large table draws on WebGPU. */
+/* react-three-fiber (issue 34): stochastic-wall/r3f, the element classes (an accessor per
+ * option, the defaults a removed prop goes back to), with /three imported by the package's
+ * name (so none of its code is counted twice, and no other subpath's chunks move): 0.7 KB. */
 export const BUDGETS: Record<string, number> = { index: 19968, render: 24832, glsl: 13056, wgsl: 12672, tsl: 46336, three: 33536, element: 26880, internals: 8192, r3f: 768 };
 
 /* The region scan of bricksIn, forEachBrickIn and brickArraysIn (issue 21) added about

@@ -84,7 +84,7 @@ describe('README commands', () => {
 
   it('npm run size builds the package and reports every subpath within its budget', () => {
     const out = run('size');
-    for (const s of ['stochastic-wall', 'stochastic-wall/render', 'stochastic-wall/three', 'stochastic-wall/element', 'stochastic-wall/glsl (library, gz)']) {
+    for (const s of ['stochastic-wall', 'stochastic-wall/render', 'stochastic-wall/three', 'stochastic-wall/element', 'stochastic-wall/r3f', 'stochastic-wall/glsl (library, gz)']) {
       expect(out).toMatch(new RegExp(`^\\| ${s.replace(/[()/]/g, '\\$&')} \\| \\d+ \\| \\d+ \\| ok \\|$`, 'm'));
     }
     expect(out).not.toContain('OVER BUDGET');

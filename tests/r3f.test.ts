@@ -113,5 +113,7 @@ describe('WallMaterial (stochastic-wall/r3f)', () => {
     expect(n.wallOptions).toEqual({ maxLine: 4 });
     expect(n).toBeInstanceOf(WallNodeMaterial);
     expect(() => wallElementClass(THREE.MeshStandardMaterial as never)).toThrow(new TypeError('wallElementClass takes a wall material class (WallMaterial, WallNodeMaterial, wallMaterialClass(Base)), got the class MeshStandardMaterial'));
+    expect(() => wallElementClass(null as never)).toThrow(new TypeError('wallElementClass takes a wall material class (WallMaterial, WallNodeMaterial, wallMaterialClass(Base)), got null'));
+    expect(() => wallElementClass({ prototype: {} } as never)).toThrow(/got a value of type object$/);
   });
 });

@@ -4,6 +4,7 @@
 // none it declares). So each wall option is an accessor: reading it gives the value in
 // force, assigning it goes through setWall (new uniforms; a recompile only where the
 // defines change). Nothing of React is imported: the element is a three.js class.
+//
 // Only types from the rest of the package: what runs here imports nothing of it but
 // stochastic-wall/three's class, by name (src/r3f.ts), so that the other subpaths' code
 // is split into chunks as it was.
@@ -62,7 +63,8 @@ const elements = new WeakMap<WallClass, WallClass>();
  */
 export function wallElementClass<C extends WallClass>(Wall: C): WallElementClass<C> {
   if (typeof Wall !== 'function' || !('setWall' in Wall.prototype)) {
-    throw new TypeError(`wallElementClass takes a wall material class (WallMaterial, WallNodeMaterial, wallMaterialClass(Base)), got ${typeof Wall === 'function' ? `the class ${(Wall as { name: string }).name || '(anonymous)'}` : String(Wall)}`);
+    const got = typeof Wall === 'function' ? `the class ${(Wall as { name: string }).name || '(anonymous)'}` : Wall === null ? 'null' : `a value of type ${typeof Wall}`;
+    throw new TypeError(`wallElementClass takes a wall material class (WallMaterial, WallNodeMaterial, wallMaterialClass(Base)), got ${got}`);
   }
   let Element = elements.get(Wall);
   if (!Element) {
