@@ -302,6 +302,10 @@ describe('createWallPath refuses what it cannot build, naming the argument', () 
     [[[0, 0], [4, 0], [4, 4], [0, 0]], { ...ok, closed: true }, 'a closed path joins its last point to its first'],
     [[[0, 0], [4, 0], [0, 0.2]], ok, 'the path turns by 177 degrees at path[1]'],
     [[[0, 0], [0.3, 0], [0.3, 4]], { height: 3, thickness: 1 }, 'too short for a wall 1 thick'],
+    // A figure of eight, a path that comes back alongside itself closer than its thickness, and a closed one that folds over its start.
+    [[[0, 0], [4, 4], [4, 0], [0, 4]], ok, 'the path runs into itself: the wall along the segment from path[0] overlaps the wall along the segment from path[2] (a wall 0.5 thick)'],
+    [[[0, 0], [6, 0], [6, 0.6], [1, 0.4]], ok, 'the wall along the segment from path[0] overlaps the wall along the segment from path[2]'],
+    [[[0, 0], [6, 0], [0, 4], [6, 4]], { ...ok, closed: true }, 'the path runs into itself: the wall along the segment from path[1] overlaps the wall along the segment from path[3]'],
     [[[0, 0], [4, 0]], { height: 0, thickness: 0.5 }, 'height must be a number in (0, 1000]'],
     [[[0, 0], [4, 0]], { ...ok, top: 'round' }, "top must be 'coping' or 'flat'"],
     [[[0, 0], [4, 0]], { ...ok, openings: [{ at: 2, width: 1, top: 3 }] }, "openings[0].top must be a number in (0, 3) (above its bottom, below the wall's top)"],

@@ -10,6 +10,7 @@
  */
 import { createWall, wallOptions, type Wall, type WallOptions } from '../core/wall.js';
 import { createTileableWall, type TileableWall } from '../tileable/wall.js';
+import { PERIOD_MAX } from '../tileable/period.js';
 import { door, windowOpening, type JambOptions, type LintelOptions, type SillOptions } from '../core/frame.js';
 import { checkMinPiece, type OpeningOptions } from '../core/opening.js';
 import { shadingOption, type PresetName, type ShadingChanges } from '../core/shading.js';
@@ -87,7 +88,7 @@ export function createWallPath(points: readonly (readonly [number, number])[], o
   if (closed) {
     // A whole, even number of cells round (the tileable wall's period), each face and the coping stretched to it.
     period = 2 * Math.max(2, Math.round((total * along) / 2));
-    if (period > 4096) throw new RangeError(`a closed path's length must be at most 4096 cells round (the tileable wall's longest period), got ${total} units at ${along} cells per unit (${period} cells): lower scale or shorten the path`);
+    if (period > PERIOD_MAX) throw new RangeError(`a closed path's length must be at most ${PERIOD_MAX} cells round (the tileable wall's longest period), got ${total} units at ${along} cells per unit (${period} cells): lower scale or shorten the path`);
   }
   const H = height * up, T = thickness * up;
   const bands = [0, H + GAP, 2 * H + 2 * GAP] as const;
@@ -100,7 +101,7 @@ export function createWallPath(points: readonly (readonly [number, number])[], o
   const holes = checkHoles(o.openings, frame0, height);
   // Both faces' bands, the coping's, and a hole row over each.
   const rows = 2 * H + T + 3 * GAP;
-  if (closed && rows > 4096) throw new RangeError(`a closed path's wall must be at most 4096 cells up in all (both faces, the coping and a row over each: 2 x height x scale + thickness x scale + 3), got ${rows}: lower scale or height`);
+  if (closed && rows > PERIOD_MAX) throw new RangeError(`a closed path's wall must be at most ${PERIOD_MAX} cells up in all (both faces, the coping and a row over each: 2 x height x scale + thickness x scale + 3), got ${rows}: lower scale or height`);
   const list = bandHoles(frame0, H, T, closed ? period : 0);
   // Each opening's frame laid into both leaves, over the bands' holes.
   (o.openings ?? []).forEach((given, k) => {
@@ -178,7 +179,72 @@ function segments(pts: readonly (readonly [number, number])[], closed: boolean, 
       if (!(length[i]! + sign * (thickness / 2) * (s1 - s0) > 1e-6)) throw new RangeError(`the segment from path[${i}] is too short for a wall ${thickness} thick: its ${sign < 0 ? 'right' : 'left'} face vanishes between the mitred corners; thin the wall or lengthen the segment`);
     }
   }
+  uncrossed(pts, closed, thickness, mitre);
   return { dir, normal, length, before, mitre };
+}
+
+/**
+ * Refuses a path whose wall runs into itself: the footprint of each segment, the convex
+ * quadrilateral between its faces' mitred corners, may touch only its neighbours'. (Two
+ * segments close along the centre line, as round a tower of many, are kept apart by the
+ * quads between them.) Candidates from a grid, then the separating axis test.
+ */
+function uncrossed(pts: readonly (readonly [number, number])[], closed: boolean, thickness: number, mitre: readonly (readonly [number, number])[]): void {
+  const n = closed ? pts.length : pts.length - 1;
+  const corner = (i: number, sign: number): [number, number] => {
+    const p = pts[i % pts.length]!, m = mitre[i % pts.length]!;
+    return [p[0] + sign * (thickness / 2) * m[0], p[1] + sign * (thickness / 2) * m[1]];
+  };
+  const quads = Array.from({ length: n }, (_, i) => [corner(i, -1), corner(i + 1, -1), corner(i + 1, 1), corner(i, 1)]);
+  const box = quads.map((q) => [Math.min(...q.map((c) => c[0])), Math.max(...q.map((c) => c[0])), Math.min(...q.map((c) => c[1])), Math.max(...q.map((c) => c[1]))] as const);
+  // A grid of cells about a segment's size: each quad is met only by those in its cells.
+  const sizes = box.map((q) => Math.max(q[1] - q[0], q[3] - q[2])).sort((x, y) => x - y);
+  const cell = Math.max(thickness, sizes[sizes.length >> 1]!);
+  const grid = new Map<string, number[]>();
+  // Overlap deeper than this (metres) is a crossing; touching, and rounding, are not.
+  const EPS = 1e-6 * Math.max(1, thickness);
+  const adjacent = (i: number, j: number) => Math.abs(i - j) === 1 || (closed && Math.abs(i - j) === n - 1);
+  for (let i = 0; i < n; i++) {
+    const [x0, x1, z0, z1] = box[i]!;
+    const met = new Set<number>();
+    for (let cx = Math.floor(x0 / cell); cx <= Math.floor(x1 / cell); cx++) {
+      for (let cz = Math.floor(z0 / cell); cz <= Math.floor(z1 / cell); cz++) {
+        const key = `${cx},${cz}`;
+        const there = grid.get(key);
+        for (const j of there ?? []) met.add(j);
+        if (there) there.push(i);
+        else grid.set(key, [i]);
+      }
+    }
+    for (const j of met) {
+      if (adjacent(i, j) || box[j]![0] >= x1 - EPS || x0 >= box[j]![1] - EPS || box[j]![2] >= z1 - EPS || z0 >= box[j]![3] - EPS) continue;
+      if (overlap(quads[i]!, quads[j]!, EPS)) throw new RangeError(`the path runs into itself: the wall along the segment from path[${j}] overlaps the wall along the segment from path[${i}] (a wall ${thickness} thick); keep them apart`);
+    }
+  }
+}
+
+/** True when convex polygons `p` and `q` overlap by more than `eps` across every axis of their edges. */
+function overlap(p: readonly (readonly [number, number])[], q: readonly (readonly [number, number])[], eps: number): boolean {
+  for (const poly of [p, q]) {
+    for (let k = 0; k < poly.length; k++) {
+      const a = poly[k]!, b = poly[(k + 1) % poly.length]!;
+      const ax = a[1] - b[1], az = b[0] - a[0], l = Math.hypot(ax, az);
+      if (!(l > 0)) continue;
+      let p0 = Infinity, p1 = -Infinity, q0 = Infinity, q1 = -Infinity;
+      for (const c of p) {
+        const t = (c[0] * ax + c[1] * az) / l;
+        p0 = Math.min(p0, t);
+        p1 = Math.max(p1, t);
+      }
+      for (const c of q) {
+        const t = (c[0] * ax + c[1] * az) / l;
+        q0 = Math.min(q0, t);
+        q1 = Math.max(q1, t);
+      }
+      if (Math.min(p1, q1) - Math.max(p0, q0) <= eps) return false;
+    }
+  }
+  return true;
 }
 
 /** Leaf `sign`'s face: its corners, its segments' lengths, and its cells along (stretched to `period` round where closed). */
