@@ -16,7 +16,7 @@ export default defineConfig({
   resolve: {
     alias: [
       { find: /^stochastic-wall$/, replacement: `${src}index.ts` },
-      { find: /^stochastic-wall\/(internals|glsl|wgsl|render|three|tsl|element|r3f)$/, replacement: `${src}$1.ts` },
+      { find: /^stochastic-wall\/(internals|glsl|wgsl|render|three|tsl|element|r3f|babylon)$/, replacement: `${src}$1.ts` },
     ],
   },
 });

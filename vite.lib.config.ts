@@ -7,7 +7,7 @@ import { defineConfig } from 'vite';
 import { glslWithoutComments } from './scripts/vite-glsl.js';
 
 /** The package's subpaths, by entry name: '.' is index. */
-export const ENTRIES = ['index', 'internals', 'glsl', 'wgsl', 'render', 'three', 'tsl', 'element', 'r3f'] as const;
+export const ENTRIES = ['index', 'internals', 'glsl', 'wgsl', 'render', 'three', 'tsl', 'element', 'r3f', 'babylon'] as const;
 
 export default defineConfig({
   plugins: [glslWithoutComments()],
@@ -25,7 +25,7 @@ export default defineConfig({
       formats: ['es'],
     },
     rollupOptions: {
-      external: ['twgl.js', 'three', /^three\//, 'react', 'react-dom', /^@react-three\//, /^stochastic-wall\//],
+      external: ['twgl.js', 'three', /^three\//, 'react', 'react-dom', /^@react-three\//, /^@babylonjs\//, /^stochastic-wall\//],
       output: { chunkFileNames: 'chunks/[name]-[hash].js' },
     },
   },

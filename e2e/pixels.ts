@@ -26,3 +26,13 @@ export function distinctColours(rgba: Uint8Array): number {
   for (let k = 0; k < rgba.length; k += 4) seen.add((rgba[k]! << 16) | (rgba[k + 1]! << 8) | rgba[k + 2]!);
   return seen.size;
 }
+
+/** What a page's canvas shows (a screenshot, two frames after it started): its distinct colours, and the share and mean grey of the pixels `drawn` says are not background. */
+export async function canvasCoverage(page: Page, drawn: (r: number, g: number, b: number) => boolean): Promise<{ distinct: number; share: number; mean: number }> {
+  await page.evaluate(() => new Promise((done) => requestAnimationFrame(() => requestAnimationFrame(done))));
+  await page.waitForTimeout(1000);
+  const { data } = await pngPixels(page, (await page.locator('canvas').screenshot()).toString('base64'));
+  let n = 0, sum = 0;
+  for (let k = 0; k < data.length; k += 4) if (drawn(data[k]!, data[k + 1]!, data[k + 2]!)) (n++, (sum += (data[k]! + data[k + 1]! + data[k + 2]!) / 3));
+  return { distinct: distinctColours(data), share: n / (data.length / 4), mean: sum / n };
+}

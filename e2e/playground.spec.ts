@@ -71,7 +71,7 @@ const param = (page: Page, name: string) => new URL(page.url()).searchParams.get
 test('loads with no console errors and draws a non-blank wall; every control has a label in words, and a description ending with its API name', async ({ page }) => {
   const errors = await open(page);
   expect(distinct(await settled(page))).toBeGreaterThan(200);
-  for (const [name, href] of [['three.js', '/examples/three/'], ['a courtyard', '/examples/courtyard/'], ['react-three-fiber', '/examples/r3f/'], ['<stochastic-wall>', '/examples/element/'], ['WebGL2, no engine', '/examples/webgl2/'], ['WebGPU, no engine', '/examples/webgpu/']]) {
+  for (const [name, href] of [['three.js', '/examples/three/'], ['a courtyard', '/examples/courtyard/'], ['react-three-fiber', '/examples/r3f/'], ['Babylon.js', '/examples/babylon/'], ['<stochastic-wall>', '/examples/element/'], ['WebGL2, no engine', '/examples/webgl2/'], ['WebGPU, no engine', '/examples/webgpu/']]) {
     await expect(page.getByRole('link', { name: name! })).toHaveAttribute('href', href!);
   }
   for (const name of ['seed', 'colors', 'maxLine', 'view', 'samples', 'tileable', 'x', 'y', 'scale', 'preset', ...SHADING_FIELDS.filter((f) => f.name !== 'palette').map((f) => f.name), 'palette 1 color', 'palette 1 weight']) {

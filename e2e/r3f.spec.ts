@@ -6,7 +6,7 @@ import { test, expect, type Page } from '@playwright/test';
 import { readFileSync } from 'node:fs';
 import { open } from './open.js';
 import { bundleCode, routePage } from './bundle.js';
-import { distinctColours, pngPixels } from './pixels.js';
+import { canvasCoverage, distinctColours, pngPixels } from './pixels.js';
 
 const W = 320, H = 200;
 /** Where the pointer goes: on the wall, left of the middle. */
@@ -130,17 +130,9 @@ test("README's react-three-fiber example, pasted as the main.tsx of a new app, d
   const script = await bundleCode(/```tsx r3f\n([\s\S]*?)```/.exec(readme)![1]!, 'node_modules/three/build/three.module.js', 'tsx');
   await routePage(page, '/readme-r3f/index.html', script);
   const errors = await open(page, '/readme-r3f/index.html', () => (document.querySelector('canvas')?.height ?? 0) > 100);
-  // The wall's material is a wall material, drawn: the canvas (a screenshot: it keeps no drawing buffer) in many colours.
-  await page.evaluate(() => new Promise((done) => requestAnimationFrame(() => requestAnimationFrame(done))));
-  await page.waitForTimeout(1000);
-  const { data } = await pngPixels(page, (await page.locator('canvas').screenshot()).toString('base64'));
-  // The page's white shows through the canvas where nothing is drawn.
-  let wall = 0, sum = 0;
-  for (let k = 0; k < data.length; k += 4) {
-    const grey = (data[k]! + data[k + 1]! + data[k + 2]!) / 3;
-    if (grey < 250) (wall++, (sum += grey));
-  }
-  const distinct = distinctColours(data), share = wall / (data.length / 4), mean = sum / wall;
+  // The wall's material is a wall material, drawn: the canvas (a screenshot: it keeps no
+  // drawing buffer) in many colours; the page's white shows through where nothing is drawn.
+  const { distinct, share, mean } = await canvasCoverage(page, (r, g, b) => (r + g + b) / 3 < 250);
   console.log(`README r3f example: ${distinct} colours, the wall on ${(100 * share).toFixed(0)} % of the canvas, mean ${mean.toFixed(1)} there`);
   expect(distinct).toBeGreaterThan(1000);
   expect(share).toBeGreaterThan(0.5);

@@ -172,6 +172,18 @@ try {
     await ui.close();
     console.log(`r3f.png (${((performance.now() - t0) / 1000).toFixed(1)} s)`);
   }
+  if (!only || only.includes('babylon')) {
+    // examples/babylon: the wall as a Babylon.js material plugin, on StandardMaterial and PBRMaterial.
+    const t0 = performance.now();
+    const ui = await browser.newPage({ viewport: { width: 480, height: 300 } });
+    ui.on('pageerror', (e) => console.error(e));
+    await ui.goto(server.origin + '/examples/babylon/?still');
+    await ui.waitForFunction(() => (window as unknown as { example?: { ready: boolean } }).example?.ready, undefined, { timeout: 120_000 });
+    const url: string = await ui.evaluate(() => (window as any).example.picture(960, 600));
+    writeFileSync(join(out, 'babylon.png'), Buffer.from(url.slice(url.indexOf(',') + 1), 'base64'));
+    await ui.close();
+    console.log(`babylon.png (${((performance.now() - t0) / 1000).toFixed(1)} s)`);
+  }
   if (!only || only.includes('playground')) {
     // The playground itself, as README shows it: 4 samples, a brick inspected, the line histogram.
     const t0 = performance.now();
@@ -341,6 +353,12 @@ try {
       `![examples/r3f: a cobblestone ground and a castle wall in JSX, the brick under the pointer outlined](${basename(out)}/r3f.png)`,
       '',
       "examples/r3f at 960 x 600: `<wallMaterial {...look} />` on a ground and a wall in react-three-fiber's JSX (`extend({ WallMaterial })` from `stochastic-wall/r3f`), the brick under the pointer named by the core (`wallWorldPoint`, `brickAt`) and outlined. The browser test draws the same scene with `stochastic-wall/three` and finds no pixel different. docs/R3F.md.",
+      '',
+      '## A wall in Babylon.js',
+      '',
+      `![examples/babylon: a cobblestone ground, two castle walls with a door, a flagstone box, lit by a sun with shadows](${basename(out)}/babylon.png)`,
+      '',
+      "examples/babylon at 960 x 600, on Babylon.js's WebGL2 Engine: `wallMaterialPlugin` on a PBRMaterial ground (cobblestone), two StandardMaterial walls meeting at a corner (`mapping: 'world'`, the back one laid around a door, its hole discarded) and a PBRMaterial box in triplanar, under a sun with a shadow generator and a hemispheric sky. The browser test finds the plugin's views equal to stochastic-wall/three's for every preset, on both materials. docs/BABYLON.md.",
       '',
       '## The playground',
       '',

@@ -11,8 +11,8 @@ import { BUDGETS, WALL_ALONE } from './budgets.js';
 
 if (!existsSync(join(root, 'dist', 'index.js'))) throw new Error('no dist/: run npm run build first');
 const rows: [string, number, number][] = [];
-for (const entry of ['index', 'internals', 'render', 'three', 'tsl', 'element', 'r3f']) {
-  const out = await build({ entryPoints: [join(root, 'dist', `${entry}.js`)], bundle: true, minify: true, format: 'esm', write: false, external: ['twgl.js', 'three', 'react', '@react-three/fiber', 'stochastic-wall/*'], logLevel: 'silent' });
+for (const entry of ['index', 'internals', 'render', 'three', 'tsl', 'element', 'r3f', 'babylon']) {
+  const out = await build({ entryPoints: [join(root, 'dist', `${entry}.js`)], bundle: true, minify: true, format: 'esm', write: false, external: ['twgl.js', 'three', 'react', '@react-three/fiber', '@babylonjs/*', 'stochastic-wall/*'], logLevel: 'silent' });
   rows.push([entry, gzipSync(out.outputFiles[0]!.contents, { level: 9 }).length, BUDGETS[entry]!]);
 }
 // createWall alone, as a bundler tree-shakes it (tests/package.test.ts measures the same from the packed tarball).

@@ -18,6 +18,7 @@ const LAYERS: Readonly<Record<string, number>> = {
   render: 4, // the twgl.js renderer
   three: 4, // three.js WebGLRenderer materials and bake
   tsl: 5, // three.js WebGPURenderer: node materials and bake
+  babylon: 4, // Babylon.js: the material plugin (GLSL, WebGL2 Engine)
   r3f: 6, // react-three-fiber: the material classes as elements (React imported by types only)
   playground: 6, // the Vite app
 };

@@ -38,7 +38,7 @@ describe('npm package', () => {
       sh('npm', ['pack', '--silent', '--pack-destination', dir], copy);
       const tarball = readdirSync(dir).find((f) => f.endsWith('.tgz'))!;
       const files = sh('tar', ['-tzf', join(dir, tarball)], dir).split('\n').filter(Boolean);
-      for (const f of ['index', 'internals', 'glsl', 'wgsl', 'render', 'three', 'tsl', 'element', 'r3f']) for (const ext of ['js', 'd.ts']) expect(files).toContain(`package/dist/${f}.${ext}`);
+      for (const f of ['index', 'internals', 'glsl', 'wgsl', 'render', 'three', 'tsl', 'element', 'r3f', 'babylon']) for (const ext of ['js', 'd.ts']) expect(files).toContain(`package/dist/${f}.${ext}`);
       for (const f of ['dist/shaders/tiling.glsl', 'dist/shaders/constants.glsl', 'dist/stochastic-wall.glsl', 'dist/shaders/tiling.wgsl', 'dist/shaders/constants.wgsl', 'dist/stochastic-wall.wgsl', 'dist/three.js.map', 'README.md', 'LICENSE']) expect(files).toContain(`package/${f}`);
       expect(files.filter((f) => /^package\/(src|tests|e2e|bench|node_modules|shaders)\//.test(f))).toEqual([]);
 
@@ -188,6 +188,18 @@ export { n, s };
       })();
       expect(refused).toMatch(/r3f-refused\.tsx\(4,\d+\): error TS2322: Type 'string' is not assignable to type '[^'\n]*number/);
       expect(refused).toMatch(/r3f-refused\.tsx\(5,\d+\): error TS2322: Type '\{ colours: number; \}' is not assignable/);
+
+      // Babylon.js: only /babylon imports it; with @babylonjs/core installed it loads in Node,
+      // and README's example type-checks as pasted (the browser test runs it).
+      const unpacked = join(app, 'node_modules', 'stochastic-wall', 'dist');
+      const importers = readdirSync(unpacked, { recursive: true }).map(String).filter((f) => f.endsWith('.js') && readFileSync(join(unpacked, f), 'utf8').includes('@babylonjs/'));
+      expect(importers).toEqual(['babylon.js']);
+      sh('npm', ['install', '--silent', '--prefer-offline', '--no-audit', '--no-fund', `@babylonjs/core@${dev['@babylonjs/core']}`], app);
+      writeFileSync(join(app, 'babylon.mjs'), "console.log(JSON.stringify(Object.keys(await import('stochastic-wall/babylon')).sort()));");
+      expect(JSON.parse(sh('node', ['babylon.mjs'], app))).toEqual(['WALL_PLUGIN_NAME', 'WallMaterialPlugin', 'wallColliders', 'wallMaterialPlugin', 'wallPhysicsShape', 'wallPickPoint', 'wallWorldColliders']);
+      writeFileSync(join(app, 'babylon-example.ts'), `${readmeBlock('babylon')}\nexport {};\n`);
+      // (skipLibCheck, as Vite's app templates set it: Babylon's declarations are its own to check.)
+      sh(join(root, 'node_modules/.bin/tsc'), ['--noEmit', '--strict', '--module', 'nodenext', '--moduleResolution', 'nodenext', '--target', 'es2022', '--lib', 'es2022,dom', '--types', '@webgpu/types', '--skipLibCheck', 'babylon-example.ts'], app);
 
       // The README example, type-checked against the package and run.
       const { code, expected } = readmeExample();

@@ -1,6 +1,7 @@
 // The GLSL the three.js materials add to three's shaders: where the wall lies on the mesh
 // (WALL_MAPPING: 0 uv, 1 world, 2 triplanar; docs/THREE.md) and its surface there.
 import { library } from '../library/glsl.js';
+import { WALL_FRAGMENT } from '../materials/fragment.js';
 
 /** Splices `add` after `anchor` in `source`; throws when three's shader lacks it. */
 export function after(source: string, anchor: string, add: string): string {
@@ -72,120 +73,6 @@ uniform int wallOpeningMask;
 #endif
 ${library}
 uniform vec4 wallShading[WALL_SHADING_SLOTS];
-// Projection k (along x, y, z) of a world point p, in world units, its sign taken from
-// the normal n so that every face reads the wall unmirrored from outside.
-vec2 wallProject(int k, vec3 p, vec3 n) {
-  if (k == 0) return vec2(n.x < 0.0 ? p.z : -p.z, p.y);
-  if (k == 1) return vec2(p.x, n.y < 0.0 ? p.z : -p.z);
-  return vec2(n.z < 0.0 ? -p.x : p.x, p.y);
-}
-// Where this fragment lies on the wall: for each projection drawn (one for 'uv' and
-// 'world', up to three for 'triplanar'), the wall point in cell heights, its screen
-// derivatives and its weight. WALL_PROJECTIONS, the most drawn, is 1 unless triplanar,
-// and then the callers draw that one projection as straight code, not as a weighted sum
-// over a loop: measured on SwiftShader, the loop of one made the uv mapping's frame about
-// 25% slower (three.js bench, wallMaterial against the same scene before the mappings).
-#if WALL_MAPPING == 2
-#define WALL_PROJECTIONS 3
-#else
-#define WALL_PROJECTIONS 1
-#endif
-struct WallProjections {
-  int count;
-  vec2 st[WALL_PROJECTIONS], dx[WALL_PROJECTIONS], dy[WALL_PROJECTIONS];
-  float weight[WALL_PROJECTIONS];
-};
-// The derivatives are taken first, outside any branch: they are undefined in non-uniform
-// control flow (an error in WGSL). World mappings project the world position's
-// derivatives rather than differentiate the projection: no seam where it changes.
-WallProjections wallProjections() {
-  WallProjections r;
-  r.count = 1;
-  r.weight[0] = 1.0;
-#if WALL_MAPPING == 0
-  r.st[0] = vWallUv * wallScale; r.dx[0] = dFdx(r.st[0]); r.dy[0] = dFdy(r.st[0]);
-#else
-  vec3 n = normalize(vWallNormal), q = vWallWorld, qx = dFdx(q), qy = dFdy(q);
-#if WALL_MAPPING == 1
-  // The axis nearest the normal.
-  vec3 a = abs(n);
-  int k = a.x >= a.y && a.x >= a.z ? 0 : a.y >= a.z ? 1 : 2;
-  r.st[0] = wallProject(k, q, n) * wallScale; r.dx[0] = wallProject(k, qx, n) * wallScale; r.dy[0] = wallProject(k, qy, n) * wallScale;
-#else
-  // The normal's components to the power sharpness, those under 2% of the sum dropped,
-  // so that the loops below run over the projections that weigh, not over branches (a
-  // rasteriser that runs both sides of every branch then pays only for those).
-  vec3 w = pow(abs(n), vec3(wallSharpness));
-  w *= step(0.02 * (w.x + w.y + w.z), w);
-  w /= w.x + w.y + w.z;
-  r.count = 0;
-  for (int k = 0; k < 3; k++) {
-    if (w[k] > 0.0) {
-      r.st[r.count] = wallProject(k, q, n) * wallScale; r.dx[r.count] = wallProject(k, qx, n) * wallScale; r.dy[r.count] = wallProject(k, qy, n) * wallScale;
-      r.weight[r.count] = w[k];
-      r.count++;
-    }
-  }
-#endif
-#endif
-  return r;
-}
-// The wall's origin at this fragment (an instance's offset added: integers, exact) and the
-// scale from cell heights to cells (a cell is aspect heights wide).
+// The wall's origin at this fragment: an instance's offset added (integers, exact).
 vec2 wallFragmentOrigin() { return wallOrigin + vWallInstance; }
-vec2 wallCells(WallShading s) { return vec2(1.0 / s.aspect, 1.0); }
-// What a fragment draws: the surface (the projections' surfaces blended by weight) and,
-// for each projection, the relief's slope (d height / d wall coordinates, as the normal sees it).
-struct WallFragment {
-  WallSurface surface;
-  WallProjections at;
-  vec2 slope[WALL_PROJECTIONS];
-};
-WallFragment wallFragment() {
-  WallShading s = wallShadingFromSlots(wallShading);
-  WallParams p = WallParams(wallParams.x, wallParams.y, wallParams.z);
-  vec2 origin = wallFragmentOrigin(), cells = wallCells(s);
-  WallFragment f;
-  f.at = wallProjections();
-#if WALL_PROJECTIONS == 1
-  f.surface = wallSurfaceOver(origin, f.at.st[0] * cells, f.at.dx[0] * cells, f.at.dy[0] * cells, WALL_SAMPLES, p, s);
-  f.slope[0] = -f.surface.normal.xy / f.surface.normal.z;
-#else
-  f.surface = WallSurface(vec3(0.0), 0.0, vec3(0.0), 0.0, vec3(0.0), 0.0, 0.0, 0.0);
-  for (int i = 0; i < f.at.count; i++) {
-    WallSurface o = wallSurfaceOver(origin, f.at.st[i] * cells, f.at.dx[i] * cells, f.at.dy[i] * cells, WALL_SAMPLES, p, s);
-    float t = f.at.weight[i];
-    f.surface.albedo += t * o.albedo; f.surface.height += t * o.height; f.surface.normal += t * o.normal;
-    f.surface.roughness += t * o.roughness; f.surface.emission += t * o.emission; f.surface.stone += t * o.stone;
-    f.surface.occlusion += t * o.occlusion; f.surface.normalLength += t * o.normalLength;
-    f.slope[i] = -o.normal.xy / o.normal.z;
-  }
-#endif
-  return f;
-}
-// Whether this fragment lies in a hole of the openings (docs/OPENINGS.md): decided at the
-// fragment's centre, where the projection that weighs most puts it, as the core's brickAt
-// there says. The material discards it last, after every derivative has been taken.
-bool wallInHole(WallProjections at) {
-#ifdef WALL_OPENINGS
-  int k = 0;
-  for (int i = 1; i < at.count; i++) k = at.weight[i] > at.weight[k] ? i : k;
-  WallShading s = wallShadingFromSlots(wallShading);
-  return wallBrickAt(wallFragmentOrigin(), at.st[k] * wallCells(s), WallParams(wallParams.x, wallParams.y, wallParams.z)).kind == 1.0;
-#else
-  return false;
-#endif
-}
-// The mesh's normal (view space) tilted by each projection's relief (wallTiltNormal),
-// blended by weight; the view position's derivatives taken in uniform control flow.
-vec3 wallPerturb(vec3 normal, vec3 viewPosition, WallFragment f) {
-  vec3 q0 = dFdx(viewPosition), q1 = dFdy(viewPosition);
-#if WALL_PROJECTIONS == 1
-  return wallTiltNormal(normal, q0, q1, f.at.dx[0], f.at.dy[0], f.slope[0]);
-#else
-  vec3 sum = vec3(0.0);
-  for (int i = 0; i < f.at.count; i++) sum += f.at.weight[i] * wallTiltNormal(normal, q0, q1, f.at.dx[i], f.at.dy[i], f.slope[i]);
-  return normalize(sum);
-#endif
-}
-`;
+${WALL_FRAGMENT}`;

@@ -327,16 +327,8 @@ export function wallShaderMaterial(options?: WallMaterialOptions & { view?: Wall
   const { view = 'shaded', ...wall } = checkOptions('wallShaderMaterial', options, [...KNOWN, 'view']);
   if (!VIEWS.includes(view)) throw new RangeError(`view must be one of ${VIEWS.join(', ')}, got ${formatValue(view)}`);
   const material = unlitWallMaterial(materialSettings('wallShaderMaterial', wall, materialTileable), { WALL_VIEW: VIEWS.indexOf(view) }, `
-  WallShading s = wallShadingFromSlots(wallShading);
-  WallParams p = WallParams(wallParams.x, wallParams.y, wallParams.z);
-  vec2 origin = wallFragmentOrigin(), cells = wallCells(s);
   WallProjections at = wallProjections();
-#if WALL_PROJECTIONS == 1
-  vec3 colour = wallViewOver(WALL_VIEW, origin, at.st[0] * cells, at.dx[0] * cells, at.dy[0] * cells, WALL_SAMPLES, p, s);
-#else
-  vec3 colour = vec3(0.0);
-  for (int i = 0; i < at.count; i++) colour += at.weight[i] * wallViewOver(WALL_VIEW, origin, at.st[i] * cells, at.dx[i] * cells, at.dy[i] * cells, WALL_SAMPLES, p, s);
-#endif
+  vec3 colour = wallViewHere(WALL_VIEW, at);
   gl_FragColor = vec4(colour, 1.0);
   if (wallInHole(at)) discard;`);
   sayWhenOnWebGPU(material, 'wallShaderMaterial', 'black', 'wallNodeViewMaterial');

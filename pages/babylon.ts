@@ -1,0 +1,186 @@
+// Babylon.js harness: the wall plugin on a plane that fills an orthographic view, so that
+// pixel (px, py) shows uv ((px + 0.5) / size, (py + 0.5) / size) and the world point twice
+// that less 1, compared with the core;
+// on StandardMaterial and PBRMaterial, left- and right-handed.
+import { Engine } from '@babylonjs/core/Engines/engine.js';
+import { Scene } from '@babylonjs/core/scene.js';
+import { FreeCamera } from '@babylonjs/core/Cameras/freeCamera.js';
+import { Camera } from '@babylonjs/core/Cameras/camera.js';
+import { Vector3, Color4 } from '@babylonjs/core/Maths/math.js';
+import { MeshBuilder } from '@babylonjs/core/Meshes/meshBuilder.js';
+import { StandardMaterial } from '@babylonjs/core/Materials/standardMaterial.js';
+import { PBRMaterial } from '@babylonjs/core/Materials/PBR/pbrMaterial.js';
+// Scene.pick needs the ray module (a side effect).
+import '@babylonjs/core/Culling/ray.js';
+import { DirectionalLight } from '@babylonjs/core/Lights/directionalLight.js';
+import { Color3 } from '@babylonjs/core/Maths/math.color.js';
+import * as THREE from 'three';
+import { createWall, door, windowOpening } from 'stochastic-wall';
+import { wallMaterial, wallPoint, wallShaderMaterial, wallWorldPoint } from 'stochastic-wall/three';
+import { wallMaterialPlugin, wallPickPoint, type WallPluginOptions, type WallView } from 'stochastic-wall/babylon';
+
+const SIZE = 64;
+const canvas = document.createElement('canvas');
+canvas.width = canvas.height = SIZE;
+document.body.append(canvas);
+const engine = new Engine(canvas, false, { preserveDrawingBuffer: true, stencil: false, antialias: false });
+
+/** The plane's picture with the wall of `options` on a `kind` material (lit by a white light shining along `light`, or unlit), its RGBA rows from the bottom. */
+async function draw(kind: 'standard' | 'pbr', options: WallPluginOptions, rightHanded: boolean, light: readonly [number, number, number] | null = null, before?: (scene: Scene) => void): Promise<Uint8Array> {
+  const scene = new Scene(engine);
+  scene.useRightHandedSystem = rightHanded;
+  scene.clearColor = new Color4(0, 0, 0, 0);
+  const camera = new FreeCamera('camera', new Vector3(0, 0, rightHanded ? 2 : -2), scene);
+  camera.setTarget(Vector3.Zero());
+  camera.mode = Camera.ORTHOGRAPHIC_CAMERA;
+  camera.orthoLeft = -1; camera.orthoRight = 1; camera.orthoTop = 1; camera.orthoBottom = -1;
+  camera.minZ = 0.1; camera.maxZ = 10;
+  // A plane facing the camera: uv (0, 0) at the bottom left of the view.
+  const plane = MeshBuilder.CreatePlane('wall', { size: 2 }, scene);
+  // Right-handed, the camera looks down -z: the plane turned to face it, and mirrored back so that uv (0, 0) stays at the bottom left.
+  if (rightHanded) plane.scaling.z = -1;
+  const material = kind === 'pbr' ? new PBRMaterial('m', scene) : new StandardMaterial('m', scene);
+  if (light) {
+    // A white light shining along `light`; no specular (three's Lambert has none).
+    new DirectionalLight('sun', new Vector3(...light), scene);
+    if (material instanceof StandardMaterial) material.specularColor = Color3.Black();
+  }
+  wallMaterialPlugin(material, options);
+  plane.material = material;
+  // A shader that does not compile fails the draw with Babylon's message, rather than waiting for ever.
+  const failed = new Promise<never>((_, reject) => (material.onError = (_effect, errors) => reject(new Error(errors))));
+  await Promise.race([scene.whenReadyAsync(), failed]);
+  scene.render();
+  const gl = (engine as unknown as { _gl: WebGL2RenderingContext })._gl;
+  const px = new Uint8Array(SIZE * SIZE * 4);
+  gl.readPixels(0, 0, SIZE, SIZE, gl.RGBA, gl.UNSIGNED_BYTE, px);
+  before?.(scene);
+  scene.dispose();
+  return px;
+}
+
+const byte = (v: number) => Math.round(Math.min(1, Math.max(0, v)) * 255);
+
+/** The 'uv' view against the core's u, v at every pixel centre (holes: alpha 0 where the core says hole). */
+async function uvView(kind: 'standard' | 'pbr', given: WallPluginOptions, rightHanded: boolean, withOpenings: boolean): Promise<{ checked: number; bad: number; holes: number; first: string; picked: number; pickBad: string }> {
+  const plain = createWall({ seed: given.seed, colors: given.colors, maxLine: given.maxLine });
+  const wall = withOpenings ? laid(plain) : plain;
+  const options = { ...given, ...(withOpenings ? { openings: wall } : {}) };
+  /** The core's brick at pixel (x, y)'s centre: its uv, or its world point for the world mappings (the plane spans [-1, 1]^2, read unmirrored from its front). */
+  const expected = (x: number, y: number) => {
+    const u = (x + 0.5) / SIZE, v = (y + 0.5) / SIZE, world = options.mapping === 'world' || options.mapping === 'triplanar';
+    return wall.brickAt(...(world ? wallWorldPoint({ x: 2 * u - 1, y: 2 * v - 1, z: 0 }, { x: 0, y: 0, z: 1 }, options) : wallPoint({ x: u, y: v }, options)));
+  };
+  // Picking too: the brick wallPickPoint names under every 4th pixel's centre (scene.pick counts rows from the top).
+  let picked = 0, pickBad = '';
+  const px = await draw(kind, { ...options, view: 'uv' }, rightHanded, null, (scene) => {
+    for (let y = 1; y < SIZE; y += 4) for (let x = 2; x < SIZE; x += 4) {
+      const at = wallPickPoint(scene.pick(x + 0.5, SIZE - 1 - y + 0.5), options);
+      const want = expected(x, y), got = at && wall.brickAt(...at);
+      picked++;
+      if (!pickBad && (!got || got.kind !== want.kind || (got.kind !== 'hole' && (got.i !== want.i || got.j !== want.j)))) pickBad = `pick at pixel (${x}, ${y}): got ${JSON.stringify(got && { i: got.i, j: got.j, kind: got.kind })}, want ${JSON.stringify({ i: want.i, j: want.j, kind: want.kind })}`;
+    }
+  });
+  let bad = 0, holes = 0, first = '';
+  for (let y = 0; y < SIZE; y++) for (let x = 0; x < SIZE; x++) {
+    const b = expected(x, y);
+    const k = 4 * (y * SIZE + x);
+    const hole = b.kind === 'hole';
+    if (hole) holes++;
+    const ok = hole ? px[k + 3] === 0 : Math.abs(px[k]! - byte(b.u)) <= 1 && Math.abs(px[k + 1]! - byte(b.v)) <= 1 && px[k + 3] === 255;
+    if (!ok) {
+      if (!bad) first = `pixel (${x}, ${y}): got ${px.subarray(k, k + 4).join(', ')} want ${hole ? 'a hole' : `${byte(b.u)}, ${byte(b.v)}`}`;
+      bad++;
+    }
+  }
+  return { checked: SIZE * SIZE, bad, holes, first, picked, pickBad };
+}
+
+/** `w` laid around a door and a window in the plane's cells (its origin [0, 0], scale 8). */
+function laid(w: { seed: number; colors: number; maxLine: number }) {
+  return createWall({ seed: w.seed, colors: w.colors, maxLine: w.maxLine, openings: [...door({ x: 0.5, y: 0, width: 1, height: 5 }), ...windowOpening({ x: 2.25, y: 3, width: 1, height: 2 })] });
+}
+
+const three = new THREE.WebGLRenderer({ antialias: false, preserveDrawingBuffer: true });
+three.setSize(SIZE, SIZE);
+const threeCamera = new THREE.OrthographicCamera(-1, 1, 1, -1, 0.1, 10);
+threeCamera.position.z = 2;
+
+/** The picture of `material` (disposed after) on three's plane of the same view, lit by `light`, its rows from the bottom. */
+function drawThree(material: THREE.Material, light?: THREE.Light): Uint8Array {
+  const scene = new THREE.Scene();
+  scene.add(new THREE.Mesh(new THREE.PlaneGeometry(2, 2), material));
+  if (light) scene.add(light);
+  three.render(scene, threeCamera);
+  const gl = three.getContext();
+  const px = new Uint8Array(SIZE * SIZE * 4);
+  gl.readPixels(0, 0, SIZE, SIZE, gl.RGBA, gl.UNSIGNED_BYTE, px);
+  material.dispose();
+  return px;
+}
+
+/** The largest channel difference of two pictures. */
+function largest(a: Uint8Array, b: Uint8Array): number {
+  let max = 0;
+  for (let k = 0; k < a.length; k++) max = Math.max(max, Math.abs(a[k]! - b[k]!));
+  return max;
+}
+
+/** View `view` of `options` drawn by the plugin (StandardMaterial and PBRMaterial) and by three's wallShaderMaterial: the largest channel difference of each. */
+async function viewPair(options: WallPluginOptions, view: WallView): Promise<{ standard: number; pbr: number }> {
+  const want = drawThree(wallShaderMaterial({ ...options, view }));
+  return { standard: largest(await draw('standard', { ...options, view }, false), want), pbr: largest(await draw('pbr', { ...options, view }, true), want) };
+}
+
+/**
+ * The lit wall of `options` on Babylon's StandardMaterial and on three's
+ * MeshLambertMaterial (stochastic-wall/three), each under one white light from `from`
+ * (three's frame, the plane facing +z; a left-handed Babylon scene has its z the other way).
+ */
+async function litPictures(options: WallPluginOptions, from: readonly [number, number, number], rightHanded: boolean): Promise<[Uint8Array, Uint8Array]> {
+  const a = await draw('standard', options, rightHanded, rightHanded ? [-from[0], -from[1], -from[2]] : [-from[0], -from[1], from[2]]);
+  // Lambert's diffuse is albedo / pi times the irradiance: a light of pi lights a face it meets head-on with its albedo, as Babylon's of 1 does.
+  const light = new THREE.DirectionalLight(0xffffff, Math.PI);
+  light.position.set(...from);
+  return [a, drawThree(wallMaterial({ ...options, baseMaterial: THREE.MeshLambertMaterial }), light)];
+}
+
+/** The pictures' luminance, pixel by pixel. */
+const luminance = (px: Uint8Array) => Float64Array.from({ length: px.length / 4 }, (_, i) => 0.2126 * px[4 * i]! + 0.7152 * px[4 * i + 1]! + 0.0722 * px[4 * i + 2]!);
+
+/** The correlation of two series. */
+function correlation(a: Float64Array, b: Float64Array): number {
+  const mean = (v: Float64Array) => v.reduce((s, x) => s + x, 0) / v.length;
+  const ma = mean(a), mb = mean(b);
+  let ab = 0, aa = 0, bb = 0;
+  for (let i = 0; i < a.length; i++) (ab += (a[i]! - ma) * (b[i]! - mb)), (aa += (a[i]! - ma) ** 2), (bb += (b[i]! - mb) ** 2);
+  return ab / Math.sqrt(aa * bb);
+}
+
+/**
+ * Babylon's lit wall against three's: under a light along the view, the largest and the
+ * mean channel difference and the share of pixels over 8 levels; and the correlation of
+ * what the relief does in each, the picture lit from the left less the picture lit from
+ * the right (near 1 when the relief tilts the same way in both, near -1 were it inverted).
+ */
+async function litPair(options: WallPluginOptions, rightHanded: boolean): Promise<{ max: number; mean: number; over8: number; relief: number }> {
+  const [a, b] = await litPictures(options, [0, 0, 1], rightHanded);
+  let max = 0, sum = 0, over8 = 0;
+  for (let k = 0; k < a.length; k += 4) {
+    const d = Math.max(Math.abs(a[k]! - b[k]!), Math.abs(a[k + 1]! - b[k + 1]!), Math.abs(a[k + 2]! - b[k + 2]!));
+    max = Math.max(max, d);
+    sum += d;
+    if (d > 8) over8++;
+  }
+  const [la, lb] = (await litPictures(options, [-1, 0.4, 1], rightHanded)).map(luminance);
+  const [ra, rb] = (await litPictures(options, [1, -0.4, 1], rightHanded)).map(luminance);
+  const relief = correlation(la!.map((v, i) => v - ra![i]!), lb!.map((v, i) => v - rb![i]!));
+  return { max, mean: sum / (a.length / 4), over8: over8 / (a.length / 4), relief };
+}
+
+declare global {
+  interface Window {
+    babylonTest: { ready: boolean; uvView: typeof uvView; viewPair: typeof viewPair; litPair: typeof litPair };
+  }
+}
+window.babylonTest = { ready: true, uvView, viewPair, litPair };

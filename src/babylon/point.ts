@@ -1,0 +1,25 @@
+// Picking on Babylon.js: the wall point (cells) under a pick, for the core's brickAt.
+import type { PickingInfo } from '@babylonjs/core/Collisions/pickingInfo.js';
+import { formatValue } from '../core/check.js';
+import { wallPoint, wallWorldPoint } from '../materials/point.js';
+import type { WallPluginOptions } from './plugin.js';
+
+/**
+ * The wall point (cells) that a mesh drawn with the plugin's `options` shows under `pick`
+ * (scene.pick's PickingInfo): its UV for 'uv'; its world point and normal for 'world' and
+ * 'triplanar' (the dominant projection), x mirrored in a left-handed scene as the plugin
+ * mirrors it. Null when nothing was hit. `wall.brickAt(...point)` names the brick.
+ */
+export function wallPickPoint(pick: PickingInfo, options?: WallPluginOptions): [number, number] | null {
+  if (!pick || typeof pick !== 'object' || !('hit' in pick)) throw new TypeError(`wallPickPoint takes a Babylon PickingInfo (scene.pick's), got ${formatValue(pick)}`);
+  if (!pick.hit || !pick.pickedMesh || !pick.pickedPoint) return null;
+  const { view: _view, ...o } = options ?? {};
+  if ((o.mapping ?? 'uv') === 'uv') {
+    const uv = pick.getTextureCoordinates();
+    return uv ? wallPoint(uv, o) : null;
+  }
+  const n = pick.getNormal(true, true);
+  if (!n) return null;
+  const m = pick.pickedMesh.getScene().useRightHandedSystem ? 1 : -1, p = pick.pickedPoint;
+  return wallWorldPoint({ x: m * p.x, y: p.y, z: p.z }, { x: m * n.x, y: n.y, z: n.z }, o);
+}
