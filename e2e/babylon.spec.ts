@@ -46,6 +46,18 @@ test('wallMaterialPlugin draws every preset\'s surface as stochastic-wall/three 
   expect(errors).toEqual([]);
 });
 
+test('setWall on a drawn material: a uniform change draws the new wall with the same effect, a define change compiles another; both as if drawn so from the start', async ({ page }) => {
+  test.setTimeout(120_000);
+  const errors = await open(page, '/pages/babylon.html', 'window.babylonTest?.ready');
+  for (const kind of ['standard', 'pbr'] as const) {
+    const seed = await page.evaluate((k) => window.babylonTest.live(k, { seed: 3, scale: 4, view: 'shaded' }, { seed: 4, origin: [9, -3], shading: { mortarWidth: 0.1 } }), kind);
+    expect(seed, `${kind}: seed, origin, a shading value`).toEqual({ same: true, sameEffect: true });
+    const mapping = await page.evaluate((k) => window.babylonTest.live(k, { seed: 3, scale: 4, view: 'shaded' }, { mapping: 'world', shading: 'magma' }), kind);
+    expect(mapping, `${kind}: mapping and features`).toEqual({ same: true, sameEffect: false });
+  }
+  expect(errors).toEqual([]);
+});
+
 test('wallMaterialPlugin lit on a StandardMaterial draws what stochastic-wall/three draws on a MeshLambertMaterial under the same light, within a small difference, its relief tilted the same way (left- and right-handed)', async ({ page }) => {
   test.setTimeout(120_000);
   const errors = await open(page, '/pages/babylon.html', 'window.babylonTest?.ready');

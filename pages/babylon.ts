@@ -17,7 +17,7 @@ import { Color3 } from '@babylonjs/core/Maths/math.color.js';
 import * as THREE from 'three';
 import { createWall, door, windowOpening } from 'stochastic-wall';
 import { wallMaterial, wallPoint, wallShaderMaterial, wallWorldPoint } from 'stochastic-wall/three';
-import { wallMaterialPlugin, wallPickPoint, type WallPluginOptions, type WallView } from 'stochastic-wall/babylon';
+import { wallMaterialPlugin, wallPickPoint, type WallMaterialPlugin, type WallPluginOptions, type WallView } from 'stochastic-wall/babylon';
 
 const SIZE = 64;
 const canvas = document.createElement('canvas');
@@ -26,7 +26,7 @@ document.body.append(canvas);
 const engine = new Engine(canvas, false, { preserveDrawingBuffer: true, stencil: false, antialias: false });
 
 /** The plane's picture with the wall of `options` on a `kind` material (lit by a white light shining along `light`, or unlit), its RGBA rows from the bottom. */
-async function draw(kind: 'standard' | 'pbr', options: WallPluginOptions, rightHanded: boolean, light: readonly [number, number, number] | null = null, before?: (scene: Scene) => void): Promise<Uint8Array> {
+async function draw(kind: 'standard' | 'pbr', options: WallPluginOptions, rightHanded: boolean, light: readonly [number, number, number] | null = null, before?: (scene: Scene, plugin: WallMaterialPlugin) => Promise<void> | void): Promise<Uint8Array> {
   const scene = new Scene(engine);
   scene.useRightHandedSystem = rightHanded;
   scene.clearColor = new Color4(0, 0, 0, 0);
@@ -45,7 +45,7 @@ async function draw(kind: 'standard' | 'pbr', options: WallPluginOptions, rightH
     new DirectionalLight('sun', new Vector3(...light), scene);
     if (material instanceof StandardMaterial) material.specularColor = Color3.Black();
   }
-  wallMaterialPlugin(material, options);
+  const plugin = wallMaterialPlugin(material, options);
   plane.material = material;
   // A shader that does not compile fails the draw with Babylon's message, rather than waiting for ever.
   const failed = new Promise<never>((_, reject) => (material.onError = (_effect, errors) => reject(new Error(errors))));
@@ -54,7 +54,7 @@ async function draw(kind: 'standard' | 'pbr', options: WallPluginOptions, rightH
   const gl = (engine as unknown as { _gl: WebGL2RenderingContext })._gl;
   const px = new Uint8Array(SIZE * SIZE * 4);
   gl.readPixels(0, 0, SIZE, SIZE, gl.RGBA, gl.UNSIGNED_BYTE, px);
-  before?.(scene);
+  await before?.(scene, plugin);
   scene.dispose();
   return px;
 }
@@ -178,9 +178,30 @@ async function litPair(options: WallPluginOptions, rightHanded: boolean): Promis
   return { max, mean: sum / (a.length / 4), over8: over8 / (a.length / 4), relief };
 }
 
+/**
+ * setWall on a drawn plane: `changes` over `options`, drawn again. Whether the picture
+ * equals a plane drawn with the merged options from the start, and whether the effect
+ * (the compiled program) is the one drawn before.
+ */
+async function live(kind: 'standard' | 'pbr', options: WallPluginOptions, changes: WallPluginOptions): Promise<{ same: boolean; sameEffect: boolean }> {
+  let after = new Uint8Array(0), sameEffect = false;
+  await draw(kind, options, false, null, async (scene, plugin) => {
+    const mesh = scene.meshes[0]!, effect = mesh.subMeshes[0]!.effect;
+    plugin.setWall(changes);
+    await scene.whenReadyAsync();
+    scene.render();
+    sameEffect = mesh.subMeshes[0]!.effect === effect;
+    after = new Uint8Array(SIZE * SIZE * 4);
+    const gl = (engine as unknown as { _gl: WebGL2RenderingContext })._gl;
+    gl.readPixels(0, 0, SIZE, SIZE, gl.RGBA, gl.UNSIGNED_BYTE, after);
+  });
+  const want = await draw(kind, { ...options, ...changes }, false);
+  return { same: largest(after, want) === 0, sameEffect };
+}
+
 declare global {
   interface Window {
-    babylonTest: { ready: boolean; uvView: typeof uvView; viewPair: typeof viewPair; litPair: typeof litPair };
+    babylonTest: { ready: boolean; uvView: typeof uvView; viewPair: typeof viewPair; litPair: typeof litPair; live: typeof live };
   }
 }
-window.babylonTest = { ready: true, uvView, viewPair, litPair };
+window.babylonTest = { ready: true, uvView, viewPair, litPair, live };

@@ -9,6 +9,7 @@ import type { Material } from '@babylonjs/core/Materials/material.js';
 import type { MaterialDefines } from '@babylonjs/core/Materials/materialDefines.js';
 import type { UniformBuffer } from '@babylonjs/core/Materials/uniformBuffer.js';
 import { checkOptions, formatValue } from '../core/check.js';
+import { packShading, presets } from '../core/shading.js';
 import { library } from '../library/glsl.js';
 import { edgeMapGlsl } from '../library/maps.js';
 import { constantTable, openingsGlsl } from '../library/openings.js';
@@ -173,6 +174,9 @@ if (wallInHole(wallAt)) discard;`);
   };
 }
 
+/** The vec4 slots of a look (packShading's length over 4: the same for every look). */
+const SHADING_SLOTS = /* @__PURE__ */ packShading(presets.castle).length / 4;
+
 /** The options the plugin takes. */
 const KNOWN = [...MATERIAL_KNOWN, 'view'] as const;
 
@@ -265,7 +269,7 @@ export class WallMaterialPlugin extends MaterialPluginBase {
         { name: 'wallOrigin', size: 2, type: 'vec2' },
         { name: 'wallScale', size: 2, type: 'vec2' },
         { name: 'wallSharpness', size: 1, type: 'float' },
-        { name: 'wallShading', size: 4, type: 'vec4', arraySize: this.drawn.settings.shading.length / 4 },
+        { name: 'wallShading', size: 4, type: 'vec4', arraySize: SHADING_SLOTS },
       ],
     };
   }
