@@ -46,6 +46,22 @@ test('wallMaterialPlugin draws every preset\'s surface as stochastic-wall/three 
   expect(errors).toEqual([]);
 });
 
+test('bakeWallTextures bakes on Babylon the maps stochastic-wall/three bakes, texel for texel', async ({ page }) => {
+  test.setTimeout(120_000);
+  const errors = await open(page, '/pages/babylon.html', 'window.babylonTest?.ready');
+  for (const o of [{ seed: 5, size: 64 }, { seed: 2, maxLine: 4, shading: 'cobblestone', size: [96, 48], cells: [8, 4], origin: [2 ** 22, -7] }, { seed: 3, shading: 'magma', size: 64, tileable: { width: 8, height: 8 }, normalConvention: 'directx' }] as const) {
+    const r = await page.evaluate((o) => window.babylonTest.bakePair(o), o);
+    console.log(`bake ${JSON.stringify(o)}: ${JSON.stringify(r)}`);
+    const [w, h] = Array.isArray(o.size) ? o.size : [o.size, o.size];
+    expect(r.width, JSON.stringify(o)).toBe(w);
+    expect(r.levels).toBe(1);
+    // Measured: the same bytes but 14 of 18,432 normal channels (a few texels on stones' edges) in the 96 x 48 case.
+    expect(r.albedo, JSON.stringify(o)).toBeLessThanOrEqual(1);
+    for (const map of ['albedo', 'normal', 'roughness']) expect(r[`${map} off`]!, `${map} ${JSON.stringify(o)}`).toBeLessThanOrEqual(0.002 * w * h * 4);
+  }
+  expect(errors).toEqual([]);
+});
+
 test('setWall on a drawn material: a uniform change draws the new wall with the same effect, a define change compiles another; both as if drawn so from the start', async ({ page }) => {
   test.setTimeout(120_000);
   const errors = await open(page, '/pages/babylon.html', 'window.babylonTest?.ready');

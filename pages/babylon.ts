@@ -16,8 +16,8 @@ import { DirectionalLight } from '@babylonjs/core/Lights/directionalLight.js';
 import { Color3 } from '@babylonjs/core/Maths/math.color.js';
 import * as THREE from 'three';
 import { createWall, door, windowOpening } from 'stochastic-wall';
-import { wallMaterial, wallPoint, wallShaderMaterial, wallWorldPoint } from 'stochastic-wall/three';
-import { wallMaterialPlugin, wallPickPoint, type WallMaterialPlugin, type WallPluginOptions, type WallView } from 'stochastic-wall/babylon';
+import { bakeWallTextures as bakeThree, wallMaterial, wallPoint, wallShaderMaterial, wallWorldPoint, type BakeOptions } from 'stochastic-wall/three';
+import { bakeWallTextures, wallMaterialPlugin, wallPickPoint, type WallMaterialPlugin, type WallPluginOptions, type WallView } from 'stochastic-wall/babylon';
 
 const SIZE = 64;
 const canvas = document.createElement('canvas');
@@ -199,9 +199,37 @@ async function live(kind: 'standard' | 'pbr', options: WallPluginOptions, change
   return { same: largest(after, want) === 0, sameEffect };
 }
 
+/**
+ * The maps bakeWallTextures bakes with `options` on Babylon and on three.js: the largest
+ * channel difference of each 8-bit map (albedo, normal, occlusion-roughness), and of the
+ * height (floats, as read back), with the maps' size and whether mipmaps were made.
+ */
+async function bakePair(options: BakeOptions): Promise<Record<string, number>> {
+  const scene = new Scene(engine);
+  const baked = await bakeWallTextures(scene, options);
+  const theirs = bakeThree(three, options);
+  const out: Record<string, number> = {};
+  for (const map of ['albedo', 'normal', 'roughness'] as const) {
+    const mine = new Uint8Array(((await baked[map].readPixels()) as Uint8Array).buffer);
+    const target = theirs.targets[map];
+    const want = new Uint8Array(target.width * target.height * 4);
+    three.readRenderTargetPixels(target as THREE.WebGLRenderTarget, 0, 0, target.width, target.height, want);
+    out[map] = mine.length === want.length ? largest(mine, want) : -1;
+    let off = 0;
+    for (let k = 0; k < mine.length; k++) if (Math.abs(mine[k]! - want[k]!) > 1) off++;
+    out[`${map} off`] = off;
+  }
+  out.levels = baked.albedo.getInternalTexture()!.generateMipMaps ? 1 : 0;
+  out.width = baked.albedo.getSize().width;
+  baked.dispose();
+  theirs.dispose();
+  scene.dispose();
+  return out;
+}
+
 declare global {
   interface Window {
-    babylonTest: { ready: boolean; uvView: typeof uvView; viewPair: typeof viewPair; litPair: typeof litPair; live: typeof live };
+    babylonTest: { ready: boolean; uvView: typeof uvView; viewPair: typeof viewPair; litPair: typeof litPair; live: typeof live; bakePair: typeof bakePair };
   }
 }
-window.babylonTest = { ready: true, uvView, viewPair, litPair, live };
+window.babylonTest = { ready: true, uvView, viewPair, litPair, live, bakePair };

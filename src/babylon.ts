@@ -15,3 +15,7 @@ export { wallColliders, wallWorldColliders } from './materials/colliders.js';
 export type { WallCollider, WallColliderOptions, WallFace, WallRegion, WallWorldCollider, WallWorldColliderOptions } from './materials/colliders.js';
 // Picking: the wall point under scene.pick's PickingInfo, for the core's brickAt
 export { wallPickPoint } from './babylon/point.js';
+// Maps baked into render target textures
+export { bakeWallTextures } from './babylon/bake.js';
+export type { BabylonBakedTextures } from './babylon/bake.js';
+export type { BakeOptions } from './materials/bake.js';

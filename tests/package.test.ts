@@ -196,7 +196,7 @@ export { n, s };
       expect(importers).toEqual(['babylon.js']);
       sh('npm', ['install', '--silent', '--prefer-offline', '--no-audit', '--no-fund', `@babylonjs/core@${dev['@babylonjs/core']}`], app);
       writeFileSync(join(app, 'babylon.mjs'), "console.log(JSON.stringify(Object.keys(await import('stochastic-wall/babylon')).sort()));");
-      expect(JSON.parse(sh('node', ['babylon.mjs'], app))).toEqual(['WALL_PLUGIN_NAME', 'WallMaterialPlugin', 'wallColliders', 'wallMaterialPlugin', 'wallPhysicsShape', 'wallPickPoint', 'wallWorldColliders']);
+      expect(JSON.parse(sh('node', ['babylon.mjs'], app))).toEqual(['WALL_PLUGIN_NAME', 'WallMaterialPlugin', 'bakeWallTextures', 'wallColliders', 'wallMaterialPlugin', 'wallPhysicsShape', 'wallPickPoint', 'wallWorldColliders']);
       writeFileSync(join(app, 'babylon-example.ts'), `${readmeBlock('babylon')}\nexport {};\n`);
       // (skipLibCheck, as Vite's app templates set it: Babylon's declarations are its own to check.)
       sh(join(root, 'node_modules/.bin/tsc'), ['--noEmit', '--strict', '--module', 'nodenext', '--moduleResolution', 'nodenext', '--target', 'es2022', '--lib', 'es2022,dom', '--types', '@webgpu/types', '--skipLibCheck', 'babylon-example.ts'], app);

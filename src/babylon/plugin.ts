@@ -48,11 +48,11 @@ function codeNumber(code: string): number {
 }
 
 /**
- * The GLSL of `m`'s tileable wall and openings as constant arrays (the plugin binds no
+ * The GLSL of `m`'s tileable wall and openings as constant arrays (the plugin and the bake bind no
  * texture of its own: three's node materials on WebGL2 do the same); RangeError naming
  * the option when one is over the size a shader holds.
  */
-function constantCode(m: MaterialSettings): string {
+export function constantCode(m: MaterialSettings): string {
   const what = 'wallMaterialPlugin';
   const parts: string[] = [];
   if (m.period) parts.push(edgeMapGlsl(constantPeriod(m.period, what), what));
@@ -175,7 +175,7 @@ if (wallInHole(wallAt)) discard;`);
 }
 
 /** The vec4 slots of a look (packShading's length over 4: the same for every look). */
-const SHADING_SLOTS = /* @__PURE__ */ packShading(presets.castle).length / 4;
+export const SHADING_SLOTS = /* @__PURE__ */ packShading(presets.castle).length / 4;
 
 /** The options the plugin takes. */
 const KNOWN = [...MATERIAL_KNOWN, 'view'] as const;

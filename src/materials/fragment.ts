@@ -5,6 +5,8 @@
 // triplanar: a right-handed world), the uniforms wallParams, wallScale, wallSharpness and
 // wallShading, and `vec2 wallFragmentOrigin()`, the wall's origin at the fragment.
 
+import type { BakedMap } from './bake.js';
+
 /** The wall's functions: wallProjections, wallFragment, wallViewHere (view `view` of VIEWS here, the projections' views blended by weight), wallInHole, wallPerturb. */
 export const WALL_FRAGMENT = `
 // Projection k (along x, y, z) of a world point p, in world units, its sign taken from
@@ -134,3 +136,18 @@ vec3 wallViewHere(int view, WallProjections at) {
 #endif
 }
 `;
+
+/**
+ * What each map of a bake writes (three's and Babylon's), from the fragment's blended surface o
+ * (`WallFragment f = wallFragment(); WallSurface o = f.surface;`). The albedo is written
+ * linear (pow 2.2, as wallMaterial converts it) into an sRGB target, which encodes it;
+ * the occlusion as wallMaterial dims the light (its display value to linear, and the
+ * shortened mean normal), for three's aoMap.
+ */
+export const BAKED_GLSL: Readonly<Record<BakedMap, string>> = {
+  albedo: 'vec4(pow(o.albedo, vec3(2.2)), wallInHole(f.at) ? 0.0 : 1.0)',
+  normal: 'vec4(normalize(o.normal) * vec3(0.5, 0.5 * float(WALL_NORMAL_Y), 0.5) + 0.5, 1.0)',
+  roughness: 'vec4(pow(o.occlusion, 2.2) * o.normalLength, o.roughness, 0.0, 1.0)',
+  height: 'vec4(o.height, 0.0, 0.0, 1.0)',
+  emission: 'vec4(pow(o.emission, vec3(2.2)), 1.0)',
+};

@@ -10,6 +10,7 @@ import { formatValue } from '../core/check.js';
 import { bakeAsyncOptions, bakeInSlices, bakeNow, bakeSettings, targetOptions, type BakeAsyncOptions, type BakedMap, type BakeOptions, type BakeParts } from '../materials/bake.js';
 import { glSettled } from '../materials/settled.js';
 import { bakeMaterial } from './material.js';
+import { BAKED_GLSL as MAPS } from '../materials/fragment.js';
 import { materialTileable } from '../tileable/option.js';
 
 export type { BakeAsyncOptions, BakeOptions };
@@ -37,20 +38,6 @@ export interface BakedWallTextures {
   /** Frees the render targets behind the textures. */
   dispose(): void;
 }
-
-/**
- * What each map writes, from the fragment's blended surface o. The albedo is written
- * linear (pow 2.2, as wallMaterial converts it) into an sRGB target, which encodes it;
- * the occlusion as wallMaterial dims the light (its display value to linear, and the
- * shortened mean normal), for three's aoMap.
- */
-const MAPS: Record<BakedMap, string> = {
-  albedo: 'vec4(pow(o.albedo, vec3(2.2)), wallInHole(f.at) ? 0.0 : 1.0)',
-  normal: 'vec4(normalize(o.normal) * vec3(0.5, 0.5 * float(WALL_NORMAL_Y), 0.5) + 0.5, 1.0)',
-  roughness: 'vec4(pow(o.occlusion, 2.2) * o.normalLength, o.roughness, 0.0, 1.0)',
-  height: 'vec4(o.height, 0.0, 0.0, 1.0)',
-  emission: 'vec4(pow(o.emission, vec3(2.2)), 1.0)',
-};
 
 /** The parts of a bake of `options` on `renderer` (a WebGLRenderer, checked), and its texture size. */
 function bakeParts(what: string, renderer: WebGLRenderer, options: BakeOptions | undefined) {
