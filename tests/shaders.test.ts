@@ -54,8 +54,8 @@ describe('derivatives outside branches (WGSL makes it a compile error)', () => {
   it('no chunk of the library takes a derivative: the caller passes the footprint', () => {
     for (const [name, text] of Object.entries(chunks)) expect(text.replace(/\/\/.*$/gm, ''), name).not.toMatch(derivative);
   });
-  it("three.js's shaders take them only in straight-line code, before any loop or branch: wallProjections and wallPerturb", () => {
-    const source = ['chunks.ts', 'material.ts', 'bake.ts'].map((f) => readFileSync(join(__dirname, '..', 'src', 'three', f), 'utf8')).join('\n');
+  it("three.js's and Babylon's shaders take them only in straight-line code, before any loop or branch: wallProjections and wallPerturb", () => {
+    const source = ['three/chunks.ts', 'three/material.ts', 'three/bake.ts', 'materials/fragment.ts', 'babylon/plugin.ts', 'babylon/bake.ts'].map((f) => readFileSync(join(__dirname, '..', 'src', f), 'utf8')).join('\n');
     const functions = [...source.matchAll(/^(?:vec[234]|float|void|WallFragment|WallProjections) (\w+)\([^)]*\) \{\n([\s\S]*?)^\}/gm)];
     const taking = functions.filter((m) => derivative.test(m[2]!)).map((m) => m[1]);
     expect(taking).toEqual(['wallProjections', 'wallPerturb']);
@@ -66,8 +66,9 @@ describe('derivatives outside branches (WGSL makes it a compile error)', () => {
       const firstFlow = code.search(/\b(if|for|while)\b|\?/);
       expect(firstFlow < 0 || lastDerivative < firstFlow, `${m[1]}: a derivative after control flow`).toBe(true);
     }
-    // The surface and the views are filtered over wallProjections' derivatives, taken before their loops.
-    expect(source.match(/wallProjections\(\);/g)).toHaveLength(2);
+    // The surface and the views are filtered over wallProjections' derivatives, taken before their loops
+    // (wallFragment's, wallShaderMaterial's, and the Babylon plugin's at the top of main).
+    expect(source.match(/wallProjections\(\);/g)).toHaveLength(3);
     expect(source).toMatch(/'#include <normal_fragment_maps>', 'normal = wallPerturb\(/);
   });
 });
