@@ -4,8 +4,7 @@
 import { test, expect } from '@playwright/test';
 import { open } from './open.js';
 import { canvasCoverage, distinctColours, pngPixels } from './pixels.js';
-import { bundleCode, routePage } from './bundle.js';
-import { readFileSync } from 'node:fs';
+import { routeReadmeBlock } from './bundle.js';
 
 test('wallMaterialPlugin on a Babylon.js plane: its bricks equal the core at pixel centres, and wallPickPoint names them (StandardMaterial, PBRMaterial; left- and right-handed; uv, world, triplanar; openings discarded)', async ({ page }) => {
   test.setTimeout(180_000);
@@ -105,10 +104,8 @@ test('examples/babylon: a lit scene in Babylon.js draws with no error, in the ma
 
 test("README's Babylon.js example, pasted as the main.ts of a new app, draws a lit wall", async ({ page }) => {
   test.setTimeout(120_000);
-  const readme = readFileSync(new URL('../README.md', import.meta.url), 'utf8');
   // The block as it is, bundled as a bundler would bundle an app's main.ts, on a blank page.
-  const script = await bundleCode(/```ts babylon\n([\s\S]*?)```/.exec(readme)![1]!, 'node_modules/three/build/three.module.js', 'ts');
-  await routePage(page, '/readme-babylon/index.html', script);
+  await routeReadmeBlock(page, '/readme-babylon/index.html', 'babylon', 'ts');
   const errors = await open(page, '/readme-babylon/index.html', () => (document.querySelector('canvas')?.height ?? 0) > 100);
   // Babylon compiles its effects over the first frames; its clear colour (0.2, 0.2, 0.3) shows where nothing is drawn.
   await page.waitForTimeout(1500);

@@ -42,3 +42,11 @@ export async function routePage(page: Page, path: string, script: string): Promi
   await page.route(`**${path}`, (r) => r.fulfill({ contentType: 'text/html', body: `<!doctype html><html lang="en"><head><meta charset="utf-8" /></head><body><script type="module" src="${js}"></script></body></html>` }));
   await page.route(`**${js}`, (r) => r.fulfill({ contentType: 'text/javascript', body: script }));
 }
+
+/** README.md's ```<lang> <tag> block as it is, bundled as a bundler would bundle an app's main file (three resolved to the installed three), served as the page at `path` (.html). */
+export async function routeReadmeBlock(page: Page, path: string, tag: string, loader: 'ts' | 'tsx'): Promise<void> {
+  const readme = readFileSync(join(root, 'README.md'), 'utf8');
+  const code = new RegExp('```' + loader + ' ' + tag + '\\n([\\s\\S]*?)```').exec(readme)?.[1];
+  if (!code) throw new Error(`README.md has no \`\`\`${loader} ${tag} block`);
+  await routePage(page, path, await bundleCode(code, 'node_modules/three/build/three.module.js', loader));
+}

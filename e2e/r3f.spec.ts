@@ -3,9 +3,8 @@
 // the same pointer; a prop change goes through setWall (the same material, no new
 // program unless the defines change); unmounting the wall disposes its material.
 import { test, expect, type Page } from '@playwright/test';
-import { readFileSync } from 'node:fs';
 import { open } from './open.js';
-import { bundleCode, routePage } from './bundle.js';
+import { routeReadmeBlock } from './bundle.js';
 import { canvasCoverage, distinctColours, pngPixels } from './pixels.js';
 
 const W = 320, H = 200;
@@ -125,10 +124,8 @@ test('examples/r3f: a prop change goes through setWall (the same material, no ne
 
 test("README's react-three-fiber example, pasted as the main.tsx of a new app, draws a lit wall", async ({ page }) => {
   test.setTimeout(120_000);
-  const readme = readFileSync(new URL('../README.md', import.meta.url), 'utf8');
   // The block as it is, bundled as a bundler would bundle an app's main.tsx, on a blank page.
-  const script = await bundleCode(/```tsx r3f\n([\s\S]*?)```/.exec(readme)![1]!, 'node_modules/three/build/three.module.js', 'tsx');
-  await routePage(page, '/readme-r3f/index.html', script);
+  await routeReadmeBlock(page, '/readme-r3f/index.html', 'r3f', 'tsx');
   const errors = await open(page, '/readme-r3f/index.html', () => (document.querySelector('canvas')?.height ?? 0) > 100);
   // The wall's material is a wall material, drawn: the canvas (a screenshot: it keeps no
   // drawing buffer) in many colours; the page's white shows through where nothing is drawn.

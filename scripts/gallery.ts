@@ -1,6 +1,7 @@
 // npm run gallery: renders every preset and the paper's figure set-ups in headless
 // Chromium (SwiftShader) into docs/gallery/*.png, and writes docs/gallery.md with the
 // parameters that made each picture.
+import type { Page } from '@playwright/test';
 import { launchChromium } from './browser.js';
 import { serve } from './serve.js';
 import { mkdirSync, writeFileSync } from 'node:fs';
@@ -135,25 +136,34 @@ try {
     await ui.close();
     console.log(`three-scene.png (${((performance.now() - t0) / 1000).toFixed(1)} s)`);
   }
+  /**
+   * The picture an example draws of itself (window.example.picture, at `size`) once it is
+   * ready, after `prepare` (the pointer moved, frames stepped...), written as `name`.png.
+   */
+  const examplePicture = async (name: string, path: string, viewport: { width: number; height: number }, size: [number, number], prepare: (ui: Page) => Promise<void> = async () => {}) => {
+    const ui = await browser.newPage({ viewport });
+    ui.on('pageerror', (e) => console.error(e));
+    await ui.goto(server.origin + path);
+    await ui.waitForFunction(() => (window as unknown as { example?: { ready: boolean } }).example?.ready, undefined, { timeout: 120_000 });
+    await prepare(ui);
+    const url: string = await ui.evaluate(([w, h]) => (window as any).example.picture(w, h), size);
+    writeFileSync(join(out, `${name}.png`), Buffer.from(url.slice(url.indexOf(',') + 1), 'base64'));
+    await ui.close();
+  };
   if (!only || only.includes('courtyard')) {
     // examples/courtyard: walls built along paths (a closed courtyard with a gate and
     // windows, a round tower), lit, a ball rolled through the gate; on WebGLRenderer and
     // on WebGPURenderer, each drawn into a target and read back (?still: no frame loop).
     const t0 = performance.now();
     for (const [name, query] of [['courtyard', '?still'], ['courtyard-webgpu', '?still&webgpu']] as const) {
-      const ui = await browser.newPage({ viewport: { width: 480, height: 270 } });
-      ui.on('pageerror', (e) => console.error(e));
-      await ui.goto(server.origin + '/examples/courtyard/' + query);
-      await ui.waitForFunction(() => (window as unknown as { example?: { ready: boolean } }).example?.ready, undefined, { timeout: 120_000 });
-      const url: string = await ui.evaluate(() => {
-        const ex = (window as any).example;
-        for (let k = 0; k < 96; k++) ex.step();
-        ex.camera.position.set(-7.5, 5.2, -17);
-        ex.camera.lookAt(1, 1.2, -3);
-        return ex.picture(960, 540);
-      });
-      writeFileSync(join(out, `${name}.png`), Buffer.from(url.slice(url.indexOf(',') + 1), 'base64'));
-      await ui.close();
+      await examplePicture(name, '/examples/courtyard/' + query, { width: 480, height: 270 }, [960, 540], (ui) =>
+        ui.evaluate(() => {
+          const ex = (window as any).example;
+          for (let k = 0; k < 96; k++) ex.step();
+          ex.camera.position.set(-7.5, 5.2, -17);
+          ex.camera.lookAt(1, 1.2, -3);
+        }),
+      );
     }
     console.log(`courtyard.png, courtyard-webgpu.png (${((performance.now() - t0) / 1000).toFixed(1)} s)`);
   }
@@ -161,27 +171,16 @@ try {
     // examples/r3f: the wall in react-three-fiber's JSX, the brick under the pointer outlined,
     // drawn into a target at twice the page's size and read back.
     const t0 = performance.now();
-    const ui = await browser.newPage({ viewport: { width: 480, height: 300 } });
-    ui.on('pageerror', (e) => console.error(e));
-    await ui.goto(server.origin + '/examples/r3f/');
-    await ui.waitForFunction(() => (window as unknown as { example?: { ready: boolean } }).example?.ready, undefined, { timeout: 120_000 });
-    await ui.mouse.move(200, 120);
-    await ui.waitForFunction(() => (window as unknown as { example: { hovered: unknown } }).example.hovered, undefined, { timeout: 30_000 });
-    const url: string = await ui.evaluate(() => (window as any).example.picture(960, 600));
-    writeFileSync(join(out, 'r3f.png'), Buffer.from(url.slice(url.indexOf(',') + 1), 'base64'));
-    await ui.close();
+    await examplePicture('r3f', '/examples/r3f/', { width: 480, height: 300 }, [960, 600], async (ui) => {
+      await ui.mouse.move(200, 120);
+      await ui.waitForFunction(() => (window as unknown as { example: { hovered: unknown } }).example.hovered, undefined, { timeout: 30_000 });
+    });
     console.log(`r3f.png (${((performance.now() - t0) / 1000).toFixed(1)} s)`);
   }
   if (!only || only.includes('babylon')) {
     // examples/babylon: the wall as a Babylon.js material plugin, on StandardMaterial and PBRMaterial.
     const t0 = performance.now();
-    const ui = await browser.newPage({ viewport: { width: 480, height: 300 } });
-    ui.on('pageerror', (e) => console.error(e));
-    await ui.goto(server.origin + '/examples/babylon/?still');
-    await ui.waitForFunction(() => (window as unknown as { example?: { ready: boolean } }).example?.ready, undefined, { timeout: 120_000 });
-    const url: string = await ui.evaluate(() => (window as any).example.picture(960, 600));
-    writeFileSync(join(out, 'babylon.png'), Buffer.from(url.slice(url.indexOf(',') + 1), 'base64'));
-    await ui.close();
+    await examplePicture('babylon', '/examples/babylon/?still', { width: 480, height: 300 }, [960, 600]);
     console.log(`babylon.png (${((performance.now() - t0) / 1000).toFixed(1)} s)`);
   }
   if (!only || only.includes('playground')) {

@@ -10,9 +10,9 @@ import { Constants } from '@babylonjs/core/Engines/constants.js';
 import type { Scene } from '@babylonjs/core/scene.js';
 import { formatValue } from '../core/check.js';
 import { bakeSettings, type BakedMap, type BakeOptions } from '../materials/bake.js';
-import { BAKED_GLSL, WALL_FRAGMENT } from '../materials/fragment.js';
+import { BAKED_GLSL } from '../materials/fragment.js';
 import { materialTileable } from '../tileable/option.js';
-import { babylonLibrary, constantCode, SHADING_SLOTS } from './plugin.js';
+import { constantCode, SHADING_SLOTS, wallGlsl } from './plugin.js';
 
 /** The textures of bakeWallTextures, each a RenderTargetTexture of the scene that baked it. */
 export interface BabylonBakedTextures {
@@ -48,9 +48,7 @@ uniform vec4 wallShading[${SHADING_SLOTS}];
 varying vec2 vUV;
 #define vWallUv vUV
 ${code}
-${babylonLibrary(features)}
-vec2 wallFragmentOrigin() { return wallOrigin; }
-${WALL_FRAGMENT}
+${wallGlsl(features)}
 void main(void) {
   WallFragment f = wallFragment();
   WallSurface o = f.surface;

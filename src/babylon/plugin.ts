@@ -89,6 +89,13 @@ export function babylonLibrary(features: number): string {
   return text;
 }
 
+/** The library (its feature tests decided for `features`), the wall's origin (no instance offset on Babylon) and the wall's functions: what the plugin and the bake write after their declarations. */
+export function wallGlsl(features: number): string {
+  return `${babylonLibrary(features)}
+vec2 wallFragmentOrigin() { return wallOrigin; }
+${WALL_FRAGMENT}`;
+}
+
 /** The wall's vertex code: the mesh's UV for 'uv' (the world mappings read Babylon's own vPositionW and vNormalW). */
 const VERTEX = {
   CUSTOM_VERTEX_DEFINITIONS: '#if defined(WALL) && WALL_MAPPING == 0\nvarying vec2 vWallUv;\n#endif',
@@ -115,9 +122,7 @@ varying vec2 vWallUv;
 #define vWallNormal (vNormalW * vec3(-1.0, 1.0, 1.0))
 #endif
 #endif
-${babylonLibrary(features)}
-vec2 wallFragmentOrigin() { return wallOrigin; }
-${WALL_FRAGMENT}
+${wallGlsl(features)}
 // The world normal tilted by the relief. wallPerturb builds its frame with cross products,
 // which take a right-handed world: a left-handed one is mirrored into it and back.
 vec3 wallPerturbHanded(vec3 normal, WallFragment wall) {
