@@ -25,7 +25,11 @@ import { TransformNode } from '@babylonjs/core/Meshes/transformNode.js';
 import { FreeCamera } from '@babylonjs/core/Cameras/freeCamera.js';
 import { Vector3 } from '@babylonjs/core/Maths/math.vector.js';
 import { createWall, door } from '../src/index.js';
-import { babylonLibrary, WALL_PLUGIN_NAME, wallMaterialPlugin } from '../src/babylon/plugin.js';
+import { Material } from '@babylonjs/core/Materials/material.js';
+// Material.Parse reads image processing's colour curves (a side effect Babylon asks for).
+import '@babylonjs/core/Materials/colorCurves.js';
+import { Logger } from '@babylonjs/core/Misc/logger.js';
+import { babylonLibrary, WALL_PLUGIN_NAME, WallMaterialPlugin, wallMaterialPlugin, type WallPluginOptions } from '../src/babylon/plugin.js';
 import { wallPhysicsShape } from '../src/babylon/colliders.js';
 import { wallWorldColliders } from '../src/materials/colliders.js';
 import { SHADING_FEATURES } from '../src/core/shading.js';
@@ -70,6 +74,47 @@ describe('wallMaterialPlugin', () => {
     expect(plugin.wallOptions).toEqual({ seed: 9, origin: [4, -2], mapping: 'world', view: null });
     expect(() => plugin.setWall({ maxLine: 0 })).toThrow(RangeError);
     expect(plugin.wallOptions.maxLine).toBeUndefined();
+  });
+});
+
+describe('a wall material cloned and saved', () => {
+  it('clone() gives the clone a plugin of its own drawing the same wall; setWall on it leaves the original', () => {
+    for (const m of [new StandardMaterial('s', scene), new PBRMaterial('p', scene)]) {
+      const plugin = wallMaterialPlugin(m, { seed: 5, shading: 'magma', mapping: 'world' });
+      const copy = m.clone('copy')!;
+      const theirs = copy.pluginManager!.getPlugin(WALL_PLUGIN_NAME) as WallMaterialPlugin;
+      expect(theirs).toBeInstanceOf(WallMaterialPlugin);
+      expect(theirs).not.toBe(plugin);
+      expect(theirs.wallOptions).toEqual({ seed: 5, shading: 'magma', mapping: 'world' });
+      theirs.setWall({ seed: 6 });
+      expect(plugin.wallOptions.seed).toBe(5);
+    }
+  });
+
+  it('serialize() and Material.Parse keep the options through JSON (a tileable wall as its period, no limit as no limit); a laid wall\'s openings are dropped with a warning; clone() keeps them', () => {
+    const openings = door({ x: 1, y: 0, width: 2, height: 4 });
+    const parsed = (o: WallPluginOptions) => {
+      const m = new PBRMaterial('p', scene);
+      wallMaterialPlugin(m, o);
+      const json = Material.Parse(JSON.parse(JSON.stringify(m.serialize())), scene, '')!;
+      const copy = m.clone('copy')!;
+      return [json, copy].map((x) => (x.pluginManager!.getPlugin(WALL_PLUGIN_NAME) as WallMaterialPlugin).wallOptions);
+    };
+    const plain = { seed: 3, maxLine: Infinity, scale: [2, 4] as [number, number], view: 'bricks' as const, tileable: { width: 8, height: 8 } };
+    expect(parsed(plain)).toEqual([plain, plain]);
+    const warned: string[] = [];
+    const warn = Logger.Warn;
+    Logger.Warn = (m: string | unknown[]) => void warned.push(String(m));
+    try {
+      const laid = createWall({ seed: 2, openings });
+      const [json, copy] = parsed({ seed: 2, openings: laid });
+      expect(json).toEqual({ seed: 2 });
+      expect(warned).toEqual([expect.stringMatching(/laid around \d+ openings, which a parsed material does not lay again: call setWall/)]);
+      expect(copy!.openings).toBe(laid);
+      expect(warned).toHaveLength(1);
+    } finally {
+      Logger.Warn = warn;
+    }
   });
 });
 

@@ -5,6 +5,7 @@
 // lighting, shadows, fog and image processing as its own maps would.
 import { MaterialPluginBase } from '@babylonjs/core/Materials/materialPluginBase.pure.js';
 import { ShaderLanguage } from '@babylonjs/core/Materials/shaderLanguage.js';
+import { RegisterClass } from '@babylonjs/core/Misc/typeStore.js';
 import type { Material } from '@babylonjs/core/Materials/material.js';
 import type { MaterialDefines } from '@babylonjs/core/Materials/materialDefines.js';
 import type { UniformBuffer } from '@babylonjs/core/Materials/uniformBuffer.js';
@@ -15,7 +16,8 @@ import { edgeMapGlsl } from '../library/maps.js';
 import { constantTable, openingsGlsl } from '../library/openings.js';
 import { VIEWS, type WallView } from '../library/views.js';
 import { WALL_FRAGMENT } from '../materials/fragment.js';
-import { MATERIAL_KNOWN, materialSettings, mergedOptions, type MaterialSettings, type WallMaterialOptions } from '../materials/options.js';
+import { Logger } from '@babylonjs/core/Misc/logger.js';
+import { MATERIAL_KNOWN, materialSettings, mergedOptions, plainOptions, type MaterialSettings, type WallMaterialOptions } from '../materials/options.js';
 import { constantPeriod, materialTileable } from '../tileable/option.js';
 
 /** Options of the wall plugin: the three.js materials' options, and `view` to draw one of the renderer's views unlit instead of the lit wall. */
@@ -228,6 +230,8 @@ export class WallMaterialPlugin extends MaterialPluginBase {
     super(material, WALL_PLUGIN_NAME, 200, { ...DEFINES });
     this.drawn = d;
     this._enable(true);
+    // material.clone() and Material.Parse make a plugin by its registered name, then parse or copy into it.
+    RegisterClass('BABYLON.WallMaterialPlugin', WallMaterialPlugin);
   }
 
   /** The wall options in force (setWall's merged changes). */
@@ -250,6 +254,43 @@ export class WallMaterialPlugin extends MaterialPluginBase {
 
   override getClassName(): string {
     return 'WallMaterialPlugin';
+  }
+
+  /** Makes `plugin` (a clone's) draw what this one draws: the same options, checked already. */
+  override copyTo(plugin: MaterialPluginBase): void {
+    if (!(plugin instanceof WallMaterialPlugin)) return;
+    plugin.drawn = this.drawn;
+    plugin.markAllDefinesAsDirty();
+  }
+
+  /** The options as JSON keeps them (a tileable wall as its period, a laid wall as its openings), for Babylon's scene files. */
+  override serialize(): { name: string; options: Record<string, unknown> } {
+    const options = plainOptions(this.drawn.options);
+    serialized.set(options, this.drawn.options);
+    return { name: WALL_PLUGIN_NAME, options };
+  }
+
+  /** Draws what `serialize` wrote, but a laid wall's openings (a warning says to set them again). */
+  override parse(source: { options?: Record<string, unknown> }): void {
+    if (!source?.options) return;
+    // Babylon's clone() parses what serialize() gave it, never written as JSON: the options themselves.
+    const live = serialized.get(source.options);
+    if (live) {
+      this.drawn = drawn(live);
+      this.markAllDefinesAsDirty();
+      return;
+    }
+    const o = { ...source.options } as WallPluginOptions & { openings?: unknown };
+    // JSON writes an unlimited maxLine (Infinity) as null.
+    if ((o.maxLine as unknown) === null) o.maxLine = Infinity;
+    // A laid wall is a computed thing JSON keeps only as its openings: parse lays none (a clone
+    // copies it after, copyTo); a scene file's material gets it back through setWall({ openings }).
+    if (o.openings !== undefined && o.openings !== null) {
+      Logger.Warn(`stochastic-wall/babylon: the material's wall was laid around ${Array.isArray(o.openings) ? o.openings.length : 'some'} openings, which a parsed material does not lay again: call setWall({ openings: createWall({ ..., openings }) })`);
+      delete o.openings;
+    }
+    this.drawn = drawn(o);
+    this.markAllDefinesAsDirty();
   }
 
   override isCompatible(shaderLanguage: ShaderLanguage): boolean {
@@ -296,6 +337,9 @@ export class WallMaterialPlugin extends MaterialPluginBase {
     return { CUSTOM_FRAGMENT_DEFINITIONS: d ? definitions(constantCodes[d.code]!, d.settings.defines.WALL_FEATURES!) : '', ...fragmentPoints(this._material.getClassName() as Host) };
   }
 }
+
+/** The options each serialization written by serialize() stands for, while it is held (clone() parses it at once). */
+const serialized = new WeakMap<object, WallPluginOptions>();
 
 /** The defines `d` compiles. */
 function definesOf(d: Drawn): Record<string, number | boolean> {

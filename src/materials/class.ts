@@ -8,7 +8,7 @@
  */
 import { checkOptions, formatValue } from '../core/check.js';
 import type { Period, TileableOf } from '../tileable/period.js';
-import { MATERIAL_KNOWN, materialParameters, materialSettings, mergedOptions, type MaterialSettings, type WallMaterialOptions } from './options.js';
+import { MATERIAL_KNOWN, materialParameters, materialSettings, mergedOptions, plainOptions, type MaterialSettings, type WallMaterialOptions } from './options.js';
 
 /** The part of three's Material the classes use (both Material and NodeMaterial have it). */
 export interface BaseMaterial {
@@ -79,13 +79,6 @@ export interface WallClasses<U> {
   classOf(Base: BaseClass): new (options?: WallMaterialOptions & { material?: object | undefined }) => BaseMaterial & WallFields<U>;
   /** A material of `options.baseMaterial`'s class (a class or an instance, whose parameters are copied), default the first base. */
   create(options: (WallMaterialOptions & { material?: unknown; baseMaterial?: unknown }) | undefined): BaseMaterial & WallFields<U>;
-}
-
-/** The options as JSON can keep them (toJSON writes them to userData.stochasticWall), own fields only: a tileable wall as its period, a laid wall as its openings. */
-function plainOptions(o: WallMaterialOptions): Record<string, unknown> {
-  const t = Object.hasOwn(o, 'tileable') ? o.tileable : undefined;
-  const laid = Object.hasOwn(o, 'openings') ? o.openings : undefined;
-  return { ...o, ...(t ? { tileable: { width: t.width, height: t.height } } : {}), ...(laid ? { openings: laid.openings } : {}) };
 }
 
 /** The wall classes of a backend, from its hooks. */

@@ -162,3 +162,10 @@ export function materialParameters<T extends object>(params: unknown, kind: stri
     throw new TypeError(`material could not be read: ${(e as Error).message}`);
   }
 }
+
+/** The options as JSON can keep them (three's toJSON writes them to userData.stochasticWall, Babylon's plugin to its serialization), own fields only: a tileable wall as its period, a laid wall as its openings. */
+export function plainOptions(o: WallMaterialOptions): Record<string, unknown> {
+  const t = Object.hasOwn(o, 'tileable') ? o.tileable : undefined;
+  const laid = Object.hasOwn(o, 'openings') ? o.openings : undefined;
+  return { ...o, ...(t ? { tileable: { width: t.width, height: t.height } } : {}), ...(laid ? { openings: laid.openings } : {}) };
+}
