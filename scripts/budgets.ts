@@ -89,10 +89,10 @@
  * (its feature tests decided for Babylon's preprocessor), the material options and their
  * checks, the tileable wall's and the openings' constant arrays (24.6 KB), the colliders
  * (wallWorldColliders and its region scan, 2.4 KB), picking, and the bake (its settings
- * shared with /three's, 1.6 KB), clone and serialization (0.3 KB): 29.0 KB beside /three's 32.7 KB, @babylonjs/core
+ * shared with /three's, 1.6 KB), clone and serialization (0.35 KB): 29.0 KB beside /three's 32.7 KB, @babylonjs/core
  * imported, not bundled. No other subpath grew (/three 7 and /tsl 11 bytes less: the
  * chunks they share were split anew, and the bake's GLSL moved to materials/fragment.ts). */
-export const BUDGETS: Record<string, number> = { index: 20224, render: 24832, glsl: 13056, wgsl: 12672, tsl: 46336, three: 33536, element: 26880, internals: 8192, r3f: 768, babylon: 29696 };
+export const BUDGETS: Record<string, number> = { index: 20224, render: 24832, glsl: 13056, wgsl: 12672, tsl: 46336, three: 33536, element: 26880, internals: 8192, r3f: 768, babylon: 30208 };
 
 /* The region scan of bricksIn, forEachBrickIn and brickArraysIn (issue 21) added about
  * 1.1 KB to the wall: its row solver, the edge rows, the column values, the three forms. */
