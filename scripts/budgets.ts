@@ -92,7 +92,12 @@
  * shared with /three's, 1.6 KB), clone and serialization (0.35 KB): 29.0 KB beside /three's 32.7 KB, @babylonjs/core
  * imported, not bundled. No other subpath grew (/three 7 and /tsl 11 bytes less: the
  * chunks they share were split anew, and the bake's GLSL moved to materials/fragment.ts). */
-export const BUDGETS: Record<string, number> = { index: 20224, render: 24832, glsl: 13056, wgsl: 12672, tsl: 46336, three: 33536, element: 26880, internals: 8192, r3f: 768, babylon: 30208 };
+/* WebGPU at parity (issue 33): the shipped WGSL writes min, max and clamp as selects
+ * (library/selects.ts, and the longer text it makes: 0.4 KB gz on the /wgsl library
+ * string, 0.6 KB on /tsl, which carries it), and the solver's Appendix B tables are packed
+ * words in both languages (the packer and the longer solver: 0.2 KB on /render, /three,
+ * /element and /tsl). */
+export const BUDGETS: Record<string, number> = { index: 20224, render: 25088, glsl: 13056, wgsl: 13312, tsl: 47104, three: 33792, element: 27136, internals: 8192, r3f: 768, babylon: 30208 };
 
 /* The region scan of bricksIn, forEachBrickIn and brickArraysIn (issue 21) added about
  * 1.1 KB to the wall: its row solver, the edge rows, the column values, the three forms. */

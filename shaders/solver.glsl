@@ -1,6 +1,6 @@
 // The 2 x 2 base-case solver of Appendix B, as src/core/solver.ts. A pattern has bit k
 // set when cell k is vertical (0 BL, 1 BR, 2 TL, 3 TR); the case holds the paper's four
-// equality bits. Its tables (WALL_ALT_COUNT, WALL_ALT, WALL_CHECKERBOARD_VERTICAL) are generated
+// equality bits. Its tables (WALL_ALT_COUNTS, WALL_ALT_LOW, WALL_ALT_HIGH, WALL_CHECKERBOARD_VERTICAL) are generated
 // into <constants> from ALTERNATIVES of solver.ts (src/library/constants.ts).
 #ifndef WALL_SOLVER_GLSL
 #define WALL_SOLVER_GLSL
@@ -18,10 +18,15 @@ int wallCaseOf(WallBlock k) {
   return (k.hT.x == k.hB.x ? 8 : 0) + (k.hB.y == k.hT.y ? 4 : 0) + (k.vL.y == k.vR.y ? 2 : 0) + (k.vL.x == k.vR.x ? 1 : 0);
 }
 
-// The alternative of case k picked by solver word w3 (w3 mod 6, then mod the count).
+// The alternative of case k picked by solver word w3 (w3 mod 6, then mod the count),
+// read from the packed table of <constants>: no array indexed at run time (one costs
+// WGSL a copy into memory on every call; docs/WGSL.md, "What the WGSL costs").
 int wallChoosePattern(int k, float w3) {
   int r6 = int(w3 - 6.0 * wallQuotient(w3, 6.0));
-  return WALL_ALT[3 * k + r6 % WALL_ALT_COUNT[k]];
+  int count = int((WALL_ALT_COUNTS >> uint(2 * k)) & 3u);
+  uvec4 words = k < 8 ? WALL_ALT_LOW : WALL_ALT_HIGH;
+  uint word = words[(k >> 1) & 3];
+  return int((word >> uint(12 * (k & 1) + 4 * (r6 % count))) & 15u);
 }
 
 float wallBetween(WallTiling t, float r, float c1, float c2) {

@@ -1,7 +1,7 @@
 // The 2 x 2 base-case solver of Appendix B, as src/core/solver.ts and
 // shaders/solver.glsl. A pattern has bit k set when cell k is vertical (0 BL, 1 BR,
 // 2 TL, 3 TR); the case holds the paper's four equality bits. Its tables
-// (WALL_ALT_COUNT, WALL_ALT, WALL_CHECKERBOARD_VERTICAL) are generated into <constants>
+// (WALL_ALT_COUNTS, WALL_ALT_LOW, WALL_ALT_HIGH, WALL_CHECKERBOARD_VERTICAL) are generated into <constants>
 // from ALTERNATIVES of solver.ts (src/library/constants.ts).
 #include <hash>
 #include <colour>
@@ -16,12 +16,15 @@ fn wallCaseOf(k: WallBlock) -> i32 {
   return select(0, 8, k.hT.x == k.hB.x) + select(0, 4, k.hB.y == k.hT.y) + select(0, 2, k.vL.y == k.vR.y) + select(0, 1, k.vL.x == k.vR.x);
 }
 
-// The alternative of case k picked by solver word w3 (w3 mod 6, then mod the count).
+// The alternative of case k picked by solver word w3 (w3 mod 6, then mod the count),
+// read from the packed table of <constants>: a constant array indexed at run time costs
+// a copy into memory on every call here (docs/WGSL.md, "What the WGSL costs").
 fn wallChoosePattern(k: i32, w3: f32) -> i32 {
   let r6 = i32(w3 - 6.0 * wallQuotient(w3, 6.0));
-  let counts = WALL_ALT_COUNT;
-  let alternatives = WALL_ALT;
-  return alternatives[3 * k + r6 % counts[k]];
+  let count = i32((WALL_ALT_COUNTS >> u32(2 * k)) & 3u);
+  let words = select(WALL_ALT_LOW, WALL_ALT_HIGH, k >= 8);
+  let word = words[(k >> 1) & 3];
+  return i32((word >> u32(12 * (k & 1) + 4 * (r6 % count))) & 15u);
 }
 
 fn wallBetween(t: WallTiling, r: f32, c1: f32, c2: f32) -> f32 {

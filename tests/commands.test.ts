@@ -12,7 +12,7 @@ const run = (script: string, env: Record<string, string> = {}) =>
 
 describe('README commands', () => {
   it('npm run bench prints the brick table and the frame table', () => {
-    const out = run('bench', { BENCH_QUERIES: '20000', BENCH_RUNS: '1', BENCH_WALLS: '300', BENCH_FRAMES: '1', BENCH_SIZES: '64x48', BENCH_SAMPLES: '1,2', BENCH_PART_RUNS: '1', BENCH_ROW_RUNS: '1', BENCH_FILTER_RUNS: '1', BENCH_LAID_RUNS: '1', BENCH_FILTER_SCALES: '1.5,16', BENCH_EXPORT: '300', BENCH_REGIONS: '30,64', BENCH_GROUND_PRESETS: 'castle', BENCH_GROUND_SIZE: '96x54', BENCH_GROUND_FRAME: '96x54', BENCH_GROUND_RUNS: '1', BENCH_TSL_SIZE: '64x48', BENCH_TSL_FRAMES: '1', BENCH_TSL_PRESETS: 'castle', BENCH_TSL_BAKE: '128', BENCH_OPENINGS_QUERIES: '20000', BENCH_OPENINGS_RUNS: '1', BENCH_OPENINGS_FACADES: '3', BENCH_PATH_RUNS: '1' });
+    const out = run('bench', { BENCH_QUERIES: '20000', BENCH_RUNS: '1', BENCH_WALLS: '300', BENCH_FRAMES: '1', BENCH_SIZES: '64x48', BENCH_SAMPLES: '1,2', BENCH_PART_RUNS: '1', BENCH_ROW_RUNS: '1', BENCH_FILTER_RUNS: '1', BENCH_LAID_RUNS: '1', BENCH_FILTER_SCALES: '1.5,16', BENCH_EXPORT: '300', BENCH_REGIONS: '30,64', BENCH_GROUND_PRESETS: 'castle', BENCH_GROUND_SIZE: '96x54', BENCH_GROUND_FRAME: '96x54', BENCH_GROUND_RUNS: '1', BENCH_TSL_SIZE: '64x48', BENCH_TSL_FRAMES: '1', BENCH_TSL_PRESETS: 'castle', BENCH_TSL_BAKE: '128', BENCH_WGSL_SIZE: '64x48', BENCH_WGSL_FRAMES: '1', BENCH_OPENINGS_QUERIES: '20000', BENCH_OPENINGS_RUNS: '1', BENCH_OPENINGS_FACADES: '3', BENCH_PATH_RUNS: '1' });
     expect(out).toMatch(/\| PD \(maxLine 2\), brickAt \| 100² \| \d+ \| 373 \|/);
     expect(out).toMatch(/\| PD \(maxLine 2\), brickInto, full table \| 128² \| \d+ \| 373 \|/);
     expect(out).toMatch(/\| queried 2000 times in 10 x 10 cells \| \d+ \| \d+ \|/);
@@ -45,6 +45,10 @@ describe('README commands', () => {
       expect(out).toMatch(new RegExp(`^\\| ${r} \\| texture \\(baseline\\) \\| [\\d.]+ \\|  \\|  \\|  \\| \\d+ \\| [\\d.]+ \\|$`, 'm'));
       for (const m of ['uv', 'world', 'triplanar']) expect(out).toMatch(new RegExp(`^\\| ${r} \\| wall, ${m} \\| [\\d.]+( \\| \\S+){3} \\| \\d+ \\| [\\d.]+ \\|$`, 'm'));
     }
+    // What the WGSL costs against the GLSL, kernel by kernel: as shipped and with WGSL's built-ins.
+    for (const k of ['arithmetic (64 steps)', 'min and max (64 steps)', 'clamp (64 steps)', 'smoothstep (64 steps)', 'abs, mix, sqrt (64 steps)', 'the shading, its uniform array loaded whole', 'the shading, from its slots one by one', 'wallBrickAt', 'wallSurfaceOver, 4 probes (castle)']) {
+      expect(out).toMatch(new RegExp(`^\\| ${k.replace(/[()]/g, '\\$&')}( \\| [\\d.]+){5} \\|$`, 'm'));
+    }
     // What each three.js mapping costs, against uv.
     for (const mapping of ['uv', 'world', 'triplanar']) expect(out).toMatch(new RegExp(`^\\| ${mapping} \\| [\\d.]+ \\| [\\d.]+ \\|$`, 'm'));
     // A bake's first time against the next ones of the same kind (its programs kept).
@@ -63,7 +67,7 @@ describe('README commands', () => {
     expect(out).toMatch(/^\| 300 x 300 \| [\d.]+ \| [\d.]+ \| [\d.]+ \|$/m);
     // The browser tests run on SwiftShader: the bench reports the device it timed.
     expect(out).toMatch(/^device: .*SwiftShader/m);
-  }, 240_000);
+  }, 300_000);
 
   it('npm run bench:paper writes every table and figure of docs/PAPER.md', () => {
     const dir = mkdtempSync(join(tmpdir(), 'wall-paper-'));

@@ -6,6 +6,7 @@ import { resolve } from 'node:path';
 import { hashKey } from '../src/core/hash.js';
 import { dappingFor } from '../src/core/dapping.js';
 import { solveBlock, type TilingParams } from '../src/core/tiling.js';
+import { ALTERNATIVES } from '../src/core/solver.js';
 import { BLOCK_SLOTS, hSlot, vSlot } from '../src/core/slots.js';
 
 export function params(seed: number, colors: number, maxLine: number): TilingParams {
@@ -231,4 +232,17 @@ export function checkPartition(wall: Wall, x0: number, y0: number): void {
   }
   expect(area / cells).toBeGreaterThan(0.8);
   expect(area / cells).toBeLessThan(1.25);
+}
+
+/**
+ * The shaders' packed Appendix B table (counts 2 bits a case; 8 words, case k at bits
+ * 12 (k & 1) of word k >> 1, 4 bits a pattern) read back and compared with ALTERNATIVES.
+ */
+export function expectAlternatives(counts: number, words: number[]): void {
+  expect(words).toHaveLength(8);
+  ALTERNATIVES.forEach((alts, k) => {
+    expect((counts >>> (2 * k)) & 3, `count of case ${k}`).toBe(alts.length);
+    const read = alts.map((_, j) => (words[k >> 1]! >>> (12 * (k & 1) + 4 * j)) & 15);
+    expect(read, `patterns of case ${k}`).toEqual([...alts]);
+  });
 }

@@ -11,6 +11,7 @@ import { readmeBlock, readmeExample } from './helpers.js';
 import { withGenerated, withGeneratedWgsl } from '../src/library/constants.js';
 import { buildLibrary } from '../src/library/shadertoy.js';
 import { buildWgslLibrary, stripComments } from '../src/library/include.js';
+import { shippedWgsl } from '../src/library/selects.js';
 import { WALL_ALONE } from '../scripts/budgets.js';
 import { build } from 'esbuild';
 import { gzipSync } from 'node:zlib';
@@ -95,7 +96,8 @@ console.log(JSON.stringify(out));`);
       const wgslShaders = readdirSync(join(root, 'shaders')).filter((f) => f.endsWith('.wgsl')).map((f) => f.slice(0, -5));
       expect(got.wgslChunks).toEqual([...wgslShaders, 'constants'].sort());
       expect(got.wgslRaw).toBe(readFileSync(join(root, 'shaders/tiling.wgsl'), 'utf8'));
-      expect(got.wgslLibrary).toBe(buildWgslLibrary(withGeneratedWgsl(Object.fromEntries(wgslShaders.map((n) => [n, stripComments(readFileSync(join(root, 'shaders', `${n}.wgsl`), 'utf8'))])), { comments: false })));
+      // The files' text, min, max and clamp written as selects (library/selects.ts).
+      expect(got.wgslLibrary).toBe(buildWgslLibrary(shippedWgsl(withGeneratedWgsl(Object.fromEntries(wgslShaders.map((n) => [n, stripComments(readFileSync(join(root, 'shaders', `${n}.wgsl`), 'utf8'))])), { comments: false }))));
 
       // CommonJS: require() of the ES module (Node >= 20.19).
       writeFileSync(join(app, 'require.cjs'), "const { createWall } = require('stochastic-wall');\nconsole.log(createWall({ seed: 7 }).brickAt(1.2, 0.5).x1);\n");

@@ -2,7 +2,8 @@
 import { describe, expect, it } from 'vitest';
 import { readdirSync, readFileSync } from 'node:fs';
 import { join } from 'node:path';
-import { ALTERNATIVES, CHECKERBOARD_VERTICAL } from '../src/core/solver.js';
+import { CHECKERBOARD_VERTICAL } from '../src/core/solver.js';
+import { expectAlternatives } from './helpers.js';
 import { P, Q } from '../src/core/hash.js';
 import { resolveIncludes } from '../src/library/include.js';
 import { buildShaderToy } from '../src/library/shadertoy.js';
@@ -13,19 +14,18 @@ import { DAPPING_KINDS, PAIRS_MAX_LINE, dappingFor, dappingKind } from '../src/c
 
 const dir = join(__dirname, '..', 'shaders');
 const chunks = withGenerated(shaderFiles('.glsl'), { comments: true });
-const ints = (name: string) => {
-  const m = new RegExp(`${name}\\[\\d+\\] = int\\[\\d+\\]\\(([^;]*)\\);`).exec(chunks.constants!);
-  return m![1]!.split(',').map((v) => Number(v.trim()));
+const uints = (name: string) => {
+  const m = new RegExp(`const u(?:int|vec4) ${name} = (?:uvec4\\()?([^;]*?)\\)?;`).exec(chunks.constants!);
+  return m![1]!.split(',').map((v) => Number(v.trim().replace(/u$/, '')));
 };
 
 describe('shaders/', () => {
   it('the generated <constants> hold the alternatives of solver.ts and the hash moduli, which solver.glsl and hash.glsl read', () => {
-    expect(ints('WALL_ALT_COUNT')).toEqual(ALTERNATIVES.map((a) => a.length));
-    const table = ints('WALL_ALT');
-    ALTERNATIVES.forEach((alts, k) => expect(table.slice(3 * k, 3 * k + alts.length)).toEqual([...alts]));
+    expectAlternatives(uints('WALL_ALT_COUNTS')[0]!, [...uints('WALL_ALT_LOW'), ...uints('WALL_ALT_HIGH')]);
     expect(chunks.constants).toContain(`const int WALL_CHECKERBOARD_VERTICAL = ${CHECKERBOARD_VERTICAL};`);
     expect(chunks.constants).toContain(`const float WALL_P = ${P}.0;\nconst float WALL_Q = ${Q}.0;`);
-    expect(chunks.solver).toMatch(/WALL_ALT\[/);
+    expect(chunks.solver).toMatch(/WALL_ALT_COUNTS/);
+    expect(chunks.solver!.replace(/\/\/.*$/gm, '')).not.toMatch(/\[\d*\]\s*=|int\[/);
     expect(chunks.hash).toMatch(/#include <constants>/);
   });
 

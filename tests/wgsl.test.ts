@@ -5,7 +5,8 @@ import { describe, expect, it } from 'vitest';
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { P, Q } from '../src/core/hash.js';
-import { ALTERNATIVES, CHECKERBOARD_VERTICAL } from '../src/core/solver.js';
+import { CHECKERBOARD_VERTICAL } from '../src/core/solver.js';
+import { expectAlternatives } from './helpers.js';
 import { constantsWgsl, withGeneratedWgsl } from '../src/library/constants.js';
 import { stripComments } from '../src/library/include.js';
 import { VIEWS } from '../src/library/views.js';
@@ -72,13 +73,12 @@ describe('shaders/*.wgsl, the twins of shaders/*.glsl', () => {
   });
 
   it('the generated <constants> hold the alternatives of solver.ts and the hash moduli, which solver.wgsl and hash.wgsl read', () => {
-    const ints = (name: string) => new RegExp(`const ${name} = array<i32, \\d+>\\(([^;]*)\\);`).exec(chunks.constants!)![1]!.split(',').map((v) => Number(v.trim()));
-    expect(ints('WALL_ALT_COUNT')).toEqual(ALTERNATIVES.map((a) => a.length));
-    const table = ints('WALL_ALT');
-    ALTERNATIVES.forEach((alts, k) => expect(table.slice(3 * k, 3 * k + alts.length)).toEqual([...alts]));
+    const uints = (name: string) => new RegExp(`const ${name} = (?:vec4u\\()?([^;]*?)\\)?;`).exec(chunks.constants!)![1]!.split(',').map((v) => Number(v.trim().replace(/u$/, '')));
+    expectAlternatives(uints('WALL_ALT_COUNTS')[0]!, [...uints('WALL_ALT_LOW'), ...uints('WALL_ALT_HIGH')]);
     expect(chunks.constants).toContain(`const WALL_CHECKERBOARD_VERTICAL = ${CHECKERBOARD_VERTICAL};`);
     expect(chunks.constants).toContain(`const WALL_P = ${P}.0;\nconst WALL_Q = ${Q}.0;`);
-    expect(code(chunks.solver!)).toMatch(/= WALL_ALT;/);
+    expect(code(chunks.solver!)).toMatch(/WALL_ALT_COUNTS/);
+    expect(code(chunks.solver!)).not.toMatch(/array</);
   });
 
   it('hashes with floats only: no integer type, bit operation, sin, fract or % in hash.wgsl', () => {

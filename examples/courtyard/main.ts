@@ -111,6 +111,8 @@ function step(): void {
     b.mesh.quaternion.set(r.x, r.y, r.z, r.w);
   }
 }
+// Compile every program before the first frame rather than in it (the walls' are large).
+await renderer.compileAsync(scene, camera);
 // ?still: no frame loop, the page's caller steps and draws (a CPU rasteriser takes seconds a frame).
 if (!query.has('still')) {
   renderer.setAnimationLoop(() => {

@@ -92,5 +92,7 @@ function resize(): void {
 }
 addEventListener('resize', resize);
 resize();
+// Compile every program before the first frame rather than in it (the wall's are large).
+await renderer.compileAsync(scene, camera);
 renderer.setAnimationLoop(() => renderer.render(scene, camera));
 Object.assign(window, { example: { renderer, scene, camera, floor, back, box, pillars, panel, colliders, wall, ready: true } });

@@ -17,22 +17,45 @@ export function glslMaxLine(maxLine: number): number {
   return maxLine === Infinity ? 0 : maxLine;
 }
 
-/** Most alternatives of one case in Appendix B's table: WALL_ALT holds this many per case. */
+/** Most alternatives of one case in Appendix B's table (2 bits a count), and bits of a pattern. */
 const ALT_WIDTH = 3;
+const PATTERN_BITS = 4;
 
 /**
- * The hash's moduli (core/hash.ts) and the tables of Appendix B (core/solver.ts), in
- * either language: `array(type, n, values)` spells a constant array.
+ * Appendix B's table (core/solver.ts ALTERNATIVES) packed into words for the shaders:
+ * `counts` holds case k's count at bits 2k; `words` (8) hold two cases each, case k at
+ * bits 12 (k & 1) of word k >> 1, its patterns 4 bits each. No array: a constant array
+ * indexed at run time costs the WGSL a copy into memory on every call (docs/WGSL.md,
+ * "What the WGSL costs"); a vector's component is picked in registers.
  */
-function hashAndSolverLines(constant: (type: 'float' | 'int', name: string, value: string) => string, array: (name: string, values: number[]) => string): string[] {
-  const alternatives = ALTERNATIVES.flatMap((a) => Array.from({ length: ALT_WIDTH }, (_, k) => a[k] ?? 0));
+export function packedAlternatives(): { counts: number; words: number[] } {
+  const words = new Array<number>(8).fill(0);
+  let counts = 0;
+  ALTERNATIVES.forEach((alts, k) => {
+    if (alts.length > ALT_WIDTH || alts.some((a) => a >= 1 << PATTERN_BITS)) throw new Error(`Appendix B case ${k} does not fit the packed table`);
+    counts |= alts.length << (2 * k);
+    alts.forEach((a, j) => (words[k >> 1]! |= a << (ALT_WIDTH * PATTERN_BITS * (k & 1) + PATTERN_BITS * j)));
+  });
+  return { counts: counts >>> 0, words: words.map((w) => w >>> 0) };
+}
+
+const hex = (v: number) => `0x${v.toString(16)}u`;
+
+/**
+ * The hash's moduli (core/hash.ts) and the packed tables of Appendix B (core/solver.ts),
+ * in either language: `constant(type, name, value)` spells a scalar, `vector(name,
+ * values)` a constant uvec4 (vec4u).
+ */
+function hashAndSolverLines(constant: (type: 'float' | 'int' | 'uint', name: string, value: string) => string, vector: (name: string, values: string[]) => string): string[] {
+  const { counts, words } = packedAlternatives();
   return [
     '// The hash\'s moduli (core/hash.ts P, Q): its period, in blocks, along each axis.',
     constant('float', 'WALL_P', P.toFixed(1)),
     constant('float', 'WALL_Q', Q.toFixed(1)),
-    `// Appendix B (core/solver.ts ALTERNATIVES): each case's count of alternatives, then its patterns, ${ALT_WIDTH} a case, 0 past the count.`,
-    array('WALL_ALT_COUNT', ALTERNATIVES.map((a) => a.length)),
-    array('WALL_ALT', alternatives),
+    '// Appendix B (core/solver.ts ALTERNATIVES), packed as library/constants.ts packedAlternatives says.',
+    constant('uint', 'WALL_ALT_COUNTS', hex(counts)),
+    vector('WALL_ALT_LOW', words.slice(0, 4).map(hex)),
+    vector('WALL_ALT_HIGH', words.slice(4).map(hex)),
     constant('int', 'WALL_CHECKERBOARD_VERTICAL', String(CHECKERBOARD_VERTICAL)),
   ];
 }
@@ -56,7 +79,7 @@ export function constantsChunk(): string {
     `#define WALL_NO_LIMIT ${glslMaxLine(Infinity).toFixed(1)}`,
     '// Views (library/views.ts): the mode argument of wallView.',
     ...VIEWS.map((v, id) => `const int WALL_VIEW_${name(v)} = ${id};`),
-    ...hashAndSolverLines((type, n, v) => `const ${type} ${n} = ${v};`, (n, v) => `const int ${n}[${v.length}] = int[${v.length}](${v.join(', ')});`),
+    ...hashAndSolverLines((type, n, v) => `const ${type} ${n} = ${v};`, (n, v) => `const uvec4 ${n} = uvec4(${v.join(', ')});`),
     ...surfaceLines((n, v) => `const float ${n} = ${v};`),
     ...shadingGlsl(name),
     '#endif',
@@ -178,7 +201,7 @@ export function constantsWgsl(): string {
     `const WALL_NO_LIMIT: f32 = ${glslMaxLine(Infinity).toFixed(1)};`,
     '// Views (library/views.ts): the mode argument of wallView.',
     ...VIEWS.map((v, id) => `const WALL_VIEW_${name(v)}: i32 = ${id};`),
-    ...hashAndSolverLines((_type, n, v) => `const ${n} = ${v};`, (n, v) => `const ${n} = array<i32, ${v.length}>(${v.join(', ')});`),
+    ...hashAndSolverLines((_type, n, v) => `const ${n} = ${v};`, (n, v) => `const ${n} = vec4u(${v.join(', ')});`),
     // Abstract floats, as the hand-written constants were: WGSL folds them with the literals they meet.
     ...surfaceLines((n, v) => `const ${n} = ${v};`),
     '// Shading features (core/shading.ts SHADING_FEATURES): bits of the override WALL_FEATURES; a 0 bit folds the feature away.',

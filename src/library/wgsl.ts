@@ -12,6 +12,7 @@ import solverText from '../../shaders/solver.wgsl?raw';
 import surfaceText from '../../shaders/surface.wgsl?raw';
 import tilingText from '../../shaders/tiling.wgsl?raw';
 import { withGeneratedWgsl } from './constants.js';
+import { shippedWgsl } from './selects.js';
 import { buildWgslLibrary, fixOverrides } from './include.js';
 import { checkInteger, checkOptions } from '../core/check.js';
 import { checkPeriod, edgeConstants } from '../tileable/option.js';
@@ -19,8 +20,11 @@ import type { Period } from '../tileable/period.js';
 import type { OpeningsTable } from '../core/table.js';
 import { constantTable, tableTexels } from './openings.js';
 
-/** Every WGSL chunk by name (`#include <name>` in the raw files), the generated <constants> included. */
-export const chunks: Readonly<Record<string, string>> = /* @__PURE__ */ withGeneratedWgsl({ brick: brickText, colour: colourText, dapping: dappingText, hash: hashText, params: paramsText, shading: shadingText, solver: solverText, surface: surfaceText, tiling: tilingText }, { comments: false });
+/** The chunks as shaders/*.wgsl write them (WGSL's built-in min, max and clamp), the generated <constants> included: what `chunks` is made from, and the bench's comparison (pages/wgsl-cost.ts). */
+export const builtInChunks: Readonly<Record<string, string>> = /* @__PURE__ */ withGeneratedWgsl({ brick: brickText, colour: colourText, dapping: dappingText, hash: hashText, params: paramsText, shading: shadingText, solver: solverText, surface: surfaceText, tiling: tilingText }, { comments: false });
+
+/** Every WGSL chunk by name (`#include <name>` in the raw files), the generated <constants> included; min, max and clamp written as selects (library/selects.ts). */
+export const chunks: Readonly<Record<string, string>> = /* @__PURE__ */ shippedWgsl(builtInChunks);
 
 /** The whole WGSL library, self-contained (no includes, no entry point, no bindings): WallParams, wallTile, wallBrick, wallBrickAt, WallShading and the presets, the surface, wallLit, the views, wallPixel and wallSurfaceOver; paste it in front of your own module. */
 export const library: string = /* @__PURE__ */ buildWgslLibrary(chunks);
