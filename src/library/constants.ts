@@ -28,7 +28,7 @@ const PATTERN_BITS = 4;
  * indexed at run time costs the WGSL a copy into memory on every call (docs/WGSL.md,
  * "What the WGSL costs"); a vector's component is picked in registers.
  */
-export function packedAlternatives(): { counts: number; words: number[] } {
+function packedAlternatives(): { counts: number; words: number[] } {
   const words = new Array<number>(8).fill(0);
   let counts = 0;
   ALTERNATIVES.forEach((alts, k) => {
