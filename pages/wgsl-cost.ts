@@ -10,6 +10,7 @@ import { minMaxAsSelects } from '../src/library/selects.js';
 import { compileProgram, fragmentSource } from '../src/render/programs.js';
 import { packShading, presets } from '../src/core/shading.js';
 import * as twgl from 'twgl.js';
+import { flipRows } from './rows.js';
 
 /** The library as shaders/*.wgsl write it: WGSL's built-in min, max and clamp. */
 const builtIns = buildWgslLibrary(builtInChunks);
@@ -159,4 +160,77 @@ async function costs(w: number, h: number, frames: number): Promise<Record<strin
   return Object.fromEntries(names.map((n, i) => [n, { glsl: median(t[i]!.glsl), shipped: median(t[i]!.shipped), builtIns: median(t[i]!.builtIns) }]));
 }
 
-Object.assign(window, { wgslCost: { costs, ready: true } });
+// The shaded wall (wallPixel, castle, 1 sample) as a picture: the view as it would sit
+// on a canvas, rows from the top. WGSL counts fragment rows from the top, GLSL from the
+// bottom: the WGSL kernel turns its y over (k.params.w holds the height).
+const PICTURE: Kernel = {
+  glsl: 'o = vec4(wallPixel(0, u_origin, vec2(0.0), floor(gl_FragCoord.xy), u_scale, 1, w, wallShadingFromSlots(u_shading)), 1.0);',
+  wgsl: `o = vec4f(wallPixel(0, k.origin, vec2f(0.0), floor(vec2f(pos.x, k.params.w - pos.y)), k.scale, 1, w, ${SHADING}), 1.0);`,
+};
+
+/** Draws PICTURE at w x h in GLSL, in the WGSL as shipped and with the built-ins: the three pictures (RGBA8, rows from the top). */
+async function pictures(w: number, h: number): Promise<{ glsl: Uint8Array; shipped: Uint8Array; builtIns: Uint8Array }> {
+  canvas.width = w;
+  canvas.height = h;
+  const origin = [1234, 567], scale = [1 / 24, 1 / 24], wall = [3, 5, 4];
+  const program = compileProgram(gl, fragmentSource(glslMain(PICTURE.glsl), DEFINES));
+  gl.viewport(0, 0, w, h);
+  gl.useProgram(program.program);
+  gl.bindVertexArray(vao);
+  twgl.setUniforms(program, { u_origin: origin, u_scale: scale, u_params: wall, u_shading: slots });
+  gl.drawArrays(gl.TRIANGLES, 0, 3);
+  const glsl = new Uint8Array(w * h * 4);
+  gl.readPixels(0, 0, w, h, gl.RGBA, gl.UNSIGNED_BYTE, glsl);
+  const uniforms = device.createBuffer({ size: 32, usage: GPUBufferUsage.UNIFORM | GPUBufferUsage.COPY_DST });
+  const shadingBuffer = device.createBuffer({ size: slots.byteLength, usage: GPUBufferUsage.UNIFORM | GPUBufferUsage.COPY_DST });
+  device.queue.writeBuffer(uniforms, 0, new Float32Array([...origin, ...scale, ...wall, h]));
+  device.queue.writeBuffer(shadingBuffer, 0, new Float32Array(slots));
+  const group = device.createBindGroup({ layout: groupLayout, entries: [{ binding: 0, resource: { buffer: uniforms } }, { binding: 1, resource: { buffer: shadingBuffer } }] });
+  const draw = async (lib: string): Promise<Uint8Array> => {
+    const target = device.createTexture({ size: [w, h], format: 'rgba8unorm', usage: GPUTextureUsage.RENDER_ATTACHMENT | GPUTextureUsage.COPY_SRC });
+    const row = Math.ceil((w * 4) / 256) * 256;
+    const read = device.createBuffer({ size: row * h, usage: GPUBufferUsage.MAP_READ | GPUBufferUsage.COPY_DST });
+    const e = device.createCommandEncoder();
+    const pass = e.beginRenderPass({ colorAttachments: [{ view: target.createView(), loadOp: 'clear', storeOp: 'store', clearValue: [0, 0, 0, 0] }] });
+    pass.setPipeline(await pipeline(wgslMain(lib, PICTURE.wgsl)));
+    pass.setBindGroup(0, group);
+    pass.draw(3);
+    pass.end();
+    e.copyTextureToBuffer({ texture: target }, { buffer: read, bytesPerRow: row }, [w, h]);
+    device.queue.submit([e.finish()]);
+    await read.mapAsync(GPUMapMode.READ);
+    const mapped = new Uint8Array(read.getMappedRange());
+    const out = new Uint8Array(w * h * 4);
+    for (let y = 0; y < h; y++) out.set(mapped.subarray(y * row, y * row + w * 4), y * w * 4);
+    read.unmap();
+    read.destroy();
+    target.destroy();
+    return out;
+  };
+  const shippedPixels = await draw(shipped), builtInPixels = await draw(builtIns);
+  uniforms.destroy();
+  shadingBuffer.destroy();
+  return { glsl: flipRows(glsl, w, h), shipped: shippedPixels, builtIns: builtInPixels };
+}
+
+/**
+ * The gallery's picture (docs/gallery/wgsl-selects.png): the shaded wall in GLSL, in the
+ * WGSL as shipped and with the built-ins, then |GLSL - shipped| times 64, side by side;
+ * with the largest channel difference of each WGSL picture from the GLSL one (0-255).
+ */
+async function picture(w: number, h: number): Promise<{ url: string; shipped: number; builtIns: number }> {
+  const p = await pictures(w, h);
+  const most = (a: Uint8Array) => a.reduce((m, v, k) => ((k & 3) === 3 ? m : Math.max(m, Math.abs(v - p.glsl[k]!))), 0);
+  const difference = p.shipped.map((v, k) => ((k & 3) === 3 ? 255 : Math.min(255, 64 * Math.abs(v - p.glsl[k]!))));
+  const out = document.createElement('canvas');
+  const gap = 4;
+  out.width = 4 * w + 3 * gap;
+  out.height = h;
+  const c = out.getContext('2d')!;
+  c.fillStyle = '#fff';
+  c.fillRect(0, 0, out.width, out.height);
+  [p.glsl, p.shipped, p.builtIns, difference].forEach((px, i) => c.putImageData(new ImageData(new Uint8ClampedArray(px), w, h), i * (w + gap), 0));
+  return { url: out.toDataURL('image/png'), shipped: most(p.shipped), builtIns: most(p.builtIns) };
+}
+
+Object.assign(window, { wgslCost: { costs, picture, ready: true } });

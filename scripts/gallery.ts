@@ -111,6 +111,12 @@ try {
     const views: string = await page.evaluate((side) => (window as any).tslTest.viewsPicture(side), Math.round(SIZE * 0.3));
     writeFileSync(join(out, 'webgpu-views.png'), Buffer.from(views.slice(views.indexOf(',') + 1), 'base64'));
     console.log(`webgpu-three.png, webgpu-views.png (${((performance.now() - t0) / 1000).toFixed(1)} s)`);
+    // The WGSL as shipped (min, max, clamp as selects) against the GLSL and the built-ins (pages/wgsl-cost.ts).
+    await page.goto(server.origin + '/pages/wgsl-cost.html');
+    await page.waitForFunction(() => (window as unknown as { wgslCost?: { ready: boolean } }).wgslCost?.ready);
+    const selects: { url: string; shipped: number; builtIns: number } = await page.evaluate(([w, h]) => (window as any).wgslCost.picture(w, h), [Math.round(SIZE * 0.3), Math.round(SIZE * 0.3)] as const);
+    writeFileSync(join(out, 'wgsl-selects.png'), Buffer.from(selects.url.slice(selects.url.indexOf(',') + 1), 'base64'));
+    console.log(`wgsl-selects.png (largest difference from the GLSL: ${selects.shipped} as shipped, ${selects.builtIns} with the built-ins, of 255)`);
   }
   if (!only || only.includes('hole-shadow')) {
     // A wall laid around a hole in its shadow (pages/games.ts): three's own depth
@@ -326,6 +332,10 @@ try {
       `![wallNodeViewMaterial's shaded, bricks, uv, distance, normal and height views of a tileable wall laid around a window, on WebGPU](${basename(out)}/webgpu-views.png)`,
       '',
       "`wallNodeViewMaterial` on WebGPURenderer's WebGPU backend, left to right: the shaded, bricks, uv, distance, normal and height views of one tileable wall (a 12 x 8-cell period, its edge map written into the WGSL by `withTileable`) laid around a window that repeats with the period; two periods across and up. pages/tsl.ts; docs/THREE.md.",
+      '',
+      `![The shaded wall in GLSL, in the WGSL as shipped, in the WGSL with its built-in min, max and clamp, and the difference times 64](${basename(out)}/wgsl-selects.png)`,
+      '',
+      "Left to right: `wallPixel` (castle, 1 sample, 24 px a cell) in the GLSL library on WebGL2, in the WGSL library as stochastic-wall/wgsl ships it (min, max and clamp written as selects, for speed on SwiftShader) and as shaders/*.wgsl write it, on WebGPU; then the first two's difference times 64: black, 0 levels of 255 at every pixel. pages/wgsl-cost.ts; docs/WGSL.md, \"What the WGSL costs\".",
       '',
       '## A laid wall\'s shadow, its hole open',
       '',
