@@ -101,6 +101,37 @@ async function pipeline(code: string): Promise<GPURenderPipeline> {
   return device.createRenderPipelineAsync({ layout, vertex: { module, entryPoint: 'vs' }, fragment: { module, entryPoint: 'fs', targets: [{ format: 'rgba8unorm' }], constants: DEFINES }, primitive: { topology: 'triangle-list' } });
 }
 
+/** The wall the kernels draw: its origin, cells per pixel and (seed, colors, maxLine). */
+interface View { origin: number[]; scale: number[]; wall: number[] }
+
+/** Draws GLSL `program` over the canvas (w x h) with the view's uniforms. */
+function drawGl(program: twgl.ProgramInfo, v: View, w: number, h: number): void {
+  gl.viewport(0, 0, w, h);
+  gl.useProgram(program.program);
+  gl.bindVertexArray(vao);
+  twgl.setUniforms(program, { u_origin: v.origin, u_scale: v.scale, u_params: v.wall, u_shading: slots });
+  gl.drawArrays(gl.TRIANGLES, 0, 3);
+}
+
+/** The WGSL kernels' bind group for view v (K's params.w = `last`) and the shading slots, and what frees its buffers. */
+function kernelGroup(v: View, last: number): { group: GPUBindGroup; destroy(): void } {
+  const uniforms = device.createBuffer({ size: 32, usage: GPUBufferUsage.UNIFORM | GPUBufferUsage.COPY_DST });
+  const shadingBuffer = device.createBuffer({ size: slots.byteLength, usage: GPUBufferUsage.UNIFORM | GPUBufferUsage.COPY_DST });
+  device.queue.writeBuffer(uniforms, 0, new Float32Array([...v.origin, ...v.scale, ...v.wall, last]));
+  device.queue.writeBuffer(shadingBuffer, 0, new Float32Array(slots));
+  const group = device.createBindGroup({ layout: groupLayout, entries: [{ binding: 0, resource: { buffer: uniforms } }, { binding: 1, resource: { buffer: shadingBuffer } }] });
+  return { group, destroy: () => [uniforms, shadingBuffer].forEach((b) => b.destroy()) };
+}
+
+/** Encodes pipeline p drawing the full-screen triangle into `target` with `group`. */
+function encodeDraw(e: GPUCommandEncoder, p: GPURenderPipeline, group: GPUBindGroup, target: GPUTexture): void {
+  const pass = e.beginRenderPass({ colorAttachments: [{ view: target.createView(), loadOp: 'clear', storeOp: 'store', clearValue: [0, 0, 0, 0] }] });
+  pass.setPipeline(p);
+  pass.setBindGroup(0, group);
+  pass.draw(3);
+  pass.end();
+}
+
 /** Each kernel's frame ms (median of `frames`, interleaved) at w x h: GLSL, WGSL as shipped, WGSL with the built-ins. */
 async function costs(w: number, h: number, frames: number): Promise<Record<string, { glsl: number; shipped: number; builtIns: number }>> {
   canvas.width = w;
@@ -112,28 +143,16 @@ async function costs(w: number, h: number, frames: number): Promise<Record<strin
   const builtInPipes = await Promise.all(names.map((n) => pipeline(wgslMain(builtIns, KERNELS[n]!.wgsl))));
   const target = device.createTexture({ size: [w, h], format: 'rgba8unorm', usage: GPUTextureUsage.RENDER_ATTACHMENT | GPUTextureUsage.COPY_SRC });
   const read = device.createBuffer({ size: 256, usage: GPUBufferUsage.MAP_READ | GPUBufferUsage.COPY_DST });
-  const uniforms = device.createBuffer({ size: 32, usage: GPUBufferUsage.UNIFORM | GPUBufferUsage.COPY_DST });
-  const shadingBuffer = device.createBuffer({ size: slots.byteLength, usage: GPUBufferUsage.UNIFORM | GPUBufferUsage.COPY_DST });
-  const origin = [1234, 567], scale = [0.05, 0.05], wall = [3, 5, 4];
-  device.queue.writeBuffer(uniforms, 0, new Float32Array([...origin, ...scale, ...wall, 0]));
-  device.queue.writeBuffer(shadingBuffer, 0, new Float32Array(slots));
-  const group = device.createBindGroup({ layout: groupLayout, entries: [{ binding: 0, resource: { buffer: uniforms } }, { binding: 1, resource: { buffer: shadingBuffer } }] });
+  const view: View = { origin: [1234, 567], scale: [0.05, 0.05], wall: [3, 5, 4] };
+  const bound = kernelGroup(view, 0);
   const pixel = new Uint8Array(4);
-  const drawGl = (i: number) => {
-    gl.viewport(0, 0, w, h);
-    gl.useProgram(programs[i]!.program);
-    gl.bindVertexArray(vao);
-    twgl.setUniforms(programs[i]!, { u_origin: origin, u_scale: scale, u_params: wall, u_shading: slots });
-    gl.drawArrays(gl.TRIANGLES, 0, 3);
+  const drawGlsl = (i: number) => {
+    drawGl(programs[i]!, view, w, h);
     gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel);
   };
   const drawGpu = async (p: GPURenderPipeline) => {
     const e = device.createCommandEncoder();
-    const pass = e.beginRenderPass({ colorAttachments: [{ view: target.createView(), loadOp: 'clear', storeOp: 'store', clearValue: [0, 0, 0, 0] }] });
-    pass.setPipeline(p);
-    pass.setBindGroup(0, group);
-    pass.draw(3);
-    pass.end();
+    encodeDraw(e, p, bound.group, target);
     e.copyTextureToBuffer({ texture: target }, { buffer: read, bytesPerRow: 256 }, [1, 1]);
     device.queue.submit([e.finish()]);
     await read.mapAsync(GPUMapMode.READ);
@@ -147,14 +166,15 @@ async function costs(w: number, h: number, frames: number): Promise<Record<strin
   const t = names.map(() => ({ glsl: [] as number[], shipped: [] as number[], builtIns: [] as number[] }));
   for (let f = -1; f < frames; f++) {
     for (let i = 0; i < names.length; i++) {
-      const g = await time(() => drawGl(i)), s = await time(() => drawGpu(shippedPipes[i]!)), b = await time(() => drawGpu(builtInPipes[i]!));
+      const g = await time(() => drawGlsl(i)), s = await time(() => drawGpu(shippedPipes[i]!)), b = await time(() => drawGpu(builtInPipes[i]!));
       if (f < 0) continue; // the first frame of each compiles
       t[i]!.glsl.push(g);
       t[i]!.shipped.push(s);
       t[i]!.builtIns.push(b);
     }
   }
-  for (const b of [read, uniforms, shadingBuffer]) b.destroy();
+  read.destroy();
+  bound.destroy();
   target.destroy();
   const median = (a: number[]) => [...a].sort((x, y) => x - y)[a.length >> 1]!;
   return Object.fromEntries(names.map((n, i) => [n, { glsl: median(t[i]!.glsl), shipped: median(t[i]!.shipped), builtIns: median(t[i]!.builtIns) }]));
@@ -172,30 +192,17 @@ const PICTURE: Kernel = {
 async function pictures(w: number, h: number): Promise<{ glsl: Uint8Array; shipped: Uint8Array; builtIns: Uint8Array }> {
   canvas.width = w;
   canvas.height = h;
-  const origin = [1234, 567], scale = [1 / 24, 1 / 24], wall = [3, 5, 4];
-  const program = compileProgram(gl, fragmentSource(glslMain(PICTURE.glsl), DEFINES));
-  gl.viewport(0, 0, w, h);
-  gl.useProgram(program.program);
-  gl.bindVertexArray(vao);
-  twgl.setUniforms(program, { u_origin: origin, u_scale: scale, u_params: wall, u_shading: slots });
-  gl.drawArrays(gl.TRIANGLES, 0, 3);
+  const view: View = { origin: [1234, 567], scale: [1 / 24, 1 / 24], wall: [3, 5, 4] };
+  drawGl(compileProgram(gl, fragmentSource(glslMain(PICTURE.glsl), DEFINES)), view, w, h);
   const glsl = new Uint8Array(w * h * 4);
   gl.readPixels(0, 0, w, h, gl.RGBA, gl.UNSIGNED_BYTE, glsl);
-  const uniforms = device.createBuffer({ size: 32, usage: GPUBufferUsage.UNIFORM | GPUBufferUsage.COPY_DST });
-  const shadingBuffer = device.createBuffer({ size: slots.byteLength, usage: GPUBufferUsage.UNIFORM | GPUBufferUsage.COPY_DST });
-  device.queue.writeBuffer(uniforms, 0, new Float32Array([...origin, ...scale, ...wall, h]));
-  device.queue.writeBuffer(shadingBuffer, 0, new Float32Array(slots));
-  const group = device.createBindGroup({ layout: groupLayout, entries: [{ binding: 0, resource: { buffer: uniforms } }, { binding: 1, resource: { buffer: shadingBuffer } }] });
+  const bound = kernelGroup(view, h);
   const draw = async (lib: string): Promise<Uint8Array> => {
     const target = device.createTexture({ size: [w, h], format: 'rgba8unorm', usage: GPUTextureUsage.RENDER_ATTACHMENT | GPUTextureUsage.COPY_SRC });
     const row = Math.ceil((w * 4) / 256) * 256;
     const read = device.createBuffer({ size: row * h, usage: GPUBufferUsage.MAP_READ | GPUBufferUsage.COPY_DST });
     const e = device.createCommandEncoder();
-    const pass = e.beginRenderPass({ colorAttachments: [{ view: target.createView(), loadOp: 'clear', storeOp: 'store', clearValue: [0, 0, 0, 0] }] });
-    pass.setPipeline(await pipeline(wgslMain(lib, PICTURE.wgsl)));
-    pass.setBindGroup(0, group);
-    pass.draw(3);
-    pass.end();
+    encodeDraw(e, await pipeline(wgslMain(lib, PICTURE.wgsl)), bound.group, target);
     e.copyTextureToBuffer({ texture: target }, { buffer: read, bytesPerRow: row }, [w, h]);
     device.queue.submit([e.finish()]);
     await read.mapAsync(GPUMapMode.READ);
@@ -208,8 +215,7 @@ async function pictures(w: number, h: number): Promise<{ glsl: Uint8Array; shipp
     return out;
   };
   const shippedPixels = await draw(shipped), builtInPixels = await draw(builtIns);
-  uniforms.destroy();
-  shadingBuffer.destroy();
+  bound.destroy();
   return { glsl: flipRows(glsl, w, h), shipped: shippedPixels, builtIns: builtInPixels };
 }
 
