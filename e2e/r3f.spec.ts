@@ -80,7 +80,10 @@ for (const webgpu of [false, true]) {
 test('examples/r3f: a prop change goes through setWall (the same material, no new program), a change of defines draws with a program of its own; unmounting the wall disposes its material', async ({ page }) => {
   test.setTimeout(120_000);
   await page.setViewportSize({ width: W, height: H });
-  const errors = await open(page, '/examples/r3f/', 'window.example?.ready', { timeout: 120_000 });
+  // ?still: nothing is drawn but the pictures the test asks for, so the program a material was
+  // last drawn with is the picture's (the canvas, with its own output colour space, draws with
+  // another, and a demand frame may come after a picture or not).
+  const errors = await open(page, '/examples/r3f/?still', 'window.example?.ready', { timeout: 120_000 });
   // The wall's material (seed 7 at first; the ground's is 3) and the program it was last drawn with.
   const wallMaterial = () =>
     page.evaluate(() => {
