@@ -97,7 +97,9 @@
  * string, 0.6 KB on /tsl, which carries it), and the solver's Appendix B tables are packed
  * words in both languages (the packer and the longer solver: 0.2 KB on /render, /three,
  * /element and /tsl). */
-export const BUDGETS: Record<string, number> = { index: 20224, render: 25088, glsl: 13056, wgsl: 13312, tsl: 47104, three: 33792, element: 27136, internals: 8192, r3f: 768, babylon: 30208 };
+/* 32 samples shaded by their bits (issue 32): a round's second loop over the bits of its
+ * samples, in both libraries: 52 B gz on the /glsl library string. */
+export const BUDGETS: Record<string, number> = { index: 20224, render: 25088, glsl: 13184, wgsl: 13312, tsl: 47104, three: 33792, element: 27136, internals: 8192, r3f: 768, babylon: 30208 };
 
 /* The region scan of bricksIn, forEachBrickIn and brickArraysIn (issue 21) added about
  * 1.1 KB to the wall: its row solver, the edge rows, the column values, the three forms. */

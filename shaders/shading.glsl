@@ -75,7 +75,12 @@ vec2 wallSamplePoint(vec2 offset, vec2 fragment, vec2 size, int i) {
 // (the centre first), then shades every remaining sample in that brick; a pixel inside
 // one brick takes one round, one on a line two, one on a corner three or four. The
 // rounds are a loop whose trip count is the number of bricks: no branch around a
-// query, since some GPUs (SwiftShader among them) run both sides of every branch.
+// query, since some GPUs (SwiftShader among them) run both sides of every branch. For
+// the same reason a round shades its samples in a loop over their bits, not in a loop
+// over every sample with the surface behind a select, which paid a surface for every
+// sample in every round (32 samples 5.0 times 1 sample; 4.5 with the bits,
+// docs/BENCHMARKS.md). A bit's index is the exponent of its float, exactly: GLSL ES
+// 3.00 has no findLSB.
 // The result equals wallPixelPerSample: a brick's rectangle is the same floats
 // whichever of its points found it (brick.glsl), and a facet depends only on the brick
 // and the centre; the sum only adds the samples in another order.
@@ -99,12 +104,14 @@ vec3 wallPixel(int mode, vec2 origin, vec2 offset, vec2 fragment, vec2 size, int
       uint bit = 1u << uint(i);
       vec2 q = wallSamplePoint(offset, fragment, size, i);
       bool open_ = (todo & bit) != 0u;
-      bool here = open_ && wallInside(f.rect, q);
-      sum += here ? wallFacetView(mode, f, q, s, pixel) : vec3(0.0);
-      bool rest = open_ && !here;
+      bool rest = open_ && !wallInside(f.rect, q);
       left |= rest ? bit : 0u;
       p = rest && !found ? q : p;
       found = found || rest;
+    }
+    for (uint m = todo & ~left; m != 0u; m &= m - 1u) {
+      int i = int(floatBitsToUint(float(m & (~m + 1u))) >> 23) - 127;
+      sum += wallFacetView(mode, f, wallSamplePoint(offset, fragment, size, i), s, pixel);
     }
     todo = left;
   }

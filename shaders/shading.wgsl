@@ -92,12 +92,14 @@ fn wallPixel(mode: i32, origin: vec2f, offset: vec2f, fragment: vec2f, size: vec
       let bit = 1u << u32(i);
       let q = wallSamplePoint(offset, fragment, size, i);
       let open_ = (todo & bit) != 0u;
-      let here = open_ && wallInside(f.rect, q);
-      sum += select(vec3f(0.0), wallFacetView(mode, f, q, s, pixel), here);
-      let rest = open_ && !here;
+      let rest = open_ && !wallInside(f.rect, q);
       left |= select(0u, bit, rest);
       p = select(p, q, rest && !found);
       found = found || rest;
+    }
+    // The samples in this brick, by their bits (shading.glsl says why).
+    for (var m = todo & ~left; m != 0u; m &= m - 1u) {
+      sum += wallFacetView(mode, f, wallSamplePoint(offset, fragment, size, i32(firstTrailingBit(m))), s, pixel);
     }
     todo = left;
   }
