@@ -6,7 +6,7 @@ import { open } from './open.js';
 import { canvasCoverage, distinctColours, pngPixels } from './pixels.js';
 import { routeReadmeBlock } from './bundle.js';
 
-test('wallMaterialPlugin on a Babylon.js plane: its bricks equal the core at pixel centres, and wallPickPoint names them (StandardMaterial, PBRMaterial; left- and right-handed; uv, world, triplanar; openings discarded)', async ({ page }) => {
+test('wallMaterialPlugin on a Babylon.js plane: its bricks equal the core at pixel centres, and wallPickPoint names them (StandardMaterial, PBRMaterial; left- and right-handed; uv, world, triplanar, box on a turned plane; openings discarded)', async ({ page }) => {
   test.setTimeout(180_000);
   const errors = await open(page, '/pages/babylon.html', 'window.babylonTest?.ready');
   for (const kind of ['standard', 'pbr'] as const) for (const rightHanded of [false, true]) {
@@ -15,6 +15,7 @@ test('wallMaterialPlugin on a Babylon.js plane: its bricks equal the core at pix
       [{ seed: 11, colors: 6, maxLine: 5, scale: 4, origin: [2 ** 22, -(2 ** 22)] }, false],
       [{ seed: 2, colors: 3, maxLine: Infinity, scale: 4, origin: [-40, 7], mapping: 'world' }, false],
       [{ seed: 9, scale: 2, mapping: 'triplanar' }, false],
+      [{ seed: 6, scale: 4, mapping: 'box', frame: { turn: 0.5, scaling: [1.5, 0.75], position: [0.3, -0.2] } }, false],
       [{ seed: 5, colors: 5, maxLine: 3, scale: 8 }, true],
     ] as const) {
       const r = await page.evaluate(([kind, o, rh, laid]) => window.babylonTest.uvView(kind, o, rh, laid), [kind, o, rightHanded, withOpenings] as const);

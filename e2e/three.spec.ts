@@ -14,6 +14,7 @@ declare global {
     threeTest: {
       ready: boolean;
       uvView(o: object): { checked: number; bad: number; first: string };
+      boxView(o: object): { checked: number; bad: number; first: string; online: number; differFromWorld: number };
       lit(o: object): { mortar: number; stone: number; errors: string };
       badOptions(): string[];
       antialiasing(): { differ: number; roughFiltered: number; roughPoint: number };
@@ -28,6 +29,19 @@ test('wallShaderMaterial on a three.js plane: its bricks equal the core at pixel
     const r = await page.evaluate((o) => window.threeTest.uvView(o), o);
     expect(r.first, JSON.stringify(o)).toBe('');
     expect(r.bad).toBe(0);
+  }
+  expect(errors).toEqual([]);
+});
+
+test("mapping 'box' on a turned, scaled, moved plane: its bricks turn with it, the core's at every pixel centre of the frame point wallBoxPoint gives (on a line, either side)", async ({ page }) => {
+  const errors = await open(page, '/pages/three.html', 'window.threeTest?.ready');
+  for (const o of [{ seed: 3, scale: 4, turn: 0.5, scale3: [1.5, 0.75, 2] }, { seed: 8, colors: 6, maxLine: 5, scale: 6, turn: -2.2, scale3: [0.6, 1.8, 1], origin: [2 ** 22, -77] }]) {
+    const r = await page.evaluate((o) => window.threeTest.boxView(o), o);
+    console.log(`box ${JSON.stringify(o)}: ${r.bad} of ${r.checked} pixels off the core, ${r.online} more on a line; ${(100 * r.differFromWorld).toFixed(0)} % drawn otherwise by 'world'`);
+    expect(r.first, JSON.stringify(o)).toBe('');
+    expect(r.bad).toBe(0);
+    expect(r.online).toBeLessThan(0.05 * r.checked);
+    expect(r.differFromWorld).toBeGreaterThan(0.5);
   }
   expect(errors).toEqual([]);
 });

@@ -17,6 +17,7 @@ import { Color3 } from '@babylonjs/core/Maths/math.color.js';
 import * as THREE from 'three';
 import { createWall, door, windowOpening } from 'stochastic-wall';
 import { bakeWallTextures as bakeThree, wallMaterial, wallPoint, wallShaderMaterial, wallWorldPoint, type BakeOptions } from 'stochastic-wall/three';
+import { toBoxFrame } from '../src/materials/box.js';
 import { bakeWallTextures, wallMaterialPlugin, wallPickPoint, type WallMaterialPlugin, type WallPluginOptions, type WallView } from 'stochastic-wall/babylon';
 
 const SIZE = 64;
@@ -36,9 +37,17 @@ async function draw(kind: 'standard' | 'pbr', options: WallPluginOptions, rightH
   camera.orthoLeft = -1; camera.orthoRight = 1; camera.orthoTop = 1; camera.orthoBottom = -1;
   camera.minZ = 0.1; camera.maxZ = 10;
   // A plane facing the camera: uv (0, 0) at the bottom left of the view.
-  const plane = MeshBuilder.CreatePlane('wall', { size: 2 }, scene);
+  const plane = MeshBuilder.CreatePlane('wall', { size: planeFrame ? 8 : 2 }, scene);
   // Right-handed, the camera looks down -z: the plane turned to face it, and mirrored back so that uv (0, 0) stays at the bottom left.
   if (rightHanded) plane.scaling.z = -1;
+  if (planeFrame) {
+    plane.rotation.z = planeFrame.turn;
+    plane.scaling.x = planeFrame.scaling[0];
+    plane.scaling.y = planeFrame.scaling[1];
+    plane.position.set(planeFrame.position[0], planeFrame.position[1], 0);
+    plane.computeWorldMatrix(true);
+    planeMatrix = Array.from(plane.getWorldMatrix().m);
+  }
   const material = kind === 'pbr' ? new PBRMaterial('m', scene) : new StandardMaterial('m', scene);
   if (light) {
     // A white light shining along `light`; no specular (three's Lambert has none).
@@ -61,16 +70,27 @@ async function draw(kind: 'standard' | 'pbr', options: WallPluginOptions, rightH
 
 const byte = (v: number) => Math.round(Math.min(1, Math.max(0, v)) * 255);
 
-/** The 'uv' view against the core's u, v at every pixel centre (holes: alpha 0 where the core says hole). */
-async function uvView(kind: 'standard' | 'pbr', given: WallPluginOptions, rightHanded: boolean, withOpenings: boolean): Promise<{ checked: number; bad: number; holes: number; first: string; picked: number; pickBad: string }> {
-  const plain = createWall({ seed: given.seed, colors: given.colors, maxLine: given.maxLine });
+/** How draw turns, scales and moves the plane (in its own plane; an 8 x 8 plane then), and the world matrix it had: for mapping 'box'. */
+let planeFrame: { turn: number; scaling: readonly [number, number]; position: readonly [number, number] } | null = null;
+let planeMatrix: number[] = [];
+
+/** The 'uv' view against the core's u, v at every pixel centre (holes: alpha 0 where the core says hole); `frame` turns the plane (see planeFrame). */
+async function uvView(kind: 'standard' | 'pbr', given: WallPluginOptions & { frame?: typeof planeFrame }, rightHanded: boolean, withOpenings: boolean): Promise<{ checked: number; bad: number; holes: number; first: string; picked: number; pickBad: string }> {
+  const { frame, ...rest } = given;
+  const plain = createWall({ seed: rest.seed, colors: rest.colors, maxLine: rest.maxLine });
   const wall = withOpenings ? laid(plain) : plain;
-  const options = { ...given, ...(withOpenings ? { openings: wall } : {}) };
-  /** The core's brick at pixel (x, y)'s centre: its uv, or its world point for the world mappings (the plane spans [-1, 1]^2, read unmirrored from its front). */
+  const options = { ...rest, ...(withOpenings ? { openings: wall } : {}) };
+  const m = rightHanded ? 1 : -1;
+  /** The core's brick at pixel (x, y)'s centre: its uv, or its world point for the world mappings (the plane spans [-1, 1]^2, read unmirrored from its front), or for 'box' that point in the plane's frame, mirrored as the plugin mirrors it. */
   const expected = (x: number, y: number) => {
     const u = (x + 0.5) / SIZE, v = (y + 0.5) / SIZE, world = options.mapping === 'world' || options.mapping === 'triplanar';
+    if (options.mapping === 'box') {
+      const f = toBoxFrame(planeMatrix, 2 * u - 1, 2 * v - 1, 0, true), n = toBoxFrame(planeMatrix, 0, 0, m, false);
+      return wall.brickAt(...wallWorldPoint({ x: m * f[0], y: f[1], z: f[2] }, { x: m * n[0], y: n[1], z: n[2] }, { ...options, mapping: 'world' }));
+    }
     return wall.brickAt(...(world ? wallWorldPoint({ x: 2 * u - 1, y: 2 * v - 1, z: 0 }, { x: 0, y: 0, z: 1 }, options) : wallPoint({ x: u, y: v }, options)));
   };
+  planeFrame = frame ?? null;
   // Picking too: the brick wallPickPoint names under every 4th pixel's centre (scene.pick counts rows from the top).
   let picked = 0, pickBad = '';
   const px = await draw(kind, { ...options, view: 'uv' }, rightHanded, null, (scene) => {
@@ -78,16 +98,23 @@ async function uvView(kind: 'standard' | 'pbr', given: WallPluginOptions, rightH
       const at = wallPickPoint(scene.pick(x + 0.5, SIZE - 1 - y + 0.5), options);
       const want = expected(x, y), got = at && wall.brickAt(...at);
       picked++;
+      // On a turned plane a centre this close to a line may fall either side (below).
+      if (frame && want.distance < 0.02) continue;
       if (!pickBad && (!got || got.kind !== want.kind || (got.kind !== 'hole' && (got.i !== want.i || got.j !== want.j)))) pickBad = `pick at pixel (${x}, ${y}): got ${JSON.stringify(got && { i: got.i, j: got.j, kind: got.kind })}, want ${JSON.stringify({ i: want.i, j: want.j, kind: want.kind })}`;
     }
   });
+  planeFrame = null;
   let bad = 0, holes = 0, first = '';
   for (let y = 0; y < SIZE; y++) for (let x = 0; x < SIZE; x++) {
     const b = expected(x, y);
     const k = 4 * (y * SIZE + x);
     const hole = b.kind === 'hole';
     if (hole) holes++;
-    const ok = hole ? px[k + 3] === 0 : Math.abs(px[k]! - byte(b.u)) <= 1 && Math.abs(px[k + 1]! - byte(b.v)) <= 1 && px[k + 3] === 255;
+    // A turned plane's vertices are snapped to the rasteriser's subpixel grid, which moves
+    // what it interpolates by a few hundredths of a pixel (as on three's, pages/three.ts):
+    // there u, v within 4 levels, and a centre that close to a line may fall either side.
+    const tolerance = frame ? 4 : 1;
+    const ok = hole ? px[k + 3] === 0 : (frame && b.distance < 0.02) || (Math.abs(px[k]! - byte(b.u)) <= tolerance && Math.abs(px[k + 1]! - byte(b.v)) <= tolerance && px[k + 3] === 255);
     if (!ok) {
       if (!bad) first = `pixel (${x}, ${y}): got ${px.subarray(k, k + 4).join(', ')} want ${hole ? 'a hole' : `${byte(b.u)}, ${byte(b.v)}`}`;
       bad++;

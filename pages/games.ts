@@ -585,4 +585,34 @@ function holeShadowPicture(w: number, h: number): string {
   return canvas.toDataURL('image/png');
 }
 
-Object.assign(window, { gamesTest: { bakeMs, bakeFrames, bakePrograms, slicedBake, textureCounts, revision: THREE.REVISION, mappingMs, bakedMipmaps, clones, worldView, worldIgnoresUvs, instances, triplanarBox, squareCells, bases, chained, live, bakedSeam, bakedAgainstMaterial, holeShadows, holeShadowPicture, ready: true } });
+/**
+ * A box turned on three axes, drawn with 'triplanar', 'world' and 'box' side by side
+ * (docs/gallery/box-mapping.png): a second projection's ghost lines, slanted bricks, and
+ * the box's own courses.
+ */
+function boxMappingPicture(w: number, h: number): string {
+  const canvas = document.createElement('canvas');
+  Object.assign(canvas, { width: 3 * w, height: h });
+  const out = canvas.getContext('2d')!;
+  renderer.setSize(w, h);
+  for (const [k, mapping] of (['triplanar', 'world', 'box'] as const).entries()) {
+    const material = wallMaterial({ seed: 6, scale: 5, mapping, shading: 'castle' });
+    const scene = new THREE.Scene();
+    scene.background = new THREE.Color(0x9fb4c8);
+    const box = new THREE.Mesh(new THREE.BoxGeometry(2, 1.2, 1.2), material);
+    box.rotation.set(0.3, 0.6, 0.12);
+    scene.add(box);
+    const sun = new THREE.DirectionalLight(0xffffff, 2.2);
+    sun.position.set(-2, 4, 5);
+    scene.add(sun, new THREE.HemisphereLight(0xdde6f0, 0x807060, 1.2));
+    const camera = new THREE.PerspectiveCamera(40, w / h, 0.1, 50);
+    camera.position.set(0.6, 0.9, 3.6);
+    camera.lookAt(0, 0, 0);
+    renderer.render(scene, camera);
+    out.drawImage(renderer.domElement, k * w, 0, w, h);
+    material.dispose();
+  }
+  return canvas.toDataURL('image/png');
+}
+
+Object.assign(window, { gamesTest: { bakeMs, bakeFrames, bakePrograms, slicedBake, textureCounts, revision: THREE.REVISION, mappingMs, bakedMipmaps, clones, worldView, worldIgnoresUvs, instances, triplanarBox, squareCells, bases, chained, live, bakedSeam, bakedAgainstMaterial, holeShadows, holeShadowPicture, boxMappingPicture, ready: true } });

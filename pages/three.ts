@@ -2,7 +2,7 @@
 // pixel (px, py) shows uv ((px + 0.5) / size, (py + 0.5) / size), compared with the core.
 import * as THREE from 'three';
 import { createTileableWall, createWall, door, windowOpening, type OpeningOptions } from 'stochastic-wall';
-import { bakeWallTextures, wallMaterial, wallShaderMaterial, wallPoint, wallWorldPoint, type WallMaterialOptions } from 'stochastic-wall/three';
+import { bakeWallTextures, wallBoxPoint, wallMaterial, wallShaderMaterial, wallPoint, wallWorldPoint, type WallMaterialOptions } from 'stochastic-wall/three';
 
 const SIZE = 64;
 const renderer = new THREE.WebGLRenderer({ antialias: false, preserveDrawingBuffer: true });
@@ -13,8 +13,13 @@ const camera = new THREE.OrthographicCamera(-1, 1, 1, -1, 0.1, 10);
 camera.position.z = 2;
 
 function draw(material: THREE.Material): Uint8Array {
+  return drawMesh(new THREE.Mesh(new THREE.PlaneGeometry(2, 2), material));
+}
+
+/** `mesh` (facing the camera, at z = 0) drawn lit, its pixels read back. */
+function drawMesh(mesh: THREE.Mesh): Uint8Array {
   const scene = new THREE.Scene();
-  scene.add(new THREE.Mesh(new THREE.PlaneGeometry(2, 2), material));
+  scene.add(mesh);
   const light = new THREE.DirectionalLight(0xffffff, 2);
   light.position.set(-1, 1, 2);
   scene.add(light, new THREE.AmbientLight(0xffffff, 0.5));
@@ -41,6 +46,45 @@ function uvView(options: WallMaterialOptions): { checked: number; bad: number; f
     }
   }
   return { checked: SIZE * SIZE, bad, first };
+}
+
+/**
+ * Mapping 'box' on a plane turned in its own plane, scaled and moved: the 'uv' view
+ * against the core's u, v at every pixel centre's frame point (wallBoxPoint), those off
+ * it on a line counted apart (online), and the
+ * share of pixels that 'world' draws otherwise on the same mesh (its bricks do not turn).
+ */
+function boxView(options: WallMaterialOptions & { turn: number; scale3: [number, number, number] }): { checked: number; bad: number; first: string; online: number; differFromWorld: number } {
+  const { turn, scale3, ...o } = options;
+  const mesh = (material: THREE.Material) => {
+    const m = new THREE.Mesh(new THREE.PlaneGeometry(8, 8), material);
+    m.rotation.z = turn;
+    m.scale.set(...scale3);
+    m.position.set(0.3, -0.2, 0);
+    m.updateMatrixWorld();
+    return m;
+  };
+  const place = { ...o, mapping: 'box' as const };
+  const frame = mesh(new THREE.MeshBasicMaterial()).matrixWorld;
+  const px = drawMesh(mesh(wallShaderMaterial({ ...place, view: 'uv' })));
+  const world = drawMesh(mesh(wallShaderMaterial({ ...place, mapping: 'world', view: 'uv' })));
+  const wall = createWall({ seed: o.seed, colors: o.colors, maxLine: o.maxLine });
+  let bad = 0, first = '', differ = 0, online = 0;
+  for (let y = 0; y < SIZE; y++) for (let x = 0; x < SIZE; x++) {
+    const at = { x: -1 + (2 * (x + 0.5)) / SIZE, y: -1 + (2 * (y + 0.5)) / SIZE, z: 0 };
+    const b = wall.brickAt(...wallBoxPoint(at, { x: 0, y: 0, z: 1 }, frame, place));
+    const k = 4 * (y * SIZE + x);
+    if (Math.abs(px[k]! - world[k]!) > 1 || Math.abs(px[k + 1]! - world[k + 1]!) > 1) differ++;
+    // The rasteriser snaps the turned plane's vertices to its subpixel grid, which moves
+    // what it interpolates by up to a few hundredths of a pixel ('world' on the same mesh
+    // moves alike; on the pixel grid, at rest, both are exact): u, v within 4 levels, and
+    // a centre that close to a line may fall either side.
+    if (Math.abs(px[k]! - byte(b.u)) > 4 || Math.abs(px[k + 1]! - byte(b.v)) > 4) {
+      if (b.distance < 0.02) online++;
+      else if (!bad++) first = `pixel (${x}, ${y}): got ${px[k]}, ${px[k + 1]} want ${byte(b.u)}, ${byte(b.v)}, ${b.distance} cells from a side`;
+    }
+  }
+  return { checked: SIZE * SIZE, bad, first, online, differFromWorld: differ / (SIZE * SIZE) };
 }
 
 /**
@@ -165,4 +209,4 @@ function laid(options: WallMaterialOptions & { origin: [number, number] }): Reco
   return out;
 }
 
-Object.assign(window, { threeTest: { uvView, lit, badOptions, antialiasing, laid, ready: true } });
+Object.assign(window, { threeTest: { uvView, boxView, lit, badOptions, antialiasing, laid, ready: true } });

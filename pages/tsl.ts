@@ -132,6 +132,8 @@ async function against(backend: 'webgpu' | 'webgl2', options: WallMaterialOption
 const GAME_SCENES = {
   // A box from (1, 1, 1): three faces of a world or triplanar mapping.
   box: () => new THREE.BoxGeometry(1.4, 1.4, 1.4),
+  // The same box turned, scaled and moved (gameScene places it): mapping 'box'.
+  turned: () => new THREE.BoxGeometry(1.4, 1.4, 1.4),
   // Two instances side by side, with wallInstanceOrigin for the 'uv' mapping.
   instances: () => {
     const g = new THREE.PlaneGeometry(1, 2);
@@ -165,13 +167,18 @@ function gameScene(kind: keyof typeof GAME_SCENES, material: THREE.Material): { 
     b.setMatrixAt(b.addInstance(b.addGeometry(geometry)), new THREE.Matrix4().makeRotationFromEuler(new THREE.Euler(0.5, 0.6, 0)).setPosition(0.6, -0.1, 0));
     mesh = b as unknown as THREE.Mesh;
   } else mesh = new THREE.Mesh(geometry, material);
+  if (kind === 'turned') {
+    mesh.rotation.set(0.4, 0.7, 0.2);
+    mesh.scale.set(1.1, 0.7, 0.9);
+    mesh.position.set(0.1, -0.05, 0.05);
+  }
   s.add(mesh);
   const light = new THREE.DirectionalLight(0xffffff, 2);
   light.position.set(-1, 1.5, 2);
   s.add(light, new THREE.AmbientLight(0xffffff, 0.5));
-  const half = kind === 'long' ? [3, 0.75] : kind === 'box' ? [1.2, 0.8] : [1.5, 1];
+  const half = kind === 'long' ? [3, 0.75] : kind === 'box' || kind === 'turned' ? [1.2, 0.8] : [1.5, 1];
   const camera = new THREE.OrthographicCamera(-half[0]!, half[0]!, half[1]!, -half[1]!, 0.1, 20);
-  camera.position.set(...((kind === 'box' ? [5, 5, 5] : [0, 0, 5]) as [number, number, number]));
+  camera.position.set(...((kind === 'box' || kind === 'turned' ? [5, 5, 5] : [0, 0, 5]) as [number, number, number]));
   camera.lookAt(0, 0, 0);
   return { scene: s, camera };
 }

@@ -99,7 +99,11 @@
  * /element and /tsl). */
 /* 32 samples shaded by their bits (issue 32): a round's second loop over the bits of its
  * samples, in both libraries: 52 B gz on the /glsl library string. */
-export const BUDGETS: Record<string, number> = { index: 20224, render: 25088, glsl: 13184, wgsl: 13312, tsl: 47104, three: 33792, element: 27136, internals: 8192, r3f: 768, babylon: 30208 };
+/* Mapping 'box' (issue 32): the mesh's frame in the vertex code of /three, /tsl and
+ * /babylon, wallBoxPoint and its checks of a world matrix (each message naming the
+ * function to call instead), wallPickPoint's frame and 'box' colliders: 0.6 KB on /three,
+ * /tsl and /babylon (about half of it the messages). */
+export const BUDGETS: Record<string, number> = { index: 20224, render: 25088, glsl: 13184, wgsl: 13312, tsl: 47872, three: 34560, element: 27136, internals: 8192, r3f: 768, babylon: 30848 };
 
 /* The region scan of bricksIn, forEachBrickIn and brickArraysIn (issue 21) added about
  * 1.1 KB to the wall: its row solver, the edge rows, the column values, the three forms. */

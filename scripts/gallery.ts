@@ -128,6 +128,15 @@ try {
     writeFileSync(join(out, 'hole-shadow.png'), Buffer.from(url.slice(url.indexOf(',') + 1), 'base64'));
     console.log(`hole-shadow.png (${((performance.now() - t0) / 1000).toFixed(1)} s)`);
   }
+  if (!only || only.includes('box-mapping')) {
+    // A turned box drawn with 'triplanar', 'world' and 'box' (pages/games.ts).
+    const t0 = performance.now();
+    await page.goto(server.origin + '/pages/games.html');
+    await page.waitForFunction(() => (window as unknown as { gamesTest?: { ready: boolean } }).gamesTest?.ready);
+    const url: string = await page.evaluate(([w, h]) => (window as any).gamesTest.boxMappingPicture(w, h), [Math.round(SIZE * 0.5), Math.round(SIZE * 0.5)] as const);
+    writeFileSync(join(out, 'box-mapping.png'), Buffer.from(url.slice(url.indexOf(',') + 1), 'base64'));
+    console.log(`box-mapping.png (${((performance.now() - t0) / 1000).toFixed(1)} s)`);
+  }
   if (!only || only.includes('three-scene')) {
     // examples/three: the game scene (world-mapped floor and walls, a triplanar box,
     // instanced pillars, a panel of baked maps, one wall's colliders as wireframes).
@@ -342,6 +351,12 @@ try {
       `![A wall laid around a hole: its shadow with three's depth materials, then with wallShadowMaterials](${basename(out)}/hole-shadow.png)`,
       '',
       "A 4 x 4 m castle wall laid around a 1 x 2.5 m hole (`openings`), on WebGLRenderer with a directional light's shadow map: left, three's own depth material casts the shadow of a wall with no hole; right, `Object.assign(mesh, wallShadowMaterials(material))` lets the light through it. pages/games.ts, pages/shadows.ts; docs/OPENINGS.md, \"Shadows\".",
+      '',
+      "## A turned box: 'triplanar', 'world', 'box'",
+      '',
+      `![A box turned on three axes drawn with mapping 'triplanar', 'world' and 'box'](${basename(out)}/box-mapping.png)`,
+      '',
+      "A 2 x 1.2 x 1.2 box turned on three axes (castle, 5 cell heights a unit, WebGLRenderer), left to right in `mapping: 'triplanar'`, `'world'` and `'box'`. The first two lay the world's courses across it: level in the world, slanted against the box's edges and stretched on its faces; triplanar also blends in a faint second projection. `'box'` lays each face in the box's own frame: courses along its edges, bricks of their world size, one projection a face. pages/games.ts; docs/THREE.md, \"Where the wall lies\".",
       '',
       '## A game scene in three.js',
       '',

@@ -30,4 +30,4 @@ export type { WallPathMesh, WallPathFace } from './path/mesh.js';
 export { wallPathColliders } from './path/colliders.js';
 export type { WallPathCollider, WallPathColliderOptions } from './path/colliders.js';
 // Picking
-export { wallPoint, wallWorldPoint } from './materials/point.js';
+export { wallBoxPoint, wallPoint, wallWorldPoint } from './materials/point.js';

@@ -5,7 +5,8 @@ import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { createWall, door, windowOpening } from '../src/index.js';
 import RAPIER from '@dimforge/rapier3d-compat';
-import { wallColliders, wallPoint, wallWorldColliders, wallWorldPoint, type WallCollider, type WallFace, type WallWorldCollider } from '../src/three.js';
+import * as THREE from 'three';
+import { wallBoxPoint, wallColliders, wallPoint, wallWorldColliders, wallWorldPoint, type WallCollider, type WallFace, type WallWorldCollider } from '../src/three.js';
 import { presets } from '../src/core/shading.js';
 import { dropBall } from '../examples/physics/cannon.js';
 import { dropBallRapier } from '../examples/physics/rapier.js';
@@ -165,6 +166,28 @@ describe('wallWorldColliders: world boxes of a box drawn with a world or triplan
     expect(wallWorldColliders(wall, box, { ...options, mapping: 'triplanar' })).toEqual(boxes);
   });
 
+  it("with mapping 'box', the boxes lie in the mesh's frame: placed at the mesh's position and rotation, each lies under the brick wallBoxPoint names at its face", () => {
+    const options = { seed: 4, colors: 6, maxLine: 4, mapping: 'box', scale: 3, depth: 0.1 } as const;
+    const wall = createWall({ seed: 4, colors: 6, maxLine: 4 });
+    const mesh = new THREE.Object3D();
+    mesh.position.set(3, 1, -2);
+    mesh.rotation.set(0.3, 0.9, -0.4);
+    mesh.scale.set(2, 1, 0.5);
+    mesh.updateMatrixWorld();
+    // A 1.4 x 1.2 x 1.6 box geometry on that mesh: its bounding box, scaled, in the frame.
+    const half = new THREE.Vector3(0.7, 0.6, 0.8).multiply(mesh.scale);
+    const boxes = wallWorldColliders(wall, { min: half.clone().negate(), max: half }, options);
+    // A rigid body's pose: the mesh's position and rotation, no scale.
+    const pose = new THREE.Matrix4().compose(mesh.position, mesh.quaternion, new THREE.Vector3(1, 1, 1));
+    expect(boxes.length).toBeGreaterThan(30);
+    for (const b of boxes) {
+      const n = NORMALS[b.face], k = n.findIndex((v) => v !== 0);
+      const face = new THREE.Vector3(...b.center).setComponent(k, n[k]! * half.getComponent(k)).applyMatrix4(pose);
+      const normal = new THREE.Vector3(...n).applyQuaternion(mesh.quaternion);
+      expect(b.bricks.map((x) => x.id), b.face).toContain(wall.brickAt(...wallBoxPoint(face, normal, mesh.matrixWorld, options)).id);
+    }
+  });
+
   it('Rapier: a ball falling onto any face rests on it, within 1 mm of the face, on the box of the brick the core names there', async () => {
     await RAPIER.init();
     const options = { seed: 3, colors: 4, maxLine: 2, mapping: 'world', scale: 4, shading: 'cobblestone', depth: 0.2 } as const;
@@ -230,7 +253,7 @@ describe('wallWorldColliders: world boxes of a box drawn with a world or triplan
   it('refuses what it cannot place, naming the argument', () => {
     const wall = createWall({ seed: 1 });
     const box = { min: { x: 0, y: 0, z: 0 }, max: { x: 1, y: 1, z: 1 } };
-    expect(() => wallWorldColliders(wall, box)).toThrow("wallWorldColliders needs mapping 'world' or 'triplanar' (the wall laid by world position), got undefined: for 'uv', wallColliders gives the boxes in UV units");
+    expect(() => wallWorldColliders(wall, box)).toThrow("wallWorldColliders needs mapping 'world', 'triplanar' or 'box' (the wall laid by position), got undefined: for 'uv', wallColliders gives the boxes in UV units");
     expect(() => wallWorldColliders(wall, box, { mapping: 'world', faces: ['+w' as never] })).toThrow('faces must be a list of distinct faces, each one of +x, -x, +y, -y, +z, -z, got');
     expect(() => wallWorldColliders(wall, box, { mapping: 'world', faces: [] })).toThrow(RangeError);
     expect(() => wallWorldColliders(wall, box, { mapping: 'world', faces: ['+x', '+x'] })).toThrow(RangeError);

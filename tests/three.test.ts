@@ -5,7 +5,7 @@ import { describe, expect, it } from 'vitest';
 import * as THREE from 'three';
 import { MeshLambertNodeMaterial, MeshStandardNodeMaterial } from 'three/webgpu';
 import { createTileableWall, createWall } from '../src/index.js';
-import { packShading, WallMaterial, wallMaterial, wallMaterialClass, wallPoint, wallShaderMaterial, wallShadowMaterials, wallWorldPoint } from '../src/three.js';
+import { packShading, WallMaterial, wallBoxPoint, wallMaterial, wallMaterialClass, wallPoint, wallShaderMaterial, wallShadowMaterials, wallWorldPoint } from '../src/three.js';
 import { WallNodeMaterial, wallNodeMaterial, wallNodeMaterialClass, wallNodeViewMaterial } from '../src/tsl.js';
 import { presets } from '../src/core/shading.js';
 import { bakeSettings } from '../src/materials/bake.js';
@@ -176,7 +176,7 @@ describe('WallMaterial (stochastic-wall/three)', () => {
     m.setWall({ mapping: undefined });
     expect(m.defines!.WALL_MAPPING).toBe(0);
     expect(m.wallOptions).toEqual({ seed: 9, colors: 6, maxLine: 3, origin: [7, 7], scale: [4, 5], sharpness: 8, shading: 'magma' });
-    expect(() => m.setWall({ mapping: 'cube' as never })).toThrow("mapping must be one of uv, world, triplanar, got the string \"cube\"");
+    expect(() => m.setWall({ mapping: 'cube' as never })).toThrow("mapping must be one of uv, world, triplanar, box, got the string \"cube\"");
     expect(() => m.setWall({ sharpness: 0 })).toThrow('sharpness must be a number in [1, 64], got 0');
     expect(() => m.setWall({ material: {} } as never)).toThrow('unknown option "material": setWall takes');
     // A refused change leaves the material as it was.
@@ -261,6 +261,49 @@ describe('the wall point of picking', () => {
     // The core's brick there is the one picking names.
     const wall = createWall({ seed: 5 });
     expect(wall.brickAt(...wallWorldPoint({ x: 0.3, y: 0.6, z: 0 }, { x: 0, y: 0, z: 1 }, { seed: 5 })).id).toBe(wall.brickAt(...wallPoint({ x: 0.3, y: 0.6 }, { seed: 5 })).id);
+  });
+
+  it("wallBoxPoint takes a mesh's rotation and position off and keeps its scale: a point on a moved, turned, scaled box maps where the same point of the box at rest does under 'world'", () => {
+    const o = { scale: [4, 2] as [number, number], origin: [10, -3] as [number, number], mapping: 'box' as const };
+    const rest = { ...o, mapping: 'world' as const };
+    // mulberry32: a seeded stream in [0, 1).
+    let seed = 7;
+    const random = () => {
+      let t = (seed = (seed + 0x6d2b79f5) | 0);
+      t = Math.imul(t ^ (t >>> 15), t | 1);
+      t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
+      return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
+    };
+    for (let k = 0; k < 200; k++) {
+      const q = new THREE.Quaternion().setFromEuler(new THREE.Euler(6 * random(), 6 * random(), 6 * random()));
+      const size = new THREE.Vector3(0.2 + 3 * random(), 0.2 + 3 * random(), 0.2 + 3 * random());
+      const mesh = new THREE.Object3D();
+      mesh.position.set(100 * random() - 50, 100 * random() - 50, 100 * random() - 50);
+      mesh.quaternion.copy(q);
+      mesh.scale.copy(size);
+      mesh.updateMatrixWorld();
+      // A point of the unit box's face (a random one of six), its normal, and the same at rest scaled.
+      const axis = k % 3, sign = k % 6 < 3 ? 1 : -1;
+      const local = new THREE.Vector3(random() - 0.5, random() - 0.5, random() - 0.5).setComponent(axis, 0.5 * sign);
+      const normal = new THREE.Vector3().setComponent(axis, sign);
+      const world = local.clone().applyMatrix4(mesh.matrixWorld), worldNormal = normal.clone().applyQuaternion(q);
+      const got = wallBoxPoint(world, worldNormal, mesh.matrixWorld, o);
+      const want = wallWorldPoint(local.clone().multiply(size), normal, rest);
+      expect(got[0]).toBeCloseTo(want[0], 9);
+      expect(got[1]).toBeCloseTo(want[1], 9);
+      // The matrix as its elements, or as a Babylon Matrix's m, gives the same.
+      expect(wallBoxPoint(world, worldNormal, mesh.matrixWorld.elements, o)).toEqual(got);
+      expect(wallBoxPoint(world, worldNormal, { m: Float64Array.from(mesh.matrixWorld.elements) }, o)).toEqual(got);
+    }
+    // At rest, 'box' is 'world'.
+    expect(wallBoxPoint({ x: 1, y: 2, z: 3 }, { x: 0.2, y: 0.1, z: -0.9 }, new THREE.Matrix4(), o)).toEqual(wallWorldPoint({ x: 1, y: 2, z: 3 }, { x: 0.2, y: 0.1, z: -0.9 }, rest));
+    // Each function says which one a mapping takes.
+    expect(() => wallWorldPoint({ x: 0, y: 0, z: 0 }, { x: 0, y: 0, z: 1 }, o)).toThrow("wallWorldPoint maps world points, but mapping is 'box': use wallBoxPoint(point, normal, mesh.matrixWorld, options)");
+    expect(() => wallPoint({ x: 0, y: 0 }, o)).toThrow('use wallBoxPoint(point, normal, mesh.matrixWorld, options)');
+    expect(() => wallBoxPoint({ x: 0, y: 0, z: 0 }, { x: 0, y: 0, z: 1 }, new THREE.Matrix4(), rest)).toThrow("wallBoxPoint maps the frame of mapping 'box', but mapping is the string \"world\": use wallWorldPoint(point, normal, options)");
+    expect(() => wallBoxPoint({ x: 0, y: 0, z: 0 }, { x: 0, y: 0, z: 1 }, [1, 2, 3] as never, o)).toThrow('wallBoxPoint: matrixWorld must be a world matrix (a three.js Matrix4, a Babylon Matrix, or 16 finite numbers, column-major), got');
+    expect(() => wallBoxPoint({ x: 0, y: 0, z: 0 }, { x: 0, y: 0, z: 1 }, new THREE.Matrix4().makeScale(1, 0, 1), o)).toThrow("wallBoxPoint: matrixWorld's column 1 is 0: a mesh scaled to nothing has no frame");
+    expect(() => wallBoxPoint({ x: 0, y: 0, z: 0 }, { x: 0, y: NaN, z: 1 }, new THREE.Matrix4(), o)).toThrow('normal.y must be a finite number, got NaN');
   });
 });
 
@@ -353,7 +396,7 @@ describe("what a game's code does to a wall material (three and TSL)", () => {
   it('refuses null for samples, anisotropy and mapping, as for every option, in both factories and both setWalls', () => {
     for (const [name, make] of factories) {
       for (const field of ['samples', 'anisotropy', 'mapping'] as const) {
-        const message = field === 'mapping' ? /mapping must be one of uv, world, triplanar, got null/ : new RegExp(`${field} must be an integer in \\[1, ${field === 'samples' ? 32 : 16}\\], got null`);
+        const message = field === 'mapping' ? /mapping must be one of uv, world, triplanar, box, got null/ : new RegExp(`${field} must be an integer in \\[1, ${field === 'samples' ? 32 : 16}\\], got null`);
         expect(() => make({ [field]: null } as never), `${name} ${field}`).toThrow(message);
         expect(() => make().setWall({ [field]: null } as never), `${name}.setWall ${field}`).toThrow(message);
       }

@@ -98,10 +98,27 @@ vec2 wallFragmentOrigin() { return wallOrigin; }
 ${WALL_FRAGMENT}`;
 }
 
-/** The wall's vertex code: the mesh's UV for 'uv' (the world mappings read Babylon's own vPositionW and vNormalW). */
+/**
+ * The wall's vertex code: the mesh's UV for 'uv'; for 'box', Babylon's world position and
+ * normal in the mesh's frame, S^-1 A^T (v - t) of finalWorld [A | t] (materials/box.ts:
+ * an instance's own world matrix, as an InstancedMesh is a mesh of its own); 'world' and
+ * 'triplanar' read Babylon's own vPositionW and vNormalW.
+ */
 const VERTEX = {
-  CUSTOM_VERTEX_DEFINITIONS: '#if defined(WALL) && WALL_MAPPING == 0\nvarying vec2 vWallUv;\n#endif',
-  CUSTOM_VERTEX_MAIN_END: '#if defined(WALL) && WALL_MAPPING == 0\nvWallUv = uvUpdated;\n#endif',
+  CUSTOM_VERTEX_DEFINITIONS: `#if defined(WALL) && WALL_MAPPING == 0
+varying vec2 vWallUv;
+#elif defined(WALL) && WALL_MAPPING == 3
+varying vec3 vWallBox;
+varying vec3 vWallBoxNormal;
+#endif`,
+  CUSTOM_VERTEX_MAIN_END: `#if defined(WALL) && WALL_MAPPING == 0
+vWallUv = uvUpdated;
+#elif defined(WALL) && WALL_MAPPING == 3
+mat3 wallA = mat3(finalWorld);
+vec3 wallS = vec3(length(wallA[0]), length(wallA[1]), length(wallA[2]));
+vWallBox = (transpose(wallA) * (vPositionW - finalWorld[3].xyz)) / wallS;
+vWallBoxNormal = (transpose(wallA) * vNormalW) / wallS;
+#endif`,
 };
 
 /**
@@ -116,12 +133,21 @@ ${code}
 #if WALL_MAPPING == 0
 varying vec2 vWallUv;
 #else
-#ifdef RIGHT_HANDED
-#define vWallWorld vPositionW
-#define vWallNormal vNormalW
+#if WALL_MAPPING == 3
+varying vec3 vWallBox;
+varying vec3 vWallBoxNormal;
+#define WALL_AT vWallBox
+#define WALL_NORMAL vWallBoxNormal
 #else
-#define vWallWorld (vPositionW * vec3(-1.0, 1.0, 1.0))
-#define vWallNormal (vNormalW * vec3(-1.0, 1.0, 1.0))
+#define WALL_AT vPositionW
+#define WALL_NORMAL vNormalW
+#endif
+#ifdef RIGHT_HANDED
+#define vWallWorld WALL_AT
+#define vWallNormal WALL_NORMAL
+#else
+#define vWallWorld (WALL_AT * vec3(-1.0, 1.0, 1.0))
+#define vWallNormal (WALL_NORMAL * vec3(-1.0, 1.0, 1.0))
 #endif
 #endif
 ${wallGlsl(features)}

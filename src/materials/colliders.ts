@@ -99,7 +99,7 @@ export interface WallWorldCollider extends WallCollider {
   face: WallFace;
 }
 
-/** Options of wallWorldColliders: wallColliders' (the mapping 'world' or 'triplanar'), and the faces wanted. */
+/** Options of wallWorldColliders: wallColliders' (the mapping 'world', 'triplanar' or 'box'), and the faces wanted. */
 export interface WallWorldColliderOptions extends WallColliderOptions {
   /** The faces of the box to cover, a list of '+x', '-x', '+y', '-y', '+z', '-z'; default all six. */
   faces?: readonly WallFace[] | undefined;
@@ -111,7 +111,9 @@ export interface WallWorldColliderOptions extends WallColliderOptions {
  * 'triplanar': for each face asked, one box per brick as that face draws it (the
  * projection along its axis, as the shader's), reaching `depth` inward from the face, in
  * world coordinates. Flat faces of a triplanar mesh draw their one projection, so the
- * same boxes hold. RangeError naming a bad argument.
+ * same boxes hold. With 'box', `box` and the colliders lie in the mesh's frame (its axes,
+ * world units: mapping 'box''s): the mesh's scaled bounding box in, colliders out for a
+ * rigid body at the mesh's position and rotation. RangeError naming a bad argument.
  */
 export function wallWorldColliders(wall: Wall, box: { min: { x: number; y: number; z: number }; max: { x: number; y: number; z: number } }, options?: WallWorldColliderOptions): WallWorldCollider[] {
   if (typeof box !== 'object' || box === null) throw new TypeError(`wallWorldColliders takes box, a { min, max } of { x, y, z } (a three.js Box3), got ${formatValue(box)}`);
@@ -120,7 +122,7 @@ export function wallWorldColliders(wall: Wall, box: { min: { x: number; y: numbe
   if (!lo.every((v, k) => v < hi[k]!)) throw new RangeError(`box must have min < max on every axis, got min (${lo.join(', ')}) and max (${hi.join(', ')})`);
   const o = checkOptions('wallWorldColliders', options, [...MATERIAL_KNOWN, 'depth', 'gap', 'mergeRows', 'material', 'baseMaterial', 'view', 'faces']);
   const mapping = o.mapping === undefined ? 'uv' : o.mapping;
-  if (mapping !== 'world' && mapping !== 'triplanar') throw new RangeError(`wallWorldColliders needs mapping 'world' or 'triplanar' (the wall laid by world position), got ${formatValue(o.mapping)}: for 'uv', wallColliders gives the boxes in UV units`);
+  if (mapping !== 'world' && mapping !== 'triplanar' && mapping !== 'box') throw new RangeError(`wallWorldColliders needs mapping 'world', 'triplanar' or 'box' (the wall laid by position), got ${formatValue(o.mapping)}: for 'uv', wallColliders gives the boxes in UV units`);
   const asked = o.faces === undefined ? FACES : ownElements('faces', o.faces);
   if (!asked || asked.length === 0 || !asked.every((f) => FACES.includes(f as WallFace)) || new Set(asked).size !== asked.length) {
     throw new RangeError(`faces must be a list of distinct faces, each one of ${FACES.join(', ')}, got ${formatValue(o.faces)}`);

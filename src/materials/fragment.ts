@@ -1,8 +1,8 @@
 // The GLSL of the wall materials after the library, shared by stochastic-wall/three and
 // stochastic-wall/babylon (docs/THREE.md, docs/BABYLON.md): where the wall lies on the
-// mesh (WALL_MAPPING: 0 uv, 1 world, 2 triplanar) and its surface there. Each host
+// mesh (WALL_MAPPING: 0 uv, 1 world, 2 triplanar, 3 box) and its surface there. Each host
 // declares before it what it reads: vWallUv (uv) or vWallWorld and vWallNormal (world,
-// triplanar: a right-handed world), the uniforms wallParams, wallScale, wallSharpness and
+// triplanar: a right-handed world; box: the same in the mesh's frame, materials/box.ts), the uniforms wallParams, wallScale, wallSharpness and
 // wallShading, and `vec2 wallFragmentOrigin()`, the wall's origin at the fragment.
 
 import type { BakedMap } from './bake.js';
@@ -43,8 +43,8 @@ WallProjections wallProjections() {
   r.st[0] = vWallUv * wallScale; r.dx[0] = dFdx(r.st[0]); r.dy[0] = dFdy(r.st[0]);
 #else
   vec3 n = normalize(vWallNormal), q = vWallWorld, qx = dFdx(q), qy = dFdy(q);
-#if WALL_MAPPING == 1
-  // The axis nearest the normal.
+#if WALL_MAPPING == 1 || WALL_MAPPING == 3
+  // The axis nearest the normal ('box': the host gives the point and normal in the mesh's frame).
   vec3 a = abs(n);
   int k = a.x >= a.y && a.x >= a.z ? 0 : a.y >= a.z ? 1 : 2;
   r.st[0] = wallProject(k, q, n) * wallScale; r.dx[0] = wallProject(k, qx, n) * wallScale; r.dy[0] = wallProject(k, qy, n) * wallScale;

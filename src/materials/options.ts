@@ -18,8 +18,9 @@ export interface WallMaterialOptions extends WallOptions {
   /**
    * How the mesh carries the wall: 'uv' (its texture coordinates; default), 'world' (its
    * world position, projected along the axis nearest its normal: meshes side by side
-   * meet with no seam, instances differ) or 'triplanar' (the three projections blended
-   * by the normal).
+   * meet with no seam, instances differ), 'triplanar' (the three projections blended
+   * by the normal) or 'box' (as 'world', in the mesh's own frame, its scale kept: each
+   * face of a rotated or moving box keeps its bricks, one projection a face).
    */
   mapping?: WallMapping | undefined;
   /** Cell heights per unit (UV units for 'uv', world units otherwise), finite in (0, 2^20], or [along u, along v]; default 8 (a cell is shading.aspect heights wide). */
@@ -43,9 +44,9 @@ export interface WallMaterialOptions extends WallOptions {
 }
 
 /** How a material lays the wall on a mesh (WallMaterialOptions.mapping). */
-export type WallMapping = 'uv' | 'world' | 'triplanar';
+export type WallMapping = 'uv' | 'world' | 'triplanar' | 'box';
 /** The mappings, in the order of their WALL_MAPPING values. */
-export const MAPPINGS: readonly WallMapping[] = ['uv', 'world', 'triplanar'];
+export const MAPPINGS: readonly WallMapping[] = ['uv', 'world', 'triplanar', 'box'];
 
 /** The option names of WallMaterialOptions. */
 export const MATERIAL_KNOWN = ['seed', 'colors', 'maxLine', 'mapping', 'scale', 'origin', 'sharpness', 'shading', 'antialias', 'samples', 'anisotropy', 'tileable', 'openings'] as const;

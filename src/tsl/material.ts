@@ -8,7 +8,7 @@ import {
   NodeMaterial, Vector2, Vector3, Vector4, type Node, type UniformNode,
 } from 'three/webgpu';
 import * as TSL from 'three/tsl';
-import { abs, attribute, dFdx, dFdy, float, Fn, frontFacing, int, Loop, mat4, materialColor, materialEmissive, materialRoughness, normalView, normalWorld, positionView, positionWorld, pow, select, step, uniform, uv, vec2, vec3, vec4 } from 'three/tsl';
+import { abs, attribute, dFdx, dFdy, float, Fn, frontFacing, int, Loop, mat4, materialColor, materialEmissive, materialRoughness, modelWorldMatrix, normalView, normalWorld, positionView, positionWorld, pow, select, step, uniform, uv, vec2, vec3, vec4 } from 'three/tsl';
 import type { MaterialSettings, WallMaterialOptions } from '../materials/options.js';
 import { wallClasses, type BaseClass, type WallFields } from '../materials/class.js';
 import { column, SLOTS, tiltAlong, wallBrick, wallSurface, wallSurfaceTilted, wallView, type Compile } from './nodes.js';
@@ -65,6 +65,18 @@ const geometry = TSL as unknown as { normalWorldGeometry?: Node<'vec3'>; normalV
 /** The world normal of the geometry. */
 const geometryNormal = (): Node<'vec3'> => (geometry.normalWorldGeometry ?? normalWorld).normalize();
 
+/**
+ * The world normal, point and point derivatives in the mesh's frame (mapping 'box'):
+ * S^-1 A^T (v - t) of its world matrix [A | t], as materials/box.ts and three/chunks.ts.
+ */
+function inBoxFrame(w: { n: Node<'vec3'>; q: Node<'vec3'>; qx: Node<'vec3'>; qy: Node<'vec3'> }): { n: Node<'vec3'>; q: Node<'vec3'>; qx: Node<'vec3'>; qy: Node<'vec3'> } {
+  const m = modelWorldMatrix as unknown as { element(k: number): { xyz: Node<'vec3'> } };
+  const a = [0, 1, 2].map((k) => m.element(k).xyz);
+  const s = a.map((c) => c.length());
+  const into = (v: Node<'vec3'>) => vec3(v.dot(a[0]!).div(s[0]!), v.dot(a[1]!).div(s[1]!), v.dot(a[2]!).div(s[2]!));
+  return { n: into(w.n), q: into(w.q.sub(m.element(3).xyz)), qx: into(w.qx), qy: into(w.qy) };
+}
+
 /** Where the wall lies at a fragment: each projection's wall point (cell heights), its screen derivatives and its weight. */
 interface Projection {
   st: Node<'vec2'>;
@@ -87,9 +99,10 @@ function projections(mapping: number, u: WallNodeUniforms): Projection[] {
   // The geometry's normal, as stochastic-wall/three's vWallNormal: three's normalWorld is
   // built from the material's own normal (ours, made from this surface), so the surface
   // was built twice, once for the normal and once for the colour (docs/THREE.md, "What the node material costs").
-  const n = geometryNormal(), q = positionWorld, qx = dFdx(positionWorld), qy = dFdy(positionWorld);
+  const world = { n: geometryNormal(), q: positionWorld as Node<'vec3'>, qx: dFdx(positionWorld), qy: dFdy(positionWorld) };
+  const { n, q, qx, qy } = mapping === 3 ? inBoxFrame(world) : world;
   const along = (k: number, weight: Node<'float'> | null): Projection => ({ st: project(k, q, n).mul(u.scale), dx: project(k, qx, n).mul(u.scale), dy: project(k, qy, n).mul(u.scale), weight });
-  if (mapping === 1) {
+  if (mapping === 1 || mapping === 3) {
     const a = abs(n);
     const wx = step(a.y, a.x).mul(step(a.z, a.x)), wy = float(1).sub(wx).mul(step(a.z, a.y)), wz = float(1).sub(wx).sub(wy);
     // The chosen projection's axes (project's, one of them each time): a point's wall
