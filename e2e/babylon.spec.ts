@@ -31,6 +31,20 @@ test('wallMaterialPlugin on a Babylon.js plane: its bricks equal the core at pix
   expect(errors).toEqual([]);
 });
 
+test("wallMaterialPlugin with mapping 'cylinder' on a Babylon.js column turned half round: the core's tileable bricks under wallPickPoint at its pixel centres, across the period's ends (StandardMaterial, PBRMaterial; left- and right-handed)", async ({ page }) => {
+  test.setTimeout(120_000);
+  const errors = await open(page, '/pages/babylon.html', 'window.babylonTest?.ready');
+  for (const kind of ['standard', 'pbr'] as const) for (const rightHanded of [false, true]) {
+    const o = { seed: 5, scale: 4, tileable: { width: 20, height: 12 }, origin: [7, -2] as [number, number] };
+    const r = await page.evaluate(([kind, o, rh]) => window.babylonTest.cylinderView(kind, o, rh), [kind, o, rightHanded] as const);
+    const what = `${kind} ${rightHanded ? 'right' : 'left'}-handed`;
+    expect(r.first, what).toBe('');
+    expect(r.bad).toBe(0);
+    expect(r.checked, what).toBeGreaterThan(600);
+  }
+  expect(errors).toEqual([]);
+});
+
 test('wallMaterialPlugin draws every preset\'s surface as stochastic-wall/three does: its shaded, albedo, normal and height views equal wallShaderMaterial\'s', async ({ page }) => {
   test.setTimeout(180_000);
   const errors = await open(page, '/pages/babylon.html', 'window.babylonTest?.ready');

@@ -15,6 +15,7 @@ declare global {
       ready: boolean;
       uvView(o: object): { checked: number; bad: number; first: string };
       boxView(o: object): { checked: number; bad: number; first: string; online: number; differFromWorld: number };
+      cylinderView(o: object): { checked: number; bad: number; first: string; online: number; seam: number };
       lit(o: object): { mortar: number; stone: number; errors: string };
       badOptions(): string[];
       antialiasing(): { differ: number; roughFiltered: number; roughPoint: number };
@@ -33,7 +34,7 @@ test('wallShaderMaterial on a three.js plane: its bricks equal the core at pixel
   expect(errors).toEqual([]);
 });
 
-test("mapping 'box' on a turned, scaled, moved plane: its bricks turn with it, the core's at every pixel centre of the frame point wallBoxPoint gives (on a line, either side)", async ({ page }) => {
+test("mapping 'box' on a turned, scaled, moved plane: its bricks turn with it, the core's at every pixel centre of the frame point wallMeshPoint gives (on a line, either side)", async ({ page }) => {
   const errors = await open(page, '/pages/three.html', 'window.threeTest?.ready');
   for (const o of [{ seed: 3, scale: 4, turn: 0.5, scale3: [1.5, 0.75, 2] }, { seed: 8, colors: 6, maxLine: 5, scale: 6, turn: -2.2, scale3: [0.6, 1.8, 1], origin: [2 ** 22, -77] }]) {
     const r = await page.evaluate((o) => window.threeTest.boxView(o), o);
@@ -42,6 +43,20 @@ test("mapping 'box' on a turned, scaled, moved plane: its bricks turn with it, t
     expect(r.bad).toBe(0);
     expect(r.online).toBeLessThan(0.05 * r.checked);
     expect(r.differFromWorld).toBeGreaterThan(0.5);
+  }
+  expect(errors).toEqual([]);
+});
+
+test("mapping 'cylinder' on a column turned so that its period's ends meet mid-view: the core's tileable bricks at every pixel centre, through three's raycast and wallMeshPoint, no seam", async ({ page }) => {
+  const errors = await open(page, '/pages/three.html', 'window.threeTest?.ready');
+  for (const o of [{ seed: 5, scale: 4, tileable: { width: 20, height: 12 } }, { seed: 9, colors: 6, maxLine: 5, scale: 6, tileable: { width: 32, height: 14 }, origin: [-3, 8] }]) {
+    const r = await page.evaluate((o) => window.threeTest.cylinderView(o), o);
+    console.log(`cylinder ${JSON.stringify(o)}: ${r.bad} of ${r.checked} pixels off the core, ${r.online} more on a line; ${r.seam} within a cell of the seam`);
+    expect(r.first, JSON.stringify(o)).toBe('');
+    expect(r.bad).toBe(0);
+    expect(r.online).toBeLessThan(0.05 * r.checked);
+    expect(r.checked).toBeGreaterThan(0.5 * 64 * 64);
+    expect(r.seam).toBeGreaterThan(100);
   }
   expect(errors).toEqual([]);
 });

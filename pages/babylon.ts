@@ -15,7 +15,7 @@ import '@babylonjs/core/Culling/ray.js';
 import { DirectionalLight } from '@babylonjs/core/Lights/directionalLight.js';
 import { Color3 } from '@babylonjs/core/Maths/math.color.js';
 import * as THREE from 'three';
-import { createWall, door, windowOpening } from 'stochastic-wall';
+import { createTileableWall, createWall, door, windowOpening } from 'stochastic-wall';
 import { bakeWallTextures as bakeThree, wallMaterial, wallPoint, wallShaderMaterial, wallWorldPoint, type BakeOptions } from 'stochastic-wall/three';
 import { toBoxFrame } from '../src/materials/box.js';
 import { bakeWallTextures, wallMaterialPlugin, wallPickPoint, type WallMaterialPlugin, type WallPluginOptions, type WallView } from 'stochastic-wall/babylon';
@@ -37,7 +37,13 @@ async function draw(kind: 'standard' | 'pbr', options: WallPluginOptions, rightH
   camera.orthoLeft = -1; camera.orthoRight = 1; camera.orthoTop = 1; camera.orthoBottom = -1;
   camera.minZ = 0.1; camera.maxZ = 10;
   // A plane facing the camera: uv (0, 0) at the bottom left of the view.
-  const plane = MeshBuilder.CreatePlane('wall', { size: planeFrame ? 8 : 2 }, scene);
+  const plane = drawColumn ? MeshBuilder.CreateCylinder('wall', { height: 2.2, diameter: 1.6, tessellation: 96, cap: 0 }, scene) : MeshBuilder.CreatePlane('wall', { size: planeFrame ? 8 : 2 }, scene);
+  // A column turned about half round (its period's ends meet near mid-view) and moved, so
+  // that its frame is not its own mirror image.
+  if (drawColumn) {
+    plane.rotation.y = Math.PI - 0.3;
+    plane.position.x = 0.05;
+  }
   // Right-handed, the camera looks down -z: the plane turned to face it, and mirrored back so that uv (0, 0) stays at the bottom left.
   if (rightHanded) plane.scaling.z = -1;
   if (planeFrame) {
@@ -69,6 +75,39 @@ async function draw(kind: 'standard' | 'pbr', options: WallPluginOptions, rightH
 }
 
 const byte = (v: number) => Math.round(Math.min(1, Math.max(0, v)) * 255);
+
+/** Whether draw draws a column (mapping 'cylinder') instead of the plane. */
+let drawColumn = false;
+
+/**
+ * Mapping 'cylinder' on a column (a left- or right-handed scene): the 'uv' view against the
+ * core's tileable wall at every 2nd pixel centre the column covers within 70 degrees of the
+ * view (beyond, the slant magnifies the rasteriser's subpixel error), the wall point from
+ * scene.pick through wallPickPoint; u, v within 4 levels, a centre near a line either side.
+ */
+async function cylinderView(kind: 'standard' | 'pbr', options: WallPluginOptions & { tileable: { width: number; height: number } }, rightHanded: boolean): Promise<{ checked: number; bad: number; first: string }> {
+  const wall = createTileableWall({ ...options.tileable, seed: options.seed, colors: options.colors, maxLine: options.maxLine });
+  const o = { ...options, mapping: 'cylinder' as const, antialias: false };
+  let checked = 0, bad = 0, first = '';
+  const want: ({ u: number; v: number; distance: number } | null)[] = [];
+  drawColumn = true;
+  const px = await draw(kind, { ...o, view: 'uv' }, rightHanded, null, (scene) => {
+    for (let y = 0; y < SIZE; y += 2) for (let x = 0; x < SIZE; x += 2) {
+      const pick = scene.pick(x + 0.5, SIZE - 1 - y + 0.5);
+      const n = pick.hit ? pick.getNormal(true, true) : null;
+      const at = n && Math.abs(n.z) > 0.34 ? wallPickPoint(pick, o) : null;
+      want[y * SIZE + x] = at && wall.brickAt(...at);
+    }
+  });
+  drawColumn = false;
+  for (let y = 0; y < SIZE; y += 2) for (let x = 0; x < SIZE; x += 2) {
+    const b = want[y * SIZE + x], k = 4 * (y * SIZE + x);
+    if (!b) continue;
+    checked++;
+    if (b.distance >= 0.02 && (Math.abs(px[k]! - byte(b.u)) > 4 || Math.abs(px[k + 1]! - byte(b.v)) > 4) && !bad++) first = `pixel (${x}, ${y}): got ${px[k]}, ${px[k + 1]} want ${byte(b.u)}, ${byte(b.v)}`;
+  }
+  return { checked, bad, first };
+}
 
 /** How draw turns, scales and moves the plane (in its own plane; an 8 x 8 plane then), and the world matrix it had: for mapping 'box'. */
 let planeFrame: { turn: number; scaling: readonly [number, number]; position: readonly [number, number] } | null = null;
@@ -256,7 +295,7 @@ async function bakePair(options: BakeOptions): Promise<Record<string, number>> {
 
 declare global {
   interface Window {
-    babylonTest: { ready: boolean; uvView: typeof uvView; viewPair: typeof viewPair; litPair: typeof litPair; live: typeof live; bakePair: typeof bakePair };
+    babylonTest: { ready: boolean; uvView: typeof uvView; cylinderView: typeof cylinderView; viewPair: typeof viewPair; litPair: typeof litPair; live: typeof live; bakePair: typeof bakePair };
   }
 }
-window.babylonTest = { ready: true, uvView, viewPair, litPair, live, bakePair };
+window.babylonTest = { ready: true, uvView, cylinderView, viewPair, litPair, live, bakePair };

@@ -615,4 +615,36 @@ function boxMappingPicture(w: number, h: number): string {
   return canvas.toDataURL('image/png');
 }
 
-Object.assign(window, { gamesTest: { bakeMs, bakeFrames, bakePrograms, slicedBake, textureCounts, revision: THREE.REVISION, mappingMs, bakedMipmaps, clones, worldView, worldIgnoresUvs, instances, triplanarBox, squareCells, bases, chained, live, bakedSeam, bakedAgainstMaterial, holeShadows, holeShadowPicture, boxMappingPicture, ready: true } });
+/**
+ * A round tower (docs/gallery/cylinder-mapping.png), its period's ends turned towards the
+ * camera, in 'cylinder' (the period of the circumference, 2 round(pi r scale / aspect)
+ * cells, once round) and in 'world' beside it; then the cylinder from twice as far.
+ */
+function cylinderPicture(w: number, h: number): string {
+  const canvas = document.createElement('canvas');
+  Object.assign(canvas, { width: 3 * w, height: h });
+  const out = canvas.getContext('2d')!;
+  renderer.setSize(w, h);
+  const radius = 1, scale = 4, round = 2 * Math.round((Math.PI * radius * scale) / presets.castle.aspect);
+  for (const [k, [mapping, distance]] of ([['cylinder', 4.2], ['world', 4.2], ['cylinder', 8.4]] as const).entries()) {
+    const material = wallMaterial({ seed: 11, scale, mapping, shading: 'castle', ...(mapping === 'cylinder' ? { tileable: { width: round, height: 16 } } : {}) });
+    const scene = new THREE.Scene();
+    scene.background = new THREE.Color(0x9fb4c8);
+    const tower = new THREE.Mesh(new THREE.CylinderGeometry(radius, radius, 3, 96, 1, true), material);
+    // The period's ends (the angle's +-pi) face the camera.
+    tower.rotation.y = Math.PI;
+    scene.add(tower);
+    const sun = new THREE.DirectionalLight(0xffffff, 2.2);
+    sun.position.set(-3, 3, 4);
+    scene.add(sun, new THREE.HemisphereLight(0xdde6f0, 0x807060, 1.2));
+    const camera = new THREE.PerspectiveCamera(40, w / h, 0.1, 50);
+    camera.position.set(0, 0.3, distance);
+    camera.lookAt(0, 0, 0);
+    renderer.render(scene, camera);
+    out.drawImage(renderer.domElement, k * w, 0, w, h);
+    material.dispose();
+  }
+  return canvas.toDataURL('image/png');
+}
+
+Object.assign(window, { gamesTest: { bakeMs, bakeFrames, bakePrograms, slicedBake, textureCounts, revision: THREE.REVISION, mappingMs, bakedMipmaps, clones, worldView, worldIgnoresUvs, instances, triplanarBox, squareCells, bases, chained, live, bakedSeam, bakedAgainstMaterial, holeShadows, holeShadowPicture, boxMappingPicture, cylinderPicture, ready: true } });

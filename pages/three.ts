@@ -2,7 +2,7 @@
 // pixel (px, py) shows uv ((px + 0.5) / size, (py + 0.5) / size), compared with the core.
 import * as THREE from 'three';
 import { createTileableWall, createWall, door, windowOpening, type OpeningOptions } from 'stochastic-wall';
-import { bakeWallTextures, wallBoxPoint, wallMaterial, wallShaderMaterial, wallPoint, wallWorldPoint, type WallMaterialOptions } from 'stochastic-wall/three';
+import { bakeWallTextures, wallMeshPoint, wallMaterial, wallShaderMaterial, wallPoint, wallWorldPoint, type WallMaterialOptions } from 'stochastic-wall/three';
 
 const SIZE = 64;
 const renderer = new THREE.WebGLRenderer({ antialias: false, preserveDrawingBuffer: true });
@@ -50,7 +50,7 @@ function uvView(options: WallMaterialOptions): { checked: number; bad: number; f
 
 /**
  * Mapping 'box' on a plane turned in its own plane, scaled and moved: the 'uv' view
- * against the core's u, v at every pixel centre's frame point (wallBoxPoint), those off
+ * against the core's u, v at every pixel centre's frame point (wallMeshPoint), those off
  * it on a line counted apart (online), and the
  * share of pixels that 'world' draws otherwise on the same mesh (its bricks do not turn).
  */
@@ -72,7 +72,7 @@ function boxView(options: WallMaterialOptions & { turn: number; scale3: [number,
   let bad = 0, first = '', differ = 0, online = 0;
   for (let y = 0; y < SIZE; y++) for (let x = 0; x < SIZE; x++) {
     const at = { x: -1 + (2 * (x + 0.5)) / SIZE, y: -1 + (2 * (y + 0.5)) / SIZE, z: 0 };
-    const b = wall.brickAt(...wallBoxPoint(at, { x: 0, y: 0, z: 1 }, frame, place));
+    const b = wall.brickAt(...wallMeshPoint(at, { x: 0, y: 0, z: 1 }, frame, place));
     const k = 4 * (y * SIZE + x);
     if (Math.abs(px[k]! - world[k]!) > 1 || Math.abs(px[k + 1]! - world[k + 1]!) > 1) differ++;
     // The rasteriser snaps the turned plane's vertices to its subpixel grid, which moves
@@ -85,6 +85,52 @@ function boxView(options: WallMaterialOptions & { turn: number; scale3: [number,
     }
   }
   return { checked: SIZE * SIZE, bad, first, online, differFromWorld: differ / (SIZE * SIZE) };
+}
+
+/**
+ * Mapping 'cylinder' on a column turned half round, so that the period's ends meet in the
+ * middle of the view: the 'uv' view against the core's tileable wall at every pixel
+ * centre the column covers, the wall point from three's own raycast (the facet it hits)
+ * through wallMeshPoint; those off it on a line counted apart (online), and the pixels
+ * within a cell of where the ends meet (seam).
+ */
+function cylinderView(options: WallMaterialOptions & { tileable: { width: number; height: number } }): { checked: number; bad: number; first: string; online: number; seam: number } {
+  const column = (material: THREE.Material) => {
+    const m = new THREE.Mesh(new THREE.CylinderGeometry(0.8, 0.8, 2.2, 96, 1, true), material);
+    m.rotation.y = Math.PI;
+    m.position.set(0.05, 0, 0);
+    m.updateMatrixWorld();
+    return m;
+  };
+  // Point samples: filtered, the 'uv' view is the mean of the probes along a slanted
+  // pixel's footprint, which straddles a joint up to a third of a cell from it.
+  const place = { ...options, mapping: 'cylinder' as const, antialias: false };
+  const probe = column(new THREE.MeshBasicMaterial({ side: THREE.DoubleSide }));
+  renderer.setClearAlpha(0);
+  const px = drawMesh(column(wallShaderMaterial({ ...place, view: 'uv' })));
+  const wall = createTileableWall({ ...options.tileable, seed: options.seed, colors: options.colors, maxLine: options.maxLine });
+  const ray = new THREE.Raycaster();
+  let bad = 0, first = '', online = 0, checked = 0, seam = 0;
+  for (let y = 0; y < SIZE; y++) for (let x = 0; x < SIZE; x++) {
+    ray.setFromCamera(new THREE.Vector2((2 * (x + 0.5)) / SIZE - 1, (2 * (y + 0.5)) / SIZE - 1), camera);
+    const hit = ray.intersectObject(probe)[0];
+    const k = 4 * (y * SIZE + x);
+    const normal = hit?.face!.normal.clone().transformDirection(probe.matrixWorld);
+    // Towards the silhouette the slant magnifies the rasteriser's subpixel error (as on
+    // boxView's plane) past the tolerance: the facets within 70 degrees of the view only.
+    if (!hit || Math.abs(normal!.z) < 0.34) continue;
+    checked++;
+    const at = wallMeshPoint(hit.point, normal!, probe.matrixWorld, place);
+    // Pixels whose centre lies within a cell of where the period's ends meet (x = origin +- width / 2).
+    if (Math.abs(Math.abs(at[0] - (place.origin?.[0] ?? 0)) - options.tileable.width / 2) < 1) seam++;
+    const b = wall.brickAt(...at);
+    if (Math.abs(px[k]! - byte(b.u)) > 4 || Math.abs(px[k + 1]! - byte(b.v)) > 4) {
+      if (b.distance < 0.02) online++;
+      else if (!bad++) first = `pixel (${x}, ${y}): got ${px[k]}, ${px[k + 1]} want ${byte(b.u)}, ${byte(b.v)}, ${b.distance} cells from a side`;
+    }
+  }
+  renderer.setClearAlpha(1);
+  return { checked, bad, first, online, seam };
 }
 
 /**
@@ -209,4 +255,4 @@ function laid(options: WallMaterialOptions & { origin: [number, number] }): Reco
   return out;
 }
 
-Object.assign(window, { threeTest: { uvView, boxView, lit, badOptions, antialiasing, laid, ready: true } });
+Object.assign(window, { threeTest: { uvView, boxView, cylinderView, lit, badOptions, antialiasing, laid, ready: true } });

@@ -134,6 +134,8 @@ const GAME_SCENES = {
   box: () => new THREE.BoxGeometry(1.4, 1.4, 1.4),
   // The same box turned, scaled and moved (gameScene places it): mapping 'box'.
   turned: () => new THREE.BoxGeometry(1.4, 1.4, 1.4),
+  // A column turned half round, its period's ends meeting mid-view: mapping 'cylinder'.
+  column: () => new THREE.CylinderGeometry(0.8, 0.8, 1.8, 64, 1, true),
   // Two instances side by side, with wallInstanceOrigin for the 'uv' mapping.
   instances: () => {
     const g = new THREE.PlaneGeometry(1, 2);
@@ -167,6 +169,7 @@ function gameScene(kind: keyof typeof GAME_SCENES, material: THREE.Material): { 
     b.setMatrixAt(b.addInstance(b.addGeometry(geometry)), new THREE.Matrix4().makeRotationFromEuler(new THREE.Euler(0.5, 0.6, 0)).setPosition(0.6, -0.1, 0));
     mesh = b as unknown as THREE.Mesh;
   } else mesh = new THREE.Mesh(geometry, material);
+  if (kind === 'column') mesh.rotation.y = Math.PI;
   if (kind === 'turned') {
     mesh.rotation.set(0.4, 0.7, 0.2);
     mesh.scale.set(1.1, 0.7, 0.9);

@@ -99,11 +99,12 @@
  * /element and /tsl). */
 /* 32 samples shaded by their bits (issue 32): a round's second loop over the bits of its
  * samples, in both libraries: 52 B gz on the /glsl library string. */
-/* Mapping 'box' (issue 32): the mesh's frame in the vertex code of /three, /tsl and
- * /babylon, wallBoxPoint and its checks of a world matrix (each message naming the
- * function to call instead), wallPickPoint's frame and 'box' colliders: 0.6 KB on /three,
- * /tsl and /babylon (about half of it the messages). */
-export const BUDGETS: Record<string, number> = { index: 20224, render: 25088, glsl: 13184, wgsl: 13312, tsl: 47872, three: 34560, element: 27136, internals: 8192, r3f: 768, babylon: 30848 };
+/* Mappings 'box' and 'cylinder' (issue 32): the mesh's frame in the vertex code of /three,
+ * /tsl and /babylon, the cylinder's angle and its derivatives, wallMeshPoint and its checks
+ * of a world matrix and a period (each message naming what to give or call instead),
+ * wallPickPoint's mirrored frame, 'box' colliders: 0.9 KB on /three and /tsl, 1.1 KB on
+ * /babylon (about half of it the messages). */
+export const BUDGETS: Record<string, number> = { index: 20224, render: 25088, glsl: 13184, wgsl: 13312, tsl: 48128, three: 34816, element: 27136, internals: 8192, r3f: 768, babylon: 31232 };
 
 /* The region scan of bricksIn, forEachBrickIn and brickArraysIn (issue 21) added about
  * 1.1 KB to the wall: its row solver, the edge rows, the column values, the three forms. */

@@ -135,7 +135,10 @@ try {
     await page.waitForFunction(() => (window as unknown as { gamesTest?: { ready: boolean } }).gamesTest?.ready);
     const url: string = await page.evaluate(([w, h]) => (window as any).gamesTest.boxMappingPicture(w, h), [Math.round(SIZE * 0.5), Math.round(SIZE * 0.5)] as const);
     writeFileSync(join(out, 'box-mapping.png'), Buffer.from(url.slice(url.indexOf(',') + 1), 'base64'));
-    console.log(`box-mapping.png (${((performance.now() - t0) / 1000).toFixed(1)} s)`);
+    // A round tower in 'cylinder', in 'world', and in 'cylinder' from twice as far.
+    const tower: string = await page.evaluate(([w, h]) => (window as any).gamesTest.cylinderPicture(w, h), [Math.round(SIZE * 0.5), Math.round(SIZE * 0.625)] as const);
+    writeFileSync(join(out, 'cylinder-mapping.png'), Buffer.from(tower.slice(tower.indexOf(',') + 1), 'base64'));
+    console.log(`box-mapping.png, cylinder-mapping.png (${((performance.now() - t0) / 1000).toFixed(1)} s)`);
   }
   if (!only || only.includes('three-scene')) {
     // examples/three: the game scene (world-mapped floor and walls, a triplanar box,
@@ -357,6 +360,12 @@ try {
       `![A box turned on three axes drawn with mapping 'triplanar', 'world' and 'box'](${basename(out)}/box-mapping.png)`,
       '',
       "A 2 x 1.2 x 1.2 box turned on three axes (castle, 5 cell heights a unit, WebGLRenderer), left to right in `mapping: 'triplanar'`, `'world'` and `'box'`. The first two lay the world's courses across it: level in the world, slanted against the box's edges and stretched on its faces; triplanar also blends in a faint second projection. `'box'` lays each face in the box's own frame: courses along its edges, bricks of their world size, one projection a face. pages/games.ts; docs/THREE.md, \"Where the wall lies\".",
+      '',
+      "## A round tower: 'cylinder'",
+      '',
+      `![A round tower in mapping 'cylinder', in 'world', and in 'cylinder' from twice as far](${basename(out)}/cylinder-mapping.png)`,
+      '',
+      "A tower of radius 1 (castle, 4 cell heights a unit, WebGLRenderer), the period's two ends turned towards the camera: left, `mapping: 'cylinder'` with `tileable: { width: 2 * Math.round(Math.PI * r * scale / aspect), height: 16 }`, the period once round: every course runs round at one height, the bricks keep their size, and no seam shows where the ends meet (mid-tower, filtered: the angle's derivatives come from the position's). Middle, `'world'`: the front and the sides are different projections, stretched towards the silhouette. Right, the cylinder from twice as far. pages/games.ts; docs/THREE.md, \"Where the wall lies\".",
       '',
       '## A game scene in three.js',
       '',

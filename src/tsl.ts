@@ -30,4 +30,4 @@ export type { WallPathMesh, WallPathFace } from './path/mesh.js';
 export { wallPathColliders } from './path/colliders.js';
 export type { WallPathCollider, WallPathColliderOptions } from './path/colliders.js';
 // Picking
-export { wallBoxPoint, wallPoint, wallWorldPoint } from './materials/point.js';
+export { wallMeshPoint, wallPoint, wallWorldPoint } from './materials/point.js';

@@ -6,7 +6,7 @@ import fc from 'fast-check';
 import { createWall, door, windowOpening } from '../src/index.js';
 import RAPIER from '@dimforge/rapier3d-compat';
 import * as THREE from 'three';
-import { wallBoxPoint, wallColliders, wallPoint, wallWorldColliders, wallWorldPoint, type WallCollider, type WallFace, type WallWorldCollider } from '../src/three.js';
+import { wallMeshPoint, wallColliders, wallPoint, wallWorldColliders, wallWorldPoint, type WallCollider, type WallFace, type WallWorldCollider } from '../src/three.js';
 import { presets } from '../src/core/shading.js';
 import { dropBall } from '../examples/physics/cannon.js';
 import { dropBallRapier } from '../examples/physics/rapier.js';
@@ -166,7 +166,7 @@ describe('wallWorldColliders: world boxes of a box drawn with a world or triplan
     expect(wallWorldColliders(wall, box, { ...options, mapping: 'triplanar' })).toEqual(boxes);
   });
 
-  it("with mapping 'box', the boxes lie in the mesh's frame: placed at the mesh's position and rotation, each lies under the brick wallBoxPoint names at its face", () => {
+  it("with mapping 'box', the boxes lie in the mesh's frame: placed at the mesh's position and rotation, each lies under the brick wallMeshPoint names at its face", () => {
     const options = { seed: 4, colors: 6, maxLine: 4, mapping: 'box', scale: 3, depth: 0.1 } as const;
     const wall = createWall({ seed: 4, colors: 6, maxLine: 4 });
     const mesh = new THREE.Object3D();
@@ -184,7 +184,7 @@ describe('wallWorldColliders: world boxes of a box drawn with a world or triplan
       const n = NORMALS[b.face], k = n.findIndex((v) => v !== 0);
       const face = new THREE.Vector3(...b.center).setComponent(k, n[k]! * half.getComponent(k)).applyMatrix4(pose);
       const normal = new THREE.Vector3(...n).applyQuaternion(mesh.quaternion);
-      expect(b.bricks.map((x) => x.id), b.face).toContain(wall.brickAt(...wallBoxPoint(face, normal, mesh.matrixWorld, options)).id);
+      expect(b.bricks.map((x) => x.id), b.face).toContain(wall.brickAt(...wallMeshPoint(face, normal, mesh.matrixWorld, options)).id);
     }
   });
 
@@ -253,6 +253,7 @@ describe('wallWorldColliders: world boxes of a box drawn with a world or triplan
   it('refuses what it cannot place, naming the argument', () => {
     const wall = createWall({ seed: 1 });
     const box = { min: { x: 0, y: 0, z: 0 }, max: { x: 1, y: 1, z: 1 } };
+    expect(() => wallWorldColliders(wall, box, { mapping: 'cylinder' })).toThrow("wallWorldColliders gives boxes of flat faces, and mapping 'cylinder' curves the wall round its mesh: give the column or tower one cylinder collider");
     expect(() => wallWorldColliders(wall, box)).toThrow("wallWorldColliders needs mapping 'world', 'triplanar' or 'box' (the wall laid by position), got undefined: for 'uv', wallColliders gives the boxes in UV units");
     expect(() => wallWorldColliders(wall, box, { mapping: 'world', faces: ['+w' as never] })).toThrow('faces must be a list of distinct faces, each one of +x, -x, +y, -y, +z, -z, got');
     expect(() => wallWorldColliders(wall, box, { mapping: 'world', faces: [] })).toThrow(RangeError);

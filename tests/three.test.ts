@@ -5,7 +5,7 @@ import { describe, expect, it } from 'vitest';
 import * as THREE from 'three';
 import { MeshLambertNodeMaterial, MeshStandardNodeMaterial } from 'three/webgpu';
 import { createTileableWall, createWall } from '../src/index.js';
-import { packShading, WallMaterial, wallBoxPoint, wallMaterial, wallMaterialClass, wallPoint, wallShaderMaterial, wallShadowMaterials, wallWorldPoint } from '../src/three.js';
+import { packShading, WallMaterial, wallMeshPoint, wallMaterial, wallMaterialClass, wallPoint, wallShaderMaterial, wallShadowMaterials, wallWorldPoint } from '../src/three.js';
 import { WallNodeMaterial, wallNodeMaterial, wallNodeMaterialClass, wallNodeViewMaterial } from '../src/tsl.js';
 import { presets } from '../src/core/shading.js';
 import { bakeSettings } from '../src/materials/bake.js';
@@ -176,7 +176,7 @@ describe('WallMaterial (stochastic-wall/three)', () => {
     m.setWall({ mapping: undefined });
     expect(m.defines!.WALL_MAPPING).toBe(0);
     expect(m.wallOptions).toEqual({ seed: 9, colors: 6, maxLine: 3, origin: [7, 7], scale: [4, 5], sharpness: 8, shading: 'magma' });
-    expect(() => m.setWall({ mapping: 'cube' as never })).toThrow("mapping must be one of uv, world, triplanar, box, got the string \"cube\"");
+    expect(() => m.setWall({ mapping: 'cube' as never })).toThrow("mapping must be one of uv, world, triplanar, box, cylinder, got the string \"cube\"");
     expect(() => m.setWall({ sharpness: 0 })).toThrow('sharpness must be a number in [1, 64], got 0');
     expect(() => m.setWall({ material: {} } as never)).toThrow('unknown option "material": setWall takes');
     // A refused change leaves the material as it was.
@@ -263,7 +263,7 @@ describe('the wall point of picking', () => {
     expect(wall.brickAt(...wallWorldPoint({ x: 0.3, y: 0.6, z: 0 }, { x: 0, y: 0, z: 1 }, { seed: 5 })).id).toBe(wall.brickAt(...wallPoint({ x: 0.3, y: 0.6 }, { seed: 5 })).id);
   });
 
-  it("wallBoxPoint takes a mesh's rotation and position off and keeps its scale: a point on a moved, turned, scaled box maps where the same point of the box at rest does under 'world'", () => {
+  it("wallMeshPoint takes a mesh's rotation and position off and keeps its scale: a point on a moved, turned, scaled box maps where the same point of the box at rest does under 'world'", () => {
     const o = { scale: [4, 2] as [number, number], origin: [10, -3] as [number, number], mapping: 'box' as const };
     const rest = { ...o, mapping: 'world' as const };
     // mulberry32: a seeded stream in [0, 1).
@@ -287,23 +287,52 @@ describe('the wall point of picking', () => {
       const local = new THREE.Vector3(random() - 0.5, random() - 0.5, random() - 0.5).setComponent(axis, 0.5 * sign);
       const normal = new THREE.Vector3().setComponent(axis, sign);
       const world = local.clone().applyMatrix4(mesh.matrixWorld), worldNormal = normal.clone().applyQuaternion(q);
-      const got = wallBoxPoint(world, worldNormal, mesh.matrixWorld, o);
+      const got = wallMeshPoint(world, worldNormal, mesh.matrixWorld, o);
       const want = wallWorldPoint(local.clone().multiply(size), normal, rest);
       expect(got[0]).toBeCloseTo(want[0], 9);
       expect(got[1]).toBeCloseTo(want[1], 9);
       // The matrix as its elements, or as a Babylon Matrix's m, gives the same.
-      expect(wallBoxPoint(world, worldNormal, mesh.matrixWorld.elements, o)).toEqual(got);
-      expect(wallBoxPoint(world, worldNormal, { m: Float64Array.from(mesh.matrixWorld.elements) }, o)).toEqual(got);
+      expect(wallMeshPoint(world, worldNormal, mesh.matrixWorld.elements, o)).toEqual(got);
+      expect(wallMeshPoint(world, worldNormal, { m: Float64Array.from(mesh.matrixWorld.elements) }, o)).toEqual(got);
     }
     // At rest, 'box' is 'world'.
-    expect(wallBoxPoint({ x: 1, y: 2, z: 3 }, { x: 0.2, y: 0.1, z: -0.9 }, new THREE.Matrix4(), o)).toEqual(wallWorldPoint({ x: 1, y: 2, z: 3 }, { x: 0.2, y: 0.1, z: -0.9 }, rest));
+    expect(wallMeshPoint({ x: 1, y: 2, z: 3 }, { x: 0.2, y: 0.1, z: -0.9 }, new THREE.Matrix4(), o)).toEqual(wallWorldPoint({ x: 1, y: 2, z: 3 }, { x: 0.2, y: 0.1, z: -0.9 }, rest));
     // Each function says which one a mapping takes.
-    expect(() => wallWorldPoint({ x: 0, y: 0, z: 0 }, { x: 0, y: 0, z: 1 }, o)).toThrow("wallWorldPoint maps world points, but mapping is 'box': use wallBoxPoint(point, normal, mesh.matrixWorld, options)");
-    expect(() => wallPoint({ x: 0, y: 0 }, o)).toThrow('use wallBoxPoint(point, normal, mesh.matrixWorld, options)');
-    expect(() => wallBoxPoint({ x: 0, y: 0, z: 0 }, { x: 0, y: 0, z: 1 }, new THREE.Matrix4(), rest)).toThrow("wallBoxPoint maps the frame of mapping 'box', but mapping is the string \"world\": use wallWorldPoint(point, normal, options)");
-    expect(() => wallBoxPoint({ x: 0, y: 0, z: 0 }, { x: 0, y: 0, z: 1 }, [1, 2, 3] as never, o)).toThrow('wallBoxPoint: matrixWorld must be a world matrix (a three.js Matrix4, a Babylon Matrix, or 16 finite numbers, column-major), got');
-    expect(() => wallBoxPoint({ x: 0, y: 0, z: 0 }, { x: 0, y: 0, z: 1 }, new THREE.Matrix4().makeScale(1, 0, 1), o)).toThrow("wallBoxPoint: matrixWorld's column 1 is 0: a mesh scaled to nothing has no frame");
-    expect(() => wallBoxPoint({ x: 0, y: 0, z: 0 }, { x: 0, y: NaN, z: 1 }, new THREE.Matrix4(), o)).toThrow('normal.y must be a finite number, got NaN');
+    expect(() => wallWorldPoint({ x: 0, y: 0, z: 0 }, { x: 0, y: 0, z: 1 }, o)).toThrow('wallWorldPoint maps world points, but mapping is the string "box": use wallMeshPoint(point, normal, mesh.matrixWorld, options)');
+    expect(() => wallPoint({ x: 0, y: 0 }, o)).toThrow('use wallMeshPoint(point, normal, mesh.matrixWorld, options)');
+    expect(() => wallMeshPoint({ x: 0, y: 0, z: 0 }, { x: 0, y: 0, z: 1 }, new THREE.Matrix4(), rest)).toThrow("wallMeshPoint maps the mesh's frame of mapping 'box' or 'cylinder', but mapping is the string \"world\": use wallWorldPoint(point, normal, options)");
+    expect(() => wallMeshPoint({ x: 0, y: 0, z: 0 }, { x: 0, y: 0, z: 1 }, [1, 2, 3] as never, o)).toThrow('wallMeshPoint: matrixWorld must be a world matrix (a three.js Matrix4, a Babylon Matrix, or 16 finite numbers, column-major), got');
+    expect(() => wallMeshPoint({ x: 0, y: 0, z: 0 }, { x: 0, y: 0, z: 1 }, new THREE.Matrix4().makeScale(1, 0, 1), o)).toThrow("wallMeshPoint: matrixWorld's column 1 is 0: a mesh scaled to nothing has no frame");
+    expect(() => wallMeshPoint({ x: 0, y: 0, z: 0 }, { x: 0, y: NaN, z: 1 }, new THREE.Matrix4(), o)).toThrow('normal.y must be a finite number, got NaN');
+  });
+
+  it("wallMeshPoint with mapping 'cylinder' lays the period once round the mesh's y axis: the angle from +z towards +x, its ends a period apart, so one brick either side of them", () => {
+    const o = { mapping: 'cylinder' as const, scale: 3, origin: [5, -2] as [number, number], tileable: { width: 20, height: 12 }, seed: 4 };
+    const mesh = new THREE.Object3D();
+    mesh.position.set(1, 2, 3);
+    mesh.rotation.set(0.2, -0.7, 0.1);
+    mesh.scale.set(1.5, 2, 1.5);
+    mesh.updateMatrixWorld();
+    // A point of the column (radius 0.8 in the geometry) at angle t from +z towards +x, and height h.
+    const at = (t: number, h: number) => {
+      const local = new THREE.Vector3(0.8 * Math.sin(t), h, 0.8 * Math.cos(t));
+      return wallMeshPoint(local.applyMatrix4(mesh.matrixWorld), new THREE.Vector3(0, 0, 1), mesh.matrixWorld, o);
+    };
+    const [x0, y0] = at(0, 0.25);
+    expect(x0).toBeCloseTo(5, 12);
+    // The height in the frame (the scale kept: 2 x 0.25) times scale.
+    expect(y0).toBeCloseTo(-2 + 0.5 * 3, 12);
+    expect(at(Math.PI / 2, 0)[0]).toBeCloseTo(5 + 5, 9);
+    // Either side of the back, a period apart: the tileable wall's same brick.
+    const [a, b] = [at(Math.PI - 1e-9, 0.4)[0], at(-Math.PI + 1e-9, 0.4)[0]];
+    expect(a - b).toBeCloseTo(20, 6);
+    const wall = createTileableWall({ width: 20, height: 12, seed: 4 });
+    const [ba, bb] = [wall.brickAt(a, 1), wall.brickAt(b, 1)];
+    expect([ba.x0 - 20, ba.x1 - 20, ba.y0]).toEqual([bb.x0, bb.x1, bb.y0].map((v, k) => (k < 2 ? expect.closeTo(v, 9) : v)));
+    // The mapping needs its period, in the materials and here.
+    expect(() => wallMaterial({ mapping: 'cylinder' })).toThrow("mapping 'cylinder' lays a tileable wall's period once round: give tileable, { width: cells round, height: cells up } (even numbers), or a createTileableWall wall");
+    expect(() => wallMeshPoint({ x: 0, y: 0, z: 1 }, { x: 0, y: 0, z: 1 }, new THREE.Matrix4(), { mapping: 'cylinder' })).toThrow("wallMeshPoint: mapping 'cylinder' lays a tileable wall's period once round: give the material's tileable option");
+    expect(() => wallMeshPoint({ x: 0, y: 0, z: 1 }, { x: 0, y: 0, z: 1 }, new THREE.Matrix4(), { ...o, tileable: { width: 7, height: 4 } })).toThrow('tileable.width');
   });
 });
 
@@ -396,7 +425,7 @@ describe("what a game's code does to a wall material (three and TSL)", () => {
   it('refuses null for samples, anisotropy and mapping, as for every option, in both factories and both setWalls', () => {
     for (const [name, make] of factories) {
       for (const field of ['samples', 'anisotropy', 'mapping'] as const) {
-        const message = field === 'mapping' ? /mapping must be one of uv, world, triplanar, box, got null/ : new RegExp(`${field} must be an integer in \\[1, ${field === 'samples' ? 32 : 16}\\], got null`);
+        const message = field === 'mapping' ? /mapping must be one of uv, world, triplanar, box, cylinder, got null/ : new RegExp(`${field} must be an integer in \\[1, ${field === 'samples' ? 32 : 16}\\], got null`);
         expect(() => make({ [field]: null } as never), `${name} ${field}`).toThrow(message);
         expect(() => make().setWall({ [field]: null } as never), `${name}.setWall ${field}`).toThrow(message);
       }

@@ -99,7 +99,7 @@ ${WALL_FRAGMENT}`;
 }
 
 /**
- * The wall's vertex code: the mesh's UV for 'uv'; for 'box', Babylon's world position and
+ * The wall's vertex code: the mesh's UV for 'uv'; for 'box' and 'cylinder', Babylon's world position and
  * normal in the mesh's frame, S^-1 A^T (v - t) of finalWorld [A | t] (materials/box.ts:
  * an instance's own world matrix, as an InstancedMesh is a mesh of its own); 'world' and
  * 'triplanar' read Babylon's own vPositionW and vNormalW.
@@ -107,13 +107,13 @@ ${WALL_FRAGMENT}`;
 const VERTEX = {
   CUSTOM_VERTEX_DEFINITIONS: `#if defined(WALL) && WALL_MAPPING == 0
 varying vec2 vWallUv;
-#elif defined(WALL) && WALL_MAPPING == 3
+#elif defined(WALL) && WALL_MAPPING >= 3
 varying vec3 vWallBox;
 varying vec3 vWallBoxNormal;
 #endif`,
   CUSTOM_VERTEX_MAIN_END: `#if defined(WALL) && WALL_MAPPING == 0
 vWallUv = uvUpdated;
-#elif defined(WALL) && WALL_MAPPING == 3
+#elif defined(WALL) && WALL_MAPPING >= 3
 mat3 wallA = mat3(finalWorld);
 vec3 wallS = vec3(length(wallA[0]), length(wallA[1]), length(wallA[2]));
 vWallBox = (transpose(wallA) * (vPositionW - finalWorld[3].xyz)) / wallS;
@@ -133,7 +133,7 @@ ${code}
 #if WALL_MAPPING == 0
 varying vec2 vWallUv;
 #else
-#if WALL_MAPPING == 3
+#if WALL_MAPPING >= 3
 varying vec3 vWallBox;
 varying vec3 vWallBoxNormal;
 #define WALL_AT vWallBox

@@ -1,14 +1,13 @@
 // Picking on Babylon.js: the wall point (cells) under a pick, for the core's brickAt.
 import type { PickingInfo } from '@babylonjs/core/Collisions/pickingInfo.js';
 import { formatValue } from '../core/check.js';
-import { wallPoint, wallWorldPoint, worldMatrix } from '../materials/point.js';
-import { toBoxFrame } from '../materials/box.js';
+import { wallMeshPoint, wallPoint, wallWorldPoint, worldMatrix } from '../materials/point.js';
 import type { WallPluginOptions } from './plugin.js';
 
 /**
  * The wall point (cells) that a mesh drawn with the plugin's `options` shows under `pick`
  * (scene.pick's PickingInfo): its UV for 'uv'; its world point and normal for 'world' and
- * 'triplanar' (the dominant projection), in the picked mesh's frame for 'box', x mirrored
+ * 'triplanar' (the dominant projection), in the picked mesh's frame for 'box' and 'cylinder', x mirrored
  * in a left-handed scene as the plugin mirrors it. Null when nothing was hit. `wall.brickAt(...point)` names the brick.
  */
 export function wallPickPoint(pick: PickingInfo, options?: WallPluginOptions): [number, number] | null {
@@ -22,16 +21,14 @@ export function wallPickPoint(pick: PickingInfo, options?: WallPluginOptions): [
   const n = pick.getNormal(true, true);
   if (!n) return null;
   const m = pick.pickedMesh.getScene().useRightHandedSystem ? 1 : -1;
-  let p: { x: number; y: number; z: number } = pick.pickedPoint, d: { x: number; y: number; z: number } = n;
-  if (o.mapping === 'box') {
-    // The frame the plugin's vertex code takes: the picked mesh's (or thin instance's) world matrix.
+  const p = pick.pickedPoint, mirrored = { x: m * p.x, y: p.y, z: p.z }, normal = { x: m * n.x, y: n.y, z: n.z };
+  if (o.mapping === 'box' || o.mapping === 'cylinder') {
+    // The frame the plugin's vertex code takes: the picked mesh's (or thin instance's) world
+    // matrix, mirrored as the point is (D M D, D flipping x: then the frame's x is mirrored too).
     const mesh = pick.pickedMesh as typeof pick.pickedMesh & { thinInstanceGetWorldMatrices?(): { m: ArrayLike<number> }[] };
     const thin = pick.thinInstanceIndex >= 0 ? mesh.thinInstanceGetWorldMatrices?.()[pick.thinInstanceIndex] : undefined;
-    const frame = worldMatrix('wallPickPoint', thin ?? pick.pickedMesh.getWorldMatrix());
-    const [px, py, pz] = toBoxFrame(frame, p.x, p.y, p.z, true), [nx, ny, nz] = toBoxFrame(frame, d.x, d.y, d.z, false);
-    p = { x: px, y: py, z: pz };
-    d = { x: nx, y: ny, z: nz };
+    const frame = Array.from(worldMatrix('wallPickPoint', thin ?? pick.pickedMesh.getWorldMatrix()), (v, k) => ((k % 4 === 0) !== (k < 4) ? m * v : v));
+    return wallMeshPoint(mirrored, normal, frame, o);
   }
-  // In its frame, 'box' projects as 'world' does.
-  return wallWorldPoint({ x: m * p.x, y: p.y, z: p.z }, { x: m * d.x, y: d.y, z: d.z }, o.mapping === 'box' ? { ...o, mapping: 'world' } : o);
+  return wallWorldPoint(mirrored, normal, o);
 }

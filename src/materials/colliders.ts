@@ -122,6 +122,7 @@ export function wallWorldColliders(wall: Wall, box: { min: { x: number; y: numbe
   if (!lo.every((v, k) => v < hi[k]!)) throw new RangeError(`box must have min < max on every axis, got min (${lo.join(', ')}) and max (${hi.join(', ')})`);
   const o = checkOptions('wallWorldColliders', options, [...MATERIAL_KNOWN, 'depth', 'gap', 'mergeRows', 'material', 'baseMaterial', 'view', 'faces']);
   const mapping = o.mapping === undefined ? 'uv' : o.mapping;
+  if (mapping === 'cylinder') throw new RangeError("wallWorldColliders gives boxes of flat faces, and mapping 'cylinder' curves the wall round its mesh: give the column or tower one cylinder collider");
   if (mapping !== 'world' && mapping !== 'triplanar' && mapping !== 'box') throw new RangeError(`wallWorldColliders needs mapping 'world', 'triplanar' or 'box' (the wall laid by position), got ${formatValue(o.mapping)}: for 'uv', wallColliders gives the boxes in UV units`);
   const asked = o.faces === undefined ? FACES : ownElements('faces', o.faces);
   if (!asked || asked.length === 0 || !asked.every((f) => FACES.includes(f as WallFace)) || new Set(asked).size !== asked.length) {

@@ -1,13 +1,23 @@
 // The GLSL of the wall materials after the library, shared by stochastic-wall/three and
 // stochastic-wall/babylon (docs/THREE.md, docs/BABYLON.md): where the wall lies on the
-// mesh (WALL_MAPPING: 0 uv, 1 world, 2 triplanar, 3 box) and its surface there. Each host
-// declares before it what it reads: vWallUv (uv) or vWallWorld and vWallNormal (world,
-// triplanar: a right-handed world; box: the same in the mesh's frame, materials/box.ts), the uniforms wallParams, wallScale, wallSharpness and
+// mesh (WALL_MAPPING: 0 uv, 1 world, 2 triplanar, 3 box, 4 cylinder) and its surface there.
+// Each host declares before it what it reads: vWallUv (uv) or vWallWorld and vWallNormal
+// (world, triplanar: a right-handed world; box, cylinder: the same in the mesh's frame,
+// materials/box.ts; cylinder also the period, wallEdgeBlocks), the uniforms wallParams, wallScale, wallSharpness and
 // wallShading, and `vec2 wallFragmentOrigin()`, the wall's origin at the fragment.
 
 import type { BakedMap } from './bake.js';
 
-/** The wall's functions: wallProjections, wallFragment, wallViewHere (view `view` of VIEWS here, the projections' views blended by weight), wallInHole, wallPerturb. */
+/**
+ * The wall's functions: wallProjections, wallFragment, wallViewHere (view `view` of VIEWS
+ * here, the projections' views blended by weight), wallInHole, wallPerturb. For 'box' the
+ * host gives the point and normal in the mesh's frame, and the world's projection follows.
+ * 'cylinder' goes round that frame's y axis: the angle from +z towards +x (so the wall
+ * reads unmirrored from outside), the period's width once round (cells, times the aspect:
+ * cell heights); the angle's derivatives from the position's, (z dx - x dz) / (x^2 + z^2),
+ * with no jump where the angle wraps, so no seam in the footprint. (Comments inside the
+ * string ship with it: they are kept out here.)
+ */
 export const WALL_FRAGMENT = `
 // Projection k (along x, y, z) of a world point p, in world units, its sign taken from
 // the normal n so that every face reads the wall unmirrored from outside.
@@ -44,10 +54,16 @@ WallProjections wallProjections() {
 #else
   vec3 n = normalize(vWallNormal), q = vWallWorld, qx = dFdx(q), qy = dFdy(q);
 #if WALL_MAPPING == 1 || WALL_MAPPING == 3
-  // The axis nearest the normal ('box': the host gives the point and normal in the mesh's frame).
+  // The axis nearest the normal.
   vec3 a = abs(n);
   int k = a.x >= a.y && a.x >= a.z ? 0 : a.y >= a.z ? 1 : 2;
   r.st[0] = wallProject(k, q, n) * wallScale; r.dx[0] = wallProject(k, qx, n) * wallScale; r.dy[0] = wallProject(k, qy, n) * wallScale;
+#elif WALL_MAPPING == 4
+  float round_ = 2.0 * wallEdgeBlocks.x * wallShadingFromSlots(wallShading).aspect * 0.15915494309189535;
+  float inv = round_ / max(q.x * q.x + q.z * q.z, 1e-20);
+  r.st[0] = vec2(atan(q.x, q.z) * round_, q.y * wallScale.y);
+  r.dx[0] = vec2((q.z * qx.x - q.x * qx.z) * inv, qx.y * wallScale.y);
+  r.dy[0] = vec2((q.z * qy.x - q.x * qy.z) * inv, qy.y * wallScale.y);
 #else
   // The normal's components to the power sharpness, those under 2% of the sum dropped,
   // so that the loops below run over the projections that weigh, not over branches (a

@@ -19,8 +19,10 @@ export interface WallMaterialOptions extends WallOptions {
    * How the mesh carries the wall: 'uv' (its texture coordinates; default), 'world' (its
    * world position, projected along the axis nearest its normal: meshes side by side
    * meet with no seam, instances differ), 'triplanar' (the three projections blended
-   * by the normal) or 'box' (as 'world', in the mesh's own frame, its scale kept: each
-   * face of a rotated or moving box keeps its bricks, one projection a face).
+   * by the normal), 'box' (as 'world', in the mesh's own frame, its scale kept: each
+   * face of a rotated or moving box keeps its bricks, one projection a face) or
+   * 'cylinder' (round the mesh's y axis: a tileable wall's period, `tileable`, once round,
+   * so the bricks keep their size and meet with no seam; `scale` sets the courses).
    */
   mapping?: WallMapping | undefined;
   /** Cell heights per unit (UV units for 'uv', world units otherwise), finite in (0, 2^20], or [along u, along v]; default 8 (a cell is shading.aspect heights wide). */
@@ -44,9 +46,11 @@ export interface WallMaterialOptions extends WallOptions {
 }
 
 /** How a material lays the wall on a mesh (WallMaterialOptions.mapping). */
-export type WallMapping = 'uv' | 'world' | 'triplanar' | 'box';
+export type WallMapping = 'uv' | 'world' | 'triplanar' | 'box' | 'cylinder';
 /** The mappings, in the order of their WALL_MAPPING values. */
-export const MAPPINGS: readonly WallMapping[] = ['uv', 'world', 'triplanar', 'box'];
+export const MAPPINGS: readonly WallMapping[] = ['uv', 'world', 'triplanar', 'box', 'cylinder'];
+/** WALL_MAPPING of 'cylinder'. */
+export const CYLINDER = 4;
 
 /** The option names of WallMaterialOptions. */
 export const MATERIAL_KNOWN = ['seed', 'colors', 'maxLine', 'mapping', 'scale', 'origin', 'sharpness', 'shading', 'antialias', 'samples', 'anisotropy', 'tileable', 'openings'] as const;
@@ -133,6 +137,7 @@ export function materialSettings(what: string, options: WallMaterialOptions | un
   const { mapping, scale, ox, oy, look } = placement(o);
   const sharpness = checkNumber('sharpness', o.sharpness, 4, (v) => v >= 1 && v <= 64, '[1, 64]');
   const period = tileable(o.tileable, w, what);
+  if (mapping === CYLINDER && !period) throw new RangeError(`${what}: mapping 'cylinder' lays a tileable wall's period once round: give tileable, { width: cells round, height: cells up } (even numbers), or a createTileableWall wall`);
   return {
     params: wallParams(w),
     origin: [ox, oy],

@@ -1,7 +1,8 @@
 // From a point on a mesh to the wall point (cells) a wall material draws there, for
 // picking with the core: wall.brickAt(...wallPoint(hit.uv, options)).
 import { checkOptions, finiteFields, formatValue } from '../core/check.js';
-import { MATERIAL_KNOWN as KNOWN, mappedPoint, placement, projectWorld, type WallMaterialOptions } from './options.js';
+import { CYLINDER, MATERIAL_KNOWN as KNOWN, mappedPoint, placement, projectWorld, type WallMaterialOptions } from './options.js';
+import { checkSide } from '../tileable/period.js';
 import { toBoxFrame, type WorldMatrix } from './box.js';
 
 /** A material's or wallColliders' options: what places the wall is read, the rest allowed. */
@@ -18,7 +19,7 @@ const POINT_KNOWN = [...KNOWN, 'view', 'material', 'baseMaterial', 'depth', 'gap
 export function wallPoint(uv: { x: number; y: number }, options?: PointOptions): [number, number] {
   const [u, v] = finiteFields('wallPoint', 'uv', uv, ['x', 'y'], ' (a three.js vector)') as [number, number];
   const p = placement(checkOptions('wallPoint', options, POINT_KNOWN));
-  if (p.mapping !== 0) throw new RangeError(`wallPoint maps uv, but mapping is ${formatValue(options!.mapping)}: use ${p.mapping === 3 ? 'wallBoxPoint(point, normal, mesh.matrixWorld, options)' : 'wallWorldPoint(point, normal, options)'}`);
+  if (p.mapping !== 0) throw new RangeError(`wallPoint maps uv, but mapping is ${formatValue(options!.mapping)}: use ${p.mapping >= 3 ? 'wallMeshPoint(point, normal, mesh.matrixWorld, options)' : 'wallWorldPoint(point, normal, options)'}`);
   return mappedPoint(u, v, p);
 }
 
@@ -31,24 +32,32 @@ export function wallWorldPoint(point: { x: number; y: number; z: number }, norma
   const [x, y, z] = finiteFields('wallWorldPoint', 'point', point, ['x', 'y', 'z'], ' (a three.js vector)') as [number, number, number];
   const n = finiteFields('wallWorldPoint', 'normal', normal, ['x', 'y', 'z'], ' (a three.js vector)') as [number, number, number];
   const p = placement(checkOptions('wallWorldPoint', options, POINT_KNOWN));
-  if (p.mapping === 3) throw new RangeError("wallWorldPoint maps world points, but mapping is 'box': use wallBoxPoint(point, normal, mesh.matrixWorld, options)");
+  if (p.mapping >= 3) throw new RangeError(`wallWorldPoint maps world points, but mapping is ${formatValue(options!.mapping)}: use wallMeshPoint(point, normal, mesh.matrixWorld, options)`);
   return projectedPoint([x, y, z], n, p);
 }
 
 /**
- * The wall point (cells) at a world point of a mesh drawn with mapping 'box', its world
- * normal and the mesh's world matrix (`matrixWorld`: a three.js Matrix4, a Babylon Matrix
- * or 16 numbers, column-major) telling the frame: for picking,
- * `wall.brickAt(...wallBoxPoint(hit.point, worldNormal, hit.object.matrixWorld, options))`.
+ * The wall point (cells) at a world point of a mesh drawn with mapping 'box' or
+ * 'cylinder', its world normal and the mesh's world matrix (`matrixWorld`: a three.js
+ * Matrix4, a Babylon Matrix or 16 numbers, column-major) telling the frame: for picking,
+ * `wall.brickAt(...wallMeshPoint(hit.point, worldNormal, hit.object.matrixWorld, options))`.
  * RangeError naming a bad argument.
  */
-export function wallBoxPoint(point: { x: number; y: number; z: number }, normal: { x: number; y: number; z: number }, matrixWorld: WorldMatrix | { elements: WorldMatrix } | { m: WorldMatrix }, options?: PointOptions): [number, number] {
-  const [x, y, z] = finiteFields('wallBoxPoint', 'point', point, ['x', 'y', 'z'], ' (a three.js vector)') as [number, number, number];
-  const [nx, ny, nz] = finiteFields('wallBoxPoint', 'normal', normal, ['x', 'y', 'z'], ' (a three.js vector)') as [number, number, number];
-  const m = worldMatrix('wallBoxPoint', matrixWorld);
-  const p = placement(checkOptions('wallBoxPoint', options, POINT_KNOWN));
-  if (p.mapping !== 3) throw new RangeError(`wallBoxPoint maps the frame of mapping 'box', but mapping is ${formatValue(options?.mapping ?? 'uv')}: use ${p.mapping === 0 ? 'wallPoint(hit.uv, options)' : 'wallWorldPoint(point, normal, options)'}`);
-  return projectedPoint(toBoxFrame(m, x, y, z, true), toBoxFrame(m, nx, ny, nz, false), p);
+export function wallMeshPoint(point: { x: number; y: number; z: number }, normal: { x: number; y: number; z: number }, matrixWorld: WorldMatrix | { elements: WorldMatrix } | { m: WorldMatrix }, options?: PointOptions): [number, number] {
+  const [x, y, z] = finiteFields('wallMeshPoint', 'point', point, ['x', 'y', 'z'], ' (a three.js vector)') as [number, number, number];
+  const [nx, ny, nz] = finiteFields('wallMeshPoint', 'normal', normal, ['x', 'y', 'z'], ' (a three.js vector)') as [number, number, number];
+  const m = worldMatrix('wallMeshPoint', matrixWorld);
+  const p = placement(checkOptions('wallMeshPoint', options, POINT_KNOWN));
+  if (p.mapping < 3) throw new RangeError(`wallMeshPoint maps the mesh's frame of mapping 'box' or 'cylinder', but mapping is ${formatValue(options?.mapping ?? 'uv')}: use ${p.mapping === 0 ? 'wallPoint(hit.uv, options)' : 'wallWorldPoint(point, normal, options)'}`);
+  const q = toBoxFrame(m, x, y, z, true);
+  if (p.mapping === CYLINDER) {
+    // Round the frame's y axis, the period once round (materials/fragment.ts).
+    const tileable = options!.tileable as { width?: unknown } | null | undefined;
+    if (!tileable) throw new RangeError("wallMeshPoint: mapping 'cylinder' lays a tileable wall's period once round: give the material's tileable option");
+    const width = checkSide('tileable.width', tileable.width);
+    return [p.ox + (Math.atan2(q[0], q[2]) / (2 * Math.PI)) * width, p.oy + q[1] * p.scale[1]];
+  }
+  return projectedPoint(q, toBoxFrame(m, nx, ny, nz, false), p);
 }
 
 /** The 16 numbers of a world matrix (three's Matrix4, Babylon's Matrix, or the numbers), checked: finite, its first three columns not 0. */

@@ -1,5 +1,5 @@
 // The GLSL the three.js materials add to three's shaders: where the wall lies on the mesh
-// (WALL_MAPPING: 0 uv, 1 world, 2 triplanar, 3 box; docs/THREE.md) and its surface there.
+// (WALL_MAPPING: 0 uv, 1 world, 2 triplanar, 3 box, 4 cylinder; docs/THREE.md) and its surface there.
 import { library } from '../library/glsl.js';
 import { WALL_FRAGMENT } from '../materials/fragment.js';
 
@@ -33,7 +33,7 @@ attribute vec2 wallInstanceOrigin;
  * carry instancing and batching, so that each instance lies elsewhere on a world-mapped
  * wall; with 'uv', an instance's wallInstanceOrigin (cells, integers) offsets its origin.
  * The instance origin is flat: interpolating a constant need not give it back exactly.
- * 'box' takes the world position and normal into the mesh's frame, S^-1 A^T (v - t) of
+ * 'box' and 'cylinder' take the world position and normal into the mesh's frame, S^-1 A^T (v - t) of
  * its model matrix [A | t] (materials/box.ts).
  */
 export const VERTEX_BODY = `
@@ -49,7 +49,7 @@ wallWorld = instanceMatrix * wallWorld;
 #endif
 vWallWorld = (modelMatrix * wallWorld).xyz;
 vWallNormal = (vec4(transformedNormal, 0.0) * viewMatrix).xyz;
-#if WALL_MAPPING == 3
+#if WALL_MAPPING >= 3
 mat3 wallA = mat3(modelMatrix);
 vec3 wallS = vec3(length(wallA[0]), length(wallA[1]), length(wallA[2]));
 vWallWorld = (transpose(wallA) * (vWallWorld - modelMatrix[3].xyz)) / wallS;

@@ -8,8 +8,8 @@ import {
   NodeMaterial, Vector2, Vector3, Vector4, type Node, type UniformNode,
 } from 'three/webgpu';
 import * as TSL from 'three/tsl';
-import { abs, attribute, dFdx, dFdy, float, Fn, frontFacing, int, Loop, mat4, materialColor, materialEmissive, materialRoughness, modelWorldMatrix, normalView, normalWorld, positionView, positionWorld, pow, select, step, uniform, uv, vec2, vec3, vec4 } from 'three/tsl';
-import type { MaterialSettings, WallMaterialOptions } from '../materials/options.js';
+import { abs, atan, attribute, dFdx, dFdy, float, Fn, frontFacing, int, Loop, mat4, materialColor, materialEmissive, materialRoughness, modelWorldMatrix, normalView, normalWorld, positionView, positionWorld, pow, select, step, uniform, uv, vec2, vec3, vec4 } from 'three/tsl';
+import { CYLINDER, type MaterialSettings, type WallMaterialOptions } from '../materials/options.js';
 import { wallClasses, type BaseClass, type WallFields } from '../materials/class.js';
 import { column, SLOTS, tiltAlong, wallBrick, wallSurface, wallSurfaceTilted, wallView, type Compile } from './nodes.js';
 import type { WallView } from '../library/views.js';
@@ -91,7 +91,7 @@ interface Projection {
  * the normal's components to the power sharpness. World derivatives are projected, not
  * taken of the projection: no seam where it changes.
  */
-function projections(mapping: number, u: WallNodeUniforms): Projection[] {
+function projections(mapping: number, u: WallNodeUniforms, period: Period | null): Projection[] {
   if (mapping === 0) {
     const st = uv().mul(u.scale);
     return [{ st, dx: dFdx(st), dy: dFdy(st), weight: null }];
@@ -100,7 +100,14 @@ function projections(mapping: number, u: WallNodeUniforms): Projection[] {
   // built from the material's own normal (ours, made from this surface), so the surface
   // was built twice, once for the normal and once for the colour (docs/THREE.md, "What the node material costs").
   const world = { n: geometryNormal(), q: positionWorld as Node<'vec3'>, qx: dFdx(positionWorld), qy: dFdy(positionWorld) };
-  const { n, q, qx, qy } = mapping === 3 ? inBoxFrame(world) : world;
+  const { n, q, qx, qy } = mapping >= 3 ? inBoxFrame(world) : world;
+  if (mapping === CYLINDER) {
+    // Round the frame's y axis, the period once round, as stochastic-wall/three's GLSL (materials/fragment.ts).
+    const round = u.shading[4]!.w.mul(period!.width / (2 * Math.PI));
+    const inv = round.div(q.x.mul(q.x).add(q.z.mul(q.z)).max(1e-20));
+    const along = (d: Node<'vec3'>) => vec2(q.z.mul(d.x).sub(q.x.mul(d.z)).mul(inv), d.y.mul(u.scale.y));
+    return [{ st: vec2(atan(q.x, q.z).mul(round), q.y.mul(u.scale.y)), dx: along(qx), dy: along(qy), weight: null }];
+  }
   const along = (k: number, weight: Node<'float'> | null): Projection => ({ st: project(k, q, n).mul(u.scale), dx: project(k, qx, n).mul(u.scale), dy: project(k, qy, n).mul(u.scale), weight });
   if (mapping === 1 || mapping === 3) {
     const a = abs(n);
@@ -154,7 +161,7 @@ function wallAt(u: WallNodeUniforms, m: MaterialSettings) {
   const compile: Compile = { defines: m.defines, openings: m.openings?.table ?? null, tileable: m.period };
   const cells = vec2(u.shading[4]!.w.reciprocal(), 1);
   const origin = u.origin.add(instanceOrigin());
-  const all = projections(m.mapping, u);
+  const all = projections(m.mapping, u, m.period);
   // In a hole where the projection that weighs most (the first of equals) puts the fragment's centre, as stochastic-wall/three's wallInHole.
   const holes = compile.openings ? all.map((p) => column(wallBrick({ origin, local: p.st.mul(cells), params: u.params, ...compile }), 3).x.equal(1)) : null;
   const hole = !holes ? null : holes.length === 1 ? holes[0]! : select(all[0]!.weight!.greaterThanEqual(all[1]!.weight!).and(all[0]!.weight!.greaterThanEqual(all[2]!.weight!)), holes[0]!, select(all[1]!.weight!.greaterThanEqual(all[2]!.weight!), holes[1]!, holes[2]!));
