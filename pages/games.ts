@@ -585,34 +585,40 @@ function holeShadowPicture(w: number, h: number): string {
   return canvas.toDataURL('image/png');
 }
 
+/** Pictures side by side, each of `mesh` alone (its material disposed after) under a sun from `sun` and a sky, from `eye` towards the origin. */
+function panels(w: number, h: number, shots: { mesh: THREE.Mesh; sun: [number, number, number]; eye: [number, number, number] }[]): string {
+  const canvas = document.createElement('canvas');
+  Object.assign(canvas, { width: shots.length * w, height: h });
+  const out = canvas.getContext('2d')!;
+  renderer.setSize(w, h);
+  for (const [k, { mesh, sun, eye }] of shots.entries()) {
+    const scene = new THREE.Scene();
+    scene.background = new THREE.Color(0x9fb4c8);
+    scene.add(mesh);
+    const light = new THREE.DirectionalLight(0xffffff, 2.2);
+    light.position.set(...sun);
+    scene.add(light, new THREE.HemisphereLight(0xdde6f0, 0x807060, 1.2));
+    const camera = new THREE.PerspectiveCamera(40, w / h, 0.1, 50);
+    camera.position.set(...eye);
+    camera.lookAt(0, 0, 0);
+    renderer.render(scene, camera);
+    out.drawImage(renderer.domElement, k * w, 0, w, h);
+    (mesh.material as THREE.Material).dispose();
+  }
+  return canvas.toDataURL('image/png');
+}
+
 /**
  * A box turned on three axes, drawn with 'triplanar', 'world' and 'box' side by side
  * (docs/gallery/box-mapping.png): a second projection's ghost lines, slanted bricks, and
  * the box's own courses.
  */
 function boxMappingPicture(w: number, h: number): string {
-  const canvas = document.createElement('canvas');
-  Object.assign(canvas, { width: 3 * w, height: h });
-  const out = canvas.getContext('2d')!;
-  renderer.setSize(w, h);
-  for (const [k, mapping] of (['triplanar', 'world', 'box'] as const).entries()) {
-    const material = wallMaterial({ seed: 6, scale: 5, mapping, shading: 'castle' });
-    const scene = new THREE.Scene();
-    scene.background = new THREE.Color(0x9fb4c8);
-    const box = new THREE.Mesh(new THREE.BoxGeometry(2, 1.2, 1.2), material);
+  return panels(w, h, (['triplanar', 'world', 'box'] as const).map((mapping) => {
+    const box = new THREE.Mesh(new THREE.BoxGeometry(2, 1.2, 1.2), wallMaterial({ seed: 6, scale: 5, mapping, shading: 'castle' }));
     box.rotation.set(0.3, 0.6, 0.12);
-    scene.add(box);
-    const sun = new THREE.DirectionalLight(0xffffff, 2.2);
-    sun.position.set(-2, 4, 5);
-    scene.add(sun, new THREE.HemisphereLight(0xdde6f0, 0x807060, 1.2));
-    const camera = new THREE.PerspectiveCamera(40, w / h, 0.1, 50);
-    camera.position.set(0.6, 0.9, 3.6);
-    camera.lookAt(0, 0, 0);
-    renderer.render(scene, camera);
-    out.drawImage(renderer.domElement, k * w, 0, w, h);
-    material.dispose();
-  }
-  return canvas.toDataURL('image/png');
+    return { mesh: box, sun: [-2, 4, 5], eye: [0.6, 0.9, 3.6] };
+  }));
 }
 
 /**
@@ -621,30 +627,14 @@ function boxMappingPicture(w: number, h: number): string {
  * cells, once round) and in 'world' beside it; then the cylinder from twice as far.
  */
 function cylinderPicture(w: number, h: number): string {
-  const canvas = document.createElement('canvas');
-  Object.assign(canvas, { width: 3 * w, height: h });
-  const out = canvas.getContext('2d')!;
-  renderer.setSize(w, h);
   const radius = 1, scale = 4, round = 2 * Math.round((Math.PI * radius * scale) / presets.castle.aspect);
-  for (const [k, [mapping, distance]] of ([['cylinder', 4.2], ['world', 4.2], ['cylinder', 8.4]] as const).entries()) {
+  return panels(w, h, ([['cylinder', 4.2], ['world', 4.2], ['cylinder', 8.4]] as const).map(([mapping, distance]) => {
     const material = wallMaterial({ seed: 11, scale, mapping, shading: 'castle', ...(mapping === 'cylinder' ? { tileable: { width: round, height: 16 } } : {}) });
-    const scene = new THREE.Scene();
-    scene.background = new THREE.Color(0x9fb4c8);
     const tower = new THREE.Mesh(new THREE.CylinderGeometry(radius, radius, 3, 96, 1, true), material);
     // The period's ends (the angle's +-pi) face the camera.
     tower.rotation.y = Math.PI;
-    scene.add(tower);
-    const sun = new THREE.DirectionalLight(0xffffff, 2.2);
-    sun.position.set(-3, 3, 4);
-    scene.add(sun, new THREE.HemisphereLight(0xdde6f0, 0x807060, 1.2));
-    const camera = new THREE.PerspectiveCamera(40, w / h, 0.1, 50);
-    camera.position.set(0, 0.3, distance);
-    camera.lookAt(0, 0, 0);
-    renderer.render(scene, camera);
-    out.drawImage(renderer.domElement, k * w, 0, w, h);
-    material.dispose();
-  }
-  return canvas.toDataURL('image/png');
+    return { mesh: tower, sun: [-3, 3, 4], eye: [0, 0.3, distance] };
+  }));
 }
 
 Object.assign(window, { gamesTest: { bakeMs, bakeFrames, bakePrograms, slicedBake, textureCounts, revision: THREE.REVISION, mappingMs, bakedMipmaps, clones, worldView, worldIgnoresUvs, instances, triplanarBox, squareCells, bases, chained, live, bakedSeam, bakedAgainstMaterial, holeShadows, holeShadowPicture, boxMappingPicture, cylinderPicture, ready: true } });

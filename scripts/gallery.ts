@@ -68,8 +68,12 @@ try {
   mkdirSync(out, { recursive: true });
   const page = await browser.newPage();
   page.on('pageerror', (e) => console.error(e));
-  await page.goto(server.origin + '/pages/gallery.html');
-  await page.waitForFunction(() => (window as unknown as { gallery?: { ready: boolean } }).gallery?.ready);
+  /** Opens a harness page and waits for its window[name].ready. */
+  const openHarness = async (path: string, name: string) => {
+    await page.goto(server.origin + path);
+    await page.waitForFunction((n) => (window as unknown as Record<string, { ready?: boolean } | undefined>)[n]?.ready, name);
+  };
+  await openHarness('/pages/gallery.html', 'gallery');
   for (const e of entries.filter((e) => !only || only.includes(e.name))) {
     const shot: Shot = { options: e.options, camera: e.camera, size: e.size };
     const t0 = performance.now();
@@ -80,8 +84,7 @@ try {
   if (!only || only.includes('filter')) {
     // The filter against its truth (pages/filter.ts): castle and magma at 4 px per cell.
     const t0 = performance.now();
-    await page.goto(server.origin + '/pages/filter.html');
-    await page.waitForFunction(() => (window as unknown as { filterTest?: { ready: boolean } }).filterTest?.ready);
+    await openHarness('/pages/filter.html', 'filterTest');
     for (const preset of FILTERED) {
       const url: string = await page.evaluate((p) => (window as any).filterTest.sideBySide(p, 4, 4), preset);
       writeFileSync(join(out, `filter-${preset}-4.png`), Buffer.from(url.slice(url.indexOf(',') + 1), 'base64'));
@@ -91,8 +94,7 @@ try {
   if (!only || only.includes('ground')) {
     // A three.js ground at eye height (pages/ground.ts): point-sampled, filtered, the truth.
     const t0 = performance.now();
-    await page.goto(server.origin + '/pages/ground.html');
-    await page.waitForFunction(() => (window as unknown as { groundTest?: { ready: boolean } }).groundTest?.ready);
+    await openHarness('/pages/ground.html', 'groundTest');
     for (const preset of GROUNDS) {
       const url: string = await page.evaluate(([p, s]) => (window as any).groundTest.picture({ shading: p }, [{ antialias: false }, {}], s[0], s[1]), [preset, GROUND] as const);
       writeFileSync(join(out, `ground-${preset}.png`), Buffer.from(url.slice(url.indexOf(',') + 1), 'base64'));
@@ -103,8 +105,7 @@ try {
     // three.js on both renderers (pages/tsl.ts): wallMaterial on WebGLRenderer, then
     // wallNodeMaterial on WebGPURenderer's WebGPU backend and on its WebGL2 fallback.
     const t0 = performance.now();
-    await page.goto(server.origin + '/pages/tsl.html');
-    await page.waitForFunction(() => (window as unknown as { tslTest?: { ready: boolean } }).tslTest?.ready);
+    await openHarness('/pages/tsl.html', 'tslTest');
     const url: string = await page.evaluate(([w, h]) => (window as any).tslTest.picture({ seed: 3, scale: 6 }, w, h), [Math.round(SIZE * 0.625), Math.round(SIZE * 0.4167)] as const);
     writeFileSync(join(out, 'webgpu-three.png'), Buffer.from(url.slice(url.indexOf(',') + 1), 'base64'));
     // wallNodeViewMaterial's views of a tileable wall laid around a window, on WebGPU.
@@ -112,8 +113,7 @@ try {
     writeFileSync(join(out, 'webgpu-views.png'), Buffer.from(views.slice(views.indexOf(',') + 1), 'base64'));
     console.log(`webgpu-three.png, webgpu-views.png (${((performance.now() - t0) / 1000).toFixed(1)} s)`);
     // The WGSL as shipped (min, max, clamp as selects) against the GLSL and the built-ins (pages/wgsl-cost.ts).
-    await page.goto(server.origin + '/pages/wgsl-cost.html');
-    await page.waitForFunction(() => (window as unknown as { wgslCost?: { ready: boolean } }).wgslCost?.ready);
+    await openHarness('/pages/wgsl-cost.html', 'wgslCost');
     const selects: { url: string; shipped: number; builtIns: number } = await page.evaluate(([w, h]) => (window as any).wgslCost.picture(w, h), [Math.round(SIZE * 0.3), Math.round(SIZE * 0.3)] as const);
     writeFileSync(join(out, 'wgsl-selects.png'), Buffer.from(selects.url.slice(selects.url.indexOf(',') + 1), 'base64'));
     console.log(`wgsl-selects.png (largest difference from the GLSL: ${selects.shipped} as shipped, ${selects.builtIns} with the built-ins, of 255)`);
@@ -122,8 +122,7 @@ try {
     // A wall laid around a hole in its shadow (pages/games.ts): three's own depth
     // materials, then wallShadowMaterials.
     const t0 = performance.now();
-    await page.goto(server.origin + '/pages/games.html');
-    await page.waitForFunction(() => (window as unknown as { gamesTest?: { ready: boolean } }).gamesTest?.ready);
+    await openHarness('/pages/games.html', 'gamesTest');
     const url: string = await page.evaluate(([w, h]) => (window as any).gamesTest.holeShadowPicture(w, h), [Math.round(SIZE * 0.625), Math.round(SIZE * 0.46875)] as const);
     writeFileSync(join(out, 'hole-shadow.png'), Buffer.from(url.slice(url.indexOf(',') + 1), 'base64'));
     console.log(`hole-shadow.png (${((performance.now() - t0) / 1000).toFixed(1)} s)`);
@@ -131,8 +130,7 @@ try {
   if (!only || only.includes('box-mapping')) {
     // A turned box drawn with 'triplanar', 'world' and 'box' (pages/games.ts).
     const t0 = performance.now();
-    await page.goto(server.origin + '/pages/games.html');
-    await page.waitForFunction(() => (window as unknown as { gamesTest?: { ready: boolean } }).gamesTest?.ready);
+    await openHarness('/pages/games.html', 'gamesTest');
     const url: string = await page.evaluate(([w, h]) => (window as any).gamesTest.boxMappingPicture(w, h), [Math.round(SIZE * 0.5), Math.round(SIZE * 0.5)] as const);
     writeFileSync(join(out, 'box-mapping.png'), Buffer.from(url.slice(url.indexOf(',') + 1), 'base64'));
     // A round tower in 'cylinder', in 'world', and in 'cylinder' from twice as far.
