@@ -45,6 +45,26 @@ test("wallMaterialPlugin with mapping 'cylinder' on a Babylon.js column turned h
   expect(errors).toEqual([]);
 });
 
+test('wallMaterialPlugin with parallax on a tilted plane under a perspective camera: each pixel shows the brick its view ray meets, as the float64 march through the core\'s bricks finds it, and face on (orthographic) nothing moves (StandardMaterial, PBRMaterial; left- and right-handed)', async ({ page }) => {
+  test.setTimeout(120_000);
+  const errors = await open(page, '/pages/babylon.html', 'window.babylonTest?.ready');
+  for (const kind of ['standard', 'pbr'] as const) for (const rightHanded of [false, true]) {
+    const o = { seed: 4, scale: 6, tilt: rightHanded ? 1.0 : -1.1, depth: 0.2, steps: 8, origin: [3, 2 ** 21] as [number, number] };
+    const r = await page.evaluate(([kind, o, rh]) => window.babylonTest.parallaxView(kind, o, rh), [kind, o, rightHanded] as const);
+    const what = `${kind} ${rightHanded ? 'right' : 'left'}-handed`;
+    console.log(`parallax ${what}: ${r.bad} of ${r.checked} pixels off the march, ${r.near} more where float32 may decide either way, ${r.drift} within 12 levels; ${r.moved} moved by it`);
+    expect(r.first, what).toBe('');
+    expect(r.bad).toBe(0);
+    expect(r.near + r.drift, what).toBeLessThan(0.02 * r.checked);
+    expect(r.checked, what).toBeGreaterThan(1000);
+    expect(r.moved, what).toBeGreaterThan(0.5 * r.checked);
+    // Face on under an orthographic camera the ray has no step across the wall: the core's bricks at every pixel centre.
+    const flat = await page.evaluate(([kind, rh]) => window.babylonTest.uvView(kind, { seed: 3, scale: 8, parallax: { depth: 0.2, steps: 8 } }, rh, false), [kind, rightHanded] as const);
+    expect(flat.first, `${what}, orthographic`).toBe('');
+  }
+  expect(errors).toEqual([]);
+});
+
 test('wallMaterialPlugin draws every preset\'s surface as stochastic-wall/three does: its shaded, albedo, normal and height views equal wallShaderMaterial\'s', async ({ page }) => {
   test.setTimeout(180_000);
   const errors = await open(page, '/pages/babylon.html', 'window.babylonTest?.ready');

@@ -16,6 +16,7 @@ declare global {
       uvView(o: object): { checked: number; bad: number; first: string };
       boxView(o: object): { checked: number; bad: number; first: string; online: number; differFromWorld: number };
       cylinderView(o: object): { checked: number; bad: number; first: string; online: number; seam: number };
+      parallaxView(o: object): { checked: number; bad: number; first: string; near: number; drift: number; moved: number };
       lit(o: object): { mortar: number; stone: number; errors: string };
       badOptions(): string[];
       antialiasing(): { differ: number; roughFiltered: number; roughPoint: number };
@@ -44,6 +45,24 @@ test("mapping 'box' on a turned, scaled, moved plane: its bricks turn with it, t
     expect(r.online).toBeLessThan(0.05 * r.checked);
     expect(r.differFromWorld).toBeGreaterThan(0.5);
   }
+  expect(errors).toEqual([]);
+});
+
+test('parallax: each pixel shows the brick its view ray meets, as a float64 march through the core\'s bricks finds it; face on (orthographic) nothing moves', async ({ page }) => {
+  const errors = await open(page, '/pages/three.html', 'window.threeTest?.ready');
+  for (const o of [{ seed: 3, scale: 6, tilt: -1.0, depth: 0.1, steps: 8 }, { seed: 7, colors: 6, maxLine: 5, scale: 4, tilt: -1.2, depth: 0.3, steps: 16, origin: [2 ** 22, -9] }]) {
+    const r = await page.evaluate((o) => window.threeTest.parallaxView(o), o);
+    console.log(`parallax ${JSON.stringify(o)}: ${r.bad} of ${r.checked} pixels off the march, ${r.near} more where float32 may decide either way, ${r.drift} within 12 levels; ${r.moved} moved by it`);
+    expect(r.first, JSON.stringify(o)).toBe('');
+    expect(r.bad).toBe(0);
+    expect(r.near + r.drift).toBeLessThan(0.02 * r.checked);
+    expect(r.checked).toBeGreaterThan(1000);
+    expect(r.moved).toBeGreaterThan(0.5 * r.checked);
+  }
+  // Face on, the ray has no step across the wall: the bricks are the core's at every pixel centre.
+  const r = await page.evaluate(() => window.threeTest.uvView({ seed: 3, scale: 8, parallax: { depth: 0.2, steps: 8 } }));
+  expect(r.first).toBe('');
+  expect(r.bad).toBe(0);
   expect(errors).toEqual([]);
 });
 

@@ -43,7 +43,7 @@ for (const backend of ['webgpu', 'webgl2']) {
     }
   });
 
-  test(`wallNodeMaterial (${backend}) takes wallMaterial's game options: world, triplanar and box-mapped boxes, a cylinder-mapped column, instances, a BatchedMesh, scale [x, y], other bases; its clone draws the same with its own uniforms`, async ({ page }) => {
+  test(`wallNodeMaterial (${backend}) takes wallMaterial's game options: world, triplanar and box-mapped boxes, a cylinder-mapped column, parallax, instances, a BatchedMesh, scale [x, y], other bases; its clone draws the same with its own uniforms`, async ({ page }) => {
     test.setTimeout(240_000);
     await openPage(page);
     const cases: [string, object, string?][] = [
@@ -51,6 +51,8 @@ for (const backend of ['webgpu', 'webgl2']) {
       ['box', { seed: 8, scale: 5, mapping: 'triplanar', sharpness: 2 }],
       ['sphere', { seed: 5, scale: 6, mapping: 'triplanar', sharpness: 3 }],
       ['turned', { seed: 8, scale: 5, mapping: 'box' }],
+      ['box', { seed: 8, scale: 5, mapping: 'world', parallax: { depth: 0.25, steps: 8 } }],
+      ['sphere', { seed: 5, scale: 6, mapping: 'triplanar', sharpness: 3, parallax: { depth: 0.15, steps: 4 } }],
       ['column', { seed: 5, scale: 4, mapping: 'cylinder', tileable: { width: 20, height: 12 } }],
       ['batched', { seed: 6, scale: 6, mapping: 'box' }],
       ['instances', { seed: 3, scale: 6 }],

@@ -18,6 +18,7 @@ import * as THREE from 'three';
 import { createTileableWall, createWall, door, windowOpening } from 'stochastic-wall';
 import { bakeWallTextures as bakeThree, wallMaterial, wallPoint, wallShaderMaterial, wallWorldPoint, type BakeOptions } from 'stochastic-wall/three';
 import { toBoxFrame } from '../src/materials/box.js';
+import { marchedBrick, parallaxTally, type ParallaxTally } from './march.js';
 import { bakeWallTextures, wallMaterialPlugin, wallPickPoint, type WallMaterialPlugin, type WallPluginOptions, type WallView } from 'stochastic-wall/babylon';
 
 const SIZE = 64;
@@ -32,8 +33,10 @@ async function draw(kind: 'standard' | 'pbr', options: WallPluginOptions, rightH
   scene.useRightHandedSystem = rightHanded;
   scene.clearColor = new Color4(0, 0, 0, 0);
   const camera = new FreeCamera('camera', new Vector3(0, 0, rightHanded ? 2 : -2), scene);
+  if (drawTilt !== null) camera.position.z *= 1.1;
   camera.setTarget(Vector3.Zero());
-  camera.mode = Camera.ORTHOGRAPHIC_CAMERA;
+  // Perspective for a tilted plane (parallaxView), orthographic otherwise.
+  if (drawTilt === null) camera.mode = Camera.ORTHOGRAPHIC_CAMERA;
   camera.orthoLeft = -1; camera.orthoRight = 1; camera.orthoTop = 1; camera.orthoBottom = -1;
   camera.minZ = 0.1; camera.maxZ = 10;
   // A plane facing the camera: uv (0, 0) at the bottom left of the view.
@@ -46,6 +49,7 @@ async function draw(kind: 'standard' | 'pbr', options: WallPluginOptions, rightH
   }
   // Right-handed, the camera looks down -z: the plane turned to face it, and mirrored back so that uv (0, 0) stays at the bottom left.
   if (rightHanded) plane.scaling.z = -1;
+  if (drawTilt !== null) plane.rotation.x = drawTilt;
   if (planeFrame) {
     plane.rotation.z = planeFrame.turn;
     plane.scaling.x = planeFrame.scaling[0];
@@ -110,6 +114,42 @@ async function cylinderView(kind: 'standard' | 'pbr', options: WallPluginOptions
 }
 
 /** How draw turns, scales and moves the plane (in its own plane; an 8 x 8 plane then), and the world matrix it had: for mapping 'box'. */
+/** The tilt of the plane (radians about x) that draw draws under a perspective camera, or null: face on, orthographic. */
+let drawTilt: number | null = null;
+
+/**
+ * Parallax on a plane tilted away under a perspective camera (a left- or right-handed
+ * scene): the 'uv' view (point sampled) against the march done in float64 from the core's
+ * bricks (pages/march.ts) at every pixel centre the plane covers, the ray and the uv from
+ * scene.pick; tallied as on three.js.
+ */
+async function parallaxView(kind: 'standard' | 'pbr', options: WallPluginOptions & { tilt: number; depth: number; steps: number }, rightHanded: boolean): Promise<ParallaxTally> {
+  const { tilt, depth, steps, ...o } = options;
+  const place = { ...o, antialias: false };
+  const wall = createWall({ seed: o.seed, colors: o.colors, maxLine: o.maxLine });
+  drawTilt = tilt;
+  const px = await draw(kind, { ...place, view: 'uv', parallax: { depth, steps } }, rightHanded);
+  let expected: Parameters<typeof parallaxTally>[3] = () => null;
+  const flat = await draw(kind, { ...place, view: 'uv' }, rightHanded, null, (scene) => {
+    const mesh = scene.getMeshByName('wall')!;
+    const m = mesh.getWorldMatrix();
+    const axis = (x: number, y: number) => Vector3.TransformNormal(new Vector3(x, y, 0), m).normalize();
+    const ax = axis(1, 0), ay = axis(0, 1), n = Vector3.Cross(ax, ay).normalize();
+    const found = new Map<number, ReturnType<typeof marchedBrick> | null>();
+    for (let y = 0; y < SIZE; y++) for (let x = 0; x < SIZE; x++) {
+      const hit = scene.pick(x + 0.5, SIZE - 1 - y + 0.5);
+      if (!hit.hit || !hit.ray) { found.set(y * SIZE + x, null); continue; }
+      const toEye = hit.ray.direction.scale(-1).normalize();
+      const facing = Vector3.Dot(n, toEye) < 0 ? n.scale(-1) : n;
+      const uv = hit.getTextureCoordinates()!;
+      found.set(y * SIZE + x, marchedBrick(wall, wallPoint({ x: uv.x, y: uv.y }, place), toEye.asArray() as [number, number, number], facing.asArray() as [number, number, number], [ax.asArray() as [number, number, number], ay.asArray() as [number, number, number]], { depth, steps }));
+    }
+    expected = (x, y) => found.get(y * SIZE + x) ?? null;
+  });
+  drawTilt = null;
+  return parallaxTally(px, flat, SIZE, expected);
+}
+
 let planeFrame: { turn: number; scaling: readonly [number, number]; position: readonly [number, number] } | null = null;
 let planeMatrix: number[] = [];
 
@@ -295,7 +335,7 @@ async function bakePair(options: BakeOptions): Promise<Record<string, number>> {
 
 declare global {
   interface Window {
-    babylonTest: { ready: boolean; uvView: typeof uvView; cylinderView: typeof cylinderView; viewPair: typeof viewPair; litPair: typeof litPair; live: typeof live; bakePair: typeof bakePair };
+    babylonTest: { ready: boolean; uvView: typeof uvView; parallaxView: typeof parallaxView; cylinderView: typeof cylinderView; viewPair: typeof viewPair; litPair: typeof litPair; live: typeof live; bakePair: typeof bakePair };
   }
 }
-window.babylonTest = { ready: true, uvView, cylinderView, viewPair, litPair, live, bakePair };
+window.babylonTest = { ready: true, uvView, parallaxView, cylinderView, viewPair, litPair, live, bakePair };

@@ -2,6 +2,7 @@
 // pixel (px, py) shows uv ((px + 0.5) / size, (py + 0.5) / size), compared with the core.
 import * as THREE from 'three';
 import { createTileableWall, createWall, door, windowOpening, type OpeningOptions } from 'stochastic-wall';
+import { marchedBrick, parallaxTally, type ParallaxTally } from './march.js';
 import { bakeWallTextures, wallMeshPoint, wallMaterial, wallShaderMaterial, wallPoint, wallWorldPoint, type WallMaterialOptions } from 'stochastic-wall/three';
 
 const SIZE = 64;
@@ -16,14 +17,14 @@ function draw(material: THREE.Material): Uint8Array {
   return drawMesh(new THREE.Mesh(new THREE.PlaneGeometry(2, 2), material));
 }
 
-/** `mesh` (facing the camera, at z = 0) drawn lit, its pixels read back. */
-function drawMesh(mesh: THREE.Mesh): Uint8Array {
+/** `mesh` (facing the camera, at z = 0) drawn lit through `view`, its pixels read back. */
+function drawMesh(mesh: THREE.Mesh, view: THREE.Camera = camera): Uint8Array {
   const scene = new THREE.Scene();
   scene.add(mesh);
   const light = new THREE.DirectionalLight(0xffffff, 2);
   light.position.set(-1, 1, 2);
   scene.add(light, new THREE.AmbientLight(0xffffff, 0.5));
-  renderer.render(scene, camera);
+  renderer.render(scene, view);
   const gl = renderer.getContext();
   const px = new Uint8Array(SIZE * SIZE * 4);
   gl.readPixels(0, 0, SIZE, SIZE, gl.RGBA, gl.UNSIGNED_BYTE, px);
@@ -131,6 +132,38 @@ function cylinderView(options: WallMaterialOptions & { tileable: { width: number
   }
   renderer.setClearAlpha(1);
   return { checked, bad, first, online, seam };
+}
+
+/**
+ * Parallax on a plane tilted away under a perspective camera: the 'uv' view (point
+ * sampled) against the march done in float64 from the core's bricks (pages/march.ts) at
+ * every pixel centre the plane covers, the ray from three's raycast, the wall point from wallPoint.
+ */
+function parallaxView(options: WallMaterialOptions & { tilt: number; depth: number; steps: number }): ParallaxTally {
+  const { tilt, depth, steps, ...o } = options;
+  const eye = new THREE.PerspectiveCamera(50, 1, 0.1, 20);
+  eye.position.set(0, 0, 2.2);
+  eye.updateMatrixWorld();
+  const plane = (material: THREE.Material) => {
+    const m = new THREE.Mesh(new THREE.PlaneGeometry(2, 2), material);
+    m.rotation.x = tilt;
+    m.updateMatrixWorld();
+    return m;
+  };
+  const place = { ...o, antialias: false };
+  const probe = plane(new THREE.MeshBasicMaterial());
+  const px = drawMesh(plane(wallShaderMaterial({ ...place, view: 'uv', parallax: { depth, steps } })), eye);
+  const flat = drawMesh(plane(wallShaderMaterial({ ...place, view: 'uv' })), eye);
+  const wall = createWall({ seed: o.seed, colors: o.colors, maxLine: o.maxLine });
+  const axis = (x: number, y: number, z: number) => new THREE.Vector3(x, y, z).transformDirection(probe.matrixWorld).toArray();
+  // The plane's uv runs once across its 2 units: st's gradients are equal, along its x and y.
+  const axes = [axis(1, 0, 0), axis(0, 1, 0)] as const, n = axis(0, 0, 1);
+  const ray = new THREE.Raycaster();
+  return parallaxTally(px, flat, SIZE, (x, y) => {
+    ray.setFromCamera(new THREE.Vector2((2 * (x + 0.5)) / SIZE - 1, (2 * (y + 0.5)) / SIZE - 1), eye);
+    const hit = ray.intersectObject(probe)[0];
+    return hit ? marchedBrick(wall, wallPoint(hit.uv!, place), ray.ray.direction.clone().negate().toArray(), n, axes, { depth, steps }) : null;
+  });
 }
 
 /**
@@ -255,4 +288,4 @@ function laid(options: WallMaterialOptions & { origin: [number, number] }): Reco
   return out;
 }
 
-Object.assign(window, { threeTest: { uvView, boxView, cylinderView, lit, badOptions, antialiasing, laid, ready: true } });
+Object.assign(window, { threeTest: { uvView, boxView, cylinderView, parallaxView, lit, badOptions, antialiasing, laid, ready: true } });

@@ -612,4 +612,47 @@ vec3 wallLit(WallSurface o, WallShading s) {
   float specular = g2 * exp2(shininess * 1.442695 * (max(dot(o.normal, s.halfway), 0.0) - 1.0));
   return wallShoulder(o.albedo * (0.3 + 0.85 * diffuse) * s.invFlat * o.occlusion + 0.5 * specular + o.emission);
 }
+
+// Relief in depth (docs/SHADING.md, "Relief in depth"): the height of the bricks' shape
+// alone at p (cells, the origin's frame), in WallSurface.height's units: 0 in the
+// mortar, rising over the bevel to 0.85 on a stone's face, the corners rounded as the
+// surface rounds them. The facet's detail (tilt, chips, grain) stays in the normal: a
+// march that looked it up would pay for a whole facet at every step.
+float wallShapeHeight(vec2 origin, vec2 p, WallParams w, WallShading s) {
+  WallBrick k = wallBrickAt(origin, p, w);
+  vec2 asp = vec2(s.aspect, 1.0);
+  vec2 d0 = (p - k.rect.xy) * asp, d1 = (k.rect.zw - p) * asp;
+  vec2 v = min(d0, d1);
+  float dist = min(v.x, v.y);
+#if (WALL_FEATURES & WALL_FEATURE_CORNER_RADIUS) != 0
+  float radius = min(s.cornerRadius, 0.5 * min(d0.x + d1.x, d0.y + d1.y));
+  vec2 e = radius - v;
+  dist = radius - length(max(e, 0.0)) - min(max(e.x, e.y), 0.0);
+#endif
+  float edge = dist - (k.kind == 2.0 ? 1024.0 : 0.5 * s.mortarWidth);
+  return edge > 0.0 ? 0.4 + 0.45 * wallSmooth(edge * s.invBevel).x : 0.0;
+}
+
+// Parallax occlusion: where a view ray entering the wall at p (cells, the origin's
+// frame) first meets the shape's height, the ray going from the face (height 1) down to
+// the mortar's floor (height 0) while it moves across the wall by `shift` (cells). It
+// steps `steps` times; the crossing between the last two steps is interpolated, the
+// surfaces between them taken as straight. A ray always ends on the floor (the floor's
+// depth is the ray's last), so the loop ends by its last step at the latest.
+vec2 wallParallax(vec2 origin, vec2 p, vec2 shift, int steps, WallParams w, WallShading s) {
+  float dt = 1.0 / float(steps);
+  // Above the surface by `above` at depth t: the surface's depth (1 - height) less t.
+  float t = 0.0, above = 1.0 - wallShapeHeight(origin, p, w, s);
+  for (int i = 1; i <= steps; i++) {
+    float next = float(i) * dt;
+    float ahead = 1.0 - wallShapeHeight(origin, p + next * shift, w, s) - next;
+    if (ahead <= 0.0) {
+      t += dt * above / (above - ahead);
+      break;
+    }
+    t = next;
+    above = ahead;
+  }
+  return p + t * shift;
+}
 #endif

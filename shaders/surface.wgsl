@@ -526,3 +526,39 @@ fn wallLit(o: WallSurface, s: WallShading) -> vec3f {
   let specular = g2 * exp2(shininess * 1.442695 * (max(dot(o.normal, s.halfway), 0.0) - 1.0));
   return wallShoulder(o.albedo * (0.3 + 0.85 * diffuse) * s.invFlat * o.occlusion + 0.5 * specular + o.emission);
 }
+
+// The height of the bricks' shape alone at p (surface.glsl): 0 in the mortar, up to 0.85 on a face.
+fn wallShapeHeight(origin: vec2f, p: vec2f, w: WallParams, s: WallShading) -> f32 {
+  let k = wallBrickAt(origin, p, w);
+  let asp = vec2f(s.aspect, 1.0);
+  let d0 = (p - k.rect.xy) * asp;
+  let d1 = (k.rect.zw - p) * asp;
+  let v = min(d0, d1);
+  var dist = min(v.x, v.y);
+  if (wallHas(WALL_FEATURE_CORNER_RADIUS)) {
+    let radius = min(s.cornerRadius, 0.5 * min(d0.x + d1.x, d0.y + d1.y));
+    let e = radius - v;
+    dist = radius - length(max(e, vec2f(0.0))) - min(max(e.x, e.y), 0.0);
+  }
+  let edge = dist - select(0.5 * s.mortarWidth, 1024.0, k.kind == 2.0);
+  return select(0.0, 0.4 + 0.45 * wallSmooth(edge * s.invBevel).x, edge > 0.0);
+}
+
+// Parallax occlusion (surface.glsl): where the view ray entering at p first meets the
+// shape's height, moving by `shift` (cells) from the face down to the mortar's floor.
+fn wallParallax(origin: vec2f, p: vec2f, shift: vec2f, steps: i32, w: WallParams, s: WallShading) -> vec2f {
+  let dt = 1.0 / f32(steps);
+  var t = 0.0;
+  var above = 1.0 - wallShapeHeight(origin, p, w, s);
+  for (var i = 1; i <= steps; i++) {
+    let next = f32(i) * dt;
+    let ahead = 1.0 - wallShapeHeight(origin, p + next * shift, w, s) - next;
+    if (ahead <= 0.0) {
+      t += dt * above / (above - ahead);
+      break;
+    }
+    t = next;
+    above = ahead;
+  }
+  return p + t * shift;
+}

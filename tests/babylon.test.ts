@@ -52,6 +52,7 @@ describe('wallMaterialPlugin', () => {
     expect(() => wallMaterialPlugin(m, { scale: 0 })).toThrow(new RangeError('scale must be a number in (0, 1048576], got 0'));
     expect(() => wallMaterialPlugin(m, { colours: 4 } as never)).toThrow(/colours/);
     expect(() => wallMaterialPlugin(m, { view: 'wireframe' as never })).toThrow(/view must be one of shaded, .* or null, got the string "wireframe"/);
+    expect(() => wallMaterialPlugin(m, { parallax: { steps: 0 } })).toThrow(new RangeError('parallax.steps must be an integer in [1, 64], got 0'));
     // Openings of another wall than the one drawn.
     const laid = createWall({ seed: 2, openings: door({ x: 0, y: 0, width: 2, height: 4 }) });
     expect(() => wallMaterialPlugin(m, { seed: 3, openings: laid })).toThrow(/laid on a wall of seed 2/);

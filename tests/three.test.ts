@@ -26,6 +26,35 @@ describe('WallMaterial (stochastic-wall/three)', () => {
     expect(() => bakeSettings('bakeWallTextures', { wrap: 'tile' as never }, 4096, materialTileable)).toThrow(new RangeError(`wrap must be 'repeat', 'clamp' or 'mirror', got the string "tile"`));
   });
 
+  it('parallax: { depth, steps } checked, a uniform and a define; setWall moves the depth by the uniform alone; shadows and bakes leave it out; wallNodeMaterial the same', () => {
+    const m = wallMaterial({ seed: 2, parallax: { depth: 0.25, steps: 12 } });
+    expect(m.defines!.WALL_PARALLAX).toBe(12);
+    expect(m.wall.wallParallaxDepth.value).toBe(0.25);
+    expect(wallMaterial({ parallax: {} }).defines!.WALL_PARALLAX).toBe(8);
+    expect(wallMaterial({ parallax: {} }).wall.wallParallaxDepth.value).toBe(0.1);
+    expect(wallMaterial({ parallax: null }).defines!.WALL_PARALLAX).toBeUndefined();
+    expect(wallMaterial().defines!.WALL_PARALLAX).toBeUndefined();
+    const program = m.customProgramCacheKey();
+    m.setWall({ parallax: { depth: 0.5, steps: 12 } });
+    expect([m.wall.wallParallaxDepth.value, m.defines!.WALL_PARALLAX, m.customProgramCacheKey()]).toEqual([0.5, 12, program]);
+    expect(wallShadowMaterials(m).customDepthMaterial.defines!.WALL_PARALLAX).toBeUndefined();
+    m.setWall({ parallax: null });
+    expect(m.defines!.WALL_PARALLAX).toBeUndefined();
+    expect(m.wall.wallParallaxDepth.value).toBe(0);
+    const baked = bakeSettings('bakeWallTextures', { parallax: { depth: 0.3 } }, 4096, materialTileable).material;
+    expect([baked.parallax, baked.defines.WALL_PARALLAX]).toEqual([0, undefined]);
+    const node = wallNodeMaterial({ parallax: { depth: 0.2, steps: 4 } });
+    expect(node.wall.parallaxDepth.value).toBe(0.2);
+    for (const make of [wallMaterial, wallNodeMaterial, wallShaderMaterial] as ((o: object) => unknown)[]) {
+      expect(() => make({ parallax: { depth: 0 } })).toThrow(new RangeError('parallax.depth must be a number in (0, 1], got 0'));
+      expect(() => make({ parallax: { depth: 1.5 } })).toThrow(new RangeError('parallax.depth must be a number in (0, 1], got 1.5'));
+      expect(() => make({ parallax: { steps: 0 } })).toThrow(new RangeError('parallax.steps must be an integer in [1, 64], got 0'));
+      expect(() => make({ parallax: { steps: 2.5 } })).toThrow(new RangeError('parallax.steps must be an integer in [1, 64], got 2.5'));
+      expect(() => make({ parallax: { height: 1 } })).toThrow(/unknown option "height": parallax takes depth, steps/);
+      expect(() => make({ parallax: 0.1 })).toThrow(new RangeError('parallax must be { depth, steps } or null, got 0.1'));
+    }
+  });
+
   it('wallShadowMaterials: depth materials that read the wall\'s uniforms and defines, compile again on a change of defines, and refuse what is not a wall material', () => {
     const laid = createWall({ seed: 5, openings: [{ x0: 1, y0: 0, x1: 2, y1: 2, kind: 'hole' }] });
     const m = wallMaterial({ seed: 5, mapping: 'world' });

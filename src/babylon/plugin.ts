@@ -38,7 +38,7 @@ type Host = 'StandardMaterial' | 'PBRMaterial';
  * depends on is a define, the constant arrays of a tileable wall or a laid wall included
  * (WALL_CODE, the number of that code in `constantCodes`).
  */
-const DEFINES = { WALL: false, WALL_MAPPING: 0, WALL_DAPPING_KIND: 0, WALL_FEATURES: 0, WALL_ANTIALIAS: 1, WALL_SAMPLES: 1, WALL_ANISOTROPY: 8, WALL_VIEW: -1, WALL_CODE: 0 };
+const DEFINES = { WALL: false, WALL_MAPPING: 0, WALL_DAPPING_KIND: 0, WALL_FEATURES: 0, WALL_ANTIALIAS: 1, WALL_SAMPLES: 1, WALL_ANISOTROPY: 8, WALL_VIEW: -1, WALL_CODE: 0, WALL_PARALLAX: false as number | boolean };
 
 /** The constant-array GLSL of each tileable or laid wall drawn, numbered from 1 in the order first drawn (0: none). */
 const constantCodes: string[] = [''];
@@ -123,7 +123,10 @@ vWallBoxNormal = (transpose(wallA) * vNormalW) / wallS;
 
 /**
  * The fragment's declarations: the constant arrays, the varyings, the library and the
- * wall's functions. The wall reads a right-handed world (materials/fragment.ts): in a
+ * wall's functions. Parallax (materials/fragment.ts) marches along the view ray in
+ * Babylon's world: towards the camera's position, or for an orthographic projection
+ * (projection[3][3] is 1) against the camera's forward axis, +z of its view space (-z
+ * right-handed). The wall reads a right-handed world (materials/fragment.ts): in a
  * left-handed scene (Babylon's default) x is mirrored, so that a face reads unmirrored
  * from outside there too.
  */
@@ -149,6 +152,18 @@ varying vec3 vWallBoxNormal;
 #define vWallWorld (WALL_AT * vec3(-1.0, 1.0, 1.0))
 #define vWallNormal (WALL_NORMAL * vec3(-1.0, 1.0, 1.0))
 #endif
+#endif
+#ifdef WALL_PARALLAX
+void wallFragmentView(out vec3 position, out vec3 toEye, out vec3 normal) {
+  position = vPositionW;
+  normal = vNormalW;
+#ifdef RIGHT_HANDED
+  vec3 back = vec3(0.0, 0.0, 1.0);
+#else
+  vec3 back = vec3(0.0, 0.0, -1.0);
+#endif
+  toEye = projection[3][3] == 1.0 ? transpose(mat3(view)) * back : vEyePosition.xyz - vPositionW;
+}
 #endif
 ${wallGlsl(features)}
 // The world normal tilted by the relief. wallPerturb builds its frame with cross products,
@@ -324,10 +339,10 @@ export class WallMaterialPlugin extends MaterialPluginBase {
   }
 
   override prepareDefinesBeforeAttributes(defines: MaterialDefines): void {
-    // The wall reads the mesh's UV for 'uv', its world normal for the others.
+    // The wall reads the mesh's UV for 'uv', its world normal for the others and for parallax.
     const d = defines as unknown as Record<string, unknown>;
     if (this.drawn.settings.mapping === 0) d._needUVs = true;
-    else d._needNormals = true;
+    if (this.drawn.settings.mapping !== 0 || this.drawn.settings.parallax) d._needNormals = true;
   }
 
   override prepareDefines(defines: MaterialDefines): void {
@@ -341,6 +356,7 @@ export class WallMaterialPlugin extends MaterialPluginBase {
         { name: 'wallOrigin', size: 2, type: 'vec2' },
         { name: 'wallScale', size: 2, type: 'vec2' },
         { name: 'wallSharpness', size: 1, type: 'float' },
+        { name: 'wallParallaxDepth', size: 1, type: 'float' },
         { name: 'wallShading', size: 4, type: 'vec4', arraySize: SHADING_SLOTS },
       ],
     };
@@ -352,6 +368,7 @@ export class WallMaterialPlugin extends MaterialPluginBase {
     uniformBuffer.updateFloat2('wallOrigin', ...m.origin);
     uniformBuffer.updateFloat2('wallScale', ...m.scale);
     uniformBuffer.updateFloat('wallSharpness', m.sharpness);
+    uniformBuffer.updateFloat('wallParallaxDepth', m.parallax);
     uniformBuffer.updateFloatArray('wallShading', m.shading);
   }
 
@@ -369,7 +386,7 @@ const serialized = new WeakMap<object, WallPluginOptions>();
 
 /** The defines `d` compiles. */
 function definesOf(d: Drawn): Record<string, number | boolean> {
-  return { WALL: true, ...d.settings.defines, WALL_MAPPING: d.settings.mapping, WALL_VIEW: d.view, WALL_CODE: d.code };
+  return { WALL: true, WALL_PARALLAX: false, ...d.settings.defines, WALL_MAPPING: d.settings.mapping, WALL_VIEW: d.view, WALL_CODE: d.code };
 }
 
 /**

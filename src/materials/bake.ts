@@ -70,7 +70,9 @@ export function bakeSettings(what: string, options: BakeOptions | undefined, max
   if (normalConvention !== 'opengl' && normalConvention !== 'directx') throw new RangeError(`normalConvention must be 'opengl' or 'directx', got ${formatValue(normalConvention)}`);
   if (height !== 'half' && height !== 'float') throw new RangeError(`height must be 'half' or 'float', got ${formatValue(height)}`);
   const [w, h] = sizeOption(size, maxTexture);
-  const m = materialSettings(what, wall, tileable);
+  // A bake draws the wall's maps face on: a view's parallax (checked) has nothing to move there.
+  const { defines: { WALL_PARALLAX: _, ...defines }, ...settings } = materialSettings(what, wall, tileable);
+  const m = { ...settings, parallax: 0, defines };
   const [cw, ch] = cellsOption(cells, m.period);
   // The quad's UVs [0, 1]^2 span the region: cell heights per UV unit.
   const sx = cw * placement(wall).look.aspect, sy = ch, least = Math.min(sx, sy), normalY = normalConvention === 'opengl' ? 1 : -1;

@@ -7,6 +7,7 @@
 // wallShading, and `vec2 wallFragmentOrigin()`, the wall's origin at the fragment.
 
 import type { BakedMap } from './bake.js';
+import { PARALLAX_MIN_COS } from './parallax.js';
 
 /**
  * The wall's functions: wallProjections, wallFragment, wallViewHere (view `view` of VIEWS
@@ -15,8 +16,15 @@ import type { BakedMap } from './bake.js';
  * 'cylinder' goes round that frame's y axis: the angle from +z towards +x (so the wall
  * reads unmirrored from outside), the period's width once round (cells, times the aspect:
  * cell heights); the angle's derivatives from the position's, (z dx - x dz) / (x^2 + z^2),
- * with no jump where the angle wraps, so no seam in the footprint. (Comments inside the
- * string ship with it: they are kept out here.)
+ * with no jump where the angle wraps, so no seam in the footprint. With WALL_PARALLAX
+ * (steps; the host gives wallFragmentView: the point, the way to the eye and the normal, in one frame; and the uniform wallParallaxDepth) each
+ * projection's point moves where the view ray meets the bricks' shape (wallRelieve;
+ * docs/SHADING.md, "Relief in depth"): the ray's step across the surface per unit depth
+ * (its lateral part over its part along the normal, that part at least PARALLAX_MIN_COS),
+ * into wall coordinates by their gradients on the surface (the cotangent frame of
+ * wallTiltNormal, which also measures the depth: a cell height is 1 / the larger
+ * gradient, as the tilt takes it). Every later use of the point follows: the surface,
+ * the views, the holes. (Comments inside the string ship with it: they are kept out here.)
  */
 export const WALL_FRAGMENT = `
 // Projection k (along x, y, z) of a world point p, in world units, its sign taken from
@@ -42,10 +50,39 @@ struct WallProjections {
   vec2 st[WALL_PROJECTIONS], dx[WALL_PROJECTIONS], dy[WALL_PROJECTIONS];
   float weight[WALL_PROJECTIONS];
 };
+// The scale from cell heights to cells (a cell is aspect heights wide).
+vec2 wallCells(WallShading s) { return vec2(1.0 / s.aspect, 1.0); }
+#ifdef WALL_PARALLAX
+void wallRelieve(inout WallProjections r, vec3 toEye, vec3 normal, vec3 q0, vec3 q1) {
+  vec3 v = normalize(toEye);
+  vec3 face = cross(q0, q1);
+  face = dot(face, v) < 0.0 ? -face : face;
+  vec3 n = normalize(normal);
+  n = dot(n, face) < 0.0 ? -n : n;
+  float vn = dot(v, n);
+  vec3 away = (vn * n - v) / max(vn, ${PARALLAX_MIN_COS.toFixed(2)});
+  vec3 c1 = cross(q1, n), c0 = cross(n, q0);
+  float d = sign(dot(q0, c1)) * wallParallaxDepth;
+  WallShading s = wallShadingFromSlots(wallShading);
+  WallParams p = WallParams(wallParams.x, wallParams.y, wallParams.z);
+  vec2 origin = wallFragmentOrigin(), cells = wallCells(s);
+  for (int i = 0; i < r.count; i++) {
+    vec3 gs = c1 * r.dx[i].x + c0 * r.dy[i].x, gt = c1 * r.dx[i].y + c0 * r.dy[i].y;
+    float g = max(length(gs), length(gt));
+    vec2 shift = g > 0.0 ? vec2(dot(gs, away), dot(gt, away)) * (d / g) : vec2(0.0);
+    r.st[i] = wallParallax(origin, r.st[i] * cells, shift * cells, WALL_PARALLAX, p, s) / cells;
+  }
+}
+#endif
 // The derivatives are taken first, outside any branch: they are undefined in non-uniform
 // control flow (an error in WGSL). World mappings project the world position's
 // derivatives rather than differentiate the projection: no seam where it changes.
 WallProjections wallProjections() {
+#ifdef WALL_PARALLAX
+  vec3 position, toEye, normal;
+  wallFragmentView(position, toEye, normal);
+  vec3 q0 = dFdx(position), q1 = dFdy(position);
+#endif
   WallProjections r;
   r.count = 1;
   r.weight[0] = 1.0;
@@ -81,10 +118,11 @@ WallProjections wallProjections() {
   }
 #endif
 #endif
+#ifdef WALL_PARALLAX
+  wallRelieve(r, toEye, normal, q0, q1);
+#endif
   return r;
 }
-// The scale from cell heights to cells (a cell is aspect heights wide).
-vec2 wallCells(WallShading s) { return vec2(1.0 / s.aspect, 1.0); }
 // What a fragment draws: the surface (the projections' surfaces blended by weight) and,
 // for each projection, the relief's slope (d height / d wall coordinates, as the normal sees it).
 struct WallFragment {

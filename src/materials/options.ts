@@ -9,6 +9,7 @@ import { openingsOption, type Laid } from '../library/openings.js';
 import { checkBoolean, checkInteger, checkNumber, checkOptions, formatValue, isArray, ownElements } from '../core/check.js';
 import { compiledDefines, compiledFor, wallParams } from '../library/settings.js';
 import type { Period, TileableOf } from '../tileable/period.js';
+import { parallaxOption, type ParallaxOptions } from './parallax.js';
 
 export type { TileableOf };
 import { packShading, shadingOption, type PresetName, type Shading, type ShadingChanges } from '../core/shading.js';
@@ -43,6 +44,8 @@ export interface WallMaterialOptions extends WallOptions {
   anisotropy?: number | undefined;
   /** Draw this wall laid around openings (createWall's with `openings`, of the seed, colors and maxLine in force: its holes discarded, its pieces drawn as the core cuts them; default null. With `tileable`, createTileableWall's wall of that period, laid around openings that repeat with it. */
   openings?: Wall | null | undefined;
+  /** Relief in depth: each pixel shows the wall where its view ray meets the bricks' shape (parallax occlusion; docs/SHADING.md), { depth, steps } (ParallaxOptions); default null: the relief is the normal's alone. */
+  parallax?: ParallaxOptions | null | undefined;
 }
 
 /** How a material lays the wall on a mesh (WallMaterialOptions.mapping). */
@@ -53,7 +56,7 @@ export const MAPPINGS: readonly WallMapping[] = ['uv', 'world', 'triplanar', 'bo
 export const CYLINDER = 4;
 
 /** The option names of WallMaterialOptions. */
-export const MATERIAL_KNOWN = ['seed', 'colors', 'maxLine', 'mapping', 'scale', 'origin', 'sharpness', 'shading', 'antialias', 'samples', 'anisotropy', 'tileable', 'openings'] as const;
+export const MATERIAL_KNOWN = ['seed', 'colors', 'maxLine', 'mapping', 'scale', 'origin', 'sharpness', 'shading', 'antialias', 'samples', 'anisotropy', 'tileable', 'openings', 'parallax'] as const;
 
 /** A material's settings: what uniforms carry (params, origin, scale, shading) and what its shader is compiled for (defines). */
 export interface MaterialSettings {
@@ -71,7 +74,9 @@ export interface MaterialSettings {
   period: Period | null;
   /** The wall laid around openings drawn and its table, or null. */
   openings: Laid | null;
-  /** WALL_DAPPING_KIND, WALL_FEATURES, WALL_ANTIALIAS (0 or 1), WALL_SAMPLES, WALL_ANISOTROPY. */
+  /** The mortar's depth below the faces (cell heights) for parallax, 0 when it is off. */
+  parallax: number;
+  /** WALL_DAPPING_KIND, WALL_FEATURES, WALL_ANTIALIAS (0 or 1), WALL_SAMPLES, WALL_ANISOTROPY, and WALL_PARALLAX (the march's steps) when parallax is on. */
   defines: Record<string, number>;
 }
 
@@ -137,6 +142,7 @@ export function materialSettings(what: string, options: WallMaterialOptions | un
   const { mapping, scale, ox, oy, look } = placement(o);
   const sharpness = checkNumber('sharpness', o.sharpness, 4, (v) => v >= 1 && v <= 64, '[1, 64]');
   const period = tileable(o.tileable, w, what);
+  const relief = parallaxOption(o.parallax);
   if (mapping === CYLINDER && !period) throw new RangeError(`${what}: mapping 'cylinder' lays a tileable wall's period once round: give tileable, { width: cells round, height: cells up } (even numbers), or a createTileableWall wall`);
   return {
     params: wallParams(w),
@@ -147,7 +153,8 @@ export function materialSettings(what: string, options: WallMaterialOptions | un
     shading: packShading(look),
     period,
     openings: openingsOption(o.openings, null, w, period, what),
-    defines: { ...compiledDefines(compiledFor({ maxLine: w.maxLine, shading: look, antialias, samples })), WALL_ANISOTROPY: anisotropy },
+    parallax: relief ? relief.depth : 0,
+    defines: { ...compiledDefines(compiledFor({ maxLine: w.maxLine, shading: look, antialias, samples })), WALL_ANISOTROPY: anisotropy, ...(relief ? { WALL_PARALLAX: relief.steps } : {}) },
   };
 }
 

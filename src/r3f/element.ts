@@ -30,6 +30,7 @@ export const WALL_PROP_DEFAULTS = /* @__PURE__ */ Object.freeze({
   anisotropy: 8,
   tileable: null,
   openings: null,
+  parallax: null,
 } as const satisfies { [K in keyof Required<WallMaterialOptions>]: WallMaterialOptions[K] });
 type Option = keyof typeof WALL_PROP_DEFAULTS;
 const OPTIONS = Object.keys(WALL_PROP_DEFAULTS) as Option[];

@@ -17,6 +17,10 @@ varying vec2 vWallUv;
 varying vec3 vWallWorld;
 varying vec3 vWallNormal;
 #endif
+#ifdef WALL_PARALLAX
+varying vec3 vWallView;
+varying vec3 vWallViewNormal;
+#endif
 flat varying vec2 vWallInstance;`;
 
 /** The varyings and the instanced origin, for the top of a vertex shader (after three's <common>). */
@@ -34,7 +38,9 @@ attribute vec2 wallInstanceOrigin;
  * wall; with 'uv', an instance's wallInstanceOrigin (cells, integers) offsets its origin.
  * The instance origin is flat: interpolating a constant need not give it back exactly.
  * 'box' and 'cylinder' take the world position and normal into the mesh's frame, S^-1 A^T (v - t) of
- * its model matrix [A | t] (materials/box.ts).
+ * its model matrix [A | t] (materials/box.ts). Parallax reads the view-space position and
+ * normal (towards the eye: from the point, or +z for an orthographic camera), whatever the mapping: the march needs only the ray and the
+ * wall point's derivatives in one frame.
  */
 export const VERTEX_BODY = `
 #if WALL_MAPPING == 0
@@ -56,6 +62,10 @@ vWallWorld = (transpose(wallA) * (vWallWorld - modelMatrix[3].xyz)) / wallS;
 vWallNormal = (transpose(wallA) * vWallNormal) / wallS;
 #endif
 #endif
+#ifdef WALL_PARALLAX
+vWallView = mvPosition.xyz;
+vWallViewNormal = transformedNormal;
+#endif
 // USE_INSTANCING is a vertex-shader define only: the fragment reads the varying always.
 #ifdef USE_INSTANCING
 vWallInstance = wallInstanceOrigin;
@@ -71,6 +81,10 @@ uniform vec2 wallOrigin;
 uniform vec2 wallScale;
 uniform float wallSharpness;
 ${VARYINGS}
+#ifdef WALL_PARALLAX
+uniform float wallParallaxDepth;
+void wallFragmentView(out vec3 position, out vec3 toEye, out vec3 normal) { position = vWallView; toEye = isOrthographic ? vec3(0.0, 0.0, 1.0) : -vWallView; normal = vWallViewNormal; }
+#endif
 #ifdef WALL_EDGE_MAP
 uniform highp usampler2D wallEdgeMap;
 uniform vec2 wallEdgeBlocks;

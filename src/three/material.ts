@@ -32,6 +32,8 @@ export interface WallUniforms {
   wallScale: { value: Vector2 };
   /** The triplanar blend's power. */
   wallSharpness: { value: number };
+  /** Parallax: the mortar's depth below the faces, cell heights (a change of steps needs setWall). */
+  wallParallaxDepth: { value: number };
   /** packShading of the look (a look with the same features: its shading features are compiled in). */
   wallShading: { value: Float32Array };
   /** A tileable wall's edge map (3 RGBA8UI texels per 2 x 2 block), or null. */
@@ -109,7 +111,7 @@ function releaseTextures(u: WallUniforms): void {
 function newUniforms(m: MaterialSettings): WallUniforms {
   const u: WallUniforms = {
     wallParams: { value: new Vector3() }, wallOrigin: { value: new Vector2() }, wallScale: { value: new Vector2() },
-    wallSharpness: { value: 0 }, wallShading: { value: new Float32Array(m.shading.length) }, wallEdgeMap: { value: null }, wallEdgeBlocks: { value: new Vector2() },
+    wallSharpness: { value: 0 }, wallParallaxDepth: { value: 0 }, wallShading: { value: new Float32Array(m.shading.length) }, wallEdgeMap: { value: null }, wallEdgeBlocks: { value: new Vector2() },
     wallOpenings: { value: null }, wallOpeningMask: { value: 0 },
   };
   writeUniforms(u, m);
@@ -121,6 +123,7 @@ function writeUniforms(u: WallUniforms, m: MaterialSettings): void {
   u.wallOrigin.value.set(...m.origin);
   u.wallScale.value.set(...m.scale);
   u.wallSharpness.value = m.sharpness;
+  u.wallParallaxDepth.value = m.parallax;
   u.wallShading.value.set(m.shading);
   u.wallEdgeMap.value = edgeMaps.hold(u, m.period);
   u.wallEdgeBlocks.value.set(m.period ? m.period.width / 2 : 1, m.period ? m.period.height / 2 : 1);
@@ -195,6 +198,7 @@ const walls = /* @__PURE__ */ wallClasses<WallUniforms>({
     w.wallOrigin.value.copy(u.wallOrigin.value);
     w.wallScale.value.copy(u.wallScale.value);
     w.wallSharpness.value = u.wallSharpness.value;
+    w.wallParallaxDepth.value = u.wallParallaxDepth.value;
     w.wallShading.value.set(u.wallShading.value);
     // The edge map and the openings follow the options, which the copy already has (sharedTextures).
     w.wallEdgeBlocks.value.copy(u.wallEdgeBlocks.value);

@@ -22,8 +22,8 @@ const NORMAL = `#if WALL_MAPPING != 0
 /** The shadow materials made for each wall material. */
 const following = new WeakMap<object, Material[]>();
 
-/** The wall's defines on a wall material (its base's left out). */
-const wallDefinesOf = (m: Material): Record<string, unknown> => Object.fromEntries(Object.entries(m.defines ?? {}).filter(([k]) => k.startsWith('WALL_')));
+/** The wall's defines on a wall material (its base's left out), but parallax: a shadow's holes are where the light sees them, with no view ray to march. */
+const wallDefinesOf = (m: Material): Record<string, unknown> => Object.fromEntries(Object.entries(m.defines ?? {}).filter(([k]) => k.startsWith('WALL_') && k !== 'WALL_PARALLAX'));
 
 /** `shadow` made to discard `wall`'s holes: its uniforms, its defines read live, its program keyed by them. */
 function follow<T extends Material>(shadow: T, wall: Material & { wall: object }): T {

@@ -8,10 +8,11 @@ import {
   NodeMaterial, Vector2, Vector3, Vector4, type Node, type UniformNode,
 } from 'three/webgpu';
 import * as TSL from 'three/tsl';
-import { abs, atan, attribute, dFdx, dFdy, float, Fn, frontFacing, int, Loop, mat4, materialColor, materialEmissive, materialRoughness, modelWorldMatrix, normalView, normalWorld, positionView, positionWorld, pow, select, step, uniform, uv, vec2, vec3, vec4 } from 'three/tsl';
+import { abs, atan, attribute, dFdx, dFdy, float, Fn, frontFacing, int, Loop, mat4, materialColor, materialEmissive, materialRoughness, modelWorldMatrix, normalView, normalWorld, positionView, positionViewDirection, positionWorld, pow, select, sign, step, uniform, uv, vec2, vec3, vec4 } from 'three/tsl';
+import { PARALLAX_MIN_COS } from '../materials/parallax.js';
 import { CYLINDER, type MaterialSettings, type WallMaterialOptions } from '../materials/options.js';
 import { wallClasses, type BaseClass, type WallFields } from '../materials/class.js';
-import { column, SLOTS, tiltAlong, wallBrick, wallSurface, wallSurfaceTilted, wallView, type Compile } from './nodes.js';
+import { column, SLOTS, tiltAlong, wallBrick, wallParallaxPoint, wallSurface, wallSurfaceTilted, wallView, type Compile } from './nodes.js';
 import type { WallView } from '../library/views.js';
 import { constantPeriod, tileableOption } from '../tileable/option.js';
 import type { OpeningsTable } from '../core/table.js';
@@ -27,6 +28,8 @@ export interface WallNodeUniforms {
   scale: UniformNode<'vec2', Vector2>;
   /** The triplanar blend's power. */
   sharpness: UniformNode<'float', number>;
+  /** Parallax: the mortar's depth below the faces, cell heights (a change of steps needs setWall). */
+  parallaxDepth: UniformNode<'float', number>;
   /** packShading's slots; a shading that turns a feature on or off needs setWall (a rebuild). */
   shading: UniformNode<'vec4', Vector4>[];
 }
@@ -37,7 +40,7 @@ export type WallNodeMaterialFields = WallFields<WallNodeUniforms>;
 /** New uniforms holding `m`. */
 export function newUniforms(m: MaterialSettings): WallNodeUniforms {
   const u: WallNodeUniforms = {
-    params: uniform(new Vector3()), origin: uniform(new Vector2()), scale: uniform(new Vector2()), sharpness: uniform(0),
+    params: uniform(new Vector3()), origin: uniform(new Vector2()), scale: uniform(new Vector2()), sharpness: uniform(0), parallaxDepth: uniform(0),
     shading: Array.from({ length: SLOTS }, () => uniform(new Vector4())),
   };
   writeUniforms(u, m);
@@ -50,6 +53,7 @@ export function writeUniforms(u: WallNodeUniforms, m: MaterialSettings): void {
   u.origin.value.set(...m.origin);
   u.scale.value.set(...m.scale);
   u.sharpness.value = m.sharpness;
+  u.parallaxDepth.value = m.parallax;
   u.shading.forEach((s, k) => s.value.fromArray(m.shading, 4 * k));
 }
 
@@ -156,12 +160,35 @@ export function compileKey(m: MaterialSettings): string {
   return JSON.stringify([m.defines, m.mapping, idOf(m.openings?.table), idOf(m.period)]);
 }
 
+/**
+ * The projections with parallax: each point moved where the view ray meets the bricks'
+ * shape, as stochastic-wall/three's wallRelieve (materials/fragment.ts), in view space:
+ * the ray's step across the surface per unit depth into wall coordinates by their
+ * gradients on the surface, a cell height 1 / the larger gradient.
+ */
+function relieved(all: Projection[], u: WallNodeUniforms, origin: Node<'vec2'>, cells: Node<'vec2'>, compile: Compile): Projection[] {
+  const q0 = dFdx(positionView).toVar(), q1 = dFdy(positionView).toVar(), v = positionViewDirection;
+  const face0 = q0.cross(q1), face = select(face0.dot(v).lessThan(0), face0.negate(), face0);
+  const n0 = (geometry.normalViewGeometry ?? normalView).normalize(), n = select(n0.dot(face).lessThan(0), n0.negate(), n0).toVar();
+  const vn = v.dot(n);
+  const away = n.mul(vn).sub(v).div(vn.max(PARALLAX_MIN_COS)).toVar();
+  const c1 = q1.cross(n).toVar(), c0 = n.cross(q0).toVar();
+  const d = sign(q0.dot(c1)).mul(u.parallaxDepth);
+  return all.map((p) => {
+    const gs = c1.mul(p.dx.x).add(c0.mul(p.dy.x)), gt = c1.mul(p.dx.y).add(c0.mul(p.dy.y));
+    const g = gs.length().max(gt.length());
+    const shift = select(g.greaterThan(0), vec2(gs.dot(away), gt.dot(away)).mul(d.div(g)), vec2(0, 0));
+    const st = wallParallaxPoint({ origin, local: p.st.mul(cells), shift: shift.mul(cells), params: u.params, shading: u.shading, ...compile }).div(cells);
+    return { ...p, st };
+  });
+}
+
 /** Where the wall lies at a fragment of a material with uniforms `u` and settings `m`: what it compiles, cells per cell height, the origin, the projections, and whether the fragment lies in a hole (null: no openings). */
 function wallAt(u: WallNodeUniforms, m: MaterialSettings) {
   const compile: Compile = { defines: m.defines, openings: m.openings?.table ?? null, tileable: m.period };
   const cells = vec2(u.shading[4]!.w.reciprocal(), 1);
   const origin = u.origin.add(instanceOrigin());
-  const all = projections(m.mapping, u, m.period);
+  const all = m.defines.WALL_PARALLAX ? relieved(projections(m.mapping, u, m.period), u, origin, cells, compile) : projections(m.mapping, u, m.period);
   // In a hole where the projection that weighs most (the first of equals) puts the fragment's centre, as stochastic-wall/three's wallInHole.
   const holes = compile.openings ? all.map((p) => column(wallBrick({ origin, local: p.st.mul(cells), params: u.params, ...compile }), 3).x.equal(1)) : null;
   const hole = !holes ? null : holes.length === 1 ? holes[0]! : select(all[0]!.weight!.greaterThanEqual(all[1]!.weight!).and(all[0]!.weight!.greaterThanEqual(all[2]!.weight!)), holes[0]!, select(all[1]!.weight!.greaterThanEqual(all[2]!.weight!), holes[1]!, holes[2]!));
@@ -263,6 +290,7 @@ const walls = /* @__PURE__ */ wallClasses<WallNodeUniforms>({
     w.origin.value.copy(u.origin.value);
     w.scale.value.copy(u.scale.value);
     w.sharpness.value = u.sharpness.value;
+    w.parallaxDepth.value = u.parallaxDepth.value;
     w.shading.forEach((s, k) => s.value.copy(u.shading[k]!.value));
   },
   compileKey,

@@ -40,11 +40,12 @@ interface NativeFunctions {
   tilt: (args: Record<string, Node>) => Node;
   view: (args: Record<string, Node>) => Node;
   tilted: (args: Record<string, Node>) => Node;
+  parallax: (args: Record<string, Node>) => Node;
 }
 
 // WallSurface and WallBrick are packed into a mat4 (column by column), the one aggregate
 // both of three's native-function parsers return.
-const WGSL_FUNCTIONS = (samples: number) => [
+const WGSL_FUNCTIONS = (samples: number, steps: number) => [
   `fn wallNodeSurface(origin: vec2f, local: vec2f, dx: vec2f, dy: vec2f, params: vec3f, ${slotNames.map((n) => `${n}: vec4f`).join(', ')}) -> mat4x4f {
   let o = wallSurfaceOver(origin, local, dx, dy, ${samples}, WallParams(params.x, params.y, params.z), wallShadingFromSlots(array<vec4f, WALL_SHADING_SLOTS>(${slotNames.join(', ')})));
   return mat4x4f(vec4f(o.albedo, o.height), vec4f(o.normal, o.roughness), vec4f(o.emission, o.stone), vec4f(o.occlusion, o.normalLength, 0.0, 0.0));
@@ -64,8 +65,11 @@ const WGSL_FUNCTIONS = (samples: number) => [
   `fn wallNodeView(mode: i32, origin: vec2f, local: vec2f, dx: vec2f, dy: vec2f, params: vec3f, ${slotNames.map((n) => `${n}: vec4f`).join(', ')}) -> vec3f {
   return wallViewOver(mode, origin, local, dx, dy, ${samples}, WallParams(params.x, params.y, params.z), wallShadingFromSlots(array<vec4f, WALL_SHADING_SLOTS>(${slotNames.join(', ')})));
 }`,
+  `fn wallNodeParallax(origin: vec2f, local: vec2f, shift: vec2f, params: vec3f, ${slotNames.map((n) => `${n}: vec4f`).join(', ')}) -> vec2f {
+  return wallParallax(origin, local, shift, ${steps}, WallParams(params.x, params.y, params.z), wallShadingFromSlots(array<vec4f, WALL_SHADING_SLOTS>(${slotNames.join(', ')})));
+}`,
 ];
-const GLSL_FUNCTIONS = (samples: number) => [
+const GLSL_FUNCTIONS = (samples: number, steps: number) => [
   `mat4 wallNodeSurface(vec2 origin, vec2 local, vec2 dx, vec2 dy, vec3 params, ${slotNames.map((n) => `vec4 ${n}`).join(', ')}) {
   vec4 s[WALL_SHADING_SLOTS] = vec4[WALL_SHADING_SLOTS](${slotNames.join(', ')});
   WallSurface o = wallSurfaceOver(origin, local, dx, dy, ${samples}, WallParams(params.x, params.y, params.z), wallShadingFromSlots(s));
@@ -87,6 +91,10 @@ const GLSL_FUNCTIONS = (samples: number) => [
   `vec3 wallNodeView(int mode, vec2 origin, vec2 local, vec2 dx, vec2 dy, vec3 params, ${slotNames.map((n) => `vec4 ${n}`).join(', ')}) {
   vec4 s[WALL_SHADING_SLOTS] = vec4[WALL_SHADING_SLOTS](${slotNames.join(', ')});
   return wallViewOver(mode, origin, local, dx, dy, ${samples}, WallParams(params.x, params.y, params.z), wallShadingFromSlots(s));
+}`,
+  `vec2 wallNodeParallax(vec2 origin, vec2 local, vec2 shift, vec3 params, ${slotNames.map((n) => `vec4 ${n}`).join(', ')}) {
+  vec4 s[WALL_SHADING_SLOTS] = vec4[WALL_SHADING_SLOTS](${slotNames.join(', ')});
+  return wallParallax(origin, local, shift, ${steps}, WallParams(params.x, params.y, params.z), wallShadingFromSlots(s));
 }`,
 ];
 
@@ -148,10 +156,10 @@ function nativeFunctions(language: 'wgsl' | 'glsl', c: Compile): NativeFunctions
   }
   let f = kept.get(key);
   if (!f) {
-    const { WALL_SAMPLES: samples = 1, ...compile } = c.defines;
+    const { WALL_SAMPLES: samples = 1, WALL_PARALLAX: steps = 1, ...compile } = c.defines;
     let wgsl = fixOverrides(wgslLibrary, { ...compile, WALL_ANTIALIAS: compile.WALL_ANTIALIAS !== 0 });
     if (c.tileable) wgsl = withTileable(wgsl, { wall: c.tileable });
-    let texts = (language === 'wgsl' ? WGSL_FUNCTIONS : GLSL_FUNCTIONS)(samples), takers = new Set<string>(), library: Node;
+    let texts = (language === 'wgsl' ? WGSL_FUNCTIONS : GLSL_FUNCTIONS)(samples, steps), takers = new Set<string>(), library: Node;
     if (language === 'wgsl' && c.openings) {
       const laid = wgslOpenings(wgsl, c.openings, texts);
       texts = laid.functions;
@@ -164,12 +172,12 @@ function nativeFunctions(language: 'wgsl' | 'glsl', c: Compile): NativeFunctions
     }
     const make = language === 'wgsl' ? wgslFn : glslFn;
     const map = c.openings && takers.size ? texture(tableTexture(c.openings)) : null;
-    const [surface, brick, tilt, tilted, view] = texts.map((text) => {
+    const [surface, brick, tilt, tilted, view, parallax] = texts.map((text) => {
       const fn = make(text, [library]) as unknown as (args: Record<string, Node>) => Node;
       const name = /\bfn (\w+)\(/.exec(text)?.[1];
       return map && name && takers.has(name) ? (args: Record<string, Node>) => fn({ ...args, wallOpenings: map as unknown as Node }) : fn;
     });
-    f = { surface, brick, tilt, tilted, view } as unknown as NativeFunctions;
+    f = { surface, brick, tilt, tilted, view, parallax } as unknown as NativeFunctions;
     kept.set(key, f);
   }
   return f;
@@ -298,6 +306,18 @@ export function wallSurfaceTilted(inputs: WallSurfaceInputs & { normal: Node<'ve
   const { origin, local, dx, dy, params, shading, normal, q0, q1, st0, st1 } = inputs;
   const slots = Object.fromEntries(slotNames.map((n, k) => [n, shading[k]!]));
   return onBackend(compileOf(inputs), (f) => f.tilted({ origin, local, dx, dy, params, ...slots, normal, q0, q1, st0, st1 })) as Node<'mat4'>;
+}
+
+/**
+ * Where the view ray entering the wall at origin + local (cells) first meets the bricks'
+ * shape, moving by `shift` (cells) from the face down to the mortar's floor, in the
+ * defines' WALL_PARALLAX steps (wallParallax of the libraries; docs/SHADING.md): a vec2
+ * node, relative to origin. For the materials' parallax (tsl/material.ts), not exported.
+ */
+export function wallParallaxPoint(inputs: WallBrickInputs & { shift: Node<'vec2'>; shading: readonly Node<'vec4'>[] }): Node<'vec2'> {
+  const { origin, local, shift, params, shading } = inputs;
+  const slots = Object.fromEntries(slotNames.map((n, k) => [n, shading[k]!]));
+  return onBackend(compileOf(inputs), (f) => f.parallax({ origin, local, shift, params, ...slots })) as Node<'vec2'>;
 }
 
 /** Column k (a vec4) of a mat4 node, as wallBrick and wallSurface pack their results. */
