@@ -586,12 +586,12 @@ function holeShadowPicture(w: number, h: number): string {
 }
 
 /** Pictures side by side, each of `mesh` alone (its material disposed after) under a sun from `sun` and a sky, from `eye` towards the origin. */
-function panels(w: number, h: number, shots: { mesh: THREE.Mesh; sun: [number, number, number]; eye: [number, number, number] }[]): string {
+function panels(w: number, h: number, shots: { mesh: THREE.Mesh; sun: [number, number, number]; eye: [number, number, number]; at?: [number, number, number] }[], columns = shots.length): string {
   const canvas = document.createElement('canvas');
-  Object.assign(canvas, { width: shots.length * w, height: h });
+  Object.assign(canvas, { width: columns * w, height: Math.ceil(shots.length / columns) * h });
   const out = canvas.getContext('2d')!;
   renderer.setSize(w, h);
-  for (const [k, { mesh, sun, eye }] of shots.entries()) {
+  for (const [k, { mesh, sun, eye, at = [0, 0, 0] as [number, number, number] }] of shots.entries()) {
     const scene = new THREE.Scene();
     scene.background = new THREE.Color(0x9fb4c8);
     scene.add(mesh);
@@ -600,9 +600,9 @@ function panels(w: number, h: number, shots: { mesh: THREE.Mesh; sun: [number, n
     scene.add(light, new THREE.HemisphereLight(0xdde6f0, 0x807060, 1.2));
     const camera = new THREE.PerspectiveCamera(40, w / h, 0.1, 50);
     camera.position.set(...eye);
-    camera.lookAt(0, 0, 0);
+    camera.lookAt(...at);
     renderer.render(scene, camera);
-    out.drawImage(renderer.domElement, k * w, 0, w, h);
+    out.drawImage(renderer.domElement, (k % columns) * w, Math.floor(k / columns) * h, w, h);
     (mesh.material as THREE.Material).dispose();
   }
   return canvas.toDataURL('image/png');
@@ -637,4 +637,53 @@ function cylinderPicture(w: number, h: number): string {
   }));
 }
 
-Object.assign(window, { gamesTest: { bakeMs, bakeFrames, bakePrograms, slicedBake, textureCounts, revision: THREE.REVISION, mappingMs, bakedMipmaps, clones, worldView, worldIgnoresUvs, instances, triplanarBox, squareCells, bases, chained, live, bakedSeam, bakedAgainstMaterial, holeShadows, holeShadowPicture, boxMappingPicture, cylinderPicture, ready: true } });
+/** A long wall (world mapping, 4 cell heights a metre) and where the camera looks at it from, `distance` m off along a ray 72 degrees from its normal, for parallaxPicture and parallaxMs. */
+function grazingWall(material: THREE.Material, distance: number): { mesh: THREE.Mesh; sun: [number, number, number]; eye: [number, number, number]; at: [number, number, number] } {
+  const wall = new THREE.Mesh(new THREE.PlaneGeometry(80, 12), material);
+  const a = (72 * Math.PI) / 180;
+  return { mesh: wall, sun: [-4, 3, 2.5], eye: [distance * Math.sin(a), 0.25, distance * Math.cos(a)], at: [0, 0, 0] };
+}
+
+/**
+ * A wall seen along its face from near (0.8 m), middle (2.5 m) and far (8 m), without
+ * parallax (top row) and with it (depth 0.15, 12 steps; bottom row): docs/gallery/parallax.png.
+ */
+function parallaxPicture(w: number, h: number): string {
+  const shots = ([null, { depth: 0.15, steps: 12 }] as const).flatMap((parallax) =>
+    [0.8, 2.5, 8].map((d) => grazingWall(wallMaterial({ seed: 6, scale: 4, mapping: 'world', shading: 'castle', parallax }), d)));
+  return panels(w, h, shots, 3);
+}
+
+/**
+ * Frame times (ms, each from the draw to a 1-pixel read-back) of the grazing wall at
+ * 2.5 m filling a w x h view, without parallax and with 4, 8 and 16 steps: `frames`
+ * frames each, interleaved, after one to compile.
+ */
+function parallaxMs(w: number, h: number, frames: number): Record<string, number[]> {
+  renderer.setSize(w, h);
+  const gl = renderer.getContext();
+  const one = new Uint8Array(4);
+  const scenes = ([0, 4, 8, 16] as const).map((steps) => {
+    const shot = grazingWall(wallMaterial({ seed: 6, scale: 4, mapping: 'world', parallax: steps ? { depth: 0.15, steps } : null }), 2.5);
+    const scene = new THREE.Scene();
+    const light = new THREE.DirectionalLight(0xffffff, 2);
+    light.position.set(...shot.sun);
+    scene.add(shot.mesh, light, new THREE.AmbientLight(0xffffff, 0.5));
+    const camera = new THREE.PerspectiveCamera(40, w / h, 0.1, 50);
+    camera.position.set(...shot.eye);
+    camera.lookAt(...shot.at);
+    return { name: steps ? `${steps} steps` : 'no parallax', scene, camera };
+  });
+  const out: Record<string, number[]> = Object.fromEntries(scenes.map((s) => [s.name, []]));
+  for (let f = -1; f < frames; f++) {
+    for (const s of scenes) {
+      const t = performance.now();
+      renderer.render(s.scene, s.camera);
+      gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, one);
+      if (f >= 0) out[s.name]!.push(performance.now() - t);
+    }
+  }
+  return out;
+}
+
+Object.assign(window, { gamesTest: { bakeMs, bakeFrames, bakePrograms, slicedBake, textureCounts, revision: THREE.REVISION, mappingMs, bakedMipmaps, clones, worldView, worldIgnoresUvs, instances, triplanarBox, squareCells, bases, chained, live, bakedSeam, bakedAgainstMaterial, holeShadows, holeShadowPicture, boxMappingPicture, cylinderPicture, parallaxPicture, parallaxMs, ready: true } });

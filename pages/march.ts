@@ -2,6 +2,7 @@
 // here in float64 from the core's bricks, for the three.js and Babylon.js harness pages:
 // what each pixel of a parallax 'uv' view should show, and the tally of a picture against it.
 import { presets, type Brick, type Wall } from 'stochastic-wall';
+import { SURFACE_CONSTANTS } from '../src/library/surface-constants.js';
 
 type Vec = readonly [number, number, number];
 const dot = (a: Vec, b: Vec) => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
@@ -26,25 +27,33 @@ function shapeHeight(wall: Wall, x: number, y: number): number {
  * axes along the unit vectors axisX and axisY with equal gradients (so a cell height is
  * one of their units): the ray's step across the wall per unit depth, its lateral part
  * over its part along the normal (that at least 0.25), `depth` cell heights to the floor
- * in `steps` steps. `close`: the march passed within 0.02 of a surface's depth at a step,
+ * in `steps` steps (the face taken as 0.15 above the shape, a stone's top), the step that
+ * crosses halved WALL_PARALLAX_HALVINGS times and then interpolated. `close`: the march passed within 0.02 of a surface's depth at a step,
  * where float32 may decide either way.
  */
 export function marchedBrick(wall: Wall, at: readonly [number, number], toEye: Vec, normal: Vec, axes: readonly [Vec, Vec], relief: { depth: number; steps: number }): { brick: Brick; close: boolean } {
   const vn = dot(toEye, normal), k = 1 / Math.max(vn, 0.25);
   const away = [0, 1, 2].map((i) => (vn * normal[i]! - toEye[i]!) * k) as unknown as Vec;
   const shift = [(dot(away, axes[0]) * relief.depth) / presets.castle.aspect, dot(away, axes[1]) * relief.depth];
-  let t = 0, above = 1 - shapeHeight(wall, at[0], at[1]), close = Math.abs(above) < 0.02;
+  const gap = (t: number) => 1 - shapeHeight(wall, at[0] + t * shift[0]!, at[1] + t * shift[1]!) - t;
+  // At the face the ray is taken to be above a stone's top, as wallParallax takes it.
+  let t = 0, above = 0.15, next = 0, ahead = above, close = false;
   for (let i = 1; i <= relief.steps; i++) {
-    const next = i / relief.steps, ahead = 1 - shapeHeight(wall, at[0] + next * shift[0]!, at[1] + next * shift[1]!) - next;
+    next = i / relief.steps;
+    ahead = gap(next);
     if (Math.abs(ahead) < 0.02) close = true;
-    if (ahead <= 0) {
-      t += above / (above - ahead) / relief.steps;
-      break;
-    }
+    if (ahead <= 0) break;
     t = next;
     above = ahead;
   }
-  return { brick: wall.brickAt(at[0] + t * shift[0]!, at[1] + t * shift[1]!), close };
+  for (let i = 0; i < SURFACE_CONSTANTS.WALL_PARALLAX_HALVINGS!; i++) {
+    const mid = 0.5 * (t + next), g = gap(mid);
+    if (Math.abs(g) < 0.02) close = true;
+    if (g <= 0) [next, ahead] = [mid, g];
+    else [t, above] = [mid, g];
+  }
+  const hit = t + ((next - t) * above) / Math.max(above - ahead, 1e-6);
+  return { brick: wall.brickAt(at[0] + hit * shift[0]!, at[1] + hit * shift[1]!), close };
 }
 
 /** What parallaxTally counts. */

@@ -104,11 +104,13 @@
  * of a world matrix and a period (each message naming what to give or call instead),
  * wallPickPoint's mirrored frame, 'box' colliders: 0.9 KB on /three and /tsl, 1.1 KB on
  * /babylon (about half of it the messages). */
-/* Parallax (issue 32): wallShapeHeight and wallParallax in both libraries (0.23 KB gz on the
- * /glsl string, 0.22 KB on /wgsl), which /render and /element carry though they do not march;
- * the parallax option and its checks, the view ray's step into wall coordinates
- * (wallRelieve) and its host hooks: 0.9 KB on /three, 1.0 KB on /tsl, 0.9 KB on /babylon. */
-export const BUDGETS: Record<string, number> = { index: 20224, render: 25344, glsl: 13440, wgsl: 13568, tsl: 49152, three: 35840, element: 27392, internals: 8192, r3f: 768, babylon: 32256 };
+/* Parallax (issue 32): wallShapeHeight and wallParallax (the march, its step halved five
+ * times, a brick looked up only where the ray leaves the one in hand) in both libraries
+ * (0.41 KB gz on the /glsl string, 0.43 KB on /wgsl), which /render and /element carry
+ * though they do not march (0.46 KB); the parallax option and its checks, the view ray's
+ * step into wall coordinates (wallRelieve) and each host's view hook: 1.1 KB on /three,
+ * 1.5 KB on /tsl (its march a sixth native function), 1.1 KB on /babylon. */
+export const BUDGETS: Record<string, number> = { index: 20224, render: 25600, glsl: 13568, wgsl: 13568, tsl: 49664, three: 35840, element: 27648, internals: 8192, r3f: 768, babylon: 32256 };
 
 /* The region scan of bricksIn, forEachBrickIn and brickArraysIn (issue 21) added about
  * 1.1 KB to the wall: its row solver, the edge rows, the column values, the three forms. */

@@ -138,6 +138,14 @@ try {
     writeFileSync(join(out, 'cylinder-mapping.png'), Buffer.from(tower.slice(tower.indexOf(',') + 1), 'base64'));
     console.log(`box-mapping.png, cylinder-mapping.png (${((performance.now() - t0) / 1000).toFixed(1)} s)`);
   }
+  if (!only || only.includes('parallax')) {
+    // A wall seen along its face, near, middle and far, without and with parallax (pages/games.ts).
+    const t0 = performance.now();
+    await openHarness('/pages/games.html', 'gamesTest');
+    const url: string = await page.evaluate(([w, h]) => (window as any).gamesTest.parallaxPicture(w, h), [Math.round(SIZE * 0.5), Math.round(SIZE * 0.375)] as const);
+    writeFileSync(join(out, 'parallax.png'), Buffer.from(url.slice(url.indexOf(',') + 1), 'base64'));
+    console.log(`parallax.png (${((performance.now() - t0) / 1000).toFixed(1)} s)`);
+  }
   if (!only || only.includes('three-scene')) {
     // examples/three: the game scene (world-mapped floor and walls, a triplanar box,
     // instanced pillars, a panel of baked maps, one wall's colliders as wireframes).
@@ -364,6 +372,12 @@ try {
       `![A round tower in mapping 'cylinder', in 'world', and in 'cylinder' from twice as far](${basename(out)}/cylinder-mapping.png)`,
       '',
       "A tower of radius 1 (castle, 4 cell heights a unit, WebGLRenderer), the period's two ends turned towards the camera: left, `mapping: 'cylinder'` with `tileable: { width: 2 * Math.round(Math.PI * r * scale / aspect), height: 16 }`, the period once round: every course runs round at one height, the bricks keep their size, and no seam shows where the ends meet (mid-tower, filtered: the angle's derivatives come from the position's). Middle, `'world'`: the front and the sides are different projections, stretched towards the silhouette. Right, the cylinder from twice as far. pages/games.ts; docs/THREE.md, \"Where the wall lies\".",
+      '',
+      '## Relief in depth: parallax',
+      '',
+      `![A wall seen along its face from near, middle and far: without parallax above, with it below](${basename(out)}/parallax.png)`,
+      '',
+      "A castle wall (4 cell heights a metre, `mapping: 'world'`, WebGLRenderer) seen 72 degrees from its normal from 0.8, 2.5 and 8 m, lit from the left. Top row: the relief is the normal's alone, and the joints lie flat on the face. Bottom row: `parallax: { depth: 0.15, steps: 12 }`: each pixel shows the stone its view ray meets, so the near faces stand out of the mortar and hide the far side of each joint, the bed joints narrowing to slits; the silhouette (the wall's edge) stays flat. pages/games.ts; docs/SHADING.md, \"Relief in depth\".",
       '',
       '## A game scene in three.js',
       '',

@@ -103,6 +103,11 @@ WallBrick wallLaid(WallBrick k, vec2 origin, vec2 local) {
   return k;
 }
 
+// Whether p lies in the half-open rectangle r: the rule by which wallBrickAt gives each point one brick.
+bool wallInside(vec4 r, vec2 p) {
+  return p.x >= r.x && p.x < r.z && p.y >= r.y && p.y < r.w;
+}
+
 // The brick containing origin + local, for an integer-valued origin (|origin| <= 2^23)
 // and a small local offset: the tiling stays exact and the shading smooth far out.
 WallBrick wallBrickAt(vec2 origin, vec2 local, WallParams w) {

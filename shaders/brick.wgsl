@@ -96,6 +96,11 @@ fn wallOpeningLookup(k: WallBrick, origin: vec2f, local: vec2f, mask: i32, probe
   return b;
 }
 
+// Whether p lies in the half-open rectangle r: the rule by which wallBrickAt gives each point one brick.
+fn wallInside(r: vec4f, p: vec2f) -> bool {
+  return p.x >= r.x && p.x < r.z && p.y >= r.y && p.y < r.w;
+}
+
 // The brick containing origin + local, for an integer-valued origin (|origin| <= 2^23)
 // and a small local offset: the tiling stays exact and the shading smooth far out.
 fn wallBrickAt(origin: vec2f, local: vec2f, w: WallParams) -> WallBrick {

@@ -57,11 +57,6 @@ vec2 wallSampleOffset(int s) {
   return fract(vec2(0.5) + float(s) * vec2(0.7548776662, 0.5698402910));
 }
 
-// Whether p lies in the half-open rectangle r (the containment rule of brick.glsl).
-bool wallInside(vec4 r, vec2 p) {
-  return p.x >= r.x && p.x < r.z && p.y >= r.y && p.y < r.w;
-}
-
 // Sample i of pixel `fragment` of a grid of pixels `size` cells wide from `offset`.
 vec2 wallSamplePoint(vec2 offset, vec2 fragment, vec2 size, int i) {
   return offset + (fragment + wallSampleOffset(i)) * size;

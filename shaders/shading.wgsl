@@ -58,11 +58,6 @@ fn wallSampleOffset(s: i32) -> vec2f {
   return fract(vec2f(0.5) + f32(s) * vec2f(0.7548776662, 0.5698402910));
 }
 
-// Whether p lies in the half-open rectangle r (the containment rule of brick.wgsl).
-fn wallInside(r: vec4f, p: vec2f) -> bool {
-  return p.x >= r.x && p.x < r.z && p.y >= r.y && p.y < r.w;
-}
-
 // Sample i of pixel `fragment` of a grid of pixels `size` cells wide from `offset`.
 fn wallSamplePoint(offset: vec2f, fragment: vec2f, size: vec2f, i: i32) -> vec2f {
   return offset + (fragment + wallSampleOffset(i)) * size;

@@ -614,12 +614,12 @@ vec3 wallLit(WallSurface o, WallShading s) {
 }
 
 // Relief in depth (docs/SHADING.md, "Relief in depth"): the height of the bricks' shape
-// alone at p (cells, the origin's frame), in WallSurface.height's units: 0 in the
-// mortar, rising over the bevel to 0.85 on a stone's face, the corners rounded as the
-// surface rounds them. The facet's detail (tilt, chips, grain) stays in the normal: a
-// march that looked it up would pay for a whole facet at every step.
-float wallShapeHeight(vec2 origin, vec2 p, WallParams w, WallShading s) {
-  WallBrick k = wallBrickAt(origin, p, w);
+// alone at p (cells, the origin's frame) in brick k (the brick there), in
+// WallSurface.height's units: 0 in the mortar, rising over the bevel to 0.85 on a
+// stone's face, the corners rounded as the surface rounds them. The facet's detail
+// (tilt, chips, grain) stays in the normal: a march that looked it up would pay for a
+// whole facet at every step.
+float wallShapeHeight(WallBrick k, vec2 p, WallShading s) {
   vec2 asp = vec2(s.aspect, 1.0);
   vec2 d0 = (p - k.rect.xy) * asp, d1 = (k.rect.zw - p) * asp;
   vec2 v = min(d0, d1);
@@ -636,23 +636,52 @@ float wallShapeHeight(vec2 origin, vec2 p, WallParams w, WallShading s) {
 // Parallax occlusion: where a view ray entering the wall at p (cells, the origin's
 // frame) first meets the shape's height, the ray going from the face (height 1) down to
 // the mortar's floor (height 0) while it moves across the wall by `shift` (cells). It
-// steps `steps` times; the crossing between the last two steps is interpolated, the
-// surfaces between them taken as straight. A ray always ends on the floor (the floor's
-// depth is the ray's last), so the loop ends by its last step at the latest.
+// steps `steps` times to the first step below the surface; that step is halved
+// WALL_PARALLAX_HALVINGS times (a stone's side is a cliff of 0.4, where interpolating
+// the step alone would put the crossing anywhere in it: stripes along the sides), and
+// the crossing interpolated in what is left. A ray always ends on the floor (the floor's
+// depth is the ray's last), so the first loop ends by its last step at the latest.
+// A point looks its brick up only when it has left the one in hand (the ray crosses a
+// brick or two, and a query is the march's cost): as a loop run 0 or 1 times, which a
+// rasteriser that runs both sides of every branch skips when no pixel of its group needs it.
+// The brick found is the query's at that point either way, so the march is the same.
 vec2 wallParallax(vec2 origin, vec2 p, vec2 shift, int steps, WallParams w, WallShading s) {
   float dt = 1.0 / float(steps);
-  // Above the surface by `above` at depth t: the surface's depth (1 - height) less t.
-  float t = 0.0, above = 1.0 - wallShapeHeight(origin, p, w, s);
+  // No brick in hand yet (an empty rectangle): the first step looks its brick up. At the
+  // face the ray is taken to be above a stone's top (0.15), not looked up: where the first
+  // step is already below, the halvings find the crossing, and the guess weighs only if
+  // the crossing lies within 1 / 2^WALL_PARALLAX_HALVINGS of a step from the face.
+  WallBrick k = WallBrick(vec4(0.0), vec2(0.0), vec2(0.0), 0.0, vec2(0.0), 0.0, 0.0), before = k;
+  // Above the surface by `above` at depth t (in brick `before`), by `ahead` at depth next
+  // (in brick k): the surface's depth (1 - height) less the ray's.
+  float t = 0.0, above = 0.15, next = 0.0, ahead = above;
   for (int i = 1; i <= steps; i++) {
-    float next = float(i) * dt;
-    float ahead = 1.0 - wallShapeHeight(origin, p + next * shift, w, s) - next;
-    if (ahead <= 0.0) {
-      t += dt * above / (above - ahead);
-      break;
-    }
+    next = float(i) * dt;
+    vec2 q = p + next * shift;
+    before = k;
+    for (int j = wallInside(k.rect, q) ? 1 : 0; j < 1; j++) k = wallBrickAt(origin, q, w);
+    ahead = 1.0 - wallShapeHeight(k, q, s) - next;
+    if (ahead <= 0.0) break;
     t = next;
     above = ahead;
   }
-  return p + t * shift;
+  for (int i = 0; i < int(WALL_PARALLAX_HALVINGS); i++) {
+    float mid = 0.5 * (t + next);
+    vec2 q = p + mid * shift;
+    WallBrick m = k;
+    if (wallInside(before.rect, q)) m = before;
+    for (int j = wallInside(m.rect, q) ? 1 : 0; j < 1; j++) m = wallBrickAt(origin, q, w);
+    float at = 1.0 - wallShapeHeight(m, q, s) - mid;
+    if (at <= 0.0) {
+      next = mid;
+      ahead = at;
+      k = m;
+    } else {
+      t = mid;
+      above = at;
+      before = m;
+    }
+  }
+  return p + (t + (next - t) * above / max(above - ahead, 1e-6)) * shift;
 }
 #endif

@@ -527,9 +527,8 @@ fn wallLit(o: WallSurface, s: WallShading) -> vec3f {
   return wallShoulder(o.albedo * (0.3 + 0.85 * diffuse) * s.invFlat * o.occlusion + 0.5 * specular + o.emission);
 }
 
-// The height of the bricks' shape alone at p (surface.glsl): 0 in the mortar, up to 0.85 on a face.
-fn wallShapeHeight(origin: vec2f, p: vec2f, w: WallParams, s: WallShading) -> f32 {
-  let k = wallBrickAt(origin, p, w);
+// The height of the bricks' shape alone at p in brick k (surface.glsl): 0 in the mortar, up to 0.85 on a face.
+fn wallShapeHeight(k: WallBrick, p: vec2f, s: WallShading) -> f32 {
   let asp = vec2f(s.aspect, 1.0);
   let d0 = (p - k.rect.xy) * asp;
   let d1 = (k.rect.zw - p) * asp;
@@ -545,20 +544,52 @@ fn wallShapeHeight(origin: vec2f, p: vec2f, w: WallParams, s: WallShading) -> f3
 }
 
 // Parallax occlusion (surface.glsl): where the view ray entering at p first meets the
-// shape's height, moving by `shift` (cells) from the face down to the mortar's floor.
+// shape's height, moving by `shift` (cells) from the face down to the mortar's floor;
+// the first step below the surface halved WALL_PARALLAX_HALVINGS times, then
+// interpolated; a brick looked up only where the point has left the one in hand.
 fn wallParallax(origin: vec2f, p: vec2f, shift: vec2f, steps: i32, w: WallParams, s: WallShading) -> vec2f {
   let dt = 1.0 / f32(steps);
+  // No brick in hand yet; at the face the ray is taken to be above a stone's top (surface.glsl).
+  var k = WallBrick(vec4f(0.0), vec2f(0.0), vec2f(0.0), 0.0, vec2f(0.0), 0.0, 0.0);
+  var before = k;
   var t = 0.0;
-  var above = 1.0 - wallShapeHeight(origin, p, w, s);
+  var above = 0.15;
+  var next = 0.0;
+  var ahead = above;
   for (var i = 1; i <= steps; i++) {
-    let next = f32(i) * dt;
-    let ahead = 1.0 - wallShapeHeight(origin, p + next * shift, w, s) - next;
+    next = f32(i) * dt;
+    let q = p + next * shift;
+    before = k;
+    for (var j = select(0, 1, wallInside(k.rect, q)); j < 1; j++) {
+      k = wallBrickAt(origin, q, w);
+    }
+    ahead = 1.0 - wallShapeHeight(k, q, s) - next;
     if (ahead <= 0.0) {
-      t += dt * above / (above - ahead);
       break;
     }
     t = next;
     above = ahead;
   }
-  return p + t * shift;
+  for (var i = 0; i < i32(WALL_PARALLAX_HALVINGS); i++) {
+    let mid = 0.5 * (t + next);
+    let q = p + mid * shift;
+    var m = k;
+    if (wallInside(before.rect, q)) {
+      m = before;
+    }
+    for (var j = select(0, 1, wallInside(m.rect, q)); j < 1; j++) {
+      m = wallBrickAt(origin, q, w);
+    }
+    let at = 1.0 - wallShapeHeight(m, q, s) - mid;
+    if (at <= 0.0) {
+      next = mid;
+      ahead = at;
+      k = m;
+    } else {
+      t = mid;
+      above = at;
+      before = m;
+    }
+  }
+  return p + (t + (next - t) * above / max(above - ahead, 1e-6)) * shift;
 }

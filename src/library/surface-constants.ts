@@ -15,6 +15,8 @@ export const SURFACE_CONSTANTS: Readonly<Record<string, number>> = /* @__PURE__ 
   WALL_PERM: 289,
   /** The normal is normalize(-WALL_RELIEF_SLOPE x relief x the height gradient, 1). */
   WALL_RELIEF_SLOPE: 0.1,
+  /** Parallax: how many times the step where the view ray crosses the shape is halved before the crossing is interpolated (a stone's side is a cliff, which interpolation alone would put anywhere in the step). */
+  WALL_PARALLAX_HALVINGS: 5,
   /** A stone's rise or fall per unit of tilt. */
   WALL_TILT_RISE: 0.08,
   /** A stone's lean per unit of tilt, over its smaller side. */
