@@ -7,12 +7,12 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 
 const root = join(__dirname, '..');
-const run = (script: string, env: Record<string, string> = {}) =>
-  execFileSync('npm', ['run', '--silent', script], { cwd: root, env: { ...process.env, ...env }, encoding: 'utf8', timeout: 240_000 });
+const run = (script: string, env: Record<string, string> = {}, timeout = 240_000) =>
+  execFileSync('npm', ['run', '--silent', script], { cwd: root, env: { ...process.env, ...env }, encoding: 'utf8', timeout });
 
 describe('README commands', () => {
   it('npm run bench prints the brick table and the frame table', () => {
-    const out = run('bench', { BENCH_QUERIES: '20000', BENCH_RUNS: '1', BENCH_WALLS: '300', BENCH_FRAMES: '1', BENCH_SIZES: '64x48', BENCH_SAMPLES: '1,2', BENCH_PART_RUNS: '1', BENCH_ROW_RUNS: '1', BENCH_FILTER_RUNS: '1', BENCH_LAID_RUNS: '1', BENCH_FILTER_SCALES: '1.5,16', BENCH_EXPORT: '300', BENCH_REGIONS: '30,64', BENCH_GROUND_PRESETS: 'castle', BENCH_GROUND_SIZE: '96x54', BENCH_GROUND_FRAME: '96x54', BENCH_GROUND_RUNS: '1', BENCH_TSL_SIZE: '64x48', BENCH_TSL_FRAMES: '1', BENCH_TSL_PRESETS: 'castle', BENCH_TSL_BAKE: '128', BENCH_WGSL_SIZE: '64x48', BENCH_WGSL_FRAMES: '1', BENCH_OPENINGS_QUERIES: '20000', BENCH_OPENINGS_RUNS: '1', BENCH_OPENINGS_FACADES: '3', BENCH_PATH_RUNS: '1' });
+    const out = run('bench', { BENCH_QUERIES: '20000', BENCH_RUNS: '1', BENCH_WALLS: '300', BENCH_FRAMES: '1', BENCH_SIZES: '64x48', BENCH_SAMPLES: '1,2', BENCH_PART_RUNS: '1', BENCH_ROW_RUNS: '1', BENCH_FILTER_RUNS: '1', BENCH_LAID_RUNS: '1', BENCH_FILTER_SCALES: '1.5,16', BENCH_EXPORT: '300', BENCH_REGIONS: '30,64', BENCH_GROUND_PRESETS: 'castle', BENCH_GROUND_SIZE: '96x54', BENCH_GROUND_FRAME: '96x54', BENCH_GROUND_RUNS: '1', BENCH_TSL_SIZE: '64x48', BENCH_TSL_FRAMES: '1', BENCH_TSL_PRESETS: 'castle', BENCH_TSL_BAKE: '128', BENCH_WGSL_SIZE: '64x48', BENCH_WGSL_FRAMES: '1', BENCH_OPENINGS_QUERIES: '20000', BENCH_OPENINGS_RUNS: '1', BENCH_OPENINGS_FACADES: '3', BENCH_PATH_RUNS: '1', BENCH_PARALLAX_SIZES: '64x48', BENCH_PARALLAX_FRAMES: '1' });
     expect(out).toMatch(/\| PD \(maxLine 2\), brickAt \| 100² \| \d+ \| 373 \|/);
     expect(out).toMatch(/\| PD \(maxLine 2\), brickInto, full table \| 128² \| \d+ \| 373 \|/);
     expect(out).toMatch(/\| queried 2000 times in 10 x 10 cells \| \d+ \| \d+ \|/);
@@ -65,6 +65,8 @@ describe('README commands', () => {
     for (const samples of [1, 4]) expect(out).toMatch(new RegExp(`^\\| ${samples} \\| 102 \\| [\\d.]+ \\| [\\d.]+ \\| [\\d.]+ \\|$`, 'm'));
     // The playground's PNG export, timed through its button.
     expect(out).toMatch(/^\| 300 x 300 \| [\d.]+ \| [\d.]+ \| [\d.]+ \|$/m);
+    // Parallax: the frame without it and at 4, 8 and 16 steps, each against the frame without.
+    for (const row of ['no parallax', '4 steps', '8 steps', '16 steps']) expect(out).toMatch(new RegExp(`^\\| 64x48 \\| ${row} \\| [\\d.]+ \\| [\\d.]+ \\|$`, 'm'));
     // The browser tests run on SwiftShader: the bench reports the device it timed.
     expect(out).toMatch(/^device: .*SwiftShader/m);
   }, 300_000);
@@ -96,15 +98,15 @@ describe('README commands', () => {
 
   it('npm run gallery renders every picture and writes its page', () => {
     const dir = join(mkdtempSync(join(tmpdir(), 'wall-gallery-')), 'gallery');
-    run('gallery', { GALLERY_SIZE: '48', GALLERY_OUT: dir });
+    run('gallery', { GALLERY_SIZE: '48', GALLERY_OUT: dir }, 420_000);
     const pictures = readdirSync(dir).sort();
-    for (const p of ['preset-castle.png', 'preset-stainedGlass.png', 'fig14-n2.png', 'fig17-n5.png', 'map-normal.png', 'playground.png', 'tileable-16x16.png', 'tileable-14x14-mosaic.png', 'elements.png', 'playground-period.png', 'playground-phone.png', 'playground-phone-panel.png', 'playground-export.png', 'close-castle.png', 'far-magma.png', 'far-castle-point.png', 'filter-castle-4.png', 'ground-castle.png', 'ground-cobblestone.png', 'webgpu-three.png', 'webgpu-views.png', 'three-scene.png', 'openings-castle.png', 'playground-openings.png', 'courtyard.png', 'courtyard-webgpu.png', 'playground-preview.png', 'r3f.png', 'babylon.png', 'wgsl-selects.png', 'box-mapping.png', 'cylinder-mapping.png']) expect(pictures).toContain(p);
+    for (const p of ['preset-castle.png', 'preset-stainedGlass.png', 'fig14-n2.png', 'fig17-n5.png', 'map-normal.png', 'playground.png', 'tileable-16x16.png', 'tileable-14x14-mosaic.png', 'elements.png', 'playground-period.png', 'playground-phone.png', 'playground-phone-panel.png', 'playground-export.png', 'close-castle.png', 'far-magma.png', 'far-castle-point.png', 'filter-castle-4.png', 'ground-castle.png', 'ground-cobblestone.png', 'webgpu-three.png', 'webgpu-views.png', 'three-scene.png', 'openings-castle.png', 'playground-openings.png', 'courtyard.png', 'courtyard-webgpu.png', 'playground-preview.png', 'r3f.png', 'babylon.png', 'wgsl-selects.png', 'box-mapping.png', 'cylinder-mapping.png', 'parallax.png']) expect(pictures).toContain(p);
     expect(pictures.length).toBe(58);
     const md = readFileSync(join(dir, '..', 'gallery.md'), 'utf8');
     for (const p of pictures) expect(md).toContain(`(gallery/${p})`);
     expect(readFileSync(join(dir, 'preset-castle.png')).subarray(1, 4).toString()).toBe('PNG');
-    // About 100 s alone on the 2-core machine: room for a loaded one.
-  }, 300_000);
+    // About 220 s alone on the 2-core machine (58 pictures, each compiling its programs): room for a loaded one.
+  }, 480_000);
 
   it('npm run picture:openings draws the core\'s pieces around a door, two windows and a plaque', () => {
     const dir = mkdtempSync(join(tmpdir(), 'wall-openings-'));

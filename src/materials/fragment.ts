@@ -17,7 +17,8 @@ import { PARALLAX_MIN_COS } from './parallax.js';
  * reads unmirrored from outside), the period's width once round (cells, times the aspect:
  * cell heights); the angle's derivatives from the position's, (z dx - x dz) / (x^2 + z^2),
  * with no jump where the angle wraps, so no seam in the footprint. With WALL_PARALLAX
- * (steps; the host gives wallFragmentView: the point, the way to the eye and the normal, in one frame; and the uniform wallParallaxDepth) each
+ * (steps; the host gives wallFragmentView: the point, the way to the eye and the normal,
+ * in one frame; and the uniform wallParallaxDepth) each
  * projection's point moves where the view ray meets the bricks' shape (wallRelieve;
  * docs/SHADING.md, "Relief in depth"): the ray's step across the surface per unit depth
  * (its lateral part over its part along the normal, that part at least PARALLAX_MIN_COS),
