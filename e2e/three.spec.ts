@@ -109,7 +109,7 @@ test('wallMaterial lights a MeshStandardMaterial with the surface: mortar darker
     'RangeError: shading.mortarWidth must be a number in [0, 0.5], got 1',
     'RangeError: shading must be one of castle, ashlar, cobblestone, flagstone, magma, mosaic, stainedGlass or an object of Shading fields, got the string "marble"',
     'RangeError: origin[0] must be an integer in [-8388607, 8388607], got 0.5',
-    'RangeError: unknown option "colours": wallMaterial takes seed, colors, maxLine, mapping, scale, origin, sharpness, shading, antialias, samples, anisotropy, tileable, openings, material, baseMaterial',
+    'RangeError: unknown option "colours": wallMaterial takes seed, colors, maxLine, mapping, scale, origin, sharpness, shading, antialias, samples, anisotropy, tileable, openings, parallax, material, baseMaterial',
     'RangeError: seed must be an integer in [0, 1048576], got null',
     'RangeError: antialias must be true or false, got the string "no"',
     'RangeError: samples must be an integer in [1, 32], got 0',
