@@ -43,8 +43,8 @@ for (const backend of ['webgpu', 'webgl2']) {
     }
   });
 
-  test(`wallNodeMaterial (${backend}) takes wallMaterial's game options: world, triplanar and box-mapped boxes, a cylinder-mapped column, parallax, instances, a BatchedMesh, scale [x, y], other bases; its clone draws the same with its own uniforms`, async ({ page }) => {
-    test.setTimeout(240_000);
+  test(`wallNodeMaterial (${backend}) takes wallMaterial's game options: world, triplanar and box-mapped boxes, a cylinder-mapped column, parallax (world, triplanar, box, cylinder), instances, a BatchedMesh, scale [x, y], other bases; its clone draws the same with its own uniforms`, async ({ page }) => {
+    test.setTimeout(300_000);
     await openPage(page);
     const cases: [string, object, string?][] = [
       ['box', { seed: 8, scale: 5, mapping: 'world' }],
@@ -53,7 +53,9 @@ for (const backend of ['webgpu', 'webgl2']) {
       ['turned', { seed: 8, scale: 5, mapping: 'box' }],
       ['box', { seed: 8, scale: 5, mapping: 'world', parallax: { depth: 0.25, steps: 8 } }],
       ['sphere', { seed: 5, scale: 6, mapping: 'triplanar', sharpness: 3, parallax: { depth: 0.15, steps: 4 } }],
+      ['turned', { seed: 8, scale: 5, mapping: 'box', parallax: { depth: 0.2, steps: 6 } }],
       ['column', { seed: 5, scale: 4, mapping: 'cylinder', tileable: { width: 20, height: 12 } }],
+      ['column', { seed: 5, scale: 4, mapping: 'cylinder', tileable: { width: 20, height: 12 }, parallax: { depth: 0.2, steps: 8 } }],
       ['batched', { seed: 6, scale: 6, mapping: 'box' }],
       ['instances', { seed: 3, scale: 6 }],
       ['instances', { seed: 3, scale: 6, mapping: 'world', shading: 'cobblestone' }],

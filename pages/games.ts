@@ -341,8 +341,6 @@ function bakedMipmaps() {
  */
 function mappingMs(w: number, h: number, frames: number): Record<string, number[]> {
   renderer.setSize(w, h);
-  const gl = renderer.getContext();
-  const one = new Uint8Array(4);
   const scenes = (['uv', 'world', 'triplanar'] as const).map((mapping) => {
     const scene = new THREE.Scene();
     const material = wallMaterial({ seed: 3, scale: 6, mapping });
@@ -357,13 +355,23 @@ function mappingMs(w: number, h: number, frames: number): Record<string, number[
     return { mapping, scene };
   });
   const camera = ortho((1.6 * w) / h, 1.6);
-  const out: Record<string, number[]> = Object.fromEntries(scenes.map((s) => [s.mapping, []]));
+  return interleavedMs(scenes.map((s) => ({ name: s.mapping, scene: s.scene, camera })), frames);
+}
+
+/**
+ * Frame times (ms, each from the draw to a 1-pixel read-back) of each named scene,
+ * `frames` frames each, interleaved so that drift hits them alike, after one to compile.
+ */
+function interleavedMs(scenes: { name: string; scene: THREE.Scene; camera: THREE.Camera }[], frames: number): Record<string, number[]> {
+  const gl = renderer.getContext();
+  const one = new Uint8Array(4);
+  const out: Record<string, number[]> = Object.fromEntries(scenes.map((s) => [s.name, []]));
   for (let f = -1; f < frames; f++) {
     for (const s of scenes) {
       const t = performance.now();
-      renderer.render(s.scene, camera);
+      renderer.render(s.scene, s.camera);
       gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, one);
-      if (f >= 0) out[s.mapping]!.push(performance.now() - t);
+      if (f >= 0) out[s.name]!.push(performance.now() - t);
     }
   }
   return out;
@@ -661,8 +669,6 @@ function parallaxPicture(w: number, h: number): string {
  */
 function parallaxMs(w: number, h: number, frames: number): Record<string, number[]> {
   renderer.setSize(w, h);
-  const gl = renderer.getContext();
-  const one = new Uint8Array(4);
   const scenes = ([0, 4, 8, 16] as const).map((steps) => {
     const shot = grazingWall(wallMaterial({ seed: 6, scale: 4, mapping: 'world', parallax: steps ? { depth: 0.15, steps } : null }), 2.5);
     const scene = new THREE.Scene();
@@ -674,16 +680,7 @@ function parallaxMs(w: number, h: number, frames: number): Record<string, number
     camera.lookAt(...shot.at);
     return { name: steps ? `${steps} steps` : 'no parallax', scene, camera };
   });
-  const out: Record<string, number[]> = Object.fromEntries(scenes.map((s) => [s.name, []]));
-  for (let f = -1; f < frames; f++) {
-    for (const s of scenes) {
-      const t = performance.now();
-      renderer.render(s.scene, s.camera);
-      gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, one);
-      if (f >= 0) out[s.name]!.push(performance.now() - t);
-    }
-  }
-  return out;
+  return interleavedMs(scenes, frames);
 }
 
 Object.assign(window, { gamesTest: { bakeMs, bakeFrames, bakePrograms, slicedBake, textureCounts, revision: THREE.REVISION, mappingMs, bakedMipmaps, clones, worldView, worldIgnoresUvs, instances, triplanarBox, squareCells, bases, chained, live, bakedSeam, bakedAgainstMaterial, holeShadows, holeShadowPicture, boxMappingPicture, cylinderPicture, parallaxPicture, parallaxMs, ready: true } });
