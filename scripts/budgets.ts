@@ -110,7 +110,13 @@
  * though they do not march (0.46 KB); the parallax option and its checks, the view ray's
  * step into wall coordinates (wallRelieve) and each host's view hook: 1.1 KB on /three,
  * 1.5 KB on /tsl (its march a sixth native function), 1.1 KB on /babylon. */
-export const BUDGETS: Record<string, number> = { index: 20224, render: 25600, glsl: 13568, wgsl: 13568, tsl: 49664, three: 35840, element: 27648, internals: 8192, r3f: 768, babylon: 32256 };
+/* Stone up close (issue 32): a chip's scar as a flake's (its margin the noise's contour,
+ * a conchoidal bowl with ripples along it, blended with the far band in one filtered
+ * step) and a scratch as a groove (smooth profiles across and along it, tapering, with
+ * their gradients), in both libraries: 0.7 KB gz on the /glsl string, 0.47 KB on /wgsl,
+ * about 0.7 KB on /render, /three, /element and /babylon, which carry the GLSL, and 1.1 KB
+ * on /tsl, which carries both. */
+export const BUDGETS: Record<string, number> = { index: 20224, render: 26368, glsl: 14336, wgsl: 14080, tsl: 50688, three: 36608, element: 28416, internals: 8192, r3f: 768, babylon: 33024 };
 
 /* The region scan of bricksIn, forEachBrickIn and brickArraysIn (issue 21) added about
  * 1.1 KB to the wall: its row solver, the edge rows, the column values, the three forms. */

@@ -34,6 +34,10 @@ const entries: Entry[] = [
   // Every preset up close (400 pixels per cell: the stone's detail) and far (2 pixels per
   // cell: filtered, at one sample), and castle far point-sampled for comparison.
   ...Object.keys(presets).map((p): Entry => ({ name: `close-${p}`, title: `Preset \`${p}\` up close, 400 px per cell, 1 sample`, options: { shading: p as keyof typeof presets }, camera: CLOSE, size: SIZE })),
+  // Closer still (1400 px per cell, castle): a chip's scar, a scratch's groove
+  // (docs/SHADING.md, "Up close").
+  { name: 'detail-flake', title: 'Preset `castle` at 1400 px per cell: the scars of flakes broken off a stone\'s edge', options: { shading: 'castle' }, camera: { x: 10.95, y: 3.72, scale: 1400 }, size: SIZE },
+  { name: 'detail-groove', title: 'Preset `castle` at 1400 px per cell: a scratch, a groove', options: { shading: 'castle' }, camera: { x: 11.355, y: 4.615, scale: 1400 }, size: SIZE },
   ...Object.keys(presets).map((p): Entry => ({ name: `far-${p}`, title: `Preset \`${p}\` far, 2 px per cell, 1 sample`, options: { shading: p as keyof typeof presets }, camera: FAR, size: SIZE })),
   { name: 'far-castle-point', title: 'Preset `castle` far, 2 px per cell, 1 sample, antialias off (point samples)', options: { antialias: false }, camera: FAR, size: SIZE },
   { name: 'fig14-no-dapping', title: 'Fig. 14, dapping off (orientation view)', options: { view: 'orientation', maxLine: Infinity, seed: 3 }, camera: { x: 0, y: 0, scale: 16 }, size: SIZE },

@@ -65,6 +65,7 @@ struct WallFacet {
   float scratch;  // the share of the footprint the scratches cover, in [0, 1]
   float glow;     // the mortar's glow factor
   vec3 chip;      // how much of the edge is broken off here, in [0, chips], and its gradient
+  vec4 flake;     // the chips' noise less its level here and its gradient, and the share of the scar's shape kept (wallFacetChips)
   float mortar;   // the mortar's albedo factor (its own texture)
   float lod;      // 0: the brick spans many pixels; 1: about one (its mean is drawn)
   float spread;   // variance of the normal's slope filtered away (widens the roughness)
@@ -267,21 +268,24 @@ vec4 wallFacetMortarNoise(vec2 q, vec2 lanes, float fpMax, WallShading s) {
 }
 
 // Chips: where a two-octave noise is high the stone's edge is bitten back, with a steep
-// flank (broken edges, not melted ones): how much of the edge is broken off at q, in
-// [0, chips], and its gradient. Band-limited towards the mean: the finer octave fades to
-// its mean, then the bite to its own mean over the noise, WALL_CHIP_MEAN (by simulation
-// of this noise; docs/SHADING.md), so a far wall keeps the mortar's share the chips give
-// it. The bite is a smoothstep of the noise, box-filtered over the range the noise
-// sweeps on the footprint: the footprint times the noise's mean slope per lattice step,
-// a constant over the brick, so that the bite's derivative stays the derivative of its
-// value (the normal agrees with the height).
-vec3 wallFacetChips(vec2 q, vec2 lanes, float fpMax, WallShading s) {
+// flank (broken edges, not melted ones). .edge: how much of the edge is broken off at q,
+// in [0, chips], and its gradient; .flake: the noise less WALL_CHIP_LEVEL and its
+// gradient, which shape the scar inside the stone (wallSurface), and .w how much of that
+// shape the footprint keeps (the coarse octave's band). Band-limited towards the mean:
+// the finer octave fades to its mean, then the bite to its own mean over the noise,
+// WALL_CHIP_MEAN (by simulation of this noise; docs/SHADING.md), so a far wall keeps the
+// mortar's share the chips give it. The bite is a smoothstep of the noise, box-filtered
+// over the range the noise sweeps on the footprint: the footprint times the noise's mean
+// slope per lattice step, a constant over the brick, so that the bite's derivative stays
+// the derivative of its value (the normal agrees with the height).
+struct WallChips { vec3 edge; vec4 flake; };
+WallChips wallFacetChips(vec2 q, vec2 lanes, float fpMax, WallShading s) {
   float bandFine = wallBand(fpMax, 1.0 / WALL_CHIP_FINE_FREQ);
   vec3 m = wallNoise(q * WALL_CHIP_FREQ, lanes.yx) * vec3(1.0, WALL_CHIP_FREQ, WALL_CHIP_FREQ);
   m += (wallNoise(q * WALL_CHIP_FINE_FREQ, vec2(lanes.x, lanes.x + lanes.y)) - vec3(0.5, 0.0, 0.0)) * vec3(WALL_CHIP_FINE, WALL_CHIP_FINE_SLOPE, WALL_CHIP_FINE_SLOPE) * bandFine;
   vec2 bite = wallSmoothBox((m.x - WALL_CHIP_LEVEL) * (1.0 / WALL_CHIP_SOFTNESS), 0.5 * fpMax * WALL_NOISE_SLOPE * (WALL_CHIP_FREQ + WALL_CHIP_FINE_SLOPE * bandFine) * (1.0 / WALL_CHIP_SOFTNESS));
   float bandCoarse = wallBand(fpMax, 1.0 / WALL_CHIP_FREQ);
-  return s.chips * vec3(mix(WALL_CHIP_MEAN, bite.x, bandCoarse), bandCoarse * bite.y * (1.0 / WALL_CHIP_SOFTNESS) * m.yz);
+  return WallChips(s.chips * vec3(mix(WALL_CHIP_MEAN, bite.x, bandCoarse), bandCoarse * bite.y * (1.0 / WALL_CHIP_SOFTNESS) * m.yz), vec4(m.x - WALL_CHIP_LEVEL, m.yz, bandCoarse));
 }
 
 // A mark of the rock material (a dab, a scratch) placed by one word of the brick's hash
@@ -357,13 +361,16 @@ WallGrain wallFacetGrain(vec2 q, vec2 lanes, float fpMax, WallShading s, vec3 re
 // Scratches (the highlights and scratches of Fig. 9 c): WALL_SCRATCHES thin strokes per
 // brick from its hash stream, each of its own direction, length and bend (a parabola
 // along it), present with probability `scratches`. A stroke is drawn as its coverage of
-// the footprint: a triangle across it of the larger of its half width and the
-// footprint's, its height scaled so that its area stays the stroke's (so a stroke
-// thinner than a pixel fades, never widens). The share of the footprint they cover, in
-// [0, 1].
-float wallFacetScratches(vec2 q, vec2 size, vec2 lanes, vec2 fp, WallShading s) {
+// the footprint: a profile (1 - x^2)^2 across it, x over the larger of its half width
+// and the footprint's, scaled so that its area stays the stroke's (so a stroke thinner
+// than a pixel fades, never widens), and (1 - along^2)^2 along it; it is widest at its
+// middle, 0.35 of that at its ends. Up close it is also a groove (docs/SHADING.md, "Up
+// close"), WALL_SCRATCH_DEPTH deep where it covers the footprint: smooth profiles, so
+// that its normal has no crease. .x: the share of the footprint they cover, in [0, 1];
+// .yzw: the grooves' coverage summed, and its gradient.
+vec4 wallFacetScratches(vec2 q, vec2 size, vec2 lanes, vec2 fp, WallShading s) {
   vec2 sc = lanes.yx;
-  float scratch = 0.0;
+  vec3 groove = vec3(0.0);
   for (int i = 0; i < WALL_SCRATCHES; i++) {
     sc = wallHashNext(sc);
     WallMark m = wallMark(sc, q, size);
@@ -372,14 +379,30 @@ float wallFacetScratches(vec2 q, vec2 size, vec2 lanes, vec2 fp, WallShading s) 
     float mixed = m.mixed;
     float half_ = (WALL_SCRATCH_LENGTH_MIN + WALL_SCRATCH_LENGTH_RANGE * fract(mixed * 4.0)) * min(size.x, size.y);
     float along = dot(d, axis) / half_;
+    vec2 dAlong = axis / half_;
+    float l = max(0.0, 1.0 - along * along);
+    vec2 dL = l > 0.0 ? -2.0 * along * dAlong : vec2(0.0);
     float bend = (fract(mixed * 16.0) - 0.5) * WALL_SCRATCH_BEND * half_;
-    float off = abs(dot(d, across_) - bend * along * along);
-    float thin = WALL_SCRATCH_WIDTH_MIN + WALL_SCRATCH_WIDTH_RANGE * fract(mixed * 64.0);
-    float reach = max(thin, 0.5 * dot(abs(across_), fp));
-    float on = fract(mixed * 256.0) < s.scratches ? 1.0 : 0.0;
-    scratch += on * (thin / reach) * max(0.0, 1.0 - off / reach) * max(0.0, 1.0 - along * along);
+    float side = dot(d, across_) - bend * along * along;
+    vec2 dOff = (side < 0.0 ? -1.0 : 1.0) * (across_ - 2.0 * bend * along * dAlong);
+    float off = abs(side);
+    float widest = WALL_SCRATCH_WIDTH_MIN + WALL_SCRATCH_WIDTH_RANGE * fract(mixed * 64.0);
+    float thin = widest * (0.35 + 0.65 * l);
+    vec2 dThin = widest * 0.65 * dL;
+    float seen = 0.5 * dot(abs(across_), fp);
+    bool wide = thin >= seen;
+    float reach = max(thin, seen);
+    vec2 dReach = wide ? dThin : vec2(0.0);
+    float a = thin / reach;
+    vec2 dA = wide ? vec2(0.0) : dThin / reach;
+    float x = off / reach;
+    vec2 dX = (dOff * reach - off * dReach) / (reach * reach);
+    float t = max(0.0, 1.0 - x * x);
+    vec2 dT = t > 0.0 ? -2.0 * x * dX : vec2(0.0);
+    float on = fract(mixed * 256.0) < s.scratches ? 15.0 / 16.0 : 0.0;
+    groove += on * vec3(a * t * t * l * l, (dA * t * l + 2.0 * a * (dT * l + t * dL)) * t * l);
   }
-  return min(scratch, 1.0);
+  return vec4(min(groove.x, 1.0), groove);
 }
 
 // The pixel-rate terms of brick k seen from a pixel centred at c (cells, the origin's
@@ -412,6 +435,7 @@ WallFacet wallFacet(WallBrick k, vec2 c, WallShading s, vec2 footprint) {
   f.glow = 1.0;
   f.mortar = 1.0;
   f.chip = vec3(0.0);
+  f.flake = vec4(0.0);
   f.shade = 1.0;
   f.scratch = 0.0;
   f.spread = 0.0;
@@ -429,7 +453,9 @@ WallFacet wallFacet(WallBrick k, vec2 c, WallShading s, vec2 footprint) {
   f.joint = 0.5 * s.mortarWidth;
 #if (WALL_FEATURES & WALL_FEATURE_CHIPS) != 0
   f.joint += s.chips * WALL_CHIP_GAP * WALL_CHIP_MEAN;
-  f.chip = wallFacetChips(q, lanes, fpMax, s);
+  WallChips chips = wallFacetChips(q, lanes, fpMax, s);
+  f.chip = chips.edge;
+  f.flake = chips.flake;
   f.width += WALL_CHIP_GAP * f.chip;
 #endif
 #if (WALL_FEATURES & WALL_FEATURE_STAMPS) != 0
@@ -445,7 +471,9 @@ WallFacet wallFacet(WallBrick k, vec2 c, WallShading s, vec2 footprint) {
   f.spread += grain.spread;
 #endif
 #if (WALL_FEATURES & WALL_FEATURE_SCRATCHES) != 0
-  f.scratch = wallFacetScratches(q, size, lanes, fp, s);
+  vec4 marks = wallFacetScratches(q, size, lanes, fp, s);
+  f.scratch = marks.x;
+  f.relief -= WALL_SCRATCH_DEPTH * marks.yzw;
 #endif
   return f;
 }
@@ -500,13 +528,41 @@ WallSurface wallSurface(WallFacet f, vec2 p, WallShading s, vec2 footprint) {
   vec2 rise = 0.45 * rim.y * s.invBevel * (grad - width.yz) + f.relief.yz;
   float scar = 0.0;
 #if (WALL_FEATURES & WALL_FEATURE_CHIPS) != 0
-  // The chip's scar, filtered across its wall as the rim is; its slope from both the
-  // wall and the chip's own variation along the edge.
-  vec2 cliff = wallSmoothBox((edge - WALL_CHIP_REACH) * (1.0 / WALL_CHIP_WALL), across * (1.0 / WALL_CHIP_WALL));
-  float chip = f.chip.x + dot(f.chip.yz, dp);
-  scar = chip * (1.0 - cliff.x);
+  // The scar of a flake broken off (docs/SHADING.md, "Up close"): where the chips' noise,
+  // less its level, exceeds WALL_CHIP_TAPER times the depth into the stone (edge over
+  // WALL_CHIP_REACH), so that its flank follows the noise's contour and curves round as a
+  // flake's scar does, with a steep flank. Its floor a conchoidal break: a shallow bowl, deepest at the
+  // stone's edge, rising inwards, with WALL_CHIP_RIPPLES ripples a WALL_CHIP_REACH that
+  // follow the flank (a smoothstep of a triangle wave of the distance to it: smooth, no
+  // trigonometry), faded as the footprint passes their period. A far wall keeps the
+  // chips' mean bite as a band WALL_CHIP_REACH wide (.flake.w blends the two). The
+  // flank's smoothstep is filtered over what the footprint sweeps of it at the noise's
+  // mean slope (WALL_CHIP_SCAR_SWEEP), a constant over the brick, so that the scar's
+  // slope stays the derivative of its height. The slope by the chain rule through the
+  // edge distance and the noise.
+  vec2 dEdge = grad - width.yz;
+  float noise = f.flake.x + dot(f.flake.yz, dp);
+  float x = (noise - WALL_CHIP_TAPER * (1.0 / WALL_CHIP_REACH) * edge) * (1.0 / WALL_CHIP_SCAR_SOFT);
+  vec2 dx = (f.flake.yz - WALL_CHIP_TAPER * (1.0 / WALL_CHIP_REACH) * dEdge) * (1.0 / WALL_CHIP_SCAR_SOFT);
+  float inward = edge > 0.0 && edge < WALL_CHIP_REACH ? 1.0 : 0.0;
+  float u = clamp(edge * (1.0 / WALL_CHIP_REACH), 0.0, 1.0);
+  float toFlank = noise * (WALL_CHIP_REACH / WALL_CHIP_TAPER) - edge;
+  vec2 dFlank = f.flake.yz * (WALL_CHIP_REACH / WALL_CHIP_TAPER) - dEdge;
+  float wave = toFlank * (WALL_CHIP_RIPPLES / WALL_CHIP_REACH), phase = fract(wave);
+  vec2 crest = wallSmooth(abs(phase - 0.5) * 2.0);
+  float ripple = WALL_CHIP_RIPPLE * wallBand(2.0 * across, WALL_CHIP_REACH / WALL_CHIP_RIPPLES);
+  float shell = 1.0 - WALL_CHIP_SHELL * u * u + ripple * (crest.x - 0.5);
+  vec2 dShell = -2.0 * WALL_CHIP_SHELL * u * inward * (1.0 / WALL_CHIP_REACH) * dEdge + ripple * crest.y * (phase < 0.5 ? -2.0 : 2.0) * (WALL_CHIP_RIPPLES / WALL_CHIP_REACH) * dFlank;
+  // Near and far in one filtered step: the far band's own (1 - its inner flank's
+  // smoothstep, which is the smoothstep of the flank mirrored) blended with the flake's.
+  float kept = f.flake.w;
+  float xFar = (WALL_CHIP_REACH + WALL_CHIP_WALL - edge) * (1.0 / WALL_CHIP_WALL);
+  vec2 dxAt = mix(-dEdge * (1.0 / WALL_CHIP_WALL), dx, kept);
+  vec2 bite = wallSmoothBox(mix(xFar, x, kept), mix(across * (1.0 / WALL_CHIP_WALL), max(h.x, h.y) * WALL_CHIP_SCAR_SWEEP, kept));
+  float depth = mix(WALL_CHIP_MEAN, shell, kept);
+  scar = s.chips * bite.x * depth;
   top -= WALL_CHIP_DEPTH * scar;
-  rise -= WALL_CHIP_DEPTH * ((1.0 - cliff.x) * f.chip.yz - chip * cliff.y * (1.0 / WALL_CHIP_WALL) * (grad - width.yz));
+  rise -= WALL_CHIP_DEPTH * s.chips * (bite.y * depth * dxAt + bite.x * kept * dShell);
 #endif
   o.height = o.stone * top;
   vec2 slope = o.stone * flat_ * rise;

@@ -50,6 +50,7 @@ struct WallFacet {
   scratch: f32,     // the share of the footprint the scratches cover, in [0, 1]
   glow: f32,        // the mortar's glow factor
   chip: vec3f,      // how much of the edge is broken off here, in [0, chips], and its gradient
+  flake: vec4f,     // the chips' noise less its level here and its gradient, and the share of the scar's shape kept
   mortar: f32,      // the mortar's albedo factor (its own texture)
   lod: f32,         // 0: the brick spans many pixels; 1: about one (its mean is drawn)
   spread: f32,      // variance of the normal's slope filtered away (widens the roughness)
@@ -232,15 +233,17 @@ fn wallFacetMortarNoise(q: vec2f, lanes: vec2f, fpMax: f32, s: WallShading) -> v
 }
 
 // Chips: a two-octave noise bites the stone's edge back, band-limited towards its mean
-// bite WALL_CHIP_MEAN (surface.glsl): how much of the edge is broken off at q, in
-// [0, chips], and its gradient.
-fn wallFacetChips(q: vec2f, lanes: vec2f, fpMax: f32, s: WallShading) -> vec3f {
+// bite WALL_CHIP_MEAN (surface.glsl): .edge how much of the edge is broken off at q, in
+// [0, chips], and its gradient; .flake the noise less WALL_CHIP_LEVEL, its gradient and
+// the coarse octave's band, which shape the scar inside the stone.
+struct WallChips { edge: vec3f, flake: vec4f }
+fn wallFacetChips(q: vec2f, lanes: vec2f, fpMax: f32, s: WallShading) -> WallChips {
   let bandFine = wallBand(fpMax, 1.0 / WALL_CHIP_FINE_FREQ);
   var m = wallNoise(q * WALL_CHIP_FREQ, lanes.yx) * vec3f(1.0, WALL_CHIP_FREQ, WALL_CHIP_FREQ);
   m += (wallNoise(q * WALL_CHIP_FINE_FREQ, vec2f(lanes.x, lanes.x + lanes.y)) - vec3f(0.5, 0.0, 0.0)) * vec3f(WALL_CHIP_FINE, WALL_CHIP_FINE_SLOPE, WALL_CHIP_FINE_SLOPE) * bandFine;
   let bite = wallSmoothBox((m.x - WALL_CHIP_LEVEL) * (1.0 / WALL_CHIP_SOFTNESS), 0.5 * fpMax * WALL_NOISE_SLOPE * (WALL_CHIP_FREQ + WALL_CHIP_FINE_SLOPE * bandFine) * (1.0 / WALL_CHIP_SOFTNESS));
   let bandCoarse = wallBand(fpMax, 1.0 / WALL_CHIP_FREQ);
-  return s.chips * vec3f(mix(WALL_CHIP_MEAN, bite.x, bandCoarse), bandCoarse * bite.y * (1.0 / WALL_CHIP_SOFTNESS) * m.yz);
+  return WallChips(s.chips * vec3f(mix(WALL_CHIP_MEAN, bite.x, bandCoarse), bandCoarse * bite.y * (1.0 / WALL_CHIP_SOFTNESS) * m.yz), vec4f(m.x - WALL_CHIP_LEVEL, m.yz, bandCoarse));
 }
 
 // A mark of the rock material (a dab, a scratch) placed by one word of the brick's hash
@@ -301,11 +304,12 @@ fn wallFacetGrain(q: vec2f, lanes: vec2f, fpMax: f32, s: WallShading, relief: ve
 }
 
 // Scratches: WALL_SCRATCHES thin strokes per brick from its hash stream, each drawn as
-// its coverage of the footprint (surface.glsl): the share of the footprint they cover,
-// in [0, 1].
-fn wallFacetScratches(q: vec2f, size: vec2f, lanes: vec2f, fp: vec2f, s: WallShading) -> f32 {
+// its coverage of the footprint, widest at its middle, and a groove up close
+// (surface.glsl): .x the share of the footprint they cover, in [0, 1]; .yzw the grooves'
+// coverage summed, and its gradient.
+fn wallFacetScratches(q: vec2f, size: vec2f, lanes: vec2f, fp: vec2f, s: WallShading) -> vec4f {
   var sc = lanes.yx;
-  var scratch = 0.0;
+  var groove = vec3f(0.0);
   for (var i = 0; i < WALL_SCRATCHES; i++) {
     sc = wallHashNext(sc);
     let m = wallMark(sc, q, size);
@@ -315,14 +319,30 @@ fn wallFacetScratches(q: vec2f, size: vec2f, lanes: vec2f, fp: vec2f, s: WallSha
     let mixed = m.mixed;
     let half_ = (WALL_SCRATCH_LENGTH_MIN + WALL_SCRATCH_LENGTH_RANGE * fract(mixed * 4.0)) * min(size.x, size.y);
     let along = dot(d, axis) / half_;
+    let dAlong = axis / half_;
+    let l = max(0.0, 1.0 - along * along);
+    let dL = select(vec2f(0.0), -2.0 * along * dAlong, l > 0.0);
     let bend = (fract(mixed * 16.0) - 0.5) * WALL_SCRATCH_BEND * half_;
-    let off = abs(dot(d, across_) - bend * along * along);
-    let thin = WALL_SCRATCH_WIDTH_MIN + WALL_SCRATCH_WIDTH_RANGE * fract(mixed * 64.0);
-    let reach = max(thin, 0.5 * dot(abs(across_), fp));
-    let on = select(0.0, 1.0, fract(mixed * 256.0) < s.scratches);
-    scratch += on * (thin / reach) * max(0.0, 1.0 - off / reach) * max(0.0, 1.0 - along * along);
+    let side = dot(d, across_) - bend * along * along;
+    let dOff = select(1.0, -1.0, side < 0.0) * (across_ - 2.0 * bend * along * dAlong);
+    let off = abs(side);
+    let widest = WALL_SCRATCH_WIDTH_MIN + WALL_SCRATCH_WIDTH_RANGE * fract(mixed * 64.0);
+    let thin = widest * (0.35 + 0.65 * l);
+    let dThin = widest * 0.65 * dL;
+    let seen = 0.5 * dot(abs(across_), fp);
+    let wide = thin >= seen;
+    let reach = max(thin, seen);
+    let dReach = select(vec2f(0.0), dThin, wide);
+    let a = thin / reach;
+    let dA = select(dThin / reach, vec2f(0.0), wide);
+    let x = off / reach;
+    let dX = (dOff * reach - off * dReach) / (reach * reach);
+    let t = max(0.0, 1.0 - x * x);
+    let dT = select(vec2f(0.0), -2.0 * x * dX, t > 0.0);
+    let on = select(0.0, 15.0 / 16.0, fract(mixed * 256.0) < s.scratches);
+    groove += on * vec3f(a * t * t * l * l, (dA * t * l + 2.0 * a * (dT * l + t * dL)) * t * l);
   }
-  return min(scratch, 1.0);
+  return vec4f(min(groove.x, 1.0), groove);
 }
 
 // The pixel-rate terms of brick k seen from a pixel centred at c (cells, the origin's
@@ -354,6 +374,7 @@ fn wallFacet(k: WallBrick, c: vec2f, s: WallShading, footprint: vec2f) -> WallFa
   f.glow = 1.0;
   f.mortar = 1.0;
   f.chip = vec3f(0.0);
+  f.flake = vec4f(0.0);
   f.shade = 1.0;
   f.scratch = 0.0;
   f.spread = 0.0;
@@ -371,7 +392,9 @@ fn wallFacet(k: WallBrick, c: vec2f, s: WallShading, footprint: vec2f) -> WallFa
   f.joint = 0.5 * s.mortarWidth;
   if (wallHas(WALL_FEATURE_CHIPS)) {
     f.joint += s.chips * WALL_CHIP_GAP * WALL_CHIP_MEAN;
-    f.chip = wallFacetChips(q, lanes, fpMax, s);
+    let chips = wallFacetChips(q, lanes, fpMax, s);
+    f.chip = chips.edge;
+    f.flake = chips.flake;
     f.width += WALL_CHIP_GAP * f.chip;
   }
   if (wallHas(WALL_FEATURE_STAMPS)) {
@@ -387,7 +410,9 @@ fn wallFacet(k: WallBrick, c: vec2f, s: WallShading, footprint: vec2f) -> WallFa
     f.spread += grain.spread;
   }
   if (wallHas(WALL_FEATURE_SCRATCHES)) {
-    f.scratch = wallFacetScratches(q, size, lanes, fp, s);
+    let marks = wallFacetScratches(q, size, lanes, fp, s);
+    f.scratch = marks.x;
+    f.relief -= WALL_SCRATCH_DEPTH * marks.yzw;
   }
   return f;
 }
@@ -437,12 +462,31 @@ fn wallSurface(f: WallFacet, p: vec2f, s: WallShading, footprint: vec2f) -> Wall
   var rise = 0.45 * rim.y * s.invBevel * (grad - width.yz) + f.relief.yz;
   var scar = 0.0;
   if (wallHas(WALL_FEATURE_CHIPS)) {
-    // The chip's scar, filtered across its wall as the rim is.
-    let cliff = wallSmoothBox((edge - WALL_CHIP_REACH) * (1.0 / WALL_CHIP_WALL), across * (1.0 / WALL_CHIP_WALL));
-    let chip = f.chip.x + dot(f.chip.yz, dp);
-    scar = chip * (1.0 - cliff.x);
+    // The scar of a flake broken off: its flank the noise's contour, its floor a
+    // conchoidal bowl with ripples along the flank; a far wall the mean bite (surface.glsl).
+    let dEdge = grad - width.yz;
+    let noise = f.flake.x + dot(f.flake.yz, dp);
+    let x = (noise - WALL_CHIP_TAPER * (1.0 / WALL_CHIP_REACH) * edge) * (1.0 / WALL_CHIP_SCAR_SOFT);
+    let dx = (f.flake.yz - WALL_CHIP_TAPER * (1.0 / WALL_CHIP_REACH) * dEdge) * (1.0 / WALL_CHIP_SCAR_SOFT);
+    let inward = select(0.0, 1.0, edge > 0.0 && edge < WALL_CHIP_REACH);
+    let u = clamp(edge * (1.0 / WALL_CHIP_REACH), 0.0, 1.0);
+    let toFlank = noise * (WALL_CHIP_REACH / WALL_CHIP_TAPER) - edge;
+    let dFlank = f.flake.yz * (WALL_CHIP_REACH / WALL_CHIP_TAPER) - dEdge;
+    let wave = toFlank * (WALL_CHIP_RIPPLES / WALL_CHIP_REACH);
+    let phase = fract(wave);
+    let crest = wallSmooth(abs(phase - 0.5) * 2.0);
+    let ripple = WALL_CHIP_RIPPLE * wallBand(2.0 * across, WALL_CHIP_REACH / WALL_CHIP_RIPPLES);
+    let shell = 1.0 - WALL_CHIP_SHELL * u * u + ripple * (crest.x - 0.5);
+    let dShell = -2.0 * WALL_CHIP_SHELL * u * inward * (1.0 / WALL_CHIP_REACH) * dEdge + ripple * crest.y * select(2.0, -2.0, phase < 0.5) * (WALL_CHIP_RIPPLES / WALL_CHIP_REACH) * dFlank;
+    // Near and far in one filtered step (surface.glsl).
+    let kept = f.flake.w;
+    let xFar = (WALL_CHIP_REACH + WALL_CHIP_WALL - edge) * (1.0 / WALL_CHIP_WALL);
+    let dxAt = mix(-dEdge * (1.0 / WALL_CHIP_WALL), dx, kept);
+    let bite = wallSmoothBox(mix(xFar, x, kept), mix(across * (1.0 / WALL_CHIP_WALL), max(h.x, h.y) * WALL_CHIP_SCAR_SWEEP, kept));
+    let depth = mix(WALL_CHIP_MEAN, shell, kept);
+    scar = s.chips * bite.x * depth;
     top -= WALL_CHIP_DEPTH * scar;
-    rise -= WALL_CHIP_DEPTH * ((1.0 - cliff.x) * f.chip.yz - chip * cliff.y * (1.0 / WALL_CHIP_WALL) * (grad - width.yz));
+    rise -= WALL_CHIP_DEPTH * s.chips * (bite.y * depth * dxAt + bite.x * kept * dShell);
   }
   o.height = o.stone * top;
   let slope = o.stone * flat_ * rise;

@@ -100,12 +100,12 @@ describe('README commands', () => {
     const dir = join(mkdtempSync(join(tmpdir(), 'wall-gallery-')), 'gallery');
     run('gallery', { GALLERY_SIZE: '48', GALLERY_OUT: dir }, 420_000);
     const pictures = readdirSync(dir).sort();
-    for (const p of ['preset-castle.png', 'preset-stainedGlass.png', 'fig14-n2.png', 'fig17-n5.png', 'map-normal.png', 'playground.png', 'tileable-16x16.png', 'tileable-14x14-mosaic.png', 'elements.png', 'playground-period.png', 'playground-phone.png', 'playground-phone-panel.png', 'playground-export.png', 'close-castle.png', 'far-magma.png', 'far-castle-point.png', 'filter-castle-4.png', 'ground-castle.png', 'ground-cobblestone.png', 'webgpu-three.png', 'webgpu-views.png', 'three-scene.png', 'openings-castle.png', 'playground-openings.png', 'courtyard.png', 'courtyard-webgpu.png', 'playground-preview.png', 'r3f.png', 'babylon.png', 'wgsl-selects.png', 'box-mapping.png', 'cylinder-mapping.png', 'parallax.png']) expect(pictures).toContain(p);
-    expect(pictures.length).toBe(58);
+    for (const p of ['preset-castle.png', 'preset-stainedGlass.png', 'fig14-n2.png', 'fig17-n5.png', 'map-normal.png', 'playground.png', 'tileable-16x16.png', 'tileable-14x14-mosaic.png', 'elements.png', 'playground-period.png', 'playground-phone.png', 'playground-phone-panel.png', 'playground-export.png', 'close-castle.png', 'far-magma.png', 'far-castle-point.png', 'filter-castle-4.png', 'ground-castle.png', 'ground-cobblestone.png', 'webgpu-three.png', 'webgpu-views.png', 'three-scene.png', 'openings-castle.png', 'playground-openings.png', 'courtyard.png', 'courtyard-webgpu.png', 'playground-preview.png', 'r3f.png', 'babylon.png', 'wgsl-selects.png', 'box-mapping.png', 'cylinder-mapping.png', 'parallax.png', 'detail-flake.png', 'detail-groove.png']) expect(pictures).toContain(p);
+    expect(pictures.length).toBe(60);
     const md = readFileSync(join(dir, '..', 'gallery.md'), 'utf8');
     for (const p of pictures) expect(md).toContain(`(gallery/${p})`);
     expect(readFileSync(join(dir, 'preset-castle.png')).subarray(1, 4).toString()).toBe('PNG');
-    // About 220 s alone on the 2-core machine (58 pictures, each compiling its programs): room for a loaded one.
+    // About 220 s alone on the 2-core machine (60 pictures, each compiling its programs): room for a loaded one.
   }, 480_000);
 
   it('npm run picture:openings draws the core\'s pieces around a door, two windows and a plaque', () => {

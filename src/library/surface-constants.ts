@@ -29,6 +29,18 @@ export const SURFACE_CONSTANTS: Readonly<Record<string, number>> = /* @__PURE__ 
   WALL_CHIP_REACH: 0.12,
   /** How deep a chip breaks the top off. */
   WALL_CHIP_DEPTH: 0.22,
+  /** How far the chips' noise must rise above its level, per WALL_CHIP_REACH into the stone, for the scar to reach there: its flank is the noise's contour. */
+  WALL_CHIP_TAPER: 0.45,
+  /** The width, in noise units, of the scar flank's smoothstep. */
+  WALL_CHIP_SCAR_SOFT: 0.04,
+  /** How fast the scar's flank variable sweeps per cell height, at the noise's mean slope (both octaves) and the taper: what a footprint filters it over, a constant over the brick. */
+  WALL_CHIP_SCAR_SWEEP: (0.6 * (7 + 0.35 * 19) + 0.45 / 0.12) / 0.04,
+  /** How much a chip's scar rises over WALL_CHIP_REACH into the stone, over its depth: a conchoidal break is a shallow bowl, deepest where the flake left. */
+  WALL_CHIP_SHELL: 0.6,
+  /** The ripples of a chip's scar per WALL_CHIP_REACH, along its flank (a conchoidal break's). */
+  WALL_CHIP_RIPPLES: 3,
+  /** The ripples' height, over the scar's depth. */
+  WALL_CHIP_RIPPLE: 0.15,
   /** The width of the chip's steep flank (a sharp broken edge, not a melted one). */
   WALL_CHIP_WALL: 0.015,
   /** Lattice steps per cell height of the chips' coarse octave. */
@@ -83,4 +95,6 @@ export const SURFACE_CONSTANTS: Readonly<Record<string, number>> = /* @__PURE__ 
   WALL_SCRATCH_WIDTH_MIN: 0.004,
   /** How much wider a half width may be. */
   WALL_SCRATCH_WIDTH_RANGE: 0.005,
+  /** A scratch's depth where it covers the footprint: a groove up close. */
+  WALL_SCRATCH_DEPTH: 0.03,
 });
