@@ -113,10 +113,10 @@
 /* Stone up close (issue 32): a chip's scar as a flake's (its margin the noise's contour,
  * a conchoidal bowl with ripples along it, blended with the far band in one filtered
  * step) and a scratch as a groove (smooth profiles across and along it, tapering, with
- * their gradients), in both libraries: 0.7 KB gz on the /glsl string, 0.47 KB on /wgsl,
- * about 0.7 KB on /render, /three, /element and /babylon, which carry the GLSL, and 1.1 KB
+ * their gradients), in both libraries: 0.7 KB gz on the /glsl string, 0.7 KB on /wgsl,
+ * about 0.7 KB on /render, /three, /element and /babylon, which carry the GLSL, and 1.3 KB
  * on /tsl, which carries both. */
-export const BUDGETS: Record<string, number> = { index: 20224, render: 26368, glsl: 14336, wgsl: 14080, tsl: 50688, three: 36608, element: 28416, internals: 8192, r3f: 768, babylon: 33024 };
+export const BUDGETS: Record<string, number> = { index: 20224, render: 26368, glsl: 14336, wgsl: 14336, tsl: 50944, three: 36608, element: 28416, internals: 8192, r3f: 768, babylon: 33024 };
 
 /* The region scan of bricksIn, forEachBrickIn and brickArraysIn (issue 21) added about
  * 1.1 KB to the wall: its row solver, the edge rows, the column values, the three forms. */
