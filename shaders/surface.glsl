@@ -530,16 +530,15 @@ WallSurface wallSurface(WallFacet f, vec2 p, WallShading s, vec2 footprint) {
 #if (WALL_FEATURES & WALL_FEATURE_CHIPS) != 0
   // The scar of a flake broken off (docs/SHADING.md, "Up close"): where the chips' noise,
   // less its level, exceeds WALL_CHIP_TAPER times the depth into the stone (edge over
-  // WALL_CHIP_REACH), so that its flank follows the noise's contour and curves round as a
-  // flake's scar does, with a steep flank. Its floor a conchoidal break: a shallow bowl, deepest at the
-  // stone's edge, rising inwards, with WALL_CHIP_RIPPLES ripples a WALL_CHIP_REACH that
-  // follow the flank (a smoothstep of a triangle wave of the distance to it: smooth, no
-  // trigonometry), faded as the footprint passes their period. A far wall keeps the
-  // chips' mean bite as a band WALL_CHIP_REACH wide (.flake.w blends the two). The
-  // flank's smoothstep is filtered over what the footprint sweeps of it at the noise's
-  // mean slope (WALL_CHIP_SCAR_SWEEP), a constant over the brick, so that the scar's
-  // slope stays the derivative of its height. The slope by the chain rule through the
-  // edge distance and the noise.
+  // WALL_CHIP_REACH), so that its steep flank follows the noise's contour and curves round
+  // as a flake's scar does. Its floor a conchoidal break: a shallow bowl, deepest at the
+  // stone's edge, with WALL_CHIP_RIPPLES ripples a WALL_CHIP_REACH along the flank (a
+  // smoothstep of a triangle wave of the distance to it: smooth, no trigonometry), faded
+  // as the footprint passes their period. A far wall keeps the chips' mean bite as a band
+  // WALL_CHIP_REACH wide (.flake.w blends the two). The flank's smoothstep is filtered
+  // over what the footprint sweeps of it at the noise's mean slope (WALL_CHIP_SCAR_SWEEP),
+  // a constant over the brick, so that the scar's slope stays the derivative of its
+  // height. The slope by the chain rule through the edge distance and the noise.
   vec2 dEdge = grad - width.yz;
   float noise = f.flake.x + dot(f.flake.yz, dp);
   float x = (noise - WALL_CHIP_TAPER * (1.0 / WALL_CHIP_REACH) * edge) * (1.0 / WALL_CHIP_SCAR_SOFT);
