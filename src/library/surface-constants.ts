@@ -8,6 +8,8 @@
 
 /** The grain's first lattice, in steps per cell height: a power of two, so that its octaves stay exact. */
 const GRAIN_FREQ = 16;
+/** The chips' numbers that others are made from (WALL_CHIP_FINE_SLOPE, WALL_CHIP_SCAR_SWEEP), so that a change to one moves those too. */
+const CHIP_REACH = 0.12, CHIP_TAPER = 0.45, CHIP_SCAR_SOFT = 0.04, CHIP_FREQ = 7, CHIP_FINE_FREQ = 19, CHIP_FINE = 0.35, NOISE_SLOPE = 0.6;
 
 /** The surface's named numbers, by their GLSL and WGSL name, in the order <constants> declares them. */
 export const SURFACE_CONSTANTS: Readonly<Record<string, number>> = /* @__PURE__ */ Object.freeze({
@@ -26,15 +28,15 @@ export const SURFACE_CONSTANTS: Readonly<Record<string, number>> = /* @__PURE__ 
   /** How far a chip widens the gap. */
   WALL_CHIP_GAP: 0.04,
   /** How far in from the stone's edge a chip breaks its top off. */
-  WALL_CHIP_REACH: 0.12,
+  WALL_CHIP_REACH: CHIP_REACH,
   /** How deep a chip breaks the top off. */
   WALL_CHIP_DEPTH: 0.22,
   /** How far the chips' noise must rise above its level, per WALL_CHIP_REACH into the stone, for the scar to reach there: its flank is the noise's contour. */
-  WALL_CHIP_TAPER: 0.45,
+  WALL_CHIP_TAPER: CHIP_TAPER,
   /** The width, in noise units, of the scar flank's smoothstep. */
-  WALL_CHIP_SCAR_SOFT: 0.04,
+  WALL_CHIP_SCAR_SOFT: CHIP_SCAR_SOFT,
   /** How fast the scar's flank variable sweeps per cell height, at the noise's mean slope (both octaves) and the taper: what a footprint filters it over, a constant over the brick. */
-  WALL_CHIP_SCAR_SWEEP: (0.6 * (7 + 0.35 * 19) + 0.45 / 0.12) / 0.04,
+  WALL_CHIP_SCAR_SWEEP: (NOISE_SLOPE * (CHIP_FREQ + CHIP_FINE * CHIP_FINE_FREQ) + CHIP_TAPER / CHIP_REACH) / CHIP_SCAR_SOFT,
   /** How much a chip's scar rises over WALL_CHIP_REACH into the stone, over its depth: a conchoidal break is a shallow bowl, deepest where the flake left. */
   WALL_CHIP_SHELL: 0.6,
   /** The ripples of a chip's scar per WALL_CHIP_REACH, along its flank (a conchoidal break's). */
@@ -44,13 +46,13 @@ export const SURFACE_CONSTANTS: Readonly<Record<string, number>> = /* @__PURE__ 
   /** The width of the chip's steep flank (a sharp broken edge, not a melted one). */
   WALL_CHIP_WALL: 0.015,
   /** Lattice steps per cell height of the chips' coarse octave. */
-  WALL_CHIP_FREQ: 7,
+  WALL_CHIP_FREQ: CHIP_FREQ,
   /** Lattice steps per cell height of the chips' fine octave. */
-  WALL_CHIP_FINE_FREQ: 19,
+  WALL_CHIP_FINE_FREQ: CHIP_FINE_FREQ,
   /** The chips' fine octave's amplitude. */
-  WALL_CHIP_FINE: 0.35,
+  WALL_CHIP_FINE: CHIP_FINE,
   /** The chips' fine octave's slope scale: WALL_CHIP_FINE x WALL_CHIP_FINE_FREQ. */
-  WALL_CHIP_FINE_SLOPE: 0.35 * 19,
+  WALL_CHIP_FINE_SLOPE: CHIP_FINE * CHIP_FINE_FREQ,
   /** The noise level at the middle of the bite. */
   WALL_CHIP_LEVEL: 0.62,
   /** The width, in noise units, of the bite's smoothstep. */
@@ -58,7 +60,7 @@ export const SURFACE_CONSTANTS: Readonly<Record<string, number>> = /* @__PURE__ 
   /** The mean bite over the noise (by simulation; docs/SHADING.md): what a far wall keeps. */
   WALL_CHIP_MEAN: 0.25,
   /** The value noise's mean slope per lattice step. */
-  WALL_NOISE_SLOPE: 0.6,
+  WALL_NOISE_SLOPE: NOISE_SLOPE,
   /** A dab's height at stamps 1. */
   WALL_STAMP_RELIEF: 0.12,
   /** A dab's albedo factor at stamps 1. */
